@@ -1,0 +1,166 @@
+//! Benchmark softgl against Mesa's OSMesa on the tests/scenes/bench_* scenes.
+//!
+//! `cargo run --release --example bench [-- --scene NAME]`
+//!
+//! Each scene is drawn by tests/c/runner.c with `--frames 7` (after a warm-up frame) on
+//! softgl, on Mesa llvmpipe with LP_NUM_THREADS=1 and 2, and on softpipe if
+//! SOFTGL_BENCH_SOFTPIPE=1. The table shows the median time per frame, the throughput, and
+//! how each final image differs from llvmpipe's (1 thread).
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use common::*;
+use std::path::PathBuf;
+
+const FRAMES: u32 = 7;
+
+/// Work per frame of each benchmark scene, for the throughput column: (amount, unit).
+fn workload(scene: &str) -> Option<(f64, &'static str)> {
+    match scene {
+        // 50 full-screen quads at 1024x768, all passing the depth test.
+        "bench_fill" => Some((50.0 * 1024.0 * 768.0, "Mpix/s")),
+        // 320 slices x (2 x 320 - 2) triangles.
+        "bench_smalltris" => Some((204_160.0, "Mtri/s")),
+        _ => None,
+    }
+}
+
+/// The newest libsoftgl.so among target/<profile>/ and target/<profile>/deps/, next to
+/// this example's binary (target/<profile>/examples/bench).
+fn find_softgl() -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let profile_dir = exe.parent()?.parent()?;
+    [
+        profile_dir.join("libsoftgl.so"),
+        profile_dir.join("deps/libsoftgl.so"),
+    ]
+    .into_iter()
+    .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+    .max()
+    .map(|(_, p)| p)
+}
+
+struct Implementation {
+    label: &'static str,
+    lib: PathBuf,
+    env: Vec<(&'static str, &'static str)>,
+}
+
+fn median_ms(stdout: &str) -> Option<f64> {
+    stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("median_ms:"))
+        .and_then(|v| v.trim().parse().ok())
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let filter = match args.as_slice() {
+        [] => None,
+        [flag, name] if flag == "--scene" => Some(name.clone()),
+        _ => {
+            eprintln!("usage: bench [--scene NAME]");
+            std::process::exit(2);
+        }
+    };
+
+    let mut impls = Vec::new();
+    match find_softgl() {
+        Some(lib) => impls.push(Implementation {
+            label: "softgl",
+            lib,
+            env: vec![],
+        }),
+        None => eprintln!("warning: libsoftgl.so not found next to the bench binary"),
+    }
+    if let Some(mesa) = mesa_osmesa() {
+        for (label, threads) in [("llvmpipe 1 thread", "1"), ("llvmpipe 2 threads", "2")] {
+            let env = vec![("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", threads)];
+            impls.push(Implementation {
+                label,
+                lib: mesa.clone(),
+                env,
+            });
+        }
+        if std::env::var("SOFTGL_BENCH_SOFTPIPE").as_deref() == Ok("1") {
+            let env = vec![("GALLIUM_DRIVER", "softpipe")];
+            impls.push(Implementation {
+                label: "softpipe",
+                lib: mesa,
+                env,
+            });
+        }
+    }
+    // Images are compared against this implementation's.
+    const REFERENCE: &str = "llvmpipe 1 thread";
+
+    let dir = out_dir("bench");
+    let runner = build_runner(&dir);
+    let scenes: Vec<PathBuf> = scene_sources(true)
+        .into_iter()
+        .filter(|s| match &filter {
+            Some(f) => scene_name(s) == *f,
+            None => true,
+        })
+        .collect();
+    if scenes.is_empty() {
+        eprintln!("no benchmark scene matches {filter:?}");
+        std::process::exit(1);
+    }
+
+    println!(
+        "{:<16} {:<19} {:>10} {:>14}  difference from {REFERENCE}",
+        "scene", "implementation", "ms/frame", "throughput"
+    );
+    for src in &scenes {
+        let name = scene_name(src);
+        let so = build_scene(src, &dir);
+        // Run every implementation first, so the reference image exists for the diffs.
+        let results: Vec<_> = impls
+            .iter()
+            .map(|im| {
+                let raw = dir.join(format!("{name}.{}.raw", im.label.replace(' ', "_")));
+                let out = run_scene(&runner, &im.lib, &so, &raw, Some(FRAMES), &im.env);
+                let img = out.as_ref().ok().and_then(|_| read_runner_image(&raw).ok());
+                (im.label, out, img)
+            })
+            .collect();
+        let reference = results
+            .iter()
+            .find(|r| r.0 == REFERENCE)
+            .and_then(|r| r.2.as_ref());
+        for (label, out, img) in &results {
+            let stdout = match out {
+                Ok(s) => s,
+                Err(e) => {
+                    println!("{name:<16} {label:<19} FAILED: {e}");
+                    continue;
+                }
+            };
+            let Some(ms) = median_ms(stdout) else {
+                println!("{name:<16} {label:<19} no median_ms in runner output");
+                continue;
+            };
+            let rate = match workload(&name) {
+                Some((amount, unit)) => format!("{:.1} {unit}", amount / (ms * 1e3)),
+                None => "-".to_string(),
+            };
+            let diff = match (img, reference) {
+                _ if *label == REFERENCE => "(reference)".to_string(),
+                (Some(a), Some(b)) if a.rgba.len() == b.rgba.len() => {
+                    compare_rgba(&a.rgba, &b.rgba, 3).to_string()
+                }
+                _ => "-".to_string(),
+            };
+            println!("{name:<16} {label:<19} {ms:>10.2} {rate:>14}  {diff}");
+        }
+        for (label, _, img) in &results {
+            if let Some(img) = img {
+                let png = dir.join(format!("{name}.{}.png", label.replace(' ', "_")));
+                write_png_bottom_up(&png, &img.rgba, img.width, img.height);
+            }
+        }
+    }
+    println!("(images in {})", dir.display());
+}

@@ -1,0 +1,409 @@
+//! The OSMesa context API (Mesa's GL/osmesa.h): create/destroy contexts, bind a caller
+//! buffer, query it, look up entry points.
+
+use super::{current_handle, set_current_handle, with_ctx};
+use crate::context::{Config, Context, MAX_SIZE};
+use crate::framebuffer::copy_out::{Drawable, OSMESA_ARGB, OSMESA_BGR, OSMESA_BGRA, OSMESA_RGB_565};
+use crate::framebuffer::DepthData;
+use crate::gl::*;
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+pub const OSMESA_ROW_LENGTH: GLint = 0x10;
+pub const OSMESA_Y_UP: GLint = 0x11;
+pub const OSMESA_WIDTH: GLint = 0x20;
+pub const OSMESA_HEIGHT: GLint = 0x21;
+pub const OSMESA_FORMAT: GLint = 0x22;
+pub const OSMESA_TYPE: GLint = 0x23;
+pub const OSMESA_MAX_WIDTH: GLint = 0x24;
+pub const OSMESA_MAX_HEIGHT: GLint = 0x25;
+pub const OSMESA_DEPTH_BITS: GLint = 0x30;
+pub const OSMESA_STENCIL_BITS: GLint = 0x31;
+pub const OSMESA_ACCUM_BITS: GLint = 0x32;
+pub const OSMESA_PROFILE: GLint = 0x33;
+pub const OSMESA_CORE_PROFILE: GLint = 0x34;
+pub const OSMESA_COMPAT_PROFILE: GLint = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: GLint = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: GLint = 0x37;
+
+/// What an `OSMesaContext` points to.
+pub struct Handle {
+    pub ctx: Context,
+    /// Current in some thread (a context may be current in only one).
+    bound: AtomicBool,
+    /// OSMesaDestroyContext was called while current elsewhere: free on release.
+    destroy_pending: AtomicBool,
+}
+
+pub type OSMesaContext = *mut Handle;
+pub type OSMESAproc = Option<unsafe extern "C" fn()>;
+
+/// Catch panics at the OSMesa boundary, returning `default` instead.
+fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint) -> OSMesaContext {
+    let ok_format = matches!(format, GL_RGBA | GL_RGB | OSMESA_BGRA | OSMESA_ARGB | OSMESA_BGR | OSMESA_RGB_565);
+    if !ok_format || depth < 0 || stencil < 0 || accum < 0 {
+        return std::ptr::null_mut();
+    }
+    let cfg = Config { format, depth_bits: depth, stencil_bits: stencil, accum_bits: accum };
+    Box::into_raw(Box::new(Handle {
+        ctx: Context::new(cfg),
+        bound: AtomicBool::new(false),
+        destroy_pending: AtomicBool::new(false),
+    }))
+}
+
+/// OSMesaCreateContext: 24 depth bits, 8 stencil bits, no accumulation buffer, as Mesa's
+/// Gallium OSMesa.
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContext(format: GLenum, _sharelist: OSMesaContext) -> OSMesaContext {
+    guard(std::ptr::null_mut(), || create(format, 24, 8, 0))
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: GLenum,
+    depth_bits: GLint,
+    stencil_bits: GLint,
+    accum_bits: GLint,
+    _sharelist: OSMesaContext,
+) -> OSMesaContext {
+    guard(std::ptr::null_mut(), || create(format, depth_bits, stencil_bits, accum_bits))
+}
+
+/// OSMesaCreateContextAttribs. Only the compatibility profile at GL version <= 1.5 exists.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const GLint, _sharelist: OSMesaContext) -> OSMesaContext {
+    guard(std::ptr::null_mut(), || {
+        let (mut format, mut depth, mut stencil, mut accum) = (GL_RGBA, 24, 8, 0);
+        let (mut major, mut minor) = (1, 0);
+        if !attrib_list.is_null() {
+            let mut i = 0;
+            loop {
+                // SAFETY: the list is terminated by 0 (Mesa's contract); pairs are read up to it.
+                let key = unsafe { *attrib_list.add(i) };
+                if key == 0 {
+                    break;
+                }
+                // SAFETY: as above; each key is followed by its value.
+                let val = unsafe { *attrib_list.add(i + 1) };
+                match key {
+                    OSMESA_FORMAT => format = val as GLenum,
+                    OSMESA_DEPTH_BITS => depth = val,
+                    OSMESA_STENCIL_BITS => stencil = val,
+                    OSMESA_ACCUM_BITS => accum = val,
+                    OSMESA_PROFILE => {
+                        if val != OSMESA_COMPAT_PROFILE {
+                            return std::ptr::null_mut();
+                        }
+                    }
+                    OSMESA_CONTEXT_MAJOR_VERSION => major = val,
+                    OSMESA_CONTEXT_MINOR_VERSION => minor = val,
+                    _ => return std::ptr::null_mut(),
+                }
+                i += 2;
+            }
+        }
+        if major > 1 || (major == 1 && minor > 5) {
+            return std::ptr::null_mut();
+        }
+        create(format, depth, stencil, accum)
+    })
+}
+
+/// Free a handle that no thread has current.
+fn free(h: OSMesaContext) {
+    // SAFETY: `h` came from Box::into_raw in `create` and is freed once: callers clear it from
+    // every thread-local slot first.
+    drop(unsafe { Box::from_raw(h) });
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+    guard((), || {
+        if ctx.is_null() {
+            return;
+        }
+        if current_handle() == ctx {
+            set_current_handle(std::ptr::null_mut());
+            // SAFETY: current in this thread, so alive and not used elsewhere.
+            unsafe { (*ctx).bound.store(false, Ordering::Release) };
+            free(ctx);
+            return;
+        }
+        // SAFETY: the caller passes a context it created and has not destroyed.
+        let h = unsafe { &*ctx };
+        if h.bound.load(Ordering::Acquire) {
+            h.destroy_pending.store(true, Ordering::Release);
+        } else {
+            free(ctx);
+        }
+    })
+}
+
+/// Release the context current in this thread (before binding another or none).
+fn release_current() {
+    let cur = current_handle();
+    if cur.is_null() {
+        return;
+    }
+    // SAFETY: current in this thread, hence alive.
+    let h = unsafe { &mut *cur };
+    let _ = catch_unwind(AssertUnwindSafe(|| h.ctx.finish()));
+    set_current_handle(std::ptr::null_mut());
+    h.bound.store(false, Ordering::Release);
+    if h.destroy_pending.load(Ordering::Acquire) {
+        free(cur);
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, ty: GLenum, width: GLsizei, height: GLsizei) -> GLboolean {
+    guard(GL_FALSE as GLboolean, || {
+        if ctx.is_null() {
+            // Mesa: a NULL context releases the current one.
+            release_current();
+            return GL_TRUE as GLboolean;
+        }
+        if buffer.is_null() || width <= 0 || height <= 0 || width > MAX_SIZE || height > MAX_SIZE {
+            return GL_FALSE as GLboolean;
+        }
+        // SAFETY: the caller passes a live context.
+        let h = unsafe { &mut *ctx };
+        let format = h.ctx.config.format;
+        if !Drawable::valid_format(format, ty) {
+            return GL_FALSE as GLboolean;
+        }
+        if current_handle() != ctx {
+            if h.bound.swap(true, Ordering::AcqRel) {
+                // Current in another thread.
+                return GL_FALSE as GLboolean;
+            }
+            release_current();
+        }
+        let old = h.ctx.drawable;
+        let d = Drawable {
+            buffer: buffer as *mut u8,
+            format,
+            ty,
+            width,
+            height,
+            row_length: old.map_or(0, |o| o.row_length),
+            y_up: old.map_or(true, |o| o.y_up),
+        };
+        if old.is_some_and(|o| o.width != width || o.height != height || o.buffer != d.buffer) {
+            // Finish pending work into the old buffer before switching.
+            h.ctx.finish();
+        }
+        if !h.ctx.bind_drawable(d) {
+            h.bound.store(false, Ordering::Release);
+            return GL_FALSE as GLboolean;
+        }
+        set_current_handle(ctx);
+        GL_TRUE as GLboolean
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
+    current_handle()
+}
+
+#[no_mangle]
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+    with_ctx(|c| {
+        let Some(d) = c.drawable.as_mut() else { return };
+        match pname {
+            OSMESA_ROW_LENGTH => {
+                if value >= 0 {
+                    d.row_length = value;
+                } else {
+                    c.set_error(GL_INVALID_VALUE);
+                }
+            }
+            OSMESA_Y_UP => d.y_up = value != 0,
+            _ => c.set_error(GL_INVALID_ENUM),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+    if value.is_null() {
+        return;
+    }
+    let v = with_ctx(|c| {
+        let d = c.drawable?;
+        Some(match pname {
+            OSMESA_WIDTH => d.width,
+            OSMESA_HEIGHT => d.height,
+            OSMESA_FORMAT => d.format as GLint,
+            OSMESA_TYPE => d.ty as GLint,
+            OSMESA_ROW_LENGTH => d.row_length,
+            OSMESA_Y_UP => d.y_up as GLint,
+            OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => MAX_SIZE,
+            _ => {
+                c.set_error(GL_INVALID_ENUM);
+                return None;
+            }
+        })
+    });
+    if let Some(v) = v {
+        // SAFETY: non-null pointer to one GLint, as the API requires.
+        unsafe { *value = v };
+    }
+}
+
+/// OSMesaGetDepthBuffer: the internal depth buffer, after completing pending rendering.
+/// Rows are bottom-up; 16-bit buffers have 2 bytes per value, 24/32-bit ones 4.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    bytes_per_value: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    guard(GL_FALSE as GLboolean, || {
+        if c.is_null() {
+            return GL_FALSE as GLboolean;
+        }
+        // SAFETY: a live context passed by the caller; only this thread uses it now.
+        let h = unsafe { &mut *c };
+        h.ctx.flush_raster();
+        let r = h.ctx.renderer.as_mut();
+        let (w, hh, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = match r.and_then(|r| {
+            let (w, hh) = (r.fb.width, r.fb.height);
+            r.fb.depth.as_mut().map(|d| (w, hh, d))
+        }) {
+            Some((w, hh, DepthData::D16(b))) => (w, hh, 2, b.as_mut_ptr() as *mut c_void),
+            Some((w, hh, DepthData::D24(b))) | Some((w, hh, DepthData::D32(b))) => (w, hh, 4, b.as_mut_ptr() as *mut c_void),
+            None => (0, 0, 0, std::ptr::null_mut()),
+        };
+        // SAFETY: each out-pointer is written only when non-null.
+        unsafe {
+            if !width.is_null() {
+                *width = w;
+            }
+            if !height.is_null() {
+                *height = hh;
+            }
+            if !bytes_per_value.is_null() {
+                *bytes_per_value = bpv;
+            }
+            if !buffer.is_null() {
+                *buffer = ptr;
+            }
+        }
+        if ptr.is_null() {
+            GL_FALSE as GLboolean
+        } else {
+            GL_TRUE as GLboolean
+        }
+    })
+}
+
+/// OSMesaGetColorBuffer: the caller's buffer, brought up to date first.
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    format: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    guard(GL_FALSE as GLboolean, || {
+        if c.is_null() {
+            return GL_FALSE as GLboolean;
+        }
+        // SAFETY: a live context passed by the caller.
+        let h = unsafe { &mut *c };
+        h.ctx.finish();
+        let (w, hh, f, p) = match h.ctx.drawable {
+            Some(d) => (d.width, d.height, d.format as GLint, d.buffer as *mut c_void),
+            None => (0, 0, 0, std::ptr::null_mut()),
+        };
+        // SAFETY: each out-pointer is written only when non-null.
+        unsafe {
+            if !width.is_null() {
+                *width = w;
+            }
+            if !height.is_null() {
+                *height = hh;
+            }
+            if !format.is_null() {
+                *format = f;
+            }
+            if !buffer.is_null() {
+                *buffer = p;
+            }
+        }
+        if p.is_null() {
+            GL_FALSE as GLboolean
+        } else {
+            GL_TRUE as GLboolean
+        }
+    })
+}
+
+/// OSMesaColorClamp: whether fragment colors are clamped to [0,1] in float buffers.
+#[no_mangle]
+pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
+    with_ctx(|c| c.clamp_color = enable != 0)
+}
+
+/// OSMesaGetProcAddress: any exported gl*/OSMesa* entry point of this library, looked up in
+/// the library's own dynamic symbol table (so the answer is always the export list).
+#[no_mangle]
+pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> OSMESAproc {
+    guard(None, || {
+        if name.is_null() {
+            return None;
+        }
+        // SAFETY: a NUL-terminated string from the caller.
+        let n = unsafe { CStr::from_ptr(name) };
+        let bytes = n.to_bytes();
+        if !(bytes.starts_with(b"gl") || bytes.starts_with(b"OSMesa")) {
+            return None;
+        }
+        let p = own_symbol(n)?;
+        // SAFETY: the symbol is one of our exported extern "C" functions.
+        Some(unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn()>(p) })
+    })
+}
+
+/// Find `name` among this shared object's exports (not another library's).
+fn own_symbol(name: &CStr) -> Option<*mut c_void> {
+    // SAFETY: dladdr/dlopen/dlsym are called with valid pointers; the handle from
+    // dlopen(RTLD_NOLOAD) refers to the already loaded object containing this function and
+    // is closed again.
+    unsafe {
+        let mut info: libc::Dl_info = std::mem::zeroed();
+        let me = OSMesaGetProcAddress as *const c_void;
+        if libc::dladdr(me, &mut info) == 0 || info.dli_fname.is_null() {
+            return None;
+        }
+        let handle = libc::dlopen(info.dli_fname, libc::RTLD_LAZY | libc::RTLD_NOLOAD);
+        if handle.is_null() {
+            return None;
+        }
+        let sym = libc::dlsym(handle, name.as_ptr());
+        let mut same = false;
+        if !sym.is_null() {
+            let mut si: libc::Dl_info = std::mem::zeroed();
+            if libc::dladdr(sym, &mut si) != 0 && !si.dli_fbase.is_null() {
+                same = si.dli_fbase == info.dli_fbase;
+            }
+        }
+        libc::dlclose(handle);
+        if same {
+            Some(sym)
+        } else {
+            None
+        }
+    }
+}

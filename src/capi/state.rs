@@ -1,0 +1,261 @@
+//! Entry points for enables, clears, viewport/depth state, masks, face culling, shading,
+//! errors, strings, pixel store and glReadPixels.
+
+use super::{b, with_ctx, with_ctx_outside};
+use crate::context::Context;
+use crate::framebuffer::clear::ClearCmd;
+use crate::framebuffer::read_pixels;
+use crate::gl::*;
+use std::ffi::c_void;
+
+fn enable(c: &mut Context, cap: GLenum, on: bool) {
+    let before = c.state.caps;
+    if !c.state.caps.set(cap, on) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    if before != c.state.caps {
+        c.invalidate();
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glEnable(cap: GLenum) {
+    with_ctx_outside(|c| enable(c, cap, true))
+}
+
+#[no_mangle]
+pub extern "C" fn glDisable(cap: GLenum) {
+    with_ctx_outside(|c| enable(c, cap, false))
+}
+
+#[no_mangle]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    with_ctx_outside(|c| {
+        if crate::context::caps::cap_bit(cap).is_none() {
+            c.set_error(GL_INVALID_ENUM);
+            return GL_FALSE as GLboolean;
+        }
+        c.state.caps.get(cap) as GLboolean
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, bl: GLclampf, a: GLclampf) {
+    // Clamped when specified (GL 1.5 ClearColor takes clampf).
+    with_ctx_outside(|c| c.state.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 }))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearDepth(depth: GLclampd) {
+    with_ctx_outside(|c| c.state.clear_depth = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
+}
+
+#[no_mangle]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_ctx_outside(|c| c.state.clear_stencil = s)
+}
+
+#[no_mangle]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    with_ctx_outside(|c| {
+        let allowed = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        if mask & !allowed != 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        let st = c.state.clone();
+        let Some(r) = c.renderer.as_mut() else { return };
+        let cmd = ClearCmd {
+            rect: r.bounds(),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && st.color_mask.iter().any(|&m| m)).then_some((st.clear_color, st.color_mask)),
+            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
+                .then(|| r.fb.depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
+                .flatten(),
+            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0 && st.stencil_writemask & 0xFF != 0)
+                .then_some((st.clear_stencil as u8, st.stencil_writemask as u8)),
+        };
+        if cmd.color.is_some() || cmd.depth.is_some() || cmd.stencil.is_some() {
+            r.clear(cmd);
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_ctx_outside(|c| {
+        if width < 0 || height < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        // Clamped to GL_MAX_VIEWPORT_DIMS (2.11.1).
+        let m = crate::context::MAX_SIZE;
+        c.state.viewport = [x, y, width.min(m), height.min(m)];
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
+    let cl = |v: f64| if v > 0.0 { v.min(1.0) } else { 0.0 };
+    with_ctx_outside(|c| c.state.depth_range = [cl(n), cl(f)])
+}
+
+fn valid_func(f: GLenum) -> bool {
+    (GL_NEVER..=GL_ALWAYS).contains(&f)
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    with_ctx_outside(|c| {
+        if !valid_func(func) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.depth_func = func;
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    with_ctx_outside(|c| {
+        c.state.depth_mask = b(flag);
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
+    with_ctx_outside(|c| {
+        c.state.color_mask = [b(r), b(g), b(bl), b(a)];
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_ctx_outside(|c| {
+        c.state.stencil_writemask = mask;
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    with_ctx_outside(|c| match mode {
+        GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.state.cull_face_mode = mode,
+        _ => c.set_error(GL_INVALID_ENUM),
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    with_ctx_outside(|c| match mode {
+        GL_CW | GL_CCW => c.state.front_face = mode,
+        _ => c.set_error(GL_INVALID_ENUM),
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    with_ctx_outside(|c| match mode {
+        GL_FLAT | GL_SMOOTH => c.state.shade_model = mode,
+        _ => c.set_error(GL_INVALID_ENUM),
+    })
+}
+
+/// glGetError: inside glBegin/glEnd it is itself an error and returns 0 (2.6.3).
+#[no_mangle]
+pub extern "C" fn glGetError() -> GLenum {
+    with_ctx(|c| {
+        if c.begin_mode.is_some() {
+            c.set_error(GL_INVALID_OPERATION);
+            return GL_NO_ERROR;
+        }
+        c.take_error()
+    })
+}
+
+const VENDOR: &[u8] = b"softgl\0";
+const RENDERER: &[u8] = b"softgl software rasterizer\0";
+const VERSION: &[u8] = concat!("1.5 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
+/// Only extensions that fully work are listed; none are offered yet.
+const EXTENSIONS: &[u8] = b"\0";
+
+#[no_mangle]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    with_ctx_outside(|c| {
+        let s: &[u8] = match name {
+            GL_VENDOR => VENDOR,
+            GL_RENDERER => RENDERER,
+            GL_VERSION => VERSION,
+            GL_EXTENSIONS => EXTENSIONS,
+            _ => {
+                c.set_error(GL_INVALID_ENUM);
+                return std::ptr::null();
+            }
+        };
+        s.as_ptr()
+    })
+}
+
+fn pixel_store(c: &mut Context, pname: GLenum, v: i32) {
+    let neg = v < 0;
+    let st = &mut c.state;
+    let (store, field) = match pname {
+        GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (&mut st.pack, pname),
+        GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => (&mut st.unpack, pname),
+        _ => return c.set_error(GL_INVALID_ENUM),
+    };
+    let is = |p: GLenum, q: GLenum| field == p || field == q;
+    if is(GL_PACK_SWAP_BYTES, GL_UNPACK_SWAP_BYTES) {
+        store.swap_bytes = v != 0;
+    } else if is(GL_PACK_LSB_FIRST, GL_UNPACK_LSB_FIRST) {
+        store.lsb_first = v != 0;
+    } else if is(GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT) {
+        if !matches!(v, 1 | 2 | 4 | 8) {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        store.alignment = v;
+    } else {
+        if neg {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if is(GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH) {
+            store.row_length = v;
+        } else if is(GL_PACK_SKIP_ROWS, GL_UNPACK_SKIP_ROWS) {
+            store.skip_rows = v;
+        } else if is(GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS) {
+            store.skip_pixels = v;
+        } else if is(GL_PACK_IMAGE_HEIGHT, GL_UNPACK_IMAGE_HEIGHT) {
+            store.image_height = v;
+        } else {
+            store.skip_images = v;
+        }
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_ctx_outside(|c| pixel_store(c, pname, param))
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    // Integer parameters take the rounded value; booleans are true for non-zero (6.1.2).
+    let v = if param.is_nan() { 0 } else { param.round().clamp(i32::MIN as f32, i32::MAX as f32) as i32 };
+    let v = if param != 0.0 && v == 0 && matches!(pname, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST) { 1 } else { v };
+    with_ctx_outside(|c| pixel_store(c, pname, v))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+    with_ctx_outside(|c| {
+        if width < 0 || height < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        c.flush_raster();
+        let pack = c.state.pack;
+        let Some(r) = c.renderer.as_ref() else { return };
+        if let Err(e) = read_pixels::check(&r.fb, format, ty) {
+            return c.set_error(e);
+        }
+        read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, pixels as *mut u8);
+    })
+}

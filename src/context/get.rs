@@ -1,0 +1,122 @@
+//! glGet* (6.1): each query yields a [`Value`]; the typed entry points convert it by the
+//! rules of 6.1.2 (booleans are non-zero, integers from normalized values map [-1,1] to the
+//! full integer range, other floats round to the nearest integer).
+
+use super::caps::cap_bit;
+use super::{Context, MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_SIZE, MAX_TEXTURE_STACK_DEPTH};
+use crate::gl::*;
+use crate::raster::SUBPIXEL_BITS;
+
+/// A queried value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Bool(Vec<bool>),
+    Int(Vec<i64>),
+    /// Floating-point state that converts to integers by rounding.
+    Float(Vec<f64>),
+    /// Normalized state (colors, normals, depth values) that converts to integers linearly.
+    Norm(Vec<f64>),
+}
+
+impl Value {
+    pub fn as_f64(&self) -> Vec<f64> {
+        match self {
+            Value::Bool(v) => v.iter().map(|&b| b as i32 as f64).collect(),
+            Value::Int(v) => v.iter().map(|&i| i as f64).collect(),
+            Value::Float(v) | Value::Norm(v) => v.clone(),
+        }
+    }
+    pub fn as_i32(&self) -> Vec<i32> {
+        match self {
+            Value::Bool(v) => v.iter().map(|&b| b as i32).collect(),
+            Value::Int(v) => v.iter().map(|&i| i.clamp(i32::MIN as i64, i32::MAX as i64) as i32).collect(),
+            Value::Float(v) => v.iter().map(|&f| f.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32).collect(),
+            Value::Norm(v) => v.iter().map(|&f| (f.clamp(-1.0, 1.0) * 2147483647.0) as i32).collect(),
+        }
+    }
+    pub fn as_bool(&self) -> Vec<bool> {
+        match self {
+            Value::Bool(v) => v.clone(),
+            Value::Int(v) => v.iter().map(|&i| i != 0).collect(),
+            Value::Float(v) | Value::Norm(v) => v.iter().map(|&f| f != 0.0).collect(),
+        }
+    }
+}
+
+fn mat(m: &glam::Mat4, transpose: bool) -> Value {
+    let m = if transpose { m.transpose() } else { *m };
+    Value::Float(m.to_cols_array().iter().map(|&v| v as f64).collect())
+}
+
+impl Context {
+    /// The value of `pname`, or None for an enum that is not a state query.
+    pub fn get(&self, pname: GLenum) -> Option<Value> {
+        use Value::*;
+        let st = &self.state;
+        let fb = self.renderer.as_ref().map(|r| &r.fb);
+        let bits = fb.map_or([0; 4], |f| f.kind.bits());
+        let one = |v: i64| Some(Int(vec![v]));
+        let tex_depth = self.texture[0].depth() as i64;
+        Some(match pname {
+            GL_CURRENT_COLOR => Norm(st.current_color.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_NORMAL => Norm(st.current_normal.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_TEXTURE_COORDS => Float(st.current_texcoord[0].iter().map(|&v| v as f64).collect()),
+            GL_COLOR_CLEAR_VALUE => Norm(st.clear_color.iter().map(|&v| v as f64).collect()),
+            GL_DEPTH_CLEAR_VALUE => Norm(vec![st.clear_depth]),
+            GL_STENCIL_CLEAR_VALUE => return one(st.clear_stencil as i64),
+            GL_VIEWPORT => Int(st.viewport.iter().map(|&v| v as i64).collect()),
+            GL_DEPTH_RANGE => Norm(st.depth_range.to_vec()),
+            GL_DEPTH_FUNC => return one(st.depth_func as i64),
+            GL_DEPTH_WRITEMASK => Bool(vec![st.depth_mask]),
+            GL_COLOR_WRITEMASK => Bool(st.color_mask.to_vec()),
+            GL_STENCIL_WRITEMASK => return one(st.stencil_writemask as i64),
+            GL_CULL_FACE_MODE => return one(st.cull_face_mode as i64),
+            GL_FRONT_FACE => return one(st.front_face as i64),
+            GL_SHADE_MODEL => return one(st.shade_model as i64),
+            GL_MATRIX_MODE => return one(st.matrix_mode as i64),
+            GL_MODELVIEW_MATRIX => mat(self.modelview.top(), false),
+            GL_PROJECTION_MATRIX => mat(self.projection.top(), false),
+            GL_TEXTURE_MATRIX => mat(self.texture[0].top(), false),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => mat(self.modelview.top(), true),
+            GL_TRANSPOSE_PROJECTION_MATRIX => mat(self.projection.top(), true),
+            GL_TRANSPOSE_TEXTURE_MATRIX => mat(self.texture[0].top(), true),
+            GL_MODELVIEW_STACK_DEPTH => return one(self.modelview.depth() as i64),
+            GL_PROJECTION_STACK_DEPTH => return one(self.projection.depth() as i64),
+            GL_TEXTURE_STACK_DEPTH => return one(tex_depth),
+            GL_MAX_MODELVIEW_STACK_DEPTH => return one(MAX_MODELVIEW_STACK_DEPTH as i64),
+            GL_MAX_PROJECTION_STACK_DEPTH => return one(MAX_PROJECTION_STACK_DEPTH as i64),
+            GL_MAX_TEXTURE_STACK_DEPTH => return one(MAX_TEXTURE_STACK_DEPTH as i64),
+            GL_MAX_VIEWPORT_DIMS => Int(vec![MAX_SIZE as i64, MAX_SIZE as i64]),
+            GL_SUBPIXEL_BITS => return one(SUBPIXEL_BITS as i64),
+            GL_RED_BITS => return one(bits[0] as i64),
+            GL_GREEN_BITS => return one(bits[1] as i64),
+            GL_BLUE_BITS => return one(bits[2] as i64),
+            GL_ALPHA_BITS => return one(bits[3] as i64),
+            GL_DEPTH_BITS => return one(fb.map_or(0, |f| f.depth_bits()) as i64),
+            GL_STENCIL_BITS => return one(if fb.is_some_and(|f| f.stencil.is_some()) { 8 } else { 0 }),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => return one(0),
+            GL_INDEX_BITS | GL_AUX_BUFFERS => return one(0),
+            GL_RGBA_MODE => Bool(vec![true]),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Bool(vec![false]),
+            GL_DRAW_BUFFER | GL_READ_BUFFER => return one(GL_FRONT as i64),
+            GL_PACK_SWAP_BYTES => Bool(vec![st.pack.swap_bytes]),
+            GL_PACK_LSB_FIRST => Bool(vec![st.pack.lsb_first]),
+            GL_PACK_ROW_LENGTH => return one(st.pack.row_length as i64),
+            GL_PACK_SKIP_ROWS => return one(st.pack.skip_rows as i64),
+            GL_PACK_SKIP_PIXELS => return one(st.pack.skip_pixels as i64),
+            GL_PACK_ALIGNMENT => return one(st.pack.alignment as i64),
+            GL_PACK_IMAGE_HEIGHT => return one(st.pack.image_height as i64),
+            GL_PACK_SKIP_IMAGES => return one(st.pack.skip_images as i64),
+            GL_UNPACK_SWAP_BYTES => Bool(vec![st.unpack.swap_bytes]),
+            GL_UNPACK_LSB_FIRST => Bool(vec![st.unpack.lsb_first]),
+            GL_UNPACK_ROW_LENGTH => return one(st.unpack.row_length as i64),
+            GL_UNPACK_SKIP_ROWS => return one(st.unpack.skip_rows as i64),
+            GL_UNPACK_SKIP_PIXELS => return one(st.unpack.skip_pixels as i64),
+            GL_UNPACK_ALIGNMENT => return one(st.unpack.alignment as i64),
+            GL_UNPACK_IMAGE_HEIGHT => return one(st.unpack.image_height as i64),
+            GL_UNPACK_SKIP_IMAGES => return one(st.unpack.skip_images as i64),
+            cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
+            _ => return None,
+        })
+    }
+}

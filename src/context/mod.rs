@@ -1,0 +1,270 @@
+//! A GL context: the state machine behind the C entry points.
+//!
+//! Entry points in `capi` check what needs no state, then call the methods here. State that
+//! the fragment stages read is snapshotted into the renderer at draw time; changing it only
+//! marks the snapshot stale.
+
+pub mod caps;
+pub mod get;
+pub mod matrix;
+
+use crate::fragment::{DrawState, FragmentParams};
+use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, Framebuffer};
+use crate::gl::*;
+use crate::raster::{Rect, Renderer};
+use crate::vertex::{self, Batch, Scratch, VertexParams};
+use caps::Caps;
+use matrix::MatrixStack;
+
+/// Stack depths: as Mesa (GL minimums are 32 / 2 / 2).
+pub const MAX_MODELVIEW_STACK_DEPTH: usize = 32;
+pub const MAX_PROJECTION_STACK_DEPTH: usize = 32;
+pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
+/// Largest drawable (OSMESA_MAX_WIDTH/HEIGHT, GL_MAX_VIEWPORT_DIMS).
+pub const MAX_SIZE: i32 = 16384;
+/// Texture-coordinate sets kept as current state.
+pub const MAX_TEXTURE_COORDS: usize = 8;
+
+/// glPixelStore state for one direction (pack or unpack).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelStore {
+    pub swap_bytes: bool,
+    pub lsb_first: bool,
+    pub row_length: i32,
+    pub skip_rows: i32,
+    pub skip_pixels: i32,
+    pub alignment: i32,
+    pub image_height: i32,
+    pub skip_images: i32,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore {
+            swap_bytes: false,
+            lsb_first: false,
+            row_length: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            alignment: 4,
+            image_height: 0,
+            skip_images: 0,
+        }
+    }
+}
+
+/// The GL server and client state this version implements.
+#[derive(Clone, Debug)]
+pub struct State {
+    pub caps: Caps,
+    pub clear_color: [f32; 4],
+    pub clear_depth: f64,
+    pub clear_stencil: i32,
+    pub viewport: [i32; 4],
+    pub depth_range: [f64; 2],
+    pub depth_func: GLenum,
+    pub depth_mask: bool,
+    pub color_mask: [bool; 4],
+    pub stencil_writemask: u32,
+    pub cull_face_mode: GLenum,
+    pub front_face: GLenum,
+    pub shade_model: GLenum,
+    pub matrix_mode: GLenum,
+    pub current_color: [f32; 4],
+    pub current_normal: [f32; 3],
+    pub current_texcoord: [[f32; 4]; MAX_TEXTURE_COORDS],
+    pub pack: PixelStore,
+    pub unpack: PixelStore,
+}
+
+impl Default for State {
+    fn default() -> Self {
+        State {
+            caps: Caps::default(),
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            clear_stencil: 0,
+            viewport: [0; 4],
+            depth_range: [0.0, 1.0],
+            depth_func: GL_LESS,
+            depth_mask: true,
+            color_mask: [true; 4],
+            stencil_writemask: !0,
+            cull_face_mode: GL_BACK,
+            front_face: GL_CCW,
+            shade_model: GL_SMOOTH,
+            matrix_mode: GL_MODELVIEW,
+            current_color: [1.0; 4],
+            current_normal: [0.0, 0.0, 1.0],
+            current_texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_COORDS],
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+        }
+    }
+}
+
+/// What the context was created with (OSMesaCreateContextExt).
+#[derive(Clone, Copy, Debug)]
+pub struct Config {
+    /// OSMESA_RGBA, OSMESA_BGRA, ...
+    pub format: GLenum,
+    pub depth_bits: i32,
+    pub stencil_bits: i32,
+    pub accum_bits: i32,
+}
+
+pub struct Context {
+    pub config: Config,
+    pub state: State,
+    error: GLenum,
+    /// The primitive mode while between glBegin and glEnd.
+    pub begin_mode: Option<GLenum>,
+    pub batch: Batch,
+    scratch: Scratch,
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture: Vec<MatrixStack>,
+    /// The framebuffer and the frame recorded into it; None until first made current.
+    pub renderer: Option<Renderer>,
+    pub drawable: Option<Drawable>,
+    /// OSMesaColorClamp: clamp fragment colors of float buffers.
+    pub clamp_color: bool,
+    viewport_initialized: bool,
+}
+
+impl Context {
+    pub fn new(config: Config) -> Context {
+        Context {
+            config,
+            state: State::default(),
+            error: GL_NO_ERROR,
+            begin_mode: None,
+            batch: Batch::default(),
+            scratch: Scratch::default(),
+            modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
+            projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
+            texture: (0..MAX_TEXTURE_COORDS).map(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)).collect(),
+            renderer: None,
+            drawable: None,
+            clamp_color: true,
+            viewport_initialized: false,
+        }
+    }
+
+    /// Record an error: the first one sticks until glGetError reads it (as Mesa does).
+    pub fn set_error(&mut self, e: GLenum) {
+        if self.error == GL_NO_ERROR {
+            self.error = e;
+        }
+    }
+
+    /// glGetError.
+    pub fn take_error(&mut self) -> GLenum {
+        std::mem::replace(&mut self.error, GL_NO_ERROR)
+    }
+
+    /// The fragment snapshot must be rebuilt before the next draw.
+    pub fn invalidate(&mut self) {
+        if let Some(r) = self.renderer.as_mut() {
+            r.invalidate_state();
+        }
+    }
+
+    /// Attach a caller buffer (OSMesaMakeCurrent). Reallocates the framebuffer when the size
+    /// or format changed; the first attachment also sets viewport and scissor to its size.
+    pub fn bind_drawable(&mut self, d: Drawable) -> bool {
+        let kind = d.color_kind();
+        let needs_new = match &self.renderer {
+            Some(r) => r.fb.width != d.width || r.fb.height != d.height || r.fb.kind != kind,
+            None => true,
+        };
+        if needs_new {
+            let fb = match Framebuffer::new(
+                d.width,
+                d.height,
+                kind,
+                depth_storage_bits(self.config.depth_bits),
+                self.config.stencil_bits > 0,
+            ) {
+                Some(fb) => fb,
+                None => return false,
+            };
+            self.renderer = Some(Renderer::new(fb));
+        }
+        if !self.viewport_initialized {
+            self.state.viewport = [0, 0, d.width, d.height];
+            self.viewport_initialized = true;
+        }
+        self.drawable = Some(d);
+        true
+    }
+
+    /// Rasterize everything recorded.
+    pub fn flush_raster(&mut self) {
+        if let Some(r) = self.renderer.as_mut() {
+            r.flush();
+        }
+    }
+
+    /// glFlush/glFinish: rasterize and copy the image into the caller's buffer.
+    pub fn finish(&mut self) {
+        self.flush_raster();
+        if let (Some(r), Some(d)) = (self.renderer.as_ref(), self.drawable.as_ref()) {
+            d.copy_from(&r.fb);
+        }
+    }
+
+    /// The matrix stack glMatrixMode selects.
+    pub fn current_stack(&mut self) -> &mut MatrixStack {
+        match self.state.matrix_mode {
+            GL_PROJECTION => &mut self.projection,
+            GL_TEXTURE => &mut self.texture[0],
+            _ => &mut self.modelview,
+        }
+    }
+
+    fn fragment_params(&self) -> FragmentParams {
+        FragmentParams {
+            depth_test: self.state.caps.get(GL_DEPTH_TEST),
+            depth_func: self.state.depth_func,
+            depth_mask: self.state.depth_mask,
+            color_mask: self.state.color_mask,
+        }
+    }
+
+    /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
+    fn viewport_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
+        let [x, y, w, h] = self.state.viewport;
+        Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect { x0: 0, y0: 0, x1: fb_w, y1: fb_h })
+    }
+
+    /// glEnd: run the batch through the vertex stage into the bins.
+    pub fn end_primitive(&mut self, mode: GLenum) {
+        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else {
+            self.batch.clear();
+            return;
+        };
+        let fp = self.fragment_params();
+        let [vx, vy, vw, vh] = self.state.viewport;
+        let [n, f] = self.state.depth_range;
+        let clip_rect = self.viewport_rect(fbw, fbh);
+        let r = self.renderer.as_mut().expect("checked above");
+        let state = r.state_index(|fb| DrawState::new(&fp, fb));
+        let params = VertexParams {
+            mvp: *self.projection.top() * *self.modelview.top(),
+            sx: vw as f32 / 2.0,
+            ox: vx as f32 + vw as f32 / 2.0,
+            sy: vh as f32 / 2.0,
+            oy: vy as f32 + vh as f32 / 2.0,
+            sz: ((f - n) / 2.0) as f32,
+            oz: ((n + f) / 2.0) as f32,
+            clip_rect,
+            cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.cull_face_mode) } else { None },
+            front_ccw: self.state.front_face == GL_CCW,
+            flat: self.state.shade_model == GL_FLAT,
+            state,
+        };
+        vertex::draw(mode, &self.batch, &params, &mut self.scratch, r);
+        self.batch.clear();
+    }
+}

@@ -1,0 +1,63 @@
+//! Color interpolation: the primary color of each covered fragment from the primitive's
+//! planes (flat planes have zero gradients). Perspective-correct primitives interpolate c/w
+//! and 1/w and divide per fragment (3.5.1); results clamp to the vertex-value range.
+
+use super::{FragCtx, Frags, Stage};
+use crate::framebuffer::Framebuffer;
+
+/// Offset of the primary color among the varyings.
+pub const COLOR: usize = 0;
+
+fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    for (c, out) in f.rgba.iter_mut().enumerate() {
+        let p = &ctx.planes[COLOR + c];
+        let base = p.a0 + p.dx * bx + p.dy * by;
+        for j in 0..8 {
+            let row = base + p.dy * j as f32;
+            for i in 0..8 {
+                out[j * 8 + i] = (row + p.dx * i as f32).max(p.min).min(p.max);
+            }
+        }
+    }
+}
+
+fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let q = &ctx.planes[0];
+    let mut w = [0f32; 64];
+    let base = q.a0 + q.dx * bx + q.dy * by;
+    for j in 0..8 {
+        let row = base + q.dy * j as f32;
+        for i in 0..8 {
+            w[j * 8 + i] = 1.0 / (row + q.dx * i as f32);
+        }
+    }
+    for (c, out) in f.rgba.iter_mut().enumerate() {
+        let p = &ctx.planes[1 + COLOR + c];
+        let base = p.a0 + p.dx * bx + p.dy * by;
+        for j in 0..8 {
+            let row = base + p.dy * j as f32;
+            for i in 0..8 {
+                let k = j * 8 + i;
+                // max/min rather than clamp: a NaN from 0/0 at a degenerate corner becomes min.
+                out[k] = ((row + p.dx * i as f32) * w[k]).max(p.min).min(p.max);
+            }
+        }
+    }
+}
+
+fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    if ctx.prim.persp {
+        perspective(ctx, f, fb)
+    } else {
+        affine(ctx, f, fb)
+    }
+}
+
+/// The color interpolation stage.
+pub fn choose() -> Stage {
+    dispatch
+}

@@ -1,0 +1,179 @@
+//! The framebuffer: color, depth and stencil storage in GL window orientation (row 0 is the
+//! bottom row), plus clears, pixel reads and the copy into the caller's OSMesa buffer.
+//!
+//! Only the buffers the context asked for are allocated. The color buffer keeps the
+//! precision of the caller's format (8 bits per channel, 5/6/5, or f32), so that what a
+//! later blend or read sees is what the caller's buffer can hold.
+
+pub mod clear;
+pub mod copy_out;
+pub mod read_pixels;
+
+/// How colors are stored and quantized.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorKind {
+    /// 8 bits per channel, with alpha.
+    Rgba8,
+    /// 8 bits per channel, no alpha channel: alpha reads as 1.
+    Rgb8,
+    /// 5/6/5 bits, no alpha. Stored as 8-bit values that are exact 5/6/5 expansions.
+    Rgb565,
+    /// 32-bit float per channel (OSMesa GL_FLOAT buffers).
+    RgbaF32,
+}
+
+impl ColorKind {
+    /// GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS, GL_ALPHA_BITS.
+    pub fn bits(self) -> [i32; 4] {
+        match self {
+            ColorKind::Rgba8 => [8, 8, 8, 8],
+            ColorKind::Rgb8 => [8, 8, 8, 0],
+            ColorKind::Rgb565 => [5, 6, 5, 0],
+            ColorKind::RgbaF32 => [32, 32, 32, 32],
+        }
+    }
+}
+
+/// Color storage. 8-bit kinds pack R,G,B,A bytes in memory order into a `u32`.
+pub enum ColorData {
+    U8(Vec<u32>),
+    F32(Vec<[f32; 4]>),
+}
+
+/// Depth storage, values in [0, 2^bits - 1].
+pub enum DepthData {
+    D16(Vec<u16>),
+    /// 24-bit values in the low bits of a u32.
+    D24(Vec<u32>),
+    D32(Vec<u32>),
+}
+
+impl DepthData {
+    pub fn bits(&self) -> u32 {
+        match self {
+            DepthData::D16(_) => 16,
+            DepthData::D24(_) => 24,
+            DepthData::D32(_) => 32,
+        }
+    }
+    /// Largest storable value, 2^bits - 1.
+    pub fn max_value(&self) -> u32 {
+        match self {
+            DepthData::D16(_) => 0xFFFF,
+            DepthData::D24(_) => 0xFF_FFFF,
+            DepthData::D32(_) => 0xFFFF_FFFF,
+        }
+    }
+}
+
+/// The buffers of one drawable.
+pub struct Framebuffer {
+    pub width: i32,
+    pub height: i32,
+    pub kind: ColorKind,
+    pub color: ColorData,
+    pub depth: Option<DepthData>,
+    pub stencil: Option<Vec<u8>>,
+}
+
+/// Depth bits rounded to a storage format the way Mesa's OSMesa does: 1..16 -> 16,
+/// 17..24 -> 24, more -> 32.
+pub fn depth_storage_bits(requested: i32) -> u32 {
+    match requested {
+        i32::MIN..=0 => 0,
+        1..=16 => 16,
+        17..=24 => 24,
+        _ => 32,
+    }
+}
+
+impl Framebuffer {
+    /// Allocates the buffers. Returns None when the size overflows or memory is short.
+    pub fn new(width: i32, height: i32, kind: ColorKind, depth_bits: u32, stencil: bool) -> Option<Self> {
+        let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
+        let color = match kind {
+            ColorKind::RgbaF32 => ColorData::F32(try_vec(n, [0.0; 4])?),
+            _ => ColorData::U8(try_vec(n, 0)?),
+        };
+        let depth = match depth_bits {
+            0 => None,
+            16 => Some(DepthData::D16(try_vec(n, 0)?)),
+            24 => Some(DepthData::D24(try_vec(n, 0)?)),
+            _ => Some(DepthData::D32(try_vec(n, 0)?)),
+        };
+        let stencil = if stencil { Some(try_vec(n, 0u8)?) } else { None };
+        Some(Framebuffer { width, height, kind, color, depth, stencil })
+    }
+
+    pub fn depth_bits(&self) -> u32 {
+        self.depth.as_ref().map_or(0, |d| d.bits())
+    }
+}
+
+/// A zero-filled vector, or None if the allocation fails (never aborts).
+pub fn try_vec<T: Clone>(n: usize, v: T) -> Option<Vec<T>> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).ok()?;
+    out.resize(n, v);
+    Some(out)
+}
+
+/// Pack 8-bit channels into the in-memory RGBA byte order.
+#[inline(always)]
+pub fn pack_rgba8(r: u8, g: u8, b: u8, a: u8) -> u32 {
+    u32::from_le_bytes([r, g, b, a])
+}
+
+/// Round a [0,1] float to an n-bit unsigned normalized value (round to nearest), as Mesa's
+/// float-to-unorm conversion does. NaN becomes 0.
+#[inline(always)]
+pub fn float_to_unorm(c: f32, max: f32) -> u32 {
+    let c = if c > 0.0 { c.min(1.0) } else { 0.0 };
+    (c * max + 0.5) as u32
+}
+
+/// Quantize a color to the storage of `kind`, returning the stored 8-bit channels.
+#[inline(always)]
+pub fn quantize_u8(kind: ColorKind, c: [f32; 4]) -> [u8; 4] {
+    match kind {
+        ColorKind::Rgb565 => {
+            let r = float_to_unorm(c[0], 31.0);
+            let g = float_to_unorm(c[1], 63.0);
+            let b = float_to_unorm(c[2], 31.0);
+            [((r << 3) | (r >> 2)) as u8, ((g << 2) | (g >> 4)) as u8, ((b << 3) | (b >> 2)) as u8, 255]
+        }
+        ColorKind::Rgb8 => [
+            float_to_unorm(c[0], 255.0) as u8,
+            float_to_unorm(c[1], 255.0) as u8,
+            float_to_unorm(c[2], 255.0) as u8,
+            255,
+        ],
+        _ => [
+            float_to_unorm(c[0], 255.0) as u8,
+            float_to_unorm(c[1], 255.0) as u8,
+            float_to_unorm(c[2], 255.0) as u8,
+            float_to_unorm(c[3], 255.0) as u8,
+        ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm_rounding_round_trips_every_byte() {
+        for i in 0..=255u32 {
+            assert_eq!(float_to_unorm(i as f32 / 255.0, 255.0), i);
+        }
+        assert_eq!(float_to_unorm(f32::NAN, 255.0), 0);
+        assert_eq!(float_to_unorm(2.0, 255.0), 255);
+        assert_eq!(float_to_unorm(-1.0, 255.0), 0);
+    }
+
+    #[test]
+    fn rgb565_stores_exact_expansions() {
+        let q = quantize_u8(ColorKind::Rgb565, [1.0, 0.5, 0.0, 0.3]);
+        assert_eq!(q, [255, 130, 0, 255]); // 0.5*63 = 31.5 -> 32 -> 32<<2|32>>4 = 130
+    }
+}

@@ -1,0 +1,22 @@
+//! softgl: OpenGL 1.x on a software rasterizer, exported as a C ABI with Mesa's OSMesa API.
+//!
+//! The pipeline, in the order data flows (see docs/ARCHITECTURE.md):
+//! - [`capi`]: the C entry points. Thin: convert arguments, check the errors that do not need
+//!   state, call into the current [`context::Context`].
+//! - [`context`]: GL state, errors, matrix stacks, queries.
+//! - [`vertex`]: immediate-mode batches, transform, primitive assembly, homogeneous clipping.
+//! - [`raster`]: triangle/line/point setup in fixed point, tile binning, coverage.
+//! - [`fragment`]: the per-fragment stage list chosen from the enabled state.
+//! - [`framebuffer`]: color/depth/stencil storage, clears, pixel reads, the copy to the
+//!   caller's OSMesa buffer.
+//! - [`api`]: a safe Rust entry for Rust programs.
+#![warn(unsafe_op_in_unsafe_fn)]
+
+pub mod api;
+pub mod capi;
+pub mod context;
+pub mod fragment;
+pub mod framebuffer;
+pub mod gl;
+pub mod raster;
+pub mod vertex;

@@ -1,0 +1,248 @@
+//! Deferred rendering: set-up primitives and clears are recorded into per-tile bins and
+//! rasterized tile by tile when the frame is flushed (glFinish, glFlush, glReadPixels, access
+//! to the OSMesa buffers, or when the recorded data passes `FLUSH_BYTES`).
+//!
+//! Every command carries the index of the draw-state snapshot that was current when it was
+//! recorded, so later state changes do not affect it. Tiles are independent: each reads the
+//! shared set-up data and writes only its own 64x64 pixels.
+
+use super::setup::{Coverage, Prim};
+use super::triangle::{cover, rect_mask};
+use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
+use crate::fragment::{self, DrawState, FragCtx, Frags};
+use crate::framebuffer::clear::ClearCmd;
+use crate::framebuffer::Framebuffer;
+
+/// Recorded data above which the frame is flushed early (bounds memory for huge scenes).
+const FLUSH_BYTES: usize = 64 << 20;
+
+#[derive(Clone, Copy, Debug)]
+enum Cmd {
+    Prim(u32),
+    Clear(u32),
+}
+
+/// The framebuffer plus the frame being recorded into it.
+pub struct Renderer {
+    pub fb: Framebuffer,
+    tiles_x: i32,
+    tiles_y: i32,
+    bins: Vec<Vec<Cmd>>,
+    prims: Vec<Prim>,
+    planes: Vec<Plane>,
+    states: Vec<DrawState>,
+    clears: Vec<ClearCmd>,
+    /// Index of the snapshot new primitives use; None when state changed since.
+    current_state: Option<u32>,
+}
+
+impl Renderer {
+    pub fn new(fb: Framebuffer) -> Renderer {
+        let tiles_x = (fb.width + TILE - 1) / TILE;
+        let tiles_y = (fb.height + TILE - 1) / TILE;
+        Renderer {
+            fb,
+            tiles_x,
+            tiles_y,
+            bins: vec![Vec::new(); (tiles_x * tiles_y) as usize],
+            prims: Vec::new(),
+            planes: Vec::new(),
+            states: Vec::new(),
+            clears: Vec::new(),
+            current_state: None,
+        }
+    }
+
+    /// Whole framebuffer.
+    pub fn bounds(&self) -> Rect {
+        Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height }
+    }
+
+    /// Forget the current snapshot: the next draw records a new one.
+    pub fn invalidate_state(&mut self) {
+        self.current_state = None;
+    }
+
+    /// Snapshot index for new primitives, recording `make()` if state changed.
+    pub fn state_index(&mut self, make: impl FnOnce(&Framebuffer) -> DrawState) -> u32 {
+        if let Some(i) = self.current_state {
+            return i;
+        }
+        let i = self.states.len() as u32;
+        let s = make(&self.fb);
+        self.states.push(s);
+        self.current_state = Some(i);
+        i
+    }
+
+    /// Arena where set-up writes attribute planes.
+    pub fn planes_mut(&mut self) -> &mut Vec<Plane> {
+        &mut self.planes
+    }
+
+    fn recorded_bytes(&self) -> usize {
+        self.prims.len() * std::mem::size_of::<Prim>()
+            + self.planes.len() * std::mem::size_of::<Plane>()
+            + self.bins.iter().map(|b| b.len()).sum::<usize>() * std::mem::size_of::<Cmd>()
+    }
+
+    /// Bin a set-up primitive into every tile its bounding box touches (and, for triangles,
+    /// whose square is not entirely outside one edge).
+    pub fn add_prim(&mut self, p: Prim) {
+        let idx = self.prims.len() as u32;
+        let b = p.bbox;
+        let tx0 = b.x0.max(0) / TILE;
+        let ty0 = b.y0.max(0) / TILE;
+        let tx1 = (b.x1 - 1).min(self.fb.width - 1) / TILE;
+        let ty1 = (b.y1 - 1).min(self.fb.height - 1) / TILE;
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                if let Coverage::Triangle(edges) = &p.cov {
+                    let step = FIXED_ONE * (TILE as i64 - 1);
+                    let outside = edges.iter().any(|e| {
+                        let v = e.at_pixel(tx * TILE, ty * TILE);
+                        v + (e.a * step).max(0) + (e.b * step).max(0) < 0
+                    });
+                    if outside {
+                        continue;
+                    }
+                }
+                self.bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Prim(idx));
+            }
+        }
+        self.prims.push(p);
+        if self.prims.len() % 4096 == 0 && self.recorded_bytes() > FLUSH_BYTES {
+            self.flush();
+        }
+    }
+
+    /// Record a clear. A clear of the whole framebuffer that writes every channel of every
+    /// buffer makes everything recorded before it dead, so the frame restarts from it.
+    pub fn clear(&mut self, c: ClearCmd) {
+        if c.covers_everything(&self.fb) {
+            self.reset_frame();
+        }
+        let idx = self.clears.len() as u32;
+        let r = c.rect;
+        if r.is_empty() {
+            return;
+        }
+        for ty in r.y0 / TILE..=(r.y1 - 1) / TILE {
+            for tx in r.x0 / TILE..=(r.x1 - 1) / TILE {
+                self.bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Clear(idx));
+            }
+        }
+        self.clears.push(c);
+    }
+
+    fn reset_frame(&mut self) {
+        for b in &mut self.bins {
+            b.clear();
+        }
+        self.prims.clear();
+        self.planes.clear();
+        self.clears.clear();
+        // Keep the current snapshot alive across the reset.
+        if let Some(i) = self.current_state.take() {
+            let s = self.states.swap_remove(i as usize);
+            self.states.clear();
+            self.states.push(s);
+            self.current_state = Some(0);
+        } else {
+            self.states.clear();
+        }
+    }
+
+    /// True when nothing is recorded.
+    pub fn is_idle(&self) -> bool {
+        self.prims.is_empty() && self.clears.is_empty()
+    }
+
+    /// Rasterize everything recorded, tile by tile, in recording order within each tile.
+    pub fn flush(&mut self) {
+        if self.is_idle() {
+            return;
+        }
+        let mut frags = Frags::new();
+        for ty in 0..self.tiles_y {
+            for tx in 0..self.tiles_x {
+                let tile = Rect {
+                    x0: tx * TILE,
+                    y0: ty * TILE,
+                    x1: ((tx + 1) * TILE).min(self.fb.width),
+                    y1: ((ty + 1) * TILE).min(self.fb.height),
+                };
+                let bin = &self.bins[(ty * self.tiles_x + tx) as usize];
+                for cmd in bin {
+                    match *cmd {
+                        Cmd::Clear(i) => self.clears[i as usize].apply(tile, &mut self.fb),
+                        Cmd::Prim(i) => {
+                            let p = &self.prims[i as usize];
+                            let ctx = FragCtx {
+                                prim: p,
+                                planes: &self.planes[p.var_off as usize..],
+                                state: &self.states[p.state as usize],
+                            };
+                            raster_prim(&ctx, tile, &mut frags, &mut self.fb);
+                        }
+                    }
+                }
+            }
+        }
+        self.reset_frame();
+    }
+}
+
+/// Rasterize one primitive inside one tile.
+fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut Framebuffer) {
+    let area = ctx.prim.bbox.intersect(tile);
+    if area.is_empty() {
+        return;
+    }
+    let mut shade = |bx: i32, by: i32, mask: u64| {
+        frags.x0 = bx;
+        frags.y0 = by;
+        frags.mask = mask;
+        fragment::run(ctx, frags, fb);
+    };
+    match &ctx.prim.cov {
+        Coverage::Triangle(edges) => cover(edges, area, shade),
+        Coverage::Point { x0, y0, size } => {
+            let sq = super::point::square(*x0, *y0, *size, area);
+            walk_rect_blocks(sq, &mut shade);
+        }
+        Coverage::Line(l) => {
+            // Gather the tile's fragments into per-block masks, then shade each block once.
+            let mut masks = [0u64; ((TILE / BLOCK) * (TILE / BLOCK)) as usize];
+            l.for_each_in(area, |x, y| {
+                let (lx, ly) = (x - tile.x0, y - tile.y0);
+                let b = (ly / BLOCK) * (TILE / BLOCK) + lx / BLOCK;
+                masks[b as usize] |= 1u64 << ((ly % BLOCK) * 8 + lx % BLOCK);
+            });
+            for (b, &m) in masks.iter().enumerate() {
+                if m != 0 {
+                    let b = b as i32;
+                    shade(tile.x0 + (b % (TILE / BLOCK)) * BLOCK, tile.y0 + (b / (TILE / BLOCK)) * BLOCK, m);
+                }
+            }
+        }
+    }
+}
+
+fn walk_rect_blocks(r: Rect, shade: &mut impl FnMut(i32, i32, u64)) {
+    if r.is_empty() {
+        return;
+    }
+    let mut by = r.y0 & !(BLOCK - 1);
+    while by < r.y1 {
+        let mut bx = r.x0 & !(BLOCK - 1);
+        while bx < r.x1 {
+            let m = rect_mask(bx, by, r);
+            if m != 0 {
+                shade(bx, by, m);
+            }
+            bx += BLOCK;
+        }
+        by += BLOCK;
+    }
+}

@@ -1,0 +1,126 @@
+//! Width-1 line coverage by the diamond-exit rule (3.4.1), evaluated exactly on the snapped
+//! endpoints.
+//!
+//! For an x-major segment (|dx| >= |dy|) the fragment of column x is produced when the
+//! segment leaves the diamond of that column: moving right, when the exit corner x+1 lies in
+//! [x0, x1); moving left, when x lies in [x1, x0). Its row is the one containing the line's y
+//! at the column centre, with centres exactly on a row boundary going to the lower row (the
+//! spec's (eps, eps^2) perturbation). Y-major segments are the same with the axes swapped.
+//! This reproduces the ideal table of hardcases.md H29 exactly and keeps the rules for
+//! connected segments: a strip's shared endpoint is produced exactly once.
+
+use super::{Rect, FIXED_HALF, FIXED_ONE};
+
+#[derive(Clone, Copy, Debug)]
+pub struct LineCov {
+    /// Endpoints with the major axis first: (major, minor) in fixed point.
+    p0: (i64, i64),
+    p1: (i64, i64),
+    x_major: bool,
+    /// First and one-past-last fragment along the major axis (pixel index), increasing.
+    m_start: i32,
+    m_end: i32,
+}
+
+/// ceil(a / 256) for any sign.
+fn ceil_px(a: i64) -> i64 {
+    (a + FIXED_ONE - 1) >> 8
+}
+
+impl LineCov {
+    pub fn new(a: (i64, i64), b: (i64, i64)) -> Option<LineCov> {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        if dx == 0 && dy == 0 {
+            return None;
+        }
+        let x_major = dx.abs() >= dy.abs();
+        let sw = |p: (i64, i64)| if x_major { p } else { (p.1, p.0) };
+        let (p0, p1) = (sw(a), sw(b));
+        let (s, e) = if p1.0 > p0.0 {
+            (ceil_px(p0.0) - 1, ceil_px(p1.0) - 1)
+        } else {
+            (ceil_px(p1.0), ceil_px(p0.0))
+        };
+        let clampi = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+        Some(LineCov { p0, p1, x_major, m_start: clampi(s), m_end: clampi(e) })
+    }
+
+    /// Minor-axis pixel of the fragment at major-axis pixel `m`.
+    #[inline]
+    fn minor_at(&self, m: i32) -> i64 {
+        let (a, b) = (self.p0, self.p1);
+        let mut den = b.0 - a.0;
+        let mut dmin = b.1 - a.1;
+        if den < 0 {
+            den = -den;
+            dmin = -dmin;
+        }
+        let c = m as i64 * FIXED_ONE + FIXED_HALF;
+        // minor(c) * 256 = a.1 + (c - a.0) * dmin / den; pixel = ceil(minor) - 1.
+        let num = a.1 as i128 * den as i128 + (c - a.0) as i128 * dmin as i128;
+        let q = den as i128 * FIXED_ONE as i128;
+        // ceil(num / q) - 1 == floor((num - 1) / q)
+        (num - 1).div_euclid(q) as i64
+    }
+
+    /// Conservative bounding box of the fragments.
+    pub fn bbox(&self) -> Rect {
+        let a = self.minor_at(self.m_start);
+        let b = self.minor_at(self.m_end - 1);
+        let (lo, hi) = (a.min(b), a.max(b));
+        let lo = lo.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+        let hi = hi.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+        if self.x_major {
+            Rect { x0: self.m_start, x1: self.m_end, y0: lo, y1: hi + 1 }
+        } else {
+            Rect { x0: lo, x1: hi + 1, y0: self.m_start, y1: self.m_end }
+        }
+    }
+
+    /// Calls `f(x, y)` for every fragment inside `r`.
+    pub fn for_each_in(&self, r: Rect, mut f: impl FnMut(i32, i32)) {
+        let (lo, hi) = if self.x_major { (r.x0, r.x1) } else { (r.y0, r.y1) };
+        let s = self.m_start.max(lo);
+        let e = self.m_end.min(hi);
+        for m in s..e {
+            let n = self.minor_at(m);
+            let (x, y) = if self.x_major { (m as i64, n) } else { (n, m as i64) };
+            if x >= r.x0 as i64 && x < r.x1 as i64 && y >= r.y0 as i64 && y < r.y1 as i64 {
+                f(x as i32, y as i32);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::to_fixed;
+
+    fn frags(a: (f32, f32), b: (f32, f32)) -> Vec<(i32, i32)> {
+        let l = LineCov::new((to_fixed(a.0), to_fixed(a.1)), (to_fixed(b.0), to_fixed(b.1))).unwrap();
+        let mut v = Vec::new();
+        l.for_each_in(Rect { x0: -100, y0: -100, x1: 100, y1: 100 }, |x, y| v.push((x, y)));
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn diamond_exit_table_h29() {
+        assert_eq!(frags((0.5, 0.5), (10.5, 0.5)), (0..10).map(|x| (x, 0)).collect::<Vec<_>>());
+        assert_eq!(frags((10.5, 0.5), (0.5, 0.5)), (1..11).map(|x| (x, 0)).collect::<Vec<_>>());
+        assert_eq!(frags((0.0, 0.5), (10.0, 0.5)), (-1..9).map(|x| (x, 0)).collect::<Vec<_>>());
+        assert_eq!(frags((0.0, 0.0), (10.0, 0.0)), (0..10).map(|x| (x, -1)).collect::<Vec<_>>());
+        assert_eq!(frags((0.5, 0.5), (0.5, 5.5)), (0..5).map(|y| (0, y)).collect::<Vec<_>>());
+        assert_eq!(frags((0.5, 0.5), (5.5, 5.5)), (0..5).map(|k| (k, k)).collect::<Vec<_>>());
+        assert_eq!(frags((0.5, 0.5), (5.5, 3.5)), vec![(0, 0), (1, 1), (2, 1), (3, 2), (4, 2)]);
+    }
+
+    #[test]
+    fn strip_joint_is_hit_once() {
+        let mut all = frags((0.5, 0.5), (5.5, 0.5));
+        all.extend(frags((5.5, 0.5), (10.5, 0.5)));
+        all.sort();
+        assert_eq!(all, (0..10).map(|x| (x, 0)).collect::<Vec<_>>());
+    }
+}

@@ -1,0 +1,87 @@
+//! Rasterization: primitive setup in fixed point, tile binning, and coverage.
+//!
+//! Set-up primitives are recorded into per-tile bins ([`bins`]) and rasterized tile by tile
+//! at flush points. A tile only ever touches its own pixels and reads shared, immutable
+//! set-up data, so tiles can later run on several threads with output identical to serial
+//! order.
+//!
+//! Numeric choices, stated once here:
+//! - Window coordinates snap to 1/256 pixel (`SUBPIXEL_BITS` = 8, as llvmpipe), rounding to
+//!   nearest. Edge functions are evaluated exactly in i64 on those integers.
+//! - The guard band keeps every vertex within +-2^20 pixels (see `vertex::clip`), so snapped
+//!   coordinates fit in 29 bits, edge coefficients in 30 bits and edge values in 60 bits.
+//! - Pixel centres are at +0.5. A centre exactly on an edge belongs to the triangle for which
+//!   that edge is a left or bottom edge in y-up window coordinates (the top-left rule of a
+//!   y-down raster, as llvmpipe applies it; see `setup::Edge::new`).
+//! - Attributes interpolate as f32 planes relative to a reference pixel inside the bounding
+//!   box; perspective-correct attributes interpolate a/w and 1/w. Interpolated values are
+//!   clamped to the range of the primitive's vertex values, so slivers whose gradients
+//!   explode still produce convex combinations.
+
+pub mod bins;
+pub mod line;
+pub mod point;
+pub mod setup;
+pub mod triangle;
+
+pub use bins::Renderer;
+
+/// Sub-pixel precision of snapped window coordinates (GL_SUBPIXEL_BITS).
+pub const SUBPIXEL_BITS: u32 = 8;
+/// One pixel in fixed point.
+pub const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+/// Half a pixel in fixed point (pixel centres).
+pub const FIXED_HALF: i64 = FIXED_ONE / 2;
+/// Tile edge in pixels.
+pub const TILE: i32 = 64;
+/// Block edge in pixels: fragments are shaded 8x8 at a time with a 64-bit coverage mask.
+pub const BLOCK: i32 = 8;
+
+/// Snap a window coordinate to fixed point, round to nearest. Callers guarantee a finite
+/// value inside the guard band (+-2^20 px); the clamp to +-2^21 px only keeps the edge
+/// arithmetic inside i64 if rounding pushed a value slightly out (NaN becomes 0).
+#[inline(always)]
+pub fn to_fixed(v: f32) -> i64 {
+    let s = (v as f64 * FIXED_ONE as f64).round();
+    s.clamp(-(1i64 << 29) as f64, (1i64 << 29) as f64) as i64
+}
+
+/// An attribute plane: value at pixel (x, y) is `a0 + dx*(x - ref_x) + dy*(y - ref_y)`,
+/// `a0` being the value at the reference pixel's centre; results clamp to [min, max].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Plane {
+    pub a0: f32,
+    pub dx: f32,
+    pub dy: f32,
+    pub min: f32,
+    pub max: f32,
+}
+
+/// Depth plane in depth-buffer units (already scaled by 2^bits - 1), in f64 so that 24- and
+/// 32-bit buffers keep their precision across the bounding box.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct DepthPlane {
+    pub a0: f64,
+    pub dx: f64,
+    pub dy: f64,
+    pub min: f64,
+    pub max: f64,
+}
+
+/// A rectangle of pixels, `x0..x1` by `y0..y1` (exclusive ends).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl Rect {
+    pub fn intersect(self, o: Rect) -> Rect {
+        Rect { x0: self.x0.max(o.x0), y0: self.y0.max(o.y0), x1: self.x1.min(o.x1), y1: self.y1.min(o.y1) }
+    }
+    pub fn is_empty(self) -> bool {
+        self.x0 >= self.x1 || self.y0 >= self.y1
+    }
+}

@@ -1,0 +1,326 @@
+//! Primitive setup: from snapped window-space vertices to a [`Prim`] record (coverage
+//! description, bounding box, depth and attribute planes) ready for binning.
+
+use super::{line::LineCov, DepthPlane, Plane, Rect, FIXED_HALF, FIXED_ONE};
+
+/// A vertex after transform, clipping, division and viewport mapping.
+#[derive(Clone, Copy, Debug)]
+pub struct WinVert<'a> {
+    /// Snapped window x, y in 1/256 pixel (coverage).
+    pub xf: i64,
+    pub yf: i64,
+    /// Unsnapped window x, y (attribute planes).
+    pub x: f32,
+    pub y: f32,
+    /// Window z in [0, 1].
+    pub z: f32,
+    /// 1 / w_clip (positive for anything that survived clipping).
+    pub inv_w: f32,
+    /// Varyings (colors, ...), as many as the draw uses.
+    pub var: &'a [f32],
+}
+
+/// One edge function `E(p) = a*x + b*y + c` over fixed-point pixel coordinates; a pixel
+/// centre is inside when `E >= 0` (the tie-rule bias is folded into `c`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Edge {
+    pub a: i64,
+    pub b: i64,
+    pub c: i64,
+}
+
+impl Edge {
+    /// Edge from `p` to `q` of a counter-clockwise triangle (y up): inside is to the left.
+    fn new(p: (i64, i64), q: (i64, i64)) -> Edge {
+        let a = p.1 - q.1;
+        let b = q.0 - p.0;
+        let mut c = -(a * p.0 + b * p.1);
+        // Tie rule: a centre exactly on an edge is in when the edge is a left edge or a
+        // bottom edge in GL's y-up window coordinates, i.e. the top-left rule of a y-down
+        // raster, which is what llvmpipe applies to OSMesa buffers (measured: hardcases
+        // H02 reports the same owners). In y-up, for a counter-clockwise triangle, a left
+        // edge runs downward (a > 0) and a bottom edge runs rightward (a == 0, b > 0).
+        let owns_ties = a > 0 || (a == 0 && b > 0);
+        if !owns_ties {
+            c -= 1;
+        }
+        Edge { a, b, c }
+    }
+
+    /// Value at the centre of pixel (x, y).
+    #[inline(always)]
+    pub fn at_pixel(&self, x: i32, y: i32) -> i64 {
+        self.a * (x as i64 * FIXED_ONE + FIXED_HALF) + self.b * (y as i64 * FIXED_ONE + FIXED_HALF) + self.c
+    }
+}
+
+/// How a primitive covers pixels.
+#[derive(Clone, Copy, Debug)]
+pub enum Coverage {
+    Triangle([Edge; 3]),
+    Line(LineCov),
+    /// A single-pixel point at (x, y) for size 1; square of `size` pixels otherwise.
+    Point { x0: i32, y0: i32, size: i32 },
+}
+
+/// A set-up primitive, as binned.
+#[derive(Clone, Copy, Debug)]
+pub struct Prim {
+    pub cov: Coverage,
+    /// Pixels that may be covered, already clamped to the draw's clip rectangle.
+    pub bbox: Rect,
+    /// Reference pixel of all planes.
+    pub ref_x: i32,
+    pub ref_y: i32,
+    pub z: DepthPlane,
+    /// Attribute planes are a/w and the plane at `var_off` is 1/w.
+    pub persp: bool,
+    /// Offset of this primitive's planes in the frame's plane arena.
+    pub var_off: u32,
+    pub nvar: u16,
+    /// Index of the draw-state snapshot.
+    pub state: u32,
+}
+
+/// Planes for `nvar` attributes from per-vertex values, given a linear map from vertex
+/// weights to the gradient. `grad(f0, f1, f2) -> (dfdx, dfdy)` and the reference offset.
+struct PlaneBuilder {
+    // Gradient of barycentric weights: d(w1)/dx, d(w1)/dy, d(w2)/dx, d(w2)/dy, with w0 = 1 - w1 - w2.
+    w1x: f64,
+    w1y: f64,
+    w2x: f64,
+    w2y: f64,
+    // Reference pixel centre relative to vertex 0, in pixels.
+    rx: f64,
+    ry: f64,
+}
+
+impl PlaneBuilder {
+    fn plane(&self, f0: f64, f1: f64, f2: f64) -> (f64, f64, f64) {
+        let dx = (f1 - f0) * self.w1x + (f2 - f0) * self.w2x;
+        let dy = (f1 - f0) * self.w1y + (f2 - f0) * self.w2y;
+        (f0 + dx * self.rx + dy * self.ry, dx, dy)
+    }
+}
+
+fn bbox_of(xs: &[i64], ys: &[i64]) -> Rect {
+    let xmin = *xs.iter().min().unwrap();
+    let xmax = *xs.iter().max().unwrap();
+    let ymin = *ys.iter().min().unwrap();
+    let ymax = *ys.iter().max().unwrap();
+    // First pixel whose centre is >= min, last whose centre is <= max.
+    let c = |v: i64| v.clamp(-(1 << 40), 1 << 40);
+    Rect {
+        x0: (c(xmin - FIXED_HALF + FIXED_ONE - 1) >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        y0: (c(ymin - FIXED_HALF + FIXED_ONE - 1) >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        x1: ((c(xmax - FIXED_HALF) >> 8) + 1).clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        y1: ((c(ymax - FIXED_HALF) >> 8) + 1).clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+    }
+}
+
+/// Push the attribute planes (1/w first when perspective), returning `persp`.
+fn push_planes(
+    pb: &PlaneBuilder,
+    vals: &[&[f32]],
+    inv_w: &[f32],
+    flat: Option<&[f32]>,
+    out: &mut Vec<Plane>,
+) -> bool {
+    let n = vals.len();
+    let nvar = vals[0].len();
+    let persp = inv_w.iter().any(|&w| w != inv_w[0]);
+    // Scale 1/w so the largest is 1: the quotient is unchanged and f32 cannot overflow.
+    let wmax = inv_w.iter().fold(0.0f32, |m, &w| m.max(w)) as f64;
+    let o: Vec<f64> = inv_w.iter().map(|&w| if persp { w as f64 / wmax } else { 1.0 }).collect();
+    let pl = |f: &[f64]| -> (f64, f64, f64) {
+        if n == 3 {
+            pb.plane(f[0], f[1], f[2])
+        } else {
+            pb.plane(f[0], f[1], f[1])
+        }
+    };
+    if persp {
+        let (a0, dx, dy) = pl(&o);
+        out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: 0.0, max: 0.0 });
+    }
+    for k in 0..nvar {
+        if let Some(fl) = flat {
+            let v = fl[k];
+            out.push(Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v });
+            continue;
+        }
+        let f: Vec<f64> = (0..n).map(|i| vals[i][k] as f64 * o[i]).collect();
+        let (a0, dx, dy) = pl(&f);
+        let (mut mn, mut mx) = (f32::INFINITY, f32::NEG_INFINITY);
+        for v in vals.iter() {
+            mn = mn.min(v[k]);
+            mx = mx.max(v[k]);
+        }
+        out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: mn, max: mx });
+    }
+    persp
+}
+
+/// Set up a triangle. Vertices may come in either winding (culling is the caller's job).
+/// Returns None for zero-area triangles or when nothing of it lies in `clip`.
+/// `flat` holds the provoking vertex's varyings for GL_FLAT.
+#[allow(clippy::too_many_arguments)]
+pub fn triangle(
+    v: [&WinVert; 3],
+    flat: Option<&[f32]>,
+    clip: Rect,
+    depth_max: f64,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    let (x0, y0) = (v[0].xf, v[0].yf);
+    let (dx1, dy1) = (v[1].xf - x0, v[1].yf - y0);
+    let (dx2, dy2) = (v[2].xf - x0, v[2].yf - y0);
+    let area = dx1 * dy2 - dx2 * dy1;
+    if area == 0 {
+        return None;
+    }
+    let pts = if area > 0 {
+        [(v[0].xf, v[0].yf), (v[1].xf, v[1].yf), (v[2].xf, v[2].yf)]
+    } else {
+        [(v[0].xf, v[0].yf), (v[2].xf, v[2].yf), (v[1].xf, v[1].yf)]
+    };
+    let edges = [Edge::new(pts[0], pts[1]), Edge::new(pts[1], pts[2]), Edge::new(pts[2], pts[0])];
+    let bbox = bbox_of(&[v[0].xf, v[1].xf, v[2].xf], &[v[0].yf, v[1].yf, v[2].yf]).intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    // Barycentric gradients in pixels from the unsnapped positions, so attributes follow
+    // the true triangle (as the f64 oracle and llvmpipe do); coverage uses the snapped ones.
+    // If rounding made the unsnapped triangle degenerate, fall back to the snapped one.
+    let s = FIXED_ONE as f64;
+    let (bx0, by0) = (v[0].x as f64, v[0].y as f64);
+    let (mut fx1, mut fy1) = (v[1].x as f64 - bx0, v[1].y as f64 - by0);
+    let (mut fx2, mut fy2) = (v[2].x as f64 - bx0, v[2].y as f64 - by0);
+    let mut area_px = fx1 * fy2 - fx2 * fy1;
+    let (mut ox, mut oy) = (bx0, by0);
+    if !(area_px.is_finite() && area_px != 0.0 && (area_px > 0.0) == (area > 0)) {
+        (fx1, fy1, fx2, fy2) = (dx1 as f64 / s, dy1 as f64 / s, dx2 as f64 / s, dy2 as f64 / s);
+        area_px = area as f64 / (s * s);
+        (ox, oy) = (x0 as f64 / s, y0 as f64 / s);
+    }
+    let pb = PlaneBuilder {
+        w1x: fy2 / area_px,
+        w1y: -fx2 / area_px,
+        w2x: -fy1 / area_px,
+        w2y: fx1 / area_px,
+        rx: (bbox.x0 as f64 + 0.5) - ox,
+        ry: (bbox.y0 as f64 + 0.5) - oy,
+    };
+    let var_off = planes.len() as u32;
+    let persp = push_planes(&pb, &[v[0].var, v[1].var, v[2].var], &[v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
+    let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
+    let zmin = v.iter().fold(f64::INFINITY, |m, p| m.min(p.z as f64)) * depth_max;
+    let zmax = v.iter().fold(f64::NEG_INFINITY, |m, p| m.max(p.z as f64)) * depth_max;
+    Some(Prim {
+        cov: super::setup::Coverage::Triangle(edges),
+        bbox,
+        ref_x: bbox.x0,
+        ref_y: bbox.y0,
+        z: DepthPlane { a0: za, dx: zdx, dy: zdy, min: zmin, max: zmax },
+        persp,
+        var_off,
+        nvar: v[0].var.len() as u16,
+        state,
+    })
+}
+
+/// Set up a width-1 line segment from `v[0]` to `v[1]` (diamond-exit rasterization).
+pub fn line(v: [&WinVert; 2], flat: Option<&[f32]>, clip: Rect, depth_max: f64, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
+    let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf))?;
+    let bbox = cov.bbox().intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    // Attributes follow t = ((p - p0).d) / |d|^2 along the segment (3.4.1).
+    let s = FIXED_ONE as f64;
+    let dx = (v[1].xf - v[0].xf) as f64 / s;
+    let dy = (v[1].yf - v[0].yf) as f64 / s;
+    let len2 = dx * dx + dy * dy;
+    let pb = PlaneBuilder {
+        w1x: dx / len2,
+        w1y: dy / len2,
+        w2x: 0.0,
+        w2y: 0.0,
+        rx: (bbox.x0 as f64 + 0.5) - v[0].xf as f64 / s,
+        ry: (bbox.y0 as f64 + 0.5) - v[0].yf as f64 / s,
+    };
+    let var_off = planes.len() as u32;
+    let persp = push_planes(&pb, &[v[0].var, v[1].var], &[v[0].inv_w, v[1].inv_w], flat, planes);
+    let (z0, z1) = (v[0].z as f64 * depth_max, v[1].z as f64 * depth_max);
+    let (za, zdx, zdy) = pb.plane(z0, z1, z1);
+    Some(Prim {
+        cov: Coverage::Line(cov),
+        bbox,
+        ref_x: bbox.x0,
+        ref_y: bbox.y0,
+        z: DepthPlane { a0: za, dx: zdx, dy: zdy, min: z0.min(z1), max: z0.max(z1) },
+        persp,
+        var_off,
+        nvar: v[0].var.len() as u16,
+        state,
+    })
+}
+
+/// Set up a size-1 point: the fragment whose square contains the snapped position (3.3).
+pub fn point(v: &WinVert, clip: Rect, depth_max: f64, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
+    let x = (v.xf >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+    let y = (v.yf >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+    let bbox = Rect { x0: x, y0: y, x1: x.saturating_add(1), y1: y.saturating_add(1) }.intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    let var_off = planes.len() as u32;
+    for &c in v.var {
+        planes.push(Plane { a0: c, dx: 0.0, dy: 0.0, min: c, max: c });
+    }
+    let z = v.z as f64 * depth_max;
+    Some(Prim {
+        cov: Coverage::Point { x0: x, y0: y, size: 1 },
+        bbox,
+        ref_x: x,
+        ref_y: y,
+        z: DepthPlane { a0: z, dx: 0.0, dy: 0.0, min: z, max: z },
+        persp: false,
+        var_off,
+        nvar: v.var.len() as u16,
+        state,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wv(x: f32, y: f32, var: &[f32]) -> WinVert<'_> {
+        WinVert { xf: super::super::to_fixed(x), yf: super::super::to_fixed(y), x, y, z: 0.5, inv_w: 1.0, var }
+    }
+
+    #[test]
+    fn plane_reproduces_vertex_values() {
+        let (a, b, c) = ([0.0f32], [1.0f32], [0.5f32]);
+        let v = [wv(0.5, 0.5, &a), wv(10.5, 0.5, &b), wv(0.5, 10.5, &c)];
+        let mut planes = Vec::new();
+        let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        let p = triangle([&v[0], &v[1], &v[2]], None, clip, 1.0, 0, &mut planes).unwrap();
+        assert_eq!((p.ref_x, p.ref_y), (0, 0));
+        let pl = planes[0];
+        // pixel (0,0) centre is vertex 0; pixel (10,0) centre is vertex 1.
+        assert!((pl.a0 - 0.0).abs() < 1e-6);
+        assert!((pl.a0 + pl.dx * 10.0 - 1.0).abs() < 1e-6);
+        assert!((pl.a0 + pl.dy * 10.0 - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn zero_area_is_dropped() {
+        let a = [0.0f32];
+        let v = [wv(10.5, 10.5, &a), wv(20.5, 20.5, &a), wv(30.5, 30.5, &a)];
+        let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        assert!(triangle([&v[0], &v[1], &v[2]], None, clip, 1.0, 0, &mut Vec::new()).is_none());
+    }
+}

@@ -1,0 +1,134 @@
+//! Primitive assembly (2.6.1): the ten glBegin modes decomposed into points, line segments
+//! and triangles, each with its provoking vertex for flat shading (2.14.7: the last vertex
+//! of each primitive, except the first vertex of a polygon).
+//!
+//! How a quadrilateral is split decides how smooth colors interpolate across a non-planar
+//! quad, and the spec leaves it open. We follow llvmpipe, measured against it: GL_QUADS
+//! split along 0-2, (0,1,2) and (0,2,3), unless some vertex of the draw lies outside the view
+//! volume, in which case llvmpipe's clipping path splits along 1-3, (0,1,3) and (1,2,3)
+//! (`quads_clipped`). Quad strips always split along the diagonal from the first to the
+//! fourth vertex of each quad. Polygons are fans from vertex 0.
+//! Incomplete trailing primitives are ignored.
+
+use crate::gl::*;
+
+#[derive(Clone, Copy, Debug)]
+pub enum Prim {
+    Point { v: usize },
+    Line { v: [usize; 2], provoking: usize },
+    Tri { v: [usize; 3], provoking: usize },
+}
+
+/// Append the primitives of `n` vertices in `mode` to `out`.
+pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>) {
+    let tri = |out: &mut Vec<Prim>, a, b, c, p| out.push(Prim::Tri { v: [a, b, c], provoking: p });
+    match mode {
+        GL_POINTS => out.extend((0..n).map(|v| Prim::Point { v })),
+        GL_LINES => {
+            for i in 0..n / 2 {
+                out.push(Prim::Line { v: [2 * i, 2 * i + 1], provoking: 2 * i + 1 });
+            }
+        }
+        GL_LINE_STRIP | GL_LINE_LOOP => {
+            if n < 2 {
+                return;
+            }
+            for i in 0..n - 1 {
+                out.push(Prim::Line { v: [i, i + 1], provoking: i + 1 });
+            }
+            if mode == GL_LINE_LOOP {
+                out.push(Prim::Line { v: [n - 1, 0], provoking: 0 });
+            }
+        }
+        GL_TRIANGLES => {
+            for i in 0..n / 3 {
+                tri(out, 3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2);
+            }
+        }
+        GL_TRIANGLE_STRIP => {
+            for i in 0..n.saturating_sub(2) {
+                if i % 2 == 0 {
+                    tri(out, i, i + 1, i + 2, i + 2);
+                } else {
+                    tri(out, i + 1, i, i + 2, i + 2);
+                }
+            }
+        }
+        GL_TRIANGLE_FAN => {
+            for i in 0..n.saturating_sub(2) {
+                tri(out, 0, i + 1, i + 2, i + 2);
+            }
+        }
+        GL_QUADS => {
+            for q in 0..n / 4 {
+                let b = 4 * q;
+                if quads_clipped {
+                    tri(out, b, b + 1, b + 3, b + 3);
+                    tri(out, b + 1, b + 2, b + 3, b + 3);
+                } else {
+                    tri(out, b, b + 1, b + 2, b + 3);
+                    tri(out, b, b + 2, b + 3, b + 3);
+                }
+            }
+        }
+        GL_QUAD_STRIP => {
+            for q in 0..(n / 2).saturating_sub(1) {
+                // Quad (2q, 2q+1, 2q+3, 2q+2); provoking vertex 2q+3.
+                let (a, b, c, d) = (2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2);
+                tri(out, a, b, c, c);
+                tri(out, a, c, d, c);
+            }
+        }
+        GL_POLYGON => {
+            for i in 1..n.saturating_sub(1) {
+                tri(out, 0, i, i + 1, 0);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn provoking(mode: GLenum, n: usize) -> Vec<usize> {
+        let mut v = Vec::new();
+        assemble(mode, n, false, &mut v);
+        v.iter()
+            .map(|p| match p {
+                Prim::Point { v } => *v,
+                Prim::Line { provoking, .. } | Prim::Tri { provoking, .. } => *provoking,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn provoking_vertices_follow_table_2_x() {
+        // 1-based table of 2.14.7 converted to 0-based indices.
+        assert_eq!(provoking(GL_LINE_STRIP, 4), vec![1, 2, 3]);
+        assert_eq!(provoking(GL_LINES, 5), vec![1, 3]);
+        assert_eq!(provoking(GL_TRIANGLE_STRIP, 5), vec![2, 3, 4]);
+        assert_eq!(provoking(GL_TRIANGLE_FAN, 5), vec![2, 3, 4]);
+        assert_eq!(provoking(GL_TRIANGLES, 7), vec![2, 5]);
+        assert_eq!(provoking(GL_QUAD_STRIP, 6), vec![3, 3, 5, 5]);
+        assert_eq!(provoking(GL_QUADS, 9), vec![3, 3, 7, 7]);
+        assert_eq!(provoking(GL_POLYGON, 5), vec![0, 0, 0]);
+    }
+
+    #[test]
+    fn incomplete_primitives_are_ignored() {
+        let mut v = Vec::new();
+        assemble(GL_TRIANGLES, 5, false, &mut v);
+        assert_eq!(v.len(), 1);
+        v.clear();
+        assemble(GL_QUADS, 7, false, &mut v);
+        assert_eq!(v.len(), 2);
+        v.clear();
+        assemble(GL_POLYGON, 2, false, &mut v);
+        assert!(v.is_empty());
+        v.clear();
+        assemble(GL_QUAD_STRIP, 5, false, &mut v);
+        assert_eq!(v.len(), 2);
+    }
+}

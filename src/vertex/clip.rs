@@ -1,0 +1,204 @@
+//! Homogeneous clipping (2.12) in clip space, before the perspective division.
+//!
+//! x and y are clipped against a guard band rather than the view volume: every vertex that
+//! survives lies within +-2^20 pixels of the window origin, which bounds the fixed-point
+//! arithmetic of setup (see `raster`), and pixels outside the viewport are dropped by the
+//! viewport rectangle at rasterization instead, which gives the same fragments. z is clipped
+//! against the near and far planes exactly. Together the planes imply w > 0, so nothing
+//! behind the eye is drawn and no division by w <= 0 happens.
+//!
+//! Intersections are always computed from the inside vertex towards the outside one, so two
+//! triangles sharing a clipped edge get bit-identical new vertices (no cracks).
+
+/// Guard band half-size in pixels.
+pub const GUARD_BAND_PX: f64 = (1 << 20) as f64;
+
+/// A clip plane `p . (x, y, z, w) >= 0`.
+pub type Plane4 = [f32; 4];
+
+/// Bit set in a clip code when a coordinate is NaN or infinite: such primitives are dropped.
+pub const CODE_BAD: u8 = 0x80;
+
+/// The six planes: near, far, then the guard band left, right, bottom, top.
+#[derive(Clone, Copy, Debug)]
+pub struct ClipPlanes {
+    pub planes: [Plane4; 6],
+}
+
+impl ClipPlanes {
+    /// Planes for a viewport mapping `x_w = x_ndc * sx + ox` (same for y).
+    pub fn new(sx: f32, ox: f32, sy: f32, oy: f32) -> ClipPlanes {
+        let g = GUARD_BAND_PX;
+        let lo = |s: f32, o: f32| ((-g - o as f64) / s as f64) as f32;
+        let hi = |s: f32, o: f32| ((g - o as f64) / s as f64) as f32;
+        let (l, r) = (lo(sx, ox), hi(sx, ox));
+        let (b, t) = (lo(sy, oy), hi(sy, oy));
+        ClipPlanes {
+            planes: [
+                [0.0, 0.0, 1.0, 1.0],
+                [0.0, 0.0, -1.0, 1.0],
+                [1.0, 0.0, 0.0, -l],
+                [-1.0, 0.0, 0.0, r],
+                [0.0, 1.0, 0.0, -b],
+                [0.0, -1.0, 0.0, t],
+            ],
+        }
+    }
+
+    /// Outcode: bit i set when the vertex is outside plane i; `CODE_BAD` for NaN/Inf.
+    #[inline]
+    pub fn code(&self, v: [f32; 4]) -> u8 {
+        if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite() && v[3].is_finite()) {
+            return CODE_BAD | 0x3F;
+        }
+        let mut c = 0u8;
+        for (i, p) in self.planes.iter().enumerate() {
+            if !(dist(p, v) >= 0.0) {
+                c |= 1 << i;
+            }
+        }
+        c
+    }
+}
+
+#[inline(always)]
+fn dist(p: &Plane4, v: [f32; 4]) -> f32 {
+    p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3] * v[3]
+}
+
+/// Scratch storage for clipping one primitive: positions and varyings of the polygon's
+/// vertices (originals first, then generated ones).
+pub struct ClipBuf {
+    pub pos: Vec<[f32; 4]>,
+    pub var: Vec<f32>,
+    pub nvar: usize,
+    poly: Vec<u16>,
+    tmp: Vec<u16>,
+}
+
+impl ClipBuf {
+    pub fn new() -> ClipBuf {
+        ClipBuf { pos: Vec::new(), var: Vec::new(), nvar: 0, poly: Vec::new(), tmp: Vec::new() }
+    }
+
+    /// Start a polygon of the given vertices.
+    pub fn start(&mut self, nvar: usize, verts: &[([f32; 4], &[f32])]) {
+        self.pos.clear();
+        self.var.clear();
+        self.poly.clear();
+        self.nvar = nvar;
+        for (i, (p, v)) in verts.iter().enumerate() {
+            self.pos.push(*p);
+            self.var.extend_from_slice(&v[..nvar]);
+            self.poly.push(i as u16);
+        }
+    }
+
+    pub fn var(&self, i: usize) -> &[f32] {
+        &self.var[i * self.nvar..(i + 1) * self.nvar]
+    }
+
+    /// New vertex between inside vertex `a` and outside vertex `b` at parameter t from a.
+    fn lerp(&mut self, a: usize, b: usize, t: f32) -> u16 {
+        let (pa, pb) = (self.pos[a], self.pos[b]);
+        let mut p = [0f32; 4];
+        for k in 0..4 {
+            p[k] = pa[k] + t * (pb[k] - pa[k]);
+        }
+        let idx = self.pos.len();
+        self.pos.push(p);
+        for k in 0..self.nvar {
+            let (va, vb) = (self.var[a * self.nvar + k], self.var[b * self.nvar + k]);
+            self.var.push(va + t * (vb - va));
+        }
+        idx as u16
+    }
+
+    /// Clip the current polygon against the planes whose bits are set in `mask`. Returns the
+    /// vertex indices of the clipped polygon (empty if nothing is left). With `closed` false
+    /// the input is a line segment (two vertices) and is clipped as such.
+    pub fn clip(&mut self, planes: &ClipPlanes, mask: u8, closed: bool) -> &[u16] {
+        for (pi, plane) in planes.planes.iter().enumerate() {
+            if mask & (1 << pi) == 0 {
+                continue;
+            }
+            let n = self.poly.len();
+            if n == 0 {
+                break;
+            }
+            let mut out = std::mem::take(&mut self.tmp);
+            out.clear();
+            let edges = if closed { n } else { n - 1 };
+            if !closed {
+                // A segment: keep the inside part.
+                let (a, b) = (self.poly[0] as usize, self.poly[1] as usize);
+                let (da, db) = (dist(plane, self.pos[a]), dist(plane, self.pos[b]));
+                let (ia, ib) = (da >= 0.0, db >= 0.0);
+                if ia && ib {
+                    out.extend_from_slice(&[a as u16, b as u16]);
+                } else if ia {
+                    let v = self.lerp(a, b, da / (da - db));
+                    out.extend_from_slice(&[a as u16, v]);
+                } else if ib {
+                    let v = self.lerp(b, a, db / (db - da));
+                    out.extend_from_slice(&[v, b as u16]);
+                }
+            } else {
+                for e in 0..edges {
+                    let a = self.poly[e] as usize;
+                    let b = self.poly[(e + 1) % n] as usize;
+                    let (da, db) = (dist(plane, self.pos[a]), dist(plane, self.pos[b]));
+                    let (ia, ib) = (da >= 0.0, db >= 0.0);
+                    if ia {
+                        out.push(a as u16);
+                    }
+                    if ia != ib {
+                        let v = if ia { self.lerp(a, b, da / (da - db)) } else { self.lerp(b, a, db / (db - da)) };
+                        out.push(v);
+                    }
+                }
+                if out.len() < 3 {
+                    out.clear();
+                }
+            }
+            self.tmp = std::mem::replace(&mut self.poly, out);
+        }
+        &self.poly
+    }
+}
+
+impl Default for ClipBuf {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shared_edge_intersections_are_identical() {
+        let planes = ClipPlanes::new(32.0, 32.0, 32.0, 32.0);
+        let a = [0.1f32, 0.2, -3.0, 1.0]; // behind the near plane
+        let b = [0.3f32, -0.4, 0.5, 1.0];
+        let c = [-0.5f32, 0.5, 0.0, 1.0];
+        let d = [0.9f32, 0.9, 0.0, 1.0];
+        let v: [f32; 1] = [0.0];
+        let mut cb = ClipBuf::new();
+        cb.start(1, &[(a, &v), (b, &v), (c, &v)]);
+        let p1: Vec<[f32; 4]> = cb.clip(&planes, 1, true).iter().map(|&i| cb.pos[i as usize]).collect();
+        cb.start(1, &[(b, &v), (a, &v), (d, &v)]);
+        let p2: Vec<[f32; 4]> = cb.clip(&planes, 1, true).iter().map(|&i| cb.pos[i as usize]).collect();
+        // The intersection on edge a-b appears in both, bit for bit.
+        let on_ab: Vec<_> = p1.iter().filter(|p| p[2] == -p[3] && p2.contains(p)).collect();
+        assert_eq!(on_ab.len(), 1);
+    }
+
+    #[test]
+    fn negative_w_is_outside() {
+        let planes = ClipPlanes::new(32.0, 32.0, 32.0, 32.0);
+        assert_ne!(planes.code([0.0, 0.0, 0.0, -1.0]), 0);
+        assert_eq!(planes.code([f32::NAN, 0.0, 0.0, 1.0]) & CODE_BAD, CODE_BAD);
+    }
+}

@@ -1,0 +1,98 @@
+//! Renders every scene in tests/scenes (except the bench_* ones) with softgl and with
+//! Mesa's OSMesa (llvmpipe, one thread) through tests/c/runner.c, and compares the images.
+//!
+//! Per scene it writes softgl.png, mesa.png and diff.png (RGB difference amplified 32x)
+//! to target/test-output/compare_mesa/<scene>/ and prints
+//! `scene: 99.912% exact, 100.000% within +-1, max diff   2` (over RGB channels).
+//! Every scene is run before the single assertion, which lists all the failures.
+
+mod common;
+
+use common::*;
+
+/// Minimum share of pixels (percent) whose R, G and B all lie within +-1 of Mesa's.
+/// Interpolated colors may round differently by one step; anything more widespread is a
+/// real difference (coverage, interpolation or state handling).
+const MIN_PCT_WITHIN1: f64 = 99.0;
+
+/// Largest difference allowed on any channel of any pixel. Kept small so that a few
+/// pixels of wrong coverage (a wrong edge rule, a missing line pixel) fail the scene, while
+/// leaving room for slightly different interpolation arithmetic.
+const MAX_DIFF: u8 = 8;
+
+/// RGB only: alpha is not compared.
+const CHANNELS: usize = 3;
+
+#[test]
+fn scenes_match_mesa_llvmpipe() {
+    let Some(mesa) = mesa_osmesa() else {
+        return;
+    };
+    let softgl = softgl_lib();
+    let dir = out_dir("compare_mesa");
+    let runner = build_runner(&dir);
+    let scenes = scene_sources(false);
+    assert!(!scenes.is_empty(), "no scenes found in tests/scenes");
+
+    let mut failures = Vec::new();
+    for src in &scenes {
+        let name = scene_name(src);
+        let so = build_scene(src, &dir);
+        let scene_dir = dir.join(&name);
+        std::fs::create_dir_all(&scene_dir).expect("create scene output dir");
+
+        let render = |implementation: &std::path::Path, file: &str, env: &[(&str, &str)]| {
+            let raw = scene_dir.join(format!("{file}.raw"));
+            run_scene(&runner, implementation, &so, &raw, None, env)?;
+            let img = read_runner_image(&raw)?;
+            write_png_bottom_up(
+                &scene_dir.join(format!("{file}.png")),
+                &img.rgba,
+                img.width,
+                img.height,
+            );
+            Ok::<_, String>(img)
+        };
+        let mesa_img = match render(&mesa, "mesa", MESA_LLVMPIPE_ENV) {
+            Ok(img) => img,
+            Err(e) => {
+                println!("{name}: Mesa failed: {e}");
+                failures.push(format!("{name}: Mesa failed: {e}"));
+                continue;
+            }
+        };
+        if is_blank(&mesa_img) {
+            failures.push(format!(
+                "{name}: Mesa's image is blank: the scene draws nothing"
+            ));
+        }
+        let softgl_img = match render(&softgl, "softgl", &[]) {
+            Ok(img) => img,
+            Err(e) => {
+                println!("{name}: softgl failed: {e}");
+                failures.push(format!("{name}: softgl failed: {e}"));
+                continue;
+            }
+        };
+        if (softgl_img.width, softgl_img.height) != (mesa_img.width, mesa_img.height) {
+            failures.push(format!("{name}: image sizes differ"));
+            continue;
+        }
+        write_diff_png(&scene_dir.join("diff.png"), &softgl_img, &mesa_img);
+        let stats = compare_rgba(&softgl_img.rgba, &mesa_img.rgba, CHANNELS);
+        println!("{name}: {stats}");
+        if stats.pct_within1() < MIN_PCT_WITHIN1 || stats.max_diff > MAX_DIFF {
+            failures.push(format!(
+                "{name}: {stats} (need >= {MIN_PCT_WITHIN1}% within +-1, max diff <= {MAX_DIFF})"
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} scenes differ from Mesa llvmpipe (images in {}):\n  {}",
+        failures.len(),
+        scenes.len(),
+        dir.display(),
+        failures.join("\n  ")
+    );
+}

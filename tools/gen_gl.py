@@ -1,0 +1,705 @@
+#!/usr/bin/env python3
+"""Generate softgl's C headers and Rust GL tables from the Khronos registry (gl.xml).
+
+Run from the repository root:  python3 tools/gen_gl.py [--registry PATH] [--osmesa-list PATH]
+
+Writes (all output is deterministic: same inputs give byte-identical files):
+  include/GL/gl.h          GL 1.0-1.5 (compatibility) + GL_ARB_imaging, Mesa-compatible layout
+  include/GL/glext.h       everything for api "gl" beyond 1.5: GL 2.0-4.6 and all "gl" extensions
+  include/GL/osmesa.h      the OSMesa API we implement (from shared/osmesa-functions.txt)
+  src/gl/enums.rs          GL 1.0-1.5 + ARB_imaging enum constants for Rust
+  src/capi/attrib_gen.rs   C entry points of the glVertex/glColor/glNormal/glTexCoord variants
+
+Only the Python standard library is used.
+"""
+import argparse
+import hashlib
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_REGISTRY = os.path.join(REPO, "..", "shared", "khronos", "gl.xml")
+DEFAULT_OSMESA = os.path.join(REPO, "..", "shared", "osmesa-functions.txt")
+
+GL1X_FEATURES = ["GL_VERSION_1_0", "GL_VERSION_1_1", "GL_VERSION_1_2", "GL_VERSION_1_3",
+                 "GL_VERSION_1_4", "GL_VERSION_1_5"]
+IMAGING = "GL_ARB_imaging"
+
+# gl.xml carries no GL_GLEXT_VERSION; Khronos stamps glext.h with the date the headers were
+# regenerated from that XML.  Map the registry file's sha256 to the value of the glext.h
+# Khronos generated from the very same gl.xml (KhronosGroup/OpenGL-Registry commit d2fe207,
+# whose xml/gl.xml has this hash and whose api/GL/glext.h says 20240721).  Another registry
+# copy needs --glext-version.
+KNOWN_GLEXT_VERSIONS = {
+    "5f6729a142ec29f58967381b9efd4bd41ba90749a0f8bffb52bf457d54263461": "20240721",
+}
+
+# Types our gl.h defines itself (GL 1.0-1.5 plus GLchar); glext.h must not typedef them again
+# (a repeated typedef is an error in C89/C99).
+GL_H_TYPES = [
+    ("GLenum", "unsigned int"), ("GLboolean", "unsigned char"), ("GLbitfield", "unsigned int"),
+    ("GLvoid", "void"), ("GLbyte", "signed char"), ("GLshort", "short"), ("GLint", "int"),
+    ("GLubyte", "unsigned char"), ("GLushort", "unsigned short"), ("GLuint", "unsigned int"),
+    ("GLsizei", "int"), ("GLfloat", "float"), ("GLclampf", "float"), ("GLdouble", "double"),
+    ("GLclampd", "double"), ("GLchar", "char"), ("GLintptr", "ptrdiff_t"),
+    ("GLsizeiptr", "ptrdiff_t"),
+]
+
+# khrplatform.h types the registry refers to, mapped to plain C so that our headers need no
+# <KHR/khrplatform.h>.  The 64-bit ones use helper typedefs defined in glext.h's preamble.
+KHRONOS_TYPES = {
+    "khronos_int8_t": "signed char", "khronos_uint8_t": "unsigned char",
+    "khronos_int16_t": "short", "khronos_uint16_t": "unsigned short",
+    "khronos_int32_t": "int", "khronos_uint32_t": "unsigned int",
+    "khronos_float_t": "float", "khronos_intptr_t": "ptrdiff_t", "khronos_ssize_t": "ptrdiff_t",
+    "khronos_int64_t": "softgl_int64_t", "khronos_uint64_t": "softgl_uint64_t",
+}
+
+
+def norm_ws(s):
+    return re.sub(r"\s+", " ", s).strip()
+
+
+def c_text(elem):
+    """C text of a <proto>/<param>: inner text with whitespace normalised, 'T *p' spacing."""
+    s = norm_ws("".join(elem.itertext()))
+    s = re.sub(r"\s*\*\s*", " *", s)
+    s = re.sub(r"\*\s+\*", "**", s)
+    s = s.replace("* const", "*const")
+    return norm_ws(s)
+
+
+class Command:
+    def __init__(self, elem):
+        proto = elem.find("proto")
+        self.name = proto.find("name").text
+        full = norm_ws("".join(proto.itertext()))
+        self.ret = c_text_str(full[: len(full) - len(self.name)]) or "void"
+        self.params = []          # [(c_text, name, ptype or None, len attr or None)]
+        for p in elem.findall("param"):
+            pt = p.find("ptype")
+            self.params.append((c_text(p), p.find("name").text,
+                                pt.text if pt is not None else None, p.get("len")))
+
+    def param_list(self):
+        return ", ".join(p[0] for p in self.params) if self.params else "void"
+
+    def ret_decl(self):
+        """Return type followed by the right separator for 'ret<sep>name' in C."""
+        return self.ret if self.ret.endswith("*") else self.ret + " "
+
+
+def c_text_str(s):
+    s = re.sub(r"\s*\*\s*", " *", s)
+    s = re.sub(r"\*\s+\*", "**", s)
+    return norm_ws(s)
+
+
+class Registry:
+    """The parts of gl.xml we need, for api "gl", compatibility profile."""
+
+    def __init__(self, path):
+        self.path = path
+        self.root = ET.parse(path).getroot()
+        self.commands = {}
+        for cmd in self.root.iter("command"):
+            if cmd.find("proto") is not None:
+                c = Command(cmd)
+                self.commands[c.name] = c
+        # name -> (value, C suffix); an entry for another api (gles1/gles2) never wins.
+        self.enums = {}
+        for enums in self.root.findall("enums"):
+            for e in enums.findall("enum"):
+                if e.get("api") not in (None, "gl"):
+                    continue
+                name = e.get("name")
+                if name in self.enums and e.get("api") is None:
+                    continue
+                self.enums[name] = (e.get("value"), e.get("type") or "")
+        # types: name -> C text (with <apientry/> as APIENTRY); kept in registry order
+        self.types = []
+        for t in self.root.find("types").findall("type"):
+            name = t.get("name") or (t.find("name").text if t.find("name") is not None else None)
+            if t.get("api") not in (None, "gl") or name in (None, "khrplatform"):
+                continue
+            text = ""
+            if t.text:
+                text += t.text
+            for ch in t:
+                text += ("APIENTRY " if ch.tag == "apientry" else (ch.text or "")) + (ch.tail or "")
+            self.types.append((name, text.strip()))
+        self.features = [f for f in self.root.findall("feature") if f.get("api") == "gl"]
+        self.extensions = [x for x in self.root.iter("extension")
+                           if "gl" in (x.get("supported") or "").split("|")]
+
+    @staticmethod
+    def requires(elem):
+        """(commands, enums, types) an element requires for gl/compatibility, in order.
+
+        <remove> blocks only exist for the core profile, so compatibility keeps everything."""
+        cmds, enums, types = [], [], []
+        for req in elem.findall("require"):
+            if req.get("api") not in (None, "gl") or req.get("profile") not in (None, "compatibility"):
+                continue
+            for ch in req:
+                {"command": cmds, "enum": enums, "type": types}[ch.tag].append(ch.get("name"))
+        return cmds, enums, types
+
+    def feature(self, name):
+        for f in self.features:
+            if f.get("name") == name:
+                return self.requires(f)
+        raise KeyError(name)
+
+    def extension(self, name):
+        for x in self.extensions:
+            if x.get("name") == name:
+                return self.requires(x)
+        raise KeyError(name)
+
+    def c_value(self, name):
+        v, suffix = self.enums[name]
+        return v + suffix
+
+
+def uniq(seq, seen):
+    """Items of seq not in seen (which is updated), order kept."""
+    out = []
+    for x in seq:
+        if x not in seen:
+            seen.add(x)
+            out.append(x)
+    return out
+
+
+def gl1x_blocks(reg):
+    """[(block name, commands, enums)] for GL 1.0 .. 1.5 and ARB_imaging, each item once.
+
+    ARB_imaging only contributes what 1.0-1.5 do not have (glBlendColor etc. became 1.4)."""
+    seen_c, seen_e, out = set(), set(), []
+    for f in GL1X_FEATURES + [IMAGING]:
+        c, e, _ = reg.extension(f) if f == IMAGING else reg.feature(f)
+        out.append((f, uniq(c, seen_c), uniq(e, seen_e)))
+    return out
+
+
+def fmt_define(name, value):
+    return "#define %-40s %s" % (name, value) if len(name) < 40 else "#define %s %s" % (name, value)
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", newline="\n") as fh:
+        fh.write(text)
+    print("wrote %s (%d lines)" % (os.path.relpath(path, REPO), text.count("\n")))
+
+
+# ------------------------------------------------------------------------------ gl.h
+
+def gen_gl_h(reg):
+    L = []
+    L.append("""/*
+ * GL/gl.h for softgl: OpenGL 1.0 - 1.5 (compatibility profile) and GL_ARB_imaging.
+ * Generated by tools/gen_gl.py from the Khronos registry (gl.xml); do not edit.
+ * Drop-in replacement for Mesa's gl.h: same include guards, same GLAPI/GLAPIENTRY/APIENTRY
+ * macros, and it includes <GL/glext.h> at the end unless GL_GLEXT_LEGACY is defined.
+ */
+
+#ifndef __gl_h_
+#ifndef __GL_H__
+#define __gl_h_
+#define __GL_H__
+
+/* System-specific linkage/calling-convention macros, as Mesa's gl.h defines them. */
+#if defined(_WIN32) && !defined(__WIN32__) && !defined(__CYGWIN__)
+#define __WIN32__
+#endif
+
+#if defined(__WIN32__) && !defined(__CYGWIN__)
+#  if (defined(_MSC_VER) || defined(__MINGW32__)) && defined(BUILD_GL32)
+#    define GLAPI __declspec(dllexport)
+#  elif (defined(_MSC_VER) || defined(__MINGW32__)) && defined(_DLL)
+#    define GLAPI __declspec(dllimport)
+#  else
+#    define GLAPI extern
+#  endif
+#  if defined(__MINGW32__) && defined(GL_NO_STDCALL) || defined(UNDER_CE)
+#    define GLAPIENTRY
+#  else
+#    define GLAPIENTRY __stdcall
+#  endif
+#elif defined(__CYGWIN__) && defined(USE_OPENGL32)
+#  define GLAPI extern
+#  define GLAPIENTRY __stdcall
+#elif (defined(__GNUC__) && __GNUC__ >= 4) || (defined(__SUNPRO_C) && (__SUNPRO_C >= 0x590))
+#  define GLAPI __attribute__((visibility("default")))
+#  define GLAPIENTRY
+#endif
+
+#if defined(_WIN32) && !defined(APIENTRY) && !defined(__CYGWIN__)
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN 1
+#endif
+#include <windows.h>
+#endif
+
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
+
+#ifndef APIENTRY
+#define APIENTRY GLAPIENTRY
+#endif
+
+/* "P" suffix to be used for a pointer to a function */
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+
+#ifndef GLAPIENTRYP
+#define GLAPIENTRYP GLAPIENTRY *
+#endif
+
+#include <stddef.h> /* ptrdiff_t for GLintptr, GLsizeiptr */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+""")
+    for f in GL1X_FEATURES + [IMAGING]:
+        L.append("#define %s 1" % f)
+    L.append("")
+    L.append("/* Data types */")
+    for name, ctype in GL_H_TYPES:
+        L.append("typedef %s %s;" % (ctype, name))
+    blocks = gl1x_blocks(reg)
+    for name, _, enums in blocks:
+        L.append("")
+        L.append("/* %s enums */" % name)
+        for e in enums:
+            L.append(fmt_define(e, reg.c_value(e)))
+    for name, cmds, _ in blocks:
+        L.append("")
+        L.append("/* %s functions */" % name)
+        for c in cmds:
+            cmd = reg.commands[c]
+            L.append("GLAPI %sGLAPIENTRY %s(%s);" % (cmd.ret_decl(), c, cmd.param_list()))
+    # glext.h provides PFN typedefs for 1.2+; it skips its 1.2-1.5/ARB_imaging blocks because
+    # we define those version macros, so they must come from here.
+    for name, cmds, _ in blocks:
+        if name in ("GL_VERSION_1_0", "GL_VERSION_1_1") or not cmds:
+            continue
+        L.append("")
+        L.append("/* %s function pointer types */" % name)
+        for c in cmds:
+            L.append(pfn_typedef(reg.commands[c]))
+    L.append("""
+#ifdef __cplusplus
+}
+#endif
+
+/* Extensions and GL 2.0+ (like Mesa's gl.h). */
+#if !defined(GL_GLEXT_LEGACY)
+#include <GL/glext.h>
+#endif
+
+#endif /* __GL_H__ */
+#endif /* __gl_h_ */
+""")
+    return "\n".join(L)
+
+
+def pfn_typedef(cmd):
+    return "typedef %s(APIENTRYP PFN%sPROC) (%s);" % (cmd.ret_decl(), cmd.name.upper(), cmd.param_list())
+
+
+# ------------------------------------------------------------------------------ glext.h
+
+def extension_sort_key(x):
+    """Khronos' glext.h order: ARB, KHR, OES extensions first, then the rest, by name."""
+    name = x.get("name")
+    vendor = name.split("_")[1]
+    return ({"ARB": 0, "KHR": 1, "OES": 2}.get(vendor, 3), name)
+
+
+def int64_preamble():
+    # C89 has no 64-bit integer type: GNU compilers accept long long under __extension__
+    # (no -pedantic error); C99 has <stdint.h>, and so has every C++ compiler we target (C++11
+    # officially; g++ in C++98 mode too, where `long long` is a -pedantic error even with
+    # __extension__).
+    return """/* 64-bit integers without <KHR/khrplatform.h>. */
+#if (defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L) || defined(__cplusplus)
+#include <stdint.h>
+typedef int64_t softgl_int64_t;
+typedef uint64_t softgl_uint64_t;
+#elif defined(_MSC_VER)
+typedef signed __int64 softgl_int64_t;
+typedef unsigned __int64 softgl_uint64_t;
+#elif defined(__GNUC__)
+__extension__ typedef long long softgl_int64_t;
+__extension__ typedef unsigned long long softgl_uint64_t;
+#else
+typedef long long softgl_int64_t;
+typedef unsigned long long softgl_uint64_t;
+#endif"""
+
+
+def gen_glext_h(reg, glext_version):
+    L = []
+    L.append("""/*
+ * GL/glext.h for softgl: OpenGL 2.0 - 4.6 (compatibility profile) and every extension the
+ * Khronos registry lists as supported for api "gl".
+ * Generated by tools/gen_gl.py from the Khronos registry (gl.xml); do not edit.
+ * Include <GL/gl.h> (which includes this file) rather than this file alone.
+ * Prototypes are declared only with GL_GLEXT_PROTOTYPES; PFN...PROC types always.
+ */
+#ifndef __gl_glext_h_
+#define __gl_glext_h_ 1
+
+#include <stddef.h>
+""")
+    L.append(int64_preamble())
+    L.append("""
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(_WIN32) && !defined(APIENTRY) && !defined(__CYGWIN__) && !defined(__SCITECH_SNAP__)
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN 1
+#endif
+#include <windows.h>
+#endif
+
+#ifndef APIENTRY
+#define APIENTRY
+#endif
+#ifndef APIENTRYP
+#define APIENTRYP APIENTRY *
+#endif
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+""")
+    L.append("#define GL_GLEXT_VERSION %s" % glext_version)
+    L.append("")
+    # Types beyond gl.h's, all up front and unconditional (registry order keeps dependencies
+    # such as GLvdpauSurfaceNV -> GLintptr satisfied), so a predefined GL_VERSION_x_y or
+    # extension macro can never hide a type a later block needs.
+    L.append("/* Registry types not defined by gl.h */")
+    have = {n for n, _ in GL_H_TYPES}
+    for name, text in reg.types:
+        if name in have:
+            continue
+        have.add(name)
+        for k, v in KHRONOS_TYPES.items():
+            text = re.sub(r"\b%s\b" % k, v, text)
+        L.append(text)
+    # Everything gl.h already declares counts as emitted: Khronos' glext.h likewise declares
+    # each enum/command once, in the first block that requires it.
+    seen_c, seen_e = set(), set()
+    for _, c, e in gl1x_blocks(reg):
+        seen_c.update(c)
+        seen_e.update(e)
+    blocks = []
+    for f in reg.features:
+        m = re.match(r"GL_VERSION_(\d)_(\d)$", f.get("name"))
+        if m and (int(m.group(1)), int(m.group(2))) >= (2, 0):
+            blocks.append(f)
+    blocks += sorted(reg.extensions, key=extension_sort_key)
+    for b in blocks:
+        name = b.get("name")
+        cmds, enums, _ = Registry.requires(b)
+        cmds, enums = uniq(cmds, seen_c), uniq(enums, seen_e)
+        L.append("")
+        L.append("#ifndef %s" % name)
+        L.append("#define %s 1" % name)
+        for e in enums:
+            L.append(fmt_define(e, reg.c_value(e)))
+        for c in cmds:
+            L.append(pfn_typedef(reg.commands[c]))
+        if cmds:
+            L.append("#ifdef GL_GLEXT_PROTOTYPES")
+            for c in cmds:
+                cmd = reg.commands[c]
+                L.append("GLAPI %sAPIENTRY %s (%s);" % (cmd.ret_decl(), c, cmd.param_list()))
+            L.append("#endif")
+        L.append("#endif /* %s */" % name)
+    L.append("""
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* __gl_glext_h_ */
+""")
+    return "\n".join(L)
+
+
+# ------------------------------------------------------------------------------ osmesa.h
+
+# The OSMesa entry points softgl implements (OSMesaPostprocess is left out on purpose).
+OSMESA_FUNCS = [
+    "OSMesaCreateContext", "OSMesaCreateContextExt", "OSMesaCreateContextAttribs",
+    "OSMesaDestroyContext", "OSMesaMakeCurrent", "OSMesaGetCurrentContext", "OSMesaPixelStore",
+    "OSMesaGetIntegerv", "OSMesaGetDepthBuffer", "OSMesaGetColorBuffer", "OSMesaGetProcAddress",
+    "OSMesaColorClamp",
+]
+
+
+def gen_osmesa_h(list_path):
+    protos, defines = {}, []
+    with open(list_path) as fh:
+        for line in fh:
+            line = line.rstrip("\n")
+            if not line or line.startswith("#"):
+                continue
+            cols = line.split("\t")
+            if cols[0] == "@define":
+                # "0x1908  (= GL_RGBA)": Mesa's header spells these with the GL name
+                m = re.match(r"(\S+)(?:\s+\(= (GL_\w+)\))?", cols[2])
+                defines.append((cols[1], m.group(2) or m.group(1)))
+            else:
+                protos[cols[0]] = cols[2]
+    missing = [f for f in OSMESA_FUNCS if f not in protos]
+    if missing:
+        sys.exit("error: %s lacks %s" % (list_path, " ".join(missing)))
+    L = ["""/*
+ * GL/osmesa.h for softgl: Mesa's off-screen rendering API (the subset softgl implements).
+ * Generated by tools/gen_gl.py from shared/osmesa-functions.txt; do not edit.
+ */
+#ifndef OSMESA_H
+#define OSMESA_H
+
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+"""]
+    for n, v in defines:
+        L.append(fmt_define(n, v))
+    L.append("")
+    L.append("typedef struct osmesa_context *OSMesaContext;")
+    L.append("")
+    L.append("typedef void (*OSMESAproc)(void);")
+    L.append("")
+    for f in OSMESA_FUNCS:
+        m = re.match(r"(.*?)\b(%s)\((.*)\);$" % f, protos[f])
+        ret = m.group(1).strip()
+        sep = "" if ret.endswith("*") else " "
+        L.append("GLAPI %s%sGLAPIENTRY %s(%s);" % (ret, sep, f, m.group(3)))
+        L.append("")
+    L.append("""#ifdef __cplusplus
+}
+#endif
+
+#endif /* OSMESA_H */
+""")
+    return "\n".join(L)
+
+
+# ------------------------------------------------------------------------------ enums.rs
+
+def gen_enums_rs(reg):
+    L = ["//! Generated by tools/gen_gl.py from the Khronos registry; do not edit.",
+         "//!",
+         "//! GL 1.0 - 1.5 (compatibility profile) and GL_ARB_imaging enum values.",
+         "#![allow(missing_docs)]",
+         "#![allow(clippy::unreadable_literal)]",
+         "",
+         "use super::types::GLenum;"]
+    for name, _, enums in gl1x_blocks(reg):
+        L.append("")
+        L.append("// %s" % name)
+        for e in enums:
+            v, _ = reg.enums[e]
+            n = int(v, 0)
+            if not 0 <= n <= 0xFFFFFFFF:
+                continue  # e.g. 64-bit sentinels: not a GLenum
+            # lowercase hex, registry's digit count kept (clippy: no mixed-case literals)
+            lit = v.lower() if v.lower().startswith("0x") else str(n)
+            L.append("pub const %s: GLenum = %s;" % (e, lit))
+    return "\n".join(L) + "\n"
+
+
+# ------------------------------------------------------------------------------ attrib_gen.rs
+
+ATTRIB_RE = re.compile(r"^gl(Vertex|Color|Normal|TexCoord)([1-4])(b|s|i|f|d|ub|us|ui)(v?)$")
+# which component counts / types the immediate-mode attribute commands come in
+ATTRIB_FORMS = {
+    "Vertex": ({2, 3, 4}, {"s", "i", "f", "d"}),
+    "Color": ({3, 4}, {"b", "s", "i", "f", "d", "ub", "us", "ui"}),
+    "Normal": ({3}, {"b", "s", "i", "f", "d"}),
+    "TexCoord": ({1, 2, 3, 4}, {"s", "i", "f", "d"}),
+}
+RUST_TYPE = {"GLbyte": "GLbyte", "GLshort": "GLshort", "GLint": "GLint", "GLfloat": "GLfloat",
+             "GLdouble": "GLdouble", "GLubyte": "GLubyte", "GLushort": "GLushort", "GLuint": "GLuint"}
+RUST_KEYWORDS = {"type", "ref", "in", "fn", "mod", "impl", "use", "self", "box", "match", "loop"}
+
+
+def to_f32(kind, suffix, x):
+    """Rust expression converting component x to f32 (GL 1.5 spec table 2.9 for colors and
+    normals; vertex and texture coordinates convert integers by value)."""
+    if suffix == "f":
+        return x
+    if suffix == "d" or kind in ("Vertex", "TexCoord"):
+        return "%s as f32" % x
+    # normalised: unsigned c/(2^n-1), signed (2c+1)/(2^n-1); 32-bit ones in f64 (exact)
+    return {
+        "ub": "f32::from(%s) / 255.0" % x,
+        "b": "(2.0 * f32::from(%s) + 1.0) / 255.0" % x,
+        "us": "f32::from(%s) / 65_535.0" % x,
+        "s": "(2.0 * f32::from(%s) + 1.0) / 65_535.0" % x,
+        "ui": "(f64::from(%s) / 4_294_967_295.0) as f32" % x,
+        "i": "((2.0 * f64::from(%s) + 1.0) / 4_294_967_295.0) as f32" % x,
+    }[suffix]
+
+
+def core_call(kind, args):
+    """Call of the immediate-mode core function, filling the spec's defaults."""
+    if kind == "Vertex":
+        full = args + ["0.0", "1.0"][len(args) - 2:] if len(args) < 4 else args
+        return "super::immediate::vertex(%s)" % ", ".join(full)
+    if kind == "Color":
+        return "super::immediate::color(%s)" % ", ".join(args + (["1.0"] if len(args) == 3 else []))
+    if kind == "Normal":
+        return "super::immediate::normal(%s)" % ", ".join(args)
+    return "super::immediate::tex_coord(%s)" % ", ".join(args + ["0.0", "0.0", "1.0"][len(args) - 1:])
+
+
+def rust_call_stmt(call):
+    """'    f(a, b);' as rustfmt lays it out: one argument per line when over 100 columns."""
+    line = "    %s;" % call
+    if len(line) <= 100:
+        return line
+    func, args = call.split("(", 1)
+    parts = [a.strip() for a in split_args(args[:-1])]
+    return "\n".join(["    %s(" % func] + ["        %s," % a for a in parts] + ["    );"])
+
+
+def split_args(s):
+    """Split a Rust argument list at top-level commas."""
+    out, depth, cur = [], 0, ""
+    for ch in s:
+        if ch == "," and depth == 0:
+            out.append(cur)
+            cur = ""
+            continue
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        cur += ch
+    return out + [cur]
+
+
+def rust_ident(name):
+    return name + "_" if name in RUST_KEYWORDS else name
+
+
+def gen_attrib_rs(reg):
+    gl10, _, _ = reg.feature("GL_VERSION_1_0")
+    by_value = {}
+    ptr_forms = []
+    for c in gl10:
+        m = ATTRIB_RE.match(c)
+        if not m:
+            continue
+        kind, n, suffix, vec = m.group(1), int(m.group(2)), m.group(3), m.group(4)
+        counts, suffixes = ATTRIB_FORMS[kind]
+        if n not in counts or suffix not in suffixes:
+            continue
+        if vec:
+            ptr_forms.append((c, kind, n, suffix))
+        else:
+            by_value[(kind, n, suffix)] = c
+    # the by-value variant supplies the component names for the pointer variant
+    L = ["//! Generated by tools/gen_gl.py from the Khronos registry; do not edit.",
+         "//!",
+         "//! C entry points of the immediate-mode attribute variants (glVertex*, glColor*,",
+         "//! glNormal*, glTexCoord*): each converts its components to f32 (GL 1.5 spec",
+         "//! table 2.9), fills in missing components with the spec's defaults and calls the",
+         "//! core function in `super::immediate`.",
+         "#![allow(missing_docs, non_snake_case)]",
+         "#![allow(clippy::missing_safety_doc)]",
+         "#![allow(clippy::cast_lossless, clippy::cast_precision_loss)]",
+         "#![allow(clippy::unreadable_literal)]",
+         "",
+         "use crate::gl::types::*;"]
+    count = 0
+    for c in gl10:
+        m = ATTRIB_RE.match(c)
+        if not m or (m.group(1), int(m.group(2)), m.group(3)) not in by_value:
+            continue
+        kind, n, suffix, vec = m.group(1), int(m.group(2)), m.group(3), m.group(4)
+        base = reg.commands[by_value[(kind, n, suffix)]]
+        names = [rust_ident(p[1]) for p in base.params]
+        ctype = base.params[0][2]
+        assert len(names) == n and all(p[2] == ctype for p in base.params), c
+        conv = [to_f32(kind, suffix, x) for x in names]
+        L.append("")
+        L.append("#[no_mangle]")
+        if not vec:
+            sig = ", ".join("%s: %s" % (x, RUST_TYPE[ctype]) for x in names)
+            L.append("pub extern \"C\" fn %s(%s) {" % (c, sig))
+        else:
+            cmd = reg.commands[c]
+            assert len(cmd.params) == 1 and cmd.params[0][2] == ctype, c
+            assert cmd.params[0][3] in (None, str(n)), c
+            p = rust_ident(cmd.params[0][1])
+            L.append("pub unsafe extern \"C\" fn %s(%s: *const %s) {" % (c, p, RUST_TYPE[ctype]))
+            L.append("    if %s.is_null() {" % p)
+            L.append("        return;")
+            L.append("    }")
+            L.append("    // SAFETY: the GL spec requires `%s` to point to at least %d %s values;"
+                     % (p, n, ctype))
+            L.append("    // NULL was rejected above, and unaligned pointers are tolerated.")
+            reads = ["core::ptr::read_unaligned(%s)" % (p if i == 0 else "%s.add(%d)" % (p, i))
+                     for i in range(n)]
+            if n == 1:
+                L.append("    let %s = unsafe { %s };" % (names[0], reads[0]))
+            else:
+                L.append("    let (%s) = unsafe {" % ", ".join(names))
+                L.append("        (")
+                for r in reads:
+                    L.append("            %s," % r)
+                L.append("        )")
+                L.append("    };")
+        L.append(rust_call_stmt(core_call(kind, conv)))
+        L.append("}")
+        count += 1
+    expected = sum(len(cn) * len(sf) * 2 for cn, sf in ATTRIB_FORMS.values())
+    if count != expected:
+        sys.exit("error: found %d attribute commands in the registry, expected %d" % (count, expected))
+    return "\n".join(L) + "\n"
+
+
+# ------------------------------------------------------------------------------ main
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--registry", default=DEFAULT_REGISTRY, help="path of gl.xml")
+    ap.add_argument("--osmesa-list", default=DEFAULT_OSMESA, help="path of osmesa-functions.txt")
+    ap.add_argument("--glext-version", help="GL_GLEXT_VERSION for a registry copy not known here")
+    args = ap.parse_args()
+    for path in (args.registry, args.osmesa_list):
+        if not os.path.isfile(path):
+            sys.exit("error: %s not found (see --help for the options naming the inputs)" % path)
+    with open(args.registry, "rb") as fh:
+        digest = hashlib.sha256(fh.read()).hexdigest()
+    glext_version = args.glext_version or KNOWN_GLEXT_VERSIONS.get(digest)
+    if not glext_version:
+        sys.exit("error: unknown gl.xml (sha256 %s); pass --glext-version YYYYMMDD" % digest)
+    reg = Registry(args.registry)
+    write(os.path.join(REPO, "include", "GL", "gl.h"), gen_gl_h(reg))
+    write(os.path.join(REPO, "include", "GL", "glext.h"), gen_glext_h(reg, glext_version))
+    write(os.path.join(REPO, "include", "GL", "osmesa.h"), gen_osmesa_h(args.osmesa_list))
+    write(os.path.join(REPO, "src", "gl", "enums.rs"), gen_enums_rs(reg))
+    write(os.path.join(REPO, "src", "capi", "attrib_gen.rs"), gen_attrib_rs(reg))
+
+
+if __name__ == "__main__":
+    main()
