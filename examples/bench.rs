@@ -31,14 +31,11 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
 fn find_softgl() -> Option<PathBuf> {
     let exe = std::env::current_exe().ok()?;
     let profile_dir = exe.parent()?.parent()?;
-    [
-        profile_dir.join("libsoftgl.so"),
-        profile_dir.join("deps/libsoftgl.so"),
-    ]
-    .into_iter()
-    .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
-    .max()
-    .map(|(_, p)| p)
+    [profile_dir.join("libsoftgl.so"), profile_dir.join("deps/libsoftgl.so")]
+        .into_iter()
+        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
 }
 
 struct Implementation {
@@ -48,10 +45,7 @@ struct Implementation {
 }
 
 fn median_ms(stdout: &str) -> Option<f64> {
-    stdout
-        .lines()
-        .find_map(|l| l.strip_prefix("median_ms:"))
-        .and_then(|v| v.trim().parse().ok())
+    stdout.lines().find_map(|l| l.strip_prefix("median_ms:")).and_then(|v| v.trim().parse().ok())
 }
 
 fn main() {
@@ -67,29 +61,17 @@ fn main() {
 
     let mut impls = Vec::new();
     match find_softgl() {
-        Some(lib) => impls.push(Implementation {
-            label: "softgl",
-            lib,
-            env: vec![],
-        }),
+        Some(lib) => impls.push(Implementation { label: "softgl", lib, env: vec![] }),
         None => eprintln!("warning: libsoftgl.so not found next to the bench binary"),
     }
     if let Some(mesa) = mesa_osmesa() {
         for (label, threads) in [("llvmpipe 1 thread", "1"), ("llvmpipe 2 threads", "2")] {
             let env = vec![("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", threads)];
-            impls.push(Implementation {
-                label,
-                lib: mesa.clone(),
-                env,
-            });
+            impls.push(Implementation { label, lib: mesa.clone(), env });
         }
         if std::env::var("SOFTGL_BENCH_SOFTPIPE").as_deref() == Ok("1") {
             let env = vec![("GALLIUM_DRIVER", "softpipe")];
-            impls.push(Implementation {
-                label: "softpipe",
-                lib: mesa,
-                env,
-            });
+            impls.push(Implementation { label: "softpipe", lib: mesa, env });
         }
     }
     // Images are compared against this implementation's.
@@ -126,10 +108,7 @@ fn main() {
                 (im.label, out, img)
             })
             .collect();
-        let reference = results
-            .iter()
-            .find(|r| r.0 == REFERENCE)
-            .and_then(|r| r.2.as_ref());
+        let reference = results.iter().find(|r| r.0 == REFERENCE).and_then(|r| r.2.as_ref());
         for (label, out, img) in &results {
             let stdout = match out {
                 Ok(s) => s,
@@ -148,9 +127,7 @@ fn main() {
             };
             let diff = match (img, reference) {
                 _ if *label == REFERENCE => "(reference)".to_string(),
-                (Some(a), Some(b)) if a.rgba.len() == b.rgba.len() => {
-                    compare_rgba(&a.rgba, &b.rgba, 3).to_string()
-                }
+                (Some(a), Some(b)) if a.rgba.len() == b.rgba.len() => compare_rgba(&a.rgba, &b.rgba, 3).to_string(),
                 _ => "-".to_string(),
             };
             println!("{name:<16} {label:<19} {ms:>10.2} {rate:>14}  {diff}");

@@ -60,7 +60,8 @@ pub struct Context {
 
 impl Context {
     pub fn new(width: u32, height: u32, opts: ContextOptions) -> Result<Context, Error> {
-        let handle = OSMesaCreateContextExt(GL_RGBA, opts.depth_bits, opts.stencil_bits, opts.accum_bits, std::ptr::null_mut());
+        let handle =
+            OSMesaCreateContextExt(GL_RGBA, opts.depth_bits, opts.stencil_bits, opts.accum_bits, std::ptr::null_mut());
         if handle.is_null() {
             return Err(Error::Create);
         }
@@ -73,7 +74,13 @@ impl Context {
         // SAFETY: the buffer holds width*height RGBA8 pixels and lives as long as the
         // context (it is released in Drop before the buffer is freed).
         let ok = unsafe {
-            OSMesaMakeCurrent(self.handle, self.buffer.as_mut_ptr() as *mut _, GL_UNSIGNED_BYTE, self.width as i32, self.height as i32)
+            OSMesaMakeCurrent(
+                self.handle,
+                self.buffer.as_mut_ptr() as *mut _,
+                GL_UNSIGNED_BYTE,
+                self.width as i32,
+                self.height as i32,
+            )
         };
         if ok != 0 {
             Ok(())
@@ -96,6 +103,7 @@ impl Context {
 
 impl Drop for Context {
     fn drop(&mut self) {
-        OSMesaDestroyContext(self.handle);
+        // SAFETY: the handle came from OSMesaCreateContextExt and is destroyed once.
+        unsafe { OSMesaDestroyContext(self.handle) };
     }
 }

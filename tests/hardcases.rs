@@ -20,10 +20,7 @@ fn run(exe: &Path, label: &str) -> Result<(), String> {
     if out.status.success() {
         return Ok(());
     }
-    let failing: Vec<&str> = stdout
-        .lines()
-        .filter(|l| l.contains("\"pass\":false"))
-        .collect();
+    let failing: Vec<&str> = stdout.lines().filter(|l| l.contains("\"pass\":false")).collect();
     Err(format!(
         "{} exited with {:?}; failing lines: {:?}; stderr: {}",
         exe.display(),
@@ -57,11 +54,7 @@ fn hardcases() {
             let mexe = out.join(format!("{stem}-mesa"));
             let dir = lib.parent().expect("lib dir");
             let l = format!("-L{}", dir.display());
-            if common::try_cc(
-                std::slice::from_ref(src),
-                &mexe,
-                &[&l, "-l:libOSMesa.so.8", "-lm"],
-            ) {
+            if common::try_cc(std::slice::from_ref(src), &mexe, &[&l, "-l:libOSMesa.so.8", "-lm"]) {
                 if let Err(e) = run(&mexe, "mesa:") {
                     println!("mesa: (not a failure) {e}");
                 }
@@ -70,10 +63,5 @@ fn hardcases() {
             }
         }
     }
-    assert!(
-        failures.is_empty(),
-        "{} hard-case program(s) failed:\n{}",
-        failures.len(),
-        failures.join("\n")
-    );
+    assert!(failures.is_empty(), "{} hard-case program(s) failed:\n{}", failures.len(), failures.join("\n"));
 }

@@ -77,7 +77,10 @@ pub extern "C" fn OSMesaCreateContextExt(
 
 /// OSMesaCreateContextAttribs. Only the compatibility profile at GL version <= 1.5 exists.
 #[no_mangle]
-pub unsafe extern "C" fn OSMesaCreateContextAttribs(attrib_list: *const GLint, _sharelist: OSMesaContext) -> OSMesaContext {
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attrib_list: *const GLint,
+    _sharelist: OSMesaContext,
+) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (GL_RGBA, 24, 8, 0);
         let (mut major, mut minor) = (1, 0);
@@ -123,7 +126,7 @@ fn free(h: OSMesaContext) {
 }
 
 #[no_mangle]
-pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     guard((), || {
         if ctx.is_null() {
             return;
@@ -162,7 +165,13 @@ fn release_current() {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn OSMesaMakeCurrent(ctx: OSMesaContext, buffer: *mut c_void, ty: GLenum, width: GLsizei, height: GLsizei) -> GLboolean {
+pub unsafe extern "C" fn OSMesaMakeCurrent(
+    ctx: OSMesaContext,
+    buffer: *mut c_void,
+    ty: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
     guard(GL_FALSE as GLboolean, || {
         if ctx.is_null() {
             // Mesa: a NULL context releases the current one.
@@ -281,7 +290,9 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             r.fb.depth.as_mut().map(|d| (w, hh, d))
         }) {
             Some((w, hh, DepthData::D16(b))) => (w, hh, 2, b.as_mut_ptr() as *mut c_void),
-            Some((w, hh, DepthData::D24(b))) | Some((w, hh, DepthData::D32(b))) => (w, hh, 4, b.as_mut_ptr() as *mut c_void),
+            Some((w, hh, DepthData::D24(b))) | Some((w, hh, DepthData::D32(b))) => {
+                (w, hh, 4, b.as_mut_ptr() as *mut c_void)
+            }
             None => (0, 0, 0, std::ptr::null_mut()),
         };
         // SAFETY: each out-pointer is written only when non-null.

@@ -66,7 +66,8 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         let Some(r) = c.renderer.as_mut() else { return };
         let cmd = ClearCmd {
             rect: r.bounds(),
-            color: (mask & GL_COLOR_BUFFER_BIT != 0 && st.color_mask.iter().any(|&m| m)).then_some((st.clear_color, st.color_mask)),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && st.color_mask.iter().any(|&m| m))
+                .then_some((st.clear_color, st.color_mask)),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
                 .then(|| r.fb.depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
                 .flatten(),
@@ -200,7 +201,9 @@ fn pixel_store(c: &mut Context, pname: GLenum, v: i32) {
     let st = &mut c.state;
     let (store, field) = match pname {
         GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (&mut st.pack, pname),
-        GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => (&mut st.unpack, pname),
+        GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => {
+            (&mut st.unpack, pname)
+        }
         _ => return c.set_error(GL_INVALID_ENUM),
     };
     let is = |p: GLenum, q: GLenum| field == p || field == q;
@@ -240,12 +243,27 @@ pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     // Integer parameters take the rounded value; booleans are true for non-zero (6.1.2).
     let v = if param.is_nan() { 0 } else { param.round().clamp(i32::MIN as f32, i32::MAX as f32) as i32 };
-    let v = if param != 0.0 && v == 0 && matches!(pname, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST) { 1 } else { v };
+    let v = if param != 0.0
+        && v == 0
+        && matches!(pname, GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_UNPACK_SWAP_BYTES | GL_UNPACK_LSB_FIRST)
+    {
+        1
+    } else {
+        v
+    };
     with_ctx_outside(|c| pixel_store(c, pname, v))
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut c_void,
+) {
     with_ctx_outside(|c| {
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
@@ -256,6 +274,7 @@ pub unsafe extern "C" fn glReadPixels(x: GLint, y: GLint, width: GLsizei, height
         if let Err(e) = read_pixels::check(&r.fb, format, ty) {
             return c.set_error(e);
         }
-        read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, pixels as *mut u8);
+        // SAFETY: the caller passes a buffer large enough for the read (glReadPixels contract).
+        unsafe { read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, pixels as *mut u8) };
     })
 }

@@ -63,7 +63,7 @@ pub fn rotation(angle_deg: f64, x: f64, y: f64, z: f64) -> Mat4 {
         return Mat4::from_cols_array(&[1.0, 0.0, 0.0, 0.0, 0.0, c, s, 0.0, 0.0, -s, c, 0.0, 0.0, 0.0, 0.0, 1.0]);
     }
     let len = (x * x + y * y + z * z).sqrt();
-    if !(len > 0.0) || !len.is_finite() {
+    if !len.is_finite() || len <= 0.0 {
         // A zero (or non-finite) axis: GL leaves the result undefined; identity is harmless.
         return Mat4::IDENTITY;
     }

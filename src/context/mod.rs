@@ -235,7 +235,12 @@ impl Context {
     /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
     fn viewport_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
         let [x, y, w, h] = self.state.viewport;
-        Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect { x0: 0, y0: 0, x1: fb_w, y1: fb_h })
+        Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
+            x0: 0,
+            y0: 0,
+            x1: fb_w,
+            y1: fb_h,
+        })
     }
 
     /// glEnd: run the batch through the vertex stage into the bins.

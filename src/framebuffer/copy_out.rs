@@ -72,7 +72,9 @@ impl Drawable {
             // SAFETY: OSMesaMakeCurrent's contract is that `buffer` holds `height` rows of
             // `row_length` (or `width`) pixels of the given type; dst_row < height and the
             // row slice spans w pixels <= the row length.
-            let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride), w * self.bytes_per_pixel()) };
+            let dst = unsafe {
+                std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride), w * self.bytes_per_pixel())
+            };
             match &fb.color {
                 ColorData::U8(px) => {
                     let src = &px[y * w..(y + 1) * w];

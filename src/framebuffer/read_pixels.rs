@@ -85,8 +85,22 @@ fn put(dst: *mut u8, ty: GLenum, v: f32, swap: bool) {
 }
 
 /// Read the rectangle into `pixels`. The checks in [`check`] have passed.
+///
+/// # Safety
+/// `pixels` must be writable for the extent that the pack state describes for a
+/// `width` x `height` rectangle of `format`/`ty` (or be null).
 #[allow(clippy::too_many_arguments)]
-pub fn read(fb: &Framebuffer, x: i32, y: i32, width: i32, height: i32, format: GLenum, ty: GLenum, pack: &PixelStore, pixels: *mut u8) {
+pub unsafe fn read(
+    fb: &Framebuffer,
+    x: i32,
+    y: i32,
+    width: i32,
+    height: i32,
+    format: GLenum,
+    ty: GLenum,
+    pack: &PixelStore,
+    pixels: *mut u8,
+) {
     if pixels.is_null() || width <= 0 || height <= 0 {
         return;
     }
@@ -131,7 +145,9 @@ pub fn read(fb: &Framebuffer, x: i32, y: i32, width: i32, height: i32, format: G
                             _ => v,
                         };
                         // SAFETY: see above.
-                        unsafe { std::ptr::write_unaligned(dst as *mut u32, if pack.swap_bytes { x.swap_bytes() } else { x }) };
+                        unsafe {
+                            std::ptr::write_unaligned(dst as *mut u32, if pack.swap_bytes { x.swap_bytes() } else { x })
+                        };
                     } else {
                         put(dst, ty, (v as f64 / max) as f32, pack.swap_bytes);
                     }

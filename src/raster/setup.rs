@@ -60,7 +60,11 @@ pub enum Coverage {
     Triangle([Edge; 3]),
     Line(LineCov),
     /// A single-pixel point at (x, y) for size 1; square of `size` pixels otherwise.
-    Point { x0: i32, y0: i32, size: i32 },
+    Point {
+        x0: i32,
+        y0: i32,
+        size: i32,
+    },
 }
 
 /// A set-up primitive, as binned.
@@ -119,13 +123,7 @@ fn bbox_of(xs: &[i64], ys: &[i64]) -> Rect {
 }
 
 /// Push the attribute planes (1/w first when perspective), returning `persp`.
-fn push_planes(
-    pb: &PlaneBuilder,
-    vals: &[&[f32]],
-    inv_w: &[f32],
-    flat: Option<&[f32]>,
-    out: &mut Vec<Plane>,
-) -> bool {
+fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&[f32]>, out: &mut Vec<Plane>) -> bool {
     let n = vals.len();
     let nvar = vals[0].len();
     let persp = inv_w.iter().any(|&w| w != inv_w[0]);
@@ -231,7 +229,14 @@ pub fn triangle(
 }
 
 /// Set up a width-1 line segment from `v[0]` to `v[1]` (diamond-exit rasterization).
-pub fn line(v: [&WinVert; 2], flat: Option<&[f32]>, clip: Rect, depth_max: f64, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
+pub fn line(
+    v: [&WinVert; 2],
+    flat: Option<&[f32]>,
+    clip: Rect,
+    depth_max: f64,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
     let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf))?;
     let bbox = cov.bbox().intersect(clip);
     if bbox.is_empty() {

@@ -53,6 +53,8 @@ impl ClipPlanes {
         }
         let mut c = 0u8;
         for (i, p) in self.planes.iter().enumerate() {
+            // Written so that a NaN distance (overflowing products) counts as outside.
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(dist(p, v) >= 0.0) {
                 c |= 1 << i;
             }
@@ -187,9 +189,11 @@ mod tests {
         let v: [f32; 1] = [0.0];
         let mut cb = ClipBuf::new();
         cb.start(1, &[(a, &v), (b, &v), (c, &v)]);
-        let p1: Vec<[f32; 4]> = cb.clip(&planes, 1, true).iter().map(|&i| cb.pos[i as usize]).collect();
+        let i1 = cb.clip(&planes, 1, true).to_vec();
+        let p1: Vec<[f32; 4]> = i1.iter().map(|&i| cb.pos[i as usize]).collect();
         cb.start(1, &[(b, &v), (a, &v), (d, &v)]);
-        let p2: Vec<[f32; 4]> = cb.clip(&planes, 1, true).iter().map(|&i| cb.pos[i as usize]).collect();
+        let i2 = cb.clip(&planes, 1, true).to_vec();
+        let p2: Vec<[f32; 4]> = i2.iter().map(|&i| cb.pos[i as usize]).collect();
         // The intersection on edge a-b appears in both, bit for bit.
         let on_ab: Vec<_> = p1.iter().filter(|p| p[2] == -p[3] && p2.contains(p)).collect();
         assert_eq!(on_ab.len(), 1);

@@ -113,7 +113,9 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                     }
                     let fl = flat.map(|f| &s.var[f * NVAR..(f + 1) * NVAR]);
                     let st = p.state;
-                    if let Some(pr) = setup::triangle([&verts[0], &verts[1], &verts[2]], fl, clip_rect, depth_max, st, r.planes_mut()) {
+                    if let Some(pr) =
+                        setup::triangle([&verts[0], &verts[1], &verts[2]], fl, clip_rect, depth_max, st, r.planes_mut())
+                    {
                         r.add_prim(pr);
                     }
                 } else {
@@ -153,14 +155,22 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
                 let verts = [0, 1].map(|j| ends[j].vert(&vars[j]));
-                if let Some(pr) = setup::line([&verts[0], &verts[1]], flat_var.as_ref().map(|a| &a[..]), clip_rect, depth_max, p.state, r.planes_mut()) {
+                if let Some(pr) = setup::line(
+                    [&verts[0], &verts[1]],
+                    flat_var.as_ref().map(|a| &a[..]),
+                    clip_rect,
+                    depth_max,
+                    p.state,
+                    r.planes_mut(),
+                ) {
                     r.add_prim(pr);
                 }
             }
             AsmPrim::Point { v } => {
                 // 2.12: a point is drawn only if it lies inside the view volume.
                 let c = s.clip[v];
-                let inside = c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= -c[3] && c[2] <= c[3];
+                let inside =
+                    c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= -c[3] && c[2] <= c[3];
                 if !inside || s.code[v] != 0 {
                     continue;
                 }
@@ -226,7 +236,11 @@ fn clip_triangle(
     let c = &mut s.clipper;
     c.start(
         NVAR,
-        &[(s.clip[v[0]], &s.var[v[0] * NVAR..]), (s.clip[v[1]], &s.var[v[1] * NVAR..]), (s.clip[v[2]], &s.var[v[2] * NVAR..])],
+        &[
+            (s.clip[v[0]], &s.var[v[0] * NVAR..]),
+            (s.clip[v[1]], &s.var[v[1] * NVAR..]),
+            (s.clip[v[2]], &s.var[v[2] * NVAR..]),
+        ],
     );
     let poly: Vec<u16> = c.clip(planes, or, true).to_vec();
     if poly.len() < 3 {
@@ -248,11 +262,7 @@ fn clip_triangle(
         a
     });
     let c = &s.clipper;
-    let verts: Vec<WinVert> = poly
-        .iter()
-        .zip(&wins)
-        .map(|(&i, w)| w.vert(c.var(i as usize)))
-        .collect();
+    let verts: Vec<WinVert> = poly.iter().zip(&wins).map(|(&i, w)| w.vert(c.var(i as usize))).collect();
     // Fan from the first vertex; sub-triangles whose snapped winding disagrees with the
     // polygon's are slivers of (almost) zero area and are skipped.
     for k in 1..verts.len() - 1 {
@@ -261,7 +271,9 @@ fn clip_triangle(
         if sub == 0 || (sub > 0) != (area > 0) {
             continue;
         }
-        if let Some(pr) = setup::triangle([a, b, d], fl.as_ref().map(|x| &x[..]), p.clip_rect, depth_max, p.state, r.planes_mut()) {
+        if let Some(pr) =
+            setup::triangle([a, b, d], fl.as_ref().map(|x| &x[..]), p.clip_rect, depth_max, p.state, r.planes_mut())
+        {
             r.add_prim(pr);
         }
     }

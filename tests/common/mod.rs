@@ -14,11 +14,7 @@ pub fn repo_root() -> PathBuf {
 pub fn softgl_lib_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("current_exe");
     let deps = exe.parent().expect("deps dir").to_path_buf();
-    assert!(
-        deps.join("libsoftgl.so").exists(),
-        "libsoftgl.so not found beside the test binary in {}",
-        deps.display()
-    );
+    assert!(deps.join("libsoftgl.so").exists(), "libsoftgl.so not found beside the test binary in {}", deps.display());
     deps
 }
 
@@ -60,10 +56,7 @@ pub fn out_dir(name: &str) -> PathBuf {
 pub fn cc(sources: &[PathBuf], output: &Path, extra: &[&str]) {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
     let mut cmd = Command::new(&cc);
-    cmd.arg("-O1")
-        .arg("-Wall")
-        .arg("-I")
-        .arg(repo_root().join("include"));
+    cmd.arg("-O1").arg("-Wall").arg("-I").arg(repo_root().join("include"));
     for s in sources {
         cmd.arg(s);
     }
@@ -123,12 +116,7 @@ impl std::fmt::Display for DiffStats {
 /// (e.g. 3 to ignore alpha).
 pub fn compare_rgba(a: &[u8], b: &[u8], channels: usize) -> DiffStats {
     assert_eq!(a.len(), b.len(), "image sizes differ");
-    let mut s = DiffStats {
-        pixels: a.len() / 4,
-        exact: 0,
-        within1: 0,
-        max_diff: 0,
-    };
+    let mut s = DiffStats { pixels: a.len() / 4, exact: 0, within1: 0, max_diff: 0 };
     for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         let mut m = 0u8;
         for c in 0..channels {
@@ -157,8 +145,7 @@ pub fn write_png_bottom_up(path: &Path, rgba: &[u8], w: u32, h: u32) {
 // ---- Scene runner (tests/c/runner.c) and scenes (tests/scenes/*.c) ----
 
 /// Environment for running Mesa's OSMesa deterministically: llvmpipe, one thread.
-pub const MESA_LLVMPIPE_ENV: &[(&str, &str)] =
-    &[("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", "1")];
+pub const MESA_LLVMPIPE_ENV: &[(&str, &str)] = &[("GALLIUM_DRIVER", "llvmpipe"), ("LP_NUM_THREADS", "1")];
 
 /// How long one runner invocation may take before it is killed (a hung renderer must not
 /// hang the test run).
@@ -177,26 +164,15 @@ pub struct RunnerImage {
 pub fn read_runner_image(path: &Path) -> Result<RunnerImage, String> {
     let data = std::fs::read(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
     if data.len() < 16 || &data[0..4] != b"SGLR" {
-        return Err(format!(
-            "{}: not a runner image (bad header)",
-            path.display()
-        ));
+        return Err(format!("{}: not a runner image (bad header)", path.display()));
     }
     let u32_at = |i: usize| u32::from_le_bytes(data[i..i + 4].try_into().unwrap());
     let (width, height) = (u32_at(4), u32_at(8));
     let expected = 16 + width as usize * height as usize * 4;
     if data.len() != expected {
-        return Err(format!(
-            "{}: {} bytes, expected {expected} for {width}x{height}",
-            path.display(),
-            data.len()
-        ));
+        return Err(format!("{}: {} bytes, expected {expected} for {width}x{height}", path.display(), data.len()));
     }
-    Ok(RunnerImage {
-        width,
-        height,
-        rgba: data[16..].to_vec(),
-    })
+    Ok(RunnerImage { width, height, rgba: data[16..].to_vec() })
 }
 
 /// Compile tests/c/runner.c into `dir`; returns the executable's path.
@@ -216,10 +192,7 @@ pub fn build_scene(src: &Path, dir: &Path) -> PathBuf {
 
 /// A scene's name: its file name without `.c`.
 pub fn scene_name(src: &Path) -> String {
-    src.file_stem()
-        .expect("scene file name")
-        .to_string_lossy()
-        .into_owned()
+    src.file_stem().expect("scene file name").to_string_lossy().into_owned()
 }
 
 /// The scene sources in tests/scenes, sorted by name: the benchmark scenes (`bench_*`) if
@@ -253,12 +226,8 @@ pub fn run_scene(
     if let Some(n) = frames {
         cmd.arg("--frames").arg(n.to_string());
     }
-    cmd.envs(env.iter().copied())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = cmd
-        .spawn()
-        .map_err(|e| format!("starting {}: {e}", runner.display()))?;
+    cmd.envs(env.iter().copied()).stdout(Stdio::piped()).stderr(Stdio::piped());
+    let mut child = cmd.spawn().map_err(|e| format!("starting {}: {e}", runner.display()))?;
     // Drain the pipes on threads so a chatty child cannot block on a full pipe.
     let drain = |mut r: Box<dyn Read + Send>| {
         std::thread::spawn(move || {
@@ -286,21 +255,14 @@ pub fn run_scene(
     match status {
         Some(s) if s.success() => Ok(stdout),
         Some(s) => Err(format!("runner failed ({s}): {}", stderr.trim())),
-        None => Err(format!(
-            "runner killed after {RUNNER_TIMEOUT:?}: {}",
-            stderr.trim()
-        )),
+        None => Err(format!("runner killed after {RUNNER_TIMEOUT:?}: {}", stderr.trim())),
     }
 }
 
 /// True if (almost) every pixel has the RGB of the first one: fewer than 1% differ.
 pub fn is_blank(img: &RunnerImage) -> bool {
     let first = &img.rgba[0..3];
-    let differing = img
-        .rgba
-        .chunks_exact(4)
-        .filter(|p| &p[0..3] != first)
-        .count();
+    let differing = img.rgba.chunks_exact(4).filter(|p| &p[0..3] != first).count();
     differing * 100 < img.rgba.len() / 4
 }
 
@@ -325,10 +287,7 @@ pub fn write_diff_png(path: &Path, a: &RunnerImage, b: &RunnerImage) {
 pub fn try_cc(sources: &[PathBuf], output: &Path, extra: &[&str]) -> bool {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
     let mut cmd = Command::new(&cc);
-    cmd.arg("-O1")
-        .arg("-Wall")
-        .arg("-I")
-        .arg(repo_root().join("include"));
+    cmd.arg("-O1").arg("-Wall").arg("-I").arg(repo_root().join("include"));
     for s in sources {
         cmd.arg(s);
     }
