@@ -13,7 +13,7 @@
 //! assert_eq!(img.get_pixel(0, 0).0, [0, 0, 255, 255]);
 //! ```
 
-use crate::capi::{glFinish, OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+use crate::capi::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 use crate::gl::*;
 
 /// Buffers a context asks for.
@@ -89,9 +89,12 @@ impl Context {
         }
     }
 
-    /// Finish rendering and return the image, top row first.
+    /// Finish this context's rendering and return the image, top row first. Works whether
+    /// or not this context is the current one.
     pub fn read_image(&mut self) -> image::RgbaImage {
-        glFinish();
+        // SAFETY: the handle is live (owned by self) and, being !Send, this Context is used
+        // only on the thread that created it, so no other thread touches the context now.
+        unsafe { (*self.handle).ctx.finish() };
         let row = self.width as usize * 4;
         let mut out = Vec::with_capacity(self.buffer.len());
         for y in (0..self.height as usize).rev() {

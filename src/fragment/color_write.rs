@@ -1,13 +1,27 @@
-//! Color write (4.1.9 onwards, without blending/logic op yet): quantize to the buffer's
-//! precision and store through the color mask.
+//! Color write (without blending/logic op yet): quantize to the buffer's precision and store
+//! through the color mask. Works a block row (8 pixels) at a time with branch-free selects so
+//! the conversion vectorizes.
 
-use super::{bits, FragCtx, Frags, Stage};
+use super::{FragCtx, Frags, Stage};
 use crate::framebuffer::{pack_rgba8, quantize_u8, ColorData, ColorKind, Framebuffer};
 
-fn write_u8<const MASKED: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+/// Round [0,1] floats of 8 pixels to bytes (NaN and negatives to 0).
+#[inline(always)]
+fn to_u8x8(c: &[f32]) -> [u32; 8] {
+    let mut out = [0u32; 8];
+    for i in 0..8 {
+        let v = c[i].max(0.0).min(1.0) * 255.0 + 0.5;
+        // SAFETY: max/min map NaN to 0 and clamp, so v is finite and in [0.5, 255.5]; the
+        // unchecked conversion (unlike `as`, which must handle NaN) vectorizes (measured:
+        // the checked form made this stage scalar and twice as slow).
+        out[i] = unsafe { v.to_int_unchecked::<i32>() } as u32;
+    }
+    out
+}
+
+fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     let w = fb.width as usize;
-    let base = f.y0 as usize * w + f.x0 as usize;
-    let kind = fb.kind;
+    let n = ((fb.width - f.x0) as usize).min(8);
     let m = ctx.state.color_mask;
     let keep = !pack_rgba8(
         if m[0] { 255 } else { 0 },
@@ -16,21 +30,49 @@ fn write_u8<const MASKED: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuff
         if m[3] { 255 } else { 0 },
     );
     let ColorData::U8(px) = &mut fb.color else { return };
-    for i in bits(f.mask) {
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let k = j * 8;
+        let r = to_u8x8(&f.rgba[0][k..k + 8]);
+        let g = to_u8x8(&f.rgba[1][k..k + 8]);
+        let b = to_u8x8(&f.rgba[2][k..k + 8]);
+        let a = if OPAQUE { [255u32; 8] } else { to_u8x8(&f.rgba[3][k..k + 8]) };
+        let start = (f.y0 as usize + j) * w + f.x0 as usize;
+        let row = &mut px[start..start + n];
+        for (i, p) in row.iter_mut().enumerate() {
+            let v = r[i] | (g[i] << 8) | (b[i] << 16) | (a[i] << 24);
+            let v = if MASKED { (*p & keep) | (v & !keep) } else { v };
+            *p = if rm & (1 << i) != 0 { v } else { *p };
+        }
+    }
+}
+
+/// 5/6/5 storage: quantized per pixel (rare format, kept simple).
+fn write_565(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    let w = fb.width as usize;
+    let m = ctx.state.color_mask;
+    let keep = !pack_rgba8(if m[0] { 255 } else { 0 }, if m[1] { 255 } else { 0 }, if m[2] { 255 } else { 0 }, 0);
+    let kind = fb.kind;
+    let ColorData::U8(px) = &mut fb.color else { return };
+    for i in super::bits(f.mask) {
         let q = quantize_u8(kind, [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]]);
         let v = pack_rgba8(q[0], q[1], q[2], q[3]);
-        let p = &mut px[base + (i >> 3) * w + (i & 7)];
-        *p = if MASKED { (*p & keep) | (v & !keep) } else { v };
+        let p = &mut px[(f.y0 as usize + (i >> 3)) * w + f.x0 as usize + (i & 7)];
+        *p = (*p & keep) | (v & !keep);
     }
 }
 
 fn write_f32(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     let w = fb.width as usize;
-    let base = f.y0 as usize * w + f.x0 as usize;
     let m = ctx.state.color_mask;
+    // OSMesaColorClamp(GL_FALSE) leaves float results unclamped; interpolated colors are
+    // within [0,1] already, so clamping matters only once blending exists.
     let ColorData::F32(px) = &mut fb.color else { return };
-    for i in bits(f.mask) {
-        let p = &mut px[base + (i >> 3) * w + (i & 7)];
+    for i in super::bits(f.mask) {
+        let p = &mut px[(f.y0 as usize + (i >> 3)) * w + f.x0 as usize + (i & 7)];
         for c in 0..4 {
             if m[c] {
                 p[c] = f.rgba[c][i];
@@ -43,7 +85,11 @@ fn write_f32(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
 pub fn choose(mask: [bool; 4], fb: &Framebuffer) -> Stage {
     match fb.kind {
         ColorKind::RgbaF32 => write_f32,
-        _ if mask == [true; 4] => write_u8::<false>,
-        _ => write_u8::<true>,
+        ColorKind::Rgb565 => write_565,
+        // Buffers without alpha store 255 there, so a destination alpha reads as 1.
+        ColorKind::Rgb8 if mask == [true; 4] => write_rgba8::<false, true>,
+        ColorKind::Rgb8 => write_rgba8::<true, true>,
+        ColorKind::Rgba8 if mask == [true; 4] => write_rgba8::<false, false>,
+        ColorKind::Rgba8 => write_rgba8::<true, false>,
     }
 }

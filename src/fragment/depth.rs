@@ -2,7 +2,7 @@
 //! fragments, write passing ones when the depth mask is on. Monomorphized per buffer format,
 //! comparison and write flag.
 
-use super::{bits, FragCtx, Frags, Stage};
+use super::{FragCtx, Frags, Stage};
 use crate::framebuffer::{DepthData, Framebuffer};
 use crate::gl::*;
 
@@ -29,54 +29,62 @@ cmp!(Notequal, |z, d| z != d);
 cmp!(Gequal, |z, d| z >= d);
 cmp!(Always, |_z, _d| true);
 
-/// Depth values of the block's covered fragments, rounded to buffer units. The plane is
-/// evaluated in f64 at the block corner, then stepped in f64 (exact enough for 32 bits) and
-/// clamped to the primitive's depth range, so no value leaves [0, 2^bits - 1].
-#[inline(always)]
-pub fn block_depth(ctx: &FragCtx, f: &Frags, out: &mut [u32; 64]) {
-    let z = &ctx.prim.z;
-    let bx = (f.x0 - ctx.prim.ref_x) as f64;
-    let by = (f.y0 - ctx.prim.ref_y) as f64;
-    let base = z.a0 + z.dx * bx + z.dy * by;
-    for j in 0..8 {
-        let row = base + z.dy * j as f64;
-        for i in 0..8 {
-            let v = (row + z.dx * i as f64).max(z.min).min(z.max);
-            out[j * 8 + i] = (v + 0.5) as u32;
-        }
-    }
-}
-
-fn run_on<T: Copy, C: Cmp, const WRITE: bool>(
+/// The depth test over one block, a row of 8 at a time. Depth values come from the plane
+/// evaluated in f64 at the block corner and stepped in f64 (exact enough for 32-bit
+/// buffers), clamped to the primitive's depth range so no value leaves [0, 2^bits - 1], and
+/// rounded to buffer units. Pass/fail and the depth write are branch-free selects.
+fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
     buf: &mut [T],
+    ctx: &FragCtx,
     f: &mut Frags,
     w: usize,
-    z: &[u32; 64],
+    n: usize,
     load: impl Fn(T) -> u32,
     store: impl Fn(u32) -> T,
 ) {
-    let base = f.y0 as usize * w + f.x0 as usize;
-    let mut mask = f.mask;
-    for i in bits(f.mask) {
-        let idx = base + (i >> 3) * w + (i & 7);
-        if C::pass(z[i], load(buf[idx])) {
-            if WRITE {
-                buf[idx] = store(z[i]);
-            }
-        } else {
-            mask &= !(1u64 << i);
+    let z = &ctx.prim.z;
+    let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
+    let mut mask = 0u64;
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
         }
+        let row_z = base + z.dy * j as f64;
+        let mut zs = [0u32; 8];
+        for (i, v) in zs.iter_mut().enumerate() {
+            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            *v = if D32 {
+                zz as u32
+            } else {
+                // SAFETY: setup guarantees 0 <= z.min <= z.max <= 2^24 - 1 (finite), and
+                // max/min map NaN to z.min, so zz is finite and below 2^31.
+                unsafe { zz.to_int_unchecked::<i32>() as u32 }
+            };
+        }
+        let start = (f.y0 as usize + j) * w + f.x0 as usize;
+        let row = &mut buf[start..start + n];
+        let mut pass = 0u8;
+        for (i, d) in row.iter_mut().enumerate() {
+            let covered = rm & (1 << i) != 0;
+            let ok = covered && C::pass(zs[i], load(*d));
+            pass |= (ok as u8) << i;
+            if WRITE {
+                *d = if ok { store(zs[i]) } else { *d };
+            }
+        }
+        mask |= (pass as u64) << (8 * j);
     }
     f.mask = mask;
 }
 
 fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
-    let mut z = [0u32; 64];
-    block_depth(ctx, f, &mut z);
     let w = fb.width as usize;
+    let n = ((fb.width - f.x0) as usize).min(8);
     match fb.depth.as_mut() {
-        Some(DepthData::D16(b)) => run_on::<u16, C, WRITE>(b, f, w, &z, |d| d as u32, |v| v as u16),
-        Some(DepthData::D24(b)) | Some(DepthData::D32(b)) => run_on::<u32, C, WRITE>(b, f, w, &z, |d| d, |v| v),
+        Some(DepthData::D16(b)) => run_on::<u16, C, WRITE, false>(b, ctx, f, w, n, |d| d as u32, |v| v as u16),
+        Some(DepthData::D24(b)) => run_on::<u32, C, WRITE, false>(b, ctx, f, w, n, |d| d, |v| v),
+        Some(DepthData::D32(b)) => run_on::<u32, C, WRITE, true>(b, ctx, f, w, n, |d| d, |v| v),
         None => {}
     }
 }

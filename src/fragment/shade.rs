@@ -11,10 +11,14 @@ pub const COLOR: usize = 0;
 fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let mask = f.mask;
     for (c, out) in f.rgba.iter_mut().enumerate() {
         let p = &ctx.planes[COLOR + c];
         let base = p.a0 + p.dx * bx + p.dy * by;
         for j in 0..8 {
+            if (mask >> (8 * j)) as u8 == 0 {
+                continue;
+            }
             let row = base + p.dy * j as f32;
             for i in 0..8 {
                 out[j * 8 + i] = (row + p.dx * i as f32).max(p.min).min(p.max);
@@ -29,7 +33,11 @@ fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     let q = &ctx.planes[0];
     let mut w = [0f32; 64];
     let base = q.a0 + q.dx * bx + q.dy * by;
+    let mask = f.mask;
     for j in 0..8 {
+        if (mask >> (8 * j)) as u8 == 0 {
+            continue;
+        }
         let row = base + q.dy * j as f32;
         for i in 0..8 {
             w[j * 8 + i] = 1.0 / (row + q.dx * i as f32);
@@ -39,6 +47,9 @@ fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
         let p = &ctx.planes[1 + COLOR + c];
         let base = p.a0 + p.dx * bx + p.dy * by;
         for j in 0..8 {
+            if (mask >> (8 * j)) as u8 == 0 {
+                continue;
+            }
             let row = base + p.dy * j as f32;
             for i in 0..8 {
                 let k = j * 8 + i;

@@ -26,6 +26,18 @@ pub mod triangle;
 
 pub use bins::Renderer;
 
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn to_fixed_rounds_half_away_from_zero() {
+        for v in [0.0f32, 1.0 / 512.0, -1.0 / 512.0, 3.3, -3.3, 1e6, -1e6, 0.49 / 256.0, 1.5 / 256.0] {
+            assert_eq!(super::to_fixed(v), (v as f64 * 256.0).round() as i64, "{v}");
+        }
+        assert_eq!(super::to_fixed(f32::NAN), 0);
+        assert_eq!(super::to_fixed(f32::INFINITY), 1 << 29);
+    }
+}
+
 /// Sub-pixel precision of snapped window coordinates (GL_SUBPIXEL_BITS).
 pub const SUBPIXEL_BITS: u32 = 8;
 /// One pixel in fixed point.
@@ -42,8 +54,11 @@ pub const BLOCK: i32 = 8;
 /// arithmetic inside i64 if rounding pushed a value slightly out (NaN becomes 0).
 #[inline(always)]
 pub fn to_fixed(v: f32) -> i64 {
-    let s = (v as f64 * FIXED_ONE as f64).round();
-    s.clamp(-(1i64 << 29) as f64, (1i64 << 29) as f64) as i64
+    let s = (v as f64 * FIXED_ONE as f64).clamp(-(1i64 << 29) as f64, (1i64 << 29) as f64);
+    // Round half away from zero without a libm call (f64::round is one on baseline x86-64).
+    let t = s as i64;
+    let frac = s - t as f64;
+    t + (frac >= 0.5) as i64 - (frac <= -0.5) as i64
 }
 
 /// An attribute plane: value at pixel (x, y) is `a0 + dx*(x - ref_x) + dy*(y - ref_y)`,

@@ -122,23 +122,39 @@ fn bbox_of(xs: &[i64], ys: &[i64]) -> Rect {
     }
 }
 
-/// Push the attribute planes (1/w first when perspective), returning `persp`.
+/// The depth interval of a primitive in buffer units: within [0, depth_max] and finite
+/// even for NaN vertex depths, so depth stages can convert without checks.
+fn depth_range(zs: impl Iterator<Item = f32>, depth_max: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for z in zs {
+        let z = if z.is_nan() { 0.0 } else { (z as f64).clamp(0.0, 1.0) };
+        lo = lo.min(z);
+        hi = hi.max(z);
+    }
+    if !(lo <= hi) {
+        return (0.0, 0.0);
+    }
+    (lo * depth_max, hi * depth_max)
+}
+
+/// Push the attribute planes (1/w first when perspective), returning `persp`. `vals` and
+/// `inv_w` have 2 (line) or 3 (triangle) entries.
 fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&[f32]>, out: &mut Vec<Plane>) -> bool {
     let n = vals.len();
     let nvar = vals[0].len();
     let persp = inv_w.iter().any(|&w| w != inv_w[0]);
     // Scale 1/w so the largest is 1: the quotient is unchanged and f32 cannot overflow.
     let wmax = inv_w.iter().fold(0.0f32, |m, &w| m.max(w)) as f64;
-    let o: Vec<f64> = inv_w.iter().map(|&w| if persp { w as f64 / wmax } else { 1.0 }).collect();
-    let pl = |f: &[f64]| -> (f64, f64, f64) {
-        if n == 3 {
-            pb.plane(f[0], f[1], f[2])
-        } else {
-            pb.plane(f[0], f[1], f[1])
-        }
-    };
+    let mut o = [1.0f64; 3];
     if persp {
-        let (a0, dx, dy) = pl(&o);
+        for i in 0..n {
+            o[i] = inv_w[i] as f64 / wmax;
+        }
+    }
+    let last = n - 1;
+    let pl = |f0: f64, f1: f64, f2: f64| pb.plane(f0, f1, if n == 3 { f2 } else { f1 });
+    if persp {
+        let (a0, dx, dy) = pl(o[0], o[1], o[last]);
         out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: 0.0, max: 0.0 });
     }
     for k in 0..nvar {
@@ -147,8 +163,8 @@ fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&
             out.push(Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v });
             continue;
         }
-        let f: Vec<f64> = (0..n).map(|i| vals[i][k] as f64 * o[i]).collect();
-        let (a0, dx, dy) = pl(&f);
+        let f = |i: usize| vals[i][k] as f64 * o[i];
+        let (a0, dx, dy) = pl(f(0), f(1), f(last));
         let (mut mn, mut mx) = (f32::INFINITY, f32::NEG_INFINITY);
         for v in vals.iter() {
             mn = mn.min(v[k]);
@@ -213,8 +229,7 @@ pub fn triangle(
     let var_off = planes.len() as u32;
     let persp = push_planes(&pb, &[v[0].var, v[1].var, v[2].var], &[v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
-    let zmin = v.iter().fold(f64::INFINITY, |m, p| m.min(p.z as f64)) * depth_max;
-    let zmax = v.iter().fold(f64::NEG_INFINITY, |m, p| m.max(p.z as f64)) * depth_max;
+    let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
         cov: super::setup::Coverage::Triangle(edges),
         bbox,
@@ -264,7 +279,10 @@ pub fn line(
         bbox,
         ref_x: bbox.x0,
         ref_y: bbox.y0,
-        z: DepthPlane { a0: za, dx: zdx, dy: zdy, min: z0.min(z1), max: z0.max(z1) },
+        z: {
+            let (min, max) = depth_range([v[0].z, v[1].z].into_iter(), depth_max);
+            DepthPlane { a0: za, dx: zdx, dy: zdy, min, max }
+        },
         persp,
         var_off,
         nvar: v[0].var.len() as u16,
@@ -284,7 +302,7 @@ pub fn point(v: &WinVert, clip: Rect, depth_max: f64, state: u32, planes: &mut V
     for &c in v.var {
         planes.push(Plane { a0: c, dx: 0.0, dy: 0.0, min: c, max: c });
     }
-    let z = v.z as f64 * depth_max;
+    let (z, _) = depth_range(std::iter::once(v.z), depth_max);
     Some(Prim {
         cov: Coverage::Point { x0: x, y0: y, size: 1 },
         bbox,
