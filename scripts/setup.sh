@@ -4,7 +4,7 @@
 # skipped when everything is installed, and is only run as root. Then check for Rust.
 set -euo pipefail
 
-packages=(gcc libosmesa6-dev libglu1-mesa-dev pkg-config)
+packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev pkg-config)
 
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then

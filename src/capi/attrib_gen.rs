@@ -29,7 +29,11 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLbyte values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(
         (2.0 * f32::from(red) + 1.0) / 255.0,
@@ -52,7 +56,11 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(red as f32, green as f32, blue as f32, 1.0);
 }
@@ -70,7 +78,11 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(red, green, blue, 1.0);
 }
@@ -93,7 +105,11 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(
         ((2.0 * f64::from(red) + 1.0) / 4_294_967_295.0) as f32,
@@ -121,7 +137,11 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(
         (2.0 * f32::from(red) + 1.0) / 65_535.0,
@@ -133,7 +153,12 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    super::immediate::color(f32::from(red) / 255.0, f32::from(green) / 255.0, f32::from(blue) / 255.0, 1.0);
+    super::immediate::color(
+        f32::from(red) / 255.0,
+        f32::from(green) / 255.0,
+        f32::from(blue) / 255.0,
+        1.0,
+    );
 }
 
 #[no_mangle]
@@ -144,9 +169,18 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLubyte values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
-    super::immediate::color(f32::from(red) / 255.0, f32::from(green) / 255.0, f32::from(blue) / 255.0, 1.0);
+    super::immediate::color(
+        f32::from(red) / 255.0,
+        f32::from(green) / 255.0,
+        f32::from(blue) / 255.0,
+        1.0,
+    );
 }
 
 #[no_mangle]
@@ -167,7 +201,11 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLuint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::color(
         (f64::from(red) / 4_294_967_295.0) as f32,
@@ -179,7 +217,12 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
-    super::immediate::color(f32::from(red) / 65_535.0, f32::from(green) / 65_535.0, f32::from(blue) / 65_535.0, 1.0);
+    super::immediate::color(
+        f32::from(red) / 65_535.0,
+        f32::from(green) / 65_535.0,
+        f32::from(blue) / 65_535.0,
+        1.0,
+    );
 }
 
 #[no_mangle]
@@ -190,9 +233,18 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLushort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (red, green, blue) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
-    super::immediate::color(f32::from(red) / 65_535.0, f32::from(green) / 65_535.0, f32::from(blue) / 65_535.0, 1.0);
+    super::immediate::color(
+        f32::from(red) / 65_535.0,
+        f32::from(green) / 65_535.0,
+        f32::from(blue) / 65_535.0,
+        1.0,
+    );
 }
 
 #[no_mangle]
@@ -456,7 +508,11 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLbyte values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (nx, ny, nz) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::normal(
         (2.0 * f32::from(nx) + 1.0) / 255.0,
@@ -478,7 +534,11 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (nx, ny, nz) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::normal(nx as f32, ny as f32, nz as f32);
 }
@@ -496,7 +556,11 @@ pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (nx, ny, nz) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::normal(nx, ny, nz);
 }
@@ -518,7 +582,11 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (nx, ny, nz) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::normal(
         ((2.0 * f64::from(nx) + 1.0) / 4_294_967_295.0) as f32,
@@ -544,7 +612,11 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (nx, ny, nz) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::normal(
         (2.0 * f32::from(nx) + 1.0) / 65_535.0,
@@ -629,7 +701,12 @@ pub unsafe extern "C" fn glTexCoord2dv(v: *const GLdouble) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (s, t) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (s, t) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::tex_coord(s as f32, t as f32, 0.0, 1.0);
 }
 
@@ -645,7 +722,12 @@ pub unsafe extern "C" fn glTexCoord2fv(v: *const GLfloat) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (s, t) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (s, t) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::tex_coord(s, t, 0.0, 1.0);
 }
 
@@ -661,7 +743,12 @@ pub unsafe extern "C" fn glTexCoord2iv(v: *const GLint) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (s, t) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (s, t) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::tex_coord(s as f32, t as f32, 0.0, 1.0);
 }
 
@@ -677,7 +764,12 @@ pub unsafe extern "C" fn glTexCoord2sv(v: *const GLshort) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (s, t) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (s, t) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::tex_coord(s as f32, t as f32, 0.0, 1.0);
 }
 
@@ -694,7 +786,11 @@ pub unsafe extern "C" fn glTexCoord3dv(v: *const GLdouble) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (s, t, r) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::tex_coord(s as f32, t as f32, r as f32, 1.0);
 }
@@ -712,7 +808,11 @@ pub unsafe extern "C" fn glTexCoord3fv(v: *const GLfloat) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (s, t, r) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::tex_coord(s, t, r, 1.0);
 }
@@ -730,7 +830,11 @@ pub unsafe extern "C" fn glTexCoord3iv(v: *const GLint) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (s, t, r) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::tex_coord(s as f32, t as f32, r as f32, 1.0);
 }
@@ -748,7 +852,11 @@ pub unsafe extern "C" fn glTexCoord3sv(v: *const GLshort) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (s, t, r) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::tex_coord(s as f32, t as f32, r as f32, 1.0);
 }
@@ -857,7 +965,12 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (x, y) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (x, y) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::vertex(x as f32, y as f32, 0.0, 1.0);
 }
 
@@ -873,7 +986,12 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (x, y) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (x, y) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::vertex(x, y, 0.0, 1.0);
 }
 
@@ -889,7 +1007,12 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (x, y) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (x, y) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::vertex(x as f32, y as f32, 0.0, 1.0);
 }
 
@@ -905,7 +1028,12 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     }
     // SAFETY: the GL spec requires `v` to point to at least 2 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
-    let (x, y) = unsafe { (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1))) };
+    let (x, y) = unsafe {
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+        )
+    };
     super::immediate::vertex(x as f32, y as f32, 0.0, 1.0);
 }
 
@@ -922,7 +1050,11 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLdouble values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (x, y, z) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::vertex(x as f32, y as f32, z as f32, 1.0);
 }
@@ -940,7 +1072,11 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLfloat values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (x, y, z) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::vertex(x, y, z, 1.0);
 }
@@ -958,7 +1094,11 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLint values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (x, y, z) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::vertex(x as f32, y as f32, z as f32, 1.0);
 }
@@ -976,7 +1116,11 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     // SAFETY: the GL spec requires `v` to point to at least 3 GLshort values;
     // NULL was rejected above, and unaligned pointers are tolerated.
     let (x, y, z) = unsafe {
-        (core::ptr::read_unaligned(v), core::ptr::read_unaligned(v.add(1)), core::ptr::read_unaligned(v.add(2)))
+        (
+            core::ptr::read_unaligned(v),
+            core::ptr::read_unaligned(v.add(1)),
+            core::ptr::read_unaligned(v.add(2)),
+        )
     };
     super::immediate::vertex(x as f32, y as f32, z as f32, 1.0);
 }

@@ -19,7 +19,8 @@ fn to_u8x8(c: &[f32]) -> [u32; 8] {
     out
 }
 
-fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+#[inline(always)]
+fn write_rgba8_body<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     let w = fb.width as usize;
     let n = ((fb.width - f.x0) as usize).min(8);
     let m = ctx.state.color_mask;
@@ -48,6 +49,22 @@ fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Fr
             *p = if rm & (1 << i) != 0 { v } else { *p };
         }
     }
+}
+
+fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn write_rgba8_avx2<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { write_rgba8_avx2_tf::<MASKED, OPAQUE>(ctx, f, fb) }
 }
 
 /// 5/6/5 storage: quantized per pixel (rare format, kept simple).
@@ -83,6 +100,17 @@ fn write_f32(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
 
 /// The write stage for this mask and buffer.
 pub fn choose(mask: [bool; 4], fb: &Framebuffer) -> Stage {
+    #[cfg(target_arch = "x86_64")]
+    if super::use_avx2() {
+        let all = mask == [true; 4];
+        match fb.kind {
+            ColorKind::Rgb8 if all => return write_rgba8_avx2::<false, true>,
+            ColorKind::Rgb8 => return write_rgba8_avx2::<true, true>,
+            ColorKind::Rgba8 if all => return write_rgba8_avx2::<false, false>,
+            ColorKind::Rgba8 => return write_rgba8_avx2::<true, false>,
+            _ => {}
+        }
+    }
     match fb.kind {
         ColorKind::RgbaF32 => write_f32,
         ColorKind::Rgb565 => write_565,

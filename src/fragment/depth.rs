@@ -33,6 +33,7 @@ cmp!(Always, |_z, _d| true);
 /// evaluated in f64 at the block corner and stepped in f64 (exact enough for 32-bit
 /// buffers), clamped to the primitive's depth range so no value leaves [0, 2^bits - 1], and
 /// rounded to buffer units. Pass/fail and the depth write are branch-free selects.
+#[inline(always)]
 fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
     buf: &mut [T],
     ctx: &FragCtx,
@@ -78,7 +79,8 @@ fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
     f.mask = mask;
 }
 
-fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+#[inline(always)]
+fn test_body<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     let w = fb.width as usize;
     let n = ((fb.width - f.x0) as usize).min(8);
     match fb.depth.as_mut() {
@@ -89,7 +91,27 @@ fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Frameb
     }
 }
 
+fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    test_body::<C, WRITE>(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    test_body::<C, WRITE>(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn test_avx2<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    // SAFETY: only chosen by `with_cmp` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { test_avx2_tf::<C, WRITE>(ctx, f, fb) }
+}
+
 fn with_cmp<C: Cmp>(write: bool) -> Stage {
+    #[cfg(target_arch = "x86_64")]
+    if super::use_avx2() {
+        return if write { test_avx2::<C, true> } else { test_avx2::<C, false> };
+    }
     if write {
         test::<C, true>
     } else {

@@ -89,6 +89,21 @@ impl DrawState {
     }
 }
 
+/// Whether the AVX2 variants of the hot stages may be used. Each such stage is the same
+/// Rust code compiled twice (baseline x86-64 and AVX2, chosen when the state snapshot is
+/// built); without fused multiply-add the results are bit-identical, only wider.
+#[inline]
+pub fn use_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2") && std::env::var_os("SOFTGL_NO_SIMD").is_none()
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// Run the stage list over one block, stopping when no fragment is left.
 #[inline]
 pub fn run(ctx: &FragCtx, frags: &mut Frags, fb: &mut Framebuffer) {

@@ -8,6 +8,7 @@ use crate::framebuffer::Framebuffer;
 /// Offset of the primary color among the varyings.
 pub const COLOR: usize = 0;
 
+#[inline(always)]
 fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
@@ -27,6 +28,7 @@ fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     }
 }
 
+#[inline(always)]
 fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
@@ -60,7 +62,8 @@ fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
     }
 }
 
-fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+#[inline(always)]
+fn dispatch_body(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     if ctx.prim.persp {
         perspective(ctx, f, fb)
     } else {
@@ -68,7 +71,27 @@ fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     }
 }
 
+fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    dispatch_body(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    dispatch_body(ctx, f, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn dispatch_avx2(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { dispatch_avx2_tf(ctx, f, fb) }
+}
+
 /// The color interpolation stage.
 pub fn choose() -> Stage {
+    #[cfg(target_arch = "x86_64")]
+    if super::use_avx2() {
+        return dispatch_avx2;
+    }
     dispatch
 }
