@@ -3,10 +3,12 @@
 //! the conversion vectorizes.
 
 use super::{FragCtx, Frags, Stage};
-use crate::framebuffer::{pack_rgba8, quantize_u8, ColorData, ColorKind, Framebuffer};
+use crate::framebuffer::view::TileView;
+use crate::framebuffer::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
 
 /// Round [0,1] floats of 8 pixels to bytes (NaN and negatives to 0).
 #[inline(always)]
+#[allow(clippy::manual_clamp)] // max/min, unlike clamp, turns NaN into 0 and never panics
 fn to_u8x8(c: &[f32]) -> [u32; 8] {
     let mut out = [0u32; 8];
     for i in 0..8 {
@@ -20,9 +22,8 @@ fn to_u8x8(c: &[f32]) -> [u32; 8] {
 }
 
 #[inline(always)]
-fn write_rgba8_body<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
-    let w = fb.width as usize;
-    let n = ((fb.width - f.x0) as usize).min(8);
+fn write_rgba8_body<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    let n = ((v.width() - f.x0) as usize).min(8);
     let m = ctx.state.color_mask;
     let keep = !pack_rgba8(
         if m[0] { 255 } else { 0 },
@@ -30,7 +31,6 @@ fn write_rgba8_body<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &m
         if m[2] { 255 } else { 0 },
         if m[3] { 255 } else { 0 },
     );
-    let ColorData::U8(px) = &mut fb.color else { return };
     for j in 0..8 {
         let rm = (f.mask >> (8 * j)) as u8;
         if rm == 0 {
@@ -41,58 +41,53 @@ fn write_rgba8_body<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &m
         let g = to_u8x8(&f.rgba[1][k..k + 8]);
         let b = to_u8x8(&f.rgba[2][k..k + 8]);
         let a = if OPAQUE { [255u32; 8] } else { to_u8x8(&f.rgba[3][k..k + 8]) };
-        let start = (f.y0 as usize + j) * w + f.x0 as usize;
-        let row = &mut px[start..start + n];
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, n) else { return };
         for (i, p) in row.iter_mut().enumerate() {
-            let v = r[i] | (g[i] << 8) | (b[i] << 16) | (a[i] << 24);
-            let v = if MASKED { (*p & keep) | (v & !keep) } else { v };
-            *p = if rm & (1 << i) != 0 { v } else { *p };
+            let val = r[i] | (g[i] << 8) | (b[i] << 16) | (a[i] << 24);
+            let val = if MASKED { (*p & keep) | (val & !keep) } else { val };
+            *p = if rm & (1 << i) != 0 { val } else { *p };
         }
     }
 }
 
-fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
-fn write_rgba8_avx2<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn write_rgba8_avx2<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
     unsafe { write_rgba8_avx2_tf::<MASKED, OPAQUE>(ctx, f, fb) }
 }
 
 /// 5/6/5 storage: quantized per pixel (rare format, kept simple).
-fn write_565(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
-    let w = fb.width as usize;
+fn write_565(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     let m = ctx.state.color_mask;
     let keep = !pack_rgba8(if m[0] { 255 } else { 0 }, if m[1] { 255 } else { 0 }, if m[2] { 255 } else { 0 }, 0);
-    let kind = fb.kind;
-    let ColorData::U8(px) = &mut fb.color else { return };
+    let kind = v.kind();
     for i in super::bits(f.mask) {
         let q = quantize_u8(kind, [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]]);
-        let v = pack_rgba8(q[0], q[1], q[2], q[3]);
-        let p = &mut px[(f.y0 as usize + (i >> 3)) * w + f.x0 as usize + (i & 7)];
-        *p = (*p & keep) | (v & !keep);
+        let val = pack_rgba8(q[0], q[1], q[2], q[3]);
+        let Some(p) = v.color_u8(f.x0 + (i & 7) as i32, f.y0 + (i >> 3) as i32, 1) else { return };
+        p[0] = (p[0] & keep) | (val & !keep);
     }
 }
 
-fn write_f32(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
-    let w = fb.width as usize;
+fn write_f32(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     let m = ctx.state.color_mask;
     // OSMesaColorClamp(GL_FALSE) leaves float results unclamped; interpolated colors are
     // within [0,1] already, so clamping matters only once blending exists.
-    let ColorData::F32(px) = &mut fb.color else { return };
     for i in super::bits(f.mask) {
-        let p = &mut px[(f.y0 as usize + (i >> 3)) * w + f.x0 as usize + (i & 7)];
+        let Some(p) = v.color_f32(f.x0 + (i & 7) as i32, f.y0 + (i >> 3) as i32, 1) else { return };
         for c in 0..4 {
             if m[c] {
-                p[c] = f.rgba[c][i];
+                p[0][c] = f.rgba[c][i];
             }
         }
     }

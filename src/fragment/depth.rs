@@ -3,7 +3,8 @@
 //! comparison and write flag.
 
 use super::{FragCtx, Frags, Stage};
-use crate::framebuffer::{DepthData, Framebuffer};
+use crate::framebuffer::view::{DepthRow, TileView};
+use crate::framebuffer::Framebuffer;
 use crate::gl::*;
 
 trait Cmp {
@@ -29,20 +30,35 @@ cmp!(Notequal, |z, d| z != d);
 cmp!(Gequal, |z, d| z >= d);
 cmp!(Always, |_z, _d| true);
 
+/// Test one row of up to 8 fragments (`rm` = covered bits); returns the passing bits and
+/// writes their depth when `WRITE`. Branch-free selects so it vectorizes.
+#[inline(always)]
+fn row_test<T: Copy, C: Cmp, const WRITE: bool>(
+    row: &mut [T],
+    zs: &[u32; 8],
+    rm: u8,
+    load: impl Fn(T) -> u32,
+    store: impl Fn(u32) -> T,
+) -> u8 {
+    let mut pass = 0u8;
+    for (i, d) in row.iter_mut().enumerate() {
+        let ok = rm & (1 << i) != 0 && C::pass(zs[i], load(*d));
+        pass |= (ok as u8) << i;
+        if WRITE {
+            *d = if ok { store(zs[i]) } else { *d };
+        }
+    }
+    pass
+}
+
 /// The depth test over one block, a row of 8 at a time. Depth values come from the plane
 /// evaluated in f64 at the block corner and stepped in f64 (exact enough for 32-bit
 /// buffers), clamped to the primitive's depth range so no value leaves [0, 2^bits - 1], and
-/// rounded to buffer units. Pass/fail and the depth write are branch-free selects.
+/// rounded to buffer units.
 #[inline(always)]
-fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
-    buf: &mut [T],
-    ctx: &FragCtx,
-    f: &mut Frags,
-    w: usize,
-    n: usize,
-    load: impl Fn(T) -> u32,
-    store: impl Fn(u32) -> T,
-) {
+fn test_body<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    let n = ((v.width() - f.x0) as usize).min(8);
+    let d32 = v.depth_bits() == 32;
     let z = &ctx.prim.z;
     let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
     let mut mask = 0u64;
@@ -53,9 +69,9 @@ fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
         }
         let row_z = base + z.dy * j as f64;
         let mut zs = [0u32; 8];
-        for (i, v) in zs.iter_mut().enumerate() {
+        for (i, out) in zs.iter_mut().enumerate() {
             let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
-            *v = if D32 {
+            *out = if d32 {
                 zz as u32
             } else {
                 // SAFETY: setup guarantees 0 <= z.min <= z.max <= 2^24 - 1 (finite), and
@@ -63,46 +79,28 @@ fn run_on<T: Copy, C: Cmp, const WRITE: bool, const D32: bool>(
                 unsafe { zz.to_int_unchecked::<i32>() as u32 }
             };
         }
-        let start = (f.y0 as usize + j) * w + f.x0 as usize;
-        let row = &mut buf[start..start + n];
-        let mut pass = 0u8;
-        for (i, d) in row.iter_mut().enumerate() {
-            let covered = rm & (1 << i) != 0;
-            let ok = covered && C::pass(zs[i], load(*d));
-            pass |= (ok as u8) << i;
-            if WRITE {
-                *d = if ok { store(zs[i]) } else { *d };
-            }
-        }
+        let pass = match v.depth(f.x0, f.y0 + j, n) {
+            Some(DepthRow::D16(r)) => row_test::<u16, C, WRITE>(r, &zs, rm, |d| d as u32, |x| x as u16),
+            Some(DepthRow::D24(r)) | Some(DepthRow::D32(r)) => row_test::<u32, C, WRITE>(r, &zs, rm, |d| d, |x| x),
+            None => rm,
+        };
         mask |= (pass as u64) << (8 * j);
     }
     f.mask = mask;
 }
 
-#[inline(always)]
-fn test_body<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
-    let w = fb.width as usize;
-    let n = ((fb.width - f.x0) as usize).min(8);
-    match fb.depth.as_mut() {
-        Some(DepthData::D16(b)) => run_on::<u16, C, WRITE, false>(b, ctx, f, w, n, |d| d as u32, |v| v as u16),
-        Some(DepthData::D24(b)) => run_on::<u32, C, WRITE, false>(b, ctx, f, w, n, |d| d, |v| v),
-        Some(DepthData::D32(b)) => run_on::<u32, C, WRITE, true>(b, ctx, f, w, n, |d| d, |v| v),
-        None => {}
-    }
-}
-
-fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     test_body::<C, WRITE>(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     test_body::<C, WRITE>(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
-fn test_avx2<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn test_avx2<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     // SAFETY: only chosen by `with_cmp` when the CPU has AVX2 (fragment::use_avx2).
     unsafe { test_avx2_tf::<C, WRITE>(ctx, f, fb) }
 }

@@ -9,6 +9,7 @@ pub mod color_write;
 pub mod depth;
 pub mod shade;
 
+use crate::framebuffer::view::TileView;
 use crate::framebuffer::{ColorKind, Framebuffer};
 use crate::gl::*;
 use crate::raster::setup::Prim;
@@ -43,7 +44,7 @@ pub struct FragCtx<'a> {
 }
 
 /// One fragment operation over a block.
-pub type Stage = fn(&FragCtx, &mut Frags, &mut Framebuffer);
+pub type Stage = fn(&FragCtx, &mut Frags, &mut TileView);
 
 /// The per-fragment state a draw was recorded with, and its stage list.
 pub struct DrawState {
@@ -106,7 +107,7 @@ pub fn use_avx2() -> bool {
 
 /// Run the stage list over one block, stopping when no fragment is left.
 #[inline]
-pub fn run(ctx: &FragCtx, frags: &mut Frags, fb: &mut Framebuffer) {
+pub fn run(ctx: &FragCtx, frags: &mut Frags, fb: &mut TileView) {
     for stage in &ctx.state.stages {
         if frags.mask == 0 {
             return;

@@ -3,13 +3,13 @@
 //! and 1/w and divide per fragment (3.5.1); results clamp to the vertex-value range.
 
 use super::{FragCtx, Frags, Stage};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::view::TileView;
 
 /// Offset of the primary color among the varyings.
 pub const COLOR: usize = 0;
 
 #[inline(always)]
-fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
+fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let mask = f.mask;
@@ -29,7 +29,7 @@ fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
 }
 
 #[inline(always)]
-fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
+fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let q = &ctx.planes[0];
@@ -63,7 +63,7 @@ fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut Framebuffer) {
 }
 
 #[inline(always)]
-fn dispatch_body(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn dispatch_body(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     if ctx.prim.persp {
         perspective(ctx, f, fb)
     } else {
@@ -71,18 +71,18 @@ fn dispatch_body(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
     }
 }
 
-fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     dispatch_body(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     dispatch_body(ctx, f, fb)
 }
 
 #[cfg(target_arch = "x86_64")]
-fn dispatch_avx2(ctx: &FragCtx, f: &mut Frags, fb: &mut Framebuffer) {
+fn dispatch_avx2(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
     unsafe { dispatch_avx2_tf(ctx, f, fb) }
 }

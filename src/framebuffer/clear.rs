@@ -2,7 +2,8 @@
 //! framebuffer, or the scissor box once scissoring exists) are captured when glClear is
 //! called and applied per tile at flush.
 
-use super::{pack_rgba8, quantize_u8, ColorData, DepthData, Framebuffer};
+use super::view::{DepthRow, TileView};
+use super::{pack_rgba8, quantize_u8, Framebuffer};
 use crate::raster::Rect;
 
 #[derive(Clone, Copy, Debug)]
@@ -26,58 +27,48 @@ impl ClearCmd {
         full && color_ok && depth_ok && stencil_ok
     }
 
-    /// Apply inside `tile`.
-    pub fn apply(&self, tile: Rect, fb: &mut Framebuffer) {
-        let r = self.rect.intersect(tile);
+    /// Apply inside the view's tile.
+    pub fn apply(&self, v: &mut TileView) {
+        let r = self.rect.intersect(v.rect());
         if r.is_empty() {
             return;
         }
-        let w = fb.width as usize;
-        let rows = r.y0 as usize..r.y1 as usize;
-        let cols = r.x0 as usize..r.x1 as usize;
-        if let Some((c, m)) = self.color {
-            match &mut fb.color {
-                ColorData::U8(px) => {
-                    let q = quantize_u8(fb.kind, c);
-                    let v = pack_rgba8(q[0], q[1], q[2], q[3]);
+        let n = (r.x1 - r.x0) as usize;
+        let kind = v.kind();
+        for y in r.y0..r.y1 {
+            if let Some((c, m)) = self.color {
+                if let Some(row) = v.color_u8(r.x0, y, n) {
+                    let q = quantize_u8(kind, c);
+                    let val = pack_rgba8(q[0], q[1], q[2], q[3]);
                     let keep = !pack_rgba8(
                         if m[0] { 255 } else { 0 },
                         if m[1] { 255 } else { 0 },
                         if m[2] { 255 } else { 0 },
                         if m[3] { 255 } else { 0 },
                     );
-                    for y in rows.clone() {
-                        for p in &mut px[y * w + cols.start..y * w + cols.end] {
-                            *p = (*p & keep) | (v & !keep);
-                        }
+                    for p in row {
+                        *p = (*p & keep) | (val & !keep);
                     }
-                }
-                ColorData::F32(px) => {
-                    for y in rows.clone() {
-                        for p in &mut px[y * w + cols.start..y * w + cols.end] {
-                            for k in 0..4 {
-                                if m[k] {
-                                    p[k] = c[k];
-                                }
+                } else if let Some(row) = v.color_f32(r.x0, y, n) {
+                    for p in row {
+                        for k in 0..4 {
+                            if m[k] {
+                                p[k] = c[k];
                             }
                         }
                     }
                 }
             }
-        }
-        if let (Some(d), Some(buf)) = (self.depth, fb.depth.as_mut()) {
-            for y in rows.clone() {
-                let span = y * w + cols.start..y * w + cols.end;
-                match buf {
-                    DepthData::D16(b) => b[span].fill(d as u16),
-                    DepthData::D24(b) | DepthData::D32(b) => b[span].fill(d),
+            if let Some(d) = self.depth {
+                match v.depth(r.x0, y, n) {
+                    Some(DepthRow::D16(b)) => b.fill(d as u16),
+                    Some(DepthRow::D24(b)) | Some(DepthRow::D32(b)) => b.fill(d),
+                    None => {}
                 }
             }
-        }
-        if let (Some((v, m)), Some(buf)) = (self.stencil, fb.stencil.as_mut()) {
-            for y in rows {
-                for s in &mut buf[y * w + cols.start..y * w + cols.end] {
-                    *s = (*s & !m) | (v & m);
+            if let (Some((val, m)), Some(row)) = (self.stencil, v.stencil(r.x0, y, n)) {
+                for s in row {
+                    *s = (*s & !m) | (val & m);
                 }
             }
         }

@@ -8,6 +8,7 @@
 pub mod clear;
 pub mod copy_out;
 pub mod read_pixels;
+pub mod view;
 
 /// How colors are stored and quantized.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,7 +11,9 @@ use super::triangle::{cover, rect_mask};
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
 use crate::framebuffer::clear::ClearCmd;
+use crate::framebuffer::view::{FbPtrs, TileView};
 use crate::framebuffer::Framebuffer;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Recorded data above which the frame is flushed early (bounds memory for huge scenes).
 const FLUSH_BYTES: usize = 64 << 20;
@@ -26,7 +28,6 @@ enum Cmd {
 pub struct Renderer {
     pub fb: Framebuffer,
     tiles_x: i32,
-    tiles_y: i32,
     bins: Vec<Vec<Cmd>>,
     prims: Vec<Prim>,
     planes: Vec<Plane>,
@@ -43,7 +44,6 @@ impl Renderer {
         Renderer {
             fb,
             tiles_x,
-            tiles_y,
             bins: vec![Vec::new(); (tiles_x * tiles_y) as usize],
             prims: Vec::new(),
             planes: Vec::new(),
@@ -159,42 +159,110 @@ impl Renderer {
     }
 
     /// Rasterize everything recorded, tile by tile, in recording order within each tile.
+    /// Tiles are shared out to worker threads (see [`threads`]); each tile is processed by
+    /// exactly one thread in its own recording order, so the result does not depend on the
+    /// number of threads.
     pub fn flush(&mut self) {
         if self.is_idle() {
             return;
         }
-        let mut frags = Frags::new();
-        for ty in 0..self.tiles_y {
-            for tx in 0..self.tiles_x {
+        let work: usize = self.bins.iter().map(|b| b.len()).sum();
+        let nthreads = threads().min(self.bins.iter().filter(|b| !b.is_empty()).count()).max(1);
+        let (tiles_x, width, height) = (self.tiles_x, self.fb.width, self.fb.height);
+        let ntiles = self.bins.len();
+        let frame = FrameRef {
+            bins: &self.bins,
+            prims: &self.prims,
+            planes: &self.planes,
+            states: &self.states,
+            clears: &self.clears,
+        };
+        let ptrs = FbPtrs::new(&mut self.fb);
+        let next = AtomicUsize::new(0);
+        let worker = || {
+            let mut frags = Frags::new();
+            loop {
+                let t = next.fetch_add(1, Ordering::Relaxed);
+                if t >= ntiles {
+                    break;
+                }
+                let (tx, ty) = (t as i32 % tiles_x, t as i32 / tiles_x);
                 let tile = Rect {
                     x0: tx * TILE,
                     y0: ty * TILE,
-                    x1: ((tx + 1) * TILE).min(self.fb.width),
-                    y1: ((ty + 1) * TILE).min(self.fb.height),
+                    x1: ((tx + 1) * TILE).min(width),
+                    y1: ((ty + 1) * TILE).min(height),
                 };
-                let bin = &self.bins[(ty * self.tiles_x + tx) as usize];
-                for cmd in bin {
-                    match *cmd {
-                        Cmd::Clear(i) => self.clears[i as usize].apply(tile, &mut self.fb),
-                        Cmd::Prim(i) => {
-                            let p = &self.prims[i as usize];
-                            let ctx = FragCtx {
-                                prim: p,
-                                planes: &self.planes[p.var_off as usize..],
-                                state: &self.states[p.state as usize],
-                            };
-                            raster_prim(&ctx, tile, &mut frags, &mut self.fb);
-                        }
-                    }
-                }
+                // SAFETY: the atomic counter hands each tile index to exactly one thread, so
+                // this is the only view of this tile; the framebuffer is borrowed mutably by
+                // `ptrs` for the whole flush, so nothing else accesses it.
+                let mut view = unsafe { TileView::new(ptrs, tile) };
+                frame.raster_tile(t, &mut view, &mut frags);
             }
+        };
+        // Threads only pay off with enough work; small flushes (e.g. a glReadPixels after each
+        // of many tiny draws) stay on the calling thread.
+        if nthreads > 1 && work >= PARALLEL_MIN_COMMANDS {
+            std::thread::scope(|s| {
+                for _ in 1..nthreads {
+                    s.spawn(worker);
+                }
+                worker();
+            });
+        } else {
+            worker();
         }
         self.reset_frame();
     }
 }
 
+/// Commands in a flush below which no threads are started.
+const PARALLEL_MIN_COMMANDS: usize = 512;
+
+/// Worker threads for rasterization: SOFTGL_THREADS, else one per available core.
+pub fn threads() -> usize {
+    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *N.get_or_init(|| {
+        std::env::var("SOFTGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .min(64)
+    })
+}
+
+/// The recorded frame, shared read-only by the rasterizing threads.
+struct FrameRef<'a> {
+    bins: &'a [Vec<Cmd>],
+    prims: &'a [Prim],
+    planes: &'a [Plane],
+    states: &'a [DrawState],
+    clears: &'a [ClearCmd],
+}
+
+impl FrameRef<'_> {
+    fn raster_tile(&self, t: usize, view: &mut TileView, frags: &mut Frags) {
+        let tile = view.rect();
+        for cmd in &self.bins[t] {
+            match *cmd {
+                Cmd::Clear(i) => self.clears[i as usize].apply(view),
+                Cmd::Prim(i) => {
+                    let p = &self.prims[i as usize];
+                    let ctx = FragCtx {
+                        prim: p,
+                        planes: &self.planes[p.var_off as usize..],
+                        state: &self.states[p.state as usize],
+                    };
+                    raster_prim(&ctx, tile, frags, view);
+                }
+            }
+        }
+    }
+}
+
 /// Rasterize one primitive inside one tile.
-fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut Framebuffer) {
+fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) {
     let area = ctx.prim.bbox.intersect(tile);
     if area.is_empty() {
         return;

@@ -131,7 +131,7 @@ fn depth_range(zs: impl Iterator<Item = f32>, depth_max: f64) -> (f64, f64) {
         lo = lo.min(z);
         hi = hi.max(z);
     }
-    if !(lo <= hi) {
+    if lo > hi {
         return (0.0, 0.0);
     }
     (lo * depth_max, hi * depth_max)

@@ -1,0 +1,168 @@
+//! Access to one tile of the framebuffer while tiles are rasterized, possibly on several
+//! threads at once. A [`TileView`] hands out rows only inside its tile's rectangle (checked),
+//! and the flush creates exactly one view per tile at a time, so no two threads ever touch
+//! the same pixel.
+
+use super::{ColorData, ColorKind, DepthData, Framebuffer};
+use crate::raster::Rect;
+use std::marker::PhantomData;
+
+#[derive(Clone, Copy)]
+enum ColorPtr {
+    U8(*mut u32),
+    F32(*mut [f32; 4]),
+}
+
+#[derive(Clone, Copy)]
+enum DepthPtr {
+    None,
+    D16(*mut u16),
+    D24(*mut u32),
+    D32(*mut u32),
+}
+
+/// The framebuffer's storage as raw pointers, shared by the rasterizing threads.
+#[derive(Clone, Copy)]
+pub struct FbPtrs<'a> {
+    width: usize,
+    height: usize,
+    pub kind: ColorKind,
+    color: ColorPtr,
+    depth: DepthPtr,
+    stencil: *mut u8,
+    _fb: PhantomData<&'a mut Framebuffer>,
+}
+
+// SAFETY: the pointers are only dereferenced through TileViews, which are handed out one per
+// tile (see `TileView::new`) and only reach inside their tile, so sharing the pointers between
+// threads cannot create overlapping accesses.
+unsafe impl Send for FbPtrs<'_> {}
+// SAFETY: as above.
+unsafe impl Sync for FbPtrs<'_> {}
+
+impl<'a> FbPtrs<'a> {
+    pub fn new(fb: &'a mut Framebuffer) -> FbPtrs<'a> {
+        let color = match &mut fb.color {
+            ColorData::U8(v) => ColorPtr::U8(v.as_mut_ptr()),
+            ColorData::F32(v) => ColorPtr::F32(v.as_mut_ptr()),
+        };
+        let depth = match &mut fb.depth {
+            None => DepthPtr::None,
+            Some(DepthData::D16(v)) => DepthPtr::D16(v.as_mut_ptr()),
+            Some(DepthData::D24(v)) => DepthPtr::D24(v.as_mut_ptr()),
+            Some(DepthData::D32(v)) => DepthPtr::D32(v.as_mut_ptr()),
+        };
+        let stencil = fb.stencil.as_mut().map_or(std::ptr::null_mut(), |s| s.as_mut_ptr());
+        FbPtrs {
+            width: fb.width as usize,
+            height: fb.height as usize,
+            kind: fb.kind,
+            color,
+            depth,
+            stencil,
+            _fb: PhantomData,
+        }
+    }
+}
+
+/// A row of a depth buffer.
+pub enum DepthRow<'v> {
+    D16(&'v mut [u16]),
+    D24(&'v mut [u32]),
+    D32(&'v mut [u32]),
+}
+
+/// One tile's pixels.
+pub struct TileView<'a> {
+    p: FbPtrs<'a>,
+    rect: Rect,
+}
+
+impl<'a> TileView<'a> {
+    /// # Safety
+    /// While this view is used, no other view of an overlapping rectangle may be used, and
+    /// nothing else may access the framebuffer.
+    pub unsafe fn new(p: FbPtrs<'a>, rect: Rect) -> TileView<'a> {
+        debug_assert!(rect.x0 >= 0 && rect.y0 >= 0 && rect.x1 as usize <= p.width && rect.y1 as usize <= p.height);
+        TileView { p, rect }
+    }
+
+    pub fn width(&self) -> i32 {
+        self.p.width as i32
+    }
+
+    pub fn kind(&self) -> ColorKind {
+        self.p.kind
+    }
+
+    /// Bits of the depth buffer (0 without one).
+    pub fn depth_bits(&self) -> u32 {
+        match self.p.depth {
+            DepthPtr::None => 0,
+            DepthPtr::D16(_) => 16,
+            DepthPtr::D24(_) => 24,
+            DepthPtr::D32(_) => 32,
+        }
+    }
+
+    pub fn rect(&self) -> Rect {
+        self.rect
+    }
+
+    /// Offset of pixel (x, y) after checking that x..x+n of row y lies in the tile.
+    #[inline(always)]
+    fn offset(&self, x: i32, y: i32, n: usize) -> usize {
+        let r = self.rect;
+        assert!(x >= r.x0 && y >= r.y0 && y < r.y1 && x as i64 + n as i64 <= r.x1 as i64, "row outside the tile");
+        y as usize * self.p.width + x as usize
+    }
+
+    /// `n` packed 8-bit colors of row y from x, or None for a float buffer.
+    #[inline(always)]
+    pub fn color_u8(&mut self, x: i32, y: i32, n: usize) -> Option<&mut [u32]> {
+        let o = self.offset(x, y, n);
+        match self.p.color {
+            // SAFETY: the range lies in this view's tile (checked in `offset`), inside the
+            // framebuffer, and only this view may touch the tile (TileView::new's contract).
+            ColorPtr::U8(ptr) => Some(unsafe { std::slice::from_raw_parts_mut(ptr.add(o), n) }),
+            ColorPtr::F32(_) => None,
+        }
+    }
+
+    /// `n` float colors of row y from x, or None for an 8-bit buffer.
+    #[inline(always)]
+    pub fn color_f32(&mut self, x: i32, y: i32, n: usize) -> Option<&mut [[f32; 4]]> {
+        let o = self.offset(x, y, n);
+        match self.p.color {
+            // SAFETY: as in color_u8.
+            ColorPtr::F32(ptr) => Some(unsafe { std::slice::from_raw_parts_mut(ptr.add(o), n) }),
+            ColorPtr::U8(_) => None,
+        }
+    }
+
+    /// `n` depth values of row y from x, or None without a depth buffer.
+    #[inline(always)]
+    pub fn depth(&mut self, x: i32, y: i32, n: usize) -> Option<DepthRow<'_>> {
+        let o = self.offset(x, y, n);
+        // SAFETY: as in color_u8.
+        unsafe {
+            match self.p.depth {
+                DepthPtr::None => None,
+                DepthPtr::D16(ptr) => Some(DepthRow::D16(std::slice::from_raw_parts_mut(ptr.add(o), n))),
+                DepthPtr::D24(ptr) => Some(DepthRow::D24(std::slice::from_raw_parts_mut(ptr.add(o), n))),
+                DepthPtr::D32(ptr) => Some(DepthRow::D32(std::slice::from_raw_parts_mut(ptr.add(o), n))),
+            }
+        }
+    }
+
+    /// `n` stencil values of row y from x, or None without a stencil buffer.
+    #[inline(always)]
+    pub fn stencil(&mut self, x: i32, y: i32, n: usize) -> Option<&mut [u8]> {
+        let o = self.offset(x, y, n);
+        if self.p.stencil.is_null() {
+            return None;
+        }
+        // SAFETY: as in color_u8.
+        Some(unsafe { std::slice::from_raw_parts_mut(self.p.stencil.add(o), n) })
+    }
+}
