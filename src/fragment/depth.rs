@@ -57,8 +57,17 @@ fn row_test<T: Copy, C: Cmp, const WRITE: bool>(
 /// rounded to buffer units.
 #[inline(always)]
 fn test_body<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    if v.depth_bits() == 32 {
+        test_fmt::<C, WRITE, true>(ctx, f, v)
+    } else {
+        test_fmt::<C, WRITE, false>(ctx, f, v)
+    }
+}
+
+#[inline(always)]
+fn test_fmt<C: Cmp, const WRITE: bool, const D32: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     let n = ((v.width() - f.x0) as usize).min(8);
-    let d32 = v.depth_bits() == 32;
+    let d32 = D32;
     let z = &ctx.prim.z;
     let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
     let mut mask = 0u64;
