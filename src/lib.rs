@@ -11,6 +11,9 @@
 //!   caller's OSMesa buffer.
 //! - [`api`]: a safe Rust entry for Rust programs.
 #![warn(unsafe_op_in_unsafe_fn)]
+// `x.max(lo).min(hi)` is used on purpose instead of `clamp`: it maps NaN to a bound, so no NaN
+// from degenerate input reaches the framebuffer.
+#![allow(clippy::manual_clamp)]
 
 pub mod api;
 pub mod capi;

@@ -13,6 +13,9 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
         let Some(mode) = c.begin_mode else { return };
         c.batch.pos.push([x, y, z, w]);
         c.batch.color.push(c.state.current_color);
+        if c.capture_fog_coord {
+            c.batch.fog_coord.push(c.state.current_fog_coord);
+        }
         if c.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             c.end_primitive(mode);
         }
@@ -41,6 +44,9 @@ pub extern "C" fn glBegin(mode: GLenum) {
             return c.set_error(GL_INVALID_ENUM);
         }
         c.batch.clear();
+        // State cannot change inside glBegin/glEnd, so which attributes the draw needs is
+        // known now.
+        c.capture_fog_coord = c.state.caps.get(GL_FOG) && c.state.fog_coord_src == GL_FOG_COORDINATE;
         c.begin_mode = Some(mode);
     })
 }

@@ -62,12 +62,17 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         if mask & !allowed != 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
+        let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else { return };
+        let rect = c.scissor_rect(w, h);
         let st = c.state.clone();
         let Some(r) = c.renderer.as_mut() else { return };
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            crate::framebuffer::accum::clear(&mut r.fb, st.clear_accum, rect);
+        }
+        let color_on = st.draw_buffer != GL_NONE && st.color_mask.iter().any(|&m| m);
         let cmd = ClearCmd {
-            rect: r.bounds(),
-            color: (mask & GL_COLOR_BUFFER_BIT != 0 && st.color_mask.iter().any(|&m| m))
-                .then_some((st.clear_color, st.color_mask)),
+            rect,
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.clear_color, st.color_mask)),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
                 .then(|| r.fb.depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
                 .flatten(),

@@ -69,7 +69,8 @@ impl Context {
             GL_DEPTH_FUNC => return one(st.depth_func as i64),
             GL_DEPTH_WRITEMASK => Bool(vec![st.depth_mask]),
             GL_COLOR_WRITEMASK => Bool(st.color_mask.to_vec()),
-            GL_STENCIL_WRITEMASK => return one(st.stencil_writemask as i64),
+            // Reported within the 8 stencil bits, as Mesa does.
+            GL_STENCIL_WRITEMASK => return one((st.stencil_writemask & 0xFF) as i64),
             GL_CULL_FACE_MODE => return one(st.cull_face_mode as i64),
             GL_FRONT_FACE => return one(st.front_face as i64),
             GL_SHADE_MODEL => return one(st.shade_model as i64),
@@ -94,11 +95,15 @@ impl Context {
             GL_ALPHA_BITS => return one(bits[3] as i64),
             GL_DEPTH_BITS => return one(fb.map_or(0, |f| f.depth_bits()) as i64),
             GL_STENCIL_BITS => return one(if fb.is_some_and(|f| f.stencil.is_some()) { 8 } else { 0 }),
-            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => return one(0),
+            // The accumulation buffer stores f32 channels.
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                return one(if fb.is_some_and(|f| f.accum.is_some()) { 32 } else { 0 })
+            }
             GL_INDEX_BITS | GL_AUX_BUFFERS => return one(0),
             GL_RGBA_MODE => Bool(vec![true]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => Bool(vec![false]),
-            GL_DRAW_BUFFER | GL_READ_BUFFER => return one(GL_FRONT as i64),
+            GL_DRAW_BUFFER => return one(st.draw_buffer as i64),
+            GL_READ_BUFFER => return one(st.read_buffer as i64),
             GL_PACK_SWAP_BYTES => Bool(vec![st.pack.swap_bytes]),
             GL_PACK_LSB_FIRST => Bool(vec![st.pack.lsb_first]),
             GL_PACK_ROW_LENGTH => return one(st.pack.row_length as i64),
@@ -115,6 +120,39 @@ impl Context {
             GL_UNPACK_ALIGNMENT => return one(st.unpack.alignment as i64),
             GL_UNPACK_IMAGE_HEIGHT => return one(st.unpack.image_height as i64),
             GL_UNPACK_SKIP_IMAGES => return one(st.unpack.skip_images as i64),
+            GL_SCISSOR_BOX => Int(st.scissor.iter().map(|&v| v as i64).collect()),
+            GL_ALPHA_TEST_FUNC => return one(st.alpha_func as i64),
+            GL_ALPHA_TEST_REF => Norm(vec![st.alpha_ref as f64]),
+            GL_STENCIL_FUNC => return one(st.stencil_func as i64),
+            GL_STENCIL_REF => return one(st.stencil_ref as i64),
+            // Masks are reported within the 8 stencil bits, as Mesa does.
+            GL_STENCIL_VALUE_MASK => return one((st.stencil_value_mask & 0xFF) as i64),
+            GL_STENCIL_FAIL => return one(st.stencil_fail as i64),
+            GL_STENCIL_PASS_DEPTH_FAIL => return one(st.stencil_zfail as i64),
+            GL_STENCIL_PASS_DEPTH_PASS => return one(st.stencil_zpass as i64),
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => return one(st.blend_func[0] as i64),
+            GL_BLEND_DST | GL_BLEND_DST_RGB => return one(st.blend_func[1] as i64),
+            GL_BLEND_SRC_ALPHA => return one(st.blend_func[2] as i64),
+            GL_BLEND_DST_ALPHA => return one(st.blend_func[3] as i64),
+            GL_BLEND_EQUATION => return one(st.blend_equation[0] as i64),
+            GL_BLEND_COLOR => Norm(st.blend_color.iter().map(|&v| v as f64).collect()),
+            GL_LOGIC_OP_MODE => return one(st.logic_op as i64),
+            GL_FOG_MODE => return one(st.fog_mode as i64),
+            GL_FOG_DENSITY => Float(vec![st.fog_density as f64]),
+            GL_FOG_START => Float(vec![st.fog_start as f64]),
+            GL_FOG_END => Float(vec![st.fog_end as f64]),
+            GL_FOG_INDEX => Float(vec![st.fog_index as f64]),
+            GL_FOG_COLOR => Norm(st.fog_color.iter().map(|&v| v as f64).collect()),
+            GL_FOG_COORDINATE_SOURCE => return one(st.fog_coord_src as i64),
+            GL_CURRENT_FOG_COORDINATE => Float(vec![st.current_fog_coord as f64]),
+            GL_PERSPECTIVE_CORRECTION_HINT
+            | GL_POINT_SMOOTH_HINT
+            | GL_LINE_SMOOTH_HINT
+            | GL_POLYGON_SMOOTH_HINT
+            | GL_FOG_HINT
+            | GL_TEXTURE_COMPRESSION_HINT
+            | GL_GENERATE_MIPMAP_HINT => return one(st.hints[super::hint_index(pname).expect("hint target")] as i64),
+            GL_ACCUM_CLEAR_VALUE => Norm(st.clear_accum.iter().map(|&v| v as f64).collect()),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
             _ => return None,
         })

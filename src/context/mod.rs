@@ -8,11 +8,14 @@ pub mod caps;
 pub mod get;
 pub mod matrix;
 
+use crate::fragment::blend::BlendState;
+use crate::fragment::fog::{FogParams, FogState};
+use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, Framebuffer};
 use crate::gl::*;
 use crate::raster::{Rect, Renderer};
-use crate::vertex::{self, Batch, Scratch, VertexParams};
+use crate::vertex::{self, Batch, FogVarying, Scratch, VertexParams};
 use caps::Caps;
 use matrix::MatrixStack;
 
@@ -75,6 +78,48 @@ pub struct State {
     pub current_texcoord: [[f32; 4]; MAX_TEXTURE_COORDS],
     pub pack: PixelStore,
     pub unpack: PixelStore,
+    pub scissor: [i32; 4],
+    pub alpha_func: GLenum,
+    pub alpha_ref: f32,
+    pub stencil_func: GLenum,
+    pub stencil_ref: i32,
+    pub stencil_value_mask: u32,
+    pub stencil_fail: GLenum,
+    pub stencil_zfail: GLenum,
+    pub stencil_zpass: GLenum,
+    /// Source/destination factors for RGB and alpha (glBlendFuncSeparate).
+    pub blend_func: [GLenum; 4],
+    /// Equations for RGB and alpha.
+    pub blend_equation: [GLenum; 2],
+    pub blend_color: [f32; 4],
+    pub logic_op: GLenum,
+    pub fog_mode: GLenum,
+    pub fog_density: f32,
+    pub fog_start: f32,
+    pub fog_end: f32,
+    pub fog_index: f32,
+    pub fog_color: [f32; 4],
+    pub fog_coord_src: GLenum,
+    pub current_fog_coord: f32,
+    /// glHint values, by target (see `hint_index`).
+    pub hints: [GLenum; 7],
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
+    pub clear_accum: [f32; 4],
+}
+
+/// Index of a glHint target in `State::hints`.
+pub fn hint_index(target: GLenum) -> Option<usize> {
+    Some(match target {
+        GL_PERSPECTIVE_CORRECTION_HINT => 0,
+        GL_POINT_SMOOTH_HINT => 1,
+        GL_LINE_SMOOTH_HINT => 2,
+        GL_POLYGON_SMOOTH_HINT => 3,
+        GL_FOG_HINT => 4,
+        GL_TEXTURE_COMPRESSION_HINT => 5,
+        GL_GENERATE_MIPMAP_HINT => 6,
+        _ => return None,
+    })
 }
 
 impl Default for State {
@@ -99,6 +144,31 @@ impl Default for State {
             current_texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_COORDS],
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            scissor: [0; 4],
+            alpha_func: GL_ALWAYS,
+            alpha_ref: 0.0,
+            stencil_func: GL_ALWAYS,
+            stencil_ref: 0,
+            stencil_value_mask: !0,
+            stencil_fail: GL_KEEP,
+            stencil_zfail: GL_KEEP,
+            stencil_zpass: GL_KEEP,
+            blend_func: [GL_ONE, GL_ZERO, GL_ONE, GL_ZERO],
+            blend_equation: [GL_FUNC_ADD, GL_FUNC_ADD],
+            blend_color: [0.0; 4],
+            logic_op: GL_COPY,
+            fog_mode: GL_EXP,
+            fog_density: 1.0,
+            fog_start: 0.0,
+            fog_end: 1.0,
+            fog_index: 0.0,
+            fog_color: [0.0; 4],
+            fog_coord_src: GL_FRAGMENT_DEPTH,
+            current_fog_coord: 0.0,
+            hints: [GL_DONT_CARE; 7],
+            draw_buffer: GL_FRONT,
+            read_buffer: GL_FRONT,
+            clear_accum: [0.0; 4],
         }
     }
 }
@@ -120,6 +190,8 @@ pub struct Context {
     /// The primitive mode while between glBegin and glEnd.
     pub begin_mode: Option<GLenum>,
     pub batch: Batch,
+    /// Set at glBegin: glVertex records the current fog coordinate.
+    pub capture_fog_coord: bool,
     scratch: Scratch,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
@@ -127,7 +199,8 @@ pub struct Context {
     /// The framebuffer and the frame recorded into it; None until first made current.
     pub renderer: Option<Renderer>,
     pub drawable: Option<Drawable>,
-    /// OSMesaColorClamp: clamp fragment colors of float buffers.
+    /// OSMesaColorClamp: clamp fragment colors of float buffers (8-bit buffers always
+    /// clamp). Off by default, as Mesa's GL_FIXED_ONLY default.
     pub clamp_color: bool,
     viewport_initialized: bool,
 }
@@ -140,13 +213,14 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             batch: Batch::default(),
+            capture_fog_coord: false,
             scratch: Scratch::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
             texture: (0..MAX_TEXTURE_COORDS).map(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)).collect(),
             renderer: None,
             drawable: None,
-            clamp_color: true,
+            clamp_color: false,
             viewport_initialized: false,
         }
     }
@@ -185,6 +259,7 @@ impl Context {
                 kind,
                 depth_storage_bits(self.config.depth_bits),
                 self.config.stencil_bits > 0,
+                self.config.accum_bits > 0,
             ) {
                 Some(fb) => fb,
                 None => return false,
@@ -193,6 +268,7 @@ impl Context {
         }
         if !self.viewport_initialized {
             self.state.viewport = [0, 0, d.width, d.height];
+            self.state.scissor = [0, 0, d.width, d.height];
             self.viewport_initialized = true;
         }
         self.drawable = Some(d);
@@ -224,12 +300,56 @@ impl Context {
     }
 
     fn fragment_params(&self) -> FragmentParams {
+        let st = &self.state;
+        let on = |c| st.caps.get(c);
+        let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
-            depth_test: self.state.caps.get(GL_DEPTH_TEST),
-            depth_func: self.state.depth_func,
-            depth_mask: self.state.depth_mask,
-            color_mask: self.state.color_mask,
+            depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth_func, write: st.depth_mask }),
+            color_mask: st.color_mask,
+            draw_buffer_none: st.draw_buffer == GL_NONE,
+            alpha_test: on(GL_ALPHA_TEST).then_some((st.alpha_func, st.alpha_ref)),
+            stencil: on(GL_STENCIL_TEST).then(|| StencilState {
+                func: st.stencil_func,
+                reference: st.stencil_ref.clamp(0, 255) as u8,
+                value_mask: st.stencil_value_mask as u8,
+                write_mask: st.stencil_writemask as u8,
+                sfail: st.stencil_fail,
+                zfail: st.stencil_zfail,
+                zpass: st.stencil_zpass,
+            }),
+            blend: on(GL_BLEND).then(|| BlendState {
+                src_rgb: st.blend_func[0],
+                dst_rgb: st.blend_func[1],
+                src_a: st.blend_func[2],
+                dst_a: st.blend_func[3],
+                eq_rgb: st.blend_equation[0],
+                eq_a: st.blend_equation[1],
+                color: st.blend_color,
+            }),
+            logic_op: on(GL_COLOR_LOGIC_OP).then_some(st.logic_op),
+            fog: on(GL_FOG).then(|| FogState {
+                params: self.fog_params(),
+                color: st.fog_color.map(clamp01),
+                per_vertex: st.hints[4] == GL_FASTEST,
+            }),
+            clamp_float: self.clamp_color,
         }
+    }
+
+    /// The fog equation's parameters.
+    pub fn fog_params(&self) -> FogParams {
+        let st = &self.state;
+        FogParams { mode: st.fog_mode, density: st.fog_density, start: st.fog_start, end: st.fog_end }
+    }
+
+    /// The scissor box within the framebuffer when GL_SCISSOR_TEST is on, else the framebuffer.
+    pub fn scissor_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
+        let fbr = Rect { x0: 0, y0: 0, x1: fb_w, y1: fb_h };
+        if !self.state.caps.get(GL_SCISSOR_TEST) {
+            return fbr;
+        }
+        let [x, y, w, h] = self.state.scissor;
+        Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(fbr)
     }
 
     /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
@@ -252,7 +372,17 @@ impl Context {
         let fp = self.fragment_params();
         let [vx, vy, vw, vh] = self.state.viewport;
         let [n, f] = self.state.depth_range;
-        let clip_rect = self.viewport_rect(fbw, fbh);
+        let view_rect = self.viewport_rect(fbw, fbh);
+        let clip_rect = view_rect.intersect(self.scissor_rect(fbw, fbh));
+        let fog = self.state.caps.get(GL_FOG).then(|| {
+            let coord = self.state.fog_coord_src == GL_FOG_COORDINATE;
+            match (self.state.hints[4] == GL_FASTEST, coord) {
+                (false, false) => FogVarying::Distance,
+                (false, true) => FogVarying::Coord,
+                (true, false) => FogVarying::VertexFactor(self.fog_params()),
+                (true, true) => FogVarying::VertexFactorCoord(self.fog_params()),
+            }
+        });
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(&fp, fb));
         let params = VertexParams {
@@ -263,7 +393,10 @@ impl Context {
             oy: vy as f32 + vh as f32 / 2.0,
             sz: ((f - n) / 2.0) as f32,
             oz: ((n + f) / 2.0) as f32,
+            view_rect,
             clip_rect,
+            fog,
+            modelview: *self.modelview.top(),
             cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.cull_face_mode) } else { None },
             front_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,

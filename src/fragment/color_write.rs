@@ -8,7 +8,6 @@ use crate::framebuffer::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
 
 /// Round [0,1] floats of 8 pixels to bytes (NaN and negatives to 0).
 #[inline(always)]
-#[allow(clippy::manual_clamp)] // max/min, unlike clamp, turns NaN into 0 and never panics
 fn to_u8x8(c: &[f32]) -> [u32; 8] {
     let mut out = [0u32; 8];
     for i in 0..8 {

@@ -30,6 +30,19 @@ cmp!(Notequal, |z, d| z != d);
 cmp!(Gequal, |z, d| z >= d);
 cmp!(Always, |_z, _d| true);
 
+/// Depth values (buffer units) of the block's 64 fragments, as the depth stage computes them.
+pub fn block_depth(ctx: &FragCtx, f: &Frags, d32: bool, out: &mut [u32; 64]) {
+    let z = &ctx.prim.z;
+    let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
+    for j in 0..8 {
+        let row_z = base + z.dy * j as f64;
+        for i in 0..8 {
+            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            out[j * 8 + i] = if d32 { zz as u32 } else { zz as i32 as u32 };
+        }
+    }
+}
+
 /// Test one row of up to 8 fragments (`rm` = covered bits); returns the passing bits and
 /// writes their depth when `WRITE`. Branch-free selects so it vectorizes.
 #[inline(always)]

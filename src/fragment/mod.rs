@@ -2,12 +2,18 @@
 //! block position and a 64-bit coverage mask) and run through the draw's stage list, a
 //! `Vec` of plain functions chosen once per state snapshot ([`DrawState::new`]). A disabled
 //! feature has no stage, so it costs nothing per fragment. Each stage is one file, named
-//! after the GL operation (spec 4.1 order): `depth`, then `shade` (color interpolation, done
-//! after the depth test because nothing before it can discard yet), then `color_write`.
+//! after the GL operation: `shade` (color interpolation), `fog`, `alpha_test`, `stencil`
+//! (with the depth test), `depth`, then one of `blend`, `logic_op` or `color_write`, which
+//! apply the color mask and store. [`DrawState::new`] states the order.
 
+pub mod alpha_test;
+pub mod blend;
 pub mod color_write;
 pub mod depth;
+pub mod fog;
+pub mod logic_op;
 pub mod shade;
+pub mod stencil;
 
 use crate::framebuffer::view::TileView;
 use crate::framebuffer::{ColorKind, Framebuffer};
@@ -48,43 +54,94 @@ pub type Stage = fn(&FragCtx, &mut Frags, &mut TileView);
 
 /// The per-fragment state a draw was recorded with, and its stage list.
 pub struct DrawState {
-    pub depth_func: GLenum,
-    pub depth_write: bool,
     pub color_mask: [bool; 4],
-    pub color_kind: ColorKind,
+    pub depth: Option<stencil::DepthState>,
+    pub alpha_test: Option<(GLenum, f32)>,
+    pub stencil: Option<stencil::StencilState>,
+    pub blend: Option<blend::BlendState>,
+    pub logic_op: Option<GLenum>,
+    pub fog: Option<fog::FogState>,
+    /// Float buffers clamp blended colors (OSMesaColorClamp).
+    pub clamp_float: bool,
     pub stages: Vec<Stage>,
 }
 
-/// GL state the fragment stages depend on, as the context passes it in.
+/// GL state the fragment stages depend on, as the context passes it in. Disabled features
+/// are None.
 #[derive(Clone, Copy, Debug)]
 pub struct FragmentParams {
-    pub depth_test: bool,
-    pub depth_func: GLenum,
-    pub depth_mask: bool,
+    pub depth: Option<stencil::DepthState>,
     pub color_mask: [bool; 4],
+    /// glDrawBuffer(GL_NONE): no color buffer is written.
+    pub draw_buffer_none: bool,
+    pub alpha_test: Option<(GLenum, f32)>,
+    pub stencil: Option<stencil::StencilState>,
+    pub blend: Option<blend::BlendState>,
+    pub logic_op: Option<GLenum>,
+    pub fog: Option<fog::FogState>,
+    pub clamp_float: bool,
 }
 
 impl DrawState {
-    /// Choose the smallest stage list for `p` on framebuffer `fb`.
+    /// Choose the smallest stage list for `p` on framebuffer `fb`, in the spec's order (4.1)
+    /// except that the depth/stencil tests move before color interpolation when nothing
+    /// before them can discard fragments (no alpha test): the result is the same, and occluded
+    /// fragments are never shaded. Scissoring is not a stage: the scissor box clips each
+    /// primitive's bounding box. Dithering is a no-op for 8-bit buffers (as in llvmpipe), so
+    /// it has no stage either.
     pub fn new(p: &FragmentParams, fb: &Framebuffer) -> DrawState {
         let mut stages: Vec<Stage> = Vec::new();
-        // 4.1.5: with the depth test disabled there is no test and no depth write. Without a
-        // depth buffer the test always passes.
-        if p.depth_test && fb.depth.is_some() {
-            if let Some(s) = depth::choose(p.depth_func, p.depth_mask, fb) {
-                stages.push(s);
+        // 4.1.5/4.1.6: without a depth buffer the depth test always passes; without a stencil
+        // buffer the stencil test does.
+        let depth = p.depth.filter(|_| fb.depth.is_some());
+        let stencil = p.stencil.filter(|_| fb.stencil.is_some());
+        let alpha = p.alpha_test.and_then(|(f, r)| alpha_test::choose(f).map(|s| (s, f, r)));
+        let writes_color = !p.draw_buffer_none && p.color_mask.iter().any(|&m| m);
+        let tests = |stages: &mut Vec<Stage>| {
+            if stencil.is_some() {
+                stages.push(stencil::choose());
+            } else if let Some(d) = depth {
+                if let Some(s) = depth::choose(d.func, d.write, fb) {
+                    stages.push(s);
+                }
+            }
+        };
+        let color = |stages: &mut Vec<Stage>| {
+            stages.push(shade::choose());
+            if let Some(f) = p.fog {
+                stages.push(fog::choose(f.per_vertex));
+            }
+        };
+        if let Some((a, _, _)) = alpha {
+            color(&mut stages);
+            stages.push(a);
+            tests(&mut stages);
+        } else {
+            tests(&mut stages);
+            if writes_color {
+                color(&mut stages);
             }
         }
-        let writes_color = p.color_mask.iter().any(|&m| m);
         if writes_color {
-            stages.push(shade::choose());
-            stages.push(color_write::choose(p.color_mask, fb));
+            // 4.1.10: a logic op replaces blending for fixed-point buffers.
+            let logic = p.logic_op.filter(|_| fb.kind != ColorKind::RgbaF32);
+            if logic.is_some() {
+                stages.push(logic_op::choose());
+            } else if p.blend.is_some() {
+                stages.push(blend::choose());
+            } else {
+                stages.push(color_write::choose(p.color_mask, fb));
+            }
         }
         DrawState {
-            depth_func: p.depth_func,
-            depth_write: p.depth_mask,
             color_mask: p.color_mask,
-            color_kind: fb.kind,
+            depth,
+            alpha_test: alpha.map(|(_, f, r)| (f, r)),
+            stencil,
+            blend: p.blend,
+            logic_op: p.logic_op,
+            fog: p.fog,
+            clamp_float: p.clamp_float,
             stages,
         }
     }

@@ -5,6 +5,7 @@
 //! precision of the caller's format (8 bits per channel, 5/6/5, or f32), so that what a
 //! later blend or read sees is what the caller's buffer can hold.
 
+pub mod accum;
 pub mod clear;
 pub mod copy_out;
 pub mod read_pixels;
@@ -75,6 +76,10 @@ pub struct Framebuffer {
     pub color: ColorData,
     pub depth: Option<DepthData>,
     pub stencil: Option<Vec<u8>>,
+    /// Accumulation buffer: RGBA in f32 per channel (24-bit mantissa and a sign, more than
+    /// the 16 signed bits Mesa keeps, so long accumulations lose less; values stay within
+    /// [-1, 1] as the spec's fixed-point range).
+    pub accum: Option<Vec<[f32; 4]>>,
 }
 
 /// Depth bits rounded to a storage format the way Mesa's OSMesa does: 1..16 -> 16,
@@ -90,7 +95,7 @@ pub fn depth_storage_bits(requested: i32) -> u32 {
 
 impl Framebuffer {
     /// Allocates the buffers. Returns None when the size overflows or memory is short.
-    pub fn new(width: i32, height: i32, kind: ColorKind, depth_bits: u32, stencil: bool) -> Option<Self> {
+    pub fn new(width: i32, height: i32, kind: ColorKind, depth_bits: u32, stencil: bool, accum: bool) -> Option<Self> {
         let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
         let color = match kind {
             ColorKind::RgbaF32 => ColorData::F32(try_vec(n, [0.0; 4])?),
@@ -103,7 +108,8 @@ impl Framebuffer {
             _ => Some(DepthData::D32(try_vec(n, 0)?)),
         };
         let stencil = if stencil { Some(try_vec(n, 0u8)?) } else { None };
-        Some(Framebuffer { width, height, kind, color, depth, stencil })
+        let accum = if accum { Some(try_vec(n, [0.0f32; 4])?) } else { None };
+        Some(Framebuffer { width, height, kind, color, depth, stencil, accum })
     }
 
     pub fn depth_bits(&self) -> u32 {

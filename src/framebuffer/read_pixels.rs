@@ -1,7 +1,7 @@
 //! glReadPixels (4.3.2) for color and depth, with the pack state's alignment, row length and
 //! skips. Reads outside the framebuffer leave the destination untouched (as Mesa does).
 
-use super::{ColorData, DepthData, Framebuffer};
+use super::{ColorData, ColorKind, DepthData, Framebuffer};
 use crate::context::PixelStore;
 use crate::gl::*;
 
@@ -176,6 +176,17 @@ pub unsafe fn read(
                         }
                         _ => {
                             let p = match &fb.color {
+                                // 5/6/5 values are stored as their 8-bit expansions; read the
+                                // stored 5- and 6-bit values exactly (v/31, v/63).
+                                ColorData::U8(px) if fb.kind == ColorKind::Rgb565 => {
+                                    let b = px[idx].to_le_bytes();
+                                    [
+                                        (b[0] >> 3) as f32 / 31.0,
+                                        (b[1] >> 2) as f32 / 63.0,
+                                        (b[2] >> 3) as f32 / 31.0,
+                                        1.0,
+                                    ]
+                                }
                                 ColorData::U8(px) => px[idx].to_le_bytes().map(|v| v as f32 / 255.0),
                                 ColorData::F32(px) => px[idx],
                             };

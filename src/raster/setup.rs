@@ -158,8 +158,8 @@ fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&
         out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: 0.0, max: 0.0 });
     }
     for k in 0..nvar {
-        if let Some(fl) = flat {
-            let v = fl[k];
+        // Flat shading replaces the leading varyings (the colors) by the provoking vertex's.
+        if let Some(&v) = flat.and_then(|fl| fl.get(k)) {
             out.push(Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v });
             continue;
         }
@@ -176,12 +176,15 @@ fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&
 }
 
 /// Set up a triangle. Vertices may come in either winding (culling is the caller's job).
-/// Returns None for zero-area triangles or when nothing of it lies in `clip`.
-/// `flat` holds the provoking vertex's varyings for GL_FLAT.
+/// Returns None for zero-area triangles or when nothing of it lies in `clip`. Planes refer
+/// to a pixel of the bounding box within `view` (the viewport), not within `clip`, so the
+/// scissor box never changes interpolated values (Appendix A, rule 2).
+/// `flat` holds the provoking vertex's leading (color) varyings for GL_FLAT.
 #[allow(clippy::too_many_arguments)]
 pub fn triangle(
     v: [&WinVert; 3],
     flat: Option<&[f32]>,
+    view: Rect,
     clip: Rect,
     depth_max: f64,
     state: u32,
@@ -200,7 +203,9 @@ pub fn triangle(
         [(v[0].xf, v[0].yf), (v[2].xf, v[2].yf), (v[1].xf, v[1].yf)]
     };
     let edges = [Edge::new(pts[0], pts[1]), Edge::new(pts[1], pts[2]), Edge::new(pts[2], pts[0])];
-    let bbox = bbox_of(&[v[0].xf, v[1].xf, v[2].xf], &[v[0].yf, v[1].yf, v[2].yf]).intersect(clip);
+    let full = bbox_of(&[v[0].xf, v[1].xf, v[2].xf], &[v[0].yf, v[1].yf, v[2].yf]);
+    let reference = full.intersect(view);
+    let bbox = full.intersect(clip);
     if bbox.is_empty() {
         return None;
     }
@@ -223,8 +228,8 @@ pub fn triangle(
         w1y: -fx2 / area_px,
         w2x: -fy1 / area_px,
         w2y: fx1 / area_px,
-        rx: (bbox.x0 as f64 + 0.5) - ox,
-        ry: (bbox.y0 as f64 + 0.5) - oy,
+        rx: (reference.x0 as f64 + 0.5) - ox,
+        ry: (reference.y0 as f64 + 0.5) - oy,
     };
     let var_off = planes.len() as u32;
     let persp = push_planes(&pb, &[v[0].var, v[1].var, v[2].var], &[v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
@@ -233,8 +238,8 @@ pub fn triangle(
     Some(Prim {
         cov: super::setup::Coverage::Triangle(edges),
         bbox,
-        ref_x: bbox.x0,
-        ref_y: bbox.y0,
+        ref_x: reference.x0,
+        ref_y: reference.y0,
         z: DepthPlane { a0: za, dx: zdx, dy: zdy, min: zmin, max: zmax },
         persp,
         var_off,
@@ -244,15 +249,19 @@ pub fn triangle(
 }
 
 /// Set up a width-1 line segment from `v[0]` to `v[1]` (diamond-exit rasterization).
+/// `view` and `clip` as for [`triangle`].
+#[allow(clippy::too_many_arguments)]
 pub fn line(
     v: [&WinVert; 2],
     flat: Option<&[f32]>,
+    view: Rect,
     clip: Rect,
     depth_max: f64,
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
     let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf))?;
+    let reference = cov.bbox().intersect(view);
     let bbox = cov.bbox().intersect(clip);
     if bbox.is_empty() {
         return None;
@@ -267,8 +276,8 @@ pub fn line(
         w1y: dy / len2,
         w2x: 0.0,
         w2y: 0.0,
-        rx: (bbox.x0 as f64 + 0.5) - v[0].xf as f64 / s,
-        ry: (bbox.y0 as f64 + 0.5) - v[0].yf as f64 / s,
+        rx: (reference.x0 as f64 + 0.5) - v[0].xf as f64 / s,
+        ry: (reference.y0 as f64 + 0.5) - v[0].yf as f64 / s,
     };
     let var_off = planes.len() as u32;
     let persp = push_planes(&pb, &[v[0].var, v[1].var], &[v[0].inv_w, v[1].inv_w], flat, planes);
@@ -277,8 +286,8 @@ pub fn line(
     Some(Prim {
         cov: Coverage::Line(cov),
         bbox,
-        ref_x: bbox.x0,
-        ref_y: bbox.y0,
+        ref_x: reference.x0,
+        ref_y: reference.y0,
         z: {
             let (min, max) = depth_range([v[0].z, v[1].z].into_iter(), depth_max);
             DepthPlane { a0: za, dx: zdx, dy: zdy, min, max }
@@ -330,7 +339,7 @@ mod tests {
         let v = [wv(0.5, 0.5, &a), wv(10.5, 0.5, &b), wv(0.5, 10.5, &c)];
         let mut planes = Vec::new();
         let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
-        let p = triangle([&v[0], &v[1], &v[2]], None, clip, 1.0, 0, &mut planes).unwrap();
+        let p = triangle([&v[0], &v[1], &v[2]], None, clip, clip, 1.0, 0, &mut planes).unwrap();
         assert_eq!((p.ref_x, p.ref_y), (0, 0));
         let pl = planes[0];
         // pixel (0,0) centre is vertex 0; pixel (10,0) centre is vertex 1.
@@ -344,6 +353,6 @@ mod tests {
         let a = [0.0f32];
         let v = [wv(10.5, 10.5, &a), wv(20.5, 20.5, &a), wv(30.5, 30.5, &a)];
         let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
-        assert!(triangle([&v[0], &v[1], &v[2]], None, clip, 1.0, 0, &mut Vec::new()).is_none());
+        assert!(triangle([&v[0], &v[1], &v[2]], None, clip, clip, 1.0, 0, &mut Vec::new()).is_none());
     }
 }

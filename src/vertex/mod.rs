@@ -12,20 +12,26 @@ use assemble::Prim as AsmPrim;
 use clip::{ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
 
-/// Varyings per vertex in this version: the primary color RGBA.
-pub const NVAR: usize = 4;
+/// Varyings carried per vertex: the primary color RGBA, then the fog varying when fog is on.
+/// Flat shading applies to the colors (`FLAT_VARS`) only.
+pub const MAX_VAR: usize = 8;
+/// Leading varyings that flat shading replaces by the provoking vertex's.
+pub const FLAT_VARS: usize = 4;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
 pub struct Batch {
     pub pos: Vec<[f32; 4]>,
     pub color: Vec<[f32; 4]>,
+    /// glFogCoord values, captured only while fog takes its coordinate from them.
+    pub fog_coord: Vec<f32>,
 }
 
 impl Batch {
     pub fn clear(&mut self) {
         self.pos.clear();
         self.color.clear();
+        self.fog_coord.clear();
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -46,14 +52,33 @@ pub struct VertexParams {
     pub oy: f32,
     pub sz: f32,
     pub oz: f32,
-    /// Pixels a primitive may touch: the viewport within the framebuffer.
+    /// The viewport within the framebuffer: the reference rectangle of attribute planes.
+    pub view_rect: Rect,
+    /// Pixels a primitive may touch: `view_rect` within the scissor box.
     pub clip_rect: Rect,
+    /// The fog varying, when fog is enabled.
+    pub fog: Option<FogVarying>,
+    /// Modelview matrix (for eye-space fog distance).
+    pub modelview: Mat4,
     /// Faces to discard: None, or GL_FRONT / GL_BACK / GL_FRONT_AND_BACK.
     pub cull: Option<GLenum>,
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
     pub state: u32,
+}
+
+/// What the fog varying carries (3.10).
+#[derive(Clone, Copy, Debug)]
+pub enum FogVarying {
+    /// |z_eye| of each vertex, fog factor computed per fragment.
+    Distance,
+    /// The glFogCoord value, fog factor computed per fragment.
+    Coord,
+    /// The fog factor computed per vertex from |z_eye| (GL_FOG_HINT GL_FASTEST).
+    VertexFactor(crate::fragment::fog::FogParams),
+    /// The fog factor computed per vertex from glFogCoord (GL_FASTEST).
+    VertexFactorCoord(crate::fragment::fog::FogParams),
 }
 
 /// Per-draw scratch reused across draws (no allocation per primitive).
@@ -79,9 +104,11 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
     s.code.clear();
     s.win.clear();
     s.var.clear();
+    let nvar = FLAT_VARS + p.fog.is_some() as usize;
     let mut any_outside = false;
     for (i, &o) in batch.pos.iter().enumerate() {
-        let c = (p.mvp * Vec4::from_array(o)).to_array();
+        let ov = Vec4::from_array(o);
+        let c = (p.mvp * ov).to_array();
         let w = c[3];
         any_outside |= !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
         let code = planes.code(c);
@@ -89,11 +116,22 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
         s.code.push(code);
         s.win.push(if code == 0 { window(c, p) } else { Win::default() });
         s.var.extend_from_slice(&batch.color[i]);
+        if let Some(fog) = p.fog {
+            // 3.10: the eye-space distance may be approximated by |z_eye|, as Mesa does.
+            let dist = || p.modelview.row(2).dot(ov).abs();
+            let coord = || batch.fog_coord.get(i).copied().unwrap_or(0.0);
+            s.var.push(match fog {
+                FogVarying::Distance => dist(),
+                FogVarying::Coord => coord(),
+                FogVarying::VertexFactor(fp) => fp.factor(dist()),
+                FogVarying::VertexFactorCoord(fp) => fp.factor(coord()),
+            });
+        }
     }
     s.prims.clear();
     assemble::assemble(mode, n, any_outside, &mut s.prims);
     let depth_max = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
-    let clip_rect = p.clip_rect;
+    let (view_rect, clip_rect) = (p.view_rect, p.clip_rect);
     for k in 0..s.prims.len() {
         let prim = s.prims[k];
         match prim {
@@ -105,21 +143,20 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 }
                 let flat = if p.flat { Some(provoking) } else { None };
                 if or == 0 {
-                    let verts = [0, 1, 2].map(|j| s.win[v[j]].vert(&s.var[v[j] * NVAR..(v[j] + 1) * NVAR]));
+                    let verts = [0, 1, 2].map(|j| s.win[v[j]].vert(&s.var[v[j] * nvar..(v[j] + 1) * nvar]));
                     let area = (verts[1].xf - verts[0].xf) * (verts[2].yf - verts[0].yf)
                         - (verts[2].xf - verts[0].xf) * (verts[1].yf - verts[0].yf);
                     if culled(area as f64, p) {
                         continue;
                     }
-                    let fl = flat.map(|f| &s.var[f * NVAR..(f + 1) * NVAR]);
+                    let fl = flat.map(|f| &s.var[f * nvar..f * nvar + FLAT_VARS]);
                     let st = p.state;
-                    if let Some(pr) =
-                        setup::triangle([&verts[0], &verts[1], &verts[2]], fl, clip_rect, depth_max, st, r.planes_mut())
-                    {
+                    let tri = [&verts[0], &verts[1], &verts[2]];
+                    if let Some(pr) = setup::triangle(tri, fl, view_rect, clip_rect, depth_max, st, r.planes_mut()) {
                         r.add_prim(pr);
                     }
                 } else {
-                    clip_triangle(s, v, flat, or, &planes, p, depth_max, r);
+                    clip_triangle(s, v, nvar, flat, or, &planes, p, depth_max, r);
                 }
             }
             AsmPrim::Line { v, provoking } => {
@@ -128,36 +165,37 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 if or & CODE_BAD != 0 || codes[0] & codes[1] != 0 {
                     continue;
                 }
-                let flat_var: Option<[f32; NVAR]> = if p.flat {
-                    let mut a = [0f32; NVAR];
-                    a.copy_from_slice(&s.var[provoking * NVAR..(provoking + 1) * NVAR]);
+                let flat_var: Option<[f32; FLAT_VARS]> = if p.flat {
+                    let mut a = [0f32; FLAT_VARS];
+                    a.copy_from_slice(&s.var[provoking * nvar..provoking * nvar + FLAT_VARS]);
                     Some(a)
                 } else {
                     None
                 };
-                let (ends, vars): ([Win; 2], [[f32; NVAR]; 2]) = if or == 0 {
-                    let mut vars = [[0f32; NVAR]; 2];
+                let (ends, vars): ([Win; 2], [[f32; MAX_VAR]; 2]) = if or == 0 {
+                    let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        vars[j].copy_from_slice(&s.var[v[j] * NVAR..(v[j] + 1) * NVAR]);
+                        vars[j][..nvar].copy_from_slice(&s.var[v[j] * nvar..(v[j] + 1) * nvar]);
                     }
                     ([s.win[v[0]], s.win[v[1]]], vars)
                 } else {
                     let c = &mut s.clipper;
-                    c.start(NVAR, &[(s.clip[v[0]], &s.var[v[0] * NVAR..]), (s.clip[v[1]], &s.var[v[1] * NVAR..])]);
+                    c.start(nvar, &[(s.clip[v[0]], &s.var[v[0] * nvar..]), (s.clip[v[1]], &s.var[v[1] * nvar..])]);
                     let idx: Vec<u16> = c.clip(&planes, or, false).to_vec();
                     if idx.len() != 2 {
                         continue;
                     }
-                    let mut vars = [[0f32; NVAR]; 2];
+                    let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        vars[j].copy_from_slice(c.var(idx[j] as usize));
+                        vars[j][..nvar].copy_from_slice(c.var(idx[j] as usize));
                     }
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
-                let verts = [0, 1].map(|j| ends[j].vert(&vars[j]));
+                let verts = [0, 1].map(|j| ends[j].vert(&vars[j][..nvar]));
                 if let Some(pr) = setup::line(
                     [&verts[0], &verts[1]],
                     flat_var.as_ref().map(|a| &a[..]),
+                    view_rect,
                     clip_rect,
                     depth_max,
                     p.state,
@@ -174,7 +212,7 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 if !inside || s.code[v] != 0 {
                     continue;
                 }
-                let vert = s.win[v].vert(&s.var[v * NVAR..(v + 1) * NVAR]);
+                let vert = s.win[v].vert(&s.var[v * nvar..(v + 1) * nvar]);
                 if let Some(pr) = setup::point(&vert, clip_rect, depth_max, p.state, r.planes_mut()) {
                     r.add_prim(pr);
                 }
@@ -226,6 +264,7 @@ fn culled(area: f64, p: &VertexParams) -> bool {
 fn clip_triangle(
     s: &mut Scratch,
     v: [usize; 3],
+    nvar: usize,
     flat: Option<usize>,
     or: u8,
     planes: &ClipPlanes,
@@ -235,11 +274,11 @@ fn clip_triangle(
 ) {
     let c = &mut s.clipper;
     c.start(
-        NVAR,
+        nvar,
         &[
-            (s.clip[v[0]], &s.var[v[0] * NVAR..]),
-            (s.clip[v[1]], &s.var[v[1] * NVAR..]),
-            (s.clip[v[2]], &s.var[v[2] * NVAR..]),
+            (s.clip[v[0]], &s.var[v[0] * nvar..]),
+            (s.clip[v[1]], &s.var[v[1] * nvar..]),
+            (s.clip[v[2]], &s.var[v[2] * nvar..]),
         ],
     );
     let poly: Vec<u16> = c.clip(planes, or, true).to_vec();
@@ -256,9 +295,9 @@ fn clip_triangle(
     if area == 0 || culled(area as f64, p) {
         return;
     }
-    let fl: Option<[f32; NVAR]> = flat.map(|f| {
-        let mut a = [0f32; NVAR];
-        a.copy_from_slice(&s.var[f * NVAR..(f + 1) * NVAR]);
+    let fl: Option<[f32; FLAT_VARS]> = flat.map(|f| {
+        let mut a = [0f32; FLAT_VARS];
+        a.copy_from_slice(&s.var[f * nvar..f * nvar + FLAT_VARS]);
         a
     });
     let c = &s.clipper;
@@ -271,9 +310,8 @@ fn clip_triangle(
         if sub == 0 || (sub > 0) != (area > 0) {
             continue;
         }
-        if let Some(pr) =
-            setup::triangle([a, b, d], fl.as_ref().map(|x| &x[..]), p.clip_rect, depth_max, p.state, r.planes_mut())
-        {
+        let fl = fl.as_ref().map(|x| &x[..]);
+        if let Some(pr) = setup::triangle([a, b, d], fl, p.view_rect, p.clip_rect, depth_max, p.state, r.planes_mut()) {
             r.add_prim(pr);
         }
     }

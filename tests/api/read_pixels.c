@@ -226,6 +226,69 @@ static void test_depth(void) {
     check_error("depth_no_error", GL_NO_ERROR);
 }
 
+/* Reads from the other buffer kinds: no alpha channel reads as 1.0 (4.3.2); 5/6/5 values
+ * convert as v / (2^n - 1); a float buffer reads back the exact floats. */
+static void test_other_contexts(void) {
+    static unsigned char b3[4 * 2 * 3];
+    static uint16_t b565[4 * 2];
+    static float bf[4 * 2 * 4];
+    unsigned char px[4];
+    float fp[4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, NULL);
+    if (c && OSMesaMakeCurrent(c, b3, GL_UNSIGNED_BYTE, 4, 2)) {
+        glClearColor(0.2f, 0.4f, 0.6f, 0.5f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        memset(px, 0, 4);
+        glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        check(px[0] == 51 && px[1] == 102 && px[2] == 153 && px[3] == 255, "rgb_context_RGBA_UB_alpha_1",
+              "expected (51,102,153,255), got (%d,%d,%d,%d)", px[0], px[1], px[2], px[3]);
+        glReadPixels(1, 1, 1, 1, GL_ALPHA, GL_FLOAT, fp);
+        check(fp[0] == 1.0f, "rgb_context_ALPHA_F_is_1", "expected 1.0, got %.9g", fp[0]);
+        check_error("rgb_context_no_error", GL_NO_ERROR);
+    }
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    c = OSMesaCreateContextExt(OSMESA_RGB_565, 0, 0, 0, NULL);
+    if (c && OSMesaMakeCurrent(c, b565, GL_UNSIGNED_SHORT_5_6_5, 4, 2)) {
+        glDisable(GL_DITHER);
+        glClearColor(0.2f, 0.4f, 0.6f, 0.5f); /* stored as 6, 25, 19 */
+        glClear(GL_COLOR_BUFFER_BIT);
+        memset(px, 0, 4);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        long r = lround(6 * 255 / 31.0), g = lround(25 * 255 / 63.0), b = lround(19 * 255 / 31.0);
+        check(px[0] == r && px[1] == g && px[2] == b && px[3] == 255, "rgb565_context_RGBA_UB",
+              "expected (%ld,%ld,%ld,255), got (%d,%d,%d,%d)", r, g, b, px[0], px[1], px[2], px[3]);
+        glReadPixels(0, 0, 1, 1, GL_RGB, GL_FLOAT, fp);
+        check(fabs(fp[0] - 6 / 31.0) < 1e-6 && fabs(fp[1] - 25 / 63.0) < 1e-6 && fabs(fp[2] - 19 / 31.0) < 1e-6,
+              "rgb565_context_RGB_F", "expected (6/31, 25/63, 19/31), got (%.9g,%.9g,%.9g)", fp[0], fp[1], fp[2]);
+        uint16_t us[3];
+        glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_SHORT, us);
+        long ur = lround(6 * 65535 / 31.0), ug = lround(25 * 65535 / 63.0), ub = lround(19 * 65535 / 31.0);
+        check(us[0] == ur && us[1] == ug && us[2] == ub, "rgb565_context_RGB_US",
+              "expected (%ld,%ld,%ld), got (%d,%d,%d)", ur, ug, ub, us[0], us[1], us[2]);
+        check_error("rgb565_context_no_error", GL_NO_ERROR);
+    }
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    if (c && OSMesaMakeCurrent(c, bf, GL_FLOAT, 4, 2)) {
+        glClearColor(0.3f, 0.4f, 0.6f, 0.1f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glReadPixels(3, 1, 1, 1, GL_RGBA, GL_FLOAT, fp);
+        check(fp[0] == 0.3f && fp[1] == 0.4f && fp[2] == 0.6f && fp[3] == 0.1f, "float_context_RGBA_F_exact",
+              "expected (0.3,0.4,0.6,0.1), got (%.9g,%.9g,%.9g,%.9g)", fp[0], fp[1], fp[2], fp[3]);
+        uint16_t us[4];
+        glReadPixels(3, 1, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT, us);
+        /* round(c * 65535) of the stored floats: 19660.5 is not a tie in float (0.3f > 0.3) */
+        check(us[0] == lround(0.3f * 65535.0) && us[1] == lround(0.4f * 65535.0) && us[3] == lround(0.1f * 65535.0),
+              "float_context_RGBA_US", "expected (%ld,%ld,..,%ld), got (%d,%d,..,%d)", lround(0.3f * 65535.0),
+              lround(0.4f * 65535.0), lround(0.1f * 65535.0), us[0], us[1], us[3]);
+        check_error("float_context_no_error", GL_NO_ERROR);
+    }
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
 int main(void) {
     static unsigned char fb[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
@@ -280,5 +343,6 @@ int main(void) {
     test_depth();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
+    test_other_contexts();
     return api_done();
 }

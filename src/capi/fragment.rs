@@ -1,0 +1,328 @@
+//! Entry points for the per-fragment operations and the buffers behind them: scissor, alpha
+//! test, stencil, blending, logic op, fog, hints, draw/read buffer, accumulation buffer.
+
+use super::{with_ctx, with_ctx_outside};
+use crate::context::{hint_index, Context};
+use crate::gl::*;
+
+fn valid_func(f: GLenum) -> bool {
+    (GL_NEVER..=GL_ALWAYS).contains(&f)
+}
+
+#[no_mangle]
+pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_ctx_outside(|c| {
+        if width < 0 || height < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        c.state.scissor = [x, y, width, height];
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
+    with_ctx_outside(|c| {
+        if !valid_func(func) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.alpha_func = func;
+        c.state.alpha_ref = if reference > 0.0 { reference.min(1.0) } else { 0.0 };
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
+    with_ctx_outside(|c| {
+        if !valid_func(func) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.stencil_func = func;
+        c.state.stencil_ref = reference;
+        c.state.stencil_value_mask = mask;
+        c.invalidate();
+    })
+}
+
+fn valid_stencil_op(op: GLenum) -> bool {
+    matches!(op, GL_KEEP | GL_ZERO | GL_REPLACE | GL_INCR | GL_DECR | GL_INVERT | GL_INCR_WRAP | GL_DECR_WRAP)
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilOp(sfail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_ctx_outside(|c| {
+        if !(valid_stencil_op(sfail) && valid_stencil_op(zfail) && valid_stencil_op(zpass)) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.stencil_fail = sfail;
+        c.state.stencil_zfail = zfail;
+        c.state.stencil_zpass = zpass;
+        c.invalidate();
+    })
+}
+
+fn valid_factor(f: GLenum, dst: bool) -> bool {
+    match f {
+        GL_ZERO
+        | GL_ONE
+        | GL_SRC_COLOR
+        | GL_ONE_MINUS_SRC_COLOR
+        | GL_DST_COLOR
+        | GL_ONE_MINUS_DST_COLOR
+        | GL_SRC_ALPHA
+        | GL_ONE_MINUS_SRC_ALPHA
+        | GL_DST_ALPHA
+        | GL_ONE_MINUS_DST_ALPHA
+        | GL_CONSTANT_COLOR
+        | GL_ONE_MINUS_CONSTANT_COLOR
+        | GL_CONSTANT_ALPHA
+        | GL_ONE_MINUS_CONSTANT_ALPHA => true,
+        // GL 1.5 allows SRC_ALPHA_SATURATE only as a source factor.
+        GL_SRC_ALPHA_SATURATE => !dst,
+        _ => false,
+    }
+}
+
+fn blend_func(c: &mut Context, f: [GLenum; 4]) {
+    if !(valid_factor(f[0], false) && valid_factor(f[1], true) && valid_factor(f[2], false) && valid_factor(f[3], true))
+    {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    c.state.blend_func = f;
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    with_ctx_outside(|c| blend_func(c, [sfactor, dfactor, sfactor, dfactor]))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFuncSeparate(src_rgb: GLenum, dst_rgb: GLenum, src_a: GLenum, dst_a: GLenum) {
+    with_ctx_outside(|c| blend_func(c, [src_rgb, dst_rgb, src_a, dst_a]))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    with_ctx_outside(|c| {
+        if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.blend_equation = [mode, mode];
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+    with_ctx_outside(|c| {
+        c.state.blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    with_ctx_outside(|c| {
+        if !(GL_CLEAR..=GL_SET).contains(&opcode) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.logic_op = opcode;
+        c.invalidate();
+    })
+}
+
+/// glFog for one parameter given as floats (`v` holds 4 values for GL_FOG_COLOR).
+fn fog(c: &mut Context, pname: GLenum, v: &[f32]) {
+    let st = &mut c.state;
+    match pname {
+        GL_FOG_MODE => {
+            let m = v[0] as GLenum;
+            if !matches!(m, GL_LINEAR | GL_EXP | GL_EXP2) || v[0] != m as f32 {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            st.fog_mode = m;
+        }
+        GL_FOG_DENSITY => {
+            if v[0] < 0.0 {
+                return c.set_error(GL_INVALID_VALUE);
+            }
+            st.fog_density = v[0];
+        }
+        GL_FOG_START => st.fog_start = v[0],
+        GL_FOG_END => st.fog_end = v[0],
+        GL_FOG_INDEX => st.fog_index = v[0],
+        GL_FOG_COLOR => st.fog_color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
+        GL_FOG_COORDINATE_SOURCE => {
+            let m = v[0] as GLenum;
+            if !matches!(m, GL_FOG_COORDINATE | GL_FRAGMENT_DEPTH) || v[0] != m as f32 {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            st.fog_coord_src = m;
+        }
+        _ => return c.set_error(GL_INVALID_ENUM),
+    }
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    with_ctx_outside(|c| {
+        if pname == GL_FOG_COLOR {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        fog(c, pname, &[param])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    with_ctx_outside(|c| {
+        if pname == GL_FOG_COLOR {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        fog(c, pname, &[param as f32])
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    if params.is_null() {
+        return;
+    }
+    let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
+    let mut v = [0f32; 4];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: glFogfv reads 4 values for GL_FOG_COLOR and 1 otherwise (3.10).
+        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
+    }
+    with_ctx_outside(|c| fog(c, pname, &v))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    if params.is_null() {
+        return;
+    }
+    let mut v = [0f32; 4];
+    if pname == GL_FOG_COLOR {
+        for (i, x) in v.iter_mut().enumerate() {
+            // SAFETY: 4 values for GL_FOG_COLOR; integer colors map [-2^31, 2^31-1] to [-1, 1].
+            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
+            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
+        }
+    } else {
+        // SAFETY: one value otherwise.
+        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
+    }
+    with_ctx_outside(|c| fog(c, pname, &v))
+}
+
+/// The current fog coordinate; captured per vertex while fog takes it as its source.
+pub(crate) fn fog_coord(v: f32) {
+    with_ctx(|c| c.state.current_fog_coord = v)
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordf(coord: GLfloat) {
+    fog_coord(coord)
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordd(coord: GLdouble) {
+    fog_coord(coord as f32)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
+    if !coord.is_null() {
+        // SAFETY: one value at a non-null pointer.
+        fog_coord(unsafe { std::ptr::read_unaligned(coord) })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
+    if !coord.is_null() {
+        // SAFETY: one value at a non-null pointer.
+        fog_coord(unsafe { std::ptr::read_unaligned(coord) } as f32)
+    }
+}
+
+/// glHint: stored for every target. GL_FOG_HINT GL_FASTEST computes fog per vertex (other
+/// values per fragment); the other hints do not change rendering yet.
+#[no_mangle]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    with_ctx_outside(|c| {
+        let Some(i) = hint_index(target) else { return c.set_error(GL_INVALID_ENUM) };
+        if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.hints[i] = mode;
+        c.invalidate();
+    })
+}
+
+/// Buffers a single-buffered OSMesa context has: the front-left buffer only (the caller's).
+fn buffer_exists(mode: GLenum) -> Result<(), GLenum> {
+    match mode {
+        GL_FRONT | GL_LEFT | GL_FRONT_LEFT | GL_FRONT_AND_BACK => Ok(()),
+        GL_BACK | GL_RIGHT | GL_FRONT_RIGHT | GL_BACK_LEFT | GL_BACK_RIGHT => Err(GL_INVALID_OPERATION),
+        m if (GL_AUX0..GL_AUX0 + 4).contains(&m) => Err(GL_INVALID_OPERATION),
+        _ => Err(GL_INVALID_ENUM),
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    with_ctx_outside(|c| {
+        if mode != GL_NONE {
+            if let Err(e) = buffer_exists(mode) {
+                return c.set_error(e);
+            }
+        }
+        c.state.draw_buffer = mode;
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    with_ctx_outside(|c| {
+        if mode == GL_FRONT_AND_BACK {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        if let Err(e) = buffer_exists(mode) {
+            return c.set_error(e);
+        }
+        c.state.read_buffer = mode;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
+    with_ctx_outside(|c| c.state.clear_accum = [r, g, b, a].map(|v| v.max(-1.0).min(1.0)))
+}
+
+#[no_mangle]
+pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
+    with_ctx_outside(|c| {
+        if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        let has_accum = c.renderer.as_ref().is_some_and(|r| r.fb.accum.is_some());
+        if !has_accum {
+            return c.set_error(GL_INVALID_OPERATION);
+        }
+        // The accumulation reads and writes the color buffer: finish what is recorded first.
+        c.flush_raster();
+        let mask = if c.state.draw_buffer == GL_NONE { [false; 4] } else { c.state.color_mask };
+        let r = c.renderer.as_mut().expect("checked");
+        let rect = {
+            let (w, h) = (r.fb.width, r.fb.height);
+            c.scissor_rect(w, h)
+        };
+        let r = c.renderer.as_mut().expect("checked");
+        crate::framebuffer::accum::accum(&mut r.fb, op, value, rect, mask);
+    })
+}

@@ -1,0 +1,186 @@
+//! Blending (4.1.8) and the color write behind it: source and destination are combined with
+//! the factors and equations of glBlendFuncSeparate/glBlendEquation in f32, clamped to [0,1]
+//! and rounded to nearest at the buffer's precision (exact k/255 inputs give the correctly
+//! rounded 8-bit result; hardcases H20), then stored through the color mask. Float buffers
+//! clamp only when OSMesaColorClamp asked for it.
+
+use super::{bits, FragCtx, Frags, Stage};
+use crate::framebuffer::view::TileView;
+use crate::framebuffer::{pack_rgba8, quantize_u8, ColorKind};
+use crate::gl::*;
+
+/// Blend state of a draw.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlendState {
+    pub src_rgb: GLenum,
+    pub dst_rgb: GLenum,
+    pub src_a: GLenum,
+    pub dst_a: GLenum,
+    pub eq_rgb: GLenum,
+    pub eq_a: GLenum,
+    pub color: [f32; 4],
+}
+
+/// The factor for channel `c` (0..3 RGB, 3 alpha).
+#[inline(always)]
+fn factor(f: GLenum, c: usize, s: &[f32; 4], d: &[f32; 4], k: &[f32; 4]) -> f32 {
+    match f {
+        GL_ZERO => 0.0,
+        GL_ONE => 1.0,
+        GL_SRC_COLOR => s[c],
+        GL_ONE_MINUS_SRC_COLOR => 1.0 - s[c],
+        GL_DST_COLOR => d[c],
+        GL_ONE_MINUS_DST_COLOR => 1.0 - d[c],
+        GL_SRC_ALPHA => s[3],
+        GL_ONE_MINUS_SRC_ALPHA => 1.0 - s[3],
+        GL_DST_ALPHA => d[3],
+        GL_ONE_MINUS_DST_ALPHA => 1.0 - d[3],
+        GL_CONSTANT_COLOR => k[c],
+        GL_ONE_MINUS_CONSTANT_COLOR => 1.0 - k[c],
+        GL_CONSTANT_ALPHA => k[3],
+        GL_ONE_MINUS_CONSTANT_ALPHA => 1.0 - k[3],
+        GL_SRC_ALPHA_SATURATE => {
+            if c == 3 {
+                1.0
+            } else {
+                s[3].min(1.0 - d[3])
+            }
+        }
+        _ => 0.0,
+    }
+}
+
+/// The blended color of source `s` over destination `d`.
+#[inline(always)]
+pub fn blend(b: &BlendState, s: &[f32; 4], d: &[f32; 4]) -> [f32; 4] {
+    let mut out = [0.0; 4];
+    for c in 0..4 {
+        let (sf, df, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.eq_rgb) } else { (b.src_a, b.dst_a, b.eq_a) };
+        out[c] = match eq {
+            GL_MIN => s[c].min(d[c]),
+            GL_MAX => s[c].max(d[c]),
+            _ => {
+                let a = s[c] * factor(sf, c, s, d, &b.color);
+                let e = d[c] * factor(df, c, s, d, &b.color);
+                match eq {
+                    GL_FUNC_SUBTRACT => a - e,
+                    GL_FUNC_REVERSE_SUBTRACT => e - a,
+                    _ => a + e,
+                }
+            }
+        };
+    }
+    out
+}
+
+/// An 8-bit stored color as floats; 5/6/5 values exactly (v/31, v/63); no alpha reads 1.
+#[inline(always)]
+pub fn unpack(kind: ColorKind, p: u32) -> [f32; 4] {
+    let b = p.to_le_bytes();
+    match kind {
+        ColorKind::Rgb565 => [(b[0] >> 3) as f32 / 31.0, (b[1] >> 2) as f32 / 63.0, (b[2] >> 3) as f32 / 31.0, 1.0],
+        ColorKind::Rgb8 => [b[0] as f32 / 255.0, b[1] as f32 / 255.0, b[2] as f32 / 255.0, 1.0],
+        _ => b.map(|v| v as f32 / 255.0),
+    }
+}
+
+fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    let b = ctx.state.blend.expect("blend stage without blend state");
+    let m = ctx.state.color_mask;
+    let kind = v.kind();
+    let keep = !pack_rgba8(
+        if m[0] { 255 } else { 0 },
+        if m[1] { 255 } else { 0 },
+        if m[2] { 255 } else { 0 },
+        if m[3] { 255 } else { 0 },
+    );
+    let clamp = ctx.state.clamp_float;
+    for i in bits(f.mask) {
+        let (x, y) = (f.x0 + (i & 7) as i32, f.y0 + (i >> 3) as i32);
+        let s = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+        if let Some(p) = v.color_u8(x, y, 1) {
+            let d = unpack(kind, p[0]);
+            let q = quantize_u8(kind, blend(&b, &s, &d));
+            let val = pack_rgba8(q[0], q[1], q[2], q[3]);
+            p[0] = (p[0] & keep) | (val & !keep);
+        } else if let Some(p) = v.color_f32(x, y, 1) {
+            let mut r = blend(&b, &s, &p[0]);
+            if clamp {
+                r = r.map(|c| c.max(0.0).min(1.0));
+            }
+            for c in 0..4 {
+                if m[c] {
+                    p[0][c] = r[c];
+                }
+            }
+        }
+    }
+}
+
+/// The blend-and-write stage.
+pub fn choose() -> Stage {
+    blend_write
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(x: f32) -> u8 {
+        (x.max(0.0).min(1.0) * 255.0 + 0.5) as u8
+    }
+
+    #[test]
+    fn h20_rounding_table() {
+        let b = BlendState {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_a: GL_SRC_ALPHA,
+            dst_a: GL_ONE_MINUS_SRC_ALPHA,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        for (cs, a, cd, want) in [
+            (200, 100, 50, 109),
+            (255, 128, 0, 128),
+            (77, 200, 77, 77),
+            (255, 1, 0, 1),
+            (128, 128, 128, 128),
+            (254, 127, 3, 128),
+        ] {
+            let s = [cs as f32 / 255.0, 0.0, 0.0, a as f32 / 255.0];
+            let d = [cd as f32 / 255.0, 0.0, 0.0, 1.0];
+            assert_eq!(q(blend(&b, &s, &d)[0]), want, "{cs} {a} {cd}");
+        }
+    }
+
+    #[test]
+    fn exhaustive_src_alpha_blend_is_correctly_rounded() {
+        let b = BlendState {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_a: GL_ONE,
+            dst_a: GL_ZERO,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        let mut wrong = 0;
+        for cs in 0..256u32 {
+            for a in 0..256u32 {
+                for cd in [0u32, 1, 77, 128, 200, 254, 255] {
+                    let x = cs * a + cd * (255 - a);
+                    let t = x + 128;
+                    let want = (t + (t >> 8)) >> 8;
+                    let s = [cs as f32 / 255.0, 0.0, 0.0, a as f32 / 255.0];
+                    let d = [cd as f32 / 255.0, 0.0, 0.0, 1.0];
+                    if q(blend(&b, &s, &d)[0]) as u32 != want {
+                        wrong += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(wrong, 0);
+    }
+}

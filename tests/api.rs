@@ -1,0 +1,140 @@
+//! API conformance programs (tests/api/*.c): each is built against include/ and libsoftgl, run,
+//! and its "ok <name>" / "FAIL <name>: ..." lines printed; the test fails when the program
+//! exits non-zero. If Mesa's OSMesa is installed, the same program is also built against it and
+//! run for comparison: its output is printed with a "mesa:" prefix and never fails the test.
+
+mod common;
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// How long one program may run before it is killed.
+const TIMEOUT: Duration = Duration::from_secs(60);
+
+/// target/test-output/api, created fresh once per test run (the tests run in parallel).
+fn api_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| common::out_dir("api"))
+}
+
+/// Run `exe`; returns (success, stdout + a note on stderr / a crash / a timeout).
+fn run(exe: &Path) -> (bool, String) {
+    let mut child = match Command::new(exe)
+        .envs(common::MESA_LLVMPIPE_ENV.iter().copied())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+    {
+        Ok(c) => c,
+        Err(e) => return (false, format!("starting {}: {e}", exe.display())),
+    };
+    let drain = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut s = Vec::new();
+            let _ = r.read_to_end(&mut s);
+            String::from_utf8_lossy(&s).into_owned()
+        })
+    };
+    let stdout = drain(Box::new(child.stdout.take().expect("stdout")));
+    let stderr = drain(Box::new(child.stderr.take().expect("stderr")));
+    let start = Instant::now();
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(s)) => break Some(s),
+            Ok(None) if start.elapsed() > TIMEOUT => {
+                let _ = child.kill();
+                let _ = child.wait();
+                break None;
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(5)),
+            Err(e) => return (false, format!("waiting for {}: {e}", exe.display())),
+        }
+    };
+    let mut out = stdout.join().unwrap_or_default();
+    let err = stderr.join().unwrap_or_default();
+    if !err.trim().is_empty() {
+        out.push_str(&format!("stderr: {}\n", err.trim()));
+    }
+    match status {
+        Some(s) if s.success() => (true, out),
+        Some(s) => {
+            out.push_str(&format!("exit status: {s}\n"));
+            (false, out)
+        }
+        None => {
+            out.push_str(&format!("killed after {TIMEOUT:?}\n"));
+            (false, out)
+        }
+    }
+}
+
+/// Build and run tests/api/<name>.c against softgl (must pass) and against Mesa (printed).
+fn api_program(name: &str) {
+    let src = common::repo_root().join("tests").join("api").join(format!("{name}.c"));
+    let dir = api_dir();
+    let exe = dir.join(name);
+    common::cc_softgl(std::slice::from_ref(&src), &exe, &["-lm"]);
+    let (ok, out) = run(&exe);
+    print!("{out}");
+
+    if let Some(lib) = common::mesa_osmesa() {
+        let mexe = dir.join(format!("{name}-mesa"));
+        let l = format!("-L{}", lib.parent().expect("lib dir").display());
+        if common::try_cc(std::slice::from_ref(&src), &mexe, &[&l, "-l:libOSMesa.so.8", "-lm"]) {
+            let (mok, mout) = run(&mexe);
+            for line in mout.lines() {
+                println!("mesa: {line}");
+            }
+            let disagree: Vec<&str> = mout.lines().filter(|l| l.starts_with("FAIL ")).collect();
+            println!(
+                "mesa: {} ({} expectation(s) Mesa does not meet; not a failure)",
+                if mok { "exited 0" } else { "exited non-zero" },
+                disagree.len()
+            );
+        } else {
+            println!("mesa: {name}: could not build against Mesa");
+        }
+    }
+
+    let failing: Vec<&str> = out.lines().filter(|l| l.starts_with("FAIL ")).collect();
+    assert!(
+        ok,
+        "{name} failed ({} failing check(s)):\n{}\n{}",
+        failing.len(),
+        failing.join("\n"),
+        out.lines().last().unwrap_or("")
+    );
+}
+
+#[test]
+fn osmesa_formats() {
+    api_program("osmesa_formats");
+}
+
+#[test]
+fn osmesa_layout() {
+    api_program("osmesa_layout");
+}
+
+#[test]
+fn osmesa_procaddress() {
+    api_program("osmesa_procaddress");
+}
+
+#[test]
+fn gl_errors() {
+    api_program("gl_errors");
+}
+
+#[test]
+fn gl_state() {
+    api_program("gl_state");
+}
+
+#[test]
+fn read_pixels() {
+    api_program("read_pixels");
+}
