@@ -8,7 +8,7 @@ use crate::gl::*;
 
 #[inline(always)]
 fn to_u8(a: f32) -> u32 {
-    (a.max(0.0).min(1.0) * 255.0 + 0.5) as u32
+    crate::framebuffer::float_to_unorm(a, 255.0)
 }
 
 fn test(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {

@@ -95,12 +95,22 @@ fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
         if m[3] { 255 } else { 0 },
     );
     let clamp = ctx.state.clamp_float;
+    let mut b8 = b;
+    let kq = quantize_u8(ColorKind::Rgba8, b.color);
+    b8.color = unpack(ColorKind::Rgba8, pack_rgba8(kq[0], kq[1], kq[2], kq[3]));
     for i in bits(f.mask) {
         let (x, y) = (f.x0 + (i & 7) as i32, f.y0 + (i >> 3) as i32);
         let s = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
         if let Some(p) = v.color_u8(x, y, 1) {
+            // Fixed-point buffers: the source and the constant color enter at the buffer's
+            // precision, as in llvmpipe (measured: a float source gives 1-LSB differences on
+            // float colors like 0.3); with exact k/255 inputs this changes nothing, and the sum
+            // is still rounded once.
+            let sq = quantize_u8(kind, s);
+            let s = unpack(kind, pack_rgba8(sq[0], sq[1], sq[2], sq[3]));
+            let s = if kind == ColorKind::Rgba8 { s } else { [s[0], s[1], s[2], f.rgba[3][i]] };
             let d = unpack(kind, p[0]);
-            let q = quantize_u8(kind, blend(&b, &s, &d));
+            let q = quantize_u8(kind, blend(&b8, &s, &d));
             let val = pack_rgba8(q[0], q[1], q[2], q[3]);
             p[0] = (p[0] & keep) | (val & !keep);
         } else if let Some(p) = v.color_f32(x, y, 1) {
@@ -127,7 +137,7 @@ mod tests {
     use super::*;
 
     fn q(x: f32) -> u8 {
-        (x.max(0.0).min(1.0) * 255.0 + 0.5) as u8
+        crate::framebuffer::float_to_unorm(x, 255.0) as u8
     }
 
     #[test]

@@ -131,12 +131,22 @@ pub fn pack_rgba8(r: u8, g: u8, b: u8, a: u8) -> u32 {
     u32::from_le_bytes([r, g, b, a])
 }
 
-/// Round a [0,1] float to an n-bit unsigned normalized value (round to nearest), as Mesa's
-/// float-to-unorm conversion does. NaN becomes 0.
+/// Round to the nearest integer, ties to even, for 0 <= v < 2^22: adding and subtracting
+/// 1.5 * 2^23 leaves the rounded value under IEEE round-to-nearest-even. Branch-free and
+/// vectorizable (unlike `round_ties_even` on baseline x86-64, which is a libm call).
+#[inline(always)]
+pub fn round_even(v: f32) -> f32 {
+    const MAGIC: f32 = 12582912.0;
+    (v + MAGIC) - MAGIC
+}
+
+/// Round a [0,1] float to an n-bit unsigned normalized value: to nearest, ties to even, as
+/// Mesa's float-to-unorm conversion (and llvmpipe's) does, so that e.g. a clear color of 0.3
+/// (76.5 in 8 bits) stores 76 as there. NaN becomes 0.
 #[inline(always)]
 pub fn float_to_unorm(c: f32, max: f32) -> u32 {
     let c = if c > 0.0 { c.min(1.0) } else { 0.0 };
-    (c * max + 0.5) as u32
+    round_even(c * max) as u32
 }
 
 /// Quantize a color to the storage of `kind`, returning the stored 8-bit channels.
@@ -176,6 +186,9 @@ mod tests {
         assert_eq!(float_to_unorm(f32::NAN, 255.0), 0);
         assert_eq!(float_to_unorm(2.0, 255.0), 255);
         assert_eq!(float_to_unorm(-1.0, 255.0), 0);
+        // Ties go to even, as in Mesa: 0.3 * 255 = 76.5 in f32.
+        assert_eq!(float_to_unorm(0.3, 255.0), 76);
+        assert_eq!(float_to_unorm(0.1, 255.0), 26);
     }
 
     #[test]

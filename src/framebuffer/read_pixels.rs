@@ -58,10 +58,11 @@ fn put(dst: *mut u8, ty: GLenum, v: f32, swap: bool) {
     // describes for this read, which the application guarantees is writable.
     unsafe {
         match ty {
-            GL_UNSIGNED_BYTE => *dst = (c * 255.0 + 0.5) as u8,
+            GL_UNSIGNED_BYTE => *dst = super::float_to_unorm(c, 255.0) as u8,
             GL_BYTE => *dst = ((c * 255.0).round() as i32 - 1).div_euclid(2).max(-128) as i8 as u8,
             GL_UNSIGNED_SHORT => {
-                let x = (c * 65535.0 + 0.5) as u16;
+                // In f64: a float buffer's value must round from its exact product.
+                let x = (c as f64 * 65535.0).round_ties_even() as u16;
                 std::ptr::write_unaligned(dst as *mut u16, if swap { x.swap_bytes() } else { x })
             }
             GL_SHORT => {
