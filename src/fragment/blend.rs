@@ -127,8 +127,72 @@ fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     }
 }
 
-/// The blend-and-write stage.
-pub fn choose() -> Stage {
+/// The common "over" blend (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD for all channels) into
+/// an RGBA8 buffer with all channels written: the same arithmetic as `blend_write`, a row of 8
+/// at a time so it vectorizes.
+#[inline(always)]
+fn over_rgba8_body(_ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use crate::framebuffer::round_even;
+    let n = ((v.width() - f.x0) as usize).min(8);
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, n) else { return };
+        let k = j * 8;
+        let mut out = [0u32; 8];
+        for i in 0..n {
+            let d = row[i].to_le_bytes();
+            // Source at 8-bit precision, as in blend_write.
+            let q = |c: f32| round_even(c.max(0.0).min(1.0) * 255.0) / 255.0;
+            let a = q(f.rgba[3][k + i]);
+            let mut px = 0u32;
+            for c in 0..4 {
+                let s = q(f.rgba[c][k + i]);
+                let dv = d[c] as f32 / 255.0;
+                let r = (s * a + dv * (1.0 - a)).max(0.0).min(1.0);
+                px |= (round_even(r * 255.0) as u32) << (8 * c);
+            }
+            out[i] = px;
+        }
+        for (i, p) in row.iter_mut().enumerate() {
+            *p = if rm & (1 << i) != 0 { out[i] } else { *p };
+        }
+    }
+}
+
+fn over_rgba8(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    over_rgba8_body(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn over_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    over_rgba8_body(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn over_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { over_rgba8_avx2_tf(ctx, f, v) }
+}
+
+/// The blend-and-write stage for `b` into a buffer of `kind` through `mask`.
+pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
+    let over = b.src_rgb == GL_SRC_ALPHA
+        && b.src_a == GL_SRC_ALPHA
+        && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
+        && b.dst_a == GL_ONE_MINUS_SRC_ALPHA
+        && b.eq_rgb == GL_FUNC_ADD
+        && b.eq_a == GL_FUNC_ADD;
+    if over && kind == ColorKind::Rgba8 && mask == [true; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if super::use_avx2() {
+            return over_rgba8_avx2;
+        }
+        return over_rgba8;
+    }
     blend_write
 }
 

@@ -127,8 +127,8 @@ impl DrawState {
             let logic = p.logic_op.filter(|_| fb.kind != ColorKind::RgbaF32);
             if logic.is_some() {
                 stages.push(logic_op::choose());
-            } else if p.blend.is_some() {
-                stages.push(blend::choose());
+            } else if let Some(b) = &p.blend {
+                stages.push(blend::choose(b, fb.kind, p.color_mask));
             } else {
                 stages.push(color_write::choose(p.color_mask, fb));
             }
