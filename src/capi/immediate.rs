@@ -16,6 +16,9 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
         if c.capture_fog_coord {
             c.batch.fog_coord.push(c.state.current_fog_coord);
         }
+        if c.capture_normal {
+            c.batch.normal.push(c.state.current_normal);
+        }
         if c.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             c.end_primitive(mode);
         }
@@ -23,7 +26,12 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
 }
 
 pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
-    with_ctx(|c| c.state.current_color = [r, g, b, a])
+    with_ctx(|c| {
+        c.state.current_color = [r, g, b, a];
+        if c.state.caps.get(GL_COLOR_MATERIAL) && c.begin_mode.is_none() {
+            c.track_color_material();
+        }
+    })
 }
 
 pub(crate) fn normal(x: f32, y: f32, z: f32) {
@@ -47,6 +55,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
         // State cannot change inside glBegin/glEnd, so which attributes the draw needs is
         // known now.
         c.capture_fog_coord = c.state.caps.get(GL_FOG) && c.state.fog_coord_src == GL_FOG_COORDINATE;
+        c.capture_normal = c.state.caps.get(GL_LIGHTING);
         c.begin_mode = Some(mode);
     })
 }
@@ -55,7 +64,10 @@ pub extern "C" fn glBegin(mode: GLenum) {
 pub extern "C" fn glEnd() {
     with_ctx(|c| match c.begin_mode.take() {
         None => c.set_error(GL_INVALID_OPERATION),
-        Some(mode) => c.end_primitive(mode),
+        Some(mode) => {
+            c.end_primitive(mode);
+            c.track_color_material();
+        }
     })
 }
 

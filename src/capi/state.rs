@@ -16,6 +16,9 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
     if before != c.state.caps {
         c.invalidate();
     }
+    if cap == GL_COLOR_MATERIAL && on {
+        c.track_color_material();
+    }
 }
 
 #[no_mangle]

@@ -152,6 +152,13 @@ impl Context {
             | GL_FOG_HINT
             | GL_TEXTURE_COMPRESSION_HINT
             | GL_GENERATE_MIPMAP_HINT => return one(st.hints[super::hint_index(pname).expect("hint target")] as i64),
+            GL_MAX_LIGHTS => return one(super::lighting::MAX_LIGHTS as i64),
+            GL_LIGHT_MODEL_AMBIENT => Norm(st.lighting.model_ambient.iter().map(|&v| v as f64).collect()),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => Bool(vec![st.lighting.local_viewer]),
+            GL_LIGHT_MODEL_TWO_SIDE => Bool(vec![st.lighting.two_side]),
+            GL_LIGHT_MODEL_COLOR_CONTROL => return one(st.lighting.color_control as i64),
+            GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
+            GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
             GL_ACCUM_CLEAR_VALUE => Norm(st.clear_accum.iter().map(|&v| v as f64).collect()),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
             _ => return None,

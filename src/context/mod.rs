@@ -6,6 +6,7 @@
 
 pub mod caps;
 pub mod get;
+pub mod lighting;
 pub mod matrix;
 
 use crate::fragment::blend::BlendState;
@@ -15,6 +16,7 @@ use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, Framebuffer};
 use crate::gl::*;
 use crate::raster::{Rect, Renderer};
+use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, Scratch, VertexParams};
 use caps::Caps;
 use matrix::MatrixStack;
@@ -106,6 +108,7 @@ pub struct State {
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
     pub clear_accum: [f32; 4],
+    pub lighting: lighting::LightingState,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -169,6 +172,7 @@ impl Default for State {
             draw_buffer: GL_FRONT,
             read_buffer: GL_FRONT,
             clear_accum: [0.0; 4],
+            lighting: lighting::LightingState::default(),
         }
     }
 }
@@ -192,6 +196,8 @@ pub struct Context {
     pub batch: Batch,
     /// Set at glBegin: glVertex records the current fog coordinate.
     pub capture_fog_coord: bool,
+    /// Set at glBegin: glVertex records the current normal (lighting is on).
+    pub capture_normal: bool,
     scratch: Scratch,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
@@ -214,6 +220,7 @@ impl Context {
             begin_mode: None,
             batch: Batch::default(),
             capture_fog_coord: false,
+            capture_normal: false,
             scratch: Scratch::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -332,6 +339,7 @@ impl Context {
                 color: st.fog_color.map(clamp01),
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
+            color_sum: on(GL_LIGHTING) && st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
             clamp_float: self.clamp_color,
         }
     }
@@ -361,6 +369,35 @@ impl Context {
             x1: fb_w,
             y1: fb_h,
         })
+    }
+
+    /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3).
+    pub fn track_color_material(&mut self) {
+        if self.state.caps.get(GL_COLOR_MATERIAL) {
+            let c = self.state.current_color;
+            let l = &mut self.state.lighting;
+            let mut m = l.material;
+            for (f, mf) in m.iter_mut().enumerate() {
+                l.color_material(mf, f, c);
+            }
+            l.material = m;
+        }
+    }
+
+    /// Between glBegin and glEnd, send on the complete independent primitives collected so
+    /// far, so that a state change allowed there (glMaterial) applies only to later vertices.
+    pub fn flush_partial_primitive(&mut self) {
+        let Some(mode) = self.begin_mode else { return };
+        let k = match mode {
+            GL_POINTS => 1,
+            GL_LINES => 2,
+            GL_TRIANGLES => 3,
+            GL_QUADS => 4,
+            _ => return,
+        };
+        if !self.batch.is_empty() && self.batch.len() % k == 0 {
+            self.end_primitive(mode);
+        }
     }
 
     /// glEnd: run the batch through the vertex stage into the bins.
@@ -402,7 +439,19 @@ impl Context {
             flat: self.state.shade_model == GL_FLAT,
             state,
         };
-        vertex::draw(mode, &self.batch, &params, &mut self.scratch, r);
+        let caps = self.state.caps;
+        let light = caps.get(GL_LIGHTING).then(|| {
+            let lights = [GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7];
+            LightingParams::new(
+                &self.state.lighting,
+                lights.map(|l| caps.get(l)),
+                self.modelview.top(),
+                caps.get(GL_NORMALIZE),
+                caps.get(GL_RESCALE_NORMAL),
+                caps.get(GL_COLOR_MATERIAL),
+            )
+        });
+        vertex::draw(mode, &self.batch, &params, light.as_ref(), &mut self.scratch, r);
         self.batch.clear();
     }
 }

@@ -148,9 +148,9 @@ fn over_rgba8_body(_ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
             let q = |c: f32| round_even(c.max(0.0).min(1.0) * 255.0) / 255.0;
             let a = q(f.rgba[3][k + i]);
             let mut px = 0u32;
-            for c in 0..4 {
+            for (c, &dc) in d.iter().enumerate() {
                 let s = q(f.rgba[c][k + i]);
-                let dv = d[c] as f32 / 255.0;
+                let dv = dc as f32 / 255.0;
                 let r = (s * a + dv * (1.0 - a)).max(0.0).min(1.0);
                 px |= (round_even(r * 255.0) as u32) << (8 * c);
             }

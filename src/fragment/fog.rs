@@ -40,13 +40,10 @@ impl FogParams {
     }
 }
 
-/// Offset of the fog varying among the varyings.
-pub const FOG: usize = 4;
-
 fn apply<const PER_VERTEX: bool>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let fs = ctx.state.fog.expect("fog stage without fog state");
     let persp = ctx.prim.persp as usize;
-    let p = &ctx.planes[persp + FOG];
+    let p = &ctx.planes[persp + ctx.state.fog_var];
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let base = p.a0 + p.dx * bx + p.dy * by;

@@ -8,6 +8,7 @@
 
 pub mod alpha_test;
 pub mod blend;
+pub mod color_sum;
 pub mod color_write;
 pub mod depth;
 pub mod fog;
@@ -61,6 +62,8 @@ pub struct DrawState {
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
+    /// Index of the fog varying (after the primary, and the secondary color if any).
+    pub fog_var: usize,
     /// Float buffers clamp blended colors (OSMesaColorClamp).
     pub clamp_float: bool,
     pub stages: Vec<Stage>,
@@ -79,6 +82,8 @@ pub struct FragmentParams {
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
+    /// A secondary color varying is present (separate specular lighting) and is added.
+    pub color_sum: bool,
     pub clamp_float: bool,
 }
 
@@ -108,6 +113,9 @@ impl DrawState {
         };
         let color = |stages: &mut Vec<Stage>| {
             stages.push(shade::choose());
+            if p.color_sum {
+                stages.push(color_sum::choose());
+            }
             if let Some(f) = p.fog {
                 stages.push(fog::choose(f.per_vertex));
             }
@@ -141,6 +149,7 @@ impl DrawState {
             blend: p.blend,
             logic_op: p.logic_op,
             fog: p.fog,
+            fog_var: if p.color_sum { 8 } else { 4 },
             clamp_float: p.clamp_float,
             stages,
         }

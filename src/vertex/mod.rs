@@ -4,6 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod lighting;
 
 use crate::gl::*;
 use crate::raster::setup::{self, WinVert};
@@ -12,11 +13,10 @@ use assemble::Prim as AsmPrim;
 use clip::{ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
 
-/// Varyings carried per vertex: the primary color RGBA, then the fog varying when fog is on.
-/// Flat shading applies to the colors (`FLAT_VARS`) only.
-pub const MAX_VAR: usize = 8;
-/// Leading varyings that flat shading replaces by the provoking vertex's.
-pub const FLAT_VARS: usize = 4;
+/// Varyings carried per vertex: the primary color RGBA, the secondary color (RGB and a 0
+/// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting), then the fog varying when fog is on.
+/// Flat shading applies to the colors only.
+pub const MAX_VAR: usize = 12;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
@@ -25,6 +25,8 @@ pub struct Batch {
     pub color: Vec<[f32; 4]>,
     /// glFogCoord values, captured only while fog takes its coordinate from them.
     pub fog_coord: Vec<f32>,
+    /// Normals, captured only while lighting is on.
+    pub normal: Vec<[f32; 3]>,
 }
 
 impl Batch {
@@ -32,6 +34,7 @@ impl Batch {
         self.pos.clear();
         self.color.clear();
         self.fog_coord.clear();
+        self.normal.clear();
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -93,7 +96,18 @@ pub struct Scratch {
 }
 
 /// Run the vertex stage for `mode` over the batch and bin the resulting primitives.
-pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &mut Renderer) {
+///
+/// With lighting, the stored varyings per vertex are the front color, the back color when
+/// two-sided lighting is on, then the fog varying; each triangle picks the color of the face
+/// it shows (2.14.1), lines and points the front color.
+pub fn draw(
+    mode: GLenum,
+    batch: &Batch,
+    p: &VertexParams,
+    light: Option<&lighting::LightingParams>,
+    s: &mut Scratch,
+    r: &mut Renderer,
+) {
     let n = batch.len();
     if n == 0 {
         return;
@@ -104,7 +118,11 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
     s.code.clear();
     s.win.clear();
     s.var.clear();
-    let nvar = FLAT_VARS + p.fog.is_some() as usize;
+    // Color varyings: primary, plus secondary with separate specular.
+    let ncol = if light.is_some_and(|l| l.separate_specular()) { 8 } else { 4 };
+    let nvar = ncol + p.fog.is_some() as usize;
+    let two_side = light.is_some_and(|l| l.state.two_side);
+    let stride = nvar + if two_side { ncol } else { 0 };
     let mut any_outside = false;
     for (i, &o) in batch.pos.iter().enumerate() {
         let ov = Vec4::from_array(o);
@@ -115,7 +133,17 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
         s.clip.push(c);
         s.code.push(code);
         s.win.push(if code == 0 { window(c, p) } else { Win::default() });
-        s.var.extend_from_slice(&batch.color[i]);
+        match light {
+            Some(l) => {
+                let n = batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
+                let (front, back) = l.light(o, n, batch.color[i], two_side);
+                s.var.extend_from_slice(&front[..ncol]);
+                if two_side {
+                    s.var.extend_from_slice(&back[..ncol]);
+                }
+            }
+            None => s.var.extend_from_slice(&batch.color[i]),
+        }
         if let Some(fog) = p.fog {
             // 3.10: the eye-space distance may be approximated by |z_eye|, as Mesa does.
             let dist = || p.modelview.row(2).dot(ov).abs();
@@ -143,20 +171,29 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 }
                 let flat = if p.flat { Some(provoking) } else { None };
                 if or == 0 {
-                    let verts = [0, 1, 2].map(|j| s.win[v[j]].vert(&s.var[v[j] * nvar..(v[j] + 1) * nvar]));
-                    let area = (verts[1].xf - verts[0].xf) * (verts[2].yf - verts[0].yf)
-                        - (verts[2].xf - verts[0].xf) * (verts[1].yf - verts[0].yf);
+                    let w = [s.win[v[0]], s.win[v[1]], s.win[v[2]]];
+                    let area = (w[1].xf - w[0].xf) * (w[2].yf - w[0].yf) - (w[2].xf - w[0].xf) * (w[1].yf - w[0].yf);
                     if culled(area as f64, p) {
                         continue;
                     }
-                    let fl = flat.map(|f| &s.var[f * nvar..f * nvar + FLAT_VARS]);
+                    let back = two_side && !front_facing(area as f64, p);
+                    let mut vars = [[0f32; MAX_VAR]; 3];
+                    for j in 0..3 {
+                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, back), &mut vars[j]);
+                    }
+                    let verts = [0, 1, 2].map(|j| w[j].vert(&vars[j][..nvar]));
+                    let mut pv = [0f32; MAX_VAR];
+                    let fl = flat.map(|f| {
+                        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back), &mut pv);
+                        &pv[..ncol]
+                    });
                     let st = p.state;
                     let tri = [&verts[0], &verts[1], &verts[2]];
                     if let Some(pr) = setup::triangle(tri, fl, view_rect, clip_rect, depth_max, st, r.planes_mut()) {
                         r.add_prim(pr);
                     }
                 } else {
-                    clip_triangle(s, v, nvar, flat, or, &planes, p, depth_max, r);
+                    clip_triangle(s, v, (ncol, nvar, stride, two_side), flat, or, &planes, p, depth_max, r);
                 }
             }
             AsmPrim::Line { v, provoking } => {
@@ -165,9 +202,9 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 if or & CODE_BAD != 0 || codes[0] & codes[1] != 0 {
                     continue;
                 }
-                let flat_var: Option<[f32; FLAT_VARS]> = if p.flat {
-                    let mut a = [0f32; FLAT_VARS];
-                    a.copy_from_slice(&s.var[provoking * nvar..provoking * nvar + FLAT_VARS]);
+                let flat_var: Option<[f32; MAX_VAR]> = if p.flat {
+                    let mut a = [0f32; MAX_VAR];
+                    a[..ncol].copy_from_slice(&s.var[provoking * stride..provoking * stride + ncol]);
                     Some(a)
                 } else {
                     None
@@ -175,26 +212,29 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 let (ends, vars): ([Win; 2], [[f32; MAX_VAR]; 2]) = if or == 0 {
                     let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        vars[j][..nvar].copy_from_slice(&s.var[v[j] * nvar..(v[j] + 1) * nvar]);
+                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, false), &mut vars[j]);
                     }
                     ([s.win[v[0]], s.win[v[1]]], vars)
                 } else {
                     let c = &mut s.clipper;
-                    c.start(nvar, &[(s.clip[v[0]], &s.var[v[0] * nvar..]), (s.clip[v[1]], &s.var[v[1] * nvar..])]);
+                    c.start(
+                        stride,
+                        &[(s.clip[v[0]], &s.var[v[0] * stride..]), (s.clip[v[1]], &s.var[v[1] * stride..])],
+                    );
                     let idx: Vec<u16> = c.clip(&planes, or, false).to_vec();
                     if idx.len() != 2 {
                         continue;
                     }
                     let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        vars[j][..nvar].copy_from_slice(c.var(idx[j] as usize));
+                        select(c.var(idx[j] as usize), (ncol, two_side, false), &mut vars[j]);
                     }
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
                 let verts = [0, 1].map(|j| ends[j].vert(&vars[j][..nvar]));
                 if let Some(pr) = setup::line(
                     [&verts[0], &verts[1]],
-                    flat_var.as_ref().map(|a| &a[..]),
+                    flat_var.as_ref().map(|a| &a[..ncol]),
                     view_rect,
                     clip_rect,
                     depth_max,
@@ -212,7 +252,9 @@ pub fn draw(mode: GLenum, batch: &Batch, p: &VertexParams, s: &mut Scratch, r: &
                 if !inside || s.code[v] != 0 {
                     continue;
                 }
-                let vert = s.win[v].vert(&s.var[v * nvar..(v + 1) * nvar]);
+                let mut var = [0f32; MAX_VAR];
+                select(&s.var[v * stride..(v + 1) * stride], (ncol, two_side, false), &mut var);
+                let vert = s.win[v].vert(&var[..nvar]);
                 if let Some(pr) = setup::point(&vert, clip_rect, depth_max, p.state, r.planes_mut()) {
                     r.add_prim(pr);
                 }
@@ -248,11 +290,29 @@ fn window(c: [f32; 4], p: &VertexParams) -> Win {
     Win { xf: to_fixed(x), yf: to_fixed(y), x, y, z, inv_w }
 }
 
-/// Face culling (2.14.1 / 3.5.1): the sign of the window-space area decides facing.
+/// Copy a vertex's output varyings from its stored ones: the front or back color (stored one
+/// after the other when two-sided lighting is on), then the rest.
+#[inline]
+fn select(src: &[f32], (ncol, two_side, back): (usize, bool, bool), out: &mut [f32; MAX_VAR]) {
+    if two_side {
+        let c = if back { ncol } else { 0 };
+        out[..ncol].copy_from_slice(&src[c..c + ncol]);
+        let rest = &src[2 * ncol..];
+        out[ncol..ncol + rest.len()].copy_from_slice(rest);
+    } else {
+        out[..src.len()].copy_from_slice(src);
+    }
+}
+
+/// Facing (2.14.1 / 3.5.1): the sign of the window-space area, against glFrontFace.
+fn front_facing(area: f64, p: &VertexParams) -> bool {
+    (area > 0.0) == p.front_ccw
+}
+
+/// Face culling: GL_FRONT, GL_BACK or GL_FRONT_AND_BACK faces are discarded.
 fn culled(area: f64, p: &VertexParams) -> bool {
     let Some(mode) = p.cull else { return false };
-    let ccw = area > 0.0;
-    let front = ccw == p.front_ccw;
+    let front = front_facing(area, p);
     match mode {
         GL_FRONT => front,
         GL_BACK => !front,
@@ -264,7 +324,7 @@ fn culled(area: f64, p: &VertexParams) -> bool {
 fn clip_triangle(
     s: &mut Scratch,
     v: [usize; 3],
-    nvar: usize,
+    (ncol, nvar, stride, two_side): (usize, usize, usize, bool),
     flat: Option<usize>,
     or: u8,
     planes: &ClipPlanes,
@@ -274,11 +334,11 @@ fn clip_triangle(
 ) {
     let c = &mut s.clipper;
     c.start(
-        nvar,
+        stride,
         &[
-            (s.clip[v[0]], &s.var[v[0] * nvar..]),
-            (s.clip[v[1]], &s.var[v[1] * nvar..]),
-            (s.clip[v[2]], &s.var[v[2] * nvar..]),
+            (s.clip[v[0]], &s.var[v[0] * stride..]),
+            (s.clip[v[1]], &s.var[v[1] * stride..]),
+            (s.clip[v[2]], &s.var[v[2] * stride..]),
         ],
     );
     let poly: Vec<u16> = c.clip(planes, or, true).to_vec();
@@ -295,13 +355,22 @@ fn clip_triangle(
     if area == 0 || culled(area as f64, p) {
         return;
     }
-    let fl: Option<[f32; FLAT_VARS]> = flat.map(|f| {
-        let mut a = [0f32; FLAT_VARS];
-        a.copy_from_slice(&s.var[f * nvar..f * nvar + FLAT_VARS]);
+    let back = two_side && !front_facing(area as f64, p);
+    let fl: Option<[f32; MAX_VAR]> = flat.map(|f| {
+        let mut a = [0f32; MAX_VAR];
+        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back), &mut a);
         a
     });
     let c = &s.clipper;
-    let verts: Vec<WinVert> = poly.iter().zip(&wins).map(|(&i, w)| w.vert(c.var(i as usize))).collect();
+    let vars: Vec<[f32; MAX_VAR]> = poly
+        .iter()
+        .map(|&i| {
+            let mut a = [0f32; MAX_VAR];
+            select(c.var(i as usize), (ncol, two_side, back), &mut a);
+            a
+        })
+        .collect();
+    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..nvar])).collect();
     // Fan from the first vertex; sub-triangles whose snapped winding disagrees with the
     // polygon's are slivers of (almost) zero area and are skipped.
     for k in 1..verts.len() - 1 {
@@ -310,7 +379,7 @@ fn clip_triangle(
         if sub == 0 || (sub > 0) != (area > 0) {
             continue;
         }
-        let fl = fl.as_ref().map(|x| &x[..]);
+        let fl = fl.as_ref().map(|x| &x[..ncol]);
         if let Some(pr) = setup::triangle([a, b, d], fl, p.view_rect, p.clip_rect, depth_max, p.state, r.planes_mut()) {
             r.add_prim(pr);
         }
