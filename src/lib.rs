@@ -22,4 +22,5 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
 pub mod raster;
+pub mod texture;
 pub mod vertex;
