@@ -19,6 +19,9 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
         if c.capture_normal {
             c.batch.normal.push(c.state.current_normal);
         }
+        if c.capture_edge_flag {
+            c.batch.edge.push(c.state.current_edge_flag);
+        }
         if c.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             c.end_primitive(mode);
         }
@@ -56,6 +59,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
         // known now.
         c.capture_fog_coord = c.state.caps.get(GL_FOG) && c.state.fog_coord_src == GL_FOG_COORDINATE;
         c.capture_normal = c.state.caps.get(GL_LIGHTING);
+        c.capture_edge_flag = c.state.polygon_mode != [GL_FILL, GL_FILL];
         c.begin_mode = Some(mode);
     })
 }

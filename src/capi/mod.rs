@@ -13,6 +13,7 @@ pub mod immediate;
 pub mod lighting;
 pub mod matrix;
 pub mod osmesa;
+pub mod primitives;
 pub mod state;
 
 pub use attrib_gen::*;
@@ -22,6 +23,7 @@ pub use immediate::*;
 pub use lighting::*;
 pub use matrix::*;
 pub use osmesa::*;
+pub use primitives::*;
 pub use state::*;
 
 use crate::context::Context;

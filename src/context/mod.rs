@@ -27,6 +27,10 @@ pub const MAX_PROJECTION_STACK_DEPTH: usize = 32;
 pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
 /// Largest drawable (OSMESA_MAX_WIDTH/HEIGHT, GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = 16384;
+/// Largest aliased line width and point size (GL_ALIASED_LINE_WIDTH_RANGE and
+/// GL_ALIASED_POINT_SIZE_RANGE upper ends; sizes above are clamped).
+pub const MAX_LINE_WIDTH: i32 = 255;
+pub const MAX_POINT_SIZE: i32 = 255;
 /// Texture-coordinate sets kept as current state.
 pub const MAX_TEXTURE_COORDS: usize = 8;
 
@@ -109,6 +113,17 @@ pub struct State {
     pub read_buffer: GLenum,
     pub clear_accum: [f32; 4],
     pub lighting: lighting::LightingState,
+    pub point_size: f32,
+    pub line_width: f32,
+    pub line_stipple_factor: i32,
+    pub line_stipple_pattern: u16,
+    /// glPolygonMode for front and back faces.
+    pub polygon_mode: [GLenum; 2],
+    pub polygon_offset_factor: f32,
+    pub polygon_offset_units: f32,
+    /// glPolygonStipple pattern, 32 rows of 32 bits (bit x of row y).
+    pub polygon_stipple: [u32; 32],
+    pub current_edge_flag: bool,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -173,6 +188,15 @@ impl Default for State {
             read_buffer: GL_FRONT,
             clear_accum: [0.0; 4],
             lighting: lighting::LightingState::default(),
+            point_size: 1.0,
+            line_width: 1.0,
+            line_stipple_factor: 1,
+            line_stipple_pattern: 0xFFFF,
+            polygon_mode: [GL_FILL, GL_FILL],
+            polygon_offset_factor: 0.0,
+            polygon_offset_units: 0.0,
+            polygon_stipple: [!0; 32],
+            current_edge_flag: true,
         }
     }
 }
@@ -198,6 +222,8 @@ pub struct Context {
     pub capture_fog_coord: bool,
     /// Set at glBegin: glVertex records the current normal (lighting is on).
     pub capture_normal: bool,
+    /// Set at glBegin: glVertex records the edge flag (a polygon mode is not GL_FILL).
+    pub capture_edge_flag: bool,
     scratch: Scratch,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
@@ -221,6 +247,7 @@ impl Context {
             batch: Batch::default(),
             capture_fog_coord: false,
             capture_normal: false,
+            capture_edge_flag: false,
             scratch: Scratch::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -340,6 +367,7 @@ impl Context {
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
             color_sum: on(GL_LIGHTING) && st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             clamp_float: self.clamp_color,
         }
     }
@@ -435,6 +463,20 @@ impl Context {
             fog,
             modelview: *self.modelview.top(),
             cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.cull_face_mode) } else { None },
+            polygon_mode: self.state.polygon_mode,
+            offset: Some((self.state.polygon_offset_factor, self.state.polygon_offset_units)),
+            offset_enable: [
+                self.state.caps.get(GL_POLYGON_OFFSET_FILL),
+                self.state.caps.get(GL_POLYGON_OFFSET_LINE),
+                self.state.caps.get(GL_POLYGON_OFFSET_POINT),
+            ],
+            // 3.4.2 / 3.3: non-antialiased widths round to the nearest integer, 0 acts as 1.
+            line_width: (self.state.line_width.round() as i32).clamp(1, MAX_LINE_WIDTH),
+            line_stipple: self.state.caps.get(GL_LINE_STIPPLE).then_some((
+                self.state.line_stipple_factor.clamp(1, 256) as u32,
+                self.state.line_stipple_pattern,
+            )),
+            point_size: (self.state.point_size.round() as i32).clamp(1, MAX_POINT_SIZE),
             front_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             state,

@@ -66,6 +66,8 @@ pub struct DrawState {
     pub fog_var: usize,
     /// Float buffers clamp blended colors (OSMesaColorClamp).
     pub clamp_float: bool,
+    /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
+    pub polygon_stipple: Option<[u32; 32]>,
     pub stages: Vec<Stage>,
 }
 
@@ -84,6 +86,8 @@ pub struct FragmentParams {
     pub fog: Option<fog::FogState>,
     /// A secondary color varying is present (separate specular lighting) and is added.
     pub color_sum: bool,
+    /// GL_POLYGON_STIPPLE pattern (filled polygons only).
+    pub polygon_stipple: Option<[u32; 32]>,
     pub clamp_float: bool,
 }
 
@@ -151,6 +155,7 @@ impl DrawState {
             fog: p.fog,
             fog_var: if p.color_sum { 8 } else { 4 },
             clamp_float: p.clamp_float,
+            polygon_stipple: p.polygon_stipple,
             stages,
         }
     }

@@ -274,7 +274,20 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
         fragment::run(ctx, frags, fb);
     };
     match &ctx.prim.cov {
-        Coverage::Triangle(edges) => cover(edges, area, shade),
+        Coverage::Triangle(edges) => match &ctx.state.polygon_stipple {
+            None => cover(edges, area, shade),
+            // 3.5.2: fragment (x, y) survives when bit (x mod 32) of row (y mod 32) is set.
+            Some(pat) => cover(edges, area, |bx, by, m| {
+                let mut keep = 0u64;
+                for j in 0..8 {
+                    let row = pat[((by + j) & 31) as usize] >> (bx & 31);
+                    keep |= ((row & 0xFF) as u64) << (8 * j);
+                }
+                if m & keep != 0 {
+                    shade(bx, by, m & keep)
+                }
+            }),
+        },
         Coverage::Point { x0, y0, size } => {
             let sq = super::point::square(*x0, *y0, *size, area);
             walk_rect_blocks(sq, &mut shade);

@@ -10,6 +10,7 @@
 //! diamond-exit set only where an endpoint lies on a pixel's corner or a centre lies exactly
 //! on the line's edge.
 
+use super::setup::LineStyle;
 use super::{Rect, FIXED_HALF, FIXED_ONE};
 
 #[derive(Clone, Copy, Debug)]
@@ -21,6 +22,9 @@ pub struct LineCov {
     /// First and one-past-last fragment along the major axis (pixel index), increasing.
     m_start: i32,
     m_end: i32,
+    /// The line runs towards decreasing major coordinates (matters for the stipple counter).
+    reversed: bool,
+    style: LineStyle,
 }
 
 /// ceil(a / 256) for any sign.
@@ -29,7 +33,7 @@ fn ceil_px(a: i64) -> i64 {
 }
 
 impl LineCov {
-    pub fn new(a: (i64, i64), b: (i64, i64)) -> Option<LineCov> {
+    pub fn new(a: (i64, i64), b: (i64, i64), style: LineStyle) -> Option<LineCov> {
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         if dx == 0 && dy == 0 {
             return None;
@@ -68,7 +72,7 @@ impl LineCov {
             (s, e)
         };
         let clampi = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
-        Some(LineCov { p0, p1, x_major, m_start: clampi(s), m_end: clampi(e) })
+        Some(LineCov { p0, p1, x_major, m_start: clampi(s), m_end: clampi(e), reversed: p1.0 < p0.0, style })
     }
 
     /// Minor-axis pixel of the fragment at major-axis pixel `m`.
@@ -96,11 +100,26 @@ impl LineCov {
         }
     }
 
+    /// Fragments along the major axis (the stipple counter advances by this).
+    pub fn len(&self) -> u32 {
+        (self.m_end - self.m_start).max(0) as u32
+    }
+
+    /// First and last minor-axis offsets of a wide line's fragments around the width-1
+    /// fragment (3.4.2: a run of `width` fragments, centred, extra one towards +minor when the
+    /// width is even).
+    fn wide(&self) -> (i64, i64) {
+        let w = self.style.width.max(1) as i64;
+        let lo = -(w - 1) / 2;
+        (lo, lo + w - 1)
+    }
+
     /// Conservative bounding box of the fragments.
     pub fn bbox(&self) -> Rect {
         let a = self.minor_at(self.m_start);
         let b = self.minor_at(self.m_end - 1);
-        let (lo, hi) = (a.min(b), a.max(b));
+        let (wl, wh) = self.wide();
+        let (lo, hi) = (a.min(b) + wl, a.max(b) + wh);
         let lo = lo.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         let hi = hi.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         if self.x_major {
@@ -110,16 +129,27 @@ impl LineCov {
         }
     }
 
-    /// Calls `f(x, y)` for every fragment inside `r`.
+    /// Calls `f(x, y)` for every fragment inside `r` that the stipple pattern keeps.
     pub fn for_each_in(&self, r: Rect, mut f: impl FnMut(i32, i32)) {
         let (lo, hi) = if self.x_major { (r.x0, r.x1) } else { (r.y0, r.y1) };
         let s = self.m_start.max(lo);
         let e = self.m_end.min(hi);
+        let (wl, wh) = self.wide();
         for m in s..e {
-            let n = self.minor_at(m);
-            let (x, y) = if self.x_major { (m as i64, n) } else { (n, m as i64) };
-            if x >= r.x0 as i64 && x < r.x1 as i64 && y >= r.y0 as i64 && y < r.y1 as i64 {
-                f(x as i32, y as i32);
+            if let Some((factor, pattern, s0)) = self.style.stipple {
+                // 3.4.2: fragment i of the segment uses bit floor((s0 + i) / factor) mod 16.
+                let i = if self.reversed { self.m_end - 1 - m } else { m - self.m_start } as u32;
+                let bit = ((s0.wrapping_add(i)) / factor.max(1)) % 16;
+                if pattern & (1 << bit) == 0 {
+                    continue;
+                }
+            }
+            let n0 = self.minor_at(m);
+            for n in n0 + wl..=n0 + wh {
+                let (x, y) = if self.x_major { (m as i64, n) } else { (n, m as i64) };
+                if x >= r.x0 as i64 && x < r.x1 as i64 && y >= r.y0 as i64 && y < r.y1 as i64 {
+                    f(x as i32, y as i32);
+                }
             }
         }
     }
@@ -131,7 +161,8 @@ mod tests {
     use crate::raster::to_fixed;
 
     fn frags(a: (f32, f32), b: (f32, f32)) -> Vec<(i32, i32)> {
-        let l = LineCov::new((to_fixed(a.0), to_fixed(a.1)), (to_fixed(b.0), to_fixed(b.1))).unwrap();
+        let l = LineCov::new((to_fixed(a.0), to_fixed(a.1)), (to_fixed(b.0), to_fixed(b.1)), LineStyle { width: 1, stipple: None })
+            .unwrap();
         let mut v = Vec::new();
         l.for_each_in(Rect { x0: -100, y0: -100, x1: 100, y1: 100 }, |x, y| v.push((x, y)));
         v.sort();

@@ -20,6 +20,13 @@ pub struct WinVert<'a> {
     pub var: &'a [f32],
 }
 
+impl<'a> WinVert<'a> {
+    /// The same vertex with other varyings.
+    pub fn with_var<'b>(&self, var: &'b [f32]) -> WinVert<'b> {
+        WinVert { xf: self.xf, yf: self.yf, x: self.x, y: self.y, z: self.z, inv_w: self.inv_w, var }
+    }
+}
+
 /// One edge function `E(p) = a*x + b*y + c` over fixed-point pixel coordinates; a pixel
 /// centre is inside when `E >= 0` (the tie-rule bias is folded into `c`).
 #[derive(Clone, Copy, Debug, Default)]
@@ -122,6 +129,31 @@ fn bbox_of(xs: &[i64], ys: &[i64]) -> Rect {
     }
 }
 
+/// Depth-buffer scale and the polygon offset (3.5.5) of a primitive, in buffer units.
+#[derive(Clone, Copy, Debug)]
+pub struct DepthArgs {
+    /// 2^bits - 1 (1 without a depth buffer).
+    pub max: f64,
+    /// Added to every depth value; the result is clamped to [0, max].
+    pub offset: f64,
+}
+
+impl DepthArgs {
+    fn apply(&self, a0: f64, dx: f64, dy: f64, (min, max): (f64, f64)) -> DepthPlane {
+        let o = if self.offset.is_finite() { self.offset } else { 0.0 };
+        let cl = |v: f64| v.max(0.0).min(self.max);
+        DepthPlane { a0: a0 + o, dx, dy, min: cl(min + o), max: cl(max + o) }
+    }
+}
+
+/// How a line is drawn: its width in pixels (rounded, >= 1) and stipple.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineStyle {
+    pub width: i32,
+    /// (repeat factor, pattern, counter at the segment's first fragment).
+    pub stipple: Option<(u32, u16, u32)>,
+}
+
 /// The depth interval of a primitive in buffer units: within [0, depth_max] and finite
 /// even for NaN vertex depths, so depth stages can convert without checks.
 fn depth_range(zs: impl Iterator<Item = f32>, depth_max: f64) -> (f64, f64) {
@@ -186,10 +218,11 @@ pub fn triangle(
     flat: Option<&[f32]>,
     view: Rect,
     clip: Rect,
-    depth_max: f64,
+    depth: DepthArgs,
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
+    let depth_max = depth.max;
     let (x0, y0) = (v[0].xf, v[0].yf);
     let (dx1, dy1) = (v[1].xf - x0, v[1].yf - y0);
     let (dx2, dy2) = (v[2].xf - x0, v[2].yf - y0);
@@ -240,7 +273,7 @@ pub fn triangle(
         bbox,
         ref_x: reference.x0,
         ref_y: reference.y0,
-        z: DepthPlane { a0: za, dx: zdx, dy: zdy, min: zmin, max: zmax },
+        z: depth.apply(za, zdx, zdy, (zmin, zmax)),
         persp,
         var_off,
         nvar: v[0].var.len() as u16,
@@ -256,11 +289,13 @@ pub fn line(
     flat: Option<&[f32]>,
     view: Rect,
     clip: Rect,
-    depth_max: f64,
+    depth: DepthArgs,
+    style: LineStyle,
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
-    let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf))?;
+    let depth_max = depth.max;
+    let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf), style)?;
     let reference = cov.bbox().intersect(view);
     let bbox = cov.bbox().intersect(clip);
     if bbox.is_empty() {
@@ -288,10 +323,7 @@ pub fn line(
         bbox,
         ref_x: reference.x0,
         ref_y: reference.y0,
-        z: {
-            let (min, max) = depth_range([v[0].z, v[1].z].into_iter(), depth_max);
-            DepthPlane { a0: za, dx: zdx, dy: zdy, min, max }
-        },
+        z: depth.apply(za, zdx, zdy, depth_range([v[0].z, v[1].z].into_iter(), depth_max)),
         persp,
         var_off,
         nvar: v[0].var.len() as u16,
@@ -299,11 +331,18 @@ pub fn line(
     })
 }
 
-/// Set up a size-1 point: the fragment whose square contains the snapped position (3.3).
-pub fn point(v: &WinVert, clip: Rect, depth_max: f64, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
-    let x = (v.xf >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
-    let y = (v.yf >> 8).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
-    let bbox = Rect { x0: x, y0: y, x1: x.saturating_add(1), y1: y.saturating_add(1) }.intersect(clip);
+/// Set up a point of `size` pixels (already rounded, >= 1) as a square (3.3): odd sizes
+/// centre on the pixel containing the position, even sizes on the nearest pixel corner.
+pub fn point(v: &WinVert, size: i32, clip: Rect, depth: DepthArgs, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
+    let half = (size / 2) as i64;
+    let (x, y) = if size % 2 == 1 {
+        ((v.xf >> 8) - (size as i64 - 1) / 2, (v.yf >> 8) - (size as i64 - 1) / 2)
+    } else {
+        (((v.xf + FIXED_HALF) >> 8) - half, ((v.yf + FIXED_HALF) >> 8) - half)
+    };
+    let cl = |a: i64| a.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    let (x, y) = (cl(x), cl(y));
+    let bbox = Rect { x0: x, y0: y, x1: x.saturating_add(size), y1: y.saturating_add(size) }.intersect(clip);
     if bbox.is_empty() {
         return None;
     }
@@ -311,13 +350,13 @@ pub fn point(v: &WinVert, clip: Rect, depth_max: f64, state: u32, planes: &mut V
     for &c in v.var {
         planes.push(Plane { a0: c, dx: 0.0, dy: 0.0, min: c, max: c });
     }
-    let (z, _) = depth_range(std::iter::once(v.z), depth_max);
+    let (z, _) = depth_range(std::iter::once(v.z), depth.max);
     Some(Prim {
-        cov: Coverage::Point { x0: x, y0: y, size: 1 },
+        cov: Coverage::Point { x0: x, y0: y, size },
         bbox,
         ref_x: x,
         ref_y: y,
-        z: DepthPlane { a0: z, dx: 0.0, dy: 0.0, min: z, max: z },
+        z: depth.apply(z, 0.0, 0.0, (z, z)),
         persp: false,
         var_off,
         nvar: v.var.len() as u16,
@@ -339,7 +378,8 @@ mod tests {
         let v = [wv(0.5, 0.5, &a), wv(10.5, 0.5, &b), wv(0.5, 10.5, &c)];
         let mut planes = Vec::new();
         let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
-        let p = triangle([&v[0], &v[1], &v[2]], None, clip, clip, 1.0, 0, &mut planes).unwrap();
+        let d = DepthArgs { max: 1.0, offset: 0.0 };
+        let p = triangle([&v[0], &v[1], &v[2]], None, clip, clip, d, 0, &mut planes).unwrap();
         assert_eq!((p.ref_x, p.ref_y), (0, 0));
         let pl = planes[0];
         // pixel (0,0) centre is vertex 0; pixel (10,0) centre is vertex 1.
@@ -353,6 +393,7 @@ mod tests {
         let a = [0.0f32];
         let v = [wv(10.5, 10.5, &a), wv(20.5, 20.5, &a), wv(30.5, 30.5, &a)];
         let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
-        assert!(triangle([&v[0], &v[1], &v[2]], None, clip, clip, 1.0, 0, &mut Vec::new()).is_none());
+        let d = DepthArgs { max: 1.0, offset: 0.0 };
+        assert!(triangle([&v[0], &v[1], &v[2]], None, clip, clip, d, 0, &mut Vec::new()).is_none());
     }
 }

@@ -15,18 +15,24 @@ use crate::gl::*;
 #[derive(Clone, Copy, Debug)]
 pub enum Prim {
     Point { v: usize },
-    Line { v: [usize; 2], provoking: usize },
-    Tri { v: [usize; 3], provoking: usize },
+    /// `restart`: the line stipple counter restarts at this segment (every segment of
+    /// GL_LINES, the first of a strip or loop).
+    Line { v: [usize; 2], provoking: usize, restart: bool },
+    /// `edges`: bit k set when edge k (v[k] -> v[k+1 mod 3]) is an edge of the original
+    /// polygon (not a diagonal added by splitting it); `flags`: whether those edges are
+    /// boundary only when their first vertex's edge flag is set (independent triangles,
+    /// quads and polygons; 2.6.2) or always (strips and fans).
+    Tri { v: [usize; 3], provoking: usize, edges: u8, flags: bool },
 }
 
 /// Append the primitives of `n` vertices in `mode` to `out`.
 pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>) {
-    let tri = |out: &mut Vec<Prim>, a, b, c, p| out.push(Prim::Tri { v: [a, b, c], provoking: p });
+    let tri = |out: &mut Vec<Prim>, a, b, c, p, edges, flags| out.push(Prim::Tri { v: [a, b, c], provoking: p, edges, flags });
     match mode {
         GL_POINTS => out.extend((0..n).map(|v| Prim::Point { v })),
         GL_LINES => {
             for i in 0..n / 2 {
-                out.push(Prim::Line { v: [2 * i, 2 * i + 1], provoking: 2 * i + 1 });
+                out.push(Prim::Line { v: [2 * i, 2 * i + 1], provoking: 2 * i + 1, restart: true });
             }
         }
         GL_LINE_STRIP | GL_LINE_LOOP => {
@@ -34,40 +40,42 @@ pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>
                 return;
             }
             for i in 0..n - 1 {
-                out.push(Prim::Line { v: [i, i + 1], provoking: i + 1 });
+                out.push(Prim::Line { v: [i, i + 1], provoking: i + 1, restart: i == 0 });
             }
             if mode == GL_LINE_LOOP {
-                out.push(Prim::Line { v: [n - 1, 0], provoking: 0 });
+                out.push(Prim::Line { v: [n - 1, 0], provoking: 0, restart: false });
             }
         }
         GL_TRIANGLES => {
             for i in 0..n / 3 {
-                tri(out, 3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2);
+                tri(out, 3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111, true);
             }
         }
         GL_TRIANGLE_STRIP => {
             for i in 0..n.saturating_sub(2) {
                 if i % 2 == 0 {
-                    tri(out, i, i + 1, i + 2, i + 2);
+                    tri(out, i, i + 1, i + 2, i + 2, 0b111, false);
                 } else {
-                    tri(out, i + 1, i, i + 2, i + 2);
+                    tri(out, i + 1, i, i + 2, i + 2, 0b111, false);
                 }
             }
         }
         GL_TRIANGLE_FAN => {
             for i in 0..n.saturating_sub(2) {
-                tri(out, 0, i + 1, i + 2, i + 2);
+                tri(out, 0, i + 1, i + 2, i + 2, 0b111, false);
             }
         }
         GL_QUADS => {
             for q in 0..n / 4 {
                 let b = 4 * q;
                 if quads_clipped {
-                    tri(out, b, b + 1, b + 3, b + 3);
-                    tri(out, b + 1, b + 2, b + 3, b + 3);
+                    // Edges 0-1, 3-0 | 1-2, 2-3; the diagonal 1-3 is not drawn.
+                    tri(out, b, b + 1, b + 3, b + 3, 0b101, true);
+                    tri(out, b + 1, b + 2, b + 3, b + 3, 0b011, true);
                 } else {
-                    tri(out, b, b + 1, b + 2, b + 3);
-                    tri(out, b, b + 2, b + 3, b + 3);
+                    // Edges 0-1, 1-2 | 2-3, 3-0; the diagonal 0-2 is not drawn.
+                    tri(out, b, b + 1, b + 2, b + 3, 0b011, true);
+                    tri(out, b, b + 2, b + 3, b + 3, 0b110, true);
                 }
             }
         }
@@ -75,13 +83,18 @@ pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>
             for q in 0..(n / 2).saturating_sub(1) {
                 // Quad (2q, 2q+1, 2q+3, 2q+2); provoking vertex 2q+3.
                 let (a, b, c, d) = (2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2);
-                tri(out, a, b, c, c);
-                tri(out, a, c, d, c);
+                // Quad strips draw all four edges of each quad (edge flags do not apply).
+                tri(out, a, b, c, c, 0b011, false);
+                tri(out, a, c, d, c, 0b110, false);
             }
         }
         GL_POLYGON => {
+            let last = n.saturating_sub(2);
             for i in 1..n.saturating_sub(1) {
-                tri(out, 0, i, i + 1, 0);
+                // Fan triangle (0, i, i+1): edge 0-i is the polygon's first edge only for
+                // i = 1, edge (i+1)-0 its last only for the last triangle.
+                let e = 0b010 | ((i == 1) as u8) | (((i == last) as u8) << 2);
+                tri(out, 0, i, i + 1, 0, e, true);
             }
         }
         _ => {}

@@ -76,11 +76,23 @@ pub struct ClipBuf {
     pub nvar: usize,
     poly: Vec<u16>,
     tmp: Vec<u16>,
+    /// Per polygon vertex: whether the edge starting there is a boundary edge (2.12: edges
+    /// introduced by clipping are boundary, cut original edges keep their flag).
+    edge: Vec<bool>,
+    edge_tmp: Vec<bool>,
 }
 
 impl ClipBuf {
     pub fn new() -> ClipBuf {
-        ClipBuf { pos: Vec::new(), var: Vec::new(), nvar: 0, poly: Vec::new(), tmp: Vec::new() }
+        ClipBuf {
+            pos: Vec::new(),
+            var: Vec::new(),
+            nvar: 0,
+            poly: Vec::new(),
+            tmp: Vec::new(),
+            edge: Vec::new(),
+            edge_tmp: Vec::new(),
+        }
     }
 
     /// Start a polygon of the given vertices.
@@ -88,12 +100,25 @@ impl ClipBuf {
         self.pos.clear();
         self.var.clear();
         self.poly.clear();
+        self.edge.clear();
         self.nvar = nvar;
         for (i, (p, v)) in verts.iter().enumerate() {
             self.pos.push(*p);
             self.var.extend_from_slice(&v[..nvar]);
             self.poly.push(i as u16);
+            self.edge.push(true);
         }
+    }
+
+    /// Edge flags of the polygon's edges (edge k starts at vertex k).
+    pub fn set_edge_flags(&mut self, flags: &[bool]) {
+        self.edge.clear();
+        self.edge.extend_from_slice(flags);
+    }
+
+    /// Edge flags of the clipped polygon, parallel to the indices `clip` returned.
+    pub fn edge_flags(&self) -> &[bool] {
+        &self.edge
     }
 
     pub fn var(&self, i: usize) -> &[f32] {
@@ -130,6 +155,8 @@ impl ClipBuf {
             }
             let mut out = std::mem::take(&mut self.tmp);
             out.clear();
+            let mut eout = std::mem::take(&mut self.edge_tmp);
+            eout.clear();
             let edges = if closed { n } else { n - 1 };
             if !closed {
                 // A segment: keep the inside part.
@@ -149,21 +176,32 @@ impl ClipBuf {
                 for e in 0..edges {
                     let a = self.poly[e] as usize;
                     let b = self.poly[(e + 1) % n] as usize;
+                    let flag = self.edge.get(e).copied().unwrap_or(true);
                     let (da, db) = (dist(plane, self.pos[a]), dist(plane, self.pos[b]));
                     let (ia, ib) = (da >= 0.0, db >= 0.0);
                     if ia {
                         out.push(a as u16);
+                        eout.push(flag);
                     }
                     if ia != ib {
                         let v = if ia { self.lerp(a, b, da / (da - db)) } else { self.lerp(b, a, db / (db - da)) };
                         out.push(v);
+                        // Leaving: the new vertex starts the edge along the plane (boundary);
+                        // entering: it starts what is left of the original edge.
+                        eout.push(if ia { true } else { flag });
                     }
                 }
                 if out.len() < 3 {
                     out.clear();
+                    eout.clear();
                 }
             }
             self.tmp = std::mem::replace(&mut self.poly, out);
+            if closed {
+                self.edge_tmp = std::mem::replace(&mut self.edge, eout);
+            } else {
+                self.edge_tmp = eout;
+            }
         }
         &self.poly
     }

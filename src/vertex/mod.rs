@@ -7,7 +7,7 @@ pub mod clip;
 pub mod lighting;
 
 use crate::gl::*;
-use crate::raster::setup::{self, WinVert};
+use crate::raster::setup::{self, Coverage, DepthArgs, LineStyle, WinVert};
 use crate::raster::{to_fixed, Rect, Renderer};
 use assemble::Prim as AsmPrim;
 use clip::{ClipBuf, ClipPlanes, CODE_BAD};
@@ -27,6 +27,8 @@ pub struct Batch {
     pub fog_coord: Vec<f32>,
     /// Normals, captured only while lighting is on.
     pub normal: Vec<[f32; 3]>,
+    /// Edge flags, captured only while a polygon mode is not GL_FILL.
+    pub edge: Vec<bool>,
 }
 
 impl Batch {
@@ -35,6 +37,7 @@ impl Batch {
         self.color.clear();
         self.fog_coord.clear();
         self.normal.clear();
+        self.edge.clear();
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -65,6 +68,16 @@ pub struct VertexParams {
     pub modelview: Mat4,
     /// Faces to discard: None, or GL_FRONT / GL_BACK / GL_FRONT_AND_BACK.
     pub cull: Option<GLenum>,
+    /// glPolygonMode of front and back faces.
+    pub polygon_mode: [GLenum; 2],
+    /// glPolygonOffset (factor, units), and its enables for FILL, LINE, POINT.
+    pub offset: Option<(f32, f32)>,
+    pub offset_enable: [bool; 3],
+    /// Line width rounded to whole pixels (>= 1) and stipple (factor, pattern) if enabled.
+    pub line_width: i32,
+    pub line_stipple: Option<(u32, u16)>,
+    /// Point size rounded to whole pixels (>= 1).
+    pub point_size: i32,
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
@@ -158,57 +171,54 @@ pub fn draw(
     }
     s.prims.clear();
     assemble::assemble(mode, n, any_outside, &mut s.prims);
-    let depth_max = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
-    let (view_rect, clip_rect) = (p.view_rect, p.clip_rect);
+    let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
+    let lay = Layout { ncol, nvar, stride, two_side };
+    let mut stipple_counter = 0u32;
     for k in 0..s.prims.len() {
-        let prim = s.prims[k];
-        match prim {
-            AsmPrim::Tri { v, provoking } => {
+        match s.prims[k] {
+            AsmPrim::Tri { v, provoking, edges, flags } => {
                 let codes = [s.code[v[0]], s.code[v[1]], s.code[v[2]]];
                 let or = codes[0] | codes[1] | codes[2];
                 if or & CODE_BAD != 0 || codes[0] & codes[1] & codes[2] != 0 {
                     continue;
                 }
+                // Boundary edges (2.6.2): original polygon edges whose first vertex has its
+                // edge flag set, or every edge of strips and fans.
+                let mut boundary = [false; 3];
+                for e in 0..3 {
+                    boundary[e] = edges & (1 << e) != 0 && (!flags || batch.edge.get(v[e]).copied().unwrap_or(true));
+                }
                 let flat = if p.flat { Some(provoking) } else { None };
                 if or == 0 {
                     let w = [s.win[v[0]], s.win[v[1]], s.win[v[2]]];
                     let area = (w[1].xf - w[0].xf) * (w[2].yf - w[0].yf) - (w[2].xf - w[0].xf) * (w[1].yf - w[0].yf);
-                    if culled(area as f64, p) {
-                        continue;
-                    }
-                    let back = two_side && !front_facing(area as f64, p);
                     let mut vars = [[0f32; MAX_VAR]; 3];
-                    for j in 0..3 {
-                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, back), &mut vars[j]);
-                    }
-                    let verts = [0, 1, 2].map(|j| w[j].vert(&vars[j][..nvar]));
                     let mut pv = [0f32; MAX_VAR];
-                    let fl = flat.map(|f| {
-                        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back), &mut pv);
-                        &pv[..ncol]
-                    });
-                    let st = p.state;
-                    let tri = [&verts[0], &verts[1], &verts[2]];
-                    if let Some(pr) = setup::triangle(tri, fl, view_rect, clip_rect, depth_max, st, r.planes_mut()) {
-                        r.add_prim(pr);
+                    let Some(back) = face_of(area as f64, p, two_side) else { continue };
+                    for j in 0..3 {
+                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, back.1), &mut vars[j]);
                     }
+                    if let Some(f) = flat {
+                        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back.1), &mut pv);
+                    }
+                    let verts: Vec<WinVert> = (0..3).map(|j| w[j].vert(&vars[j][..nvar])).collect();
+                    polygon(&verts, &boundary, back.0, flat.map(|_| &pv[..ncol]), lay, p, dmax, &mut stipple_counter, r);
                 } else {
-                    clip_triangle(s, v, (ncol, nvar, stride, two_side), flat, or, &planes, p, depth_max, r);
+                    clip_triangle(s, v, boundary, lay, flat, or, &planes, p, dmax, &mut stipple_counter, r);
                 }
             }
-            AsmPrim::Line { v, provoking } => {
+            AsmPrim::Line { v, provoking, restart } => {
+                if restart {
+                    stipple_counter = 0;
+                }
                 let codes = [s.code[v[0]], s.code[v[1]]];
                 let or = codes[0] | codes[1];
                 if or & CODE_BAD != 0 || codes[0] & codes[1] != 0 {
                     continue;
                 }
-                let flat_var: Option<[f32; MAX_VAR]> = if p.flat {
-                    let mut a = [0f32; MAX_VAR];
-                    a[..ncol].copy_from_slice(&s.var[provoking * stride..provoking * stride + ncol]);
-                    Some(a)
-                } else {
-                    None
-                };
+                let mut pv = [0f32; MAX_VAR];
+                pv[..ncol].copy_from_slice(&s.var[provoking * stride..provoking * stride + ncol]);
+                let flat_var = p.flat.then_some(&pv[..ncol]);
                 let (ends, vars): ([Win; 2], [[f32; MAX_VAR]; 2]) = if or == 0 {
                     let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
@@ -217,10 +227,7 @@ pub fn draw(
                     ([s.win[v[0]], s.win[v[1]]], vars)
                 } else {
                     let c = &mut s.clipper;
-                    c.start(
-                        stride,
-                        &[(s.clip[v[0]], &s.var[v[0] * stride..]), (s.clip[v[1]], &s.var[v[1] * stride..])],
-                    );
+                    c.start(stride, &[(s.clip[v[0]], &s.var[v[0] * stride..]), (s.clip[v[1]], &s.var[v[1] * stride..])]);
                     let idx: Vec<u16> = c.clip(&planes, or, false).to_vec();
                     if idx.len() != 2 {
                         continue;
@@ -231,18 +238,9 @@ pub fn draw(
                     }
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
-                let verts = [0, 1].map(|j| ends[j].vert(&vars[j][..nvar]));
-                if let Some(pr) = setup::line(
-                    [&verts[0], &verts[1]],
-                    flat_var.as_ref().map(|a| &a[..ncol]),
-                    view_rect,
-                    clip_rect,
-                    depth_max,
-                    p.state,
-                    r.planes_mut(),
-                ) {
-                    r.add_prim(pr);
-                }
+                let verts = [ends[0].vert(&vars[0][..nvar]), ends[1].vert(&vars[1][..nvar])];
+                let d = DepthArgs { max: dmax, offset: 0.0 };
+                line(&verts[0], &verts[1], flat_var, d, p, &mut stipple_counter, r);
             }
             AsmPrim::Point { v } => {
                 // 2.12: a point is drawn only if it lies inside the view volume.
@@ -255,11 +253,152 @@ pub fn draw(
                 let mut var = [0f32; MAX_VAR];
                 select(&s.var[v * stride..(v + 1) * stride], (ncol, two_side, false), &mut var);
                 let vert = s.win[v].vert(&var[..nvar]);
-                if let Some(pr) = setup::point(&vert, clip_rect, depth_max, p.state, r.planes_mut()) {
+                point(&vert, DepthArgs { max: dmax, offset: 0.0 }, p, r);
+            }
+        }
+    }
+}
+
+/// How the varyings of a draw are laid out (see [`draw`]).
+#[derive(Clone, Copy, Debug)]
+struct Layout {
+    ncol: usize,
+    nvar: usize,
+    stride: usize,
+    two_side: bool,
+}
+
+/// Whether a polygon of window area `area` is drawn: None when culled, else (front-facing,
+/// uses the back color).
+fn face_of(area: f64, p: &VertexParams, two_side: bool) -> Option<(bool, bool)> {
+    if culled(area, p) {
+        return None;
+    }
+    let front = front_facing(area, p);
+    Some((front, two_side && !front))
+}
+
+/// Polygon offset (3.5.5) in depth-buffer units for the plane through `v`: factor times the
+/// larger window-z slope plus units times one buffer step (r = 1 LSB of the buffer).
+fn offset_of(v: &[WinVert], factor: f32, units: f32, dmax: f64) -> f64 {
+    if v.len() < 3 {
+        return units as f64;
+    }
+    let (a, b, c) = (&v[0], &v[1], &v[2]);
+    let (x1, y1, z1) = (b.x as f64 - a.x as f64, b.y as f64 - a.y as f64, b.z as f64 - a.z as f64);
+    let (x2, y2, z2) = (c.x as f64 - a.x as f64, c.y as f64 - a.y as f64, c.z as f64 - a.z as f64);
+    let det = x1 * y2 - x2 * y1;
+    let m = if det != 0.0 && det.is_finite() {
+        let dzdx = (z1 * y2 - z2 * y1) / det;
+        let dzdy = (x1 * z2 - x2 * z1) / det;
+        dzdx.abs().max(dzdy.abs())
+    } else {
+        0.0
+    };
+    let o = factor as f64 * m * dmax + units as f64;
+    if o.is_finite() {
+        o
+    } else {
+        0.0
+    }
+}
+
+/// Rasterize a (clipped) convex polygon per its face's polygon mode (3.5.4): filled as a fan,
+/// or its boundary edges as lines, or the vertices that start boundary edges as points.
+#[allow(clippy::too_many_arguments)]
+fn polygon(
+    verts: &[WinVert],
+    boundary: &[bool],
+    front: bool,
+    flat: Option<&[f32]>,
+    lay: Layout,
+    p: &VertexParams,
+    dmax: f64,
+    stipple_counter: &mut u32,
+    r: &mut Renderer,
+) {
+    let mode = p.polygon_mode[if front { 0 } else { 1 }];
+    let offset_for = |i: usize| -> f64 {
+        match p.offset {
+            Some((f, u)) if p.offset_enable[i] => offset_of(verts, f, u, dmax),
+            _ => 0.0,
+        }
+    };
+    match mode {
+        GL_POINT => {
+            let d = DepthArgs { max: dmax, offset: offset_for(2) };
+            for (i, v) in verts.iter().enumerate() {
+                if boundary[i] {
+                    let mut var = [0f32; MAX_VAR];
+                    var[..lay.nvar].copy_from_slice(v.var);
+                    if let Some(fl) = flat {
+                        var[..lay.ncol].copy_from_slice(fl);
+                    }
+                    point(&v.with_var(&var[..lay.nvar]), d, p, r);
+                }
+            }
+        }
+        GL_LINE => {
+            // 3.5.4: the edges are connected segments for stippling: the counter continues.
+            *stipple_counter = 0;
+            let d = DepthArgs { max: dmax, offset: offset_for(1) };
+            for i in 0..verts.len() {
+                if boundary[i] {
+                    let j = (i + 1) % verts.len();
+                    line(&verts[i], &verts[j], flat, d, p, stipple_counter, r);
+                }
+            }
+        }
+        _ => {
+            let d = DepthArgs { max: dmax, offset: offset_for(0) };
+            // Fan from the first vertex; sub-triangles whose snapped winding disagrees with
+            // the polygon's are slivers of (almost) zero area and are skipped.
+            let area = poly_area(verts);
+            if area == 0 {
+                return;
+            }
+            for k in 1..verts.len() - 1 {
+                let (a, b, c) = (&verts[0], &verts[k], &verts[k + 1]);
+                let sub = (b.xf - a.xf) as i128 * (c.yf - a.yf) as i128 - (c.xf - a.xf) as i128 * (b.yf - a.yf) as i128;
+                if sub == 0 || (sub > 0) != (area > 0) {
+                    continue;
+                }
+                if let Some(pr) =
+                    setup::triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state, r.planes_mut())
+                {
                     r.add_prim(pr);
                 }
             }
         }
+    }
+}
+
+/// Twice the signed window area of a polygon, exactly (i128 on the snapped coordinates).
+fn poly_area(v: &[WinVert]) -> i128 {
+    let mut area: i128 = 0;
+    for k in 0..v.len() {
+        let (a, b) = (&v[k], &v[(k + 1) % v.len()]);
+        area += a.xf as i128 * b.yf as i128 - b.xf as i128 * a.yf as i128;
+    }
+    area
+}
+
+/// Set up and bin one line segment with the draw's width and stipple; advances the stipple
+/// counter by the segment's length in fragments.
+fn line(a: &WinVert, b: &WinVert, flat: Option<&[f32]>, d: DepthArgs, p: &VertexParams, counter: &mut u32, r: &mut Renderer) {
+    let style = LineStyle { width: p.line_width, stipple: p.line_stipple.map(|(f, pat)| (f, pat, *counter)) };
+    if let Some(pr) = setup::line([a, b], flat, p.view_rect, p.clip_rect, d, style, p.state, r.planes_mut()) {
+        if let Coverage::Line(l) = &pr.cov {
+            *counter = counter.wrapping_add(l.len());
+        }
+        r.add_prim(pr);
+    }
+}
+
+/// Set up and bin one point of the draw's size.
+fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Renderer) {
+    if let Some(pr) = setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()) {
+        r.add_prim(pr);
     }
 }
 
@@ -324,14 +463,17 @@ fn culled(area: f64, p: &VertexParams) -> bool {
 fn clip_triangle(
     s: &mut Scratch,
     v: [usize; 3],
-    (ncol, nvar, stride, two_side): (usize, usize, usize, bool),
+    boundary: [bool; 3],
+    lay: Layout,
     flat: Option<usize>,
     or: u8,
     planes: &ClipPlanes,
     p: &VertexParams,
-    depth_max: f64,
+    dmax: f64,
+    stipple_counter: &mut u32,
     r: &mut Renderer,
 ) {
+    let stride = lay.stride;
     let c = &mut s.clipper;
     c.start(
         stride,
@@ -341,47 +483,33 @@ fn clip_triangle(
             (s.clip[v[2]], &s.var[v[2] * stride..]),
         ],
     );
+    c.set_edge_flags(&boundary);
     let poly: Vec<u16> = c.clip(planes, or, true).to_vec();
     if poly.len() < 3 {
         return;
     }
+    let flags: Vec<bool> = c.edge_flags().to_vec();
     let wins: Vec<Win> = poly.iter().map(|&i| window(c.pos[i as usize], p)).collect();
-    // Facing of the clipped polygon from its (exact, i128) fixed-point area.
+    // Facing of the clipped polygon from its exact fixed-point area.
     let mut area: i128 = 0;
     for k in 0..wins.len() {
         let (a, b) = (wins[k], wins[(k + 1) % wins.len()]);
         area += a.xf as i128 * b.yf as i128 - b.xf as i128 * a.yf as i128;
     }
-    if area == 0 || culled(area as f64, p) {
-        return;
+    let Some((front, back)) = face_of(area as f64, p, lay.two_side) else { return };
+    let mut pv = [0f32; MAX_VAR];
+    if let Some(f) = flat {
+        select(&s.var[f * stride..(f + 1) * stride], (lay.ncol, lay.two_side, back), &mut pv);
     }
-    let back = two_side && !front_facing(area as f64, p);
-    let fl: Option<[f32; MAX_VAR]> = flat.map(|f| {
-        let mut a = [0f32; MAX_VAR];
-        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back), &mut a);
-        a
-    });
     let c = &s.clipper;
     let vars: Vec<[f32; MAX_VAR]> = poly
         .iter()
         .map(|&i| {
             let mut a = [0f32; MAX_VAR];
-            select(c.var(i as usize), (ncol, two_side, back), &mut a);
+            select(c.var(i as usize), (lay.ncol, lay.two_side, back), &mut a);
             a
         })
         .collect();
-    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..nvar])).collect();
-    // Fan from the first vertex; sub-triangles whose snapped winding disagrees with the
-    // polygon's are slivers of (almost) zero area and are skipped.
-    for k in 1..verts.len() - 1 {
-        let (a, b, d) = (&verts[0], &verts[k], &verts[k + 1]);
-        let sub = (b.xf - a.xf) as i128 * (d.yf - a.yf) as i128 - (d.xf - a.xf) as i128 * (b.yf - a.yf) as i128;
-        if sub == 0 || (sub > 0) != (area > 0) {
-            continue;
-        }
-        let fl = fl.as_ref().map(|x| &x[..ncol]);
-        if let Some(pr) = setup::triangle([a, b, d], fl, p.view_rect, p.clip_rect, depth_max, p.state, r.planes_mut()) {
-            r.add_prim(pr);
-        }
-    }
+    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..lay.nvar])).collect();
+    polygon(&verts, &flags, front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, stipple_counter, r);
 }

@@ -1,0 +1,165 @@
+//! Entry points for point, line and polygon rasterization state (3.3-3.5), edge flags and
+//! glRect.
+
+use super::{with_ctx, with_ctx_outside};
+use crate::gl::*;
+
+#[no_mangle]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    with_ctx_outside(|c| {
+        if !(size > 0.0) {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        c.state.point_size = size;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLineWidth(width: GLfloat) {
+    with_ctx_outside(|c| {
+        if !(width > 0.0) {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        c.state.line_width = width;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_ctx_outside(|c| {
+        // 3.4.2: the factor is clamped to [1, 256].
+        c.state.line_stipple_factor = factor.clamp(1, 256);
+        c.state.line_stipple_pattern = pattern;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    with_ctx_outside(|c| {
+        if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        match face {
+            GL_FRONT => c.state.polygon_mode[0] = mode,
+            GL_BACK => c.state.polygon_mode[1] = mode,
+            GL_FRONT_AND_BACK => c.state.polygon_mode = [mode, mode],
+            _ => c.set_error(GL_INVALID_ENUM),
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    with_ctx_outside(|c| {
+        c.state.polygon_offset_factor = factor;
+        c.state.polygon_offset_units = units;
+    })
+}
+
+/// Read a 32x32 stipple through the unpack state as a bitmap (3.6.4: LSB_FIRST and row
+/// alignment apply; rows are 4 bytes).
+#[no_mangle]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    if mask.is_null() {
+        return;
+    }
+    with_ctx_outside(|c| {
+        let u = c.state.unpack;
+        let row_len = if u.row_length > 0 { u.row_length as usize } else { 32 };
+        let a = u.alignment.max(1) as usize;
+        let stride = row_len.div_ceil(8).div_ceil(a) * a;
+        let mut pat = [0u32; 32];
+        for (y, row) in pat.iter_mut().enumerate() {
+            for x in 0..32usize {
+                let bitpos = u.skip_pixels as usize + x;
+                let off = (u.skip_rows as usize + y) * stride + bitpos / 8;
+                // SAFETY: a polygon stipple is a 32x32 bitmap laid out by the unpack state;
+                // the caller provides it (the GL contract for glPolygonStipple).
+                let byte = unsafe { *mask.add(off) };
+                let b = bitpos % 8;
+                let set = if u.lsb_first { byte >> b & 1 } else { byte >> (7 - b) & 1 };
+                *row |= (set as u32) << x;
+            }
+        }
+        c.state.polygon_stipple = pat;
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    if mask.is_null() {
+        return;
+    }
+    with_ctx_outside(|c| {
+        c.flush_raster();
+        let p = c.state.pack;
+        let row_len = if p.row_length > 0 { p.row_length as usize } else { 32 };
+        let a = p.alignment.max(1) as usize;
+        let stride = row_len.div_ceil(8).div_ceil(a) * a;
+        for (y, row) in c.state.polygon_stipple.iter().enumerate() {
+            for x in 0..32usize {
+                let bitpos = p.skip_pixels as usize + x;
+                let off = (p.skip_rows as usize + y) * stride + bitpos / 8;
+                let b = bitpos % 8;
+                let bit = if p.lsb_first { 1u8 << b } else { 0x80u8 >> b };
+                // SAFETY: the caller provides a 32x32 bitmap laid out by the pack state.
+                unsafe {
+                    let q = mask.add(off);
+                    if row >> x & 1 != 0 {
+                        *q |= bit;
+                    } else {
+                        *q &= !bit;
+                    }
+                }
+            }
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    with_ctx(|c| c.state.current_edge_flag = flag != 0)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    if !flag.is_null() {
+        // SAFETY: one value at a non-null pointer.
+        glEdgeFlag(unsafe { *flag })
+    }
+}
+
+fn rect(x1: f32, y1: f32, x2: f32, y2: f32) {
+    // 2.10: glRect is glBegin(GL_POLYGON) with the four corners, counter-clockwise from
+    // (x1, y1) when x1 < x2 and y1 < y2.
+    super::glBegin(GL_POLYGON);
+    super::immediate::vertex(x1, y1, 0.0, 1.0);
+    super::immediate::vertex(x2, y1, 0.0, 1.0);
+    super::immediate::vertex(x2, y2, 0.0, 1.0);
+    super::immediate::vertex(x1, y2, 0.0, 1.0);
+    super::glEnd();
+}
+
+macro_rules! rects {
+    ($($name:ident, $namev:ident, $t:ty);*) => {$(
+        #[no_mangle]
+        pub extern "C" fn $name(x1: $t, y1: $t, x2: $t, y2: $t) {
+            rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $namev(v1: *const $t, v2: *const $t) {
+            if v1.is_null() || v2.is_null() {
+                return;
+            }
+            // SAFETY: two 2-component vectors at non-null pointers (glRect*v contract).
+            let (a, b) = unsafe {
+                ([std::ptr::read_unaligned(v1), std::ptr::read_unaligned(v1.add(1))],
+                 [std::ptr::read_unaligned(v2), std::ptr::read_unaligned(v2.add(1))])
+            };
+            rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32)
+        }
+    )*};
+}
+
+rects!(glRects, glRectsv, GLshort; glRecti, glRectiv, GLint; glRectf, glRectfv, GLfloat; glRectd, glRectdv, GLdouble);
