@@ -14,6 +14,8 @@
 // `x.max(lo).min(hi)` is used on purpose instead of `clamp`: it maps NaN to a bound, so no NaN
 // from degenerate input reaches the framebuffer.
 #![allow(clippy::manual_clamp)]
+// `!(x > 0.0)` is the NaN-rejecting form of a range check (GL must not accept NaN sizes).
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod api;
 pub mod capi;

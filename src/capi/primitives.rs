@@ -163,3 +163,48 @@ macro_rules! rects {
 }
 
 rects!(glRects, glRectsv, GLshort; glRecti, glRectiv, GLint; glRectf, glRectfv, GLfloat; glRectd, glRectdv, GLdouble);
+
+/// glClipPlane: the plane is stored in eye coordinates, p_eye = p M^-1 with M the modelview
+/// matrix when specified (2.12). A singular M leaves the result undefined; the plane is then
+/// stored untransformed, which cannot produce NaN.
+#[no_mangle]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    if equation.is_null() {
+        return;
+    }
+    let mut e = [0f64; 4];
+    for (i, v) in e.iter_mut().enumerate() {
+        // SAFETY: the equation has 4 doubles (glClipPlane contract), pointer non-null.
+        *v = unsafe { std::ptr::read_unaligned(equation.add(i)) };
+    }
+    with_ctx_outside(|c| {
+        let k = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if k >= 6 {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        let m = c.modelview.top().as_dmat4();
+        let inv = m.inverse();
+        let p = glam::DVec4::from_array(e);
+        // Row vector times the inverse: (M^-1)^T p.
+        let q = inv.transpose() * p;
+        c.state.clip_planes[k] = if q.is_finite() && m.determinant() != 0.0 { q.to_array() } else { e };
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    let v = with_ctx_outside(|c| {
+        let k = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if k >= 6 {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+        Some(c.state.clip_planes[k])
+    });
+    if let (Some(v), false) = (v, equation.is_null()) {
+        for (i, x) in v.iter().enumerate() {
+            // SAFETY: room for 4 doubles (glGetClipPlane contract), pointer non-null.
+            unsafe { std::ptr::write_unaligned(equation.add(i), *x) };
+        }
+    }
+}

@@ -159,6 +159,7 @@ impl Context {
             GL_LIGHT_MODEL_COLOR_CONTROL => return one(st.lighting.color_control as i64),
             GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
             GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
+            GL_MAX_CLIP_PLANES => return one(6),
             GL_POINT_SIZE => Float(vec![st.point_size as f64]),
             GL_LINE_WIDTH => Float(vec![st.line_width as f64]),
             GL_LINE_STIPPLE_PATTERN => return one(st.line_stipple_pattern as i64),
@@ -167,12 +168,8 @@ impl Context {
             GL_POLYGON_OFFSET_FACTOR => Float(vec![st.polygon_offset_factor as f64]),
             GL_POLYGON_OFFSET_UNITS => Float(vec![st.polygon_offset_units as f64]),
             GL_EDGE_FLAG => Bool(vec![st.current_edge_flag]),
-            GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => {
-                Float(vec![1.0, super::MAX_POINT_SIZE as f64])
-            }
-            GL_ALIASED_LINE_WIDTH_RANGE | GL_LINE_WIDTH_RANGE => {
-                Float(vec![1.0, super::MAX_LINE_WIDTH as f64])
-            }
+            GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => Float(vec![1.0, super::MAX_POINT_SIZE as f64]),
+            GL_ALIASED_LINE_WIDTH_RANGE | GL_LINE_WIDTH_RANGE => Float(vec![1.0, super::MAX_LINE_WIDTH as f64]),
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Float(vec![1.0]),
             GL_ACCUM_CLEAR_VALUE => Norm(st.clear_accum.iter().map(|&v| v as f64).collect()),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),

@@ -124,6 +124,8 @@ pub struct State {
     /// glPolygonStipple pattern, 32 rows of 32 bits (bit x of row y).
     pub polygon_stipple: [u32; 32],
     pub current_edge_flag: bool,
+    /// User clip planes in eye coordinates (transformed when specified).
+    pub clip_planes: [[f64; 4]; 6],
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -197,6 +199,7 @@ impl Default for State {
             polygon_offset_units: 0.0,
             polygon_stipple: [!0; 32],
             current_edge_flag: true,
+            clip_planes: [[0.0; 4]; 6],
         }
     }
 }
@@ -472,11 +475,18 @@ impl Context {
             ],
             // 3.4.2 / 3.3: non-antialiased widths round to the nearest integer, 0 acts as 1.
             line_width: (self.state.line_width.round() as i32).clamp(1, MAX_LINE_WIDTH),
-            line_stipple: self.state.caps.get(GL_LINE_STIPPLE).then_some((
-                self.state.line_stipple_factor.clamp(1, 256) as u32,
-                self.state.line_stipple_pattern,
-            )),
+            line_stipple: self
+                .state
+                .caps
+                .get(GL_LINE_STIPPLE)
+                .then_some((self.state.line_stipple_factor.clamp(1, 256) as u32, self.state.line_stipple_pattern)),
             point_size: (self.state.point_size.round() as i32).clamp(1, MAX_POINT_SIZE),
+            user_planes: std::array::from_fn(|k| {
+                self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
+                    let q = self.state.clip_planes[k];
+                    glam::Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
+                })
+            }),
             front_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             state,

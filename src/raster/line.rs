@@ -101,7 +101,7 @@ impl LineCov {
     }
 
     /// Fragments along the major axis (the stipple counter advances by this).
-    pub fn len(&self) -> u32 {
+    pub fn fragment_count(&self) -> u32 {
         (self.m_end - self.m_start).max(0) as u32
     }
 
@@ -161,8 +161,12 @@ mod tests {
     use crate::raster::to_fixed;
 
     fn frags(a: (f32, f32), b: (f32, f32)) -> Vec<(i32, i32)> {
-        let l = LineCov::new((to_fixed(a.0), to_fixed(a.1)), (to_fixed(b.0), to_fixed(b.1)), LineStyle { width: 1, stipple: None })
-            .unwrap();
+        let l = LineCov::new(
+            (to_fixed(a.0), to_fixed(a.1)),
+            (to_fixed(b.0), to_fixed(b.1)),
+            LineStyle { width: 1, stipple: None },
+        )
+        .unwrap();
         let mut v = Vec::new();
         l.for_each_in(Rect { x0: -100, y0: -100, x1: 100, y1: 100 }, |x, y| v.push((x, y)));
         v.sort();

@@ -333,7 +333,14 @@ pub fn line(
 
 /// Set up a point of `size` pixels (already rounded, >= 1) as a square (3.3): odd sizes
 /// centre on the pixel containing the position, even sizes on the nearest pixel corner.
-pub fn point(v: &WinVert, size: i32, clip: Rect, depth: DepthArgs, state: u32, planes: &mut Vec<Plane>) -> Option<Prim> {
+pub fn point(
+    v: &WinVert,
+    size: i32,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
     let half = (size / 2) as i64;
     let (x, y) = if size % 2 == 1 {
         ((v.xf >> 8) - (size as i64 - 1) / 2, (v.yf >> 8) - (size as i64 - 1) / 2)

@@ -14,20 +14,33 @@ use crate::gl::*;
 
 #[derive(Clone, Copy, Debug)]
 pub enum Prim {
-    Point { v: usize },
+    Point {
+        v: usize,
+    },
     /// `restart`: the line stipple counter restarts at this segment (every segment of
     /// GL_LINES, the first of a strip or loop).
-    Line { v: [usize; 2], provoking: usize, restart: bool },
+    Line {
+        v: [usize; 2],
+        provoking: usize,
+        restart: bool,
+    },
     /// `edges`: bit k set when edge k (v[k] -> v[k+1 mod 3]) is an edge of the original
     /// polygon (not a diagonal added by splitting it); `flags`: whether those edges are
     /// boundary only when their first vertex's edge flag is set (independent triangles,
     /// quads and polygons; 2.6.2) or always (strips and fans).
-    Tri { v: [usize; 3], provoking: usize, edges: u8, flags: bool },
+    Tri {
+        v: [usize; 3],
+        provoking: usize,
+        edges: u8,
+        flags: bool,
+    },
 }
 
 /// Append the primitives of `n` vertices in `mode` to `out`.
 pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>) {
-    let tri = |out: &mut Vec<Prim>, a, b, c, p, edges, flags| out.push(Prim::Tri { v: [a, b, c], provoking: p, edges, flags });
+    let tri = |out: &mut Vec<Prim>, a, b, c, p, edges, flags| {
+        out.push(Prim::Tri { v: [a, b, c], provoking: p, edges, flags })
+    };
     match mode {
         GL_POINTS => out.extend((0..n).map(|v| Prim::Point { v })),
         GL_LINES => {

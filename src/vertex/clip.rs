@@ -17,12 +17,20 @@ pub const GUARD_BAND_PX: f64 = (1 << 20) as f64;
 pub type Plane4 = [f32; 4];
 
 /// Bit set in a clip code when a coordinate is NaN or infinite: such primitives are dropped.
-pub const CODE_BAD: u8 = 0x80;
+pub const CODE_BAD: u16 = 0x8000;
+/// Bit of user clip plane k in a clip code.
+pub const fn code_user(k: usize) -> u16 {
+    1 << (6 + k)
+}
 
-/// The six planes: near, far, then the guard band left, right, bottom, top.
+/// The six planes: near, far, then the guard band left, right, bottom, top; and the user
+/// clip planes (2.12), whose eye-space distances travel with the vertices as varyings
+/// starting at `user_off` (they interpolate linearly in clip space, as positions do).
 #[derive(Clone, Copy, Debug)]
 pub struct ClipPlanes {
     pub planes: [Plane4; 6],
+    pub user_off: usize,
+    pub user_count: usize,
 }
 
 impl ClipPlanes {
@@ -42,16 +50,18 @@ impl ClipPlanes {
                 [0.0, 1.0, 0.0, -b],
                 [0.0, -1.0, 0.0, t],
             ],
+            user_off: 0,
+            user_count: 0,
         }
     }
 
     /// Outcode: bit i set when the vertex is outside plane i; `CODE_BAD` for NaN/Inf.
     #[inline]
-    pub fn code(&self, v: [f32; 4]) -> u8 {
+    pub fn code(&self, v: [f32; 4]) -> u16 {
         if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite() && v[3].is_finite()) {
             return CODE_BAD | 0x3F;
         }
-        let mut c = 0u8;
+        let mut c = 0u16;
         for (i, p) in self.planes.iter().enumerate() {
             // Written so that a NaN distance (overflowing products) counts as outside.
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -144,11 +154,19 @@ impl ClipBuf {
     /// Clip the current polygon against the planes whose bits are set in `mask`. Returns the
     /// vertex indices of the clipped polygon (empty if nothing is left). With `closed` false
     /// the input is a line segment (two vertices) and is clipped as such.
-    pub fn clip(&mut self, planes: &ClipPlanes, mask: u8, closed: bool) -> &[u16] {
-        for (pi, plane) in planes.planes.iter().enumerate() {
+    pub fn clip(&mut self, planes: &ClipPlanes, mask: u16, closed: bool) -> &[u16] {
+        for pi in 0..6 + planes.user_count {
             if mask & (1 << pi) == 0 {
                 continue;
             }
+            // Signed distance of vertex i to plane pi (inside when >= 0).
+            let dist = |cb: &ClipBuf, i: usize| -> f32 {
+                if pi < 6 {
+                    dist(&planes.planes[pi], cb.pos[i])
+                } else {
+                    cb.var[i * cb.nvar + planes.user_off + pi - 6]
+                }
+            };
             let n = self.poly.len();
             if n == 0 {
                 break;
@@ -161,7 +179,7 @@ impl ClipBuf {
             if !closed {
                 // A segment: keep the inside part.
                 let (a, b) = (self.poly[0] as usize, self.poly[1] as usize);
-                let (da, db) = (dist(plane, self.pos[a]), dist(plane, self.pos[b]));
+                let (da, db) = (dist(self, a), dist(self, b));
                 let (ia, ib) = (da >= 0.0, db >= 0.0);
                 if ia && ib {
                     out.extend_from_slice(&[a as u16, b as u16]);
@@ -177,7 +195,7 @@ impl ClipBuf {
                     let a = self.poly[e] as usize;
                     let b = self.poly[(e + 1) % n] as usize;
                     let flag = self.edge.get(e).copied().unwrap_or(true);
-                    let (da, db) = (dist(plane, self.pos[a]), dist(plane, self.pos[b]));
+                    let (da, db) = (dist(self, a), dist(self, b));
                     let (ia, ib) = (da >= 0.0, db >= 0.0);
                     if ia {
                         out.push(a as u16);

@@ -10,13 +10,13 @@ use crate::gl::*;
 use crate::raster::setup::{self, Coverage, DepthArgs, LineStyle, WinVert};
 use crate::raster::{to_fixed, Rect, Renderer};
 use assemble::Prim as AsmPrim;
-use clip::{ClipBuf, ClipPlanes, CODE_BAD};
+use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
 
 /// Varyings carried per vertex: the primary color RGBA, the secondary color (RGB and a 0
 /// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting), then the fog varying when fog is on.
 /// Flat shading applies to the colors only.
-pub const MAX_VAR: usize = 12;
+pub const MAX_VAR: usize = 24;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
@@ -78,6 +78,8 @@ pub struct VertexParams {
     pub line_stipple: Option<(u32, u16)>,
     /// Point size rounded to whole pixels (>= 1).
     pub point_size: i32,
+    /// Enabled user clip planes in eye coordinates (2.12).
+    pub user_planes: [Option<Vec4>; 6],
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
@@ -101,7 +103,7 @@ pub enum FogVarying {
 #[derive(Default)]
 pub struct Scratch {
     clip: Vec<[f32; 4]>,
-    code: Vec<u8>,
+    code: Vec<u16>,
     win: Vec<Win>,
     var: Vec<f32>,
     prims: Vec<AsmPrim>,
@@ -125,7 +127,7 @@ pub fn draw(
     if n == 0 {
         return;
     }
-    let planes = ClipPlanes::new(p.sx, p.ox, p.sy, p.oy);
+    let mut planes = ClipPlanes::new(p.sx, p.ox, p.sy, p.oy);
     // Transform and classify.
     s.clip.clear();
     s.code.clear();
@@ -135,14 +137,31 @@ pub fn draw(
     let ncol = if light.is_some_and(|l| l.separate_specular()) { 8 } else { 4 };
     let nvar = ncol + p.fog.is_some() as usize;
     let two_side = light.is_some_and(|l| l.state.two_side);
-    let stride = nvar + if two_side { ncol } else { 0 };
+    // User clip-plane distances go last, after the back colors.
+    let nuser = p.user_planes.iter().flatten().count();
+    let stride = nvar + if two_side { ncol } else { 0 } + nuser;
+    planes.user_off = stride - nuser;
+    planes.user_count = nuser;
     let mut any_outside = false;
     for (i, &o) in batch.pos.iter().enumerate() {
         let ov = Vec4::from_array(o);
         let c = (p.mvp * ov).to_array();
         let w = c[3];
         any_outside |= !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
-        let code = planes.code(c);
+        let mut code = planes.code(c);
+        let mut dists = [0f32; 6];
+        if nuser > 0 {
+            // 2.12: inside a user plane when p_eye . v_eye >= 0.
+            let eye = p.modelview * ov;
+            for (k, pl) in p.user_planes.iter().flatten().enumerate() {
+                dists[k] = pl.dot(eye);
+                if !(dists[k] >= 0.0) {
+                    code |= code_user(k);
+                }
+            }
+        }
+        // A vertex outside a user plane also sends llvmpipe down its clipping path.
+        any_outside |= code & !0x3F & !CODE_BAD != 0;
         s.clip.push(c);
         s.code.push(code);
         s.win.push(if code == 0 { window(c, p) } else { Win::default() });
@@ -168,6 +187,7 @@ pub fn draw(
                 FogVarying::VertexFactorCoord(fp) => fp.factor(coord()),
             });
         }
+        s.var.extend_from_slice(&dists[..nuser]);
     }
     s.prims.clear();
     assemble::assemble(mode, n, any_outside, &mut s.prims);
@@ -202,7 +222,17 @@ pub fn draw(
                         select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back.1), &mut pv);
                     }
                     let verts: Vec<WinVert> = (0..3).map(|j| w[j].vert(&vars[j][..nvar])).collect();
-                    polygon(&verts, &boundary, back.0, flat.map(|_| &pv[..ncol]), lay, p, dmax, &mut stipple_counter, r);
+                    polygon(
+                        &verts,
+                        &boundary,
+                        back.0,
+                        flat.map(|_| &pv[..ncol]),
+                        lay,
+                        p,
+                        dmax,
+                        &mut stipple_counter,
+                        r,
+                    );
                 } else {
                     clip_triangle(s, v, boundary, lay, flat, or, &planes, p, dmax, &mut stipple_counter, r);
                 }
@@ -227,7 +257,10 @@ pub fn draw(
                     ([s.win[v[0]], s.win[v[1]]], vars)
                 } else {
                     let c = &mut s.clipper;
-                    c.start(stride, &[(s.clip[v[0]], &s.var[v[0] * stride..]), (s.clip[v[1]], &s.var[v[1] * stride..])]);
+                    c.start(
+                        stride,
+                        &[(s.clip[v[0]], &s.var[v[0] * stride..]), (s.clip[v[1]], &s.var[v[1] * stride..])],
+                    );
                     let idx: Vec<u16> = c.clip(&planes, or, false).to_vec();
                     if idx.len() != 2 {
                         continue;
@@ -363,8 +396,7 @@ fn polygon(
                 if sub == 0 || (sub > 0) != (area > 0) {
                     continue;
                 }
-                if let Some(pr) =
-                    setup::triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state, r.planes_mut())
+                if let Some(pr) = setup::triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state, r.planes_mut())
                 {
                     r.add_prim(pr);
                 }
@@ -385,11 +417,19 @@ fn poly_area(v: &[WinVert]) -> i128 {
 
 /// Set up and bin one line segment with the draw's width and stipple; advances the stipple
 /// counter by the segment's length in fragments.
-fn line(a: &WinVert, b: &WinVert, flat: Option<&[f32]>, d: DepthArgs, p: &VertexParams, counter: &mut u32, r: &mut Renderer) {
+fn line(
+    a: &WinVert,
+    b: &WinVert,
+    flat: Option<&[f32]>,
+    d: DepthArgs,
+    p: &VertexParams,
+    counter: &mut u32,
+    r: &mut Renderer,
+) {
     let style = LineStyle { width: p.line_width, stipple: p.line_stipple.map(|(f, pat)| (f, pat, *counter)) };
     if let Some(pr) = setup::line([a, b], flat, p.view_rect, p.clip_rect, d, style, p.state, r.planes_mut()) {
         if let Coverage::Line(l) = &pr.cov {
-            *counter = counter.wrapping_add(l.len());
+            *counter = counter.wrapping_add(l.fragment_count());
         }
         r.add_prim(pr);
     }
@@ -466,7 +506,7 @@ fn clip_triangle(
     boundary: [bool; 3],
     lay: Layout,
     flat: Option<usize>,
-    or: u8,
+    or: u16,
     planes: &ClipPlanes,
     p: &VertexParams,
     dmax: f64,

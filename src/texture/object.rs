@@ -1,0 +1,388 @@
+//! Texture objects and their images (3.8.1-3.8.4, 3.8.10, 3.8.12): image specification checks,
+//! the per-object parameters with their initial values (table 6.16/6.17), mipmap completeness
+//! and automatic mipmap generation.
+//!
+//! Choices where the spec leaves latitude, or where this store differs from the 1.5 text:
+//! - Non-power-of-two sizes are accepted (GL 2.0 behaviour, as Mesa does in every version).
+//!   Mipmap chains halve with floor, max(1, w >> i).
+//! - Image borders (border = 1) are accepted, but the border texels are dropped on upload, as
+//!   Mesa's Gallium drivers do: [`TexImage`] keeps the inner w x h x d texels, and wherever a
+//!   border texel would be sampled (CLAMP, CLAMP_TO_BORDER) the border color is used instead.
+//! - Size limits are those of Mesa's swrast: [`MAX_TEXTURE_SIZE`] 4096, [`MAX_3D_TEXTURE_SIZE`]
+//!   512, [`MAX_CUBE_MAP_TEXTURE_SIZE`] 4096; level n may be at most max >> n (plus border).
+
+use super::format::{base_format, Base};
+use super::upload::{self, alloc_texels, ClientImage};
+use crate::context::PixelStore;
+use crate::gl::*;
+
+/// GL_MAX_TEXTURE_SIZE (1D and 2D).
+pub const MAX_TEXTURE_SIZE: i32 = 4096;
+/// GL_MAX_3D_TEXTURE_SIZE.
+pub const MAX_3D_TEXTURE_SIZE: i32 = 512;
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 4096;
+/// Mipmap levels per face: log2(4096) + 1.
+pub const MAX_LEVELS: usize = 13;
+/// GL_MAX_TEXTURE_LOD_BIAS, as Mesa.
+pub const MAX_TEXTURE_LOD_BIAS: f32 = 14.0;
+
+/// The dimensionality of a glTexImage target (proxies included), or None if it is not one.
+pub fn target_dims(target: GLenum) -> Option<u32> {
+    Some(match target {
+        GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D => 1,
+        GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP => 2,
+        t if cube_face(t).is_some() => 2,
+        GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => 3,
+        _ => return None,
+    })
+}
+
+/// Face index 0..6 (+X, -X, +Y, -Y, +Z, -Z) of a cube map face target.
+pub fn cube_face(target: GLenum) -> Option<usize> {
+    (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+        .contains(&target)
+        .then(|| (target - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize)
+}
+
+/// The size limit for images of `target`.
+pub fn max_size(target: GLenum) -> i32 {
+    match target {
+        GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => MAX_3D_TEXTURE_SIZE,
+        GL_PROXY_TEXTURE_CUBE_MAP => MAX_CUBE_MAP_TEXTURE_SIZE,
+        t if cube_face(t).is_some() => MAX_CUBE_MAP_TEXTURE_SIZE,
+        _ => MAX_TEXTURE_SIZE,
+    }
+}
+
+/// floor(log2(n)) for n >= 1.
+fn log2_floor(n: i32) -> i32 {
+    31 - (n.max(1) as u32).leading_zeros() as i32
+}
+
+/// All glTexImage{1,2,3}D checks that need no bound object, in Mesa's order of kinds:
+/// - GL_INVALID_ENUM: target not a glTexImage target of dimension `img.dims`; bad format or
+///   type ([`upload::check_format_type`]).
+/// - GL_INVALID_VALUE: level < 0 or > log2(max size); internalformat not in table 3.16;
+///   border not 0 or 1; a size below 2*border or above (max >> level) + 2*border; a cube face
+///   that is not square. Sizes include the border, as passed to glTexImage; non-power-of-two
+///   sizes are accepted (module doc).
+/// - GL_INVALID_OPERATION: a packed type with the wrong format; a DEPTH_COMPONENT
+///   internalformat for a target other than 1D/2D (ARB_depth_texture); format and
+///   internalformat disagreeing on depth.
+///
+/// Returns the base format of `internal`.
+pub fn check_tex_image(target: GLenum, level: i32, internal: GLenum, border: i32, img: &ClientImage) -> Result<Base, GLenum> {
+    if target_dims(target) != Some(img.dims) {
+        return Err(GL_INVALID_ENUM);
+    }
+    upload::check_format_type(img.format, img.ty)?;
+    let max = max_size(target);
+    if level < 0 || level > log2_floor(max) {
+        return Err(GL_INVALID_VALUE);
+    }
+    let base = base_format(internal).ok_or(GL_INVALID_VALUE)?;
+    if border != 0 && border != 1 {
+        return Err(GL_INVALID_VALUE);
+    }
+    let limit = (max >> level) + 2 * border;
+    let ok = |n: i32| n >= 2 * border && n <= limit;
+    let sizes_ok = ok(img.width)
+        && (img.dims < 2 || ok(img.height))
+        && (img.dims < 3 || ok(img.depth))
+        && (img.dims >= 2 || img.height == 1)
+        && (img.dims >= 3 || img.depth == 1);
+    if !sizes_ok {
+        return Err(GL_INVALID_VALUE);
+    }
+    let cube = cube_face(target).is_some() || target == GL_PROXY_TEXTURE_CUBE_MAP;
+    if cube && img.width != img.height {
+        return Err(GL_INVALID_VALUE);
+    }
+    if base == Base::Depth && (img.dims == 3 || cube) {
+        return Err(GL_INVALID_OPERATION);
+    }
+    upload::check_format_for_base(img.format, base)?;
+    Ok(base)
+}
+
+/// One mipmap level of one face: the inner texels (border stripped, see the module doc),
+/// x fastest, then y, then z, in the store of [`super::format`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexImage {
+    /// Inner size, without the border (1 for unused dimensions).
+    pub width: i32,
+    pub height: i32,
+    pub depth: i32,
+    /// The border the image was specified with (0 or 1); GL_TEXTURE_WIDTH etc. report
+    /// width + 2 * border.
+    pub border: i32,
+    /// As the application passed it (GL_TEXTURE_INTERNAL_FORMAT).
+    pub internal_format: GLenum,
+    pub base: Base,
+    pub data: Vec<u32>,
+}
+
+impl TexImage {
+    /// Unpack a client image checked by [`check_tex_image`]: `img` has the sizes as passed to
+    /// glTexImage (border included). The border is skipped by offsetting the unpack state, so
+    /// it is never converted. `src` must cover [`upload::client_extent`]`(img, unpack)` bytes.
+    pub fn from_client(
+        src: &[u8],
+        img: &ClientImage,
+        unpack: &PixelStore,
+        internal: GLenum,
+        border: i32,
+    ) -> Result<TexImage, GLenum> {
+        let base = base_format(internal).ok_or(GL_INVALID_VALUE)?;
+        let b = border.max(0);
+        let mut st = *unpack;
+        let mut inner = *img;
+        inner.width = img.width - 2 * b;
+        st.skip_pixels += b;
+        if st.row_length <= 0 {
+            st.row_length = img.width;
+        }
+        if img.dims >= 2 {
+            inner.height = img.height - 2 * b;
+            st.skip_rows += b;
+        }
+        if img.dims == 3 {
+            inner.depth = img.depth - 2 * b;
+            st.skip_images += b;
+            if st.image_height <= 0 {
+                st.image_height = img.height;
+            }
+        }
+        if inner.width < 0 || inner.height < 0 || inner.depth < 0 {
+            return Err(GL_INVALID_VALUE);
+        }
+        let data = upload::unpack_image(src, &inner, &st, base)?;
+        Ok(TexImage {
+            width: inner.width,
+            height: inner.height,
+            depth: inner.depth,
+            border: b,
+            internal_format: internal,
+            base,
+            data,
+        })
+    }
+
+    /// The stored word at (x, y, z), which must be inside the image.
+    #[inline]
+    pub fn texel(&self, x: usize, y: usize, z: usize) -> u32 {
+        self.data[(z * self.height as usize + y) * self.width as usize + x]
+    }
+
+    fn is_empty(&self) -> bool {
+        self.width <= 0 || self.height <= 0 || self.depth <= 0
+    }
+}
+
+/// A texture object (3.8.12): its images and parameters. Targets are GL_TEXTURE_1D, _2D, _3D
+/// and _CUBE_MAP.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureObject {
+    pub target: GLenum,
+    /// `faces[face][level]`: one face, or six for a cube map (in [`cube_face`] order), of
+    /// [`MAX_LEVELS`] levels each.
+    pub faces: Vec<Vec<Option<TexImage>>>,
+    pub min_filter: GLenum,
+    pub mag_filter: GLenum,
+    pub wrap_s: GLenum,
+    pub wrap_t: GLenum,
+    pub wrap_r: GLenum,
+    /// Clamped to [0, 1] when specified.
+    pub border_color: [f32; 4],
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: i32,
+    pub max_level: i32,
+    pub lod_bias: f32,
+    pub priority: f32,
+    pub generate_mipmap: bool,
+    /// GL_NONE or GL_COMPARE_R_TO_TEXTURE.
+    pub compare_mode: GLenum,
+    pub compare_func: GLenum,
+    /// GL_LUMINANCE, GL_INTENSITY or GL_ALPHA.
+    pub depth_texture_mode: GLenum,
+}
+
+impl TextureObject {
+    /// A new object with the initial state of table 6.16/6.17.
+    pub fn new(target: GLenum) -> TextureObject {
+        let nfaces = if target == GL_TEXTURE_CUBE_MAP { 6 } else { 1 };
+        TextureObject {
+            target,
+            faces: vec![vec![None; MAX_LEVELS]; nfaces],
+            min_filter: GL_NEAREST_MIPMAP_LINEAR,
+            mag_filter: GL_LINEAR,
+            wrap_s: GL_REPEAT,
+            wrap_t: GL_REPEAT,
+            wrap_r: GL_REPEAT,
+            border_color: [0.0; 4],
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+            lod_bias: 0.0,
+            priority: 1.0,
+            generate_mipmap: false,
+            compare_mode: GL_NONE,
+            compare_func: GL_LEQUAL,
+            depth_texture_mode: GL_LUMINANCE,
+        }
+    }
+
+    /// The image of `face` at `level`, if specified.
+    #[inline]
+    pub fn image(&self, face: usize, level: i32) -> Option<&TexImage> {
+        self.faces.get(face)?.get(usize::try_from(level).ok()?)?.as_ref()
+    }
+
+    /// Store (or with None remove) an image; out-of-range face or level is ignored.
+    pub fn set_image(&mut self, face: usize, level: i32, img: Option<TexImage>) {
+        if let Some(slot) = self.faces.get_mut(face).and_then(|f| f.get_mut(usize::try_from(level).ok()?)) {
+            *slot = img;
+        }
+    }
+
+    /// The minification filter needs a mipmap chain.
+    pub fn uses_mipmaps(&self) -> bool {
+        !matches!(self.min_filter, GL_NEAREST | GL_LINEAR)
+    }
+
+    /// q of 3.8.10: the last level a mipmapped lookup may use, min(p, level_max) with
+    /// p = floor(log2(max size of level_base)) + level_base, also capped at MAX_LEVELS - 1.
+    /// None without a base image.
+    pub fn max_used_level(&self, face: usize) -> Option<i32> {
+        let b = self.image(face, self.base_level)?;
+        let p = log2_floor(b.width.max(b.height).max(b.depth)) + self.base_level;
+        Some(p.min(self.max_level).min(MAX_LEVELS as i32 - 1))
+    }
+
+    /// The base format the texture environment sees: the base level's, with a depth texture
+    /// acting as its DEPTH_TEXTURE_MODE. None without a base image.
+    pub fn env_base(&self) -> Option<Base> {
+        Some(self.image(0, self.base_level)?.base.for_depth_mode(self.depth_texture_mode))
+    }
+
+    fn face_mipmap_complete(&self, face: usize) -> bool {
+        let Some(b) = self.image(face, self.base_level) else { return false };
+        if !self.uses_mipmaps() {
+            return true;
+        }
+        if self.max_level < self.base_level {
+            return false;
+        }
+        let q = self.max_used_level(face).unwrap_or(-1);
+        (self.base_level + 1..=q).all(|lvl| {
+            let k = lvl - self.base_level;
+            let want = |n: i32| (n >> k).max(1);
+            self.image(face, lvl).is_some_and(|m| {
+                m.width == want(b.width)
+                    && m.height == want(b.height)
+                    && m.depth == want(b.depth)
+                    && m.border == b.border
+                    && m.internal_format == b.internal_format
+            })
+        })
+    }
+
+    /// Texture completeness (3.8.10): a base image of nonzero size at level_base
+    /// (0 <= level_base < MAX_LEVELS); with a mipmapping min filter also level_base <=
+    /// level_max and every level up to q present with the halved sizes, the same border and
+    /// internalformat; for a cube map all six base images square, of one size and
+    /// internalformat (cube complete), and each face mipmap complete as above. An incomplete
+    /// texture disables its unit.
+    pub fn is_complete(&self) -> bool {
+        let Some(b) = self.image(0, self.base_level) else { return false };
+        if b.is_empty() {
+            return false;
+        }
+        if self.faces.len() == 6 {
+            let cube = (0..6).all(|f| {
+                self.image(f, self.base_level).is_some_and(|m| {
+                    m.width == b.width
+                        && m.height == b.height
+                        && m.width == m.height
+                        && m.border == b.border
+                        && m.internal_format == b.internal_format
+                })
+            });
+            return cube && (0..6).all(|f| self.face_mipmap_complete(f));
+        }
+        self.face_mipmap_complete(0)
+    }
+
+    /// Automatic mipmap generation (GL_GENERATE_MIPMAP, 3.8.8): derive levels from_level + 1
+    /// through q (as [`Self::max_used_level`] computes it from `from_level`) of every face that
+    /// has an image at `from_level`, each texel the box-filtered average of the 2x2(x2) block
+    /// below it (a dimension of size 1 is not halved; the last row/column of an odd size is
+    /// dropped, its neighbour block still covering 2 texels). Colors average per 8-bit
+    /// component, rounded to nearest; depth averages as f32. GL_OUT_OF_MEMORY if a level
+    /// cannot be allocated (earlier levels stay generated).
+    pub fn generate_mipmaps(&mut self, from_level: i32) -> Result<(), GLenum> {
+        for face in 0..self.faces.len() {
+            let Some(src) = self.image(face, from_level) else { continue };
+            let p = log2_floor(src.width.max(src.height).max(src.depth)) + from_level;
+            let q = p.min(self.max_level).min(MAX_LEVELS as i32 - 1);
+            for lvl in from_level + 1..=q {
+                let src = self.image(face, lvl - 1).expect("generated in order");
+                if src.is_empty() {
+                    break;
+                }
+                let next = downsample(src)?;
+                self.set_image(face, lvl, Some(next));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One box-filtered level below `src`.
+fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
+    let half = |n: i32| (n / 2).max(1);
+    let (w, h, d) = (half(src.width), half(src.height), half(src.depth));
+    let mut data = alloc_texels(w as usize * h as usize * d as usize)?;
+    let taps = |n: i32| if n > 1 { 2 } else { 1 };
+    let (tx, ty, tz) = (taps(src.width), taps(src.height), taps(src.depth));
+    let count = (tx * ty * tz) as u32;
+    for z in 0..d as usize {
+        for y in 0..h as usize {
+            for x in 0..w as usize {
+                let mut sum = [0u32; 4];
+                let mut dsum = 0.0f32;
+                for dz in 0..tz {
+                    for dy in 0..ty {
+                        for dx in 0..tx {
+                            let t = src.texel(x * tx + dx, y * ty + dy, z * tz + dz);
+                            if src.base == Base::Depth {
+                                dsum += f32::from_bits(t);
+                            } else {
+                                for (s, b) in sum.iter_mut().zip(t.to_le_bytes()) {
+                                    *s += b as u32;
+                                }
+                            }
+                        }
+                    }
+                }
+                data.push(if src.base == Base::Depth {
+                    (dsum / count as f32).to_bits()
+                } else {
+                    u32::from_le_bytes(sum.map(|s| ((s + count / 2) / count) as u8))
+                });
+            }
+        }
+    }
+    Ok(TexImage {
+        width: w,
+        height: h,
+        depth: d,
+        border: src.border,
+        internal_format: src.internal_format,
+        base: src.base,
+        data,
+    })
+}
