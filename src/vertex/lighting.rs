@@ -10,9 +10,49 @@ use crate::context::lighting::{Light, LightingState, Material};
 use crate::gl::*;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
+/// An enabled light with what does not depend on the vertex computed once per draw.
+#[derive(Clone, Copy, Debug)]
+pub struct PreLight {
+    /// Dehomogenized eye position (positional lights) or unit direction (directional).
+    pos: Vec3,
+    positional: bool,
+    /// Half vector of a directional light with an infinite viewer.
+    half_inf: Vec3,
+    spot: bool,
+    spot_dir: Vec3,
+    cos_cutoff: f32,
+    spot_exponent: f32,
+    attenuation: [f32; 3],
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+}
+
+impl PreLight {
+    fn new(l: &Light) -> PreLight {
+        let p = Vec4::from_array(l.position);
+        let positional = p.w != 0.0;
+        let pos = if positional { p.truncate() / p.w } else { p.truncate().normalize_or_zero() };
+        let rgb = |a: [f32; 4]| Vec3::new(a[0], a[1], a[2]);
+        PreLight {
+            pos,
+            positional,
+            half_inf: (pos + Vec3::Z).normalize_or_zero(),
+            spot: l.spot_cutoff != 180.0,
+            spot_dir: Vec3::from_array(l.spot_direction).normalize_or_zero(),
+            cos_cutoff: l.spot_cutoff.to_radians().cos(),
+            spot_exponent: l.spot_exponent,
+            attenuation: l.attenuation,
+            ambient: rgb(l.ambient),
+            diffuse: rgb(l.diffuse),
+            specular: rgb(l.specular),
+        }
+    }
+}
+
 /// Per-draw lighting data: enabled lights, normal matrix, flags.
 pub struct LightingParams {
-    pub lights: Vec<Light>,
+    pub lights: Vec<PreLight>,
     pub state: LightingState,
     pub normal_matrix: Mat3,
     pub normalize: bool,
@@ -50,7 +90,7 @@ impl LightingParams {
         } else {
             1.0
         };
-        let lights = (0..8).filter(|&i| enabled[i]).map(|i| state.lights[i]).collect();
+        let lights = (0..8).filter(|&i| enabled[i]).map(|i| PreLight::new(&state.lights[i])).collect();
         LightingParams {
             lights,
             state: state.clone(),
@@ -95,22 +135,22 @@ impl LightingParams {
         let mut prim = v4(m.emission) + v4(m.ambient) * v4(self.state.model_ambient);
         let mut spec_sum = Vec3::ZERO;
         let eye_dir = if self.state.local_viewer { (-v).normalize_or_zero() } else { Vec3::Z };
+        let (ma, md, ms) = (v4(m.ambient), v4(m.diffuse), v4(m.specular));
         for l in &self.lights {
-            let p = Vec4::from_array(l.position);
-            let (vp, att) = if p.w != 0.0 {
-                let d = p.truncate() / p.w - v;
+            let (vp, att) = if l.positional {
+                let d = l.pos - v;
                 let dist = d.length();
                 let k = l.attenuation;
-                (d.normalize_or_zero(), 1.0 / (k[0] + k[1] * dist + k[2] * dist * dist))
+                let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+                (vp, 1.0 / (k[0] + k[1] * dist + k[2] * dist * dist))
             } else {
-                (p.truncate().normalize_or_zero(), 1.0)
+                (l.pos, 1.0)
             };
-            let spot = if l.spot_cutoff == 180.0 {
+            let spot = if !l.spot {
                 1.0
             } else {
-                let s = Vec3::from_array(l.spot_direction).normalize_or_zero();
-                let c = (-vp).dot(s);
-                if c >= (l.spot_cutoff.to_radians()).cos() {
+                let c = (-vp).dot(l.spot_dir);
+                if c >= l.cos_cutoff {
                     // 2.1.1: 0^0 = 1.
                     if l.spot_exponent == 0.0 {
                         1.0
@@ -126,12 +166,16 @@ impl LightingParams {
                 continue;
             }
             let ndl = n.dot(vp);
-            let mut term = v4(m.ambient) * v4(l.ambient) + v4(m.diffuse) * v4(l.diffuse) * ndl.max(0.0);
+            let mut term = ma * l.ambient + md * l.diffuse * ndl.max(0.0);
             if ndl > 0.0 {
-                let h = (vp + eye_dir).normalize_or_zero();
+                let h = if !l.positional && !self.state.local_viewer {
+                    l.half_inf
+                } else {
+                    (vp + eye_dir).normalize_or_zero()
+                };
                 let ndh = n.dot(h).max(0.0);
                 let f = if m.shininess == 0.0 { 1.0 } else { ndh.powf(m.shininess) };
-                let sp = v4(m.specular) * v4(l.specular) * f;
+                let sp = ms * l.specular * f;
                 if self.state.color_control == GL_SEPARATE_SPECULAR_COLOR {
                     spec_sum += sp * k;
                 } else {
