@@ -371,6 +371,7 @@ impl Context {
             }),
             color_sum: on(GL_LIGHTING) && st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
+            smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH),
             clamp_float: self.clamp_color,
         }
     }
@@ -481,6 +482,16 @@ impl Context {
                 .get(GL_LINE_STIPPLE)
                 .then_some((self.state.line_stipple_factor.clamp(1, 256) as u32, self.state.line_stipple_pattern)),
             point_size: (self.state.point_size.round() as i32).clamp(1, MAX_POINT_SIZE),
+            smooth_point_size: self
+                .state
+                .caps
+                .get(GL_POINT_SMOOTH)
+                .then_some(self.state.point_size.min(MAX_POINT_SIZE as f32)),
+            smooth_line_width: self
+                .state
+                .caps
+                .get(GL_LINE_SMOOTH)
+                .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
             user_planes: std::array::from_fn(|k| {
                 self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
                     let q = self.state.clip_planes[k];

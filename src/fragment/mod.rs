@@ -29,11 +29,13 @@ pub struct Frags {
     pub y0: i32,
     pub mask: u64,
     pub rgba: [[f32; 64]; 4],
+    /// Coverage of antialiased points and lines (fraction of each pixel), applied to alpha.
+    pub coverage: [f32; 64],
 }
 
 impl Frags {
     pub fn new() -> Frags {
-        Frags { x0: 0, y0: 0, mask: 0, rgba: [[0.0; 64]; 4] }
+        Frags { x0: 0, y0: 0, mask: 0, rgba: [[0.0; 64]; 4], coverage: [1.0; 64] }
     }
 }
 
@@ -88,6 +90,8 @@ pub struct FragmentParams {
     pub color_sum: bool,
     /// GL_POLYGON_STIPPLE pattern (filled polygons only).
     pub polygon_stipple: Option<[u32; 32]>,
+    /// Antialiased points or lines may be drawn: their coverage multiplies alpha (3.3, 3.4).
+    pub smooth: bool,
     pub clamp_float: bool,
 }
 
@@ -119,6 +123,9 @@ impl DrawState {
             stages.push(shade::choose());
             if p.color_sum {
                 stages.push(color_sum::choose());
+            }
+            if p.smooth {
+                stages.push(coverage_stage);
             }
             if let Some(f) = p.fog {
                 stages.push(fog::choose(f.per_vertex));
@@ -158,6 +165,20 @@ impl DrawState {
             polygon_stipple: p.polygon_stipple,
             stages,
         }
+    }
+}
+
+/// Multiply alpha by the pixel coverage of antialiased points and lines (after texturing,
+/// color sum and fog, 3.11); other primitives pass unchanged.
+fn coverage_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    if !matches!(
+        ctx.prim.cov,
+        crate::raster::setup::Coverage::SmoothPoint { .. } | crate::raster::setup::Coverage::SmoothLine { .. }
+    ) {
+        return;
+    }
+    for i in bits(f.mask) {
+        f.rgba[3][i] *= f.coverage[i];
     }
 }
 

@@ -267,6 +267,28 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
     if area.is_empty() {
         return;
     }
+    if matches!(ctx.prim.cov, Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. }) {
+        let cov = |x: f32, y: f32| smooth_coverage(&ctx.prim.cov, x, y);
+        // Antialiased points and lines: every pixel of the box whose square the shape meets,
+        // with its coverage.
+        walk_rect_blocks(area, &mut |bx, by, m| {
+            let mut mask = 0u64;
+            for i in fragment::bits(m) {
+                let a = cov((bx + (i & 7) as i32) as f32, (by + (i >> 3) as i32) as f32);
+                if a > 0.0 {
+                    mask |= 1 << i;
+                    frags.coverage[i] = a.min(1.0);
+                }
+            }
+            if mask != 0 {
+                frags.x0 = bx;
+                frags.y0 = by;
+                frags.mask = mask;
+                fragment::run(ctx, frags, fb);
+            }
+        });
+        return;
+    }
     let mut shade = |bx: i32, by: i32, mask: u64| {
         frags.x0 = bx;
         frags.y0 = by;
@@ -288,6 +310,7 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
                 }
             }),
         },
+        Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } => {}
         Coverage::Point { x0, y0, size } => {
             let sq = super::point::square(*x0, *y0, *size, area);
             walk_rect_blocks(sq, &mut shade);
@@ -307,6 +330,15 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
                 }
             }
         }
+    }
+}
+
+/// Coverage of pixel (x, y) by an antialiased point or line (1 for anything else).
+fn smooth_coverage(c: &Coverage, x: f32, y: f32) -> f32 {
+    match *c {
+        Coverage::SmoothPoint { cx, cy, radius } => super::smooth::disc_square_area(cx, cy, radius, x, y),
+        Coverage::SmoothLine { seg, width } => super::smooth::rect_square_coverage(seg, width, x, y),
+        _ => 1.0,
     }
 }
 

@@ -22,6 +22,7 @@ pub mod bins;
 pub mod line;
 pub mod point;
 pub mod setup;
+pub mod smooth;
 pub mod triangle;
 
 pub use bins::Renderer;

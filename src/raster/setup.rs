@@ -72,6 +72,17 @@ pub enum Coverage {
         y0: i32,
         size: i32,
     },
+    /// An antialiased point: a disc of `radius` around the window position (3.3.1).
+    SmoothPoint {
+        cx: f32,
+        cy: f32,
+        radius: f32,
+    },
+    /// An antialiased line: a rectangle of `width` along the segment (3.4.3).
+    SmoothLine {
+        seg: [f32; 4],
+        width: f32,
+    },
 }
 
 /// A set-up primitive, as binned.
@@ -329,6 +340,81 @@ pub fn line(
         nvar: v[0].var.len() as u16,
         state,
     })
+}
+
+/// Set up an antialiased point of diameter `size` (3.3.1): the fragments whose squares meet the
+/// disc, each with its covered area as coverage.
+pub fn smooth_point(
+    v: &WinVert,
+    size: f32,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    let r = size.max(1.0) * 0.5;
+    let (cx, cy) = (v.x, v.y);
+    if !(cx.is_finite() && cy.is_finite()) {
+        return None;
+    }
+    let fl = |a: f32| (a.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    let bbox = Rect { x0: fl(cx - r), y0: fl(cy - r), x1: fl(cx + r) + 1, y1: fl(cy + r) + 1 }.intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    let var_off = planes.len() as u32;
+    for &c in v.var {
+        planes.push(Plane { a0: c, dx: 0.0, dy: 0.0, min: c, max: c });
+    }
+    let (z, _) = depth_range(std::iter::once(v.z), depth.max);
+    Some(Prim {
+        cov: Coverage::SmoothPoint { cx, cy, radius: r },
+        bbox,
+        ref_x: bbox.x0,
+        ref_y: bbox.y0,
+        z: depth.apply(z, 0.0, 0.0, (z, z)),
+        persp: false,
+        var_off,
+        nvar: v.var.len() as u16,
+        state,
+    })
+}
+
+/// Set up an antialiased line (3.4.3): a `width` wide rectangle along the segment; every
+/// pixel it touches is a fragment with its covered fraction as coverage. Attributes
+/// interpolate along the segment as for aliased lines.
+#[allow(clippy::too_many_arguments)]
+pub fn smooth_line(
+    v: [&WinVert; 2],
+    flat: Option<&[f32]>,
+    width: f32,
+    view: Rect,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    let style = LineStyle { width: 1, stipple: None };
+    let mut p = line(v, flat, view, clip, depth, style, state, planes)?;
+    let seg = [v[0].x, v[0].y, v[1].x, v[1].y];
+    if !seg.iter().all(|c| c.is_finite()) {
+        return None;
+    }
+    let hw = width.max(1.0) * 0.5 + 1.0;
+    let fl = |a: f32| (a.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    let full = Rect {
+        x0: fl(seg[0].min(seg[2]) - hw),
+        y0: fl(seg[1].min(seg[3]) - hw),
+        x1: fl(seg[0].max(seg[2]) + hw) + 1,
+        y1: fl(seg[1].max(seg[3]) + hw) + 1,
+    };
+    p.bbox = full.intersect(clip);
+    if p.bbox.is_empty() {
+        return None;
+    }
+    // The planes refer to the aliased line's reference pixel; keep it.
+    p.cov = Coverage::SmoothLine { seg, width: width.max(1.0) };
+    Some(p)
 }
 
 /// Set up a point of `size` pixels (already rounded, >= 1) as a square (3.3): odd sizes

@@ -78,6 +78,10 @@ pub struct VertexParams {
     pub line_stipple: Option<(u32, u16)>,
     /// Point size rounded to whole pixels (>= 1).
     pub point_size: i32,
+    /// Sizes as specified, for antialiased points and lines (GL_POINT_SMOOTH / GL_LINE_SMOOTH
+    /// when set).
+    pub smooth_point_size: Option<f32>,
+    pub smooth_line_width: Option<f32>,
     /// Enabled user clip planes in eye coordinates (2.12).
     pub user_planes: [Option<Vec4>; 6],
     pub front_ccw: bool,
@@ -426,6 +430,12 @@ fn line(
     counter: &mut u32,
     r: &mut Renderer,
 ) {
+    if let Some(w) = p.smooth_line_width {
+        if let Some(pr) = setup::smooth_line([a, b], flat, w, p.view_rect, p.clip_rect, d, p.state, r.planes_mut()) {
+            r.add_prim(pr);
+        }
+        return;
+    }
     let style = LineStyle { width: p.line_width, stipple: p.line_stipple.map(|(f, pat)| (f, pat, *counter)) };
     if let Some(pr) = setup::line([a, b], flat, p.view_rect, p.clip_rect, d, style, p.state, r.planes_mut()) {
         if let Coverage::Line(l) = &pr.cov {
@@ -437,7 +447,11 @@ fn line(
 
 /// Set up and bin one point of the draw's size.
 fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Renderer) {
-    if let Some(pr) = setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()) {
+    let pr = match p.smooth_point_size {
+        Some(size) => setup::smooth_point(v, size, p.clip_rect, d, p.state, r.planes_mut()),
+        None => setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()),
+    };
+    if let Some(pr) = pr {
         r.add_prim(pr);
     }
 }
