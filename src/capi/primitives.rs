@@ -208,3 +208,62 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
         }
     }
 }
+
+/// glPointParameter (1.4). The fade threshold is stored; it only changes rendering with
+/// multisampling, which OSMesa buffers do not have (3.3).
+fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) {
+    let st = &mut c.state;
+    match pname {
+        GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if v[0] < 0.0 || v[0].is_nan() => {
+            c.set_error(GL_INVALID_VALUE)
+        }
+        GL_POINT_SIZE_MIN => st.point_size_min = v[0],
+        GL_POINT_SIZE_MAX => st.point_size_max = v[0],
+        GL_POINT_FADE_THRESHOLD_SIZE => st.point_fade_threshold = v[0],
+        GL_POINT_DISTANCE_ATTENUATION => st.point_attenuation = v,
+        _ => c.set_error(GL_INVALID_ENUM),
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
+    with_ctx_outside(|c| {
+        if pname == GL_POINT_DISTANCE_ATTENUATION {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        point_parameter(c, pname, [param, 0.0, 0.0])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPointParameteri(pname: GLenum, param: GLint) {
+    glPointParameterf(pname, param as f32)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloat) {
+    if params.is_null() {
+        return;
+    }
+    let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
+    let mut v = [0f32; 3];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise (pointer non-null).
+        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
+    }
+    with_ctx_outside(|c| point_parameter(c, pname, v))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint) {
+    if params.is_null() {
+        return;
+    }
+    let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
+    let mut v = [0f32; 3];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: as in glPointParameterfv.
+        *x = unsafe { std::ptr::read_unaligned(params.add(i)) } as f32;
+    }
+    with_ctx_outside(|c| point_parameter(c, pname, v))
+}

@@ -126,6 +126,11 @@ pub struct State {
     pub current_edge_flag: bool,
     /// User clip planes in eye coordinates (transformed when specified).
     pub clip_planes: [[f64; 4]; 6],
+    /// GL 1.4 point parameters.
+    pub point_size_min: f32,
+    pub point_size_max: f32,
+    pub point_fade_threshold: f32,
+    pub point_attenuation: [f32; 3],
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -200,6 +205,10 @@ impl Default for State {
             polygon_stipple: [!0; 32],
             current_edge_flag: true,
             clip_planes: [[0.0; 4]; 6],
+            point_size_min: 0.0,
+            point_size_max: MAX_POINT_SIZE as f32,
+            point_fade_threshold: 1.0,
+            point_attenuation: [1.0, 0.0, 0.0],
         }
     }
 }
@@ -487,6 +496,13 @@ impl Context {
                 .caps
                 .get(GL_POINT_SMOOTH)
                 .then_some(self.state.point_size.min(MAX_POINT_SIZE as f32)),
+            point_params: {
+                let st = &self.state;
+                let default = st.point_attenuation == [1.0, 0.0, 0.0]
+                    && st.point_size_min <= st.point_size.min(1.0)
+                    && st.point_size_max >= st.point_size;
+                (!default).then_some((st.point_size, st.point_size_min, st.point_size_max, st.point_attenuation))
+            },
             smooth_line_width: self
                 .state
                 .caps

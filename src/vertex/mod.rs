@@ -82,6 +82,10 @@ pub struct VertexParams {
     /// when set).
     pub smooth_point_size: Option<f32>,
     pub smooth_line_width: Option<f32>,
+    /// GL 1.4 point parameters when they change anything: (size, min, max, attenuation
+    /// coefficients a, b, c). The derived size is size * sqrt(1 / (a + b d + c d^2)) clamped
+    /// to [min, max], d the eye distance of the point (3.3).
+    pub point_params: Option<(f32, f32, f32, [f32; 3])>,
     /// Enabled user clip planes in eye coordinates (2.12).
     pub user_planes: [Option<Vec4>; 6],
     pub front_ccw: bool,
@@ -290,7 +294,21 @@ pub fn draw(
                 let mut var = [0f32; MAX_VAR];
                 select(&s.var[v * stride..(v + 1) * stride], (ncol, two_side, false), &mut var);
                 let vert = s.win[v].vert(&var[..nvar]);
-                point(&vert, DepthArgs { max: dmax, offset: 0.0 }, p, r);
+                let d = DepthArgs { max: dmax, offset: 0.0 };
+                match p.point_params {
+                    None => point(&vert, d, p, r),
+                    Some((size, min, max, [a, b, c])) => {
+                        let e = p.modelview * Vec4::from_array(batch.pos[v]);
+                        let dist = (e.truncate() / if e.w != 0.0 { e.w } else { 1.0 }).length();
+                        let f = (1.0 / (a + b * dist + c * dist * dist)).sqrt();
+                        let derived = (size * f).max(min).min(max);
+                        let derived = if derived.is_finite() { derived } else { size };
+                        let mut q = *p;
+                        q.point_size = (derived.round() as i32).clamp(1, crate::context::MAX_POINT_SIZE);
+                        q.smooth_point_size = p.smooth_point_size.map(|_| derived);
+                        point(&vert, d, &q, r);
+                    }
+                }
             }
         }
     }
