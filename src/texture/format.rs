@@ -36,9 +36,15 @@ pub enum Base {
 pub fn base_format(internal: GLenum) -> Option<Base> {
     Some(match internal {
         GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_ALPHA12 | GL_ALPHA16 | GL_COMPRESSED_ALPHA => Base::Alpha,
-        1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16
+        1
+        | GL_LUMINANCE
+        | GL_LUMINANCE4
+        | GL_LUMINANCE8
+        | GL_LUMINANCE12
+        | GL_LUMINANCE16
         | GL_COMPRESSED_LUMINANCE => Base::Luminance,
-        2 | GL_LUMINANCE_ALPHA
+        2
+        | GL_LUMINANCE_ALPHA
         | GL_LUMINANCE4_ALPHA4
         | GL_LUMINANCE6_ALPHA2
         | GL_LUMINANCE8_ALPHA8
@@ -144,10 +150,12 @@ pub fn expand(base: Base, c: [f32; 4]) -> [f32; 4] {
     }
 }
 
-/// Quantize a [0, 1] component to 8 bits, round to nearest (NaN becomes 0).
+/// Quantize a [0, 1] component to 8 bits, round to nearest (NaN becomes 0). The product is
+/// formed in f64, where it is exact, so a float input that is close to a rounding tie goes the
+/// way its exact value says.
 #[inline]
 pub fn to_unorm8(c: f32) -> u8 {
-    (c.max(0.0).min(1.0) * 255.0 + 0.5) as u8
+    (c.max(0.0).min(1.0) as f64 * 255.0 + 0.5) as u8
 }
 
 /// Pack stored components into the RGBA8 texel word.

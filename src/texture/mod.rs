@@ -1,2 +1,25 @@
 //! Texturing (3.8): texture objects and images, formats and uploads, sampling, environments.
 //! Being built; not yet wired into the pipeline.
+//!
+//! One file per stage, in the order data flows:
+//! - [`format`]: internal formats, their base formats, the texel store and the expansion to
+//!   RGBA.
+//! - [`upload`]: client image data to the store (glTexImage's unpacking) and back
+//!   (glGetTexImage's packing).
+//! - [`object`]: texture objects, their images and parameters, image checks, completeness,
+//!   mipmap generation.
+//! - [`sample`]: wrap modes, filters, level selection, cube faces, depth comparison.
+//! - [`env`]: the texture environment functions, COMBINE included.
+//!
+//! Nothing here touches raw pointers: the C boundary turns client pointers into slices of the
+//! length [`upload::client_extent`] computes.
+
+pub mod env;
+pub mod format;
+pub mod object;
+pub mod sample;
+pub mod upload;
+
+pub use env::TexEnv;
+pub use format::Base;
+pub use object::{TexImage, TextureObject};

@@ -72,7 +72,13 @@ fn log2_floor(n: i32) -> i32 {
 ///   internalformat disagreeing on depth.
 ///
 /// Returns the base format of `internal`.
-pub fn check_tex_image(target: GLenum, level: i32, internal: GLenum, border: i32, img: &ClientImage) -> Result<Base, GLenum> {
+pub fn check_tex_image(
+    target: GLenum,
+    level: i32,
+    internal: GLenum,
+    border: i32,
+    img: &ClientImage,
+) -> Result<Base, GLenum> {
     if target_dims(target) != Some(img.dims) {
         return Err(GL_INVALID_ENUM);
     }
@@ -385,4 +391,200 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
         base: src.base,
         data,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn solid(w: i32, h: i32, d: i32, internal: GLenum, word: u32) -> TexImage {
+        let base = base_format(internal).unwrap();
+        TexImage {
+            width: w,
+            height: h,
+            depth: d,
+            border: 0,
+            internal_format: internal,
+            base,
+            data: vec![word; (w * h * d) as usize],
+        }
+    }
+
+    fn chain(obj: &mut TextureObject, face: usize, w: i32, h: i32, from: i32, to: i32) {
+        for lvl in from..=to {
+            let k = lvl - from;
+            obj.set_image(face, lvl, Some(solid((w >> k).max(1), (h >> k).max(1), 1, GL_RGBA8, lvl as u32)));
+        }
+    }
+
+    #[test]
+    fn initial_state() {
+        let o = TextureObject::new(GL_TEXTURE_2D);
+        assert_eq!((o.min_filter, o.mag_filter), (GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR));
+        assert_eq!((o.wrap_s, o.wrap_t, o.wrap_r), (GL_REPEAT, GL_REPEAT, GL_REPEAT));
+        assert_eq!((o.min_lod, o.max_lod, o.base_level, o.max_level), (-1000.0, 1000.0, 0, 1000));
+        assert_eq!((o.compare_mode, o.compare_func, o.depth_texture_mode), (GL_NONE, GL_LEQUAL, GL_LUMINANCE));
+        assert_eq!((o.border_color, o.priority, o.lod_bias, o.generate_mipmap), ([0.0; 4], 1.0, 0.0, false));
+        assert_eq!(o.faces.len(), 1);
+        assert_eq!(TextureObject::new(GL_TEXTURE_CUBE_MAP).faces.len(), 6);
+        assert!(!o.is_complete());
+    }
+
+    #[test]
+    fn completeness() {
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        chain(&mut o, 0, 8, 4, 0, 3);
+        assert!(o.is_complete());
+        // Missing level -> incomplete for a mipmap filter, fine for LINEAR.
+        o.set_image(0, 2, None);
+        assert!(!o.is_complete());
+        o.min_filter = GL_LINEAR;
+        assert!(o.is_complete());
+        o.min_filter = GL_LINEAR_MIPMAP_NEAREST;
+        // MAX_LEVEL 1 makes levels above 1 irrelevant.
+        o.max_level = 1;
+        assert!(o.is_complete());
+        o.max_level = 1000;
+        // Wrong size at level 2.
+        o.set_image(0, 2, Some(solid(2, 2, 1, GL_RGBA8, 0)));
+        assert!(!o.is_complete());
+        o.set_image(0, 2, Some(solid(2, 1, 1, GL_RGBA8, 0)));
+        assert!(o.is_complete());
+        // Different internalformat at a level.
+        o.set_image(0, 3, Some(solid(1, 1, 1, GL_RGB8, 0)));
+        assert!(!o.is_complete());
+        o.set_image(0, 3, Some(solid(1, 1, 1, GL_RGBA8, 0)));
+        // Base level 1..3 chain is complete; base > max is not.
+        o.base_level = 1;
+        assert!(o.is_complete());
+        o.max_level = 0;
+        assert!(!o.is_complete());
+        o.max_level = 1000;
+        o.base_level = 4;
+        assert!(!o.is_complete());
+        // Zero-sized base.
+        let mut z = TextureObject::new(GL_TEXTURE_2D);
+        z.min_filter = GL_NEAREST;
+        z.set_image(0, 0, Some(solid(0, 4, 1, GL_RGBA8, 0)));
+        assert!(!z.is_complete());
+        // Non-power-of-two chain: 5x3 -> 2x1 -> 1x1.
+        let mut n = TextureObject::new(GL_TEXTURE_2D);
+        n.set_image(0, 0, Some(solid(5, 3, 1, GL_RGBA8, 0)));
+        n.set_image(0, 1, Some(solid(2, 1, 1, GL_RGBA8, 0)));
+        assert!(!n.is_complete());
+        n.set_image(0, 2, Some(solid(1, 1, 1, GL_RGBA8, 0)));
+        assert!(n.is_complete());
+    }
+
+    #[test]
+    fn cube_completeness() {
+        let mut o = TextureObject::new(GL_TEXTURE_CUBE_MAP);
+        o.min_filter = GL_LINEAR;
+        for f in 0..5 {
+            o.set_image(f, 0, Some(solid(4, 4, 1, GL_RGBA8, 0)));
+        }
+        assert!(!o.is_complete(), "a face missing");
+        o.set_image(5, 0, Some(solid(2, 2, 1, GL_RGBA8, 0)));
+        assert!(!o.is_complete(), "a face of another size");
+        o.set_image(5, 0, Some(solid(4, 4, 1, GL_RGBA8, 0)));
+        assert!(o.is_complete());
+        o.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+        assert!(!o.is_complete());
+        for f in 0..6 {
+            chain(&mut o, f, 4, 4, 0, 2);
+        }
+        assert!(o.is_complete());
+        o.set_image(3, 1, None);
+        assert!(!o.is_complete());
+    }
+
+    #[test]
+    fn generate_box_filtered_mipmaps() {
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        // 4x2: R channel 0, 10, 20, 30 / 40, 50, 60, 71; A 255 except one texel 0.
+        let r = [0u8, 10, 20, 30, 40, 50, 60, 71];
+        let data: Vec<u32> =
+            r.iter().enumerate().map(|(i, &v)| u32::from_le_bytes([v, 0, 0, if i == 0 { 0 } else { 255 }])).collect();
+        o.set_image(0, 0, Some(TexImage { data, ..solid(4, 2, 1, GL_RGBA, 0) }));
+        o.generate_mipmaps(0).unwrap();
+        let l1 = o.image(0, 1).unwrap();
+        assert_eq!((l1.width, l1.height), (2, 1));
+        // (0+10+40+50)/4 = 25; (20+30+60+71)/4 = 45.25 -> 45; alpha (0+3*255)/4 = 191.25 -> 191.
+        assert_eq!(l1.data[0].to_le_bytes(), [25, 0, 0, 191]);
+        assert_eq!(l1.data[1].to_le_bytes(), [45, 0, 0, 255]);
+        let l2 = o.image(0, 2).unwrap();
+        assert_eq!((l2.width, l2.height), (1, 1));
+        // (25 + 45) / 2 = 35; (191 + 255) / 2 = 223.
+        assert_eq!(l2.data[0].to_le_bytes(), [35, 0, 0, 223]);
+        assert!(o.image(0, 3).is_none());
+        assert!(o.is_complete());
+        // Depth averages as f32; max level limits the chain.
+        let mut d = TextureObject::new(GL_TEXTURE_2D);
+        d.max_level = 1;
+        let words = [0.0f32, 0.5, 1.0, 0.25].map(f32::to_bits).to_vec();
+        d.set_image(0, 0, Some(TexImage { data: words, ..solid(2, 2, 1, GL_DEPTH_COMPONENT, 0) }));
+        d.generate_mipmaps(0).unwrap();
+        assert_eq!(f32::from_bits(d.image(0, 1).unwrap().data[0]), 0.4375);
+        assert!(d.image(0, 2).is_none());
+    }
+
+    #[test]
+    fn tex_image_checks() {
+        let im =
+            |dims, w, h, d| ClientImage { dims, width: w, height: h, depth: d, format: GL_RGBA, ty: GL_UNSIGNED_BYTE };
+        let ok = |t, lvl, b, i: &ClientImage| check_tex_image(t, lvl, GL_RGBA8, b, i);
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 0, &im(2, 4096, 4096, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 1, &im(2, 4098, 3, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 0, &im(2, 4097, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 0, &im(2, 100, 30, 1)), Ok(Base::Rgba), "NPOT accepted");
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 0, &im(2, 0, 0, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 0, &im(2, -1, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 1, &im(2, 1, 4, 1)), Err(GL_INVALID_VALUE), "below 2*border");
+        assert_eq!(ok(GL_TEXTURE_2D, 0, 2, &im(2, 4, 4, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_2D, 12, 0, &im(2, 1, 1, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_2D, 13, 0, &im(2, 1, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_2D, -1, 0, &im(2, 1, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_2D, 3, 0, &im(2, 513, 1, 1)), Err(GL_INVALID_VALUE), "4096 >> 3 = 512");
+        assert_eq!(ok(GL_TEXTURE_3D, 0, 0, &im(3, 512, 512, 512)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_3D, 0, 0, &im(3, 4, 4, 513)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_3D, 10, 0, &im(3, 1, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(ok(GL_TEXTURE_1D, 0, 0, &im(1, 4096, 1, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_1D, 0, 0, &im(2, 16, 1, 1)), Err(GL_INVALID_ENUM), "1D target for 2D");
+        assert_eq!(ok(GL_TEXTURE_CUBE_MAP, 0, 0, &im(2, 4, 4, 1)), Err(GL_INVALID_ENUM));
+        assert_eq!(ok(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, 0, &im(2, 4, 4, 1)), Ok(Base::Rgba));
+        assert_eq!(ok(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, 0, &im(2, 4, 8, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(check_tex_image(GL_TEXTURE_2D, 0, 5, 0, &im(2, 1, 1, 1)), Err(GL_INVALID_VALUE));
+        assert_eq!(
+            check_tex_image(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, &im(2, 1, 1, 1)),
+            Err(GL_INVALID_OPERATION)
+        );
+        let depth = ClientImage { format: GL_DEPTH_COMPONENT, ty: GL_FLOAT, ..im(2, 1, 1, 1) };
+        assert_eq!(check_tex_image(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 0, &depth), Ok(Base::Depth));
+        let depth3 = ClientImage { dims: 3, ..depth };
+        assert_eq!(check_tex_image(GL_TEXTURE_3D, 0, GL_DEPTH_COMPONENT, 0, &depth3), Err(GL_INVALID_OPERATION));
+        let packed = ClientImage { format: GL_RGB, ty: GL_UNSIGNED_INT_8_8_8_8, ..im(2, 1, 1, 1) };
+        assert_eq!(check_tex_image(GL_TEXTURE_2D, 0, GL_RGBA, 0, &packed), Err(GL_INVALID_OPERATION));
+    }
+
+    #[test]
+    fn border_is_stripped_on_upload() {
+        // 4x3 luminance image with a border: the inner 2x1 texels are bytes 5 and 6.
+        let src: Vec<u8> = (0..12).collect();
+        let im = ClientImage { dims: 2, width: 4, height: 3, depth: 1, format: GL_LUMINANCE, ty: GL_UNSIGNED_BYTE };
+        let st = PixelStore { alignment: 1, ..PixelStore::default() };
+        let t = TexImage::from_client(&src, &im, &st, GL_LUMINANCE8, 1).unwrap();
+        assert_eq!((t.width, t.height, t.depth, t.border), (2, 1, 1, 1));
+        assert_eq!(t.data.iter().map(|w| w.to_le_bytes()[0]).collect::<Vec<_>>(), [5, 6]);
+        // 1D: only the width has a border.
+        let im = ClientImage { dims: 1, width: 4, height: 1, ..im };
+        let t = TexImage::from_client(&src, &im, &st, GL_LUMINANCE8, 1).unwrap();
+        assert_eq!((t.width, t.height), (2, 1));
+        assert_eq!(t.data.iter().map(|w| w.to_le_bytes()[0]).collect::<Vec<_>>(), [1, 2]);
+        // 3D: 3x3x3 with a border leaves texel (1,1,1) = byte 13.
+        let src: Vec<u8> = (0..27).collect();
+        let im = ClientImage { dims: 3, width: 3, height: 3, depth: 3, format: GL_LUMINANCE, ty: GL_UNSIGNED_BYTE };
+        let t = TexImage::from_client(&src, &im, &st, GL_LUMINANCE, 1).unwrap();
+        assert_eq!(t.data.len(), 1);
+        assert_eq!(t.data[0].to_le_bytes()[0], 13);
+    }
 }

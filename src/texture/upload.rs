@@ -341,13 +341,15 @@ pub fn unpack_image(src: &[u8], img: &ClientImage, unpack: &PixelStore, base: Ba
     Ok(out)
 }
 
-/// Float to an element's raw bits, round to nearest even (4.3.2, table 4.7: unsigned
-/// c*(2^b - 1), signed ((2^b - 1)c - 1)/2). `c` is in [0, 1].
+/// A component value num/den in [0, 1] to an element's raw bits, round to nearest even (4.3.2,
+/// table 4.7: unsigned c(2^b - 1), signed ((2^b - 1)c - 1)/2). Taking the value as a fraction
+/// keeps max * num / den exact where it is an integer or a half (8-bit texels give num/255,
+/// and 65535/255 = 257), so ties break the same way on every platform.
 #[inline]
-fn from_float(ty: Ty, c: f32) -> u32 {
-    let c = c as f64;
-    let un = |max: f64| (c * max).round_ties_even().max(0.0).min(max) as u32;
-    let sn = |max: f64| ((max * c - 1.0) / 2.0).round_ties_even() as i64 as u32;
+fn from_fraction(ty: Ty, num: f64, den: f64) -> u32 {
+    let scaled = |max: f64| max * num / den;
+    let un = |max: f64| scaled(max).round_ties_even().max(0.0).min(max) as u32;
+    let sn = |max: f64| ((scaled(max) - 1.0) / 2.0).round_ties_even() as i64 as u32;
     match ty {
         Ty::U8 => un(255.0),
         Ty::I8 => sn(255.0) & 0xff,
@@ -355,8 +357,11 @@ fn from_float(ty: Ty, c: f32) -> u32 {
         Ty::I16 => sn(65535.0) & 0xffff,
         Ty::U32 => un(4294967295.0),
         Ty::I32 => sn(4294967295.0),
-        Ty::F32 => (c as f32).to_bits(),
-        Ty::Packed(_) => unreachable!("packed pixels are assembled from fields"),
+        Ty::F32 => ((num / den) as f32).to_bits(),
+        Ty::Packed(p) => {
+            let max = ((1u64 << p.fields[0].1) - 1) as f64;
+            un(max)
+        }
     }
 }
 
@@ -367,7 +372,13 @@ fn from_float(ty: Ty, c: f32) -> u32 {
 /// Errors: those of [`check_format_type`] (COLOR_INDEX is GL_INVALID_ENUM here: 6.1.4 does not
 /// list it), [`check_format_for_base`]; GL_INVALID_OPERATION if `dst` is shorter than
 /// [`client_extent`] or `texels` than the image.
-pub fn pack_image(texels: &[u32], base: Base, img: &ClientImage, pack: &PixelStore, dst: &mut [u8]) -> Result<(), GLenum> {
+pub fn pack_image(
+    texels: &[u32],
+    base: Base,
+    img: &ClientImage,
+    pack: &PixelStore,
+    dst: &mut [u8],
+) -> Result<(), GLenum> {
     if img.format == GL_COLOR_INDEX {
         return Err(GL_INVALID_ENUM);
     }
@@ -384,27 +395,36 @@ pub fn pack_image(texels: &[u32], base: Base, img: &ClientImage, pack: &PixelSto
         for y in 0..h {
             let row = lay.start + z * lay.image + y * lay.row;
             for x in 0..w {
-                let c = format::decode(base, texels[i]);
+                // Components as fractions: 8-bit color q/255 (L = min(R + G + B, 1)), depth d/1.
+                let t = texels[i];
                 i += 1;
-                let comp = |ch: u8| match ch {
-                    L => (c[0] + c[1] + c[2]).min(1.0),
-                    D => c[0],
-                    ch => c[ch as usize],
+                let comp = |ch: u8| -> (f64, f64) {
+                    if base == Base::Depth {
+                        return (f32::from_bits(t) as f64, 1.0);
+                    }
+                    let q = t.to_le_bytes().map(|b| b as f64);
+                    match ch {
+                        L => ((q[0] + q[1] + q[2]).min(255.0), 255.0),
+                        D => (q[0], 255.0),
+                        ch => (q[ch as usize], 255.0),
+                    }
                 };
                 let off = row + x * lay.group;
                 match lay.ty {
                     Ty::Packed(p) => {
                         let mut v = 0u32;
                         for (&(shift, bits), &ch) in p.fields.iter().zip(lay.chans) {
-                            let max = (1u32 << bits) - 1;
-                            let f = (comp(ch) as f64 * max as f64).round_ties_even().max(0.0).min(max as f64);
+                            let max = ((1u64 << bits) - 1) as f64;
+                            let (num, den) = comp(ch);
+                            let f = (max * num / den).round_ties_even().max(0.0).min(max);
                             v |= (f as u32) << shift;
                         }
                         write_elem(dst, off, size, v, swap);
                     }
                     ty => {
                         for (k, &ch) in lay.chans.iter().enumerate() {
-                            write_elem(dst, off + k * size, size, from_float(ty, comp(ch)), swap);
+                            let (num, den) = comp(ch);
+                            write_elem(dst, off + k * size, size, from_fraction(ty, num, den), swap);
                         }
                     }
                 }
@@ -412,4 +432,373 @@ pub fn pack_image(texels: &[u32], base: Base, img: &ClientImage, pack: &PixelSto
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(seed: &mut u64) -> u32 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (*seed >> 32) as u32
+    }
+
+    fn img(dims: u32, width: i32, height: i32, depth: i32, format: GLenum, ty: GLenum) -> ClientImage {
+        ClientImage { dims, width, height, depth, format, ty }
+    }
+
+    /// Plain types: (type, bytes, signed, float).
+    const PLAIN: [(GLenum, usize, bool, bool); 7] = [
+        (GL_UNSIGNED_BYTE, 1, false, false),
+        (GL_BYTE, 1, true, false),
+        (GL_UNSIGNED_SHORT, 2, false, false),
+        (GL_SHORT, 2, true, false),
+        (GL_UNSIGNED_INT, 4, false, false),
+        (GL_INT, 4, true, false),
+        (GL_FLOAT, 4, false, true),
+    ];
+
+    /// Packed types restated as (component bits, first component first; REV). Non-REV types
+    /// put the first component in the most significant bits, REV ones in the least (3.6.4).
+    const PACKED: [(GLenum, usize, &[u32], bool); 12] = [
+        (GL_UNSIGNED_BYTE_3_3_2, 1, &[3, 3, 2], false),
+        (GL_UNSIGNED_BYTE_2_3_3_REV, 1, &[3, 3, 2], true),
+        (GL_UNSIGNED_SHORT_5_6_5, 2, &[5, 6, 5], false),
+        (GL_UNSIGNED_SHORT_5_6_5_REV, 2, &[5, 6, 5], true),
+        (GL_UNSIGNED_SHORT_4_4_4_4, 2, &[4, 4, 4, 4], false),
+        (GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, &[4, 4, 4, 4], true),
+        (GL_UNSIGNED_SHORT_5_5_5_1, 2, &[5, 5, 5, 1], false),
+        (GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, &[5, 5, 5, 1], true),
+        (GL_UNSIGNED_INT_8_8_8_8, 4, &[8, 8, 8, 8], false),
+        (GL_UNSIGNED_INT_8_8_8_8_REV, 4, &[8, 8, 8, 8], true),
+        (GL_UNSIGNED_INT_10_10_10_2, 4, &[10, 10, 10, 2], false),
+        (GL_UNSIGNED_INT_2_10_10_10_REV, 4, &[10, 10, 10, 2], true),
+    ];
+
+    /// Format components as letters, in element order.
+    const FORMATS: [(GLenum, &str); 10] = [
+        (GL_RED, "R"),
+        (GL_GREEN, "G"),
+        (GL_BLUE, "B"),
+        (GL_ALPHA, "A"),
+        (GL_RGB, "RGB"),
+        (GL_BGR, "BGR"),
+        (GL_RGBA, "RGBA"),
+        (GL_BGRA, "BGRA"),
+        (GL_LUMINANCE, "L"),
+        (GL_LUMINANCE_ALPHA, "LA"),
+    ];
+
+    /// The texture base that keeps every component of `format`, so a round trip is lossless
+    /// up to the 8-bit store.
+    fn base_for(format: GLenum) -> Base {
+        match format {
+            GL_LUMINANCE => Base::Luminance,
+            GL_LUMINANCE_ALPHA => Base::LuminanceAlpha,
+            _ => Base::Rgba,
+        }
+    }
+
+    /// Reference (f64) for one pixel: the components in element order to the stored 8-bit
+    /// RGBA (table 6.1 slots), then back to the components a pack of `letters` writes, as
+    /// 8-bit numerators k of k/255.
+    fn reference(letters: &str, comps: &[f64], base: Base) -> Vec<f64> {
+        let mut rgba = [0.0, 0.0, 0.0, 1.0];
+        for (ch, &v) in letters.chars().zip(comps) {
+            let v = v.clamp(0.0, 1.0);
+            match ch {
+                'R' => rgba[0] = v,
+                'G' => rgba[1] = v,
+                'B' => rgba[2] = v,
+                'A' => rgba[3] = v,
+                _ => rgba[0] = v, // L: only R is kept by the luminance bases
+            }
+        }
+        if base != Base::Rgba {
+            rgba[1] = 0.0;
+            rgba[2] = 0.0;
+            if base == Base::Luminance {
+                rgba[3] = 1.0;
+            }
+        }
+        let q = rgba.map(|c| (c * 255.0).round());
+        letters
+            .chars()
+            .map(|ch| match ch {
+                'R' => q[0],
+                'G' => q[1],
+                'B' => q[2],
+                'A' => q[3],
+                _ => (q[0] + q[1] + q[2]).min(255.0),
+            })
+            .collect()
+    }
+
+    fn put(buf: &mut Vec<u8>, bytes: usize, v: u32) {
+        match bytes {
+            1 => buf.push(v as u8),
+            2 => buf.extend_from_slice(&(v as u16).to_ne_bytes()),
+            _ => buf.extend_from_slice(&v.to_ne_bytes()),
+        }
+    }
+
+    /// Unpack then pack `n` random pixels with tight packing; compare with the f64 reference.
+    #[test]
+    fn round_trip_every_format_and_type() {
+        let mut seed = 7u64;
+        let st = PixelStore { alignment: 1, ..PixelStore::default() };
+        let n = 64;
+        // Plain types with every format.
+        for &(format, letters) in &FORMATS {
+            for &(ty, bytes, signed, float) in &PLAIN {
+                let k = letters.len();
+                let mut src = Vec::new();
+                let mut comps = Vec::new();
+                for _ in 0..n * k {
+                    let r = lcg(&mut seed);
+                    let (raw, val) = if float {
+                        let f = (r % 1500) as f32 / 1000.0 - 0.25;
+                        (f.to_bits(), f as f64)
+                    } else {
+                        let bits = 8 * bytes as u32;
+                        let max = ((1u64 << bits) - 1) as f64;
+                        let raw = if bits == 32 { r } else { r & ((1 << bits) - 1) };
+                        let c = if signed {
+                            // Sign-extend, table 2.9: (2c + 1) / (2^b - 1).
+                            let s = ((raw as u64) << (64 - bits)) as i64 >> (64 - bits);
+                            (2.0 * s as f64 + 1.0) / max
+                        } else {
+                            raw as f64 / max
+                        };
+                        (raw, c)
+                    };
+                    put(&mut src, bytes, raw);
+                    comps.push(val);
+                }
+                let base = base_for(format);
+                let im = img(2, n as i32, 1, 1, format, ty);
+                let texels = unpack_image(&src, &im, &st, base).unwrap();
+                let mut out = vec![0u8; client_extent(&im, &st).unwrap()];
+                pack_image(&texels, base, &im, &st, &mut out).unwrap();
+                for p in 0..n {
+                    let want = reference(letters, &comps[p * k..p * k + k], base);
+                    for (c, &w) in want.iter().enumerate() {
+                        let off = (p * k + c) * bytes;
+                        let b = &out[off..off + bytes];
+                        let raw = match bytes {
+                            1 => b[0] as u32,
+                            2 => u16::from_ne_bytes([b[0], b[1]]) as u32,
+                            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+                        };
+                        let bits = 8 * bytes as u32;
+                        let max = ((1u64 << bits) - 1) as f64;
+                        let expect = if float {
+                            ((w / 255.0) as f32).to_bits()
+                        } else if signed {
+                            // Table 4.7: ((2^b - 1)c - 1) / 2, to nearest, ties to even.
+                            let v = ((max * w / 255.0 - 1.0) / 2.0).round_ties_even() as i64;
+                            (v as u64 & (max as u64)) as u32
+                        } else {
+                            (w * max / 255.0).round() as u32
+                        };
+                        assert_eq!(raw, expect, "format {format:#x} type {ty:#x} pixel {p} comp {c}");
+                    }
+                }
+            }
+        }
+        // Packed types with their formats.
+        for &(ty, bytes, bits, rev) in &PACKED {
+            let formats: &[(GLenum, &str)] =
+                if bits.len() == 3 { &[(GL_RGB, "RGB")] } else { &[(GL_RGBA, "RGBA"), (GL_BGRA, "BGRA")] };
+            let total: u32 = bits.iter().sum();
+            let shift = |k: usize| -> u32 {
+                if rev {
+                    bits[..k].iter().sum()
+                } else {
+                    total - bits[..=k].iter().sum::<u32>()
+                }
+            };
+            for &(format, letters) in formats {
+                let mut src = Vec::new();
+                let mut fields = Vec::new();
+                for _ in 0..n {
+                    let r = lcg(&mut seed);
+                    let raw = if total == 32 { r } else { r & ((1 << total) - 1) };
+                    put(&mut src, bytes, raw);
+                    fields.push(raw);
+                }
+                let im = img(2, n as i32, 1, 1, format, ty);
+                let texels = unpack_image(&src, &im, &st, Base::Rgba).unwrap();
+                let mut out = vec![0u8; client_extent(&im, &st).unwrap()];
+                pack_image(&texels, Base::Rgba, &im, &st, &mut out).unwrap();
+                for (p, &raw) in fields.iter().enumerate() {
+                    let comps: Vec<f64> = (0..bits.len())
+                        .map(|k| ((raw >> shift(k)) & ((1 << bits[k]) - 1)) as f64 / ((1u32 << bits[k]) - 1) as f64)
+                        .collect();
+                    let want = reference(letters, &comps, Base::Rgba);
+                    let mut expect = 0u32;
+                    for (k, w) in want.iter().enumerate() {
+                        expect |= ((w * ((1u32 << bits[k]) - 1) as f64 / 255.0).round() as u32) << shift(k);
+                    }
+                    let b = &out[p * bytes..p * bytes + bytes];
+                    let got = match bytes {
+                        1 => b[0] as u32,
+                        2 => u16::from_ne_bytes([b[0], b[1]]) as u32,
+                        _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+                    };
+                    assert_eq!(got, expect, "type {ty:#x} format {format:#x} pixel {p}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn known_values() {
+        let st = PixelStore { alignment: 1, ..PixelStore::default() };
+        // 5_6_5: R = 31, G = 0, B = 16 -> (255, 0, round(16/31*255) = 132).
+        let v: u16 = (31 << 11) | 16;
+        let t = unpack_image(&v.to_ne_bytes(), &img(2, 1, 1, 1, GL_RGB, GL_UNSIGNED_SHORT_5_6_5), &st, Base::Rgba);
+        assert_eq!(t.unwrap()[0].to_le_bytes(), [255, 0, 132, 255]);
+        // BYTE -128 -> (2(-128)+1)/255 < 0 -> clamped to 0; 127 -> 1.
+        let t = unpack_image(&[0x80, 0x7f, 0, 0], &img(2, 1, 1, 1, GL_RGBA, GL_BYTE), &st, Base::Rgba);
+        assert_eq!(t.unwrap()[0].to_le_bytes(), [0, 255, 1, 1]);
+        // ALPHA data into a LUMINANCE texture: L = R = 0. RGB into ALPHA: A = 1.
+        let t = unpack_image(&[200], &img(2, 1, 1, 1, GL_ALPHA, GL_UNSIGNED_BYTE), &st, Base::Luminance);
+        assert_eq!(t.unwrap()[0].to_le_bytes(), [0, 0, 0, 255]);
+        let t = unpack_image(&[1, 2, 3], &img(2, 1, 1, 1, GL_RGB, GL_UNSIGNED_BYTE), &st, Base::Alpha);
+        assert_eq!(t.unwrap()[0].to_le_bytes(), [0, 0, 0, 255]);
+        // BGRA bytes land in RGBA order.
+        let t = unpack_image(&[1, 2, 3, 4], &img(2, 1, 1, 1, GL_BGRA, GL_UNSIGNED_BYTE), &st, Base::Rgba);
+        assert_eq!(t.unwrap()[0].to_le_bytes(), [3, 2, 1, 4]);
+        // Color index: the initial pixel maps give (0, 0, 0, 0).
+        let t = unpack_image(&[9], &img(2, 1, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE), &st, Base::Rgba);
+        assert_eq!(t.unwrap()[0], 0);
+        // Depth: UNSIGNED_SHORT 32768 -> 32768/65535; FLOAT 1.5 clamps to 1.
+        let t = unpack_image(
+            &32768u16.to_ne_bytes(),
+            &img(2, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT),
+            &st,
+            Base::Depth,
+        );
+        assert_eq!(f32::from_bits(t.unwrap()[0]), (32768.0f64 / 65535.0) as f32);
+        let t = unpack_image(&1.5f32.to_ne_bytes(), &img(2, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT), &st, Base::Depth);
+        assert_eq!(f32::from_bits(t.unwrap()[0]), 1.0);
+        let mut out = [0u8; 4];
+        let d = [0.5f32.to_bits()];
+        pack_image(&d, Base::Depth, &img(2, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT), &st, &mut out).unwrap();
+        assert_eq!(u32::from_ne_bytes(out), 2147483648); // round(0.5 * (2^32 - 1)), ties to even
+                                                         // An RGB texture read back as LUMINANCE sums R + G + B (clamped).
+        let t = [u32::from_le_bytes([51, 51, 51, 255]), u32::from_le_bytes([200, 200, 0, 255])];
+        let mut out = [0u8; 2];
+        pack_image(&t, Base::Rgb, &img(2, 2, 1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE), &st, &mut out).unwrap();
+        assert_eq!(out, [153, 255]);
+    }
+
+    #[test]
+    fn unpack_parameters() {
+        // 3x2 RGB ubyte image inside a 5-pixel-wide client image, skipping 1 pixel and 1 row.
+        let base = PixelStore { row_length: 5, skip_pixels: 1, skip_rows: 1, ..PixelStore::default() };
+        for (alignment, row_bytes) in [(1, 15), (2, 16), (4, 16), (8, 16)] {
+            let st = PixelStore { alignment, ..base };
+            let im = img(2, 3, 2, 1, GL_RGB, GL_UNSIGNED_BYTE);
+            // start = 1 row + 1 pixel; end = start + 1 row + 3 pixels.
+            let extent = row_bytes + 3 + row_bytes + 9;
+            assert_eq!(client_extent(&im, &st), Ok(extent), "alignment {alignment}");
+            let src: Vec<u8> = (0..extent).map(|i| i as u8).collect();
+            let t = unpack_image(&src, &im, &st, Base::Rgba).unwrap();
+            for y in 0..2 {
+                for x in 0..3 {
+                    let o = (1 + y) * row_bytes + (1 + x) * 3;
+                    let want = [o as u8, o as u8 + 1, o as u8 + 2, 255];
+                    assert_eq!(t[y * 3 + x].to_le_bytes(), want, "alignment {alignment} ({x},{y})");
+                }
+            }
+            assert_eq!(unpack_image(&src[..extent - 1], &im, &st, Base::Rgba), Err(GL_INVALID_OPERATION));
+        }
+        // Default alignment 4 pads a 1-pixel RGB row of 3 bytes to 4.
+        let im = img(2, 1, 2, 1, GL_RGB, GL_UNSIGNED_BYTE);
+        let t = unpack_image(&[1, 2, 3, 0, 4, 5, 6], &im, &PixelStore::default(), Base::Rgb).unwrap();
+        assert_eq!(t[1].to_le_bytes(), [4, 5, 6, 255]);
+        // Swap bytes for shorts and for packed pixels.
+        let st = PixelStore { swap_bytes: true, alignment: 1, ..PixelStore::default() };
+        let v = 0xff00u16.swap_bytes().to_ne_bytes();
+        let t = unpack_image(&v, &img(2, 1, 1, 1, GL_LUMINANCE, GL_UNSIGNED_SHORT), &st, Base::Luminance).unwrap();
+        assert_eq!(t[0].to_le_bytes()[0], (0xff00 as f64 / 65535.0 * 255.0).round() as u8);
+        let v = 0xf000u16.swap_bytes().to_ne_bytes(); // R = 15 in 4_4_4_4
+        let t = unpack_image(&v, &img(2, 1, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4), &st, Base::Rgba).unwrap();
+        assert_eq!(t[0].to_le_bytes(), [255, 0, 0, 0]);
+        let mut out = [0u8; 2];
+        pack_image(&t, Base::Rgba, &img(2, 1, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4), &st, &mut out).unwrap();
+        assert_eq!(out, v);
+        // 3D: image height 3 (one padding row per image), skip one image; 2x2x2 luminance.
+        let st = PixelStore { alignment: 1, image_height: 3, skip_images: 1, ..PixelStore::default() };
+        let im = img(3, 2, 2, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE);
+        // start = 1 image of 6 bytes; end = start + 1 image + 1 row + 2 bytes.
+        assert_eq!(client_extent(&im, &st), Ok(6 + 6 + 2 + 2));
+        let src: Vec<u8> = (0..16).collect();
+        let t = unpack_image(&src, &im, &st, Base::Luminance).unwrap();
+        let got: Vec<u8> = t.iter().map(|w| w.to_le_bytes()[0]).collect();
+        assert_eq!(got, [6, 7, 8, 9, 12, 13, 14, 15]);
+        // 2D ignores image height and skip images; 1D still honours skip rows (as Mesa).
+        assert_eq!(client_extent(&img(2, 2, 2, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE), &st), Ok(4));
+        let st = PixelStore { alignment: 1, skip_rows: 2, ..PixelStore::default() };
+        assert_eq!(client_extent(&img(1, 4, 1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE), &st), Ok(12));
+        // Empty images read nothing.
+        assert_eq!(client_extent(&img(2, 0, 5, 1, GL_RGBA, GL_FLOAT), &st), Ok(0));
+        assert_eq!(unpack_image(&[], &img(2, 0, 5, 1, GL_RGBA, GL_FLOAT), &st, Base::Rgba), Ok(vec![]));
+        // Pack honours the pack state and leaves skipped bytes alone.
+        let st = PixelStore { alignment: 4, skip_pixels: 1, ..PixelStore::default() };
+        let t = [u32::from_le_bytes([10, 0, 0, 255]), u32::from_le_bytes([20, 0, 0, 255])];
+        let im = img(2, 1, 2, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE);
+        let mut out = [0xaau8; 6];
+        assert_eq!(client_extent(&im, &st), Ok(6));
+        pack_image(&t, Base::Luminance, &im, &st, &mut out).unwrap();
+        assert_eq!(out, [0xaa, 10, 0xaa, 0xaa, 0xaa, 20]);
+    }
+
+    #[test]
+    fn format_type_errors() {
+        for (ty, ok) in [
+            (GL_UNSIGNED_BYTE_3_3_2, GL_RGB),
+            (GL_UNSIGNED_BYTE_2_3_3_REV, GL_RGB),
+            (GL_UNSIGNED_SHORT_5_6_5, GL_RGB),
+            (GL_UNSIGNED_SHORT_5_6_5_REV, GL_RGB),
+        ] {
+            assert_eq!(check_format_type(ok, ty), Ok(()));
+            for bad in [GL_RGBA, GL_BGRA, GL_BGR, GL_LUMINANCE, GL_ALPHA, GL_DEPTH_COMPONENT, GL_RED] {
+                assert_eq!(check_format_type(bad, ty), Err(GL_INVALID_OPERATION), "{bad:#x} {ty:#x}");
+            }
+        }
+        for ty in [
+            GL_UNSIGNED_SHORT_4_4_4_4,
+            GL_UNSIGNED_SHORT_4_4_4_4_REV,
+            GL_UNSIGNED_SHORT_5_5_5_1,
+            GL_UNSIGNED_SHORT_1_5_5_5_REV,
+            GL_UNSIGNED_INT_8_8_8_8,
+            GL_UNSIGNED_INT_8_8_8_8_REV,
+            GL_UNSIGNED_INT_10_10_10_2,
+            GL_UNSIGNED_INT_2_10_10_10_REV,
+        ] {
+            assert_eq!(check_format_type(GL_RGBA, ty), Ok(()));
+            assert_eq!(check_format_type(GL_BGRA, ty), Ok(()));
+            for bad in [GL_RGB, GL_BGR, GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_COLOR_INDEX] {
+                assert_eq!(check_format_type(bad, ty), Err(GL_INVALID_OPERATION), "{bad:#x} {ty:#x}");
+            }
+        }
+        assert_eq!(check_format_type(GL_INTENSITY, GL_UNSIGNED_BYTE), Err(GL_INVALID_ENUM));
+        assert_eq!(check_format_type(GL_RGBA, GL_BITMAP), Err(GL_INVALID_ENUM));
+        assert_eq!(check_format_type(GL_RGBA, GL_DOUBLE), Err(GL_INVALID_ENUM));
+        assert_eq!(check_format_for_base(GL_DEPTH_COMPONENT, Base::Rgba), Err(GL_INVALID_OPERATION));
+        assert_eq!(check_format_for_base(GL_RGBA, Base::Depth), Err(GL_INVALID_OPERATION));
+        assert_eq!(check_format_for_base(GL_DEPTH_COMPONENT, Base::Depth), Ok(()));
+        let st = PixelStore::default();
+        let im = img(2, 1, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE);
+        assert_eq!(pack_image(&[0], Base::Rgba, &im, &st, &mut [0; 4]), Err(GL_INVALID_ENUM));
+        let im = img(2, -1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+        assert_eq!(client_extent(&im, &st), Err(GL_INVALID_VALUE));
+        let huge = PixelStore { row_length: i32::MAX, skip_rows: i32::MAX, ..st };
+        let im = img(3, 4, 4, 4, GL_RGBA, GL_FLOAT);
+        let big = PixelStore { image_height: i32::MAX, skip_images: i32::MAX, ..huge };
+        assert!(client_extent(&im, &big).is_err() || client_extent(&im, &big).unwrap() > 1 << 40);
+    }
 }
