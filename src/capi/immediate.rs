@@ -22,6 +22,9 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
         if c.capture_edge_flag {
             c.batch.edge.push(c.state.current_edge_flag);
         }
+        if c.capture_texcoord {
+            c.batch.texcoord.push(c.state.current_texcoord[0]);
+        }
         if c.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             c.end_primitive(mode);
         }
@@ -60,6 +63,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
         c.capture_fog_coord = c.state.caps.get(GL_FOG) && c.state.fog_coord_src == GL_FOG_COORDINATE;
         c.capture_normal = c.state.caps.get(GL_LIGHTING);
         c.capture_edge_flag = c.state.polygon_mode != [GL_FILL, GL_FILL];
+        c.capture_texcoord = crate::capi::texture::enabled_target(c).is_some();
         c.begin_mode = Some(mode);
     })
 }

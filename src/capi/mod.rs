@@ -15,6 +15,7 @@ pub mod matrix;
 pub mod osmesa;
 pub mod primitives;
 pub mod state;
+pub mod texture;
 
 pub use attrib_gen::*;
 pub use fragment::*;
@@ -25,6 +26,7 @@ pub use matrix::*;
 pub use osmesa::*;
 pub use primitives::*;
 pub use state::*;
+pub use texture::*;
 
 use crate::context::Context;
 use crate::gl::*;

@@ -8,6 +8,7 @@ pub mod caps;
 pub mod get;
 pub mod lighting;
 pub mod matrix;
+pub mod texture;
 
 use crate::fragment::blend::BlendState;
 use crate::fragment::fog::{FogParams, FogState};
@@ -126,6 +127,7 @@ pub struct State {
     pub current_edge_flag: bool,
     /// User clip planes in eye coordinates (transformed when specified).
     pub clip_planes: [[f64; 4]; 6],
+    pub texture: texture::TextureState,
     /// GL 1.4 point parameters.
     pub point_size_min: f32,
     pub point_size_max: f32,
@@ -205,6 +207,7 @@ impl Default for State {
             polygon_stipple: [!0; 32],
             current_edge_flag: true,
             clip_planes: [[0.0; 4]; 6],
+            texture: texture::TextureState::default(),
             point_size_min: 0.0,
             point_size_max: MAX_POINT_SIZE as f32,
             point_fade_threshold: 1.0,
@@ -236,6 +239,8 @@ pub struct Context {
     pub capture_normal: bool,
     /// Set at glBegin: glVertex records the edge flag (a polygon mode is not GL_FILL).
     pub capture_edge_flag: bool,
+    /// Set at glBegin: glVertex records the texture coordinates (texturing is enabled).
+    pub capture_texcoord: bool,
     scratch: Scratch,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
@@ -260,6 +265,7 @@ impl Context {
             capture_fog_coord: false,
             capture_normal: false,
             capture_edge_flag: false,
+            capture_texcoord: false,
             scratch: Scratch::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -382,7 +388,32 @@ impl Context {
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH),
             clamp_float: self.clamp_color,
+            texture: self.texture_unit(),
         }
+    }
+
+    /// The texture the next draw samples: the enabled target's bound object when complete
+    /// (3.8.10: an incomplete texture disables the unit).
+    pub fn texture_unit(&self) -> Option<crate::fragment::texture::TextureUnitState> {
+        let ti = crate::capi::texture::enabled_target(self)?;
+        let obj = self.state.texture.bound(ti);
+        if !obj.is_complete() {
+            return None;
+        }
+        let img = obj.image(0, obj.base_level)?;
+        let base = obj.env_base()?;
+        let dims = crate::texture::object::target_dims(obj.target).unwrap_or(2);
+        let size = [
+            img.width as f32,
+            if dims >= 2 { img.height as f32 } else { 0.0 },
+            if dims >= 3 { img.depth as f32 } else { 0.0 },
+        ];
+        Some(crate::fragment::texture::TextureUnitState {
+            obj: obj.clone(),
+            env: self.state.texture.unit.env,
+            base,
+            size,
+        })
     }
 
     /// The fog equation's parameters.
@@ -461,6 +492,7 @@ impl Context {
                 (true, true) => FogVarying::VertexFactorCoord(self.fog_params()),
             }
         });
+        let tex_matrix = fp.texture.as_ref().map(|_| *self.texture[0].top());
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(&fp, fb));
         let params = VertexParams {
@@ -508,6 +540,7 @@ impl Context {
                 .caps
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
+            tex_matrix,
             user_planes: std::array::from_fn(|k| {
                 self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
                     let q = self.state.clip_planes[k];

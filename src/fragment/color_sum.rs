@@ -5,16 +5,13 @@
 use super::{FragCtx, Frags, Stage};
 use crate::framebuffer::view::TileView;
 
-/// Offset of the secondary color among the varyings.
-const SECONDARY: usize = 4;
-
 fn add(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let persp = ctx.prim.persp as usize;
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let q = &ctx.planes[0];
     for c in 0..3 {
-        let p = &ctx.planes[persp + SECONDARY + c];
+        let p = &ctx.planes[persp + ctx.state.secondary_var + c];
         let base = p.a0 + p.dx * bx + p.dy * by;
         let qbase = q.a0 + q.dx * bx + q.dy * by;
         for j in 0..8 {

@@ -15,6 +15,7 @@ pub mod fog;
 pub mod logic_op;
 pub mod shade;
 pub mod stencil;
+pub mod texture;
 
 use crate::framebuffer::view::TileView;
 use crate::framebuffer::{ColorKind, Framebuffer};
@@ -64,8 +65,13 @@ pub struct DrawState {
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
-    /// Index of the fog varying (after the primary, and the secondary color if any).
+    /// Index of the fog varying (after the colors and texture coordinates).
     pub fog_var: usize,
+    /// Index of the secondary color varying.
+    pub secondary_var: usize,
+    /// Index of the texture coordinates (after the colors).
+    pub tex_var: usize,
+    pub texture: Option<texture::TextureUnitState>,
     /// Float buffers clamp blended colors (OSMesaColorClamp).
     pub clamp_float: bool,
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
@@ -75,7 +81,7 @@ pub struct DrawState {
 
 /// GL state the fragment stages depend on, as the context passes it in. Disabled features
 /// are None.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct FragmentParams {
     pub depth: Option<stencil::DepthState>,
     pub color_mask: [bool; 4],
@@ -93,6 +99,7 @@ pub struct FragmentParams {
     /// Antialiased points or lines may be drawn: their coverage multiplies alpha (3.3, 3.4).
     pub smooth: bool,
     pub clamp_float: bool,
+    pub texture: Option<texture::TextureUnitState>,
 }
 
 impl DrawState {
@@ -103,6 +110,7 @@ impl DrawState {
     /// primitive's bounding box. Dithering is a no-op for 8-bit buffers (as in llvmpipe), so
     /// it has no stage either.
     pub fn new(p: &FragmentParams, fb: &Framebuffer) -> DrawState {
+        let tex_vars = if p.texture.is_some() { 4 } else { 0 };
         let mut stages: Vec<Stage> = Vec::new();
         // 4.1.5/4.1.6: without a depth buffer the depth test always passes; without a stencil
         // buffer the stencil test does.
@@ -121,6 +129,9 @@ impl DrawState {
         };
         let color = |stages: &mut Vec<Stage>| {
             stages.push(shade::choose());
+            if p.texture.is_some() {
+                stages.push(texture::choose());
+            }
             if p.color_sum {
                 stages.push(color_sum::choose());
             }
@@ -160,7 +171,10 @@ impl DrawState {
             blend: p.blend,
             logic_op: p.logic_op,
             fog: p.fog,
-            fog_var: if p.color_sum { 8 } else { 4 },
+            fog_var: if p.color_sum { 8 } else { 4 } + tex_vars,
+            secondary_var: 4,
+            tex_var: if p.color_sum { 8 } else { 4 },
+            texture: p.texture.clone(),
             clamp_float: p.clamp_float,
             polygon_stipple: p.polygon_stipple,
             stages,

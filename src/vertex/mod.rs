@@ -29,6 +29,8 @@ pub struct Batch {
     pub normal: Vec<[f32; 3]>,
     /// Edge flags, captured only while a polygon mode is not GL_FILL.
     pub edge: Vec<bool>,
+    /// Texture coordinates, captured only while texturing is enabled.
+    pub texcoord: Vec<[f32; 4]>,
 }
 
 impl Batch {
@@ -38,6 +40,7 @@ impl Batch {
         self.fog_coord.clear();
         self.normal.clear();
         self.edge.clear();
+        self.texcoord.clear();
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -88,6 +91,8 @@ pub struct VertexParams {
     pub point_params: Option<(f32, f32, f32, [f32; 3])>,
     /// Enabled user clip planes in eye coordinates (2.12).
     pub user_planes: [Option<Vec4>; 6],
+    /// The texture matrix, when a texture is sampled (texture coordinates become varyings).
+    pub tex_matrix: Option<Mat4>,
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
@@ -143,7 +148,8 @@ pub fn draw(
     s.var.clear();
     // Color varyings: primary, plus secondary with separate specular.
     let ncol = if light.is_some_and(|l| l.separate_specular()) { 8 } else { 4 };
-    let nvar = ncol + p.fog.is_some() as usize;
+    let ntex = if p.tex_matrix.is_some() { 4 } else { 0 };
+    let nvar = ncol + ntex + p.fog.is_some() as usize;
     let two_side = light.is_some_and(|l| l.state.two_side);
     // User clip-plane distances go last, after the back colors.
     let nuser = p.user_planes.iter().flatten().count();
@@ -183,6 +189,10 @@ pub fn draw(
                 }
             }
             None => s.var.extend_from_slice(&batch.color[i]),
+        }
+        if let Some(tm) = p.tex_matrix {
+            let t = batch.texcoord.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            s.var.extend_from_slice(&(tm * Vec4::from_array(t)).to_array());
         }
         if let Some(fog) = p.fog {
             // 3.10: the eye-space distance may be approximated by |z_eye|, as Mesa does.

@@ -1,0 +1,685 @@
+//! Texture entry points (3.8): objects, images, parameters, environment, and their queries.
+//! One texture unit is wired so far (multitexture comes later).
+
+use super::with_ctx_outside;
+use crate::context::texture::{target_index, TARGETS};
+use crate::context::Context;
+use crate::gl::*;
+use crate::texture::object::{check_tex_image, cube_face, TexImage};
+use crate::texture::upload::{client_extent, unpack_image, ClientImage};
+use std::ffi::c_void;
+
+#[no_mangle]
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if textures.is_null() {
+            return;
+        }
+        for (i, name) in c.state.texture.gen(n as usize).into_iter().enumerate() {
+            // SAFETY: the caller provides room for n names (glGenTextures contract).
+            unsafe { std::ptr::write_unaligned(textures.add(i), name) };
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if textures.is_null() {
+            return;
+        }
+        // SAFETY: n names at a non-null pointer (glDeleteTextures contract).
+        let names: Vec<u32> = (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(textures.add(i)) }).collect();
+        c.state.texture.delete(&names);
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    with_ctx_outside(|c| {
+        let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
+        if let Err(e) = c.state.texture.bind(ti, texture) {
+            return c.set_error(e);
+        }
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    with_ctx_outside(|c| c.state.texture.is_texture(texture) as GLboolean)
+}
+
+/// (binding index, face) of a glTexImage target.
+fn image_target(target: GLenum) -> Option<(usize, usize)> {
+    if let Some(f) = cube_face(target) {
+        return Some((3, f));
+    }
+    match target {
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D => Some((target_index(target)?, 0)),
+        _ => None,
+    }
+}
+
+/// The client bytes of an image (None for a NULL pointer: the image is then undefined).
+unsafe fn client_bytes<'a>(c: &Context, img: &ClientImage, pixels: *const c_void) -> Result<Option<&'a [u8]>, GLenum> {
+    if pixels.is_null() {
+        return Ok(None);
+    }
+    let n = client_extent(img, &c.state.unpack)?;
+    // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
+    // application provides (glTexImage contract).
+    Ok(Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }))
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn tex_image(
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_ctx_outside(|c| {
+        let img = ClientImage { dims, width, height, depth, format, ty };
+        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+        if let Err(e) = check_tex_image(target, level, internal as GLenum, border, &img) {
+            return c.set_error(e);
+        }
+        // SAFETY: forwarded caller contract.
+        let src = match unsafe { client_bytes(c, &img, pixels) } {
+            Ok(s) => s,
+            Err(e) => return c.set_error(e),
+        };
+        let unpack = c.state.unpack;
+        let image = match src {
+            Some(src) => TexImage::from_client(src, &img, &unpack, internal as GLenum, border),
+            None => {
+                // Undefined contents: zero texels of the right size.
+                let zero = vec![0u8; client_extent(&img, &unpack).unwrap_or(0)];
+                TexImage::from_client(&zero, &img, &unpack, internal as GLenum, border)
+            }
+        };
+        let image = match image {
+            Ok(i) => i,
+            Err(e) => return c.set_error(e),
+        };
+        let obj = c.state.texture.bound_mut(ti);
+        obj.set_image(face, level, Some(image));
+        if obj.generate_mipmap && level == obj.base_level {
+            if let Err(e) = obj.generate_mipmaps(level) {
+                c.set_error(e);
+            }
+        }
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_image(1, target, level, internal, width, 1, 1, border, format, ty, pixels) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_image(2, target, level, internal, width, height, 1, border, format, ty, pixels) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_image(3, target, level, internal, width, height, depth, border, format, ty, pixels) }
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe fn tex_sub_image(
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    off: [i32; 3],
+    size: [i32; 3],
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    with_ctx_outside(|c| {
+        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+        let img = ClientImage { dims, width: size[0], height: size[1], depth: size[2], format, ty };
+        if size.iter().any(|&s| s < 0) {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
+            return c.set_error(e);
+        }
+        let Some(dst) = c.state.texture.bound(ti).image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
+        let (w, h, d, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
+        // Offsets are relative to the border (3.8.2); the border itself is not stored.
+        let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
+        if x0 < 0 || y0 < 0 || z0 < 0 || x0 + size[0] > w || y0 + size[1] > h || z0 + size[2] > d {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if pixels.is_null() || size.contains(&0) {
+            return;
+        }
+        // SAFETY: forwarded caller contract.
+        let src = match unsafe { client_bytes(c, &img, pixels) } {
+            Ok(Some(s)) => s,
+            Ok(None) => return,
+            Err(e) => return c.set_error(e),
+        };
+        let texels = match unpack_image(src, &img, &c.state.unpack, base) {
+            Ok(t) => t,
+            Err(e) => return c.set_error(e),
+        };
+        let obj = c.state.texture.bound_mut(ti);
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+            let (sw, sh) = (size[0] as usize, size[1] as usize);
+            for z in 0..size[2] as usize {
+                for y in 0..sh {
+                    let s = (z * sh + y) * sw;
+                    let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
+                    dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                }
+            }
+        }
+        if gen {
+            let _ = obj.generate_mipmaps(level);
+        }
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image(1, target, level, [xoffset, 0, 0], [width, 1, 1], format, ty, pixels) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image(2, target, level, [xoffset, yoffset, 0], [width, height, 1], format, ty, pixels) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const c_void,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], [width, height, depth], format, ty, pixels) }
+}
+
+/// glTexParameter with the value(s) as floats (`v[0]`, or 4 for the border color).
+fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
+    let e = v[0] as GLenum;
+    let valid_wrap =
+        |m: GLenum| matches!(m, GL_REPEAT | GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER | GL_MIRRORED_REPEAT);
+    let err = match pname {
+        GL_TEXTURE_MIN_FILTER => !matches!(
+            e,
+            GL_NEAREST
+                | GL_LINEAR
+                | GL_NEAREST_MIPMAP_NEAREST
+                | GL_LINEAR_MIPMAP_NEAREST
+                | GL_NEAREST_MIPMAP_LINEAR
+                | GL_LINEAR_MIPMAP_LINEAR
+        ),
+        GL_TEXTURE_MAG_FILTER => !matches!(e, GL_NEAREST | GL_LINEAR),
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => !valid_wrap(e),
+        GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => v[0] < 0.0,
+        GL_TEXTURE_COMPARE_MODE => !matches!(e, GL_NONE | GL_COMPARE_R_TO_TEXTURE),
+        GL_TEXTURE_COMPARE_FUNC => !(GL_NEVER..=GL_ALWAYS).contains(&e),
+        GL_DEPTH_TEXTURE_MODE => !matches!(e, GL_LUMINANCE | GL_INTENSITY | GL_ALPHA),
+        GL_TEXTURE_BORDER_COLOR
+        | GL_TEXTURE_MIN_LOD
+        | GL_TEXTURE_MAX_LOD
+        | GL_TEXTURE_LOD_BIAS
+        | GL_TEXTURE_PRIORITY
+        | GL_GENERATE_MIPMAP => false,
+        _ => return c.set_error(GL_INVALID_ENUM),
+    };
+    if err {
+        return c.set_error(if matches!(pname, GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL) {
+            GL_INVALID_VALUE
+        } else {
+            GL_INVALID_ENUM
+        });
+    }
+    let o = c.state.texture.bound_mut(ti);
+    match pname {
+        GL_TEXTURE_MIN_FILTER => o.min_filter = e,
+        GL_TEXTURE_MAG_FILTER => o.mag_filter = e,
+        GL_TEXTURE_WRAP_S => o.wrap_s = e,
+        GL_TEXTURE_WRAP_T => o.wrap_t = e,
+        GL_TEXTURE_WRAP_R => o.wrap_r = e,
+        GL_TEXTURE_BORDER_COLOR => o.border_color = v.map(|x| x.max(0.0).min(1.0)),
+        GL_TEXTURE_MIN_LOD => o.min_lod = v[0],
+        GL_TEXTURE_MAX_LOD => o.max_lod = v[0],
+        GL_TEXTURE_BASE_LEVEL => o.base_level = v[0] as i32,
+        GL_TEXTURE_MAX_LEVEL => o.max_level = v[0] as i32,
+        GL_TEXTURE_LOD_BIAS => o.lod_bias = v[0],
+        GL_TEXTURE_PRIORITY => o.priority = v[0].max(0.0).min(1.0),
+        GL_GENERATE_MIPMAP => o.generate_mipmap = v[0] != 0.0,
+        GL_TEXTURE_COMPARE_MODE => o.compare_mode = e,
+        GL_TEXTURE_COMPARE_FUNC => o.compare_func = e,
+        _ => o.depth_texture_mode = e,
+    }
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    with_ctx_outside(|c| {
+        if pname == GL_TEXTURE_BORDER_COLOR {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    glTexParameterf(target, pname, param as f32)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    if params.is_null() {
+        return;
+    }
+    let n = if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 };
+    let mut v = [0f32; 4];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: 4 values for the border color, 1 otherwise, at a non-null pointer.
+        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
+    }
+    with_ctx_outside(|c| tex_parameter(c, target, pname, v))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    if params.is_null() {
+        return;
+    }
+    let mut v = [0f32; 4];
+    if pname == GL_TEXTURE_BORDER_COLOR {
+        for (i, x) in v.iter_mut().enumerate() {
+            // SAFETY: 4 values at a non-null pointer; integer colors map to [-1, 1].
+            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
+            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
+        }
+    } else {
+        // SAFETY: one value at a non-null pointer.
+        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
+    }
+    with_ctx_outside(|c| tex_parameter(c, target, pname, v))
+}
+
+fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(Vec<f32>, bool)> {
+    let Some(ti) = target_index(target) else {
+        c.set_error(GL_INVALID_ENUM);
+        return None;
+    };
+    let o = c.state.texture.bound(ti);
+    let e = |v: GLenum| (vec![v as f32], false);
+    Some(match pname {
+        GL_TEXTURE_MIN_FILTER => e(o.min_filter),
+        GL_TEXTURE_MAG_FILTER => e(o.mag_filter),
+        GL_TEXTURE_WRAP_S => e(o.wrap_s),
+        GL_TEXTURE_WRAP_T => e(o.wrap_t),
+        GL_TEXTURE_WRAP_R => e(o.wrap_r),
+        GL_TEXTURE_BORDER_COLOR => (o.border_color.to_vec(), true),
+        GL_TEXTURE_MIN_LOD => (vec![o.min_lod], false),
+        GL_TEXTURE_MAX_LOD => (vec![o.max_lod], false),
+        GL_TEXTURE_BASE_LEVEL => (vec![o.base_level as f32], false),
+        GL_TEXTURE_MAX_LEVEL => (vec![o.max_level as f32], false),
+        GL_TEXTURE_LOD_BIAS => (vec![o.lod_bias], false),
+        GL_TEXTURE_PRIORITY => (vec![o.priority], true),
+        GL_TEXTURE_RESIDENT => (vec![1.0], false),
+        GL_GENERATE_MIPMAP => (vec![o.generate_mipmap as i32 as f32], false),
+        GL_TEXTURE_COMPARE_MODE => e(o.compare_mode),
+        GL_TEXTURE_COMPARE_FUNC => e(o.compare_func),
+        GL_DEPTH_TEXTURE_MODE => e(o.depth_texture_mode),
+        _ => {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+    })
+}
+
+unsafe fn store_f(out: *mut GLfloat, v: &[f32]) {
+    if !out.is_null() {
+        for (i, x) in v.iter().enumerate() {
+            // SAFETY: room for the parameter's values (glGet* contract).
+            unsafe { std::ptr::write_unaligned(out.add(i), *x) };
+        }
+    }
+}
+
+unsafe fn store_i(out: *mut GLint, v: &[f32], norm: bool) {
+    if !out.is_null() {
+        for (i, x) in v.iter().enumerate() {
+            let iv = if norm { (x.max(-1.0).min(1.0) as f64 * 2147483647.0) as i32 } else { x.round() as i32 };
+            // SAFETY: room for the parameter's values (glGet* contract).
+            unsafe { std::ptr::write_unaligned(out.add(i), iv) };
+        }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if let Some((v, _)) = with_ctx_outside(|c| get_tex_parameter(c, target, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_f(params, &v) }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if let Some((v, norm)) = with_ctx_outside(|c| get_tex_parameter(c, target, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_i(params, &v, norm && pname == GL_TEXTURE_BORDER_COLOR) }
+    }
+}
+
+fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLenum) -> Option<f32> {
+    let Some((ti, face)) = image_target(target) else {
+        c.set_error(GL_INVALID_ENUM);
+        return None;
+    };
+    if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
+        c.set_error(GL_INVALID_VALUE);
+        return None;
+    }
+    let o = c.state.texture.bound(ti);
+    let img = o.image(face, level);
+    let sizes = img.map(|i| i.base.sizes()).unwrap_or_default();
+    Some(match pname {
+        GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width + 2 * i.border) as f32,
+        GL_TEXTURE_HEIGHT => img.map_or(0, |i| i.height + 2 * i.border) as f32,
+        GL_TEXTURE_DEPTH => img.map_or(0, |i| i.depth + 2 * i.border) as f32,
+        GL_TEXTURE_BORDER => img.map_or(0, |i| i.border) as f32,
+        GL_TEXTURE_INTERNAL_FORMAT => img.map_or(1, |i| i.internal_format) as f32,
+        GL_TEXTURE_RED_SIZE => sizes.red as f32,
+        GL_TEXTURE_GREEN_SIZE => sizes.green as f32,
+        GL_TEXTURE_BLUE_SIZE => sizes.blue as f32,
+        GL_TEXTURE_ALPHA_SIZE => sizes.alpha as f32,
+        GL_TEXTURE_LUMINANCE_SIZE => sizes.luminance as f32,
+        GL_TEXTURE_INTENSITY_SIZE => sizes.intensity as f32,
+        GL_TEXTURE_DEPTH_SIZE => sizes.depth as f32,
+        GL_TEXTURE_COMPRESSED => 0.0,
+        _ => {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = with_ctx_outside(|c| get_level_parameter(c, target, level, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_f(params, &[v]) }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+    if let Some(v) = with_ctx_outside(|c| get_level_parameter(c, target, level, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_i(params, &[v], false) }
+    }
+}
+
+/// glTexEnv for GL_TEXTURE_ENV (and GL_TEXTURE_FILTER_CONTROL's LOD bias).
+fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    let env = &mut c.state.texture.unit.env;
+    let e = v[0] as GLenum;
+    match (target, pname) {
+        (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => env.lod_bias = v[0],
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => {
+            if !matches!(e, GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD | GL_COMBINE) {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            env.mode = e;
+        }
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color = v.map(|x| x.max(0.0).min(1.0)),
+        (GL_TEXTURE_ENV, GL_COMBINE_RGB) => env.combine_rgb = e,
+        (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => env.combine_alpha = e,
+        (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB) => env.source_rgb[(pname - GL_SOURCE0_RGB) as usize] = e,
+        (GL_TEXTURE_ENV, GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
+            env.source_alpha[(pname - GL_SOURCE0_ALPHA) as usize] = e
+        }
+        (GL_TEXTURE_ENV, GL_OPERAND0_RGB..=GL_OPERAND2_RGB) => env.operand_rgb[(pname - GL_OPERAND0_RGB) as usize] = e,
+        (GL_TEXTURE_ENV, GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA) => {
+            env.operand_alpha[(pname - GL_OPERAND0_ALPHA) as usize] = e
+        }
+        (GL_TEXTURE_ENV, GL_RGB_SCALE | GL_ALPHA_SCALE) => {
+            if !matches!(v[0], 1.0 | 2.0 | 4.0) {
+                return c.set_error(GL_INVALID_VALUE);
+            }
+            if pname == GL_RGB_SCALE {
+                env.rgb_scale = v[0];
+            } else {
+                env.alpha_scale = v[0];
+            }
+        }
+        (GL_TEXTURE_ENV | GL_TEXTURE_FILTER_CONTROL, _) => return c.set_error(GL_INVALID_ENUM),
+        _ => return c.set_error(GL_INVALID_ENUM),
+    }
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    with_ctx_outside(|c| tex_env(c, target, pname, [param, 0.0, 0.0, 0.0]))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    glTexEnvf(target, pname, param as f32)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    if params.is_null() {
+        return;
+    }
+    let n = if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 };
+    let mut v = [0f32; 4];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: 4 values for the env color, 1 otherwise, at a non-null pointer.
+        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
+    }
+    with_ctx_outside(|c| tex_env(c, target, pname, v))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    if params.is_null() {
+        return;
+    }
+    let mut v = [0f32; 4];
+    if pname == GL_TEXTURE_ENV_COLOR {
+        for (i, x) in v.iter_mut().enumerate() {
+            // SAFETY: 4 values at a non-null pointer; integer colors map to [-1, 1].
+            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
+            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
+        }
+    } else {
+        // SAFETY: one value at a non-null pointer.
+        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
+    }
+    with_ctx_outside(|c| tex_env(c, target, pname, v))
+}
+
+fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
+    let env = &c.state.texture.unit.env;
+    let e = |v: GLenum| vec![v as f32];
+    Some(match (target, pname) {
+        (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode),
+        (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color.to_vec(),
+        (GL_TEXTURE_ENV, GL_COMBINE_RGB) => e(env.combine_rgb),
+        (GL_TEXTURE_ENV, GL_COMBINE_ALPHA) => e(env.combine_alpha),
+        (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB) => e(env.source_rgb[(pname - GL_SOURCE0_RGB) as usize]),
+        (GL_TEXTURE_ENV, GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
+            e(env.source_alpha[(pname - GL_SOURCE0_ALPHA) as usize])
+        }
+        (GL_TEXTURE_ENV, GL_OPERAND0_RGB..=GL_OPERAND2_RGB) => e(env.operand_rgb[(pname - GL_OPERAND0_RGB) as usize]),
+        (GL_TEXTURE_ENV, GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA) => {
+            e(env.operand_alpha[(pname - GL_OPERAND0_ALPHA) as usize])
+        }
+        (GL_TEXTURE_ENV, GL_RGB_SCALE) => vec![env.rgb_scale],
+        (GL_TEXTURE_ENV, GL_ALPHA_SCALE) => vec![env.alpha_scale],
+        _ => {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = with_ctx_outside(|c| get_tex_env(c, target, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_f(params, &v) }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if let Some(v) = with_ctx_outside(|c| get_tex_env(c, target, pname)) {
+        // SAFETY: forwarded caller contract.
+        unsafe { store_i(params, &v, pname == GL_TEXTURE_ENV_COLOR) }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            c.set_error(GL_INVALID_VALUE);
+            return GL_FALSE as GLboolean;
+        }
+        for i in 0..n as usize {
+            if textures.is_null() {
+                break;
+            }
+            // SAFETY: n names at a non-null pointer.
+            let t = unsafe { std::ptr::read_unaligned(textures.add(i)) };
+            if !c.state.texture.is_texture(t) {
+                c.set_error(GL_INVALID_VALUE);
+                return GL_FALSE as GLboolean;
+            }
+        }
+        // Every texture is resident in system memory; `residences` is left alone when all
+        // are resident (3.8.12).
+        let _ = residences;
+        GL_TRUE as GLboolean
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if textures.is_null() || priorities.is_null() {
+            return;
+        }
+        for i in 0..n as usize {
+            // SAFETY: n names and n priorities at non-null pointers.
+            let (t, p) =
+                unsafe { (std::ptr::read_unaligned(textures.add(i)), std::ptr::read_unaligned(priorities.add(i))) };
+            if let Some(o) = c.state.texture.objects.get_mut(&t) {
+                std::sync::Arc::make_mut(o).priority = p.max(0.0).min(1.0);
+            }
+        }
+    })
+}
+
+/// The enabled target of the unit by the precedence of 3.8.15 (cube map, 3D, 2D, 1D).
+pub(crate) fn enabled_target(c: &Context) -> Option<usize> {
+    [3usize, 2, 1, 0].into_iter().find(|&i| c.state.caps.get(TARGETS[i]))
+}

@@ -1,0 +1,122 @@
+//! Texture state of a context (3.8): texture objects by name, the default object of each
+//! target, and the texture unit's bindings and environment.
+//!
+//! Objects are shared with recorded draws through `Arc`: a draw snapshots the object it
+//! samples, and a later glTexImage/glTexParameter copies the object first if a recorded draw
+//! still holds it (copy on write), so deferred rasterization sees the texture as it was when
+//! the draw was issued.
+
+use crate::gl::*;
+use crate::texture::env::TexEnv;
+use crate::texture::object::TextureObject;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// Targets with a binding point, in the order of `TextureUnit::bound`.
+pub const TARGETS: [GLenum; 4] = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
+
+/// Index of a bindable target.
+pub fn target_index(target: GLenum) -> Option<usize> {
+    TARGETS.iter().position(|&t| t == target)
+}
+
+#[derive(Clone, Debug)]
+pub struct TextureUnit {
+    /// Bound texture name per target (0: the default texture).
+    pub bound: [u32; 4],
+    pub env: TexEnv,
+}
+
+#[derive(Clone, Debug)]
+pub struct TextureState {
+    pub objects: HashMap<u32, Arc<TextureObject>>,
+    pub defaults: [Arc<TextureObject>; 4],
+    /// Names returned by glGenTextures and not yet deleted (bound or not).
+    pub names: std::collections::BTreeSet<u32>,
+    next_name: u32,
+    pub unit: TextureUnit,
+}
+
+impl Default for TextureState {
+    fn default() -> Self {
+        TextureState {
+            objects: HashMap::new(),
+            defaults: TARGETS.map(|t| Arc::new(TextureObject::new(t))),
+            names: Default::default(),
+            next_name: 1,
+            unit: TextureUnit { bound: [0; 4], env: TexEnv::default() },
+        }
+    }
+}
+
+impl TextureState {
+    /// n unused names (3.8.12).
+    pub fn gen(&mut self, n: usize) -> Vec<u32> {
+        let mut out = Vec::with_capacity(n);
+        while out.len() < n {
+            let name = self.next_name;
+            self.next_name = self.next_name.wrapping_add(1).max(1);
+            if !self.names.contains(&name) && !self.objects.contains_key(&name) {
+                self.names.insert(name);
+                out.push(name);
+            }
+        }
+        out
+    }
+
+    /// The object bound to `target` (index into TARGETS).
+    pub fn bound(&self, ti: usize) -> &Arc<TextureObject> {
+        let name = self.unit.bound[ti];
+        if name == 0 {
+            return &self.defaults[ti];
+        }
+        self.objects.get(&name).unwrap_or(&self.defaults[ti])
+    }
+
+    /// The bound object for modification (copied first if a recorded draw holds it).
+    pub fn bound_mut(&mut self, ti: usize) -> &mut TextureObject {
+        let name = self.unit.bound[ti];
+        let arc = if name == 0 {
+            &mut self.defaults[ti]
+        } else {
+            self.objects.entry(name).or_insert_with(|| Arc::new(TextureObject::new(TARGETS[ti])))
+        };
+        Arc::make_mut(arc)
+    }
+
+    /// glBindTexture; Err for a name whose object has another target.
+    pub fn bind(&mut self, ti: usize, name: u32) -> Result<(), GLenum> {
+        if name != 0 {
+            match self.objects.get(&name) {
+                Some(o) if o.target != TARGETS[ti] => return Err(GL_INVALID_OPERATION),
+                Some(_) => {}
+                None => {
+                    self.objects.insert(name, Arc::new(TextureObject::new(TARGETS[ti])));
+                    self.names.insert(name);
+                }
+            }
+        }
+        self.unit.bound[ti] = name;
+        Ok(())
+    }
+
+    /// glDeleteTextures: bound names revert to the default texture (3.8.12).
+    pub fn delete(&mut self, names: &[u32]) {
+        for &n in names {
+            if n == 0 {
+                continue;
+            }
+            self.objects.remove(&n);
+            self.names.remove(&n);
+            for b in self.unit.bound.iter_mut() {
+                if *b == n {
+                    *b = 0;
+                }
+            }
+        }
+    }
+
+    pub fn is_texture(&self, name: u32) -> bool {
+        name != 0 && self.objects.contains_key(&name)
+    }
+}
