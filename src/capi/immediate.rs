@@ -4,31 +4,8 @@
 use super::{with_ctx, with_ctx_outside};
 use crate::gl::*;
 
-/// Vertices collected before independent primitives are sent on without waiting for glEnd
-/// (divisible by 1, 2, 3 and 4, so no primitive is split); keeps the batch in cache.
-const CHUNK: usize = 1020;
-
 pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    with_ctx(|c| {
-        let Some(mode) = c.begin_mode else { return };
-        c.batch.pos.push([x, y, z, w]);
-        c.batch.color.push(c.state.current_color);
-        if c.capture_fog_coord {
-            c.batch.fog_coord.push(c.state.current_fog_coord);
-        }
-        if c.capture_normal {
-            c.batch.normal.push(c.state.current_normal);
-        }
-        if c.capture_edge_flag {
-            c.batch.edge.push(c.state.current_edge_flag);
-        }
-        if c.capture_texcoord {
-            c.batch.texcoord.push(c.state.current_texcoord[0]);
-        }
-        if c.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
-            c.end_primitive(mode);
-        }
-    })
+    with_ctx(|c| c.emit_vertex([x, y, z, w]))
 }
 
 pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
@@ -58,12 +35,7 @@ pub extern "C" fn glBegin(mode: GLenum) {
             return c.set_error(GL_INVALID_ENUM);
         }
         c.batch.clear();
-        // State cannot change inside glBegin/glEnd, so which attributes the draw needs is
-        // known now.
-        c.capture_fog_coord = c.state.caps.get(GL_FOG) && c.state.fog_coord_src == GL_FOG_COORDINATE;
-        c.capture_normal = c.state.caps.get(GL_LIGHTING);
-        c.capture_edge_flag = c.state.polygon_mode != [GL_FILL, GL_FILL];
-        c.capture_texcoord = crate::capi::texture::enabled_target(c).is_some();
+        c.begin_capture();
         c.begin_mode = Some(mode);
     })
 }

@@ -34,6 +34,9 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_ctx_outside(|c| {
+        if let Some(a) = c.state.arrays.by_cap(cap) {
+            return a.enabled as GLboolean;
+        }
         if crate::context::caps::cap_bit(cap).is_none() {
             c.set_error(GL_INVALID_ENUM);
             return GL_FALSE as GLboolean;

@@ -160,6 +160,32 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
             GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
             GL_MAX_CLIP_PLANES => return one(6),
+            GL_VERTEX_ARRAY
+            | GL_NORMAL_ARRAY
+            | GL_COLOR_ARRAY
+            | GL_SECONDARY_COLOR_ARRAY
+            | GL_INDEX_ARRAY
+            | GL_TEXTURE_COORD_ARRAY
+            | GL_EDGE_FLAG_ARRAY
+            | GL_FOG_COORDINATE_ARRAY => {
+                let mut a = st.arrays.clone();
+                Bool(vec![a.by_cap(pname).is_some_and(|x| x.enabled)])
+            }
+            GL_VERTEX_ARRAY_SIZE => return one(st.arrays.vertex.size as i64),
+            GL_VERTEX_ARRAY_TYPE => return one(st.arrays.vertex.ty as i64),
+            GL_VERTEX_ARRAY_STRIDE => return one(st.arrays.vertex.stride as i64),
+            GL_NORMAL_ARRAY_TYPE => return one(st.arrays.normal.ty as i64),
+            GL_NORMAL_ARRAY_STRIDE => return one(st.arrays.normal.stride as i64),
+            GL_COLOR_ARRAY_SIZE => return one(st.arrays.color.size as i64),
+            GL_COLOR_ARRAY_TYPE => return one(st.arrays.color.ty as i64),
+            GL_COLOR_ARRAY_STRIDE => return one(st.arrays.color.stride as i64),
+            GL_TEXTURE_COORD_ARRAY_SIZE => return one(st.arrays.texcoord.size as i64),
+            GL_TEXTURE_COORD_ARRAY_TYPE => return one(st.arrays.texcoord.ty as i64),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => return one(st.arrays.texcoord.stride as i64),
+            GL_EDGE_FLAG_ARRAY_STRIDE => return one(st.arrays.edge_flag.stride as i64),
+            GL_FOG_COORDINATE_ARRAY_TYPE => return one(st.arrays.fog_coord.ty as i64),
+            GL_FOG_COORDINATE_ARRAY_STRIDE => return one(st.arrays.fog_coord.stride as i64),
+            GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => return one(1 << 20),
             GL_POINT_SIZE_MIN => Float(vec![st.point_size_min as f64]),
             GL_POINT_SIZE_MAX => Float(vec![st.point_size_max as f64]),
             GL_POINT_FADE_THRESHOLD_SIZE => Float(vec![st.point_fade_threshold as f64]),

@@ -4,6 +4,7 @@
 //! the fragment stages read is snapshotted into the renderer at draw time; changing it only
 //! marks the snapshot stale.
 
+pub mod arrays;
 pub mod caps;
 pub mod get;
 pub mod lighting;
@@ -128,6 +129,7 @@ pub struct State {
     /// User clip planes in eye coordinates (transformed when specified).
     pub clip_planes: [[f64; 4]; 6],
     pub texture: texture::TextureState,
+    pub arrays: arrays::ArrayState,
     /// GL 1.4 point parameters.
     pub point_size_min: f32,
     pub point_size_max: f32,
@@ -208,6 +210,7 @@ impl Default for State {
             current_edge_flag: true,
             clip_planes: [[0.0; 4]; 6],
             texture: texture::TextureState::default(),
+            arrays: arrays::ArrayState::default(),
             point_size_min: 0.0,
             point_size_max: MAX_POINT_SIZE as f32,
             point_fade_threshold: 1.0,
@@ -441,6 +444,41 @@ impl Context {
             x1: fb_w,
             y1: fb_h,
         })
+    }
+
+    /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
+    /// so which attributes the draw needs is known now.
+    pub fn begin_capture(&mut self) {
+        let st = &self.state;
+        self.capture_fog_coord = st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE;
+        self.capture_normal = st.caps.get(GL_LIGHTING);
+        self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
+        self.capture_texcoord = crate::capi::texture::enabled_target(self).is_some();
+    }
+
+    /// glVertex between glBegin and glEnd: record the position with the current attributes
+    /// the draw needs. Independent primitives are sent on every `CHUNK` vertices (divisible by
+    /// 1, 2, 3 and 4, so no primitive is split), which keeps the batch in cache.
+    pub fn emit_vertex(&mut self, pos: [f32; 4]) {
+        const CHUNK: usize = 1020;
+        let Some(mode) = self.begin_mode else { return };
+        self.batch.pos.push(pos);
+        self.batch.color.push(self.state.current_color);
+        if self.capture_fog_coord {
+            self.batch.fog_coord.push(self.state.current_fog_coord);
+        }
+        if self.capture_normal {
+            self.batch.normal.push(self.state.current_normal);
+        }
+        if self.capture_edge_flag {
+            self.batch.edge.push(self.state.current_edge_flag);
+        }
+        if self.capture_texcoord {
+            self.batch.texcoord.push(self.state.current_texcoord[0]);
+        }
+        if self.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
+            self.end_primitive(mode);
+        }
     }
 
     /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3).

@@ -1,0 +1,421 @@
+//! Vertex arrays (2.8): the array pointers, client-state enables, and the commands that
+//! transfer array elements (glArrayElement, glDrawArrays, glDrawElements,
+//! glDrawRangeElements, glMultiDraw*, glInterleavedArrays). Elements go through the same
+//! path as immediate mode (2.8: "as if" the corresponding commands were issued).
+//!
+//! Client memory: the application guarantees that every element a draw references lies in
+//! memory it owns (2.8); softgl reads exactly those elements and nothing else. Buffer
+//! objects (1.5), which would let softgl check the bounds, are not implemented yet.
+
+use super::{with_ctx, with_ctx_outside};
+use crate::context::arrays::ClientArray;
+use crate::context::Context;
+use crate::gl::*;
+use std::ffi::c_void;
+
+fn set_pointer(c: &mut Context, which: GLenum, size: i32, ty: GLenum, stride: i32, ptr: *const c_void) {
+    let (sizes, types): (&[i32], &[GLenum]) = match which {
+        GL_VERTEX_ARRAY => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_COLOR_ARRAY | GL_SECONDARY_COLOR_ARRAY => (
+            if which == GL_COLOR_ARRAY { &[3, 4] } else { &[3] },
+            &[GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE],
+        ),
+        GL_INDEX_ARRAY => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_TEXTURE_COORD_ARRAY => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_EDGE_FLAG_ARRAY => (&[1], &[GL_UNSIGNED_BYTE]),
+        _ => (&[1], &[GL_FLOAT, GL_DOUBLE]), // GL_FOG_COORDINATE_ARRAY
+    };
+    if !sizes.contains(&size) || stride < 0 {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    if !types.contains(&ty) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    if let Some(a) = c.state.arrays.by_cap(which) {
+        *a = ClientArray { enabled: a.enabled, size, ty, stride, ptr: ptr as usize };
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_VERTEX_ARRAY, size, ty, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_NORMAL_ARRAY, 3, ty, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_COLOR_ARRAY, size, ty, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_SECONDARY_COLOR_ARRAY, size, ty, stride, ptr))
+}
+
+/// Color-index arrays are state only (color-index mode is out of scope).
+#[no_mangle]
+pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_INDEX_ARRAY, 1, ty, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_TEXTURE_COORD_ARRAY, size, ty, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, ptr))
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+    with_ctx_outside(|c| set_pointer(c, GL_FOG_COORDINATE_ARRAY, 1, ty, stride, ptr))
+}
+
+fn client_state(cap: GLenum, on: bool) {
+    with_ctx_outside(|c| match c.state.arrays.by_cap(cap) {
+        Some(a) => a.enabled = on,
+        None => c.set_error(GL_INVALID_ENUM),
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glEnableClientState(cap: GLenum) {
+    client_state(cap, true)
+}
+
+#[no_mangle]
+pub extern "C" fn glDisableClientState(cap: GLenum) {
+    client_state(cap, false)
+}
+
+/// Component k of element i as f32; `norm` maps integer types to [0,1] / [-1,1] (table 2.9).
+///
+/// # Safety
+/// The element must lie in memory the application provides (2.8).
+unsafe fn read(a: &ClientArray, i: usize, k: usize, norm: bool) -> f32 {
+    let p = a.element(i) + k * ClientArray::type_size(a.ty);
+    // SAFETY: per this function's contract.
+    unsafe {
+        match a.ty {
+            GL_BYTE => {
+                let v = std::ptr::read_unaligned(p as *const i8) as f32;
+                if norm {
+                    (2.0 * v + 1.0) / 255.0
+                } else {
+                    v
+                }
+            }
+            GL_UNSIGNED_BYTE => {
+                let v = std::ptr::read_unaligned(p as *const u8) as f32;
+                if norm {
+                    v / 255.0
+                } else {
+                    v
+                }
+            }
+            GL_SHORT => {
+                let v = std::ptr::read_unaligned(p as *const i16) as f32;
+                if norm {
+                    (2.0 * v + 1.0) / 65535.0
+                } else {
+                    v
+                }
+            }
+            GL_UNSIGNED_SHORT => {
+                let v = std::ptr::read_unaligned(p as *const u16) as f32;
+                if norm {
+                    v / 65535.0
+                } else {
+                    v
+                }
+            }
+            GL_INT => {
+                let v = std::ptr::read_unaligned(p as *const i32) as f64;
+                if norm {
+                    ((2.0 * v + 1.0) / 4294967295.0) as f32
+                } else {
+                    v as f32
+                }
+            }
+            GL_UNSIGNED_INT => {
+                let v = std::ptr::read_unaligned(p as *const u32) as f64;
+                if norm {
+                    (v / 4294967295.0) as f32
+                } else {
+                    v as f32
+                }
+            }
+            GL_DOUBLE => std::ptr::read_unaligned(p as *const f64) as f32,
+            _ => std::ptr::read_unaligned(p as *const f32),
+        }
+    }
+}
+
+/// Transfer element i of the enabled arrays (2.8, glArrayElement).
+///
+/// # Safety
+/// Element i of every enabled array lies in application memory.
+unsafe fn element(c: &mut Context, i: usize) {
+    let ar = c.state.arrays.clone();
+    // SAFETY (all reads below): forwarded contract.
+    unsafe {
+        if ar.edge_flag.enabled {
+            c.state.current_edge_flag = read(&ar.edge_flag, i, 0, false) != 0.0;
+        }
+        if ar.texcoord.enabled {
+            let mut t = [0.0, 0.0, 0.0, 1.0];
+            for (k, v) in t.iter_mut().enumerate().take(ar.texcoord.size as usize) {
+                *v = read(&ar.texcoord, i, k, false);
+            }
+            c.state.current_texcoord[0] = t;
+        }
+        if ar.fog_coord.enabled {
+            c.state.current_fog_coord = read(&ar.fog_coord, i, 0, false);
+        }
+        if ar.color.enabled {
+            let mut col = [0.0, 0.0, 0.0, 1.0];
+            for (k, v) in col.iter_mut().enumerate().take(ar.color.size as usize) {
+                *v = read(&ar.color, i, k, true);
+            }
+            c.state.current_color = col;
+        }
+        if ar.normal.enabled {
+            c.state.current_normal = [0, 1, 2].map(|k| read(&ar.normal, i, k, true));
+        }
+        if ar.vertex.enabled {
+            let mut p = [0.0, 0.0, 0.0, 1.0];
+            for (k, v) in p.iter_mut().enumerate().take(ar.vertex.size as usize) {
+                *v = read(&ar.vertex, i, k, false);
+            }
+            c.emit_vertex(p);
+        }
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glArrayElement(i: GLint) {
+    with_ctx(|c| {
+        if i >= 0 {
+            // SAFETY: the application guarantees element i exists (2.8).
+            unsafe { element(c, i as usize) }
+        }
+    })
+}
+
+fn valid_mode(mode: GLenum) -> bool {
+    mode <= GL_POLYGON
+}
+
+/// Run one primitive over the given element indices.
+fn draw(c: &mut Context, mode: GLenum, indices: impl Iterator<Item = usize>) {
+    c.batch.clear();
+    c.begin_capture();
+    c.begin_mode = Some(mode);
+    for i in indices {
+        // SAFETY: every index a draw references is an element the application provides.
+        unsafe { element(c, i) };
+    }
+    c.begin_mode = None;
+    c.end_primitive(mode);
+    c.track_color_material();
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    with_ctx_outside(|c| {
+        if !valid_mode(mode) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        if count < 0 || first < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        draw(c, mode, first as usize..first as usize + count as usize);
+    })
+}
+
+/// The indices of a glDrawElements call.
+///
+/// # Safety
+/// `indices` points to `count` values of `ty`.
+unsafe fn read_indices(count: usize, ty: GLenum, indices: *const c_void) -> Vec<usize> {
+    // SAFETY: per this function's contract.
+    (0..count)
+        .map(|k| unsafe {
+            match ty {
+                GL_UNSIGNED_BYTE => std::ptr::read_unaligned((indices as *const u8).add(k)) as usize,
+                GL_UNSIGNED_SHORT => std::ptr::read_unaligned((indices as *const u16).add(k)) as usize,
+                _ => std::ptr::read_unaligned((indices as *const u32).add(k)) as usize,
+            }
+        })
+        .collect()
+}
+
+fn draw_elements(
+    c: &mut Context,
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+    range: Option<(u32, u32)>,
+) {
+    if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    if count < 0 || range.is_some_and(|(s, e)| e < s) {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    if indices.is_null() || count == 0 {
+        return;
+    }
+    // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
+    let idx = unsafe { read_indices(count as usize, ty, indices) };
+    draw(c, mode, idx.into_iter());
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
+    with_ctx_outside(|c| draw_elements(c, mode, count, ty, indices, None))
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+) {
+    with_ctx_outside(|c| draw_elements(c, mode, count, ty, indices, Some((start, end))))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, n: GLsizei) {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if first.is_null() || count.is_null() {
+            return;
+        }
+        for k in 0..n as usize {
+            // SAFETY: n firsts and counts at non-null pointers (glMultiDrawArrays contract).
+            let (f, cnt) = unsafe { (std::ptr::read_unaligned(first.add(k)), std::ptr::read_unaligned(count.add(k))) };
+            if !valid_mode(mode) {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            if f < 0 || cnt < 0 {
+                return c.set_error(GL_INVALID_VALUE);
+            }
+            draw(c, mode, f as usize..f as usize + cnt as usize);
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawElements(
+    mode: GLenum,
+    count: *const GLsizei,
+    ty: GLenum,
+    indices: *const *const c_void,
+    n: GLsizei,
+) {
+    with_ctx_outside(|c| {
+        if n < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if count.is_null() || indices.is_null() {
+            return;
+        }
+        for k in 0..n as usize {
+            // SAFETY: n counts and index pointers at non-null pointers.
+            let (cnt, ix) =
+                unsafe { (std::ptr::read_unaligned(count.add(k)), std::ptr::read_unaligned(indices.add(k))) };
+            draw_elements(c, mode, cnt, ty, ix, None);
+        }
+    })
+}
+
+/// glInterleavedArrays (2.8, table 2.5): sets and enables the arrays of one of 14 layouts.
+#[no_mangle]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_ctx_outside(|c| {
+        // (texcoord size, color size and type, normal, vertex size), offsets follow.
+        let (t, col, n, v): (i32, Option<(i32, GLenum)>, bool, i32) = match format {
+            GL_V2F => (0, None, false, 2),
+            GL_V3F => (0, None, false, 3),
+            GL_C4UB_V2F => (0, Some((4, GL_UNSIGNED_BYTE)), false, 2),
+            GL_C4UB_V3F => (0, Some((4, GL_UNSIGNED_BYTE)), false, 3),
+            GL_C3F_V3F => (0, Some((3, GL_FLOAT)), false, 3),
+            GL_N3F_V3F => (0, None, true, 3),
+            GL_C4F_N3F_V3F => (0, Some((4, GL_FLOAT)), true, 3),
+            GL_T2F_V3F => (2, None, false, 3),
+            GL_T4F_V4F => (4, None, false, 4),
+            GL_T2F_C4UB_V3F => (2, Some((4, GL_UNSIGNED_BYTE)), false, 3),
+            GL_T2F_C3F_V3F => (2, Some((3, GL_FLOAT)), false, 3),
+            GL_T2F_N3F_V3F => (2, None, true, 3),
+            GL_T2F_C4F_N3F_V3F => (2, Some((4, GL_FLOAT)), true, 3),
+            GL_T4F_C4F_N3F_V4F => (4, Some((4, GL_FLOAT)), true, 4),
+            _ => return c.set_error(GL_INVALID_ENUM),
+        };
+        if stride < 0 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        let f = 4usize;
+        let pc = t as usize * f;
+        let csize = match col {
+            Some((4, GL_UNSIGNED_BYTE)) => 4,
+            Some((k, _)) => k as usize * f,
+            None => 0,
+        };
+        let pn = pc + csize;
+        let pv = pn + if n { 3 * f } else { 0 };
+        let s = pv + v as usize * f;
+        let stride = if stride == 0 { s as i32 } else { stride };
+        let base = pointer as usize;
+        let a = &mut c.state.arrays;
+        a.edge_flag.enabled = false;
+        a.index.enabled = false;
+        a.secondary_color.enabled = false;
+        a.fog_coord.enabled = false;
+        a.texcoord = ClientArray { enabled: t > 0, size: t.max(1), ty: GL_FLOAT, stride, ptr: base };
+        a.color = match col {
+            Some((k, ty)) => ClientArray { enabled: true, size: k, ty, stride, ptr: base + pc },
+            None => ClientArray { enabled: false, ..a.color },
+        };
+        a.normal = ClientArray { enabled: n, size: 3, ty: GL_FLOAT, stride, ptr: base + pn };
+        a.vertex = ClientArray { enabled: true, size: v, ty: GL_FLOAT, stride, ptr: base + pv };
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    let v = with_ctx_outside(|c| {
+        let a = &c.state.arrays;
+        Some(match pname {
+            GL_VERTEX_ARRAY_POINTER => a.vertex.ptr,
+            GL_NORMAL_ARRAY_POINTER => a.normal.ptr,
+            GL_COLOR_ARRAY_POINTER => a.color.ptr,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.ptr,
+            GL_INDEX_ARRAY_POINTER => a.index.ptr,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.ptr,
+            GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,
+            GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.ptr,
+            _ => {
+                c.set_error(GL_INVALID_ENUM);
+                return None;
+            }
+        })
+    });
+    if let (Some(v), false) = (v, params.is_null()) {
+        // SAFETY: room for one pointer (glGetPointerv contract), non-null.
+        unsafe { std::ptr::write_unaligned(params, v as *mut c_void) };
+    }
+}

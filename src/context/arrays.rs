@@ -1,0 +1,84 @@
+//! Client vertex arrays (2.8): where each array is in the application's memory, its format,
+//! and whether it is enabled. Arrays are read when a draw command fetches elements; the
+//! memory is the application's, valid for the duration of the draw call (2.8).
+
+use crate::gl::*;
+
+/// One client array.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClientArray {
+    pub enabled: bool,
+    pub size: i32,
+    pub ty: GLenum,
+    /// Bytes between consecutive elements as specified (0: tightly packed).
+    pub stride: i32,
+    pub ptr: usize,
+}
+
+impl ClientArray {
+    pub fn new(size: i32, ty: GLenum) -> ClientArray {
+        ClientArray { enabled: false, size, ty, stride: 0, ptr: 0 }
+    }
+
+    /// Bytes per component of the array's type.
+    pub fn type_size(ty: GLenum) -> usize {
+        match ty {
+            GL_BYTE | GL_UNSIGNED_BYTE => 1,
+            GL_SHORT | GL_UNSIGNED_SHORT => 2,
+            GL_DOUBLE => 8,
+            _ => 4,
+        }
+    }
+
+    /// Address of element i.
+    pub fn element(&self, i: usize) -> usize {
+        let es =
+            if self.stride > 0 { self.stride as usize } else { self.size.max(1) as usize * Self::type_size(self.ty) };
+        self.ptr.wrapping_add(i.wrapping_mul(es))
+    }
+}
+
+/// The client array state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayState {
+    pub vertex: ClientArray,
+    pub normal: ClientArray,
+    pub color: ClientArray,
+    pub secondary_color: ClientArray,
+    pub index: ClientArray,
+    pub texcoord: ClientArray,
+    pub edge_flag: ClientArray,
+    pub fog_coord: ClientArray,
+}
+
+impl Default for ArrayState {
+    fn default() -> Self {
+        ArrayState {
+            vertex: ClientArray::new(4, GL_FLOAT),
+            normal: ClientArray::new(3, GL_FLOAT),
+            color: ClientArray::new(4, GL_FLOAT),
+            secondary_color: ClientArray::new(3, GL_FLOAT),
+            index: ClientArray::new(1, GL_FLOAT),
+            texcoord: ClientArray::new(4, GL_FLOAT),
+            edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
+            fog_coord: ClientArray::new(1, GL_FLOAT),
+        }
+    }
+}
+
+impl ArrayState {
+    /// The array a glEnableClientState capability names.
+    pub fn by_cap(&mut self, cap: GLenum) -> Option<&mut ClientArray> {
+        Some(match cap {
+            GL_VERTEX_ARRAY => &mut self.vertex,
+            GL_NORMAL_ARRAY => &mut self.normal,
+            GL_COLOR_ARRAY => &mut self.color,
+            GL_SECONDARY_COLOR_ARRAY => &mut self.secondary_color,
+            GL_INDEX_ARRAY => &mut self.index,
+            GL_TEXTURE_COORD_ARRAY => &mut self.texcoord,
+            GL_EDGE_FLAG_ARRAY => &mut self.edge_flag,
+            GL_FOG_COORDINATE_ARRAY => &mut self.fog_coord,
+            _ => return None,
+        })
+    }
+}
