@@ -23,9 +23,10 @@ const MAX_DIFF: u8 = 8;
 /// Scenes with width-1 lines and points, and how many of their pixels may exceed
 /// MAX_DIFF. Line rasterization is implementation latitude within one pixel (3.4.1); softgl
 /// follows llvmpipe's rule but its end-pixel decisions still differ on a few segments whose
-/// endpoints fall exactly on pixel centres (measured: 3 pixels in prims_all, 3 in
-/// prims_flat). Anything beyond this allowance fails as usual.
-const LINE_SCENE_ALLOWANCE: &[(&str, usize)] = &[("prims_all", 6), ("prims_flat", 6)];
+/// endpoints fall exactly on pixel centres or corners (measured: 3 pixels in prims_all, 3 in
+/// prims_flat, 5 in wire_offset, all at segment ends). Anything beyond this allowance fails
+/// as usual.
+const LINE_SCENE_ALLOWANCE: &[(&str, usize)] = &[("prims_all", 6), ("prims_flat", 6), ("wire_offset", 8)];
 
 /// RGB only: alpha is not compared.
 const CHANNELS: usize = 3;

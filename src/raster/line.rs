@@ -78,7 +78,14 @@ impl LineCov {
     /// Minor-axis pixel of the fragment at major-axis pixel `m`.
     #[inline]
     fn minor_at(&self, m: i32) -> i64 {
+        self.minor_at_shifted(m, 0)
+    }
+
+    /// The same for the segment moved by `-shift` (1/256 px) along the minor axis.
+    #[inline]
+    fn minor_at_shifted(&self, m: i32, shift: i64) -> i64 {
         let (a, b) = (self.p0, self.p1);
+        let (a, b) = ((a.0, a.1 - shift), (b.0, b.1 - shift));
         let mut den = b.0 - a.0;
         let mut dmin = b.1 - a.1;
         if den < 0 {
@@ -105,13 +112,22 @@ impl LineCov {
         (self.m_end - self.m_start).max(0) as u32
     }
 
-    /// First and last minor-axis offsets of a wide line's fragments around the width-1
-    /// fragment (3.4.2: a run of `width` fragments, centred, extra one towards +minor when the
-    /// width is even).
+    /// Conservative minor-axis offsets of a wide line's fragments around the width-1 ones.
     fn wide(&self) -> (i64, i64) {
         let w = self.style.width.max(1) as i64;
-        let lo = -(w - 1) / 2;
-        (lo, lo + w - 1)
+        (-(w / 2) - 1, w / 2 + 1)
+    }
+
+    /// First minor-axis pixel of the run of `width` fragments at `m` (3.4.2: the segment
+    /// shifted by -(w-1)/2 along the minor axis gives the first fragment of the run).
+    #[inline]
+    fn run_start(&self, m: i32) -> i64 {
+        let w = self.style.width.max(1) as i64;
+        if w == 1 {
+            self.minor_at(m)
+        } else {
+            self.minor_at_shifted(m, (w - 1) * FIXED_HALF)
+        }
     }
 
     /// Conservative bounding box of the fragments.
@@ -144,8 +160,9 @@ impl LineCov {
                     continue;
                 }
             }
-            let n0 = self.minor_at(m);
-            for n in n0 + wl..=n0 + wh {
+            let n0 = self.run_start(m);
+            let _ = (wl, wh);
+            for n in n0..n0 + self.style.width.max(1) as i64 {
                 let (x, y) = if self.x_major { (m as i64, n) } else { (n, m as i64) };
                 if x >= r.x0 as i64 && x < r.x1 as i64 && y >= r.y0 as i64 && y < r.y1 as i64 {
                     f(x as i32, y as i32);

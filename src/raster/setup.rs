@@ -312,14 +312,18 @@ pub fn line(
     if bbox.is_empty() {
         return None;
     }
-    // Attributes follow t = ((p - p0).d) / |d|^2 along the segment (3.4.1).
+    // Attributes follow t along the segment (3.4.1). 3.4.1 projects the fragment centre on
+    // the segment; we take t from the major-axis coordinate alone, as llvmpipe's line
+    // parallelograms do (measured: wide lines match llvmpipe only this way, since the whole
+    // run of fragments across the width then shares the centre's value; for width 1 the two
+    // differ by a fraction of the attribute's change per pixel).
     let s = FIXED_ONE as f64;
     let dx = (v[1].xf - v[0].xf) as f64 / s;
     let dy = (v[1].yf - v[0].yf) as f64 / s;
-    let len2 = dx * dx + dy * dy;
+    let (tx, ty) = if dx.abs() >= dy.abs() { (1.0 / dx, 0.0) } else { (0.0, 1.0 / dy) };
     let pb = PlaneBuilder {
-        w1x: dx / len2,
-        w1y: dy / len2,
+        w1x: tx,
+        w1y: ty,
         w2x: 0.0,
         w2y: 0.0,
         rx: (reference.x0 as f64 + 0.5) - v[0].xf as f64 / s,

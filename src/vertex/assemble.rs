@@ -28,18 +28,27 @@ pub enum Prim {
     /// polygon (not a diagonal added by splitting it); `flags`: whether those edges are
     /// boundary only when their first vertex's edge flag is set (independent triangles,
     /// quads and polygons; 2.6.2) or always (strips and fans).
+    /// `first`: the triangle starts a new polygon (the line-stipple counter of polygon mode
+    /// LINE continues over the edges of one polygon, 3.5.4).
     Tri {
         v: [usize; 3],
         provoking: usize,
         edges: u8,
         flags: bool,
+        first: bool,
     },
 }
 
 /// Append the primitives of `n` vertices in `mode` to `out`.
 pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>) {
     let tri = |out: &mut Vec<Prim>, a, b, c, p, edges, flags| {
-        out.push(Prim::Tri { v: [a, b, c], provoking: p, edges, flags })
+        let first = match mode {
+            GL_QUADS => a % 4 == 0 && b == a + 1,
+            GL_QUAD_STRIP => a % 2 == 0 && b == a + 1,
+            GL_POLYGON => a == 0 && b == 1,
+            _ => true,
+        };
+        out.push(Prim::Tri { v: [a, b, c], provoking: p, edges, flags, first })
     };
     match mode {
         GL_POINTS => out.extend((0..n).map(|v| Prim::Point { v })),

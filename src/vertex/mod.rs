@@ -188,7 +188,8 @@ pub fn draw(
                     s.var.extend_from_slice(&back[..ncol]);
                 }
             }
-            None => s.var.extend_from_slice(&batch.color[i]),
+            // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
+            None => s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0))),
         }
         if let Some(tm) = p.tex_matrix {
             let t = batch.texcoord.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
@@ -214,7 +215,10 @@ pub fn draw(
     let mut stipple_counter = 0u32;
     for k in 0..s.prims.len() {
         match s.prims[k] {
-            AsmPrim::Tri { v, provoking, edges, flags } => {
+            AsmPrim::Tri { v, provoking, edges, flags, first } => {
+                if first {
+                    stipple_counter = 0;
+                }
                 let codes = [s.code[v[0]], s.code[v[1]], s.code[v[2]]];
                 let or = codes[0] | codes[1] | codes[2];
                 if or & CODE_BAD != 0 || codes[0] & codes[1] & codes[2] != 0 {
@@ -404,8 +408,8 @@ fn polygon(
             }
         }
         GL_LINE => {
-            // 3.5.4: the edges are connected segments for stippling: the counter continues.
-            *stipple_counter = 0;
+            // 3.5.4: the edges are connected segments for stippling: the counter continues
+            // over the polygon (it restarts with each new polygon, see `assemble`).
             let d = DepthArgs { max: dmax, offset: offset_for(1) };
             for i in 0..verts.len() {
                 if boundary[i] {
