@@ -138,3 +138,8 @@ fn gl_state() {
 fn read_pixels() {
     api_program("read_pixels");
 }
+
+#[test]
+fn attrib_stacks() {
+    api_program("attrib_stacks");
+}

@@ -289,3 +289,42 @@ pub unsafe extern "C" fn glReadPixels(
         unsafe { read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, pixels as *mut u8) };
     })
 }
+
+#[no_mangle]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    with_ctx_outside(|c| {
+        if c.attrib_stack.len() >= crate::context::attrib::MAX_ATTRIB_STACK_DEPTH {
+            return c.set_error(GL_STACK_OVERFLOW);
+        }
+        let saved = Box::new(c.state.clone());
+        c.attrib_stack.push((mask, saved));
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPopAttrib() {
+    with_ctx_outside(|c| {
+        let Some((mask, saved)) = c.attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
+        crate::context::attrib::restore(&mut c.state, &saved, mask);
+        c.invalidate();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    with_ctx_outside(|c| {
+        if c.client_attrib_stack.len() >= crate::context::attrib::MAX_ATTRIB_STACK_DEPTH {
+            return c.set_error(GL_STACK_OVERFLOW);
+        }
+        let saved = Box::new(c.state.clone());
+        c.client_attrib_stack.push((mask, saved));
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPopClientAttrib() {
+    with_ctx_outside(|c| {
+        let Some((mask, saved)) = c.client_attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
+        crate::context::attrib::restore_client(&mut c.state, &saved, mask);
+    })
+}

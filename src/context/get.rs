@@ -160,6 +160,11 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
             GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
             GL_MAX_CLIP_PLANES => return one(6),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
+                return one(super::attrib::MAX_ATTRIB_STACK_DEPTH as i64)
+            }
+            GL_ATTRIB_STACK_DEPTH => return one(self.attrib_stack.len() as i64),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => return one(self.client_attrib_stack.len() as i64),
             GL_VERTEX_ARRAY
             | GL_NORMAL_ARRAY
             | GL_COLOR_ARRAY

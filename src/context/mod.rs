@@ -5,6 +5,7 @@
 //! marks the snapshot stale.
 
 pub mod arrays;
+pub mod attrib;
 pub mod caps;
 pub mod get;
 pub mod lighting;
@@ -255,6 +256,9 @@ pub struct Context {
     /// clamp). Off by default, as Mesa's GL_FIXED_ONLY default.
     pub clamp_color: bool,
     viewport_initialized: bool,
+    /// glPushAttrib / glPushClientAttrib stacks: the mask and the state when pushed.
+    pub attrib_stack: Vec<(GLbitfield, Box<State>)>,
+    pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
 }
 
 impl Context {
@@ -277,6 +281,8 @@ impl Context {
             drawable: None,
             clamp_color: false,
             viewport_initialized: false,
+            attrib_stack: Vec::new(),
+            client_attrib_stack: Vec::new(),
         }
     }
 

@@ -1,0 +1,162 @@
+//! Attribute stacks (6.1.14): glPushAttrib saves the groups of server state named by its mask
+//! and glPopAttrib restores exactly those groups; glPushClientAttrib/glPopClientAttrib do the
+//! same for pixel-store and vertex-array client state.
+
+use super::{caps::CAPS, State};
+use crate::gl::*;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH.
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// The attribute group a capability belongs to besides GL_ENABLE_BIT (table 6.x).
+fn cap_group(cap: GLenum) -> GLbitfield {
+    match cap {
+        GL_ALPHA_TEST | GL_BLEND | GL_DITHER | GL_COLOR_LOGIC_OP | GL_INDEX_LOGIC_OP => GL_COLOR_BUFFER_BIT,
+        GL_AUTO_NORMAL => GL_EVAL_BIT,
+        c if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&c) || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&c) => {
+            GL_EVAL_BIT
+        }
+        c if (GL_CLIP_PLANE0..=GL_CLIP_PLANE5).contains(&c) => GL_TRANSFORM_BIT,
+        GL_NORMALIZE | GL_RESCALE_NORMAL => GL_TRANSFORM_BIT,
+        GL_COLOR_MATERIAL | GL_LIGHTING => GL_LIGHTING_BIT,
+        c if (GL_LIGHT0..=GL_LIGHT7).contains(&c) => GL_LIGHTING_BIT,
+        GL_CULL_FACE
+        | GL_POLYGON_SMOOTH
+        | GL_POLYGON_STIPPLE
+        | GL_POLYGON_OFFSET_FILL
+        | GL_POLYGON_OFFSET_LINE
+        | GL_POLYGON_OFFSET_POINT => GL_POLYGON_BIT,
+        GL_DEPTH_TEST => GL_DEPTH_BUFFER_BIT,
+        GL_FOG => GL_FOG_BIT,
+        GL_LINE_SMOOTH | GL_LINE_STIPPLE => GL_LINE_BIT,
+        GL_POINT_SMOOTH => GL_POINT_BIT,
+        GL_SCISSOR_TEST => GL_SCISSOR_BIT,
+        GL_STENCIL_TEST => GL_STENCIL_BUFFER_BIT,
+        GL_MULTISAMPLE | GL_SAMPLE_ALPHA_TO_COVERAGE | GL_SAMPLE_ALPHA_TO_ONE | GL_SAMPLE_COVERAGE => {
+            GL_MULTISAMPLE_BIT
+        }
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_TEXTURE_GEN_S | GL_TEXTURE_GEN_T
+        | GL_TEXTURE_GEN_R | GL_TEXTURE_GEN_Q => GL_TEXTURE_BIT,
+        _ => 0,
+    }
+}
+
+/// Copy the groups of `mask` from `saved` into `st`.
+pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
+    let has = |b: GLbitfield| mask & b != 0;
+    for &cap in CAPS {
+        if has(GL_ENABLE_BIT) || has(cap_group(cap)) {
+            st.caps.set(cap, saved.caps.get(cap));
+        }
+    }
+    if has(GL_CURRENT_BIT) {
+        st.current_color = saved.current_color;
+        st.current_normal = saved.current_normal;
+        st.current_texcoord = saved.current_texcoord;
+        st.current_fog_coord = saved.current_fog_coord;
+        st.current_edge_flag = saved.current_edge_flag;
+    }
+    if has(GL_POINT_BIT) {
+        st.point_size = saved.point_size;
+        st.point_size_min = saved.point_size_min;
+        st.point_size_max = saved.point_size_max;
+        st.point_fade_threshold = saved.point_fade_threshold;
+        st.point_attenuation = saved.point_attenuation;
+    }
+    if has(GL_LINE_BIT) {
+        st.line_width = saved.line_width;
+        st.line_stipple_factor = saved.line_stipple_factor;
+        st.line_stipple_pattern = saved.line_stipple_pattern;
+    }
+    if has(GL_POLYGON_BIT) {
+        st.cull_face_mode = saved.cull_face_mode;
+        st.front_face = saved.front_face;
+        st.polygon_mode = saved.polygon_mode;
+        st.polygon_offset_factor = saved.polygon_offset_factor;
+        st.polygon_offset_units = saved.polygon_offset_units;
+    }
+    if has(GL_POLYGON_STIPPLE_BIT) {
+        st.polygon_stipple = saved.polygon_stipple;
+    }
+    if has(GL_PIXEL_MODE_BIT) {
+        st.read_buffer = saved.read_buffer;
+    }
+    if has(GL_LIGHTING_BIT) {
+        st.lighting = saved.lighting.clone();
+        st.shade_model = saved.shade_model;
+    }
+    if has(GL_FOG_BIT) {
+        st.fog_mode = saved.fog_mode;
+        st.fog_density = saved.fog_density;
+        st.fog_start = saved.fog_start;
+        st.fog_end = saved.fog_end;
+        st.fog_index = saved.fog_index;
+        st.fog_color = saved.fog_color;
+        st.fog_coord_src = saved.fog_coord_src;
+    }
+    if has(GL_DEPTH_BUFFER_BIT) {
+        st.depth_func = saved.depth_func;
+        st.clear_depth = saved.clear_depth;
+        st.depth_mask = saved.depth_mask;
+    }
+    if has(GL_ACCUM_BUFFER_BIT) {
+        st.clear_accum = saved.clear_accum;
+    }
+    if has(GL_STENCIL_BUFFER_BIT) {
+        st.stencil_func = saved.stencil_func;
+        st.stencil_ref = saved.stencil_ref;
+        st.stencil_value_mask = saved.stencil_value_mask;
+        st.stencil_fail = saved.stencil_fail;
+        st.stencil_zfail = saved.stencil_zfail;
+        st.stencil_zpass = saved.stencil_zpass;
+        st.clear_stencil = saved.clear_stencil;
+        st.stencil_writemask = saved.stencil_writemask;
+    }
+    if has(GL_VIEWPORT_BIT) {
+        st.viewport = saved.viewport;
+        st.depth_range = saved.depth_range;
+    }
+    if has(GL_TRANSFORM_BIT) {
+        st.matrix_mode = saved.matrix_mode;
+        st.clip_planes = saved.clip_planes;
+    }
+    if has(GL_COLOR_BUFFER_BIT) {
+        st.alpha_func = saved.alpha_func;
+        st.alpha_ref = saved.alpha_ref;
+        st.blend_func = saved.blend_func;
+        st.blend_equation = saved.blend_equation;
+        st.blend_color = saved.blend_color;
+        st.logic_op = saved.logic_op;
+        st.draw_buffer = saved.draw_buffer;
+        st.clear_color = saved.clear_color;
+        st.color_mask = saved.color_mask;
+    }
+    if has(GL_HINT_BIT) {
+        st.hints = saved.hints;
+    }
+    if has(GL_TEXTURE_BIT) {
+        // Bindings and environment; the objects themselves are not attribute state. A bound
+        // name deleted since the push falls back to the default texture.
+        let mut unit = saved.texture.unit.clone();
+        for b in unit.bound.iter_mut() {
+            if *b != 0 && !st.texture.objects.contains_key(b) {
+                *b = 0;
+            }
+        }
+        st.texture.unit = unit;
+    }
+    if has(GL_SCISSOR_BIT) {
+        st.scissor = saved.scissor;
+    }
+}
+
+/// Copy the client groups of `mask` from `saved` into `st`.
+pub fn restore_client(st: &mut State, saved: &State, mask: GLbitfield) {
+    if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
+        st.pack = saved.pack;
+        st.unpack = saved.unpack;
+    }
+    if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+        st.arrays = saved.arrays.clone();
+    }
+}
