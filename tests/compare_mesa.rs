@@ -28,6 +28,17 @@ const MAX_DIFF: u8 = 8;
 /// as usual.
 const LINE_SCENE_ALLOWANCE: &[(&str, usize)] = &[("prims_all", 6), ("prims_flat", 6), ("wire_offset", 8)];
 
+/// Trilinear (mipmapped) scenes: (name, minimum % within +-1, pixels allowed over MAX_DIFF).
+/// softgl computes lambda per pixel from the exact derivatives (3.8.8); llvmpipe computes one
+/// lambda per 2x2 quad with an approximate log2 (measured in hardcases H19(c): at an exact
+/// lambda of 1.25 llvmpipe blends levels 1 and 2 with weight ~0.20 instead of 0.25). The
+/// trilinear weight frac(lambda) therefore differs wherever adjacent mip levels differ: along
+/// every checker edge and across the distant, strongly minified floor. Measured on tex_floor:
+/// 94.3% within +-1, max diff 59, 10 pixels over 8. The same scene with GL_LINEAR (no mipmaps)
+/// gives 99.997% within +-1 (1 pixel over 8), and with NEAREST_MIPMAP_NEAREST 99.85% exact
+/// (98 pixels at level switches), so filtering and coverage agree and the cause is lambda.
+const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 93.0, 20)];
+
 /// RGB only: alpha is not compared.
 const CHANNELS: usize = 3;
 
@@ -83,10 +94,16 @@ fn scenes_match_mesa_llvmpipe() {
         let stats = compare_rgba(&softgl_img.rgba, &mesa_img.rgba, CHANNELS);
         let over = count_over(&softgl_img.rgba, &mesa_img.rgba, MAX_DIFF);
         println!("{name}: {stats}, {over} pixels off by more than {MAX_DIFF}");
-        let allowed = LINE_SCENE_ALLOWANCE.iter().find(|(n, _)| *n == name).map_or(0, |&(_, k)| k);
-        if stats.pct_within1() < MIN_PCT_WITHIN1 || over > allowed {
+        let lod = LOD_SCENE_ALLOWANCE.iter().find(|(n, _, _)| *n == name);
+        let allowed = LINE_SCENE_ALLOWANCE
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map_or(0, |&(_, k)| k)
+            .max(lod.map_or(0, |&(_, _, k)| k));
+        let min_pct = lod.map_or(MIN_PCT_WITHIN1, |&(_, p, _)| p);
+        if stats.pct_within1() < min_pct || over > allowed {
             failures.push(format!(
-                "{name}: {stats}, {over} pixels off by more than {MAX_DIFF} (need >= {MIN_PCT_WITHIN1}% within +-1, at most {allowed} pixels off by more than {MAX_DIFF})"
+                "{name}: {stats}, {over} pixels off by more than {MAX_DIFF} (need >= {min_pct}% within +-1, at most {allowed} pixels off by more than {MAX_DIFF})"
             ));
         }
     }

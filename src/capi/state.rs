@@ -328,3 +328,34 @@ pub extern "C" fn glPopClientAttrib() {
         crate::context::attrib::restore_client(&mut c.state, &saved, mask);
     })
 }
+
+// Color-index entry points: color-index mode is out of scope (docs/COVERAGE.md); an RGBA
+// context keeps the values as state (queryable, no effect on rendering), as 2.14 allows.
+macro_rules! index_fns {
+    ($($name:ident, $namev:ident, $t:ty);*) => {$(
+        #[no_mangle]
+        pub extern "C" fn $name(c: $t) {
+            with_ctx(|ctx| ctx.state.current_index = c as f32)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $namev(c: *const $t) {
+            if !c.is_null() {
+                // SAFETY: one value at a non-null pointer.
+                let v = unsafe { std::ptr::read_unaligned(c) };
+                with_ctx(|ctx| ctx.state.current_index = v as f32)
+            }
+        }
+    )*};
+}
+
+index_fns!(glIndexs, glIndexsv, GLshort; glIndexi, glIndexiv, GLint; glIndexf, glIndexfv, GLfloat; glIndexd, glIndexdv, GLdouble; glIndexub, glIndexubv, GLubyte);
+
+#[no_mangle]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    with_ctx_outside(|ctx| ctx.state.clear_index = c)
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    with_ctx_outside(|ctx| ctx.state.index_mask = mask)
+}

@@ -683,3 +683,209 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 pub(crate) fn enabled_target(c: &Context) -> Option<usize> {
     [3usize, 2, 1, 0].into_iter().find(|&i| c.state.caps.get(TARGETS[i]))
 }
+
+/// Colors of the framebuffer rectangle (rows bottom-up), for glCopyTexImage; pixels outside
+/// the framebuffer read as 0 (undefined in GL).
+fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
+    c.flush_raster();
+    let mut out = vec![[0.0f32; 4]; (w.max(0) * h.max(0)) as usize];
+    let Some(r) = c.renderer.as_ref() else { return out };
+    let fb = &r.fb;
+    for j in 0..h {
+        for i in 0..w {
+            let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);
+            if sx < 0 || sy < 0 || sx >= fb.width as i64 || sy >= fb.height as i64 {
+                continue;
+            }
+            let idx = (sy * fb.width as i64 + sx) as usize;
+            out[(j * w + i) as usize] = match &fb.color {
+                crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
+                crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
+            };
+        }
+    }
+    out
+}
+
+#[allow(clippy::too_many_arguments)]
+fn copy_tex_image(
+    c: &mut Context,
+    dims: u32,
+    target: GLenum,
+    level: i32,
+    internal: GLenum,
+    x: i32,
+    y: i32,
+    w: i32,
+    h: i32,
+    border: i32,
+) {
+    let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+    let img = ClientImage { dims, width: w, height: h, depth: 1, format: GL_RGBA, ty: GL_FLOAT };
+    let base = match check_tex_image(target, level, internal, border, &img) {
+        Ok(b) => b,
+        Err(e) => return c.set_error(e),
+    };
+    if base == crate::texture::format::Base::Depth {
+        // Copying depth components is not supported yet.
+        return c.set_error(GL_INVALID_OPERATION);
+    }
+    let px = read_framebuffer(c, x, y, w, h);
+    // Build a float RGBA client image and upload it the usual way (the border is skipped).
+    let bytes: Vec<u8> = px.iter().flat_map(|p| p.iter().flat_map(|v| v.to_ne_bytes())).collect();
+    let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
+    let image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
+        Ok(i) => i,
+        Err(e) => return c.set_error(e),
+    };
+    let obj = c.state.texture.bound_mut(ti);
+    obj.set_image(face, level, Some(image));
+    if obj.generate_mipmap && level == obj.base_level {
+        let _ = obj.generate_mipmaps(level);
+    }
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glCopyTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internal: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    border: GLint,
+) {
+    with_ctx_outside(|c| copy_tex_image(c, 1, target, level, internal, x, y, width, 1, border))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internal: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+) {
+    with_ctx_outside(|c| copy_tex_image(c, 2, target, level, internal, x, y, width, height, border))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn copy_tex_sub_image(
+    c: &mut Context,
+    dims: u32,
+    target: GLenum,
+    level: i32,
+    off: [i32; 3],
+    x: i32,
+    y: i32,
+    w: i32,
+    h: i32,
+) {
+    let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+    if w < 0 || h < 0 {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    let Some(dst) = c.state.texture.bound(ti).image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
+    let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
+    let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
+    if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td || x0 + w > tw || y0 + h > th {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    if base == crate::texture::format::Base::Depth {
+        return c.set_error(GL_INVALID_OPERATION);
+    }
+    let px = read_framebuffer(c, x, y, w, h);
+    let obj = c.state.texture.bound_mut(ti);
+    let gen = obj.generate_mipmap && level == obj.base_level;
+    if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+        for j in 0..h as usize {
+            for i in 0..w as usize {
+                let t = ((z0 as usize * th as usize) + y0 as usize + j) * tw as usize + x0 as usize + i;
+                let p = px[j * w as usize + i];
+                dst.data[t] = crate::texture::format::encode(base, crate::texture::format::select(base, p));
+            }
+        }
+    }
+    if gen {
+        let _ = obj.generate_mipmaps(level);
+    }
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glCopyTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    with_ctx_outside(|c| copy_tex_sub_image(c, 1, target, level, [xoffset, 0, 0], x, y, width, 1))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    with_ctx_outside(|c| copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    with_ctx_outside(|c| copy_tex_sub_image(c, 3, target, level, [xoffset, yoffset, zoffset], x, y, width, height))
+}
+
+/// glGetTexImage through the pack state.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLenum, ty: GLenum, pixels: *mut c_void) {
+    with_ctx_outside(|c| {
+        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+        if level < 0 || level >= crate::texture::object::MAX_LEVELS as i32 {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
+            return c.set_error(e);
+        }
+        let Some(img) = c.state.texture.bound(ti).image(face, level) else { return };
+        let dims = crate::texture::object::target_dims(target).unwrap_or(2);
+        let ci = ClientImage { dims, width: img.width, height: img.height, depth: img.depth, format, ty };
+        let n = match client_extent(&ci, &c.state.pack) {
+            Ok(n) => n,
+            Err(e) => return c.set_error(e),
+        };
+        if pixels.is_null() {
+            return;
+        }
+        // SAFETY: the pack state describes n bytes at `pixels`, which the application
+        // provides (glGetTexImage contract).
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+        if let Err(e) = crate::texture::upload::pack_image(&img.data, img.base, &ci, &c.state.pack, dst) {
+            c.set_error(e);
+        }
+    })
+}

@@ -50,6 +50,7 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         }
     }
     if has(GL_CURRENT_BIT) {
+        st.current_index = saved.current_index;
         st.current_color = saved.current_color;
         st.current_normal = saved.current_normal;
         st.current_texcoord = saved.current_texcoord;
@@ -130,6 +131,8 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         st.draw_buffer = saved.draw_buffer;
         st.clear_color = saved.clear_color;
         st.color_mask = saved.color_mask;
+        st.clear_index = saved.clear_index;
+        st.index_mask = saved.index_mask;
     }
     if has(GL_HINT_BIT) {
         st.hints = saved.hints;

@@ -160,6 +160,20 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
             GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
             GL_MAX_CLIP_PLANES => return one(6),
+            GL_TEXTURE_BINDING_1D => return one(st.texture.unit.bound[0] as i64),
+            GL_TEXTURE_BINDING_2D => return one(st.texture.unit.bound[1] as i64),
+            GL_TEXTURE_BINDING_3D => return one(st.texture.unit.bound[2] as i64),
+            GL_TEXTURE_BINDING_CUBE_MAP => return one(st.texture.unit.bound[3] as i64),
+            GL_MAX_TEXTURE_SIZE => return one(crate::texture::object::MAX_TEXTURE_SIZE as i64),
+            GL_MAX_3D_TEXTURE_SIZE => return one(crate::texture::object::MAX_3D_TEXTURE_SIZE as i64),
+            GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
+            GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
+            // One texture unit is implemented so far (docs/COVERAGE.md).
+            GL_MAX_TEXTURE_UNITS => return one(1),
+            GL_ACTIVE_TEXTURE | GL_CLIENT_ACTIVE_TEXTURE => return one(GL_TEXTURE0 as i64),
+            GL_CURRENT_INDEX => Float(vec![st.current_index as f64]),
+            GL_INDEX_CLEAR_VALUE => Float(vec![st.clear_index as f64]),
+            GL_INDEX_WRITEMASK => return one(st.index_mask as i32 as i64),
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
                 return one(super::attrib::MAX_ATTRIB_STACK_DEPTH as i64)
             }

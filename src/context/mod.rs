@@ -131,6 +131,10 @@ pub struct State {
     pub clip_planes: [[f64; 4]; 6],
     pub texture: texture::TextureState,
     pub arrays: arrays::ArrayState,
+    /// Color-index state, kept but unused (RGBA contexts only).
+    pub current_index: f32,
+    pub clear_index: f32,
+    pub index_mask: u32,
     /// GL 1.4 point parameters.
     pub point_size_min: f32,
     pub point_size_max: f32,
@@ -212,6 +216,9 @@ impl Default for State {
             clip_planes: [[0.0; 4]; 6],
             texture: texture::TextureState::default(),
             arrays: arrays::ArrayState::default(),
+            current_index: 1.0,
+            clear_index: 0.0,
+            index_mask: !0,
             point_size_min: 0.0,
             point_size_max: MAX_POINT_SIZE as f32,
             point_fade_threshold: 1.0,

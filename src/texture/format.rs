@@ -167,7 +167,8 @@ pub fn encode_rgba8(c: [f32; 4]) -> u32 {
 /// Unpack an RGBA8 texel word to [0, 1] floats.
 #[inline]
 pub fn decode_rgba8(t: u32) -> [f32; 4] {
-    t.to_le_bytes().map(|b| b as f32 * (1.0 / 255.0))
+    // Division, not a reciprocal multiply: k/255 must be the same float glColor4ub gives.
+    t.to_le_bytes().map(|b| b as f32 / 255.0)
 }
 
 /// The stored word for `c` (table 6.1 slots, already selected) in `base`'s layout.
