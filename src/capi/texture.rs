@@ -889,3 +889,109 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         }
     })
 }
+
+fn tex_gen(c: &mut Context, coord: GLenum, pname: GLenum, v: [f64; 4]) {
+    let i = match coord {
+        GL_S => 0,
+        GL_T => 1,
+        GL_R => 2,
+        GL_Q => 3,
+        _ => return c.set_error(GL_INVALID_ENUM),
+    };
+    match pname {
+        GL_TEXTURE_GEN_MODE => {
+            let m = v[0] as GLenum;
+            let ok = match m {
+                GL_OBJECT_LINEAR | GL_EYE_LINEAR => true,
+                GL_SPHERE_MAP => i < 2,
+                GL_REFLECTION_MAP | GL_NORMAL_MAP => i < 3,
+                _ => false,
+            };
+            if !ok || m as f64 != v[0] {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            c.state.texture.unit.texgen[i].mode = m;
+        }
+        GL_OBJECT_PLANE => c.state.texture.unit.texgen[i].object_plane = v.map(|x| x as f32),
+        GL_EYE_PLANE => {
+            // Stored in eye coordinates: p M^-1 with M the modelview when specified (2.11.4).
+            let m = c.modelview.top().as_dmat4();
+            let q = m.inverse().transpose() * glam::DVec4::from_array(v);
+            let q = if q.is_finite() { q.to_array() } else { v };
+            c.state.texture.unit.texgen[i].eye_plane = q.map(|x| x as f32);
+        }
+        _ => return c.set_error(GL_INVALID_ENUM),
+    }
+    c.invalidate();
+}
+
+macro_rules! texgen_fns {
+    ($($name:ident, $namev:ident, $t:ty);*) => {$(
+        #[no_mangle]
+        pub extern "C" fn $name(coord: GLenum, pname: GLenum, param: $t) {
+            with_ctx_outside(|c| {
+                if pname != GL_TEXTURE_GEN_MODE {
+                    return c.set_error(GL_INVALID_ENUM);
+                }
+                tex_gen(c, coord, pname, [param as f64, 0.0, 0.0, 0.0])
+            })
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn $namev(coord: GLenum, pname: GLenum, params: *const $t) {
+            if params.is_null() {
+                return;
+            }
+            let n = if pname == GL_TEXTURE_GEN_MODE { 1 } else { 4 };
+            let mut v = [0f64; 4];
+            for (k, x) in v.iter_mut().enumerate().take(n) {
+                // SAFETY: 1 value for the mode, 4 for a plane, at a non-null pointer.
+                *x = unsafe { std::ptr::read_unaligned(params.add(k)) } as f64;
+            }
+            with_ctx_outside(|c| tex_gen(c, coord, pname, v))
+        }
+    )*};
+}
+
+texgen_fns!(glTexGeni, glTexGeniv, GLint; glTexGenf, glTexGenfv, GLfloat; glTexGend, glTexGendv, GLdouble);
+
+fn get_tex_gen(c: &mut Context, coord: GLenum, pname: GLenum) -> Option<Vec<f64>> {
+    let i = match coord {
+        GL_S => 0,
+        GL_T => 1,
+        GL_R => 2,
+        GL_Q => 3,
+        _ => {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+    };
+    let g = c.state.texture.unit.texgen[i];
+    Some(match pname {
+        GL_TEXTURE_GEN_MODE => vec![g.mode as f64],
+        GL_OBJECT_PLANE => g.object_plane.iter().map(|&x| x as f64).collect(),
+        GL_EYE_PLANE => g.eye_plane.iter().map(|&x| x as f64).collect(),
+        _ => {
+            c.set_error(GL_INVALID_ENUM);
+            return None;
+        }
+    })
+}
+
+macro_rules! get_texgen_fns {
+    ($($name:ident, $t:ty);*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(coord: GLenum, pname: GLenum, params: *mut $t) {
+            if let Some(v) = with_ctx_outside(|c| get_tex_gen(c, coord, pname)) {
+                if params.is_null() {
+                    return;
+                }
+                for (k, x) in v.iter().enumerate() {
+                    // SAFETY: room for the parameter's values (glGetTexGen contract).
+                    unsafe { std::ptr::write_unaligned(params.add(k), *x as $t) };
+                }
+            }
+        }
+    )*};
+}
+
+get_texgen_fns!(glGetTexGeniv, GLint; glGetTexGenfv, GLfloat; glGetTexGendv, GLdouble);

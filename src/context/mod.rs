@@ -459,12 +459,31 @@ impl Context {
         })
     }
 
+    /// Texture coordinate generation of the next draw, if any coordinate has it enabled.
+    pub fn texgen_params(&self) -> Option<crate::vertex::texgen::TexGenParams> {
+        let caps = &self.state.caps;
+        let enabled = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q].map(|c| caps.get(c));
+        if !enabled.iter().any(|&e| e) {
+            return None;
+        }
+        let mv = *self.modelview.top();
+        let m3 = glam::Mat3::from_mat4(mv);
+        let det = m3.determinant();
+        let normal_matrix = if det.is_finite() && det != 0.0 { m3.inverse().transpose() } else { m3 };
+        Some(crate::vertex::texgen::TexGenParams {
+            enabled,
+            coords: self.state.texture.unit.texgen,
+            modelview: mv,
+            normal_matrix,
+        })
+    }
+
     /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
     /// so which attributes the draw needs is known now.
     pub fn begin_capture(&mut self) {
         let st = &self.state;
         self.capture_fog_coord = st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE;
-        self.capture_normal = st.caps.get(GL_LIGHTING);
+        self.capture_normal = st.caps.get(GL_LIGHTING) || self.texgen_params().is_some_and(|g| g.needs_normal());
         self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
         self.capture_texcoord = crate::capi::texture::enabled_target(self).is_some();
     }
@@ -544,6 +563,7 @@ impl Context {
             }
         });
         let tex_matrix = fp.texture.as_ref().map(|_| *self.texture[0].top());
+        let texgen = self.texgen_params().filter(|_| tex_matrix.is_some());
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(&fp, fb));
         let params = VertexParams {
@@ -592,6 +612,7 @@ impl Context {
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
             tex_matrix,
+            texgen,
             user_planes: std::array::from_fn(|k| {
                 self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
                     let q = self.state.clip_planes[k];

@@ -25,6 +25,8 @@ pub struct TextureUnit {
     /// Bound texture name per target (0: the default texture).
     pub bound: [u32; 4],
     pub env: TexEnv,
+    /// Coordinate generation for S, T, R, Q.
+    pub texgen: [crate::vertex::texgen::TexGenCoord; 4],
 }
 
 #[derive(Clone, Debug)]
@@ -44,7 +46,7 @@ impl Default for TextureState {
             defaults: TARGETS.map(|t| Arc::new(TextureObject::new(t))),
             names: Default::default(),
             next_name: 1,
-            unit: TextureUnit { bound: [0; 4], env: TexEnv::default() },
+            unit: TextureUnit { bound: [0; 4], env: TexEnv::default(), texgen: crate::vertex::texgen::initial() },
         }
     }
 }

@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod clip;
 pub mod lighting;
+pub mod texgen;
 
 use crate::gl::*;
 use crate::raster::setup::{self, Coverage, DepthArgs, LineStyle, WinVert};
@@ -93,6 +94,8 @@ pub struct VertexParams {
     pub user_planes: [Option<Vec4>; 6],
     /// The texture matrix, when a texture is sampled (texture coordinates become varyings).
     pub tex_matrix: Option<Mat4>,
+    /// Texture coordinate generation, when a GL_TEXTURE_GEN_* is enabled.
+    pub texgen: Option<texgen::TexGenParams>,
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
@@ -192,7 +195,10 @@ pub fn draw(
             None => s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0))),
         }
         if let Some(tm) = p.tex_matrix {
-            let t = batch.texcoord.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            let mut t = batch.texcoord.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            if let Some(g) = &p.texgen {
+                t = g.apply(t, o, batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
+            }
             s.var.extend_from_slice(&(tm * Vec4::from_array(t)).to_array());
         }
         if let Some(fog) = p.fog {
