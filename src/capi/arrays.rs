@@ -169,12 +169,21 @@ unsafe fn element(c: &mut Context, i: usize) {
         if ar.edge_flag.enabled {
             c.state.current_edge_flag = read(&ar.edge_flag, i, 0, false) != 0.0;
         }
-        if ar.texcoord.enabled {
-            let mut t = [0.0, 0.0, 0.0, 1.0];
-            for (k, v) in t.iter_mut().enumerate().take(ar.texcoord.size as usize) {
-                *v = read(&ar.texcoord, i, k, false);
+        for (u, ta) in ar.texcoords.iter().enumerate() {
+            if ta.enabled {
+                let mut t = [0.0, 0.0, 0.0, 1.0];
+                for (k, v) in t.iter_mut().enumerate().take(ta.size as usize) {
+                    *v = read(ta, i, k, false);
+                }
+                c.state.current_texcoord[u] = t;
             }
-            c.state.current_texcoord[0] = t;
+        }
+        if ar.secondary_color.enabled {
+            let mut col = [0.0, 0.0, 0.0, 1.0];
+            for (k, v) in col.iter_mut().enumerate().take(ar.secondary_color.size.min(3) as usize) {
+                *v = read(&ar.secondary_color, i, k, true);
+            }
+            c.state.current_secondary_color = col;
         }
         if ar.fog_coord.enabled {
             c.state.current_fog_coord = read(&ar.fog_coord, i, 0, false);
@@ -385,7 +394,8 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
         a.index.enabled = false;
         a.secondary_color.enabled = false;
         a.fog_coord.enabled = false;
-        a.texcoord = ClientArray { enabled: t > 0, size: t.max(1), ty: GL_FLOAT, stride, ptr: base };
+        let cu = a.client_active;
+        a.texcoords[cu] = ClientArray { enabled: t > 0, size: t.max(1), ty: GL_FLOAT, stride, ptr: base };
         a.color = match col {
             Some((k, ty)) => ClientArray { enabled: true, size: k, ty, stride, ptr: base + pc },
             None => ClientArray { enabled: false, ..a.color },
@@ -405,7 +415,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
             GL_COLOR_ARRAY_POINTER => a.color.ptr,
             GL_SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.ptr,
             GL_INDEX_ARRAY_POINTER => a.index.ptr,
-            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord.ptr,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord().ptr,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,
             GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.ptr,
             _ => {

@@ -25,6 +25,23 @@ pub(crate) fn tex_coord(s: f32, t: f32, r: f32, q: f32) {
     with_ctx(|c| c.state.current_texcoord[0] = [s, t, r, q])
 }
 
+/// glMultiTexCoord: the current coordinates of unit `target - GL_TEXTURE0`.
+pub(crate) fn multi_tex_coord(target: GLenum, s: f32, t: f32, r: f32, q: f32) {
+    with_ctx(|c| {
+        let u = target.wrapping_sub(GL_TEXTURE0) as usize;
+        if u >= crate::context::texture::MAX_UNITS {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.current_texcoord[u] = [s, t, r, q];
+    })
+}
+
+/// glSecondaryColor: the current secondary color (2.7). Its alpha is unused by the color
+/// sum (3.9); it reads back as 1, as in Mesa.
+pub(crate) fn secondary_color(r: f32, g: f32, b: f32) {
+    with_ctx(|c| c.state.current_secondary_color = [r, g, b, 1.0])
+}
+
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
     with_ctx(|c| {

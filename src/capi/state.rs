@@ -9,6 +9,16 @@ use crate::gl::*;
 use std::ffi::c_void;
 
 fn enable(c: &mut Context, cap: GLenum, on: bool) {
+    // Texture enables belong to the active texture unit.
+    if let Some(b) = crate::context::texture::UNIT_CAPS.iter().position(|&x| x == cap) {
+        let u = c.state.texture.unit_mut();
+        if on {
+            u.enables |= 1 << b;
+        } else {
+            u.enables &= !(1 << b);
+        }
+        return c.invalidate();
+    }
     let before = c.state.caps;
     if !c.state.caps.set(cap, on) {
         return c.set_error(GL_INVALID_ENUM);
@@ -36,6 +46,9 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_ctx_outside(|c| {
         if let Some(a) = c.state.arrays.by_cap(cap) {
             return a.enabled as GLboolean;
+        }
+        if crate::context::texture::UNIT_CAPS.contains(&cap) {
+            return c.state.texture.unit().enabled(cap) as GLboolean;
         }
         if crate::context::caps::cap_bit(cap).is_none() {
             c.set_error(GL_INVALID_ENUM);

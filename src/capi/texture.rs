@@ -2,7 +2,7 @@
 //! One texture unit is wired so far (multitexture comes later).
 
 use super::with_ctx_outside;
-use crate::context::texture::{target_index, TARGETS};
+use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
 use crate::texture::object::{check_tex_image, cube_face, TexImage};
@@ -508,7 +508,7 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, 
 
 /// glTexEnv for GL_TEXTURE_ENV (and GL_TEXTURE_FILTER_CONTROL's LOD bias).
 fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
-    let env = &mut c.state.texture.unit.env;
+    let env = &mut c.state.texture.unit_mut().env;
     let e = v[0] as GLenum;
     match (target, pname) {
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => env.lod_bias = v[0],
@@ -589,7 +589,7 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
-    let env = &c.state.texture.unit.env;
+    let env = &c.state.texture.unit().env;
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
@@ -677,11 +677,6 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
             }
         }
     })
-}
-
-/// The enabled target of the unit by the precedence of 3.8.15 (cube map, 3D, 2D, 1D).
-pub(crate) fn enabled_target(c: &Context) -> Option<usize> {
-    [3usize, 2, 1, 0].into_iter().find(|&i| c.state.caps.get(TARGETS[i]))
 }
 
 /// Colors of the framebuffer rectangle (rows bottom-up), for glCopyTexImage; pixels outside
@@ -910,15 +905,15 @@ fn tex_gen(c: &mut Context, coord: GLenum, pname: GLenum, v: [f64; 4]) {
             if !ok || m as f64 != v[0] {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            c.state.texture.unit.texgen[i].mode = m;
+            c.state.texture.unit_mut().texgen[i].mode = m;
         }
-        GL_OBJECT_PLANE => c.state.texture.unit.texgen[i].object_plane = v.map(|x| x as f32),
+        GL_OBJECT_PLANE => c.state.texture.unit_mut().texgen[i].object_plane = v.map(|x| x as f32),
         GL_EYE_PLANE => {
             // Stored in eye coordinates: p M^-1 with M the modelview when specified (2.11.4).
             let m = c.modelview.top().as_dmat4();
             let q = m.inverse().transpose() * glam::DVec4::from_array(v);
             let q = if q.is_finite() { q.to_array() } else { v };
-            c.state.texture.unit.texgen[i].eye_plane = q.map(|x| x as f32);
+            c.state.texture.unit_mut().texgen[i].eye_plane = q.map(|x| x as f32);
         }
         _ => return c.set_error(GL_INVALID_ENUM),
     }
@@ -965,7 +960,7 @@ fn get_tex_gen(c: &mut Context, coord: GLenum, pname: GLenum) -> Option<Vec<f64>
             return None;
         }
     };
-    let g = c.state.texture.unit.texgen[i];
+    let g = c.state.texture.unit().texgen[i];
     Some(match pname {
         GL_TEXTURE_GEN_MODE => vec![g.mode as f64],
         GL_OBJECT_PLANE => g.object_plane.iter().map(|&x| x as f64).collect(),
@@ -995,3 +990,25 @@ macro_rules! get_texgen_fns {
 }
 
 get_texgen_fns!(glGetTexGeniv, GLint; glGetTexGenfv, GLfloat; glGetTexGendv, GLdouble);
+
+#[no_mangle]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    with_ctx_outside(|c| {
+        let u = texture.wrapping_sub(GL_TEXTURE0) as usize;
+        if u >= crate::context::texture::MAX_UNITS {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.texture.active = u;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glClientActiveTexture(texture: GLenum) {
+    with_ctx_outside(|c| {
+        let u = texture.wrapping_sub(GL_TEXTURE0) as usize;
+        if u >= crate::context::texture::MAX_UNITS {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.state.arrays.client_active = u;
+    })
+}

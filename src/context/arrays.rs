@@ -46,7 +46,9 @@ pub struct ArrayState {
     pub color: ClientArray,
     pub secondary_color: ClientArray,
     pub index: ClientArray,
-    pub texcoord: ClientArray,
+    /// One texture-coordinate array per texture unit (glClientActiveTexture selects).
+    pub texcoords: [ClientArray; crate::context::texture::MAX_UNITS],
+    pub client_active: usize,
     pub edge_flag: ClientArray,
     pub fog_coord: ClientArray,
 }
@@ -59,7 +61,8 @@ impl Default for ArrayState {
             color: ClientArray::new(4, GL_FLOAT),
             secondary_color: ClientArray::new(3, GL_FLOAT),
             index: ClientArray::new(1, GL_FLOAT),
-            texcoord: ClientArray::new(4, GL_FLOAT),
+            texcoords: [ClientArray::new(4, GL_FLOAT); crate::context::texture::MAX_UNITS],
+            client_active: 0,
             edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
             fog_coord: ClientArray::new(1, GL_FLOAT),
         }
@@ -67,6 +70,11 @@ impl Default for ArrayState {
 }
 
 impl ArrayState {
+    /// The texture-coordinate array of the client-active unit.
+    pub fn texcoord(&self) -> &ClientArray {
+        &self.texcoords[self.client_active]
+    }
+
     /// The array a glEnableClientState capability names.
     pub fn by_cap(&mut self, cap: GLenum) -> Option<&mut ClientArray> {
         Some(match cap {
@@ -75,7 +83,7 @@ impl ArrayState {
             GL_COLOR_ARRAY => &mut self.color,
             GL_SECONDARY_COLOR_ARRAY => &mut self.secondary_color,
             GL_INDEX_ARRAY => &mut self.index,
-            GL_TEXTURE_COORD_ARRAY => &mut self.texcoord,
+            GL_TEXTURE_COORD_ARRAY => &mut self.texcoords[self.client_active],
             GL_EDGE_FLAG_ARRAY => &mut self.edge_flag,
             GL_FOG_COORDINATE_ARRAY => &mut self.fog_coord,
             _ => return None,

@@ -49,9 +49,15 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
             st.caps.set(cap, saved.caps.get(cap));
         }
     }
+    if has(GL_ENABLE_BIT) || has(GL_TEXTURE_BIT) {
+        for (u, s) in st.texture.units.iter_mut().zip(&saved.texture.units) {
+            u.enables = s.enables;
+        }
+    }
     if has(GL_CURRENT_BIT) {
         st.current_index = saved.current_index;
         st.current_color = saved.current_color;
+        st.current_secondary_color = saved.current_secondary_color;
         st.current_normal = saved.current_normal;
         st.current_texcoord = saved.current_texcoord;
         st.current_fog_coord = saved.current_fog_coord;
@@ -140,13 +146,14 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
     if has(GL_TEXTURE_BIT) {
         // Bindings and environment; the objects themselves are not attribute state. A bound
         // name deleted since the push falls back to the default texture.
-        let mut unit = saved.texture.unit.clone();
-        for b in unit.bound.iter_mut() {
+        let mut units = saved.texture.units.clone();
+        for b in units.iter_mut().flat_map(|u| u.bound.iter_mut()) {
             if *b != 0 && !st.texture.objects.contains_key(b) {
                 *b = 0;
             }
         }
-        st.texture.unit = unit;
+        st.texture.units = units;
+        st.texture.active = saved.texture.active;
     }
     if has(GL_SCISSOR_BIT) {
         st.scissor = saved.scissor;

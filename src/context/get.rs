@@ -56,11 +56,14 @@ impl Context {
         let fb = self.renderer.as_ref().map(|r| &r.fb);
         let bits = fb.map_or([0; 4], |f| f.kind.bits());
         let one = |v: i64| Some(Int(vec![v]));
-        let tex_depth = self.texture[0].depth() as i64;
+        let tex_depth = self.texture[st.texture.active].depth() as i64;
         Some(match pname {
             GL_CURRENT_COLOR => Norm(st.current_color.iter().map(|&v| v as f64).collect()),
             GL_CURRENT_NORMAL => Norm(st.current_normal.iter().map(|&v| v as f64).collect()),
-            GL_CURRENT_TEXTURE_COORDS => Float(st.current_texcoord[0].iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_SECONDARY_COLOR => Norm(st.current_secondary_color.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_TEXTURE_COORDS => {
+                Float(st.current_texcoord[st.texture.active].iter().map(|&v| v as f64).collect())
+            }
             GL_COLOR_CLEAR_VALUE => Norm(st.clear_color.iter().map(|&v| v as f64).collect()),
             GL_DEPTH_CLEAR_VALUE => Norm(vec![st.clear_depth]),
             GL_STENCIL_CLEAR_VALUE => return one(st.clear_stencil as i64),
@@ -77,10 +80,10 @@ impl Context {
             GL_MATRIX_MODE => return one(st.matrix_mode as i64),
             GL_MODELVIEW_MATRIX => mat(self.modelview.top(), false),
             GL_PROJECTION_MATRIX => mat(self.projection.top(), false),
-            GL_TEXTURE_MATRIX => mat(self.texture[0].top(), false),
+            GL_TEXTURE_MATRIX => mat(self.texture[st.texture.active].top(), false),
             GL_TRANSPOSE_MODELVIEW_MATRIX => mat(self.modelview.top(), true),
             GL_TRANSPOSE_PROJECTION_MATRIX => mat(self.projection.top(), true),
-            GL_TRANSPOSE_TEXTURE_MATRIX => mat(self.texture[0].top(), true),
+            GL_TRANSPOSE_TEXTURE_MATRIX => mat(self.texture[st.texture.active].top(), true),
             GL_MODELVIEW_STACK_DEPTH => return one(self.modelview.depth() as i64),
             GL_PROJECTION_STACK_DEPTH => return one(self.projection.depth() as i64),
             GL_TEXTURE_STACK_DEPTH => return one(tex_depth),
@@ -160,17 +163,18 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => return one(st.lighting.color_material_face as i64),
             GL_COLOR_MATERIAL_PARAMETER => return one(st.lighting.color_material_mode as i64),
             GL_MAX_CLIP_PLANES => return one(6),
-            GL_TEXTURE_BINDING_1D => return one(st.texture.unit.bound[0] as i64),
-            GL_TEXTURE_BINDING_2D => return one(st.texture.unit.bound[1] as i64),
-            GL_TEXTURE_BINDING_3D => return one(st.texture.unit.bound[2] as i64),
-            GL_TEXTURE_BINDING_CUBE_MAP => return one(st.texture.unit.bound[3] as i64),
+            GL_TEXTURE_BINDING_1D => return one(st.texture.unit().bound[0] as i64),
+            GL_TEXTURE_BINDING_2D => return one(st.texture.unit().bound[1] as i64),
+            GL_TEXTURE_BINDING_3D => return one(st.texture.unit().bound[2] as i64),
+            GL_TEXTURE_BINDING_CUBE_MAP => return one(st.texture.unit().bound[3] as i64),
             GL_MAX_TEXTURE_SIZE => return one(crate::texture::object::MAX_TEXTURE_SIZE as i64),
             GL_MAX_3D_TEXTURE_SIZE => return one(crate::texture::object::MAX_3D_TEXTURE_SIZE as i64),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
-            // One texture unit is implemented so far (docs/COVERAGE.md).
-            GL_MAX_TEXTURE_UNITS => return one(1),
-            GL_ACTIVE_TEXTURE | GL_CLIENT_ACTIVE_TEXTURE => return one(GL_TEXTURE0 as i64),
+            GL_MAX_TEXTURE_UNITS => return one(super::texture::MAX_UNITS as i64),
+            GL_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.texture.active) as i64),
+            GL_CLIENT_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.arrays.client_active) as i64),
+            cap if super::texture::UNIT_CAPS.contains(&cap) => Bool(vec![st.texture.unit().enabled(cap)]),
             GL_CURRENT_INDEX => Float(vec![st.current_index as f64]),
             GL_INDEX_CLEAR_VALUE => Float(vec![st.clear_index as f64]),
             GL_INDEX_WRITEMASK => return one(st.index_mask as i32 as i64),
@@ -198,9 +202,9 @@ impl Context {
             GL_COLOR_ARRAY_SIZE => return one(st.arrays.color.size as i64),
             GL_COLOR_ARRAY_TYPE => return one(st.arrays.color.ty as i64),
             GL_COLOR_ARRAY_STRIDE => return one(st.arrays.color.stride as i64),
-            GL_TEXTURE_COORD_ARRAY_SIZE => return one(st.arrays.texcoord.size as i64),
-            GL_TEXTURE_COORD_ARRAY_TYPE => return one(st.arrays.texcoord.ty as i64),
-            GL_TEXTURE_COORD_ARRAY_STRIDE => return one(st.arrays.texcoord.stride as i64),
+            GL_TEXTURE_COORD_ARRAY_SIZE => return one(st.arrays.texcoord().size as i64),
+            GL_TEXTURE_COORD_ARRAY_TYPE => return one(st.arrays.texcoord().ty as i64),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => return one(st.arrays.texcoord().stride as i64),
             GL_EDGE_FLAG_ARRAY_STRIDE => return one(st.arrays.edge_flag.stride as i64),
             GL_FOG_COORDINATE_ARRAY_TYPE => return one(st.arrays.fog_coord.ty as i64),
             GL_FOG_COORDINATE_ARRAY_STRIDE => return one(st.arrays.fog_coord.stride as i64),

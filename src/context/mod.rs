@@ -85,6 +85,8 @@ pub struct State {
     pub current_color: [f32; 4],
     pub current_normal: [f32; 3],
     pub current_texcoord: [[f32; 4]; MAX_TEXTURE_COORDS],
+    /// glSecondaryColor (alpha unused, 1 as in Mesa).
+    pub current_secondary_color: [f32; 4],
     pub pack: PixelStore,
     pub unpack: PixelStore,
     pub scissor: [i32; 4],
@@ -176,6 +178,7 @@ impl Default for State {
             current_color: [1.0; 4],
             current_normal: [0.0, 0.0, 1.0],
             current_texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_COORDS],
+            current_secondary_color: [0.0, 0.0, 0.0, 1.0],
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             scissor: [0; 4],
@@ -250,8 +253,10 @@ pub struct Context {
     pub capture_normal: bool,
     /// Set at glBegin: glVertex records the edge flag (a polygon mode is not GL_FILL).
     pub capture_edge_flag: bool,
-    /// Set at glBegin: glVertex records the texture coordinates (texturing is enabled).
-    pub capture_texcoord: bool,
+    /// Set at glBegin: glVertex records the texture coordinates of each enabled unit.
+    pub capture_texcoord: [bool; crate::context::texture::MAX_UNITS],
+    /// Set at glBegin: glVertex records the secondary color (GL_COLOR_SUM without lighting).
+    pub capture_secondary: bool,
     scratch: Scratch,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
@@ -279,7 +284,8 @@ impl Context {
             capture_fog_coord: false,
             capture_normal: false,
             capture_edge_flag: false,
-            capture_texcoord: false,
+            capture_texcoord: [false; crate::context::texture::MAX_UNITS],
+            capture_secondary: false,
             scratch: Scratch::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -362,7 +368,7 @@ impl Context {
     pub fn current_stack(&mut self) -> &mut MatrixStack {
         match self.state.matrix_mode {
             GL_PROJECTION => &mut self.projection,
-            GL_TEXTURE => &mut self.texture[0],
+            GL_TEXTURE => &mut self.texture[self.state.texture.active],
             _ => &mut self.modelview,
         }
     }
@@ -400,19 +406,30 @@ impl Context {
                 color: st.fog_color.map(clamp01),
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
-            color_sum: on(GL_LIGHTING) && st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            // 3.9: the secondary color is added with separate specular lighting, or with
+            // GL_COLOR_SUM and lighting off (lit vertices without it have a zero secondary).
+            color_sum: if on(GL_LIGHTING) {
+                st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                on(GL_COLOR_SUM)
+            },
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH),
             clamp_float: self.clamp_color,
-            texture: self.texture_unit(),
+            texture: self.texture_units(),
         }
     }
 
-    /// The texture the next draw samples: the enabled target's bound object when complete
+    /// The textures the next draw samples, in unit order.
+    pub fn texture_units(&self) -> Vec<crate::fragment::texture::TextureUnitState> {
+        (0..crate::context::texture::MAX_UNITS).filter_map(|u| self.texture_unit(u)).collect()
+    }
+
+    /// The texture unit `u` samples: the enabled target's bound object when complete
     /// (3.8.10: an incomplete texture disables the unit).
-    pub fn texture_unit(&self) -> Option<crate::fragment::texture::TextureUnitState> {
-        let ti = crate::capi::texture::enabled_target(self)?;
-        let obj = self.state.texture.bound(ti);
+    pub fn texture_unit(&self, u: usize) -> Option<crate::fragment::texture::TextureUnitState> {
+        let ti = self.state.texture.units[u].enabled_target()?;
+        let obj = self.state.texture.bound_on(u, ti);
         if !obj.is_complete() {
             return None;
         }
@@ -425,8 +442,9 @@ impl Context {
             if dims >= 3 { img.depth as f32 } else { 0.0 },
         ];
         Some(crate::fragment::texture::TextureUnitState {
+            unit: u,
             obj: obj.clone(),
-            env: self.state.texture.unit.env,
+            env: self.state.texture.units[u].env,
             base,
             size,
         })
@@ -459,10 +477,10 @@ impl Context {
         })
     }
 
-    /// Texture coordinate generation of the next draw, if any coordinate has it enabled.
-    pub fn texgen_params(&self) -> Option<crate::vertex::texgen::TexGenParams> {
-        let caps = &self.state.caps;
-        let enabled = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q].map(|c| caps.get(c));
+    /// Texture coordinate generation of unit `u`, if any coordinate has it enabled.
+    pub fn texgen_params(&self, u: usize) -> Option<crate::vertex::texgen::TexGenParams> {
+        let unit = &self.state.texture.units[u];
+        let enabled = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q].map(|c| unit.enabled(c));
         if !enabled.iter().any(|&e| e) {
             return None;
         }
@@ -470,12 +488,7 @@ impl Context {
         let m3 = glam::Mat3::from_mat4(mv);
         let det = m3.determinant();
         let normal_matrix = if det.is_finite() && det != 0.0 { m3.inverse().transpose() } else { m3 };
-        Some(crate::vertex::texgen::TexGenParams {
-            enabled,
-            coords: self.state.texture.unit.texgen,
-            modelview: mv,
-            normal_matrix,
-        })
+        Some(crate::vertex::texgen::TexGenParams { enabled, coords: unit.texgen, modelview: mv, normal_matrix })
     }
 
     /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
@@ -483,9 +496,12 @@ impl Context {
     pub fn begin_capture(&mut self) {
         let st = &self.state;
         self.capture_fog_coord = st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE;
-        self.capture_normal = st.caps.get(GL_LIGHTING) || self.texgen_params().is_some_and(|g| g.needs_normal());
+        let units = 0..crate::context::texture::MAX_UNITS;
+        self.capture_normal =
+            st.caps.get(GL_LIGHTING) || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal()));
         self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
-        self.capture_texcoord = crate::capi::texture::enabled_target(self).is_some();
+        self.capture_texcoord = std::array::from_fn(|u| self.state.texture.units[u].enabled_target().is_some());
+        self.capture_secondary = !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM);
     }
 
     /// glVertex between glBegin and glEnd: record the position with the current attributes
@@ -505,8 +521,13 @@ impl Context {
         if self.capture_edge_flag {
             self.batch.edge.push(self.state.current_edge_flag);
         }
-        if self.capture_texcoord {
-            self.batch.texcoord.push(self.state.current_texcoord[0]);
+        for (u, &on) in self.capture_texcoord.iter().enumerate() {
+            if on {
+                self.batch.texcoord[u].push(self.state.current_texcoord[u]);
+            }
+        }
+        if self.capture_secondary {
+            self.batch.secondary.push(self.state.current_secondary_color);
         }
         if self.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             self.end_primitive(mode);
@@ -562,8 +583,11 @@ impl Context {
                 (true, true) => FogVarying::VertexFactorCoord(self.fog_params()),
             }
         });
-        let tex_matrix = fp.texture.as_ref().map(|_| *self.texture[0].top());
-        let texgen = self.texgen_params().filter(|_| tex_matrix.is_some());
+        let mut tex_units = [None; crate::context::texture::MAX_UNITS];
+        for (k, t) in fp.texture.iter().enumerate() {
+            tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
+        }
+        let secondary = fp.color_sum && !self.state.caps.get(GL_LIGHTING);
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(&fp, fb));
         let params = VertexParams {
@@ -611,8 +635,8 @@ impl Context {
                 .caps
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
-            tex_matrix,
-            texgen,
+            tex_units,
+            secondary,
             user_planes: std::array::from_fn(|k| {
                 self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
                     let q = self.state.clip_planes[k];

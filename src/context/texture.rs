@@ -20,11 +20,28 @@ pub fn target_index(target: GLenum) -> Option<usize> {
     TARGETS.iter().position(|&t| t == target)
 }
 
+/// GL_MAX_TEXTURE_UNITS.
+pub const MAX_UNITS: usize = 4;
+
+/// Per-unit enables (bit order): TEXTURE_1D, 2D, 3D, CUBE_MAP, TEXTURE_GEN_S, T, R, Q.
+pub const UNIT_CAPS: [GLenum; 8] = [
+    GL_TEXTURE_1D,
+    GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
+];
+
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
     /// Bound texture name per target (0: the default texture).
     pub bound: [u32; 4],
     pub env: TexEnv,
+    /// Bits of UNIT_CAPS.
+    pub enables: u8,
     /// Coordinate generation for S, T, R, Q.
     pub texgen: [crate::vertex::texgen::TexGenCoord; 4],
 }
@@ -36,7 +53,9 @@ pub struct TextureState {
     /// Names returned by glGenTextures and not yet deleted (bound or not).
     pub names: std::collections::BTreeSet<u32>,
     next_name: u32,
-    pub unit: TextureUnit,
+    pub units: [TextureUnit; MAX_UNITS],
+    /// glActiveTexture's unit.
+    pub active: usize,
 }
 
 impl Default for TextureState {
@@ -46,12 +65,40 @@ impl Default for TextureState {
             defaults: TARGETS.map(|t| Arc::new(TextureObject::new(t))),
             names: Default::default(),
             next_name: 1,
-            unit: TextureUnit { bound: [0; 4], env: TexEnv::default(), texgen: crate::vertex::texgen::initial() },
+            units: std::array::from_fn(|_| TextureUnit {
+                bound: [0; 4],
+                env: TexEnv::default(),
+                enables: 0,
+                texgen: crate::vertex::texgen::initial(),
+            }),
+            active: 0,
         }
     }
 }
 
+impl TextureUnit {
+    /// Whether capability `cap` (one of UNIT_CAPS) is enabled on this unit.
+    pub fn enabled(&self, cap: GLenum) -> bool {
+        UNIT_CAPS.iter().position(|&c| c == cap).is_some_and(|b| self.enables & (1 << b) != 0)
+    }
+
+    /// The enabled target by the precedence of 3.8.15 (cube map, 3D, 2D, 1D), as an index
+    /// of TARGETS.
+    pub fn enabled_target(&self) -> Option<usize> {
+        [3usize, 2, 1, 0].into_iter().find(|&i| self.enables & (1 << i) != 0)
+    }
+}
+
 impl TextureState {
+    /// The active unit.
+    pub fn unit(&self) -> &TextureUnit {
+        &self.units[self.active]
+    }
+
+    pub fn unit_mut(&mut self) -> &mut TextureUnit {
+        &mut self.units[self.active]
+    }
+
     /// n unused names (3.8.12).
     pub fn gen(&mut self, n: usize) -> Vec<u32> {
         let mut out = Vec::with_capacity(n);
@@ -68,7 +115,16 @@ impl TextureState {
 
     /// The object bound to `target` (index into TARGETS).
     pub fn bound(&self, ti: usize) -> &Arc<TextureObject> {
-        let name = self.unit.bound[ti];
+        let name = self.unit().bound[ti];
+        if name == 0 {
+            return &self.defaults[ti];
+        }
+        self.objects.get(&name).unwrap_or(&self.defaults[ti])
+    }
+
+    /// The object bound to target `ti` of unit `u`.
+    pub fn bound_on(&self, u: usize, ti: usize) -> &Arc<TextureObject> {
+        let name = self.units[u].bound[ti];
         if name == 0 {
             return &self.defaults[ti];
         }
@@ -77,7 +133,7 @@ impl TextureState {
 
     /// The bound object for modification (copied first if a recorded draw holds it).
     pub fn bound_mut(&mut self, ti: usize) -> &mut TextureObject {
-        let name = self.unit.bound[ti];
+        let name = self.unit().bound[ti];
         let arc = if name == 0 {
             &mut self.defaults[ti]
         } else {
@@ -98,7 +154,7 @@ impl TextureState {
                 }
             }
         }
-        self.unit.bound[ti] = name;
+        self.unit_mut().bound[ti] = name;
         Ok(())
     }
 
@@ -110,9 +166,11 @@ impl TextureState {
             }
             self.objects.remove(&n);
             self.names.remove(&n);
-            for b in self.unit.bound.iter_mut() {
-                if *b == n {
-                    *b = 0;
+            for u in self.units.iter_mut() {
+                for b in u.bound.iter_mut() {
+                    if *b == n {
+                        *b = 0;
+                    }
                 }
             }
         }

@@ -71,7 +71,8 @@ pub struct DrawState {
     pub secondary_var: usize,
     /// Index of the texture coordinates (after the colors).
     pub tex_var: usize,
-    pub texture: Option<texture::TextureUnitState>,
+    /// The sampled textures in unit order (coordinates at tex_var + 4k).
+    pub texture: Vec<texture::TextureUnitState>,
     /// Float buffers clamp blended colors (OSMesaColorClamp).
     pub clamp_float: bool,
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
@@ -99,7 +100,8 @@ pub struct FragmentParams {
     /// Antialiased points or lines may be drawn: their coverage multiplies alpha (3.3, 3.4).
     pub smooth: bool,
     pub clamp_float: bool,
-    pub texture: Option<texture::TextureUnitState>,
+    /// The sampled textures in unit order.
+    pub texture: Vec<texture::TextureUnitState>,
 }
 
 impl DrawState {
@@ -110,7 +112,7 @@ impl DrawState {
     /// primitive's bounding box. Dithering is a no-op for 8-bit buffers (as in llvmpipe), so
     /// it has no stage either.
     pub fn new(p: &FragmentParams, fb: &Framebuffer) -> DrawState {
-        let tex_vars = if p.texture.is_some() { 4 } else { 0 };
+        let tex_vars = 4 * p.texture.len();
         let mut stages: Vec<Stage> = Vec::new();
         // 4.1.5/4.1.6: without a depth buffer the depth test always passes; without a stencil
         // buffer the stencil test does.
@@ -129,7 +131,7 @@ impl DrawState {
         };
         let color = |stages: &mut Vec<Stage>| {
             stages.push(shade::choose());
-            if p.texture.is_some() {
+            if !p.texture.is_empty() {
                 stages.push(texture::choose());
             }
             if p.color_sum {

@@ -30,8 +30,10 @@ pub struct Batch {
     pub normal: Vec<[f32; 3]>,
     /// Edge flags, captured only while a polygon mode is not GL_FILL.
     pub edge: Vec<bool>,
-    /// Texture coordinates, captured only while texturing is enabled.
-    pub texcoord: Vec<[f32; 4]>,
+    /// Texture coordinates per unit, captured only while the unit is enabled.
+    pub texcoord: [Vec<[f32; 4]>; crate::context::texture::MAX_UNITS],
+    /// Secondary colors, captured only for GL_COLOR_SUM without lighting.
+    pub secondary: Vec<[f32; 4]>,
 }
 
 impl Batch {
@@ -41,7 +43,10 @@ impl Batch {
         self.fog_coord.clear();
         self.normal.clear();
         self.edge.clear();
-        self.texcoord.clear();
+        for t in &mut self.texcoord {
+            t.clear();
+        }
+        self.secondary.clear();
     }
     pub fn len(&self) -> usize {
         self.pos.len()
@@ -92,10 +97,11 @@ pub struct VertexParams {
     pub point_params: Option<(f32, f32, f32, [f32; 3])>,
     /// Enabled user clip planes in eye coordinates (2.12).
     pub user_planes: [Option<Vec4>; 6],
-    /// The texture matrix, when a texture is sampled (texture coordinates become varyings).
-    pub tex_matrix: Option<Mat4>,
-    /// Texture coordinate generation, when a GL_TEXTURE_GEN_* is enabled.
-    pub texgen: Option<texgen::TexGenParams>,
+    /// Per sampled texture, in unit order: the unit, its texture matrix and its coordinate
+    /// generation (its coordinates become four varyings).
+    pub tex_units: [Option<(usize, Mat4, Option<texgen::TexGenParams>)>; crate::context::texture::MAX_UNITS],
+    /// The secondary color of each vertex is a varying (GL_COLOR_SUM, lighting off).
+    pub secondary: bool,
     pub front_ccw: bool,
     pub flat: bool,
     /// Index of the fragment-state snapshot.
@@ -150,8 +156,8 @@ pub fn draw(
     s.win.clear();
     s.var.clear();
     // Color varyings: primary, plus secondary with separate specular.
-    let ncol = if light.is_some_and(|l| l.separate_specular()) { 8 } else { 4 };
-    let ntex = if p.tex_matrix.is_some() { 4 } else { 0 };
+    let ncol = if light.is_some_and(|l| l.separate_specular()) || p.secondary { 8 } else { 4 };
+    let ntex = 4 * p.tex_units.iter().flatten().count();
     let nvar = ncol + ntex + p.fog.is_some() as usize;
     let two_side = light.is_some_and(|l| l.state.two_side);
     // User clip-plane distances go last, after the back colors.
@@ -192,11 +198,17 @@ pub fn draw(
                 }
             }
             // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
-            None => s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0))),
+            None => {
+                s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0)));
+                if p.secondary {
+                    let sc = batch.secondary.get(i).copied().unwrap_or([0.0; 4]);
+                    s.var.extend_from_slice(&sc.map(|c| c.max(0.0).min(1.0)));
+                }
+            }
         }
-        if let Some(tm) = p.tex_matrix {
-            let mut t = batch.texcoord.get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
-            if let Some(g) = &p.texgen {
+        for &(u, tm, ref g) in p.tex_units.iter().flatten() {
+            let mut t = batch.texcoord[u].get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            if let Some(g) = g {
                 t = g.apply(t, o, batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
             }
             s.var.extend_from_slice(&(tm * Vec4::from_array(t)).to_array());
