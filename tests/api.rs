@@ -140,6 +140,11 @@ fn read_pixels() {
 }
 
 #[test]
+fn vertex_arrays() {
+    api_program("vertex_arrays");
+}
+
+#[test]
 fn attrib_stacks() {
     api_program("attrib_stacks");
 }

@@ -8,7 +8,7 @@
 //! objects (1.5), which would let softgl check the bounds, are not implemented yet.
 
 use super::{with_ctx, with_ctx_outside};
-use crate::context::arrays::ClientArray;
+use crate::context::arrays::{ArrayState, ClientArray};
 use crate::context::Context;
 use crate::gl::*;
 use std::ffi::c_void;
@@ -32,8 +32,10 @@ fn set_pointer(c: &mut Context, which: GLenum, size: i32, ty: GLenum, stride: i3
     if !types.contains(&ty) {
         return c.set_error(GL_INVALID_ENUM);
     }
+    let buffer = c.state.arrays.array_buffer;
     if let Some(a) = c.state.arrays.by_cap(which) {
-        *a = ClientArray { enabled: a.enabled, size, ty, stride, ptr: ptr as usize };
+        // With an array buffer bound, the pointer is an offset into it (2.9).
+        *a = ClientArray { enabled: a.enabled, size, ty, stride, ptr: ptr as usize, buffer };
     }
 }
 
@@ -158,12 +160,35 @@ unsafe fn read(a: &ClientArray, i: usize, k: usize, norm: bool) -> f32 {
     }
 }
 
-/// Transfer element i of the enabled arrays (2.8, glArrayElement).
+/// The arrays of a draw that reads elements 0..=max_index, with buffer-object offsets turned
+/// into addresses. An enabled array in a buffer object must hold every element the draw
+/// reads, and the buffer must not be mapped: otherwise GL_INVALID_OPERATION and no draw, so
+/// softgl never reads outside a store it owns. Client-memory arrays are the application's
+/// responsibility (2.8), as in every GL.
+fn resolve(c: &Context, max_index: usize) -> Result<ArrayState, GLenum> {
+    let mut ar = c.state.arrays.clone();
+    for a in ar.each_mut() {
+        if !a.enabled || a.buffer == 0 {
+            continue;
+        }
+        let b = c.buffers.get(a.buffer).filter(|b| !b.mapped).ok_or(GL_INVALID_OPERATION)?;
+        let es = if a.stride > 0 { a.stride as usize } else { a.size.max(1) as usize * ClientArray::type_size(a.ty) };
+        let last = a.size.max(1) as usize * ClientArray::type_size(a.ty);
+        let end = max_index.checked_mul(es).and_then(|o| o.checked_add(a.ptr)).and_then(|o| o.checked_add(last));
+        if end.map_or(true, |e| e > b.data.len()) {
+            return Err(GL_INVALID_OPERATION);
+        }
+        a.ptr += b.data.as_ptr() as usize;
+    }
+    Ok(ar)
+}
+
+/// Transfer element i of the enabled arrays `ar` (2.8, glArrayElement).
 ///
 /// # Safety
-/// Element i of every enabled array lies in application memory.
-unsafe fn element(c: &mut Context, i: usize) {
-    let ar = c.state.arrays.clone();
+/// Element i of every enabled array of `ar` lies in readable memory (`resolve` checked the
+/// buffer objects; the application provides client memory).
+unsafe fn element(c: &mut Context, ar: &ArrayState, i: usize) {
     // SAFETY (all reads below): forwarded contract.
     unsafe {
         if ar.edge_flag.enabled {
@@ -212,8 +237,12 @@ unsafe fn element(c: &mut Context, i: usize) {
 pub unsafe extern "C" fn glArrayElement(i: GLint) {
     with_ctx(|c| {
         if i >= 0 {
-            // SAFETY: the application guarantees element i exists (2.8).
-            unsafe { element(c, i as usize) }
+            match resolve(c, i as usize) {
+                // SAFETY: the application guarantees element i of its client arrays exists
+                // (2.8); buffer-object arrays were checked.
+                Ok(ar) => unsafe { element(c, &ar, i as usize) },
+                Err(e) => c.set_error(e),
+            }
         }
     })
 }
@@ -222,14 +251,19 @@ fn valid_mode(mode: GLenum) -> bool {
     mode <= GL_POLYGON
 }
 
-/// Run one primitive over the given element indices.
-fn draw(c: &mut Context, mode: GLenum, indices: impl Iterator<Item = usize>) {
+/// Run one primitive over the given element indices, all at most `max_index`.
+fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize>) {
+    let ar = match resolve(c, max_index) {
+        Ok(ar) => ar,
+        Err(e) => return c.set_error(e),
+    };
     c.batch.clear();
     c.begin_capture();
     c.begin_mode = Some(mode);
     for i in indices {
-        // SAFETY: every index a draw references is an element the application provides.
-        unsafe { element(c, i) };
+        // SAFETY: every index a draw references is an element the application provides;
+        // buffer-object arrays were checked up to max_index.
+        unsafe { element(c, &ar, i) };
     }
     c.begin_mode = None;
     c.end_primitive(mode);
@@ -245,7 +279,9 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
         if count < 0 || first < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
-        draw(c, mode, first as usize..first as usize + count as usize);
+        if count > 0 {
+            draw(c, mode, (first + count - 1) as usize, first as usize..first as usize + count as usize);
+        }
     })
 }
 
@@ -280,12 +316,31 @@ fn draw_elements(
     if count < 0 || range.is_some_and(|(s, e)| e < s) {
         return c.set_error(GL_INVALID_VALUE);
     }
-    if indices.is_null() || count == 0 {
+    if count == 0 {
         return;
     }
-    // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
-    let idx = unsafe { read_indices(count as usize, ty, indices) };
-    draw(c, mode, idx.into_iter());
+    let n = count as usize;
+    let idx = if c.state.arrays.element_buffer != 0 {
+        // 2.9.1: with an element array buffer bound, `indices` is an offset into it.
+        let isz = ClientArray::type_size(ty);
+        let off = indices as usize;
+        let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
+            return c.set_error(GL_INVALID_OPERATION);
+        };
+        if n.checked_mul(isz).and_then(|l| l.checked_add(off)).map_or(true, |e| e > b.data.len()) {
+            return c.set_error(GL_INVALID_OPERATION);
+        }
+        // SAFETY: bytes off..off + n * isz lie inside the store (checked above).
+        unsafe { read_indices(n, ty, b.data.as_ptr().add(off) as *const c_void) }
+    } else {
+        if indices.is_null() {
+            return;
+        }
+        // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
+        unsafe { read_indices(n, ty, indices) }
+    };
+    let max = idx.iter().copied().max().unwrap_or(0);
+    draw(c, mode, max, idx.into_iter());
 }
 
 #[no_mangle]
@@ -323,7 +378,9 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
             if f < 0 || cnt < 0 {
                 return c.set_error(GL_INVALID_VALUE);
             }
-            draw(c, mode, f as usize..f as usize + cnt as usize);
+            if cnt > 0 {
+                draw(c, mode, (f as usize) + cnt as usize - 1, f as usize..f as usize + cnt as usize);
+            }
         }
     })
 }
@@ -390,18 +447,19 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
         let stride = if stride == 0 { s as i32 } else { stride };
         let base = pointer as usize;
         let a = &mut c.state.arrays;
+        let buffer = a.array_buffer;
         a.edge_flag.enabled = false;
         a.index.enabled = false;
         a.secondary_color.enabled = false;
         a.fog_coord.enabled = false;
         let cu = a.client_active;
-        a.texcoords[cu] = ClientArray { enabled: t > 0, size: t.max(1), ty: GL_FLOAT, stride, ptr: base };
+        a.texcoords[cu] = ClientArray { enabled: t > 0, size: t.max(1), ty: GL_FLOAT, stride, ptr: base, buffer };
         a.color = match col {
-            Some((k, ty)) => ClientArray { enabled: true, size: k, ty, stride, ptr: base + pc },
+            Some((k, ty)) => ClientArray { enabled: true, size: k, ty, stride, ptr: base + pc, buffer },
             None => ClientArray { enabled: false, ..a.color },
         };
-        a.normal = ClientArray { enabled: n, size: 3, ty: GL_FLOAT, stride, ptr: base + pn };
-        a.vertex = ClientArray { enabled: true, size: v, ty: GL_FLOAT, stride, ptr: base + pv };
+        a.normal = ClientArray { enabled: n, size: 3, ty: GL_FLOAT, stride, ptr: base + pn, buffer };
+        a.vertex = ClientArray { enabled: true, size: v, ty: GL_FLOAT, stride, ptr: base + pv, buffer };
     })
 }
 

@@ -12,12 +12,15 @@ pub struct ClientArray {
     pub ty: GLenum,
     /// Bytes between consecutive elements as specified (0: tightly packed).
     pub stride: i32,
+    /// The address, or with `buffer` != 0 the offset into that buffer object (2.9).
     pub ptr: usize,
+    /// GL_*_ARRAY_BUFFER_BINDING: the array buffer bound when the pointer was specified.
+    pub buffer: u32,
 }
 
 impl ClientArray {
     pub fn new(size: i32, ty: GLenum) -> ClientArray {
-        ClientArray { enabled: false, size, ty, stride: 0, ptr: 0 }
+        ClientArray { enabled: false, size, ty, stride: 0, ptr: 0, buffer: 0 }
     }
 
     /// Bytes per component of the array's type.
@@ -51,6 +54,10 @@ pub struct ArrayState {
     pub client_active: usize,
     pub edge_flag: ClientArray,
     pub fog_coord: ClientArray,
+    /// GL_ARRAY_BUFFER_BINDING and GL_ELEMENT_ARRAY_BUFFER_BINDING (vertex-array state,
+    /// table 6.8, so glPushClientAttrib saves them).
+    pub array_buffer: u32,
+    pub element_buffer: u32,
 }
 
 impl Default for ArrayState {
@@ -65,6 +72,8 @@ impl Default for ArrayState {
             client_active: 0,
             edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
             fog_coord: ClientArray::new(1, GL_FLOAT),
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -73,6 +82,14 @@ impl ArrayState {
     /// The texture-coordinate array of the client-active unit.
     pub fn texcoord(&self) -> &ClientArray {
         &self.texcoords[self.client_active]
+    }
+
+    /// Every array a draw may read (the index array is state only).
+    pub fn each_mut(&mut self) -> impl Iterator<Item = &mut ClientArray> {
+        [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.secondary_color, &mut self.edge_flag]
+            .into_iter()
+            .chain([&mut self.fog_coord, &mut self.index])
+            .chain(self.texcoords.iter_mut())
     }
 
     /// The array a glEnableClientState capability names.

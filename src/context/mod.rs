@@ -6,6 +6,7 @@
 
 pub mod arrays;
 pub mod attrib;
+pub mod buffer;
 pub mod caps;
 pub mod get;
 pub mod lighting;
@@ -247,6 +248,8 @@ pub struct Context {
     /// The primitive mode while between glBegin and glEnd.
     pub begin_mode: Option<GLenum>,
     pub batch: Batch,
+    /// Buffer objects (GL 1.5).
+    pub buffers: buffer::BufferState,
     /// Set at glBegin: glVertex records the current fog coordinate.
     pub capture_fog_coord: bool,
     /// Set at glBegin: glVertex records the current normal (lighting is on).
@@ -281,6 +284,7 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             batch: Batch::default(),
+            buffers: Default::default(),
             capture_fog_coord: false,
             capture_normal: false,
             capture_edge_flag: false,
