@@ -5,7 +5,7 @@ use super::with_ctx_outside;
 use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
-use crate::texture::object::{check_tex_image, cube_face, TexImage};
+use crate::texture::object::{check_tex_image, cube_face, target_dims, TexImage};
 use crate::texture::upload::{client_extent, unpack_image, ClientImage};
 use std::ffi::c_void;
 
@@ -57,6 +57,52 @@ pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
     with_ctx_outside(|c| c.state.texture.is_texture(texture) as GLboolean)
 }
 
+/// The TARGETS index of a proxy target.
+fn proxy_index(target: GLenum) -> Option<usize> {
+    match target {
+        GL_PROXY_TEXTURE_1D => Some(0),
+        GL_PROXY_TEXTURE_2D => Some(1),
+        GL_PROXY_TEXTURE_3D => Some(2),
+        GL_PROXY_TEXTURE_CUBE_MAP => Some(3),
+        _ => None,
+    }
+}
+
+/// glTexImage on a proxy target (3.8.1): errors other than an unsupported size are reported
+/// as for the real target; an image that fits is recorded without texels, one that does not
+/// clears the proxy level (all its state reads as 0), with no error.
+fn proxy_image(
+    c: &mut Context,
+    pi: usize,
+    target: GLenum,
+    level: GLint,
+    internal: GLenum,
+    border: GLint,
+    img: &ClientImage,
+) {
+    let small = |n: i32| if n >= 2 * border { (2 * border).max(0) } else { n };
+    let shape = ClientImage {
+        width: small(img.width),
+        height: if img.dims >= 2 { small(img.height) } else { img.height },
+        depth: if img.dims >= 3 { small(img.depth) } else { img.depth },
+        ..*img
+    };
+    let base = match check_tex_image(target, level, internal, border, &shape) {
+        Ok(b) => b,
+        Err(e) => return c.set_error(e),
+    };
+    let fits = check_tex_image(target, level, internal, border, img).is_ok();
+    c.state.texture.proxies[pi][level as usize] = fits.then(|| TexImage {
+        width: img.width - 2 * border,
+        height: if img.dims >= 2 { img.height - 2 * border } else { 1 },
+        depth: if img.dims >= 3 { img.depth - 2 * border } else { 1 },
+        border,
+        internal_format: internal,
+        base,
+        data: Vec::new(),
+    });
+}
+
 /// (binding index, face) of a glTexImage target.
 fn image_target(target: GLenum) -> Option<(usize, usize)> {
     if let Some(f) = cube_face(target) {
@@ -95,6 +141,9 @@ unsafe fn tex_image(
 ) {
     with_ctx_outside(|c| {
         let img = ClientImage { dims, width, height, depth, format, ty };
+        if let Some(pi) = proxy_index(target).filter(|_| target_dims(target) == Some(dims)) {
+            return proxy_image(c, pi, target, level, internal as GLenum, border, &img);
+        }
         let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
         if let Err(e) = check_tex_image(target, level, internal as GLenum, border, &img) {
             return c.set_error(e);
@@ -458,7 +507,8 @@ pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, para
 }
 
 fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLenum) -> Option<f32> {
-    let Some((ti, face)) = image_target(target) else {
+    let proxy = proxy_index(target);
+    let Some((ti, face)) = image_target(target).or(proxy.map(|p| (p, 0))) else {
         c.set_error(GL_INVALID_ENUM);
         return None;
     };
@@ -466,8 +516,14 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         c.set_error(GL_INVALID_VALUE);
         return None;
     }
-    let o = c.state.texture.bound(ti);
-    let img = o.image(face, level);
+    let img = match proxy {
+        Some(p) => c.state.texture.proxies[p][level as usize].as_ref(),
+        None => c.state.texture.bound(ti).image(face, level),
+    };
+    // A cleared proxy level reads as 0 throughout, internal format included (3.8.1).
+    if proxy.is_some() && img.is_none() && pname == GL_TEXTURE_INTERNAL_FORMAT {
+        return Some(0.0);
+    }
     let sizes = img.map(|i| i.base.sizes()).unwrap_or_default();
     Some(match pname {
         GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width + 2 * i.border) as f32,
@@ -1010,5 +1066,141 @@ pub extern "C" fn glClientActiveTexture(texture: GLenum) {
             return c.set_error(GL_INVALID_ENUM);
         }
         c.state.arrays.client_active = u;
+    })
+}
+
+/// Texture compression (3.8.3, GL 1.3). softgl offers no specific compressed format
+/// (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0), which the spec allows: the generic compressed
+/// internal formats of glTexImage are stored uncompressed, and glCompressedTexImage*, which
+/// accepts only specific formats, rejects every internalformat with GL_INVALID_ENUM after the
+/// target and size checks.
+fn compressed_image(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei) {
+    let real = image_target(target).is_some() || proxy_index(target).is_some();
+    if !real || target_dims(target) != Some(dims) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    if level < 0 || image_size < 0 {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    c.set_error(GL_INVALID_ENUM)
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexImage1D(
+    target: GLenum,
+    level: GLint,
+    _internal: GLenum,
+    _width: GLsizei,
+    _border: GLint,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_image(c, 1, target, level, image_size))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexImage2D(
+    target: GLenum,
+    level: GLint,
+    _internal: GLenum,
+    _width: GLsizei,
+    _height: GLsizei,
+    _border: GLint,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_image(c, 2, target, level, image_size))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexImage3D(
+    target: GLenum,
+    level: GLint,
+    _internal: GLenum,
+    _width: GLsizei,
+    _height: GLsizei,
+    _depth: GLsizei,
+    _border: GLint,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_image(c, 3, target, level, image_size))
+}
+
+/// glCompressedTexSubImage*: no image can be compressed, and `format` must be the image's
+/// specific compressed format: GL_INVALID_ENUM for a bad target or any format.
+fn compressed_sub_image(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei) {
+    if image_target(target).is_none() || target_dims(target) != Some(dims) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    if level < 0 || image_size < 0 {
+        return c.set_error(GL_INVALID_VALUE);
+    }
+    c.set_error(GL_INVALID_ENUM)
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    _x: GLint,
+    _width: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_sub_image(c, 1, target, level, image_size))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    _x: GLint,
+    _y: GLint,
+    _width: GLsizei,
+    _height: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_sub_image(c, 2, target, level, image_size))
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCompressedTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    _x: GLint,
+    _y: GLint,
+    _z: GLint,
+    _width: GLsizei,
+    _height: GLsizei,
+    _depth: GLsizei,
+    _format: GLenum,
+    image_size: GLsizei,
+    _data: *const c_void,
+) {
+    with_ctx_outside(|c| compressed_sub_image(c, 3, target, level, image_size))
+}
+
+/// glGetCompressedTexImage: no stored image is compressed, so GL_INVALID_OPERATION once the
+/// target and level are valid (3.8.3 / 6.1.4).
+#[no_mangle]
+pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *mut c_void) {
+    with_ctx_outside(|c| {
+        if image_target(target).is_none() {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
+            return c.set_error(GL_INVALID_VALUE);
+        }
+        c.set_error(GL_INVALID_OPERATION)
     })
 }

@@ -172,6 +172,8 @@ impl Context {
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
             GL_MAX_TEXTURE_UNITS => return one(super::texture::MAX_UNITS as i64),
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => return one(0),
+            GL_COMPRESSED_TEXTURE_FORMATS => Int(Vec::new()),
             GL_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.texture.active) as i64),
             GL_CLIENT_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.arrays.client_active) as i64),
             cap if super::texture::UNIT_CAPS.contains(&cap) => Bool(vec![st.texture.unit().enabled(cap)]),

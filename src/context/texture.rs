@@ -56,6 +56,9 @@ pub struct TextureState {
     pub units: [TextureUnit; MAX_UNITS],
     /// glActiveTexture's unit.
     pub active: usize,
+    /// Proxy texture state (3.8.1) per target of TARGETS and level: the image description
+    /// (no texels) of the last glTexImage on the proxy target that could be supported.
+    pub proxies: [[Option<crate::texture::object::TexImage>; crate::texture::object::MAX_LEVELS]; 4],
 }
 
 impl Default for TextureState {
@@ -72,6 +75,7 @@ impl Default for TextureState {
                 texgen: crate::vertex::texgen::initial(),
             }),
             active: 0,
+            proxies: Default::default(),
         }
     }
 }

@@ -712,6 +712,78 @@ static void delete_case(void) {
     report(&r);
 }
 
+/* ------------------------------------------------------------------ proxies, compression */
+
+/* (proxy) 3.8.1: a proxy image that fits records its width and internal format; one that is
+ * too large clears the proxy level (width reads 0; softgl's internal format too, Mesa's reads
+ * GL_RGBA) without an error;
+ * a bad internalformat on a proxy is still GL_INVALID_VALUE. [MUST]
+ * (compressed) 3.8.3 with no specific compressed formats: GL_NUM_COMPRESSED_TEXTURE_FORMATS
+ * is 0, glCompressedTexImage2D gives GL_INVALID_ENUM for any internalformat,
+ * glGetCompressedTexImage gives GL_INVALID_OPERATION, and GL_COMPRESSED_RGB is accepted by
+ * glTexImage2D and samples like GL_RGB. [MUST] */
+static void proxy_compressed_cases(void) {
+    hc_result r;
+    hc_res_init(&r, "proxy-textures");
+    GLint w = -1, f = -1, maxs = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxs);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 64, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    hc_no_error(&r);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &f);
+    hc_extra(&r, "\"fit\":[%d,%d]", w, f);
+    hc_must(&r, w == 64 && f == GL_RGBA8, "a fitting proxy records its size and format");
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 2 * maxs, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    hc_no_error(&r);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &f);
+    hc_extra(&r, "\"too_large\":[%d,%d]", w, f);
+    hc_must(&r, w == 0, "a too-large proxy clears the level");
+    hc_may(&r, f == 0); /* softgl zeroes the internal format too; Mesa reports GL_RGBA */
+    glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 16, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, NULL);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &w);
+    hc_must(&r, w == 16, "3D proxy depth");
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, 12345, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    hc_must(&r, glGetError() == GL_INVALID_VALUE, "bad internalformat on a proxy is INVALID_VALUE");
+    report(&r);
+
+    hc_res_init(&r, "no-compressed-formats");
+    GLint n = -1;
+    glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
+    hc_must(&r, n == 0, "GL_NUM_COMPRESSED_TEXTURE_FORMATS");
+    unsigned char blk[64] = {0};
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 4, 4, 0, 8, blk);
+    hc_must(&r, glGetError() == GL_INVALID_ENUM, "glCompressedTexImage2D with a generic format");
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x83F0 /* S3TC DXT1, not offered */, 4, 4, 0, 8, blk);
+    hc_must(&r, glGetError() == GL_INVALID_ENUM, "glCompressedTexImage2D with an unsupported format");
+    glBindTexture(GL_TEXTURE_2D, 0);
+    unsigned char rgb[4 * 4 * 3];
+    for (int i = 0; i < 16; i++) rgb[3 * i] = 200, rgb[3 * i + 1] = 100, rgb[3 * i + 2] = 50;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 4, 4, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    hc_no_error(&r);
+    GLint comp = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &comp);
+    hc_may(&r, comp == 0); /* an implementation may compress a generic format */
+    glGetCompressedTexImage(GL_TEXTURE_2D, 0, blk);
+    hc_must(&r, comp != 0 || glGetError() == GL_INVALID_OPERATION, "glGetCompressedTexImage of an uncompressed image");
+    nearest();
+    hc_reset_state();
+    hc_clear(0, 0, 0, 0, 1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    quad(0, 0, 8, 8);
+    glDisable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    read_at(4, 4);
+    int e[4] = {200, 100, 50, 255};
+    hc_extra(&r, "\"got\":[%d,%d,%d,%d]", px[0], px[1], px[2], px[3]);
+    hc_must(&r, near4(px, e, comp ? 8 : 0), "GL_COMPRESSED_RGB samples as RGB");
+    hc_drain_errors();
+    report(&r);
+}
+
 int main(void) {
     hc_begin();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -725,6 +797,7 @@ int main(void) {
     incomplete_case("level1-missing-NMN", 1, GL_NEAREST_MIPMAP_NEAREST);
     error_cases();
     delete_case();
+    proxy_compressed_cases();
     glDeleteTextures(6, envtex);
     return hc_end();
 }
