@@ -337,7 +337,7 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
 fn smooth_coverage(c: &Coverage, x: f32, y: f32) -> f32 {
     match *c {
         Coverage::SmoothPoint { cx, cy, radius } => super::smooth::disc_square_area(cx, cy, radius, x, y),
-        Coverage::SmoothLine { seg, width } => super::smooth::rect_square_coverage(seg, width, x, y),
+        Coverage::SmoothLine { seg, width, stipple } => super::smooth::rect_square_coverage(seg, width, stipple, x, y),
         _ => 1.0,
     }
 }

@@ -82,6 +82,8 @@ pub enum Coverage {
     SmoothLine {
         seg: [f32; 4],
         width: f32,
+        /// Line stipple: (factor, pattern, counter at the segment start).
+        stipple: Option<(u32, u16, u32)>,
     },
 }
 
@@ -392,6 +394,7 @@ pub fn smooth_line(
     v: [&WinVert; 2],
     flat: Option<&[f32]>,
     width: f32,
+    stipple: Option<(u32, u16, u32)>,
     view: Rect,
     clip: Rect,
     depth: DepthArgs,
@@ -417,7 +420,7 @@ pub fn smooth_line(
         return None;
     }
     // The planes refer to the aliased line's reference pixel; keep it.
-    p.cov = Coverage::SmoothLine { seg, width: width.max(1.0) };
+    p.cov = Coverage::SmoothLine { seg, width: width.max(1.0), stipple };
     Some(p)
 }
 

@@ -31,8 +31,11 @@ pub fn disc_square_area(cx: f32, cy: f32, r: f32, px: f32, py: f32) -> f32 {
 }
 
 /// Fraction of the unit square at (px, py) inside the rectangle of `width` centred on the
-/// segment (x0, y0)-(x1, y1).
-pub fn rect_square_coverage(seg: [f32; 4], width: f32, px: f32, py: f32) -> f32 {
+/// segment (x0, y0)-(x1, y1), and with a stipple (factor, pattern, counter at the segment
+/// start) inside its "on" pieces: the piece of a sample is its distance from the start along
+/// the major axis in whole pixels, numbered from the counter as for aliased lines (3.4.2,
+/// 3.4.3: the rectangle is cut into unit pieces along the line, each with its stipple bit).
+pub fn rect_square_coverage(seg: [f32; 4], width: f32, stipple: Option<(u32, u16, u32)>, px: f32, py: f32) -> f32 {
     const N: usize = 8;
     let [x0, y0, x1, y1] = seg.map(|v| v as f64);
     let (dx, dy) = (x1 - x0, y1 - y0);
@@ -41,6 +44,8 @@ pub fn rect_square_coverage(seg: [f32; 4], width: f32, px: f32, py: f32) -> f32 
         return 0.0;
     }
     let (ux, uy) = (dx / len, dy / len);
+    // Major-axis distance per unit of t.
+    let major = ux.abs().max(uy.abs());
     let hw = width as f64 * 0.5;
     let mut inside = 0;
     for j in 0..N {
@@ -50,6 +55,13 @@ pub fn rect_square_coverage(seg: [f32; 4], width: f32, px: f32, py: f32) -> f32 
             let t = sx * ux + sy * uy;
             let n = -sx * uy + sy * ux;
             if t >= 0.0 && t < len && n.abs() <= hw {
+                if let Some((factor, pattern, s0)) = stipple {
+                    let k = (t * major) as u32;
+                    let bit = (s0.wrapping_add(k) / factor.max(1)) % 16;
+                    if pattern & (1 << bit) == 0 {
+                        continue;
+                    }
+                }
                 inside += 1;
             }
         }
@@ -78,9 +90,34 @@ mod tests {
         let seg = [10.3, 10.7, 30.1, 18.2];
         let total: f32 = (0..45)
             .flat_map(|x| (0..35).map(move |y| (x, y)))
-            .map(|(x, y)| rect_square_coverage(seg, 2.0, x as f32, y as f32))
+            .map(|(x, y)| rect_square_coverage(seg, 2.0, None, x as f32, y as f32))
             .sum();
         let len = ((30.1f32 - 10.3).powi(2) + (18.2f32 - 10.7).powi(2)).sqrt();
         assert!((total - 2.0 * len).abs() < 0.5, "{total} vs {}", 2.0 * len);
+    }
+
+    #[test]
+    fn stipple_cuts_unit_pieces_along_the_major_axis() {
+        // Horizontal, width 1, centred on row 10: pattern 0x00FF keeps pieces 0-7, drops 8-15.
+        let seg = [0.0, 10.5, 32.0, 10.5];
+        let c = |x: i32, s0: u32| rect_square_coverage(seg, 1.0, Some((1, 0x00FF, s0)), x as f32, 10.0);
+        assert!(c(3, 0) > 0.99 && c(7, 0) > 0.99);
+        assert_eq!(c(8, 0), 0.0);
+        assert_eq!(c(15, 0), 0.0);
+        assert!(c(16, 0) > 0.99);
+        // The counter shifts the pattern: starting at 4, piece 4 is bit 8 (off).
+        assert_eq!(c(4, 4), 0.0);
+        // Factor 2 doubles each bit's length: pieces 0-15 on.
+        assert!(rect_square_coverage(seg, 1.0, Some((2, 0x00FF, 0)), 12.0, 10.0) > 0.99);
+        // Over a diagonal line the total coverage halves with a half-on pattern.
+        let d = [2.0, 3.0, 34.0, 27.0];
+        let sum = |st| -> f32 {
+            (0..40)
+                .flat_map(|x| (0..32).map(move |y| (x, y)))
+                .map(|(x, y)| rect_square_coverage(d, 1.0, st, x as f32, y as f32))
+                .sum()
+        };
+        let ratio = sum(Some((1, 0x5555, 0))) / sum(None);
+        assert!((ratio - 0.5).abs() < 0.03, "{ratio}");
     }
 }

@@ -481,8 +481,15 @@ fn line(
     r: &mut Renderer,
 ) {
     if let Some(w) = p.smooth_line_width {
-        if let Some(pr) = setup::smooth_line([a, b], flat, w, p.view_rect, p.clip_rect, d, p.state, r.planes_mut()) {
+        let stipple = p.line_stipple.map(|(f, pat)| (f, pat, *counter));
+        let pr = setup::smooth_line([a, b], flat, w, stipple, p.view_rect, p.clip_rect, d, p.state, r.planes_mut());
+        if let Some(pr) = pr {
             r.add_prim(pr);
+        }
+        // The counter advances by the segment's major-axis length in pixels.
+        let major = (b.x - a.x).abs().max((b.y - a.y).abs());
+        if major.is_finite() {
+            *counter = counter.wrapping_add(major.round() as u32);
         }
         return;
     }
