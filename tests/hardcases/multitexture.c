@@ -12,6 +12,7 @@
  *            same image as immediate mode. [MUST] exact.
  * (sum)      lighting off, GL_COLOR_SUM on: C = clamp(Cp + Cs), alpha from the primary;
  *            with GL_COLOR_SUM off the secondary color is ignored. [MUST] +-1 LSB.
+ * (four)     four units chained (below).
  * (state)    GL_ACTIVE_TEXTURE, GL_CLIENT_ACTIVE_TEXTURE, GL_MAX_TEXTURE_UNITS >= 2, per-unit
  *            GL_TEXTURE_BINDING_2D and glIsEnabled(GL_TEXTURE_2D), GL_CURRENT_SECONDARY_COLOR,
  *            glActiveTexture(GL_TEXTURE0 + 32) is INVALID_ENUM. [MUST] */
@@ -273,6 +274,53 @@ static void state_case(void) {
     report(&r);
 }
 
+/* (four)  all four units: unit 0 REPLACE, units 1-3 ADD, 1x1 textures; C = clamp(sum of the
+ *          four texels), A = A0*A1*A2*A3 (ADD multiplies alpha). [MUST] +-1 LSB. */
+static void four_units_case(void) {
+    hc_result r;
+    hc_res_init(&r, "four-units-replace-add-add-add");
+    GLint maxu = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_UNITS, &maxu);
+    if (maxu < 4) {
+        hc_must(&r, 0, "GL_MAX_TEXTURE_UNITS >= 4");
+        report(&r);
+        return;
+    }
+    static const unsigned char T[4][4] = {{40, 10, 100, 200}, {30, 20, 100, 255}, {20, 30, 100, 128}, {10, 40, 100, 255}};
+    GLuint t4[4];
+    glGenTextures(4, t4);
+    hc_reset_state();
+    hc_clear(0, 0, 0, 0, 1);
+    for (int u = 0; u < 4; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glBindTexture(GL_TEXTURE_2D, t4[u]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, T[u]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, u ? GL_ADD : GL_REPLACE);
+        glEnable(GL_TEXTURE_2D);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glColor4f(1, 1, 1, 1);
+    glBegin(GL_QUADS);
+    glVertex2i(0, 0), glVertex2i(8, 0), glVertex2i(8, 8), glVertex2i(0, 8);
+    glEnd();
+    read_at(4, 4);
+    int e[4];
+    for (int c = 0; c < 3; c++) e[c] = to8((T[0][c] + T[1][c] + T[2][c] + T[3][c]) / 255.0);
+    e[3] = to8(T[0][3] / 255.0 * T[1][3] / 255.0 * T[2][3] / 255.0 * T[3][3] / 255.0);
+    hc_extra(&r, "\"got\":[%d,%d,%d,%d],\"want\":[%d,%d,%d,%d]", px[0], px[1], px[2], px[3], e[0], e[1], e[2], e[3]);
+    hc_must(&r, near4(px, e, 1), "C = sum of four texels, A = product");
+    for (int u = 3; u >= 0; u--) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glDisable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    }
+    glDeleteTextures(4, t4);
+    hc_no_error(&r);
+    report(&r);
+}
+
 int main(void) {
     hc_begin();
     make_textures();
@@ -283,6 +331,7 @@ int main(void) {
     arrays_case();
     sum_case();
     state_case();
+    four_units_case();
     enable_units(0);
     glDeleteTextures(2, tex);
     return hc_end();
