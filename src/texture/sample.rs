@@ -61,6 +61,17 @@ fn mirror(s: f64) -> f64 {
     }
 }
 
+/// i mod n in [0, n) for GL_REPEAT: a mask for power-of-two sizes (the common case, where
+/// the i64 division of `rem_euclid` dominated the bilinear lookup), identical results.
+#[inline]
+fn repeat(i: i64, n: i64) -> i64 {
+    if n > 0 && n & (n - 1) == 0 {
+        i & (n - 1)
+    } else {
+        i.rem_euclid(n)
+    }
+}
+
 /// The texel index along one axis for NEAREST (3.8.8: i = floor(u), after the wrap mode).
 /// Results are in 0..n except -1 and n (border) for CLAMP_TO_BORDER. Unknown modes act as
 /// CLAMP_TO_EDGE.
@@ -68,7 +79,7 @@ fn mirror(s: f64) -> f64 {
 fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i64 {
     let (s, nf, n) = (s as f64, n as f64, n as i64);
     match mode {
-        GL_REPEAT => ifloor(s * nf).rem_euclid(n),
+        GL_REPEAT => repeat(ifloor(s * nf), n),
         // s clamped to [0, 1]; s = 1 gives i = n - 1.
         GL_CLAMP => ifloor(clamp01(s) * nf).min(n - 1),
         GL_CLAMP_TO_BORDER => ifloor(s * nf).max(-1).min(n),
@@ -90,8 +101,8 @@ fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i64, i64, f32) {
     match mode {
         GL_REPEAT => {
             let (i0, a) = split(s * nf - 0.5);
-            let i0 = i0.rem_euclid(ni);
-            (i0, (i0 + 1) % ni, a)
+            let i0 = repeat(i0, ni);
+            (i0, repeat(i0 + 1, ni), a)
         }
         GL_CLAMP => {
             let (i0, a) = split(clamp01(s) * nf - 0.5);
@@ -357,6 +368,16 @@ pub fn sample(obj: &TextureObject, str: [f32; 3], lambda: f32) -> [f32; 4] {
 mod tests {
     use super::*;
     use crate::texture::format::base_format;
+
+    #[test]
+    fn repeat_matches_rem_euclid() {
+        for n in 1..70i64 {
+            for i in -300..300i64 {
+                assert_eq!(repeat(i, n), i.rem_euclid(n), "i {i} n {n}");
+            }
+        }
+        assert_eq!(repeat(i64::MIN, 64), i64::MIN.rem_euclid(64));
+    }
 
     const WRAPS: [GLenum; 5] = [GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT];
 
