@@ -160,6 +160,29 @@ unsafe fn read(a: &ClientArray, i: usize, k: usize, norm: bool) -> f32 {
     }
 }
 
+/// The first `out.len()` components of element i (at most the array's size), with one address
+/// computation and one type dispatch for GL_FLOAT arrays (the common case of a draw's
+/// per-element loop); other types go through [`read`].
+///
+/// # Safety
+/// As [`read`].
+#[inline]
+unsafe fn read_into(a: &ClientArray, i: usize, out: &mut [f32], norm: bool) {
+    let n = out.len().min(a.size.max(0) as usize);
+    if a.ty == GL_FLOAT {
+        let p = a.element(i) as *const f32;
+        for (k, o) in out[..n].iter_mut().enumerate() {
+            // SAFETY: per this function's contract (component k < size of element i).
+            *o = unsafe { std::ptr::read_unaligned(p.add(k)) };
+        }
+    } else {
+        for (k, o) in out[..n].iter_mut().enumerate() {
+            // SAFETY: as above.
+            *o = unsafe { read(a, i, k, norm) };
+        }
+    }
+}
+
 /// The arrays of a draw that reads elements 0..=max_index, with buffer-object offsets turned
 /// into addresses. An enabled array in a buffer object must hold every element the draw
 /// reads, and the buffer must not be mapped: otherwise GL_INVALID_OPERATION and no draw, so
@@ -197,17 +220,13 @@ unsafe fn element(c: &mut Context, ar: &ArrayState, i: usize) {
         for (u, ta) in ar.texcoords.iter().enumerate() {
             if ta.enabled {
                 let mut t = [0.0, 0.0, 0.0, 1.0];
-                for (k, v) in t.iter_mut().enumerate().take(ta.size as usize) {
-                    *v = read(ta, i, k, false);
-                }
+                read_into(ta, i, &mut t, false);
                 c.state.current_texcoord[u] = t;
             }
         }
         if ar.secondary_color.enabled {
             let mut col = [0.0, 0.0, 0.0, 1.0];
-            for (k, v) in col.iter_mut().enumerate().take(ar.secondary_color.size.min(3) as usize) {
-                *v = read(&ar.secondary_color, i, k, true);
-            }
+            read_into(&ar.secondary_color, i, &mut col[..3], true);
             c.state.current_secondary_color = col;
         }
         if ar.fog_coord.enabled {
@@ -215,19 +234,17 @@ unsafe fn element(c: &mut Context, ar: &ArrayState, i: usize) {
         }
         if ar.color.enabled {
             let mut col = [0.0, 0.0, 0.0, 1.0];
-            for (k, v) in col.iter_mut().enumerate().take(ar.color.size as usize) {
-                *v = read(&ar.color, i, k, true);
-            }
+            read_into(&ar.color, i, &mut col, true);
             c.state.current_color = col;
         }
         if ar.normal.enabled {
-            c.state.current_normal = [0, 1, 2].map(|k| read(&ar.normal, i, k, true));
+            let mut n = [0.0; 3];
+            read_into(&ar.normal, i, &mut n, true);
+            c.state.current_normal = n;
         }
         if ar.vertex.enabled {
             let mut p = [0.0, 0.0, 0.0, 1.0];
-            for (k, v) in p.iter_mut().enumerate().take(ar.vertex.size as usize) {
-                *v = read(&ar.vertex, i, k, false);
-            }
+            read_into(&ar.vertex, i, &mut p, false);
             c.emit_vertex(p);
         }
     }
