@@ -195,9 +195,10 @@ fn resolve(c: &Context, max_index: usize) -> Result<ArrayState, GLenum> {
             continue;
         }
         let b = c.buffers.get(a.buffer).filter(|b| !b.mapped).ok_or(GL_INVALID_OPERATION)?;
-        let es = if a.stride > 0 { a.stride as usize } else { a.size.max(1) as usize * ClientArray::type_size(a.ty) };
-        let last = a.size.max(1) as usize * ClientArray::type_size(a.ty);
-        let end = max_index.checked_mul(es).and_then(|o| o.checked_add(a.ptr)).and_then(|o| o.checked_add(last));
+        let end = max_index
+            .checked_mul(a.step())
+            .and_then(|o| o.checked_add(a.ptr))
+            .and_then(|o| o.checked_add(a.element_size()));
         if end.map_or(true, |e| e > b.data.len()) {
             return Err(GL_INVALID_OPERATION);
         }

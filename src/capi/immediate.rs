@@ -27,12 +27,9 @@ pub(crate) fn tex_coord(s: f32, t: f32, r: f32, q: f32) {
 
 /// glMultiTexCoord: the current coordinates of unit `target - GL_TEXTURE0`.
 pub(crate) fn multi_tex_coord(target: GLenum, s: f32, t: f32, r: f32, q: f32) {
-    with_ctx(|c| {
-        let u = target.wrapping_sub(GL_TEXTURE0) as usize;
-        if u >= crate::context::texture::MAX_UNITS {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        c.state.current_texcoord[u] = [s, t, r, q];
+    with_ctx(|c| match crate::context::texture::unit_index(target) {
+        Some(u) => c.state.current_texcoord[u] = [s, t, r, q],
+        None => c.set_error(GL_INVALID_ENUM),
     })
 }
 

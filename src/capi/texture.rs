@@ -1049,34 +1049,28 @@ get_texgen_fns!(glGetTexGeniv, GLint; glGetTexGenfv, GLfloat; glGetTexGendv, GLd
 
 #[no_mangle]
 pub extern "C" fn glActiveTexture(texture: GLenum) {
-    with_ctx_outside(|c| {
-        let u = texture.wrapping_sub(GL_TEXTURE0) as usize;
-        if u >= crate::context::texture::MAX_UNITS {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        c.state.texture.active = u;
+    with_ctx_outside(|c| match crate::context::texture::unit_index(texture) {
+        Some(u) => c.state.texture.active = u,
+        None => c.set_error(GL_INVALID_ENUM),
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture(texture: GLenum) {
-    with_ctx_outside(|c| {
-        let u = texture.wrapping_sub(GL_TEXTURE0) as usize;
-        if u >= crate::context::texture::MAX_UNITS {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        c.state.arrays.client_active = u;
+    with_ctx_outside(|c| match crate::context::texture::unit_index(texture) {
+        Some(u) => c.state.arrays.client_active = u,
+        None => c.set_error(GL_INVALID_ENUM),
     })
 }
 
 /// Texture compression (3.8.3, GL 1.3). softgl offers no specific compressed format
 /// (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0), which the spec allows: the generic compressed
-/// internal formats of glTexImage are stored uncompressed, and glCompressedTexImage*, which
-/// accepts only specific formats, rejects every internalformat with GL_INVALID_ENUM after the
-/// target and size checks.
-fn compressed_image(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei) {
-    let real = image_target(target).is_some() || proxy_index(target).is_some();
-    if !real || target_dims(target) != Some(dims) {
+/// internal formats of glTexImage are stored uncompressed, and glCompressedTexImage* and
+/// glCompressedTexSubImage*, which accept only specific formats, reject every format with
+/// GL_INVALID_ENUM after the target and size checks (proxy targets only for the former).
+fn compressed(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei, proxy_ok: bool) {
+    let known = image_target(target).is_some() || (proxy_ok && proxy_index(target).is_some());
+    if !known || target_dims(target) != Some(dims) {
         return c.set_error(GL_INVALID_ENUM);
     }
     if level < 0 || image_size < 0 {
@@ -1096,7 +1090,7 @@ pub extern "C" fn glCompressedTexImage1D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_image(c, 1, target, level, image_size))
+    with_ctx_outside(|c| compressed(c, 1, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1111,7 +1105,7 @@ pub extern "C" fn glCompressedTexImage2D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_image(c, 2, target, level, image_size))
+    with_ctx_outside(|c| compressed(c, 2, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1127,19 +1121,7 @@ pub extern "C" fn glCompressedTexImage3D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_image(c, 3, target, level, image_size))
-}
-
-/// glCompressedTexSubImage*: no image can be compressed, and `format` must be the image's
-/// specific compressed format: GL_INVALID_ENUM for a bad target or any format.
-fn compressed_sub_image(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei) {
-    if image_target(target).is_none() || target_dims(target) != Some(dims) {
-        return c.set_error(GL_INVALID_ENUM);
-    }
-    if level < 0 || image_size < 0 {
-        return c.set_error(GL_INVALID_VALUE);
-    }
-    c.set_error(GL_INVALID_ENUM)
+    with_ctx_outside(|c| compressed(c, 3, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1153,7 +1135,7 @@ pub extern "C" fn glCompressedTexSubImage1D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_sub_image(c, 1, target, level, image_size))
+    with_ctx_outside(|c| compressed(c, 1, target, level, image_size, false))
 }
 
 #[no_mangle]
@@ -1169,7 +1151,7 @@ pub extern "C" fn glCompressedTexSubImage2D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_sub_image(c, 2, target, level, image_size))
+    with_ctx_outside(|c| compressed(c, 2, target, level, image_size, false))
 }
 
 #[no_mangle]
@@ -1187,7 +1169,7 @@ pub extern "C" fn glCompressedTexSubImage3D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed_sub_image(c, 3, target, level, image_size))
+    with_ctx_outside(|c| compressed(c, 3, target, level, image_size, false))
 }
 
 /// glGetCompressedTexImage: no stored image is compressed, so GL_INVALID_OPERATION once the

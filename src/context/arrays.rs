@@ -33,11 +33,23 @@ impl ClientArray {
         }
     }
 
+    /// Bytes of one element's components.
+    pub fn element_size(&self) -> usize {
+        self.size.max(1) as usize * Self::type_size(self.ty)
+    }
+
+    /// Bytes from one element to the next (the stride, or tightly packed when 0).
+    pub fn step(&self) -> usize {
+        if self.stride > 0 {
+            self.stride as usize
+        } else {
+            self.element_size()
+        }
+    }
+
     /// Address of element i.
     pub fn element(&self, i: usize) -> usize {
-        let es =
-            if self.stride > 0 { self.stride as usize } else { self.size.max(1) as usize * Self::type_size(self.ty) };
-        self.ptr.wrapping_add(i.wrapping_mul(es))
+        self.ptr.wrapping_add(i.wrapping_mul(self.step()))
     }
 }
 

@@ -49,7 +49,9 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
             st.caps.set(cap, saved.caps.get(cap));
         }
     }
-    if has(GL_ENABLE_BIT) || has(GL_TEXTURE_BIT) {
+    // The per-unit texture enables belong to both groups; GL_TEXTURE_BIT restores them with
+    // the whole units below.
+    if has(GL_ENABLE_BIT) {
         for (u, s) in st.texture.units.iter_mut().zip(&saved.texture.units) {
             u.enables = s.enables;
         }

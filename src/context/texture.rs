@@ -23,6 +23,12 @@ pub fn target_index(target: GLenum) -> Option<usize> {
 /// GL_MAX_TEXTURE_UNITS.
 pub const MAX_UNITS: usize = 4;
 
+/// The unit index of GL_TEXTUREi, if it names one of the MAX_UNITS units.
+pub fn unit_index(texture: GLenum) -> Option<usize> {
+    let u = texture.wrapping_sub(GL_TEXTURE0) as usize;
+    (u < MAX_UNITS).then_some(u)
+}
+
 /// Per-unit enables (bit order): TEXTURE_1D, 2D, 3D, CUBE_MAP, TEXTURE_GEN_S, T, R, Q.
 pub const UNIT_CAPS: [GLenum; 8] = [
     GL_TEXTURE_1D,
@@ -119,11 +125,7 @@ impl TextureState {
 
     /// The object bound to `target` (index into TARGETS).
     pub fn bound(&self, ti: usize) -> &Arc<TextureObject> {
-        let name = self.unit().bound[ti];
-        if name == 0 {
-            return &self.defaults[ti];
-        }
-        self.objects.get(&name).unwrap_or(&self.defaults[ti])
+        self.bound_on(self.active, ti)
     }
 
     /// The object bound to target `ti` of unit `u`.
