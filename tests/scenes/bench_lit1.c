@@ -8,7 +8,9 @@
 
 #define SLICES 320
 #define STACKS 320
+#ifndef NLIGHTS /* bench_lit8.c includes this file with 8 */
 #define NLIGHTS 1
+#endif
 
 void scene_config(int *width, int *height, int *depth_bits, int *stencil_bits, int *accum_bits)
 {
