@@ -148,3 +148,8 @@ fn vertex_arrays() {
 fn attrib_stacks() {
     api_program("attrib_stacks");
 }
+
+#[test]
+fn display_lists() {
+    api_program("display_lists");
+}

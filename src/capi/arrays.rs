@@ -9,6 +9,7 @@
 
 use super::{with_ctx, with_ctx_outside};
 use crate::context::arrays::{ArrayState, ClientArray};
+use crate::context::list::{Attr, Op};
 use crate::context::Context;
 use crate::gl::*;
 use std::ffi::c_void;
@@ -207,47 +208,59 @@ fn resolve(c: &Context, max_index: usize) -> Result<ArrayState, GLenum> {
     Ok(ar)
 }
 
-/// Transfer element i of the enabled arrays `ar` (2.8, glArrayElement).
+/// Transfer element i of the enabled arrays `ar` (2.8, glArrayElement): the attribute
+/// commands, then the vertex, each passed to `out` as the op a display list would hold.
 ///
 /// # Safety
 /// Element i of every enabled array of `ar` lies in readable memory (`resolve` checked the
 /// buffer objects; the application provides client memory).
-unsafe fn element(c: &mut Context, ar: &ArrayState, i: usize) {
+#[inline(always)]
+unsafe fn element(ar: &ArrayState, i: usize, mut out: impl FnMut(Op)) {
     // SAFETY (all reads below): forwarded contract.
     unsafe {
         if ar.edge_flag.enabled {
-            c.state.current_edge_flag = read(&ar.edge_flag, i, 0, false) != 0.0;
+            out(Op::Attr(Attr::EdgeFlag(read(&ar.edge_flag, i, 0, false) != 0.0)));
         }
         for (u, ta) in ar.texcoords.iter().enumerate() {
             if ta.enabled {
                 let mut t = [0.0, 0.0, 0.0, 1.0];
                 read_into(ta, i, &mut t, false);
-                c.state.current_texcoord[u] = t;
+                out(Op::Attr(Attr::TexCoord(u as u8, t)));
             }
         }
         if ar.secondary_color.enabled {
             let mut col = [0.0, 0.0, 0.0, 1.0];
             read_into(&ar.secondary_color, i, &mut col[..3], true);
-            c.state.current_secondary_color = col;
+            out(Op::Attr(Attr::Secondary(col)));
         }
         if ar.fog_coord.enabled {
-            c.state.current_fog_coord = read(&ar.fog_coord, i, 0, false);
+            out(Op::Attr(Attr::FogCoord(read(&ar.fog_coord, i, 0, false))));
         }
         if ar.color.enabled {
             let mut col = [0.0, 0.0, 0.0, 1.0];
             read_into(&ar.color, i, &mut col, true);
-            c.state.current_color = col;
+            out(Op::Attr(Attr::Color(col)));
         }
         if ar.normal.enabled {
             let mut n = [0.0; 3];
             read_into(&ar.normal, i, &mut n, true);
-            c.state.current_normal = n;
+            out(Op::Attr(Attr::Normal(n)));
         }
         if ar.vertex.enabled {
             let mut p = [0.0, 0.0, 0.0, 1.0];
             read_into(&ar.vertex, i, &mut p, false);
-            c.emit_vertex(p);
+            out(Op::Vertex(p));
         }
+    }
+}
+
+/// Apply an element's op to the context (immediate execution).
+#[inline(always)]
+fn apply(c: &mut Context, op: Op) {
+    match op {
+        Op::Attr(a) => c.set_attr(a),
+        Op::Vertex(p) => c.emit_vertex(p),
+        _ => {}
     }
 }
 
@@ -257,9 +270,16 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
         if i >= 0 {
             match resolve(c, i as usize) {
                 // SAFETY: the application guarantees element i of its client arrays exists
-                // (2.8); buffer-object arrays were checked.
-                Ok(ar) => unsafe { element(c, &ar, i as usize) },
-                Err(e) => c.set_error(e),
+                // (2.8); buffer-object arrays were checked. In a list the element is
+                // dereferenced now (5.4) and recorded as its attribute and vertex commands.
+                Ok(ar) => unsafe {
+                    element(&ar, i as usize, |op| {
+                        if let Some(op) = c.record_or_keep(op) {
+                            apply(c, op)
+                        }
+                    })
+                },
+                Err(e) => c.compiled_error(e),
             }
         }
     })
@@ -269,33 +289,45 @@ fn valid_mode(mode: GLenum) -> bool {
     mode <= GL_POLYGON
 }
 
-/// Run one primitive over the given element indices, all at most `max_index`.
-fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize>) {
+/// Run one primitive over the given element indices, all at most `max_index`. While a list
+/// is compiled, the elements are dereferenced now and recorded as a glBegin/glEnd block.
+fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize> + Clone) {
     let ar = match resolve(c, max_index) {
         Ok(ar) => ar,
-        Err(e) => return c.set_error(e),
+        Err(e) => return c.compiled_error(e),
     };
-    c.batch.clear();
-    c.begin_capture();
-    c.begin_mode = Some(mode);
+    if c.lists.compiling.is_some() {
+        let mut ops = vec![Op::Begin(mode)];
+        for i in indices.clone() {
+            // SAFETY: as below.
+            unsafe { element(&ar, i, |op| ops.push(op)) };
+        }
+        ops.push(Op::End);
+        let mut compile_only = false;
+        for op in ops {
+            compile_only = c.record(|| op);
+        }
+        if compile_only {
+            return;
+        }
+    }
+    c.begin(mode);
     for i in indices {
         // SAFETY: every index a draw references is an element the application provides;
         // buffer-object arrays were checked up to max_index.
-        unsafe { element(c, &ar, i) };
+        unsafe { element(&ar, i, |op| apply(c, op)) };
     }
-    c.begin_mode = None;
-    c.end_primitive(mode);
-    c.track_color_material();
+    c.end();
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     with_ctx_outside(|c| {
         if !valid_mode(mode) {
-            return c.set_error(GL_INVALID_ENUM);
+            return c.compiled_error(GL_INVALID_ENUM);
         }
         if count < 0 || first < 0 {
-            return c.set_error(GL_INVALID_VALUE);
+            return c.compiled_error(GL_INVALID_VALUE);
         }
         if count > 0 {
             draw(c, mode, (first + count - 1) as usize, first as usize..first as usize + count as usize);
@@ -329,10 +361,10 @@ fn draw_elements(
     range: Option<(u32, u32)>,
 ) {
     if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
-        return c.set_error(GL_INVALID_ENUM);
+        return c.compiled_error(GL_INVALID_ENUM);
     }
     if count < 0 || range.is_some_and(|(s, e)| e < s) {
-        return c.set_error(GL_INVALID_VALUE);
+        return c.compiled_error(GL_INVALID_VALUE);
     }
     if count == 0 {
         return;
@@ -343,10 +375,10 @@ fn draw_elements(
         let isz = ClientArray::type_size(ty);
         let off = indices as usize;
         let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
-            return c.set_error(GL_INVALID_OPERATION);
+            return c.compiled_error(GL_INVALID_OPERATION);
         };
         if n.checked_mul(isz).and_then(|l| l.checked_add(off)).map_or(true, |e| e > b.data.len()) {
-            return c.set_error(GL_INVALID_OPERATION);
+            return c.compiled_error(GL_INVALID_OPERATION);
         }
         // SAFETY: bytes off..off + n * isz lie inside the store (checked above).
         unsafe { read_indices(n, ty, b.data.as_ptr().add(off) as *const c_void) }
@@ -382,7 +414,7 @@ pub extern "C" fn glDrawRangeElements(
 pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, n: GLsizei) {
     with_ctx_outside(|c| {
         if n < 0 {
-            return c.set_error(GL_INVALID_VALUE);
+            return c.compiled_error(GL_INVALID_VALUE);
         }
         if first.is_null() || count.is_null() {
             return;
@@ -391,10 +423,10 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
             // SAFETY: n firsts and counts at non-null pointers (glMultiDrawArrays contract).
             let (f, cnt) = unsafe { (std::ptr::read_unaligned(first.add(k)), std::ptr::read_unaligned(count.add(k))) };
             if !valid_mode(mode) {
-                return c.set_error(GL_INVALID_ENUM);
+                return c.compiled_error(GL_INVALID_ENUM);
             }
             if f < 0 || cnt < 0 {
-                return c.set_error(GL_INVALID_VALUE);
+                return c.compiled_error(GL_INVALID_VALUE);
             }
             if cnt > 0 {
                 draw(c, mode, (f as usize) + cnt as usize - 1, f as usize..f as usize + cnt as usize);
@@ -413,7 +445,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
 ) {
     with_ctx_outside(|c| {
         if n < 0 {
-            return c.set_error(GL_INVALID_VALUE);
+            return c.compiled_error(GL_INVALID_VALUE);
         }
         if count.is_null() || indices.is_null() {
             return;

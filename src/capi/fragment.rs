@@ -1,7 +1,7 @@
 //! Entry points for the per-fragment operations and the buffers behind them: scissor, alpha
 //! test, stencil, blending, logic op, fog, hints, draw/read buffer, accumulation buffer.
 
-use super::{with_ctx, with_ctx_outside};
+use super::with_ctx_list_outside;
 use crate::context::{hint_index, Context};
 use crate::gl::*;
 
@@ -11,7 +11,7 @@ fn valid_func(f: GLenum) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -21,7 +21,7 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
 
 #[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -33,7 +33,7 @@ pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
 
 #[no_mangle]
 pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -50,7 +50,7 @@ fn valid_stencil_op(op: GLenum) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glStencilOp(sfail: GLenum, zfail: GLenum, zpass: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !(valid_stencil_op(sfail) && valid_stencil_op(zfail) && valid_stencil_op(zpass)) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -94,17 +94,17 @@ fn blend_func(c: &mut Context, f: [GLenum; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    with_ctx_outside(|c| blend_func(c, [sfactor, dfactor, sfactor, dfactor]))
+    with_ctx_list_outside(move |c| blend_func(c, [sfactor, dfactor, sfactor, dfactor]))
 }
 
 #[no_mangle]
 pub extern "C" fn glBlendFuncSeparate(src_rgb: GLenum, dst_rgb: GLenum, src_a: GLenum, dst_a: GLenum) {
-    with_ctx_outside(|c| blend_func(c, [src_rgb, dst_rgb, src_a, dst_a]))
+    with_ctx_list_outside(move |c| blend_func(c, [src_rgb, dst_rgb, src_a, dst_a]))
 }
 
 #[no_mangle]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -115,7 +115,7 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         c.state.blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
         c.invalidate();
     })
@@ -123,7 +123,7 @@ pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclamp
 
 #[no_mangle]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !(GL_CLEAR..=GL_SET).contains(&opcode) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -167,7 +167,7 @@ fn fog(c: &mut Context, pname: GLenum, v: &[f32]) {
 
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if pname == GL_FOG_COLOR {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -177,7 +177,7 @@ pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if pname == GL_FOG_COLOR {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -196,7 +196,7 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
         // SAFETY: glFogfv reads 4 values for GL_FOG_COLOR and 1 otherwise (3.10).
         *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
     }
-    with_ctx_outside(|c| fog(c, pname, &v))
+    with_ctx_list_outside(move |c| fog(c, pname, &v))
 }
 
 #[no_mangle]
@@ -215,29 +215,24 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
         // SAFETY: one value otherwise.
         v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
     }
-    with_ctx_outside(|c| fog(c, pname, &v))
-}
-
-/// The current fog coordinate; captured per vertex while fog takes it as its source.
-pub(crate) fn fog_coord(v: f32) {
-    with_ctx(|c| c.state.current_fog_coord = v)
+    with_ctx_list_outside(move |c| fog(c, pname, &v))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordf(coord: GLfloat) {
-    fog_coord(coord)
+    super::immediate::fog_coord(coord)
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordd(coord: GLdouble) {
-    fog_coord(coord as f32)
+    super::immediate::fog_coord(coord as f32)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
     if !coord.is_null() {
         // SAFETY: one value at a non-null pointer.
-        fog_coord(unsafe { std::ptr::read_unaligned(coord) })
+        super::immediate::fog_coord(unsafe { std::ptr::read_unaligned(coord) })
     }
 }
 
@@ -245,7 +240,7 @@ pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
 pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
     if !coord.is_null() {
         // SAFETY: one value at a non-null pointer.
-        fog_coord(unsafe { std::ptr::read_unaligned(coord) } as f32)
+        super::immediate::fog_coord(unsafe { std::ptr::read_unaligned(coord) } as f32)
     }
 }
 
@@ -253,7 +248,7 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
 /// values per fragment); the other hints do not change rendering yet.
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         let Some(i) = hint_index(target) else { return c.set_error(GL_INVALID_ENUM) };
         if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
             return c.set_error(GL_INVALID_ENUM);
@@ -275,7 +270,7 @@ fn buffer_exists(mode: GLenum) -> Result<(), GLenum> {
 
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if mode != GL_NONE {
             if let Err(e) = buffer_exists(mode) {
                 return c.set_error(e);
@@ -288,7 +283,7 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if mode == GL_FRONT_AND_BACK {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -301,12 +296,12 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
-    with_ctx_outside(|c| c.state.clear_accum = [r, g, b, a].map(|v| v.max(-1.0).min(1.0)))
+    with_ctx_list_outside(move |c| c.state.clear_accum = [r, g, b, a].map(|v| v.max(-1.0).min(1.0)))
 }
 
 #[no_mangle]
 pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return c.set_error(GL_INVALID_ENUM);
         }

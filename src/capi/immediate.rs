@@ -1,66 +1,78 @@
 //! glBegin/glEnd and the core of the attribute commands (the many typed variants are in
 //! the generated `attrib_gen.rs` and call the functions here).
 
-use super::{with_ctx, with_ctx_outside};
+use super::{with_ctx, with_ctx_list, with_ctx_outside};
+use crate::context::list::{Attr, Op};
 use crate::gl::*;
 
 pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    with_ctx(|c| c.emit_vertex([x, y, z, w]))
-}
-
-pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
     with_ctx(|c| {
-        c.state.current_color = [r, g, b, a];
-        if c.state.caps.get(GL_COLOR_MATERIAL) && c.begin_mode.is_none() {
-            c.track_color_material();
+        if !c.record(|| Op::Vertex([x, y, z, w])) {
+            c.emit_vertex([x, y, z, w])
         }
     })
 }
 
+/// A current-attribute command: recorded as data in a display list, so that glBegin/glEnd
+/// blocks compile to vertex arrays.
+fn attr(a: Attr) {
+    with_ctx(|c| {
+        if !c.record(|| Op::Attr(a)) {
+            c.set_attr(a)
+        }
+    })
+}
+
+pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
+    attr(Attr::Color([r, g, b, a]))
+}
+
 pub(crate) fn normal(x: f32, y: f32, z: f32) {
-    with_ctx(|c| c.state.current_normal = [x, y, z])
+    attr(Attr::Normal([x, y, z]))
 }
 
 pub(crate) fn tex_coord(s: f32, t: f32, r: f32, q: f32) {
-    with_ctx(|c| c.state.current_texcoord[0] = [s, t, r, q])
+    attr(Attr::TexCoord(0, [s, t, r, q]))
 }
 
 /// glMultiTexCoord: the current coordinates of unit `target - GL_TEXTURE0`.
 pub(crate) fn multi_tex_coord(target: GLenum, s: f32, t: f32, r: f32, q: f32) {
-    with_ctx(|c| match crate::context::texture::unit_index(target) {
-        Some(u) => c.state.current_texcoord[u] = [s, t, r, q],
-        None => c.set_error(GL_INVALID_ENUM),
-    })
+    match crate::context::texture::unit_index(target) {
+        Some(u) => attr(Attr::TexCoord(u as u8, [s, t, r, q])),
+        None => with_ctx_list(|c| c.set_error(GL_INVALID_ENUM)),
+    }
 }
 
 /// glSecondaryColor: the current secondary color (2.7). Its alpha is unused by the color
 /// sum (3.9); it reads back as 1, as in Mesa.
 pub(crate) fn secondary_color(r: f32, g: f32, b: f32) {
-    with_ctx(|c| c.state.current_secondary_color = [r, g, b, 1.0])
+    attr(Attr::Secondary([r, g, b, 1.0]))
+}
+
+/// glFogCoord.
+pub(crate) fn fog_coord(f: f32) {
+    attr(Attr::FogCoord(f))
+}
+
+/// glEdgeFlag.
+pub(crate) fn edge_flag(flag: bool) {
+    attr(Attr::EdgeFlag(flag))
 }
 
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
     with_ctx(|c| {
-        if c.begin_mode.is_some() {
-            return c.set_error(GL_INVALID_OPERATION);
+        if !c.record(|| Op::Begin(mode)) {
+            c.begin(mode)
         }
-        if mode > GL_POLYGON {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        c.batch.clear();
-        c.begin_capture();
-        c.begin_mode = Some(mode);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    with_ctx(|c| match c.begin_mode.take() {
-        None => c.set_error(GL_INVALID_OPERATION),
-        Some(mode) => {
-            c.end_primitive(mode);
-            c.track_color_material();
+    with_ctx(|c| {
+        if !c.record(|| Op::End) {
+            c.end()
         }
     })
 }

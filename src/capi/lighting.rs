@@ -2,7 +2,7 @@
 //! their queries. Integer forms of colors map the full integer range to [-1, 1] (2.14.2);
 //! other integer parameters convert directly.
 
-use super::{with_ctx, with_ctx_outside};
+use super::{with_ctx_list, with_ctx_list_outside, with_ctx_outside};
 use crate::context::lighting::{Material, MAX_LIGHTS};
 use crate::context::Context;
 use crate::gl::*;
@@ -102,7 +102,7 @@ fn scalar_only(pname: GLenum) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glLightf(l: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !scalar_only(pname) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -119,7 +119,7 @@ pub extern "C" fn glLighti(l: GLenum, pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_f(params, count(pname)) } {
-        with_ctx_outside(|c| light(c, l, pname, v))
+        with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
 
@@ -127,7 +127,7 @@ pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfl
 pub unsafe extern "C" fn glLightiv(l: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
-        with_ctx_outside(|c| light(c, l, pname, v))
+        with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
 
@@ -150,7 +150,7 @@ fn light_model(c: &mut Context, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !scalar_only(pname) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -167,7 +167,7 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_f(params, count(pname)) } {
-        with_ctx_outside(|c| light_model(c, pname, v))
+        with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
 
@@ -175,7 +175,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
-        with_ctx_outside(|c| light_model(c, pname, v))
+        with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
 
@@ -223,7 +223,7 @@ fn material(c: &mut Context, face: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx(|c| {
+    with_ctx_list(move |c| {
         if pname != GL_SHININESS {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -240,7 +240,7 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_f(params, count(pname)) } {
-        with_ctx(|c| material(c, face, pname, v))
+        with_ctx_list(move |c| material(c, face, pname, v))
     }
 }
 
@@ -248,13 +248,13 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
-        with_ctx(|c| material(c, face, pname, v))
+        with_ctx_list(move |c| material(c, face, pname, v))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if faces(face).is_none()
             || !matches!(mode, GL_EMISSION | GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_AMBIENT_AND_DIFFUSE)
         {

@@ -1,16 +1,16 @@
 //! Matrix entry points (2.11.2). Matrices are f32, as in Mesa; the f64 variants convert.
 
-use super::with_ctx_outside;
+use super::with_ctx_list_outside;
 use crate::context::matrix::{frustum, ortho, rotation};
 use crate::gl::*;
 use glam::Mat4;
 
-fn apply(f: impl FnOnce(&mut Mat4)) {
-    with_ctx_outside(|c| f(c.current_stack().top_mut()))
+fn apply(f: impl Fn(&mut Mat4) + Send + Sync + 'static) {
+    with_ctx_list_outside(move |c| f(c.current_stack().top_mut()))
 }
 
 fn mult(m: Mat4) {
-    apply(|t| *t *= m)
+    apply(move |t| *t *= m)
 }
 
 /// Read 16 values from a C array.
@@ -28,7 +28,7 @@ unsafe fn read16<T: Copy + Into<f64>>(p: *const T) -> Option<[f32; 16]> {
 
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_ctx_outside(|c| match mode {
+    with_ctx_list_outside(move |c| match mode {
         GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE => c.state.matrix_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
@@ -36,14 +36,14 @@ pub extern "C" fn glMatrixMode(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    apply(|t| *t = Mat4::IDENTITY)
+    apply(move |t| *t = Mat4::IDENTITY)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     if let Some(m) = unsafe { read16(m) } {
-        apply(|t| *t = Mat4::from_cols_array(&m))
+        apply(move |t| *t = Mat4::from_cols_array(&m))
     }
 }
 
@@ -51,7 +51,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: forwarded caller contract.
     if let Some(m) = unsafe { read16(m) } {
-        apply(|t| *t = Mat4::from_cols_array(&m))
+        apply(move |t| *t = Mat4::from_cols_array(&m))
     }
 }
 
@@ -75,7 +75,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
 pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     if let Some(m) = unsafe { read16(m) } {
-        apply(|t| *t = Mat4::from_cols_array(&m).transpose())
+        apply(move |t| *t = Mat4::from_cols_array(&m).transpose())
     }
 }
 
@@ -83,7 +83,7 @@ pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
     // SAFETY: forwarded caller contract.
     if let Some(m) = unsafe { read16(m) } {
-        apply(|t| *t = Mat4::from_cols_array(&m).transpose())
+        apply(move |t| *t = Mat4::from_cols_array(&m).transpose())
     }
 }
 
@@ -105,7 +105,7 @@ pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !c.current_stack().push() {
             c.set_error(GL_STACK_OVERFLOW);
         }
@@ -114,7 +114,7 @@ pub extern "C" fn glPushMatrix() {
 
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !c.current_stack().pop() {
             c.set_error(GL_STACK_UNDERFLOW);
         }
@@ -154,7 +154,7 @@ pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
 /// glFrustum; GL_INVALID_VALUE for n <= 0, f <= 0, l == r, b == t or n == f (2.11.1).
 #[no_mangle]
 pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -165,7 +165,7 @@ pub extern "C" fn glFrustum(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, 
 /// glOrtho; GL_INVALID_VALUE for l == r, b == t or n == f.
 #[no_mangle]
 pub extern "C" fn glOrtho(l: GLdouble, r: GLdouble, b: GLdouble, t: GLdouble, n: GLdouble, f: GLdouble) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if l == r || b == t || n == f {
             return c.set_error(GL_INVALID_VALUE);
         }

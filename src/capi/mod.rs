@@ -13,6 +13,7 @@ pub mod fragment;
 pub mod get;
 pub mod immediate;
 pub mod lighting;
+pub mod list;
 pub mod matrix;
 pub mod osmesa;
 pub mod primitives;
@@ -25,6 +26,7 @@ pub use fragment::*;
 pub use get::*;
 pub use immediate::*;
 pub use lighting::*;
+pub use list::*;
 pub use matrix::*;
 pub use osmesa::*;
 pub use primitives::*;
@@ -81,6 +83,28 @@ pub(crate) fn with_ctx_outside<R: Default>(f: impl FnOnce(&mut Context) -> R) ->
             f(c)
         }
     })
+}
+
+/// Run a display-listable command (5.4): compiled into the list being built, executed now
+/// unless that list is GL_COMPILE. `f` is the whole command, argument checks included, so
+/// that errors arise when the list executes; it owns copies of its arguments.
+#[inline]
+pub(crate) fn with_ctx_list(f: impl Fn(&mut Context) + Send + Sync + 'static) {
+    with_ctx(|c| {
+        if c.lists.compiling.is_none() {
+            return f(c);
+        }
+        let f: crate::context::list::Command = std::sync::Arc::new(f);
+        if !c.record(|| crate::context::list::Op::Call(f.clone())) {
+            f(c)
+        }
+    })
+}
+
+/// [`with_ctx_list`] for commands not allowed between glBegin and glEnd.
+#[inline]
+pub(crate) fn with_ctx_list_outside(f: impl Fn(&mut Context) + Send + Sync + 'static) {
+    with_ctx_list(move |c| if c.begin_mode.is_some() { c.set_error(GL_INVALID_OPERATION) } else { f(c) })
 }
 
 #[cold]

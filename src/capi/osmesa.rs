@@ -2,6 +2,7 @@
 //! buffer, query it, look up entry points.
 
 use super::{current_handle, set_current_handle, with_ctx};
+use crate::context::list::ListTable;
 use crate::context::{Config, Context, MAX_SIZE};
 use crate::framebuffer::copy_out::{Drawable, OSMESA_ARGB, OSMESA_BGR, OSMESA_BGRA, OSMESA_RGB_565};
 use crate::framebuffer::DepthData;
@@ -9,6 +10,7 @@ use crate::gl::*;
 use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 
 pub const OSMESA_ROW_LENGTH: GLint = 0x10;
 pub const OSMESA_Y_UP: GLint = 0x11;
@@ -30,6 +32,10 @@ pub const OSMESA_CONTEXT_MINOR_VERSION: GLint = 0x37;
 /// What an `OSMesaContext` points to.
 pub struct Handle {
     pub ctx: Context,
+    /// The display-list namespace, also held by `ctx`: kept here so that a context created
+    /// with this one as its sharelist can take it without touching `ctx`, which may be in
+    /// use in another thread. Never reassigned.
+    lists: Arc<Mutex<ListTable>>,
     /// Current in some thread (a context may be current in only one).
     bound: AtomicBool,
     /// OSMesaDestroyContext was called while current elsewhere: free on release.
@@ -44,14 +50,23 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
 }
 
-fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint) -> OSMesaContext {
+/// Create a context; with a non-null `share`, display lists are shared with it.
+fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSMesaContext) -> OSMesaContext {
     let ok_format = matches!(format, GL_RGBA | GL_RGB | OSMESA_BGRA | OSMESA_ARGB | OSMESA_BGR | OSMESA_RGB_565);
     if !ok_format || depth < 0 || stencil < 0 || accum < 0 {
         return std::ptr::null_mut();
     }
     let cfg = Config { format, depth_bits: depth, stencil_bits: stencil, accum_bits: accum };
+    let mut ctx = Context::new(cfg);
+    if !share.is_null() {
+        // SAFETY: a non-null sharelist is a live context from OSMesaCreateContext* (Mesa's
+        // contract); only its immutable `lists` field is read.
+        ctx.lists.table = unsafe { Arc::clone(&(*share).lists) };
+    }
+    let lists = Arc::clone(&ctx.lists.table);
     Box::into_raw(Box::new(Handle {
-        ctx: Context::new(cfg),
+        ctx,
+        lists,
         bound: AtomicBool::new(false),
         destroy_pending: AtomicBool::new(false),
     }))
@@ -60,8 +75,8 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint) -> OSMesaC
 /// OSMesaCreateContext: 24 depth bits, 8 stencil bits, no accumulation buffer, as Mesa's
 /// Gallium OSMesa.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContext(format: GLenum, _sharelist: OSMesaContext) -> OSMesaContext {
-    guard(std::ptr::null_mut(), || create(format, 24, 8, 0))
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+    guard(std::ptr::null_mut(), || create(format, 24, 8, 0, sharelist))
 }
 
 #[no_mangle]
@@ -70,16 +85,16 @@ pub extern "C" fn OSMesaCreateContextExt(
     depth_bits: GLint,
     stencil_bits: GLint,
     accum_bits: GLint,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    guard(std::ptr::null_mut(), || create(format, depth_bits, stencil_bits, accum_bits))
+    guard(std::ptr::null_mut(), || create(format, depth_bits, stencil_bits, accum_bits, sharelist))
 }
 
 /// OSMesaCreateContextAttribs. Only the compatibility profile at GL version <= 1.5 exists.
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attrib_list: *const GLint,
-    _sharelist: OSMesaContext,
+    sharelist: OSMesaContext,
 ) -> OSMesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (GL_RGBA, 24, 8, 0);
@@ -114,7 +129,7 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
         if major > 1 || (major == 1 && minor > 5) {
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum)
+        create(format, depth, stencil, accum, sharelist)
     })
 }
 

@@ -1,12 +1,12 @@
 //! Entry points for point, line and polygon rasterization state (3.3-3.5), edge flags and
 //! glRect.
 
-use super::{with_ctx, with_ctx_outside};
+use super::{with_ctx, with_ctx_list_outside, with_ctx_outside};
 use crate::gl::*;
 
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !(size > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -16,7 +16,7 @@ pub extern "C" fn glPointSize(size: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !(width > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -26,7 +26,7 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         // 3.4.2: the factor is clamped to [1, 256].
         c.state.line_stipple_factor = factor.clamp(1, 256);
         c.state.line_stipple_pattern = pattern;
@@ -35,7 +35,7 @@ pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -50,7 +50,7 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         c.state.polygon_offset_factor = factor;
         c.state.polygon_offset_units = units;
     })
@@ -63,7 +63,8 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     if mask.is_null() {
         return;
     }
-    with_ctx_outside(|c| {
+    // Unpacked when specified, so a display list holds the pattern (5.4).
+    let Some(pat) = with_ctx(|c| {
         let u = c.state.unpack;
         let row_len = if u.row_length > 0 { u.row_length as usize } else { 32 };
         let a = u.alignment.max(1) as usize;
@@ -81,6 +82,11 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
                 *row |= (set as u32) << x;
             }
         }
+        Some(pat)
+    }) else {
+        return;
+    };
+    with_ctx_list_outside(move |c| {
         c.state.polygon_stipple = pat;
         c.invalidate();
     })
@@ -119,7 +125,7 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    with_ctx(|c| c.state.current_edge_flag = flag != 0)
+    super::immediate::edge_flag(flag != 0)
 }
 
 #[no_mangle]
@@ -177,7 +183,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
         // SAFETY: the equation has 4 doubles (glClipPlane contract), pointer non-null.
         *v = unsafe { std::ptr::read_unaligned(equation.add(i)) };
     }
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         let k = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
         if k >= 6 {
             return c.set_error(GL_INVALID_ENUM);
@@ -227,7 +233,7 @@ fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) 
 
 #[no_mangle]
 pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if pname == GL_POINT_DISTANCE_ATTENUATION {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -251,7 +257,7 @@ pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloa
         // SAFETY: 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise (pointer non-null).
         *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
     }
-    with_ctx_outside(|c| point_parameter(c, pname, v))
+    with_ctx_list_outside(move |c| point_parameter(c, pname, v))
 }
 
 #[no_mangle]
@@ -265,5 +271,5 @@ pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint)
         // SAFETY: as in glPointParameterfv.
         *x = unsafe { std::ptr::read_unaligned(params.add(i)) } as f32;
     }
-    with_ctx_outside(|c| point_parameter(c, pname, v))
+    with_ctx_list_outside(move |c| point_parameter(c, pname, v))
 }

@@ -1,7 +1,7 @@
 //! Entry points for enables, clears, viewport/depth state, masks, face culling, shading,
 //! errors, strings, pixel store and glReadPixels.
 
-use super::{b, with_ctx, with_ctx_outside};
+use super::{b, with_ctx, with_ctx_list, with_ctx_list_outside, with_ctx_outside};
 use crate::context::Context;
 use crate::framebuffer::clear::ClearCmd;
 use crate::framebuffer::read_pixels;
@@ -33,12 +33,12 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    with_ctx_outside(|c| enable(c, cap, true))
+    with_ctx_list_outside(move |c| enable(c, cap, true))
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    with_ctx_outside(|c| enable(c, cap, false))
+    with_ctx_list_outside(move |c| enable(c, cap, false))
 }
 
 #[no_mangle]
@@ -61,22 +61,22 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 #[no_mangle]
 pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, bl: GLclampf, a: GLclampf) {
     // Clamped when specified (GL 1.5 ClearColor takes clampf).
-    with_ctx_outside(|c| c.state.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 }))
+    with_ctx_list_outside(move |c| c.state.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 }))
 }
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_ctx_outside(|c| c.state.clear_depth = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
+    with_ctx_list_outside(move |c| c.state.clear_depth = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_ctx_outside(|c| c.state.clear_stencil = s)
+    with_ctx_list_outside(move |c| c.state.clear_stencil = s)
 }
 
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         let allowed = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !allowed != 0 {
             return c.set_error(GL_INVALID_VALUE);
@@ -106,7 +106,7 @@ pub extern "C" fn glClear(mask: GLbitfield) {
 
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -119,7 +119,7 @@ pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei
 #[no_mangle]
 pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
     let cl = |v: f64| if v > 0.0 { v.min(1.0) } else { 0.0 };
-    with_ctx_outside(|c| c.state.depth_range = [cl(n), cl(f)])
+    with_ctx_list_outside(move |c| c.state.depth_range = [cl(n), cl(f)])
 }
 
 fn valid_func(f: GLenum) -> bool {
@@ -128,7 +128,7 @@ fn valid_func(f: GLenum) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -139,7 +139,7 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         c.state.depth_mask = b(flag);
         c.invalidate();
     })
@@ -147,7 +147,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         c.state.color_mask = [b(r), b(g), b(bl), b(a)];
         c.invalidate();
     })
@@ -155,7 +155,7 @@ pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLbo
 
 #[no_mangle]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         c.state.stencil_writemask = mask;
         c.invalidate();
     })
@@ -163,7 +163,7 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    with_ctx_outside(|c| match mode {
+    with_ctx_list_outside(move |c| match mode {
         GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.state.cull_face_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
@@ -171,7 +171,7 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    with_ctx_outside(|c| match mode {
+    with_ctx_list_outside(move |c| match mode {
         GL_CW | GL_CCW => c.state.front_face = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
@@ -179,7 +179,7 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    with_ctx_outside(|c| match mode {
+    with_ctx_list_outside(move |c| match mode {
         GL_FLAT | GL_SMOOTH => c.state.shade_model = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
@@ -305,7 +305,7 @@ pub unsafe extern "C" fn glReadPixels(
 
 #[no_mangle]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if c.attrib_stack.len() >= crate::context::attrib::MAX_ATTRIB_STACK_DEPTH {
             return c.set_error(GL_STACK_OVERFLOW);
         }
@@ -316,7 +316,7 @@ pub extern "C" fn glPushAttrib(mask: GLbitfield) {
 
 #[no_mangle]
 pub extern "C" fn glPopAttrib() {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         let Some((mask, saved)) = c.attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
         crate::context::attrib::restore(&mut c.state, &saved, mask);
         c.invalidate();
@@ -348,14 +348,14 @@ macro_rules! index_fns {
     ($($name:ident, $namev:ident, $t:ty);*) => {$(
         #[no_mangle]
         pub extern "C" fn $name(c: $t) {
-            with_ctx(|ctx| ctx.state.current_index = c as f32)
+            with_ctx_list(move |ctx| ctx.state.current_index = c as f32)
         }
         #[no_mangle]
         pub unsafe extern "C" fn $namev(c: *const $t) {
             if !c.is_null() {
                 // SAFETY: one value at a non-null pointer.
                 let v = unsafe { std::ptr::read_unaligned(c) };
-                with_ctx(|ctx| ctx.state.current_index = v as f32)
+                with_ctx_list(move |ctx| ctx.state.current_index = v as f32)
             }
         }
     )*};
@@ -365,10 +365,10 @@ index_fns!(glIndexs, glIndexsv, GLshort; glIndexi, glIndexiv, GLint; glIndexf, g
 
 #[no_mangle]
 pub extern "C" fn glClearIndex(c: GLfloat) {
-    with_ctx_outside(|ctx| ctx.state.clear_index = c)
+    with_ctx_list_outside(move |ctx| ctx.state.clear_index = c)
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexMask(mask: GLuint) {
-    with_ctx_outside(|ctx| ctx.state.index_mask = mask)
+    with_ctx_list_outside(move |ctx| ctx.state.index_mask = mask)
 }

@@ -1,7 +1,7 @@
 //! Texture entry points (3.8): objects, images, parameters, environment, and their queries.
 //! One texture unit is wired so far (multitexture comes later).
 
-use super::with_ctx_outside;
+use super::{with_ctx, with_ctx_list_outside, with_ctx_outside};
 use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
@@ -43,7 +43,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
         if let Err(e) = c.state.texture.bind(ti, texture) {
             return c.set_error(e);
@@ -114,15 +114,25 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
     }
 }
 
-/// The client bytes of an image (None for a NULL pointer: the image is then undefined).
-unsafe fn client_bytes<'a>(c: &Context, img: &ClientImage, pixels: *const c_void) -> Result<Option<&'a [u8]>, GLenum> {
+/// A copy of the client bytes of an image, read through the current unpack state (None for
+/// a NULL pointer or an image whose format the checks will reject). The copy is what a
+/// display list holds (5.4: pixel data is unpacked when the command is compiled), and the
+/// immediate path uses the same code, so both see identical texels.
+///
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack state describes.
+unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Option<(Vec<u8>, crate::context::PixelStore)> {
     if pixels.is_null() {
-        return Ok(None);
+        return None;
     }
-    let n = client_extent(img, &c.state.unpack)?;
-    // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-    // application provides (glTexImage contract).
-    Ok(Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }))
+    with_ctx(|c| {
+        let unpack = c.state.unpack;
+        let n = client_extent(img, &unpack).ok()?;
+        // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
+        // application provides (glTexImage contract).
+        let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }.to_vec();
+        Some((bytes, unpack))
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -139,27 +149,27 @@ unsafe fn tex_image(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    with_ctx_outside(|c| {
-        let img = ClientImage { dims, width, height, depth, format, ty };
-        if let Some(pi) = proxy_index(target).filter(|_| target_dims(target) == Some(dims)) {
-            return proxy_image(c, pi, target, level, internal as GLenum, border, &img);
-        }
+    let img = ClientImage { dims, width, height, depth, format, ty };
+    if let Some(pi) = proxy_index(target).filter(|_| target_dims(target) == Some(dims)) {
+        // Proxy queries execute immediately, also while a list is compiled (5.4).
+        return with_ctx_outside(|c| proxy_image(c, pi, target, level, internal as GLenum, border, &img));
+    }
+    // SAFETY: forwarded caller contract.
+    let src = unsafe { client_copy(&img, pixels) };
+    with_ctx_list_outside(move |c| {
         let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
         if let Err(e) = check_tex_image(target, level, internal as GLenum, border, &img) {
             return c.set_error(e);
         }
-        // SAFETY: forwarded caller contract.
-        let src = match unsafe { client_bytes(c, &img, pixels) } {
-            Ok(s) => s,
-            Err(e) => return c.set_error(e),
-        };
-        let unpack = c.state.unpack;
-        let image = match src {
-            Some(src) => TexImage::from_client(src, &img, &unpack, internal as GLenum, border),
+        let image = match &src {
+            Some((bytes, unpack)) => TexImage::from_client(bytes, &img, unpack, internal as GLenum, border),
             None => {
                 // Undefined contents: zero texels of the right size.
-                let zero = vec![0u8; client_extent(&img, &unpack).unwrap_or(0)];
-                TexImage::from_client(&zero, &img, &unpack, internal as GLenum, border)
+                let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
+                match client_extent(&img, &unpack) {
+                    Ok(n) => TexImage::from_client(&vec![0u8; n], &img, &unpack, internal as GLenum, border),
+                    Err(e) => Err(e),
+                }
             }
         };
         let image = match image {
@@ -236,9 +246,11 @@ unsafe fn tex_sub_image(
     ty: GLenum,
     pixels: *const c_void,
 ) {
-    with_ctx_outside(|c| {
+    let img = ClientImage { dims, width: size[0], height: size[1], depth: size[2], format, ty };
+    // SAFETY: forwarded caller contract.
+    let src = if size.iter().any(|&s| s <= 0) { None } else { unsafe { client_copy(&img, pixels) } };
+    with_ctx_list_outside(move |c| {
         let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
-        let img = ClientImage { dims, width: size[0], height: size[1], depth: size[2], format, ty };
         if size.iter().any(|&s| s < 0) {
             return c.set_error(GL_INVALID_VALUE);
         }
@@ -252,16 +264,8 @@ unsafe fn tex_sub_image(
         if x0 < 0 || y0 < 0 || z0 < 0 || x0 + size[0] > w || y0 + size[1] > h || z0 + size[2] > d {
             return c.set_error(GL_INVALID_VALUE);
         }
-        if pixels.is_null() || size.contains(&0) {
-            return;
-        }
-        // SAFETY: forwarded caller contract.
-        let src = match unsafe { client_bytes(c, &img, pixels) } {
-            Ok(Some(s)) => s,
-            Ok(None) => return,
-            Err(e) => return c.set_error(e),
-        };
-        let texels = match unpack_image(src, &img, &c.state.unpack, base) {
+        let Some((bytes, unpack)) = &src else { return };
+        let texels = match unpack_image(bytes, &img, unpack, base) {
             Ok(t) => t,
             Err(e) => return c.set_error(e),
         };
@@ -393,7 +397,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| {
+    with_ctx_list_outside(move |c| {
         if pname == GL_TEXTURE_BORDER_COLOR {
             return c.set_error(GL_INVALID_ENUM);
         }
@@ -417,7 +421,7 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
         // SAFETY: 4 values for the border color, 1 otherwise, at a non-null pointer.
         *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
     }
-    with_ctx_outside(|c| tex_parameter(c, target, pname, v))
+    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
 }
 
 #[no_mangle]
@@ -436,7 +440,7 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
         // SAFETY: one value at a non-null pointer.
         v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
     }
-    with_ctx_outside(|c| tex_parameter(c, target, pname, v))
+    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
 }
 
 fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(Vec<f32>, bool)> {
@@ -603,7 +607,7 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_outside(|c| tex_env(c, target, pname, [param, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| tex_env(c, target, pname, [param, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
@@ -622,7 +626,7 @@ pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *cons
         // SAFETY: 4 values for the env color, 1 otherwise, at a non-null pointer.
         *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
     }
-    with_ctx_outside(|c| tex_env(c, target, pname, v))
+    with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
 }
 
 #[no_mangle]
@@ -641,7 +645,7 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
         // SAFETY: one value at a non-null pointer.
         v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
     }
-    with_ctx_outside(|c| tex_env(c, target, pname, v))
+    with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
@@ -717,17 +721,21 @@ pub unsafe extern "C" fn glAreTexturesResident(
 
 #[no_mangle]
 pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLclampf) {
-    with_ctx_outside(|c| {
+    let pairs: Vec<(GLuint, f32)> = if n > 0 && !textures.is_null() && !priorities.is_null() {
+        // SAFETY: n names and n priorities at non-null pointers (glPrioritizeTextures contract).
+        (0..n as usize)
+            .map(|i| unsafe {
+                (std::ptr::read_unaligned(textures.add(i)), std::ptr::read_unaligned(priorities.add(i)))
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    with_ctx_list_outside(move |c| {
         if n < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
-        if textures.is_null() || priorities.is_null() {
-            return;
-        }
-        for i in 0..n as usize {
-            // SAFETY: n names and n priorities at non-null pointers.
-            let (t, p) =
-                unsafe { (std::ptr::read_unaligned(textures.add(i)), std::ptr::read_unaligned(priorities.add(i))) };
+        for &(t, p) in &pairs {
             if let Some(o) = c.state.texture.objects.get_mut(&t) {
                 std::sync::Arc::make_mut(o).priority = p.max(0.0).min(1.0);
             }
@@ -807,7 +815,7 @@ pub extern "C" fn glCopyTexImage1D(
     width: GLsizei,
     border: GLint,
 ) {
-    with_ctx_outside(|c| copy_tex_image(c, 1, target, level, internal, x, y, width, 1, border))
+    with_ctx_list_outside(move |c| copy_tex_image(c, 1, target, level, internal, x, y, width, 1, border))
 }
 
 #[no_mangle]
@@ -822,7 +830,7 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    with_ctx_outside(|c| copy_tex_image(c, 2, target, level, internal, x, y, width, height, border))
+    with_ctx_list_outside(move |c| copy_tex_image(c, 2, target, level, internal, x, y, width, height, border))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -877,7 +885,7 @@ pub extern "C" fn glCopyTexSubImage1D(
     y: GLint,
     width: GLsizei,
 ) {
-    with_ctx_outside(|c| copy_tex_sub_image(c, 1, target, level, [xoffset, 0, 0], x, y, width, 1))
+    with_ctx_list_outside(move |c| copy_tex_sub_image(c, 1, target, level, [xoffset, 0, 0], x, y, width, 1))
 }
 
 #[no_mangle]
@@ -892,7 +900,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    with_ctx_outside(|c| copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height))
+    with_ctx_list_outside(move |c| copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height))
 }
 
 #[no_mangle]
@@ -908,7 +916,9 @@ pub extern "C" fn glCopyTexSubImage3D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    with_ctx_outside(|c| copy_tex_sub_image(c, 3, target, level, [xoffset, yoffset, zoffset], x, y, width, height))
+    with_ctx_list_outside(move |c| {
+        copy_tex_sub_image(c, 3, target, level, [xoffset, yoffset, zoffset], x, y, width, height)
+    })
 }
 
 /// glGetTexImage through the pack state.
@@ -980,7 +990,7 @@ macro_rules! texgen_fns {
     ($($name:ident, $namev:ident, $t:ty);*) => {$(
         #[no_mangle]
         pub extern "C" fn $name(coord: GLenum, pname: GLenum, param: $t) {
-            with_ctx_outside(|c| {
+            with_ctx_list_outside(move |c| {
                 if pname != GL_TEXTURE_GEN_MODE {
                     return c.set_error(GL_INVALID_ENUM);
                 }
@@ -998,7 +1008,7 @@ macro_rules! texgen_fns {
                 // SAFETY: 1 value for the mode, 4 for a plane, at a non-null pointer.
                 *x = unsafe { std::ptr::read_unaligned(params.add(k)) } as f64;
             }
-            with_ctx_outside(|c| tex_gen(c, coord, pname, v))
+            with_ctx_list_outside(move |c| tex_gen(c, coord, pname, v))
         }
     )*};
 }
@@ -1049,7 +1059,7 @@ get_texgen_fns!(glGetTexGeniv, GLint; glGetTexGenfv, GLfloat; glGetTexGendv, GLd
 
 #[no_mangle]
 pub extern "C" fn glActiveTexture(texture: GLenum) {
-    with_ctx_outside(|c| match crate::context::texture::unit_index(texture) {
+    with_ctx_list_outside(move |c| match crate::context::texture::unit_index(texture) {
         Some(u) => c.state.texture.active = u,
         None => c.set_error(GL_INVALID_ENUM),
     })
@@ -1090,7 +1100,7 @@ pub extern "C" fn glCompressedTexImage1D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 1, target, level, image_size, true))
+    with_ctx_list_outside(move |c| compressed(c, 1, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1105,7 +1115,7 @@ pub extern "C" fn glCompressedTexImage2D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 2, target, level, image_size, true))
+    with_ctx_list_outside(move |c| compressed(c, 2, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1121,7 +1131,7 @@ pub extern "C" fn glCompressedTexImage3D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 3, target, level, image_size, true))
+    with_ctx_list_outside(move |c| compressed(c, 3, target, level, image_size, true))
 }
 
 #[no_mangle]
@@ -1135,7 +1145,7 @@ pub extern "C" fn glCompressedTexSubImage1D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 1, target, level, image_size, false))
+    with_ctx_list_outside(move |c| compressed(c, 1, target, level, image_size, false))
 }
 
 #[no_mangle]
@@ -1151,7 +1161,7 @@ pub extern "C" fn glCompressedTexSubImage2D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 2, target, level, image_size, false))
+    with_ctx_list_outside(move |c| compressed(c, 2, target, level, image_size, false))
 }
 
 #[no_mangle]
@@ -1169,7 +1179,7 @@ pub extern "C" fn glCompressedTexSubImage3D(
     image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_outside(|c| compressed(c, 3, target, level, image_size, false))
+    with_ctx_list_outside(move |c| compressed(c, 3, target, level, image_size, false))
 }
 
 /// glGetCompressedTexImage: no stored image is compressed, so GL_INVALID_OPERATION once the

@@ -160,6 +160,9 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
     if has(GL_SCISSOR_BIT) {
         st.scissor = saved.scissor;
     }
+    if has(GL_LIST_BIT) {
+        st.list_base = saved.list_base;
+    }
 }
 
 /// Copy the client groups of `mask` from `saved` into `st`.

@@ -183,6 +183,10 @@ impl Context {
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
                 return one(super::attrib::MAX_ATTRIB_STACK_DEPTH as i64)
             }
+            GL_LIST_BASE => return one(st.list_base as i64),
+            GL_LIST_INDEX => return one(self.lists.compiling.as_ref().map_or(0, |l| l.name) as i64),
+            GL_LIST_MODE => return one(self.lists.compiling.as_ref().map_or(0, |l| l.mode) as i64),
+            GL_MAX_LIST_NESTING => return one(super::list::MAX_LIST_NESTING as i64),
             GL_ATTRIB_STACK_DEPTH => return one(self.attrib_stack.len() as i64),
             GL_CLIENT_ATTRIB_STACK_DEPTH => return one(self.client_attrib_stack.len() as i64),
             GL_VERTEX_ARRAY

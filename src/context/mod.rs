@@ -10,6 +10,7 @@ pub mod buffer;
 pub mod caps;
 pub mod get;
 pub mod lighting;
+pub mod list;
 pub mod matrix;
 pub mod texture;
 
@@ -37,6 +38,10 @@ pub const MAX_LINE_WIDTH: i32 = 255;
 pub const MAX_POINT_SIZE: i32 = 255;
 /// Texture-coordinate sets kept as current state.
 pub const MAX_TEXTURE_COORDS: usize = 8;
+
+/// Independent primitives go to the vertex stage every this many vertices (divisible by 1, 2,
+/// 3 and 4, so no primitive is split), which keeps the batch in cache.
+pub const EMIT_CHUNK: usize = 1020;
 
 /// glPixelStore state for one direction (pack or unpack).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -143,6 +148,8 @@ pub struct State {
     pub point_size_max: f32,
     pub point_fade_threshold: f32,
     pub point_attenuation: [f32; 3],
+    /// glListBase (GL_LIST_BIT).
+    pub list_base: GLuint,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -227,6 +234,7 @@ impl Default for State {
             point_size_max: MAX_POINT_SIZE as f32,
             point_fade_threshold: 1.0,
             point_attenuation: [1.0, 0.0, 0.0],
+            list_base: 0,
         }
     }
 }
@@ -274,6 +282,8 @@ pub struct Context {
     /// glPushAttrib / glPushClientAttrib stacks: the mask and the state when pushed.
     pub attrib_stack: Vec<(GLbitfield, Box<State>)>,
     pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
+    /// Display lists: the (possibly shared) namespace and the list being compiled.
+    pub lists: list::ListState,
 }
 
 impl Context {
@@ -300,6 +310,7 @@ impl Context {
             viewport_initialized: false,
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
+            lists: list::ListState::default(),
         }
     }
 
@@ -509,10 +520,9 @@ impl Context {
     }
 
     /// glVertex between glBegin and glEnd: record the position with the current attributes
-    /// the draw needs. Independent primitives are sent on every `CHUNK` vertices (divisible by
+    /// the draw needs. Independent primitives are sent on every `EMIT_CHUNK` vertices (divisible by
     /// 1, 2, 3 and 4, so no primitive is split), which keeps the batch in cache.
     pub fn emit_vertex(&mut self, pos: [f32; 4]) {
-        const CHUNK: usize = 1020;
         let Some(mode) = self.begin_mode else { return };
         self.batch.pos.push(pos);
         self.batch.color.push(self.state.current_color);
@@ -533,7 +543,7 @@ impl Context {
         if self.capture_secondary {
             self.batch.secondary.push(self.state.current_secondary_color);
         }
-        if self.batch.len() >= CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
+        if self.batch.len() >= EMIT_CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
             self.end_primitive(mode);
         }
     }

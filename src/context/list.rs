@@ -1,0 +1,493 @@
+//! Display lists (5.4): the list namespace (shared between contexts created with an OSMesa
+//! sharelist), the list being compiled, and replay.
+//!
+//! A list is a sequence of [`Op`]s. Most commands compile to [`Op::Call`], a closure running
+//! the same code the C entry point runs, with every argument (and every array a pointer
+//! argument names) copied at compile time. The immediate-mode attribute and vertex commands
+//! compile to plain data instead, so that a glBegin/glEnd block holding nothing else becomes
+//! one [`Block`]: ready vertex arrays that replay straight into the vertex stage's batch, at
+//! vertex-array speed rather than one C call per attribute.
+
+use super::Context;
+use crate::gl::*;
+use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex};
+
+/// GL_MAX_LIST_NESTING: glCallList deeper than this is ignored (5.4), as in Mesa.
+pub const MAX_LIST_NESTING: u32 = 64;
+
+/// A compiled command: runs against the context executing the list.
+pub type Command = Arc<dyn Fn(&mut Context) + Send + Sync>;
+
+/// A current-attribute command (2.7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Attr {
+    Color([f32; 4]),
+    Normal([f32; 3]),
+    /// Texture unit, coordinates.
+    TexCoord(u8, [f32; 4]),
+    Secondary([f32; 4]),
+    FogCoord(f32),
+    EdgeFlag(bool),
+}
+
+/// One display-list command.
+#[derive(Clone)]
+pub enum Op {
+    Call(Command),
+    Begin(GLenum),
+    End,
+    Vertex([f32; 4]),
+    Attr(Attr),
+    Block(Box<Block>),
+    /// glCallList: by name, resolved when executed (the list may be redefined).
+    CallList(GLuint),
+    /// glCallLists: the offsets, added to glListBase when executed.
+    CallLists(Vec<GLuint>),
+}
+
+/// An attribute over a compiled block's vertices: vertices before `first` take the value
+/// current when the list runs, vertex `first + i` takes `values[i]`; `last` is the value the
+/// block leaves current (set after the last vertex too), None when the block never sets it.
+#[derive(Clone, Debug)]
+pub struct Track<T> {
+    pub first: usize,
+    pub values: Vec<T>,
+    pub last: Option<T>,
+}
+
+impl<T: Copy> Track<T> {
+    fn new() -> Self {
+        // Never set: every vertex takes the current value.
+        Track { first: usize::MAX, values: Vec::new(), last: None }
+    }
+    fn set(&mut self, v: T, nverts: usize) {
+        if self.last.is_none() {
+            self.first = nverts;
+        }
+        self.last = Some(v);
+    }
+    fn on_vertex(&mut self) {
+        if let Some(v) = self.last {
+            self.values.push(v);
+        }
+    }
+    /// Append the values of vertices `range` to `dst`, `current` before `first`.
+    pub fn fill(&self, dst: &mut Vec<T>, current: T, range: std::ops::Range<usize>) {
+        let split = self.first.clamp(range.start, range.end);
+        dst.extend(std::iter::repeat(current).take(split - range.start));
+        if split < range.end {
+            dst.extend_from_slice(&self.values[split - self.first..range.end - self.first]);
+        }
+    }
+    /// The value of vertex `i`, if the block sets it by then.
+    pub fn at(&self, i: usize) -> Option<T> {
+        (i >= self.first).then(|| self.values[i - self.first])
+    }
+}
+
+/// A glBegin/glEnd block of attribute and vertex commands only.
+#[derive(Clone, Debug)]
+pub struct Block {
+    pub mode: GLenum,
+    pub pos: Vec<[f32; 4]>,
+    pub color: Track<[f32; 4]>,
+    pub normal: Track<[f32; 3]>,
+    pub texcoord: [Track<[f32; 4]>; super::texture::MAX_UNITS],
+    pub secondary: Track<[f32; 4]>,
+    pub fog_coord: Track<f32>,
+    pub edge: Track<bool>,
+}
+
+impl Block {
+    /// Build from the ops between glBegin and glEnd, if they are all attributes and vertices.
+    fn from_ops(mode: GLenum, ops: &[Op]) -> Option<Block> {
+        let mut b = Block {
+            mode,
+            pos: Vec::new(),
+            color: Track::new(),
+            normal: Track::new(),
+            texcoord: std::array::from_fn(|_| Track::new()),
+            secondary: Track::new(),
+            fog_coord: Track::new(),
+            edge: Track::new(),
+        };
+        for op in ops {
+            let n = b.pos.len();
+            match *op {
+                Op::Vertex(p) => {
+                    b.pos.push(p);
+                    b.color.on_vertex();
+                    b.normal.on_vertex();
+                    b.texcoord.iter_mut().for_each(Track::on_vertex);
+                    b.secondary.on_vertex();
+                    b.fog_coord.on_vertex();
+                    b.edge.on_vertex();
+                }
+                Op::Attr(Attr::Color(v)) => b.color.set(v, n),
+                Op::Attr(Attr::Normal(v)) => b.normal.set(v, n),
+                Op::Attr(Attr::TexCoord(u, v)) => b.texcoord[u as usize].set(v, n),
+                Op::Attr(Attr::Secondary(v)) => b.secondary.set(v, n),
+                Op::Attr(Attr::FogCoord(v)) => b.fog_coord.set(v, n),
+                Op::Attr(Attr::EdgeFlag(v)) => b.edge.set(v, n),
+                _ => return None,
+            }
+        }
+        Some(b)
+    }
+}
+
+/// A display list.
+#[derive(Default)]
+pub struct DisplayList {
+    pub ops: Vec<Op>,
+}
+
+/// The list namespace; contexts sharing lists share one of these.
+#[derive(Default)]
+pub struct ListTable {
+    pub lists: BTreeMap<GLuint, Arc<DisplayList>>,
+}
+
+impl ListTable {
+    /// glGenLists: the first of `range` consecutive unused names, reserved with empty lists
+    /// (so glIsList is true for them, as in Mesa); 0 when there is no such run.
+    pub fn gen(&mut self, range: u32) -> GLuint {
+        let mut start: u64 = 1;
+        for &k in self.lists.keys() {
+            if u64::from(k) >= start + u64::from(range) {
+                break;
+            }
+            if u64::from(k) >= start {
+                start = u64::from(k) + 1;
+            }
+        }
+        if start + u64::from(range) - 1 > u64::from(u32::MAX) {
+            return 0;
+        }
+        for n in start..start + u64::from(range) {
+            self.lists.insert(n as GLuint, Arc::default());
+        }
+        start as GLuint
+    }
+
+    /// glDeleteLists: names without a list are ignored.
+    pub fn delete(&mut self, first: GLuint, range: u32) {
+        let last = u64::from(first) + u64::from(range) - 1;
+        let last = last.min(u64::from(u32::MAX)) as u32;
+        let names: Vec<GLuint> = self.lists.range(first..=last).map(|(&k, _)| k).collect();
+        for n in names {
+            self.lists.remove(&n);
+        }
+    }
+}
+
+/// The list between glNewList and glEndList.
+pub struct Compiling {
+    pub name: GLuint,
+    pub mode: GLenum,
+    pub ops: Vec<Op>,
+    /// Index of the Begin op of the open glBegin block, and whether it still holds only
+    /// attributes and vertices.
+    block: Option<(usize, bool)>,
+}
+
+/// Display-list state of a context.
+pub struct ListState {
+    pub table: Arc<Mutex<ListTable>>,
+    pub compiling: Option<Compiling>,
+    /// Lists being executed, for GL_MAX_LIST_NESTING.
+    pub depth: u32,
+}
+
+impl Default for ListState {
+    fn default() -> Self {
+        ListState { table: Arc::new(Mutex::new(ListTable::default())), compiling: None, depth: 0 }
+    }
+}
+
+impl ListState {
+    /// The list table, usable even if a thread panicked while holding it (its data is a
+    /// map of complete lists, consistent at every point a panic can occur).
+    pub fn table(&self) -> std::sync::MutexGuard<'_, ListTable> {
+        self.table.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Context {
+    /// Record `op` into the list being compiled. Returns true when the command must not be
+    /// executed now (GL_COMPILE); false when no list is being compiled or it is
+    /// GL_COMPILE_AND_EXECUTE.
+    #[inline]
+    pub fn record(&mut self, op: impl FnOnce() -> Op) -> bool {
+        match self.lists.compiling.as_mut() {
+            None => false,
+            Some(l) => {
+                l.push(op());
+                l.mode == GL_COMPILE
+            }
+        }
+    }
+
+    /// [`Context::record`] for an op the caller executes itself: returns the op back unless
+    /// the list is GL_COMPILE.
+    #[inline]
+    pub fn record_or_keep(&mut self, op: Op) -> Option<Op> {
+        match self.lists.compiling.as_mut() {
+            None => Some(op),
+            Some(l) => {
+                let keep = (l.mode != GL_COMPILE).then(|| op.clone());
+                l.push(op);
+                keep
+            }
+        }
+    }
+
+    /// An error found while compiling a command that is compiled with its data (the array
+    /// commands): recorded, so that it is raised when the list executes (5.4).
+    pub fn compiled_error(&mut self, e: GLenum) {
+        if !self.record(|| Op::Call(Arc::new(move |c: &mut Context| c.set_error(e)))) {
+            self.set_error(e)
+        }
+    }
+
+    /// glNewList.
+    pub fn new_list(&mut self, name: GLuint, mode: GLenum) {
+        if name == 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        if self.lists.compiling.is_some() || self.begin_mode.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        self.lists.compiling = Some(Compiling { name, mode, ops: Vec::new(), block: None });
+    }
+
+    /// glEndList: the list replaces any list of that name.
+    pub fn end_list(&mut self) {
+        if self.begin_mode.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        let Some(l) = self.lists.compiling.take() else { return self.set_error(GL_INVALID_OPERATION) };
+        let mut ops = l.ops;
+        ops.shrink_to_fit();
+        self.lists.table().lists.insert(l.name, Arc::new(DisplayList { ops }));
+    }
+
+    /// glCallList.
+    pub fn call_list(&mut self, name: GLuint) {
+        if self.lists.depth >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(list) = self.lists.table().lists.get(&name).cloned() else { return };
+        self.lists.depth += 1;
+        for op in &list.ops {
+            self.execute(op);
+        }
+        self.lists.depth -= 1;
+    }
+
+    fn execute(&mut self, op: &Op) {
+        match op {
+            Op::Call(f) => f(self),
+            Op::Begin(mode) => self.begin(*mode),
+            Op::End => self.end(),
+            Op::Vertex(p) => self.emit_vertex(*p),
+            Op::Attr(a) => self.set_attr(*a),
+            Op::Block(b) => self.replay_block(b),
+            Op::CallList(n) => self.call_list(*n),
+            Op::CallLists(offsets) => {
+                for &o in offsets {
+                    self.call_list(self.state.list_base.wrapping_add(o));
+                }
+            }
+        }
+    }
+
+    /// glBegin.
+    pub fn begin(&mut self, mode: GLenum) {
+        if self.begin_mode.is_some() {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        if mode > GL_POLYGON {
+            return self.set_error(GL_INVALID_ENUM);
+        }
+        self.batch.clear();
+        self.begin_capture();
+        self.begin_mode = Some(mode);
+    }
+
+    /// glEnd.
+    pub fn end(&mut self) {
+        match self.begin_mode.take() {
+            None => self.set_error(GL_INVALID_OPERATION),
+            Some(mode) => {
+                self.end_primitive(mode);
+                self.track_color_material();
+            }
+        }
+    }
+
+    /// A current-attribute command (2.7).
+    pub fn set_attr(&mut self, a: Attr) {
+        let st = &mut self.state;
+        match a {
+            Attr::Color(v) => {
+                st.current_color = v;
+                if st.caps.get(GL_COLOR_MATERIAL) && self.begin_mode.is_none() {
+                    self.track_color_material();
+                }
+            }
+            Attr::Normal(v) => st.current_normal = v,
+            Attr::TexCoord(u, v) => st.current_texcoord[u as usize] = v,
+            Attr::Secondary(v) => st.current_secondary_color = v,
+            Attr::FogCoord(v) => st.current_fog_coord = v,
+            Attr::EdgeFlag(v) => st.current_edge_flag = v,
+        }
+    }
+
+    /// Run a compiled block: the batch is filled from its arrays, with the same chunking of
+    /// independent primitives as glVertex, so the image equals the commands issued directly.
+    fn replay_block(&mut self, b: &Block) {
+        if self.begin_mode.is_some() {
+            // Inside an outer glBegin (a list called between glBegin and glEnd): glBegin is an
+            // error there and the vertices join the outer primitive; replay command by command.
+            self.set_error(GL_INVALID_OPERATION);
+            for i in 0..b.pos.len() {
+                self.set_block_attrs(b, Some(i));
+                self.emit_vertex(b.pos[i]);
+            }
+            self.set_block_attrs(b, None);
+            return self.end();
+        }
+        self.begin(b.mode);
+        let n = b.pos.len();
+        let chunk = match b.mode {
+            GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => super::EMIT_CHUNK,
+            _ => n.max(1),
+        };
+        let mut start = 0;
+        while start < n {
+            let end = (start + chunk).min(n);
+            let st = &self.state;
+            let bt = &mut self.batch;
+            bt.pos.extend_from_slice(&b.pos[start..end]);
+            b.color.fill(&mut bt.color, st.current_color, start..end);
+            if self.capture_fog_coord {
+                b.fog_coord.fill(&mut bt.fog_coord, st.current_fog_coord, start..end);
+            }
+            if self.capture_normal {
+                b.normal.fill(&mut bt.normal, st.current_normal, start..end);
+            }
+            if self.capture_edge_flag {
+                b.edge.fill(&mut bt.edge, st.current_edge_flag, start..end);
+            }
+            for (u, &on) in self.capture_texcoord.iter().enumerate() {
+                if on {
+                    b.texcoord[u].fill(&mut bt.texcoord[u], st.current_texcoord[u], start..end);
+                }
+            }
+            if self.capture_secondary {
+                b.secondary.fill(&mut bt.secondary, st.current_secondary_color, start..end);
+            }
+            if end - start == chunk && end < n {
+                self.end_primitive(b.mode);
+            }
+            start = end;
+        }
+        self.set_block_attrs(b, None);
+        self.end();
+    }
+
+    /// Make current the attributes a block sets by vertex `i`, or (None) those it leaves.
+    fn set_block_attrs(&mut self, b: &Block, i: Option<usize>) {
+        fn pick<T: Copy>(t: &Track<T>, i: Option<usize>) -> Option<T> {
+            match i {
+                Some(i) => t.at(i),
+                None => t.last,
+            }
+        }
+        let mut attrs = Vec::with_capacity(6);
+        attrs.extend(pick(&b.color, i).map(Attr::Color));
+        attrs.extend(pick(&b.normal, i).map(Attr::Normal));
+        for (u, t) in b.texcoord.iter().enumerate() {
+            attrs.extend(pick(t, i).map(|v| Attr::TexCoord(u as u8, v)));
+        }
+        attrs.extend(pick(&b.secondary, i).map(Attr::Secondary));
+        attrs.extend(pick(&b.fog_coord, i).map(Attr::FogCoord));
+        attrs.extend(pick(&b.edge, i).map(Attr::EdgeFlag));
+        for a in attrs {
+            self.set_attr(a);
+        }
+    }
+}
+
+impl Compiling {
+    fn push(&mut self, op: Op) {
+        match op {
+            Op::Begin(_) => self.block = Some((self.ops.len(), true)),
+            Op::Vertex(_) | Op::Attr(_) => {}
+            Op::End => {
+                if let Some((s, true)) = self.block {
+                    let Op::Begin(mode) = self.ops[s] else { unreachable!("block starts at a Begin") };
+                    if let Some(b) = Block::from_ops(mode, &self.ops[s + 1..]) {
+                        self.ops.truncate(s);
+                        self.ops.push(Op::Block(Box::new(b)));
+                        self.block = None;
+                        return;
+                    }
+                }
+                self.block = None;
+            }
+            _ => {
+                if let Some((_, pure)) = self.block.as_mut() {
+                    *pure = false;
+                }
+            }
+        }
+        self.ops.push(op);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gen_lists_finds_free_runs() {
+        let mut t = ListTable::default();
+        assert_eq!(t.gen(3), 1);
+        assert_eq!(t.gen(2), 4);
+        t.delete(2, 1);
+        assert_eq!(t.gen(1), 2);
+        assert_eq!(t.gen(2), 6);
+        t.delete(1, u32::MAX);
+        assert!(t.lists.is_empty());
+        t.lists.insert(u32::MAX, Arc::default());
+        assert_eq!(t.gen(1), 1);
+    }
+
+    #[test]
+    fn track_fill_splits_at_first() {
+        let mut t: Track<f32> = Track::new();
+        // Vertex 0 before the attribute is set, vertices 1 and 2 after.
+        t.on_vertex();
+        t.set(5.0, 1);
+        t.on_vertex();
+        t.set(6.0, 2);
+        t.on_vertex();
+        let mut v = Vec::new();
+        t.fill(&mut v, 9.0, 0..3);
+        assert_eq!(v, [9.0, 5.0, 6.0]);
+        v.clear();
+        t.fill(&mut v, 9.0, 2..3);
+        assert_eq!(v, [6.0]);
+        v.clear();
+        t.fill(&mut v, 9.0, 0..1);
+        assert_eq!(v, [9.0]);
+        assert_eq!(t.at(0), None);
+        assert_eq!(t.at(2), Some(6.0));
+    }
+}
