@@ -4,8 +4,10 @@
 //! path as immediate mode (2.8: "as if" the corresponding commands were issued).
 //!
 //! Client memory: the application guarantees that every element a draw references lies in
-//! memory it owns (2.8); softgl reads exactly those elements and nothing else. Buffer
-//! objects (1.5), which would let softgl check the bounds, are not implemented yet.
+//! memory it owns (2.8); softgl reads those elements, and for glDrawElements with a dense
+//! index set (max - min < 2 count + 64) every element from the smallest index to the
+//! largest, as Mesa does. Reads from buffer objects are bounds-checked (GL_INVALID_OPERATION,
+//! nothing drawn).
 
 use super::{with_ctx, with_ctx_outside};
 use crate::context::arrays::{ArrayState, ClientArray};
@@ -390,7 +392,48 @@ fn draw_elements(
         unsafe { read_indices(n, ty, indices) }
     };
     let max = idx.iter().copied().max().unwrap_or(0);
+    let min = idx.iter().copied().min().unwrap_or(0);
+    // Dense index sets (meshes) take the indexed path; sparse ones, where fetching the
+    // whole range would cost more than it saves, are sent element by element.
+    if c.lists.compiling.is_none() && max - min < 2 * n + 64 && draw_indexed(c, mode, &idx, min, max) {
+        return;
+    }
     draw(c, mode, max, idx.into_iter());
+}
+
+/// glDrawElements with every vertex of `min..=max` fetched, transformed and lit once, and the
+/// primitives assembled over the indices (2.8 allows any order of vertex processing; the
+/// image equals sending the elements one by one, as immediate mode would). False, having
+/// done nothing, when the vertex array is disabled.
+fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: usize) -> bool {
+    let ar = match resolve(c, max) {
+        Ok(ar) => ar,
+        Err(e) => {
+            c.set_error(e);
+            return true;
+        }
+    };
+    if !ar.vertex.enabled {
+        return false;
+    }
+    c.begin(mode);
+    for i in min..=max {
+        // SAFETY: the application provides the elements its indices reference, and with
+        // a dense index set the elements between them (Mesa reads the same range);
+        // buffer-object arrays were checked up to max.
+        unsafe {
+            element(&ar, i, |op| match op {
+                Op::Attr(a) => c.set_attr(a),
+                Op::Vertex(p) => c.capture_vertex(p),
+                _ => {}
+            })
+        };
+    }
+    let elements: Vec<u32> = idx.iter().map(|&i| (i - min) as u32).collect();
+    c.begin_mode = None;
+    c.draw_batch(mode, Some(&elements));
+    c.track_color_material();
+    true
 }
 
 #[no_mangle]

@@ -524,6 +524,15 @@ impl Context {
     /// 1, 2, 3 and 4, so no primitive is split), which keeps the batch in cache.
     pub fn emit_vertex(&mut self, pos: [f32; 4]) {
         let Some(mode) = self.begin_mode else { return };
+        self.capture_vertex(pos);
+        if self.batch.len() >= EMIT_CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
+            self.end_primitive(mode);
+        }
+    }
+
+    /// Append a vertex with the current attributes the draw needs to the batch.
+    #[inline]
+    pub fn capture_vertex(&mut self, pos: [f32; 4]) {
         self.batch.pos.push(pos);
         self.batch.color.push(self.state.current_color);
         if self.capture_fog_coord {
@@ -542,9 +551,6 @@ impl Context {
         }
         if self.capture_secondary {
             self.batch.secondary.push(self.state.current_secondary_color);
-        }
-        if self.batch.len() >= EMIT_CHUNK && matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS) {
-            self.end_primitive(mode);
         }
     }
 
@@ -579,6 +585,11 @@ impl Context {
 
     /// glEnd: run the batch through the vertex stage into the bins.
     pub fn end_primitive(&mut self, mode: GLenum) {
+        self.draw_batch(mode, None)
+    }
+
+    /// Run the batch through the vertex stage, assembled over `elements` when given.
+    pub fn draw_batch(&mut self, mode: GLenum, elements: Option<&[u32]>) {
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else {
             self.batch.clear();
             return;
@@ -673,7 +684,7 @@ impl Context {
                 caps.get(GL_COLOR_MATERIAL),
             )
         });
-        vertex::draw(mode, &self.batch, &params, light.as_ref(), &mut self.scratch, r);
+        vertex::draw(mode, &self.batch, elements, &params, light.as_ref(), &mut self.scratch, r);
         self.batch.clear();
     }
 }

@@ -39,6 +39,24 @@ pub enum Prim {
     },
 }
 
+impl Prim {
+    /// Replace sequence positions by the vertices `elements` names (indexed draws).
+    pub fn remap(&mut self, elements: &[u32]) {
+        let m = |v: &mut usize| *v = elements[*v] as usize;
+        match self {
+            Prim::Point { v } => m(v),
+            Prim::Line { v, provoking, .. } => {
+                v.iter_mut().for_each(m);
+                m(provoking);
+            }
+            Prim::Tri { v, provoking, .. } => {
+                v.iter_mut().for_each(m);
+                m(provoking);
+            }
+        }
+    }
+}
+
 /// Append the primitives of `n` vertices in `mode` to `out`.
 pub fn assemble(mode: GLenum, n: usize, quads_clipped: bool, out: &mut Vec<Prim>) {
     let tri = |out: &mut Vec<Prim>, a, b, c, p, edges, flags| {

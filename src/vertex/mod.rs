@@ -130,6 +130,8 @@ pub struct Scratch {
     var: Vec<f32>,
     prims: Vec<AsmPrim>,
     clipper: ClipBuf,
+    /// Per batch vertex, for indexed draws: outside the view volume or a user plane.
+    outside: Vec<bool>,
 }
 
 /// Run the vertex stage for `mode` over the batch and bin the resulting primitives.
@@ -137,9 +139,14 @@ pub struct Scratch {
 /// With lighting, the stored varyings per vertex are the front color, the back color when
 /// two-sided lighting is on, then the fog varying; each triangle picks the color of the face
 /// it shows (2.14.1), lines and points the front color.
+///
+/// With `elements`, the primitives are assembled over `batch[elements[k]]` (glDrawElements
+/// with each referenced vertex transformed and lit once); without, over the batch in order.
+#[allow(clippy::too_many_arguments)]
 pub fn draw(
     mode: GLenum,
     batch: &Batch,
+    elements: Option<&[u32]>,
     p: &VertexParams,
     light: Option<&lighting::LightingParams>,
     s: &mut Scratch,
@@ -166,11 +173,12 @@ pub fn draw(
     planes.user_off = stride - nuser;
     planes.user_count = nuser;
     let mut any_outside = false;
+    s.outside.clear();
     for (i, &o) in batch.pos.iter().enumerate() {
         let ov = Vec4::from_array(o);
         let c = (p.mvp * ov).to_array();
         let w = c[3];
-        any_outside |= !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
+        let mut outside = !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
         let mut code = planes.code(c);
         let mut dists = [0f32; 6];
         if nuser > 0 {
@@ -184,7 +192,11 @@ pub fn draw(
             }
         }
         // A vertex outside a user plane also sends llvmpipe down its clipping path.
-        any_outside |= code & !0x3F & !CODE_BAD != 0;
+        outside |= code & !0x3F & !CODE_BAD != 0;
+        any_outside |= outside;
+        if elements.is_some() {
+            s.outside.push(outside);
+        }
         s.clip.push(c);
         s.code.push(code);
         s.win.push(if code == 0 { window(c, p) } else { Win::default() });
@@ -227,7 +239,25 @@ pub fn draw(
         s.var.extend_from_slice(&dists[..nuser]);
     }
     s.prims.clear();
-    assemble::assemble(mode, n, any_outside, &mut s.prims);
+    match elements {
+        None => assemble::assemble(mode, n, any_outside, &mut s.prims),
+        Some(idx) => {
+            // Independent primitives are assembled per EMIT_CHUNK elements, as immediate mode
+            // sends them, so that the image equals the same vertices sent by glVertex.
+            let chunk = match mode {
+                GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => crate::context::EMIT_CHUNK,
+                _ => idx.len().max(1),
+            };
+            for part in idx.chunks(chunk) {
+                let any = part.iter().any(|&i| s.outside[i as usize]);
+                let start = s.prims.len();
+                assemble::assemble(mode, part.len(), any, &mut s.prims);
+                for pr in &mut s.prims[start..] {
+                    pr.remap(part);
+                }
+            }
+        }
+    }
     let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
     let lay = Layout { ncol, nvar, stride, two_side };
     let mut stipple_counter = 0u32;

@@ -51,6 +51,26 @@ static void vert(int i, int j)
     glVertex3f(g[0], g[1], g[2]);
 }
 
+static void sphere(void)
+{
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < SLICES; i++) {
+        for (int j = 0; j < STACKS; j++) {
+            if (j != 0) { /* no degenerate triangle at the south pole */
+                vert(i, j);
+                vert(i + 1, j);
+                vert(i + 1, j + 1);
+            }
+            if (j != STACKS - 1) { /* nor at the north pole */
+                vert(i, j);
+                vert(i + 1, j + 1);
+                vert(i, j + 1);
+            }
+        }
+    }
+    glEnd();
+}
+
 void scene_draw(int frame)
 {
     if (!ready)
@@ -76,20 +96,17 @@ void scene_draw(int frame)
     glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
     glRotatef(7.0f * (float)frame, 0.0f, 1.0f, 0.0f);
 
-    glBegin(GL_TRIANGLES);
-    for (int i = 0; i < SLICES; i++) {
-        for (int j = 0; j < STACKS; j++) {
-            if (j != 0) { /* no degenerate triangle at the south pole */
-                vert(i, j);
-                vert(i + 1, j);
-                vert(i + 1, j + 1);
-            }
-            if (j != STACKS - 1) { /* nor at the north pole */
-                vert(i, j);
-                vert(i + 1, j + 1);
-                vert(i, j + 1);
-            }
-        }
+#ifdef SPHERE_LIST
+    /* Compiled once; each frame replays the list. */
+    static GLuint list;
+    if (!list) {
+        list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        sphere();
+        glEndList();
     }
-    glEnd();
+    glCallList(list);
+#else
+    sphere();
+#endif
 }
