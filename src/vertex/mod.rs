@@ -291,7 +291,7 @@ pub fn draw(
                     if let Some(f) = flat {
                         select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back.1), &mut pv);
                     }
-                    let verts: Vec<WinVert> = (0..3).map(|j| w[j].vert(&vars[j][..nvar])).collect();
+                    let verts: [WinVert; 3] = std::array::from_fn(|j| w[j].vert(&vars[j][..nvar]));
                     polygon(
                         &verts,
                         &boundary,
