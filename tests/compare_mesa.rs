@@ -29,15 +29,16 @@ const MAX_DIFF: u8 = 8;
 const LINE_SCENE_ALLOWANCE: &[(&str, usize)] = &[("prims_all", 6), ("prims_flat", 6), ("wire_offset", 8)];
 
 /// Trilinear (mipmapped) scenes: (name, minimum % within +-1, pixels allowed over MAX_DIFF).
-/// softgl computes lambda per pixel from the exact derivatives (3.8.8); llvmpipe computes one
-/// lambda per 2x2 quad with an approximate log2 (measured in hardcases H19(c): at an exact
-/// lambda of 1.25 llvmpipe blends levels 1 and 2 with weight ~0.20 instead of 0.25). The
-/// trilinear weight frac(lambda) therefore differs wherever adjacent mip levels differ: along
-/// every checker edge and across the distant, strongly minified floor. Measured on tex_floor:
-/// 94.3% within +-1, max diff 59, 10 pixels over 8. The same scene with GL_LINEAR (no mipmaps)
-/// gives 99.997% within +-1 (1 pixel over 8), and with NEAREST_MIPMAP_NEAREST 99.85% exact
-/// (98 pixels at level switches), so filtering and coverage agree and the cause is lambda.
-const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 93.0, 20)];
+/// softgl and llvmpipe both compute one lambda per 2x2 quad from the same differences, but
+/// softgl takes the exact log2 of the exact rho (3.8.8) while llvmpipe uses a piecewise-linear
+/// log2 (measured in hardcases H19(c): at an exact lambda of 1.25 llvmpipe blends levels 1 and
+/// 2 with weight ~0.20 instead of 0.25; H19 requires the exact value). The trilinear weight
+/// frac(lambda) therefore differs wherever adjacent mip levels differ: along every checker
+/// edge and across the distant, strongly minified floor. Measured on tex_floor: 96.74% within
+/// +-1, max diff 59, 1 pixel over 8 (with a per-pixel lambda it was 94.3% and 10 pixels). The
+/// same scene with GL_LINEAR (no mipmaps) gives 99.997% within +-1, and with
+/// NEAREST_MIPMAP_NEAREST 99.85% exact, so filtering and coverage agree and the cause is log2.
+const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 96.5, 2)];
 
 /// RGB only: alpha is not compared.
 const CHANNELS: usize = 3;

@@ -132,7 +132,7 @@ impl DrawState {
         let color = |stages: &mut Vec<Stage>| {
             stages.push(shade::choose());
             if !p.texture.is_empty() {
-                stages.push(texture::choose());
+                stages.push(texture::choose(&p.texture));
             }
             if p.color_sum {
                 stages.push(color_sum::choose());

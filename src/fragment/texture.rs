@@ -1,14 +1,31 @@
 //! Texturing (3.8): per fragment and per enabled unit, the texture coordinates are
 //! interpolated (perspective-correct: s/q, t/q, r/q from planes of s/w, t/w, r/w, q/w), the
-//! level of detail computed per fragment from the exact derivatives of those quotients
-//! (3.8.8; llvmpipe uses one λ per 2x2 quad), the texture sampled, and the units'
-//! environment functions applied in unit order (3.8.13), each to the previous unit's result.
+//! level of detail computed, the texture sampled, and the units' environment functions
+//! applied in unit order (3.8.13), each to the previous unit's result.
+//!
+//! Level of detail: one λ per 2x2 quad (pixels (2i, 2j) to (2i + 1, 2j + 1) of the window),
+//! as llvmpipe does, from the differences of the coordinates across the quad taken at its
+//! upper-left pixel (the top-left of a y-down raster, llvmpipe's reference pixel):
+//! ∂/∂x = c(x0 + 1, y0 + 1) - c(x0, y0 + 1), ∂/∂y = c(x0, y0 + 1) - c(x0, y0). These are the
+//! exact derivatives for affine coordinates and a one-pixel secant under perspective.
+//! ρ is the exact formula of 3.8.8 on them (no approximation of the norm or of log2, unlike
+//! llvmpipe's default, so λ = log2 ρ exactly for screen-aligned mappings): λ = ½ log2 ρ².
+//!
+//! Two stages: the general one (any number of units, any target, filter, wrap mode and
+//! environment, through `texture::sample` and `texture::env`), and a fast one for the common
+//! case of one unit with a texture [`fast::eligible`] takes (2D, color, REPEAT on power-of-two
+//! sizes or CLAMP_TO_EDGE): integer filtering (`texture::fast`) and MODULATE, REPLACE and DECAL
+//! on RGB and RGBA textures applied directly, with an AVX2 build of the same code. Both use
+//! the same λ and level selection ([`sample::select_levels`]).
 
 use super::{FragCtx, Frags, Stage};
 use crate::context::texture::MAX_UNITS;
 use crate::framebuffer::view::TileView;
+use crate::gl::*;
+use crate::raster::Plane;
 use crate::texture::env::{self, TexEnv};
-use crate::texture::format::Base;
+use crate::texture::fast::{self, Level};
+use crate::texture::format::{self, Base};
 use crate::texture::object::TextureObject;
 use crate::texture::sample;
 use std::sync::Arc;
@@ -25,22 +42,44 @@ pub struct TextureUnitState {
     pub size: [f32; 3],
 }
 
-/// The texel unit `t` samples at pixel (x, y) relative to the planes' reference point.
-fn sample_unit(t: &TextureUnitState, pl: &[crate::raster::Plane], x: f32, y: f32) -> [f32; 4] {
-    // Interpolants of s, t, r, q (divided by w when perspective; the 1/w cancels in s/q).
-    let v = [0, 1, 2, 3].map(|k| pl[k].a0 + pl[k].dx * x + pl[k].dy * y);
-    let q = if v[3] != 0.0 { v[3] } else { f32::MIN_POSITIVE };
-    let s = [v[0] / q, v[1] / q, v[2] / q];
-    // d(n/q)/dx = (n_x - (n/q) q_x) / q.
-    let d = |k: usize, dx: bool| -> f32 {
-        let (nd, qd) = if dx { (pl[k].dx, pl[3].dx) } else { (pl[k].dy, pl[3].dy) };
-        (nd - s[k] * qd) / q
-    };
-    let lambda = sample::lambda_3d(
-        [d(0, true) * t.size[0], d(1, true) * t.size[1], d(2, true) * t.size[2]],
-        [d(0, false) * t.size[0], d(1, false) * t.size[1], d(2, false) * t.size[2]],
-    ) + t.env.lod_bias;
-    sample::sample(&t.obj, s, lambda)
+/// The first `N` of s/q, t/q, r/q at the 64 pixels of the block whose first pixel is at
+/// (bx, by) relative to the planes' reference point (covered or not: quads need their
+/// neighbours). When perspective, the planes interpolate s/w, ..., q/w and the 1/w cancels.
+#[inline(always)]
+fn block_coords<const N: usize>(pl: &[Plane], bx: f32, by: f32, out: &mut [[f32; 64]; N]) {
+    let pq = pl[3];
+    for k in 0..64 {
+        let (x, y) = (bx + (k & 7) as f32, by + (k >> 3) as f32);
+        let q = pq.a0 + pq.dx * x + pq.dy * y;
+        let q = if q != 0.0 { q } else { f32::MIN_POSITIVE };
+        for (c, o) in out.iter_mut().enumerate() {
+            o[k] = (pl[c].a0 + pl[c].dx * x + pl[c].dy * y) / q;
+        }
+    }
+}
+
+/// The pixels (bits of a block mask) of quad `q` (0..16, row-major in 2x2 steps).
+#[inline(always)]
+fn quad_bits(q: usize) -> u64 {
+    0x0303u64 << ((q >> 2) * 16 + (q & 3) * 2)
+}
+
+/// λ (before any bias) of quad `q` from the block's coordinates `c`, scaled by `size` texels
+/// (axes of size 0 do not count). See the module doc for the differences used.
+#[inline(always)]
+fn quad_lambda<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> f32 {
+    let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
+    let (px, py) = (p0 + 1, p0 - 8);
+    let (mut rx, mut ry) = (0.0f32, 0.0f32);
+    for k in 0..N {
+        if size[k] != 0.0 {
+            let dx = (c[k][px] - c[k][p0]) * size[k];
+            let dy = (c[k][p0] - c[k][py]) * size[k];
+            rx += dx * dx;
+            ry += dy * dy;
+        }
+    }
+    0.5 * rx.max(ry).log2()
 }
 
 fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
@@ -49,13 +88,24 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let base = persp + ctx.state.tex_var;
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let mut coords = [[[0.0f32; 64]; 3]; MAX_UNITS];
+    let mut lambdas = [[0.0f32; 16]; MAX_UNITS];
+    for (k, t) in units.iter().enumerate() {
+        block_coords::<3>(&ctx.planes[base + 4 * k..base + 4 * k + 4], bx, by, &mut coords[k]);
+        for (q, l) in lambdas[k].iter_mut().enumerate() {
+            if f.mask & quad_bits(q) != 0 {
+                *l = quad_lambda(&coords[k], t.size, q) + t.env.lod_bias;
+            }
+        }
+    }
     for i in super::bits(f.mask) {
-        let (x, y) = (bx + (i & 7) as f32, by + (i >> 3) as f32);
+        let q = (i >> 4) * 4 + ((i & 7) >> 1);
         // GL_TEXTUREi sources of combine (ARB_texture_env_crossbar) read any unit's texel;
         // a unit that samples nothing reads as (0, 0, 0, 1).
         let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
         for (k, t) in units.iter().enumerate() {
-            texels[t.unit] = sample_unit(t, &ctx.planes[base + 4 * k..base + 4 * k + 4], x, y);
+            let c = &coords[k];
+            texels[t.unit] = sample::sample(&t.obj, [c[0][i], c[1][i], c[2][i]], lambdas[k][q]);
         }
         let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
         let mut c = primary;
@@ -68,7 +118,140 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     }
 }
 
-/// The texturing stage.
-pub fn choose() -> Stage {
+/// Environments the fast stage applies itself (table 3.22 rows for RGB and RGBA); anything
+/// else goes through `env::apply` after fast sampling.
+const MODULATE_RGBA: u8 = 0;
+const MODULATE_RGB: u8 = 1;
+const REPLACE_RGBA: u8 = 2;
+/// REPLACE on RGB and DECAL on RGB: (Ct, Af).
+const REPLACE_RGB: u8 = 3;
+const DECAL_RGBA: u8 = 4;
+const OTHER: u8 = 5;
+
+fn env_op(env: &TexEnv, base: Base) -> u8 {
+    match (env.mode, base) {
+        (GL_MODULATE, Base::Rgba) => MODULATE_RGBA,
+        (GL_MODULATE, Base::Rgb) => MODULATE_RGB,
+        (GL_REPLACE, Base::Rgba) => REPLACE_RGBA,
+        (GL_REPLACE | GL_DECAL, Base::Rgb) => REPLACE_RGB,
+        (GL_DECAL, Base::Rgba) => DECAL_RGBA,
+        _ => OTHER,
+    }
+}
+
+/// Apply environment `OP` to the block: `tex` holds the stored texel words (all 64 pixels
+/// get a result; only covered ones are used later). Same f32 arithmetic as `env::apply`.
+#[inline(always)]
+fn env_block<const OP: u8>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
+    if OP == OTHER {
+        for i in super::bits(f.mask) {
+            let texel = format::expand(t.base, format::decode_rgba8(tex[i]));
+            let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+            let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
+            texels[t.unit] = texel;
+            let c = env::apply(&t.env, t.base, texel, primary, primary, &texels);
+            for (ch, &v) in f.rgba.iter_mut().zip(&c) {
+                ch[i] = v;
+            }
+        }
+        return;
+    }
+    let clamp = |x: f32| x.max(0.0).min(1.0);
+    for (i, word) in tex.iter().enumerate() {
+        // Division, as format::decode_rgba8: k/255 is the same float everywhere.
+        let b = word.to_le_bytes();
+        let tc = [b[0] as f32 / 255.0, b[1] as f32 / 255.0, b[2] as f32 / 255.0, b[3] as f32 / 255.0];
+        let fc = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+        let out = match OP {
+            MODULATE_RGBA => [fc[0] * tc[0], fc[1] * tc[1], fc[2] * tc[2], fc[3] * tc[3]],
+            MODULATE_RGB => [fc[0] * tc[0], fc[1] * tc[1], fc[2] * tc[2], fc[3]],
+            REPLACE_RGBA => tc,
+            REPLACE_RGB => [tc[0], tc[1], tc[2], fc[3]],
+            _ => {
+                let a = tc[3];
+                let l = |c: usize| fc[c] * (1.0 - a) + tc[c] * a;
+                [l(0), l(1), l(2), fc[3]]
+            }
+        };
+        for (ch, v) in f.rgba.iter_mut().zip(out) {
+            ch[i] = clamp(v);
+        }
+    }
+}
+
+/// The fast stage's body: one unit, [`fast::eligible`] texture.
+#[inline(always)]
+fn fast_body(ctx: &FragCtx, f: &mut Frags) {
+    let t = &ctx.state.texture[0];
+    let obj: &TextureObject = &t.obj;
+    let base = ctx.prim.persp as usize + ctx.state.tex_var;
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let mut c = [[0.0f32; 64]; 2];
+    block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
+    let mut tex = [0u32; 64];
+    for q in 0..16 {
+        let m = f.mask & quad_bits(q);
+        if m == 0 {
+            continue;
+        }
+        let lambda = quad_lambda(&c, t.size, q) + t.env.lod_bias;
+        let (levels, n, linear) = sample::select_levels(obj, 0, lambda + obj.lod_bias);
+        let Some(img0) = obj.image(0, levels[0].0) else { continue };
+        let l0 = Level::new(obj, img0);
+        // The second level's weight in 1/256, truncated (as llvmpipe).
+        let w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
+        match obj.image(0, levels[1].0).filter(|_| w > 0) {
+            Some(img1) => {
+                let l1 = Level::new(obj, img1);
+                for i in super::bits(m) {
+                    let (s, tt) = (c[0][i], c[1][i]);
+                    tex[i] = fast::lerp_words(l0.filter(s, tt, linear), l1.filter(s, tt, linear), w);
+                }
+            }
+            None => {
+                for i in super::bits(m) {
+                    tex[i] = l0.filter(c[0][i], c[1][i], linear);
+                }
+            }
+        }
+    }
+    match env_op(&t.env, t.base) {
+        MODULATE_RGBA => env_block::<MODULATE_RGBA>(t, f, &tex),
+        MODULATE_RGB => env_block::<MODULATE_RGB>(t, f, &tex),
+        REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, &tex),
+        REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, &tex),
+        DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, &tex),
+        _ => env_block::<OTHER>(t, f, &tex),
+    }
+}
+
+fn fast_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    fast_body(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn fast_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
+    fast_body(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn fast_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { fast_avx2_tf(ctx, f) }
+}
+
+/// The texturing stage for the draw's units: the fast one when it applies.
+pub fn choose(units: &[TextureUnitState]) -> Stage {
+    if let [t] = units {
+        if fast::eligible(&t.obj) {
+            #[cfg(target_arch = "x86_64")]
+            if super::use_avx2() {
+                return fast_avx2;
+            }
+            return fast_stage;
+        }
+    }
     apply
 }

@@ -15,6 +15,7 @@
 //! length [`upload::client_extent`] computes.
 
 pub mod env;
+pub mod fast;
 pub mod format;
 pub mod object;
 pub mod sample;

@@ -1,0 +1,307 @@
+//! The fast sampler for the common case: a 2D texture with a color base (stored RGBA8, see
+//! [`format`](super::format)), wrap modes REPEAT (power-of-two sizes) or CLAMP_TO_EDGE on
+//! both axes, no depth comparison, any filter. The caller (the fragment texture stage)
+//! computes λ once per 2x2 quad and picks the levels with [`select_levels`], exactly as the
+//! general sampler does; this module only replaces the per-texel work: wrap, fetch and filter
+//! in integers, on the four stored bytes at once.
+//!
+//! Numeric choices (those of llvmpipe's AoS sampler for 8-bit formats, which is what OSMesa
+//! output is compared against):
+//! - LINEAR: the texel coordinate is formed in fixed point with 8 fractional bits,
+//!   u = round(s * width * 256) - 128 (round to nearest, ties to even), i0 = u >> 8,
+//!   i1 = i0 + 1, weight of i1 = (u & 255) / 256. 8 bits because every product of a weight
+//!   with a byte then fits a 16-bit lane, so one u64 multiply filters all four components
+//!   (see [`lerp`]); 1/256 texel is below what an RGBA8 framebuffer can show.
+//! - Each 1D interpolation is a + floor(((b - a) * w + 128) / 256), the rounded 8.8 product
+//!   llvmpipe gets from pmulhrsw, computed as (a * (256 - w) + b * w + 128) >> 8 (the same
+//!   value, never negative, at most 255 * 256 + 128 < 2^16). Bilinear
+//!   is two interpolations along s then one along t; trilinear interpolates the two levels'
+//!   results with w = trunc(frac(λ) * 256). A bilinear result is within 3/255 of the exact f32
+//!   filter of the general sampler (1/512 texel of weight rounding and one rounding per
+//!   interpolation).
+//! - Coordinates are f32 (s * width * 256 is exact for power-of-two widths). REPEAT reduces s
+//!   to frac(s) first so the fixed-point value stays below 2^21 for any s; CLAMP_TO_EDGE
+//!   clamps s to [-1, 2] first, which selects the same texels. NaN coordinates give some texel.
+//! - NEAREST: i = floor(s * width) after the same reductions: identical to the general
+//!   sampler for power-of-two widths (and to within f32 rounding of s * width otherwise).
+
+use super::format::Base;
+use super::object::{TexImage, TextureObject};
+use crate::gl::*;
+
+/// Whether the fast sampler can stand in for the general one on `obj`.
+pub fn eligible(obj: &TextureObject) -> bool {
+    let Some(img) = obj.image(0, obj.base_level) else { return false };
+    let pot = |n: i32| n > 0 && n & (n - 1) == 0;
+    let wrap_ok = |mode: GLenum, n: i32| mode == GL_CLAMP_TO_EDGE || (mode == GL_REPEAT && pot(n));
+    obj.target == GL_TEXTURE_2D
+        && img.base != Base::Depth
+        && img.width <= super::object::MAX_TEXTURE_SIZE
+        && img.height <= super::object::MAX_TEXTURE_SIZE
+        && wrap_ok(obj.wrap_s, img.width)
+        && wrap_ok(obj.wrap_t, img.height)
+}
+
+/// One image prepared for fast lookups.
+#[derive(Clone, Copy)]
+pub struct Level<'a> {
+    data: &'a [u32],
+    w: i32,
+    h: i32,
+    /// width and height as f32, and times 256 (the LINEAR fixed-point scale).
+    wf: f32,
+    hf: f32,
+    ws: f32,
+    hs: f32,
+    repeat_s: bool,
+    repeat_t: bool,
+}
+
+impl<'a> Level<'a> {
+    /// `img` must be non-empty with `data.len() == width * height` (every stored 2D image is).
+    pub fn new(obj: &TextureObject, img: &'a TexImage) -> Level<'a> {
+        let (w, h) = (img.width.max(1), img.height.max(1));
+        Level {
+            data: &img.data[..(w as usize * h as usize).min(img.data.len())],
+            w,
+            h,
+            wf: w as f32,
+            hf: h as f32,
+            ws: (w * 256) as f32,
+            hs: (h * 256) as f32,
+            repeat_s: obj.wrap_s == GL_REPEAT,
+            repeat_t: obj.wrap_t == GL_REPEAT,
+        }
+    }
+
+    #[inline(always)]
+    fn texel(&self, i: i32, j: i32) -> u32 {
+        // i in 0..w and j in 0..h by construction; a short `data` (never stored) reads 0.
+        self.data.get((j * self.w + i) as usize).copied().unwrap_or(0)
+    }
+
+    /// NEAREST (3.8.8) at (s, t): the stored texel word.
+    #[inline(always)]
+    pub fn nearest(&self, s: f32, t: f32) -> u32 {
+        let i = nearest_index(s, self.wf, self.w, self.repeat_s);
+        let j = nearest_index(t, self.hf, self.h, self.repeat_t);
+        self.texel(i, j)
+    }
+
+    /// LINEAR (3.8.8) at (s, t) with 8-bit weights: the filtered stored word.
+    #[inline(always)]
+    pub fn bilinear(&self, s: f32, t: f32) -> u32 {
+        let (i0, i1, a) = linear_taps(s, self.ws, self.w, self.repeat_s);
+        let (j0, j1, b) = linear_taps(t, self.hs, self.h, self.repeat_t);
+        let top = lerp(spread(self.texel(i0, j0)), spread(self.texel(i1, j0)), a);
+        let bottom = lerp(spread(self.texel(i0, j1)), spread(self.texel(i1, j1)), a);
+        pack(lerp(top, bottom, b))
+    }
+
+    #[inline(always)]
+    pub fn filter(&self, s: f32, t: f32, linear: bool) -> u32 {
+        if linear {
+            self.bilinear(s, t)
+        } else {
+            self.nearest(s, t)
+        }
+    }
+}
+
+/// Interpolate two stored words with weight `w` (0..=256) on the second.
+#[inline(always)]
+pub fn lerp_words(a: u32, b: u32, w: u32) -> u32 {
+    pack(lerp(spread(a), spread(b), w as u64))
+}
+
+/// 2^23 + 2^22: adding and subtracting it rounds an f32 of magnitude below 2^22 to an integer,
+/// ties to even (the FPU's rounding), without a libm call on baseline x86-64.
+const ROUND_MAGIC: f32 = 12_582_912.0;
+
+/// s - floor(s) in [0, 1] (1 only by rounding of tiny negative s, which REPEAT's mask maps
+/// to 0 as it should); 0 for |s| >= 2^23, where every f32 is an integer. NaN stays NaN.
+#[inline(always)]
+fn fract(s: f32) -> f32 {
+    if s.abs() < 8_388_608.0 {
+        let t = s as i32;
+        s - (t - ((t as f32) > s) as i32) as f32
+    } else if s.is_nan() {
+        s
+    } else {
+        0.0
+    }
+}
+
+#[inline(always)]
+fn nearest_index(s: f32, nf: f32, n: i32, repeat: bool) -> i32 {
+    if repeat {
+        // frac(s) * n < 2^13 is exact for power-of-two n; `as` truncates, which is floor here.
+        (fract(s) * nf) as i32 & (n - 1)
+    } else {
+        // Negative products truncate towards 0 but clamp to 0 anyway. NaN becomes 0.
+        ((s.max(-1.0).min(2.0) * nf) as i32).max(0).min(n - 1)
+    }
+}
+
+/// (i0, i1, weight of i1 in 1/256) for LINEAR along an axis of `n` texels, `ns` = n * 256.
+#[inline(always)]
+fn linear_taps(s: f32, ns: f32, n: i32, repeat: bool) -> (i32, i32, u64) {
+    // |x| <= 2 * 4096 * 256 = 2^21 < 2^22, in range of ROUND_MAGIC.
+    let x = if repeat { fract(s) * ns } else { s.max(-1.0).min(2.0) * ns };
+    let u = ((x + ROUND_MAGIC) - ROUND_MAGIC) as i32 - 128;
+    let i0 = u >> 8;
+    let a = (u & 255) as u64;
+    if repeat {
+        (i0 & (n - 1), (i0 + 1) & (n - 1), a)
+    } else {
+        (i0.max(0).min(n - 1), (i0 + 1).max(0).min(n - 1), a)
+    }
+}
+
+const LANES: u64 = 0x00FF_00FF_00FF_00FF;
+
+/// The four bytes of a texel word in four 16-bit lanes (order R, B, G, A).
+#[inline(always)]
+fn spread(t: u32) -> u64 {
+    let t = t as u64;
+    (t | t << 24) & LANES
+}
+
+/// Inverse of [`spread`] for lanes that hold bytes.
+#[inline(always)]
+fn pack(y: u64) -> u32 {
+    (y | y >> 24) as u32
+}
+
+/// 128 in every lane: the rounding term of [`lerp`].
+const HALF: u64 = 0x0080_0080_0080_0080;
+
+/// a + floor(((b - a) * w + 128) / 256) per lane, as (a * (256 - w) + b * w + 128) >> 8: each
+/// lane's sum is at most 255 * 256 + 128 < 2^16, so lanes never carry into each other.
+#[inline(always)]
+fn lerp(a: u64, b: u64, w: u64) -> u64 {
+    ((a * (256 - w) + b * w + HALF) >> 8) & LANES
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::format::base_format;
+    use crate::texture::sample;
+
+    fn lcg(seed: &mut u64) -> u32 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (*seed >> 32) as u32
+    }
+
+    fn object(w: i32, h: i32, seed: &mut u64) -> TextureObject {
+        let data = (0..w * h).map(|_| lcg(seed)).collect();
+        let img = TexImage {
+            width: w,
+            height: h,
+            depth: 1,
+            border: 0,
+            internal_format: GL_RGBA8,
+            base: base_format(GL_RGBA8).unwrap(),
+            data,
+        };
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        o.set_image(0, 0, Some(img));
+        o
+    }
+
+    /// An independent statement of the fixed-point LINEAR filter, in f64 and i64 straight from
+    /// the definition in the module doc.
+    fn reference_bilinear(o: &TextureObject, s: f32, t: f32) -> [u8; 4] {
+        let img = o.image(0, 0).unwrap();
+        let taps = |c: f32, n: i64, mode: GLenum| {
+            let c = c as f64;
+            let c = if mode == GL_REPEAT { c - c.floor() } else { c.clamp(-1.0, 2.0) };
+            let u = (c * n as f64 * 256.0).round_ties_even() as i64 - 128;
+            let (i0, i1) = (u.div_euclid(256), u.div_euclid(256) + 1);
+            let fix = |i: i64| if mode == GL_REPEAT { i.rem_euclid(n) } else { i.clamp(0, n - 1) };
+            (fix(i0), fix(i1), u.rem_euclid(256))
+        };
+        let (i0, i1, a) = taps(s, img.width as i64, o.wrap_s);
+        let (j0, j1, b) = taps(t, img.height as i64, o.wrap_t);
+        let byte = |i: i64, j: i64, c: usize| img.texel(i as usize, j as usize, 0).to_le_bytes()[c] as i64;
+        let l = |x: i64, y: i64, w: i64| x + ((y - x) * w + 128).div_euclid(256);
+        [0, 1, 2, 3].map(|c| {
+            let top = l(byte(i0, j0, c), byte(i1, j0, c), a);
+            let bottom = l(byte(i0, j1, c), byte(i1, j1, c), a);
+            l(top, bottom, b) as u8
+        })
+    }
+
+    #[test]
+    fn fast_sampler_matches_reference_and_general_sampler() {
+        let mut seed = 77;
+        let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE];
+        for (w, h) in [(1, 1), (2, 8), (16, 4), (64, 64), (256, 32)] {
+            for &ws in &wraps {
+                for &wt in &wraps {
+                    let mut o = object(w, h, &mut seed);
+                    (o.wrap_s, o.wrap_t) = (ws, wt);
+                    assert!(eligible(&o));
+                    let img = o.image(0, 0).unwrap().clone();
+                    let lvl = Level::new(&o, &img);
+                    for _ in 0..2000 {
+                        // Coordinates in [-3, 3], some on exact texel centres and edges.
+                        let r = lcg(&mut seed);
+                        let (s, t) =
+                            if r & 7 == 0 { ((r >> 8) as i32 % 97 - 48, (r >> 16) as i32 % 61 - 30) } else { (0, 0) };
+                        let (s, t) = if r & 7 == 0 {
+                            (s as f32 / (2 * w) as f32, t as f32 / (2 * h) as f32)
+                        } else {
+                            (lcg(&mut seed) as f32 / 2f32.powi(32) * 6.0 - 3.0, r as f32 / 2f32.powi(32) * 6.0 - 3.0)
+                        };
+                        let what = format!("{w}x{h} wrap {ws:#x}/{wt:#x} at ({s}, {t})");
+                        for linear in [false, true] {
+                            (o.min_filter, o.mag_filter) =
+                                if linear { (GL_LINEAR, GL_LINEAR) } else { (GL_NEAREST, GL_NEAREST) };
+                            let got = lvl.filter(s, t, linear).to_le_bytes();
+                            let general = sample::sample_2d(&o, s, t, 0.0).map(|c| c * 255.0);
+                            let tol = if linear { 3.0 + 1e-3 } else { 1e-3 };
+                            for c in 0..4 {
+                                assert!(
+                                    (got[c] as f32 - general[c]).abs() <= tol,
+                                    "{what} linear {linear}: {got:?} vs {general:?}"
+                                );
+                            }
+                            if linear {
+                                assert_eq!(got, reference_bilinear(&o, s, t), "{what}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lerp_rounds_the_exact_interpolation() {
+        for a in (0..=255u32).step_by(5) {
+            for b in (0..=255u32).step_by(3) {
+                for w in [0u32, 1, 77, 128, 255, 256] {
+                    let got = lerp_words(a * 0x0101_0101, b * 0x0101_0101, w).to_le_bytes();
+                    let want = (a as i64 * 256 + (b as i64 - a as i64) * w as i64 + 128).div_euclid(256) as u8;
+                    assert_eq!(got, [want; 4], "a {a} b {b} w {w}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn eligibility() {
+        let mut seed = 1;
+        let mut o = object(12, 16, &mut seed);
+        (o.wrap_s, o.wrap_t) = (GL_CLAMP_TO_EDGE, GL_REPEAT);
+        assert!(eligible(&o), "CLAMP_TO_EDGE takes any width");
+        o.wrap_s = GL_REPEAT;
+        assert!(!eligible(&o), "REPEAT needs a power of two");
+        (o.wrap_s, o.wrap_t) = (GL_CLAMP_TO_EDGE, GL_CLAMP);
+        assert!(!eligible(&o));
+        o.wrap_t = GL_MIRRORED_REPEAT;
+        assert!(!eligible(&o));
+    }
+}
