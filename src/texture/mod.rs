@@ -9,6 +9,8 @@
 //! - [`object`]: texture objects, their images and parameters, image checks, completeness,
 //!   mipmap generation.
 //! - [`sample`]: wrap modes, filters, level selection, cube faces, depth comparison.
+//! - [`fast`]: the integer sampler for 2D RGBA8 textures with the common wrap modes, used by
+//!   the fast fragment texture stage.
 //! - [`env`]: the texture environment functions, COMBINE included.
 //!
 //! Nothing here touches raw pointers: the C boundary turns client pointers into slices of the
