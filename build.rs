@@ -1,24 +1,55 @@
-//! Provides the drop-in library names: target/<profile>/dropin/ gets libOSMesa.so.8,
-//! libOSMesa.so, libGL.so.1 and libGL.so as symlinks to ../libsoftgl.so, so that a program
-//! linked against Mesa's libOSMesa or libGL runs on softgl with
-//! `LD_LIBRARY_PATH=target/release/dropin`. The links resolve once `cargo build` has placed
-//! libsoftgl.so in target/<profile>/.
+//! Makes target/<profile>/dropin/: the library names legacy programs load (libGL.so.1,
+//! libOSMesa.so.8, libglut.so.3, ...) as links to softgl's libsoftgl.so and headless
+//! libglut.so in the profile directory, and pkg-config files (gl, osmesa, glut) pointing at
+//! this repository's include/ and at the drop-in directory. The links are made before the
+//! libraries exist and resolve once `cargo build` has put them there; nothing outside
+//! target/ is touched.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    let Some(out) = std::env::var_os("OUT_DIR") else { return };
-    // OUT_DIR is <target>/<profile>/build/softgl-<hash>/out.
-    let Some(profile_dir) = PathBuf::from(out).ancestors().nth(3).map(PathBuf::from) else { return };
-    let dropin = profile_dir.join("dropin");
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    // OUT_DIR is target/<profile>/build/<pkg>-<hash>/out.
+    let Some(profile) = out.ancestors().nth(3) else { return };
+    let dropin = profile.join("dropin");
     if std::fs::create_dir_all(&dropin).is_err() {
         return;
     }
-    #[cfg(unix)]
-    for name in ["libOSMesa.so.8", "libOSMesa.so", "libGL.so.1", "libGL.so"] {
+    let links = [
+        ("libGL.so.1", "libsoftgl.so"),
+        ("libGL.so", "libsoftgl.so"),
+        ("libOSMesa.so.8", "libsoftgl.so"),
+        ("libOSMesa.so.6", "libsoftgl.so"),
+        ("libOSMesa.so", "libsoftgl.so"),
+        ("libglut.so.3", "libglut.so"),
+        // Debian 12's freeglut soname.
+        ("libglut.so.3.12", "libglut.so"),
+        ("libglut.so", "libglut.so"),
+    ];
+    for (name, target) in links {
         let link = dropin.join(name);
         let _ = std::fs::remove_file(&link);
-        let _ = std::os::unix::fs::symlink("../libsoftgl.so", &link);
+        let _ = std::os::unix::fs::symlink(Path::new("..").join(target), &link);
+    }
+    let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
+    let pc = |name: &str, desc: &str, libs: &str| {
+        format!(
+            "prefix={}\nincludedir={}\nlibdir={}\n\nName: {name}\nDescription: {desc}\nVersion: {}\nCflags: -I${{includedir}}\nLibs: -L${{libdir}} {libs}\n",
+            dropin.display(),
+            include.display(),
+            dropin.display(),
+            env!("CARGO_PKG_VERSION")
+        )
+    };
+    let pkgconfig = dropin.join("pkgconfig");
+    let _ = std::fs::create_dir_all(&pkgconfig);
+    let files = [
+        ("gl.pc", pc("gl", "softgl: OpenGL 1.5 on a software rasterizer", "-lGL")),
+        ("osmesa.pc", pc("osmesa", "softgl's OSMesa API", "-lOSMesa")),
+        ("glut.pc", pc("glut", "softgl's headless GLUT", "-lglut")),
+    ];
+    for (name, text) in files {
+        let _ = std::fs::write(pkgconfig.join(name), text);
     }
 }

@@ -1,0 +1,140 @@
+//! The headless GLUT with unmodified programs: GLUT programs in tests/glut are built
+//! against the system GL/glut.h and linked against the system libglut and libGL, then run
+//! with a drop-in directory in LD_LIBRARY_PATH that maps those names to softgl's libraries
+//! (and, for the reference image, libGL.so.1 to Mesa's libOSMesa with the same libglut).
+//! The callbacks the program logs must arrive in GLUT's order with GLUT's arguments on the
+//! virtual clock, and the final frame must match Mesa's image of the same program.
+
+mod common;
+
+use common::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A directory whose libGL.so.1 is `gl` and whose libglut.so.3* is softgl's libglut.
+fn dropin(dir: &Path, gl: &Path) -> PathBuf {
+    std::fs::create_dir_all(dir).expect("dropin dir");
+    let glut = softgl_lib_dir().join("libglut.so");
+    assert!(glut.exists(), "libglut.so not built beside libsoftgl.so ({})", glut.display());
+    for (name, target) in [("libGL.so.1", gl), ("libglut.so.3", &glut), ("libglut.so.3.12", &glut)] {
+        let link = dir.join(name);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink(target, &link).expect("symlink");
+    }
+    dir.to_path_buf()
+}
+
+fn build_program(name: &str, dir: &Path) -> Option<PathBuf> {
+    let src = repo_root().join("tests/glut").join(format!("{name}.c"));
+    let exe = dir.join(name);
+    if try_cc(&[src], &exe, &["-lglut", "-lGL", "-lm"]) {
+        Some(exe)
+    } else {
+        None
+    }
+}
+
+fn run(exe: &Path, libdir: &Path, env: &[(&str, String)]) -> (bool, String) {
+    let mut cmd = Command::new(exe);
+    cmd.env("LD_LIBRARY_PATH", libdir);
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let out = cmd.output().expect("run GLUT program");
+    if !out.stderr.is_empty() {
+        eprintln!("{}", String::from_utf8_lossy(&out.stderr));
+    }
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+fn read_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    let img = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8();
+    (img.width(), img.height(), img.into_raw())
+}
+
+#[test]
+fn spin_scene_on_softgl_and_mesa() {
+    let dir = out_dir("glut");
+    let Some(exe) = build_program("spin_scene", &dir) else {
+        assert!(
+            std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(),
+            "could not build a program against the system libglut/libGL (apt-get install libglut-dev libgl-dev)"
+        );
+        eprintln!("skipped: no system libglut/libGL to link against");
+        return;
+    };
+    let script = "2:key:w;3:special:LEFT;4:shift+click:left:10:20;5:menu:right:7;6:key:w;40:key:esc".to_string();
+    let softgl_dir = dropin(&dir.join("dropin-softgl"), &softgl_lib());
+    let frames = dir.join("softgl-%02d.png");
+    let env = |out: &Path| {
+        vec![
+            ("SOFTGL_GLUT_INPUT", script.clone()),
+            ("SOFTGL_GLUT_FRAMES", "100".to_string()),
+            ("SOFTGL_GLUT_OUTPUT", out.display().to_string()),
+        ]
+    };
+    let (ok, log) = run(&exe, &softgl_dir, &env(&frames));
+    print!("{log}");
+    assert!(ok, "the program failed on softgl");
+    // GLUT's order: the window exists before the loop; reshape, then display, at t = 0; input
+    // at its frames (16 ms each); timers when the virtual clock reaches them.
+    let expected = [
+        "window 1 size 320x240 depth 1 double 1",
+        "reshape 320 240",
+        "display 1 t=0",
+        "key 119 mods=0",
+        "display 2 t=32",
+        "special 100",
+        "display 3 t=48",
+        "mouse 0 0 10 20",
+        "mouse 0 1 10 20",
+        "menu 7",
+        "key 119 mods=0",
+        "display 4 t=96",
+        "timer 1 t=112",
+        "display 5 t=112",
+        "timer 2 t=224",
+        "display 6 t=224",
+        "timer 3 t=336",
+        "display 7 t=336",
+        "timer 4 t=448",
+        "display 8 t=448",
+        "key 27 mods=0",
+        "exit frames=8",
+    ];
+    let got: Vec<&str> = log.lines().collect();
+    assert_eq!(got, expected, "callback sequence");
+    // One PNG per glutSwapBuffers.
+    for k in 1..=8 {
+        assert!(dir.join(format!("softgl-{k:02}.png")).exists(), "frame {k} written");
+    }
+    assert!(!dir.join("softgl-09.png").exists(), "no frame beyond the 8 swaps");
+
+    // The shift+click set the modifiers only for that event: a last-frame-only run with the
+    // same script writes one file, at exit() from the key callback.
+    let last = dir.join("softgl-last.png");
+    let _ = std::fs::remove_file(&last);
+    let (ok, _) = run(&exe, &softgl_dir, &env(&last));
+    assert!(ok);
+    let (w, h, soft) = read_png(&last);
+    assert_eq!((w, h), (320, 240));
+    assert_eq!(soft, read_png(&dir.join("softgl-08.png")).2, "the last frame is frame 8");
+    let lit = soft.chunks_exact(4).filter(|p| p[0] > 60 || p[1] > 60 || p[2] > 90).count();
+    assert!(lit > 5000, "the objects are drawn ({lit} bright pixels)");
+
+    let Some(mesa) = mesa_osmesa() else {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "Mesa's libOSMesa is required");
+        return;
+    };
+    let mesa_dir = dropin(&dir.join("dropin-mesa"), &mesa);
+    let mesa_png = dir.join("mesa-last.png");
+    let mut menv = env(&mesa_png);
+    menv.push(("GALLIUM_DRIVER", "llvmpipe".to_string()));
+    let (ok, mlog) = run(&exe, &mesa_dir, &menv);
+    assert!(ok, "the program failed on Mesa");
+    assert_eq!(mlog.lines().collect::<Vec<_>>(), expected, "the same GLUT drives Mesa the same way");
+    let (_, _, reference) = read_png(&mesa_png);
+    let d = compare_rgba(&soft, &reference, 3);
+    println!("spin_scene final frame vs llvmpipe: {d}");
+    assert!(d.pct_within1() >= 99.0 && d.max_diff <= 64, "spin_scene differs from Mesa: {d}");
+}
