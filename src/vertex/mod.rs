@@ -15,9 +15,10 @@ use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
 
 /// Varyings carried per vertex: the primary color RGBA, the secondary color (RGB and a 0
-/// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting), then the fog varying when fog is on.
-/// Flat shading applies to the colors only.
-pub const MAX_VAR: usize = 24;
+/// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting or GL_COLOR_SUM), four texture
+/// coordinates per sampled unit, then the fog varying when fog is on: at most 8 + 4 * 4 + 1
+/// = 25. Flat shading applies to the colors only.
+pub const MAX_VAR: usize = 8 + 4 * crate::context::texture::MAX_UNITS + 1;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
@@ -162,8 +163,14 @@ pub fn draw(
     let two_side = light.is_some_and(|l| l.state.two_side);
     // User clip-plane distances go last, after the back colors.
     let nuser = p.user_planes.iter().flatten().count();
-    let stride = nvar + if two_side { ncol } else { 0 } + nuser;
-    planes.user_off = stride - nuser;
+    // Points of polygon mode GL_POINT need the eye position of every polygon vertex for the
+    // point parameters, including vertices clipping creates: it travels as four varyings
+    // after the user-plane distances. Eye coordinates map linearly to clip coordinates, so
+    // interpolating them with the clipper's t gives the new vertex's eye position exactly
+    // (up to f32 rounding), unlike interpolating the distance, which is not linear.
+    let neye = if p.point_params.is_some() && p.polygon_mode.contains(&GL_POINT) { 4 } else { 0 };
+    let stride = nvar + if two_side { ncol } else { 0 } + nuser + neye;
+    planes.user_off = stride - nuser - neye;
     planes.user_count = nuser;
     let mut any_outside = false;
     for (i, &o) in batch.pos.iter().enumerate() {
@@ -173,9 +180,9 @@ pub fn draw(
         any_outside |= !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
         let mut code = planes.code(c);
         let mut dists = [0f32; 6];
+        let eye = if nuser > 0 || neye > 0 { p.modelview * ov } else { Vec4::ZERO };
         if nuser > 0 {
             // 2.12: inside a user plane when p_eye . v_eye >= 0.
-            let eye = p.modelview * ov;
             for (k, pl) in p.user_planes.iter().flatten().enumerate() {
                 dists[k] = pl.dot(eye);
                 if !(dists[k] >= 0.0) {
@@ -225,11 +232,14 @@ pub fn draw(
             });
         }
         s.var.extend_from_slice(&dists[..nuser]);
+        if neye > 0 {
+            s.var.extend_from_slice(&eye.to_array());
+        }
     }
     s.prims.clear();
     assemble::assemble(mode, n, any_outside, &mut s.prims);
     let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
-    let lay = Layout { ncol, nvar, stride, two_side };
+    let lay = Layout { ncol, nvar, stride, two_side, eye_off: (neye > 0).then_some(stride - neye) };
     let mut stipple_counter = 0u32;
     for k in 0..s.prims.len() {
         match s.prims[k] {
@@ -256,15 +266,21 @@ pub fn draw(
                     let mut pv = [0f32; MAX_VAR];
                     let Some(back) = face_of(area as f64, p, two_side) else { continue };
                     for j in 0..3 {
-                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, back.1), &mut vars[j]);
+                        select(
+                            &s.var[v[j] * stride..(v[j] + 1) * stride],
+                            (ncol, nvar, two_side, back.1),
+                            &mut vars[j],
+                        );
                     }
                     if let Some(f) = flat {
-                        select(&s.var[f * stride..(f + 1) * stride], (ncol, two_side, back.1), &mut pv);
+                        select(&s.var[f * stride..(f + 1) * stride], (ncol, nvar, two_side, back.1), &mut pv);
                     }
                     let verts: Vec<WinVert> = (0..3).map(|j| w[j].vert(&vars[j][..nvar])).collect();
+                    let eyes = lay.eye_off.map(|o| v.map(|i| eye_at(&s.var[i * stride + o..])));
                     polygon(
                         &verts,
                         &boundary,
+                        eyes.as_ref().map(|e| &e[..]),
                         back.0,
                         flat.map(|_| &pv[..ncol]),
                         lay,
@@ -292,7 +308,7 @@ pub fn draw(
                 let (ends, vars): ([Win; 2], [[f32; MAX_VAR]; 2]) = if or == 0 {
                     let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, two_side, false), &mut vars[j]);
+                        select(&s.var[v[j] * stride..(v[j] + 1) * stride], (ncol, nvar, two_side, false), &mut vars[j]);
                     }
                     ([s.win[v[0]], s.win[v[1]]], vars)
                 } else {
@@ -307,7 +323,7 @@ pub fn draw(
                     }
                     let mut vars = [[0f32; MAX_VAR]; 2];
                     for j in 0..2 {
-                        select(c.var(idx[j] as usize), (ncol, two_side, false), &mut vars[j]);
+                        select(c.var(idx[j] as usize), (ncol, nvar, two_side, false), &mut vars[j]);
                     }
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
@@ -324,22 +340,12 @@ pub fn draw(
                     continue;
                 }
                 let mut var = [0f32; MAX_VAR];
-                select(&s.var[v * stride..(v + 1) * stride], (ncol, two_side, false), &mut var);
+                select(&s.var[v * stride..(v + 1) * stride], (ncol, nvar, two_side, false), &mut var);
                 let vert = s.win[v].vert(&var[..nvar]);
                 let d = DepthArgs { max: dmax, offset: 0.0 };
                 match p.point_params {
                     None => point(&vert, d, p, r),
-                    Some((size, min, max, [a, b, c])) => {
-                        let e = p.modelview * Vec4::from_array(batch.pos[v]);
-                        let dist = (e.truncate() / if e.w != 0.0 { e.w } else { 1.0 }).length();
-                        let f = (1.0 / (a + b * dist + c * dist * dist)).sqrt();
-                        let derived = (size * f).max(min).min(max);
-                        let derived = if derived.is_finite() { derived } else { size };
-                        let mut q = *p;
-                        q.point_size = (derived.round() as i32).clamp(1, crate::context::MAX_POINT_SIZE);
-                        q.smooth_point_size = p.smooth_point_size.map(|_| derived);
-                        point(&vert, d, &q, r);
-                    }
+                    Some(_) => point(&vert, d, &attenuated(p, p.modelview * Vec4::from_array(batch.pos[v])), r),
                 }
             }
         }
@@ -353,6 +359,30 @@ struct Layout {
     nvar: usize,
     stride: usize,
     two_side: bool,
+    /// Offset of the eye-position varyings (polygon-mode points with point parameters).
+    eye_off: Option<usize>,
+}
+
+/// The eye position stored at the start of `v`.
+fn eye_at(v: &[f32]) -> Vec4 {
+    Vec4::new(v[0], v[1], v[2], v[3])
+}
+
+/// The draw's parameters with the point size derived from the GL 1.4 point parameters for a
+/// point at eye position `e` (3.3): size * sqrt(1 / (a + b d + c d^2)) clamped to [min, max],
+/// d the Euclidean eye distance. Without multisampling the derived size is the point's width
+/// (the fade threshold only applies with multisampling, 3.3, and OSMesa buffers have none),
+/// rounded for aliased points, as specified for antialiased ones.
+fn attenuated(p: &VertexParams, e: Vec4) -> VertexParams {
+    let Some((size, min, max, [a, b, c])) = p.point_params else { return *p };
+    let dist = (e.truncate() / if e.w != 0.0 { e.w } else { 1.0 }).length();
+    let f = (1.0 / (a + b * dist + c * dist * dist)).sqrt();
+    let derived = (size * f).max(min).min(max);
+    let derived = if derived.is_finite() { derived } else { size };
+    let mut q = *p;
+    q.point_size = (derived.round() as i32).clamp(1, crate::context::MAX_POINT_SIZE);
+    q.smooth_point_size = p.smooth_point_size.map(|_| derived);
+    q
 }
 
 /// Whether a polygon of window area `area` is drawn: None when culled, else (front-facing,
@@ -396,6 +426,7 @@ fn offset_of(v: &[WinVert], factor: f32, units: f32, dmax: f64) -> f64 {
 fn polygon(
     verts: &[WinVert],
     boundary: &[bool],
+    eyes: Option<&[Vec4]>,
     front: bool,
     flat: Option<&[f32]>,
     lay: Layout,
@@ -421,7 +452,12 @@ fn polygon(
                     if let Some(fl) = flat {
                         var[..lay.ncol].copy_from_slice(fl);
                     }
-                    point(&v.with_var(&var[..lay.nvar]), d, p, r);
+                    let v = v.with_var(&var[..lay.nvar]);
+                    match eyes {
+                        // 3.3: point parameters apply to polygon vertices drawn as points too.
+                        Some(e) => point(&v, d, &attenuated(p, e[i]), r),
+                        None => point(&v, d, p, r),
+                    }
                 }
             }
         }
@@ -540,17 +576,17 @@ fn window(c: [f32; 4], p: &VertexParams) -> Win {
     Win { xf: to_fixed(x), yf: to_fixed(y), x, y, z, inv_w }
 }
 
-/// Copy a vertex's output varyings from its stored ones: the front or back color (stored one
-/// after the other when two-sided lighting is on), then the rest.
+/// Copy a vertex's `nvar` output varyings from its stored ones: the front or back color
+/// (stored one after the other when two-sided lighting is on), then the rest (the stored
+/// values past them, user-plane distances and eye positions, are not output varyings).
 #[inline]
-fn select(src: &[f32], (ncol, two_side, back): (usize, bool, bool), out: &mut [f32; MAX_VAR]) {
+fn select(src: &[f32], (ncol, nvar, two_side, back): (usize, usize, bool, bool), out: &mut [f32; MAX_VAR]) {
     if two_side {
         let c = if back { ncol } else { 0 };
         out[..ncol].copy_from_slice(&src[c..c + ncol]);
-        let rest = &src[2 * ncol..];
-        out[ncol..ncol + rest.len()].copy_from_slice(rest);
+        out[ncol..nvar].copy_from_slice(&src[2 * ncol..ncol + nvar]);
     } else {
-        out[..src.len()].copy_from_slice(src);
+        out[..nvar].copy_from_slice(&src[..nvar]);
     }
 }
 
@@ -610,17 +646,18 @@ fn clip_triangle(
     let Some((front, back)) = face_of(area as f64, p, lay.two_side) else { return };
     let mut pv = [0f32; MAX_VAR];
     if let Some(f) = flat {
-        select(&s.var[f * stride..(f + 1) * stride], (lay.ncol, lay.two_side, back), &mut pv);
+        select(&s.var[f * stride..(f + 1) * stride], (lay.ncol, lay.nvar, lay.two_side, back), &mut pv);
     }
     let c = &s.clipper;
     let vars: Vec<[f32; MAX_VAR]> = poly
         .iter()
         .map(|&i| {
             let mut a = [0f32; MAX_VAR];
-            select(c.var(i as usize), (lay.ncol, lay.two_side, back), &mut a);
+            select(c.var(i as usize), (lay.ncol, lay.nvar, lay.two_side, back), &mut a);
             a
         })
         .collect();
     let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..lay.nvar])).collect();
-    polygon(&verts, &flags, front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, stipple_counter, r);
+    let eyes: Option<Vec<Vec4>> = lay.eye_off.map(|o| poly.iter().map(|&i| eye_at(&c.var(i as usize)[o..])).collect());
+    polygon(&verts, &flags, eyes.as_deref(), front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, stipple_counter, r);
 }
