@@ -418,7 +418,7 @@ impl Context {
                 on(GL_COLOR_SUM)
             },
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
-            smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH),
+            smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
             texture: self.texture_units(),
         }
@@ -639,6 +639,7 @@ impl Context {
                 .caps
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
+            smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {

@@ -30,7 +30,8 @@ pub struct Frags {
     pub y0: i32,
     pub mask: u64,
     pub rgba: [[f32; 64]; 4],
-    /// Coverage of antialiased points and lines (fraction of each pixel), applied to alpha.
+    /// Coverage of antialiased points, lines and polygons (fraction of each pixel), applied
+    /// to alpha.
     pub coverage: [f32; 64],
 }
 
@@ -97,7 +98,8 @@ pub struct FragmentParams {
     pub color_sum: bool,
     /// GL_POLYGON_STIPPLE pattern (filled polygons only).
     pub polygon_stipple: Option<[u32; 32]>,
-    /// Antialiased points or lines may be drawn: their coverage multiplies alpha (3.3, 3.4).
+    /// Antialiased points, lines or polygons may be drawn: their coverage multiplies alpha
+    /// (3.3.1, 3.4.3, 3.5.6).
     pub smooth: bool,
     pub clamp_float: bool,
     /// The sampled textures in unit order.
@@ -184,13 +186,10 @@ impl DrawState {
     }
 }
 
-/// Multiply alpha by the pixel coverage of antialiased points and lines (after texturing,
+/// Multiply alpha by the pixel coverage of antialiased points, lines and polygons (after texturing,
 /// color sum and fog, 3.11); other primitives pass unchanged.
 fn coverage_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
-    if !matches!(
-        ctx.prim.cov,
-        crate::raster::setup::Coverage::SmoothPoint { .. } | crate::raster::setup::Coverage::SmoothLine { .. }
-    ) {
+    if !ctx.prim.is_smooth() {
         return;
     }
     for i in bits(f.mask) {

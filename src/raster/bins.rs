@@ -6,7 +6,7 @@
 //! recorded, so later state changes do not affect it. Tiles are independent: each reads the
 //! shared set-up data and writes only its own 64x64 pixels.
 
-use super::setup::{Coverage, Prim};
+use super::setup::{Coverage, Edge, Prim};
 use super::triangle::{cover, rect_mask};
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
@@ -31,6 +31,8 @@ pub struct Renderer {
     bins: Vec<Vec<Cmd>>,
     prims: Vec<Prim>,
     planes: Vec<Plane>,
+    /// Ownership and boundary edges of antialiased polygons (`Coverage::SmoothPolygon`).
+    edges: Vec<Edge>,
     states: Vec<DrawState>,
     clears: Vec<ClearCmd>,
     /// Index of the snapshot new primitives use; None when state changed since.
@@ -47,6 +49,7 @@ impl Renderer {
             bins: vec![Vec::new(); (tiles_x * tiles_y) as usize],
             prims: Vec::new(),
             planes: Vec::new(),
+            edges: Vec::new(),
             states: Vec::new(),
             clears: Vec::new(),
             current_state: None,
@@ -80,9 +83,15 @@ impl Renderer {
         &mut self.planes
     }
 
+    /// Arena of antialiased polygons' edges.
+    pub fn edges_mut(&mut self) -> &mut Vec<Edge> {
+        &mut self.edges
+    }
+
     fn recorded_bytes(&self) -> usize {
         self.prims.len() * std::mem::size_of::<Prim>()
             + self.planes.len() * std::mem::size_of::<Plane>()
+            + self.edges.len() * std::mem::size_of::<Edge>()
             + self.bins.iter().map(|b| b.len()).sum::<usize>() * std::mem::size_of::<Cmd>()
     }
 
@@ -141,6 +150,7 @@ impl Renderer {
         }
         self.prims.clear();
         self.planes.clear();
+        self.edges.clear();
         self.clears.clear();
         // Keep the current snapshot alive across the reset.
         if let Some(i) = self.current_state.take() {
@@ -174,6 +184,7 @@ impl Renderer {
             bins: &self.bins,
             prims: &self.prims,
             planes: &self.planes,
+            edges: &self.edges,
             states: &self.states,
             clears: &self.clears,
         };
@@ -237,6 +248,7 @@ struct FrameRef<'a> {
     bins: &'a [Vec<Cmd>],
     prims: &'a [Prim],
     planes: &'a [Plane],
+    edges: &'a [Edge],
     states: &'a [DrawState],
     clears: &'a [ClearCmd],
 }
@@ -254,7 +266,7 @@ impl FrameRef<'_> {
                         planes: &self.planes[p.var_off as usize..],
                         state: &self.states[p.state as usize],
                     };
-                    raster_prim(&ctx, tile, frags, view);
+                    raster_prim(&ctx, self.edges, tile, frags, view);
                 }
             }
         }
@@ -262,9 +274,15 @@ impl FrameRef<'_> {
 }
 
 /// Rasterize one primitive inside one tile.
-fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) {
+fn raster_prim(ctx: &FragCtx, edges: &[Edge], tile: Rect, frags: &mut Frags, fb: &mut TileView) {
     let area = ctx.prim.bbox.intersect(tile);
     if area.is_empty() {
+        return;
+    }
+    if let Coverage::SmoothPolygon { edges: e, n, own, n_own } = ctx.prim.cov {
+        let boundary = &edges[e as usize..e as usize + n as usize];
+        let own = &edges[own as usize..own as usize + n_own as usize];
+        smooth_polygon(ctx, own, boundary, area, frags, fb);
         return;
     }
     if matches!(ctx.prim.cov, Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. }) {
@@ -310,7 +328,7 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
                 }
             }),
         },
-        Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } => {}
+        Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } | Coverage::SmoothPolygon { .. } => {}
         Coverage::Point { x0, y0, size } => {
             let sq = super::point::square(*x0, *y0, *size, area);
             walk_rect_blocks(sq, &mut shade);
@@ -340,6 +358,77 @@ fn smooth_coverage(c: &Coverage, x: f32, y: f32) -> f32 {
         Coverage::SmoothLine { seg, width, stipple } => super::smooth::rect_square_coverage(seg, width, stipple, x, y),
         _ => 1.0,
     }
+}
+
+/// Rasterize one fan triangle of an antialiased polygon in `area`: the pixels it owns (centre
+/// inside every edge of `own`) whose squares meet the polygon bounded by `boundary`, with the
+/// covered area as coverage. Blocks wholly outside one edge are skipped; blocks wholly inside
+/// the polygon get coverage 1 without computing areas.
+fn smooth_polygon(ctx: &FragCtx, own: &[Edge], boundary: &[Edge], area: Rect, frags: &mut Frags, fb: &mut TileView) {
+    let mut buf = [Vec::new(), Vec::new()];
+    let b = BLOCK as i64 * FIXED_ONE;
+    // Range of an edge over the block square's corners [bx, bx + 8] x [by, by + 8].
+    let range = |e: &Edge, bx: i32, by: i32| {
+        let v = e.at_corner(bx, by);
+        let (ax, ay) = (e.a * b, e.b * b);
+        (v + ax.min(0) + ay.min(0), v + ax.max(0) + ay.max(0))
+    };
+    walk_rect_blocks(area, &mut |bx, by, m| {
+        let mut full = true;
+        for e in boundary {
+            let (lo, hi) = range(e, bx, by);
+            if hi <= 0 {
+                return;
+            }
+            full &= lo >= 0;
+        }
+        let mut mask = m;
+        for e in own {
+            // Centres of the block span [bx + 0.5, bx + 7.5].
+            let v = e.at_pixel(bx, by);
+            let step = FIXED_ONE * (BLOCK as i64 - 1);
+            let (ax, ay) = (e.a * step, e.b * step);
+            if v + ax.max(0) + ay.max(0) < 0 {
+                return;
+            }
+            if v + ax.min(0) + ay.min(0) < 0 {
+                let mut keep = 0u64;
+                for j in 0..BLOCK {
+                    for i in 0..BLOCK {
+                        keep |= ((e.at_pixel(bx + i, by + j) >= 0) as u64) << (j * 8 + i);
+                    }
+                }
+                mask &= keep;
+            }
+        }
+        if let Some(pat) = &ctx.state.polygon_stipple {
+            // 3.5.2 applies to antialiased polygons too.
+            let mut keep = 0u64;
+            for j in 0..8 {
+                let row = pat[((by + j) & 31) as usize] >> (bx & 31);
+                keep |= ((row & 0xFF) as u64) << (8 * j);
+            }
+            mask &= keep;
+        }
+        let mut out = 0u64;
+        for i in fragment::bits(mask) {
+            let a = if full {
+                1.0
+            } else {
+                super::smooth::polygon_square_area(boundary, bx + (i & 7) as i32, by + (i >> 3) as i32, &mut buf)
+            };
+            if a > 0.0 {
+                out |= 1 << i;
+                frags.coverage[i] = a;
+            }
+        }
+        if out != 0 {
+            frags.x0 = bx;
+            frags.y0 = by;
+            frags.mask = out;
+            fragment::run(ctx, frags, fb);
+        }
+    });
 }
 
 fn walk_rect_blocks(r: Rect, shade: &mut impl FnMut(i32, i32, u64)) {

@@ -38,7 +38,7 @@ pub struct Edge {
 
 impl Edge {
     /// Edge from `p` to `q` of a counter-clockwise triangle (y up): inside is to the left.
-    fn new(p: (i64, i64), q: (i64, i64)) -> Edge {
+    pub fn new(p: (i64, i64), q: (i64, i64)) -> Edge {
         let a = p.1 - q.1;
         let b = q.0 - p.0;
         let mut c = -(a * p.0 + b * p.1);
@@ -52,6 +52,25 @@ impl Edge {
             c -= 1;
         }
         Edge { a, b, c }
+    }
+
+    /// The edge from `p` to `q` (inside to the left) without the tie-rule bias: `E` is the
+    /// exact signed area, for antialiased coverage.
+    pub fn line(p: (i64, i64), q: (i64, i64)) -> Edge {
+        let a = p.1 - q.1;
+        let b = q.0 - p.0;
+        Edge { a, b, c: -(a * p.0 + b * p.1) }
+    }
+
+    /// The complement of `self` at integer points: `E' >= 0` exactly where `E < 0`.
+    pub fn complement(self) -> Edge {
+        Edge { a: -self.a, b: -self.b, c: -self.c - 1 }
+    }
+
+    /// Value at the lower-left corner of pixel (x, y).
+    #[inline(always)]
+    pub fn at_corner(&self, x: i32, y: i32) -> i64 {
+        self.a * (x as i64 * FIXED_ONE) + self.b * (y as i64 * FIXED_ONE) + self.c
     }
 
     /// Value at the centre of pixel (x, y).
@@ -85,6 +104,27 @@ pub enum Coverage {
         /// Line stipple: (factor, pattern, counter at the segment start).
         stipple: Option<(u32, u16, u32)>,
     },
+    /// One fan triangle of an antialiased polygon (3.5.6): its fragments are the pixels it
+    /// owns whose squares meet the polygon, with the area of the square inside the whole
+    /// polygon as coverage. The frame's edge arena holds, from `edges`, the `n` boundary edges
+    /// of the polygon (inside where `E >= 0`, no tie bias; shared by its fan triangles) and,
+    /// from `own`, the `n_own` ownership edges of this triangle (a pixel belongs to it when
+    /// its centre is inside all of them; the fan's triangles partition the plane, see
+    /// `vertex::smooth_fill`).
+    SmoothPolygon {
+        edges: u32,
+        n: u16,
+        own: u32,
+        n_own: u8,
+    },
+}
+
+impl Prim {
+    /// Whether its fragments carry a coverage that multiplies alpha.
+    #[inline]
+    pub fn is_smooth(&self) -> bool {
+        matches!(self.cov, Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } | Coverage::SmoothPolygon { .. })
+    }
 }
 
 /// A set-up primitive, as binned.
@@ -235,6 +275,38 @@ pub fn triangle(
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
+    triangle_in(v, flat, view, clip, depth, state, planes, None)
+}
+
+/// Set up one fan triangle of an antialiased polygon as [`triangle`] does, but with `pixels`
+/// (the pixels whose squares may meet the polygon, within the clip rectangle) as its box and
+/// `cov` as its coverage; planes and their reference pixel are those of the aliased triangle.
+#[allow(clippy::too_many_arguments)]
+pub fn smooth_triangle(
+    v: [&WinVert; 3],
+    flat: Option<&[f32]>,
+    view: Rect,
+    pixels: Rect,
+    cov: Coverage,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    triangle_in(v, flat, view, pixels, depth, state, planes, Some(cov))
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn triangle_in(
+    v: [&WinVert; 3],
+    flat: Option<&[f32]>,
+    view: Rect,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+    smooth: Option<Coverage>,
+) -> Option<Prim> {
     let depth_max = depth.max;
     let (x0, y0) = (v[0].xf, v[0].yf);
     let (dx1, dy1) = (v[1].xf - x0, v[1].yf - y0);
@@ -251,7 +323,7 @@ pub fn triangle(
     let edges = [Edge::new(pts[0], pts[1]), Edge::new(pts[1], pts[2]), Edge::new(pts[2], pts[0])];
     let full = bbox_of(&[v[0].xf, v[1].xf, v[2].xf], &[v[0].yf, v[1].yf, v[2].yf]);
     let reference = full.intersect(view);
-    let bbox = full.intersect(clip);
+    let bbox = if smooth.is_some() { clip } else { full.intersect(clip) };
     if bbox.is_empty() {
         return None;
     }
@@ -282,7 +354,7 @@ pub fn triangle(
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
     let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
-        cov: super::setup::Coverage::Triangle(edges),
+        cov: smooth.unwrap_or(Coverage::Triangle(edges)),
         bbox,
         ref_x: reference.x0,
         ref_y: reference.y0,
@@ -486,6 +558,13 @@ mod tests {
         assert!((pl.a0 - 0.0).abs() < 1e-6);
         assert!((pl.a0 + pl.dx * 10.0 - 1.0).abs() < 1e-6);
         assert!((pl.a0 + pl.dy * 10.0 - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn prim_size() {
+        // Recorded per triangle: keep the antialiased-polygon variant from growing it.
+        println!("Prim {} bytes", std::mem::size_of::<Prim>());
+        assert!(std::mem::size_of::<Prim>() <= 168);
     }
 
     #[test]

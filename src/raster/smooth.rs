@@ -1,9 +1,61 @@
-//! Coverage of antialiased points and lines (3.3.1, 3.4.3): the fraction of each pixel square
-//! covered by the point's disc or the line's rectangle, which multiplies the fragment's alpha.
+//! Coverage of antialiased points, lines and polygons (3.3.1, 3.4.3, 3.5.6): the fraction of
+//! each pixel square covered by the point's disc, the line's rectangle or the polygon, which
+//! multiplies the fragment's alpha.
 //!
 //! Disc coverage integrates the exact vertical chord overlap with 16 midpoints per pixel
 //! column (error well below 1/255 of a pixel); line rectangles use 8x8 samples per pixel
-//! (1/64 steps), within the spec's latitude for antialiasing.
+//! (1/64 steps), within the spec's latitude for antialiasing. Polygon coverage is the exact
+//! area of the pixel square clipped by the polygon's edges (on the snapped vertices), in f64:
+//! the edge values at the square's corners are exact integers, so the only error is f64
+//! rounding in the clip and the shoelace sum, relative ~1e-15, far below 1/255.
+
+use super::setup::Edge;
+use super::FIXED_ONE;
+
+/// Area of the unit square of pixel (x, y) inside the convex polygon whose edges are
+/// `edges` (inside where `E >= 0`). `buf` is scratch, reused between calls.
+pub fn polygon_square_area(edges: &[Edge], x: i32, y: i32, buf: &mut [Vec<[f64; 2]>; 2]) -> f32 {
+    let [cur, next] = buf;
+    cur.clear();
+    cur.extend_from_slice(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+    let s = FIXED_ONE as f64;
+    for e in edges {
+        // E over the square in local coordinates: e0 + ex u + ey v, exact at the corners.
+        let c00 = e.at_corner(x, y);
+        let (ax, by) = (e.a * FIXED_ONE, e.b * FIXED_ONE);
+        let corners = [c00, c00 + ax, c00 + ax + by, c00 + by];
+        if corners.iter().all(|&c| c >= 0) {
+            continue;
+        }
+        if corners.iter().all(|&c| c <= 0) {
+            return 0.0;
+        }
+        let (e0, ex, ey) = (c00 as f64, e.a as f64 * s, e.b as f64 * s);
+        let f = |p: [f64; 2]| e0 + ex * p[0] + ey * p[1];
+        next.clear();
+        for i in 0..cur.len() {
+            let (p, q) = (cur[i], cur[(i + 1) % cur.len()]);
+            let (fp, fq) = (f(p), f(q));
+            if fp >= 0.0 {
+                next.push(p);
+            }
+            if (fp >= 0.0) != (fq >= 0.0) {
+                let t = fp / (fp - fq);
+                next.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+            }
+        }
+        std::mem::swap(cur, next);
+        if cur.len() < 3 {
+            return 0.0;
+        }
+    }
+    let mut a = 0.0;
+    for i in 0..cur.len() {
+        let (p, q) = (cur[i], cur[(i + 1) % cur.len()]);
+        a += p[0] * q[1] - q[0] * p[1];
+    }
+    (a * 0.5).clamp(0.0, 1.0) as f32
+}
 
 /// Area of the disc (centre (cx, cy), radius r) inside the unit square at (px, py).
 pub fn disc_square_area(cx: f32, cy: f32, r: f32, px: f32, py: f32) -> f32 {
@@ -72,6 +124,39 @@ pub fn rect_square_coverage(seg: [f32; 4], width: f32, stipple: Option<(u32, u16
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Boundary edges of the CCW polygon `v` (pixel units, multiples of 1/256).
+    fn poly_edges(v: &[(f64, f64)]) -> Vec<Edge> {
+        let f = |p: (f64, f64)| ((p.0 * 256.0) as i64, (p.1 * 256.0) as i64);
+        (0..v.len()).map(|i| Edge::line(f(v[i]), f(v[(i + 1) % v.len()]))).collect()
+    }
+
+    #[test]
+    fn polygon_area_sums_to_the_polygon_area() {
+        let mut buf = [Vec::new(), Vec::new()];
+        let tri = [(3.25, 2.5), (40.75, 9.125), (17.5, 30.0)];
+        let e = poly_edges(&tri);
+        let (mut total, mut full, mut partial) = (0.0f64, 0, 0);
+        for y in 0..40 {
+            for x in 0..48 {
+                let a = polygon_square_area(&e, x, y, &mut buf) as f64;
+                total += a;
+                full += (a == 1.0) as i32;
+                partial += (a > 0.0 && a < 1.0) as i32;
+            }
+        }
+        let area = 0.5 * ((40.75 - 3.25) * (30.0 - 2.5) - (17.5 - 3.25) * (9.125 - 2.5));
+        // f32 results: each pixel rounds by at most 2^-24 relative.
+        assert!((total - area).abs() < 1e-4, "{total} vs {area}");
+        assert!(full > 300 && partial > 50, "{full} {partial}");
+        // A rectangle with edges through pixel middles: halves and a quarter at the corner.
+        let r = poly_edges(&[(2.5, 2.5), (20.5, 2.5), (20.5, 10.0), (2.5, 10.0)]);
+        assert_eq!(polygon_square_area(&r, 5, 2, &mut buf), 0.5);
+        assert_eq!(polygon_square_area(&r, 2, 2, &mut buf), 0.25);
+        assert_eq!(polygon_square_area(&r, 5, 9, &mut buf), 1.0);
+        assert_eq!(polygon_square_area(&r, 5, 10, &mut buf), 0.0);
+        assert_eq!(polygon_square_area(&r, 5, 1, &mut buf), 0.0);
+    }
 
     #[test]
     fn disc_h31_f_pixels() {

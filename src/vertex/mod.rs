@@ -8,8 +8,8 @@ pub mod lighting;
 pub mod texgen;
 
 use crate::gl::*;
-use crate::raster::setup::{self, Coverage, DepthArgs, LineStyle, WinVert};
-use crate::raster::{to_fixed, Rect, Renderer};
+use crate::raster::setup::{self, Coverage, DepthArgs, Edge, LineStyle, WinVert};
+use crate::raster::{to_fixed, Rect, Renderer, SUBPIXEL_BITS};
 use assemble::Prim as AsmPrim;
 use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
@@ -92,6 +92,8 @@ pub struct VertexParams {
     /// when set).
     pub smooth_point_size: Option<f32>,
     pub smooth_line_width: Option<f32>,
+    /// GL_POLYGON_SMOOTH: filled polygons are antialiased (3.5.6).
+    pub smooth_polygon: bool,
     /// GL 1.4 point parameters when they change anything: (size, min, max, attenuation
     /// coefficients a, b, c). The derived size is size * sqrt(1 / (a + b d + c d^2)) clamped
     /// to [min, max], d the eye distance of the point (3.3).
@@ -241,11 +243,25 @@ pub fn draw(
     let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
     let lay = Layout { ncol, nvar, stride, two_side, eye_off: (neye > 0).then_some(stride - neye) };
     let mut stipple_counter = 0u32;
+    // Quads and polygons are split into triangles by assembly; antialiased filled polygons
+    // need the whole polygon (its coverage, not each triangle's, or the diagonals would show).
+    let whole_polygons = p.smooth_polygon
+        && p.polygon_mode == [GL_FILL, GL_FILL]
+        && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
     for k in 0..s.prims.len() {
         match s.prims[k] {
             AsmPrim::Tri { v, provoking, edges, flags, first } => {
                 if first {
                     stipple_counter = 0;
+                }
+                if whole_polygons {
+                    // GL_POLYGON_SMOOTH: the polygon is antialiased as a whole, from its
+                    // first triangle; the others are part of it.
+                    if first {
+                        let flat = if p.flat { Some(provoking) } else { None };
+                        smooth_polygon_draw(s, (mode, n, v[0]), lay, flat, &planes, p, dmax, r);
+                    }
+                    continue;
                 }
                 let codes = [s.code[v[0]], s.code[v[1]], s.code[v[2]]];
                 let or = codes[0] | codes[1] | codes[2];
@@ -275,7 +291,7 @@ pub fn draw(
                     if let Some(f) = flat {
                         select(&s.var[f * stride..(f + 1) * stride], (ncol, nvar, two_side, back.1), &mut pv);
                     }
-                    let verts: Vec<WinVert> = (0..3).map(|j| w[j].vert(&vars[j][..nvar])).collect();
+                    let verts: [WinVert; 3] = std::array::from_fn(|j| w[j].vert(&vars[j][..nvar]));
                     let eyes = lay.eye_off.map(|o| v.map(|i| eye_at(&s.var[i * stride + o..])));
                     polygon(
                         &verts,
@@ -290,7 +306,7 @@ pub fn draw(
                         r,
                     );
                 } else {
-                    clip_triangle(s, v, boundary, lay, flat, or, &planes, p, dmax, &mut stipple_counter, r);
+                    clip_polygon(s, &v, &boundary, lay, flat, or, &planes, p, dmax, &mut stipple_counter, r);
                 }
             }
             AsmPrim::Line { v, provoking, restart } => {
@@ -480,10 +496,13 @@ fn polygon(
             if area == 0 {
                 return;
             }
+            if p.smooth_polygon {
+                smooth_fill(verts, area > 0, flat, p, d, r);
+                return;
+            }
             for k in 1..verts.len() - 1 {
                 let (a, b, c) = (&verts[0], &verts[k], &verts[k + 1]);
-                let sub = (b.xf - a.xf) as i128 * (c.yf - a.yf) as i128 - (c.xf - a.xf) as i128 * (b.yf - a.yf) as i128;
-                if sub == 0 || (sub > 0) != (area > 0) {
+                if !fan_kept(a, b, c, area > 0) {
                     continue;
                 }
                 if let Some(pr) = setup::triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state, r.planes_mut())
@@ -491,6 +510,83 @@ fn polygon(
                     r.add_prim(pr);
                 }
             }
+        }
+    }
+}
+
+/// Whether fan triangle (v0, b, c) is kept: its snapped winding agrees with the polygon's
+/// (`ccw`); otherwise it is a sliver of (almost) zero area.
+fn fan_kept(a: &WinVert, b: &WinVert, c: &WinVert, ccw: bool) -> bool {
+    let sub = (b.xf - a.xf) as i128 * (c.yf - a.yf) as i128 - (c.xf - a.xf) as i128 * (b.yf - a.yf) as i128;
+    sub != 0 && (sub > 0) == ccw
+}
+
+/// An antialiased polygon (3.5.6): every pixel whose square meets the polygon gets one
+/// fragment whose coverage is the area of the square inside the whole polygon, so shared
+/// fan diagonals leave no seam. Each kept fan triangle (its planes give the attributes) owns
+/// a region of the plane: with d_i the line through v0 and the first vertex after v0 of kept
+/// triangle i (i >= 1), triangle i owns the pixel centres on the forward side of d_i (i > 0)
+/// and not on the forward side of d_{i+1} (i < last), and the last one also needs the
+/// forward side of d_1. Inside the polygon that is the containing triangle. Outside it the
+/// diagonals' sides form a prefix or suffix pattern (the diagonals span less than a half
+/// turn around v0 of a convex polygon), which the extra test on d_1 gives to exactly one
+/// triangle. Each test is one exact edge function and its exact complement, so a centre on
+/// a diagonal has one owner.
+#[cold]
+#[inline(never)]
+fn smooth_fill(verts: &[WinVert], ccw: bool, flat: Option<&[f32]>, p: &VertexParams, d: DepthArgs, r: &mut Renderer) {
+    let n = verts.len();
+    let kept: Vec<usize> = (1..n - 1).filter(|&k| fan_kept(&verts[0], &verts[k], &verts[k + 1], ccw)).collect();
+    if kept.is_empty() {
+        return;
+    }
+    let pt = |v: &WinVert| (v.xf, v.yf);
+    // Forward side of the line v0 -> v_j: towards v_{j+1}, E >= 0 with the tie rule's bias.
+    let diag = |j: usize| {
+        if ccw {
+            Edge::new(pt(&verts[0]), pt(&verts[j]))
+        } else {
+            Edge::new(pt(&verts[j]), pt(&verts[0]))
+        }
+    };
+    // Pixels whose squares may meet the polygon (a pixel's square is [x, x + 1]).
+    let lo = |f: i64| (f >> SUBPIXEL_BITS).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    let (xs, ys) = (verts.iter().map(|v| v.xf), verts.iter().map(|v| v.yf));
+    let pixels = Rect {
+        x0: lo(xs.clone().min().unwrap_or(0)),
+        y0: lo(ys.clone().min().unwrap_or(0)),
+        x1: lo(xs.max().unwrap_or(0)) + 1,
+        y1: lo(ys.max().unwrap_or(0)) + 1,
+    }
+    .intersect(p.clip_rect);
+    if pixels.is_empty() {
+        return;
+    }
+    let edges = r.edges_mut();
+    let base = edges.len();
+    for j in 0..n {
+        let (a, b) = (pt(&verts[j]), pt(&verts[(j + 1) % n]));
+        edges.push(if ccw { Edge::line(a, b) } else { Edge::line(b, a) });
+    }
+    let m = kept.len();
+    for (i, &k) in kept.iter().enumerate() {
+        let edges = r.edges_mut();
+        let own = edges.len();
+        if i > 0 {
+            edges.push(diag(k));
+        }
+        if i + 1 < m {
+            edges.push(diag(kept[i + 1]).complement());
+        }
+        if i + 1 == m && i > 1 {
+            edges.push(diag(kept[1]));
+        }
+        let n_own = (edges.len() - own) as u8;
+        let cov = Coverage::SmoothPolygon { edges: base as u32, n: n as u16, own: own as u32, n_own };
+        let tri = [&verts[0], &verts[k], &verts[k + 1]];
+        match setup::smooth_triangle(tri, flat, p.view_rect, pixels, cov, d, p.state, r.planes_mut()) {
+            Some(pr) => r.add_prim(pr),
+            None => r.edges_mut().truncate(own),
         }
     }
 }
@@ -579,7 +675,7 @@ fn window(c: [f32; 4], p: &VertexParams) -> Win {
 /// Copy a vertex's `nvar` output varyings from its stored ones: the front or back color
 /// (stored one after the other when two-sided lighting is on), then the rest (the stored
 /// values past them, user-plane distances and eye positions, are not output varyings).
-#[inline]
+#[inline(always)]
 fn select(src: &[f32], (ncol, nvar, two_side, back): (usize, usize, bool, bool), out: &mut [f32; MAX_VAR]) {
     if two_side {
         let c = if back { ncol } else { 0 };
@@ -606,11 +702,78 @@ fn culled(area: f64, p: &VertexParams) -> bool {
     }
 }
 
+/// The vertices, in order, of the quad or polygon whose first assembled triangle starts at
+/// vertex `v0` (see `assemble`).
+fn polygon_vertices(mode: GLenum, n: usize, v0: usize) -> Vec<usize> {
+    match mode {
+        GL_QUADS => vec![v0, v0 + 1, v0 + 2, v0 + 3],
+        GL_QUAD_STRIP => vec![v0, v0 + 1, v0 + 3, v0 + 2],
+        _ => (0..n).collect(),
+    }
+}
+
+/// Draw one whole quad or polygon (the one whose first triangle starts at vertex `v0` of the
+/// `n` vertices drawn in `mode`) filled and antialiased: clipped
+/// as a polygon when needed, culled by its own area, then [`smooth_fill`].
+#[cold]
+#[inline(never)]
 #[allow(clippy::too_many_arguments)]
-fn clip_triangle(
+fn smooth_polygon_draw(
     s: &mut Scratch,
-    v: [usize; 3],
-    boundary: [bool; 3],
+    (mode, n, v0): (GLenum, usize, usize),
+    lay: Layout,
+    flat: Option<usize>,
+    planes: &ClipPlanes,
+    p: &VertexParams,
+    dmax: f64,
+    r: &mut Renderer,
+) {
+    let poly = &polygon_vertices(mode, n, v0)[..];
+    let (mut or, mut and) = (0u16, !0u16);
+    for &i in poly {
+        or |= s.code[i];
+        and &= s.code[i];
+    }
+    if or & CODE_BAD != 0 || and != 0 {
+        return;
+    }
+    let boundary = vec![true; poly.len()];
+    if or != 0 {
+        let mut unused = 0;
+        clip_polygon(s, poly, &boundary, lay, flat, or, planes, p, dmax, &mut unused, r);
+        return;
+    }
+    let stride = lay.stride;
+    let wins: Vec<Win> = poly.iter().map(|&i| s.win[i]).collect();
+    let mut area: i128 = 0;
+    for k in 0..wins.len() {
+        let (a, b) = (wins[k], wins[(k + 1) % wins.len()]);
+        area += a.xf as i128 * b.yf as i128 - b.xf as i128 * a.yf as i128;
+    }
+    let Some((front, back)) = face_of(area as f64, p, lay.two_side) else { return };
+    let sel = (lay.ncol, lay.nvar, lay.two_side, back);
+    let mut pv = [0f32; MAX_VAR];
+    if let Some(f) = flat {
+        select(&s.var[f * stride..(f + 1) * stride], sel, &mut pv);
+    }
+    let vars: Vec<[f32; MAX_VAR]> = poly
+        .iter()
+        .map(|&i| {
+            let mut a = [0f32; MAX_VAR];
+            select(&s.var[i * stride..(i + 1) * stride], sel, &mut a);
+            a
+        })
+        .collect();
+    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..lay.nvar])).collect();
+    let mut unused = 0;
+    polygon(&verts, &boundary, None, front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, &mut unused, r);
+}
+
+#[allow(clippy::too_many_arguments)]
+fn clip_polygon(
+    s: &mut Scratch,
+    v: &[usize],
+    boundary: &[bool],
     lay: Layout,
     flat: Option<usize>,
     or: u16,
@@ -622,15 +785,13 @@ fn clip_triangle(
 ) {
     let stride = lay.stride;
     let c = &mut s.clipper;
-    c.start(
-        stride,
-        &[
-            (s.clip[v[0]], &s.var[v[0] * stride..]),
-            (s.clip[v[1]], &s.var[v[1] * stride..]),
-            (s.clip[v[2]], &s.var[v[2] * stride..]),
-        ],
-    );
-    c.set_edge_flags(&boundary);
+    let input = |i: usize| (s.clip[i], &s.var[i * stride..]);
+    if let &[a, b, d] = v {
+        c.start(stride, &[input(a), input(b), input(d)]);
+    } else {
+        c.start(stride, &v.iter().map(|&i| input(i)).collect::<Vec<_>>());
+    }
+    c.set_edge_flags(boundary);
     let poly: Vec<u16> = c.clip(planes, or, true).to_vec();
     if poly.len() < 3 {
         return;
