@@ -413,7 +413,9 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
             return true;
         }
     };
-    if !ar.vertex.enabled {
+    // Antialiased quads and polygons are drawn whole from their vertices in sequence.
+    let whole_polygons = c.state.caps.get(GL_POLYGON_SMOOTH) && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
+    if !ar.vertex.enabled || whole_polygons {
         return false;
     }
     c.begin(mode);
