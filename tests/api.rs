@@ -153,3 +153,8 @@ fn attrib_stacks() {
 fn display_lists() {
     api_program("display_lists");
 }
+
+#[test]
+fn copy_tex_depth() {
+    api_program("copy_tex_depth");
+}

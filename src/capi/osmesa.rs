@@ -3,6 +3,7 @@
 
 use super::{current_handle, set_current_handle, with_ctx};
 use crate::context::list::ListTable;
+use crate::context::texture::TextureTable;
 use crate::context::{Config, Context, MAX_SIZE};
 use crate::framebuffer::copy_out::{Drawable, OSMESA_ARGB, OSMESA_BGR, OSMESA_BGRA, OSMESA_RGB_565};
 use crate::framebuffer::DepthData;
@@ -34,8 +35,10 @@ pub struct Handle {
     pub ctx: Context,
     /// The display-list namespace, also held by `ctx`: kept here so that a context created
     /// with this one as its sharelist can take it without touching `ctx`, which may be in
-    /// use in another thread. Never reassigned.
+    /// use in another thread. Never reassigned. The texture objects are shared the same way.
     lists: Arc<Mutex<ListTable>>,
+    /// The texture-object namespace, likewise.
+    textures: Arc<Mutex<TextureTable>>,
     /// Current in some thread (a context may be current in only one).
     bound: AtomicBool,
     /// OSMesaDestroyContext was called while current elsewhere: free on release.
@@ -60,13 +63,17 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSM
     let mut ctx = Context::new(cfg);
     if !share.is_null() {
         // SAFETY: a non-null sharelist is a live context from OSMesaCreateContext* (Mesa's
-        // contract); only its immutable `lists` field is read.
-        ctx.lists.table = unsafe { Arc::clone(&(*share).lists) };
+        // contract); only its immutable `lists` and `textures` fields are read.
+        let (lists, textures) = unsafe { (Arc::clone(&(*share).lists), Arc::clone(&(*share).textures)) };
+        ctx.lists.table = lists;
+        ctx.state.texture.table = textures;
     }
     let lists = Arc::clone(&ctx.lists.table);
+    let textures = Arc::clone(&ctx.state.texture.table);
     Box::into_raw(Box::new(Handle {
         ctx,
         lists,
+        textures,
         bound: AtomicBool::new(false),
         destroy_pending: AtomicBool::new(false),
     }))

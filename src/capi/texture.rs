@@ -176,12 +176,18 @@ unsafe fn tex_image(
             Ok(i) => i,
             Err(e) => return c.set_error(e),
         };
-        let obj = c.state.texture.bound_mut(ti);
-        obj.set_image(face, level, Some(image));
-        if obj.generate_mipmap && level == obj.base_level {
-            if let Err(e) = obj.generate_mipmaps(level) {
-                c.set_error(e);
+        let err = {
+            let mut obj = c.state.texture.bound_mut(ti);
+            obj.set_image(face, level, Some(image));
+            let gen = obj.generate_mipmap && level == obj.base_level;
+            if gen {
+                obj.generate_mipmaps(level).err()
+            } else {
+                None
             }
+        };
+        if let Some(e) = err {
+            c.set_error(e);
         }
         c.invalidate();
     })
@@ -257,8 +263,11 @@ unsafe fn tex_sub_image(
         if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
             return c.set_error(e);
         }
-        let Some(dst) = c.state.texture.bound(ti).image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
+        let bound = c.state.texture.bound(ti);
+        let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
         let (w, h, d, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
+        // Released before the write, so the object is not copied for this reference.
+        drop(bound);
         // Offsets are relative to the border (3.8.2); the border itself is not stored.
         let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
         if x0 < 0 || y0 < 0 || z0 < 0 || x0 + size[0] > w || y0 + size[1] > h || z0 + size[2] > d {
@@ -269,20 +278,22 @@ unsafe fn tex_sub_image(
             Ok(t) => t,
             Err(e) => return c.set_error(e),
         };
-        let obj = c.state.texture.bound_mut(ti);
-        let gen = obj.generate_mipmap && level == obj.base_level;
-        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
-            let (sw, sh) = (size[0] as usize, size[1] as usize);
-            for z in 0..size[2] as usize {
-                for y in 0..sh {
-                    let s = (z * sh + y) * sw;
-                    let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
-                    dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+        {
+            let mut obj = c.state.texture.bound_mut(ti);
+            let gen = obj.generate_mipmap && level == obj.base_level;
+            if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+                let (sw, sh) = (size[0] as usize, size[1] as usize);
+                for z in 0..size[2] as usize {
+                    for y in 0..sh {
+                        let s = (z * sh + y) * sw;
+                        let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
+                        dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                    }
                 }
             }
-        }
-        if gen {
-            let _ = obj.generate_mipmaps(level);
+            if gen {
+                let _ = obj.generate_mipmaps(level);
+            }
         }
         c.invalidate();
     })
@@ -373,7 +384,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             GL_INVALID_ENUM
         });
     }
-    let o = c.state.texture.bound_mut(ti);
+    let mut o = c.state.texture.bound_mut(ti);
     match pname {
         GL_TEXTURE_MIN_FILTER => o.min_filter = e,
         GL_TEXTURE_MAG_FILTER => o.mag_filter = e,
@@ -392,6 +403,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         GL_TEXTURE_COMPARE_FUNC => o.compare_func = e,
         _ => o.depth_texture_mode = e,
     }
+    drop(o);
     c.invalidate();
 }
 
@@ -520,9 +532,10 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         c.set_error(GL_INVALID_VALUE);
         return None;
     }
+    let bound = c.state.texture.bound(ti);
     let img = match proxy {
         Some(p) => c.state.texture.proxies[p][level as usize].as_ref(),
-        None => c.state.texture.bound(ti).image(face, level),
+        None => bound.image(face, level),
     };
     // A cleared proxy level reads as 0 throughout, internal format included (3.8.1).
     if proxy.is_some() && img.is_none() && pname == GL_TEXTURE_INTERNAL_FORMAT {
@@ -736,9 +749,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
             return c.set_error(GL_INVALID_VALUE);
         }
         for &(t, p) in &pairs {
-            if let Some(o) = c.state.texture.objects.get_mut(&t) {
-                std::sync::Arc::make_mut(o).priority = p.max(0.0).min(1.0);
-            }
+            c.state.texture.with_object_mut(t, |o| o.priority = p.max(0.0).min(1.0));
         }
     })
 }
@@ -766,6 +777,33 @@ fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32
     out
 }
 
+/// Depth values of the framebuffer rectangle in [0, 1] as [d, 0, 0, 1] (rows bottom-up),
+/// for glCopyTexImage of depth components; GL_INVALID_OPERATION without a depth buffer
+/// (3.8.2). Pixels outside the framebuffer read as 0.
+fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f32; 4]>, GLenum> {
+    c.flush_raster();
+    let Some(fb) = c.renderer.as_ref().map(|r| &r.fb) else { return Err(GL_INVALID_OPERATION) };
+    let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
+    let max = depth.max_value() as f64;
+    let mut out = vec![[0.0f32, 0.0, 0.0, 1.0]; (w.max(0) * h.max(0)) as usize];
+    for j in 0..h {
+        for i in 0..w {
+            let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);
+            if sx < 0 || sy < 0 || sx >= fb.width as i64 || sy >= fb.height as i64 {
+                continue;
+            }
+            let idx = (sy * fb.width as i64 + sx) as usize;
+            let d = match depth {
+                crate::framebuffer::DepthData::D16(v) => v[idx] as f64,
+                crate::framebuffer::DepthData::D24(v) | crate::framebuffer::DepthData::D32(v) => v[idx] as f64,
+            };
+            // Stored depth d of 2^n - 1 maps to d / (2^n - 1) (2.11.1), rounded to f32.
+            out[(j * w + i) as usize][0] = (d / max) as f32;
+        }
+    }
+    Ok(out)
+}
+
 #[allow(clippy::too_many_arguments)]
 fn copy_tex_image(
     c: &mut Context,
@@ -780,27 +818,35 @@ fn copy_tex_image(
     border: i32,
 ) {
     let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
-    let img = ClientImage { dims, width: w, height: h, depth: 1, format: GL_RGBA, ty: GL_FLOAT };
-    let base = match check_tex_image(target, level, internal, border, &img) {
-        Ok(b) => b,
-        Err(e) => return c.set_error(e),
-    };
-    if base == crate::texture::format::Base::Depth {
-        // Copying depth components is not supported yet.
-        return c.set_error(GL_INVALID_OPERATION);
+    // Depth internal formats copy the depth buffer (3.8.2), as DEPTH_COMPONENT floats.
+    let depth = crate::texture::format::base_format(internal) == Some(crate::texture::format::Base::Depth);
+    let format = if depth { GL_DEPTH_COMPONENT } else { GL_RGBA };
+    let img = ClientImage { dims, width: w, height: h, depth: 1, format, ty: GL_FLOAT };
+    if let Err(e) = check_tex_image(target, level, internal, border, &img) {
+        return c.set_error(e);
     }
-    let px = read_framebuffer(c, x, y, w, h);
-    // Build a float RGBA client image and upload it the usual way (the border is skipped).
-    let bytes: Vec<u8> = px.iter().flat_map(|p| p.iter().flat_map(|v| v.to_ne_bytes())).collect();
+    let px = if depth {
+        match read_depth(c, x, y, w, h) {
+            Ok(px) => px,
+            Err(e) => return c.set_error(e),
+        }
+    } else {
+        read_framebuffer(c, x, y, w, h)
+    };
+    // Build a float client image and upload it the usual way (the border is skipped).
+    let comps = if depth { 1 } else { 4 };
+    let bytes: Vec<u8> = px.iter().flat_map(|p| p[..comps].iter().flat_map(|v| v.to_ne_bytes())).collect();
     let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
     let image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
         Err(e) => return c.set_error(e),
     };
-    let obj = c.state.texture.bound_mut(ti);
-    obj.set_image(face, level, Some(image));
-    if obj.generate_mipmap && level == obj.base_level {
-        let _ = obj.generate_mipmaps(level);
+    {
+        let mut obj = c.state.texture.bound_mut(ti);
+        obj.set_image(face, level, Some(image));
+        if obj.generate_mipmap && level == obj.base_level {
+            let _ = obj.generate_mipmaps(level);
+        }
     }
     c.invalidate();
 }
@@ -849,29 +895,37 @@ fn copy_tex_sub_image(
     if w < 0 || h < 0 {
         return c.set_error(GL_INVALID_VALUE);
     }
-    let Some(dst) = c.state.texture.bound(ti).image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
+    let bound = c.state.texture.bound(ti);
+    let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
     let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
     let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
     if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td || x0 + w > tw || y0 + h > th {
         return c.set_error(GL_INVALID_VALUE);
     }
-    if base == crate::texture::format::Base::Depth {
-        return c.set_error(GL_INVALID_OPERATION);
-    }
-    let px = read_framebuffer(c, x, y, w, h);
-    let obj = c.state.texture.bound_mut(ti);
-    let gen = obj.generate_mipmap && level == obj.base_level;
-    if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
-        for j in 0..h as usize {
-            for i in 0..w as usize {
-                let t = ((z0 as usize * th as usize) + y0 as usize + j) * tw as usize + x0 as usize + i;
-                let p = px[j * w as usize + i];
-                dst.data[t] = crate::texture::format::encode(base, crate::texture::format::select(base, p));
+    drop(bound);
+    let px = if base == crate::texture::format::Base::Depth {
+        match read_depth(c, x, y, w, h) {
+            Ok(px) => px,
+            Err(e) => return c.set_error(e),
+        }
+    } else {
+        read_framebuffer(c, x, y, w, h)
+    };
+    {
+        let mut obj = c.state.texture.bound_mut(ti);
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+            for j in 0..h as usize {
+                for i in 0..w as usize {
+                    let t = ((z0 as usize * th as usize) + y0 as usize + j) * tw as usize + x0 as usize + i;
+                    let p = px[j * w as usize + i];
+                    dst.data[t] = crate::texture::format::encode(base, crate::texture::format::select(base, p));
+                }
             }
         }
-    }
-    if gen {
-        let _ = obj.generate_mipmaps(level);
+        if gen {
+            let _ = obj.generate_mipmaps(level);
+        }
     }
     c.invalidate();
 }
@@ -932,7 +986,8 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
             return c.set_error(e);
         }
-        let Some(img) = c.state.texture.bound(ti).image(face, level) else { return };
+        let bound = c.state.texture.bound(ti);
+        let Some(img) = bound.image(face, level) else { return };
         let dims = crate::texture::object::target_dims(target).unwrap_or(2);
         let ci = ClientImage { dims, width: img.width, height: img.height, depth: img.depth, format, ty };
         let n = match client_extent(&ci, &c.state.pack) {

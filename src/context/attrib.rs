@@ -150,7 +150,7 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         // name deleted since the push falls back to the default texture.
         let mut units = saved.texture.units.clone();
         for b in units.iter_mut().flat_map(|u| u.bound.iter_mut()) {
-            if *b != 0 && !st.texture.objects.contains_key(b) {
+            if !st.texture.is_texture(*b) {
                 *b = 0;
             }
         }

@@ -10,7 +10,7 @@ use crate::gl::*;
 use crate::texture::env::TexEnv;
 use crate::texture::object::TextureObject;
 use std::collections::HashMap;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, MutexGuard};
 
 /// Targets with a binding point, in the order of `TextureUnit::bound`.
 pub const TARGETS: [GLenum; 4] = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
@@ -52,13 +52,53 @@ pub struct TextureUnit {
     pub texgen: [crate::vertex::texgen::TexGenCoord; 4],
 }
 
-#[derive(Clone, Debug)]
-pub struct TextureState {
+/// The texture objects of one namespace: a context's, or the one contexts created with an
+/// OSMesa sharelist share (the default textures, name 0, are per context).
+#[derive(Debug)]
+pub struct TextureTable {
     pub objects: HashMap<u32, Arc<TextureObject>>,
-    pub defaults: [Arc<TextureObject>; 4],
     /// Names returned by glGenTextures and not yet deleted (bound or not).
     pub names: std::collections::BTreeSet<u32>,
     next_name: u32,
+}
+
+impl Default for TextureTable {
+    fn default() -> Self {
+        TextureTable { objects: HashMap::new(), names: Default::default(), next_name: 1 }
+    }
+}
+
+/// The bound object of a target, for modification: the context's default object, or the
+/// named object in the (locked) table, copied on first write if a recorded draw holds it.
+pub enum BoundMut<'a> {
+    Default(&'a mut TextureObject),
+    Named(MutexGuard<'a, TextureTable>, u32),
+}
+
+impl std::ops::Deref for BoundMut<'_> {
+    type Target = TextureObject;
+    fn deref(&self) -> &TextureObject {
+        match self {
+            BoundMut::Default(o) => o,
+            BoundMut::Named(t, name) => &t.objects[name],
+        }
+    }
+}
+
+impl std::ops::DerefMut for BoundMut<'_> {
+    fn deref_mut(&mut self) -> &mut TextureObject {
+        match self {
+            BoundMut::Default(o) => o,
+            BoundMut::Named(t, name) => Arc::make_mut(t.objects.get_mut(name).expect("inserted by bound_mut")),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct TextureState {
+    /// The object namespace (shared with other contexts through the OSMesa sharelist).
+    pub table: Arc<Mutex<TextureTable>>,
+    pub defaults: [Arc<TextureObject>; 4],
     pub units: [TextureUnit; MAX_UNITS],
     /// glActiveTexture's unit.
     pub active: usize,
@@ -70,10 +110,8 @@ pub struct TextureState {
 impl Default for TextureState {
     fn default() -> Self {
         TextureState {
-            objects: HashMap::new(),
+            table: Arc::default(),
             defaults: TARGETS.map(|t| Arc::new(TextureObject::new(t))),
-            names: Default::default(),
-            next_name: 1,
             units: std::array::from_fn(|_| TextureUnit {
                 bound: [0; 4],
                 env: TexEnv::default(),
@@ -109,14 +147,21 @@ impl TextureState {
         &mut self.units[self.active]
     }
 
+    /// The object table, usable even if a thread panicked while holding it (every entry is
+    /// a complete object at any point a panic can occur).
+    pub fn table(&self) -> MutexGuard<'_, TextureTable> {
+        self.table.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
     /// n unused names (3.8.12).
     pub fn gen(&mut self, n: usize) -> Vec<u32> {
+        let mut t = self.table();
         let mut out = Vec::with_capacity(n);
         while out.len() < n {
-            let name = self.next_name;
-            self.next_name = self.next_name.wrapping_add(1).max(1);
-            if !self.names.contains(&name) && !self.objects.contains_key(&name) {
-                self.names.insert(name);
+            let name = t.next_name;
+            t.next_name = t.next_name.wrapping_add(1).max(1);
+            if !t.names.contains(&name) && !t.objects.contains_key(&name) {
+                t.names.insert(name);
                 out.push(name);
             }
         }
@@ -124,39 +169,47 @@ impl TextureState {
     }
 
     /// The object bound to `target` (index into TARGETS).
-    pub fn bound(&self, ti: usize) -> &Arc<TextureObject> {
+    pub fn bound(&self, ti: usize) -> Arc<TextureObject> {
         self.bound_on(self.active, ti)
     }
 
     /// The object bound to target `ti` of unit `u`.
-    pub fn bound_on(&self, u: usize, ti: usize) -> &Arc<TextureObject> {
+    pub fn bound_on(&self, u: usize, ti: usize) -> Arc<TextureObject> {
         let name = self.units[u].bound[ti];
         if name == 0 {
-            return &self.defaults[ti];
+            return self.defaults[ti].clone();
         }
-        self.objects.get(&name).unwrap_or(&self.defaults[ti])
+        self.table().objects.get(&name).cloned().unwrap_or_else(|| self.defaults[ti].clone())
     }
 
     /// The bound object for modification (copied first if a recorded draw holds it).
-    pub fn bound_mut(&mut self, ti: usize) -> &mut TextureObject {
-        let name = self.unit().bound[ti];
-        let arc = if name == 0 {
-            &mut self.defaults[ti]
-        } else {
-            self.objects.entry(name).or_insert_with(|| Arc::new(TextureObject::new(TARGETS[ti])))
-        };
-        Arc::make_mut(arc)
+    pub fn bound_mut(&mut self, ti: usize) -> BoundMut<'_> {
+        let name = self.units[self.active].bound[ti];
+        if name == 0 {
+            return BoundMut::Default(Arc::make_mut(&mut self.defaults[ti]));
+        }
+        let mut t = self.table.lock().unwrap_or_else(|e| e.into_inner());
+        t.objects.entry(name).or_insert_with(|| Arc::new(TextureObject::new(TARGETS[ti])));
+        BoundMut::Named(t, name)
+    }
+
+    /// Modify the object named `name`, if it exists.
+    pub fn with_object_mut(&mut self, name: u32, f: impl FnOnce(&mut TextureObject)) {
+        if let Some(o) = self.table().objects.get_mut(&name) {
+            f(Arc::make_mut(o))
+        }
     }
 
     /// glBindTexture; Err for a name whose object has another target.
     pub fn bind(&mut self, ti: usize, name: u32) -> Result<(), GLenum> {
         if name != 0 {
-            match self.objects.get(&name) {
+            let mut t = self.table();
+            match t.objects.get(&name) {
                 Some(o) if o.target != TARGETS[ti] => return Err(GL_INVALID_OPERATION),
                 Some(_) => {}
                 None => {
-                    self.objects.insert(name, Arc::new(TextureObject::new(TARGETS[ti])));
-                    self.names.insert(name);
+                    t.objects.insert(name, Arc::new(TextureObject::new(TARGETS[ti])));
+                    t.names.insert(name);
                 }
             }
         }
@@ -164,25 +217,27 @@ impl TextureState {
         Ok(())
     }
 
-    /// glDeleteTextures: bound names revert to the default texture (3.8.12).
+    /// glDeleteTextures: bound names of this context revert to the default texture
+    /// (3.8.12). A context sharing the table that still has the name bound falls back to
+    /// its default texture too (GL would keep the object alive while bound there).
     pub fn delete(&mut self, names: &[u32]) {
-        for &n in names {
-            if n == 0 {
-                continue;
+        {
+            let mut t = self.table();
+            for &n in names.iter().filter(|&&n| n != 0) {
+                t.objects.remove(&n);
+                t.names.remove(&n);
             }
-            self.objects.remove(&n);
-            self.names.remove(&n);
-            for u in self.units.iter_mut() {
-                for b in u.bound.iter_mut() {
-                    if *b == n {
-                        *b = 0;
-                    }
+        }
+        for u in self.units.iter_mut() {
+            for b in u.bound.iter_mut() {
+                if *b != 0 && names.contains(b) {
+                    *b = 0;
                 }
             }
         }
     }
 
     pub fn is_texture(&self, name: u32) -> bool {
-        name != 0 && self.objects.contains_key(&name)
+        name != 0 && self.table().objects.contains_key(&name)
     }
 }

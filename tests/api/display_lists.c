@@ -1,4 +1,5 @@
-/* Display lists (5.4). Every image test draws the same commands twice, once issued directly
+/* Display lists (5.4), and sharing lists and texture objects through the OSMesa sharelist.
+ * Every image test draws the same commands twice, once issued directly
  * and once through a list, and requires the two images to be equal bit for bit: the
  * reference is always the direct image, never one the list path produced. State tests read
  * back values set by hand-chosen commands, and errors are the spec's (5.4, 2.5). */
@@ -580,12 +581,36 @@ static void test_data_copied_at_compile(void) {
     glDeleteTextures(1, &to);
 }
 
-/* Lists are shared with a context created with a sharelist. */
+static void textured_quad(GLuint tex) {
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(8, 8);
+    glTexCoord2f(1, 0); glVertex2f(56, 8);
+    glTexCoord2f(1, 1); glVertex2f(56, 56);
+    glTexCoord2f(0, 1); glVertex2f(8, 56);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+}
+
+/* Lists and texture objects are shared with a context created with a sharelist. */
 static void test_sharing(OSMesaContext first, void *buf) {
     GLuint l = glGenLists(1);
     glNewList(l, GL_COMPILE);
     scene();
     glEndList();
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    static const GLubyte texels[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    static unsigned char texref[W * H * 4];
+    reset();
+    textured_quad(tex);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, texref);
     reset();
     scene();
     snapshot_ref();
@@ -601,15 +626,29 @@ static void test_sharing(OSMesaContext first, void *buf) {
     compare("shared_list_equals_direct");
     GLuint l2 = glGenLists(1); /* the namespace is shared: a new name, not l */
     check_true("shared_genlists_distinct", l2 != l, "a name other than the first context's list");
+    check_true("shared_istexture", glIsTexture(tex), "the first context's texture");
+    GLuint tex2;
+    glGenTextures(1, &tex2);
+    check_true("shared_gentextures_distinct", tex2 != tex, "a texture name other than the first context's");
+    glBindTexture(GL_TEXTURE_2D, tex2); /* a name becomes a texture object when bound */
+    glBindTexture(GL_TEXTURE_2D, 0);
+    memcpy(ref, texref, sizeof ref);
+    reset();
+    textured_quad(tex);
+    compare("shared_texture_equals_first_context");
     OSMesaMakeCurrent(alone, buf2, GL_UNSIGNED_BYTE, W, H);
     check_true("unshared_no_list", !glIsList(l), "no list in an unshared context");
+    check_true("unshared_no_texture", !glIsTexture(tex), "no texture object in an unshared context");
     OSMesaMakeCurrent(first, buf, GL_UNSIGNED_BYTE, W, H);
     check_true("second_context_list_visible", glIsList(l2), "the list reserved in the second context");
     OSMesaDestroyContext(second);
     OSMesaDestroyContext(alone);
     check_true("list_survives_sharer_destroy", glIsList(l), "list still there");
+    check_true("second_context_texture_visible", glIsTexture(tex2), "the texture name generated in the second context");
     glDeleteLists(l, 1);
     glDeleteLists(l2, 1);
+    glDeleteTextures(1, &tex);
+    glDeleteTextures(1, &tex2);
 }
 
 int main(void) {
