@@ -7,6 +7,11 @@
 //! the libsoftgl.so built with this example (the newer of target/<profile>/libsoftgl.so and
 //! target/<profile>/deps/libsoftgl.so). It is run as `prog out.ppm`, and the PPM (P6) is
 //! converted to target/examples/<name>.png. Set CC to use another compiler.
+//!
+//! Then each GLUT program in examples/glut is built against the system freeglut and libGL
+//! and run, unchanged, through `softgl compare` (after `cargo build --release`): its frames
+//! on softgl and on Mesa's llvmpipe, a side-by-side image and a report in
+//! target/examples/<name>/.
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
@@ -149,8 +154,60 @@ fn main() {
             }
         }
     }
+    let glut = glut_programs(&root, &lib_dir, &out_dir);
+    failed.extend(glut.iter().cloned());
     if !failed.is_empty() {
-        eprintln!("error: {} of {} programs failed: {}", failed.len(), sources.len(), failed.join(", "));
+        eprintln!("error: {} programs failed: {}", failed.len(), failed.join(", "));
         exit(1);
     }
+}
+
+/// Build each examples/glut/*.c against the system freeglut and libGL and run it through
+/// `softgl compare` (target/<profile>/softgl, built by `cargo build --release`): its frames
+/// on softgl and on Mesa, a side-by-side image and a report. Returns the programs that failed.
+fn glut_programs(root: &Path, lib_dir: &Path, out_dir: &Path) -> Vec<String> {
+    let mut sources: Vec<PathBuf> = std::fs::read_dir(root.join("examples/glut"))
+        .map(|rd| rd.filter_map(|e| e.ok().map(|e| e.path())).collect())
+        .unwrap_or_default();
+    sources.retain(|p| p.extension().is_some_and(|e| e == "c"));
+    sources.sort();
+    let profile = lib_dir.ancestors().find(|d| d.join("softgl").is_file()).map(Path::to_path_buf);
+    let Some(profile) = profile else {
+        eprintln!("note: GLUT examples skipped: target/release/softgl not built (run `cargo build --release` first)");
+        return Vec::new();
+    };
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let mut failed = Vec::new();
+    for src in &sources {
+        let name = src.file_stem().unwrap().to_string_lossy().into_owned();
+        let exe = out_dir.join("build").join(&name);
+        let built = Command::new(&cc)
+            .arg("-O2")
+            .arg(src)
+            .arg("-o")
+            .arg(&exe)
+            .args(["-lglut", "-lGL", "-lm"])
+            .status()
+            .is_ok_and(|s| s.success());
+        if !built {
+            eprintln!(
+                "error: {name}: cannot build against the system libglut/libGL (apt-get install libglut-dev libgl-dev)"
+            );
+            failed.push(name);
+            continue;
+        }
+        let out = out_dir.join(&name);
+        let status = Command::new(profile.join("softgl"))
+            .args(["compare", "--out"])
+            .arg(&out)
+            .arg("--")
+            .arg(&exe)
+            .env("SOFTGL_LIBDIR", &profile)
+            .status();
+        if !status.is_ok_and(|s| s.success()) {
+            eprintln!("error: {name}: softgl compare failed");
+            failed.push(name);
+        }
+    }
+    failed
 }

@@ -150,11 +150,11 @@ fn stroke_font(font: *const c_void) -> Option<&'static StrokeFont> {
 }
 
 macro_rules! text_api {
-    ($($name:ident : fn($($arg:ty),*);)*) => {
+    ($api:ident, $getter:ident; $($name:ident : fn($($arg:ty),*);)*) => {
         #[allow(non_snake_case)]
-        struct TextApi { $($name: unsafe extern "C" fn($($arg),*),)* }
-        fn text_api() -> Option<&'static TextApi> {
-            static API: OnceLock<Option<TextApi>> = OnceLock::new();
+        struct $api { $($name: unsafe extern "C" fn($($arg),*),)* }
+        fn $getter() -> Option<&'static $api> {
+            static API: OnceLock<Option<$api>> = OnceLock::new();
             API.get_or_init(|| {
                 let get = |n: &str| {
                     let c = CString::new(n).expect("no NUL");
@@ -168,7 +168,7 @@ macro_rules! text_api {
                     };
                     (!p.is_null()).then_some(p)
                 };
-                let api = TextApi {
+                let api = $api {
                     // SAFETY: each pointer is the C function of that name, whose signature is
                     // the one the GL header declares.
                     $($name: unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($arg),*)>(get(stringify!($name))?) },)*
@@ -181,28 +181,33 @@ macro_rules! text_api {
 }
 
 text_api! {
+    BitmapApi, bitmap_api;
     glBitmap: fn(i32, i32, f32, f32, f32, f32, *const u8);
     glPixelStorei: fn(u32, i32);
     glPushClientAttrib: fn(u32);
     glPopClientAttrib: fn();
+}
+
+text_api! {
+    StrokeApi, stroke_api;
     glBegin: fn(u32);
     glEnd: fn();
     glVertex2f: fn(f32, f32);
     glTranslatef: fn(f32, f32, f32);
 }
 
-fn api_or_warn() -> Option<&'static TextApi> {
-    let a = text_api();
+fn api_or_warn() -> Option<&'static BitmapApi> {
+    let a = bitmap_api();
     if a.is_none() {
         static WARNED: OnceLock<()> = OnceLock::new();
-        WARNED.get_or_init(|| eprintln!("glut: this GL has no glBitmap/glPixelStorei; text is not drawn"));
+        WARNED.get_or_init(|| eprintln!("glut: this GL has no glBitmap/glPixelStorei; bitmap text is not drawn"));
     }
     a
 }
 
 /// Draw one bitmap glyph at the raster position and advance it, with the pixel-store state
 /// GLUT's glyphs need (saved and restored around the call).
-fn bitmap_char(api: &TextApi, f: &BitmapFont, c: u8) {
+fn bitmap_char(api: &BitmapApi, f: &BitmapFont, c: u8) {
     let Some(g) = &f.glyphs[c as usize] else { return };
     let bits = f.bits[g.off..].as_ptr();
     // SAFETY: GL calls with a current context; `bits` holds h rows of ceil(w/8) bytes,
@@ -293,7 +298,7 @@ fn stroke_advance(f: &StrokeFont, g: &StrokeGlyph) -> f32 {
     }
 }
 
-fn stroke_char(api: &TextApi, f: &StrokeFont, c: i32) {
+fn stroke_char(api: &StrokeApi, f: &StrokeFont, c: i32) {
     let Some(g) = stroke_glyph(f, c) else { return };
     let dx = if f.mono { (MONO_ADVANCE - g.advance) / 2.0 } else { 0.0 };
     for &(p0, n) in &f.strokes[g.first..g.first + g.count] {
@@ -313,7 +318,7 @@ fn stroke_char(api: &TextApi, f: &StrokeFont, c: i32) {
 #[no_mangle]
 pub extern "C" fn glutStrokeCharacter(font: *const c_void, c: i32) {
     guard(|| {
-        let (Some(f), Some(api)) = (stroke_font(font), api_or_warn()) else { return };
+        let (Some(f), Some(api)) = (stroke_font(font), stroke_api()) else { return };
         stroke_char(api, f, c)
     })
 }
@@ -321,7 +326,7 @@ pub extern "C" fn glutStrokeCharacter(font: *const c_void, c: i32) {
 #[no_mangle]
 pub unsafe extern "C" fn glutStrokeString(font: *const c_void, s: *const u8) {
     guard(|| {
-        let (Some(f), Some(api)) = (stroke_font(font), api_or_warn()) else { return };
+        let (Some(f), Some(api)) = (stroke_font(font), stroke_api()) else { return };
         let mut x = 0.0;
         for &c in cbytes(s) {
             if c == b'\n' {
