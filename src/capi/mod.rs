@@ -9,6 +9,7 @@
 mod attrib_gen;
 pub mod arrays;
 pub mod buffer;
+pub mod eval;
 pub mod fragment;
 pub mod get;
 pub mod immediate;
@@ -22,6 +23,7 @@ pub mod texture;
 
 pub use arrays::*;
 pub use attrib_gen::*;
+pub use eval::*;
 pub use fragment::*;
 pub use get::*;
 pub use immediate::*;

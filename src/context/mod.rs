@@ -8,6 +8,7 @@ pub mod arrays;
 pub mod attrib;
 pub mod buffer;
 pub mod caps;
+pub mod eval;
 pub mod get;
 pub mod lighting;
 pub mod list;
@@ -150,6 +151,8 @@ pub struct State {
     pub point_attenuation: [f32; 3],
     /// glListBase (GL_LIST_BIT).
     pub list_base: GLuint,
+    /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
+    pub eval_grid: eval::Grid,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -235,6 +238,7 @@ impl Default for State {
             point_fade_threshold: 1.0,
             point_attenuation: [1.0, 0.0, 0.0],
             list_base: 0,
+            eval_grid: eval::Grid::default(),
         }
     }
 }
@@ -284,6 +288,8 @@ pub struct Context {
     pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
     /// Display lists: the (possibly shared) namespace and the list being compiled.
     pub lists: list::ListState,
+    /// Evaluator maps (5.1; not attribute state).
+    pub eval_maps: eval::Maps,
 }
 
 impl Context {
@@ -311,6 +317,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             lists: list::ListState::default(),
+            eval_maps: eval::Maps::default(),
         }
     }
 
