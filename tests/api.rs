@@ -73,17 +73,27 @@ fn run(exe: &Path) -> (bool, String) {
 
 /// Build and run tests/api/<name>.c against softgl (must pass) and against Mesa (printed).
 fn api_program(name: &str) {
+    api_program_with(name, &[])
+}
+
+/// [`api_program`] linking the extra libraries `libs` too (after the GL library, so that
+/// their GL calls resolve to it).
+fn api_program_with(name: &str, libs: &[&str]) {
     let src = common::repo_root().join("tests").join("api").join(format!("{name}.c"));
     let dir = api_dir();
     let exe = dir.join(name);
-    common::cc_softgl(std::slice::from_ref(&src), &exe, &["-lm"]);
+    let mut extra = vec!["-lm"];
+    extra.extend_from_slice(libs);
+    common::cc_softgl(std::slice::from_ref(&src), &exe, &extra);
     let (ok, out) = run(&exe);
     print!("{out}");
 
     if let Some(lib) = common::mesa_osmesa() {
         let mexe = dir.join(format!("{name}-mesa"));
         let l = format!("-L{}", lib.parent().expect("lib dir").display());
-        if common::try_cc(std::slice::from_ref(&src), &mexe, &[&l, "-l:libOSMesa.so.8", "-lm"]) {
+        let mut margs = vec![l.as_str(), "-l:libOSMesa.so.8", "-lm"];
+        margs.extend_from_slice(libs);
+        if common::try_cc(std::slice::from_ref(&src), &mexe, &margs) {
             let (mok, mout) = run(&mexe);
             for line in mout.lines() {
                 println!("mesa: {line}");
@@ -157,4 +167,9 @@ fn display_lists() {
 #[test]
 fn evaluators() {
     api_program("evaluators");
+}
+
+#[test]
+fn select_feedback() {
+    api_program_with("select_feedback", &["-lGLU"]);
 }

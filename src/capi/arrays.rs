@@ -569,6 +569,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord().ptr,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,
             GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.ptr,
+            GL_SELECTION_BUFFER_POINTER => c.render.select_ptr,
+            GL_FEEDBACK_BUFFER_POINTER => c.render.feedback_ptr,
             _ => {
                 c.set_error(GL_INVALID_ENUM);
                 return None;

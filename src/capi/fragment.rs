@@ -309,6 +309,10 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         if !has_accum {
             return c.set_error(GL_INVALID_OPERATION);
         }
+        // Selection and feedback write no pixels (as Mesa: accumulation only in GL_RENDER).
+        if c.render.mode != GL_RENDER {
+            return;
+        }
         // The accumulation reads and writes the color buffer: finish what is recorded first.
         c.flush_raster();
         let mask = if c.state.draw_buffer == GL_NONE { [false; 4] } else { c.state.color_mask };

@@ -18,6 +18,7 @@ pub mod list;
 pub mod matrix;
 pub mod osmesa;
 pub mod primitives;
+pub mod select;
 pub mod state;
 pub mod texture;
 
@@ -32,6 +33,7 @@ pub use list::*;
 pub use matrix::*;
 pub use osmesa::*;
 pub use primitives::*;
+pub use select::*;
 pub use state::*;
 pub use texture::*;
 

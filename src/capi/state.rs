@@ -81,6 +81,10 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         if mask & !allowed != 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
+        // Selection and feedback write no pixels (5.2, 5.3; Mesa clears only in GL_RENDER).
+        if c.render.mode != GL_RENDER {
+            return;
+        }
         let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else { return };
         let rect = c.scissor_rect(w, h);
         let st = c.state.clone();

@@ -13,6 +13,7 @@ pub mod get;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
+pub mod select;
 pub mod texture;
 
 use crate::fragment::blend::BlendState;
@@ -290,6 +291,8 @@ pub struct Context {
     pub lists: list::ListState,
     /// Evaluator maps (5.1; not attribute state).
     pub eval_maps: eval::Maps,
+    /// glRenderMode, selection and feedback (5.2, 5.3).
+    pub render: select::RenderModeState,
 }
 
 impl Context {
@@ -318,6 +321,7 @@ impl Context {
             client_attrib_stack: Vec::new(),
             lists: list::ListState::default(),
             eval_maps: eval::Maps::default(),
+            render: select::RenderModeState::default(),
         }
     }
 
@@ -524,6 +528,12 @@ impl Context {
         self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
         self.capture_texcoord = std::array::from_fn(|u| self.state.texture.units[u].enabled_target().is_some());
         self.capture_secondary = !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM);
+        // Feedback with texture coordinates reports unit 0's, enabled or not (5.3).
+        if self.render.mode == GL_FEEDBACK
+            && matches!(self.render.feedback_type, GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE)
+        {
+            self.capture_texcoord[0] = true;
+        }
     }
 
     /// glVertex between glBegin and glEnd: record the position with the current attributes
@@ -597,6 +607,9 @@ impl Context {
 
     /// Run the batch through the vertex stage, assembled over `elements` when given.
     pub fn draw_batch(&mut self, mode: GLenum, elements: Option<&[u32]>) {
+        if self.render.mode != GL_RENDER {
+            return self.feedback_batch(mode, elements);
+        }
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else {
             self.batch.clear();
             return;

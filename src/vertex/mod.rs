@@ -4,6 +4,7 @@
 
 pub mod assemble;
 pub mod clip;
+pub mod feedback;
 pub mod lighting;
 pub mod texgen;
 

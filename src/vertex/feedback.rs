@@ -1,0 +1,340 @@
+//! The vertex stage in selection and feedback modes (5.2, 5.3): the batch is transformed,
+//! lit (feedback with colors only), assembled, clipped against the view volume and the user
+//! planes, mapped to window coordinates and culled; the surviving primitives are handed to
+//! a callback instead of being set up and binned, so nothing is rasterized.
+//!
+//! Unlike the drawing path, x and y are clipped against the view volume itself (not a guard
+//! band), polygons are kept whole (quads, quad strips and GL_POLYGON are not split into
+//! triangles; 5.3 allows either) and all arithmetic after the clip-space transform is f64.
+
+use super::assemble::{self, Prim};
+use super::clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
+use super::lighting::LightingParams;
+use super::texgen::TexGenParams;
+use super::Batch;
+use crate::gl::*;
+use glam::{Mat4, Vec4};
+
+/// Largest polygon that is clipped (the clipper indexes vertices with u16); a larger
+/// GL_POLYGON crossing a clip plane is dropped.
+const MAX_CLIPPED_POLYGON: usize = 16000;
+
+/// What the feedback/selection stage needs from GL state.
+#[derive(Clone, Copy, Debug)]
+pub struct FeedbackParams {
+    pub mvp: Mat4,
+    pub modelview: Mat4,
+    /// Viewport mapping: x_w = x_ndc * sx + ox, and so on for y and z.
+    pub sx: f64,
+    pub ox: f64,
+    pub sy: f64,
+    pub oy: f64,
+    pub sz: f64,
+    pub oz: f64,
+    pub user_planes: [Option<Vec4>; 6],
+    pub cull: Option<GLenum>,
+    pub front_ccw: bool,
+    pub flat: bool,
+    /// Colors are wanted (feedback types with color).
+    pub colors: bool,
+    /// Texture coordinates of unit 0 are wanted: its texture matrix and coordinate
+    /// generation.
+    pub tex: Option<(Mat4, Option<TexGenParams>)>,
+}
+
+/// A vertex after clipping: window x, y, z and clip w; the primary color and the unit-0
+/// texture coordinates when asked for.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FbVertex {
+    pub win: [f64; 4],
+    pub color: [f32; 4],
+    pub tex: [f32; 4],
+}
+
+/// A primitive that survived clipping and culling.
+#[derive(Debug)]
+pub enum FbPrim<'a> {
+    Point(&'a FbVertex),
+    /// The segment's ends, and whether the line stipple restarts at it (LINE_RESET_TOKEN).
+    Line(&'a FbVertex, &'a FbVertex, bool),
+    /// The clipped polygon's vertices, whether the edge starting at each is a boundary edge
+    /// (edge flags), and whether it is front-facing.
+    Polygon(&'a [FbVertex], &'a [bool], bool),
+}
+
+/// Per-draw scratch of the feedback stage.
+#[derive(Default)]
+pub struct FeedbackScratch {
+    clip: Vec<[f32; 4]>,
+    code: Vec<u16>,
+    var: Vec<f32>,
+    prims: Vec<Prim>,
+    clipper: ClipBuf,
+    verts: Vec<FbVertex>,
+    flags: Vec<bool>,
+}
+
+/// Varying layout: front color, back color (two-sided lighting), texture coordinates, then
+/// the user-plane distances.
+#[derive(Clone, Copy)]
+struct Layout {
+    back: Option<usize>,
+    tex: Option<usize>,
+    stride: usize,
+}
+
+/// Run `mode` over the batch (over `batch[elements[k]]` when given) and report every
+/// primitive that survives clipping and culling to `out`.
+pub fn run(
+    mode: GLenum,
+    batch: &Batch,
+    elements: Option<&[u32]>,
+    p: &FeedbackParams,
+    light: Option<&LightingParams>,
+    s: &mut FeedbackScratch,
+    out: &mut dyn FnMut(FbPrim),
+) {
+    let n = batch.len();
+    if n == 0 {
+        return;
+    }
+    let two_side = p.colors && light.is_some_and(|l| l.state.two_side);
+    let ncol = if p.colors { 4 } else { 0 };
+    let back = two_side.then_some(ncol);
+    let tex_off = ncol + if two_side { 4 } else { 0 };
+    let tex = p.tex.is_some().then_some(tex_off);
+    let nuser = p.user_planes.iter().flatten().count();
+    let user_off = tex_off + if tex.is_some() { 4 } else { 0 };
+    let lay = Layout { back, tex, stride: user_off + nuser };
+    let planes = ClipPlanes {
+        planes: [
+            [0.0, 0.0, 1.0, 1.0],
+            [0.0, 0.0, -1.0, 1.0],
+            [1.0, 0.0, 0.0, 1.0],
+            [-1.0, 0.0, 0.0, 1.0],
+            [0.0, 1.0, 0.0, 1.0],
+            [0.0, -1.0, 0.0, 1.0],
+        ],
+        user_off,
+        user_count: nuser,
+    };
+    s.clip.clear();
+    s.code.clear();
+    s.var.clear();
+    for (i, &o) in batch.pos.iter().enumerate() {
+        let ov = Vec4::from_array(o);
+        let c = (p.mvp * ov).to_array();
+        let mut code = planes.code(c);
+        if p.colors {
+            match light {
+                Some(l) => {
+                    let nrm = batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
+                    let (f, b) = l.light(o, nrm, batch.color[i], two_side);
+                    s.var.extend_from_slice(&f[..4]);
+                    if two_side {
+                        s.var.extend_from_slice(&b[..4]);
+                    }
+                }
+                None => s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0))),
+            }
+        }
+        if let Some((tm, g)) = &p.tex {
+            let mut t = batch.texcoord[0].get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+            if let Some(g) = g {
+                t = g.apply(t, o, batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
+            }
+            s.var.extend_from_slice(&(*tm * Vec4::from_array(t)).to_array());
+        }
+        if nuser > 0 {
+            let eye = p.modelview * ov;
+            for (k, pl) in p.user_planes.iter().flatten().enumerate() {
+                let d = pl.dot(eye);
+                if !(d >= 0.0) {
+                    code |= code_user(k);
+                }
+                s.var.push(d);
+            }
+        }
+        s.clip.push(c);
+        s.code.push(code);
+    }
+    let remap = |v: usize| elements.map_or(v, |e| e[v] as usize);
+    let count = elements.map_or(n, |e| e.len());
+    let edge = |v: usize| batch.edge.get(v).copied().unwrap_or(true);
+    match mode {
+        GL_QUADS | GL_QUAD_STRIP | GL_POLYGON => {
+            // Whole polygons: (vertices, provoking vertex, edge flags apply).
+            let polys: Vec<(Vec<usize>, usize, bool)> = match mode {
+                GL_QUADS => {
+                    (0..count / 4).map(|q| ((4 * q..4 * q + 4).map(remap).collect(), remap(4 * q + 3), true)).collect()
+                }
+                GL_QUAD_STRIP => (0..(count / 2).saturating_sub(1))
+                    .map(|q| {
+                        let v = [2 * q, 2 * q + 1, 2 * q + 3, 2 * q + 2].map(remap);
+                        (v.to_vec(), v[2], false)
+                    })
+                    .collect(),
+                _ if count >= 3 => vec![((0..count).map(remap).collect(), remap(0), true)],
+                _ => Vec::new(),
+            };
+            for (v, provoking, flags) in polys {
+                let boundary: Vec<bool> = v.iter().map(|&i| !flags || edge(i)).collect();
+                polygon(s, &v, &boundary, provoking, lay, &planes, p, out);
+            }
+        }
+        _ => {
+            s.prims.clear();
+            assemble::assemble(mode, count, false, &mut s.prims);
+            let prims = std::mem::take(&mut s.prims);
+            for pr in &prims {
+                let mut pr = *pr;
+                if let Some(e) = elements {
+                    pr.remap(e);
+                }
+                match pr {
+                    Prim::Point { v } => {
+                        if s.code[v] == 0 {
+                            let fv = fb_vertex(s.clip[v], &s.var[v * lay.stride..(v + 1) * lay.stride], lay, false, p);
+                            out(FbPrim::Point(&fv));
+                        }
+                    }
+                    Prim::Line { v, provoking, restart } => line(s, v, provoking, restart, lay, &planes, p, out),
+                    Prim::Tri { v, provoking, edges, flags, .. } => {
+                        let boundary: Vec<bool> =
+                            (0..3).map(|e| edges & (1 << e) != 0 && (!flags || edge(v[e]))).collect();
+                        polygon(s, &v, &boundary, provoking, lay, &planes, p, out);
+                    }
+                }
+            }
+            s.prims = prims;
+        }
+    }
+}
+
+/// A vertex in window coordinates with its varyings (the back color when `back_face`).
+fn fb_vertex(c: [f32; 4], var: &[f32], lay: Layout, back_face: bool, p: &FeedbackParams) -> FbVertex {
+    let w = c[3] as f64;
+    let win = [
+        c[0] as f64 / w * p.sx + p.ox,
+        c[1] as f64 / w * p.sy + p.oy,
+        (c[2] as f64 / w * p.sz + p.oz).clamp(0.0, 1.0),
+        w,
+    ];
+    let mut v = FbVertex { win, color: [0.0; 4], tex: [0.0; 4] };
+    if p.colors {
+        let off = if back_face { lay.back.unwrap_or(0) } else { 0 };
+        v.color.copy_from_slice(&var[off..off + 4]);
+    }
+    if let Some(t) = lay.tex {
+        v.tex.copy_from_slice(&var[t..t + 4]);
+    }
+    v
+}
+
+#[allow(clippy::too_many_arguments)]
+fn line(
+    s: &mut FeedbackScratch,
+    v: [usize; 2],
+    provoking: usize,
+    restart: bool,
+    lay: Layout,
+    planes: &ClipPlanes,
+    p: &FeedbackParams,
+    out: &mut dyn FnMut(FbPrim),
+) {
+    let (c0, c1) = (s.code[v[0]], s.code[v[1]]);
+    if (c0 | c1) & CODE_BAD != 0 || c0 & c1 != 0 {
+        return;
+    }
+    let st = lay.stride;
+    let mut ends = if c0 | c1 == 0 {
+        v.map(|i| fb_vertex(s.clip[i], &s.var[i * st..(i + 1) * st], lay, false, p))
+    } else {
+        let c = &mut s.clipper;
+        c.start(st, &[(s.clip[v[0]], &s.var[v[0] * st..]), (s.clip[v[1]], &s.var[v[1] * st..])]);
+        let idx = c.clip(planes, c0 | c1, false).to_vec();
+        if idx.len() != 2 {
+            return;
+        }
+        [idx[0], idx[1]].map(|i| fb_vertex(c.pos[i as usize], c.var(i as usize), lay, false, p))
+    };
+    if p.flat && p.colors {
+        let pc = fb_vertex(s.clip[provoking], &s.var[provoking * st..(provoking + 1) * st], lay, false, p).color;
+        ends[0].color = pc;
+        ends[1].color = pc;
+    }
+    out(FbPrim::Line(&ends[0], &ends[1], restart));
+}
+
+/// Clip, map and cull one polygon of batch vertices `v`.
+#[allow(clippy::too_many_arguments)]
+fn polygon(
+    s: &mut FeedbackScratch,
+    v: &[usize],
+    boundary: &[bool],
+    provoking: usize,
+    lay: Layout,
+    planes: &ClipPlanes,
+    p: &FeedbackParams,
+    out: &mut dyn FnMut(FbPrim),
+) {
+    let or = v.iter().fold(0u16, |a, &i| a | s.code[i]);
+    let and = v.iter().fold(!0u16, |a, &i| a & s.code[i]);
+    if or & CODE_BAD != 0 || and != 0 {
+        return;
+    }
+    let st = lay.stride;
+    s.flags.clear();
+    // Window positions first (for the facing), varyings once the face is known.
+    let mut pos: Vec<([f32; 4], usize)> = Vec::with_capacity(v.len());
+    if or == 0 {
+        pos.extend(v.iter().map(|&i| (s.clip[i], i)));
+        s.flags.extend_from_slice(boundary);
+    } else {
+        if v.len() > MAX_CLIPPED_POLYGON {
+            return;
+        }
+        let c = &mut s.clipper;
+        let verts: Vec<([f32; 4], &[f32])> = v.iter().map(|&i| (s.clip[i], &s.var[i * st..])).collect();
+        c.start(st, &verts);
+        c.set_edge_flags(boundary);
+        let idx = c.clip(planes, or, true).to_vec();
+        if idx.len() < 3 {
+            return;
+        }
+        s.flags.extend_from_slice(c.edge_flags());
+        pos.extend(idx.iter().map(|&i| (c.pos[i as usize], i as usize)));
+    }
+    let win: Vec<[f64; 2]> = pos
+        .iter()
+        .map(|(c, _)| {
+            let w = c[3] as f64;
+            [c[0] as f64 / w * p.sx + p.ox, c[1] as f64 / w * p.sy + p.oy]
+        })
+        .collect();
+    let mut area = 0.0;
+    for k in 0..win.len() {
+        let (a, b) = (win[k], win[(k + 1) % win.len()]);
+        area += a[0] * b[1] - b[0] * a[1];
+    }
+    let front = (area > 0.0) == p.front_ccw;
+    if let Some(cull) = p.cull {
+        // Zero-area polygons have no facing; with culling on they are dropped, as in Mesa.
+        if area == 0.0 || cull == GL_FRONT_AND_BACK || (cull == GL_FRONT) == front {
+            return;
+        }
+    }
+    let back_face = !front && lay.back.is_some();
+    s.verts.clear();
+    for (c, i) in &pos {
+        let var = if or == 0 { &s.var[i * st..(i + 1) * st] } else { s.clipper.var(*i) };
+        s.verts.push(fb_vertex(*c, var, lay, back_face, p));
+    }
+    if p.flat && p.colors {
+        let pc = fb_vertex(s.clip[provoking], &s.var[provoking * st..(provoking + 1) * st], lay, back_face, p).color;
+        for fv in &mut s.verts {
+            fv.color = pc;
+        }
+    }
+    out(FbPrim::Polygon(&s.verts, &s.flags, front));
+}
