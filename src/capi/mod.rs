@@ -9,6 +9,7 @@
 mod attrib_gen;
 pub mod arrays;
 pub mod buffer;
+pub mod eval;
 pub mod fragment;
 pub mod get;
 pub mod immediate;
@@ -17,11 +18,13 @@ pub mod list;
 pub mod matrix;
 pub mod osmesa;
 pub mod primitives;
+pub mod select;
 pub mod state;
 pub mod texture;
 
 pub use arrays::*;
 pub use attrib_gen::*;
+pub use eval::*;
 pub use fragment::*;
 pub use get::*;
 pub use immediate::*;
@@ -30,6 +33,7 @@ pub use list::*;
 pub use matrix::*;
 pub use osmesa::*;
 pub use primitives::*;
+pub use select::*;
 pub use state::*;
 pub use texture::*;
 
