@@ -178,3 +178,8 @@ fn evaluators() {
 fn select_feedback() {
     api_program_with("select_feedback", &["-lGLU"]);
 }
+
+#[test]
+fn glu_project() {
+    api_program_with("glu_project", &["-lGLU"]);
+}

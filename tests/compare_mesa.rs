@@ -38,7 +38,9 @@ const LINE_SCENE_ALLOWANCE: &[(&str, usize)] = &[("prims_all", 6), ("prims_flat"
 /// +-1, max diff 59, 1 pixel over 8 (with a per-pixel lambda it was 94.3% and 10 pixels). The
 /// same scene with GL_LINEAR (no mipmaps) gives 99.997% within +-1, and with
 /// NEAREST_MIPMAP_NEAREST 99.85% exact, so filtering and coverage agree and the cause is log2.
-const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 96.5, 2)];
+/// glu_scene has the same cause on its trilinear checker quad (the GLU-built mipmaps): every
+/// pixel off by more than 1 lies on that quad, measured 98.28% within +-1, max diff 3.
+const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 96.5, 2), ("glu_scene", 98.0, 0)];
 
 /// RGB only: alpha is not compared.
 const CHANNELS: usize = 3;

@@ -186,7 +186,14 @@ pub fn build_runner(dir: &Path) -> PathBuf {
 /// implementation provides the gl* symbols); returns the shared object's path.
 pub fn build_scene(src: &Path, dir: &Path) -> PathBuf {
     let so = dir.join(format!("{}.so", scene_name(src)));
-    cc(&[src.to_path_buf()], &so, &["-shared", "-fPIC", "-lm"]);
+    // Scenes that use the system GLU link it; its gl* calls then bind to the implementation
+    // the runner loaded first (softgl or Mesa), as for any GLU program.
+    let glu = std::fs::read_to_string(src).is_ok_and(|t| t.contains("<GL/glu.h>"));
+    let mut flags = vec!["-shared", "-fPIC", "-lm"];
+    if glu {
+        flags.push("-lGLU");
+    }
+    cc(&[src.to_path_buf()], &so, &flags);
     so
 }
 
