@@ -138,3 +138,73 @@ fn spin_scene_on_softgl_and_mesa() {
     println!("spin_scene final frame vs llvmpipe: {d}");
     assert!(d.pct_within1() >= 99.0 && d.max_diff <= 64, "spin_scene differs from Mesa: {d}");
 }
+
+/// The classic GLUT programs of tests/glut: (name, input script, minimum % of pixels within
+/// +-1 of llvmpipe's final frame, most pixels allowed more than 8 apart). The allowances are
+/// the measured figures with a small margin; the reasons are in the comments.
+/// Measured: bezier 99.993% within +-1, 5 pixels over 8; tess_star 99.995%, 4 over 8 (both
+/// at line ends: the line end-pixel decisions of LINE_SCENE_ALLOWANCE in compare_mesa.rs);
+/// dof_accum 100%, 0 (97.3% exact: accumulation rounding); fog_scene 100%, 0; picking 100%.
+const PROGRAMS: &[(&str, &str, f64, usize)] = &[
+    ("bezier", "", 99.9, 12),
+    ("tess_star", "", 99.9, 10),
+    ("dof_accum", "", 99.9, 0),
+    ("fog_scene", "", 99.9, 0),
+    ("picking", "2:click:left:50:180;3:click:left:190:110;4:click:left:85:145", 99.9, 0),
+];
+
+#[test]
+fn classic_programs_on_softgl_and_mesa() {
+    let dir = out_dir("glut_programs");
+    let softgl_dir = dropin(&dir.join("dropin-softgl"), &softgl_lib());
+    let mesa = mesa_osmesa();
+    let mesa_dir = mesa.as_ref().map(|m| dropin(&dir.join("dropin-mesa"), m));
+    let mut failures = Vec::new();
+    for &(name, script, min_within1, max_over8) in PROGRAMS {
+        let src = repo_root().join("tests/glut").join(format!("{name}.c"));
+        let exe = dir.join(name);
+        if !try_cc(&[src], &exe, &["-lglut", "-lGLU", "-lGL", "-lm"]) {
+            assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "{name}: cannot build against the system libglut");
+            continue;
+        }
+        let env = |png: &Path| {
+            vec![
+                ("SOFTGL_GLUT_INPUT", script.to_string()),
+                ("SOFTGL_GLUT_FRAMES", "30".to_string()),
+                ("SOFTGL_GLUT_OUTPUT", png.display().to_string()),
+                ("GALLIUM_DRIVER", "llvmpipe".to_string()),
+            ]
+        };
+        let soft_png = dir.join(format!("{name}-softgl.png"));
+        let (ok, log) = run(&exe, &softgl_dir, &env(&soft_png));
+        assert!(ok, "{name} failed on softgl");
+        if name == "picking" {
+            // Names under the clicked pixels, computed from the program's layout.
+            let expected = ["click 50 180: 1 hit(s) 0", "click 190 110: 1 hit(s) 7", "click 85 145: 0 hit(s)"];
+            assert_eq!(log.lines().collect::<Vec<_>>(), expected, "picking hits");
+        }
+        let (w, h, soft) = read_png(&soft_png);
+        assert!(w > 0 && h > 0);
+        let Some(mesa_dir) = &mesa_dir else { continue };
+        let mesa_png = dir.join(format!("{name}-mesa.png"));
+        let (ok, mlog) = run(&exe, mesa_dir, &env(&mesa_png));
+        assert!(ok, "{name} failed on Mesa");
+        if name == "picking" {
+            assert_eq!(mlog, log, "Mesa picks the same names");
+        }
+        let (_, _, reference) = read_png(&mesa_png);
+        let d = compare_rgba(&soft, &reference, 3);
+        let over8 = soft
+            .chunks_exact(4)
+            .zip(reference.chunks_exact(4))
+            .filter(|(a, b)| (0..3).any(|c| a[c].abs_diff(b[c]) > 8))
+            .count();
+        println!("{name:10} vs llvmpipe: {d}, {over8} pixels off by more than 8");
+        if d.pct_within1() < min_within1 || over8 > max_over8 {
+            failures.push(format!(
+                "{name}: {d}, {over8} over 8 (need >= {min_within1}% within +-1, <= {max_over8} over 8)"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "GLUT programs differ from Mesa:\n{}", failures.join("\n"));
+}
