@@ -15,7 +15,11 @@ use std::process::Command;
 fn dropin(dir: &Path, gl: &Path) -> PathBuf {
     std::fs::create_dir_all(dir).expect("dropin dir");
     let glut = softgl_lib_dir().join("libglut.so");
-    assert!(glut.exists(), "libglut.so not built beside libsoftgl.so ({})", glut.display());
+    assert!(
+        glut.exists(),
+        "{} not found: build the headless GLUT first (`cargo build --release`, as the README's test command does)",
+        glut.display()
+    );
     for (name, target) in [("libGL.so.1", gl), ("libglut.so.3", &glut), ("libglut.so.3.12", &glut)] {
         let link = dir.join(name);
         let _ = std::fs::remove_file(&link);
