@@ -376,3 +376,12 @@ pub extern "C" fn glClearIndex(c: GLfloat) {
 pub extern "C" fn glIndexMask(mask: GLuint) {
     with_ctx_list_outside(move |ctx| ctx.state.index_mask = mask)
 }
+
+/// glSampleCoverage (3.2.1): stored, clamped to [0, 1]; with no multisample buffer it has no
+/// effect on rendering.
+#[no_mangle]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    with_ctx_list_outside(move |c| {
+        c.state.sample_coverage = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert != 0)
+    })
+}

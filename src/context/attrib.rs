@@ -163,6 +163,9 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
     if has(GL_LIST_BIT) {
         st.list_base = saved.list_base;
     }
+    if has(GL_MULTISAMPLE_BIT) {
+        st.sample_coverage = saved.sample_coverage;
+    }
     if has(GL_EVAL_BIT) {
         // The enables (maps, GL_AUTO_NORMAL) are restored with the capabilities above.
         st.eval_grid = saved.eval_grid;

@@ -152,6 +152,9 @@ pub struct State {
     pub point_attenuation: [f32; 3],
     /// glListBase (GL_LIST_BIT).
     pub list_base: GLuint,
+    /// glSampleCoverage (GL_MULTISAMPLE_BIT). Contexts have no multisample buffer
+    /// (GL_SAMPLE_BUFFERS 0), so, as 3.2.1 says, it does not affect rendering.
+    pub sample_coverage: (f32, bool),
     /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
     pub eval_grid: eval::Grid,
 }
@@ -239,6 +242,7 @@ impl Default for State {
             point_fade_threshold: 1.0,
             point_attenuation: [1.0, 0.0, 0.0],
             list_base: 0,
+            sample_coverage: (1.0, false),
             eval_grid: eval::Grid::default(),
         }
     }

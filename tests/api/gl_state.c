@@ -128,6 +128,17 @@ static void test_initial(void) {
     state("init_COLOR_CLEAR_VALUE", GL_COLOR_CLEAR_VALUE, 4, K_NORM, D(0, 0, 0, 0));
     state("init_DEPTH_CLEAR_VALUE", GL_DEPTH_CLEAR_VALUE, 1, K_NORM, D(1));
     state("init_STENCIL_CLEAR_VALUE", GL_STENCIL_CLEAR_VALUE, 1, K_INT, D(0));
+    /* Multisample state (table 6.18): no multisample buffer in an OSMesa context. */
+    state("init_SAMPLE_BUFFERS", GL_SAMPLE_BUFFERS, 1, K_INT, D(0));
+    state("init_SAMPLES", GL_SAMPLES, 1, K_INT, D(0));
+    state("init_SAMPLE_COVERAGE_VALUE", GL_SAMPLE_COVERAGE_VALUE, 1, K_FLOAT, D(1));
+    state("init_SAMPLE_COVERAGE_INVERT", GL_SAMPLE_COVERAGE_INVERT, 1, K_BOOL, D(0));
+    glSampleCoverage(1.5f, GL_TRUE); /* clamped to [0, 1] */
+    state("set_SAMPLE_COVERAGE_VALUE_clamped", GL_SAMPLE_COVERAGE_VALUE, 1, K_FLOAT, D(1));
+    state("set_SAMPLE_COVERAGE_INVERT", GL_SAMPLE_COVERAGE_INVERT, 1, K_BOOL, D(1));
+    glSampleCoverage(0.25f, GL_FALSE);
+    state_tol("set_SAMPLE_COVERAGE_VALUE", GL_SAMPLE_COVERAGE_VALUE, 1, K_FLOAT, D(0.25), 1e-6);
+    glSampleCoverage(1.0f, GL_FALSE);
     state("init_VIEWPORT_window_size", GL_VIEWPORT, 4, K_INT, D(0, 0, W, H));
     state("init_DEPTH_RANGE", GL_DEPTH_RANGE, 2, K_NORM, D(0, 1));
     state("init_DEPTH_FUNC", GL_DEPTH_FUNC, 1, K_INT, D(GL_LESS));
