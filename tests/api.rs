@@ -153,3 +153,8 @@ fn attrib_stacks() {
 fn display_lists() {
     api_program("display_lists");
 }
+
+#[test]
+fn pixel_rects() {
+    api_program("pixel_rects");
+}

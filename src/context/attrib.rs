@@ -64,6 +64,7 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         st.current_texcoord = saved.current_texcoord;
         st.current_fog_coord = saved.current_fog_coord;
         st.current_edge_flag = saved.current_edge_flag;
+        st.raster = saved.raster;
     }
     if has(GL_POINT_BIT) {
         st.point_size = saved.point_size;
@@ -89,6 +90,7 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
     }
     if has(GL_PIXEL_MODE_BIT) {
         st.read_buffer = saved.read_buffer;
+        st.pixel = saved.pixel.clone();
     }
     if has(GL_LIGHTING_BIT) {
         st.lighting = saved.lighting.clone();

@@ -242,7 +242,7 @@ impl Context {
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Float(vec![1.0]),
             GL_ACCUM_CLEAR_VALUE => Norm(st.clear_accum.iter().map(|&v| v as f64).collect()),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
-            _ => return None,
+            _ => return self.get_pixels(pname),
         })
     }
 }

@@ -12,6 +12,9 @@ pub mod get;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
+pub mod pixel_draw;
+pub mod pixels;
+pub mod raster_pos;
 pub mod texture;
 
 use crate::fragment::blend::BlendState;
@@ -150,6 +153,10 @@ pub struct State {
     pub point_attenuation: [f32; 3],
     /// glListBase (GL_LIST_BIT).
     pub list_base: GLuint,
+    /// The current raster position (2.13).
+    pub raster: raster_pos::RasterPos,
+    /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
+    pub pixel: pixels::PixelState,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -235,6 +242,8 @@ impl Default for State {
             point_fade_threshold: 1.0,
             point_attenuation: [1.0, 0.0, 0.0],
             list_base: 0,
+            raster: Default::default(),
+            pixel: Default::default(),
         }
     }
 }

@@ -32,6 +32,9 @@ cmp!(Always, |_z, _d| true);
 
 /// Depth values (buffer units) of the block's 64 fragments, as the depth stage computes them.
 pub fn block_depth(ctx: &FragCtx, f: &Frags, d32: bool, out: &mut [u32; 64]) {
+    if ctx.state.pixels.as_ref().is_some_and(|img| img.block_depth(f, out)) {
+        return;
+    }
     let z = &ctx.prim.z;
     let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
     for j in 0..8 {

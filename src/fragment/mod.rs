@@ -13,6 +13,7 @@ pub mod color_write;
 pub mod depth;
 pub mod fog;
 pub mod logic_op;
+pub mod pixels;
 pub mod shade;
 pub mod stencil;
 pub mod texture;
@@ -78,6 +79,8 @@ pub struct DrawState {
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
     pub polygon_stipple: Option<[u32; 32]>,
     pub stages: Vec<Stage>,
+    /// The image of a pixel rectangle or bitmap ([`pixels`]).
+    pub pixels: Option<std::sync::Arc<pixels::PixelImage>>,
 }
 
 /// GL state the fragment stages depend on, as the context passes it in. Disabled features
@@ -180,6 +183,7 @@ impl DrawState {
             clamp_float: p.clamp_float,
             polygon_stipple: p.polygon_stipple,
             stages,
+            pixels: None,
         }
     }
 }

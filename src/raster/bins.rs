@@ -75,6 +75,13 @@ impl Renderer {
         i
     }
 
+    /// Record a snapshot used only by the primitive added next (a pixel rectangle); the
+    /// current snapshot stays current.
+    pub fn push_state(&mut self, s: DrawState) -> u32 {
+        self.states.push(s);
+        (self.states.len() - 1) as u32
+    }
+
     /// Arena where set-up writes attribute planes.
     pub fn planes_mut(&mut self) -> &mut Vec<Plane> {
         &mut self.planes
@@ -311,6 +318,7 @@ fn raster_prim(ctx: &FragCtx, tile: Rect, frags: &mut Frags, fb: &mut TileView) 
             }),
         },
         Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } => {}
+        Coverage::Rect => walk_rect_blocks(area, &mut shade),
         Coverage::Point { x0, y0, size } => {
             let sq = super::point::square(*x0, *y0, *size, area);
             walk_rect_blocks(sq, &mut shade);

@@ -64,6 +64,8 @@ impl Edge {
 /// How a primitive covers pixels.
 #[derive(Clone, Copy, Debug)]
 pub enum Coverage {
+    /// Every pixel of the bounding box (pixel rectangles and bitmaps).
+    Rect,
     Triangle([Edge; 3]),
     Line(LineCov),
     /// A single-pixel point at (x, y) for size 1; square of `size` pixels otherwise.

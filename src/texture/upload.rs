@@ -19,6 +19,8 @@
 //!
 //! [`format`]: super::format
 
+pub mod rect;
+
 use super::format::{self, Base};
 use crate::context::PixelStore;
 use crate::gl::*;

@@ -1,0 +1,375 @@
+//! glBitmap, glDrawPixels and glCopyPixels (3.6.4, 3.7, 4.3.3) on the context: the image
+//! is unpacked (or read from the framebuffer), passed through pixel transfer and zoomed into
+//! one value per window pixel of the rectangle it covers, clipped to the framebuffer and the
+//! scissor box (so memory never exceeds the framebuffer's size whatever the zoom), and
+//! binned as one rectangle primitive whose fragments take the raster position's remaining
+//! values (see `fragment::pixels`).
+
+use super::pixels::Transfer;
+use super::Context;
+use crate::fragment::pixels::{pixel_draw_state, PixelData, PixelImage};
+use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
+use crate::gl::*;
+use crate::raster::setup::{Coverage, Prim};
+use crate::raster::{DepthPlane, Plane, Rect};
+use crate::texture::upload::rect::RectReader;
+
+/// Which window pixels the groups 0..n of a row (or column) cover at zoom `z` from raster
+/// coordinate `r` (3.6.4): group k covers the pixels whose centres lie in the half-open
+/// interval between r + z k and r + z (k + 1), its lower end included whichever the sign of
+/// z. Returns the covered pixels [a, b).
+fn zoom_span(r: f32, z: f32, n: usize) -> (i64, i64) {
+    if z == 0.0 || n == 0 || !r.is_finite() || !z.is_finite() {
+        return (0, 0);
+    }
+    let (r, z) = (r as f64, z as f64);
+    let e = r + z * n as f64;
+    let (lo, hi) = (r.min(e), r.max(e));
+    let cl = |v: f64| v.clamp(-(1i64 << 40) as f64, (1i64 << 40) as f64);
+    ((cl(lo - 0.5)).ceil() as i64, (cl(hi - 0.5)).ceil() as i64)
+}
+
+/// The group whose zoomed region holds the centre of pixel `p` (see [`zoom_span`]).
+#[inline]
+fn zoom_src(r: f32, z: f32, n: usize, p: i32) -> usize {
+    let t = (p as f64 + 0.5 - r as f64) / z as f64;
+    let k = if z > 0.0 { t.floor() } else { t.ceil() - 1.0 };
+    (k.max(0.0) as usize).min(n - 1)
+}
+
+/// Window rectangle covered by a `w` x `h` image at raster position (x, y) with zoom.
+fn zoom_rect(x: f32, y: f32, zoom: [f32; 2], w: usize, h: usize) -> Rect {
+    let (x0, x1) = zoom_span(x, zoom[0], w);
+    let (y0, y1) = zoom_span(y, zoom[1], h);
+    let c = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    Rect { x0: c(x0), y0: c(y0), x1: c(x1), y1: c(y1) }
+}
+
+fn try_fill<T>(clip: Rect, mut f: impl FnMut(i32, i32) -> T) -> Result<Vec<T>, GLenum> {
+    let n = (clip.x1 - clip.x0) as usize * (clip.y1 - clip.y0) as usize;
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| GL_OUT_OF_MEMORY)?;
+    for y in clip.y0..clip.y1 {
+        for x in clip.x0..clip.x1 {
+            v.push(f(x, y));
+        }
+    }
+    Ok(v)
+}
+
+/// A depth value in [0, 1] in buffer units.
+fn depth_units(d: f32, max: f64) -> u32 {
+    (d.max(0.0).min(1.0) as f64 * max).round() as u32
+}
+
+/// The kind of image glDrawPixels/glCopyPixels draws.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Color,
+    Depth,
+    Stencil,
+}
+
+/// The pixels of a rectangle before zoom: read from client memory or copied from the
+/// framebuffer (already through pixel transfer).
+enum Source<'a> {
+    Client(&'a RectReader, GLenum),
+    Copied(&'a CopiedRect),
+}
+
+enum CopiedRect {
+    Color(Vec<[f32; 4]>, usize),
+    Depth(Vec<f32>, usize),
+    Stencil(Vec<u8>, usize),
+}
+
+/// RGBA of the color buffer at index `i`, exactly as stored.
+fn fb_color(fb: &Framebuffer, i: usize) -> [f32; 4] {
+    match &fb.color {
+        ColorData::U8(px) if fb.kind == ColorKind::Rgb565 => {
+            let b = px[i].to_le_bytes();
+            [(b[0] >> 3) as f32 / 31.0, (b[1] >> 2) as f32 / 63.0, (b[2] >> 3) as f32 / 31.0, 1.0]
+        }
+        ColorData::U8(px) => px[i].to_le_bytes().map(|v| v as f32 / 255.0),
+        ColorData::F32(px) => px[i],
+    }
+}
+
+impl Context {
+    /// Bin a rectangle covering `rect` (window pixels), its data made by `make` over the
+    /// clipped rectangle.
+    fn draw_rect(&mut self, rect: Rect, make: impl FnOnce(Rect, f64) -> Result<PixelData, GLenum>) {
+        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else { return };
+        let clip = rect.intersect(self.scissor_rect(fbw, fbh));
+        if clip.is_empty() {
+            return;
+        }
+        let dmax = self.renderer.as_ref().and_then(|r| r.fb.depth.as_ref()).map_or(1.0, |d| d.max_value() as f64);
+        let data = match make(clip, dmax) {
+            Ok(d) => d,
+            Err(e) => return self.set_error(e),
+        };
+        let fp = self.fragment_params();
+        let rp = self.state.raster;
+        let fog = fp.fog.map(|f| if f.per_vertex { self.fog_params().factor(rp.distance) } else { rp.distance });
+        let r = self.renderer.as_mut().expect("checked above");
+        let img = std::sync::Arc::new(PixelImage { rect: clip, data });
+        let ds = pixel_draw_state(&fp, &r.fb, img);
+        let state = r.push_state(ds);
+        let planes = r.planes_mut();
+        let var_off = planes.len() as u32;
+        let konst = |v: f32| Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v };
+        planes.extend(rp.color.map(konst));
+        if fp.color_sum {
+            planes.extend(rp.secondary.map(konst));
+        }
+        for t in &fp.texture {
+            planes.extend(rp.texcoord[t.unit].map(konst));
+        }
+        if let Some(f) = fog {
+            planes.push(konst(f));
+        }
+        let nvar = (planes.len() as u32 - var_off) as u16;
+        let z = (rp.pos[2].max(0.0).min(1.0) as f64 * dmax).round();
+        r.add_prim(Prim {
+            cov: Coverage::Rect,
+            bbox: clip,
+            ref_x: clip.x0,
+            ref_y: clip.y0,
+            z: DepthPlane { a0: z, dx: 0.0, dy: 0.0, min: z, max: z },
+            persp: false,
+            var_off,
+            nvar,
+            state,
+        });
+    }
+
+    /// glBitmap (3.7); `bits` is None for a NULL bitmap.
+    #[allow(clippy::too_many_arguments)]
+    pub fn bitmap(
+        &mut self,
+        w: i32,
+        h: i32,
+        xorig: f32,
+        yorig: f32,
+        xmove: f32,
+        ymove: f32,
+        bits: Option<&RectReader>,
+    ) {
+        if w < 0 || h < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !self.state.raster.valid {
+            return;
+        }
+        if let Some(b) = bits.filter(|_| w > 0 && h > 0) {
+            let [xr, yr, ..] = self.state.raster.pos;
+            let c = |v: f32| (v.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+            let (x0, y0) = (c(xr - xorig), c(yr - yorig));
+            let rect = Rect { x0, y0, x1: x0.saturating_add(w), y1: y0.saturating_add(h) };
+            self.draw_rect(rect, |clip, _| {
+                Ok(PixelData::Bitmap(try_fill(clip, |x, y| b.index((x - x0) as usize, (y - y0) as usize) as u8)?))
+            });
+        }
+        self.state.raster.pos[0] += xmove;
+        self.state.raster.pos[1] += ymove;
+    }
+
+    /// Errors of glDrawPixels/glCopyPixels for a kind: no depth or stencil buffer.
+    fn check_buffers(&mut self, kind: Kind) -> bool {
+        let Some(fb) = self.renderer.as_ref().map(|r| &r.fb) else { return false };
+        let ok = match kind {
+            Kind::Depth => fb.depth.is_some(),
+            Kind::Stencil => fb.stencil.is_some(),
+            Kind::Color => true,
+        };
+        if !ok {
+            self.set_error(GL_INVALID_OPERATION);
+        }
+        ok
+    }
+
+    /// Zoom a `w` x `h` source at the raster position and bin it.
+    fn draw_source(&mut self, origin: [f32; 2], w: usize, h: usize, kind: Kind, src: Source) {
+        let zoom = self.state.pixel.zoom;
+        let rect = zoom_rect(origin[0], origin[1], zoom, w, h);
+        if rect.is_empty() {
+            return;
+        }
+        let t = Transfer::new(&self.state.pixel);
+        let swm = self.state.stencil_writemask as u8;
+        let map = |x: i32, y: i32| (zoom_src(origin[0], zoom[0], w, x), zoom_src(origin[1], zoom[1], h, y));
+        self.draw_rect(rect, |clip, dmax| {
+            Ok(match (kind, src) {
+                (Kind::Color, Source::Client(rd, format)) => PixelData::Color(try_fill(clip, |x, y| {
+                    let (n, m) = map(x, y);
+                    let g =
+                        if format == GL_COLOR_INDEX { t.index_to_rgba(rd.index(n, m)) } else { t.color(rd.rgba(n, m)) };
+                    g.map(|c| c.max(0.0).min(1.0))
+                })?),
+                (Kind::Depth, Source::Client(rd, _)) => PixelData::Depth(try_fill(clip, |x, y| {
+                    let (n, m) = map(x, y);
+                    depth_units(t.depth(rd.depth(n, m)), dmax)
+                })?),
+                (Kind::Stencil, Source::Client(rd, _)) => PixelData::Stencil(
+                    try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        t.stencil(rd.index(n, m)) as u8
+                    })?,
+                    swm,
+                ),
+                (_, Source::Copied(CopiedRect::Color(v, sw))) => PixelData::Color(try_fill(clip, |x, y| {
+                    let (n, m) = map(x, y);
+                    v[m * sw + n]
+                })?),
+                (_, Source::Copied(CopiedRect::Depth(v, sw))) => PixelData::Depth(try_fill(clip, |x, y| {
+                    let (n, m) = map(x, y);
+                    depth_units(v[m * sw + n], dmax)
+                })?),
+                (_, Source::Copied(CopiedRect::Stencil(v, sw))) => PixelData::Stencil(
+                    try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        v[m * sw + n]
+                    })?,
+                    swm,
+                ),
+            })
+        });
+    }
+
+    /// glDrawPixels (3.6.4); `pixels` is the unpacked client rectangle (None for NULL).
+    pub fn draw_pixels_ref(
+        &mut self,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<Result<&RectReader, GLenum>>,
+    ) {
+        if w < 0 || h < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if let Err(e) = crate::texture::upload::rect::check(format, ty) {
+            return self.set_error(e);
+        }
+        let kind = match format {
+            GL_DEPTH_COMPONENT => Kind::Depth,
+            GL_STENCIL_INDEX => Kind::Stencil,
+            _ => Kind::Color,
+        };
+        if !self.check_buffers(kind) || !self.state.raster.valid {
+            return;
+        }
+        let rd = match pixels {
+            None => return,
+            Some(Err(e)) => return self.set_error(e),
+            Some(Ok(rd)) => rd,
+        };
+        let [xr, yr, ..] = self.state.raster.pos;
+        self.draw_source([xr, yr], w as usize, h as usize, kind, Source::Client(rd, format));
+    }
+
+    /// glCopyPixels (4.3.3): the source rectangle is read completely (through pixel
+    /// transfer) before anything is drawn, so overlapping rectangles copy the original
+    /// pixels. Source pixels outside the framebuffer are not copied: the source is clipped
+    /// and the destination moves with it, as Mesa does.
+    pub fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: GLenum) {
+        let kind = match ty {
+            GL_COLOR => Kind::Color,
+            GL_DEPTH => Kind::Depth,
+            GL_STENCIL => Kind::Stencil,
+            _ => return self.set_error(GL_INVALID_ENUM),
+        };
+        if w < 0 || h < 0 {
+            return self.set_error(GL_INVALID_VALUE);
+        }
+        if !self.check_buffers(kind) || !self.state.raster.valid {
+            return;
+        }
+        self.flush_raster();
+        let Some(fb) = self.renderer.as_ref().map(|r| &r.fb) else { return };
+        let src = Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
+            x0: 0,
+            y0: 0,
+            x1: fb.width,
+            y1: fb.height,
+        });
+        if src.is_empty() {
+            return;
+        }
+        let (sw, sh) = ((src.x1 - src.x0) as usize, (src.y1 - src.y0) as usize);
+        let t = Transfer::new(&self.state.pixel);
+        let fbw = fb.width as usize;
+        let idx = |i: usize, j: usize| (src.y0 as usize + j) * fbw + src.x0 as usize + i;
+        let read = (|| -> Result<CopiedRect, GLenum> {
+            let mut n = 0usize;
+            let mut grid = |f: &mut dyn FnMut(usize)| {
+                for j in 0..sh {
+                    for i in 0..sw {
+                        f(idx(i, j));
+                        n += 1;
+                    }
+                }
+            };
+            Ok(match kind {
+                Kind::Color => {
+                    let mut v = Vec::new();
+                    v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
+                    grid(&mut |k| v.push(t.color(fb_color(fb, k)).map(|c| c.max(0.0).min(1.0))));
+                    CopiedRect::Color(v, sw)
+                }
+                Kind::Depth => {
+                    let d = fb.depth.as_ref().expect("checked");
+                    let max = d.max_value() as f64;
+                    let mut v = Vec::new();
+                    v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
+                    grid(&mut |k| {
+                        let raw = match d {
+                            DepthData::D16(b) => b[k] as u32,
+                            DepthData::D24(b) | DepthData::D32(b) => b[k],
+                        };
+                        v.push(t.depth((raw as f64 / max) as f32).max(0.0).min(1.0));
+                    });
+                    CopiedRect::Depth(v, sw)
+                }
+                Kind::Stencil => {
+                    let s = fb.stencil.as_ref().expect("checked");
+                    let mut v = Vec::new();
+                    v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
+                    grid(&mut |k| v.push(t.stencil(s[k] as i64) as u8));
+                    CopiedRect::Stencil(v, sw)
+                }
+            })
+        })();
+        let copied = match read {
+            Ok(c) => c,
+            Err(e) => return self.set_error(e),
+        };
+        let zoom = self.state.pixel.zoom;
+        let [xr, yr, ..] = self.state.raster.pos;
+        let origin = [xr + zoom[0] * (src.x0 - x) as f32, yr + zoom[1] * (src.y0 - y) as f32];
+        self.draw_source(origin, sw, sh, kind, Source::Copied(&copied));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zoom_coverage_rule() {
+        // Zoom 1 at an integer position: one pixel per group.
+        assert_eq!(zoom_span(10.0, 1.0, 4), (10, 14));
+        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.0, 4, p)).collect::<Vec<_>>(), vec![0, 1, 2, 3]);
+        // Zoom -1: groups go leftwards from x = 10: group 0 covers pixel 9 (centre 9.5 in [9, 10)).
+        assert_eq!(zoom_span(10.0, -1.0, 4), (6, 10));
+        assert_eq!((6..10).map(|p| zoom_src(10.0, -1.0, 4, p)).collect::<Vec<_>>(), vec![3, 2, 1, 0]);
+        // Zoom 1.5 from 10: boundaries 10, 11.5, 13, 14.5; centre 11.5 is group 1's lower end.
+        assert_eq!(zoom_span(10.0, 1.5, 3), (10, 14));
+        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.5, 3, p)).collect::<Vec<_>>(), vec![0, 1, 1, 2]);
+        // Zoom 0.5: every other group.
+        assert_eq!(zoom_span(0.0, 0.5, 4), (0, 2));
+        assert_eq!((0..2).map(|p| zoom_src(0.0, 0.5, 4, p)).collect::<Vec<_>>(), vec![1, 3]);
+        assert_eq!(zoom_span(0.0, 0.0, 4), (0, 0));
+    }
+}

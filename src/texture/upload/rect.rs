@@ -1,0 +1,169 @@
+//! Client pixel rectangles for glDrawPixels and glBitmap (3.6.4, 3.7): random access to the
+//! groups of a width x height client image through the unpack state, for every format and
+//! type glTexImage takes plus GL_STENCIL_INDEX and the GL_BITMAP type (one bit per index,
+//! GL_UNPACK_LSB_FIRST choosing the bit order; rows of ceil(row length / 8) bytes padded to
+//! the alignment; GL_UNPACK_SKIP_PIXELS counted in bits).
+//!
+//! Values are returned before pixel transfer and unclamped: RGBA groups as floats (table
+//! 2.9 conversion, missing components 0 and alpha 1, luminance copied to R, G and B), depth as
+//! a float, indices as integers.
+
+use super::{assign, layout, pixel_type, read_elem, to_float, ClientImage, Layout, Ty};
+use crate::context::PixelStore;
+use crate::gl::*;
+
+/// The format/type checks of glDrawPixels (3.6.4): GL_INVALID_ENUM for an unknown format or
+/// type and for GL_BITMAP with a format that is not an index; GL_INVALID_OPERATION for a packed
+/// type that does not match the format's component count.
+pub fn check(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
+    let index = matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX);
+    if ty == GL_BITMAP {
+        return if index { Ok(()) } else { Err(GL_INVALID_ENUM) };
+    }
+    if format == GL_STENCIL_INDEX {
+        return super::check_format_type(GL_COLOR_INDEX, ty);
+    }
+    super::check_format_type(format, ty)
+}
+
+enum Src {
+    Groups(Layout),
+    /// GL_BITMAP: bytes per row, first byte, first bit.
+    Bits {
+        row: usize,
+        start: usize,
+        skip_bits: usize,
+    },
+}
+
+/// A client rectangle ready to be read group by group.
+pub struct RectReader {
+    src: Vec<u8>,
+    kind: Src,
+    swap: bool,
+    lsb_first: bool,
+    width: usize,
+    height: usize,
+}
+
+fn bitmap_layout(w: usize, h: usize, st: &PixelStore) -> Result<(usize, usize, usize, usize), GLenum> {
+    let nn = |v: i32| v.max(0) as usize;
+    let per_row = if st.row_length > 0 { nn(st.row_length) } else { w };
+    let a = st.alignment.max(1) as usize;
+    let ovf = GL_INVALID_VALUE;
+    let row = per_row.div_ceil(8).checked_next_multiple_of(a).ok_or(ovf)?;
+    let start = nn(st.skip_rows).checked_mul(row).ok_or(ovf)?;
+    let skip_bits = nn(st.skip_pixels);
+    let extent = if w == 0 || h == 0 {
+        0
+    } else {
+        let last = (h - 1).checked_mul(row).ok_or(ovf)?;
+        start.checked_add(last).and_then(|v| v.checked_add((skip_bits + w).div_ceil(8))).ok_or(ovf)?
+    };
+    Ok((row, start, skip_bits, extent))
+}
+
+fn image(width: i32, height: i32, format: GLenum, ty: GLenum) -> ClientImage {
+    let format = if format == GL_STENCIL_INDEX { GL_COLOR_INDEX } else { format };
+    ClientImage { dims: 2, width, height, depth: 1, format, ty }
+}
+
+/// Bytes from the client pointer that a rectangle touches. Errors as [`check`], plus
+/// GL_INVALID_VALUE for negative sizes.
+pub fn extent(width: i32, height: i32, format: GLenum, ty: GLenum, st: &PixelStore) -> Result<usize, GLenum> {
+    check(format, ty)?;
+    if width < 0 || height < 0 {
+        return Err(GL_INVALID_VALUE);
+    }
+    if ty == GL_BITMAP {
+        return bitmap_layout(width as usize, height as usize, st).map(|l| l.3);
+    }
+    layout(&image(width, height, format, ty), st).map(|l| l.extent)
+}
+
+impl RectReader {
+    /// `src` must hold [`extent`] bytes (else GL_INVALID_OPERATION).
+    pub fn new(
+        src: Vec<u8>,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        st: &PixelStore,
+    ) -> Result<Self, GLenum> {
+        let n = extent(width, height, format, ty, st)?;
+        if src.len() < n {
+            return Err(GL_INVALID_OPERATION);
+        }
+        let (w, h) = (width as usize, height as usize);
+        let kind = if ty == GL_BITMAP {
+            let (row, start, skip_bits, _) = bitmap_layout(w, h, st)?;
+            Src::Bits { row, start, skip_bits }
+        } else {
+            Src::Groups(layout(&image(width, height, format, ty), st)?)
+        };
+        let size = pixel_type(ty).map_or(1, |t| t.size());
+        Ok(RectReader { src, kind, swap: st.swap_bytes && size > 1, lsb_first: st.lsb_first, width: w, height: h })
+    }
+
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The RGBA group at (x, y) of a color format (COLOR_INDEX and DEPTH are not colors).
+    pub fn rgba(&self, x: usize, y: usize) -> [f32; 4] {
+        let Src::Groups(lay) = &self.kind else { return [0.0; 4] };
+        let off = lay.start + y * lay.row + x * lay.group;
+        let size = lay.ty.size();
+        let mut g = [0.0, 0.0, 0.0, 1.0];
+        match lay.ty {
+            Ty::Packed(p) => {
+                let v = read_elem(&self.src, off, size, self.swap);
+                for (&(shift, bits), &ch) in p.fields.iter().zip(lay.chans) {
+                    let max = (1u32 << bits) - 1;
+                    assign(&mut g, ch, ((v >> shift) & max) as f32 / max as f32);
+                }
+            }
+            ty => {
+                for (k, &ch) in lay.chans.iter().enumerate() {
+                    assign(&mut g, ch, to_float(ty, read_elem(&self.src, off + k * size, size, self.swap)));
+                }
+            }
+        }
+        g
+    }
+
+    /// The depth value at (x, y) of a DEPTH_COMPONENT rectangle.
+    pub fn depth(&self, x: usize, y: usize) -> f32 {
+        self.rgba(x, y)[0]
+    }
+
+    /// The index at (x, y) of a COLOR_INDEX or STENCIL_INDEX rectangle (a bit for GL_BITMAP).
+    pub fn index(&self, x: usize, y: usize) -> i64 {
+        match &self.kind {
+            Src::Bits { row, start, skip_bits } => {
+                let bit = skip_bits + x;
+                let byte = self.src[start + y * row + bit / 8];
+                let k = if self.lsb_first { bit % 8 } else { 7 - bit % 8 };
+                ((byte >> k) & 1) as i64
+            }
+            Src::Groups(lay) => {
+                let off = lay.start + y * lay.row + x * lay.group;
+                let size = lay.ty.size();
+                let v = read_elem(&self.src, off, size, self.swap);
+                match lay.ty {
+                    Ty::I8 => v as u8 as i8 as i64,
+                    Ty::I16 => v as u16 as i16 as i64,
+                    Ty::I32 => v as i32 as i64,
+                    // Saturating; NaN becomes 0.
+                    Ty::F32 => f32::from_bits(v) as i64,
+                    _ => v as i64,
+                }
+            }
+        }
+    }
+}
