@@ -50,8 +50,14 @@ fn scenes_match_mesa_llvmpipe() {
     let softgl = softgl_lib();
     let dir = out_dir("compare_mesa");
     let runner = build_runner(&dir);
-    let scenes = scene_sources(false);
+    let mut scenes = scene_sources(false);
     assert!(!scenes.is_empty(), "no scenes found in tests/scenes");
+    // SOFTGL_SCENES=a,b runs only the named scenes (for quick iteration).
+    if let Ok(only) = std::env::var("SOFTGL_SCENES") {
+        let names: Vec<&str> = only.split(',').map(str::trim).collect();
+        scenes.retain(|s| names.contains(&scene_name(s).as_str()));
+        assert!(!scenes.is_empty(), "SOFTGL_SCENES={only} names no scene");
+    }
 
     let mut failures = Vec::new();
     for src in &scenes {
