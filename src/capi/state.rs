@@ -298,8 +298,10 @@ pub unsafe extern "C" fn glReadPixels(
         if let Err(e) = read_pixels::check(&r.fb, format, ty) {
             return c.set_error(e);
         }
+        let t = crate::context::pixels::Transfer::new(&c.state.pixel);
+        let transfer = (!t.is_identity()).then_some(&t);
         // SAFETY: the caller passes a buffer large enough for the read (glReadPixels contract).
-        unsafe { read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, pixels as *mut u8) };
+        unsafe { read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, transfer, pixels as *mut u8) };
     })
 }
 

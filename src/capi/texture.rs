@@ -162,7 +162,12 @@ unsafe fn tex_image(
             return c.set_error(e);
         }
         let image = match &src {
-            Some((bytes, unpack)) => TexImage::from_client(bytes, &img, unpack, internal as GLenum, border),
+            Some((bytes, unpack)) => match c.transfer_tex_image(bytes, &img, unpack) {
+                // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+                Some(Ok((b, i, u))) => TexImage::from_client(&b, &i, &u, internal as GLenum, border),
+                Some(Err(e)) => Err(e),
+                None => TexImage::from_client(bytes, &img, unpack, internal as GLenum, border),
+            },
             None => {
                 // Undefined contents: zero texels of the right size.
                 let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
@@ -265,7 +270,13 @@ unsafe fn tex_sub_image(
             return c.set_error(GL_INVALID_VALUE);
         }
         let Some((bytes, unpack)) = &src else { return };
-        let texels = match unpack_image(bytes, &img, unpack, base) {
+        let texels = match c.transfer_tex_image(bytes, &img, unpack) {
+            // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+            Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
+            Some(Err(e)) => Err(e),
+            None => unpack_image(bytes, &img, unpack, base),
+        };
+        let texels = match texels {
             Ok(t) => t,
             Err(e) => return c.set_error(e),
         };
@@ -763,6 +774,7 @@ fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32
             };
         }
     }
+    c.transfer_colors(&mut out);
     out
 }
 

@@ -373,3 +373,87 @@ mod tests {
         assert_eq!(zoom_span(0.0, 0.0, 4), (0, 0));
     }
 }
+
+impl Context {
+    /// Pixel transfer for texture uploads (3.8.1 takes groups through 3.6.3 like
+    /// glDrawPixels): when the transfer state changes a client image of `img` (any color
+    /// format with scale, bias or color maps in effect; COLOR_INDEX, always mapped to RGBA;
+    /// DEPTH_COMPONENT with a depth scale or bias), returns the transferred image as tightly
+    /// packed GL_FLOAT RGBA (or depth) with its description and unpack state, to be uploaded
+    /// instead. None when the image passes unchanged.
+    pub fn transfer_tex_image(
+        &self,
+        bytes: &[u8],
+        img: &crate::texture::upload::ClientImage,
+        unpack: &super::PixelStore,
+    ) -> Option<Result<(Vec<u8>, crate::texture::upload::ClientImage, super::PixelStore), GLenum>> {
+        let p = &self.state.pixel;
+        let t = Transfer::new(p);
+        let needed = match img.format {
+            GL_COLOR_INDEX => true,
+            GL_DEPTH_COMPONENT => p.depth_scale != 1.0 || p.depth_bias != 0.0,
+            _ => !t.color_identity(),
+        };
+        if !needed || img.width <= 0 || img.height <= 0 || img.depth <= 0 {
+            return None;
+        }
+        let (w, h, d) = (img.width as usize, img.height as usize, img.depth as usize);
+        // A 3D image is read as one 2D image of its slices' rows (same addresses).
+        let mut st = *unpack;
+        let rows_per_image = if img.dims == 3 && unpack.image_height > 0 { unpack.image_height as usize } else { h };
+        let mut rows = h;
+        if img.dims == 3 {
+            st.skip_rows = (unpack.skip_images.max(0) as usize * rows_per_image + unpack.skip_rows.max(0) as usize)
+                .min(i32::MAX as usize) as i32;
+            rows = (d - 1) * rows_per_image + h;
+        }
+        let rows_i = i32::try_from(rows).ok()?;
+        let reader = match RectReader::new(bytes.to_vec(), img.width, rows_i, img.format, img.ty, &st) {
+            Ok(r) => r,
+            Err(e) => return Some(Err(e)),
+        };
+        let depth = img.format == GL_DEPTH_COMPONENT;
+        let comps = if depth { 1 } else { 4 };
+        let mut out: Vec<u8> = Vec::new();
+        if out.try_reserve_exact(w * h * d * comps * 4).is_err() {
+            return Some(Err(GL_OUT_OF_MEMORY));
+        }
+        for z in 0..d {
+            for y in 0..h {
+                let row = z * rows_per_image + y;
+                for x in 0..w {
+                    if depth {
+                        out.extend_from_slice(&t.depth(reader.depth(x, row)).to_ne_bytes());
+                    } else {
+                        let g = if img.format == GL_COLOR_INDEX {
+                            t.index_to_rgba(reader.index(x, row))
+                        } else {
+                            t.color(reader.rgba(x, row))
+                        };
+                        for c in g {
+                            out.extend_from_slice(&c.to_ne_bytes());
+                        }
+                    }
+                }
+            }
+        }
+        let new_img = crate::texture::upload::ClientImage {
+            format: if depth { GL_DEPTH_COMPONENT } else { GL_RGBA },
+            ty: GL_FLOAT,
+            ..*img
+        };
+        let new_unpack = super::PixelStore { alignment: 1, ..Default::default() };
+        Some(Ok((out, new_img, new_unpack)))
+    }
+
+    /// Pixel transfer of colors read from the framebuffer (glCopyTexImage, glReadPixels).
+    pub fn transfer_colors(&self, px: &mut [[f32; 4]]) {
+        let t = Transfer::new(&self.state.pixel);
+        if t.color_identity() {
+            return;
+        }
+        for p in px {
+            *p = t.color(*p).map(|c| c.max(0.0).min(1.0));
+        }
+    }
+}

@@ -103,6 +103,16 @@ impl Transfer {
         self.scale == [1.0; 4] && self.bias == [0.0; 4] && !self.map_color
     }
 
+    /// True when no group of any kind changes.
+    pub fn is_identity(&self) -> bool {
+        self.color_identity()
+            && self.depth_scale == 1.0
+            && self.depth_bias == 0.0
+            && !self.map_stencil
+            && self.index_shift == 0
+            && self.index_offset == 0
+    }
+
     /// Scale and bias, then with GL_MAP_COLOR the R_TO_R.. A_TO_A lookups (3.6.3). The
     /// result is not clamped (final conversion does that).
     #[inline]

@@ -85,7 +85,9 @@ fn put(dst: *mut u8, ty: GLenum, v: f32, swap: bool) {
     }
 }
 
-/// Read the rectangle into `pixels`. The checks in [`check`] have passed.
+/// Read the rectangle into `pixels`. The checks in [`check`] have passed. With `transfer`
+/// (pixel-transfer state that is not the identity), groups go through it before packing
+/// (4.3.2): colors scale, bias and maps, depth scale and bias, stencil shift, offset and map.
 ///
 /// # Safety
 /// `pixels` must be writable for the extent that the pack state describes for a
@@ -100,6 +102,7 @@ pub unsafe fn read(
     format: GLenum,
     ty: GLenum,
     pack: &PixelStore,
+    transfer: Option<&crate::context::pixels::Transfer>,
     pixels: *mut u8,
 ) {
     if pixels.is_null() || width <= 0 || height <= 0 {
@@ -138,7 +141,10 @@ pub unsafe fn read(
                         DepthData::D16(b) => b[idx] as u32,
                         DepthData::D24(b) | DepthData::D32(b) => b[idx],
                     };
-                    if ty == GL_UNSIGNED_INT {
+                    if let Some(t) = transfer {
+                        let z = t.depth((v as f64 / max) as f32).max(0.0).min(1.0);
+                        put(dst, ty, z, pack.swap_bytes);
+                    } else if ty == GL_UNSIGNED_INT {
                         // Exact expansion to 32 bits: v * (2^32-1) / (2^bits-1) by bit replication.
                         let x = match d.bits() {
                             16 => (v << 16) | v,
@@ -154,11 +160,12 @@ pub unsafe fn read(
                     }
                 }
                 GL_STENCIL_INDEX => {
-                    let s = fb.stencil.as_ref().expect("checked")[idx];
+                    let s0 = fb.stencil.as_ref().expect("checked")[idx];
+                    let s = transfer.map_or(s0 as i64, |t| t.stencil(s0 as i64));
                     // SAFETY: see above.
                     unsafe {
                         match size {
-                            1 => *dst = s,
+                            1 => *dst = s as u8,
                             2 => std::ptr::write_unaligned(dst as *mut u16, s as u16),
                             _ if ty == GL_FLOAT => std::ptr::write_unaligned(dst as *mut f32, s as f32),
                             _ => std::ptr::write_unaligned(dst as *mut u32, s as u32),
@@ -168,7 +175,7 @@ pub unsafe fn read(
                 _ => {
                     let comps = components(format).expect("checked");
                     match &fb.color {
-                        ColorData::U8(px) if ty == GL_UNSIGNED_BYTE && !comps.contains(&4) => {
+                        ColorData::U8(px) if ty == GL_UNSIGNED_BYTE && !comps.contains(&4) && transfer.is_none() => {
                             let b = px[idx].to_le_bytes();
                             for (k, &c) in comps.iter().enumerate() {
                                 // SAFETY: see above.
@@ -191,6 +198,7 @@ pub unsafe fn read(
                                 ColorData::U8(px) => px[idx].to_le_bytes().map(|v| v as f32 / 255.0),
                                 ColorData::F32(px) => px[idx],
                             };
+                            let p = transfer.map_or(p, |t| t.color(p).map(|c| c.max(0.0).min(1.0)));
                             for (k, &c) in comps.iter().enumerate() {
                                 let v = if c == 4 { (p[0] + p[1] + p[2]).min(1.0) } else { p[c] };
                                 // SAFETY: see above.

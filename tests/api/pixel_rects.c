@@ -10,7 +10,20 @@
 static unsigned char fb[W * H * 4];
 static unsigned char px[W * H * 4];
 
-static void read_all(void) { glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px); }
+/* glReadPixels with the pixel-transfer state at its identity (glReadPixels applies it too). */
+static void read_plain(int x, int y, int w, int h, GLenum format, GLenum type, void *dst) {
+    glPushAttrib(GL_PIXEL_MODE_BIT);
+    const GLenum one[5] = {GL_RED_SCALE, GL_GREEN_SCALE, GL_BLUE_SCALE, GL_ALPHA_SCALE, GL_DEPTH_SCALE};
+    const GLenum zero[9] = {GL_RED_BIAS, GL_GREEN_BIAS, GL_BLUE_BIAS, GL_ALPHA_BIAS, GL_DEPTH_BIAS,
+                            GL_INDEX_SHIFT, GL_INDEX_OFFSET, GL_MAP_COLOR, GL_MAP_STENCIL};
+    for (int i = 0; i < 5; i++)
+        glPixelTransferf(one[i], 1);
+    for (int i = 0; i < 9; i++)
+        glPixelTransferf(zero[i], 0);
+    glReadPixels(x, y, w, h, format, type, dst);
+    glPopAttrib();
+}
+static void read_all(void) { read_plain(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px); }
 static const unsigned char *at(int x, int y) { return px + 4 * (y * W + x); }
 static void clear_black(void) {
     glClearColor(0, 0, 0, 0);
@@ -656,12 +669,12 @@ static void transfer(void) {
     glDrawPixels(2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sidx);
     glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
     unsigned char sv[2];
-    glReadPixels(0, 0, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
+    read_plain(0, 0, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
     check(sv[0] == 30 && sv[1] == 30, "stencil shift + S_TO_S", "expected 30 30, got %d %d", sv[0], sv[1]);
     glPixelTransferi(GL_INDEX_SHIFT, -1);
     const unsigned char s7 = 7; /* >>1 = 3 */
     glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &s7);
-    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
+    read_plain(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
     check_int("stencil negative shift", 3, sv[0]);
     glPixelTransferi(GL_INDEX_SHIFT, 0);
     /* Depth scale and bias: 0.25 * 0.5 + 0.1. */
@@ -672,7 +685,7 @@ static void transfer(void) {
     const float d = 0.25f;
     glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
     float z = 0;
-    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
+    read_plain(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
     glPixelTransferf(GL_DEPTH_SCALE, 1);
     glPixelTransferf(GL_DEPTH_BIAS, 0);
     glDisable(GL_DEPTH_TEST);
@@ -688,6 +701,54 @@ static void transfer(void) {
     glPixelTransferf(GL_RED_SCALE, 1);
     read_all();
     check_rgba("copypixels applies scale", 1, 0, 100, 100, 50, 255);
+    /* glReadPixels applies transfer: (200,100,50,255) read with RED_SCALE 0.5, stencil with
+     * offset 3, depth with bias 0.25. */
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    unsigned char rp[4] = {0, 0, 0, 0};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rp);
+    glPixelTransferf(GL_RED_SCALE, 1);
+    check(rp[0] == 100 && rp[1] == 100 && rp[2] == 50 && rp[3] == 255, "readpixels applies scale",
+          "expected 100 100 50 255, got %d %d %d %d", rp[0], rp[1], rp[2], rp[3]);
+    glClearStencil(4);
+    glClearDepth(0.5);
+    glClear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPixelTransferi(GL_INDEX_OFFSET, 3);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.25f);
+    unsigned char rs = 0;
+    float rz = 0;
+    glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &rs);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &rz);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
+    glPixelTransferf(GL_DEPTH_BIAS, 0);
+    check_int("readpixels stencil offset", 7, rs);
+    check_near("readpixels depth bias", 0.75, rz, 1e-6);
+    glClearStencil(0);
+    glClearDepth(1);
+    /* Texture uploads apply transfer: RED_BIAS 0.2 -> 51; glCopyTexImage with GREEN_SCALE 0. */
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    const unsigned char tp[4] = {0, 100, 50, 255};
+    glPixelTransferf(GL_RED_BIAS, 0.2f);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, tp);
+    glPixelTransferf(GL_RED_BIAS, 0);
+    unsigned char tg[4] = {0, 0, 0, 0};
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, tg);
+    check(tg[0] == 51 && tg[1] == 100 && tg[2] == 50 && tg[3] == 255, "teximage applies bias",
+          "expected 51 100 50 255, got %d %d %d %d", tg[0], tg[1], tg[2], tg[3]);
+    glPixelTransferf(GL_BLUE_SCALE, 2);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, tp);
+    glPixelTransferf(GL_BLUE_SCALE, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, tg);
+    check(tg[0] == 0 && tg[1] == 100 && tg[2] == 100 && tg[3] == 255, "texsubimage applies scale",
+          "expected 0 100 100 255, got %d %d %d %d", tg[0], tg[1], tg[2], tg[3]);
+    glPixelTransferf(GL_GREEN_SCALE, 0);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 1, 1, 0); /* pixel (200,100,50,255) */
+    glPixelTransferf(GL_GREEN_SCALE, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, tg);
+    check(tg[0] == 200 && tg[1] == 0 && tg[2] == 50 && tg[3] == 255, "copyteximage applies scale",
+          "expected 200 0 50 255, got %d %d %d %d", tg[0], tg[1], tg[2], tg[3]);
+    glDeleteTextures(1, &tex);
     /* Errors. */
     drain_errors();
     const float three[3] = {0, 0, 0};
