@@ -62,6 +62,9 @@ fn depth_units(d: f32, max: f64) -> u32 {
     (d.max(0.0).min(1.0) as f64 * max).round() as u32
 }
 
+/// A client image after pixel transfer: bytes, description and unpack state to upload.
+pub type TransferredImage = (Vec<u8>, crate::texture::upload::ClientImage, super::PixelStore);
+
 /// The kind of image glDrawPixels/glCopyPixels draws.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
@@ -352,28 +355,6 @@ impl Context {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn zoom_coverage_rule() {
-        // Zoom 1 at an integer position: one pixel per group.
-        assert_eq!(zoom_span(10.0, 1.0, 4), (10, 14));
-        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.0, 4, p)).collect::<Vec<_>>(), vec![0, 1, 2, 3]);
-        // Zoom -1: groups go leftwards from x = 10: group 0 covers pixel 9 (centre 9.5 in [9, 10)).
-        assert_eq!(zoom_span(10.0, -1.0, 4), (6, 10));
-        assert_eq!((6..10).map(|p| zoom_src(10.0, -1.0, 4, p)).collect::<Vec<_>>(), vec![3, 2, 1, 0]);
-        // Zoom 1.5 from 10: boundaries 10, 11.5, 13, 14.5; centre 11.5 is group 1's lower end.
-        assert_eq!(zoom_span(10.0, 1.5, 3), (10, 14));
-        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.5, 3, p)).collect::<Vec<_>>(), vec![0, 1, 1, 2]);
-        // Zoom 0.5: every other group.
-        assert_eq!(zoom_span(0.0, 0.5, 4), (0, 2));
-        assert_eq!((0..2).map(|p| zoom_src(0.0, 0.5, 4, p)).collect::<Vec<_>>(), vec![1, 3]);
-        assert_eq!(zoom_span(0.0, 0.0, 4), (0, 0));
-    }
-}
-
 impl Context {
     /// Pixel transfer for texture uploads (3.8.1 takes groups through 3.6.3 like
     /// glDrawPixels): when the transfer state changes a client image of `img` (any color
@@ -386,7 +367,7 @@ impl Context {
         bytes: &[u8],
         img: &crate::texture::upload::ClientImage,
         unpack: &super::PixelStore,
-    ) -> Option<Result<(Vec<u8>, crate::texture::upload::ClientImage, super::PixelStore), GLenum>> {
+    ) -> Option<Result<TransferredImage, GLenum>> {
         let p = &self.state.pixel;
         let t = Transfer::new(p);
         let needed = match img.format {
@@ -455,5 +436,27 @@ impl Context {
         for p in px {
             *p = t.color(*p).map(|c| c.max(0.0).min(1.0));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zoom_coverage_rule() {
+        // Zoom 1 at an integer position: one pixel per group.
+        assert_eq!(zoom_span(10.0, 1.0, 4), (10, 14));
+        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.0, 4, p)).collect::<Vec<_>>(), vec![0, 1, 2, 3]);
+        // Zoom -1: groups go leftwards from x = 10: group 0 covers pixel 9 (centre 9.5 in [9, 10)).
+        assert_eq!(zoom_span(10.0, -1.0, 4), (6, 10));
+        assert_eq!((6..10).map(|p| zoom_src(10.0, -1.0, 4, p)).collect::<Vec<_>>(), vec![3, 2, 1, 0]);
+        // Zoom 1.5 from 10: boundaries 10, 11.5, 13, 14.5; centre 11.5 is group 1's lower end.
+        assert_eq!(zoom_span(10.0, 1.5, 3), (10, 14));
+        assert_eq!((10..14).map(|p| zoom_src(10.0, 1.5, 3, p)).collect::<Vec<_>>(), vec![0, 1, 1, 2]);
+        // Zoom 0.5: every other group.
+        assert_eq!(zoom_span(0.0, 0.5, 4), (0, 2));
+        assert_eq!((0..2).map(|p| zoom_src(0.0, 0.5, 4, p)).collect::<Vec<_>>(), vec![1, 3]);
+        assert_eq!(zoom_span(0.0, 0.0, 4), (0, 0));
     }
 }
