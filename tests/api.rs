@@ -183,3 +183,8 @@ fn select_feedback() {
 fn glu_project() {
     api_program_with("glu_project", &["-lGLU"]);
 }
+
+#[test]
+fn pixel_rects() {
+    api_program("pixel_rects");
+}

@@ -257,7 +257,7 @@ impl Context {
             GL_MAP2_GRID_SEGMENTS => Int(st.eval_grid.n2.iter().map(|&n| n as i64).collect()),
             GL_ACCUM_CLEAR_VALUE => Norm(st.clear_accum.iter().map(|&v| v as f64).collect()),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
-            _ => return None,
+            _ => return self.get_pixels(pname),
         })
     }
 }

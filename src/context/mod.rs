@@ -14,6 +14,9 @@ pub mod lighting;
 pub mod list;
 pub mod matrix;
 pub mod select;
+pub mod pixel_draw;
+pub mod pixels;
+pub mod raster_pos;
 pub mod texture;
 
 use crate::fragment::blend::BlendState;
@@ -157,6 +160,10 @@ pub struct State {
     pub sample_coverage: (f32, bool),
     /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
     pub eval_grid: eval::Grid,
+    /// The current raster position (2.13).
+    pub raster: raster_pos::RasterPos,
+    /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
+    pub pixel: pixels::PixelState,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -244,6 +251,8 @@ impl Default for State {
             list_base: 0,
             sample_coverage: (1.0, false),
             eval_grid: eval::Grid::default(),
+            raster: Default::default(),
+            pixel: Default::default(),
         }
     }
 }

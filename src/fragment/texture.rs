@@ -242,6 +242,12 @@ fn fast_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     unsafe { fast_avx2_tf(ctx, f) }
 }
 
+/// The general texturing stage (every unit, format and mode), for pixel rectangles, whose
+/// fragments all carry the raster position's coordinates.
+pub fn choose_general() -> Stage {
+    apply
+}
+
 /// The texturing stage for the draw's units: the fast one when it applies.
 pub fn choose(units: &[TextureUnitState]) -> Stage {
     if let [t] = units {
