@@ -188,3 +188,8 @@ fn glu_project() {
 fn pixel_rects() {
     api_program("pixel_rects");
 }
+
+#[test]
+fn occlusion() {
+    api_program("occlusion");
+}

@@ -13,10 +13,11 @@ pub mod get;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
-pub mod select;
 pub mod pixel_draw;
 pub mod pixels;
+pub mod query;
 pub mod raster_pos;
+pub mod select;
 pub mod texture;
 
 use crate::fragment::blend::BlendState;
@@ -302,6 +303,8 @@ pub struct Context {
     pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
     /// Display lists: the (possibly shared) namespace and the list being compiled.
     pub lists: list::ListState,
+    /// Occlusion query objects (GL 1.5).
+    pub queries: query::QueryState,
     /// Evaluator maps (5.1; not attribute state).
     pub eval_maps: eval::Maps,
     /// glRenderMode, selection and feedback (5.2, 5.3).
@@ -333,6 +336,7 @@ impl Context {
             attrib_stack: Vec::new(),
             client_attrib_stack: Vec::new(),
             lists: list::ListState::default(),
+            queries: query::QueryState::default(),
             eval_maps: eval::Maps::default(),
             render: select::RenderModeState::default(),
         }
@@ -456,6 +460,7 @@ impl Context {
             smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
             texture: self.texture_units(),
+            occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }
     }
 

@@ -82,6 +82,8 @@ pub struct DrawState {
     pub stages: Vec<Stage>,
     /// The image of a pixel rectangle or bitmap ([`pixels`]).
     pub pixels: Option<std::sync::Arc<pixels::PixelImage>>,
+    /// The sample counter of the active occlusion query.
+    pub occlusion: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
 /// GL state the fragment stages depend on, as the context passes it in. Disabled features
@@ -107,6 +109,8 @@ pub struct FragmentParams {
     pub clamp_float: bool,
     /// The sampled textures in unit order.
     pub texture: Vec<texture::TextureUnitState>,
+    /// The active occlusion query's sample counter (GL_SAMPLES_PASSED, 4.1.7).
+    pub occlusion: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
 impl DrawState {
@@ -155,9 +159,14 @@ impl DrawState {
             tests(&mut stages);
         } else {
             tests(&mut stages);
-            if writes_color {
-                color(&mut stages);
-            }
+        }
+        // 4.1.7: an occlusion query counts the fragments that pass the depth (and stencil)
+        // test; with no query active there is no stage.
+        if p.occlusion.is_some() {
+            stages.push(occlusion_count);
+        }
+        if alpha.is_none() && writes_color {
+            color(&mut stages);
         }
         if writes_color {
             // 4.1.10: a logic op replaces blending for fixed-point buffers.
@@ -186,7 +195,20 @@ impl DrawState {
             polygon_stipple: p.polygon_stipple,
             stages,
             pixels: None,
+            occlusion: p.occlusion.clone(),
         }
+    }
+}
+
+/// The occlusion-count stage, for stage lists built elsewhere (pixel rectangles).
+pub fn occlusion_count_stage() -> Stage {
+    occlusion_count
+}
+
+/// Add the fragments still alive after the depth and stencil tests to the query's count.
+fn occlusion_count(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    if let Some(c) = &ctx.state.occlusion {
+        c.fetch_add(u64::from(f.mask.count_ones()), std::sync::atomic::Ordering::Relaxed);
     }
 }
 

@@ -179,6 +179,9 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: std::sync::Ar
         tests(&mut stages);
     } else {
         tests(&mut stages);
+        if p.occlusion.is_some() {
+            stages.push(super::occlusion_count_stage());
+        }
         if writes_color {
             color(&mut stages);
         }
