@@ -148,13 +148,15 @@ fn spin_scene_on_softgl_and_mesa() {
 /// the measured figures with a small margin; the reasons are in the comments.
 /// Measured: bezier 99.993% within +-1, 5 pixels over 8; tess_star 99.995%, 4 over 8 (both
 /// at line ends: the line end-pixel decisions of LINE_SCENE_ALLOWANCE in compare_mesa.rs);
-/// dof_accum 100%, 0 (97.3% exact: accumulation rounding); fog_scene 100%, 0; picking 100%.
+/// dof_accum 100%, 0 (97.3% exact: accumulation rounding); fog_scene 100%, 0; picking and
+/// text (every bitmap font through glBitmap, stroke text) 100% exact.
 const PROGRAMS: &[(&str, &str, f64, usize)] = &[
     ("bezier", "", 99.9, 12),
     ("tess_star", "", 99.9, 10),
     ("dof_accum", "", 99.9, 0),
     ("fog_scene", "", 99.9, 0),
     ("picking", "2:click:left:50:180;3:click:left:190:110;4:click:left:85:145", 99.9, 0),
+    ("text", "", 99.9, 0),
 ];
 
 #[test]
@@ -186,6 +188,18 @@ fn classic_programs_on_softgl_and_mesa() {
             // Names under the clicked pixels, computed from the program's layout.
             let expected = ["click 50 180: 1 hit(s) 0", "click 190 110: 1 hit(s) 7", "click 85 145: 0 hit(s)"];
             assert_eq!(log.lines().collect::<Vec<_>>(), expected, "picking hits");
+        }
+        if name == "text" {
+            // The fixed fonts are as wide and tall as their names; glutBitmapLength is the sum
+            // of the widths (8x13 "8x13" = 32, 9x15 "9x15" = 36); the stroke font's height
+            // is GLUT's 119.05 + 33.33 and its monospaced advance 104.76.
+            for want in ["8x13: height 13, width(M) 8, length 32", "9x15: height 15, width(M) 9, length 36"] {
+                assert!(log.lines().any(|l| l == want), "{want:?} in {log}");
+            }
+            assert!(
+                log.lines().any(|l| l.starts_with("stroke: height 152.38") && l.ends_with("mono width(i) 104")),
+                "{log}"
+            );
         }
         let (w, h, soft) = read_png(&soft_png);
         assert!(w > 0 && h > 0);
