@@ -193,3 +193,8 @@ fn pixel_rects() {
 fn occlusion() {
     api_program("occlusion");
 }
+
+#[test]
+fn feedback_pixels() {
+    api_program("feedback_pixels");
+}

@@ -147,6 +147,13 @@ impl Context {
         });
     }
 
+    /// In feedback mode, `token` and the raster position as a feedback vertex (5.3).
+    fn raster_feedback(&mut self, token: GLenum) {
+        let r = self.state.raster;
+        let v = crate::vertex::feedback::FbVertex { win: r.pos.map(f64::from), color: r.color, tex: r.texcoord[0] };
+        self.feedback_raster_token(token, &v);
+    }
+
     /// glBitmap (3.7); `bits` is None for a NULL bitmap.
     #[allow(clippy::too_many_arguments)]
     pub fn bitmap(
@@ -165,7 +172,10 @@ impl Context {
         if !self.state.raster.valid {
             return;
         }
-        if let Some(b) = bits.filter(|_| w > 0 && h > 0) {
+        if self.render.mode != GL_RENDER {
+            // 5.2/5.3: no pixels in selection or feedback mode; feedback records the token.
+            self.raster_feedback(GL_BITMAP_TOKEN);
+        } else if let Some(b) = bits.filter(|_| w > 0 && h > 0) {
             let [xr, yr, ..] = self.state.raster.pos;
             let c = |v: f32| (v.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
             let (x0, y0) = (c(xr - xorig), c(yr - yorig));
@@ -263,6 +273,9 @@ impl Context {
         if !self.check_buffers(kind) || !self.state.raster.valid {
             return;
         }
+        if self.render.mode != GL_RENDER {
+            return self.raster_feedback(GL_DRAW_PIXEL_TOKEN);
+        }
         let rd = match pixels {
             None => return,
             Some(Err(e)) => return self.set_error(e),
@@ -288,6 +301,9 @@ impl Context {
         }
         if !self.check_buffers(kind) || !self.state.raster.valid {
             return;
+        }
+        if self.render.mode != GL_RENDER {
+            return self.raster_feedback(GL_COPY_PIXEL_TOKEN);
         }
         self.flush_raster();
         let Some(fb) = self.renderer.as_ref().map(|r| &r.fb) else { return };

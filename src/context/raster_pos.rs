@@ -110,6 +110,8 @@ impl Context {
             distance,
             index: st.current_index,
         };
+        // 5.2: a valid raster position is a hit in selection mode.
+        self.raster_pos_hit(z as f64);
     }
 
     /// glWindowPos (GL 1.4): window x and y as given, z mapped into the depth range; the
@@ -128,5 +130,6 @@ impl Context {
             distance,
             index: st.current_index,
         };
+        self.raster_pos_hit(zw as f64);
     }
 }
