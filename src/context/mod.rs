@@ -45,6 +45,18 @@ pub const MAX_POINT_SIZE: i32 = 255;
 /// Texture-coordinate sets kept as current state.
 pub const MAX_TEXTURE_COORDS: usize = 8;
 
+/// The initial value of every glHint target: GL_DONT_CARE (table 6.32), unless the
+/// environment variable SOFTGL_DEFAULT_HINT is `fastest` or `nicest`, a speed-against-error
+/// knob for programs that never call glHint (only GL_FOG_HINT changes rendering).
+fn initial_hint() -> GLenum {
+    static HINT: std::sync::OnceLock<GLenum> = std::sync::OnceLock::new();
+    *HINT.get_or_init(|| match std::env::var("SOFTGL_DEFAULT_HINT").as_deref() {
+        Ok("fastest") => GL_FASTEST,
+        Ok("nicest") => GL_NICEST,
+        _ => GL_DONT_CARE,
+    })
+}
+
 /// Independent primitives go to the vertex stage every this many vertices (divisible by 1, 2,
 /// 3 and 4, so no primitive is split), which keeps the batch in cache.
 pub const EMIT_CHUNK: usize = 1020;
@@ -225,7 +237,7 @@ impl Default for State {
             fog_color: [0.0; 4],
             fog_coord_src: GL_FRAGMENT_DEPTH,
             current_fog_coord: 0.0,
-            hints: [GL_DONT_CARE; 7],
+            hints: [initial_hint(); 7],
             draw_buffer: GL_FRONT,
             read_buffer: GL_FRONT,
             clear_accum: [0.0; 4],
