@@ -974,3 +974,215 @@ pub extern "C" fn glutExit() {
         }
     })
 }
+
+// ---- layers, colormaps, game mode, video resizing, joysticks -------------------------
+//
+// A headless session has no overlay planes, no color-index windows, no video resizing and no
+// joystick; these functions behave as GLUT documents for such a machine.
+
+fn warn(msg: &str) {
+    eprintln!("glut (softgl headless) warning: {msg}");
+}
+
+/// No overlay is possible (glutLayerGet(GLUT_OVERLAY_POSSIBLE) is 0): GLUT ends the program.
+#[no_mangle]
+pub extern "C" fn glutEstablishOverlay() {
+    fatal("glutEstablishOverlay: overlays are not possible on this display")
+}
+
+/// Removing, showing, hiding or redrawing an overlay that was never established has no
+/// effect (GLUT allows these without one).
+#[no_mangle]
+pub extern "C" fn glutRemoveOverlay() {}
+#[no_mangle]
+pub extern "C" fn glutShowOverlay() {}
+#[no_mangle]
+pub extern "C" fn glutHideOverlay() {}
+#[no_mangle]
+pub extern "C" fn glutPostOverlayRedisplay() {}
+#[no_mangle]
+pub extern "C" fn glutPostWindowOverlayRedisplay(_window: i32) {}
+#[no_mangle]
+pub extern "C" fn glutOverlayDisplayFunc(_f: Option<state::VoidFn>) {}
+
+/// GLUT_NORMAL is the only layer; selecting GLUT_OVERLAY without an overlay is an error.
+#[no_mangle]
+pub extern "C" fn glutUseLayer(layer: u32) {
+    if layer != 0 {
+        warn("glutUseLayer: the current window has no overlay");
+    }
+}
+
+/// Colormap entries exist only in color-index windows, which are not available: GLUT warns.
+#[no_mangle]
+pub extern "C" fn glutSetColor(_index: i32, _r: f32, _g: f32, _b: f32) {
+    warn("glutSetColor: the current window is RGBA");
+}
+#[no_mangle]
+pub extern "C" fn glutGetColor(_index: i32, _component: i32) -> f32 {
+    warn("glutGetColor: the current window is RGBA");
+    -1.0
+}
+#[no_mangle]
+pub extern "C" fn glutCopyColormap(_window: i32) {
+    warn("glutCopyColormap: the current window is RGBA");
+}
+
+/// Video resizing is not possible (glutVideoResizeGet(GLUT_VIDEO_RESIZE_POSSIBLE) is 0); the
+/// other calls then do nothing, as in freeglut.
+#[no_mangle]
+pub extern "C" fn glutVideoResizeGet(_q: u32) -> i32 {
+    0
+}
+#[no_mangle]
+pub extern "C" fn glutSetupVideoResizing() {}
+#[no_mangle]
+pub extern "C" fn glutStopVideoResizing() {}
+#[no_mangle]
+pub extern "C" fn glutVideoResize(_x: i32, _y: i32, _w: i32, _h: i32) {}
+#[no_mangle]
+pub extern "C" fn glutVideoPan(_x: i32, _y: i32, _w: i32, _h: i32) {}
+
+/// With no joystick there is nothing to poll.
+#[no_mangle]
+pub extern "C" fn glutForceJoystickFunc() {}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetNumAxes(_ident: i32) -> i32 {
+    0
+}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetNumButtons(_ident: i32) -> i32 {
+    0
+}
+#[no_mangle]
+pub extern "C" fn glutJoystickNotWorking(_ident: i32) -> i32 {
+    1
+}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetDeadBand(_ident: i32, _axis: i32) -> f32 {
+    0.0
+}
+#[no_mangle]
+pub extern "C" fn glutJoystickSetDeadBand(_ident: i32, _axis: i32, _db: f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetSaturation(_ident: i32, _axis: i32) -> f32 {
+    0.0
+}
+#[no_mangle]
+pub extern "C" fn glutJoystickSetSaturation(_ident: i32, _axis: i32, _st: f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickSetMinRange(_ident: i32, _axes: *mut f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickSetMaxRange(_ident: i32, _axes: *mut f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickSetCenter(_ident: i32, _axes: *mut f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetMinRange(_ident: i32, _axes: *mut f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetMaxRange(_ident: i32, _axes: *mut f32) {}
+#[no_mangle]
+pub extern "C" fn glutJoystickGetCenter(_ident: i32, _axes: *mut f32) {}
+
+/// Multi-pointer devices do not exist headless: the callbacks are accepted, never called.
+#[no_mangle]
+pub extern "C" fn glutMultiEntryFunc(_f: Option<state::Int2Fn>) {}
+#[no_mangle]
+pub extern "C" fn glutMultiButtonFunc(_f: Option<unsafe extern "C" fn(i32, i32, i32, i32, i32)>) {}
+#[no_mangle]
+pub extern "C" fn glutMultiMotionFunc(_f: Option<state::Int3Fn>) {}
+#[no_mangle]
+pub extern "C" fn glutMultiPassiveFunc(_f: Option<state::Int3Fn>) {}
+/// Application status changes (mobile platforms) never happen.
+#[no_mangle]
+pub extern "C" fn glutAppStatusFunc(_f: Option<state::IntFn>) {}
+/// Menus have no pop-up, so no font.
+#[no_mangle]
+pub extern "C" fn glutSetMenuFont(_menu: i32, _font: *mut c_void) {}
+/// The objects are drawn with fixed-function glBegin/glEnd; attribute locations for a
+/// shader pipeline do not apply.
+#[no_mangle]
+pub extern "C" fn glutSetVertexAttribCoord3(_attrib: i32) {}
+#[no_mangle]
+pub extern "C" fn glutSetVertexAttribNormal(_attrib: i32) {}
+#[no_mangle]
+pub extern "C" fn glutSetVertexAttribTexCoord2(_attrib: i32) {}
+
+/// freeglut: the values GLUT_AUX or GLUT_MULTISAMPLE may take; there are none (no auxiliary
+/// buffers, no multisampling): NULL with *size 0.
+#[no_mangle]
+pub unsafe extern "C" fn glutGetModeValues(_mode: u32, size: *mut i32) -> *mut i32 {
+    if !size.is_null() {
+        // SAFETY: a non-null int pointer (API contract).
+        unsafe { *size = 0 };
+    }
+    std::ptr::null_mut()
+}
+
+// Game mode: a window of the requested size (the screen's by default) over the virtual
+// screen.
+
+static GAME: std::sync::Mutex<(i32, i32, i32)> = std::sync::Mutex::new((0, 0, 0));
+
+#[no_mangle]
+pub unsafe extern "C" fn glutGameModeString(s: *const c_char) {
+    guard(|| {
+        // "WxH", optionally ":bpp" and "@hz".
+        let s = cstr(s);
+        let size = s.split([':', '@']).next().unwrap_or("");
+        let (w, h) = size.split_once('x').and_then(|(w, h)| Some((w.parse().ok()?, h.parse().ok()?))).unwrap_or(SCREEN);
+        let mut g = GAME.lock().unwrap_or_else(|e| e.into_inner());
+        g.0 = w;
+        g.1 = h;
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glutEnterGameMode() -> i32 {
+    guard(|| {
+        let (w, h, active) = *GAME.lock().unwrap_or_else(|e| e.into_inner());
+        if active != 0 {
+            glutDestroyWindow(active);
+        }
+        let (w, h) = if w > 0 && h > 0 { (w, h) } else { SCREEN };
+        let saved = with(|g| (g.init_pos, g.init_size));
+        with(|g| {
+            g.init_pos = (0, 0);
+            g.init_size = (w, h);
+        });
+        let id = create_window("GameMode".to_string());
+        with(|g| {
+            g.init_pos = saved.0;
+            g.init_size = saved.1;
+        });
+        GAME.lock().unwrap_or_else(|e| e.into_inner()).2 = id;
+        id
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glutLeaveGameMode() {
+    guard(|| {
+        let id = std::mem::take(&mut GAME.lock().unwrap_or_else(|e| e.into_inner()).2);
+        if id != 0 {
+            glutDestroyWindow(id);
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glutGameModeGet(q: u32) -> i32 {
+    guard(|| {
+        let (w, h, active) = *GAME.lock().unwrap_or_else(|e| e.into_inner());
+        let (w, h) = if w > 0 && h > 0 { (w, h) } else { SCREEN };
+        match q {
+            0 => (active != 0) as i32,
+            1 => 1,
+            2 => w,
+            3 => h,
+            4 => 32,
+            5 => 60,
+            6 => (active != 0) as i32,
+            _ => -1,
+        }
+    })
+}
