@@ -26,18 +26,6 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
     }
 }
 
-/// The newest libsoftgl.so among target/<profile>/ and target/<profile>/deps/, next to
-/// this example's binary (target/<profile>/examples/bench).
-fn find_softgl() -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let profile_dir = exe.parent()?.parent()?;
-    [profile_dir.join("libsoftgl.so"), profile_dir.join("deps/libsoftgl.so")]
-        .into_iter()
-        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
-        .max()
-        .map(|(_, p)| p)
-}
-
 struct Implementation {
     label: &'static str,
     lib: PathBuf,
@@ -60,7 +48,7 @@ fn main() {
     };
 
     let mut impls = Vec::new();
-    match find_softgl() {
+    match example_softgl() {
         Some(lib) => impls.push(Implementation { label: "softgl", lib, env: vec![] }),
         None => eprintln!("warning: libsoftgl.so not found next to the bench binary"),
     }

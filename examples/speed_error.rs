@@ -15,7 +15,6 @@ mod common;
 
 use common::*;
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 const FRAMES: u32 = 5;
 
@@ -24,16 +23,6 @@ struct Config {
     softgl: bool,
     env: Vec<(&'static str, &'static str)>,
     color: [u8; 3],
-}
-
-fn find_softgl() -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let profile_dir = exe.parent()?.parent()?;
-    [profile_dir.join("libsoftgl.so"), profile_dir.join("deps/libsoftgl.so")]
-        .into_iter()
-        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
-        .max()
-        .map(|(_, p)| p)
 }
 
 fn median_ms(stdout: &str) -> Option<f64> {
@@ -110,7 +99,7 @@ fn plot(points: &[(usize, f64, f64)], configs: &[Config], path: &std::path::Path
 }
 
 fn main() {
-    let Some(softgl) = find_softgl() else {
+    let Some(softgl) = example_softgl() else {
         eprintln!("libsoftgl.so not found next to this example (cargo build --release)");
         std::process::exit(1);
     };

@@ -5,6 +5,18 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// For the examples: the newest libsoftgl.so among target/<profile>/ and its deps/, next to
+/// the running example's binary (target/<profile>/examples/NAME).
+pub fn example_softgl() -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let profile_dir = exe.parent()?.parent()?;
+    [profile_dir.join("libsoftgl.so"), profile_dir.join("deps/libsoftgl.so")]
+        .into_iter()
+        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
+}
+
 /// Repository root (where Cargo.toml is).
 pub fn repo_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
