@@ -185,6 +185,10 @@ fn create_window(title: String) -> i32 {
         id
     });
     make_current(id);
+    if let Some(f) = with(|g| g.init_context) {
+        // SAFETY: a callback the program registered.
+        unsafe { f() };
+    }
     id
 }
 
@@ -467,7 +471,7 @@ pub extern "C" fn glutTimerFunc(ms: u32, f: Option<state::IntFn>, value: i32) {
 pub extern "C" fn glutCreateMenu(f: Option<state::IntFn>) -> i32 {
     guard(|| {
         with(|g| {
-            g.menus.push(Some(Menu { callback: f, items: Vec::new(), data: std::ptr::null_mut() }));
+            g.menus.push(Some(Menu { callback: f, items: Vec::new(), data: std::ptr::null_mut(), on_destroy: None }));
             g.current_menu = g.menus.len() as i32;
             g.current_menu
         })
@@ -477,15 +481,31 @@ pub extern "C" fn glutCreateMenu(f: Option<state::IntFn>) -> i32 {
 #[no_mangle]
 pub extern "C" fn glutDestroyMenu(m: i32) {
     guard(|| {
-        with(|g| {
-            if let Some(slot) = g.menus.get_mut((m as usize).wrapping_sub(1)) {
-                *slot = None;
-            }
+        let destroyed = with(|g| {
+            let menu = g.menus.get_mut((m as usize).wrapping_sub(1)).and_then(Option::take);
             if g.current_menu == m {
                 g.current_menu = 0;
             }
-        })
+            menu
+        });
+        if let Some(f) = destroyed.and_then(|menu| menu.on_destroy) {
+            // SAFETY: a callback the program registered for this menu.
+            unsafe { f() };
+        }
     })
+}
+
+/// freeglut: a callback for when the current menu is destroyed.
+#[no_mangle]
+pub extern "C" fn glutMenuDestroyFunc(f: Option<state::VoidFn>) {
+    guard(|| menu_edit(|m| m.on_destroy = f))
+}
+
+/// freeglut: a callback run with each new window's context current, right after it is
+/// created.
+#[no_mangle]
+pub extern "C" fn glutInitContextFunc(f: Option<state::VoidFn>) {
+    guard(|| with(|g| g.init_context = f))
 }
 
 #[no_mangle]

@@ -93,6 +93,8 @@ pub struct Menu {
     /// (label, value or submenu id, is submenu)
     pub items: Vec<(String, i32, bool)>,
     pub data: *mut c_void,
+    /// glutMenuDestroyFunc: called when the menu is destroyed.
+    pub on_destroy: Option<VoidFn>,
 }
 
 pub struct Timer {
@@ -124,6 +126,8 @@ pub struct Glut {
     pub ignore_key_repeat: bool,
     pub key_repeat: i32,
     pub in_main_loop: bool,
+    /// glutInitContextFunc: called when a window's context has been created.
+    pub init_context: Option<VoidFn>,
 }
 
 // SAFETY: GLUT is single-threaded by its API contract (all calls from the thread that runs
@@ -153,6 +157,7 @@ pub static STATE: Mutex<Glut> = Mutex::new(Glut {
     ignore_key_repeat: false,
     key_repeat: 2,
     in_main_loop: false,
+    init_context: None,
 });
 
 /// Run `f` with the state locked. Callbacks into the program must never run inside `f`
