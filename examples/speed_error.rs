@@ -1,8 +1,9 @@
 //! Speed against error: every benchmark scene on each softgl configuration and on Mesa
 //! (llvmpipe with 1 and 2 threads, softpipe), as points (ms/frame, error).
 //!
-//! `cargo run --release --example speed_error` writes docs/speed-vs-error.md (the table) and
-//! docs/speed-vs-error.png (the plot), and prints the table.
+//! `cargo run --release --example speed_error [-- --scene NAME]` writes docs/speed-vs-error.md
+//! (the table) and docs/speed-vs-error.png (the plot), and prints the table (with --scene,
+//! one scene, printed only).
 //!
 //! Error is measured against Mesa's softpipe, Mesa's reference rasterizer (floating-point
 //! interpolation, no JIT), for every scene: the mean absolute difference per RGB channel (in
@@ -130,6 +131,12 @@ fn main() {
         },
         Config { label: "softpipe", softgl: false, env: vec![("GALLIUM_DRIVER", "softpipe")], color: [0, 0, 0] },
     ];
+    // `--scene NAME` limits the run to one scene (and writes nothing to docs/).
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let only = match args.as_slice() {
+        [flag, name] if flag == "--scene" => Some(name.clone()),
+        _ => None,
+    };
     let dir = out_dir("speed_error");
     let runner = build_runner(&dir);
     let mut md = String::from(
@@ -153,6 +160,9 @@ fn main() {
     let mut points = Vec::new();
     for src in scene_sources(true) {
         let name = scene_name(&src);
+        if only.as_ref().is_some_and(|o| *o != name) {
+            continue;
+        }
         let so = build_scene(&src, &dir);
         let mut rows = Vec::new();
         for c in &configs {
@@ -188,6 +198,9 @@ fn main() {
         }
         md += "\n";
         println!();
+    }
+    if only.is_some() {
+        return;
     }
     let root = repo_root();
     let png = root.join("docs/speed-vs-error.png");
