@@ -6,7 +6,7 @@
 //! recorded, so later state changes do not affect it. Tiles are independent: each reads the
 //! shared set-up data and writes only its own 64x64 pixels.
 
-use super::setup::{Coverage, Edge, Prim};
+use super::setup::{Coverage, DepthArgs, Edge, Prim, WinVert};
 use super::triangle::{cover, rect_mask};
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
@@ -95,15 +95,54 @@ impl Renderer {
             + self.bins.iter().map(|b| b.len()).sum::<usize>() * std::mem::size_of::<Cmd>()
     }
 
+    /// Set up a triangle (as [`super::setup::triangle`]) straight into the frame and bin it.
+    pub fn add_triangle(
+        &mut self,
+        v: [&WinVert; 3],
+        flat: Option<&[f32]>,
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
+        if let Some(p) = super::setup::triangle_in(v, flat, view, clip, depth, state, &mut self.planes, None) {
+            self.prims.push(p);
+            self.bin_last();
+        }
+    }
+
     /// Bin a set-up primitive into every tile its bounding box touches (and, for triangles,
     /// whose square is not entirely outside one edge).
     pub fn add_prim(&mut self, p: Prim) {
-        let idx = self.prims.len() as u32;
+        self.prims.push(p);
+        self.bin_last();
+    }
+
+    /// Bin the last recorded primitive.
+    #[inline]
+    fn bin_last(&mut self) {
+        let idx = self.prims.len() as u32 - 1;
+        let p = &self.prims[idx as usize];
         let b = p.bbox;
         let tx0 = b.x0.max(0) / TILE;
         let ty0 = b.y0.max(0) / TILE;
         let tx1 = (b.x1 - 1).min(self.fb.width - 1) / TILE;
         let ty1 = (b.y1 - 1).min(self.fb.height - 1) / TILE;
+        if tx0 == tx1 && ty0 == ty1 {
+            // One tile: the bounding box (non-empty, within the framebuffer) meets it, so
+            // the per-tile edge test below could only keep it.
+            self.bins[(ty0 * self.tiles_x + tx0) as usize].push(Cmd::Prim(idx));
+        } else {
+            self.bin_range(idx, (tx0, ty0, tx1, ty1));
+        }
+        if self.prims.len() % 4096 == 0 && self.recorded_bytes() > FLUSH_BYTES {
+            self.flush();
+        }
+    }
+
+    fn bin_range(&mut self, idx: u32, (tx0, ty0, tx1, ty1): (i32, i32, i32, i32)) {
+        let p = &self.prims[idx as usize];
+        let bins = &mut self.bins;
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 if let Coverage::Triangle(edges) = &p.cov {
@@ -116,12 +155,8 @@ impl Renderer {
                         continue;
                     }
                 }
-                self.bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Prim(idx));
+                bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Prim(idx));
             }
-        }
-        self.prims.push(p);
-        if self.prims.len() % 4096 == 0 && self.recorded_bytes() > FLUSH_BYTES {
-            self.flush();
         }
     }
 

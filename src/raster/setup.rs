@@ -297,7 +297,7 @@ pub fn smooth_triangle(
 
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn triangle_in(
+pub(crate) fn triangle_in(
     v: [&WinVert; 3],
     flat: Option<&[f32]>,
     view: Rect,

@@ -274,6 +274,12 @@ pub fn draw(
     let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
     let lay = Layout { ncol, nvar, stride, two_side, eye_off: (neye > 0).then_some(stride - neye) };
     let mut stipple_counter = 0u32;
+    // Filled triangles without polygon offset, back colors or polygon-mode points.
+    let simple_fill = !two_side
+        && p.polygon_mode == [GL_FILL, GL_FILL]
+        && !p.smooth_polygon
+        && (p.offset.is_none() || !p.offset_enable[0])
+        && lay.eye_off.is_none();
     // Quads and polygons are split into triangles by assembly; antialiased filled polygons
     // need the whole polygon (its coverage, not each triangle's, or the diagonals would show).
     let whole_polygons = p.smooth_polygon
@@ -297,6 +303,22 @@ pub fn draw(
                 let codes = [s.code[v[0]], s.code[v[1]], s.code[v[2]]];
                 let or = codes[0] | codes[1] | codes[2];
                 if or & CODE_BAD != 0 || codes[0] & codes[1] & codes[2] != 0 {
+                    continue;
+                }
+                if or == 0 && simple_fill {
+                    // The common case, as `polygon` would draw it: one filled triangle, no
+                    // offset, no back colors (so the stored varyings are the output ones),
+                    // set up straight into the frame.
+                    let w = [&s.win[v[0]], &s.win[v[1]], &s.win[v[2]]];
+                    let area = (w[1].xf - w[0].xf) * (w[2].yf - w[0].yf) - (w[2].xf - w[0].xf) * (w[1].yf - w[0].yf);
+                    if area == 0 || culled(area as f64, p) {
+                        continue;
+                    }
+                    let var = |i: usize| &s.var[i * stride..i * stride + nvar];
+                    let verts: [WinVert; 3] = std::array::from_fn(|j| w[j].vert(var(v[j])));
+                    let flat = p.flat.then(|| &s.var[provoking * stride..provoking * stride + ncol]);
+                    let d = DepthArgs { max: dmax, offset: 0.0 };
+                    r.add_triangle([&verts[0], &verts[1], &verts[2]], flat, p.view_rect, p.clip_rect, d, p.state);
                     continue;
                 }
                 // Boundary edges (2.6.2): original polygon edges whose first vertex has its
