@@ -54,7 +54,15 @@ pub fn cover(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64))
             }
             if !empty {
                 let rm = rect_mask(bx, by, area);
-                let mask = if full { rm } else { rm & partial_mask(edges, &e00) };
+                let mask = if full || rm == 0 {
+                    rm
+                } else {
+                    // Only the block's pixels inside `area` are tested (small triangles
+                    // cover a few pixels of their block).
+                    let cols = ((area.x0 - bx).clamp(0, 8), (area.x1 - bx).clamp(0, 8));
+                    let rows = ((area.y0 - by).clamp(0, 8), (area.y1 - by).clamp(0, 8));
+                    rm & partial_mask(edges, &e00, cols, rows)
+                };
                 if mask != 0 {
                     emit(bx, by, mask);
                 }
@@ -65,19 +73,20 @@ pub fn cover(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64))
     }
 }
 
-/// Per-pixel inside test of the 64 centres of a block whose corner values are `e00`.
+/// Per-pixel inside test of the centres of a block whose corner values are `e00`, in
+/// columns `cols.0..cols.1` and rows `rows.0..rows.1` of the block (other bits are 0).
 #[inline]
-fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3]) -> u64 {
+fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32, i32)) -> u64 {
     let mut mask = !0u64;
     for (e, &v0) in edges.iter().zip(e00) {
         let sx = e.a * FIXED_ONE;
         let sy = e.b * FIXED_ONE;
         let mut m = 0u64;
-        let mut row = v0;
-        for j in 0..8 {
+        let mut row = v0 + sy * rows.0 as i64 + sx * cols.0 as i64;
+        for j in rows.0..rows.1 {
             let mut v = row;
             let mut bits = 0u64;
-            for i in 0..8 {
+            for i in cols.0..cols.1 {
                 bits |= ((v >= 0) as u64) << i;
                 v += sx;
             }
@@ -85,6 +94,9 @@ fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3]) -> u64 {
             row += sy;
         }
         mask &= m;
+        if mask == 0 {
+            break;
+        }
     }
     mask
 }
@@ -92,6 +104,23 @@ fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3]) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn partial_mask_matches_pixel_tests() {
+        // Every window of columns and rows gives the per-pixel inside tests there.
+        let edges = [Edge::new((3, 5), (900, 300)), Edge::new((900, 300), (200, 1900)), Edge::new((200, 1900), (3, 5))];
+        let e00 = edges.map(|e| e.at_pixel(0, 0));
+        for (c0, c1, r0, r1) in [(0, 8, 0, 8), (2, 5, 1, 7), (0, 1, 7, 8), (3, 3, 0, 8)] {
+            let mut want = 0u64;
+            for j in r0..r1 {
+                for i in c0..c1 {
+                    let inside = edges.iter().all(|e| e.at_pixel(i, j) >= 0);
+                    want |= (inside as u64) << (8 * j + i);
+                }
+            }
+            assert_eq!(partial_mask(&edges, &e00, (c0, c1), (r0, r1)), want, "{c0} {c1} {r0} {r1}");
+        }
+    }
 
     #[test]
     fn rect_mask_edges() {
