@@ -260,6 +260,43 @@ fn push_planes(pb: &PlaneBuilder, vals: &[&[f32]], inv_w: &[f32], flat: Option<&
     persp
 }
 
+/// [`push_planes`] for a triangle, the same arithmetic in the same order (so the same
+/// bits), without the generic two-or-three-vertex indexing.
+#[inline(always)]
+fn push_planes_tri(
+    pb: &PlaneBuilder,
+    vals: [&[f32]; 3],
+    inv_w: [f32; 3],
+    flat: Option<&[f32]>,
+    out: &mut Vec<Plane>,
+) -> bool {
+    let nvar = vals[0].len();
+    let (a, b, c) = (&vals[0][..nvar], &vals[1][..nvar], &vals[2][..nvar]);
+    let persp = inv_w[1] != inv_w[0] || inv_w[2] != inv_w[0];
+    out.reserve(nvar + 1);
+    let mut o = [1.0f64; 3];
+    if persp {
+        let wmax = 0.0f32.max(inv_w[0]).max(inv_w[1]).max(inv_w[2]) as f64;
+        o = inv_w.map(|w| w as f64 / wmax);
+        let (a0, dx, dy) = pb.plane(o[0], o[1], o[2]);
+        out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: 0.0, max: 0.0 });
+    }
+    let nflat = flat.map_or(0, |f| f.len().min(nvar));
+    if let Some(fl) = flat {
+        for &v in &fl[..nflat] {
+            out.push(Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v });
+        }
+    }
+    for k in nflat..nvar {
+        let (va, vb, vc) = (a[k], b[k], c[k]);
+        let (a0, dx, dy) = pb.plane(va as f64 * o[0], vb as f64 * o[1], vc as f64 * o[2]);
+        let mn = f32::INFINITY.min(va).min(vb).min(vc);
+        let mx = f32::NEG_INFINITY.max(va).max(vb).max(vc);
+        out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: mn, max: mx });
+    }
+    persp
+}
+
 /// Set up a triangle. Vertices may come in either winding (culling is the caller's job).
 /// Returns None for zero-area triangles or when nothing of it lies in `clip`. Planes refer
 /// to a pixel of the bounding box within `view` (the viewport), not within `clip`, so the
@@ -350,7 +387,8 @@ pub(crate) fn triangle_in(
         ry: (reference.y0 as f64 + 0.5) - oy,
     };
     let var_off = planes.len() as u32;
-    let persp = push_planes(&pb, &[v[0].var, v[1].var, v[2].var], &[v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
+    let persp =
+        push_planes_tri(&pb, [v[0].var, v[1].var, v[2].var], [v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
     let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
