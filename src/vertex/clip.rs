@@ -61,11 +61,23 @@ impl ClipPlanes {
         if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite() && v[3].is_finite()) {
             return CODE_BAD | 0x3F;
         }
+        // `dist` for the six planes of `new`, whose other coefficients are 0 and +-1: the
+        // zero products add exact zeros, so these are the same sums (a zero's sign does not
+        // matter to `>= 0`). Written so that a NaN distance (overflowing products) counts as
+        // outside.
+        let [x, y, z, w] = v;
+        let d = [
+            z + w,
+            -z + w,
+            x + self.planes[2][3] * w,
+            -x + self.planes[3][3] * w,
+            y + self.planes[4][3] * w,
+            -y + self.planes[5][3] * w,
+        ];
         let mut c = 0u16;
-        for (i, p) in self.planes.iter().enumerate() {
-            // Written so that a NaN distance (overflowing products) counts as outside.
+        for (i, d) in d.into_iter().enumerate() {
             #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if !(dist(p, v) >= 0.0) {
+            if !(d >= 0.0) {
                 c |= 1 << i;
             }
         }
@@ -259,6 +271,20 @@ mod tests {
     fn negative_w_is_outside() {
         let planes = ClipPlanes::new(32.0, 32.0, 32.0, 32.0);
         assert_ne!(planes.code([0.0, 0.0, 0.0, -1.0]), 0);
+        // The specialised outcode equals the plane equations'.
+        let mut seed = 7u32;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            ((seed >> 8) as f32 / (1u32 << 24) as f32 - 0.5) * 4e6
+        };
+        for _ in 0..10000 {
+            let v = [rnd(), rnd(), rnd(), rnd().abs() / 1000.0];
+            let mut want = 0u16;
+            for (i, p) in planes.planes.iter().enumerate() {
+                want |= ((!(dist(p, v) >= 0.0)) as u16) << i;
+            }
+            assert_eq!(planes.code(v), want, "{v:?}");
+        }
         assert_eq!(planes.code([f32::NAN, 0.0, 0.0, 1.0]) & CODE_BAD, CODE_BAD);
     }
 }

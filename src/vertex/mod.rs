@@ -161,11 +161,6 @@ pub fn draw(
         return;
     }
     let mut planes = ClipPlanes::new(p.sx, p.ox, p.sy, p.oy);
-    // Transform and classify.
-    s.clip.clear();
-    s.code.clear();
-    s.win.clear();
-    s.var.clear();
     // Color varyings: primary, plus secondary with separate specular.
     let ncol = if light.is_some_and(|l| l.separate_specular()) || p.secondary { 8 } else { 4 };
     let ntex = 4 * p.tex_units.iter().flatten().count();
@@ -182,73 +177,73 @@ pub fn draw(
     let stride = nvar + if two_side { ncol } else { 0 } + nuser + neye;
     planes.user_off = stride - nuser - neye;
     planes.user_count = nuser;
-    let mut any_outside = false;
-    s.outside.clear();
-    for (i, &o) in batch.pos.iter().enumerate() {
-        let ov = Vec4::from_array(o);
-        let c = (p.mvp * ov).to_array();
-        let w = c[3];
-        let mut outside = !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
-        let mut code = planes.code(c);
-        let mut dists = [0f32; 6];
-        let eye = if nuser > 0 || neye > 0 { p.modelview * ov } else { Vec4::ZERO };
-        if nuser > 0 {
-            // 2.12: inside a user plane when p_eye . v_eye >= 0.
-            for (k, pl) in p.user_planes.iter().flatten().enumerate() {
-                dists[k] = pl.dot(eye);
-                if !(dists[k] >= 0.0) {
-                    code |= code_user(k);
-                }
-            }
-        }
-        // A vertex outside a user plane also sends llvmpipe down its clipping path.
-        outside |= code & !0x3F & !CODE_BAD != 0;
-        any_outside |= outside;
-        if elements.is_some() {
-            s.outside.push(outside);
-        }
-        s.clip.push(c);
-        s.code.push(code);
-        s.win.push(if code == 0 { window(c, p) } else { Win::default() });
-        match light {
-            Some(l) => {
-                let n = batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
-                let (front, back) = l.light(o, n, batch.color[i], two_side);
-                s.var.extend_from_slice(&front[..ncol]);
+    // Positions: transform, classify, map to the window (one tight pass; the varyings
+    // follow in passes of their own).
+    let track_outside = elements.is_some();
+    let any_outside = transform(batch, p, &planes, nuser, track_outside, s);
+    // Varyings, each pass writing its columns of the `stride`-float records.
+    s.var.clear();
+    s.var.resize(n * stride, 0.0);
+    match light {
+        Some(l) => {
+            for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
+                let nrm = batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
+                let (front, back) = l.light(batch.pos[i], nrm, batch.color[i], two_side);
+                rec[..ncol].copy_from_slice(&front[..ncol]);
                 if two_side {
-                    s.var.extend_from_slice(&back[..ncol]);
-                }
-            }
-            // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
-            None => {
-                s.var.extend_from_slice(&batch.color[i].map(|c| c.max(0.0).min(1.0)));
-                if p.secondary {
-                    let sc = batch.secondary.get(i).copied().unwrap_or([0.0; 4]);
-                    s.var.extend_from_slice(&sc.map(|c| c.max(0.0).min(1.0)));
+                    rec[ncol..2 * ncol].copy_from_slice(&back[..ncol]);
                 }
             }
         }
-        for &(u, tm, ref g) in p.tex_units.iter().flatten() {
+        // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
+        None => {
+            for (rec, c) in s.var.chunks_exact_mut(stride).zip(&batch.color) {
+                rec[..4].copy_from_slice(&c.map(|c| c.max(0.0).min(1.0)));
+            }
+            if p.secondary {
+                for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
+                    let sc = batch.secondary.get(i).copied().unwrap_or([0.0; 4]);
+                    rec[4..8].copy_from_slice(&sc.map(|c| c.max(0.0).min(1.0)));
+                }
+            }
+        }
+    }
+    // Then (after the back colors) the texture coordinates and the fog varying.
+    let mut off = if two_side { 2 * ncol } else { ncol };
+    for &(u, tm, ref g) in p.tex_units.iter().flatten() {
+        for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
             let mut t = batch.texcoord[u].get(i).copied().unwrap_or([0.0, 0.0, 0.0, 1.0]);
             if let Some(g) = g {
-                t = g.apply(t, o, batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
+                t = g.apply(t, batch.pos[i], batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
             }
-            s.var.extend_from_slice(&(tm * Vec4::from_array(t)).to_array());
+            rec[off..off + 4].copy_from_slice(&(tm * Vec4::from_array(t)).to_array());
         }
-        if let Some(fog) = p.fog {
+        off += 4;
+    }
+    if let Some(fog) = p.fog {
+        for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
             // 3.10: the eye-space distance may be approximated by |z_eye|, as Mesa does.
-            let dist = || p.modelview.row(2).dot(ov).abs();
+            let dist = || p.modelview.row(2).dot(Vec4::from_array(batch.pos[i])).abs();
             let coord = || batch.fog_coord.get(i).copied().unwrap_or(0.0);
-            s.var.push(match fog {
+            rec[off] = match fog {
                 FogVarying::Distance => dist(),
                 FogVarying::Coord => coord(),
                 FogVarying::VertexFactor(fp) => fp.factor(dist()),
                 FogVarying::VertexFactorCoord(fp) => fp.factor(coord()),
-            });
+            };
         }
-        s.var.extend_from_slice(&dists[..nuser]);
-        if neye > 0 {
-            s.var.extend_from_slice(&eye.to_array());
+    }
+    if nuser > 0 || neye > 0 {
+        let uoff = stride - nuser - neye;
+        for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
+            let eye = p.modelview * Vec4::from_array(batch.pos[i]);
+            // 2.12: inside a user plane when p_eye . v_eye >= 0 (the codes are in `transform`).
+            for (k, pl) in p.user_planes.iter().flatten().enumerate() {
+                rec[uoff + k] = pl.dot(eye);
+            }
+            if neye > 0 {
+                rec[stride - 4..].copy_from_slice(&eye.to_array());
+            }
         }
     }
     s.prims.clear();
@@ -419,6 +414,55 @@ pub fn draw(
             }
         }
     }
+}
+
+/// Transform the batch's positions to clip space, compute their clip codes (view volume,
+/// guard band, user planes), whether each is outside the view volume (`track_outside`,
+/// for indexed draws) and its window position when it needs no clipping. Returns whether
+/// any vertex is outside the view volume or a user plane.
+fn transform(
+    batch: &Batch,
+    p: &VertexParams,
+    planes: &ClipPlanes,
+    nuser: usize,
+    track_outside: bool,
+    s: &mut Scratch,
+) -> bool {
+    let n = batch.len();
+    s.clip.clear();
+    s.code.clear();
+    s.win.clear();
+    s.outside.clear();
+    s.clip.reserve(n);
+    s.code.reserve(n);
+    s.win.reserve(n);
+    let mut any_outside = false;
+    for &o in &batch.pos {
+        let ov = Vec4::from_array(o);
+        let c = (p.mvp * ov).to_array();
+        let w = c[3];
+        let mut outside = !(c[0].abs() <= w && c[1].abs() <= w && c[2].abs() <= w);
+        let mut code = planes.code(c);
+        if nuser > 0 {
+            let eye = p.modelview * ov;
+            // 2.12: inside a user plane when p_eye . v_eye >= 0.
+            for (k, pl) in p.user_planes.iter().flatten().enumerate() {
+                if !(pl.dot(eye) >= 0.0) {
+                    code |= code_user(k);
+                }
+            }
+            // A vertex outside a user plane also sends llvmpipe down its clipping path.
+            outside |= code & !0x3F & !CODE_BAD != 0;
+        }
+        any_outside |= outside;
+        if track_outside {
+            s.outside.push(outside);
+        }
+        s.clip.push(c);
+        s.code.push(code);
+        s.win.push(if code == 0 { window(c, p) } else { Win::default() });
+    }
+    any_outside
 }
 
 /// How the varyings of a draw are laid out (see [`draw`]).
