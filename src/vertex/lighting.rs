@@ -112,6 +112,15 @@ impl LightingParams {
     /// followed by the secondary RGB and 0 (zero unless separate specular). Returns
     /// (front, back).
     pub fn light(&self, obj: [f32; 4], normal: [f32; 3], color: [f32; 4], back: bool) -> ([f32; 8], [f32; 8]) {
+        let (v, n) = self.eye_normal(obj, normal);
+        let front = self.face(0, v, n, color);
+        let backc = if back { self.face(1, v, -n, color) } else { [0.0; 8] };
+        (front, backc)
+    }
+
+    /// The eye position (dehomogenized) and eye normal of a vertex.
+    #[inline(always)]
+    fn eye_normal(&self, obj: [f32; 4], normal: [f32; 3]) -> (Vec3, Vec3) {
         let eye = self.modelview * Vec4::from_array(obj);
         let v = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
         let mut n = self.normal_matrix * Vec3::from_array(normal) * self.rescale;
@@ -121,9 +130,120 @@ impl LightingParams {
                 n /= l;
             }
         }
-        let front = self.face(0, v, n, color);
-        let backc = if back { self.face(1, v, -n, color) } else { [0.0; 8] };
-        (front, backc)
+        (v, n)
+    }
+
+    /// [`light`](Self::light) for every vertex of a batch (`normal` and `color` may be shorter
+    /// than `pos`: missing normals are (0, 0, 1), as missing colors never are read without
+    /// color material). Calls `emit(i, front, back)` for vertex i in order. Vertices are lit
+    /// eight at a time, one light after the other over all eight (structure of arrays, which
+    /// the compiler vectorizes; an AVX2 build is chosen at run time), with the arithmetic of
+    /// [`light`](Self::light) in the same order, so the colors are bit-identical to it.
+    pub fn light_batch(
+        &self,
+        pos: &[[f32; 4]],
+        normal: &[[f32; 3]],
+        color: &[[f32; 4]],
+        back: bool,
+        emit: &mut impl FnMut(usize, &[f32; 8], &[f32; 8]),
+    ) {
+        if self.color_material {
+            // The material follows each vertex's color: per vertex.
+            for (i, &o) in pos.iter().enumerate() {
+                let nrm = normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
+                let (f, b) = self.light(o, nrm, color[i], back);
+                emit(i, &f, &b);
+            }
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        if crate::fragment::use_avx2() {
+            // SAFETY: the CPU has AVX2 (checked at run time just above).
+            unsafe { self.light_batch_avx2(pos, normal, back, emit) };
+            return;
+        }
+        self.light_batch_body(pos, normal, back, emit)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn light_batch_avx2(
+        &self,
+        pos: &[[f32; 4]],
+        normal: &[[f32; 3]],
+        back: bool,
+        emit: &mut impl FnMut(usize, &[f32; 8], &[f32; 8]),
+    ) {
+        self.light_batch_body(pos, normal, back, emit)
+    }
+
+    /// The batch path without color material (the material is the same for every vertex).
+    #[inline(always)]
+    fn light_batch_body(
+        &self,
+        pos: &[[f32; 4]],
+        normal: &[[f32; 3]],
+        back: bool,
+        emit: &mut impl FnMut(usize, &[f32; 8], &[f32; 8]),
+    ) {
+        let faces = [FaceConst::new(self, 0), FaceConst::new(self, 1)];
+        let nfaces = if back { 2 } else { 1 };
+        let separate = self.separate_specular();
+        let local = self.state.local_viewer;
+        for start in (0..pos.len()).step_by(LANES) {
+            let count = LANES.min(pos.len() - start);
+            // Per vertex, as `light`: eye position, normal, direction to the viewer. Lanes past
+            // the batch's end repeat its last vertex.
+            let mut v = [[0f32; LANES]; 3];
+            let mut n = [[0f32; LANES]; 3];
+            let mut e = [[0f32, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0; LANES], [1.0; LANES]];
+            for j in 0..LANES {
+                let i = start + j.min(count - 1);
+                let (vj, nj) = self.eye_normal(pos[i], normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
+                for c in 0..3 {
+                    v[c][j] = vj[c];
+                    n[c][j] = nj[c];
+                }
+                if local {
+                    let ej = (-vj).normalize_or_zero();
+                    for c in 0..3 {
+                        e[c][j] = ej[c];
+                    }
+                }
+            }
+            let mut out = [[[0f32; 8]; LANES]; 2];
+            for (face, fc) in faces.iter().enumerate().take(nfaces) {
+                if face == 1 {
+                    for nc in &mut n {
+                        for x in nc.iter_mut() {
+                            *x = -*x;
+                        }
+                    }
+                }
+                let mut prim = [[fc.base.x; LANES], [fc.base.y; LANES], [fc.base.z; LANES]];
+                let mut spec = [[0f32; LANES]; 3];
+                for (l, lc) in self.lights.iter().zip(&fc.lights) {
+                    light_lanes(l, lc, fc.shininess, local, separate, &v, &n, &e, &mut prim, &mut spec);
+                }
+                // 2.14.6: both colors are clamped to [0, 1].
+                let clamp = |x: f32| x.max(0.0).min(1.0);
+                for (j, o) in out[face].iter_mut().enumerate() {
+                    *o = [
+                        clamp(prim[0][j]),
+                        clamp(prim[1][j]),
+                        clamp(prim[2][j]),
+                        clamp(fc.alpha),
+                        clamp(spec[0][j]),
+                        clamp(spec[1][j]),
+                        clamp(spec[2][j]),
+                        0.0,
+                    ];
+                }
+            }
+            for (j, (f, b)) in out[0].iter().zip(&out[1]).take(count).enumerate() {
+                emit(start + j, f, b);
+            }
+        }
     }
 
     fn face(&self, face: usize, v: Vec3, n: Vec3, color: [f32; 4]) -> [f32; 8] {
@@ -190,5 +310,283 @@ impl LightingParams {
         let c = prim.to_array().map(clamp);
         let s = spec_sum.to_array().map(clamp);
         [c[0], c[1], c[2], clamp(m.diffuse[3]), s[0], s[1], s[2], 0.0]
+    }
+}
+
+/// Vertices lit together by [`LightingParams::light_batch`].
+const LANES: usize = 8;
+type Lanes = [f32; LANES];
+
+/// One face's material terms that do not depend on the vertex (without color material).
+struct FaceConst {
+    /// Emission plus material ambient times the scene ambient.
+    base: Vec3,
+    alpha: f32,
+    shininess: f32,
+    /// Per enabled light: material times light ambient, diffuse, specular.
+    lights: Vec<[Vec3; 3]>,
+}
+
+impl FaceConst {
+    fn new(p: &LightingParams, face: usize) -> FaceConst {
+        let m = &p.state.material[face];
+        let v4 = |a: [f32; 4]| Vec3::new(a[0], a[1], a[2]);
+        let (ma, md, ms) = (v4(m.ambient), v4(m.diffuse), v4(m.specular));
+        FaceConst {
+            // The products `face` evaluates first, so the same values.
+            base: v4(m.emission) + ma * v4(p.state.model_ambient),
+            alpha: m.diffuse[3],
+            shininess: m.shininess,
+            lights: p.lights.iter().map(|l| [ma * l.ambient, md * l.diffuse, ms * l.specular]).collect(),
+        }
+    }
+}
+
+/// Eight f32 lanes; every operation is a plain loop over the lanes, which the compiler
+/// turns into vector instructions (IEEE operations, so each lane is what the scalar
+/// expression gives).
+#[derive(Clone, Copy)]
+struct F8([f32; LANES]);
+
+/// Eight lane conditions: all ones (true) or zero per lane, so selects are bit operations.
+#[derive(Clone, Copy)]
+struct M8([u32; LANES]);
+
+macro_rules! lanewise {
+    ($($name:ident($($arg:ident),*) -> F8 $body:block)*) => {
+        $(#[inline(always)]
+        fn $name($($arg: F8),*) -> F8 {
+            let mut r = F8([0.0; LANES]);
+            for j in 0..LANES {
+                $(let $arg = $arg.0[j];)*
+                r.0[j] = $body;
+            }
+            r
+        })*
+    };
+}
+
+macro_rules! lanetest {
+    ($($name:ident($a:ident) $body:block)*) => {
+        $(#[inline(always)]
+        fn $name($a: F8) -> M8 {
+            let mut r = M8([0; LANES]);
+            for j in 0..LANES {
+                let $a = $a.0[j];
+                r.0[j] = 0u32.wrapping_sub($body as u32);
+            }
+            r
+        })*
+    };
+}
+
+lanewise! {
+    add(a, b) -> F8 { a + b }
+    sub(a, b) -> F8 { a - b }
+    mul(a, b) -> F8 { a * b }
+    div(a, b) -> F8 { a / b }
+    sqrt(a) -> F8 { a.sqrt() }
+    max0(a) -> F8 { a.max(0.0) }
+    neg(a) -> F8 { -a }
+}
+
+lanetest! {
+    gt0(a) { a > 0.0 }
+    ne0(a) { a != 0.0 }
+    // f32::is_finite is |a| < inf.
+    finite_pos(a) { (a.abs() < f32::INFINITY) & (a > 0.0) }
+}
+
+#[inline(always)]
+fn splat(x: f32) -> F8 {
+    F8([x; LANES])
+}
+
+/// Lane j of `a` where `m` holds, else of `b`.
+#[inline(always)]
+fn select(m: M8, a: F8, b: F8) -> F8 {
+    let mut r = b;
+    for j in 0..LANES {
+        r.0[j] = f32::from_bits((a.0[j].to_bits() & m.0[j]) | (b.0[j].to_bits() & !m.0[j]));
+    }
+    r
+}
+
+#[inline(always)]
+fn and(a: M8, b: M8) -> M8 {
+    let mut r = a;
+    for j in 0..LANES {
+        r.0[j] &= b.0[j];
+    }
+    r
+}
+
+/// x*x' + y*y' + z*z', in that order (glam's Vec3::dot).
+#[inline(always)]
+fn dot(a: [F8; 3], b: [F8; 3]) -> F8 {
+    add(add(mul(a[0], b[0]), mul(a[1], b[1])), mul(a[2], b[2]))
+}
+
+/// Add light `l`'s contribution to eight vertices (eye positions `v`, normals `n`, directions
+/// to the viewer `e`), as `LightingParams::face` does for one.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn light_lanes(
+    l: &PreLight,
+    [amb, dif, spc]: &[Vec3; 3],
+    shininess: f32,
+    local_viewer: bool,
+    separate: bool,
+    v: &[Lanes; 3],
+    n: &[Lanes; 3],
+    e: &[Lanes; 3],
+    prim: &mut [Lanes; 3],
+    spec: &mut [Lanes; 3],
+) {
+    let (v, n, e) = (v.map(F8), n.map(F8), e.map(F8));
+    let lp = [splat(l.pos.x), splat(l.pos.y), splat(l.pos.z)];
+    let (vp, mut k) = if l.positional {
+        let d = [sub(lp[0], v[0]), sub(lp[1], v[1]), sub(lp[2], v[2])];
+        let dist = sqrt(dot(d, d));
+        let some = gt0(dist);
+        let vp = d.map(|dc| select(some, div(dc, dist), splat(0.0)));
+        let a = l.attenuation.map(splat);
+        let att = div(splat(1.0), add(add(a[0], mul(a[1], dist)), mul(mul(a[2], dist), dist)));
+        (vp, att)
+    } else {
+        (lp, splat(1.0))
+    };
+    if l.spot {
+        let sd = [splat(l.spot_dir.x), splat(l.spot_dir.y), splat(l.spot_dir.z)];
+        let c = dot(vp.map(neg), sd);
+        for j in 0..LANES {
+            let c = c.0[j];
+            let spot = if c >= l.cos_cutoff {
+                // 2.1.1: 0^0 = 1.
+                if l.spot_exponent == 0.0 {
+                    1.0
+                } else {
+                    c.max(0.0).powf(l.spot_exponent)
+                }
+            } else {
+                0.0
+            };
+            k.0[j] *= spot;
+        }
+    }
+    let ndl = dot(n, vp);
+    let h = if !l.positional && !local_viewer {
+        [splat(l.half_inf.x), splat(l.half_inf.y), splat(l.half_inf.z)]
+    } else {
+        // Vec3::normalize_or_zero, spelled out.
+        let s = [add(vp[0], e[0]), add(vp[1], e[1]), add(vp[2], e[2])];
+        let rcp = div(splat(1.0), sqrt(dot(s, s)));
+        let ok = finite_pos(rcp);
+        s.map(|sc| select(ok, mul(sc, rcp), splat(0.0)))
+    };
+    let ndh = max0(dot(n, h));
+    let lit = gt0(ndl);
+    let on = ne0(k);
+    // The specular factor, only where it is used (powf is a scalar libm call).
+    let mut f = splat(0.0);
+    let need = and(lit, on);
+    for j in 0..LANES {
+        if need.0[j] != 0 {
+            f.0[j] = if shininess == 0.0 { 1.0 } else { ndh.0[j].powf(shininess) };
+        }
+    }
+    let nd = max0(ndl);
+    for c in 0..3 {
+        let mut term = add(splat(amb[c]), mul(splat(dif[c]), nd));
+        let sp = mul(splat(spc[c]), f);
+        if separate {
+            // A light with k == 0 adds nothing (`face` skips it).
+            let s = F8(spec[c]);
+            spec[c] = select(and(lit, on), add(s, mul(sp, k)), s).0;
+        } else {
+            term = select(lit, add(term, sp), term);
+        }
+        let p = F8(prim[c]);
+        prim[c] = select(on, add(p, mul(term, k)), p).0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::context::lighting::LightingState;
+
+    fn rnd(seed: &mut u32) -> f32 {
+        *seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+        (*seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+    }
+
+    /// The batch path (baseline and AVX2 builds) gives the per-vertex colors bit for bit.
+    #[test]
+    fn batch_matches_per_vertex() {
+        let mut seed = 1u32;
+        for config in 0..64u32 {
+            let mut st = LightingState {
+                local_viewer: config & 1 != 0,
+                two_side: config & 2 != 0,
+                color_control: if config & 4 != 0 { GL_SEPARATE_SPECULAR_COLOR } else { GL_SINGLE_COLOR },
+                ..Default::default()
+            };
+            st.material[0].shininess = if config & 8 != 0 { 0.0 } else { 27.5 };
+            st.material[1].shininess = 5.0;
+            st.material[0].specular = [0.9, 0.8, 0.7, 1.0];
+            st.material[1].diffuse = [0.3, 0.5, 0.7, 0.4];
+            let mut enabled = [false; 8];
+            for (i, l) in st.lights.iter_mut().enumerate().take(5) {
+                enabled[i] = true;
+                l.position =
+                    [rnd(&mut seed) * 3.0, rnd(&mut seed) * 3.0, rnd(&mut seed), if i % 2 == 0 { 1.0 } else { 0.0 }];
+                l.diffuse = [0.6, 0.5, 0.4, 1.0];
+                l.specular = [0.7, 0.7, 0.7, 1.0];
+                l.ambient = [0.1, 0.2, 0.05, 1.0];
+                if config & 16 != 0 {
+                    l.attenuation = [1.0, 0.3, 0.2];
+                }
+                if config & 32 != 0 && i < 3 {
+                    l.spot_cutoff = 40.0;
+                    l.spot_exponent = if i == 0 { 0.0 } else { 3.5 };
+                    l.spot_direction = [0.0, 0.0, -1.0];
+                }
+            }
+            let mv = Mat4::from_translation(Vec3::new(0.1, -0.2, -3.0)) * Mat4::from_rotation_y(0.7);
+            let p = LightingParams::new(&st, enabled, &mv, config % 3 == 0, config % 5 == 0, false);
+            let count = 8 * 3 + 5;
+            let pos: Vec<[f32; 4]> =
+                (0..count).map(|_| [rnd(&mut seed), rnd(&mut seed), rnd(&mut seed), 1.0]).collect();
+            // One normal short: the last vertex takes (0, 0, 1).
+            let nrm: Vec<[f32; 3]> = (0..count - 1).map(|_| [rnd(&mut seed), rnd(&mut seed), rnd(&mut seed)]).collect();
+            let col = vec![[1.0; 4]; count];
+            let want: Vec<_> = (0..count)
+                .map(|i| p.light(pos[i], nrm.get(i).copied().unwrap_or([0.0, 0.0, 1.0]), col[i], st.two_side))
+                .collect();
+            let check = |got: &[([f32; 8], [f32; 8])]| {
+                assert_eq!(got.len(), count);
+                for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                    let bits = |a: &[f32; 8]| a.map(f32::to_bits);
+                    assert_eq!(bits(&g.0), bits(&w.0), "config {config} vertex {i} front");
+                    if st.two_side {
+                        assert_eq!(bits(&g.1), bits(&w.1), "config {config} vertex {i} back");
+                    }
+                }
+            };
+            let mut got = Vec::new();
+            p.light_batch_body(&pos, &nrm, st.two_side, &mut |i, f, b| {
+                assert_eq!(i, got.len());
+                got.push((*f, *b));
+            });
+            check(&got);
+            #[cfg(target_arch = "x86_64")]
+            if std::is_x86_feature_detected!("avx2") {
+                let mut got = Vec::new();
+                // SAFETY: AVX2 checked just above.
+                unsafe { p.light_batch_avx2(&pos, &nrm, st.two_side, &mut |_, f, b| got.push((*f, *b))) };
+                check(&got);
+            }
+        }
     }
 }

@@ -186,14 +186,14 @@ pub fn draw(
     s.var.resize(n * stride, 0.0);
     match light {
         Some(l) => {
-            for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
-                let nrm = batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]);
-                let (front, back) = l.light(batch.pos[i], nrm, batch.color[i], two_side);
+            let var = &mut s.var;
+            l.light_batch(&batch.pos, &batch.normal, &batch.color, two_side, &mut |i, front, back| {
+                let rec = &mut var[i * stride..(i + 1) * stride];
                 rec[..ncol].copy_from_slice(&front[..ncol]);
                 if two_side {
                     rec[ncol..2 * ncol].copy_from_slice(&back[..ncol]);
                 }
-            }
+            });
         }
         // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
         None => {
