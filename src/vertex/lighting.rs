@@ -294,7 +294,7 @@ impl LightingParams {
                     (vp + eye_dir).normalize_or_zero()
                 };
                 let ndh = n.dot(h).max(0.0);
-                let f = if m.shininess == 0.0 { 1.0 } else { ndh.powf(m.shininess) };
+                let f = spec_pow(ndh, m.shininess);
                 let sp = ms * l.specular * f;
                 if self.state.color_control == GL_SEPARATE_SPECULAR_COLOR {
                     spec_sum += sp * k;
@@ -311,6 +311,75 @@ impl LightingParams {
         let s = spec_sum.to_array().map(clamp);
         [c[0], c[1], c[2], clamp(m.diffuse[3]), s[0], s[1], s[2], 0.0]
     }
+}
+
+/// The specular factor `x^s` for `x = max(n . h, 0)` and the material shininess `s`
+/// (2.14.1; 0^0 = 1). For a whole `s` up to 128 (GL's range; shininess is usually whole) it
+/// is computed by square-and-multiply in f64 and rounded once to f32: at most 14 f64
+/// products, each off by at most 2^-53 relatively, so the result is within 0.5 ulp of f32
+/// plus 2e-15 relatively of the exact power, never worse than libm's `powf` (glibc: within
+/// 0.82 ulp), and it vectorizes ([`pow_int_lanes`]). Other exponents use `powf`.
+#[inline]
+pub fn spec_pow(x: f32, s: f32) -> f32 {
+    if s == 0.0 {
+        return 1.0;
+    }
+    match whole_exponent(s) {
+        Some(e) => pow_int(x as f64, e) as f32,
+        None => x.powf(s),
+    }
+}
+
+/// `s` as a whole exponent in 1..=128, if it is one.
+#[inline]
+fn whole_exponent(s: f32) -> Option<u32> {
+    ((1.0..=128.0).contains(&s) && s.fract() == 0.0).then_some(s as u32)
+}
+
+/// x^e by square-and-multiply (the low bit first), in f64.
+#[inline(always)]
+fn pow_int(mut x: f64, mut e: u32) -> f64 {
+    let mut acc = 1.0f64;
+    while e > 0 {
+        if e & 1 != 0 {
+            acc *= x;
+        }
+        e >>= 1;
+        if e > 0 {
+            x *= x;
+        }
+    }
+    acc
+}
+
+/// [`pow_int`] over eight lanes (the same products in the same order), rounded to f32.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn pow_int_lanes(x: F8, e: u32) -> F8 {
+    let mut b = [0f64; LANES];
+    for j in 0..LANES {
+        b[j] = x.0[j] as f64;
+    }
+    let mut acc = [1f64; LANES];
+    let mut e = e;
+    while e > 0 {
+        if e & 1 != 0 {
+            for j in 0..LANES {
+                acc[j] *= b[j];
+            }
+        }
+        e >>= 1;
+        if e > 0 {
+            for j in 0..LANES {
+                b[j] *= b[j];
+            }
+        }
+    }
+    let mut r = F8([0.0; LANES]);
+    for j in 0..LANES {
+        r.0[j] = acc[j] as f32;
+    }
+    r
 }
 
 /// Vertices lit together by [`LightingParams::light_batch`].
@@ -487,14 +556,22 @@ fn light_lanes(
     let ndh = max0(dot(n, h));
     let lit = gt0(ndl);
     let on = ne0(k);
-    // The specular factor, only where it is used (powf is a scalar libm call).
-    let mut f = splat(0.0);
+    // The specular factor where it is used: `spec_pow`, lane-wise for whole exponents, else
+    // per lane (powf is a scalar libm call).
     let need = and(lit, on);
-    for j in 0..LANES {
-        if need.0[j] != 0 {
-            f.0[j] = if shininess == 0.0 { 1.0 } else { ndh.0[j].powf(shininess) };
+    let f = if shininess == 0.0 {
+        select(need, splat(1.0), splat(0.0))
+    } else if let Some(e) = whole_exponent(shininess) {
+        select(need, pow_int_lanes(ndh, e), splat(0.0))
+    } else {
+        let mut f = splat(0.0);
+        for j in 0..LANES {
+            if need.0[j] != 0 {
+                f.0[j] = ndh.0[j].powf(shininess);
+            }
         }
-    }
+        f
+    };
     let nd = max0(ndl);
     for c in 0..3 {
         let mut term = add(splat(amb[c]), mul(splat(dif[c]), nd));
@@ -519,6 +596,33 @@ mod tests {
     fn rnd(seed: &mut u32) -> f32 {
         *seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
         (*seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+    }
+
+    #[test]
+    fn spec_pow_is_as_close_as_powf() {
+        // Against the power in f64 (within 1e-15 relatively for these exponents): never
+        // further than 0.5 ulp + a hair, and never further than powf.
+        let mut seed = 3u32;
+        for s in [1.0f32, 2.0, 5.0, 32.0, 77.0, 128.0] {
+            for _ in 0..2000 {
+                let x = (rnd(&mut seed) + 1.0) * 0.5;
+                let exact = (x as f64).powf(s as f64);
+                let ulp = (f32::from_bits((exact as f32).to_bits() + 1) - exact as f32) as f64;
+                let got = (spec_pow(x, s) as f64 - exact).abs();
+                assert!(got <= 0.5 * ulp * (1.0 + 1e-6), "{x}^{s}: {got} vs ulp {ulp}");
+                assert!(got <= (x.powf(s) as f64 - exact).abs() + 1e-6 * ulp, "{x}^{s}");
+            }
+        }
+        assert_eq!(spec_pow(0.0, 0.0), 1.0);
+        assert_eq!(spec_pow(0.0, 32.0), 0.0);
+        assert_eq!(spec_pow(0.5, 2.5), 0.5f32.powf(2.5));
+        let x = F8([0.0, 0.1, 0.5, 0.9, 0.99, 1.0, 1.5, 0.75]);
+        for e in [1, 3, 32, 128] {
+            let l = pow_int_lanes(x, e);
+            for j in 0..LANES {
+                assert_eq!(l.0[j].to_bits(), spec_pow(x.0[j], e as f32).to_bits());
+            }
+        }
     }
 
     /// The batch path (baseline and AVX2 builds) gives the per-vertex colors bit for bit.
