@@ -82,16 +82,31 @@ fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32,
         let sx = e.a * FIXED_ONE;
         let sy = e.b * FIXED_ONE;
         let mut m = 0u64;
-        let mut row = v0 + sy * rows.0 as i64 + sx * cols.0 as i64;
-        for j in rows.0..rows.1 {
-            let mut v = row;
-            let mut bits = 0u64;
-            for i in cols.0..cols.1 {
-                bits |= ((v >= 0) as u64) << i;
-                v += sx;
+        let mut row = v0 + sy * rows.0 as i64;
+        if cols == (0, 8) {
+            // Whole rows: a fixed-length loop the compiler unrolls.
+            for j in rows.0..rows.1 {
+                let mut v = row;
+                let mut bits = 0u64;
+                for i in 0..8 {
+                    bits |= ((v >= 0) as u64) << i;
+                    v += sx;
+                }
+                m |= bits << (8 * j);
+                row += sy;
             }
-            m |= bits << (8 * j);
-            row += sy;
+        } else {
+            row += sx * cols.0 as i64;
+            for j in rows.0..rows.1 {
+                let mut v = row;
+                let mut bits = 0u64;
+                for i in cols.0..cols.1 {
+                    bits |= ((v >= 0) as u64) << i;
+                    v += sx;
+                }
+                m |= bits << (8 * j);
+                row += sy;
+            }
         }
         mask &= m;
         if mask == 0 {
