@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Install what softgl's examples and tests need on Debian 12: a C compiler, Mesa's OSMesa
 # (the reference the tests compare against), GLU, freeglut and libGL (the system libraries
-# the GLUT tests link against before running on softgl) and pkg-config. Safe to run again: apt is
+# the GLUT tests link against before running on softgl), pkg-config, and Xvfb with the Xlib
+# headers (the GLX tests draw into X windows). Safe to run again: apt is
 # skipped when everything is installed, and is only run as root. Then check for Rust.
 set -euo pipefail
 
-packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev pkg-config)
+packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev pkg-config xvfb libx11-dev)
 
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then

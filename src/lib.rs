@@ -23,6 +23,7 @@ pub mod context;
 pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
+pub mod glx;
 pub mod raster;
 pub mod texture;
 pub mod vertex;

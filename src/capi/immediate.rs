@@ -81,10 +81,16 @@ pub extern "C" fn glEnd() {
 /// rasterizer runs synchronously, so there is nothing more for glFinish to wait for.
 #[no_mangle]
 pub extern "C" fn glFlush() {
-    with_ctx_outside(|c| c.finish())
+    with_ctx_outside(|c| {
+        c.finish();
+        crate::glx::after_flush()
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glFinish() {
-    with_ctx_outside(|c| c.finish())
+    with_ctx_outside(|c| {
+        c.finish();
+        crate::glx::after_flush()
+    })
 }

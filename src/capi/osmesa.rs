@@ -410,7 +410,7 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(name: *const c_char) -> OSMESAproc
 }
 
 /// Find `name` among this shared object's exports (not another library's).
-fn own_symbol(name: &CStr) -> Option<*mut c_void> {
+pub(crate) fn own_symbol(name: &CStr) -> Option<*mut c_void> {
     // SAFETY: dladdr/dlopen/dlsym are called with valid pointers; the handle from
     // dlopen(RTLD_NOLOAD) refers to the already loaded object containing this function and
     // is closed again.

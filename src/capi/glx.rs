@@ -1,0 +1,675 @@
+//! The GLX 1.4 entry points (GL/glx.h) and GLX_ARB_create_context. Each checks its
+//! arguments and calls into `crate::glx`; errors the spec gives as X errors (BadMatch,
+//! BadValue, GLXBadContext, ...) return False/NULL/0 without raising them. Every call runs
+//! under `catch_unwind`.
+
+use super::osmesa::own_symbol;
+use crate::glx::config::{
+    self, FbConfig, Request, GLX_BAD_ATTRIBUTE, GLX_BAD_SCREEN, GLX_BAD_VISUAL, GLX_NO_EXTENSION,
+};
+use crate::glx::xlib::{xlib, Display, XVisualInfo, Xid};
+use crate::glx::{self as g, GLXContext, Kind};
+use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub type Bool = c_int;
+pub type GLXFBConfig = *const FbConfig;
+pub type GLXextFuncPtr = Option<unsafe extern "C" fn()>;
+
+const TRUE: Bool = 1;
+const FALSE: Bool = 0;
+const SUCCESS: c_int = 0;
+const GLX_BAD_CONTEXT: c_int = 5;
+
+const GLX_VENDOR: c_int = 1;
+const GLX_VERSION: c_int = 2;
+const GLX_EXTENSIONS: c_int = 3;
+const GLX_PRESERVED_CONTENTS: c_int = 0x801B;
+const GLX_LARGEST_PBUFFER: c_int = 0x801C;
+const GLX_WIDTH: c_int = 0x801D;
+const GLX_HEIGHT: c_int = 0x801E;
+const GLX_EVENT_MASK: c_int = 0x801F;
+const GLX_PBUFFER_HEIGHT: c_int = 0x8040;
+const GLX_PBUFFER_WIDTH: c_int = 0x8041;
+const GLX_CONTEXT_MAJOR_VERSION_ARB: c_int = 0x2091;
+const GLX_CONTEXT_MINOR_VERSION_ARB: c_int = 0x2092;
+const GLX_CONTEXT_FLAGS_ARB: c_int = 0x2094;
+const GLX_CONTEXT_PROFILE_MASK_ARB: c_int = 0x9126;
+const GLX_CONTEXT_DEBUG_BIT_ARB: c_int = 1;
+const GLX_CONTEXT_CORE_PROFILE_BIT_ARB: c_int = 1;
+const GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB: c_int = 2;
+
+const VENDOR: &CStr = c"softgl";
+const VERSION: &CStr = c"1.4 softgl";
+const EXTENSIONS: &CStr =
+    c"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info";
+
+fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+/// Xlib is loaded and `dpy` is not null.
+fn ok(dpy: *mut Display) -> bool {
+    !dpy.is_null() && xlib().is_some()
+}
+
+/// Read a None-terminated list of (attribute, value) pairs.
+unsafe fn pairs(list: *const c_int) -> Vec<(c_int, c_int)> {
+    let mut v = Vec::new();
+    if list.is_null() {
+        return v;
+    }
+    let mut i = 0;
+    loop {
+        // SAFETY: the list is terminated by None (0), each attribute followed by its value
+        // (the GLX contract); we read up to the terminator.
+        let a = unsafe { *list.add(i) };
+        if a == 0 || v.len() > 4096 {
+            return v;
+        }
+        // SAFETY: as above.
+        v.push((a, unsafe { *list.add(i + 1) }));
+        i += 2;
+    }
+}
+
+// ---- Versions and strings ----
+
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryExtension(dpy: *mut Display, error_base: *mut c_int, event_base: *mut c_int) -> Bool {
+    guard(FALSE, || {
+        if !ok(dpy) {
+            return FALSE;
+        }
+        let x = xlib().expect("checked");
+        let (mut op, mut ev, mut er) = (0, 0, 0);
+        // SAFETY: a live Display and out-pointers to locals.
+        if unsafe { (x.query_extension)(dpy, c"GLX".as_ptr(), &mut op, &mut ev, &mut er) } == 0 {
+            (ev, er) = (0, 0);
+        }
+        // SAFETY: each out-pointer is written only when non-null.
+        unsafe {
+            if !error_base.is_null() {
+                *error_base = er;
+            }
+            if !event_base.is_null() {
+                *event_base = ev;
+            }
+        }
+        TRUE
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryVersion(dpy: *mut Display, major: *mut c_int, minor: *mut c_int) -> Bool {
+    guard(FALSE, || {
+        if !ok(dpy) {
+            return FALSE;
+        }
+        // SAFETY: each out-pointer is written only when non-null.
+        unsafe {
+            if !major.is_null() {
+                *major = 1;
+            }
+            if !minor.is_null() {
+                *minor = 4;
+            }
+        }
+        TRUE
+    })
+}
+
+fn string(name: c_int) -> *const c_char {
+    match name {
+        GLX_VENDOR => VENDOR.as_ptr(),
+        GLX_VERSION => VERSION.as_ptr(),
+        GLX_EXTENSIONS => EXTENSIONS.as_ptr(),
+        _ => std::ptr::null(),
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glXQueryExtensionsString(dpy: *mut Display, _screen: c_int) -> *const c_char {
+    if ok(dpy) {
+        EXTENSIONS.as_ptr()
+    } else {
+        std::ptr::null()
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glXQueryServerString(dpy: *mut Display, _screen: c_int, name: c_int) -> *const c_char {
+    if ok(dpy) {
+        string(name)
+    } else {
+        std::ptr::null()
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetClientString(_dpy: *mut Display, name: c_int) -> *const c_char {
+    string(name)
+}
+
+// ---- Visuals and FBConfigs ----
+
+#[no_mangle]
+pub unsafe extern "C" fn glXChooseVisual(dpy: *mut Display, screen: c_int, attribs: *mut c_int) -> *mut XVisualInfo {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) {
+            return std::ptr::null_mut();
+        }
+        let mut req = Request::new();
+        req.set(config::GLX_DOUBLEBUFFER, 0);
+        let mut rgba = false;
+        if !attribs.is_null() {
+            let mut i = 0;
+            loop {
+                // SAFETY: a None-terminated list; booleans stand alone, others take a value.
+                let a = unsafe { *attribs.add(i) };
+                i += 1;
+                match a {
+                    0 => break,
+                    config::GLX_USE_GL => {}
+                    config::GLX_RGBA => rgba = true,
+                    config::GLX_DOUBLEBUFFER => {
+                        req.set(a, 1);
+                    }
+                    config::GLX_STEREO => {
+                        req.set(a, 1);
+                    }
+                    _ => {
+                        // SAFETY: as above.
+                        let v = unsafe { *attribs.add(i) };
+                        i += 1;
+                        // The buffer size is for color-index visuals only.
+                        if a != config::GLX_BUFFER_SIZE && !req.set(a, v) {
+                            return std::ptr::null_mut();
+                        }
+                    }
+                }
+                if i > 8192 {
+                    return std::ptr::null_mut();
+                }
+            }
+        }
+        if !rgba {
+            return std::ptr::null_mut(); // no color-index visuals
+        }
+        match req.choose(&config::screen_configs(dpy, screen)).first() {
+            Some(c) => g::visual_info(dpy, c),
+            None => std::ptr::null_mut(),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetConfig(
+    dpy: *mut Display,
+    vis: *mut XVisualInfo,
+    attrib: c_int,
+    value: *mut c_int,
+) -> c_int {
+    guard(GLX_BAD_VISUAL, || {
+        if !ok(dpy) {
+            return GLX_NO_EXTENSION;
+        }
+        if vis.is_null() || value.is_null() {
+            return GLX_BAD_VISUAL;
+        }
+        // SAFETY: a non-null XVisualInfo.
+        let screen = unsafe { (*vis).screen };
+        let x = xlib().expect("checked");
+        // SAFETY: a live Display.
+        if screen < 0 || screen >= unsafe { (x.screen_count)(dpy) } {
+            return GLX_BAD_SCREEN;
+        }
+        let Some(c) = g::visual_config(dpy, vis) else {
+            if attrib == config::GLX_USE_GL {
+                // SAFETY: non-null (checked).
+                unsafe { *value = 0 };
+                return SUCCESS;
+            }
+            return GLX_BAD_VISUAL;
+        };
+        match config::attrib(c, attrib) {
+            Some(v) => {
+                // SAFETY: non-null (checked).
+                unsafe { *value = v };
+                SUCCESS
+            }
+            None => GLX_BAD_ATTRIBUTE,
+        }
+    })
+}
+
+/// A malloc'd array of configs (the caller frees it with XFree).
+fn config_array(v: &[&'static FbConfig], n: *mut c_int) -> *mut GLXFBConfig {
+    if !n.is_null() {
+        // SAFETY: non-null out-pointer.
+        unsafe { *n = v.len() as c_int };
+    }
+    if v.is_empty() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: malloc of v.len() pointers, filled in full; XFree is free().
+    unsafe {
+        let p = libc::malloc(std::mem::size_of::<GLXFBConfig>() * v.len()) as *mut GLXFBConfig;
+        if p.is_null() {
+            if !n.is_null() {
+                *n = 0;
+            }
+            return p;
+        }
+        for (i, c) in v.iter().enumerate() {
+            *p.add(i) = *c as *const FbConfig;
+        }
+        p
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetFBConfigs(dpy: *mut Display, screen: c_int, n: *mut c_int) -> *mut GLXFBConfig {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) {
+            return config_array(&[], n);
+        }
+        config_array(&config::listed_configs(dpy, screen), n)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXChooseFBConfig(
+    dpy: *mut Display,
+    screen: c_int,
+    attribs: *const c_int,
+    n: *mut c_int,
+) -> *mut GLXFBConfig {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) {
+            return config_array(&[], n);
+        }
+        let mut req = Request::new();
+        // SAFETY: a None-terminated attribute list (or null).
+        for (a, v) in unsafe { pairs(attribs) } {
+            if !req.set(a, v) {
+                return config_array(&[], n); // BadValue
+            }
+        }
+        config_array(&req.choose(&config::screen_configs(dpy, screen)), n)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetFBConfigAttrib(
+    dpy: *mut Display,
+    cfg: GLXFBConfig,
+    attrib: c_int,
+    value: *mut c_int,
+) -> c_int {
+    guard(GLX_BAD_ATTRIBUTE, || {
+        if !ok(dpy) {
+            return GLX_NO_EXTENSION;
+        }
+        let Some(c) = config::validate(cfg) else { return GLX_BAD_ATTRIBUTE };
+        match (config::attrib(c, attrib), value.is_null()) {
+            (Some(v), false) => {
+                // SAFETY: non-null (checked).
+                unsafe { *value = v };
+                SUCCESS
+            }
+            _ => GLX_BAD_ATTRIBUTE,
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, cfg: GLXFBConfig) -> *mut XVisualInfo {
+    guard(std::ptr::null_mut(), || match (ok(dpy), config::validate(cfg)) {
+        (true, Some(c)) => g::visual_info(dpy, c),
+        _ => std::ptr::null_mut(),
+    })
+}
+
+// ---- Contexts ----
+
+#[no_mangle]
+pub extern "C" fn glXCreateContext(
+    dpy: *mut Display,
+    vis: *mut XVisualInfo,
+    share: GLXContext,
+    _direct: Bool,
+) -> GLXContext {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) {
+            return std::ptr::null_mut();
+        }
+        match g::visual_config(dpy, vis) {
+            Some(c) => g::create_context(c, share, config::GLX_RGBA_TYPE),
+            None => std::ptr::null_mut(), // BadValue
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXCreateNewContext(
+    dpy: *mut Display,
+    cfg: GLXFBConfig,
+    render_type: c_int,
+    share: GLXContext,
+    _direct: Bool,
+) -> GLXContext {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) || render_type != config::GLX_RGBA_TYPE {
+            return std::ptr::null_mut();
+        }
+        match config::validate(cfg) {
+            Some(c) => g::create_context(c, share, render_type),
+            None => std::ptr::null_mut(), // GLXBadFBConfig
+        }
+    })
+}
+
+/// GLX_ARB_create_context(_profile): versions 1.0 to 1.5 (any profile mask names the
+/// compatibility profile below 3.2); anything newer fails (BadMatch), as do unknown
+/// attributes and flags other than debug.
+#[no_mangle]
+pub unsafe extern "C" fn glXCreateContextAttribsARB(
+    dpy: *mut Display,
+    cfg: GLXFBConfig,
+    share: GLXContext,
+    _direct: Bool,
+    attribs: *const c_int,
+) -> GLXContext {
+    guard(std::ptr::null_mut(), || {
+        if !ok(dpy) {
+            return std::ptr::null_mut();
+        }
+        let Some(c) = config::validate(cfg) else { return std::ptr::null_mut() };
+        let (mut major, mut minor, mut render_type) = (1, 0, config::GLX_RGBA_TYPE);
+        // SAFETY: a None-terminated attribute list (or null).
+        for (a, v) in unsafe { pairs(attribs) } {
+            match a {
+                GLX_CONTEXT_MAJOR_VERSION_ARB => major = v,
+                GLX_CONTEXT_MINOR_VERSION_ARB => minor = v,
+                GLX_CONTEXT_FLAGS_ARB if v & !GLX_CONTEXT_DEBUG_BIT_ARB == 0 => {}
+                GLX_CONTEXT_PROFILE_MASK_ARB
+                    if v & !(GLX_CONTEXT_CORE_PROFILE_BIT_ARB | GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB) == 0
+                        && v != 0 => {}
+                config::GLX_RENDER_TYPE => render_type = v,
+                _ => return std::ptr::null_mut(),
+            }
+        }
+        if major != 1 || !(0..=5).contains(&minor) || render_type != config::GLX_RGBA_TYPE {
+            return std::ptr::null_mut();
+        }
+        g::create_context(c, share, render_type)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
+    guard((), || {
+        if ok(dpy) {
+            g::destroy_context(ctx)
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXMakeCurrent(dpy: *mut Display, drawable: Xid, ctx: GLXContext) -> Bool {
+    guard(FALSE, || g::make_current(dpy, drawable, drawable, ctx) as Bool)
+}
+
+#[no_mangle]
+pub extern "C" fn glXMakeContextCurrent(dpy: *mut Display, draw: Xid, read: Xid, ctx: GLXContext) -> Bool {
+    guard(FALSE, || g::make_current(dpy, draw, read, ctx) as Bool)
+}
+
+#[no_mangle]
+pub extern "C" fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
+    guard((), || {
+        if ok(dpy) {
+            g::copy_context(src, dst, mask as u32)
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
+    guard(FALSE, || (ok(dpy) && g::is_live(ctx)) as Bool)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryContext(
+    dpy: *mut Display,
+    ctx: GLXContext,
+    attrib: c_int,
+    value: *mut c_int,
+) -> c_int {
+    guard(GLX_BAD_CONTEXT, || {
+        if !ok(dpy) {
+            return GLX_NO_EXTENSION;
+        }
+        if !g::is_live(ctx) {
+            return GLX_BAD_CONTEXT;
+        }
+        // SAFETY: live (checked).
+        let c = unsafe { &*ctx };
+        let v = match attrib {
+            config::GLX_FBCONFIG_ID => c.config.id,
+            config::GLX_RENDER_TYPE => c.render_type,
+            config::GLX_SCREEN => c.config.screen,
+            _ => return GLX_BAD_ATTRIBUTE,
+        };
+        if !value.is_null() {
+            // SAFETY: non-null (checked).
+            unsafe { *value = v };
+        }
+        SUCCESS
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetCurrentContext() -> GLXContext {
+    guard(std::ptr::null_mut(), || g::current().ctx)
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetCurrentDrawable() -> Xid {
+    guard(0, || g::current().draw)
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetCurrentReadDrawable() -> Xid {
+    guard(0, || g::current().read)
+}
+
+#[no_mangle]
+pub extern "C" fn glXGetCurrentDisplay() -> *mut Display {
+    guard(std::ptr::null_mut(), g::current_display)
+}
+
+// ---- Drawing ----
+
+#[no_mangle]
+pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
+    guard((), || g::swap_buffers(dpy, drawable))
+}
+
+#[no_mangle]
+pub extern "C" fn glXWaitGL() {
+    guard((), || {
+        super::with_ctx(|c| c.finish());
+        g::after_flush();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXWaitX() {
+    guard((), || {
+        let dpy = g::current_display();
+        if let (false, Some(x)) = (dpy.is_null(), xlib()) {
+            // SAFETY: the Display of the current binding, still open while in use.
+            unsafe { (x.sync)(dpy, 0) };
+        }
+    })
+}
+
+// ---- GLX 1.3 drawables ----
+
+#[no_mangle]
+pub extern "C" fn glXCreateWindow(dpy: *mut Display, cfg: GLXFBConfig, win: Xid, _attribs: *const c_int) -> Xid {
+    guard(0, || match (ok(dpy), config::validate(cfg)) {
+        (true, Some(c)) => g::create_drawable(dpy, c, win, Kind::Window),
+        _ => 0,
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: Xid) {
+    guard((), || {
+        if ok(dpy) {
+            g::destroy_drawable(dpy, win, &[Kind::Window])
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXCreatePixmap(dpy: *mut Display, cfg: GLXFBConfig, pixmap: Xid, _attribs: *const c_int) -> Xid {
+    guard(0, || match (ok(dpy), config::validate(cfg)) {
+        (true, Some(c)) => g::create_drawable(dpy, c, pixmap, Kind::Pixmap),
+        _ => 0,
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: Xid) {
+    guard((), || {
+        if ok(dpy) {
+            g::destroy_drawable(dpy, pixmap, &[Kind::Pixmap])
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXCreateGLXPixmap(dpy: *mut Display, vis: *mut XVisualInfo, pixmap: Xid) -> Xid {
+    guard(0, || match (ok(dpy), g::visual_config(dpy, vis)) {
+        (true, Some(c)) => g::create_drawable(dpy, c, pixmap, Kind::Pixmap),
+        _ => 0,
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: Xid) {
+    glXDestroyPixmap(dpy, pixmap)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXCreatePbuffer(dpy: *mut Display, cfg: GLXFBConfig, attribs: *const c_int) -> Xid {
+    guard(0, || {
+        let (true, Some(c)) = (ok(dpy), config::validate(cfg)) else { return 0 };
+        let (mut w, mut h, mut preserved, mut largest) = (0, 0, true, false);
+        // SAFETY: a None-terminated attribute list (or null).
+        for (a, v) in unsafe { pairs(attribs) } {
+            match a {
+                GLX_PBUFFER_WIDTH => w = v,
+                GLX_PBUFFER_HEIGHT => h = v,
+                GLX_PRESERVED_CONTENTS => preserved = v != 0,
+                GLX_LARGEST_PBUFFER => largest = v != 0,
+                _ => return 0, // BadValue
+            }
+        }
+        g::create_pbuffer(dpy, c, w, h, preserved, largest)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: Xid) {
+    guard((), || {
+        if ok(dpy) {
+            g::destroy_drawable(dpy, pbuf, &[Kind::Pbuffer])
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: Xid, attrib: c_int, value: *mut c_uint) {
+    guard((), || {
+        if !ok(dpy) || value.is_null() || draw == 0 {
+            return;
+        }
+        let got = g::with_surface(dpy, draw, |s| {
+            Some(match attrib {
+                GLX_WIDTH => s.width as c_uint,
+                GLX_HEIGHT => s.height as c_uint,
+                GLX_PRESERVED_CONTENTS => s.preserved as c_uint,
+                GLX_LARGEST_PBUFFER => s.largest as c_uint,
+                config::GLX_FBCONFIG_ID => s.config.id as c_uint,
+                GLX_EVENT_MASK => s.event_mask as c_uint,
+                _ => return None,
+            })
+        });
+        let v = match got {
+            Some(v) => v,
+            // A window used without glXCreateWindow: its size.
+            None => match (attrib, g::drawable_size(dpy, draw)) {
+                (GLX_WIDTH, Some((w, _))) => Some(w as c_uint),
+                (GLX_HEIGHT, Some((_, h))) => Some(h as c_uint),
+                _ => None,
+            },
+        };
+        if let Some(v) = v {
+            // SAFETY: non-null (checked).
+            unsafe { *value = v };
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXSelectEvent(dpy: *mut Display, draw: Xid, mask: c_ulong) {
+    guard((), || {
+        if ok(dpy) {
+            g::with_surface(dpy, draw, |s| s.event_mask = mask);
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetSelectedEvent(dpy: *mut Display, draw: Xid, mask: *mut c_ulong) {
+    guard((), || {
+        if !ok(dpy) || mask.is_null() {
+            return;
+        }
+        if let Some(m) = g::with_surface(dpy, draw, |s| s.event_mask) {
+            // SAFETY: non-null (checked).
+            unsafe { *mask = m };
+        }
+    })
+}
+
+// ---- Entry points ----
+
+/// glXGetProcAddress: any exported gl*/glX* function of this library (NULL otherwise).
+#[no_mangle]
+pub unsafe extern "C" fn glXGetProcAddress(name: *const u8) -> GLXextFuncPtr {
+    guard(None, || {
+        if name.is_null() {
+            return None;
+        }
+        // SAFETY: a NUL-terminated string from the caller.
+        let n = unsafe { CStr::from_ptr(name.cast()) };
+        if !n.to_bytes().starts_with(b"gl") {
+            return None;
+        }
+        let p: *mut c_void = own_symbol(n)?;
+        // SAFETY: the symbol is one of our exported extern "C" functions.
+        Some(unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn()>(p) })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glXGetProcAddressARB(name: *const u8) -> GLXextFuncPtr {
+    // SAFETY: same contract.
+    unsafe { glXGetProcAddress(name) }
+}

@@ -1,0 +1,168 @@
+//! The few Xlib functions GLX needs, loaded at run time with dlopen("libX11.so.6"), so that
+//! libsoftgl.so has no link-time X dependency: without libX11 every GLX call fails cleanly.
+//! `SOFTGL_LIBX11` names another library to load instead (the tests point it at a missing
+//! file to check that path). Struct layouts follow X11/Xlib.h and X11/Xutil.h.
+
+use std::ffi::{c_char, c_int, c_long, c_uint, c_ulong, c_void, CString};
+use std::sync::OnceLock;
+
+/// Opaque `Display`.
+pub type Display = c_void;
+pub type Xid = c_ulong;
+pub type Gc = *mut c_void;
+
+pub const TRUE_COLOR: c_int = 4;
+pub const DIRECT_COLOR: c_int = 5;
+pub const VISUAL_ID_MASK: c_long = 0x1;
+pub const VISUAL_SCREEN_MASK: c_long = 0x2;
+pub const Z_PIXMAP: c_int = 2;
+pub const LSB_FIRST: c_int = 0;
+
+/// `XVisualInfo` (Xutil.h).
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct XVisualInfo {
+    pub visual: *mut c_void,
+    pub visualid: c_ulong,
+    pub screen: c_int,
+    pub depth: c_int,
+    pub class: c_int,
+    pub red_mask: c_ulong,
+    pub green_mask: c_ulong,
+    pub blue_mask: c_ulong,
+    pub colormap_size: c_int,
+    pub bits_per_rgb: c_int,
+}
+
+/// `XPixmapFormatValues` (Xlib.h).
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct XPixmapFormatValues {
+    pub depth: c_int,
+    pub bits_per_pixel: c_int,
+    pub scanline_pad: c_int,
+}
+
+/// `XImage` (Xlib.h), filled in by hand and completed by XInitImage; the data stays ours.
+#[repr(C)]
+pub struct XImage {
+    pub width: c_int,
+    pub height: c_int,
+    pub xoffset: c_int,
+    pub format: c_int,
+    pub data: *mut c_char,
+    pub byte_order: c_int,
+    pub bitmap_unit: c_int,
+    pub bitmap_bit_order: c_int,
+    pub bitmap_pad: c_int,
+    pub depth: c_int,
+    pub bytes_per_line: c_int,
+    pub bits_per_pixel: c_int,
+    pub red_mask: c_ulong,
+    pub green_mask: c_ulong,
+    pub blue_mask: c_ulong,
+    pub obdata: *mut c_char,
+    /// The six function pointers of `struct funcs`, set by XInitImage.
+    pub funcs: [*mut c_void; 6],
+}
+
+/// `XErrorEvent` (Xlib.h).
+#[repr(C)]
+pub struct XErrorEvent {
+    pub kind: c_int,
+    pub display: *mut Display,
+    pub resourceid: Xid,
+    pub serial: c_ulong,
+    pub error_code: u8,
+    pub request_code: u8,
+    pub minor_code: u8,
+}
+
+pub type ErrorHandler = Option<unsafe extern "C" fn(*mut Display, *mut XErrorEvent) -> c_int>;
+
+/// The resolved functions.
+pub struct Xlib {
+    pub get_visual_info: unsafe extern "C" fn(*mut Display, c_long, *mut XVisualInfo, *mut c_int) -> *mut XVisualInfo,
+    pub free: unsafe extern "C" fn(*mut c_void) -> c_int,
+    pub default_screen: unsafe extern "C" fn(*mut Display) -> c_int,
+    pub screen_count: unsafe extern "C" fn(*mut Display) -> c_int,
+    #[allow(clippy::type_complexity)]
+    pub get_geometry: unsafe extern "C" fn(
+        *mut Display,
+        Xid,
+        *mut Xid,
+        *mut c_int,
+        *mut c_int,
+        *mut c_uint,
+        *mut c_uint,
+        *mut c_uint,
+        *mut c_uint,
+    ) -> c_int,
+    pub create_gc: unsafe extern "C" fn(*mut Display, Xid, c_ulong, *mut c_void) -> Gc,
+    pub free_gc: unsafe extern "C" fn(*mut Display, Gc) -> c_int,
+    #[allow(clippy::type_complexity)]
+    pub put_image:
+        unsafe extern "C" fn(*mut Display, Xid, Gc, *mut XImage, c_int, c_int, c_int, c_int, c_uint, c_uint) -> c_int,
+    pub init_image: unsafe extern "C" fn(*mut XImage) -> c_int,
+    pub sync: unsafe extern "C" fn(*mut Display, c_int) -> c_int,
+    pub flush: unsafe extern "C" fn(*mut Display) -> c_int,
+    pub set_error_handler: unsafe extern "C" fn(ErrorHandler) -> ErrorHandler,
+    pub list_pixmap_formats: unsafe extern "C" fn(*mut Display, *mut c_int) -> *mut XPixmapFormatValues,
+    pub query_extension: unsafe extern "C" fn(*mut Display, *const c_char, *mut c_int, *mut c_int, *mut c_int) -> c_int,
+}
+
+// SAFETY: the struct holds only function pointers into a library that is never unloaded.
+unsafe impl Send for Xlib {}
+// SAFETY: as above.
+unsafe impl Sync for Xlib {}
+
+/// libX11, loaded on first use; None when it cannot be loaded or lacks a function.
+pub fn xlib() -> Option<&'static Xlib> {
+    static LIB: OnceLock<Option<Xlib>> = OnceLock::new();
+    LIB.get_or_init(load).as_ref()
+}
+
+fn load() -> Option<Xlib> {
+    let name = std::env::var("SOFTGL_LIBX11").unwrap_or_else(|_| "libX11.so.6".to_string());
+    let cname = CString::new(name).ok()?;
+    // SAFETY: dlopen with a NUL-terminated name; the handle is kept for the process lifetime.
+    let handle = unsafe { libc::dlopen(cname.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    if handle.is_null() {
+        return None;
+    }
+    let sym = |n: &str| -> Option<*mut c_void> {
+        let c = CString::new(n).ok()?;
+        // SAFETY: a valid handle and a NUL-terminated symbol name.
+        let p = unsafe { libc::dlsym(handle, c.as_ptr()) };
+        (!p.is_null()).then_some(p)
+    };
+    /// A function pointer of type `T` from a symbol address.
+    unsafe fn cast<T>(p: *mut c_void) -> T {
+        assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
+        // SAFETY: the caller says `p` is a function of type `T`; the sizes are equal.
+        unsafe { std::mem::transmute_copy::<*mut c_void, T>(&p) }
+    }
+    macro_rules! f {
+        ($name:literal) => {
+            // SAFETY: the symbol is the Xlib function of that name, whose C prototype the
+            // field type spells out (Xlib.h).
+            unsafe { cast(sym($name)?) }
+        };
+    }
+    Some(Xlib {
+        get_visual_info: f!("XGetVisualInfo"),
+        free: f!("XFree"),
+        default_screen: f!("XDefaultScreen"),
+        screen_count: f!("XScreenCount"),
+        get_geometry: f!("XGetGeometry"),
+        create_gc: f!("XCreateGC"),
+        free_gc: f!("XFreeGC"),
+        put_image: f!("XPutImage"),
+        init_image: f!("XInitImage"),
+        sync: f!("XSync"),
+        flush: f!("XFlush"),
+        set_error_handler: f!("XSetErrorHandler"),
+        list_pixmap_formats: f!("XListPixmapFormats"),
+        query_extension: f!("XQueryExtension"),
+    })
+}

@@ -1,0 +1,275 @@
+//! GLX on softgl under Xvfb: (1) tests/glx/glx_triangles.c draws through GLX into X windows
+//! (double- and single-buffered visuals, a resize, an FBConfig window, a pbuffer), reads
+//! the windows back with XGetImage and must match softgl's OSMesa image of the same drawing
+//! exactly, besides its own checks of the GLX queries and error cases; the same program
+//! with libX11 unloadable (SOFTGL_LIBX11) sees every GLX call fail cleanly. (2) The system
+//! freeglut, linked as usual with -lglut -lGL and run with only libGL.so.1 mapped to
+//! softgl, opens a window and draws; the window read back must equal the image softgl's
+//! headless GLUT makes of the same program. Without Xvfb the tests print SKIP and pass,
+//! unless SOFTGL_REQUIRE_OSMESA=1.
+
+mod common;
+
+use common::*;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+/// An Xvfb server on a free display, killed on drop.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+static START: Mutex<()> = Mutex::new(());
+
+fn find_xvfb() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join("Xvfb")).find(|p| p.is_file())
+}
+
+impl Xvfb {
+    fn start(dir: &Path) -> Option<Xvfb> {
+        let Some(exe) = find_xvfb() else {
+            assert!(
+                std::env::var("SOFTGL_REQUIRE_OSMESA").as_deref() != Ok("1"),
+                "Xvfb is required (SOFTGL_REQUIRE_OSMESA=1) but not installed: apt-get install xvfb (scripts/setup.sh)"
+            );
+            eprintln!("SKIP: Xvfb not installed (apt-get install xvfb); GLX test skipped");
+            return None;
+        };
+        let _g = START.lock().unwrap_or_else(|e| e.into_inner());
+        for n in 91..160 {
+            let lock = PathBuf::from(format!("/tmp/.X{n}-lock"));
+            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
+            if lock.exists() || socket.exists() {
+                continue;
+            }
+            let log = std::fs::File::create(dir.join(format!("xvfb-{n}.log"))).expect("xvfb log");
+            let mut child = Command::new(&exe)
+                .args([format!(":{n}").as_str(), "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+                .stdout(Stdio::null())
+                .stderr(log)
+                .spawn()
+                .expect("start Xvfb");
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(20) {
+                if child.try_wait().ok().flatten().is_some() {
+                    break; // display taken after all: try the next one
+                }
+                let ours = std::fs::read_to_string(&lock).is_ok_and(|s| s.trim() == child.id().to_string());
+                if ours && socket.exists() {
+                    return Some(Xvfb { child, display: format!(":{n}") });
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        panic!("could not start Xvfb on any display :91..:159");
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Run a program with a time limit; returns (success, stdout, stderr).
+fn run(cmd: &mut Command) -> (bool, String, String) {
+    cmd.stdout(Stdio::piped()).stderr(Stdio::piped());
+    let mut child = cmd.spawn().expect("run test program");
+    let start = Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let out = child.wait_with_output().expect("output");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// An image written by glx_triangles: u32 width, u32 height, RGB rows top-down; as RGBA.
+fn read_rgb(path: &Path) -> (u32, u32, Vec<u8>) {
+    let d = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let w = u32::from_le_bytes(d[0..4].try_into().unwrap());
+    let h = u32::from_le_bytes(d[4..8].try_into().unwrap());
+    assert_eq!(d.len(), 8 + (w * h * 3) as usize, "{}: size", path.display());
+    (w, h, d[8..].chunks_exact(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect())
+}
+
+/// A binary PPM (P6, maxval 255) as RGBA.
+fn read_ppm(path: &Path) -> (u32, u32, Vec<u8>) {
+    let d = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut fields = Vec::new();
+    let mut i = 0;
+    while fields.len() < 4 {
+        while d[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        let s = i;
+        while !d[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        fields.push(String::from_utf8_lossy(&d[s..i]).into_owned());
+    }
+    assert_eq!(fields[0], "P6");
+    let (w, h): (u32, u32) = (fields[1].parse().unwrap(), fields[2].parse().unwrap());
+    let px = &d[i + 1..];
+    assert_eq!(px.len(), (w * h * 3) as usize, "{}: size", path.display());
+    (w, h, px.chunks_exact(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect())
+}
+
+fn save_png(path: &Path, w: u32, h: u32, rgba: &[u8]) {
+    image::save_buffer(path, rgba, w, h, image::ExtendedColorType::Rgba8).expect("write png");
+}
+
+#[test]
+fn glx_windows_match_osmesa() {
+    let dir = out_dir("glx");
+    // libsoftgl itself has no link-time X dependency.
+    if let Ok(out) = Command::new("readelf").arg("-d").arg(softgl_lib()).output() {
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("NEEDED"), "readelf lists libsoftgl's dependencies");
+        assert!(!text.contains("libX11"), "libsoftgl.so must not link libX11:\n{text}");
+    }
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let exe = dir.join("glx_triangles");
+    cc_softgl(&[repo_root().join("tests/glx/glx_triangles.c")], &exe, &["-lX11"]);
+
+    let (ok, out, err) = run(Command::new(&exe).arg(&dir).env("DISPLAY", &x.display));
+    print!("{out}");
+    eprint!("{err}");
+    let checks: Vec<&str> = out.lines().filter(|l| l.starts_with("check ")).collect();
+    // "check NAME ok|FAIL DETAIL", NAME possibly of several words.
+    let failed: Vec<&&str> = checks.iter().filter(|l| !l.split_whitespace().any(|t| t == "ok")).collect();
+    println!("{} GLX checks, {} failed", checks.len(), failed.len());
+    assert!(ok && failed.is_empty() && out.contains("failures 0"), "GLX checks failed: {failed:?}\n{err}");
+    assert!(checks.len() >= 39, "all checks ran ({})", checks.len());
+
+    for name in ["double", "resized", "single", "fbconfig", "pbuffer"] {
+        let (w, h, win) = read_rgb(&dir.join(format!("{name}-window.rgb")));
+        let (w2, h2, reference) = read_rgb(&dir.join(format!("{name}-osmesa.rgb")));
+        assert_eq!((w, h), (w2, h2), "{name}: sizes");
+        save_png(&dir.join(format!("{name}-window.png")), w, h, &win);
+        let d = compare_rgba(&win, &reference, 3);
+        println!("{name:>9} {w}x{h} window vs OSMesa: {d}");
+        assert!(d.exact == d.pixels, "{name}: the window differs from softgl's OSMesa image: {d}");
+        let colors: std::collections::HashSet<&[u8]> = win.chunks_exact(4).collect();
+        assert!(colors.len() > 100, "{name}: the triangles are drawn ({} colors)", colors.len());
+    }
+
+    // Without libX11 every GLX call fails cleanly.
+    let (ok, out, err) = run(Command::new(&exe)
+        .arg("--no-x")
+        .env("DISPLAY", &x.display)
+        .env("SOFTGL_LIBX11", "/nonexistent/libX11.so.6"));
+    print!("{out}");
+    assert!(ok && out.contains("failures 0") && out.matches(" ok").count() == 6, "no-X11 checks failed:\n{out}{err}");
+}
+
+/// Whether libsoftgl exports `name`.
+fn softgl_exports(name: &str) -> bool {
+    let lib = std::ffi::CString::new(softgl_lib().to_string_lossy().as_bytes()).unwrap();
+    let sym = std::ffi::CString::new(name).unwrap();
+    // SAFETY: dlopen/dlsym/dlclose with NUL-terminated strings; nothing from the library is
+    // called.
+    unsafe {
+        let h = libc::dlopen(lib.as_ptr(), libc::RTLD_LAZY | libc::RTLD_LOCAL);
+        assert!(!h.is_null(), "dlopen libsoftgl");
+        let found = !libc::dlsym(h, sym.as_ptr()).is_null();
+        libc::dlclose(h);
+        found
+    }
+}
+
+fn link(dir: &Path, name: &str, target: &Path) {
+    let l = dir.join(name);
+    let _ = std::fs::remove_file(&l);
+    std::os::unix::fs::symlink(target, &l).expect("symlink");
+}
+
+#[test]
+fn system_freeglut_on_glx() {
+    let dir = out_dir("glx-freeglut");
+    let src = repo_root().join("tests/glx/glut_window.c");
+    let x_exe = dir.join("glut_window_x");
+    let headless_exe = dir.join("glut_window");
+    if !try_cc(std::slice::from_ref(&src), &x_exe, &["-DREAD_X", "-lglut", "-lGL", "-lX11"])
+        || !try_cc(&[src], &headless_exe, &["-lglut", "-lGL"])
+    {
+        assert!(
+            std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(),
+            "could not build against the system freeglut/libGL/libX11 (apt-get install libglut-dev libgl-dev libx11-dev)"
+        );
+        eprintln!("SKIP: no system freeglut/libGL/libX11 to link against");
+        return;
+    }
+    let Some(x) = Xvfb::start(&dir) else { return };
+
+    // Only libGL.so.1 is softgl: the GLUT is the system freeglut.
+    let gl_dir = dir.join("dropin-gl");
+    std::fs::create_dir_all(&gl_dir).unwrap();
+    link(&gl_dir, "libGL.so.1", &softgl_lib());
+    let mut cmd = Command::new(&x_exe);
+    let readback = dir.join("window.ppm");
+    cmd.env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &gl_dir).env("GLX_READBACK", &readback);
+    // freeglut is linked with BIND_NOW and needs glBitmap/glRasterPos2i (bitmap fonts, not
+    // used here); until softgl has them, no-op stand-ins are preloaded.
+    let missing: Vec<&str> = ["glBitmap", "glRasterPos2i"].into_iter().filter(|s| !softgl_exports(s)).collect();
+    if !missing.is_empty() {
+        let stub_c = dir.join("stub.c");
+        let body: String = missing
+            .iter()
+            .map(|s| match *s {
+                "glBitmap" => "void glBitmap(int w, int h, float a, float b, float c, float d, const void *p) {}\n",
+                _ => "void glRasterPos2i(int x, int y) {}\n",
+            })
+            .collect();
+        std::fs::write(&stub_c, body).unwrap();
+        let stub = dir.join("stub.so");
+        cc(&[stub_c], &stub, &["-shared", "-fPIC", "-w"]);
+        println!("preloading no-op {missing:?} (not in libsoftgl yet)");
+        cmd.env("LD_PRELOAD", &stub);
+    }
+    let (ok, xlog, err) = run(&mut cmd);
+    print!("{xlog}");
+    eprint!("{err}");
+    assert!(ok, "the program failed on the system freeglut with softgl's GLX");
+    assert_eq!(xlog.lines().collect::<Vec<_>>(), ["display 1 320x240", "display 2 320x240"], "freeglut's callbacks");
+    let (w, h, win) = read_ppm(&readback);
+    assert_eq!((w, h), (320, 240));
+    save_png(&dir.join("window.png"), w, h, &win);
+
+    // The same program on softgl's headless GLUT.
+    let headless_dir = dir.join("dropin-headless");
+    std::fs::create_dir_all(&headless_dir).unwrap();
+    let glut = softgl_lib_dir().join("libglut.so");
+    assert!(glut.exists(), "libglut.so not built beside libsoftgl.so");
+    link(&headless_dir, "libGL.so.1", &softgl_lib());
+    link(&headless_dir, "libglut.so.3", &glut);
+    link(&headless_dir, "libglut.so.3.12", &glut);
+    let png = dir.join("headless.png");
+    let (ok, hlog, err) = run(Command::new(&headless_exe)
+        .env("LD_LIBRARY_PATH", &headless_dir)
+        .env("SOFTGL_GLUT_OUTPUT", &png)
+        .env_remove("DISPLAY"));
+    eprint!("{err}");
+    assert!(ok, "the program failed on the headless GLUT");
+    assert_eq!(hlog, xlog, "the same callbacks on both GLUTs");
+    let img = image::open(&png).expect("headless frame").to_rgba8();
+    assert_eq!(img.dimensions(), (w, h));
+    let d = compare_rgba(&win, img.as_raw(), 3);
+    println!("freeglut window vs headless GLUT {w}x{h}: {d}");
+    let lit = win.chunks_exact(4).filter(|p| p[0] > 60 || p[1] > 60 || p[2] > 90).count();
+    assert!(lit > 5000, "the scene is drawn ({lit} bright pixels)");
+    assert!(d.exact == d.pixels, "the X window differs from the headless GLUT frame: {d}");
+}
