@@ -3,7 +3,8 @@
  * with XGetImage, and renders the same drawing through softgl's OSMesa for the comparison
  * (done by tests/glx.rs). Also checks the GLX queries, a single-buffered window (glFlush
  * shows the image), a resize followed at glXSwapBuffers, FBConfigs, a pbuffer,
- * glXCreateContextAttribsARB, shared display lists, glXCopyContext and bad arguments.
+ * a pixmap, glXCreateContextAttribsARB, shared display lists, glXCopyContext and bad
+ * arguments.
  * Prints "check NAME ok|FAIL ..." lines; writes OUTDIR/NAME-window.rgb and
  * OUTDIR/NAME-osmesa.rgb (u32 width, u32 height, then RGB rows top-down). */
 #include <GL/glx.h>
@@ -71,11 +72,15 @@ static int shift_of(unsigned long mask) {
     return s;
 }
 
-/* The window's pixels as RGB, top-down. */
-static unsigned char *read_window(Display *dpy, Window win, int w, int h) {
+/* The window's (or pixmap's) pixels as RGB, top-down. */
+static unsigned char *read_window(Display *dpy, Drawable win, int w, int h) {
     XImage *img = XGetImage(dpy, win, 0, 0, w, h, AllPlanes, ZPixmap);
     if (!img) return NULL;
     unsigned char *rgb = malloc((size_t)w * h * 3);
+    if (!img->red_mask) { /* a pixmap has no visual: the default visual's layout */
+        Visual *v = DefaultVisual(dpy, DefaultScreen(dpy));
+        img->red_mask = v->red_mask, img->green_mask = v->green_mask, img->blue_mask = v->blue_mask;
+    }
     int rs = shift_of(img->red_mask), gs = shift_of(img->green_mask), bs = shift_of(img->blue_mask);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -124,7 +129,7 @@ static Window make_window(Display *dpy, XVisualInfo *vi, int x, int y, int w, in
 }
 
 /* Compare the window with OSMesa and write both; returns the window image. */
-static void capture(const char *name, Display *dpy, Window win, int w, int h) {
+static void capture(const char *name, Display *dpy, Drawable win, int w, int h) {
     unsigned char *win_rgb = read_window(dpy, win, w, h);
     check(name, win_rgb != NULL, "XGetImage");
     if (!win_rgb) return;
@@ -288,7 +293,17 @@ int main(int argc, char **argv) {
                 unsigned char *ref = osmesa_image(64, 48);
                 write_rgb("pbuffer", "window", 64, 48, rgb);
                 write_rgb("pbuffer", "osmesa", 64, 48, ref);
+                /* A GLX pixmap: glFinish puts the image into the X pixmap. */
+                Pixmap pm = XCreatePixmap(dpy, RootWindow(dpy, scr), 50, 40, fvi->depth);
+                GLXPixmap gpm = glXCreatePixmap(dpy, cfgs[0], pm, NULL);
+                check("pixmap", gpm && glXMakeContextCurrent(dpy, gpm, gpm, c15), NULL);
+                draw(50, 40);
+                glFinish();
+                XSync(dpy, False);
+                capture("pixmap", dpy, pm, 50, 40);
                 glXMakeContextCurrent(dpy, None, None, NULL);
+                glXDestroyPixmap(dpy, gpm);
+                XFreePixmap(dpy, pm);
                 glXDestroyPbuffer(dpy, pb);
                 glXDestroyWindow(dpy, gw);
                 glXDestroyContext(dpy, c15);
