@@ -1,5 +1,6 @@
 //! GLX on softgl under Xvfb: (1) tests/glx/glx_triangles.c draws through GLX into X windows
-//! (double- and single-buffered visuals, a resize, an FBConfig window, a pbuffer, a pixmap),
+//! (double- and single-buffered visuals, resizes followed at glXSwapBuffers and at
+//! glViewport, an FBConfig window, a pbuffer, a pixmap),
 //! reads the windows back with XGetImage and must match softgl's OSMesa image of the same drawing
 //! exactly, besides its own checks of the GLX queries and error cases; the same program
 //! with libX11 unloadable (SOFTGL_LIBX11) sees every GLX call fail cleanly. (2) The system
@@ -153,9 +154,9 @@ fn glx_windows_match_osmesa() {
     let failed: Vec<&&str> = checks.iter().filter(|l| !l.split_whitespace().any(|t| t == "ok")).collect();
     println!("{} GLX checks, {} failed", checks.len(), failed.len());
     assert!(ok && failed.is_empty() && out.contains("failures 0"), "GLX checks failed: {failed:?}\n{err}");
-    assert!(checks.len() >= 42, "all checks ran ({})", checks.len());
+    assert!(checks.len() >= 44, "all checks ran ({})", checks.len());
 
-    for name in ["double", "resized", "single", "fbconfig", "pbuffer", "pixmap"] {
+    for name in ["double", "resized", "viewport", "single", "fbconfig", "pbuffer", "pixmap"] {
         let (w, h, win) = read_rgb(&dir.join(format!("{name}-window.rgb")));
         let (w2, h2, reference) = read_rgb(&dir.join(format!("{name}-osmesa.rgb")));
         assert_eq!((w, h), (w2, h2), "{name}: sizes");

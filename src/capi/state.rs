@@ -110,6 +110,7 @@ pub extern "C" fn glClear(mask: GLbitfield) {
 
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    crate::glx::follow_resize();
     with_ctx_list_outside(move |c| {
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);

@@ -483,12 +483,31 @@ pub(crate) fn swap_buffers(dpy: *mut Display, draw: Xid) {
         present(dpy, draw, s);
         s.kind
     };
-    if !here || kind == Kind::Pbuffer {
-        return;
+    if here && kind != Kind::Pbuffer {
+        resize_current(cur);
     }
-    let Some((w, h, _)) = geometry(dpy, draw) else { return };
+}
+
+/// glViewport: follow a resize of the current window before the frame is drawn (as Mesa's
+/// X drivers do), so the first frame after a resize already has the new size.
+pub(crate) fn follow_resize() {
+    let _ = std::panic::catch_unwind(|| {
+        let cur = current();
+        if cur.ctx.is_null() || xlib().is_none() || with_ctx(|c| c.begin_mode.is_some()) {
+            return;
+        }
+        let kind = surfaces().as_ref().and_then(|m| m.get(&(cur.dpy as usize, cur.draw)).map(|s| s.kind));
+        if kind.is_some_and(|k| k != Kind::Pbuffer) {
+            resize_current(cur);
+        }
+    });
+}
+
+/// Reallocate the current drawable's image and framebuffer if the X drawable's size changed.
+fn resize_current(cur: Current) {
+    let Some((w, h, _)) = geometry(cur.dpy, cur.draw) else { return };
     let mut g = surfaces();
-    let Some(s) = g.as_mut().and_then(|m| m.get_mut(&key)) else { return };
+    let Some(s) = g.as_mut().and_then(|m| m.get_mut(&(cur.dpy as usize, cur.draw))) else { return };
     if (w, h) != (s.width, s.height) && w > 0 && h > 0 && w <= crate::context::MAX_SIZE && h <= crate::context::MAX_SIZE
     {
         let others = s.bound > 1;

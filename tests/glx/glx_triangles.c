@@ -213,6 +213,13 @@ int main(int argc, char **argv) {
     glXSwapBuffers(dpy, win);
     XSync(dpy, False);
     capture("resized", dpy, win, 160, 100);
+    /* A resize followed at glViewport: the very next frame has the new size. */
+    XResizeWindow(dpy, win, 180, 120);
+    XSync(dpy, False);
+    draw(180, 120);
+    glXSwapBuffers(dpy, win);
+    XSync(dpy, False);
+    capture("viewport", dpy, win, 180, 120);
 
     /* 2. Single-buffered window: glFlush shows the drawing, no swap. */
     int sattrs[] = {GLX_RGBA, GLX_DEPTH_SIZE, 16, None};
