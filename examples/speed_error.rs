@@ -146,7 +146,9 @@ fn main() {
          (speed-vs-error.png) x is the time relative to llvmpipe with 2 threads (log2 scale, 1/8\n\
          to 16, the darker line at 1), y the mean error; colors: softgl red, softgl 1 thread\n\
          orange, softgl with GL_FASTEST hints purple, llvmpipe 1 thread green, llvmpipe 2\n\
-         threads blue, softpipe black (legend squares in this order at the top).\n\n",
+         threads blue, softpipe black (legend squares in this order at the top). Where softgl\n\
+         and llvmpipe show the same error (fill, blend_fog, small_blocks: they agree with each\n\
+         other to within 1, see docs/PERFORMANCE.md), it is softpipe that differs from both.\n\n",
     );
     md += "| scene |";
     for c in &configs {
