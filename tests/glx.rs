@@ -223,23 +223,10 @@ fn system_freeglut_on_glx() {
     let mut cmd = Command::new(&x_exe);
     let readback = dir.join("window.ppm");
     cmd.env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &gl_dir).env("GLX_READBACK", &readback);
-    // freeglut is linked with BIND_NOW and needs glBitmap/glRasterPos2i (bitmap fonts, not
-    // used here); until softgl has them, no-op stand-ins are preloaded.
-    let missing: Vec<&str> = ["glBitmap", "glRasterPos2i"].into_iter().filter(|s| !softgl_exports(s)).collect();
-    if !missing.is_empty() {
-        let stub_c = dir.join("stub.c");
-        let body: String = missing
-            .iter()
-            .map(|s| match *s {
-                "glBitmap" => "void glBitmap(int w, int h, float a, float b, float c, float d, const void *p) {}\n",
-                _ => "void glRasterPos2i(int x, int y) {}\n",
-            })
-            .collect();
-        std::fs::write(&stub_c, body).unwrap();
-        let stub = dir.join("stub.so");
-        cc(&[stub_c], &stub, &["-shared", "-fPIC", "-w"]);
-        println!("preloading no-op {missing:?} (not in libsoftgl yet)");
-        cmd.env("LD_PRELOAD", &stub);
+    // freeglut is linked with BIND_NOW: every GL function it references (glBitmap and
+    // glRasterPos2i among them) must be in libsoftgl for it to load at all.
+    for f in ["glBitmap", "glRasterPos2i"] {
+        assert!(softgl_exports(f), "{f} exported (freeglut needs it at load time)");
     }
     let (ok, xlog, err) = run(&mut cmd);
     print!("{xlog}");
