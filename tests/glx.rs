@@ -261,3 +261,21 @@ fn system_freeglut_on_glx() {
     assert!(lit > 5000, "the scene is drawn ({lit} bright pixels)");
     assert!(d.exact == d.pixels, "the X window differs from the headless GLUT frame: {d}");
 }
+
+/// glXUseXFont: the glyph lists light exactly the pixels XDrawString lights.
+#[test]
+fn use_x_font_matches_the_server() {
+    let dir = out_dir("glx_xfont");
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let exe = dir.join("glx_xfont");
+    cc_softgl(&[repo_root().join("tests/glx/glx_xfont.c")], &exe, &["-lX11"]);
+    let (ok, out, err) = run(Command::new(&exe).env("DISPLAY", &x.display));
+    print!("{out}");
+    eprint!("{err}");
+    assert!(ok, "glx_xfont failed");
+    let line = out.lines().find(|l| l.starts_with("lit ")).expect("result line");
+    let f: Vec<&str> = line.split_whitespace().collect();
+    let (gl, xs): (usize, usize) = (f[1].parse().unwrap(), f[2].parse().unwrap());
+    assert!(xs > 100, "the server drew the string ({xs} pixels)");
+    assert_eq!(f[3], "MATCH", "glXUseXFont text ({gl} pixels) differs from XDrawString ({xs})");
+}

@@ -673,3 +673,16 @@ pub unsafe extern "C" fn glXGetProcAddressARB(name: *const u8) -> GLXextFuncPtr 
     // SAFETY: same contract.
     unsafe { glXGetProcAddress(name) }
 }
+
+/// glXUseXFont: display lists of the font's glyphs as glBitmaps (see `glx::xfont`). Needs a
+/// current context; does nothing without one or for a bad font.
+#[no_mangle]
+pub extern "C" fn glXUseXFont(font: Xid, first: c_int, count: c_int, list_base: c_int) {
+    guard((), || {
+        let dpy = g::current_display();
+        if dpy.is_null() || !ok(dpy) {
+            return;
+        }
+        crate::glx::xfont::use_x_font(dpy, font, first, count, list_base as u32);
+    })
+}

@@ -15,6 +15,7 @@
 //! GLX_PbufferClobber events).
 
 pub mod config;
+pub mod xfont;
 pub mod xlib;
 
 use crate::capi::osmesa::{
