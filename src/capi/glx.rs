@@ -683,6 +683,7 @@ pub extern "C" fn glXUseXFont(font: Xid, first: c_int, count: c_int, list_base: 
         if dpy.is_null() || !ok(dpy) {
             return;
         }
-        crate::glx::xfont::use_x_font(dpy, font, first, count, list_base as u32);
+        // SAFETY: the Display of the current binding, checked live above.
+        unsafe { crate::glx::xfont::use_x_font(dpy, font, first, count, list_base as u32) };
     })
 }

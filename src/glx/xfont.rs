@@ -169,7 +169,10 @@ unsafe fn render(f: &FontFns, dpy: *mut Display, font: Xid, c: u8, cs: XCharStru
 /// glXUseXFont(font, first, count, list_base): lists list_base .. list_base + count - 1 draw
 /// characters first .. first + count - 1. Characters the font lacks get lists that draw
 /// nothing. Returns false when Xlib's font functions are missing or the font is not one.
-pub fn use_x_font(dpy: *mut Display, font: Xid, first: i32, count: i32, list_base: u32) -> bool {
+///
+/// # Safety
+/// `dpy` is a live Display with a GLX context current on it.
+pub unsafe fn use_x_font(dpy: *mut Display, font: Xid, first: i32, count: i32, list_base: u32) -> bool {
     let Some(f) = fns() else { return false };
     // SAFETY: a live Display (checked by the caller); errors of a bad font id are trapped.
     let (fs, err) = super::trap_errors(dpy, || unsafe { (f.query_font)(dpy, font) });
