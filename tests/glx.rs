@@ -279,3 +279,99 @@ fn use_x_font_matches_the_server() {
     assert!(xs > 100, "the server drew the string ({xs} pixels)");
     assert_eq!(f[3], "MATCH", "glXUseXFont text ({gl} pixels) differs from XDrawString ({xs})");
 }
+
+/// The classic GLUT programs of tests/glut, unmodified, on the system freeglut with softgl's
+/// GLX under Xvfb, each frame read back from the X server at the first swap to a viewable
+/// window (tests/glx/swap_dump.c, preloaded). Programs that draw no GLUT objects or fonts
+/// must equal the headless GLUT's frame exactly (the objects and fonts are freeglut's in one
+/// run and softgl's GLUT in the other). Every program is also run on Mesa's own GLX (the
+/// system libGL with llvmpipe, same freeglut) and compared with MESA_CLASSIC tolerances:
+/// (name, must equal the headless frame, minimum % within +-1 of Mesa's window). Measured:
+/// bezier 99.993% and tess_star 99.995% (line end pixels, as headless), fog_scene 100%, text
+/// (freeglut's bitmap fonts through softgl's glBitmap) 100% exact; dof_accum 96.25%, max diff
+/// 63 (headless, against Mesa's OSMesa, it is 100% within +-1: Mesa's GLX visual accumulates
+/// differently from its OSMesa context).
+const MESA_CLASSIC: &[(&str, bool, f64)] = &[
+    ("bezier", true, 99.9),
+    ("tess_star", true, 99.9),
+    ("dof_accum", false, 95.0),
+    ("fog_scene", false, 99.9),
+    ("text", false, 99.9),
+];
+
+#[test]
+fn classic_programs_on_freeglut_and_glx() {
+    let dir = out_dir("glx-classic");
+    let shim = dir.join("swap_dump.so");
+    if !try_cc(&[repo_root().join("tests/glx/swap_dump.c")], &shim, &["-shared", "-fPIC", "-lGL", "-lX11", "-ldl"]) {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "cannot build the swap_dump shim (libx11-dev)");
+        return;
+    }
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let gl_dir = dir.join("dropin-gl");
+    std::fs::create_dir_all(&gl_dir).unwrap();
+    link(&gl_dir, "libGL.so.1", &softgl_lib());
+    let headless_dir = dir.join("dropin-headless");
+    std::fs::create_dir_all(&headless_dir).unwrap();
+    let glut = softgl_lib_dir().join("libglut.so");
+    assert!(glut.exists(), "libglut.so not built (cargo build --release)");
+    link(&headless_dir, "libGL.so.1", &softgl_lib());
+    link(&headless_dir, "libglut.so.3", &glut);
+    link(&headless_dir, "libglut.so.3.12", &glut);
+    let mut failures = Vec::new();
+    for &(name, exact_headless, min_within1) in MESA_CLASSIC {
+        let exe = dir.join(name);
+        let src = repo_root().join("tests/glut").join(format!("{name}.c"));
+        assert!(try_cc(&[src], &exe, &["-lglut", "-lGLU", "-lGL", "-lm"]), "{name}: build");
+        // Without a window manager freeglut places the window at (-1, -1), partly off the
+        // screen, where XGetImage cannot read it: the standard -geometry option moves it.
+        let on_x = |libdir: Option<&Path>, ppm: &Path| {
+            let mut cmd = Command::new(&exe);
+            cmd.args(["-geometry", "+10+10"]).env("DISPLAY", &x.display).env("LD_PRELOAD", &shim).env("DUMP_PPM", ppm);
+            match libdir {
+                Some(d) => cmd.env("LD_LIBRARY_PATH", d),
+                // Mesa's GLX, software rendered by llvmpipe.
+                None => cmd.env("LIBGL_ALWAYS_SOFTWARE", "1").env("GALLIUM_DRIVER", "llvmpipe"),
+            };
+            run(&mut cmd)
+        };
+        let ppm = dir.join(format!("{name}-x.ppm"));
+        let (ok, _, err) = on_x(Some(&gl_dir), &ppm);
+        assert!(ok, "{name} on freeglut + softgl's GLX failed: {err}");
+        let (w, h, win) = read_ppm(&ppm);
+        if exact_headless {
+            let (ok, _, err) = run(Command::new(&exe)
+                .args(["-geometry", "+10+10"])
+                .env("LD_LIBRARY_PATH", &headless_dir)
+                .env("SOFTGL_GLUT_OUTPUT", dir.join(format!("{name}-headless-%d.png")))
+                .env("SOFTGL_GLUT_FRAMES", "1")
+                .env_remove("DISPLAY"));
+            assert!(ok, "{name} on the headless GLUT failed: {err}");
+            let first = dir.join(format!("{name}-headless-1.png"));
+            let img = image::open(&first).unwrap_or_else(|e| panic!("{}: {e}", first.display())).to_rgba8();
+            assert_eq!(img.dimensions(), (w, h), "{name}: window size");
+            let d = compare_rgba(&win, img.as_raw(), 3);
+            println!("{name:>10} freeglut+GLX window vs headless GLUT {w}x{h}: {d}");
+            if d.exact != d.pixels {
+                failures.push(format!("{name}: X window differs from the headless frame: {d}"));
+            }
+        }
+        let mppm = dir.join(format!("{name}-mesa-x.ppm"));
+        let (ok, _, err) = on_x(None, &mppm);
+        if !ok || !mppm.exists() {
+            println!(
+                "{name:>10}: Mesa's GLX did not run here ({}), comparison skipped",
+                err.lines().next().unwrap_or("")
+            );
+            continue;
+        }
+        let (mw, mh, mesa) = read_ppm(&mppm);
+        assert_eq!((mw, mh), (w, h), "{name}: window sizes");
+        let d = compare_rgba(&win, &mesa, 3);
+        println!("{name:>10} softgl GLX vs Mesa GLX (llvmpipe), same freeglut: {d}");
+        if d.pct_within1() < min_within1 {
+            failures.push(format!("{name}: vs Mesa {d} (need >= {min_within1}% within +-1)"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
