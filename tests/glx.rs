@@ -297,6 +297,7 @@ const MESA_CLASSIC: &[(&str, bool, f64)] = &[
     ("dof_accum", false, 95.0),
     ("fog_scene", false, 99.9),
     ("text", false, 99.9),
+    ("quadrics", true, 99.9),
 ];
 
 #[test]
