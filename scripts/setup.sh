@@ -6,7 +6,7 @@
 # skipped when everything is installed, and is only run as root. Then check for Rust.
 set -euo pipefail
 
-packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev pkg-config xvfb libx11-dev)
+packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev pkg-config xvfb xfonts-base libx11-dev)
 
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then
