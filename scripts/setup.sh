@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install what softgl's examples and tests need on Debian 12: a C compiler, Mesa's OSMesa
 # (the reference the tests compare against), GLU, freeglut and libGL (the system libraries
-# the GLUT tests link against before running on softgl), pkg-config, and Xvfb with the Xlib
+# the GLUT tests link against before running on softgl), pkg-config, and Xvfb with the X fonts and Xlib
 # headers (the GLX tests draw into X windows). Safe to run again: apt is
 # skipped when everything is installed, and is only run as root. Then check for Rust.
 set -euo pipefail
