@@ -45,7 +45,15 @@ impl Xvfb {
             let lock = PathBuf::from(format!("/tmp/.X{n}-lock"));
             let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
             if lock.exists() || socket.exists() {
-                continue;
+                // A lock left by an Xvfb that is gone (killed) does not hold the display.
+                let pid: Option<i32> = std::fs::read_to_string(&lock).ok().and_then(|s| s.trim().parse().ok());
+                // SAFETY: kill(pid, 0) only checks whether the process exists.
+                let alive = pid.is_some_and(|p| unsafe { libc::kill(p, 0) } == 0);
+                if alive || pid.is_none() {
+                    continue;
+                }
+                let _ = std::fs::remove_file(&lock);
+                let _ = std::fs::remove_file(&socket);
             }
             let log = std::fs::File::create(dir.join(format!("xvfb-{n}.log"))).expect("xvfb log");
             let mut child = Command::new(&exe)
@@ -74,6 +82,17 @@ impl Xvfb {
 
 impl Drop for Xvfb {
     fn drop(&mut self) {
+        // SIGTERM lets Xvfb remove its /tmp/.X<n>-lock and socket (SIGKILL would leave them
+        // and use up the display numbers); SIGKILL only if it does not exit in time.
+        // SAFETY: kill(2) on the child's pid, which has not been reaped yet.
+        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
+        let start = Instant::now();
+        while start.elapsed() < Duration::from_secs(5) {
+            if self.child.try_wait().ok().flatten().is_some() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
