@@ -179,9 +179,91 @@ fn env_block<const OP: u8>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64])
     }
 }
 
-/// The fast stage's body: one unit, [`fast::eligible`] texture.
+/// A covered quad's levels: the first, the second (trilinear, when its weight `w` in 1/256
+/// is not 0), whether LINEAR.
+#[derive(Clone, Copy)]
+struct QuadLevels {
+    l0: i32,
+    l1: Option<i32>,
+    w: u32,
+    linear: bool,
+}
+
+/// The levels of quad `q`, None when the first one has no image (the quad stays untextured).
 #[inline(always)]
-fn fast_body(ctx: &FragCtx, f: &mut Frags) {
+fn quad_levels(t: &TextureUnitState, c: &[[f32; 64]; 2], q: usize) -> Option<QuadLevels> {
+    let obj: &TextureObject = &t.obj;
+    let lambda = quad_lambda(c, t.size, q) + t.env.lod_bias;
+    let (levels, n, linear) = sample::select_levels(obj, 0, lambda + obj.lod_bias);
+    obj.image(0, levels[0].0)?;
+    // The second level's weight in 1/256, truncated (as llvmpipe).
+    let w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
+    let l1 = Some(levels[1].0).filter(|&l| w > 0 && obj.image(0, l).is_some());
+    Some(QuadLevels { l0: levels[0].0, l1, w, linear })
+}
+
+/// Filter the pixels `m` of one quad one at a time.
+#[inline(always)]
+fn quad_scalar(obj: &TextureObject, k: QuadLevels, c: &[[f32; 64]; 2], m: u64, tex: &mut [u32; 64]) {
+    let Some(img0) = obj.image(0, k.l0) else { return };
+    let l0 = Level::new(obj, img0);
+    match k.l1.and_then(|l| obj.image(0, l)) {
+        Some(img1) => {
+            let l1 = Level::new(obj, img1);
+            for i in super::bits(m) {
+                let (s, tt) = (c[0][i], c[1][i]);
+                tex[i] = fast::lerp_words(l0.filter(s, tt, k.linear), l1.filter(s, tt, k.linear), k.w);
+            }
+        }
+        None => {
+            for i in super::bits(m) {
+                tex[i] = l0.filter(c[0][i], c[1][i], k.linear);
+            }
+        }
+    }
+}
+
+/// Filter the 8 pixels of quads 2 * `pair` and 2 * `pair` + 1 (a 4x2 rectangle) at once
+/// with the levels `k` and per-quad trilinear weights `wa`, `wb` (0 for a bilinear quad).
+/// Pixels outside the coverage get a texel too (their coordinates still select texels
+/// in range); only covered ones are used.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn pair_avx2(
+    obj: &TextureObject,
+    k: QuadLevels,
+    wa: u32,
+    wb: u32,
+    c: &[[f32; 64]; 2],
+    pair: usize,
+    tex: &mut [u32; 64],
+) {
+    let Some(img0) = obj.image(0, k.l0) else { return };
+    let l0 = Level::new(obj, img0);
+    let l1 = k.l1.and_then(|l| obj.image(0, l)).map(|img| Level::new(obj, img));
+    let p = (pair >> 1) * 16 + (pair & 1) * 4;
+    let lanes = |a: &[f32; 64]| {
+        let mut o = [0.0f32; 8];
+        o[..4].copy_from_slice(&a[p..p + 4]);
+        o[4..].copy_from_slice(&a[p + 8..p + 12]);
+        o
+    };
+    let (s, t) = (lanes(&c[0]), lanes(&c[1]));
+    let w = [wa, wa, wb, wb, wa, wa, wb, wb];
+    let mut out = [0u32; 8];
+    // SAFETY: the caller guarantees AVX2.
+    unsafe { fast::avx2::filter8(&l0, l1.as_ref(), &w, &s, &t, k.linear, &mut out) };
+    tex[p..p + 4].copy_from_slice(&out[..4]);
+    tex[p + 8..p + 12].copy_from_slice(&out[4..]);
+}
+
+/// The fast stage's body: one unit, [`fast::eligible`] texture. `SIMD`: filter two quads at
+/// once with AVX2 when they share their levels (the CPU must have AVX2).
+#[inline(always)]
+fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
     let t = &ctx.state.texture[0];
     let obj: &TextureObject = &t.obj;
     let base = ctx.prim.persp as usize + ctx.state.tex_var;
@@ -190,29 +272,49 @@ fn fast_body(ctx: &FragCtx, f: &mut Frags) {
     let mut c = [[0.0f32; 64]; 2];
     block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
     let mut tex = [0u32; 64];
-    for q in 0..16 {
-        let m = f.mask & quad_bits(q);
-        if m == 0 {
-            continue;
-        }
-        let lambda = quad_lambda(&c, t.size, q) + t.env.lod_bias;
-        let (levels, n, linear) = sample::select_levels(obj, 0, lambda + obj.lod_bias);
-        let Some(img0) = obj.image(0, levels[0].0) else { continue };
-        let l0 = Level::new(obj, img0);
-        // The second level's weight in 1/256, truncated (as llvmpipe).
-        let w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
-        match obj.image(0, levels[1].0).filter(|_| w > 0) {
-            Some(img1) => {
-                let l1 = Level::new(obj, img1);
-                for i in super::bits(m) {
-                    let (s, tt) = (c[0][i], c[1][i]);
-                    tex[i] = fast::lerp_words(l0.filter(s, tt, linear), l1.filter(s, tt, linear), w);
+    #[cfg(target_arch = "x86_64")]
+    if SIMD {
+        for pair in 0..8 {
+            let (qa, qb) = (2 * pair, 2 * pair + 1);
+            let (ma, mb) = (f.mask & quad_bits(qa), f.mask & quad_bits(qb));
+            let ka = if ma != 0 { quad_levels(t, &c, qa) } else { None };
+            let kb = if mb != 0 { quad_levels(t, &c, qb) } else { None };
+            // A bilinear quad next to a trilinear one takes weight 0 on the second level:
+            // lerp(a, b, 0) = a exactly.
+            let wt = |k: QuadLevels| if k.l1.is_some() { k.w } else { 0 };
+            let shared = match (ka, kb) {
+                (Some(a), Some(b))
+                    if a.l0 == b.l0 && a.linear == b.linear && (a.l1 == b.l1 || a.l1.is_none() || b.l1.is_none()) =>
+                {
+                    Some((QuadLevels { l1: a.l1.or(b.l1), ..a }, wt(a), wt(b)))
+                }
+                // The other quad is not covered (a covered quad without levels stays 0).
+                (Some(a), None) if mb == 0 => Some((a, wt(a), wt(a))),
+                (None, Some(b)) if ma == 0 => Some((b, wt(b), wt(b))),
+                _ => None,
+            };
+            match shared {
+                // SAFETY: SIMD is only set by the AVX2 build of the stage (see `choose`).
+                Some((k, wa, wb)) => unsafe { pair_avx2(obj, k, wa, wb, &c, pair, &mut tex) },
+                None => {
+                    if let Some(a) = ka {
+                        quad_scalar(obj, a, &c, ma, &mut tex);
+                    }
+                    if let Some(b) = kb {
+                        quad_scalar(obj, b, &c, mb, &mut tex);
+                    }
                 }
             }
-            None => {
-                for i in super::bits(m) {
-                    tex[i] = l0.filter(c[0][i], c[1][i], linear);
-                }
+        }
+    }
+    if !SIMD {
+        for q in 0..16 {
+            let m = f.mask & quad_bits(q);
+            if m == 0 {
+                continue;
+            }
+            if let Some(k) = quad_levels(t, &c, q) {
+                quad_scalar(obj, k, &c, m, &mut tex);
             }
         }
     }
@@ -227,13 +329,13 @@ fn fast_body(ctx: &FragCtx, f: &mut Frags) {
 }
 
 fn fast_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
-    fast_body(ctx, f)
+    fast_body::<false>(ctx, f)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn fast_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
-    fast_body(ctx, f)
+unsafe fn fast_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
+    fast_body::<true>(ctx, f)
 }
 
 #[cfg(target_arch = "x86_64")]

@@ -55,14 +55,19 @@ pub struct Level<'a> {
     hs: f32,
     repeat_s: bool,
     repeat_t: bool,
+    /// `data` holds all w * h texels (every stored image does): the gathering sampler
+    /// ([`avx2`]) may then index it without bounds checks.
+    full: bool,
 }
 
 impl<'a> Level<'a> {
     /// `img` must be non-empty with `data.len() == width * height` (every stored 2D image is).
     pub fn new(obj: &TextureObject, img: &'a TexImage) -> Level<'a> {
         let (w, h) = (img.width.max(1), img.height.max(1));
+        let n = w as usize * h as usize;
         Level {
-            data: &img.data[..(w as usize * h as usize).min(img.data.len())],
+            full: img.data.len() >= n,
+            data: &img.data[..n.min(img.data.len())],
             w,
             h,
             wf: w as f32,
@@ -183,6 +188,200 @@ fn lerp(a: u64, b: u64, w: u64) -> u64 {
     ((a * (256 - w) + b * w + HALF) >> 8) & LANES
 }
 
+/// The same sampler eight pixels at a time with AVX2: the taps and weights in 32-bit lanes,
+/// the texels gathered, the filter in 16-bit lanes (four pixels' four components per
+/// register). Every operation is the scalar one lane by lane, so results are bit-identical
+/// (tested below); NaN coordinates, which the scalar `as i32` maps to 0 and the vector
+/// conversion to i32::MIN, select the same texels and weights (see [`avx2::filter8`]).
+#[cfg(target_arch = "x86_64")]
+pub mod avx2 {
+    use super::{Level, ROUND_MAGIC};
+    use std::arch::x86_64::*;
+
+    /// [`super::fract`] per lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn fract(s: __m256) -> __m256 {
+        let abs = _mm256_and_ps(s, _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFF_FFFF)));
+        let small = _mm256_cmp_ps::<_CMP_LT_OQ>(abs, _mm256_set1_ps(8_388_608.0));
+        let t = _mm256_cvtepi32_ps(_mm256_cvttps_epi32(s));
+        // t - 1 is exact for |t| < 2^23, as the scalar integer subtraction.
+        let gt = _mm256_cmp_ps::<_CMP_GT_OQ>(t, s);
+        let floor = _mm256_sub_ps(t, _mm256_and_ps(gt, _mm256_set1_ps(1.0)));
+        let nan = _mm256_and_ps(s, _mm256_cmp_ps::<_CMP_UNORD_Q>(s, s));
+        _mm256_blendv_ps(nan, _mm256_sub_ps(s, floor), small)
+    }
+
+    /// The coordinate reduced as the scalar sampler does (REPEAT: frac; CLAMP_TO_EDGE: to
+    /// [-1, 2], NaN becoming -1 as f32::max does: maxps returns its second operand then).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn reduce(s: __m256, repeat: bool) -> __m256 {
+        if repeat {
+            // SAFETY: AVX2 helpers of this module, called with AVX2 (as every caller here).
+            unsafe { fract(s) }
+        } else {
+            _mm256_min_ps(_mm256_max_ps(s, _mm256_set1_ps(-1.0)), _mm256_set1_ps(2.0))
+        }
+    }
+
+    /// Indices into 0..n: masked (REPEAT, n a power of two) or clamped.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn wrap(i: __m256i, n: i32, repeat: bool) -> __m256i {
+        if repeat {
+            _mm256_and_si256(i, _mm256_set1_epi32(n - 1))
+        } else {
+            _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()), _mm256_set1_epi32(n - 1))
+        }
+    }
+
+    /// [`super::nearest_index`] per lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn nearest_index(s: __m256, nf: f32, n: i32, repeat: bool) -> __m256i {
+        // SAFETY: AVX2 helpers of this module, called with AVX2.
+        unsafe {
+            let x = _mm256_mul_ps(reduce(s, repeat), _mm256_set1_ps(nf));
+            wrap(_mm256_cvttps_epi32(x), n, repeat)
+        }
+    }
+
+    /// [`super::linear_taps`] per lane: (i0, i1, weight of i1).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn linear_taps(s: __m256, ns: f32, n: i32, repeat: bool) -> (__m256i, __m256i, __m256i) {
+        // SAFETY: AVX2 helper of this module, called with AVX2.
+        let x = _mm256_mul_ps(unsafe { reduce(s, repeat) }, _mm256_set1_ps(ns));
+        // The scalar (x + M) - M, then an exact conversion; cvtps rounds to nearest even
+        // (the default MXCSR) to the same integer for |x| < 2^22.
+        let magic = _mm256_set1_ps(ROUND_MAGIC);
+        let r = _mm256_sub_ps(_mm256_add_ps(x, magic), magic);
+        let u = _mm256_sub_epi32(_mm256_cvtps_epi32(r), _mm256_set1_epi32(128));
+        let i0 = _mm256_srai_epi32::<8>(u);
+        let a = _mm256_and_si256(u, _mm256_set1_epi32(255));
+        let i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1));
+        // SAFETY: AVX2 helper of this module, called with AVX2.
+        unsafe { (wrap(i0, n, repeat), wrap(i1, n, repeat), a) }
+    }
+
+    /// The texels at `idx` of `lvl`. SAFETY (callers): `lvl.full` and every lane of `idx`
+    /// is j * w + i with i in 0..w, j in 0..h, so below `lvl.data.len()`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn gather(lvl: &Level, idx: __m256i) -> __m256i {
+        debug_assert!(lvl.full);
+        // SAFETY: see above; the scale 4 is the size of a u32 texel.
+        unsafe { _mm256_i32gather_epi32::<4>(lvl.data.as_ptr() as *const i32, idx) }
+    }
+
+    /// Per 128-bit half, the weights of pixels 0, 1 (`lo`) or 2, 3 (`hi`) repeated over
+    /// their four 16-bit component lanes, as `unpack{lo,hi}_epi8` lays the texels out.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn spread_weights(w: __m256i) -> (__m256i, __m256i) {
+        // The low two bytes of each 32-bit weight (weights go up to 256).
+        let lo = _mm256_setr_epi8(
+            0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5, 0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5,
+        );
+        let hi = _mm256_setr_epi8(
+            8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13, 8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12,
+            13,
+        );
+        (_mm256_shuffle_epi8(w, lo), _mm256_shuffle_epi8(w, hi))
+    }
+
+    /// [`super::lerp`] on 16-bit lanes: (a * (256 - w) + b * w + 128) >> 8, every
+    /// intermediate below 2^16.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn lerp(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
+        let wa = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+        let sum = _mm256_add_epi16(_mm256_mullo_epi16(a, wa), _mm256_mullo_epi16(b, w));
+        _mm256_srli_epi16::<8>(_mm256_add_epi16(sum, _mm256_set1_epi16(128)))
+    }
+
+    /// Four interleaved texels words per half as 16-bit components: (pixels 0, 1 | 4, 5),
+    /// (pixels 2, 3 | 6, 7).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn unpack(t: __m256i) -> (__m256i, __m256i) {
+        let z = _mm256_setzero_si256();
+        (_mm256_unpacklo_epi8(t, z), _mm256_unpackhi_epi8(t, z))
+    }
+
+    /// One level at eight pixels, as (lo, hi) 16-bit components (see [`unpack`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn level(l: &Level, s: __m256, t: __m256, linear: bool) -> (__m256i, __m256i) {
+        // SAFETY: the AVX2 helpers of this module, with AVX2. Gathers: every tap is wrapped
+        // into 0..w (i) and 0..h (j), so j * w + i < w * h <= l.data.len() (`l.full`,
+        // checked by filter8).
+        unsafe {
+            let w = _mm256_set1_epi32(l.w);
+            if !linear {
+                let i = nearest_index(s, l.wf, l.w, l.repeat_s);
+                let j = nearest_index(t, l.hf, l.h, l.repeat_t);
+                return unpack(gather(l, _mm256_add_epi32(_mm256_mullo_epi32(j, w), i)));
+            }
+            let (i0, i1, a) = linear_taps(s, l.ws, l.w, l.repeat_s);
+            let (j0, j1, b) = linear_taps(t, l.hs, l.h, l.repeat_t);
+            let (r0, r1) = (_mm256_mullo_epi32(j0, w), _mm256_mullo_epi32(j1, w));
+            let t00 = gather(l, _mm256_add_epi32(r0, i0));
+            let t10 = gather(l, _mm256_add_epi32(r0, i1));
+            let t01 = gather(l, _mm256_add_epi32(r1, i0));
+            let t11 = gather(l, _mm256_add_epi32(r1, i1));
+            let (alo, ahi) = spread_weights(a);
+            let (blo, bhi) = spread_weights(b);
+            let ((a0, a1), (b0, b1), (c0, c1), (d0, d1)) = (unpack(t00), unpack(t10), unpack(t01), unpack(t11));
+            let lo = lerp(lerp(a0, b0, alo), lerp(c0, d0, alo), blo);
+            let hi = lerp(lerp(a1, b1, ahi), lerp(c1, d1, ahi), bhi);
+            (lo, hi)
+        }
+    }
+
+    /// `out[k]` = the scalar `lvl0.filter(s[k], t[k], linear)`, or with `lvl1`,
+    /// `lerp_words(lvl0.filter(..), lvl1.filter(..), w[k])` (`w[k]` in 0..=256).
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn filter8(
+        lvl0: &Level,
+        lvl1: Option<&Level>,
+        w: &[u32; 8],
+        s: &[f32; 8],
+        t: &[f32; 8],
+        linear: bool,
+        out: &mut [u32; 8],
+    ) {
+        if !lvl0.full || lvl1.is_some_and(|l| !l.full) {
+            for k in 0..8 {
+                let a = lvl0.filter(s[k], t[k], linear);
+                out[k] = match lvl1 {
+                    Some(l1) => super::lerp_words(a, l1.filter(s[k], t[k], linear), w[k]),
+                    None => a,
+                };
+            }
+            return;
+        }
+        // SAFETY: AVX2 helpers of this module, with AVX2; 8 f32 / u32 loaded from and stored
+        // to arrays of 8; both levels are full (checked above).
+        unsafe {
+            let (s, t) = (_mm256_loadu_ps(s.as_ptr()), _mm256_loadu_ps(t.as_ptr()));
+            let (mut lo, mut hi) = level(lvl0, s, t, linear);
+            if let Some(l1) = lvl1 {
+                let (lo1, hi1) = level(l1, s, t, linear);
+                let (wlo, whi) = spread_weights(_mm256_loadu_si256(w.as_ptr() as *const __m256i));
+                lo = lerp(lo, lo1, wlo);
+                hi = lerp(hi, hi1, whi);
+            }
+            _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(lo, hi));
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -271,6 +470,76 @@ mod tests {
                             if linear {
                                 assert_eq!(got, reference_bilinear(&o, s, t), "{what}");
                             }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The AVX2 sampler against the scalar one, bit for bit: random sizes, wraps, filters,
+    /// levels and trilinear weights; coordinates random, on texel centres and edges, huge,
+    /// infinite and NaN.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_sampler_matches_scalar_sampler() {
+        if !std::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut seed = 991;
+        let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE];
+        let sizes = [(1, 1), (2, 8), (16, 4), (64, 64), (256, 32), (4096, 1)];
+        let odd = [(3, 5), (12, 7), (1, 9)];
+        for round in 0..60 {
+            let (ws, wt) = (wraps[round & 1], wraps[(round >> 1) & 1]);
+            let pick = |seed: &mut u64, repeat: bool| {
+                if repeat || lcg(seed) & 1 == 0 {
+                    sizes[lcg(seed) as usize % sizes.len()]
+                } else {
+                    odd[lcg(seed) as usize % odd.len()]
+                }
+            };
+            let (w0, h0) = pick(&mut seed, ws == GL_REPEAT || wt == GL_REPEAT);
+            let (w1, h1) = pick(&mut seed, ws == GL_REPEAT || wt == GL_REPEAT);
+            let mut o0 = object(w0, h0, &mut seed);
+            let mut o1 = object(w1, h1, &mut seed);
+            (o0.wrap_s, o0.wrap_t, o1.wrap_s, o1.wrap_t) = (ws, wt, ws, wt);
+            let (img0, img1) = (o0.image(0, 0).unwrap().clone(), o1.image(0, 0).unwrap().clone());
+            let (l0, l1) = (Level::new(&o0, &img0), Level::new(&o1, &img1));
+            for _ in 0..400 {
+                let mut s = [0f32; 8];
+                let mut t = [0f32; 8];
+                let mut w = [0u32; 8];
+                for k in 0..8 {
+                    let coord = |seed: &mut u64, n: i32| {
+                        let r = lcg(seed);
+                        match r & 15 {
+                            0 => f32::NAN,
+                            1 => {
+                                [f32::INFINITY, f32::NEG_INFINITY, 3e9, -3e9, 8_388_608.5, -0.0][(r >> 4) as usize % 6]
+                            }
+                            2..=5 => ((r >> 8) as i32 % 97 - 48) as f32 / (2 * n) as f32,
+                            _ => lcg(seed) as f32 / 2f32.powi(32) * 8.0 - 4.0,
+                        }
+                    };
+                    s[k] = coord(&mut seed, w0);
+                    t[k] = coord(&mut seed, h0);
+                    w[k] = [0, 1, 128, 255, 256, lcg(&mut seed) % 257][lcg(&mut seed) as usize % 6];
+                }
+                for linear in [false, true] {
+                    for tri in [false, true] {
+                        let mut got = [0u32; 8];
+                        let second = if tri { Some(&l1) } else { None };
+                        // SAFETY: AVX2 checked above.
+                        unsafe { avx2::filter8(&l0, second, &w, &s, &t, linear, &mut got) };
+                        for k in 0..8 {
+                            let a = l0.filter(s[k], t[k], linear);
+                            let want = if tri { lerp_words(a, l1.filter(s[k], t[k], linear), w[k]) } else { a };
+                            assert_eq!(
+                                got[k], want,
+                                "{w0}x{h0}/{w1}x{h1} wrap {ws:#x}/{wt:#x} linear {linear} tri {tri} at ({}, {}) w {}",
+                                s[k], t[k], w[k]
+                            );
                         }
                     }
                 }
