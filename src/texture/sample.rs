@@ -219,38 +219,75 @@ pub fn mag_min_switch(obj: &TextureObject) -> f32 {
 /// q - level_base + 1/2), *_MIPMAP_LINEAR levels floor(λ) and floor(λ) + 1 weighted by frac(λ)
 /// (just q from λ >= q - level_base). Public so the lead and tests can check selection alone.
 pub fn select_levels(obj: &TextureObject, face: usize, lambda: f32) -> ([(i32, f32); 2], usize, bool) {
-    let base = obj.base_level;
-    let lam = lambda.max(obj.min_lod).min(obj.max_lod);
-    let single = |lvl: i32, linear: bool| ([(lvl, 1.0), (lvl, 0.0)], 1, linear);
-    if lam <= mag_min_switch(obj) {
-        return single(base, obj.mag_filter == GL_LINEAR);
+    LevelSelect::new(obj, face).select(lambda)
+}
+
+/// [`select_levels`] with what depends only on the texture computed once (for the fast
+/// texturing stage, which selects per 2x2 quad); the same operations, so the same results.
+#[derive(Clone, Copy)]
+pub struct LevelSelect {
+    base: i32,
+    min_lod: f32,
+    max_lod: f32,
+    switch: f32,
+    mag_linear: bool,
+    q: i32,
+    rel_q: f32,
+    min_filter: GLenum,
+    linear: bool,
+}
+
+impl LevelSelect {
+    pub fn new(obj: &TextureObject, face: usize) -> LevelSelect {
+        let base = obj.base_level;
+        let q = obj.max_used_level(face).unwrap_or(base).max(base);
+        LevelSelect {
+            base,
+            min_lod: obj.min_lod,
+            max_lod: obj.max_lod,
+            switch: mag_min_switch(obj),
+            mag_linear: obj.mag_filter == GL_LINEAR,
+            q,
+            rel_q: (q - base) as f32,
+            min_filter: obj.min_filter,
+            linear: matches!(obj.min_filter, GL_LINEAR | GL_LINEAR_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_LINEAR),
+        }
     }
-    let q = obj.max_used_level(face).unwrap_or(base).max(base);
-    let rel_q = (q - base) as f32;
-    let linear = matches!(obj.min_filter, GL_LINEAR | GL_LINEAR_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_LINEAR);
-    match obj.min_filter {
-        GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
-            let d = if lam <= 0.5 {
-                base
-            } else if lam <= rel_q + 0.5 {
-                // ceil(λ + 1/2) - 1, with ceil(x) = -floor(-x).
-                base - ifloor(-(lam as f64 + 0.5)) as i32 - 1
-            } else {
-                q
-            };
-            single(d, linear)
+
+    /// [`select_levels`] at (already biased) `lambda`.
+    #[inline(always)]
+    pub fn select(&self, lambda: f32) -> ([(i32, f32); 2], usize, bool) {
+        let base = self.base;
+        let lam = lambda.max(self.min_lod).min(self.max_lod);
+        let single = |lvl: i32, linear: bool| ([(lvl, 1.0), (lvl, 0.0)], 1, linear);
+        if lam <= self.switch {
+            return single(base, self.mag_linear);
         }
-        GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR => {
-            if lam >= rel_q {
-                single(q, linear)
-            } else {
-                let f = ifloor(lam as f64);
-                let frac = lam - f as f32;
-                let d1 = base + f as i32;
-                ([(d1, 1.0 - frac), (d1 + 1, frac)], 2, linear)
+        let (q, rel_q, linear) = (self.q, self.rel_q, self.linear);
+        match self.min_filter {
+            GL_NEAREST_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_NEAREST => {
+                let d = if lam <= 0.5 {
+                    base
+                } else if lam <= rel_q + 0.5 {
+                    // ceil(λ + 1/2) - 1, with ceil(x) = -floor(-x).
+                    base - ifloor(-(lam as f64 + 0.5)) as i32 - 1
+                } else {
+                    q
+                };
+                single(d, linear)
             }
+            GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR => {
+                if lam >= rel_q {
+                    single(q, linear)
+                } else {
+                    let f = ifloor(lam as f64);
+                    let frac = lam - f as f32;
+                    let d1 = base + f as i32;
+                    ([(d1, 1.0 - frac), (d1 + 1, frac)], 2, linear)
+                }
+            }
+            _ => single(base, linear),
         }
-        _ => single(base, linear),
     }
 }
 
