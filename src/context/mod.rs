@@ -503,6 +503,7 @@ impl Context {
             env: self.state.texture.units[u].env,
             base,
             size,
+            select: crate::texture::sample::LevelSelect::new(&obj, 0),
         })
     }
 

@@ -27,7 +27,7 @@ use crate::texture::env::{self, TexEnv};
 use crate::texture::fast::{self, Level};
 use crate::texture::format::{self, Base};
 use crate::texture::object::TextureObject;
-use crate::texture::sample::{self, LevelSelect};
+use crate::texture::sample::{self, LevelSelect, Selection};
 use std::sync::Arc;
 
 /// A texture a draw samples.
@@ -40,6 +40,8 @@ pub struct TextureUnitState {
     pub base: Base,
     /// Texels of the base level (width, height, depth), scaling coordinate derivatives.
     pub size: [f32; 3],
+    /// Level selection on face 0 (2D textures: the fast stage), prepared for `obj`.
+    pub select: LevelSelect,
 }
 
 /// The first `N` of s/q, t/q, r/q at the 64 pixels of the block whose first pixel is at
@@ -190,11 +192,20 @@ struct QuadLevels {
 }
 
 /// The levels of quad `q`, None when the first one has no image (the quad stays untextured).
+/// `fixed`: the selection when it does not depend on λ ([`LevelSelect::constant`]).
 #[inline(always)]
-fn quad_levels(t: &TextureUnitState, sel: &LevelSelect, c: &[[f32; 64]; 2], q: usize) -> Option<QuadLevels> {
+fn quad_levels(
+    t: &TextureUnitState,
+    sel: &LevelSelect,
+    fixed: Option<Selection>,
+    c: &[[f32; 64]; 2],
+    q: usize,
+) -> Option<QuadLevels> {
     let obj: &TextureObject = &t.obj;
-    let lambda = quad_lambda(c, t.size, q) + t.env.lod_bias;
-    let (levels, n, linear) = sel.select(lambda + obj.lod_bias);
+    let (levels, n, linear) = match fixed {
+        Some(f) => f,
+        None => sel.select(quad_lambda(c, t.size, q) + t.env.lod_bias + obj.lod_bias),
+    };
     obj.image(0, levels[0].0)?;
     // The second level's weight in 1/256, truncated (as llvmpipe).
     let w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
@@ -272,14 +283,15 @@ fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
     let mut c = [[0.0f32; 64]; 2];
     block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
     let mut tex = [0u32; 64];
-    let sel = LevelSelect::new(obj, 0);
+    let sel = t.select;
+    let fixed = sel.constant();
     #[cfg(target_arch = "x86_64")]
     if SIMD {
         for pair in 0..8 {
             let (qa, qb) = (2 * pair, 2 * pair + 1);
             let (ma, mb) = (f.mask & quad_bits(qa), f.mask & quad_bits(qb));
-            let ka = if ma != 0 { quad_levels(t, &sel, &c, qa) } else { None };
-            let kb = if mb != 0 { quad_levels(t, &sel, &c, qb) } else { None };
+            let ka = if ma != 0 { quad_levels(t, &sel, fixed, &c, qa) } else { None };
+            let kb = if mb != 0 { quad_levels(t, &sel, fixed, &c, qb) } else { None };
             // A bilinear quad next to a trilinear one takes weight 0 on the second level:
             // lerp(a, b, 0) = a exactly.
             let wt = |k: QuadLevels| if k.l1.is_some() { k.w } else { 0 };
@@ -314,7 +326,7 @@ fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
             if m == 0 {
                 continue;
             }
-            if let Some(k) = quad_levels(t, &sel, &c, q) {
+            if let Some(k) = quad_levels(t, &sel, fixed, &c, q) {
                 quad_scalar(obj, k, &c, m, &mut tex);
             }
         }

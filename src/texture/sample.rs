@@ -218,13 +218,16 @@ pub fn mag_min_switch(obj: &TextureObject) -> f32 {
 /// *_MIPMAP_NEAREST level_base + ceil(λ + 1/2) - 1 (level_base for λ <= 1/2, q above
 /// q - level_base + 1/2), *_MIPMAP_LINEAR levels floor(λ) and floor(λ) + 1 weighted by frac(λ)
 /// (just q from λ >= q - level_base). Public so the lead and tests can check selection alone.
-pub fn select_levels(obj: &TextureObject, face: usize, lambda: f32) -> ([(i32, f32); 2], usize, bool) {
+pub fn select_levels(obj: &TextureObject, face: usize, lambda: f32) -> Selection {
     LevelSelect::new(obj, face).select(lambda)
 }
 
+/// What [`select_levels`] returns: (level, weight) pairs, how many are used, LINEAR.
+pub type Selection = ([(i32, f32); 2], usize, bool);
+
 /// [`select_levels`] with what depends only on the texture computed once (for the fast
 /// texturing stage, which selects per 2x2 quad); the same operations, so the same results.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Debug)]
 pub struct LevelSelect {
     base: i32,
     min_lod: f32,
@@ -254,9 +257,17 @@ impl LevelSelect {
         }
     }
 
+    /// The selection when it does not depend on λ (no mipmapping, MIN_FILTER and
+    /// MAG_FILTER alike): what [`LevelSelect::select`] returns for every λ, NaN included.
+    pub fn constant(&self) -> Option<Selection> {
+        let unmipped = matches!(self.min_filter, GL_NEAREST | GL_LINEAR);
+        // The switch point is 0 without mipmaps: either branch of `select` picks base.
+        (unmipped && self.linear == self.mag_linear).then_some(([(self.base, 1.0), (self.base, 0.0)], 1, self.linear))
+    }
+
     /// [`select_levels`] at (already biased) `lambda`.
     #[inline(always)]
-    pub fn select(&self, lambda: f32) -> ([(i32, f32); 2], usize, bool) {
+    pub fn select(&self, lambda: f32) -> Selection {
         let base = self.base;
         let lam = lambda.max(self.min_lod).min(self.max_lod);
         let single = |lvl: i32, linear: bool| ([(lvl, 1.0), (lvl, 0.0)], 1, linear);
@@ -722,6 +733,38 @@ mod tests {
         o.min_filter = GL_LINEAR_MIPMAP_LINEAR;
         assert!((red(sample_2d(&o, 0.5, 0.5, 0.3)) - 0.3 * 30.0).abs() < 1e-3);
         assert_eq!(red(sample_2d(&o, 0.5, 0.5, -0.3)), 0.0);
+    }
+
+    #[test]
+    fn constant_level_selection_is_select_at_every_lambda() {
+        let mut o = h19_texture();
+        let filters = [
+            GL_NEAREST,
+            GL_LINEAR,
+            GL_NEAREST_MIPMAP_NEAREST,
+            GL_LINEAR_MIPMAP_NEAREST,
+            GL_NEAREST_MIPMAP_LINEAR,
+            GL_LINEAR_MIPMAP_LINEAR,
+        ];
+        for (base, min_lod, max_lod) in [(0, -1000.0, 1000.0), (2, 1.5, 2.5)] {
+            (o.base_level, o.min_lod, o.max_lod) = (base, min_lod, max_lod);
+            for min in filters {
+                for mag in [GL_NEAREST, GL_LINEAR] {
+                    (o.min_filter, o.mag_filter) = (min, mag);
+                    let sel = LevelSelect::new(&o, 0);
+                    let unmipped = min == GL_NEAREST || min == GL_LINEAR;
+                    assert_eq!(sel.constant().is_some(), unmipped && (min == GL_LINEAR) == (mag == GL_LINEAR));
+                    for lam in [f32::NAN, f32::NEG_INFINITY, -3.0, -0.0, 0.0, 0.25, 0.5, 0.75, 1.0, 7.5, f32::INFINITY]
+                    {
+                        let got = sel.select(lam);
+                        assert_eq!(format!("{got:?}"), format!("{:?}", select_levels(&o, 0, lam)));
+                        if let Some(c) = sel.constant() {
+                            assert_eq!(format!("{got:?}"), format!("{c:?}"), "min {min:#x} mag {mag:#x} λ {lam}");
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
