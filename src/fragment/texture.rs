@@ -15,8 +15,10 @@
 //! environment, through `texture::sample` and `texture::env`), and a fast one for the common
 //! case of one unit with a texture [`fast::eligible`] takes (2D, color, REPEAT on power-of-two
 //! sizes or CLAMP_TO_EDGE): integer filtering (`texture::fast`) and MODULATE, REPLACE and DECAL
-//! on RGB and RGBA textures applied directly, with an AVX2 build of the same code. Both use
-//! the same λ and level selection ([`sample::select_levels`]).
+//! on RGB and RGBA textures applied directly. Its AVX2 build filters two adjacent quads
+//! (8 pixels) at once when they share their levels ([`fast::avx2::filter8`], bit for bit the
+//! scalar sampler). Both stages use the same λ and level selection ([`sample::select_levels`];
+//! the fast stage through the draw's [`LevelSelect`], skipping λ when it cannot matter).
 
 use super::{FragCtx, Frags, Stage};
 use crate::context::texture::MAX_UNITS;
