@@ -178,15 +178,19 @@ fn over_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     unsafe { over_rgba8_avx2_tf(ctx, f, v) }
 }
 
-/// The blend-and-write stage for `b` into a buffer of `kind` through `mask`.
-pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
-    let over = b.src_rgb == GL_SRC_ALPHA
+/// Whether `b` is the "over" blend (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD everywhere).
+pub fn is_over(b: &BlendState) -> bool {
+    b.src_rgb == GL_SRC_ALPHA
         && b.src_a == GL_SRC_ALPHA
         && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
         && b.dst_a == GL_ONE_MINUS_SRC_ALPHA
         && b.eq_rgb == GL_FUNC_ADD
-        && b.eq_a == GL_FUNC_ADD;
-    if over && kind == ColorKind::Rgba8 && mask == [true; 4] {
+        && b.eq_a == GL_FUNC_ADD
+}
+
+/// The blend-and-write stage for `b` into a buffer of `kind` through `mask`.
+pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
+    if is_over(b) && kind == ColorKind::Rgba8 && mask == [true; 4] {
         #[cfg(target_arch = "x86_64")]
         if super::use_avx2() {
             return over_rgba8_avx2;

@@ -7,12 +7,12 @@ use crate::framebuffer::view::{DepthRow, TileView};
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
 
-trait Cmp {
+pub(super) trait Cmp {
     fn pass(z: u32, d: u32) -> bool;
 }
 macro_rules! cmp {
     ($name:ident, |$z:ident, $d:ident| $e:expr) => {
-        struct $name;
+        pub(super) struct $name;
         impl Cmp for $name {
             #[inline(always)]
             fn pass($z: u32, $d: u32) -> bool {

@@ -12,6 +12,7 @@ pub mod color_sum;
 pub mod color_write;
 pub mod depth;
 pub mod fog;
+pub mod fused;
 pub mod logic_op;
 pub mod pixels;
 pub mod shade;
@@ -80,6 +81,9 @@ pub struct DrawState {
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
     pub polygon_stipple: Option<[u32; 32]>,
     pub stages: Vec<Stage>,
+    /// One stage doing the work of the whole list for affine primitives in blocks inside
+    /// the framebuffer ([`fused`]), when the state is exactly the combination it handles.
+    pub fused: Option<Stage>,
     /// The image of a pixel rectangle or bitmap ([`pixels`]).
     pub pixels: Option<std::sync::Arc<pixels::PixelImage>>,
     /// The sample counter of the active occlusion query.
@@ -179,7 +183,33 @@ impl DrawState {
                 stages.push(color_write::choose(p.color_mask, fb));
             }
         }
+        let fused = (stencil.is_none()
+            && alpha.is_none()
+            && p.occlusion.is_none()
+            && writes_color
+            && p.color_mask == [true; 4]
+            && p.logic_op.is_none()
+            && p.texture.is_empty()
+            && !p.color_sum
+            && !p.smooth
+            && p.fog.map_or(true, |f| !f.per_vertex && f.params.mode == GL_LINEAR))
+        .then_some(())
+        .and(depth.filter(|d| d.write))
+        .and_then(|d| {
+            let over = match &p.blend {
+                None => false,
+                Some(b) if blend::is_over(b) => true,
+                Some(_) => return None,
+            };
+            let opaque = match fb.kind {
+                ColorKind::Rgba8 => false,
+                ColorKind::Rgb8 => true,
+                _ => return None,
+            };
+            fused::choose(d.func, fb.depth.as_ref().map_or(0, |z| z.bits()), over, p.fog.is_some(), opaque)
+        });
         DrawState {
+            fused,
             color_mask: p.color_mask,
             depth,
             alpha_test: alpha.map(|(_, f, r)| (f, r)),
@@ -241,6 +271,18 @@ pub fn use_avx2() -> bool {
 /// Run the stage list over one block, stopping when no fragment is left.
 #[inline]
 pub fn run(ctx: &FragCtx, frags: &mut Frags, fb: &mut TileView) {
+    if let Some(fused) = ctx.state.fused {
+        if !ctx.prim.persp && frags.x0 + 8 <= fb.width() {
+            fused(ctx, frags, fb);
+            return;
+        }
+    }
+    run_stages(ctx, frags, fb);
+}
+
+/// Run the general stage list over one block (what [`run`] does without a fused stage).
+#[inline]
+pub fn run_stages(ctx: &FragCtx, frags: &mut Frags, fb: &mut TileView) {
     for stage in &ctx.state.stages {
         if frags.mask == 0 {
             return;

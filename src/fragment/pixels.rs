@@ -134,6 +134,7 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: std::sync::Ar
     p.polygon_stipple = None;
     p.smooth = false;
     let mut ds = DrawState::new(&p, fb);
+    ds.fused = None;
     let mut stages: Vec<Stage> = Vec::new();
     let (is_color, is_depth) = match &img.data {
         PixelData::Stencil(..) => {

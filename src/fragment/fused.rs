@@ -1,0 +1,387 @@
+//! The fused fill stage: the commonest state combination in one pass over a block, a row of
+//! 8 fragments at a time, instead of the stage list's depth, shade, fog and write stages
+//! each walking the block. Chosen by [`super::DrawState::new`] for exactly this state:
+//! depth test LESS or LEQUAL with depth write into a 24- or 32-bit buffer, no stencil, alpha
+//! test, texture, color sum, antialiasing, logic op or occlusion query, all channels written
+//! to an RGBA8 (or RGB8 without blending) buffer, optionally blending SRC_ALPHA /
+//! ONE_MINUS_SRC_ALPHA (FUNC_ADD) and linear per-fragment fog.
+//!
+//! Every value is computed with the same operations in the same order as the stages it
+//! replaces (`depth::test_fmt`, `shade::affine`, `fog::apply`, `blend::over_rgba8_body`,
+//! `color_write::write_rgba8_body`), so the result is bit-identical; the unit test below
+//! compares the two on random blocks. Perspective primitives, and blocks that reach past the
+//! framebuffer's right edge, run the general stage list.
+
+use super::depth::{Cmp, Lequal, Less};
+use super::{FragCtx, Frags, Stage};
+use crate::framebuffer::round_even;
+use crate::framebuffer::view::{DepthRow, TileView};
+use crate::gl::*;
+
+/// Round [0,1] floats of 8 pixels to bytes, as `color_write::to_u8x8`.
+#[inline(always)]
+fn to_u8(c: f32) -> u32 {
+    let v = round_even(c.max(0.0).min(1.0) * 255.0);
+    // SAFETY: max/min map NaN to 0 and clamp, so v is an integer in [0, 255].
+    (unsafe { v.to_int_unchecked::<i32>() }) as u32
+}
+
+// Lanes are indexed across several arrays, in the form the compiler vectorizes.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
+    let z = &ctx.prim.z;
+    let zbase = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let pl = [&ctx.planes[0], &ctx.planes[1], &ctx.planes[2], &ctx.planes[3]];
+    let cbase = pl.map(|p| p.a0 + p.dx * bx + p.dy * by);
+    let fp = if FOG { ctx.planes[ctx.state.fog_var] } else { crate::raster::Plane::default() };
+    let fbase = fp.a0 + fp.dx * bx + fp.dy * by;
+    let (fend, fden, fcol) = match ctx.state.fog {
+        Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
+        None => (0.0, 1.0, [0.0; 4]),
+    };
+    let mut mask = 0u64;
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        // Depth, as depth::test_fmt.
+        let row_z = zbase + z.dy * j as f64;
+        let mut zs = [0u32; 8];
+        for (i, out) in zs.iter_mut().enumerate() {
+            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            *out = if D32 {
+                zz as u32
+            } else {
+                // SAFETY: setup guarantees 0 <= z.min <= z.max <= 2^24 - 1 (finite), and
+                // max/min map NaN to z.min, so zz is finite and below 2^31.
+                unsafe { zz.to_int_unchecked::<i32>() as u32 }
+            };
+        }
+        let pass = match v.depth(f.x0, f.y0 + j, 8) {
+            Some(DepthRow::D24(r)) | Some(DepthRow::D32(r)) => {
+                let r: &mut [u32; 8] = r.try_into().expect("row of 8");
+                let mut pass = 0u8;
+                for i in 0..8 {
+                    let ok = rm & (1 << i) != 0 && C::pass(zs[i], r[i]);
+                    pass |= (ok as u8) << i;
+                    r[i] = if ok { zs[i] } else { r[i] };
+                }
+                pass
+            }
+            _ => unreachable!("fused stage without a 24/32-bit depth buffer"),
+        };
+        mask |= (pass as u64) << (8 * j);
+        if pass == 0 {
+            continue;
+        }
+        // Color, as shade::affine.
+        let mut c = [[0f32; 8]; 4];
+        for (ch, out) in c.iter_mut().enumerate() {
+            let p = pl[ch];
+            let row = cbase[ch] + p.dy * j as f32;
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = (row + p.dx * i as f32).max(p.min).min(p.max);
+            }
+        }
+        if FOG {
+            // As fog::apply with a linear, per-fragment factor (FogParams::factor).
+            for i in 0..8 {
+                let d = (fbase + fp.dx * i as f32 + fp.dy * j as f32).max(fp.min).min(fp.max);
+                let t = (fend - d) / fden;
+                let t = if t >= 1.0 || t.is_nan() {
+                    1.0
+                } else if t > 0.0 {
+                    t
+                } else {
+                    0.0
+                };
+                for ch in 0..3 {
+                    c[ch][i] = t * c[ch][i] + (1.0 - t) * fcol[ch];
+                }
+            }
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j, 8) else { return };
+        let row: &mut [u32; 8] = row.try_into().expect("row of 8");
+        let mut out = [0u32; 8];
+        if BLEND {
+            // As blend::over_rgba8_body.
+            for i in 0..8 {
+                let d = row[i].to_le_bytes();
+                let q = |x: f32| round_even(x.max(0.0).min(1.0) * 255.0) / 255.0;
+                let a = q(c[3][i]);
+                let mut px = 0u32;
+                for (ch, &dc) in d.iter().enumerate() {
+                    let s = q(c[ch][i]);
+                    let dv = dc as f32 / 255.0;
+                    let r = (s * a + dv * (1.0 - a)).max(0.0).min(1.0);
+                    px |= to_u8(r) << (8 * ch);
+                }
+                out[i] = px;
+            }
+        } else {
+            // As color_write::write_rgba8_body with every channel written.
+            for i in 0..8 {
+                let a = if OPAQUE { 255 } else { to_u8(c[3][i]) };
+                out[i] = to_u8(c[0][i]) | (to_u8(c[1][i]) << 8) | (to_u8(c[2][i]) << 16) | (a << 24);
+            }
+        }
+        for i in 0..8 {
+            row[i] = if pass & (1 << i) != 0 { out[i] } else { row[i] };
+        }
+    }
+    f.mask = mask;
+}
+
+#[inline(always)]
+fn entry<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
+    body::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
+}
+
+fn stage<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
+    entry::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
+    entry::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn stage_avx2<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
+    // SAFETY: only chosen by `pick` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { stage_avx2_tf::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v) }
+}
+
+fn pick<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(simd: bool) -> Stage {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        return stage_avx2::<C, D32, BLEND, FOG, OPAQUE>;
+    }
+    let _ = simd;
+    stage::<C, D32, BLEND, FOG, OPAQUE>
+}
+
+fn with_fog<C: Cmp, const D32: bool, const BLEND: bool, const OPAQUE: bool>(fog: bool, simd: bool) -> Stage {
+    if fog {
+        pick::<C, D32, BLEND, true, OPAQUE>(simd)
+    } else {
+        pick::<C, D32, BLEND, false, OPAQUE>(simd)
+    }
+}
+
+fn with_d32<C: Cmp>(d32: bool, blend: bool, fog: bool, opaque: bool, simd: bool) -> Stage {
+    match (d32, blend, opaque) {
+        (true, true, _) => with_fog::<C, true, true, false>(fog, simd),
+        (false, true, _) => with_fog::<C, false, true, false>(fog, simd),
+        (true, false, false) => with_fog::<C, true, false, false>(fog, simd),
+        (false, false, false) => with_fog::<C, false, false, false>(fog, simd),
+        (true, false, true) => with_fog::<C, true, false, true>(fog, simd),
+        (false, false, true) => with_fog::<C, false, false, true>(fog, simd),
+    }
+}
+
+/// The fused stage for depth function `func` (LESS or LEQUAL, with write) on a buffer of
+/// `depth_bits` (24 or 32), over-blending or not, linear fog or not, into RGB8 (`opaque`,
+/// without blending) or RGBA8. None for any other combination.
+pub fn choose(func: GLenum, depth_bits: u32, blend: bool, fog: bool, opaque: bool) -> Option<Stage> {
+    if opaque && blend || !(depth_bits == 24 || depth_bits == 32) {
+        return None;
+    }
+    let d32 = depth_bits == 32;
+    let simd = super::use_avx2();
+    match func {
+        GL_LESS => Some(with_d32::<Less>(d32, blend, fog, opaque, simd)),
+        GL_LEQUAL => Some(with_d32::<Lequal>(d32, blend, fog, opaque, simd)),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{blend::BlendState, fog, run_stages, stencil::DepthState, DrawState, FragmentParams};
+    use super::*;
+    use crate::framebuffer::view::FbPtrs;
+    use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
+    use crate::raster::setup::{Coverage, Prim};
+    use crate::raster::{DepthPlane, Plane, Rect};
+
+    /// xorshift64*: deterministic test data.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        }
+        fn unit(&mut self) -> f32 {
+            (self.next() >> 40) as f32 / (1u64 << 24) as f32
+        }
+    }
+
+    fn params(func: GLenum, blend: bool, fog: bool) -> FragmentParams {
+        FragmentParams {
+            depth: Some(DepthState { func, write: true }),
+            color_mask: [true; 4],
+            draw_buffer_none: false,
+            alpha_test: None,
+            stencil: None,
+            blend: blend.then_some(BlendState {
+                src_rgb: GL_SRC_ALPHA,
+                dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+                src_a: GL_SRC_ALPHA,
+                dst_a: GL_ONE_MINUS_SRC_ALPHA,
+                eq_rgb: GL_FUNC_ADD,
+                eq_a: GL_FUNC_ADD,
+                color: [0.0; 4],
+            }),
+            logic_op: None,
+            fog: fog.then_some(fog::FogState {
+                params: fog::FogParams { mode: GL_LINEAR, density: 1.0, start: 0.1, end: 0.9 },
+                color: [0.5, 0.55, 0.6, 1.0],
+                per_vertex: false,
+            }),
+            color_sum: false,
+            polygon_stipple: None,
+            smooth: false,
+            clamp_float: false,
+            texture: Vec::new(),
+            occlusion: None,
+        }
+    }
+
+    fn fill(fb: &mut Framebuffer, rng: &mut Rng) {
+        if let ColorData::U8(c) = &mut fb.color {
+            c.iter_mut().for_each(|p| *p = rng.next() as u32);
+        }
+        match &mut fb.depth {
+            Some(DepthData::D24(d)) => d.iter_mut().for_each(|z| *z = rng.next() as u32 & 0xFF_FFFF),
+            Some(DepthData::D32(d)) => d.iter_mut().for_each(|z| *z = rng.next() as u32),
+            _ => {}
+        }
+    }
+
+    fn buffers(fb: &Framebuffer) -> (Vec<u32>, Vec<u32>) {
+        let c = match &fb.color {
+            ColorData::U8(c) => c.clone(),
+            ColorData::F32(_) => Vec::new(),
+        };
+        let d = match &fb.depth {
+            Some(DepthData::D24(d)) | Some(DepthData::D32(d)) => d.clone(),
+            _ => Vec::new(),
+        };
+        (c, d)
+    }
+
+    #[test]
+    fn fused_matches_stage_list_on_random_blocks() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        let mut checked = 0;
+        for (kind, bits) in [(ColorKind::Rgba8, 24), (ColorKind::Rgba8, 32), (ColorKind::Rgb8, 24)] {
+            for func in [GL_LESS, GL_LEQUAL] {
+                for blend in [false, true] {
+                    for fog in [false, true] {
+                        let mut a = Framebuffer::new(64, 64, kind, bits, false, false).unwrap();
+                        let p = params(func, blend, fog);
+                        let state = DrawState::new(&p, &a);
+                        if blend && kind == ColorKind::Rgb8 {
+                            assert!(state.fused.is_none());
+                            continue;
+                        }
+                        let fused = state.fused.expect("fused stage for this state");
+                        let zmax = if bits == 32 { u32::MAX as f64 } else { 0xFF_FFFF as f64 };
+                        for _ in 0..200 {
+                            fill(&mut a, &mut rng);
+                            let mut b = Framebuffer::new(64, 64, kind, bits, false, false).unwrap();
+                            b.color = match &a.color {
+                                ColorData::U8(c) => ColorData::U8(c.clone()),
+                                ColorData::F32(c) => ColorData::F32(c.clone()),
+                            };
+                            b.depth = match &a.depth {
+                                Some(DepthData::D24(d)) => Some(DepthData::D24(d.clone())),
+                                Some(DepthData::D32(d)) => Some(DepthData::D32(d.clone())),
+                                _ => None,
+                            };
+                            // Colors and fog distance sometimes outside [min, max] so the
+                            // clamps matter; the depth plane crosses the buffer's values.
+                            let plane = |rng: &mut Rng| {
+                                let lo = rng.unit() * 0.5;
+                                Plane {
+                                    a0: rng.unit() * 1.4 - 0.2,
+                                    dx: (rng.unit() - 0.5) * 0.2,
+                                    dy: (rng.unit() - 0.5) * 0.2,
+                                    min: lo,
+                                    max: lo + 0.5,
+                                }
+                            };
+                            let planes: Vec<Plane> = (0..5).map(|_| plane(&mut rng)).collect();
+                            let prim = Prim {
+                                cov: Coverage::Rect,
+                                bbox: Rect { x0: 0, y0: 0, x1: 64, y1: 64 },
+                                ref_x: (rng.next() % 64) as i32,
+                                ref_y: (rng.next() % 64) as i32,
+                                z: DepthPlane {
+                                    a0: rng.unit() as f64 * zmax,
+                                    dx: (rng.unit() as f64 - 0.5) * zmax / 32.0,
+                                    dy: (rng.unit() as f64 - 0.5) * zmax / 32.0,
+                                    min: 0.0,
+                                    max: zmax,
+                                },
+                                persp: false,
+                                var_off: 0,
+                                nvar: 5,
+                                state: 0,
+                            };
+                            let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
+                            let (x0, y0) = ((rng.next() % 8) as i32 * 8, (rng.next() % 8) as i32 * 8);
+                            let mask = match rng.next() % 3 {
+                                0 => !0,
+                                _ => rng.next() & rng.next(),
+                            };
+                            let rect = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+                            let mut fa = Frags::new();
+                            (fa.x0, fa.y0, fa.mask) = (x0, y0, mask);
+                            let mut fb_ = Frags::new();
+                            (fb_.x0, fb_.y0, fb_.mask) = (x0, y0, mask);
+                            // SAFETY: the only view of each framebuffer.
+                            let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
+                            fused(&ctx, &mut fa, &mut va);
+                            // SAFETY: as above.
+                            let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
+                            run_stages(&ctx, &mut fb_, &mut vb);
+                            assert_eq!(fa.mask, fb_.mask);
+                            assert!(buffers(&a) == buffers(&b), "{kind:?} {bits} {func:#x} blend {blend} fog {fog}");
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 200 * 20);
+    }
+}
