@@ -46,7 +46,20 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
         Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
         None => (0.0, 1.0, [0.0; 4]),
     };
-    let mut mask = 0u64;
+    // The block's depth rows are all read before any is written, and the color rows the
+    // same: rows are 4 KiB apart in a 1024-wide buffer, and a load behind a store to the
+    // same address modulo 4096 waits for it (measured: the row-by-row order stalled there).
+    let mut old = [[0u32; 8]; 8];
+    for j in 0..8 {
+        if (f.mask >> (8 * j)) as u8 == 0 {
+            continue;
+        }
+        match v.depth(f.x0, f.y0 + j as i32, 8) {
+            Some(DepthRow::D24(r)) | Some(DepthRow::D32(r)) => old[j].copy_from_slice(r),
+            _ => unreachable!("fused stage without a 24/32-bit depth buffer"),
+        }
+    }
+    let mut passes = [0u8; 8];
     for j in 0..8 {
         let rm = (f.mask >> (8 * j)) as u8;
         if rm == 0 {
@@ -65,20 +78,37 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
                 unsafe { zz.to_int_unchecked::<i32>() as u32 }
             };
         }
-        let pass = match v.depth(f.x0, f.y0 + j, 8) {
-            Some(DepthRow::D24(r)) | Some(DepthRow::D32(r)) => {
-                let r: &mut [u32; 8] = r.try_into().expect("row of 8");
-                let mut pass = 0u8;
-                for i in 0..8 {
-                    let ok = rm & (1 << i) != 0 && C::pass(zs[i], r[i]);
-                    pass |= (ok as u8) << i;
-                    r[i] = if ok { zs[i] } else { r[i] };
-                }
-                pass
-            }
+        let r = &mut old[j];
+        let mut pass = 0u8;
+        for i in 0..8 {
+            let ok = (rm & (1 << i) != 0) & C::pass(zs[i], r[i]);
+            pass |= (ok as u8) << i;
+            r[i] = if ok { zs[i] } else { r[i] };
+        }
+        passes[j] = pass;
+    }
+    let mut mask = 0u64;
+    for j in 0..8 {
+        if passes[j] == 0 {
+            continue;
+        }
+        mask |= (passes[j] as u64) << (8 * j);
+        match v.depth(f.x0, f.y0 + j as i32, 8) {
+            Some(DepthRow::D24(r)) | Some(DepthRow::D32(r)) => r.copy_from_slice(&old[j]),
             _ => unreachable!("fused stage without a 24/32-bit depth buffer"),
-        };
-        mask |= (pass as u64) << (8 * j);
+        }
+    }
+    f.mask = mask;
+    let mut dst = [[0u32; 8]; 8];
+    for j in 0..8 {
+        if passes[j] == 0 || !BLEND && passes[j] == 0xFF {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        dst[j].copy_from_slice(row);
+    }
+    for j in 0..8 {
+        let pass = passes[j];
         if pass == 0 {
             continue;
         }
@@ -108,13 +138,12 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
                 }
             }
         }
-        let Some(row) = v.color_u8(f.x0, f.y0 + j, 8) else { return };
-        let row: &mut [u32; 8] = row.try_into().expect("row of 8");
+        let d = &dst[j];
         let mut out = [0u32; 8];
         if BLEND {
             // As blend::over_rgba8_body.
             for i in 0..8 {
-                let d = row[i].to_le_bytes();
+                let d = d[i].to_le_bytes();
                 let q = |x: f32| round_even(x.max(0.0).min(1.0) * 255.0) / 255.0;
                 let a = q(c[3][i]);
                 let mut px = 0u32;
@@ -133,11 +162,16 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
                 out[i] = to_u8(c[0][i]) | (to_u8(c[1][i]) << 8) | (to_u8(c[2][i]) << 16) | (a << 24);
             }
         }
-        for i in 0..8 {
-            row[i] = if pass & (1 << i) != 0 { out[i] } else { row[i] };
+        if pass != 0xFF {
+            // Branch-free select (an all-ones lane for each passing fragment).
+            for i in 0..8 {
+                let m = (((pass >> i) & 1) as u32).wrapping_neg();
+                out[i] = (out[i] & m) | (d[i] & !m);
+            }
         }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        row.copy_from_slice(&out);
     }
-    f.mask = mask;
 }
 
 #[inline(always)]
