@@ -122,38 +122,37 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
             }
         }
         if FOG {
-            // As fog::apply with a linear, per-fragment factor (FogParams::factor).
+            // As fog::apply with a linear, per-fragment factor (FogParams::factor), in lane
+            // loops with the clamp as selects: t >= 1 or NaN gives 1, then t <= 0 gives 0.
+            let mut t = [0f32; 8];
             for i in 0..8 {
                 let d = (fbase + fp.dx * i as f32 + fp.dy * j as f32).max(fp.min).min(fp.max);
-                let t = (fend - d) / fden;
-                let t = if t >= 1.0 || t.is_nan() {
-                    1.0
-                } else if t > 0.0 {
-                    t
-                } else {
-                    0.0
-                };
-                for ch in 0..3 {
-                    c[ch][i] = t * c[ch][i] + (1.0 - t) * fcol[ch];
+                let x = (fend - d) / fden;
+                let x = if (x >= 1.0) | x.is_nan() { 1.0 } else { x };
+                t[i] = if x > 0.0 { x } else { 0.0 };
+            }
+            for ch in 0..3 {
+                for i in 0..8 {
+                    c[ch][i] = t[i] * c[ch][i] + (1.0 - t[i]) * fcol[ch];
                 }
             }
         }
         let d = &dst[j];
         let mut out = [0u32; 8];
         if BLEND {
-            // As blend::over_rgba8_body.
+            // As blend::over_rgba8_body, a channel at a time over the 8 lanes.
+            let q = |x: f32| round_even(x.max(0.0).min(1.0) * 255.0) / 255.0;
+            let mut a = [0f32; 8];
             for i in 0..8 {
-                let d = d[i].to_le_bytes();
-                let q = |x: f32| round_even(x.max(0.0).min(1.0) * 255.0) / 255.0;
-                let a = q(c[3][i]);
-                let mut px = 0u32;
-                for (ch, &dc) in d.iter().enumerate() {
+                a[i] = q(c[3][i]);
+            }
+            for ch in 0..4 {
+                for i in 0..8 {
                     let s = q(c[ch][i]);
-                    let dv = dc as f32 / 255.0;
-                    let r = (s * a + dv * (1.0 - a)).max(0.0).min(1.0);
-                    px |= to_u8(r) << (8 * ch);
+                    let dv = ((d[i] >> (8 * ch)) & 0xFF) as f32 / 255.0;
+                    let r = (s * a[i] + dv * (1.0 - a[i])).max(0.0).min(1.0);
+                    out[i] |= to_u8(r) << (8 * ch);
                 }
-                out[i] = px;
             }
         } else {
             // As color_write::write_rgba8_body with every channel written.
