@@ -18,11 +18,38 @@ use crate::framebuffer::round_even;
 use crate::framebuffer::view::{DepthRow, TileView};
 use crate::gl::*;
 
+/// `x.max(lo).min(hi)` for `lo <= hi`, neither NaN, as one max and one min instruction
+/// (Rust's max/min add a NaN test and a blend each). A NaN `x` gives `lo`, as `max` does;
+/// otherwise the result equals the stage list's as a value, and only the sign of a zero
+/// result may differ. No output depends on that sign: depth adds 0.5 and truncates, colors
+/// are rounded to bytes (`to_u8`, the blend's quantization: round_even(-0.0) is +0.0), and
+/// the fog and blend sums of a signed zero with other terms are equal as values.
+#[inline(always)]
+fn clamp(x: f32, lo: f32, hi: f32) -> f32 {
+    let y = if x > lo { x } else { lo };
+    if y < hi {
+        y
+    } else {
+        hi
+    }
+}
+
+/// [`clamp`] for the f64 depth plane.
+#[inline(always)]
+fn clamp64(x: f64, lo: f64, hi: f64) -> f64 {
+    let y = if x > lo { x } else { lo };
+    if y < hi {
+        y
+    } else {
+        hi
+    }
+}
+
 /// Round [0,1] floats of 8 pixels to bytes, as `color_write::to_u8x8`.
 #[inline(always)]
 fn to_u8(c: f32) -> u32 {
     let v = round_even(c.max(0.0).min(1.0) * 255.0);
-    // SAFETY: max/min map NaN to 0 and clamp, so v is an integer in [0, 255].
+    // SAFETY: clamp maps NaN to 0 and limits to [0, 1], so v is an integer in [0, 255].
     (unsafe { v.to_int_unchecked::<i32>() }) as u32
 }
 
@@ -69,7 +96,7 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
         let row_z = zbase + z.dy * j as f64;
         let mut zs = [0u32; 8];
         for (i, out) in zs.iter_mut().enumerate() {
-            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            let zz = clamp64(row_z + z.dx * i as f64, z.min, z.max) + 0.5;
             *out = if D32 {
                 zz as u32
             } else {
@@ -118,7 +145,10 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
             let p = pl[ch];
             let row = cbase[ch] + p.dy * j as f32;
             for (i, o) in out.iter_mut().enumerate() {
-                *o = (row + p.dx * i as f32).max(p.min).min(p.max);
+                let x = row + p.dx * i as f32;
+                // Both forms are the same value (see `clamp`); which one vectorizes better
+                // with the code after it was measured (instruction counts).
+                *o = if BLEND || FOG { x.max(p.min).min(p.max) } else { clamp(x, p.min, p.max) };
             }
         }
         if FOG {
