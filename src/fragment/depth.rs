@@ -30,18 +30,38 @@ cmp!(Notequal, |z, d| z != d);
 cmp!(Gequal, |z, d| z >= d);
 cmp!(Always, |_z, _d| true);
 
-/// Depth values (buffer units) of the block's 64 fragments, as the depth stage computes them.
+/// Depth values (buffer units) of the block's 64 fragments, as the depth stage computes them
+/// (rows without covered fragments are left as they were).
+#[inline(always)]
 pub fn block_depth(ctx: &FragCtx, f: &Frags, d32: bool, out: &mut [u32; 64]) {
     if ctx.state.pixels.as_ref().is_some_and(|img| img.block_depth(f, out)) {
         return;
     }
+    if d32 {
+        block_depth_fmt::<true>(ctx, f, out)
+    } else {
+        block_depth_fmt::<false>(ctx, f, out)
+    }
+}
+
+#[inline(always)]
+fn block_depth_fmt<const D32: bool>(ctx: &FragCtx, f: &Frags, out: &mut [u32; 64]) {
     let z = &ctx.prim.z;
     let base = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
     for j in 0..8 {
+        if (f.mask >> (8 * j)) as u8 == 0 {
+            continue;
+        }
         let row_z = base + z.dy * j as f64;
         for i in 0..8 {
             let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
-            out[j * 8 + i] = if d32 { zz as u32 } else { zz as i32 as u32 };
+            out[j * 8 + i] = if D32 {
+                zz as u32
+            } else {
+                // SAFETY: as in test_fmt: 0 <= z.min <= z.max <= 2^24 - 1, and max/min map
+                // NaN to z.min, so zz is finite and below 2^31 (the same value as `as i32`).
+                unsafe { zz.to_int_unchecked::<i32>() as u32 }
+            };
         }
     }
 }

@@ -57,7 +57,8 @@ pub fn apply_op(op: GLenum, s: u8, reference: u8) -> u8 {
     }
 }
 
-fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+#[inline(always)]
+fn stencil_depth_body(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     let st = ctx.state.stencil.expect("stencil stage without stencil state");
     let depth = ctx.state.depth.filter(|_| v.depth_bits() > 0);
     let mut z = [0u32; 64];
@@ -108,8 +109,29 @@ fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     f.mask = mask;
 }
 
-/// The combined stencil (and depth) stage.
+fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    stencil_depth_body(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn stencil_depth_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    stencil_depth_body(ctx, f, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn stencil_depth_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    unsafe { stencil_depth_avx2_tf(ctx, f, v) }
+}
+
+/// The combined stencil (and depth) stage (the AVX2 build computes the block's depths
+/// 4 or 8 at a time; same values).
 pub fn choose() -> Stage {
+    #[cfg(target_arch = "x86_64")]
+    if super::use_avx2() {
+        return stencil_depth_avx2;
+    }
     stencil_depth
 }
 
