@@ -9,8 +9,9 @@
 //! Every value is computed with the same operations in the same order as the stages it
 //! replaces (`depth::test_fmt`, `shade::affine`, `fog::apply`, `blend::over_rgba8_body`,
 //! `color_write::write_rgba8_body`), so the result is bit-identical; the unit test below
-//! compares the two on random blocks. Perspective primitives, and blocks that reach past the
-//! framebuffer's right edge, run the general stage list.
+//! compares the two on random blocks. Perspective primitives divide by the interpolated 1/w
+//! as `shade::perspective` and `fog::apply` do. Blocks that reach past the framebuffer's
+//! right edge run the general stage list.
 
 use super::depth::{Cmp, Lequal, Less};
 use super::{FragCtx, Frags, Stage};
@@ -56,7 +57,7 @@ fn to_u8(c: f32) -> u32 {
 // Lanes are indexed across several arrays, in the form the compiler vectorizes.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool, const PERSP: bool>(
     ctx: &FragCtx,
     f: &mut Frags,
     v: &mut TileView,
@@ -65,9 +66,13 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
     let zbase = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
-    let pl = [&ctx.planes[0], &ctx.planes[1], &ctx.planes[2], &ctx.planes[3]];
+    // Perspective primitives: plane 0 is 1/w and the attribute planes (a/w) follow it.
+    let off = PERSP as usize;
+    let pl = [&ctx.planes[off], &ctx.planes[off + 1], &ctx.planes[off + 2], &ctx.planes[off + 3]];
     let cbase = pl.map(|p| p.a0 + p.dx * bx + p.dy * by);
-    let fp = if FOG { ctx.planes[ctx.state.fog_var] } else { crate::raster::Plane::default() };
+    let q = if PERSP { ctx.planes[0] } else { crate::raster::Plane::default() };
+    let qbase = q.a0 + q.dx * bx + q.dy * by;
+    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::raster::Plane::default() };
     let fbase = fp.a0 + fp.dx * bx + fp.dy * by;
     let (fend, fden, fcol) = match ctx.state.fog {
         Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
@@ -139,13 +144,21 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
         if pass == 0 {
             continue;
         }
-        // Color, as shade::affine.
+        // Color, as shade::affine (shade::perspective: times w = 1 / (1/w)).
+        let mut w = [1f32; 8];
+        if PERSP {
+            let row = qbase + q.dy * j as f32;
+            for (i, o) in w.iter_mut().enumerate() {
+                *o = 1.0 / (row + q.dx * i as f32);
+            }
+        }
         let mut c = [[0f32; 8]; 4];
         for (ch, out) in c.iter_mut().enumerate() {
             let p = pl[ch];
             let row = cbase[ch] + p.dy * j as f32;
             for (i, o) in out.iter_mut().enumerate() {
                 let x = row + p.dx * i as f32;
+                let x = if PERSP { x * w[i] } else { x };
                 // Both forms are the same value (see `clamp`); which one vectorizes better
                 // with the code after it was measured (instruction counts).
                 *o = if BLEND || FOG { x.max(p.min).min(p.max) } else { clamp(x, p.min, p.max) };
@@ -156,7 +169,11 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
             // loops with the clamp as selects: t >= 1 or NaN gives 1, then t <= 0 gives 0.
             let mut t = [0f32; 8];
             for i in 0..8 {
-                let d = (fbase + fp.dx * i as f32 + fp.dy * j as f32).max(fp.min).min(fp.max);
+                let mut d = fbase + fp.dx * i as f32 + fp.dy * j as f32;
+                if PERSP {
+                    d /= qbase + q.dx * i as f32 + q.dy * j as f32;
+                }
+                let d = d.max(fp.min).min(fp.max);
                 let x = (fend - d) / fden;
                 let x = if (x >= 1.0) | x.is_nan() { 1.0 } else { x };
                 t[i] = if x > 0.0 { x } else { 0.0 };
@@ -209,7 +226,11 @@ fn entry<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQ
     f: &mut Frags,
     v: &mut TileView,
 ) {
-    body::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
+    if ctx.prim.persp {
+        body::<C, D32, BLEND, FOG, OPAQUE, true>(ctx, f, v)
+    } else {
+        body::<C, D32, BLEND, FOG, OPAQUE, false>(ctx, f, v)
+    }
 }
 
 fn stage<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
@@ -378,7 +399,8 @@ mod tests {
                         }
                         let fused = state.fused.expect("fused stage for this state");
                         let zmax = if bits == 32 { u32::MAX as f64 } else { 0xFF_FFFF as f64 };
-                        for _ in 0..200 {
+                        for n in 0..400 {
+                            let persp = n % 2 == 1;
                             fill(&mut a, &mut rng);
                             let mut b = Framebuffer::new(64, 64, kind, bits, false, false).unwrap();
                             b.color = match &a.color {
@@ -402,7 +424,17 @@ mod tests {
                                     max: lo + 0.5,
                                 }
                             };
-                            let planes: Vec<Plane> = (0..5).map(|_| plane(&mut rng)).collect();
+                            let mut planes: Vec<Plane> = (0..6).map(|_| plane(&mut rng)).collect();
+                            if persp {
+                                // 1/w: positive across the block.
+                                planes[0] = Plane {
+                                    a0: 0.5 + rng.unit(),
+                                    dx: (rng.unit() - 0.5) * 0.01,
+                                    dy: (rng.unit() - 0.5) * 0.01,
+                                    min: 0.0,
+                                    max: 0.0,
+                                };
+                            }
                             let prim = Prim {
                                 cov: Coverage::Rect,
                                 bbox: Rect { x0: 0, y0: 0, x1: 64, y1: 64 },
@@ -415,9 +447,9 @@ mod tests {
                                     min: 0.0,
                                     max: zmax,
                                 },
-                                persp: false,
+                                persp,
                                 var_off: 0,
-                                nvar: 5,
+                                nvar: 6,
                                 state: 0,
                             };
                             let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
@@ -438,13 +470,16 @@ mod tests {
                             let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
                             run_stages(&ctx, &mut fb_, &mut vb);
                             assert_eq!(fa.mask, fb_.mask);
-                            assert!(buffers(&a) == buffers(&b), "{kind:?} {bits} {func:#x} blend {blend} fog {fog}");
+                            assert!(
+                                buffers(&a) == buffers(&b),
+                                "{kind:?} {bits} {func:#x} blend {blend} fog {fog} persp {persp}"
+                            );
                             checked += 1;
                         }
                     }
                 }
             }
         }
-        assert_eq!(checked, 200 * 20);
+        assert_eq!(checked, 400 * 20);
     }
 }

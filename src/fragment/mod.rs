@@ -81,8 +81,8 @@ pub struct DrawState {
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
     pub polygon_stipple: Option<[u32; 32]>,
     pub stages: Vec<Stage>,
-    /// One stage doing the work of the whole list for affine primitives in blocks inside
-    /// the framebuffer ([`fused`]), when the state is exactly the combination it handles.
+    /// One stage doing the work of the whole list for blocks inside the framebuffer
+    /// ([`fused`]), when the state is exactly the combination it handles.
     pub fused: Option<Stage>,
     /// The image of a pixel rectangle or bitmap ([`pixels`]).
     pub pixels: Option<std::sync::Arc<pixels::PixelImage>>,
@@ -272,7 +272,7 @@ pub fn use_avx2() -> bool {
 #[inline]
 pub fn run(ctx: &FragCtx, frags: &mut Frags, fb: &mut TileView) {
     if let Some(fused) = ctx.state.fused {
-        if !ctx.prim.persp && frags.x0 + 8 <= fb.width() {
+        if frags.x0 + 8 <= fb.width() {
             fused(ctx, frags, fb);
             return;
         }
