@@ -24,7 +24,34 @@ pub fn rect_mask(bx: i32, by: i32, r: Rect) -> u64 {
 }
 
 /// Calls `emit(bx, by, mask)` for every block of `area` with covered pixels.
-pub fn cover(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)) {
+#[inline]
+pub fn cover(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        // SAFETY: avx2() checked that the CPU has AVX2.
+        unsafe { cover_avx2(edges, area, emit) };
+        return;
+    }
+    cover_body(edges, area, emit)
+}
+
+/// Whether to use the AVX2 build of the coverage loop (fragment::use_avx2, read once).
+#[cfg(target_arch = "x86_64")]
+fn avx2() -> bool {
+    static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *ON.get_or_init(crate::fragment::use_avx2)
+}
+
+/// The same integer arithmetic as [`cover_body`], compiled for AVX2 (the per-pixel edge
+/// tests of partial blocks run four lanes at a time).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn cover_avx2(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
+    cover_body(edges, area, emit)
+}
+
+#[inline(always)]
+fn cover_body(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)) {
     if area.is_empty() {
         return;
     }
@@ -75,7 +102,7 @@ pub fn cover(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64))
 
 /// Per-pixel inside test of the centres of a block whose corner values are `e00`, in
 /// columns `cols.0..cols.1` and rows `rows.0..rows.1` of the block (other bits are 0).
-#[inline]
+#[inline(always)]
 fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32, i32)) -> u64 {
     let mut mask = !0u64;
     for (e, &v0) in edges.iter().zip(e00) {
