@@ -167,8 +167,11 @@ fn over_rgba8(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn over_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+unsafe fn over_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     over_rgba8_body(ctx, f, v)
 }
 

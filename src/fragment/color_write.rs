@@ -54,8 +54,11 @@ fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Fr
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
+unsafe fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
 }
 

@@ -139,8 +139,11 @@ fn test<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileVi
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
+unsafe fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     test_body::<C, WRITE>(ctx, f, fb)
 }
 

@@ -242,8 +242,11 @@ fn stage<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQ
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
+unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQUE: bool>(
     ctx: &FragCtx,
     f: &mut Frags,
     v: &mut TileView,

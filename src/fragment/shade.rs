@@ -76,8 +76,11 @@ fn dispatch(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
+unsafe fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
     dispatch_body(ctx, f, fb)
 }
 

@@ -114,8 +114,11 @@ fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 }
 
 #[cfg(target_arch = "x86_64")]
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
+/// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-fn stencil_depth_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+unsafe fn stencil_depth_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     stencil_depth_body(ctx, f, v)
 }
 
