@@ -2,7 +2,8 @@
 //! position vectors on the sphere, the surface normal on cones, tori and cylinders, one
 //! normal per face on the cube and the Platonic solids. Sizes and orientations follow GLUT
 //! (spheres, cones, tori and cylinders around the z axis; the cone's base at z = 0; the
-//! tetrahedron and dodecahedron of circumradius sqrt(3), octahedron and icosahedron of 1).
+//! tetrahedron and dodecahedron of circumradius sqrt(3), octahedron and icosahedron of 1,
+//! freeglut's rhombic dodecahedron with its 4-valent vertices at distance 1).
 
 use crate::gl::api;
 use crate::guard;
@@ -331,10 +332,11 @@ enum Solid {
     Octahedron,
     Icosahedron,
     Dodecahedron,
+    RhombicDodecahedron,
 }
 
 fn solid_faces(s: Solid) -> &'static [Face] {
-    static CACHE: [OnceLock<Vec<Face>>; 4] = [const { OnceLock::new() }; 4];
+    static CACHE: [OnceLock<Vec<Face>>; 5] = [const { OnceLock::new() }; 5];
     CACHE[s as usize].get_or_init(|| {
         let phi = (1.0 + 5f64.sqrt()) / 2.0;
         let verts: Vec<V> = match s {
@@ -374,6 +376,21 @@ fn solid_faces(s: Solid) -> &'static [Face] {
                         v.push([0.0, a, b]);
                         v.push([a, b, 0.0]);
                         v.push([b, 0.0, a]);
+                    }
+                }
+                v
+            }
+            Solid::RhombicDodecahedron => {
+                // freeglut's: a unit cube turned 45 degrees about z (its corners at distance
+                // sqrt(3)/2) and the six points at distance 1 on its face normals.
+                let c = std::f64::consts::FRAC_1_SQRT_2;
+                let mut v = vec![[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
+                for (x, y) in [(c, c), (-c, c), (-c, -c), (c, -c)] {
+                    v.push([x, y, 0.0]);
+                }
+                for z in [0.5, -0.5] {
+                    for (x, y) in [(c, 0.0), (0.0, c), (-c, 0.0), (0.0, -c)] {
+                        v.push([x, y, z]);
                     }
                 }
                 v
@@ -453,6 +470,7 @@ solids! {
     glutSolidOctahedron, glutWireOctahedron, Octahedron;
     glutSolidIcosahedron, glutWireIcosahedron, Icosahedron;
     glutSolidDodecahedron, glutWireDodecahedron, Dodecahedron;
+    glutSolidRhombicDodecahedron, glutWireRhombicDodecahedron, RhombicDodecahedron;
 }
 
 #[cfg(test)]
@@ -466,6 +484,7 @@ mod tests {
             (Solid::Octahedron, 8, 3),
             (Solid::Icosahedron, 20, 3),
             (Solid::Dodecahedron, 12, 5),
+            (Solid::RhombicDodecahedron, 12, 4),
         ] {
             let f = solid_faces(s);
             assert_eq!(f.len(), faces);
@@ -481,5 +500,13 @@ mod tests {
         assert!((r(Solid::Tetrahedron) - 3f64.sqrt()).abs() < 1e-12);
         assert!((r(Solid::Dodecahedron) - 3f64.sqrt()).abs() < 1e-12);
         assert!((r(Solid::Icosahedron) - 1.0).abs() < 1e-12);
+        // The rhombic dodecahedron's faces are rhombi: four equal sides.
+        for (_, poly) in solid_faces(Solid::RhombicDodecahedron) {
+            let side = |a: V, b: V| dot(sub(a, b), sub(a, b)).sqrt();
+            let s0 = side(poly[0], poly[1]);
+            for k in 1..4 {
+                assert!((side(poly[k], poly[(k + 1) % 4]) - s0).abs() < 1e-12);
+            }
+        }
     }
 }
