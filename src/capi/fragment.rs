@@ -1,7 +1,7 @@
 //! Entry points for the per-fragment operations and the buffers behind them: scissor, alpha
 //! test, stencil, blending, logic op, fog, hints, draw/read buffer, accumulation buffer.
 
-use super::with_ctx_list_outside;
+use super::{read_params_f, read_params_i, with_ctx_list_outside};
 use crate::context::{hint_index, Context};
 use crate::gl::*;
 
@@ -187,35 +187,19 @@ pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    if params.is_null() {
-        return;
+    // SAFETY: glFogfv reads 4 values for GL_FOG_COLOR and 1 otherwise (3.10).
+    if let Some(v) = unsafe { read_params_f(params, if pname == GL_FOG_COLOR { 4 } else { 1 }) } {
+        with_ctx_list_outside(move |c| fog(c, pname, &v))
     }
-    let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
-    let mut v = [0f32; 4];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: glFogfv reads 4 values for GL_FOG_COLOR and 1 otherwise (3.10).
-        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
-    }
-    with_ctx_list_outside(move |c| fog(c, pname, &v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    if params.is_null() {
-        return;
+    let color = pname == GL_FOG_COLOR;
+    // SAFETY: as for glFogfv.
+    if let Some(v) = unsafe { read_params_i(params, if color { 4 } else { 1 }, color) } {
+        with_ctx_list_outside(move |c| fog(c, pname, &v))
     }
-    let mut v = [0f32; 4];
-    if pname == GL_FOG_COLOR {
-        for (i, x) in v.iter_mut().enumerate() {
-            // SAFETY: 4 values for GL_FOG_COLOR; integer colors map [-2^31, 2^31-1] to [-1, 1].
-            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
-            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
-        }
-    } else {
-        // SAFETY: one value otherwise.
-        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
-    }
-    with_ctx_list_outside(move |c| fog(c, pname, &v))
 }
 
 #[no_mangle]

@@ -2,15 +2,11 @@
 //! their queries. Integer forms of colors map the full integer range to [-1, 1] (2.14.2);
 //! other integer parameters convert directly.
 
-use super::{with_ctx_list, with_ctx_list_outside, with_ctx_outside};
+use super::{read_params_f, read_params_i, with_ctx_list, with_ctx_list_outside, with_ctx_outside};
 use crate::context::lighting::{Material, MAX_LIGHTS};
 use crate::context::Context;
 use crate::gl::*;
 use glam::{Mat3, Vec3, Vec4};
-
-fn int_color(v: i32) -> f32 {
-    ((2.0 * v as f64 + 1.0) / 4294967295.0) as f32
-}
 
 /// Values a light/material parameter takes (1, 3 or 4).
 fn count(pname: GLenum) -> usize {
@@ -32,32 +28,6 @@ fn is_color(pname: GLenum) -> bool {
         pname,
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE | GL_LIGHT_MODEL_AMBIENT
     )
-}
-
-/// Read a parameter vector from C, converting ints per the rules above.
-unsafe fn read_f(p: *const GLfloat, n: usize) -> Option<[f32; 4]> {
-    if p.is_null() {
-        return None;
-    }
-    let mut v = [0f32; 4];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: the caller provides the parameter's n values.
-        *x = unsafe { std::ptr::read_unaligned(p.add(i)) };
-    }
-    Some(v)
-}
-
-unsafe fn read_i(p: *const GLint, n: usize, color: bool) -> Option<[f32; 4]> {
-    if p.is_null() {
-        return None;
-    }
-    let mut v = [0f32; 4];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: the caller provides the parameter's n values.
-        let iv = unsafe { std::ptr::read_unaligned(p.add(i)) };
-        *x = if color { int_color(iv) } else { iv as f32 };
-    }
-    Some(v)
 }
 
 fn light(c: &mut Context, l: GLenum, pname: GLenum, v: [f32; 4]) {
@@ -118,7 +88,7 @@ pub extern "C" fn glLighti(l: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
         with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
@@ -126,7 +96,7 @@ pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfl
 #[no_mangle]
 pub unsafe extern "C" fn glLightiv(l: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
         with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
@@ -166,7 +136,7 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
         with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
@@ -174,7 +144,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
 #[no_mangle]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
         with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
@@ -239,7 +209,7 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
         with_ctx_list(move |c| material(c, face, pname, v))
     }
 }
@@ -247,7 +217,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
         with_ctx_list(move |c| material(c, face, pname, v))
     }
 }

@@ -127,6 +127,41 @@ fn internal_error() {
     }
 }
 
+/// The first `n` (at most 4) values of a float parameter vector at `p`, the rest 0; None
+/// for a NULL pointer (the call then does nothing).
+///
+/// # Safety
+/// A non-null `p` points to at least `n` values (the entry point's contract).
+pub(crate) unsafe fn read_params_f(p: *const GLfloat, n: usize) -> Option<[f32; 4]> {
+    if p.is_null() {
+        return None;
+    }
+    let mut v = [0f32; 4];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: the caller provides the parameter's n values.
+        *x = unsafe { std::ptr::read_unaligned(p.add(i)) };
+    }
+    Some(v)
+}
+
+/// [`read_params_f`] for integer parameters: colors (`color`) map the integer range
+/// [-2^31, 2^31 - 1] linearly to [-1, 1] (2.14.2, 3.8.4, 3.10), other values convert directly.
+///
+/// # Safety
+/// As for [`read_params_f`].
+pub(crate) unsafe fn read_params_i(p: *const GLint, n: usize, color: bool) -> Option<[f32; 4]> {
+    if p.is_null() {
+        return None;
+    }
+    let mut v = [0f32; 4];
+    for (i, x) in v.iter_mut().enumerate().take(n) {
+        // SAFETY: the caller provides the parameter's n values.
+        let iv = unsafe { std::ptr::read_unaligned(p.add(i)) };
+        *x = if color { ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32 } else { iv as f32 };
+    }
+    Some(v)
+}
+
 /// Convert a C boolean.
 #[inline(always)]
 pub(crate) fn b(v: GLboolean) -> bool {

@@ -1,7 +1,7 @@
 //! Entry points for point, line and polygon rasterization state (3.3-3.5), edge flags and
 //! glRect.
 
-use super::{with_ctx, with_ctx_list_outside, with_ctx_outside};
+use super::{read_params_f, read_params_i, with_ctx, with_ctx_list_outside, with_ctx_outside};
 use crate::gl::*;
 
 #[no_mangle]
@@ -248,28 +248,18 @@ pub extern "C" fn glPointParameteri(pname: GLenum, param: GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloat) {
-    if params.is_null() {
-        return;
-    }
     let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
-    let mut v = [0f32; 3];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise (pointer non-null).
-        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
+    // SAFETY: 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise.
+    if let Some(v) = unsafe { read_params_f(params, n) } {
+        with_ctx_list_outside(move |c| point_parameter(c, pname, [v[0], v[1], v[2]]))
     }
-    with_ctx_list_outside(move |c| point_parameter(c, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint) {
-    if params.is_null() {
-        return;
-    }
     let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
-    let mut v = [0f32; 3];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: as in glPointParameterfv.
-        *x = unsafe { std::ptr::read_unaligned(params.add(i)) } as f32;
+    // SAFETY: as for glPointParameterfv.
+    if let Some(v) = unsafe { read_params_i(params, n, false) } {
+        with_ctx_list_outside(move |c| point_parameter(c, pname, [v[0], v[1], v[2]]))
     }
-    with_ctx_list_outside(move |c| point_parameter(c, pname, v))
 }

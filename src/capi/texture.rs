@@ -1,7 +1,7 @@
 //! Texture entry points (3.8): objects, images, parameters, environment, and their queries.
 //! One texture unit is wired so far (multitexture comes later).
 
-use super::{with_ctx, with_ctx_list_outside, with_ctx_outside};
+use super::{read_params_f, read_params_i, with_ctx, with_ctx_list_outside, with_ctx_outside};
 use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
@@ -435,35 +435,19 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    if params.is_null() {
-        return;
+    // SAFETY: 4 values for the border color, 1 otherwise (the entry point's contract).
+    if let Some(v) = unsafe { read_params_f(params, if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 }) } {
+        with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
-    let n = if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 };
-    let mut v = [0f32; 4];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: 4 values for the border color, 1 otherwise, at a non-null pointer.
-        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
-    }
-    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
-    if params.is_null() {
-        return;
+    let color = pname == GL_TEXTURE_BORDER_COLOR;
+    // SAFETY: as for glTexParameterfv.
+    if let Some(v) = unsafe { read_params_i(params, if color { 4 } else { 1 }, color) } {
+        with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
-    let mut v = [0f32; 4];
-    if pname == GL_TEXTURE_BORDER_COLOR {
-        for (i, x) in v.iter_mut().enumerate() {
-            // SAFETY: 4 values at a non-null pointer; integer colors map to [-1, 1].
-            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
-            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
-        }
-    } else {
-        // SAFETY: one value at a non-null pointer.
-        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
-    }
-    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
 }
 
 fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(Vec<f32>, bool)> {
@@ -641,35 +625,19 @@ pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
-    if params.is_null() {
-        return;
+    // SAFETY: 4 values for the environment color, 1 otherwise (the entry point's contract).
+    if let Some(v) = unsafe { read_params_f(params, if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 }) } {
+        with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
     }
-    let n = if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 };
-    let mut v = [0f32; 4];
-    for (i, x) in v.iter_mut().enumerate().take(n) {
-        // SAFETY: 4 values for the env color, 1 otherwise, at a non-null pointer.
-        *x = unsafe { std::ptr::read_unaligned(params.add(i)) };
-    }
-    with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
-    if params.is_null() {
-        return;
+    let color = pname == GL_TEXTURE_ENV_COLOR;
+    // SAFETY: as for glTexEnvfv.
+    if let Some(v) = unsafe { read_params_i(params, if color { 4 } else { 1 }, color) } {
+        with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
     }
-    let mut v = [0f32; 4];
-    if pname == GL_TEXTURE_ENV_COLOR {
-        for (i, x) in v.iter_mut().enumerate() {
-            // SAFETY: 4 values at a non-null pointer; integer colors map to [-1, 1].
-            let iv = unsafe { std::ptr::read_unaligned(params.add(i)) };
-            *x = ((2.0 * iv as f64 + 1.0) / 4294967295.0) as f32;
-        }
-    } else {
-        // SAFETY: one value at a non-null pointer.
-        v[0] = unsafe { std::ptr::read_unaligned(params) } as f32;
-    }
-    with_ctx_list_outside(move |c| tex_env(c, target, pname, v))
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
@@ -769,23 +737,33 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// the framebuffer read as 0 (undefined in GL).
 fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
     c.flush_raster();
-    let mut out = vec![[0.0f32; 4]; (w.max(0) * h.max(0)) as usize];
-    let Some(r) = c.renderer.as_ref() else { return out };
-    let fb = &r.fb;
+    let Some(fb) = c.renderer.as_ref().map(|r| &r.fb) else { return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize] };
+    let mut out = read_rect(fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
+        crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
+        crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
+    });
+    c.transfer_colors(&mut out);
+    out
+}
+
+/// The rectangle [x, y, w, h] of the framebuffer (rows bottom-up), each pixel from `at` of
+/// its buffer index; pixels outside the framebuffer are `outside` (undefined in GL).
+fn read_rect(
+    fb: &crate::framebuffer::Framebuffer,
+    [x, y, w, h]: [i32; 4],
+    outside: [f32; 4],
+    at: impl Fn(usize) -> [f32; 4],
+) -> Vec<[f32; 4]> {
+    let mut out = vec![outside; (w.max(0) * h.max(0)) as usize];
     for j in 0..h {
         for i in 0..w {
             let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);
             if sx < 0 || sy < 0 || sx >= fb.width as i64 || sy >= fb.height as i64 {
                 continue;
             }
-            let idx = (sy * fb.width as i64 + sx) as usize;
-            out[(j * w + i) as usize] = match &fb.color {
-                crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
-                crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
-            };
+            out[(j * w + i) as usize] = at((sy * fb.width as i64 + sx) as usize);
         }
     }
-    c.transfer_colors(&mut out);
     out
 }
 
@@ -797,23 +775,14 @@ fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f3
     let Some(fb) = c.renderer.as_ref().map(|r| &r.fb) else { return Err(GL_INVALID_OPERATION) };
     let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
     let max = depth.max_value() as f64;
-    let mut out = vec![[0.0f32, 0.0, 0.0, 1.0]; (w.max(0) * h.max(0)) as usize];
-    for j in 0..h {
-        for i in 0..w {
-            let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);
-            if sx < 0 || sy < 0 || sx >= fb.width as i64 || sy >= fb.height as i64 {
-                continue;
-            }
-            let idx = (sy * fb.width as i64 + sx) as usize;
-            let d = match depth {
-                crate::framebuffer::DepthData::D16(v) => v[idx] as f64,
-                crate::framebuffer::DepthData::D24(v) | crate::framebuffer::DepthData::D32(v) => v[idx] as f64,
-            };
-            // Stored depth d of 2^n - 1 maps to d / (2^n - 1) (2.11.1), rounded to f32.
-            out[(j * w + i) as usize][0] = (d / max) as f32;
-        }
-    }
-    Ok(out)
+    Ok(read_rect(fb, [x, y, w, h], [0.0, 0.0, 0.0, 1.0], |idx| {
+        let d = match depth {
+            crate::framebuffer::DepthData::D16(v) => v[idx] as f64,
+            crate::framebuffer::DepthData::D24(v) | crate::framebuffer::DepthData::D32(v) => v[idx] as f64,
+        };
+        // Stored depth d of 2^n - 1 maps to d / (2^n - 1) (2.11.1), rounded to f32.
+        [(d / max) as f32, 0.0, 0.0, 1.0]
+    }))
 }
 
 #[allow(clippy::too_many_arguments)]
