@@ -33,16 +33,8 @@ pub struct BufferState {
 impl BufferState {
     /// n unused names.
     pub fn gen(&mut self, n: usize) -> Vec<u32> {
-        let mut out = Vec::with_capacity(n);
-        while out.len() < n {
-            self.next_name = self.next_name.wrapping_add(1).max(1);
-            let k = self.next_name;
-            if !self.names.contains(&k) && !self.objects.contains_key(&k) {
-                self.names.insert(k);
-                out.push(k);
-            }
-        }
-        out
+        let objects = &self.objects;
+        super::gen_names(&mut self.names, &mut self.next_name, n, |k| objects.contains_key(&k))
     }
 
     /// glBindBuffer: a name not yet an object becomes one (2.9).

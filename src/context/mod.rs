@@ -45,6 +45,27 @@ pub const MAX_POINT_SIZE: i32 = 255;
 /// Texture-coordinate sets kept as current state.
 pub const MAX_TEXTURE_COORDS: usize = 8;
 
+/// glGenTextures/glGenBuffers/glGenQueries: `n` names not in `names` (reserved, not yet
+/// objects) and not `taken` (objects), counting up after `*last` and skipping 0 on
+/// wrapping; they are reserved in `names`.
+pub fn gen_names(
+    names: &mut std::collections::BTreeSet<u32>,
+    last: &mut u32,
+    n: usize,
+    taken: impl Fn(u32) -> bool,
+) -> Vec<u32> {
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        *last = last.wrapping_add(1).max(1);
+        let name = *last;
+        if !names.contains(&name) && !taken(name) {
+            names.insert(name);
+            out.push(name);
+        }
+    }
+    out
+}
+
 /// The initial value of every glHint target: GL_DONT_CARE (table 6.32), unless the
 /// environment variable SOFTGL_DEFAULT_HINT is `fastest` or `nicest`, a speed-against-error
 /// knob for programs that never call glHint (only GL_FOG_HINT changes rendering).

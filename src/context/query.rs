@@ -27,16 +27,8 @@ pub struct QueryState {
 impl QueryState {
     /// n unused names.
     pub fn gen(&mut self, n: usize) -> Vec<GLuint> {
-        let mut out = Vec::with_capacity(n);
-        while out.len() < n {
-            self.next_name = self.next_name.wrapping_add(1).max(1);
-            let name = self.next_name;
-            if !self.names.contains(&name) && !self.objects.contains_key(&name) {
-                self.names.insert(name);
-                out.push(name);
-            }
-        }
-        out
+        let objects = &self.objects;
+        super::gen_names(&mut self.names, &mut self.next_name, n, |k| objects.contains_key(&k))
     }
 }
 

@@ -54,18 +54,13 @@ pub struct TextureUnit {
 
 /// The texture objects of one namespace: a context's, or the one contexts created with an
 /// OSMesa sharelist share (the default textures, name 0, are per context).
-#[derive(Debug)]
+#[derive(Debug, Default)]
 pub struct TextureTable {
     pub objects: HashMap<u32, Arc<TextureObject>>,
     /// Names returned by glGenTextures and not yet deleted (bound or not).
     pub names: std::collections::BTreeSet<u32>,
-    next_name: u32,
-}
-
-impl Default for TextureTable {
-    fn default() -> Self {
-        TextureTable { objects: HashMap::new(), names: Default::default(), next_name: 1 }
-    }
+    /// The last name glGenTextures gave.
+    last_name: u32,
 }
 
 /// The bound object of a target, for modification: the context's default object, or the
@@ -155,17 +150,8 @@ impl TextureState {
 
     /// n unused names (3.8.12).
     pub fn gen(&mut self, n: usize) -> Vec<u32> {
-        let mut t = self.table();
-        let mut out = Vec::with_capacity(n);
-        while out.len() < n {
-            let name = t.next_name;
-            t.next_name = t.next_name.wrapping_add(1).max(1);
-            if !t.names.contains(&name) && !t.objects.contains_key(&name) {
-                t.names.insert(name);
-                out.push(name);
-            }
-        }
-        out
+        let t = &mut *self.table();
+        super::gen_names(&mut t.names, &mut t.last_name, n, |k| t.objects.contains_key(&k))
     }
 
     /// The object bound to `target` (index into TARGETS).
