@@ -406,6 +406,11 @@ fn draw_elements(
 /// image equals sending the elements one by one, as immediate mode would). False, having
 /// done nothing, when the vertex array is disabled.
 fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: usize) -> bool {
+    // Antialiased quads and polygons are drawn whole from their vertices in sequence.
+    let whole_polygons = c.state.caps.get(GL_POLYGON_SMOOTH) && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
+    if !c.state.arrays.vertex.enabled || whole_polygons {
+        return false;
+    }
     let ar = match resolve(c, max) {
         Ok(ar) => ar,
         Err(e) => {
@@ -413,11 +418,6 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
             return true;
         }
     };
-    // Antialiased quads and polygons are drawn whole from their vertices in sequence.
-    let whole_polygons = c.state.caps.get(GL_POLYGON_SMOOTH) && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
-    if !ar.vertex.enabled || whole_polygons {
-        return false;
-    }
     c.begin(mode);
     for i in min..=max {
         // SAFETY: the application provides the elements its indices reference, and with
