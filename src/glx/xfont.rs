@@ -1,10 +1,10 @@
 //! glXUseXFont: one display list per character, holding a glBitmap of the glyph as the X
 //! server draws it (so the bitmaps are exactly the server's font), with the glyph's origin
-//! and advance from its XCharStruct. The Xlib font and pixmap functions are loaded on first
-//! use, apart from the ones the rest of GLX needs.
+//! and advance from its XCharStruct. The Xlib font and pixmap functions are resolved on first
+//! use from the libX11 the rest of GLX loaded.
 
 use super::xlib::{xlib, Display, Gc, XImage, Xid};
-use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void, CString};
+use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void};
 use std::sync::OnceLock;
 
 /// `XCharStruct` (Xlib.h).
@@ -65,24 +65,11 @@ fn fns() -> Option<&'static FontFns> {
     static F: OnceLock<Option<FontFns>> = OnceLock::new();
     F.get_or_init(|| {
         xlib()?;
-        let name = std::env::var("SOFTGL_LIBX11").unwrap_or_else(|_| "libX11.so.6".to_string());
-        let cname = CString::new(name).ok()?;
-        // SAFETY: dlopen of the library xlib() already loaded (a second reference to it).
-        let h = unsafe { libc::dlopen(cname.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if h.is_null() {
-            return None;
-        }
-        let sym = |n: &str| -> Option<*mut c_void> {
-            let c = CString::new(n).ok()?;
-            // SAFETY: a valid handle and a NUL-terminated name.
-            let p = unsafe { libc::dlsym(h, c.as_ptr()) };
-            (!p.is_null()).then_some(p)
-        };
         macro_rules! f {
             ($n:literal) => {
                 // SAFETY: the Xlib function of that name, whose prototype (Xlib.h) the field
-                // type spells out; function and data pointers have the same size here.
-                unsafe { std::mem::transmute_copy::<*mut c_void, _>(&sym($n)?) }
+                // type spells out.
+                unsafe { super::xlib::cast(super::xlib::sym($n)?) }
             };
         }
         Some(FontFns {

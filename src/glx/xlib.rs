@@ -122,26 +122,38 @@ pub fn xlib() -> Option<&'static Xlib> {
     LIB.get_or_init(load).as_ref()
 }
 
+/// The loaded libX11 (as an address), or None; loaded once.
+fn library() -> Option<usize> {
+    static LIB: OnceLock<Option<usize>> = OnceLock::new();
+    *LIB.get_or_init(|| {
+        let name = std::env::var("SOFTGL_LIBX11").unwrap_or_else(|_| "libX11.so.6".to_string());
+        let cname = CString::new(name).ok()?;
+        // SAFETY: dlopen with a NUL-terminated name; the handle is kept for the process lifetime.
+        let handle = unsafe { libc::dlopen(cname.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        (!handle.is_null()).then_some(handle as usize)
+    })
+}
+
+/// The address of libX11's symbol `name`, if the library loads and has it.
+pub fn sym(name: &str) -> Option<*mut c_void> {
+    let handle = library()? as *mut c_void;
+    let c = CString::new(name).ok()?;
+    // SAFETY: a valid handle and a NUL-terminated symbol name.
+    let p = unsafe { libc::dlsym(handle, c.as_ptr()) };
+    (!p.is_null()).then_some(p)
+}
+
+/// A function pointer of type `T` from a symbol address.
+///
+/// # Safety
+/// `p` is a function whose C prototype `T` spells out.
+pub unsafe fn cast<T>(p: *mut c_void) -> T {
+    assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
+    // SAFETY: the caller says `p` is a function of type `T`; the sizes are equal.
+    unsafe { std::mem::transmute_copy::<*mut c_void, T>(&p) }
+}
+
 fn load() -> Option<Xlib> {
-    let name = std::env::var("SOFTGL_LIBX11").unwrap_or_else(|_| "libX11.so.6".to_string());
-    let cname = CString::new(name).ok()?;
-    // SAFETY: dlopen with a NUL-terminated name; the handle is kept for the process lifetime.
-    let handle = unsafe { libc::dlopen(cname.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-    if handle.is_null() {
-        return None;
-    }
-    let sym = |n: &str| -> Option<*mut c_void> {
-        let c = CString::new(n).ok()?;
-        // SAFETY: a valid handle and a NUL-terminated symbol name.
-        let p = unsafe { libc::dlsym(handle, c.as_ptr()) };
-        (!p.is_null()).then_some(p)
-    };
-    /// A function pointer of type `T` from a symbol address.
-    unsafe fn cast<T>(p: *mut c_void) -> T {
-        assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
-        // SAFETY: the caller says `p` is a function of type `T`; the sizes are equal.
-        unsafe { std::mem::transmute_copy::<*mut c_void, T>(&p) }
-    }
     macro_rules! f {
         ($name:literal) => {
             // SAFETY: the symbol is the Xlib function of that name, whose C prototype the
