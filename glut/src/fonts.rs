@@ -77,8 +77,25 @@ const HANDLES: [&str; 9] = [
     "glutBitmapHelvetica18",
 ];
 
+/// Addresses of this library's own handle instances, in HANDLES order.
+fn own_handles() -> [usize; 9] {
+    [
+        &glutStrokeRoman,
+        &glutStrokeMonoRoman,
+        &glutBitmap9By15,
+        &glutBitmap8By13,
+        &glutBitmapTimesRoman10,
+        &glutBitmapTimesRoman24,
+        &glutBitmapHelvetica10,
+        &glutBitmapHelvetica12,
+        &glutBitmapHelvetica18,
+    ]
+    .map(|h| h as *const usize as usize)
+}
+
 /// The font index of a handle. The address is compared with the one the dynamic linker
-/// gives the symbol, since an executable may hold a copy-relocated instance of it.
+/// gives the symbol, since an executable may hold a copy-relocated instance of it, and
+/// with this library's own instance.
 fn font_index(font: *const c_void) -> Option<usize> {
     let p = font as usize;
     if p < HANDLES.len() {
@@ -86,17 +103,7 @@ fn font_index(font: *const c_void) -> Option<usize> {
     }
     static ADDRS: OnceLock<[usize; 9]> = OnceLock::new();
     let addrs = ADDRS.get_or_init(|| {
-        let own = [
-            &glutStrokeRoman,
-            &glutStrokeMonoRoman,
-            &glutBitmap9By15,
-            &glutBitmap8By13,
-            &glutBitmapTimesRoman10,
-            &glutBitmapTimesRoman24,
-            &glutBitmapHelvetica10,
-            &glutBitmapHelvetica12,
-            &glutBitmapHelvetica18,
-        ];
+        let own = own_handles();
         std::array::from_fn(|k| {
             let c = CString::new(HANDLES[k]).expect("no NUL");
             // SAFETY: dlsym with RTLD_DEFAULT and a NUL-terminated name.
@@ -104,26 +111,11 @@ fn font_index(font: *const c_void) -> Option<usize> {
             if a != 0 {
                 a
             } else {
-                own[k] as *const usize as usize
+                own[k]
             }
         })
     });
-    addrs.iter().position(|&a| a == p).or_else(|| {
-        // Our own instance, when the executable's copy differs.
-        [
-            &glutStrokeRoman as *const usize as usize,
-            &glutStrokeMonoRoman as *const usize as usize,
-            &glutBitmap9By15 as *const usize as usize,
-            &glutBitmap8By13 as *const usize as usize,
-            &glutBitmapTimesRoman10 as *const usize as usize,
-            &glutBitmapTimesRoman24 as *const usize as usize,
-            &glutBitmapHelvetica10 as *const usize as usize,
-            &glutBitmapHelvetica12 as *const usize as usize,
-            &glutBitmapHelvetica18 as *const usize as usize,
-        ]
-        .iter()
-        .position(|&a| a == p)
-    })
+    addrs.iter().position(|&a| a == p).or_else(|| own_handles().iter().position(|&a| a == p))
 }
 
 fn bitmap_font(font: *const c_void) -> Option<&'static BitmapFont> {
