@@ -11,23 +11,6 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// A directory whose libGL.so.1 is `gl` and whose libglut.so.3* is softgl's libglut.
-fn dropin(dir: &Path, gl: &Path) -> PathBuf {
-    std::fs::create_dir_all(dir).expect("dropin dir");
-    let glut = softgl_lib_dir().join("libglut.so");
-    assert!(
-        glut.exists(),
-        "{} not found: build the headless GLUT first (`cargo build --release`, as the README's test command does)",
-        glut.display()
-    );
-    for (name, target) in [("libGL.so.1", gl), ("libglut.so.3", &glut), ("libglut.so.3.12", &glut)] {
-        let link = dir.join(name);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(target, &link).expect("symlink");
-    }
-    dir.to_path_buf()
-}
-
 fn build_program(name: &str, dir: &Path) -> Option<PathBuf> {
     let src = repo_root().join("tests/glut").join(format!("{name}.c"));
     let exe = dir.join(name);
@@ -68,7 +51,7 @@ fn spin_scene_on_softgl_and_mesa() {
         return;
     };
     let script = "2:key:w;3:special:LEFT;4:shift+click:left:10:20;5:menu:right:7;6:key:w;40:key:esc".to_string();
-    let softgl_dir = dropin(&dir.join("dropin-softgl"), &softgl_lib());
+    let softgl_dir = dropin_dir(&dir.join("dropin-softgl"), &softgl_lib(), true);
     let frames = dir.join("softgl-%02d.png");
     let env = |out: &Path| {
         vec![
@@ -130,7 +113,7 @@ fn spin_scene_on_softgl_and_mesa() {
         assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "Mesa's libOSMesa is required");
         return;
     };
-    let mesa_dir = dropin(&dir.join("dropin-mesa"), &mesa);
+    let mesa_dir = dropin_dir(&dir.join("dropin-mesa"), &mesa, true);
     let mesa_png = dir.join("mesa-last.png");
     let mut menv = env(&mesa_png);
     menv.push(("GALLIUM_DRIVER", "llvmpipe".to_string()));
@@ -164,9 +147,9 @@ const PROGRAMS: &[(&str, &str, f64, usize)] = &[
 #[test]
 fn classic_programs_on_softgl_and_mesa() {
     let dir = out_dir("glut_programs");
-    let softgl_dir = dropin(&dir.join("dropin-softgl"), &softgl_lib());
+    let softgl_dir = dropin_dir(&dir.join("dropin-softgl"), &softgl_lib(), true);
     let mesa = mesa_osmesa();
-    let mesa_dir = mesa.as_ref().map(|m| dropin(&dir.join("dropin-mesa"), m));
+    let mesa_dir = mesa.as_ref().map(|m| dropin_dir(&dir.join("dropin-mesa"), m, true));
     let mut failures = Vec::new();
     for &(name, script, min_within1, max_over8) in PROGRAMS {
         let src = repo_root().join("tests/glut").join(format!("{name}.c"));

@@ -211,12 +211,6 @@ fn softgl_exports(name: &str) -> bool {
     }
 }
 
-fn link(dir: &Path, name: &str, target: &Path) {
-    let l = dir.join(name);
-    let _ = std::fs::remove_file(&l);
-    std::os::unix::fs::symlink(target, &l).expect("symlink");
-}
-
 #[test]
 fn system_freeglut_on_glx() {
     let dir = out_dir("glx-freeglut");
@@ -236,9 +230,7 @@ fn system_freeglut_on_glx() {
     let Some(x) = Xvfb::start(&dir) else { return };
 
     // Only libGL.so.1 is softgl: the GLUT is the system freeglut.
-    let gl_dir = dir.join("dropin-gl");
-    std::fs::create_dir_all(&gl_dir).unwrap();
-    link(&gl_dir, "libGL.so.1", &softgl_lib());
+    let gl_dir = dropin_dir(&dir.join("dropin-gl"), &softgl_lib(), false);
     let mut cmd = Command::new(&x_exe);
     let readback = dir.join("window.ppm");
     cmd.env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &gl_dir).env("GLX_READBACK", &readback);
@@ -257,13 +249,7 @@ fn system_freeglut_on_glx() {
     save_png(&dir.join("window.png"), w, h, &win);
 
     // The same program on softgl's headless GLUT.
-    let headless_dir = dir.join("dropin-headless");
-    std::fs::create_dir_all(&headless_dir).unwrap();
-    let glut = softgl_lib_dir().join("libglut.so");
-    assert!(glut.exists(), "libglut.so not built beside libsoftgl.so");
-    link(&headless_dir, "libGL.so.1", &softgl_lib());
-    link(&headless_dir, "libglut.so.3", &glut);
-    link(&headless_dir, "libglut.so.3.12", &glut);
+    let headless_dir = dropin_dir(&dir.join("dropin-headless"), &softgl_lib(), true);
     let png = dir.join("headless.png");
     let (ok, hlog, err) = run(Command::new(&headless_exe)
         .env("LD_LIBRARY_PATH", &headless_dir)
@@ -328,16 +314,8 @@ fn classic_programs_on_freeglut_and_glx() {
         return;
     }
     let Some(x) = Xvfb::start(&dir) else { return };
-    let gl_dir = dir.join("dropin-gl");
-    std::fs::create_dir_all(&gl_dir).unwrap();
-    link(&gl_dir, "libGL.so.1", &softgl_lib());
-    let headless_dir = dir.join("dropin-headless");
-    std::fs::create_dir_all(&headless_dir).unwrap();
-    let glut = softgl_lib_dir().join("libglut.so");
-    assert!(glut.exists(), "libglut.so not built (cargo build --release)");
-    link(&headless_dir, "libGL.so.1", &softgl_lib());
-    link(&headless_dir, "libglut.so.3", &glut);
-    link(&headless_dir, "libglut.so.3.12", &glut);
+    let gl_dir = dropin_dir(&dir.join("dropin-gl"), &softgl_lib(), false);
+    let headless_dir = dropin_dir(&dir.join("dropin-headless"), &softgl_lib(), true);
     let mut failures = Vec::new();
     for &(name, exact_headless, min_within1) in MESA_CLASSIC {
         let exe = dir.join(name);

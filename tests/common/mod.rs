@@ -329,3 +329,27 @@ pub fn try_cc(sources: &[PathBuf], output: &Path, extra: &[&str]) -> bool {
         }
     }
 }
+
+/// A directory of library names to put first in LD_LIBRARY_PATH: `libGL.so.1` links to `gl`
+/// and, with `glut`, the GLUT sonames (`libglut.so.3`, Debian's `libglut.so.3.12`) to softgl's
+/// headless libglut.so, which `cargo build --release` builds beside libsoftgl.so.
+pub fn dropin_dir(dir: &Path, gl: &Path, glut: bool) -> PathBuf {
+    std::fs::create_dir_all(dir).expect("dropin dir");
+    let mut links = vec![("libGL.so.1", gl.to_path_buf())];
+    if glut {
+        let lib = softgl_lib_dir().join("libglut.so");
+        assert!(
+            lib.exists(),
+            "{} not found: build the headless GLUT first (`cargo build --release`, as the README's test command does)",
+            lib.display()
+        );
+        links.push(("libglut.so.3", lib.clone()));
+        links.push(("libglut.so.3.12", lib));
+    }
+    for (name, target) in links {
+        let link = dir.join(name);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink(&target, &link).expect("symlink");
+    }
+    dir.to_path_buf()
+}
