@@ -289,7 +289,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        let has_accum = c.renderer.as_ref().is_some_and(|r| r.fb.accum.is_some());
+        let has_accum = c.renderer.as_ref().is_some_and(|r| r.fb().accum.is_some());
         if !has_accum {
             return c.set_error(GL_INVALID_OPERATION);
         }
@@ -302,10 +302,10 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         let mask = if c.state.draw_buffer == GL_NONE { [false; 4] } else { c.state.color_mask };
         let r = c.renderer.as_mut().expect("checked");
         let rect = {
-            let (w, h) = (r.fb.width, r.fb.height);
+            let (w, h) = (r.fb().width, r.fb().height);
             c.scissor_rect(w, h)
         };
         let r = c.renderer.as_mut().expect("checked");
-        crate::framebuffer::accum::accum(&mut r.fb, op, value, rect, mask);
+        crate::framebuffer::accum::accum(r.pixels_mut(), op, value, rect, mask);
     })
 }

@@ -308,8 +308,9 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         h.ctx.flush_raster();
         let r = h.ctx.renderer.as_mut();
         let (w, hh, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = match r.and_then(|r| {
-            let (w, hh) = (r.fb.width, r.fb.height);
-            r.fb.depth.as_mut().map(|d| (w, hh, d))
+            let fb = r.pixels_mut();
+            let (w, hh) = (fb.width, fb.height);
+            fb.depth.as_mut().map(|d| (w, hh, d))
         }) {
             Some((w, hh, DepthData::D16(b))) => (w, hh, 2, b.as_mut_ptr() as *mut c_void),
             Some((w, hh, DepthData::D24(b))) | Some((w, hh, DepthData::D32(b))) => {

@@ -85,19 +85,19 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         if c.render.mode != GL_RENDER {
             return;
         }
-        let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else { return };
+        let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else { return };
         let rect = c.scissor_rect(w, h);
         let st = c.state.clone();
         let Some(r) = c.renderer.as_mut() else { return };
         if mask & GL_ACCUM_BUFFER_BIT != 0 {
-            crate::framebuffer::accum::clear(&mut r.fb, st.clear_accum, rect);
+            crate::framebuffer::accum::clear(r.pixels_mut(), st.clear_accum, rect);
         }
         let color_on = st.draw_buffer != GL_NONE && st.color_mask.iter().any(|&m| m);
         let cmd = ClearCmd {
             rect,
             color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.clear_color, st.color_mask)),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
-                .then(|| r.fb.depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
+                .then(|| r.fb().depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
                 .flatten(),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0 && st.stencil_writemask & 0xFF != 0)
                 .then_some((st.clear_stencil as u8, st.stencil_writemask as u8)),
@@ -299,14 +299,15 @@ pub unsafe extern "C" fn glReadPixels(
         }
         c.flush_raster();
         let pack = c.state.pack;
-        let Some(r) = c.renderer.as_ref() else { return };
-        if let Err(e) = read_pixels::check(&r.fb, format, ty) {
+        let Some(r) = c.renderer.as_mut() else { return };
+        let fb = r.pixels();
+        if let Err(e) = read_pixels::check(fb, format, ty) {
             return c.set_error(e);
         }
         let t = crate::context::pixels::Transfer::new(&c.state.pixel);
         let transfer = (!t.is_identity()).then_some(&t);
         // SAFETY: the caller passes a buffer large enough for the read (glReadPixels contract).
-        unsafe { read_pixels::read(&r.fb, x, y, width, height, format, ty, &pack, transfer, pixels as *mut u8) };
+        unsafe { read_pixels::read(fb, x, y, width, height, format, ty, &pack, transfer, pixels as *mut u8) };
     })
 }
 

@@ -737,7 +737,9 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// the framebuffer read as 0 (undefined in GL).
 fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
     c.flush_raster();
-    let Some(fb) = c.renderer.as_ref().map(|r| &r.fb) else { return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize] };
+    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else {
+        return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
+    };
     let mut out = read_rect(fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
         crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
         crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
@@ -772,7 +774,7 @@ fn read_rect(
 /// (3.8.2). Pixels outside the framebuffer read as 0.
 fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f32; 4]>, GLenum> {
     c.flush_raster();
-    let Some(fb) = c.renderer.as_ref().map(|r| &r.fb) else { return Err(GL_INVALID_OPERATION) };
+    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
     let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
     let max = depth.max_value() as f64;
     Ok(read_rect(fb, [x, y, w, h], [0.0, 0.0, 0.0, 1.0], |idx| {

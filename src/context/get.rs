@@ -53,7 +53,7 @@ impl Context {
     pub fn get(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
         let st = &self.state;
-        let fb = self.renderer.as_ref().map(|r| &r.fb);
+        let fb = self.renderer.as_ref().map(|r| r.fb());
         let bits = fb.map_or([0; 4], |f| f.kind.bits());
         let one = |v: i64| Some(Int(vec![v]));
         let tex_depth = self.texture[st.texture.active].depth() as i64;

@@ -399,7 +399,7 @@ impl Context {
     pub fn bind_drawable(&mut self, d: Drawable) -> bool {
         let kind = d.color_kind();
         let needs_new = match &self.renderer {
-            Some(r) => r.fb.width != d.width || r.fb.height != d.height || r.fb.kind != kind,
+            Some(r) => r.fb().width != d.width || r.fb().height != d.height || r.fb().kind != kind,
             None => true,
         };
         if needs_new {
@@ -435,8 +435,8 @@ impl Context {
     /// glFlush/glFinish: rasterize and copy the image into the caller's buffer.
     pub fn finish(&mut self) {
         self.flush_raster();
-        if let (Some(r), Some(d)) = (self.renderer.as_ref(), self.drawable.as_ref()) {
-            d.copy_from(&r.fb);
+        if let (Some(r), Some(d)) = (self.renderer.as_mut(), self.drawable.as_ref()) {
+            d.copy_from(r.pixels());
         }
     }
 
@@ -662,7 +662,7 @@ impl Context {
         if self.render.mode != GL_RENDER {
             return self.feedback_batch(mode, elements);
         }
-        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else {
+        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
             self.batch.clear();
             return;
         };

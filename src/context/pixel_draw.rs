@@ -102,12 +102,12 @@ impl Context {
     /// Bin a rectangle covering `rect` (window pixels), its data made by `make` over the
     /// clipped rectangle.
     fn draw_rect(&mut self, rect: Rect, make: impl FnOnce(Rect, f64) -> Result<PixelData, GLenum>) {
-        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb.width, r.fb.height)) else { return };
+        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else { return };
         let clip = rect.intersect(self.scissor_rect(fbw, fbh));
         if clip.is_empty() {
             return;
         }
-        let dmax = self.renderer.as_ref().and_then(|r| r.fb.depth.as_ref()).map_or(1.0, |d| d.max_value() as f64);
+        let dmax = self.renderer.as_ref().and_then(|r| r.fb().depth.as_ref()).map_or(1.0, |d| d.max_value() as f64);
         let data = match make(clip, dmax) {
             Ok(d) => d,
             Err(e) => return self.set_error(e),
@@ -117,7 +117,7 @@ impl Context {
         let fog = fp.fog.map(|f| if f.per_vertex { self.fog_params().factor(rp.distance) } else { rp.distance });
         let r = self.renderer.as_mut().expect("checked above");
         let img = std::sync::Arc::new(PixelImage { rect: clip, data });
-        let ds = pixel_draw_state(&fp, &r.fb, img);
+        let ds = pixel_draw_state(&fp, r.fb(), img);
         let state = r.push_state(ds);
         let planes = r.planes_mut();
         let var_off = planes.len() as u32;
@@ -145,6 +145,7 @@ impl Context {
             nvar,
             state,
         });
+        r.end_primitive();
     }
 
     /// In feedback mode, `token` and the raster position as a feedback vertex (5.3).
@@ -190,7 +191,7 @@ impl Context {
 
     /// Errors of glDrawPixels/glCopyPixels for a kind: no depth or stencil buffer.
     fn check_buffers(&mut self, kind: Kind) -> bool {
-        let Some(fb) = self.renderer.as_ref().map(|r| &r.fb) else { return false };
+        let Some(fb) = self.renderer.as_ref().map(|r| r.fb()) else { return false };
         let ok = match kind {
             Kind::Depth => fb.depth.is_some(),
             Kind::Stencil => fb.stencil.is_some(),
@@ -305,8 +306,7 @@ impl Context {
         if self.render.mode != GL_RENDER {
             return self.raster_feedback(GL_COPY_PIXEL_TOKEN);
         }
-        self.flush_raster();
-        let Some(fb) = self.renderer.as_ref().map(|r| &r.fb) else { return };
+        let Some(fb) = self.renderer.as_mut().map(|r| r.pixels()) else { return };
         let src = Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
             x0: 0,
             y0: 0,

@@ -65,6 +65,25 @@ impl<'a> FbPtrs<'a> {
     }
 }
 
+impl FbPtrs<'_> {
+    /// The same pointers with the borrow of the framebuffer forgotten.
+    ///
+    /// # Safety
+    /// The caller keeps the framebuffer's storage alive, unmoved and otherwise untouched for as
+    /// long as the result (or a view made from it) is used.
+    pub unsafe fn detach(self) -> FbPtrs<'static> {
+        FbPtrs {
+            width: self.width,
+            height: self.height,
+            kind: self.kind,
+            color: self.color,
+            depth: self.depth,
+            stencil: self.stencil,
+            _fb: PhantomData,
+        }
+    }
+}
+
 /// A row of a depth buffer.
 pub enum DepthRow<'v> {
     D16(&'v mut [u16]),

@@ -8,52 +8,154 @@
 
 use super::setup::{Coverage, DepthArgs, Edge, Prim, WinVert};
 use super::triangle::{cover, rect_mask};
+use super::workers;
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
 use crate::framebuffer::clear::ClearCmd;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use crate::framebuffer::Framebuffer;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// Recorded data above which the frame is flushed early (bounds memory for huge scenes).
 const FLUSH_BYTES: usize = 64 << 20;
 
+/// Binned commands after which a frame being recorded is handed to the raster threads as a
+/// segment (when there are any), so rasterization overlaps the rest of the recording. Big
+/// enough that the hand-over (a lock, a wake-up, a walk over the bins) is noise against the
+/// segment's work, small enough that a 200k-triangle frame makes a few dozen segments.
+const SEGMENT_CMDS: usize = 8192;
+
+/// Segments handed over and not rasterized yet above which recording waits (helping the
+/// raster threads meanwhile): bounds memory when rasterization is the slower side.
+const MAX_IN_FLIGHT: usize = 2;
+
 #[derive(Clone, Copy, Debug)]
-enum Cmd {
+pub(super) enum Cmd {
     Prim(u32),
     Clear(u32),
 }
 
-/// The framebuffer plus the frame being recorded into it.
-pub struct Renderer {
-    pub fb: Framebuffer,
-    tiles_x: i32,
+/// What is recorded between flushes (or segment hand-overs): the bins of every tile and the
+/// set-up data they refer to. Rasterizing reads it only, so tiles can share it.
+#[derive(Default)]
+pub(super) struct Frame {
     bins: Vec<Vec<Cmd>>,
     prims: Vec<Prim>,
     planes: Vec<Plane>,
     /// Ownership and boundary edges of antialiased polygons (`Coverage::SmoothPolygon`).
     edges: Vec<Edge>,
-    states: Vec<DrawState>,
+    /// Draw-state snapshots; a primitive's `state` is `state_base` plus an index into them.
+    /// Indices grow across frames, so a snapshot carried into the next frame (or segment) keeps
+    /// the index primitives set up before the hand-over were given.
+    states: Vec<Arc<DrawState>>,
+    state_base: u32,
     clears: Vec<ClearCmd>,
+    /// Commands in all bins.
+    cmds: usize,
+}
+
+impl Frame {
+    fn new(ntiles: usize) -> Frame {
+        Frame { bins: vec![Vec::new(); ntiles], ..Frame::default() }
+    }
+
+    /// Forget everything, keeping the storage.
+    pub(super) fn clear(&mut self) {
+        for b in &mut self.bins {
+            b.clear();
+        }
+        self.prims.clear();
+        self.planes.clear();
+        self.edges.clear();
+        self.states.clear();
+        self.clears.clear();
+        self.cmds = 0;
+    }
+
+    fn is_idle(&self) -> bool {
+        self.prims.is_empty() && self.clears.is_empty()
+    }
+
+    pub(super) fn ntiles(&self) -> usize {
+        self.bins.len()
+    }
+
+    fn push(&mut self, tile: usize, c: Cmd) {
+        self.bins[tile].push(c);
+        self.cmds += 1;
+    }
+
+    fn recorded_bytes(&self) -> usize {
+        self.prims.len() * std::mem::size_of::<Prim>()
+            + self.planes.len() * std::mem::size_of::<Plane>()
+            + self.edges.len() * std::mem::size_of::<Edge>()
+            + self.cmds * std::mem::size_of::<Cmd>()
+    }
+
+    /// Rasterize tile `t`'s commands in recording order.
+    pub(super) fn raster_tile(&self, t: usize, view: &mut TileView, frags: &mut Frags) {
+        let tile = view.rect();
+        for cmd in &self.bins[t] {
+            match *cmd {
+                Cmd::Clear(i) => self.clears[i as usize].apply(view),
+                Cmd::Prim(i) => {
+                    let p = &self.prims[i as usize];
+                    let ctx = FragCtx {
+                        prim: p,
+                        planes: &self.planes[p.var_off as usize..],
+                        state: &self.states[p.state.wrapping_sub(self.state_base) as usize],
+                    };
+                    raster_prim(&ctx, &self.edges, tile, frags, view);
+                }
+            }
+        }
+    }
+}
+
+/// The framebuffer plus the frame being recorded into it.
+pub struct Renderer {
+    /// Private: its pixels may be being written by the raster threads; `pixels` and
+    /// `pixels_mut` wait for them.
+    fb: Framebuffer,
+    tiles_x: i32,
+    frame: Frame,
     /// Index of the snapshot new primitives use; None when state changed since.
     current_state: Option<u32>,
+    /// Segments of this renderer handed to the raster threads (created at the first hand-over).
+    owner: Option<Arc<workers::Owner>>,
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        // The raster threads write into `fb` through raw pointers: they must be done first.
+        self.wait_segments(0);
+    }
 }
 
 impl Renderer {
     pub fn new(fb: Framebuffer) -> Renderer {
         let tiles_x = (fb.width + TILE - 1) / TILE;
         let tiles_y = (fb.height + TILE - 1) / TILE;
-        Renderer {
-            fb,
-            tiles_x,
-            bins: vec![Vec::new(); (tiles_x * tiles_y) as usize],
-            prims: Vec::new(),
-            planes: Vec::new(),
-            edges: Vec::new(),
-            states: Vec::new(),
-            clears: Vec::new(),
-            current_state: None,
-        }
+        Renderer { fb, tiles_x, frame: Frame::new((tiles_x * tiles_y) as usize), current_state: None, owner: None }
+    }
+
+    /// The framebuffer's description (size, formats, which buffers exist). Its pixel
+    /// contents are only meaningful through [`Renderer::pixels`], which waits for the
+    /// raster threads.
+    pub fn fb(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// The framebuffer with everything recorded rasterized into it.
+    pub fn pixels(&mut self) -> &Framebuffer {
+        self.flush();
+        &self.fb
+    }
+
+    /// As [`Renderer::pixels`], for writing (accumulation, the OSMesa depth buffer).
+    pub fn pixels_mut(&mut self) -> &mut Framebuffer {
+        self.flush();
+        &mut self.fb
     }
 
     /// Whole framebuffer.
@@ -71,9 +173,8 @@ impl Renderer {
         if let Some(i) = self.current_state {
             return i;
         }
-        let i = self.states.len() as u32;
         let s = make(&self.fb);
-        self.states.push(s);
+        let i = self.push_state(s);
         self.current_state = Some(i);
         i
     }
@@ -81,25 +182,37 @@ impl Renderer {
     /// Record a snapshot used only by the primitive added next (a pixel rectangle); the
     /// current snapshot stays current.
     pub fn push_state(&mut self, s: DrawState) -> u32 {
-        self.states.push(s);
-        (self.states.len() - 1) as u32
+        self.frame.states.push(Arc::new(s));
+        self.frame.state_base.wrapping_add(self.frame.states.len() as u32 - 1)
+    }
+
+    /// What a new frame carries over from the current one: the current snapshot, and the
+    /// index after the last one recorded.
+    fn carry(&self) -> (Option<Arc<DrawState>>, u32) {
+        let f = &self.frame;
+        let keep = self.current_state.map(|i| f.states[i.wrapping_sub(f.state_base) as usize].clone());
+        (keep, f.state_base.wrapping_add(f.states.len() as u32))
+    }
+
+    /// Start the (empty) frame with what `carry` kept: the current snapshot keeps its index.
+    fn start_frame(&mut self, (keep, next): (Option<Arc<DrawState>>, u32)) {
+        match (keep, self.current_state) {
+            (Some(s), Some(i)) => {
+                self.frame.states.push(s);
+                self.frame.state_base = i;
+            }
+            _ => self.frame.state_base = next,
+        }
     }
 
     /// Arena where set-up writes attribute planes.
     pub fn planes_mut(&mut self) -> &mut Vec<Plane> {
-        &mut self.planes
+        &mut self.frame.planes
     }
 
     /// Arena of antialiased polygons' edges.
     pub fn edges_mut(&mut self) -> &mut Vec<Edge> {
-        &mut self.edges
-    }
-
-    fn recorded_bytes(&self) -> usize {
-        self.prims.len() * std::mem::size_of::<Prim>()
-            + self.planes.len() * std::mem::size_of::<Plane>()
-            + self.edges.len() * std::mem::size_of::<Edge>()
-            + self.bins.iter().map(|b| b.len()).sum::<usize>() * std::mem::size_of::<Cmd>()
+        &mut self.frame.edges
     }
 
     /// Set up a triangle (as [`super::setup::triangle`]) straight into the frame and bin it.
@@ -112,8 +225,8 @@ impl Renderer {
         depth: DepthArgs,
         state: u32,
     ) {
-        if let Some(p) = super::setup::triangle_in(v, flat, view, clip, depth, state, &mut self.planes, None) {
-            self.prims.push(p);
+        if let Some(p) = super::setup::triangle_in(v, flat, view, clip, depth, state, &mut self.frame.planes, None) {
+            self.frame.prims.push(p);
             self.bin_last();
         }
     }
@@ -121,16 +234,35 @@ impl Renderer {
     /// Bin a set-up primitive into every tile its bounding box touches (and, for triangles,
     /// whose square is not entirely outside one edge).
     pub fn add_prim(&mut self, p: Prim) {
-        self.prims.push(p);
+        self.frame.prims.push(p);
         self.bin_last();
+    }
+
+    /// A point between primitives (no recorded primitive refers to data a later one will
+    /// add): the frame may be handed to the raster threads here, or flushed when it has
+    /// grown past `FLUSH_BYTES`.
+    #[inline]
+    pub fn end_primitive(&mut self) {
+        if self.frame.cmds >= SEGMENT_CMDS {
+            self.segment_full();
+        }
+    }
+
+    #[cold]
+    fn segment_full(&mut self) {
+        if threads() > 1 {
+            self.hand_over();
+            self.wait_segments(MAX_IN_FLIGHT);
+        } else if self.frame.recorded_bytes() > FLUSH_BYTES {
+            self.flush();
+        }
     }
 
     /// Bin the last recorded primitive.
     #[inline]
     fn bin_last(&mut self) {
-        let idx = self.prims.len() as u32 - 1;
-        let p = &self.prims[idx as usize];
-        let b = p.bbox;
+        let idx = self.frame.prims.len() as u32 - 1;
+        let b = self.frame.prims[idx as usize].bbox;
         let tx0 = b.x0.max(0) / TILE;
         let ty0 = b.y0.max(0) / TILE;
         let tx1 = (b.x1 - 1).min(self.fb.width - 1) / TILE;
@@ -138,21 +270,17 @@ impl Renderer {
         if tx0 == tx1 && ty0 == ty1 {
             // One tile: the bounding box (non-empty, within the framebuffer) meets it, so
             // the per-tile edge test below could only keep it.
-            self.bins[(ty0 * self.tiles_x + tx0) as usize].push(Cmd::Prim(idx));
+            self.frame.push((ty0 * self.tiles_x + tx0) as usize, Cmd::Prim(idx));
         } else {
             self.bin_range(idx, (tx0, ty0, tx1, ty1));
-        }
-        if self.prims.len() % 4096 == 0 && self.recorded_bytes() > FLUSH_BYTES {
-            self.flush();
         }
     }
 
     fn bin_range(&mut self, idx: u32, (tx0, ty0, tx1, ty1): (i32, i32, i32, i32)) {
-        let p = &self.prims[idx as usize];
-        let bins = &mut self.bins;
+        let f = &mut self.frame;
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
-                if let Coverage::Triangle(edges) = &p.cov {
+                if let Coverage::Triangle(edges) = &f.prims[idx as usize].cov {
                     let step = FIXED_ONE * (TILE as i64 - 1);
                     let outside = edges.iter().any(|e| {
                         let v = e.at_pixel(tx * TILE, ty * TILE);
@@ -162,7 +290,7 @@ impl Renderer {
                         continue;
                     }
                 }
-                bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Prim(idx));
+                f.push((ty * self.tiles_x + tx) as usize, Cmd::Prim(idx));
             }
         }
     }
@@ -173,106 +301,91 @@ impl Renderer {
         if c.covers_everything(&self.fb) {
             self.reset_frame();
         }
-        let idx = self.clears.len() as u32;
+        let idx = self.frame.clears.len() as u32;
         let r = c.rect;
         if r.is_empty() {
             return;
         }
         for ty in r.y0 / TILE..=(r.y1 - 1) / TILE {
             for tx in r.x0 / TILE..=(r.x1 - 1) / TILE {
-                self.bins[(ty * self.tiles_x + tx) as usize].push(Cmd::Clear(idx));
+                self.frame.push((ty * self.tiles_x + tx) as usize, Cmd::Clear(idx));
             }
         }
-        self.clears.push(c);
+        self.frame.clears.push(c);
     }
 
+    /// Empty the frame being recorded, keeping the current snapshot.
     fn reset_frame(&mut self) {
-        for b in &mut self.bins {
-            b.clear();
+        let carried = self.carry();
+        self.frame.clear();
+        self.start_frame(carried);
+    }
+
+    /// Hand the frame recorded so far to the raster threads as the next segment and start a
+    /// new one (the current snapshot carries over).
+    fn hand_over(&mut self) {
+        if self.frame.is_idle() {
+            return;
         }
-        self.prims.clear();
-        self.planes.clear();
-        self.edges.clear();
-        self.clears.clear();
-        // Keep the current snapshot alive across the reset.
-        if let Some(i) = self.current_state.take() {
-            let s = self.states.swap_remove(i as usize);
-            self.states.clear();
-            self.states.push(s);
-            self.current_state = Some(0);
-        } else {
-            self.states.clear();
+        let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
+        let ntiles = self.frame.ntiles();
+        let spare = owner.spare().unwrap_or_else(|| Frame::new(ntiles));
+        let carried = self.carry();
+        let frame = std::mem::replace(&mut self.frame, spare);
+        self.start_frame(carried);
+        // SAFETY: the segment writes `fb` until it is finished; `fb` is neither moved,
+        // reallocated nor read for pixels before `wait_segments(0)` returns (every pixel access
+        // goes through `pixels`/`pixels_mut`, which flush, and `Drop` waits), so the pointers
+        // outlive their use even though their lifetime is erased.
+        let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
+        workers::submit(workers::Segment::new(frame, fb, (self.tiles_x, self.fb.width, self.fb.height), owner));
+    }
+
+    /// Help the raster threads until at most `max` of this renderer's segments are unfinished.
+    fn wait_segments(&mut self, max: usize) {
+        if let Some(o) = &self.owner {
+            workers::wait(o, max);
         }
     }
 
     /// True when nothing is recorded.
     pub fn is_idle(&self) -> bool {
-        self.prims.is_empty() && self.clears.is_empty()
+        self.frame.is_idle() && !self.owner.as_ref().is_some_and(|o| !o.idle())
     }
 
     /// Rasterize everything recorded, tile by tile, in recording order within each tile.
-    /// Tiles are shared out to worker threads (see [`threads`]); each tile is processed by
-    /// exactly one thread in its own recording order, so the result does not depend on the
-    /// number of threads.
+    /// Segments already handed over are finished by the raster threads with this thread's
+    /// help; the rest is rasterized the same way, or on this thread alone when it is small
+    /// and nothing else is pending. Each tile is processed by exactly one thread at a time,
+    /// segment after segment, so the result does not depend on the number of threads.
     pub fn flush(&mut self) {
-        if self.is_idle() {
-            return;
-        }
-        let work: usize = self.bins.iter().map(|b| b.len()).sum();
-        let nthreads = threads().min(self.bins.iter().filter(|b| !b.is_empty()).count()).max(1);
-        let (tiles_x, width, height) = (self.tiles_x, self.fb.width, self.fb.height);
-        let ntiles = self.bins.len();
-        let frame = FrameRef {
-            bins: &self.bins,
-            prims: &self.prims,
-            planes: &self.planes,
-            edges: &self.edges,
-            states: &self.states,
-            clears: &self.clears,
-        };
-        let ptrs = FbPtrs::new(&mut self.fb);
-        let next = AtomicUsize::new(0);
-        let worker = || {
-            let mut frags = Frags::new();
-            loop {
-                let t = next.fetch_add(1, Ordering::Relaxed);
-                if t >= ntiles {
-                    break;
+        let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
+        if !self.frame.is_idle() {
+            if threads() > 1 && (pending || self.frame.cmds >= PARALLEL_MIN_COMMANDS) {
+                self.hand_over();
+            } else {
+                self.wait_segments(0);
+                let (tiles_x, width, height) = (self.tiles_x, self.fb.width, self.fb.height);
+                let ptrs = FbPtrs::new(&mut self.fb);
+                let mut frags = Frags::new();
+                for t in 0..self.frame.ntiles() {
+                    // SAFETY: one view at a time on this thread, the raster threads are idle
+                    // for this renderer (waited above), and `fb` is borrowed by `ptrs`.
+                    let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, (tiles_x, width, height))) };
+                    self.frame.raster_tile(t, &mut view, &mut frags);
                 }
-                let (tx, ty) = (t as i32 % tiles_x, t as i32 / tiles_x);
-                let tile = Rect {
-                    x0: tx * TILE,
-                    y0: ty * TILE,
-                    x1: ((tx + 1) * TILE).min(width),
-                    y1: ((ty + 1) * TILE).min(height),
-                };
-                // SAFETY: the atomic counter hands each tile index to exactly one thread, so
-                // this is the only view of this tile; the framebuffer is borrowed mutably by
-                // `ptrs` for the whole flush, so nothing else accesses it.
-                let mut view = unsafe { TileView::new(ptrs, tile) };
-                frame.raster_tile(t, &mut view, &mut frags);
             }
-        };
-        // Threads only pay off with enough work; small flushes (e.g. a glReadPixels after each
-        // of many tiny draws) stay on the calling thread.
-        if nthreads > 1 && work >= PARALLEL_MIN_COMMANDS {
-            std::thread::scope(|s| {
-                for _ in 1..nthreads {
-                    s.spawn(worker);
-                }
-                worker();
-            });
-        } else {
-            worker();
         }
+        self.wait_segments(0);
         self.reset_frame();
     }
 }
 
-/// Commands in a flush below which no threads are started.
+/// Commands in a flush below which it is rasterized on the calling thread.
 const PARALLEL_MIN_COMMANDS: usize = 512;
 
-/// Worker threads for rasterization: SOFTGL_THREADS, else one per available core.
+/// Raster threads: SOFTGL_THREADS, else one per available core (the calling thread is one
+/// of them while it waits for the others).
 pub fn threads() -> usize {
     static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     *N.get_or_init(|| {
@@ -283,36 +396,6 @@ pub fn threads() -> usize {
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
             .min(64)
     })
-}
-
-/// The recorded frame, shared read-only by the rasterizing threads.
-struct FrameRef<'a> {
-    bins: &'a [Vec<Cmd>],
-    prims: &'a [Prim],
-    planes: &'a [Plane],
-    edges: &'a [Edge],
-    states: &'a [DrawState],
-    clears: &'a [ClearCmd],
-}
-
-impl FrameRef<'_> {
-    fn raster_tile(&self, t: usize, view: &mut TileView, frags: &mut Frags) {
-        let tile = view.rect();
-        for cmd in &self.bins[t] {
-            match *cmd {
-                Cmd::Clear(i) => self.clears[i as usize].apply(view),
-                Cmd::Prim(i) => {
-                    let p = &self.prims[i as usize];
-                    let ctx = FragCtx {
-                        prim: p,
-                        planes: &self.planes[p.var_off as usize..],
-                        state: &self.states[p.state as usize],
-                    };
-                    raster_prim(&ctx, self.edges, tile, frags, view);
-                }
-            }
-        }
-    }
 }
 
 /// Rasterize one primitive inside one tile.

@@ -24,6 +24,7 @@ pub mod point;
 pub mod setup;
 pub mod smooth;
 pub mod triangle;
+mod workers;
 
 pub use bins::Renderer;
 

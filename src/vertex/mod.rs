@@ -266,7 +266,7 @@ pub fn draw(
             }
         }
     }
-    let dmax = r.fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
+    let dmax = r.fb().depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
     let lay = Layout { ncol, nvar, stride, two_side, eye_off: (neye > 0).then_some(stride - neye) };
     let mut stipple_counter = 0u32;
     // Filled triangles without polygon offset, back colors or polygon-mode points.
@@ -281,6 +281,8 @@ pub fn draw(
         && p.polygon_mode == [GL_FILL, GL_FILL]
         && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
     for k in 0..s.prims.len() {
+        // Between primitives: the frame may go to the raster threads here.
+        r.end_primitive();
         match s.prims[k] {
             AsmPrim::Tri { v, provoking, edges, flags, first } => {
                 if first {
