@@ -211,3 +211,86 @@ fn classic_programs_on_softgl_and_mesa() {
     }
     assert!(failures.is_empty(), "GLUT programs differ from Mesa:\n{}", failures.join("\n"));
 }
+
+/// Build tests/glut/NAME.c against the system freeglut headers, or skip (None) where they
+/// or the system libglut are missing.
+fn build_or_skip(name: &str, dir: &Path) -> Option<PathBuf> {
+    let exe = build_program(name, dir);
+    if exe.is_none() {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "{name}: cannot build against the system libglut");
+        eprintln!("skipped: no system libglut/libGL to link against");
+    }
+    exe
+}
+
+/// Every freeglut `*Ucall` registration links and is accepted; the callbacks that the
+/// headless GLUT delivers get their user data back, at GLUT's moments; the later of a plain
+/// and a Ucall registration of the same callback is the one called (keyboard: plain then
+/// Ucall; special: Ucall then plain); the menu destroy, close and init-context callbacks
+/// get theirs too; none of the never-delivered device callbacks is called.
+#[test]
+fn ucall_callbacks_get_their_user_data() {
+    let dir = out_dir("glut_ucall");
+    let Some(exe) = build_or_skip("ucall", &dir) else { return };
+    let softgl_dir = dropin_dir(&dir.join("dropin-softgl"), &softgl_lib(), true);
+    let script = "2:key:a;3:special:LEFT;4:click:left:5:6;5:wheel:1:3:4;6:menu:right:2;9:key:q".to_string();
+    let (ok, log) = run(&exe, &softgl_dir, &[("SOFTGL_GLUT_INPUT", script)]);
+    print!("{log}");
+    assert!(ok, "the ucall program failed");
+    let expected = [
+        "context data=G window=1",
+        "menu destroyed data=X",
+        "visibility 1 data=V",
+        "window status 0 data=W",
+        "reshape 64 48 data=R",
+        "display 1 data=D t=0",
+        "key ucall 97 data=K",
+        "key up 97 data=P",
+        "timer 8 data=(null) t=32",
+        "display 2 data=D t=32",
+        "idle 3 data=I",
+        "special plain 100",
+        "special up 100 data=(null)",
+        "timer 7 data=T t=48",
+        "display 3 data=D t=48",
+        "mouse 0 0 5 6 data=M",
+        "mouse 0 1 5 6 data=M",
+        "wheel 0 1 3 4 data=H",
+        "menu 2 data=U",
+        "key ucall 113 data=K",
+        "close data=C",
+        "exit frames=3 idles=3",
+    ];
+    assert_eq!(log.lines().collect::<Vec<_>>(), expected, "Ucall callback sequence");
+}
+
+/// glutInitWarningFunc(Ucall) and glutInitErrorFuncUcall: the handlers get a format and a
+/// va_list that vsnprintf expands to the headless GLUT's message (built by hand for the
+/// x86_64 System V ABI, see glut/src/messages.rs), the Ucall ones with their user data; the
+/// later registration replaces the earlier; after the error handler returns the program ends
+/// with status 1 (nothing after glutMainLoop runs). Without handlers the same messages go to
+/// stderr.
+#[test]
+fn error_and_warning_handlers_get_the_message() {
+    let dir = out_dir("glut_messages");
+    let Some(exe) = build_or_skip("messages", &dir) else { return };
+    let softgl_dir = dropin_dir(&dir.join("dropin-softgl"), &softgl_lib(), true);
+    let out = Command::new(&exe).env("LD_LIBRARY_PATH", &softgl_dir).output().expect("run messages");
+    let log = String::from_utf8_lossy(&out.stdout).into_owned();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    print!("{log}");
+    println!("exit status {:?}, stderr {err:?}", out.status.code());
+    if cfg!(all(target_arch = "x86_64", unix)) {
+        let expected = [
+            "warning ucall data=warn-data: glutSetColor: the current window is RGBA",
+            "warning plain: glutGetColor: the current window is RGBA",
+            "error ucall data=err-data: no display callback registered for window 1",
+        ];
+        assert_eq!(log.lines().collect::<Vec<_>>(), expected, "messages through the handlers");
+        assert!(err.is_empty(), "handled messages are not printed: {err:?}");
+    } else {
+        // Other targets: the handlers are kept but the messages are printed.
+        assert!(err.contains("no display callback registered for window 1"), "{err}");
+    }
+    assert_eq!(out.status.code(), Some(1), "GLUT ends the program after the error handler");
+}

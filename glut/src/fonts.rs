@@ -192,7 +192,7 @@ fn api_or_warn() -> Option<&'static BitmapApi> {
     let a = bitmap_api();
     if a.is_none() {
         static WARNED: OnceLock<()> = OnceLock::new();
-        WARNED.get_or_init(|| eprintln!("glut: this GL has no glBitmap/glPixelStorei; bitmap text is not drawn"));
+        WARNED.get_or_init(|| crate::warn("this GL has no glBitmap/glPixelStorei; bitmap text is not drawn"));
     }
     a
 }

@@ -173,11 +173,13 @@ pub fn per_frame(pattern: &str) -> bool {
     pattern.contains('%')
 }
 
-/// Write a window's image (rows bottom-up in the buffer) as a PNG, top row first.
-pub fn write_png(w: &Window, path: &str) {
+/// Write a window's image (rows bottom-up in the buffer) as a PNG, top row first. A failure
+/// is returned, for the caller to warn about once it no longer holds the GLUT state (the
+/// warning handler may call GLUT).
+pub fn write_png(w: &Window, path: &str) -> Result<(), String> {
     let (wd, ht) = (w.w.max(0) as usize, w.h.max(0) as usize);
     if wd == 0 || ht == 0 || w.buf.len() < wd * ht * 4 {
-        return;
+        return Ok(());
     }
     let mut img = Vec::with_capacity(wd * ht * 4);
     for row in (0..ht).rev() {
@@ -190,37 +192,42 @@ pub fn write_png(w: &Window, path: &str) {
     if let Some(dir) = std::path::Path::new(path).parent().filter(|d| !d.as_os_str().is_empty()) {
         let _ = std::fs::create_dir_all(dir);
     }
-    if let Err(e) = image::save_buffer(path, &img, wd as u32, ht as u32, image::ColorType::Rgba8) {
-        eprintln!("glut: cannot write {path}: {e}");
-    }
+    image::save_buffer(path, &img, wd as u32, ht as u32, image::ColorType::Rgba8)
+        .map_err(|e| format!("cannot write {path}: {e}"))
 }
 
 /// A frame of window `id` finished: write it now (per-frame output) or remember it.
 pub fn frame_done(id: i32) {
     let pattern = std::env::var("SOFTGL_GLUT_OUTPUT").ok().filter(|s| !s.is_empty());
-    state::with(|g| {
-        let Some(w) = g.window_mut(id) else { return };
+    let written = state::with(|g| {
+        let w = g.window_mut(id)?;
         w.frames += 1;
         w.written = false;
-        if let Some(p) = pattern.filter(|p| per_frame(p)) {
-            write_png(w, &frame_path(&p, id, w.frames));
-            w.written = true;
-        }
-    })
+        let p = pattern.filter(|p| per_frame(p))?;
+        w.written = true;
+        Some(write_png(w, &frame_path(&p, id, w.frames)))
+    });
+    if let Some(Err(e)) = written {
+        crate::warn(&e);
+    }
 }
 
 /// At exit: write the last frame of every window not yet written (single-file output).
 pub extern "C" fn at_exit() {
     let Some(pattern) = std::env::var("SOFTGL_GLUT_OUTPUT").ok().filter(|s| !s.is_empty()) else { return };
     let _ = std::panic::catch_unwind(|| {
+        let mut failed = Vec::new();
         state::with(|g| {
             for w in g.windows.iter_mut().flatten() {
                 if !w.written && w.frames > 0 {
-                    write_png(w, &frame_path(&pattern, w.id, w.frames));
+                    failed.extend(write_png(w, &frame_path(&pattern, w.id, w.frames)).err());
                     w.written = true;
                 }
             }
-        })
+        });
+        for e in failed {
+            crate::warn(&e);
+        }
     });
 }
 

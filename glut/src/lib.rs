@@ -13,21 +13,29 @@ mod fonts;
 mod fonts_gen;
 mod gl;
 mod headless;
+mod messages;
 mod shapes;
 mod state;
 
 use headless::Event;
-use state::{with, Callbacks, Menu, Timer, Window, GLUT_DOUBLE, GLUT_INDEX, GLUT_LUMINANCE, GLUT_STEREO};
+use state::{
+    with, Callbacks, Int2Cb, Int3Cb, Int4Cb, Int5Cb, IntCb, JoystickCb, KeyCb, Menu, MessageCb, Timer, VoidCb, Window,
+    GLUT_DOUBLE, GLUT_INDEX, GLUT_LUMINANCE, GLUT_STEREO,
+};
 use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const OSMESA_RGBA: u32 = 0x1908;
 const GL_UNSIGNED_BYTE: u32 = 0x1401;
 
-/// Print a GLUT fatal error and end the program, as GLUT does.
+/// Report a GLUT fatal error and end the program, as GLUT does (`messages`).
 pub(crate) fn fatal(msg: &str) -> ! {
-    eprintln!("glut (softgl headless): {msg}");
-    std::process::exit(1)
+    messages::error(msg)
+}
+
+/// Report a GLUT warning (`messages`).
+pub(crate) fn warn(msg: &str) {
+    messages::warning(msg)
 }
 
 fn guard<R: Default>(f: impl FnOnce() -> R) -> R {
@@ -186,8 +194,8 @@ fn create_window(title: String) -> i32 {
     });
     make_current(id);
     if let Some(f) = with(|g| g.init_context) {
-        // SAFETY: a callback the program registered.
-        unsafe { f() };
+        // SAFETY: a callback the program registered, with no arguments.
+        unsafe { f.call() };
     }
     id
 }
@@ -226,12 +234,14 @@ pub extern "C" fn glutDestroyWindow(id: i32) {
             return;
         };
         if let Some(close) = w.cb.close {
-            // SAFETY: a callback the program registered.
-            unsafe { close() };
+            // SAFETY: a callback the program registered, with no arguments.
+            unsafe { close.call() };
         }
         if let Ok(p) = std::env::var("SOFTGL_GLUT_OUTPUT") {
             if !p.is_empty() && !w.written && w.frames > 0 {
-                headless::write_png(&w, &headless::frame_path(&p, w.id, w.frames));
+                if let Err(e) = headless::write_png(&w, &headless::frame_path(&p, w.id, w.frames)) {
+                    warn(&e);
+                }
             }
         }
         // SAFETY: the window's own context, destroyed once.
@@ -391,91 +401,179 @@ pub extern "C" fn glutSwapBuffers() {
     })
 }
 
-macro_rules! callback {
-    ($($name:ident, $field:ident, $ty:ty);* $(;)?) => {$(
+/// Registration functions, each plain GLUT one with its freeglut `*Ucall` twin: both store
+/// the same slot (see `state::callback_types`), so the last registration of either wins.
+/// The scope says where the slot is: the current window's, the GLUT state's, or the current
+/// menu's.
+macro_rules! callbacks {
+    ($($scope:ident $plain:ident / $ucall:ident => $field:ident: $ty:ident($($t:ty),*);)*) => {$(
         #[no_mangle]
-        pub extern "C" fn $name(f: Option<$ty>) {
-            guard(|| with(|g| if let Some(w) = g.cur() { w.cb.$field = f }))
+        pub extern "C" fn $plain(f: Option<unsafe extern "C" fn($($t),*)>) {
+            guard(|| callbacks!(@set $scope, $field, $ty::plain(f)))
+        }
+        #[no_mangle]
+        pub extern "C" fn $ucall(f: Option<unsafe extern "C" fn($($t,)* *mut c_void)>, data: *mut c_void) {
+            guard(|| callbacks!(@set $scope, $field, $ty::ucall(f, data)))
         }
     )*};
+    (@set window, $field:ident, $v:expr) => {
+        with(|g| if let Some(w) = g.cur() { w.cb.$field = $v })
+    };
+    (@set global, $field:ident, $v:expr) => {
+        with(|g| g.$field = $v)
+    };
+    (@set menu, $field:ident, $v:expr) => {
+        menu_edit(|m| m.$field = $v)
+    };
 }
 
-callback! {
-    glutDisplayFunc, display, state::VoidFn;
-    glutReshapeFunc, reshape, state::Int2Fn;
-    glutKeyboardFunc, keyboard, state::KeyFn;
-    glutKeyboardUpFunc, keyboard_up, state::KeyFn;
-    glutSpecialFunc, special, state::Int3Fn;
-    glutSpecialUpFunc, special_up, state::Int3Fn;
-    glutMouseFunc, mouse, state::Int4Fn;
-    glutMotionFunc, motion, state::Int2Fn;
-    glutPassiveMotionFunc, passive, state::Int2Fn;
-    glutEntryFunc, entry, state::IntFn;
-    glutVisibilityFunc, visibility, state::IntFn;
-    glutWindowStatusFunc, window_status, state::IntFn;
-    glutMouseWheelFunc, wheel, state::Int4Fn;
-    glutCloseFunc, close, state::VoidFn;
-    glutWMCloseFunc, close, state::VoidFn;
-    glutPositionFunc, position, state::Int2Fn;
+callbacks! {
+    window glutDisplayFunc / glutDisplayFuncUcall => display: VoidCb();
+    window glutReshapeFunc / glutReshapeFuncUcall => reshape: Int2Cb(i32, i32);
+    window glutKeyboardFunc / glutKeyboardFuncUcall => keyboard: KeyCb(u8, i32, i32);
+    window glutKeyboardUpFunc / glutKeyboardUpFuncUcall => keyboard_up: KeyCb(u8, i32, i32);
+    window glutSpecialFunc / glutSpecialFuncUcall => special: Int3Cb(i32, i32, i32);
+    window glutSpecialUpFunc / glutSpecialUpFuncUcall => special_up: Int3Cb(i32, i32, i32);
+    window glutMouseFunc / glutMouseFuncUcall => mouse: Int4Cb(i32, i32, i32, i32);
+    window glutMotionFunc / glutMotionFuncUcall => motion: Int2Cb(i32, i32);
+    window glutPassiveMotionFunc / glutPassiveMotionFuncUcall => passive: Int2Cb(i32, i32);
+    window glutEntryFunc / glutEntryFuncUcall => entry: IntCb(i32);
+    window glutVisibilityFunc / glutVisibilityFuncUcall => visibility: IntCb(i32);
+    window glutWindowStatusFunc / glutWindowStatusFuncUcall => window_status: IntCb(i32);
+    window glutMouseWheelFunc / glutMouseWheelFuncUcall => wheel: Int4Cb(i32, i32, i32, i32);
+    window glutCloseFunc / glutCloseFuncUcall => close: VoidCb();
+    window glutWMCloseFunc / glutWMCloseFuncUcall => close: VoidCb();
+    window glutPositionFunc / glutPositionFuncUcall => position: Int2Cb(i32, i32);
+    // Devices a headless session does not have (no overlay planes, spaceball, button box,
+    // dials, tablet or multi-pointer device): kept, never called, as GLUT does on a machine
+    // without the device.
+    window glutOverlayDisplayFunc / glutOverlayDisplayFuncUcall => overlay_display: VoidCb();
+    window glutSpaceballMotionFunc / glutSpaceballMotionFuncUcall => spaceball_motion: Int3Cb(i32, i32, i32);
+    window glutSpaceballRotateFunc / glutSpaceballRotateFuncUcall => spaceball_rotate: Int3Cb(i32, i32, i32);
+    window glutSpaceballButtonFunc / glutSpaceballButtonFuncUcall => spaceball_button: Int2Cb(i32, i32);
+    window glutButtonBoxFunc / glutButtonBoxFuncUcall => button_box: Int2Cb(i32, i32);
+    window glutDialsFunc / glutDialsFuncUcall => dials: Int2Cb(i32, i32);
+    window glutTabletMotionFunc / glutTabletMotionFuncUcall => tablet_motion: Int2Cb(i32, i32);
+    window glutTabletButtonFunc / glutTabletButtonFuncUcall => tablet_button: Int4Cb(i32, i32, i32, i32);
+    window glutMultiEntryFunc / glutMultiEntryFuncUcall => multi_entry: Int2Cb(i32, i32);
+    window glutMultiButtonFunc / glutMultiButtonFuncUcall => multi_button: Int5Cb(i32, i32, i32, i32, i32);
+    window glutMultiMotionFunc / glutMultiMotionFuncUcall => multi_motion: Int3Cb(i32, i32, i32);
+    window glutMultiPassiveFunc / glutMultiPassiveFuncUcall => multi_passive: Int3Cb(i32, i32, i32);
+    global glutIdleFunc / glutIdleFuncUcall => idle: VoidCb();
+    // Menus never pop up, so the menu status callback is kept and not called.
+    global glutMenuStatusFunc / glutMenuStatusFuncUcall => menu_status: Int3Cb(i32, i32, i32);
+    // Application status changes (mobile platforms) never happen.
+    global glutAppStatusFunc / glutAppStatusFuncUcall => app_status: IntCb(i32);
+    // freeglut: run with each new window's context current, right after it is created.
+    global glutInitContextFunc / glutInitContextFuncUcall => init_context: VoidCb();
+    // freeglut: called when the current menu is destroyed.
+    menu glutMenuDestroyFunc / glutMenuDestroyFuncUcall => on_destroy: VoidCb();
 }
 
-/// Callbacks of devices a headless session does not have (spaceball, dials, button box,
-/// tablet, joystick, overlay display) are accepted and never called, as GLUT does on a
-/// machine without the device.
-macro_rules! absent_device_callback {
-    ($($name:ident, $ty:ty);* $(;)?) => {$(
-        #[no_mangle]
-        pub extern "C" fn $name(_f: Option<$ty>) {}
-    )*};
-}
-
-absent_device_callback! {
-    glutSpaceballMotionFunc, state::Int3Fn;
-    glutSpaceballRotateFunc, state::Int3Fn;
-    glutSpaceballButtonFunc, state::Int2Fn;
-    glutButtonBoxFunc, state::Int2Fn;
-    glutDialsFunc, state::Int2Fn;
-    glutTabletMotionFunc, state::Int2Fn;
-    glutTabletButtonFunc, state::Int4Fn;
-    glutMenuStateFunc, state::IntFn;
+/// freeglut: the handler for GLUT's fatal errors; the program still ends after it returns.
+#[no_mangle]
+pub extern "C" fn glutInitErrorFunc(f: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
+    guard(|| messages::set_error(MessageCb::plain(f)))
 }
 
 #[no_mangle]
-pub extern "C" fn glutJoystickFunc(_f: Option<unsafe extern "C" fn(u32, i32, i32, i32)>, _poll: i32) {}
+pub extern "C" fn glutInitErrorFuncUcall(
+    f: Option<unsafe extern "C" fn(*const c_char, *mut c_void, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard(|| messages::set_error(MessageCb::ucall(f, data)))
+}
 
+/// freeglut: the handler for GLUT's warnings.
 #[no_mangle]
-pub extern "C" fn glutMenuStatusFunc(f: Option<state::Int3Fn>) {
-    guard(|| with(|g| g.menu_status = f))
+pub extern "C" fn glutInitWarningFunc(f: Option<unsafe extern "C" fn(*const c_char, *mut c_void)>) {
+    guard(|| messages::set_warning(MessageCb::plain(f)))
 }
 
 #[no_mangle]
-pub extern "C" fn glutIdleFunc(f: Option<state::VoidFn>) {
-    guard(|| with(|g| g.idle = f))
+pub extern "C" fn glutInitWarningFuncUcall(
+    f: Option<unsafe extern "C" fn(*const c_char, *mut c_void, *mut c_void)>,
+    data: *mut c_void,
+) {
+    guard(|| messages::set_warning(MessageCb::ucall(f, data)))
 }
 
+/// GLUT 3.7's older name for the menu status callback, without its position arguments
+/// (freeglut has no `Ucall` form of it): kept, never called.
 #[no_mangle]
-pub extern "C" fn glutTimerFunc(ms: u32, f: Option<state::IntFn>, value: i32) {
+pub extern "C" fn glutMenuStateFunc(f: Option<unsafe extern "C" fn(i32)>) {
+    guard(|| with(|g| g.menu_state = IntCb::plain(f)))
+}
+
+/// No joystick is ever found, so the callback is kept and never polled.
+#[no_mangle]
+pub extern "C" fn glutJoystickFunc(f: Option<unsafe extern "C" fn(u32, i32, i32, i32)>, poll: i32) {
     guard(|| {
-        let Some(f) = f else { return };
         with(|g| {
-            g.timer_seq += 1;
-            let t = Timer { due_ms: g.now_ms + ms as f64, seq: g.timer_seq, callback: f, value };
-            g.timers.push(t);
+            if let Some(w) = g.cur() {
+                w.cb.joystick = JoystickCb::plain(f).map(|c| (c, poll))
+            }
         })
     })
+}
+
+#[no_mangle]
+pub extern "C" fn glutJoystickFuncUcall(
+    f: Option<unsafe extern "C" fn(u32, i32, i32, i32, *mut c_void)>,
+    poll: i32,
+    data: *mut c_void,
+) {
+    guard(|| {
+        with(|g| {
+            if let Some(w) = g.cur() {
+                w.cb.joystick = JoystickCb::ucall(f, data).map(|c| (c, poll))
+            }
+        })
+    })
+}
+
+fn add_timer(ms: u32, f: Option<IntCb>, value: i32) {
+    let Some(f) = f else { return };
+    with(|g| {
+        g.timer_seq += 1;
+        let t = Timer { due_ms: g.now_ms + ms as f64, seq: g.timer_seq, callback: f, value };
+        g.timers.push(t);
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glutTimerFunc(ms: u32, f: Option<unsafe extern "C" fn(i32)>, value: i32) {
+    guard(|| add_timer(ms, IntCb::plain(f), value))
+}
+
+#[no_mangle]
+pub extern "C" fn glutTimerFuncUcall(
+    ms: u32,
+    f: Option<unsafe extern "C" fn(i32, *mut c_void)>,
+    value: i32,
+    data: *mut c_void,
+) {
+    guard(|| add_timer(ms, IntCb::ucall(f, data), value))
 }
 
 // Menus: no pop-up UI; menus are kept so that scripted `menu:` input can choose items.
 
-#[no_mangle]
-pub extern "C" fn glutCreateMenu(f: Option<state::IntFn>) -> i32 {
-    guard(|| {
-        with(|g| {
-            g.menus.push(Some(Menu { callback: f, items: Vec::new(), data: std::ptr::null_mut(), on_destroy: None }));
-            g.current_menu = g.menus.len() as i32;
-            g.current_menu
-        })
+fn create_menu(f: Option<IntCb>) -> i32 {
+    with(|g| {
+        g.menus.push(Some(Menu { callback: f, items: Vec::new(), data: std::ptr::null_mut(), on_destroy: None }));
+        g.current_menu = g.menus.len() as i32;
+        g.current_menu
     })
+}
+
+#[no_mangle]
+pub extern "C" fn glutCreateMenu(f: Option<unsafe extern "C" fn(i32)>) -> i32 {
+    guard(|| create_menu(IntCb::plain(f)))
+}
+
+#[no_mangle]
+pub extern "C" fn glutCreateMenuUcall(f: Option<unsafe extern "C" fn(i32, *mut c_void)>, data: *mut c_void) -> i32 {
+    guard(|| create_menu(IntCb::ucall(f, data)))
 }
 
 #[no_mangle]
@@ -490,22 +588,9 @@ pub extern "C" fn glutDestroyMenu(m: i32) {
         });
         if let Some(f) = destroyed.and_then(|menu| menu.on_destroy) {
             // SAFETY: a callback the program registered for this menu.
-            unsafe { f() };
+            unsafe { f.call() };
         }
     })
-}
-
-/// freeglut: a callback for when the current menu is destroyed.
-#[no_mangle]
-pub extern "C" fn glutMenuDestroyFunc(f: Option<state::VoidFn>) {
-    guard(|| menu_edit(|m| m.on_destroy = f))
-}
-
-/// freeglut: a callback run with each new window's context current, right after it is
-/// created.
-#[no_mangle]
-pub extern "C" fn glutInitContextFunc(f: Option<state::VoidFn>) {
-    guard(|| with(|g| g.init_context = f))
 }
 
 #[no_mangle]
@@ -776,7 +861,7 @@ pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> *mut c_void 
     guard(|| SendPtr(unsafe { (gl::api().OSMesaGetProcAddress)(name) })).0
 }
 
-/// GL errors are reported on stderr, as glutReportErrors does.
+/// GL errors are reported as GLUT warnings (on stderr unless glutInitWarningFunc took them).
 #[no_mangle]
 pub extern "C" fn glutReportErrors() {
     guard(|| {
@@ -794,7 +879,7 @@ pub extern "C" fn glutReportErrors() {
             if e == 0 {
                 break;
             }
-            eprintln!("GL error: 0x{e:04x}");
+            warn(&format!("GL error: 0x{e:04x}"));
         }
     })
 }
@@ -825,26 +910,26 @@ fn deliver(id: i32, mods: i32, ev: &Event) {
     match *ev {
         // SAFETY (all calls below): callbacks the program registered, with GLUT's arguments.
         Event::Key(k) => {
-            call_for(id, |c| c.keyboard, |f| unsafe { f(k, mx, my) });
-            call_for(id, |c| c.keyboard_up, |f| unsafe { f(k, mx, my) });
+            call_for(id, |c| c.keyboard, |f| unsafe { f.call(k, mx, my) });
+            call_for(id, |c| c.keyboard_up, |f| unsafe { f.call(k, mx, my) });
         }
         Event::Special(k) => {
-            call_for(id, |c| c.special, |f| unsafe { f(k, mx, my) });
-            call_for(id, |c| c.special_up, |f| unsafe { f(k, mx, my) });
+            call_for(id, |c| c.special, |f| unsafe { f.call(k, mx, my) });
+            call_for(id, |c| c.special_up, |f| unsafe { f.call(k, mx, my) });
         }
         Event::Mouse(b, s, x, y) => {
             with(|g| g.mouse = (x, y));
-            call_for(id, |c| c.mouse, |f| unsafe { f(b, s, x, y) });
+            call_for(id, |c| c.mouse, |f| unsafe { f.call(b, s, x, y) });
         }
         Event::Motion(x, y) => {
             with(|g| g.mouse = (x, y));
-            call_for(id, |c| c.motion, |f| unsafe { f(x, y) });
+            call_for(id, |c| c.motion, |f| unsafe { f.call(x, y) });
         }
         Event::Passive(x, y) => {
             with(|g| g.mouse = (x, y));
-            call_for(id, |c| c.passive, |f| unsafe { f(x, y) });
+            call_for(id, |c| c.passive, |f| unsafe { f.call(x, y) });
         }
-        Event::Wheel(d, x, y) => call_for(id, |c| c.wheel, |f| unsafe { f(0, d, x, y) }),
+        Event::Wheel(d, x, y) => call_for(id, |c| c.wheel, |f| unsafe { f.call(0, d, x, y) }),
         Event::Reshape(w, h) => reshape_window(id, w, h),
         Event::Menu(button, value) => {
             let cb = with(|g| {
@@ -858,7 +943,7 @@ fn deliver(id: i32, mods: i32, ev: &Event) {
                     g.current_menu = m;
                 });
                 make_current(id);
-                unsafe { cb(value) };
+                unsafe { cb.call(value) };
             }
         }
     }
@@ -888,7 +973,7 @@ fn iteration(cfg: &headless::Config, next_input: &mut usize) {
         });
         let Some(t) = due else { break };
         // SAFETY: a timer callback the program registered.
-        unsafe { (t.callback)(t.value) };
+        unsafe { t.callback.call(t.value) };
     }
     for id in with(|g| g.window_ids()) {
         let (reshape, shown) = with(|g| {
@@ -898,15 +983,15 @@ fn iteration(cfg: &headless::Config, next_input: &mut usize) {
         });
         if !shown {
             // SAFETY: callbacks the program registered.
-            call_for(id, |c| c.visibility, |f| unsafe { f(1) });
-            call_for(id, |c| c.window_status, |f| unsafe { f(0) });
+            call_for(id, |c| c.visibility, |f| unsafe { f.call(1) });
+            call_for(id, |c| c.window_status, |f| unsafe { f.call(0) });
         }
         if let Some((w, h)) = reshape {
             with(|g| g.current = id);
             make_current(id);
             match with(|g| g.window(id).and_then(|w| w.cb.reshape)) {
                 // SAFETY: as above.
-                Some(f) => unsafe { f(w, h) },
+                Some(f) => unsafe { f.call(w, h) },
                 // GLUT's default reshape sets the viewport to the window.
                 // SAFETY: a GL call with the window's context current.
                 None => unsafe { (gl::api().glViewport)(0, 0, w, h) },
@@ -921,7 +1006,7 @@ fn iteration(cfg: &headless::Config, next_input: &mut usize) {
             with(|g| g.current = id);
             make_current(id);
             // SAFETY: as above.
-            unsafe { display() };
+            unsafe { display.call() };
             let single = with(|g| g.window(id).is_some_and(|w| w.mode & GLUT_DOUBLE == 0));
             if single {
                 // SAFETY: a GL call with a current context.
@@ -932,7 +1017,7 @@ fn iteration(cfg: &headless::Config, next_input: &mut usize) {
     }
     if let Some(idle) = with(|g| g.idle) {
         // SAFETY: as above.
-        unsafe { idle() };
+        unsafe { idle.call() };
     }
     with(|g| g.frame += 1);
 }
@@ -1000,10 +1085,6 @@ pub extern "C" fn glutExit() {
 // A headless session has no overlay planes, no color-index windows, no video resizing and no
 // joystick; these functions behave as GLUT documents for such a machine.
 
-fn warn(msg: &str) {
-    eprintln!("glut (softgl headless) warning: {msg}");
-}
-
 /// No overlay is possible (glutLayerGet(GLUT_OVERLAY_POSSIBLE) is 0): GLUT ends the program.
 #[no_mangle]
 pub extern "C" fn glutEstablishOverlay() {
@@ -1022,8 +1103,6 @@ pub extern "C" fn glutHideOverlay() {}
 pub extern "C" fn glutPostOverlayRedisplay() {}
 #[no_mangle]
 pub extern "C" fn glutPostWindowOverlayRedisplay(_window: i32) {}
-#[no_mangle]
-pub extern "C" fn glutOverlayDisplayFunc(_f: Option<state::VoidFn>) {}
 
 /// GLUT_NORMAL is the only layer; selecting GLUT_OVERLAY without an overlay is an error.
 #[no_mangle]
@@ -1103,18 +1182,6 @@ pub extern "C" fn glutJoystickGetMaxRange(_ident: i32, _axes: *mut f32) {}
 #[no_mangle]
 pub extern "C" fn glutJoystickGetCenter(_ident: i32, _axes: *mut f32) {}
 
-/// Multi-pointer devices do not exist headless: the callbacks are accepted, never called.
-#[no_mangle]
-pub extern "C" fn glutMultiEntryFunc(_f: Option<state::Int2Fn>) {}
-#[no_mangle]
-pub extern "C" fn glutMultiButtonFunc(_f: Option<unsafe extern "C" fn(i32, i32, i32, i32, i32)>) {}
-#[no_mangle]
-pub extern "C" fn glutMultiMotionFunc(_f: Option<state::Int3Fn>) {}
-#[no_mangle]
-pub extern "C" fn glutMultiPassiveFunc(_f: Option<state::Int3Fn>) {}
-/// Application status changes (mobile platforms) never happen.
-#[no_mangle]
-pub extern "C" fn glutAppStatusFunc(_f: Option<state::IntFn>) {}
 /// Menus have no pop-up, so no font.
 #[no_mangle]
 pub extern "C" fn glutSetMenuFont(_menu: i32, _font: *mut c_void) {}

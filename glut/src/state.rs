@@ -4,31 +4,110 @@
 use std::ffi::c_void;
 use std::sync::Mutex;
 
-pub type VoidFn = unsafe extern "C" fn();
-pub type IntFn = unsafe extern "C" fn(i32);
-pub type Int2Fn = unsafe extern "C" fn(i32, i32);
-pub type Int3Fn = unsafe extern "C" fn(i32, i32, i32);
-pub type Int4Fn = unsafe extern "C" fn(i32, i32, i32, i32);
-pub type KeyFn = unsafe extern "C" fn(u8, i32, i32);
+/// Defines one callback type per C signature. A callback is kept in freeglut's `Ucall`
+/// form, the function and the user data it is given back; a plain GLUT callback is kept as
+/// a trampoline with the plain function as its user data (as freeglut does), so registering
+/// either form replaces the other and every call site calls one form.
+macro_rules! callback_types {
+    ($($(#[$m:meta])* $name:ident($($a:ident: $t:ty),*);)*) => {$(
+        $(#[$m])*
+        #[derive(Clone, Copy)]
+        // Callbacks of absent devices are stored and never called.
+        #[allow(dead_code)]
+        pub struct $name {
+            f: unsafe extern "C" fn($($t,)* *mut c_void),
+            data: *mut c_void,
+        }
 
-/// Callbacks of one window (GLUT 3.7 section 7 plus freeglut's wheel and close).
+        #[allow(dead_code)]
+        impl $name {
+            /// A `*Ucall` registration: `f` gets `data` as its last argument.
+            pub fn ucall(f: Option<unsafe extern "C" fn($($t,)* *mut c_void)>, data: *mut c_void) -> Option<Self> {
+                f.map(|f| $name { f, data })
+            }
+
+            /// A plain registration, called through a trampoline.
+            pub fn plain(f: Option<unsafe extern "C" fn($($t),*)>) -> Option<Self> {
+                unsafe extern "C" fn trampoline($($a: $t,)* data: *mut c_void) {
+                    // SAFETY: `data` was made from a function pointer of exactly this
+                    // signature by `plain` below (function and data pointers have the same
+                    // size and representation on the platforms GLUT runs on).
+                    let f = unsafe { std::mem::transmute::<*mut c_void, unsafe extern "C" fn($($t),*)>(data) };
+                    // SAFETY: the program's callback, called with GLUT's arguments.
+                    unsafe { f($($a),*) }
+                }
+                f.map(|f| $name { f: trampoline, data: f as *mut c_void })
+            }
+
+            /// Call the program's callback.
+            ///
+            /// # Safety
+            /// The arguments must be the ones GLUT documents for this callback.
+            pub unsafe fn call(self, $($a: $t),*) {
+                // SAFETY: a callback the program registered with this signature (caller's
+                // contract for the arguments).
+                unsafe { (self.f)($($a,)* self.data) }
+            }
+        }
+    )*};
+}
+
+callback_types! {
+    /// `void (*)(void)`: display, overlay display, idle, close, menu destroy, init context.
+    VoidCb();
+    /// `void (*)(int)`: entry, visibility, window status, timer, menu, menu state, app status.
+    IntCb(a: i32);
+    /// `void (*)(int, int)`: reshape, motion, position, spaceball button, dials, ...
+    Int2Cb(a: i32, b: i32);
+    /// `void (*)(int, int, int)`: special keys, menu status, spaceball motion, ...
+    Int3Cb(a: i32, b: i32, c: i32);
+    /// `void (*)(int, int, int, int)`: mouse, wheel, tablet button.
+    Int4Cb(a: i32, b: i32, c: i32, d: i32);
+    /// `void (*)(int, int, int, int, int)`: multi-pointer button.
+    Int5Cb(a: i32, b: i32, c: i32, d: i32, e: i32);
+    /// `void (*)(unsigned char, int, int)`: keyboard.
+    KeyCb(k: u8, x: i32, y: i32);
+    /// `void (*)(unsigned int, int, int, int)`: joystick.
+    JoystickCb(buttons: u32, x: i32, y: i32, z: i32);
+    /// `void (*)(const char *fmt, va_list ap)`: error and warning messages (`ap` is the
+    /// pointer a `va_list` argument is passed as on x86_64).
+    MessageCb(fmt: *const std::ffi::c_char, ap: *mut c_void);
+}
+
+/// Callbacks of one window (GLUT 3.7 section 7 plus freeglut's). Those of devices a
+/// headless session does not have (overlay, spaceball, button box, dials, tablet, joystick,
+/// multi-pointer) are kept like the others and never called.
 #[derive(Clone, Copy, Default)]
 pub struct Callbacks {
-    pub display: Option<VoidFn>,
-    pub reshape: Option<Int2Fn>,
-    pub keyboard: Option<KeyFn>,
-    pub keyboard_up: Option<KeyFn>,
-    pub special: Option<Int3Fn>,
-    pub special_up: Option<Int3Fn>,
-    pub mouse: Option<Int4Fn>,
-    pub motion: Option<Int2Fn>,
-    pub passive: Option<Int2Fn>,
-    pub entry: Option<IntFn>,
-    pub visibility: Option<IntFn>,
-    pub window_status: Option<IntFn>,
-    pub wheel: Option<Int4Fn>,
-    pub close: Option<VoidFn>,
-    pub position: Option<Int2Fn>,
+    pub display: Option<VoidCb>,
+    pub reshape: Option<Int2Cb>,
+    pub keyboard: Option<KeyCb>,
+    pub keyboard_up: Option<KeyCb>,
+    pub special: Option<Int3Cb>,
+    pub special_up: Option<Int3Cb>,
+    pub mouse: Option<Int4Cb>,
+    pub motion: Option<Int2Cb>,
+    pub passive: Option<Int2Cb>,
+    pub entry: Option<IntCb>,
+    pub visibility: Option<IntCb>,
+    pub window_status: Option<IntCb>,
+    pub wheel: Option<Int4Cb>,
+    pub close: Option<VoidCb>,
+    pub position: Option<Int2Cb>,
+    pub overlay_display: Option<VoidCb>,
+    pub spaceball_motion: Option<Int3Cb>,
+    pub spaceball_rotate: Option<Int3Cb>,
+    pub spaceball_button: Option<Int2Cb>,
+    pub button_box: Option<Int2Cb>,
+    pub dials: Option<Int2Cb>,
+    pub tablet_motion: Option<Int2Cb>,
+    pub tablet_button: Option<Int4Cb>,
+    /// The joystick callback and its poll interval in milliseconds.
+    pub joystick: Option<(JoystickCb, i32)>,
+    pub multi_entry: Option<Int2Cb>,
+    pub multi_button: Option<Int5Cb>,
+    pub multi_motion: Option<Int3Cb>,
+    pub multi_passive: Option<Int3Cb>,
 }
 
 /// GLUT_* display-mode bits.
@@ -89,18 +168,18 @@ impl Window {
 }
 
 pub struct Menu {
-    pub callback: Option<IntFn>,
+    pub callback: Option<IntCb>,
     /// (label, value or submenu id, is submenu)
     pub items: Vec<(String, i32, bool)>,
     pub data: *mut c_void,
     /// glutMenuDestroyFunc: called when the menu is destroyed.
-    pub on_destroy: Option<VoidFn>,
+    pub on_destroy: Option<VoidCb>,
 }
 
 pub struct Timer {
     pub due_ms: f64,
     pub seq: u64,
-    pub callback: IntFn,
+    pub callback: IntCb,
     pub value: i32,
 }
 
@@ -116,8 +195,12 @@ pub struct Glut {
     pub current_menu: i32,
     pub timers: Vec<Timer>,
     pub timer_seq: u64,
-    pub idle: Option<VoidFn>,
-    pub menu_status: Option<Int3Fn>,
+    pub idle: Option<VoidCb>,
+    pub menu_status: Option<Int3Cb>,
+    /// glutMenuStateFunc: kept, never called (menus never pop up).
+    pub menu_state: Option<IntCb>,
+    /// glutAppStatusFunc: kept, never called (no application status changes headless).
+    pub app_status: Option<IntCb>,
     pub now_ms: f64,
     pub frame: u64,
     pub modifiers: i32,
@@ -127,7 +210,7 @@ pub struct Glut {
     pub key_repeat: i32,
     pub in_main_loop: bool,
     /// glutInitContextFunc: called when a window's context has been created.
-    pub init_context: Option<VoidFn>,
+    pub init_context: Option<VoidCb>,
 }
 
 // SAFETY: GLUT is single-threaded by its API contract (all calls from the thread that runs
@@ -149,6 +232,8 @@ pub static STATE: Mutex<Glut> = Mutex::new(Glut {
     timer_seq: 0,
     idle: None,
     menu_status: None,
+    menu_state: None,
+    app_status: None,
     now_ms: 0.0,
     frame: 0,
     modifiers: 0,
