@@ -294,3 +294,104 @@ fn error_and_warning_handlers_get_the_message() {
     }
     assert_eq!(out.status.code(), Some(1), "GLUT ends the program after the error handler");
 }
+
+/// Parse tests/glut/sponge.c's output: sections "NAME LEVEL: COUNT", each followed by COUNT
+/// lines of a kind letter and numbers.
+/// One section: its name, its level, and its primitives (kind letter, numbers).
+type Section = (String, i32, Vec<(char, Vec<f64>)>);
+
+fn sponge_sections(log: &str) -> Vec<Section> {
+    let mut out: Vec<Section> = Vec::new();
+    for line in log.lines() {
+        if let Some((head, count)) = line.split_once(": ") {
+            let (name, level) = head.split_once(' ').expect("section header");
+            out.push((name.to_string(), level.parse().unwrap(), Vec::new()));
+            let _: usize = count.parse().expect("count");
+        } else {
+            let mut f = line.split_whitespace();
+            let kind = f.next().unwrap().chars().next().unwrap();
+            let nums = f.map(|v| v.parse::<f64>().unwrap()).collect();
+            out.last_mut().expect("a section first").2.push((kind, nums));
+        }
+    }
+    out
+}
+
+/// glutSolid/WireSierpinskiSponge in GL_FEEDBACK against hand-computed figures: level n is
+/// 4^n tetrahedra of circumradius scale/2^n (edge sqrt(8/3) scale/2^n), 4 triangles or 4
+/// three-segment loops each, all inside the level-0 tetrahedron offset + scale * {(1,0,0),
+/// (-1/3, 2sqrt2/3, 0), (-1/3, -sqrt2/3, +-sqrt6/3)} and touching its extremes, their
+/// vertices averaging to the offset; a negative level draws nothing. (tests/glx.rs checks the
+/// same output equals the system freeglut's.)
+#[test]
+fn sierpinski_sponge_feedback() {
+    let dir = out_dir("glut_sponge");
+    let Some(exe) = build_or_skip("sponge", &dir) else { return };
+    let softgl_dir = dropin_dir(&dir.join("dropin-softgl"), &softgl_lib(), true);
+    let (ok, log) = run(&exe, &softgl_dir, &[]);
+    assert!(ok, "the sponge program failed");
+    let (off, s) = ([0.5, -0.25, 2.0], 2.0);
+    let (r2, r6) = (2f64.sqrt(), 6f64.sqrt());
+    let lo = [off[0] - s / 3.0, off[1] - s * r2 / 3.0, off[2] - s * r6 / 3.0];
+    let hi = [off[0] + s, off[1] + 2.0 * s * r2 / 3.0, off[2] + s * r6 / 3.0];
+    // Window (x, y, depth) back to object coordinates (glOrtho(-10, 10) on 200x200).
+    let world = |p: &[f64]| [(p[0] - 100.0) / 10.0, (p[1] - 100.0) / 10.0, 10.0 * (1.0 - 2.0 * p[2])];
+    let sections = sponge_sections(&log);
+    let mut checked = 0;
+    for (name, level, prims) in &sections {
+        if name == "lit" {
+            assert_eq!(prims.len(), 16, "lit level 1: 16 triangles");
+            continue;
+        }
+        let wire = name == "wire";
+        let want = if *level < 0 { 0 } else { 4usize.pow(*level as u32) * if wire { 12 } else { 4 } };
+        let verts: Vec<[f64; 3]> = prims.iter().flat_map(|(_, n)| n.chunks_exact(3).map(world)).collect::<Vec<_>>();
+        let mut bmin = [f64::MAX; 3];
+        let mut bmax = [f64::MIN; 3];
+        let mut sum = [0.0; 3];
+        for p in &verts {
+            for k in 0..3 {
+                bmin[k] = bmin[k].min(p[k]);
+                bmax[k] = bmax[k].max(p[k]);
+                sum[k] += p[k];
+            }
+        }
+        let edge = s * (8f64 / 3.0).sqrt() / 2f64.powi((*level).max(0));
+        let mut worst_edge: f64 = 0.0;
+        for (kind, nums) in prims {
+            let p: Vec<[f64; 3]> = nums.chunks_exact(3).map(world).collect();
+            assert_eq!(p.len(), if wire { 2 } else { 3 }, "{name} {level}: {kind} with {} vertices", p.len());
+            assert!(if wire { *kind == 'R' || *kind == 'L' } else { *kind == 'P' });
+            for a in 0..p.len() {
+                let b = (a + 1) % p.len();
+                let d = ((0..3).map(|k| (p[a][k] - p[b][k]).powi(2)).sum::<f64>()).sqrt();
+                worst_edge = worst_edge.max((d - edge).abs());
+            }
+        }
+        if verts.is_empty() {
+            println!("{name} level {level}: {} primitives (want {want})", prims.len());
+            assert_eq!(prims.len(), want, "{name} level {level}: primitive count");
+            continue;
+        }
+        let n = verts.len() as f64;
+        let centroid = [sum[0] / n, sum[1] / n, sum[2] / n];
+        println!(
+            "{name} level {level}: {} primitives (want {want}), box {bmin:.4?}..{bmax:.4?}, centroid {centroid:.4?}, \
+             worst edge error {worst_edge:.2e} (edge {edge:.4})",
+            prims.len()
+        );
+        assert_eq!(prims.len(), want, "{name} level {level}: primitive count");
+        if wire {
+            // One loop of three segments per face: a reset token starts each.
+            let resets = prims.iter().filter(|(k, _)| *k == 'R').count();
+            assert_eq!(resets, want / 3, "{name} level {level}: loops");
+        }
+        for k in 0..3 {
+            assert!((bmin[k] - lo[k]).abs() < 2e-3 && (bmax[k] - hi[k]).abs() < 2e-3, "{name} {level}: box axis {k}");
+            assert!((centroid[k] - off[k]).abs() < 2e-3, "{name} {level}: centroid axis {k}");
+        }
+        assert!(worst_edge < 2e-3, "{name} level {level}: edges of {edge}");
+        checked += 1;
+    }
+    assert_eq!(checked, 5, "solid levels 0..2 and wire 0..1 checked");
+}

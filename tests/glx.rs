@@ -373,3 +373,45 @@ fn classic_programs_on_freeglut_and_glx() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// freeglut's own objects drawn by the system freeglut (through softgl's GLX under Xvfb) and
+/// by the headless GLUT, captured with GL_FEEDBACK by the same program: the printed
+/// primitives (window coordinates to 4 decimals, feedback tokens, lit colors that depend on
+/// the normals) must be the same line for line. tests/glut/sponge.c: the Sierpinski sponge,
+/// levels -1..2 solid, 0..1 wire, level 1 lit (measured: 167 lines, all equal).
+const FEEDBACK_PROGRAMS: &[&str] = &["sponge"];
+
+#[test]
+fn freeglut_objects_match_in_feedback() {
+    let dir = out_dir("glx-feedback");
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let gl_dir = dropin_dir(&dir.join("dropin-gl"), &softgl_lib(), false);
+    let headless_dir = dropin_dir(&dir.join("dropin-headless"), &softgl_lib(), true);
+    for &name in FEEDBACK_PROGRAMS {
+        let exe = dir.join(name);
+        let src = repo_root().join("tests/glut").join(format!("{name}.c"));
+        if !try_cc(&[src], &exe, &["-lglut", "-lGL", "-lm"]) {
+            assert!(
+                std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(),
+                "{name}: cannot build against the system freeglut"
+            );
+            eprintln!("SKIP: no system freeglut to build {name} against");
+            return;
+        }
+        let (ok, fg, err) = run(Command::new(&exe).env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &gl_dir));
+        assert!(ok, "{name} on the system freeglut + softgl's GLX failed: {err}");
+        let (ok, ours, err) = run(Command::new(&exe).env("LD_LIBRARY_PATH", &headless_dir).env_remove("DISPLAY"));
+        assert!(ok, "{name} on the headless GLUT failed: {err}");
+        let (a, b): (Vec<&str>, Vec<&str>) = (fg.lines().collect(), ours.lines().collect());
+        let same = a.iter().zip(&b).filter(|(x, y)| x == y).count();
+        println!("{name}: freeglut {} lines, headless {} lines, {same} equal", a.len(), b.len());
+        let first = a.iter().zip(&b).position(|(x, y)| x != y);
+        assert!(
+            a.len() == b.len() && first.is_none(),
+            "{name}: first difference at line {first:?}: freeglut {:?} vs headless {:?}",
+            first.map(|i| a[i]),
+            first.map(|i| b[i])
+        );
+        assert!(a.len() > 100, "{name}: the program printed its primitives");
+    }
+}

@@ -3,7 +3,8 @@
 //! normal per face on the cube and the Platonic solids. Sizes and orientations follow GLUT
 //! (spheres, cones, tori and cylinders around the z axis; the cone's base at z = 0; the
 //! tetrahedron and dodecahedron of circumradius sqrt(3), octahedron and icosahedron of 1,
-//! freeglut's rhombic dodecahedron with its 4-valent vertices at distance 1).
+//! freeglut's rhombic dodecahedron with its 4-valent vertices at distance 1, freeglut's
+//! Sierpinski sponge of circumradius-1 tetrahedra).
 
 use crate::gl::api;
 use crate::guard;
@@ -12,6 +13,7 @@ use std::sync::OnceLock;
 
 const GL_LINE_LOOP: u32 = 2;
 const GL_LINE_STRIP: u32 = 3;
+const GL_TRIANGLES: u32 = 4;
 const GL_TRIANGLE_FAN: u32 = 6;
 const GL_QUADS: u32 = 7;
 const GL_QUAD_STRIP: u32 = 8;
@@ -411,6 +413,91 @@ fn draw_solid(s: Solid, wire: bool) {
     }
 }
 
+/// freeglut's tetrahedron for the Sierpinski sponge: circumradius 1, a vertex on +x, the
+/// opposite face in the plane x = -1/3 with a vertex in the xy plane (y > 0).
+fn sponge_tetrahedron() -> [V; 4] {
+    let (r2, r6) = (2f64.sqrt(), 6f64.sqrt());
+    [
+        [1.0, 0.0, 0.0],
+        [-1.0 / 3.0, 2.0 * r2 / 3.0, 0.0],
+        [-1.0 / 3.0, -r2 / 3.0, r6 / 3.0],
+        [-1.0 / 3.0, -r2 / 3.0, -r6 / 3.0],
+    ]
+}
+
+/// The faces of that tetrahedron: face `i` is opposite vertex `i`, its outward normal is
+/// `-vertex i`, its vertices are the other three in index order, the last two swapped where
+/// that is needed to wind them counter-clockwise seen from outside.
+fn sponge_faces() -> [(V, [usize; 3]); 4] {
+    let t = sponge_tetrahedron();
+    std::array::from_fn(|i| {
+        let mut f = [0; 3];
+        for (k, j) in (0..4).filter(|&j| j != i).enumerate() {
+            f[k] = j;
+        }
+        let nrm = scale(t[i], -1.0);
+        if dot(cross(sub(t[f[1]], t[f[0]]), sub(t[f[2]], t[f[0]])), nrm) < 0.0 {
+            f.swap(1, 2);
+        }
+        (nrm, f)
+    })
+}
+
+/// freeglut's Sierpinski sponge: level 0 is the tetrahedron scaled by `s` about `off`; level
+/// n is four level n-1 sponges of half the scale, one at each vertex (sponge `i` shares
+/// vertex `i`). A negative level draws nothing.
+fn sponge(levels: i32, off: V, s: f64, wire: bool) {
+    let t = sponge_tetrahedron();
+    if levels > 0 {
+        for p in t {
+            let o = [off[0] + p[0] * s / 2.0, off[1] + p[1] * s / 2.0, off[2] + p[2] * s / 2.0];
+            sponge(levels - 1, o, s / 2.0, wire);
+        }
+        return;
+    }
+    if levels < 0 {
+        return;
+    }
+    let at = |k: usize| [off[0] + s * t[k][0], off[1] + s * t[k][1], off[2] + s * t[k][2]];
+    if !wire {
+        begin(GL_TRIANGLES);
+    }
+    for (nrm, f) in sponge_faces() {
+        if wire {
+            begin(GL_LINE_LOOP);
+        }
+        n(nrm);
+        for k in f {
+            v(at(k));
+        }
+        if wire {
+            end();
+        }
+    }
+    if !wire {
+        end();
+    }
+}
+
+fn sponge_entry(levels: i32, offset: *const f64, s: f64, wire: bool) {
+    let off = if offset.is_null() {
+        [0.0; 3]
+    } else {
+        // SAFETY: a non-null offset points at three doubles (API contract).
+        unsafe { [*offset, *offset.add(1), *offset.add(2)] }
+    };
+    sponge(levels, off, s, wire)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glutSolidSierpinskiSponge(levels: i32, offset: *const f64, s: f64) {
+    guard(|| sponge_entry(levels, offset, s, false))
+}
+#[no_mangle]
+pub unsafe extern "C" fn glutWireSierpinskiSponge(levels: i32, offset: *const f64, s: f64) {
+    guard(|| sponge_entry(levels, offset, s, true))
+}
+
 #[no_mangle]
 pub extern "C" fn glutSolidSphere(r: f64, slices: i32, stacks: i32) {
     guard(|| sphere(r, slices, stacks, false))
@@ -500,6 +587,19 @@ mod tests {
         assert!((r(Solid::Tetrahedron) - 3f64.sqrt()).abs() < 1e-12);
         assert!((r(Solid::Dodecahedron) - 3f64.sqrt()).abs() < 1e-12);
         assert!((r(Solid::Icosahedron) - 1.0).abs() < 1e-12);
+        // The sponge's tetrahedron: regular (edge sqrt(8/3) for circumradius 1), faces wound
+        // counter-clockwise from outside around their outward normals -v_i.
+        let t = sponge_tetrahedron();
+        for a in 0..4 {
+            assert!((dot(t[a], t[a]) - 1.0).abs() < 1e-12);
+            for b in a + 1..4 {
+                assert!((dot(sub(t[a], t[b]), sub(t[a], t[b])) - 8.0 / 3.0).abs() < 1e-12);
+            }
+        }
+        for (nrm, f) in sponge_faces() {
+            let pn = cross(sub(t[f[1]], t[f[0]]), sub(t[f[2]], t[f[0]]));
+            assert!(dot(pn, nrm) > 0.0 && (dot(nrm, nrm) - 1.0).abs() < 1e-12);
+        }
         // The rhombic dodecahedron's faces are rhombi: four equal sides.
         for (_, poly) in solid_faces(Solid::RhombicDodecahedron) {
             let side = |a: V, b: V| dot(sub(a, b), sub(a, b)).sqrt();
