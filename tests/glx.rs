@@ -415,3 +415,76 @@ fn freeglut_objects_match_in_feedback() {
         assert!(a.len() > 100, "{name}: the program printed its primitives");
     }
 }
+
+/// glutSolid/WireTeapot against the system freeglut 3.4's under Xvfb (both through softgl's
+/// GL, tests/glut/teapot.c). freeglut 3.4 no longer evaluates the teapot with glMap2 on GLUT
+/// 3.7's grid: it tessellates the same patches itself and computes its own normals, so the
+/// images cannot be equal; they must agree on the silhouette and on the lit surface. Measured:
+/// 93.6% of pixels within +-1, 96.2% within +-8, 1184 pixels (1.5%) background in one image
+/// and not in the other (the wire teapot's lines fall differently); of the solid teapot's
+/// 5499 pixels 518 (9.4%) are covered in one image only, along the lid knob, the rim and the
+/// base, 1-2 pixels wide (freeglut's own tessellation; the patches themselves agree with a
+/// second Debian source, geomview's teapot.bez, to its 0.003 rounding).
+#[test]
+fn teapot_matches_system_freeglut() {
+    let dir = out_dir("glx-teapot");
+    let shim = dir.join("swap_dump.so");
+    if !try_cc(&[repo_root().join("tests/glx/swap_dump.c")], &shim, &["-shared", "-fPIC", "-lGL", "-lX11", "-ldl"]) {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "cannot build the swap_dump shim (libx11-dev)");
+        return;
+    }
+    let exe = dir.join("teapot");
+    let src = repo_root().join("tests/glut/teapot.c");
+    if !try_cc(&[src], &exe, &["-lglut", "-lGLU", "-lGL", "-lm"]) {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "teapot: cannot build against the system freeglut");
+        return;
+    }
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let gl_dir = dropin_dir(&dir.join("dropin-gl"), &softgl_lib(), false);
+    let headless_dir = dropin_dir(&dir.join("dropin-headless"), &softgl_lib(), true);
+    let ppm = dir.join("teapot-freeglut.ppm");
+    let (ok, _, err) = run(Command::new(&exe)
+        .args(["-geometry", "+10+10"])
+        .env("DISPLAY", &x.display)
+        .env("LD_LIBRARY_PATH", &gl_dir)
+        .env("LD_PRELOAD", &shim)
+        .env("DUMP_PPM", &ppm));
+    assert!(ok, "teapot on the system freeglut + softgl's GLX failed: {err}");
+    let (w, h, fg) = read_ppm(&ppm);
+    save_png(&dir.join("teapot-freeglut.png"), w, h, &fg);
+    let png = dir.join("teapot-headless.png");
+    let (ok, _, err) = run(Command::new(&exe)
+        .env("LD_LIBRARY_PATH", &headless_dir)
+        .env("SOFTGL_GLUT_OUTPUT", &png)
+        .env("SOFTGL_GLUT_FRAMES", "1")
+        .env_remove("DISPLAY"));
+    assert!(ok, "teapot on the headless GLUT failed: {err}");
+    let img = image::open(&png).unwrap_or_else(|e| panic!("{}: {e}", png.display())).to_rgba8();
+    assert_eq!(img.dimensions(), (w, h), "window size");
+    let ours = img.into_raw();
+    let d = compare_rgba(&fg, &ours, 3);
+    let within8 =
+        fg.chunks_exact(4).zip(ours.chunks_exact(4)).filter(|(a, b)| (0..3).all(|c| a[c].abs_diff(b[c]) <= 8)).count();
+    // The clear color (0.1, 0.1, 0.15) is (26, 26, 38); anything else is the teapots.
+    let drawn = |p: &[u8]| p[0].abs_diff(26) > 3 || p[1].abs_diff(26) > 3 || p[2].abs_diff(38) > 3;
+    let silhouette = fg.chunks_exact(4).zip(ours.chunks_exact(4)).filter(|(a, b)| drawn(a) != drawn(b)).count();
+    let teapot_px = ours.chunks_exact(4).filter(|p| drawn(p)).count();
+    // The solid teapot alone: the left half of the window.
+    let left = |img: &[u8]| -> Vec<bool> {
+        img.chunks_exact(4).enumerate().filter(|(i, _)| (*i as u32 % w) < w / 2).map(|(_, p)| drawn(p)).collect()
+    };
+    let (lf, lo) = (left(&fg), left(&ours));
+    let solid_px = lo.iter().filter(|&&b| b).count();
+    let solid_diff = lf.iter().zip(&lo).filter(|(a, b)| a != b).count();
+    println!("solid teapot: {solid_px} pixels, {solid_diff} drawn in one image only");
+    assert!(solid_diff * 100 < solid_px * 12, "solid teapot silhouettes differ by {solid_diff} of {solid_px} pixels");
+    let n = (w * h) as f64;
+    println!(
+        "teapot freeglut 3.4 vs headless GLUT {w}x{h}: {d}, {:.2}% within +-8, {silhouette} pixels drawn in one only \
+         ({teapot_px} drawn by the headless GLUT)",
+        100.0 * within8 as f64 / n
+    );
+    assert!(teapot_px > 8000, "the teapots are drawn ({teapot_px} pixels)");
+    assert!(100.0 * within8 as f64 / n >= 95.0, "teapot differs from freeglut's: {d}");
+    assert!((silhouette as f64) < 0.025 * n, "teapot silhouettes differ: {silhouette} pixels");
+}

@@ -42,6 +42,17 @@ api! {
     glEnd: fn();
     glVertex3d: fn(f64, f64, f64);
     glNormal3d: fn(f64, f64, f64);
+    glEnable: fn(GLenum);
+    glPushAttrib: fn(GLenum);
+    glPopAttrib: fn();
+    glPushMatrix: fn();
+    glPopMatrix: fn();
+    glRotated: fn(f64, f64, f64, f64);
+    glScaled: fn(f64, f64, f64);
+    glTranslated: fn(f64, f64, f64);
+    glMap2f: fn(GLenum, f32, f32, i32, i32, f32, f32, i32, i32, *const f32);
+    glMapGrid2d: fn(i32, f64, f64, i32, f64, f64);
+    glEvalMesh2: fn(GLenum, i32, i32, i32, i32);
 }
 
 fn resolve(name: &str) -> Result<*mut c_void, String> {

@@ -498,6 +498,58 @@ pub unsafe extern "C" fn glutWireSierpinskiSponge(levels: i32, offset: *const f6
     guard(|| sponge_entry(levels, offset, s, true))
 }
 
+const GL_LINE: u32 = 0x1B01;
+const GL_FILL: u32 = 0x1B02;
+const GL_ENABLE_BIT: u32 = 0x0000_2000;
+const GL_EVAL_BIT: u32 = 0x0001_0000;
+const GL_AUTO_NORMAL: u32 = 0x0D80;
+const GL_NORMALIZE: u32 = 0x0BA1;
+const GL_MAP2_VERTEX_3: u32 = 0x0DB7;
+const GL_MAP2_TEXTURE_COORD_2: u32 = 0x0DB4;
+
+/// GLUT 3.7's teapot: the 32 Utah teapot patches (teapot_gen.rs, from Debian's
+/// povray-examples) evaluated by GL on a `grid` x `grid` mesh (glMap2/glMapGrid2/
+/// glEvalMesh2) with GL_AUTO_NORMAL and GL_NORMALIZE, texture coordinates (s, t) = (u, v)
+/// over each patch; the teapot stood up (rotated -90 degrees about x, z up becoming y up),
+/// scaled by size/2 and lowered 1.5 units of its own so that it sits around the origin.
+/// The enables and evaluator state are restored afterwards. As GLUT documents, the
+/// polygons wind clockwise seen from outside (the normals point outwards).
+fn teapot(size: f64, grid: i32, mode: u32) {
+    let api = api();
+    const TEX: [f32; 8] = [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+    // SAFETY: GL calls with a current context (API contract); every pointer is to 16
+    // three-float control points (ustride 3, vstride 12, order 4) or the 2x2 texture
+    // coordinate map (ustride 2, vstride 4, order 2), alive for the call.
+    unsafe {
+        (api.glPushAttrib)(GL_ENABLE_BIT | GL_EVAL_BIT);
+        (api.glEnable)(GL_AUTO_NORMAL);
+        (api.glEnable)(GL_NORMALIZE);
+        (api.glEnable)(GL_MAP2_VERTEX_3);
+        (api.glEnable)(GL_MAP2_TEXTURE_COORD_2);
+        (api.glPushMatrix)();
+        (api.glRotated)(270.0, 1.0, 0.0, 0.0);
+        (api.glScaled)(0.5 * size, 0.5 * size, 0.5 * size);
+        (api.glTranslated)(0.0, 0.0, -1.5);
+        for patch in &crate::teapot_gen::TEAPOT {
+            (api.glMap2f)(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 4, 0.0, 1.0, 12, 4, patch.as_ptr().cast());
+            (api.glMap2f)(GL_MAP2_TEXTURE_COORD_2, 0.0, 1.0, 2, 2, 0.0, 1.0, 4, 2, TEX.as_ptr());
+            (api.glMapGrid2d)(grid, 0.0, 1.0, grid, 0.0, 1.0);
+            (api.glEvalMesh2)(mode, 0, grid, 0, grid);
+        }
+        (api.glPopMatrix)();
+        (api.glPopAttrib)();
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glutSolidTeapot(size: f64) {
+    guard(|| teapot(size, 14, GL_FILL))
+}
+#[no_mangle]
+pub extern "C" fn glutWireTeapot(size: f64) {
+    guard(|| teapot(size, 10, GL_LINE))
+}
+
 #[no_mangle]
 pub extern "C" fn glutSolidSphere(r: f64, slices: i32, stacks: i32) {
     guard(|| sphere(r, slices, stacks, false))
