@@ -1,5 +1,5 @@
-/* A fogged scene: rows of lit GLUT objects receding into linear and exponential fog
- * (glutSolidTorus and glutSolidSphere stand in for the teapot, which is not implemented). */
+/* A fogged scene: rows of lit GLUT objects (teapots, spheres, tori) receding into linear
+ * and exponential fog. */
 #include <GL/glut.h>
 
 static void display(void)
@@ -13,6 +13,8 @@ static void display(void)
             glRotatef(30.0f * k, 0.2f, 1.0f, 0.1f);
             if (k & 1)
                 glutSolidSphere(0.6, 20, 14);
+            else if (k % 4 == 0)
+                glutSolidTeapot(0.5);
             else
                 glutSolidTorus(0.2, 0.55, 12, 24);
             glPopMatrix();
