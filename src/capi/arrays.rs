@@ -391,14 +391,32 @@ fn draw_elements(
         // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
         unsafe { read_indices(n, ty, indices) }
     };
+    // A deferred draw is set up by one thread: a big one of independent primitives goes as
+    // pieces of whole EMIT_CHUNKs (the unit immediate mode and the indexed path assemble
+    // in), so that the threads share it and the primitives are the same.
+    let independent = matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+    if independent && n > 2 * PIECE && c.renderer.as_ref().is_some_and(|r| r.defers(n)) {
+        for part in idx.chunks(PIECE) {
+            draw_index_set(c, mode, part);
+        }
+        return;
+    }
+    draw_index_set(c, mode, &idx);
+}
+
+/// Elements per piece of a split glDrawElements (see `draw_elements`).
+const PIECE: usize = 8 * crate::context::EMIT_CHUNK;
+
+/// Draw the elements `idx` (already read and validated).
+fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {
     let max = idx.iter().copied().max().unwrap_or(0);
     let min = idx.iter().copied().min().unwrap_or(0);
     // Dense index sets (meshes) take the indexed path; sparse ones, where fetching the
     // whole range would cost more than it saves, are sent element by element.
-    if c.lists.compiling.is_none() && max - min < 2 * n + 64 && draw_indexed(c, mode, &idx, min, max) {
+    if c.lists.compiling.is_none() && max - min < 2 * idx.len() + 64 && draw_indexed(c, mode, idx, min, max) {
         return;
     }
-    draw(c, mode, max, idx.into_iter());
+    draw(c, mode, max, idx.iter().copied());
 }
 
 /// glDrawElements with every vertex of `min..=max` fetched, transformed and lit once, and the
@@ -433,7 +451,7 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
     }
     let elements: Vec<u32> = idx.iter().map(|&i| (i - min) as u32).collect();
     c.begin_mode = None;
-    c.draw_batch(mode, Some(&elements));
+    c.draw_batch(mode, Some(elements));
     c.track_color_material();
     true
 }

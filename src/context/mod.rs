@@ -321,6 +321,8 @@ pub struct Context {
     /// Set at glBegin: glVertex records the secondary color (GL_COLOR_SUM without lighting).
     pub capture_secondary: bool,
     scratch: Scratch,
+    /// Batches that deferred draws have finished with (see `draw_batch`).
+    spare_batches: std::sync::Arc<std::sync::Mutex<Vec<vertex::Batch>>>,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
     pub texture: Vec<MatrixStack>,
@@ -359,6 +361,7 @@ impl Context {
             capture_texcoord: [false; crate::context::texture::MAX_UNITS],
             capture_secondary: false,
             scratch: Scratch::default(),
+            spare_batches: Default::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
             texture: (0..MAX_TEXTURE_COORDS).map(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)).collect(),
@@ -658,9 +661,9 @@ impl Context {
     }
 
     /// Run the batch through the vertex stage, assembled over `elements` when given.
-    pub fn draw_batch(&mut self, mode: GLenum, elements: Option<&[u32]>) {
+    pub fn draw_batch(&mut self, mode: GLenum, elements: Option<Vec<u32>>) {
         if self.render.mode != GL_RENDER {
-            return self.feedback_batch(mode, elements);
+            return self.feedback_batch(mode, elements.as_deref());
         }
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
             self.batch.clear();
@@ -757,7 +760,37 @@ impl Context {
                 caps.get(GL_COLOR_MATERIAL),
             )
         });
-        vertex::draw(mode, &self.batch, elements, &params, light.as_ref(), &mut self.scratch, r);
-        self.batch.clear();
+        let r = self.renderer.as_mut().expect("checked above");
+        if !r.defers(elements.as_ref().map_or(self.batch.len(), |e| e.len())) {
+            vertex::draw(
+                mode,
+                &self.batch,
+                elements.as_deref(),
+                &params,
+                light.as_ref(),
+                &mut self.scratch,
+                r.record(),
+            );
+            r.end_primitive();
+            self.batch.clear();
+            return;
+        }
+        // Deferred: the batch goes with the job and comes back cleared through `spare_batches`.
+        let spare = self.spare_batches.clone();
+        let fresh = spare.lock().unwrap_or_else(|e| e.into_inner()).pop().unwrap_or_default();
+        let batch = std::mem::replace(&mut self.batch, fresh);
+        let vertices = elements.as_ref().map_or(batch.len(), |e| e.len().max(batch.len()));
+        r.defer(
+            state,
+            vertices,
+            Box::new(move |rec| {
+                let mut batch = batch;
+                vertex::with_scratch(|s| {
+                    vertex::draw(mode, &batch, elements.as_deref(), &params, light.as_ref(), s, rec)
+                });
+                batch.clear();
+                spare.lock().unwrap_or_else(|e| e.into_inner()).push(batch);
+            }),
+        );
     }
 }

@@ -119,7 +119,8 @@ impl Context {
         let img = std::sync::Arc::new(PixelImage { rect: clip, data });
         let ds = pixel_draw_state(&fp, r.fb(), img);
         let state = r.push_state(ds);
-        let planes = r.planes_mut();
+        let rec = r.record();
+        let planes = rec.planes_mut();
         let var_off = planes.len() as u32;
         let konst = |v: f32| Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v };
         planes.extend(rp.color.map(konst));
@@ -134,7 +135,7 @@ impl Context {
         }
         let nvar = (planes.len() as u32 - var_off) as u16;
         let z = (rp.pos[2].max(0.0).min(1.0) as f64 * dmax).round();
-        r.add_prim(Prim {
+        rec.add_prim(Prim {
             cov: Coverage::Rect,
             bbox: clip,
             ref_x: clip.x0,

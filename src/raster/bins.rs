@@ -1,10 +1,15 @@
 //! Deferred rendering: set-up primitives and clears are recorded into per-tile bins and
-//! rasterized tile by tile when the frame is flushed (glFinish, glFlush, glReadPixels, access
-//! to the OSMesa buffers, or when the recorded data passes `FLUSH_BYTES`).
+//! rasterized tile by tile later (glFinish, glFlush, glReadPixels, access to the OSMesa
+//! buffers, or on the raster threads while recording goes on).
 //!
 //! Every command carries the index of the draw-state snapshot that was current when it was
 //! recorded, so later state changes do not affect it. Tiles are independent: each reads the
 //! shared set-up data and writes only its own 64x64 pixels.
+//!
+//! With more than one thread (see [`threads`]), draws are *deferred*: the vertex stage of a
+//! draw runs as a job on the raster threads, recording into a frame of its own, and frames
+//! are rasterized in the order the draws were issued (see `workers`). With one thread, draws
+//! are recorded on the calling thread into the renderer's frame.
 
 use super::setup::{Coverage, DepthArgs, Edge, Prim, WinVert};
 use super::triangle::{cover, rect_mask};
@@ -16,18 +21,32 @@ use crate::framebuffer::view::{FbPtrs, TileView};
 use crate::framebuffer::Framebuffer;
 use std::sync::Arc;
 
-/// Recorded data above which the frame is flushed early (bounds memory for huge scenes).
+/// Recorded data above which the frame is flushed early (bounds memory for huge scenes
+/// drawn with one thread).
 const FLUSH_BYTES: usize = 64 << 20;
 
-/// Binned commands after which a frame being recorded is handed to the raster threads as a
-/// segment (when there are any), so rasterization overlaps the rest of the recording. Big
-/// enough that the hand-over (a lock, a wake-up, a walk over the bins) is noise against the
-/// segment's work, small enough that a 200k-triangle frame makes a few dozen segments.
+/// Binned commands after which the frame recorded on the calling thread (clears, pixel
+/// rectangles) is handed to the raster threads, so they start on it while recording goes
+/// on. Big enough that a hand-over (a lock, a wake-up, a walk over the bins) is noise
+/// against the segment's work.
 const SEGMENT_CMDS: usize = 8192;
 
-/// Segments handed over and not rasterized yet above which recording waits (helping the
-/// raster threads meanwhile): bounds memory when rasterization is the slower side.
-const MAX_IN_FLIGHT: usize = 2;
+/// Vertices of deferred draws gathered into one job (one frame, set up by one thread):
+/// enough that a 200k-triangle frame makes a few dozen jobs, not thousands of frames.
+const JOB_VERTICES: usize = 12 * 1024;
+
+/// Vertices from which a draw is deferred even when no job is gathering.
+const DEFER_MIN_VERTICES: usize = 48;
+
+/// Deferred draws per job at most: each holds a batch until the job has run.
+const JOB_DRAWS: usize = 256;
+
+/// Segments handed over and not rasterized yet above which the calling thread stops to help
+/// the raster threads: keeps a few jobs ready ahead of rasterization and bounds memory.
+const MAX_IN_FLIGHT: usize = 6;
+
+/// A deferred draw: the vertex stage of one draw, recording into the job's frame.
+pub type Job = Box<dyn FnOnce(&mut Recorder) + Send>;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) enum Cmd {
@@ -47,15 +66,15 @@ pub(super) struct Frame {
     /// Draw-state snapshots; a primitive's `state` is `state_base` plus an index into them.
     /// Indices grow across frames, so a snapshot carried into the next frame (or segment) keeps
     /// the index primitives set up before the hand-over were given.
-    states: Vec<Arc<DrawState>>,
-    state_base: u32,
+    pub(super) states: Vec<Arc<DrawState>>,
+    pub(super) state_base: u32,
     clears: Vec<ClearCmd>,
     /// Commands in all bins.
     cmds: usize,
 }
 
 impl Frame {
-    fn new(ntiles: usize) -> Frame {
+    pub(super) fn new(ntiles: usize) -> Frame {
         Frame { bins: vec![Vec::new(); ntiles], ..Frame::default() }
     }
 
@@ -112,97 +131,24 @@ impl Frame {
     }
 }
 
-/// The framebuffer plus the frame being recorded into it.
-pub struct Renderer {
-    /// Private: its pixels may be being written by the raster threads; `pixels` and
-    /// `pixels_mut` wait for them.
-    fb: Framebuffer,
+/// Where set-up primitives go: a frame and what binning needs to know of the framebuffer.
+/// The renderer has one for what the calling thread records; each deferred job gets its own.
+pub struct Recorder {
+    pub(super) frame: Frame,
     tiles_x: i32,
-    frame: Frame,
-    /// Index of the snapshot new primitives use; None when state changed since.
-    current_state: Option<u32>,
-    /// Segments of this renderer handed to the raster threads (created at the first hand-over).
-    owner: Option<Arc<workers::Owner>>,
+    width: i32,
+    height: i32,
+    depth_max: f64,
 }
 
-impl Drop for Renderer {
-    fn drop(&mut self) {
-        // The raster threads write into `fb` through raw pointers: they must be done first.
-        self.wait_segments(0);
-    }
-}
-
-impl Renderer {
-    pub fn new(fb: Framebuffer) -> Renderer {
-        let tiles_x = (fb.width + TILE - 1) / TILE;
-        let tiles_y = (fb.height + TILE - 1) / TILE;
-        Renderer { fb, tiles_x, frame: Frame::new((tiles_x * tiles_y) as usize), current_state: None, owner: None }
+impl Recorder {
+    pub(super) fn new(frame: Frame, (tiles_x, width, height): (i32, i32, i32), depth_max: f64) -> Recorder {
+        Recorder { frame, tiles_x, width, height, depth_max }
     }
 
-    /// The framebuffer's description (size, formats, which buffers exist). Its pixel
-    /// contents are only meaningful through [`Renderer::pixels`], which waits for the
-    /// raster threads.
-    pub fn fb(&self) -> &Framebuffer {
-        &self.fb
-    }
-
-    /// The framebuffer with everything recorded rasterized into it.
-    pub fn pixels(&mut self) -> &Framebuffer {
-        self.flush();
-        &self.fb
-    }
-
-    /// As [`Renderer::pixels`], for writing (accumulation, the OSMesa depth buffer).
-    pub fn pixels_mut(&mut self) -> &mut Framebuffer {
-        self.flush();
-        &mut self.fb
-    }
-
-    /// Whole framebuffer.
-    pub fn bounds(&self) -> Rect {
-        Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height }
-    }
-
-    /// Forget the current snapshot: the next draw records a new one.
-    pub fn invalidate_state(&mut self) {
-        self.current_state = None;
-    }
-
-    /// Snapshot index for new primitives, recording `make()` if state changed.
-    pub fn state_index(&mut self, make: impl FnOnce(&Framebuffer) -> DrawState) -> u32 {
-        if let Some(i) = self.current_state {
-            return i;
-        }
-        let s = make(&self.fb);
-        let i = self.push_state(s);
-        self.current_state = Some(i);
-        i
-    }
-
-    /// Record a snapshot used only by the primitive added next (a pixel rectangle); the
-    /// current snapshot stays current.
-    pub fn push_state(&mut self, s: DrawState) -> u32 {
-        self.frame.states.push(Arc::new(s));
-        self.frame.state_base.wrapping_add(self.frame.states.len() as u32 - 1)
-    }
-
-    /// What a new frame carries over from the current one: the current snapshot, and the
-    /// index after the last one recorded.
-    fn carry(&self) -> (Option<Arc<DrawState>>, u32) {
-        let f = &self.frame;
-        let keep = self.current_state.map(|i| f.states[i.wrapping_sub(f.state_base) as usize].clone());
-        (keep, f.state_base.wrapping_add(f.states.len() as u32))
-    }
-
-    /// Start the (empty) frame with what `carry` kept: the current snapshot keeps its index.
-    fn start_frame(&mut self, (keep, next): (Option<Arc<DrawState>>, u32)) {
-        match (keep, self.current_state) {
-            (Some(s), Some(i)) => {
-                self.frame.states.push(s);
-                self.frame.state_base = i;
-            }
-            _ => self.frame.state_base = next,
-        }
+    /// 2^bits - 1 of the depth buffer (1 without one).
+    pub fn depth_max(&self) -> f64 {
+        self.depth_max
     }
 
     /// Arena where set-up writes attribute planes.
@@ -238,26 +184,6 @@ impl Renderer {
         self.bin_last();
     }
 
-    /// A point between primitives (no recorded primitive refers to data a later one will
-    /// add): the frame may be handed to the raster threads here, or flushed when it has
-    /// grown past `FLUSH_BYTES`.
-    #[inline]
-    pub fn end_primitive(&mut self) {
-        if self.frame.cmds >= SEGMENT_CMDS {
-            self.segment_full();
-        }
-    }
-
-    #[cold]
-    fn segment_full(&mut self) {
-        if threads() > 1 {
-            self.hand_over();
-            self.wait_segments(MAX_IN_FLIGHT);
-        } else if self.frame.recorded_bytes() > FLUSH_BYTES {
-            self.flush();
-        }
-    }
-
     /// Bin the last recorded primitive.
     #[inline]
     fn bin_last(&mut self) {
@@ -265,8 +191,8 @@ impl Renderer {
         let b = self.frame.prims[idx as usize].bbox;
         let tx0 = b.x0.max(0) / TILE;
         let ty0 = b.y0.max(0) / TILE;
-        let tx1 = (b.x1 - 1).min(self.fb.width - 1) / TILE;
-        let ty1 = (b.y1 - 1).min(self.fb.height - 1) / TILE;
+        let tx1 = (b.x1 - 1).min(self.width - 1) / TILE;
+        let ty1 = (b.y1 - 1).min(self.height - 1) / TILE;
         if tx0 == tx1 && ty0 == ty1 {
             // One tile: the bounding box (non-empty, within the framebuffer) meets it, so
             // the per-tile edge test below could only keep it.
@@ -294,51 +220,236 @@ impl Renderer {
             }
         }
     }
+}
+
+/// Deferred draws not handed over yet, and the snapshots they use.
+pub(super) struct JobList {
+    pub(super) jobs: Vec<Job>,
+    pub(super) states: Vec<Arc<DrawState>>,
+    pub(super) state_base: u32,
+    vertices: usize,
+}
+
+/// The framebuffer plus the frame being recorded into it.
+pub struct Renderer {
+    /// Private: its pixels may be being written by the raster threads; `pixels` and
+    /// `pixels_mut` wait for them.
+    fb: Framebuffer,
+    rec: Recorder,
+    /// Index of the snapshot new primitives use; None when state changed since.
+    current_state: Option<u32>,
+    /// Deferred draws gathered for the next job.
+    open: Option<JobList>,
+    /// This renderer's side of the raster threads (created at the first hand-over).
+    owner: Option<Arc<workers::Owner>>,
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        // The raster threads write into `fb` through raw pointers: they must be done first.
+        self.wait_segments(0);
+    }
+}
+
+impl Renderer {
+    pub fn new(fb: Framebuffer) -> Renderer {
+        let tiles_x = (fb.width + TILE - 1) / TILE;
+        let tiles_y = (fb.height + TILE - 1) / TILE;
+        let depth_max = fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
+        let rec = Recorder::new(Frame::new((tiles_x * tiles_y) as usize), (tiles_x, fb.width, fb.height), depth_max);
+        Renderer { fb, rec, current_state: None, open: None, owner: None }
+    }
+
+    /// The framebuffer's description (size, formats, which buffers exist). Its pixel
+    /// contents are only meaningful through [`Renderer::pixels`], which waits for the
+    /// raster threads.
+    pub fn fb(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// The framebuffer with everything recorded rasterized into it.
+    pub fn pixels(&mut self) -> &Framebuffer {
+        self.flush();
+        &self.fb
+    }
+
+    /// As [`Renderer::pixels`], for writing (accumulation, the OSMesa depth buffer).
+    pub fn pixels_mut(&mut self) -> &mut Framebuffer {
+        self.flush();
+        &mut self.fb
+    }
+
+    /// Whole framebuffer.
+    pub fn bounds(&self) -> Rect {
+        Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height }
+    }
+
+    fn geometry(&self) -> (i32, i32, i32) {
+        (self.rec.tiles_x, self.rec.width, self.rec.height)
+    }
+
+    /// Forget the current snapshot: the next draw records a new one.
+    pub fn invalidate_state(&mut self) {
+        self.current_state = None;
+    }
+
+    /// Snapshot index for new primitives, recording `make()` if state changed.
+    pub fn state_index(&mut self, make: impl FnOnce(&Framebuffer) -> DrawState) -> u32 {
+        if let Some(i) = self.current_state {
+            return i;
+        }
+        let s = make(&self.fb);
+        let i = self.push_state(s);
+        self.current_state = Some(i);
+        i
+    }
+
+    /// Record a snapshot used only by the primitive added next (a pixel rectangle); the
+    /// current snapshot stays current.
+    pub fn push_state(&mut self, s: DrawState) -> u32 {
+        let f = &mut self.rec.frame;
+        f.states.push(Arc::new(s));
+        f.state_base.wrapping_add(f.states.len() as u32 - 1)
+    }
+
+    /// What a new frame carries over from the current one: the current snapshot, and the
+    /// index after the last one recorded.
+    fn carry(&self) -> (Option<Arc<DrawState>>, u32) {
+        let f = &self.rec.frame;
+        let keep = self.current_state.map(|i| f.states[i.wrapping_sub(f.state_base) as usize].clone());
+        (keep, f.state_base.wrapping_add(f.states.len() as u32))
+    }
+
+    /// Start the (empty) frame with what `carry` kept: the current snapshot keeps its index.
+    fn start_frame(&mut self, (keep, next): (Option<Arc<DrawState>>, u32)) {
+        match (keep, self.current_state) {
+            (Some(s), Some(i)) => {
+                self.rec.frame.states.push(s);
+                self.rec.frame.state_base = i;
+            }
+            _ => self.rec.frame.state_base = next,
+        }
+    }
+
+    /// Whether a draw of `vertices` vertices runs as a deferred job ([`Renderer::defer`])
+    /// rather than on the calling thread into [`Renderer::record`]. Tiny draws (one-triangle
+    /// glBegin/glEnd blocks) cost more to hand over than to set up, so they are recorded
+    /// here, unless they come among deferred draws (a job is gathering), where staying
+    /// deferred saves cutting the work into many small segments.
+    pub fn defers(&self, vertices: usize) -> bool {
+        threads() > 1 && (vertices >= DEFER_MIN_VERTICES || self.open.is_some())
+    }
+
+    /// The recorder of the calling thread, for a draw or pixel rectangle recorded now
+    /// (after the deferred draws issued before it). Call [`Renderer::end_primitive`] after.
+    pub fn record(&mut self) -> &mut Recorder {
+        self.submit_jobs();
+        &mut self.rec
+    }
+
+    /// After recording through [`Renderer::record`]: the frame may be handed to the raster
+    /// threads here, or flushed when it has grown past `FLUSH_BYTES`.
+    #[inline]
+    pub fn end_primitive(&mut self) {
+        if self.rec.frame.cmds >= SEGMENT_CMDS {
+            self.segment_full();
+        }
+    }
+
+    #[cold]
+    fn segment_full(&mut self) {
+        if threads() > 1 {
+            self.hand_over();
+            self.wait_segments(MAX_IN_FLIGHT);
+        } else if self.rec.frame.recorded_bytes() > FLUSH_BYTES {
+            self.flush();
+        }
+    }
+
+    /// Defer a draw of `vertices` vertices that uses snapshot `state` (the current one): it
+    /// joins the next job, after everything recorded before it.
+    pub fn defer(&mut self, state: u32, vertices: usize, job: Job) {
+        if !self.rec.frame.is_idle() {
+            // Recorded on this thread before the draw: it goes first.
+            self.hand_over();
+        }
+        let f = &self.rec.frame;
+        let snapshot = f.states[state.wrapping_sub(f.state_base) as usize].clone();
+        let list = self.open.get_or_insert_with(|| JobList {
+            jobs: Vec::new(),
+            states: Vec::new(),
+            state_base: state,
+            vertices: 0,
+        });
+        // Snapshot indices of successive draws only grow; indices in between (used by
+        // nothing in this job) get the same snapshot so the offsets stay dense.
+        while list.state_base.wrapping_add(list.states.len() as u32) <= state {
+            list.states.push(snapshot.clone());
+        }
+        list.jobs.push(job);
+        list.vertices += vertices;
+        if list.vertices >= JOB_VERTICES || list.jobs.len() >= JOB_DRAWS {
+            self.submit_jobs();
+            self.wait_segments(MAX_IN_FLIGHT);
+        }
+    }
+
+    /// Hand the gathered deferred draws over as one job.
+    fn submit_jobs(&mut self) {
+        let Some(list) = self.open.take() else { return };
+        let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
+        // SAFETY: as in `hand_over`.
+        let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
+        workers::submit(workers::Segment::job(list, fb, self.geometry(), self.rec.depth_max, owner));
+    }
 
     /// Record a clear. A clear of the whole framebuffer that writes every channel of every
     /// buffer makes everything recorded before it dead, so the frame restarts from it.
     pub fn clear(&mut self, c: ClearCmd) {
+        self.submit_jobs();
         if c.covers_everything(&self.fb) {
             self.reset_frame();
         }
-        let idx = self.frame.clears.len() as u32;
+        let f = &mut self.rec.frame;
+        let idx = f.clears.len() as u32;
         let r = c.rect;
         if r.is_empty() {
             return;
         }
         for ty in r.y0 / TILE..=(r.y1 - 1) / TILE {
             for tx in r.x0 / TILE..=(r.x1 - 1) / TILE {
-                self.frame.push((ty * self.tiles_x + tx) as usize, Cmd::Clear(idx));
+                f.push((ty * self.rec.tiles_x + tx) as usize, Cmd::Clear(idx));
             }
         }
-        self.frame.clears.push(c);
+        f.clears.push(c);
+        self.end_primitive();
     }
 
     /// Empty the frame being recorded, keeping the current snapshot.
     fn reset_frame(&mut self) {
         let carried = self.carry();
-        self.frame.clear();
+        self.rec.frame.clear();
         self.start_frame(carried);
     }
 
     /// Hand the frame recorded so far to the raster threads as the next segment and start a
     /// new one (the current snapshot carries over).
     fn hand_over(&mut self) {
-        if self.frame.is_idle() {
+        if self.rec.frame.is_idle() {
             return;
         }
         let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
-        let ntiles = self.frame.ntiles();
+        let ntiles = self.rec.frame.ntiles();
         let spare = owner.spare().unwrap_or_else(|| Frame::new(ntiles));
         let carried = self.carry();
-        let frame = std::mem::replace(&mut self.frame, spare);
+        let frame = std::mem::replace(&mut self.rec.frame, spare);
         self.start_frame(carried);
         // SAFETY: the segment writes `fb` until it is finished; `fb` is neither moved,
         // reallocated nor read for pixels before `wait_segments(0)` returns (every pixel access
         // goes through `pixels`/`pixels_mut`, which flush, and `Drop` waits), so the pointers
         // outlive their use even though their lifetime is erased.
         let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
-        workers::submit(workers::Segment::new(frame, fb, (self.tiles_x, self.fb.width, self.fb.height), owner));
+        workers::submit(workers::Segment::ready(frame, fb, self.geometry(), owner));
     }
 
     /// Help the raster threads until at most `max` of this renderer's segments are unfinished.
@@ -350,29 +461,30 @@ impl Renderer {
 
     /// True when nothing is recorded.
     pub fn is_idle(&self) -> bool {
-        self.frame.is_idle() && !self.owner.as_ref().is_some_and(|o| !o.idle())
+        self.rec.frame.is_idle() && self.open.is_none() && !self.owner.as_ref().is_some_and(|o| !o.idle())
     }
 
     /// Rasterize everything recorded, tile by tile, in recording order within each tile.
-    /// Segments already handed over are finished by the raster threads with this thread's
-    /// help; the rest is rasterized the same way, or on this thread alone when it is small
-    /// and nothing else is pending. Each tile is processed by exactly one thread at a time,
-    /// segment after segment, so the result does not depend on the number of threads.
+    /// Jobs and segments already handed over are finished by the raster threads with this
+    /// thread's help; the rest is rasterized the same way, or on this thread alone when it
+    /// is small and nothing else is pending. Each tile is processed by exactly one thread at a
+    /// time, segment after segment, so the result does not depend on the number of threads.
     pub fn flush(&mut self) {
+        self.submit_jobs();
         let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
-        if !self.frame.is_idle() {
-            if threads() > 1 && (pending || self.frame.cmds >= PARALLEL_MIN_COMMANDS) {
+        if !self.rec.frame.is_idle() {
+            if threads() > 1 && (pending || self.rec.frame.cmds >= PARALLEL_MIN_COMMANDS) {
                 self.hand_over();
             } else {
                 self.wait_segments(0);
-                let (tiles_x, width, height) = (self.tiles_x, self.fb.width, self.fb.height);
+                let geometry = self.geometry();
                 let ptrs = FbPtrs::new(&mut self.fb);
                 let mut frags = Frags::new();
-                for t in 0..self.frame.ntiles() {
+                for t in 0..self.rec.frame.ntiles() {
                     // SAFETY: one view at a time on this thread, the raster threads are idle
                     // for this renderer (waited above), and `fb` is borrowed by `ptrs`.
-                    let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, (tiles_x, width, height))) };
-                    self.frame.raster_tile(t, &mut view, &mut frags);
+                    let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, geometry)) };
+                    self.rec.frame.raster_tile(t, &mut view, &mut frags);
                 }
             }
         }
@@ -384,8 +496,8 @@ impl Renderer {
 /// Commands in a flush below which it is rasterized on the calling thread.
 const PARALLEL_MIN_COMMANDS: usize = 512;
 
-/// Raster threads: SOFTGL_THREADS, else one per available core (the calling thread is one
-/// of them while it waits for the others).
+/// Threads that set up and rasterize: SOFTGL_THREADS, else one per available core (the
+/// calling thread is one of them while it waits for the others).
 pub fn threads() -> usize {
     static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     *N.get_or_init(|| {

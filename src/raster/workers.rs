@@ -1,23 +1,26 @@
-//! Raster threads. A renderer hands its recorded frame over as a *segment* every few
-//! thousand binned commands (`bins::SEGMENT_CMDS`) and goes on recording while the segment
-//! is rasterized; a flush hands over the rest and helps until its segments are done.
+//! Raster threads. The renderer hands work over as *segments*, in issue order: frames
+//! recorded on the calling thread (clears, pixel rectangles; handed over every few thousand
+//! commands) and jobs of deferred draws, whose vertex stage runs here and records a frame of
+//! its own. A flush hands over the rest and helps until its segments are done.
 //!
-//! Ordering, which makes images independent of the thread count: segments are queued in
-//! hand-over order and only the front segment is worked on; its tiles are claimed one at a
-//! time through an atomic counter, so each tile of a segment is rasterized by one thread,
-//! and the next segment starts only when every tile of the front one is finished. A tile
-//! therefore sees its commands in recording order, segment after segment.
+//! Ordering, which makes images independent of the thread count: jobs may run in any order
+//! and on any thread (each records only into its own frame, as the calling thread would
+//! have, given the same snapshot indices), but only the front segment of the queue is
+//! rasterized: its tiles are claimed one at a time through an atomic counter, so each tile
+//! of a segment is rasterized by one thread, and the next segment starts only when every
+//! tile of the front one is finished. A tile therefore sees its commands in recording order,
+//! segment after segment.
 //!
 //! The pool is process-wide: `threads() - 1` threads started at the first hand-over, the
 //! waiting thread being the last one.
 
-use super::bins::{threads, Frame};
+use super::bins::{threads, Frame, JobList, Recorder};
 use super::Rect;
 use super::TILE;
 use crate::fragment::Frags;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 
 /// Tile `t`'s pixels for a framebuffer of `(tiles_x, width, height)`.
@@ -45,9 +48,14 @@ impl Owner {
     }
 }
 
-/// A frame handed over for rasterization.
+/// Work handed over: a frame to rasterize, or deferred draws that make it.
 pub(super) struct Segment {
-    frame: Frame,
+    /// Set when the frame is recorded (at hand-over, or by the thread that ran the jobs).
+    frame: OnceLock<Frame>,
+    /// Deferred draws and what their frame needs, taken by the thread that runs them.
+    jobs: Mutex<Option<(JobList, f64)>>,
+    /// Whether a thread has taken the jobs (changed under the pool's lock).
+    claimed: AtomicBool,
     fb: FbPtrs<'static>,
     geometry: (i32, i32, i32),
     /// Next tile to claim, and tiles finished.
@@ -57,23 +65,74 @@ pub(super) struct Segment {
 }
 
 impl Segment {
-    pub(super) fn new(frame: Frame, fb: FbPtrs<'static>, geometry: (i32, i32, i32), owner: Arc<Owner>) -> Segment {
-        Segment { frame, fb, geometry, next: AtomicUsize::new(0), done: AtomicUsize::new(0), owner }
+    fn new(fb: FbPtrs<'static>, geometry: (i32, i32, i32), owner: Arc<Owner>) -> Segment {
+        Segment {
+            frame: OnceLock::new(),
+            jobs: Mutex::new(None),
+            claimed: AtomicBool::new(false),
+            fb,
+            geometry,
+            next: AtomicUsize::new(0),
+            done: AtomicUsize::new(0),
+            owner,
+        }
+    }
+
+    /// A frame recorded on the calling thread.
+    pub(super) fn ready(frame: Frame, fb: FbPtrs<'static>, geometry: (i32, i32, i32), owner: Arc<Owner>) -> Segment {
+        let s = Segment::new(fb, geometry, owner);
+        let _ = s.frame.set(frame);
+        s.claimed.store(true, Ordering::Relaxed);
+        s
+    }
+
+    /// Deferred draws, to be run into a frame of their own.
+    pub(super) fn job(
+        jobs: JobList,
+        fb: FbPtrs<'static>,
+        geometry: (i32, i32, i32),
+        depth_max: f64,
+        owner: Arc<Owner>,
+    ) -> Segment {
+        let s = Segment::new(fb, geometry, owner);
+        *s.jobs.lock().unwrap_or_else(|e| e.into_inner()) = Some((jobs, depth_max));
+        s
+    }
+
+    fn ntiles(&self) -> usize {
+        let (tiles_x, _, height) = self.geometry;
+        (tiles_x.max(0) * ((height + TILE - 1) / TILE).max(0)) as usize
+    }
+
+    /// Run the deferred draws into a new frame.
+    fn run_jobs(&self) {
+        let Some((list, depth_max)) = self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
+        let mut frame = self.owner.spare().unwrap_or_else(|| Frame::new(self.ntiles()));
+        frame.states = list.states;
+        frame.state_base = list.state_base;
+        let mut rec = Recorder::new(frame, self.geometry, depth_max);
+        for job in list.jobs {
+            // A panicking draw loses its own primitives only; the panic has been reported by
+            // the hook.
+            let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut rec)));
+        }
+        let _ = self.frame.set(rec.frame);
     }
 }
 
 impl Drop for Segment {
     fn drop(&mut self) {
         // The last reference goes after every tile is finished: recycle the storage.
-        let mut f = std::mem::take(&mut self.frame);
-        f.clear();
-        self.owner.spare.lock().unwrap_or_else(|e| e.into_inner()).push(f);
+        if let Some(mut f) = self.frame.take() {
+            f.clear();
+            self.owner.spare.lock().unwrap_or_else(|e| e.into_inner()).push(f);
+        }
     }
 }
 
 struct Pool {
     queue: Mutex<VecDeque<Arc<Segment>>>,
-    /// Signalled when a segment is queued or finished.
+    /// Signalled when a segment is queued, gets its frame, or is finished.
     changed: Condvar,
 }
 
@@ -86,7 +145,7 @@ fn pool() -> &'static Pool {
             // A pool thread that cannot start only leaves more work to the waiting thread.
             let _ = std::thread::Builder::new().name(format!("softgl-raster-{i}")).spawn(|| {
                 let mut frags = Frags::new();
-                help(&mut frags, |_| false);
+                help(&mut frags, || false);
             });
         }
     });
@@ -94,72 +153,93 @@ fn pool() -> &'static Pool {
 }
 
 fn lock(p: &Pool) -> MutexGuard<'_, VecDeque<Arc<Segment>>> {
-    // Tiles run outside the lock and a panic in one is caught at the C boundary of the
-    // thread that waits, so a poisoned queue is still consistent.
+    // Tiles and jobs run outside the lock and catch their panics, so a poisoned queue is
+    // still consistent.
     p.queue.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 /// Queue a segment behind the ones handed over before it.
 pub(super) fn submit(s: Segment) {
-    let p = pool();
-    if s.frame.ntiles() == 0 {
+    if s.ntiles() == 0 {
+        // Nothing to draw into (and a segment without tiles would never retire).
         return;
     }
+    let p = pool();
     let mut q = lock(p);
     s.owner.pending.fetch_add(1, Ordering::AcqRel);
     q.push_back(Arc::new(s));
     p.changed.notify_all();
 }
 
-/// Rasterize with the pool until at most `max` of `owner`'s segments are unfinished.
+/// Work with the pool until at most `max` of `owner`'s segments are unfinished.
 pub(super) fn wait(owner: &Arc<Owner>, max: usize) {
     if owner.pending.load(Ordering::Acquire) <= max {
         return;
     }
     let mut frags = Frags::new();
-    help(&mut frags, |_| owner.pending.load(Ordering::Acquire) <= max);
+    help(&mut frags, || owner.pending.load(Ordering::Acquire) <= max);
 }
 
-/// Work on the front segment's unclaimed tiles, segment after segment, until `done` says
-/// so (checked under the lock, where segments finish).
-fn help(frags: &mut Frags, done: impl Fn(&VecDeque<Arc<Segment>>) -> bool) {
+enum Task {
+    Raster(Arc<Segment>),
+    Jobs(Arc<Segment>),
+}
+
+/// Rasterize the front segment's unclaimed tiles when its frame is ready, else run the
+/// earliest unclaimed jobs, until `done` says so (checked under the lock, where segments
+/// finish).
+fn help(frags: &mut Frags, done: impl Fn() -> bool) {
     let p = pool();
     loop {
-        let seg = {
+        let task = {
             let mut q = lock(p);
             loop {
-                if done(&q) {
+                if done() {
                     return;
                 }
-                match q.front() {
-                    Some(s) if s.next.load(Ordering::Relaxed) < s.frame.ntiles() => break s.clone(),
-                    // Empty, or every tile of the front segment is claimed: its last tile's
-                    // thread pops it and signals.
-                    _ => q = p.changed.wait(q).unwrap_or_else(|e| e.into_inner()),
+                if let Some(s) = q.front() {
+                    if s.frame.get().is_some() && s.next.load(Ordering::Relaxed) < s.ntiles() {
+                        break Task::Raster(s.clone());
+                    }
                 }
+                if let Some(s) = q.iter().find(|s| !s.claimed.load(Ordering::Relaxed)) {
+                    s.claimed.store(true, Ordering::Relaxed);
+                    break Task::Jobs(s.clone());
+                }
+                // Nothing to take: the front's frame is being recorded or its last tiles
+                // are being rasterized; whoever finishes signals.
+                q = p.changed.wait(q).unwrap_or_else(|e| e.into_inner());
             }
         };
-        run(p, &seg, frags);
+        match task {
+            Task::Raster(s) => raster(p, &s, frags),
+            Task::Jobs(s) => {
+                s.run_jobs();
+                let _q = lock(p);
+                p.changed.notify_all();
+            }
+        }
     }
 }
 
 /// Claim and rasterize tiles of `seg` until none is left; the thread finishing the last one
 /// retires the segment.
-fn run(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
-    let n = seg.frame.ntiles();
+fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
+    let Some(frame) = seg.frame.get() else { return };
+    let n = seg.ntiles();
     loop {
         let t = seg.next.fetch_add(1, Ordering::Relaxed);
         if t >= n {
             return;
         }
         // SAFETY: the counter hands tile `t` of this segment to this thread alone, and no
-        // other segment of the same framebuffer runs before this one is retired; the
-        // renderer does not touch the pixels until its segments are finished (see
+        // other segment of the same framebuffer is rasterized before this one is retired;
+        // the renderer does not touch the pixels until its segments are finished (see
         // `Renderer::hand_over`).
         let mut view = unsafe { TileView::new(seg.fb, tile_rect(t, seg.geometry)) };
         // A panicking tile still counts as finished, or the segment would never retire and
         // every later wait would hang; the panic itself has been reported by the hook.
-        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| seg.frame.raster_tile(t, &mut view, frags)));
+        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| frame.raster_tile(t, &mut view, frags)));
         // AcqRel: the retiring thread (and, through the lock, the waiter) sees every tile's
         // writes.
         if seg.done.fetch_add(1, Ordering::AcqRel) + 1 == n {

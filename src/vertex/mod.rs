@@ -9,8 +9,9 @@ pub mod lighting;
 pub mod texgen;
 
 use crate::gl::*;
+use crate::raster::bins::Recorder;
 use crate::raster::setup::{self, Coverage, DepthArgs, Edge, LineStyle, WinVert};
-use crate::raster::{to_fixed, Rect, Renderer, SUBPIXEL_BITS};
+use crate::raster::{to_fixed, Rect, SUBPIXEL_BITS};
 use assemble::Prim as AsmPrim;
 use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
@@ -138,6 +139,12 @@ pub struct Scratch {
     outside: Vec<bool>,
 }
 
+/// Run `f` with this thread's scratch for deferred draws.
+pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
+    thread_local!(static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default());
+    SCRATCH.with(|s| f(&mut s.borrow_mut()))
+}
+
 /// Run the vertex stage for `mode` over the batch and bin the resulting primitives.
 ///
 /// With lighting, the stored varyings per vertex are the front color, the back color when
@@ -154,7 +161,7 @@ pub fn draw(
     p: &VertexParams,
     light: Option<&lighting::LightingParams>,
     s: &mut Scratch,
-    r: &mut Renderer,
+    r: &mut Recorder,
 ) {
     let n = batch.len();
     if n == 0 {
@@ -266,7 +273,7 @@ pub fn draw(
             }
         }
     }
-    let dmax = r.fb().depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
+    let dmax = r.depth_max();
     let lay = Layout { ncol, nvar, stride, two_side, eye_off: (neye > 0).then_some(stride - neye) };
     let mut stipple_counter = 0u32;
     // Filled triangles without polygon offset, back colors or polygon-mode points.
@@ -281,8 +288,6 @@ pub fn draw(
         && p.polygon_mode == [GL_FILL, GL_FILL]
         && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
     for k in 0..s.prims.len() {
-        // Between primitives: the frame may go to the raster threads here.
-        r.end_primitive();
         match s.prims[k] {
             AsmPrim::Tri { v, provoking, edges, flags, first } => {
                 if first {
@@ -548,7 +553,7 @@ fn polygon(
     p: &VertexParams,
     dmax: f64,
     stipple_counter: &mut u32,
-    r: &mut Renderer,
+    r: &mut Recorder,
 ) {
     let mode = p.polygon_mode[if front { 0 } else { 1 }];
     let offset_for = |i: usize| -> f64 {
@@ -633,7 +638,7 @@ fn fan_kept(a: &WinVert, b: &WinVert, c: &WinVert, ccw: bool) -> bool {
 /// a diagonal has one owner.
 #[cold]
 #[inline(never)]
-fn smooth_fill(verts: &[WinVert], ccw: bool, flat: Option<&[f32]>, p: &VertexParams, d: DepthArgs, r: &mut Renderer) {
+fn smooth_fill(verts: &[WinVert], ccw: bool, flat: Option<&[f32]>, p: &VertexParams, d: DepthArgs, r: &mut Recorder) {
     let n = verts.len();
     let kept: Vec<usize> = (1..n - 1).filter(|&k| fan_kept(&verts[0], &verts[k], &verts[k + 1], ccw)).collect();
     if kept.is_empty() {
@@ -709,7 +714,7 @@ fn line(
     d: DepthArgs,
     p: &VertexParams,
     counter: &mut u32,
-    r: &mut Renderer,
+    r: &mut Recorder,
 ) {
     if let Some(w) = p.smooth_line_width {
         let stipple = p.line_stipple.map(|(f, pat)| (f, pat, *counter));
@@ -734,7 +739,7 @@ fn line(
 }
 
 /// Set up and bin one point of the draw's size.
-fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Renderer) {
+fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Recorder) {
     let pr = match p.smooth_point_size {
         Some(size) => setup::smooth_point(v, size, p.clip_rect, d, p.state, r.planes_mut()),
         None => setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()),
@@ -825,7 +830,7 @@ fn smooth_polygon_draw(
     planes: &ClipPlanes,
     p: &VertexParams,
     dmax: f64,
-    r: &mut Renderer,
+    r: &mut Recorder,
 ) {
     let poly = &polygon_vertices(mode, n, v0)[..];
     let (mut or, mut and) = (0u16, !0u16);
@@ -880,7 +885,7 @@ fn clip_polygon(
     p: &VertexParams,
     dmax: f64,
     stipple_counter: &mut u32,
-    r: &mut Renderer,
+    r: &mut Recorder,
 ) {
     let stride = lay.stride;
     let c = &mut s.clipper;
