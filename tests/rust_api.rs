@@ -1,6 +1,7 @@
 //! The safe Rust API (`softgl::api`): clearing, a triangle under a pixel-exact ortho
 //! projection checked against hand-computed coverage and barycentric colors, and two
-//! contexts with separate buffers.
+//! contexts with separate buffers, also drawing on four threads at once (through the one
+//! process-wide pool of raster threads).
 
 use softgl::api::{Context, ContextOptions};
 use softgl::capi::*;
@@ -119,4 +120,78 @@ fn second_context_leaves_first_image_alone() {
     assert!(before == first.read_image(), "first image changed after re-binding");
     drop(second);
     assert!(before == first.read_image(), "first image changed after destroying the second");
+}
+
+/// A scene big enough to go through the deferred vertex stage and several raster segments,
+/// with state changes, a scissored clear and a glReadPixels in the middle; `seed` varies it.
+fn busy_scene(seed: u32) -> image::RgbaImage {
+    const S: u32 = 192;
+    let mut ctx = new_current(S, S);
+    glViewport(0, 0, S as i32, S as i32);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, S as f64, 0.0, S as f64, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(0.1, 0.1 * seed as f32, 0.3, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    let mut rng = 0x9E37_79B9u32.wrapping_mul(seed + 1);
+    let mut next = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 17;
+        rng ^= rng << 5;
+        (rng % 10_000) as f32 / 10_000.0
+    };
+    for pass in 0..6 {
+        if pass % 2 == 1 {
+            glEnable(GL_BLEND);
+        } else {
+            glDisable(GL_BLEND);
+        }
+        glBegin(GL_TRIANGLES);
+        for _ in 0..3000 {
+            let (x, y) = (next() * S as f32, next() * S as f32);
+            for k in 0..3 {
+                glColor4f(next(), next(), next(), 0.5 + 0.5 * next());
+                glVertex3f(x + 12.0 * next() - 6.0 + k as f32, y + 12.0 * next() - 6.0, 0.0);
+            }
+        }
+        glEnd();
+        if pass == 2 {
+            let mut px = [0u8; 4];
+            // SAFETY: a 1x1 RGBA read into 4 bytes.
+            unsafe { glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.as_mut_ptr() as *mut _) };
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(40, 40, 50, 30);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glDisable(GL_SCISSOR_TEST);
+        }
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    ctx.read_image()
+}
+
+#[test]
+fn contexts_on_threads_share_the_raster_threads() {
+    // Each image rendered alone first, then all at once on their own threads (one process-wide
+    // pool serves every context): the images must be the same bytes.
+    let alone: Vec<_> = (0..4).map(busy_scene).collect();
+    for img in &alone {
+        let mut colors: Vec<[u8; 4]> = img.pixels().map(|p| p.0).collect();
+        colors.sort_unstable();
+        colors.dedup();
+        assert!(colors.len() > 1000, "the scene drew too little to test anything ({} colors)", colors.len());
+    }
+    let together: Vec<_> = (0..4)
+        .map(|s| std::thread::spawn(move || busy_scene(s)))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|t| t.join().unwrap())
+        .collect();
+    for (s, (a, b)) in alone.iter().zip(&together).enumerate() {
+        let differing = a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count();
+        println!("scene {s}: {differing} of {} pixels differ between alone and four threads at once", a.len() / 4);
+        assert_eq!(differing, 0, "scene {s} depends on the other contexts");
+    }
 }
