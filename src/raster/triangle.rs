@@ -32,7 +32,7 @@ pub fn cover(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
         unsafe { cover_avx2(edges, area, emit) };
         return;
     }
-    cover_body(edges, area, emit)
+    cover_body::<false>(edges, area, emit)
 }
 
 /// Whether to use the AVX2 build of the coverage loop (fragment::use_avx2, read once).
@@ -42,32 +42,41 @@ fn avx2() -> bool {
     *ON.get_or_init(crate::fragment::use_avx2)
 }
 
-/// The same integer arithmetic as [`cover_body`], compiled for AVX2 (the per-pixel edge
-/// tests of partial blocks run four lanes at a time).
+/// [`cover_body`] compiled for AVX2, with the per-pixel tests of partial blocks as
+/// [`partial_mask_avx2`].
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn cover_avx2(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
-    cover_body(edges, area, emit)
+    cover_body::<true>(edges, area, emit)
 }
 
+/// `AVX2` only from [`cover_avx2`], which runs on CPUs with AVX2.
 #[inline(always)]
-fn cover_body(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)) {
+fn cover_body<const AVX2: bool>(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)) {
     if area.is_empty() {
         return;
     }
     let step = FIXED_ONE * (BLOCK as i64 - 1);
     let bx0 = area.x0 & !(BLOCK - 1);
     let by0 = area.y0 & !(BLOCK - 1);
+    // Edge values at each block's first centre, stepped from block to block (exact integer
+    // sums, the same values as `at_pixel`; computed per block, the compiler vectorized the
+    // products for a whole row of blocks up front, which small triangles paid for).
+    let block_dx = edges.map(|e| e.a * FIXED_ONE * BLOCK as i64);
+    let block_dy = edges.map(|e| e.b * FIXED_ONE * BLOCK as i64);
+    let mut row_e = edges.map(|e| e.at_pixel(bx0, by0));
     let mut by = by0;
     while by < area.y1 {
         let mut bx = bx0;
+        let mut block_e = row_e;
         while bx < area.x1 {
             let mut full = true;
             let mut empty = false;
-            let mut e00 = [0i64; 3];
-            for (k, e) in edges.iter().enumerate() {
-                let v = e.at_pixel(bx, by);
-                e00[k] = v;
+            let e00 = block_e;
+            for k in 0..3 {
+                block_e[k] += block_dx[k];
+            }
+            for (e, &v) in edges.iter().zip(&e00) {
                 let (ax, ay) = (e.a * step, e.b * step);
                 let max = v + ax.max(0) + ay.max(0);
                 let min = v + ax.min(0) + ay.min(0);
@@ -88,7 +97,19 @@ fn cover_body(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)
                     // cover a few pixels of their block).
                     let cols = ((area.x0 - bx).clamp(0, 8), (area.x1 - bx).clamp(0, 8));
                     let rows = ((area.y0 - by).clamp(0, 8), (area.y1 - by).clamp(0, 8));
-                    rm & partial_mask(edges, &e00, cols, rows)
+                    #[cfg(target_arch = "x86_64")]
+                    // SAFETY: AVX2 is set only in cover_avx2, called after checking the CPU.
+                    let fast = if AVX2 { unsafe { partial_mask_avx2(edges, &e00) } } else { None };
+                    #[cfg(not(target_arch = "x86_64"))]
+                    let fast = None;
+                    let mask = match fast {
+                        Some(m) => m,
+                        // Out of line for the AVX2 build, whose blocks rarely get here: inlined,
+                        // its loop set-up was hoisted into every call (per triangle and tile).
+                        None if AVX2 => partial_mask_out_of_line(edges, &e00, cols, rows),
+                        None => partial_mask(edges, &e00, cols, rows),
+                    };
+                    rm & mask
                 };
                 if mask != 0 {
                     emit(bx, by, mask);
@@ -96,8 +117,16 @@ fn cover_body(edges: &[Edge; 3], area: Rect, mut emit: impl FnMut(i32, i32, u64)
             }
             bx += BLOCK;
         }
+        for k in 0..3 {
+            row_e[k] += block_dy[k];
+        }
         by += BLOCK;
     }
+}
+
+#[inline(never)]
+fn partial_mask_out_of_line(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32, i32)) -> u64 {
+    partial_mask(edges, e00, cols, rows)
 }
 
 /// Per-pixel inside test of the centres of a block whose corner values are `e00`, in
@@ -143,6 +172,43 @@ fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32,
     mask
 }
 
+/// The inside tests of all 64 centres of a block whose first centre has the values `e00`, eight
+/// lanes of i32 at a time: `E(i, j) = e00 + sx*i + sy*j`, where the offset `sx*i + sy*j`
+/// stays below 2^30 in magnitude when |sx| + |sy| < 2^27 (edges of triangles up to a few
+/// thousand pixels). Clamping `e00` to +-2^30 then leaves every sign unchanged (beyond the
+/// clamp all 64 centres are on the same side) and the sums inside i32, so the sign bit of
+/// each lane is the outside test. None for steeper edges, which take the i64 path.
+///
+/// Not inlined: inlined, its per-row offsets were hoisted out of the block loop and spilled,
+/// which cost more than the call for small triangles (a block or two per call).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+unsafe fn partial_mask_avx2(edges: &[Edge; 3], e00: &[i64; 3]) -> Option<u64> {
+    use std::arch::x86_64::*;
+    let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let mut mask = !0u64;
+    for (e, &v0) in edges.iter().zip(e00) {
+        let (sx, sy) = (e.a * FIXED_ONE, e.b * FIXED_ONE);
+        if sx.abs() + sy.abs() >= 1 << 27 {
+            return None;
+        }
+        let base = _mm256_set1_epi32(v0.clamp(-(1 << 30), 1 << 30) as i32);
+        let mut row = _mm256_add_epi32(base, _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
+        let step = _mm256_set1_epi32(sy as i32);
+        let mut outside = 0u64;
+        for j in 0..8 {
+            outside |= (_mm256_movemask_ps(_mm256_castsi256_ps(row)) as u64) << (8 * j);
+            row = _mm256_add_epi32(row, step);
+        }
+        mask &= !outside;
+        if mask == 0 {
+            break;
+        }
+    }
+    Some(mask)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -162,6 +228,48 @@ mod tests {
             }
             assert_eq!(partial_mask(&edges, &e00, (c0, c1), (r0, r1)), want, "{c0} {c1} {r0} {r1}");
         }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_partial_mask_matches_pixel_tests() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut seed = 0x1234_5678_9abc_def0u64;
+        let mut rnd = |m: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * m as u64 + 1)) as i64 - m
+        };
+        let (mut fast, mut total) = (0, 0);
+        for n in 0..20000 {
+            // Small triangles near the block, long ones, and some far away or huge (the
+            // i64 fallback and the clamp).
+            let span = [64 * 256, 4096 * 256, 1 << 28][n % 3];
+            let p = [(rnd(span), rnd(span)), (rnd(span), rnd(span)), (rnd(span), rnd(span))];
+            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let (bx, by) = (8 * (rnd(4) as i32), 8 * (rnd(4) as i32));
+            let e00 = edges.map(|e| e.at_pixel(bx, by));
+            let mut want = 0u64;
+            for j in 0..8 {
+                for i in 0..8 {
+                    let inside = edges.iter().all(|e| e.at_pixel(bx + i, by + j) >= 0);
+                    want |= (inside as u64) << (8 * j + i);
+                }
+            }
+            total += 1;
+            // SAFETY: AVX2 checked above.
+            if let Some(got) = unsafe { partial_mask_avx2(&edges, &e00) } {
+                fast += 1;
+                assert_eq!(got, want, "{p:?} block {bx} {by}");
+            }
+        }
+        println!("{fast} of {total} blocks took the i32 lanes");
+        assert!(fast > total / 4, "too few blocks exercised the fast path");
     }
 
     #[test]
