@@ -76,15 +76,17 @@ fn row_test<T: Copy, C: Cmp, const WRITE: bool>(
     load: impl Fn(T) -> u32,
     store: impl Fn(u32) -> T,
 ) -> u8 {
-    let mut pass = 0u8;
+    // All-ones lanes where the fragment passes, their bits gathered at once
+    // (`super::lane_bits`).
+    let mut lanes = [0u32; 8];
     for (i, d) in row.iter_mut().enumerate() {
-        let ok = rm & (1 << i) != 0 && C::pass(zs[i], load(*d));
-        pass |= (ok as u8) << i;
+        let ok = (((rm as u32) >> i) & 1 != 0) & C::pass(zs[i], load(*d));
+        lanes[i] = (ok as u32).wrapping_neg();
         if WRITE {
             *d = if ok { store(zs[i]) } else { *d };
         }
     }
-    pass
+    super::lane_bits(&lanes)
 }
 
 /// The depth test over one block, a row of 8 at a time. Depth values come from the plane

@@ -111,13 +111,15 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
             };
         }
         let r = &mut old[j];
-        let mut pass = 0u8;
+        // All-ones lanes where the fragment passes, then their bits gathered at once (a bit
+        // or-ed in per lane compiled to an extract per lane).
+        let mut ok = [0u32; 8];
         for i in 0..8 {
-            let ok = (rm & (1 << i) != 0) & C::pass(zs[i], r[i]);
-            pass |= (ok as u8) << i;
-            r[i] = if ok { zs[i] } else { r[i] };
+            ok[i] = ((((rm as u32) >> i) & 1 != 0) & C::pass(zs[i], r[i])) as u32;
+            ok[i] = ok[i].wrapping_neg();
+            r[i] = (zs[i] & ok[i]) | (r[i] & !ok[i]);
         }
-        passes[j] = pass;
+        passes[j] = super::lane_bits(&ok);
     }
     let mut mask = 0u64;
     for j in 0..8 {

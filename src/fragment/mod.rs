@@ -304,3 +304,28 @@ pub fn bits(mut m: u64) -> impl Iterator<Item = usize> {
         }
     })
 }
+
+/// Bit i set where lane i is all ones (lanes are all ones or zero).
+#[inline(always)]
+pub(crate) fn lane_bits(m: &[u32; 8]) -> u8 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86-64; the loads read the 32 bytes of `m`.
+        unsafe {
+            let lo = _mm_loadu_si128(m.as_ptr() as *const __m128i);
+            let hi = _mm_loadu_si128(m.as_ptr().add(4) as *const __m128i);
+            // Saturating packs keep all-ones lanes all ones (-1) and zeros zero.
+            let w = _mm_packs_epi32(lo, hi);
+            (_mm_movemask_epi8(_mm_packs_epi16(w, w)) & 0xFF) as u8
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let mut b = 0u8;
+        for (i, &v) in m.iter().enumerate() {
+            b |= ((v != 0) as u8) << i;
+        }
+        b
+    }
+}

@@ -46,8 +46,13 @@ impl ClearCmd {
                         if m[2] { 255 } else { 0 },
                         if m[3] { 255 } else { 0 },
                     );
-                    for p in row {
-                        *p = (*p & keep) | (val & !keep);
+                    if keep == 0 {
+                        // Every channel written: a plain store, no read of the old pixels.
+                        row.fill(val);
+                    } else {
+                        for p in row {
+                            *p = (*p & keep) | (val & !keep);
+                        }
                     }
                 } else if let Some(row) = v.color_f32(r.x0, y, n) {
                     for p in row {
