@@ -320,6 +320,8 @@ pub struct Context {
     pub capture_texcoord: [bool; crate::context::texture::MAX_UNITS],
     /// Set at glBegin: glVertex records the secondary color (GL_COLOR_SUM without lighting).
     pub capture_secondary: bool,
+    /// Any of the captures above: without one, a vertex is its position and color.
+    capture_extra: bool,
     scratch: Scratch,
     /// Batches that deferred draws have finished with (see `draw_batch`).
     spare_batches: std::sync::Arc<std::sync::Mutex<Vec<vertex::Batch>>>,
@@ -360,6 +362,7 @@ impl Context {
             capture_edge_flag: false,
             capture_texcoord: [false; crate::context::texture::MAX_UNITS],
             capture_secondary: false,
+            capture_extra: false,
             scratch: Scratch::default(),
             spare_batches: Default::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
@@ -589,6 +592,11 @@ impl Context {
         {
             self.capture_texcoord[0] = true;
         }
+        self.capture_extra = self.capture_fog_coord
+            || self.capture_normal
+            || self.capture_edge_flag
+            || self.capture_secondary
+            || self.capture_texcoord.iter().any(|&t| t);
     }
 
     /// glVertex between glBegin and glEnd: record the position with the current attributes
@@ -607,6 +615,9 @@ impl Context {
     pub fn capture_vertex(&mut self, pos: [f32; 4]) {
         self.batch.pos.push(pos);
         self.batch.color.push(self.state.current_color);
+        if !self.capture_extra {
+            return;
+        }
         if self.capture_fog_coord {
             self.batch.fog_coord.push(self.state.current_fog_coord);
         }

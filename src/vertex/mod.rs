@@ -187,7 +187,11 @@ pub fn draw(
     // Positions: transform, classify, map to the window (one tight pass; the varyings
     // follow in passes of their own).
     let track_outside = elements.is_some();
-    let any_outside = transform(batch, p, &planes, nuser, track_outside, s);
+    let (any_outside, all_outside) = transform(batch, p, &planes, nuser, track_outside, s);
+    if mode == GL_POINTS && all_outside {
+        // 2.12: no point outside the view volume is drawn, so nothing of this batch is.
+        return;
+    }
     // Varyings, each pass writing its columns of the `stride`-float records.
     s.var.clear();
     s.var.resize(n * stride, 0.0);
@@ -426,7 +430,7 @@ pub fn draw(
 /// Transform the batch's positions to clip space, compute their clip codes (view volume,
 /// guard band, user planes), whether each is outside the view volume (`track_outside`,
 /// for indexed draws) and its window position when it needs no clipping. Returns whether
-/// any vertex is outside the view volume or a user plane.
+/// any vertex, and whether every vertex, is outside the view volume or a user plane.
 fn transform(
     batch: &Batch,
     p: &VertexParams,
@@ -434,7 +438,7 @@ fn transform(
     nuser: usize,
     track_outside: bool,
     s: &mut Scratch,
-) -> bool {
+) -> (bool, bool) {
     let n = batch.len();
     s.clip.clear();
     s.code.clear();
@@ -444,6 +448,7 @@ fn transform(
     s.code.reserve(n);
     s.win.reserve(n);
     let mut any_outside = false;
+    let mut all_outside = true;
     for &o in &batch.pos {
         let ov = Vec4::from_array(o);
         let c = (p.mvp * ov).to_array();
@@ -462,6 +467,7 @@ fn transform(
             outside |= code & !0x3F & !CODE_BAD != 0;
         }
         any_outside |= outside;
+        all_outside &= outside;
         if track_outside {
             s.outside.push(outside);
         }
@@ -469,7 +475,7 @@ fn transform(
         s.code.push(code);
         s.win.push(if code == 0 { window(c, p) } else { Win::default() });
     }
-    any_outside
+    (any_outside, all_outside)
 }
 
 /// How the varyings of a draw are laid out (see [`draw`]).
