@@ -260,7 +260,10 @@ fn coverage_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
 pub fn use_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::is_x86_feature_detected!("avx2") && std::env::var_os("SOFTGL_NO_SIMD").is_none()
+        // Read once: the environment lookup cost a measurable share of small draws (one
+        // snapshot per glBitmap).
+        static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        *ON.get_or_init(|| std::is_x86_feature_detected!("avx2") && std::env::var_os("SOFTGL_NO_SIMD").is_none())
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
