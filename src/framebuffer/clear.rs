@@ -3,7 +3,7 @@
 //! called and applied per tile at flush.
 
 use super::view::{DepthRow, TileView};
-use super::{pack_rgba8, quantize_u8, ColorData, DepthData, Framebuffer};
+use super::{pack_rgba8, quantize_u8, Framebuffer};
 use crate::raster::Rect;
 
 #[derive(Clone, Copy, Debug)]
@@ -25,28 +25,6 @@ impl ClearCmd {
         let depth_ok = fb.depth.is_none() || self.depth.is_some();
         let stencil_ok = fb.stencil.is_none() || matches!(self.stencil, Some((_, 0xFF)));
         full && color_ok && depth_ok && stencil_ok
-    }
-
-    /// Apply to the whole framebuffer at once, for a clear that `covers_everything`: plain
-    /// fills of each buffer in memory order.
-    pub fn apply_whole(&self, fb: &mut Framebuffer) {
-        if let Some((c, _)) = self.color {
-            match &mut fb.color {
-                ColorData::U8(px) => {
-                    let q = quantize_u8(fb.kind, c);
-                    px.fill(pack_rgba8(q[0], q[1], q[2], q[3]));
-                }
-                ColorData::F32(px) => px.fill(c),
-            }
-        }
-        match (&mut fb.depth, self.depth) {
-            (Some(DepthData::D16(b)), Some(d)) => b.fill(d as u16),
-            (Some(DepthData::D24(b)), Some(d)) | (Some(DepthData::D32(b)), Some(d)) => b.fill(d),
-            _ => {}
-        }
-        if let (Some(s), Some((val, _))) = (&mut fb.stencil, self.stencil) {
-            s.fill(val);
-        }
     }
 
     /// Apply inside the view's tile.

@@ -409,12 +409,6 @@ impl Renderer {
         self.submit_jobs();
         if c.covers_everything(&self.fb) {
             self.reset_frame();
-            // Nothing recorded before it survives: once what was handed over is done (at the
-            // start of a frame, nothing), fill the buffers in memory order, which is faster
-            // than tile by tile (64-pixel runs 4 KiB apart).
-            self.wait_segments(0);
-            c.apply_whole(&mut self.fb);
-            return;
         }
         let f = &mut self.rec.frame;
         let idx = f.clears.len() as u32;
