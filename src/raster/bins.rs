@@ -71,6 +71,9 @@ pub(super) struct Frame {
     clears: Vec<ClearCmd>,
     /// Commands in all bins.
     cmds: usize,
+    /// Pixels in the primitives' bounding boxes (within the framebuffer): the work a flush
+    /// has ahead, which the command count misses for a few big primitives.
+    area: u64,
 }
 
 impl Frame {
@@ -89,6 +92,7 @@ impl Frame {
         self.states.clear();
         self.clears.clear();
         self.cmds = 0;
+        self.area = 0;
     }
 
     fn is_idle(&self) -> bool {
@@ -193,6 +197,8 @@ impl Recorder {
         let ty0 = b.y0.max(0) / TILE;
         let tx1 = (b.x1 - 1).min(self.width - 1) / TILE;
         let ty1 = (b.y1 - 1).min(self.height - 1) / TILE;
+        let (w, h) = (b.x1.min(self.width) - b.x0.max(0), b.y1.min(self.height) - b.y0.max(0));
+        self.frame.area += (w.max(0) as u64) * (h.max(0) as u64);
         if tx0 == tx1 && ty0 == ty1 {
             // One tile: the bounding box (non-empty, within the framebuffer) meets it, so
             // the per-tile edge test below could only keep it.
@@ -409,6 +415,22 @@ impl Renderer {
         self.submit_jobs();
         if c.covers_everything(&self.fb) {
             self.reset_frame();
+            if threads() > 1 {
+                // Nothing recorded before it survives. The clear goes to the raster threads
+                // as a segment of its own whose "tiles" are bands of whole rows: filled in
+                // memory order it is faster than tile by tile (64-pixel runs 4 KiB apart).
+                let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
+                let geometry = (0, self.fb.width, self.fb.height);
+                let mut bands = Frame::new(((self.fb.height + TILE - 1) / TILE).max(0) as usize);
+                for t in 0..bands.ntiles() {
+                    bands.push(t, Cmd::Clear(0));
+                }
+                bands.clears.push(c);
+                // SAFETY: as in `hand_over`.
+                let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
+                workers::submit(workers::Segment::ready(bands, fb, geometry, owner));
+                return;
+            }
         }
         let f = &mut self.rec.frame;
         let idx = f.clears.len() as u32;
@@ -440,7 +462,7 @@ impl Renderer {
         }
         let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
         let ntiles = self.rec.frame.ntiles();
-        let spare = owner.spare().unwrap_or_else(|| Frame::new(ntiles));
+        let spare = owner.spare(ntiles).unwrap_or_else(|| Frame::new(ntiles));
         let carried = self.carry();
         let frame = std::mem::replace(&mut self.rec.frame, spare);
         self.start_frame(carried);
@@ -473,7 +495,8 @@ impl Renderer {
         self.submit_jobs();
         let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
         if !self.rec.frame.is_idle() {
-            if threads() > 1 && (pending || self.rec.frame.cmds >= PARALLEL_MIN_COMMANDS) {
+            let f = &self.rec.frame;
+            if threads() > 1 && (pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA) {
                 self.hand_over();
             } else {
                 self.wait_segments(0);
@@ -495,6 +518,9 @@ impl Renderer {
 
 /// Commands in a flush below which it is rasterized on the calling thread.
 const PARALLEL_MIN_COMMANDS: usize = 512;
+/// Pixels of primitive bounding boxes in a flush from which it is rasterized in parallel
+/// whatever the command count (four full-screen quads are a few dozen commands).
+const PARALLEL_MIN_AREA: u64 = 256 * 256;
 
 /// Threads that set up and rasterize: SOFTGL_THREADS, else one per available core (the
 /// calling thread is one of them while it waits for the others).

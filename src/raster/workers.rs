@@ -23,8 +23,13 @@ use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 
-/// Tile `t`'s pixels for a framebuffer of `(tiles_x, width, height)`.
+/// Tile `t`'s pixels for a framebuffer of `(tiles_x, width, height)`. With `tiles_x` 0 the
+/// "tiles" are bands of `TILE` whole rows (for clears, see `Renderer::clear`).
 pub(super) fn tile_rect(t: usize, (tiles_x, width, height): (i32, i32, i32)) -> Rect {
+    if tiles_x == 0 {
+        let y = t as i32 * TILE;
+        return Rect { x0: 0, y0: y, x1: width, y1: (y + TILE).min(height) };
+    }
     let (tx, ty) = (t as i32 % tiles_x, t as i32 / tiles_x);
     Rect { x0: tx * TILE, y0: ty * TILE, x1: ((tx + 1) * TILE).min(width), y1: ((ty + 1) * TILE).min(height) }
 }
@@ -43,8 +48,15 @@ impl Owner {
         self.pending.load(Ordering::Acquire) == 0
     }
 
-    pub(super) fn spare(&self) -> Option<Frame> {
-        self.spare.lock().unwrap_or_else(|e| e.into_inner()).pop()
+    /// A recycled frame with `ntiles` bins (frames of row bands, for clears, have fewer).
+    pub(super) fn spare(&self, ntiles: usize) -> Option<Frame> {
+        let mut spare = self.spare.lock().unwrap_or_else(|e| e.into_inner());
+        while let Some(f) = spare.pop() {
+            if f.ntiles() == ntiles {
+                return Some(f);
+            }
+        }
+        None
     }
 }
 
@@ -100,14 +112,18 @@ impl Segment {
     }
 
     fn ntiles(&self) -> usize {
-        let (tiles_x, _, height) = self.geometry;
-        (tiles_x.max(0) * ((height + TILE - 1) / TILE).max(0)) as usize
+        let (tiles_x, width, height) = self.geometry;
+        let rows = ((height + TILE - 1) / TILE).max(0);
+        if tiles_x == 0 {
+            return if width > 0 { rows as usize } else { 0 };
+        }
+        (tiles_x.max(0) * rows) as usize
     }
 
     /// Run the deferred draws into a new frame.
     fn run_jobs(&self) {
         let Some((list, depth_max)) = self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
-        let mut frame = self.owner.spare().unwrap_or_else(|| Frame::new(self.ntiles()));
+        let mut frame = self.owner.spare(self.ntiles()).unwrap_or_else(|| Frame::new(self.ntiles()));
         frame.states = list.states;
         frame.state_base = list.state_base;
         let mut rec = Recorder::new(frame, self.geometry, depth_max);
