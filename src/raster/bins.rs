@@ -403,10 +403,24 @@ impl Renderer {
     /// Hand the gathered deferred draws over as one job.
     fn submit_jobs(&mut self) {
         let Some(list) = self.open.take() else { return };
-        let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
-        // SAFETY: as in `hand_over`.
+        let (geometry, depth_max) = (self.geometry(), self.rec.depth_max);
+        self.submit(|fb, owner| workers::Segment::job(list, fb, geometry, depth_max, owner));
+    }
+
+    /// This renderer's side of the pool.
+    fn owner(&mut self) -> Arc<workers::Owner> {
+        self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone()
+    }
+
+    /// Queue the segment `make` builds from the framebuffer's pointers and [`Self::owner`].
+    fn submit(&mut self, make: impl FnOnce(FbPtrs<'static>, Arc<workers::Owner>) -> workers::Segment) {
+        let owner = self.owner();
+        // SAFETY: the segment writes `fb` until it is finished; `fb` is neither moved,
+        // reallocated nor read for pixels before `wait_segments(0)` returns (every pixel access
+        // goes through `pixels`/`pixels_mut`, which flush, and `Drop` waits), so the pointers
+        // outlive their use even though their lifetime is erased.
         let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
-        workers::submit(workers::Segment::job(list, fb, self.geometry(), self.rec.depth_max, owner));
+        workers::submit(make(fb, owner));
     }
 
     /// Record a clear. A clear of the whole framebuffer that writes every channel of every
@@ -419,16 +433,13 @@ impl Renderer {
                 // Nothing recorded before it survives. The clear goes to the raster threads
                 // as a segment of its own whose "tiles" are bands of whole rows: filled in
                 // memory order it is faster than tile by tile (64-pixel runs 4 KiB apart).
-                let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
                 let geometry = (0, self.fb.width, self.fb.height);
                 let mut bands = Frame::new(((self.fb.height + TILE - 1) / TILE).max(0) as usize);
                 for t in 0..bands.ntiles() {
                     bands.push(t, Cmd::Clear(0));
                 }
                 bands.clears.push(c);
-                // SAFETY: as in `hand_over`.
-                let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
-                workers::submit(workers::Segment::ready(bands, fb, geometry, owner));
+                self.submit(|fb, owner| workers::Segment::ready(bands, fb, geometry, owner));
                 return;
             }
         }
@@ -460,18 +471,13 @@ impl Renderer {
         if self.rec.frame.is_idle() {
             return;
         }
-        let owner = self.owner.get_or_insert_with(|| Arc::new(workers::Owner::default())).clone();
         let ntiles = self.rec.frame.ntiles();
-        let spare = owner.spare(ntiles).unwrap_or_else(|| Frame::new(ntiles));
+        let spare = self.owner().spare(ntiles).unwrap_or_else(|| Frame::new(ntiles));
         let carried = self.carry();
         let frame = std::mem::replace(&mut self.rec.frame, spare);
         self.start_frame(carried);
-        // SAFETY: the segment writes `fb` until it is finished; `fb` is neither moved,
-        // reallocated nor read for pixels before `wait_segments(0)` returns (every pixel access
-        // goes through `pixels`/`pixels_mut`, which flush, and `Drop` waits), so the pointers
-        // outlive their use even though their lifetime is erased.
-        let fb = unsafe { FbPtrs::new(&mut self.fb).detach() };
-        workers::submit(workers::Segment::ready(frame, fb, self.geometry(), owner));
+        let geometry = self.geometry();
+        self.submit(|fb, owner| workers::Segment::ready(frame, fb, geometry, owner));
     }
 
     /// Help the raster threads until at most `max` of this renderer's segments are unfinished.
