@@ -14,13 +14,18 @@ fn px(img: &image::RgbaImage, x: u32, y: u32) -> [u8; 4] {
     img.get_pixel(x, N - 1 - y).0
 }
 
-fn pixel_ortho() {
-    glViewport(0, 0, N as i32, N as i32);
+/// Window coordinates = object coordinates on an `n` x `n` window.
+fn pixel_ortho_of(n: u32) {
+    glViewport(0, 0, n as i32, n as i32);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(0.0, N as f64, 0.0, N as f64, -1.0, 1.0);
+    glOrtho(0.0, n as f64, 0.0, n as f64, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+}
+
+fn pixel_ortho() {
+    pixel_ortho_of(N)
 }
 
 /// Red at (0, 0), green at (32, 0), blue at (0, 32): the lower-left half of the window.
@@ -127,12 +132,7 @@ fn second_context_leaves_first_image_alone() {
 fn busy_scene(seed: u32) -> image::RgbaImage {
     const S: u32 = 192;
     let mut ctx = new_current(S, S);
-    glViewport(0, 0, S as i32, S as i32);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, S as f64, 0.0, S as f64, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    pixel_ortho_of(S);
     glClearColor(0.1, 0.1 * seed as f32, 0.3, 1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
