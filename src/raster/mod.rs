@@ -1,9 +1,9 @@
 //! Rasterization: primitive setup in fixed point, tile binning, and coverage.
 //!
-//! Set-up primitives are recorded into per-tile bins ([`bins`]) and rasterized tile by tile
-//! at flush points. A tile only ever touches its own pixels and reads shared, immutable
-//! set-up data, so tiles can later run on several threads with output identical to serial
-//! order.
+//! Set-up primitives are recorded into per-tile bins ([`bins`]) and rasterized tile by tile,
+//! on a pool of threads while recording goes on (`workers`) or at flush points. A tile only
+//! ever touches its own pixels and reads shared, immutable set-up data, so tiles run on
+//! several threads with output identical to serial order.
 //!
 //! Numeric choices, stated once here:
 //! - Window coordinates snap to 1/256 pixel (`SUBPIXEL_BITS` = 8, as llvmpipe), rounding to
