@@ -440,9 +440,9 @@ impl Context {
 
     /// glFlush/glFinish: rasterize and copy the image into the caller's buffer.
     pub fn finish(&mut self) {
-        self.flush_raster();
-        if let (Some(r), Some(d)) = (self.renderer.as_mut(), self.drawable.as_ref()) {
-            d.copy_from(r.pixels());
+        match (self.renderer.as_mut(), self.drawable.as_ref()) {
+            (Some(r), Some(d)) => r.finish_into(d),
+            _ => self.flush_raster(),
         }
     }
 

@@ -3,6 +3,7 @@
 //! the caller's buffer in its format, honouring OSMESA_ROW_LENGTH and OSMESA_Y_UP, as Mesa's
 //! Gallium OSMesa does.
 
+use super::view::TileView;
 use super::{ColorData, ColorKind, Framebuffer};
 use crate::gl::*;
 
@@ -85,6 +86,36 @@ impl Drawable {
                         for c in 0..4 {
                             dst[i * 16 + c * 4..i * 16 + c * 4 + 4].copy_from_slice(&p[c].to_ne_bytes());
                         }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Copy the view's rectangle of the framebuffer into the caller's buffer (the raster
+    /// threads copy bands of whole rows in parallel; each writes only its rows).
+    pub fn copy_rect(&self, v: &mut TileView) {
+        let r = v.rect();
+        if self.buffer.is_null() || v.width() != self.width || r.y1 > self.height || r.is_empty() {
+            return;
+        }
+        let bpp = self.bytes_per_pixel();
+        let stride = if self.row_length > 0 { self.row_length as usize } else { self.width as usize } * bpp;
+        let n = (r.x1 - r.x0) as usize;
+        for y in r.y0..r.y1 {
+            let dst_row = if self.y_up { y as usize } else { (self.height - 1 - y) as usize };
+            // SAFETY: as in `copy_from` (the buffer holds `height` rows of the row length),
+            // restricted to this rectangle's columns of row `dst_row`, which no other
+            // rectangle's copy touches.
+            let dst = unsafe {
+                std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride + r.x0 as usize * bpp), n * bpp)
+            };
+            if let Some(src) = v.color_u8(r.x0, y, n) {
+                self.write_row_u8(src, dst);
+            } else if let Some(src) = v.color_f32(r.x0, y, n) {
+                for (i, p) in src.iter().enumerate() {
+                    for c in 0..4 {
+                        dst[i * 16 + c * 4..i * 16 + c * 4 + 4].copy_from_slice(&p[c].to_ne_bytes());
                     }
                 }
             }

@@ -17,6 +17,7 @@ use super::workers;
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
 use crate::framebuffer::clear::ClearCmd;
+use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use crate::framebuffer::Framebuffer;
 use std::sync::Arc;
@@ -492,6 +493,48 @@ impl Renderer {
         self.rec.frame.is_idle() && self.open.is_none() && !self.owner.as_ref().is_some_and(|o| !o.idle())
     }
 
+    /// [`Renderer::flush`], then copy the image into the caller's buffer `d`. With threads,
+    /// the copy is a segment of bands of whole rows after everything else, so the threads
+    /// share it and each copies in memory order.
+    pub fn finish_into(&mut self, d: &Drawable) {
+        if threads() == 1 || d.width != self.fb.width || d.height != self.fb.height {
+            self.flush();
+            d.copy_from(&self.fb);
+            return;
+        }
+        self.submit_jobs();
+        let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
+        if !self.rec.frame.is_idle() {
+            let f = &self.rec.frame;
+            if pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA {
+                self.hand_over();
+            } else {
+                self.raster_here();
+            }
+        }
+        let (w, h) = (self.fb.width, self.fb.height);
+        let bands = Frame::new(((h + TILE - 1) / TILE).max(0) as usize);
+        let d = *d;
+        // `d`'s buffer is valid until this returns, after the segment is finished.
+        self.submit(|fb, owner| workers::Segment::copy_out(bands, d, fb, (0, w, h), owner));
+        self.wait_segments(0);
+        self.reset_frame();
+    }
+
+    /// Rasterize the frame being recorded on this thread, after what was handed over.
+    fn raster_here(&mut self) {
+        self.wait_segments(0);
+        let geometry = self.geometry();
+        let ptrs = FbPtrs::new(&mut self.fb);
+        let mut frags = Frags::new();
+        for t in 0..self.rec.frame.ntiles() {
+            // SAFETY: one view at a time on this thread, the raster threads are idle for this
+            // renderer (waited above), and `fb` is borrowed by `ptrs`.
+            let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, geometry)) };
+            self.rec.frame.raster_tile(t, &mut view, &mut frags);
+        }
+    }
+
     /// Rasterize everything recorded, tile by tile, in recording order within each tile.
     /// Jobs and segments already handed over are finished by the raster threads with this
     /// thread's help; the rest is rasterized the same way, or on this thread alone when it
@@ -505,16 +548,7 @@ impl Renderer {
             if threads() > 1 && (pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA) {
                 self.hand_over();
             } else {
-                self.wait_segments(0);
-                let geometry = self.geometry();
-                let ptrs = FbPtrs::new(&mut self.fb);
-                let mut frags = Frags::new();
-                for t in 0..self.rec.frame.ntiles() {
-                    // SAFETY: one view at a time on this thread, the raster threads are idle
-                    // for this renderer (waited above), and `fb` is borrowed by `ptrs`.
-                    let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, geometry)) };
-                    self.rec.frame.raster_tile(t, &mut view, &mut frags);
-                }
+                self.raster_here();
             }
         }
         self.wait_segments(0);

@@ -18,6 +18,7 @@ use super::bins::{threads, Frame, JobList, Recorder};
 use super::Rect;
 use super::TILE;
 use crate::fragment::Frags;
+use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -33,6 +34,16 @@ pub(super) fn tile_rect(t: usize, (tiles_x, width, height): (i32, i32, i32)) -> 
     let (tx, ty) = (t as i32 % tiles_x, t as i32 / tiles_x);
     Rect { x0: tx * TILE, y0: ty * TILE, x1: ((tx + 1) * TILE).min(width), y1: ((ty + 1) * TILE).min(height) }
 }
+
+/// A caller buffer to copy into.
+pub(super) struct CopyTarget(Drawable);
+
+// SAFETY: the buffer stays valid while the segment exists (the flush that queued it waits
+// for it), and each tile's copy writes only that tile's part of the buffer, so threads
+// copying different tiles never touch the same bytes.
+unsafe impl Send for CopyTarget {}
+// SAFETY: as above.
+unsafe impl Sync for CopyTarget {}
 
 /// One renderer's side of the pool: how many of its segments are unfinished, and frames
 /// whose storage can be recorded into again (bins keep their capacity across frames).
@@ -70,6 +81,8 @@ pub(super) struct Segment {
     claimed: AtomicBool,
     fb: FbPtrs<'static>,
     geometry: (i32, i32, i32),
+    /// After its commands, each tile is copied into this caller buffer (glFinish).
+    copy: Option<CopyTarget>,
     /// Next tile to claim, and tiles finished.
     next: AtomicUsize,
     done: AtomicUsize,
@@ -84,6 +97,7 @@ impl Segment {
             claimed: AtomicBool::new(false),
             fb,
             geometry,
+            copy: None,
             next: AtomicUsize::new(0),
             done: AtomicUsize::new(0),
             owner,
@@ -95,6 +109,19 @@ impl Segment {
         let s = Segment::new(fb, geometry, owner);
         let _ = s.frame.set(frame);
         s.claimed.store(true, Ordering::Relaxed);
+        s
+    }
+
+    /// A frame whose tiles are copied into the caller's buffer `d` after their commands.
+    pub(super) fn copy_out(
+        frame: Frame,
+        d: Drawable,
+        fb: FbPtrs<'static>,
+        geometry: (i32, i32, i32),
+        owner: Arc<Owner>,
+    ) -> Segment {
+        let mut s = Segment::ready(frame, fb, geometry, owner);
+        s.copy = Some(CopyTarget(d));
         s
     }
 
@@ -255,7 +282,12 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
         let mut view = unsafe { TileView::new(seg.fb, tile_rect(t, seg.geometry)) };
         // A panicking tile still counts as finished, or the segment would never retire and
         // every later wait would hang; the panic itself has been reported by the hook.
-        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| frame.raster_tile(t, &mut view, frags)));
+        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            frame.raster_tile(t, &mut view, frags);
+            if let Some(CopyTarget(d)) = &seg.copy {
+                d.copy_rect(&mut view);
+            }
+        }));
         // AcqRel: the retiring thread (and, through the lock, the waiter) sees every tile's
         // writes.
         if seg.done.fetch_add(1, Ordering::AcqRel) + 1 == n {
