@@ -497,7 +497,9 @@ impl Renderer {
     /// the copy is a segment of bands of whole rows after everything else, so the threads
     /// share it and each copies in memory order.
     pub fn finish_into(&mut self, d: &Drawable) {
-        if threads() == 1 || d.width != self.fb.width || d.height != self.fb.height {
+        let small = (self.fb.width as u64) * (self.fb.height.max(0) as u64) < PARALLEL_MIN_AREA;
+        if threads() == 1 || small || d.width != self.fb.width || d.height != self.fb.height {
+            // One thread, or an image whose copy costs less than handing it over.
             self.flush();
             d.copy_from(&self.fb);
             return;
