@@ -260,10 +260,9 @@ impl Drop for Renderer {
 
 impl Renderer {
     pub fn new(fb: Framebuffer) -> Renderer {
-        let tiles_x = (fb.width + TILE - 1) / TILE;
-        let tiles_y = (fb.height + TILE - 1) / TILE;
+        let geometry = ((fb.width + TILE - 1) / TILE, fb.width, fb.height);
         let depth_max = fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
-        let rec = Recorder::new(Frame::new((tiles_x * tiles_y) as usize), (tiles_x, fb.width, fb.height), depth_max);
+        let rec = Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth_max);
         Renderer { fb, rec, current_state: None, open: None, owner: None }
     }
 
@@ -284,11 +283,6 @@ impl Renderer {
     pub fn pixels_mut(&mut self) -> &mut Framebuffer {
         self.flush();
         &mut self.fb
-    }
-
-    /// Whole framebuffer.
-    pub fn bounds(&self) -> Rect {
-        Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height }
     }
 
     fn geometry(&self) -> (i32, i32, i32) {
@@ -434,8 +428,7 @@ impl Renderer {
                 // Nothing recorded before it survives. The clear goes to the raster threads
                 // as a segment of its own whose "tiles" are bands of whole rows: filled in
                 // memory order it is faster than tile by tile (64-pixel runs 4 KiB apart).
-                let geometry = (0, self.fb.width, self.fb.height);
-                let mut bands = Frame::new(((self.fb.height + TILE - 1) / TILE).max(0) as usize);
+                let (mut bands, geometry) = self.band_frame();
                 for t in 0..bands.ntiles() {
                     bands.push(t, Cmd::Clear(0));
                 }
@@ -488,11 +481,6 @@ impl Renderer {
         }
     }
 
-    /// True when nothing is recorded.
-    pub fn is_idle(&self) -> bool {
-        self.rec.frame.is_idle() && self.open.is_none() && !self.owner.as_ref().is_some_and(|o| !o.idle())
-    }
-
     /// [`Renderer::flush`], then copy the image into the caller's buffer `d`. With threads,
     /// the copy is a segment of bands of whole rows after everything else, so the threads
     /// share it and each copies in memory order.
@@ -504,23 +492,34 @@ impl Renderer {
             d.copy_from(&self.fb);
             return;
         }
+        self.finish_recorded();
+        let (bands, geometry) = self.band_frame();
+        let d = *d;
+        // `d`'s buffer is valid until this returns, after the segment is finished.
+        self.submit(|fb, owner| workers::Segment::copy_out(bands, d, fb, geometry, owner));
+        self.wait_segments(0);
+        self.reset_frame();
+    }
+
+    /// An empty frame of bands of `TILE` whole rows, and its geometry (see `workers::tile_rect`).
+    fn band_frame(&self) -> (Frame, (i32, i32, i32)) {
+        let geometry = (0, self.fb.width, self.fb.height);
+        (Frame::new(workers::ntiles(geometry)), geometry)
+    }
+
+    /// Hand over the gathered jobs and the frame recorded on this thread, or rasterize that
+    /// frame here when it is small and nothing else is pending (the first part of a flush).
+    fn finish_recorded(&mut self) {
         self.submit_jobs();
         let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
         if !self.rec.frame.is_idle() {
             let f = &self.rec.frame;
-            if pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA {
+            if threads() > 1 && (pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA) {
                 self.hand_over();
             } else {
                 self.raster_here();
             }
         }
-        let (w, h) = (self.fb.width, self.fb.height);
-        let bands = Frame::new(((h + TILE - 1) / TILE).max(0) as usize);
-        let d = *d;
-        // `d`'s buffer is valid until this returns, after the segment is finished.
-        self.submit(|fb, owner| workers::Segment::copy_out(bands, d, fb, (0, w, h), owner));
-        self.wait_segments(0);
-        self.reset_frame();
     }
 
     /// Rasterize the frame being recorded on this thread, after what was handed over.
@@ -543,16 +542,7 @@ impl Renderer {
     /// is small and nothing else is pending. Each tile is processed by exactly one thread at a
     /// time, segment after segment, so the result does not depend on the number of threads.
     pub fn flush(&mut self) {
-        self.submit_jobs();
-        let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
-        if !self.rec.frame.is_idle() {
-            let f = &self.rec.frame;
-            if threads() > 1 && (pending || f.cmds >= PARALLEL_MIN_COMMANDS || f.area >= PARALLEL_MIN_AREA) {
-                self.hand_over();
-            } else {
-                self.raster_here();
-            }
-        }
+        self.finish_recorded();
         self.wait_segments(0);
         self.reset_frame();
     }

@@ -45,6 +45,16 @@ unsafe impl Send for CopyTarget {}
 // SAFETY: as above.
 unsafe impl Sync for CopyTarget {}
 
+/// How many tiles (or bands, with `tiles_x` 0) `tile_rect` numbers for `(tiles_x, width,
+/// height)`.
+pub(super) fn ntiles((tiles_x, width, height): (i32, i32, i32)) -> usize {
+    let rows = ((height + TILE - 1) / TILE).max(0);
+    if tiles_x == 0 {
+        return if width > 0 { rows as usize } else { 0 };
+    }
+    (tiles_x.max(0) * rows) as usize
+}
+
 /// One renderer's side of the pool: how many of its segments are unfinished, and frames
 /// whose storage can be recorded into again (bins keep their capacity across frames).
 #[derive(Default)]
@@ -139,12 +149,7 @@ impl Segment {
     }
 
     fn ntiles(&self) -> usize {
-        let (tiles_x, width, height) = self.geometry;
-        let rows = ((height + TILE - 1) / TILE).max(0);
-        if tiles_x == 0 {
-            return if width > 0 { rows as usize } else { 0 };
-        }
-        (tiles_x.max(0) * rows) as usize
+        ntiles(self.geometry)
     }
 
     /// Run the deferred draws into a new frame.
