@@ -297,8 +297,6 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         if c.render.mode != GL_RENDER {
             return;
         }
-        // The accumulation reads and writes the color buffer: finish what is recorded first.
-        c.flush_raster();
         let mask = if c.state.draw_buffer == GL_NONE { [false; 4] } else { c.state.color_mask };
         let r = c.renderer.as_mut().expect("checked");
         let rect = {
@@ -306,6 +304,8 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
             c.scissor_rect(w, h)
         };
         let r = c.renderer.as_mut().expect("checked");
+        // The accumulation reads and writes the color buffer: `pixels_mut` rasterizes what is
+        // recorded first.
         crate::framebuffer::accum::accum(r.pixels_mut(), op, value, rect, mask);
     })
 }

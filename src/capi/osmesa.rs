@@ -305,8 +305,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         }
         // SAFETY: a live context passed by the caller; only this thread uses it now.
         let h = unsafe { &mut *c };
-        h.ctx.flush_raster();
         let r = h.ctx.renderer.as_mut();
+        // `pixels_mut` rasterizes what is recorded first.
         let (w, hh, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = match r.and_then(|r| {
             let fb = r.pixels_mut();
             let (w, hh) = (fb.width, fb.height);

@@ -297,9 +297,9 @@ pub unsafe extern "C" fn glReadPixels(
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.flush_raster();
         let pack = c.state.pack;
         let Some(r) = c.renderer.as_mut() else { return };
+        // Rasterizes what is recorded first.
         let fb = r.pixels();
         if let Err(e) = read_pixels::check(fb, format, ty) {
             return c.set_error(e);

@@ -736,7 +736,6 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// Colors of the framebuffer rectangle (rows bottom-up), for glCopyTexImage; pixels outside
 /// the framebuffer read as 0 (undefined in GL).
 fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
-    c.flush_raster();
     let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else {
         return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
     };
@@ -773,7 +772,6 @@ fn read_rect(
 /// for glCopyTexImage of depth components; GL_INVALID_OPERATION without a depth buffer
 /// (3.8.2). Pixels outside the framebuffer read as 0.
 fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f32; 4]>, GLenum> {
-    c.flush_raster();
     let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
     let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
     let max = depth.max_value() as f64;
