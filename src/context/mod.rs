@@ -28,7 +28,7 @@ use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, Framebuffer};
 use crate::gl::*;
 use crate::raster::{Rect, Renderer};
 use crate::vertex::lighting::LightingParams;
-use crate::vertex::{self, Batch, FogVarying, Scratch, VertexParams};
+use crate::vertex::{self, Batch, FogVarying, VertexParams};
 use caps::Caps;
 use matrix::MatrixStack;
 
@@ -322,7 +322,6 @@ pub struct Context {
     pub capture_secondary: bool,
     /// Any of the captures above: without one, a vertex is its position and color.
     capture_extra: bool,
-    scratch: Scratch,
     /// Batches that deferred draws have finished with (see `draw_batch`).
     spare_batches: std::sync::Arc<std::sync::Mutex<Vec<vertex::Batch>>>,
     pub modelview: MatrixStack,
@@ -363,7 +362,6 @@ impl Context {
             capture_texcoord: [false; crate::context::texture::MAX_UNITS],
             capture_secondary: false,
             capture_extra: false,
-            scratch: Scratch::default(),
             spare_batches: Default::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -773,15 +771,8 @@ impl Context {
         });
         let r = self.renderer.as_mut().expect("checked above");
         if !r.defers(elements.as_ref().map_or(self.batch.len(), |e| e.len())) {
-            vertex::draw(
-                mode,
-                &self.batch,
-                elements.as_deref(),
-                &params,
-                light.as_ref(),
-                &mut self.scratch,
-                r.record(),
-            );
+            let (batch, rec) = (&self.batch, r.record());
+            vertex::with_scratch(|s| vertex::draw(mode, batch, elements.as_deref(), &params, light.as_ref(), s, rec));
             r.end_primitive();
             self.batch.clear();
             return;

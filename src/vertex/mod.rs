@@ -139,7 +139,7 @@ pub struct Scratch {
     outside: Vec<bool>,
 }
 
-/// Run `f` with this thread's scratch for deferred draws.
+/// Run `f` with this thread's scratch (each thread that runs the vertex stage keeps one).
 pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
     thread_local!(static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default());
     SCRATCH.with(|s| f(&mut s.borrow_mut()))
