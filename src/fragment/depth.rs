@@ -2,7 +2,7 @@
 //! fragments, write passing ones when the depth mask is on. Monomorphized per buffer format,
 //! comparison and write flag.
 
-use super::{FragCtx, Frags, Stage};
+use super::{clamp64, FragCtx, Frags, Stage};
 use crate::framebuffer::view::{DepthRow, TileView};
 use crate::framebuffer::Framebuffer;
 use crate::gl::*;
@@ -54,7 +54,7 @@ fn block_depth_fmt<const D32: bool>(ctx: &FragCtx, f: &Frags, out: &mut [u32; 64
         }
         let row_z = base + z.dy * j as f64;
         for i in 0..8 {
-            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            let zz = clamp64(row_z + z.dx * i as f64, z.min, z.max) + 0.5;
             out[j * 8 + i] = if D32 {
                 zz as u32
             } else {
@@ -68,6 +68,7 @@ fn block_depth_fmt<const D32: bool>(ctx: &FragCtx, f: &Frags, out: &mut [u32; 64
 
 /// Test one row of up to 8 fragments (`rm` = covered bits); returns the passing bits and
 /// writes their depth when `WRITE`. Branch-free selects so it vectorizes.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn row_test<T: Copy, C: Cmp, const WRITE: bool>(
     row: &mut [T],
@@ -79,6 +80,24 @@ fn row_test<T: Copy, C: Cmp, const WRITE: bool>(
     // All-ones lanes where the fragment passes, their bits gathered at once
     // (`super::lane_bits`).
     let mut lanes = [0u32; 8];
+    if let Ok(row) = <&mut [T; 8]>::try_from(&mut *row) {
+        // A whole row: fixed-length lane loops, which vectorize (the slice loop below did not).
+        let mut old = [0u32; 8];
+        for i in 0..8 {
+            old[i] = load(row[i]);
+        }
+        for i in 0..8 {
+            let ok = (((rm as u32) >> i) & 1 != 0) & C::pass(zs[i], old[i]);
+            lanes[i] = (ok as u32).wrapping_neg();
+            old[i] = (zs[i] & lanes[i]) | (old[i] & !lanes[i]);
+        }
+        if WRITE {
+            for i in 0..8 {
+                row[i] = store(old[i]);
+            }
+        }
+        return super::lane_bits(&lanes);
+    }
     for (i, d) in row.iter_mut().enumerate() {
         let ok = (((rm as u32) >> i) & 1 != 0) & C::pass(zs[i], load(*d));
         lanes[i] = (ok as u32).wrapping_neg();
@@ -117,7 +136,9 @@ fn test_fmt<C: Cmp, const WRITE: bool, const D32: bool>(ctx: &FragCtx, f: &mut F
         let row_z = base + z.dy * j as f64;
         let mut zs = [0u32; 8];
         for (i, out) in zs.iter_mut().enumerate() {
-            let zz = (row_z + z.dx * i as f64).max(z.min).min(z.max) + 0.5;
+            // clamp64: one max and one min instruction, so the row vectorizes (the value
+            // of max-then-min; a NaN becomes z.min as with max).
+            let zz = clamp64(row_z + z.dx * i as f64, z.min, z.max) + 0.5;
             *out = if d32 {
                 zz as u32
             } else {

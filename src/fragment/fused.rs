@@ -14,37 +14,10 @@
 //! right edge run the general stage list.
 
 use super::depth::{Cmp, Lequal, Less};
-use super::{FragCtx, Frags, Stage};
+use super::{clamp, clamp64, FragCtx, Frags, Stage};
 use crate::framebuffer::round_even;
 use crate::framebuffer::view::{DepthRow, TileView};
 use crate::gl::*;
-
-/// `x.max(lo).min(hi)` for `lo <= hi`, neither NaN, as one max and one min instruction
-/// (Rust's max/min add a NaN test and a blend each). A NaN `x` gives `lo`, as `max` does;
-/// otherwise the result equals the stage list's as a value, and only the sign of a zero
-/// result may differ. No output depends on that sign: depth adds 0.5 and truncates, colors
-/// are rounded to bytes (`to_u8`, the blend's quantization: round_even(-0.0) is +0.0), and
-/// the fog and blend sums of a signed zero with other terms are equal as values.
-#[inline(always)]
-fn clamp(x: f32, lo: f32, hi: f32) -> f32 {
-    let y = if x > lo { x } else { lo };
-    if y < hi {
-        y
-    } else {
-        hi
-    }
-}
-
-/// [`clamp`] for the f64 depth plane.
-#[inline(always)]
-fn clamp64(x: f64, lo: f64, hi: f64) -> f64 {
-    let y = if x > lo { x } else { lo };
-    if y < hi {
-        y
-    } else {
-        hi
-    }
-}
 
 /// Round [0,1] floats of 8 pixels to bytes, as `color_write::to_u8x8`.
 #[inline(always)]

@@ -308,6 +308,33 @@ pub fn bits(mut m: u64) -> impl Iterator<Item = usize> {
     })
 }
 
+/// `x.max(lo).min(hi)` for `lo <= hi`, neither NaN, as one max and one min instruction
+/// (Rust's max/min add a NaN test and a blend each). A NaN `x` gives `lo`, as `max` does;
+/// otherwise the result equals max-then-min as a value, and only the sign of a zero
+/// result may differ. No output depends on that sign: depth adds 0.5 and truncates, colors
+/// are rounded to bytes (`to_u8`, the blend's quantization: round_even(-0.0) is +0.0), and
+/// the fog and blend sums of a signed zero with other terms are equal as values.
+#[inline(always)]
+pub(crate) fn clamp(x: f32, lo: f32, hi: f32) -> f32 {
+    let y = if x > lo { x } else { lo };
+    if y < hi {
+        y
+    } else {
+        hi
+    }
+}
+
+/// [`clamp`] for the f64 depth plane.
+#[inline(always)]
+pub(crate) fn clamp64(x: f64, lo: f64, hi: f64) -> f64 {
+    let y = if x > lo { x } else { lo };
+    if y < hi {
+        y
+    } else {
+        hi
+    }
+}
+
 /// Bit i set where lane i is all ones (lanes are all ones or zero).
 #[inline(always)]
 pub(crate) fn lane_bits(m: &[u32; 8]) -> u8 {
