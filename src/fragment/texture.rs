@@ -208,11 +208,60 @@ fn quad_levels(
         Some(f) => f,
         None => sel.select(quad_lambda(c, t.size, q) + t.env.lod_bias + obj.lod_bias),
     };
-    obj.image(0, levels[0].0)?;
     // The second level's weight in 1/256, truncated (as llvmpipe).
     let w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
-    let l1 = Some(levels[1].0).filter(|&l| w > 0 && obj.image(0, l).is_some());
-    Some(QuadLevels { l0: levels[0].0, l1, w, linear })
+    quad_from(sel, levels[0].0, levels[1].0, w, linear)
+}
+
+/// A quad's levels from its selection: first level `l0`, second `l1` with weight `w`.
+#[inline(always)]
+fn quad_from(sel: &LevelSelect, l0: i32, l1: i32, w: u32, linear: bool) -> Option<QuadLevels> {
+    if !sel.present(l0) {
+        return None;
+    }
+    let l1 = Some(l1).filter(|&l| w > 0 && sel.present(l));
+    Some(QuadLevels { l0, l1, w, linear })
+}
+
+/// The levels of every covered quad of the block (None for the others, and for quads whose
+/// first level has no image). The AVX2 build selects for all 16 quads at once when the
+/// selection has a vector form ([`LevelSelect::vector`]); λ itself stays the scalar
+/// [`quad_lambda`] (libm log2).
+#[inline(always)]
+fn block_levels<const SIMD: bool>(
+    t: &TextureUnitState,
+    mask: u64,
+    c: &[[f32; 64]; 2],
+    out: &mut [Option<QuadLevels>; 16],
+) {
+    let sel = &t.select;
+    let fixed = sel.constant();
+    #[cfg(target_arch = "x86_64")]
+    if SIMD && fixed.is_none() && sel.vector() {
+        let mut lam = [0f32; 16];
+        let bias = t.env.lod_bias;
+        let obj_bias = t.obj.lod_bias;
+        for (q, l) in lam.iter_mut().enumerate() {
+            if mask & quad_bits(q) != 0 {
+                *l = quad_lambda(c, t.size, q) + bias + obj_bias;
+            }
+        }
+        let (mut l0, mut w) = ([0i32; 16], [0u32; 16]);
+        // SAFETY: SIMD is only set by the AVX2 build of the stage (see `choose`); the
+        // selection has a vector form (checked above).
+        let linear = unsafe { sel.select16_avx2(&lam, &mut l0, &mut w) };
+        for (q, o) in out.iter_mut().enumerate() {
+            *o = if mask & quad_bits(q) != 0 {
+                quad_from(sel, l0[q], l0[q] + 1, w[q], linear >> q & 1 != 0)
+            } else {
+                None
+            };
+        }
+        return;
+    }
+    for (q, o) in out.iter_mut().enumerate() {
+        *o = if mask & quad_bits(q) != 0 { quad_levels(t, sel, fixed, c, q) } else { None };
+    }
 }
 
 /// Filter the pixels `m` of one quad one at a time.
@@ -258,19 +307,18 @@ unsafe fn pair_avx2(
     let l0 = Level::new(obj, img0);
     let l1 = k.l1.and_then(|l| obj.image(0, l)).map(|img| Level::new(obj, img));
     let p = (pair >> 1) * 16 + (pair & 1) * 4;
-    let lanes = |a: &[f32; 64]| {
-        let mut o = [0.0f32; 8];
-        o[..4].copy_from_slice(&a[p..p + 4]);
-        o[4..].copy_from_slice(&a[p + 8..p + 12]);
-        o
-    };
-    let (s, t) = (lanes(&c[0]), lanes(&c[1]));
-    let w = [wa, wa, wb, wb, wa, wa, wb, wb];
-    let mut out = [0u32; 8];
-    // SAFETY: the caller guarantees AVX2.
-    unsafe { fast::avx2::filter8(&l0, l1.as_ref(), &w, &s, &t, k.linear, &mut out) };
-    tex[p..p + 4].copy_from_slice(&out[..4]);
-    tex[p + 8..p + 12].copy_from_slice(&out[4..]);
+    use std::arch::x86_64::*;
+    // SAFETY: AVX2 (the caller's guarantee); p + 12 <= 64, so the 4-lane loads and stores at
+    // p and p + 8 stay inside the 64-element arrays.
+    unsafe {
+        let lanes = |a: &[f32; 64]| _mm256_set_m128(_mm_loadu_ps(a[p + 8..].as_ptr()), _mm_loadu_ps(a[p..].as_ptr()));
+        let (s, t) = (lanes(&c[0]), lanes(&c[1]));
+        let (wa, wb) = (wa as i32, wb as i32);
+        let w = _mm256_setr_epi32(wa, wa, wb, wb, wa, wa, wb, wb);
+        let out = fast::avx2::filter8_regs(&l0, l1.as_ref(), w, s, t, k.linear);
+        _mm_storeu_si128(tex[p..].as_mut_ptr() as *mut __m128i, _mm256_castsi256_si128(out));
+        _mm_storeu_si128(tex[p + 8..].as_mut_ptr() as *mut __m128i, _mm256_extracti128_si256::<1>(out));
+    }
 }
 
 /// The fast stage's body: one unit, [`fast::eligible`] texture. `SIMD`: filter two quads at
@@ -285,15 +333,14 @@ fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
     let mut c = [[0.0f32; 64]; 2];
     block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
     let mut tex = [0u32; 64];
-    let sel = t.select;
-    let fixed = sel.constant();
+    let mut levels = [None; 16];
+    block_levels::<SIMD>(t, f.mask, &c, &mut levels);
     #[cfg(target_arch = "x86_64")]
     if SIMD {
         for pair in 0..8 {
             let (qa, qb) = (2 * pair, 2 * pair + 1);
             let (ma, mb) = (f.mask & quad_bits(qa), f.mask & quad_bits(qb));
-            let ka = if ma != 0 { quad_levels(t, &sel, fixed, &c, qa) } else { None };
-            let kb = if mb != 0 { quad_levels(t, &sel, fixed, &c, qb) } else { None };
+            let (ka, kb) = (levels[qa], levels[qb]);
             // A bilinear quad next to a trilinear one takes weight 0 on the second level:
             // lerp(a, b, 0) = a exactly.
             let wt = |k: QuadLevels| if k.l1.is_some() { k.w } else { 0 };
@@ -323,13 +370,9 @@ fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
         }
     }
     if !SIMD {
-        for q in 0..16 {
-            let m = f.mask & quad_bits(q);
-            if m == 0 {
-                continue;
-            }
-            if let Some(k) = quad_levels(t, &sel, fixed, &c, q) {
-                quad_scalar(obj, k, &c, m, &mut tex);
+        for (q, k) in levels.iter().enumerate() {
+            if let Some(k) = *k {
+                quad_scalar(obj, k, &c, f.mask & quad_bits(q), &mut tex);
             }
         }
     }

@@ -356,28 +356,61 @@ pub mod avx2 {
         linear: bool,
         out: &mut [u32; 8],
     ) {
+        // SAFETY: AVX2 (the caller's guarantee); 8 f32 / u32 loaded from and stored to arrays
+        // of 8.
+        unsafe {
+            let w = _mm256_loadu_si256(w.as_ptr() as *const __m256i);
+            let (s, t) = (_mm256_loadu_ps(s.as_ptr()), _mm256_loadu_ps(t.as_ptr()));
+            let r = filter8_regs(lvl0, lvl1, w, s, t, linear);
+            _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, r);
+        }
+    }
+
+    /// [`filter8`] on registers: the eight filtered words. The texture stage builds its
+    /// lanes in registers (two 4-pixel row pieces) and passes them here directly: going
+    /// through arrays written as two halves and read whole stalled on store forwarding.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn filter8_regs(
+        lvl0: &Level,
+        lvl1: Option<&Level>,
+        w: __m256i,
+        s: __m256,
+        t: __m256,
+        linear: bool,
+    ) -> __m256i {
         if !lvl0.full || lvl1.is_some_and(|l| !l.full) {
+            let (mut sa, mut ta, mut wa, mut out) = ([0f32; 8], [0f32; 8], [0u32; 8], [0u32; 8]);
+            // SAFETY: stores of 8 lanes into arrays of 8, with AVX2.
+            unsafe {
+                _mm256_storeu_ps(sa.as_mut_ptr(), s);
+                _mm256_storeu_ps(ta.as_mut_ptr(), t);
+                _mm256_storeu_si256(wa.as_mut_ptr() as *mut __m256i, w);
+            }
             for k in 0..8 {
-                let a = lvl0.filter(s[k], t[k], linear);
+                let a = lvl0.filter(sa[k], ta[k], linear);
                 out[k] = match lvl1 {
-                    Some(l1) => super::lerp_words(a, l1.filter(s[k], t[k], linear), w[k]),
+                    Some(l1) => super::lerp_words(a, l1.filter(sa[k], ta[k], linear), wa[k]),
                     None => a,
                 };
             }
-            return;
+            // SAFETY: a load of 8 lanes from an array of 8, with AVX2.
+            return unsafe { _mm256_loadu_si256(out.as_ptr() as *const __m256i) };
         }
-        // SAFETY: AVX2 helpers of this module, with AVX2; 8 f32 / u32 loaded from and stored
-        // to arrays of 8; both levels are full (checked above).
+        // SAFETY: AVX2 helpers of this module, with AVX2; both levels are full (checked
+        // above).
         unsafe {
-            let (s, t) = (_mm256_loadu_ps(s.as_ptr()), _mm256_loadu_ps(t.as_ptr()));
             let (mut lo, mut hi) = level(lvl0, s, t, linear);
             if let Some(l1) = lvl1 {
                 let (lo1, hi1) = level(l1, s, t, linear);
-                let (wlo, whi) = spread_weights(_mm256_loadu_si256(w.as_ptr() as *const __m256i));
+                let (wlo, whi) = spread_weights(w);
                 lo = lerp(lo, lo1, wlo);
                 hi = lerp(hi, hi1, whi);
             }
-            _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, _mm256_packus_epi16(lo, hi));
+            _mm256_packus_epi16(lo, hi)
         }
     }
 }

@@ -238,6 +238,8 @@ pub struct LevelSelect {
     rel_q: f32,
     min_filter: GLenum,
     linear: bool,
+    /// Bit l set when `face` has an image at level l (l < 16; MAX_LEVELS is 13).
+    present: u16,
 }
 
 impl LevelSelect {
@@ -254,7 +256,66 @@ impl LevelSelect {
             rel_q: (q - base) as f32,
             min_filter: obj.min_filter,
             linear: matches!(obj.min_filter, GL_LINEAR | GL_LINEAR_MIPMAP_NEAREST | GL_LINEAR_MIPMAP_LINEAR),
+            present: (0..16).filter(|&l| obj.image(face, l).is_some()).fold(0, |m, l| m | 1 << l),
         }
+    }
+
+    /// Whether `face` has an image at `level`.
+    #[inline(always)]
+    pub fn present(&self, level: i32) -> bool {
+        (0..16).contains(&level) && self.present >> level & 1 != 0
+    }
+
+    /// Whether [`LevelSelect::select16_avx2`] handles this selection: the *_MIPMAP_LINEAR
+    /// filters (the others stay per quad) with LOD limits that are not NaN (max/min
+    /// instructions then clamp as f32::max/min do).
+    pub fn vector(&self) -> bool {
+        matches!(self.min_filter, GL_NEAREST_MIPMAP_LINEAR | GL_LINEAR_MIPMAP_LINEAR)
+            && !self.min_lod.is_nan()
+            && !self.max_lod.is_nan()
+    }
+
+    /// [`LevelSelect::select`] at 16 (already biased) λ at once, in the fast stage's form:
+    /// per lane the first level, the second level's weight in 1/256 truncated (0: one level),
+    /// and in `linear` bit k whether lane k filters LINEAR. Bit for bit `select` (tested
+    /// below). Only for selections with [`LevelSelect::vector`].
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn select16_avx2(&self, lam: &[f32; 16], l0: &mut [i32; 16], w: &mut [u32; 16]) -> u16 {
+        use std::arch::x86_64::*;
+        debug_assert!(self.vector());
+        let mut linear = 0u16;
+        for h in 0..2 {
+            // SAFETY: AVX2 (the caller's guarantee); loads and stores of 8 lanes at 8 * h in
+            // arrays of 16.
+            unsafe {
+                let x = _mm256_loadu_ps(lam[8 * h..].as_ptr());
+                // maxps returns its second operand for a NaN λ: min_lod, as f32::max.
+                let lam = _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(self.min_lod)), _mm256_set1_ps(self.max_lod));
+                let mag = _mm256_cmp_ps::<_CMP_LE_OQ>(lam, _mm256_set1_ps(self.switch));
+                let top = _mm256_cmp_ps::<_CMP_GE_OQ>(lam, _mm256_set1_ps(self.rel_q));
+                // In the lanes that are neither, 0 < λ < rel_q: truncation is floor.
+                let f = _mm256_cvttps_epi32(lam);
+                let frac = _mm256_sub_ps(lam, _mm256_cvtepi32_ps(f));
+                let wt = _mm256_cvttps_epi32(_mm256_mul_ps(frac, _mm256_set1_ps(256.0)));
+                let base = _mm256_set1_epi32(self.base);
+                let d =
+                    _mm256_blendv_epi8(_mm256_add_epi32(base, f), _mm256_set1_epi32(self.q), _mm256_castps_si256(top));
+                let d = _mm256_blendv_epi8(d, base, _mm256_castps_si256(mag));
+                let single = _mm256_castps_si256(_mm256_or_ps(mag, top));
+                _mm256_storeu_si256(l0[8 * h..].as_mut_ptr() as *mut __m256i, d);
+                _mm256_storeu_si256(w[8 * h..].as_mut_ptr() as *mut __m256i, _mm256_andnot_si256(single, wt));
+                let lin = if self.linear { !0 } else { 0 };
+                let mag_lin = if self.mag_linear { !0 } else { 0 };
+                let m = _mm256_movemask_ps(mag) as u16;
+                linear |= (((m & mag_lin) | (!m & lin)) & 0xFF) << (8 * h);
+            }
+        }
+        linear
     }
 
     /// The selection when it does not depend on λ (no mipmapping, MIN_FILTER and
@@ -291,9 +352,12 @@ impl LevelSelect {
                 if lam >= rel_q {
                     single(q, linear)
                 } else {
-                    let f = ifloor(lam as f64);
+                    // Here 0 <= switch < λ < rel_q < MAX_LEVELS, so truncation is floor and
+                    // λ - floor(λ) is exact: the same as the f64 ifloor, without it. A NaN λ
+                    // (NaN LOD clamps) gives level d1 = base with a NaN weight, as ifloor.
+                    let f = lam as i32;
                     let frac = lam - f as f32;
-                    let d1 = base + f as i32;
+                    let d1 = base + f;
                     ([(d1, 1.0 - frac), (d1 + 1, frac)], 2, linear)
                 }
             }
@@ -765,6 +829,61 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The 16-lane AVX2 selection against `select`, lane by lane, on λ around every switch
+    /// and level boundary, infinities and NaN, for both MIPMAP_LINEAR filters, both
+    /// magnification filters and clamped LOD ranges.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn select16_matches_select() {
+        if !std::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut o = h19_texture();
+        let mut lams: Vec<f32> = vec![f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0, 1e-30, -1e-30];
+        for k in -8..=40 {
+            let x = k as f32 * 0.25;
+            lams.extend([x, f32::from_bits(x.to_bits().wrapping_add(1)), f32::from_bits(x.to_bits().wrapping_sub(1))]);
+        }
+        for i in 0..200 {
+            lams.push((i as f32 * 0.618_034).fract() * 12.0 - 2.0);
+        }
+        let mut checked = 0;
+        for (base, min_lod, max_lod) in [(0, -1000.0, 1000.0), (1, -1000.0, 1000.0), (2, 1.5, 2.5), (0, 0.25, 0.75)] {
+            (o.base_level, o.min_lod, o.max_lod) = (base, min_lod, max_lod);
+            for min in [GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR] {
+                for mag in [GL_NEAREST, GL_LINEAR] {
+                    (o.min_filter, o.mag_filter) = (min, mag);
+                    let sel = LevelSelect::new(&o, 0);
+                    assert!(sel.vector());
+                    for chunk in lams.chunks(16) {
+                        let mut lam = [0f32; 16];
+                        lam[..chunk.len()].copy_from_slice(chunk);
+                        let (mut l0, mut w) = ([0i32; 16], [0u32; 16]);
+                        // SAFETY: AVX2 checked above.
+                        let linear = unsafe { sel.select16_avx2(&lam, &mut l0, &mut w) };
+                        for k in 0..16 {
+                            let (levels, n, lin) = sel.select(lam[k]);
+                            let want_w = if n == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
+                            let what = format!("min {min:#x} mag {mag:#x} base {base} λ {}", lam[k]);
+                            assert_eq!(l0[k], levels[0].0, "{what}");
+                            assert_eq!(w[k], want_w, "{what}");
+                            assert_eq!(linear >> k & 1 != 0, lin, "{what}");
+                            if n == 2 {
+                                assert_eq!(levels[1].0, levels[0].0 + 1);
+                            }
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 5000);
+        o.min_lod = f32::NAN;
+        assert!(!LevelSelect::new(&o, 0).vector());
+        (o.min_lod, o.min_filter) = (-1000.0, GL_LINEAR_MIPMAP_NEAREST);
+        assert!(!LevelSelect::new(&o, 0).vector());
     }
 
     #[test]
