@@ -462,8 +462,10 @@ lanewise! {
 lanetest! {
     gt0(a) { a > 0.0 }
     ne0(a) { a != 0.0 }
-    // f32::is_finite is |a| < inf.
-    finite_pos(a) { (a.abs() < f32::INFINITY) & (a > 0.0) }
+    // Finite and positive, as glam's `is_finite() && > 0`. Spelled as a - a == 0 (false
+    // for infinities and NaN) because LLVM turns `|a| < inf` into integer class tests that
+    // it does not vectorize (measured: one extract and eight integer ops per lane).
+    finite_pos(a) { (a - a == 0.0) & (a > 0.0) }
 }
 
 #[inline(always)]
@@ -519,8 +521,14 @@ fn light_lanes(
         let dist = sqrt(dot(d, d));
         let some = gt0(dist);
         let vp = d.map(|dc| select(some, div(dc, dist), splat(0.0)));
-        let a = l.attenuation.map(splat);
-        let att = div(splat(1.0), add(add(a[0], mul(a[1], dist)), mul(mul(a[2], dist), dist)));
+        let att = if l.attenuation == [1.0, 0.0, 0.0] {
+            // The default attenuation: 1 / (1 + 0 d + 0 d d) is 1 for finite d and NaN
+            // otherwise, which is 1 + 0 d, without the division.
+            add(splat(1.0), mul(splat(0.0), dist))
+        } else {
+            let a = l.attenuation.map(splat);
+            div(splat(1.0), add(add(a[0], mul(a[1], dist)), mul(mul(a[2], dist), dist)))
+        };
         (vp, att)
     } else {
         (lp, splat(1.0))
