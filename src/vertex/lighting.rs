@@ -261,7 +261,7 @@ impl LightingParams {
                 let d = l.pos - v;
                 let dist = d.length();
                 let k = l.attenuation;
-                let vp = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+                let vp = if dist > 0.0 { d * (1.0 / dist) } else { Vec3::ZERO };
                 (vp, 1.0 / (k[0] + k[1] * dist + k[2] * dist * dist))
             } else {
                 (l.pos, 1.0)
@@ -520,7 +520,8 @@ fn light_lanes(
         let d = [sub(lp[0], v[0]), sub(lp[1], v[1]), sub(lp[2], v[2])];
         let dist = sqrt(dot(d, d));
         let some = gt0(dist);
-        let vp = d.map(|dc| select(some, div(dc, dist), splat(0.0)));
+        let rcp = div(splat(1.0), dist);
+        let vp = d.map(|dc| select(some, mul(dc, rcp), splat(0.0)));
         let att = if l.attenuation == [1.0, 0.0, 0.0] {
             // The default attenuation: 1 / (1 + 0 d + 0 d d) is 1 for finite d and NaN
             // otherwise, which is 1 + 0 d, without the division.
