@@ -600,6 +600,12 @@ impl Context {
     /// glVertex between glBegin and glEnd: record the position with the current attributes
     /// the draw needs. Independent primitives are sent on every `EMIT_CHUNK` vertices (divisible by
     /// 1, 2, 3 and 4, so no primitive is split), which keeps the batch in cache.
+    ///
+    /// Inlined, with `capture_vertex`, into the glVertex entry points so that the position
+    /// stays in a register: passed through memory, its four floats were stored one by one
+    /// and loaded as one 16-byte value, which stalls on store forwarding (measured: most of
+    /// the per-call time of glVertex3f).
+    #[inline(always)]
     pub fn emit_vertex(&mut self, pos: [f32; 4]) {
         let Some(mode) = self.begin_mode else { return };
         self.capture_vertex(pos);
@@ -609,7 +615,7 @@ impl Context {
     }
 
     /// Append a vertex with the current attributes the draw needs to the batch.
-    #[inline]
+    #[inline(always)]
     pub fn capture_vertex(&mut self, pos: [f32; 4]) {
         self.batch.pos.push(pos);
         self.batch.color.push(self.state.current_color);
