@@ -37,6 +37,30 @@ mod tests {
         }
         assert_eq!(super::to_fixed(f32::NAN), 0);
         assert_eq!(super::to_fixed(f32::INFINITY), 1 << 29);
+        assert_eq!(super::to_fixed(f32::NEG_INFINITY), -(1 << 29));
+        // Against the rounding done in f64 with the clamp there, on every 4099th f32 bit
+        // pattern (all exponents, both signs, ties at half a subpixel, NaN and infinities).
+        let reference = |v: f32| {
+            let s = (v as f64 * 256.0).clamp(-(1i64 << 29) as f64, (1i64 << 29) as f64);
+            if s.is_nan() {
+                0
+            } else {
+                s.round() as i64
+            }
+        };
+        let mut n = 0;
+        for bits in (0..=u32::MAX).step_by(4099).chain([0x3B00_0000, 0xBB00_0000, 0x3BC0_0000, 0x4E80_0000]) {
+            let v = f32::from_bits(bits);
+            assert_eq!(super::to_fixed(v), reference(v), "{v:e} ({bits:#x})");
+            n += 1;
+        }
+        for k in -3000i32..3000 {
+            // Exact ties (k + 1/2 subpixels) and their neighbours.
+            for v in [(k as f32 + 0.5) / 256.0, k as f32 / 256.0 + 1e-7, k as f32 * 1021.5 / 256.0] {
+                assert_eq!(super::to_fixed(v), reference(v), "{v:e}");
+            }
+        }
+        assert!(n > 1_000_000);
     }
 }
 
@@ -54,13 +78,24 @@ pub const BLOCK: i32 = 8;
 /// Snap a window coordinate to fixed point, round to nearest. Callers guarantee a finite
 /// value inside the guard band (+-2^20 px); the clamp to +-2^21 px only keeps the edge
 /// arithmetic inside i64 if rounding pushed a value slightly out (NaN becomes 0).
+///
+/// In f32: v * 256 is exact (a power of two, and |v| * 256 overflows only for |v| > 2^120,
+/// which the clamp catches as infinity), truncation of an f32 is an f32, and s - trunc(s)
+/// is exact, so this is the exact value rounded half away from zero, with one f32 -> i32
+/// conversion (the f64 form spent a third of the per-vertex transform here).
 #[inline(always)]
 pub fn to_fixed(v: f32) -> i64 {
-    let s = (v as f64 * FIXED_ONE as f64).clamp(-(1i64 << 29) as f64, (1i64 << 29) as f64);
-    // Round half away from zero without a libm call (f64::round is one on baseline x86-64).
-    let t = s as i64;
-    let frac = s - t as f64;
-    t + (frac >= 0.5) as i64 - (frac <= -0.5) as i64
+    const LIM: f32 = (1i64 << 29) as f32;
+    let s = v * FIXED_ONE as f32;
+    // NaN to 0; then one max and one min (the value of clamp for non-NaN s).
+    let s = if !s.is_nan() { s } else { 0.0 };
+    let s = if s > -LIM { s } else { -LIM };
+    let s = if s < LIM { s } else { LIM };
+    // Round half away from zero without a libm call (f32::round is one on baseline x86-64).
+    // SAFETY: s is finite (NaN was replaced) and within +-2^29, so it truncates into i32.
+    let t = unsafe { s.to_int_unchecked::<i32>() };
+    let frac = s - t as f32;
+    (t + (frac >= 0.5) as i32 - (frac <= -0.5) as i32) as i64
 }
 
 /// An attribute plane: value at pixel (x, y) is `a0 + dx*(x - ref_x) + dy*(y - ref_y)`,

@@ -56,7 +56,7 @@ impl ClipPlanes {
     }
 
     /// Outcode: bit i set when the vertex is outside plane i; `CODE_BAD` for NaN/Inf.
-    #[inline]
+    #[inline(always)]
     pub fn code(&self, v: [f32; 4]) -> u16 {
         if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite() && v[3].is_finite()) {
             return CODE_BAD | 0x3F;

@@ -465,7 +465,11 @@ lanetest! {
     // Finite and positive, as glam's `is_finite() && > 0`. Spelled as a - a == 0 (false
     // for infinities and NaN) because LLVM turns `|a| < inf` into integer class tests that
     // it does not vectorize (measured: one extract and eight integer ops per lane).
-    finite_pos(a) { (a - a == 0.0) & (a > 0.0) }
+    finite_pos(a) {
+        #[allow(clippy::eq_op)]
+        let d = a - a;
+        (d == 0.0) & (a > 0.0)
+    }
 }
 
 #[inline(always)]

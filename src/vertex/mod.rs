@@ -439,6 +439,41 @@ fn transform(
     track_outside: bool,
     s: &mut Scratch,
 ) -> (bool, bool) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::fragment::use_avx2() {
+        // SAFETY: the CPU has AVX2 (checked at run time just above).
+        return unsafe { transform_avx2(batch, p, planes, nuser, track_outside, s) };
+    }
+    transform_body(batch, p, planes, nuser, track_outside, s)
+}
+
+/// [`transform`] compiled for AVX2: the same operations (no FMA), in VEX encodings with
+/// SSE4.1 conversions.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn transform_avx2(
+    batch: &Batch,
+    p: &VertexParams,
+    planes: &ClipPlanes,
+    nuser: usize,
+    track_outside: bool,
+    s: &mut Scratch,
+) -> (bool, bool) {
+    transform_body(batch, p, planes, nuser, track_outside, s)
+}
+
+#[inline(always)]
+fn transform_body(
+    batch: &Batch,
+    p: &VertexParams,
+    planes: &ClipPlanes,
+    nuser: usize,
+    track_outside: bool,
+    s: &mut Scratch,
+) -> (bool, bool) {
     let n = batch.len();
     s.clip.clear();
     s.code.clear();
@@ -773,7 +808,7 @@ impl Win {
 }
 
 /// Divide and map to the viewport (2.11.1), then snap.
-#[inline]
+#[inline(always)]
 fn window(c: [f32; 4], p: &VertexParams) -> Win {
     let inv_w = 1.0 / c[3];
     let x = (c[0] * inv_w) * p.sx + p.ox;
