@@ -11,7 +11,7 @@
 //! are rasterized in the order the draws were issued (see `workers`). With one thread, draws
 //! are recorded on the calling thread into the renderer's frame.
 
-use super::setup::{Coverage, DepthArgs, Edge, Prim, WinVert};
+use super::setup::{Coverage, DepthArgs, Edge, Prim, WinPos, WinVert};
 use super::triangle::{cover, rect_mask};
 use super::workers;
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
@@ -176,7 +176,33 @@ impl Recorder {
         depth: DepthArgs,
         state: u32,
     ) {
-        if let Some(p) = super::setup::triangle_in(v, flat, view, clip, depth, state, &mut self.frame.planes, None) {
+        self.add_triangle_at(
+            [&v[0].pos, &v[1].pos, &v[2].pos],
+            [v[0].var, v[1].var, v[2].var],
+            flat,
+            view,
+            clip,
+            depth,
+            state,
+        )
+    }
+
+    /// [`Recorder::add_triangle`] from positions and varyings apart: the vertex stage passes
+    /// references to its stored positions rather than copies (a position copied field by
+    /// field just before setup read it back stalled on store forwarding).
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_triangle_at(
+        &mut self,
+        pos: [&WinPos; 3],
+        var: [&[f32]; 3],
+        flat: Option<&[f32]>,
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
+        let planes = &mut self.frame.planes;
+        if let Some(p) = super::setup::triangle_in(pos, var, flat, view, clip, depth, state, planes, None) {
             self.frame.prims.push(p);
             self.bin_last();
         }

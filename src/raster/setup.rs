@@ -3,9 +3,9 @@
 
 use super::{line::LineCov, DepthPlane, Plane, Rect, FIXED_HALF, FIXED_ONE};
 
-/// A vertex after transform, clipping, division and viewport mapping.
-#[derive(Clone, Copy, Debug)]
-pub struct WinVert<'a> {
+/// A vertex's window position after transform, clipping, division and viewport mapping.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct WinPos {
     /// Snapped window x, y in 1/256 pixel (coverage).
     pub xf: i64,
     pub yf: i64,
@@ -16,14 +16,28 @@ pub struct WinVert<'a> {
     pub z: f32,
     /// 1 / w_clip (positive for anything that survived clipping).
     pub inv_w: f32,
+}
+
+/// A vertex for setup: its window position and its varyings. Reads of the position fields
+/// go through `Deref` (`v.xf`).
+#[derive(Clone, Copy, Debug)]
+pub struct WinVert<'a> {
+    pub pos: WinPos,
     /// Varyings (colors, ...), as many as the draw uses.
     pub var: &'a [f32],
+}
+
+impl std::ops::Deref for WinVert<'_> {
+    type Target = WinPos;
+    fn deref(&self) -> &WinPos {
+        &self.pos
+    }
 }
 
 impl<'a> WinVert<'a> {
     /// The same vertex with other varyings.
     pub fn with_var<'b>(&self, var: &'b [f32]) -> WinVert<'b> {
-        WinVert { xf: self.xf, yf: self.yf, x: self.x, y: self.y, z: self.z, inv_w: self.inv_w, var }
+        WinVert { pos: self.pos, var }
     }
 }
 
@@ -314,7 +328,17 @@ pub fn triangle(
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
-    triangle_in(v, flat, view, clip, depth, state, planes, None)
+    triangle_in(
+        [&v[0].pos, &v[1].pos, &v[2].pos],
+        [v[0].var, v[1].var, v[2].var],
+        flat,
+        view,
+        clip,
+        depth,
+        state,
+        planes,
+        None,
+    )
 }
 
 /// Set up one fan triangle of an antialiased polygon as [`triangle`] does, but with `pixels`
@@ -331,13 +355,15 @@ pub fn smooth_triangle(
     state: u32,
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
-    triangle_in(v, flat, view, pixels, depth, state, planes, Some(cov))
+    let (p, var) = ([&v[0].pos, &v[1].pos, &v[2].pos], [v[0].var, v[1].var, v[2].var]);
+    triangle_in(p, var, flat, view, pixels, depth, state, planes, Some(cov))
 }
 
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn triangle_in(
-    v: [&WinVert; 3],
+    v: [&WinPos; 3],
+    var: [&[f32]; 3],
     flat: Option<&[f32]>,
     view: Rect,
     clip: Rect,
@@ -389,8 +415,7 @@ pub(crate) fn triangle_in(
         ry: (reference.y0 as f64 + 0.5) - oy,
     };
     let var_off = planes.len() as u32;
-    let persp =
-        push_planes_tri(&pb, [v[0].var, v[1].var, v[2].var], [v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
+    let persp = push_planes_tri(&pb, var, [v[0].inv_w, v[1].inv_w, v[2].inv_w], flat, planes);
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
     let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
@@ -401,7 +426,7 @@ pub(crate) fn triangle_in(
         z: depth.apply(za, zdx, zdy, (zmin, zmax)),
         persp,
         var_off,
-        nvar: v[0].var.len() as u16,
+        nvar: var[0].len() as u16,
         state,
     })
 }
@@ -581,7 +606,8 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32, var: &[f32]) -> WinVert<'_> {
-        WinVert { xf: super::super::to_fixed(x), yf: super::super::to_fixed(y), x, y, z: 0.5, inv_w: 1.0, var }
+        let pos = WinPos { xf: super::super::to_fixed(x), yf: super::super::to_fixed(y), x, y, z: 0.5, inv_w: 1.0 };
+        WinVert { pos, var }
     }
 
     #[test]

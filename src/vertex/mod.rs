@@ -10,7 +10,7 @@ pub mod texgen;
 
 use crate::gl::*;
 use crate::raster::bins::Recorder;
-use crate::raster::setup::{self, Coverage, DepthArgs, Edge, LineStyle, WinVert};
+use crate::raster::setup::{self, Coverage, DepthArgs, Edge, LineStyle, WinPos, WinVert};
 use crate::raster::{to_fixed, Rect, SUBPIXEL_BITS};
 use assemble::Prim as AsmPrim;
 use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
@@ -321,10 +321,10 @@ pub fn draw(
                         continue;
                     }
                     let var = |i: usize| &s.var[i * stride..i * stride + nvar];
-                    let verts: [WinVert; 3] = std::array::from_fn(|j| w[j].vert(var(v[j])));
                     let flat = p.flat.then(|| &s.var[provoking * stride..provoking * stride + ncol]);
                     let d = DepthArgs { max: dmax, offset: 0.0 };
-                    r.add_triangle([&verts[0], &verts[1], &verts[2]], flat, p.view_rect, p.clip_rect, d, p.state);
+                    let vars = [var(v[0]), var(v[1]), var(v[2])];
+                    r.add_triangle_at(w, vars, flat, p.view_rect, p.clip_rect, d, p.state);
                     continue;
                 }
                 // Boundary edges (2.6.2): original polygon edges whose first vertex has its
@@ -350,7 +350,7 @@ pub fn draw(
                     if let Some(f) = flat {
                         select(&s.var[f * stride..(f + 1) * stride], (ncol, nvar, two_side, back.1), &mut pv);
                     }
-                    let verts: [WinVert; 3] = std::array::from_fn(|j| w[j].vert(&vars[j][..nvar]));
+                    let verts: [WinVert; 3] = std::array::from_fn(|j| vert(&w[j], &vars[j][..nvar]));
                     let eyes = lay.eye_off.map(|o| v.map(|i| eye_at(&s.var[i * stride + o..])));
                     polygon(
                         &verts,
@@ -402,7 +402,7 @@ pub fn draw(
                     }
                     ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
                 };
-                let verts = [ends[0].vert(&vars[0][..nvar]), ends[1].vert(&vars[1][..nvar])];
+                let verts = [vert(&ends[0], &vars[0][..nvar]), vert(&ends[1], &vars[1][..nvar])];
                 let d = DepthArgs { max: dmax, offset: 0.0 };
                 line(&verts[0], &verts[1], flat_var, d, p, &mut stipple_counter, r);
             }
@@ -416,7 +416,7 @@ pub fn draw(
                 }
                 let mut var = [0f32; MAX_VAR];
                 select(&s.var[v * stride..(v + 1) * stride], (ncol, nvar, two_side, false), &mut var);
-                let vert = s.win[v].vert(&var[..nvar]);
+                let vert = vert(&s.win[v], &var[..nvar]);
                 let d = DepthArgs { max: dmax, offset: 0.0 };
                 match p.point_params {
                     None => point(&vert, d, p, r),
@@ -791,20 +791,12 @@ fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Recorder) {
 }
 
 /// A vertex in window space.
-#[derive(Clone, Copy, Debug, Default)]
-struct Win {
-    xf: i64,
-    yf: i64,
-    x: f32,
-    y: f32,
-    z: f32,
-    inv_w: f32,
-}
+type Win = WinPos;
 
-impl Win {
-    fn vert<'a>(&self, var: &'a [f32]) -> WinVert<'a> {
-        WinVert { xf: self.xf, yf: self.yf, x: self.x, y: self.y, z: self.z, inv_w: self.inv_w, var }
-    }
+/// The vertex at window position `w` with varyings `var`.
+#[inline(always)]
+fn vert<'a>(w: &Win, var: &'a [f32]) -> WinVert<'a> {
+    WinVert { pos: *w, var }
 }
 
 /// Divide and map to the viewport (2.11.1), then snap.
@@ -909,7 +901,7 @@ fn smooth_polygon_draw(
             a
         })
         .collect();
-    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..lay.nvar])).collect();
+    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| vert(w, &a[..lay.nvar])).collect();
     let mut unused = 0;
     polygon(&verts, &boundary, None, front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, &mut unused, r);
 }
@@ -963,7 +955,7 @@ fn clip_polygon(
             a
         })
         .collect();
-    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| w.vert(&a[..lay.nvar])).collect();
+    let verts: Vec<WinVert> = wins.iter().zip(&vars).map(|(w, a)| vert(w, &a[..lay.nvar])).collect();
     let eyes: Option<Vec<Vec4>> = lay.eye_off.map(|o| poly.iter().map(|&i| eye_at(&c.var(i as usize)[o..])).collect());
     polygon(&verts, &flags, eyes.as_deref(), front, flat.map(|_| &pv[..lay.ncol]), lay, p, dmax, stipple_counter, r);
 }
