@@ -14,7 +14,9 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
 }
 
 /// A current-attribute command: recorded as data in a display list, so that glBegin/glEnd
-/// blocks compile to vertex arrays.
+/// blocks compile to vertex arrays. Inlined (with `set_attr`) into each entry point, so the
+/// values reach the current attribute from registers (see `Context::emit_vertex`).
+#[inline(always)]
 fn attr(a: Attr) {
     with_ctx(|c| {
         if !c.record(|| Op::Attr(a)) {

@@ -62,7 +62,10 @@ pub(crate) fn set_current_handle(h: *mut osmesa::Handle) {
 }
 
 /// Run `f` on the current context. Without one, or if `f` panics, returns `R::default()`.
-#[inline]
+/// Always inlined: each use is one entry point's body, and outlined, the closure's captured
+/// arguments went through memory (a glColor's four floats stored one by one and read back
+/// as one 16-byte value, which stalls on store forwarding).
+#[inline(always)]
 pub(crate) fn with_ctx<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
     let h = current_handle();
     if h.is_null() {

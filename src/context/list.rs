@@ -330,7 +330,10 @@ impl Context {
         }
     }
 
-    /// A current-attribute command (2.7).
+    /// A current-attribute command (2.7). Inlined into the entry points for the same reason
+    /// as `emit_vertex`: the values stay in registers instead of being read back whole from
+    /// narrower stores (measured: most of glColor3f's time).
+    #[inline(always)]
     pub fn set_attr(&mut self, a: Attr) {
         let st = &mut self.state;
         match a {
