@@ -11,8 +11,8 @@ use crate::framebuffer::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
 fn to_u8x8(c: &[f32]) -> [u32; 8] {
     let mut out = [0u32; 8];
     for i in 0..8 {
-        let v = crate::framebuffer::round_even(c[i].max(0.0).min(1.0) * 255.0);
-        // SAFETY: max/min map NaN to 0 and clamp, so v is an integer in [0, 255]; the
+        let v = crate::framebuffer::round_even(super::clamp(c[i], 0.0, 1.0) * 255.0);
+        // SAFETY: clamp maps NaN to 0 and limits to [0, 1], so v is an integer in [0, 255]; the
         // unchecked conversion (unlike `as`, which must handle NaN) vectorizes (measured:
         // the checked form made this stage scalar and twice as slow).
         out[i] = unsafe { v.to_int_unchecked::<i32>() } as u32;

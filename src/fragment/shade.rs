@@ -1,8 +1,10 @@
 //! Color interpolation: the primary color of each covered fragment from the primitive's
 //! planes (flat planes have zero gradients). Perspective-correct primitives interpolate c/w
-//! and 1/w and divide per fragment (3.5.1); results clamp to the vertex-value range.
+//! and 1/w and divide per fragment (3.5.1); results clamp to the vertex-value range (with
+//! [`super::clamp`]: one max and one min instruction; the vertex values are never NaN, as the
+//! vertex stage clamps colors to [0, 1]).
 
-use super::{FragCtx, Frags, Stage};
+use super::{clamp, FragCtx, Frags, Stage};
 use crate::framebuffer::view::TileView;
 
 /// Offset of the primary color among the varyings.
@@ -22,7 +24,7 @@ fn affine(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
             }
             let row = base + p.dy * j as f32;
             for i in 0..8 {
-                out[j * 8 + i] = (row + p.dx * i as f32).max(p.min).min(p.max);
+                out[j * 8 + i] = clamp(row + p.dx * i as f32, p.min, p.max);
             }
         }
     }
@@ -55,8 +57,8 @@ fn perspective(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
             let row = base + p.dy * j as f32;
             for i in 0..8 {
                 let k = j * 8 + i;
-                // max/min rather than clamp: a NaN from 0/0 at a degenerate corner becomes min.
-                out[k] = ((row + p.dx * i as f32) * w[k]).max(p.min).min(p.max);
+                // A NaN from 0/0 at a degenerate corner becomes min (see `clamp`).
+                out[k] = clamp((row + p.dx * i as f32) * w[k], p.min, p.max);
             }
         }
     }

@@ -160,7 +160,8 @@ fn env_block<const OP: u8>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64])
         }
         return;
     }
-    let clamp = |x: f32| x.max(0.0).min(1.0);
+    // One max and one min (super::clamp; NaN to 0 as max/min do).
+    let clamp = |x: f32| super::clamp(x, 0.0, 1.0);
     for (i, word) in tex.iter().enumerate() {
         // Division, as format::decode_rgba8: k/255 is the same float everywhere.
         let b = word.to_le_bytes();
