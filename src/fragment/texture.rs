@@ -214,6 +214,41 @@ fn quad_levels(
     quad_from(sel, levels[0].0, levels[1].0, w, linear)
 }
 
+/// λ plus the two biases of all 16 quads, as [`quad_lambda`] + `bias` + `obj_bias` but with
+/// the vector log2 ([`sample::log2_8_avx2`], within 1 ulp of libm's). For two coordinates
+/// with non-zero sizes (2D textures: the fast stage's).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn block_lambdas_avx2(c: &[[f32; 64]; 2], size: [f32; 3], bias: f32, obj_bias: f32) -> [f32; 16] {
+    use std::arch::x86_64::*;
+    debug_assert!(size[0] != 0.0 && size[1] != 0.0);
+    // max(|d/dx|², |d/dy|²) per quad, the terms in quad_lambda's order.
+    let mut m = [0f32; 16];
+    for (q, o) in m.iter_mut().enumerate() {
+        let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
+        let (px, py) = (p0 + 1, p0 - 8);
+        let (mut rx, mut ry) = (0.0f32, 0.0f32);
+        for k in 0..2 {
+            let dx = (c[k][px] - c[k][p0]) * size[k];
+            let dy = (c[k][p0] - c[k][py]) * size[k];
+            rx += dx * dx;
+            ry += dy * dy;
+        }
+        *o = rx.max(ry);
+    }
+    let mut lam = [0f32; 16];
+    for h in 0..2 {
+        // SAFETY: the AVX2 build (the only caller is the SIMD stage); 8-lane loads and stores
+        // at 8 * h in arrays of 16.
+        unsafe {
+            let l = sample::log2_8_avx2(_mm256_loadu_ps(m[8 * h..].as_ptr()));
+            let l = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(0.5), l), _mm256_set1_ps(bias));
+            _mm256_storeu_ps(lam[8 * h..].as_mut_ptr(), _mm256_add_ps(l, _mm256_set1_ps(obj_bias)));
+        }
+    }
+    lam
+}
+
 /// A quad's levels from its selection: first level `l0`, second `l1` with weight `w`.
 #[inline(always)]
 fn quad_from(sel: &LevelSelect, l0: i32, l1: i32, w: u32, linear: bool) -> Option<QuadLevels> {
@@ -238,15 +273,8 @@ fn block_levels<const SIMD: bool>(
     let sel = &t.select;
     let fixed = sel.constant();
     #[cfg(target_arch = "x86_64")]
-    if SIMD && fixed.is_none() && sel.vector() {
-        let mut lam = [0f32; 16];
-        let bias = t.env.lod_bias;
-        let obj_bias = t.obj.lod_bias;
-        for (q, l) in lam.iter_mut().enumerate() {
-            if mask & quad_bits(q) != 0 {
-                *l = quad_lambda(c, t.size, q) + bias + obj_bias;
-            }
-        }
+    if SIMD && fixed.is_none() && sel.vector() && t.size[0] != 0.0 && t.size[1] != 0.0 {
+        let lam = block_lambdas_avx2(c, t.size, t.env.lod_bias, t.obj.lod_bias);
         let (mut l0, mut w) = ([0i32; 16], [0u32; 16]);
         // SAFETY: SIMD is only set by the AVX2 build of the stage (see `choose`); the
         // selection has a vector form (checked above).
