@@ -236,23 +236,20 @@ pub mod avx2 {
         }
     }
 
-    /// [`super::nearest_index`] per lane.
+    /// [`super::nearest_index`] per lane, from `rs` already reduced ([`reduce`]).
     #[inline]
     #[target_feature(enable = "avx2")]
-    unsafe fn nearest_index(s: __m256, nf: f32, n: i32, repeat: bool) -> __m256i {
-        // SAFETY: AVX2 helpers of this module, called with AVX2.
-        unsafe {
-            let x = _mm256_mul_ps(reduce(s, repeat), _mm256_set1_ps(nf));
-            wrap(_mm256_cvttps_epi32(x), n, repeat)
-        }
+    unsafe fn nearest_index(rs: __m256, nf: f32, n: i32, repeat: bool) -> __m256i {
+        // SAFETY: AVX2 helper of this module, called with AVX2.
+        unsafe { wrap(_mm256_cvttps_epi32(_mm256_mul_ps(rs, _mm256_set1_ps(nf))), n, repeat) }
     }
 
-    /// [`super::linear_taps`] per lane: (i0, i1, weight of i1).
+    /// [`super::linear_taps`] per lane: (i0, i1, weight of i1), from `rs` already reduced
+    /// ([`reduce`], which does not depend on the level).
     #[inline]
     #[target_feature(enable = "avx2")]
-    unsafe fn linear_taps(s: __m256, ns: f32, n: i32, repeat: bool) -> (__m256i, __m256i, __m256i) {
-        // SAFETY: AVX2 helper of this module, called with AVX2.
-        let x = _mm256_mul_ps(unsafe { reduce(s, repeat) }, _mm256_set1_ps(ns));
+    unsafe fn linear_taps(rs: __m256, ns: f32, n: i32, repeat: bool) -> (__m256i, __m256i, __m256i) {
+        let x = _mm256_mul_ps(rs, _mm256_set1_ps(ns));
         // The scalar (x + M) - M, then an exact conversion; cvtps rounds to nearest even
         // (the default MXCSR) to the same integer for |x| < 2^22.
         let magic = _mm256_set1_ps(ROUND_MAGIC);
@@ -280,7 +277,9 @@ pub mod avx2 {
     #[inline]
     #[target_feature(enable = "avx2")]
     unsafe fn spread_weights(w: __m256i) -> (__m256i, __m256i) {
-        // The low two bytes of each 32-bit weight (weights go up to 256).
+        // Times 128, the scale `lerp` multiplies by (weights are at most 255, so at most
+        // 32640); then the low two bytes of each 32-bit weight.
+        let w = _mm256_slli_epi32::<7>(w);
         let lo = _mm256_setr_epi8(
             0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5, 0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5,
         );
@@ -291,14 +290,14 @@ pub mod avx2 {
         (_mm256_shuffle_epi8(w, lo), _mm256_shuffle_epi8(w, hi))
     }
 
-    /// [`super::lerp`] on 16-bit lanes: (a * (256 - w) + b * w + 128) >> 8, every
-    /// intermediate below 2^16.
+    /// [`super::lerp`] on 16-bit lanes, for weights `w128` = 128 w with w in 0..=255:
+    /// a + floor(((b - a) w + 128) / 256), which is (a (256 - w) + b w + 128) >> 8 since 256 a
+    /// is a multiple of 256, with one multiply: pmulhrsw gives floor((x y + 2^14) / 2^15),
+    /// and for x = b - a, y = 128 w that is floor((x w + 128) / 256) exactly.
     #[inline]
     #[target_feature(enable = "avx2")]
-    unsafe fn lerp(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
-        let wa = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
-        let sum = _mm256_add_epi16(_mm256_mullo_epi16(a, wa), _mm256_mullo_epi16(b, w));
-        _mm256_srli_epi16::<8>(_mm256_add_epi16(sum, _mm256_set1_epi16(128)))
+    unsafe fn lerp(a: __m256i, b: __m256i, w128: __m256i) -> __m256i {
+        _mm256_add_epi16(a, _mm256_mulhrs_epi16(_mm256_sub_epi16(b, a), w128))
     }
 
     /// Four interleaved texels words per half as 16-bit components: (pixels 0, 1 | 4, 5),
@@ -313,20 +312,27 @@ pub mod avx2 {
     /// One level at eight pixels, as (lo, hi) 16-bit components (see [`unpack`]).
     #[inline]
     #[target_feature(enable = "avx2")]
-    unsafe fn level(l: &Level, s: __m256, t: __m256, linear: bool) -> (__m256i, __m256i) {
+    unsafe fn level(l: &Level, rs: __m256, rt: __m256, linear: bool) -> (__m256i, __m256i) {
         // SAFETY: the AVX2 helpers of this module, with AVX2. Gathers: every tap is wrapped
         // into 0..w (i) and 0..h (j), so j * w + i < w * h <= l.data.len() (`l.full`,
         // checked by filter8).
         unsafe {
-            let w = _mm256_set1_epi32(l.w);
+            // j * w: a shift for power-of-two widths (every REPEAT level), else a multiply.
+            let row = |j: __m256i| {
+                if l.w & (l.w - 1) == 0 {
+                    _mm256_sll_epi32(j, _mm_cvtsi32_si128(l.w.trailing_zeros() as i32))
+                } else {
+                    _mm256_mullo_epi32(j, _mm256_set1_epi32(l.w))
+                }
+            };
             if !linear {
-                let i = nearest_index(s, l.wf, l.w, l.repeat_s);
-                let j = nearest_index(t, l.hf, l.h, l.repeat_t);
-                return unpack(gather(l, _mm256_add_epi32(_mm256_mullo_epi32(j, w), i)));
+                let i = nearest_index(rs, l.wf, l.w, l.repeat_s);
+                let j = nearest_index(rt, l.hf, l.h, l.repeat_t);
+                return unpack(gather(l, _mm256_add_epi32(row(j), i)));
             }
-            let (i0, i1, a) = linear_taps(s, l.ws, l.w, l.repeat_s);
-            let (j0, j1, b) = linear_taps(t, l.hs, l.h, l.repeat_t);
-            let (r0, r1) = (_mm256_mullo_epi32(j0, w), _mm256_mullo_epi32(j1, w));
+            let (i0, i1, a) = linear_taps(rs, l.ws, l.w, l.repeat_s);
+            let (j0, j1, b) = linear_taps(rt, l.hs, l.h, l.repeat_t);
+            let (r0, r1) = (row(j0), row(j1));
             let t00 = gather(l, _mm256_add_epi32(r0, i0));
             let t10 = gather(l, _mm256_add_epi32(r0, i1));
             let t01 = gather(l, _mm256_add_epi32(r1, i0));
@@ -341,7 +347,8 @@ pub mod avx2 {
     }
 
     /// `out[k]` = the scalar `lvl0.filter(s[k], t[k], linear)`, or with `lvl1`,
-    /// `lerp_words(lvl0.filter(..), lvl1.filter(..), w[k])` (`w[k]` in 0..=256).
+    /// `lerp_words(lvl0.filter(..), lvl1.filter(..), w[k])` (`w[k]` in 0..=255: trilinear
+    /// weights are truncated fractions of 256).
     ///
     /// # Safety
     /// The CPU must have AVX2.
@@ -403,9 +410,11 @@ pub mod avx2 {
         // SAFETY: AVX2 helpers of this module, with AVX2; both levels are full (checked
         // above).
         unsafe {
-            let (mut lo, mut hi) = level(lvl0, s, t, linear);
+            // Both levels wrap alike (the object's modes): reduce once.
+            let (rs, rt) = (reduce(s, lvl0.repeat_s), reduce(t, lvl0.repeat_t));
+            let (mut lo, mut hi) = level(lvl0, rs, rt, linear);
             if let Some(l1) = lvl1 {
-                let (lo1, hi1) = level(l1, s, t, linear);
+                let (lo1, hi1) = level(l1, rs, rt, linear);
                 let (wlo, whi) = spread_weights(w);
                 lo = lerp(lo, lo1, wlo);
                 hi = lerp(hi, hi1, whi);
@@ -557,7 +566,7 @@ mod tests {
                     };
                     s[k] = coord(&mut seed, w0);
                     t[k] = coord(&mut seed, h0);
-                    w[k] = [0, 1, 128, 255, 256, lcg(&mut seed) % 257][lcg(&mut seed) as usize % 6];
+                    w[k] = [0, 1, 128, 254, 255, lcg(&mut seed) % 256][lcg(&mut seed) as usize % 6];
                 }
                 for linear in [false, true] {
                     for tri in [false, true] {
