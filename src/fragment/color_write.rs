@@ -54,12 +54,62 @@ fn write_rgba8<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Fr
 }
 
 #[cfg(target_arch = "x86_64")]
+/// The write in explicit AVX2 for rows wholly inside the buffer (the lane loops of
+/// `write_rgba8_body` compiled to per-pixel inserts and horizontal ors there): per row the
+/// bytes as `to_u8x8` computes them (maxps/minps clamp as `clamp` does, NaN to 0), packed,
+/// and stored to the covered pixels with a masked store. Blocks at the right edge take the
+/// generic body.
+///
 /// # Safety
 /// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
 /// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-unsafe fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
-    write_rgba8_body::<MASKED, OPAQUE>(ctx, f, fb)
+unsafe fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use std::arch::x86_64::*;
+    if v.width() - f.x0 < 8 {
+        return write_rgba8_body::<MASKED, OPAQUE>(ctx, f, v);
+    }
+    let m = ctx.state.color_mask;
+    let keep = !pack_rgba8(
+        if m[0] { 255 } else { 0 },
+        if m[1] { 255 } else { 0 },
+        if m[2] { 255 } else { 0 },
+        if m[3] { 255 } else { 0 },
+    );
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let byte = |x: __m256| {
+        let c = _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+        let magic = _mm256_set1_ps(12_582_912.0);
+        // round_even(c * 255) as to_u8x8, then an exact conversion of the integer value.
+        let r = _mm256_sub_ps(_mm256_add_ps(_mm256_mul_ps(c, _mm256_set1_ps(255.0)), magic), magic);
+        _mm256_cvttps_epi32(r)
+    };
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let k = j * 8;
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        // SAFETY: AVX2 (the caller's guarantee); 8-lane loads at k of the 64-element channel
+        // arrays (k + 8 <= 64), and loads and masked stores of the 8 words of `row`.
+        unsafe {
+            let ch = |c: usize| _mm256_loadu_ps(f.rgba[c][k..].as_ptr());
+            let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(ch(3)) };
+            let mut val = _mm256_or_si256(
+                _mm256_or_si256(byte(ch(0)), _mm256_slli_epi32::<8>(byte(ch(1)))),
+                _mm256_or_si256(_mm256_slli_epi32::<16>(byte(ch(2))), _mm256_slli_epi32::<24>(a)),
+            );
+            let p = row.as_mut_ptr() as *mut i32;
+            if MASKED {
+                let old = _mm256_loadu_si256(p as *const __m256i);
+                let kv = _mm256_set1_epi32(keep as i32);
+                val = _mm256_or_si256(_mm256_and_si256(old, kv), _mm256_andnot_si256(kv, val));
+            }
+            let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+            _mm256_maskstore_epi32(p, sel, val);
+        }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
