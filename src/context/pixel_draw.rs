@@ -7,7 +7,7 @@
 
 use super::pixels::Transfer;
 use super::Context;
-use crate::fragment::pixels::{pixel_draw_state, PixelData, PixelImage};
+use crate::fragment::pixels::{pixel_draw_state, BitRows, PixelData, PixelImage};
 use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
 use crate::gl::*;
 use crate::raster::setup::{Coverage, Prim};
@@ -183,7 +183,9 @@ impl Context {
             let (x0, y0) = (c(xr - xorig), c(yr - yorig));
             let rect = Rect { x0, y0, x1: x0.saturating_add(w), y1: y0.saturating_add(h) };
             self.draw_rect(rect, |clip, _| {
-                Ok(PixelData::Bitmap(try_fill(clip, |x, y| b.index((x - x0) as usize, (y - y0) as usize) as u8)?))
+                Ok(PixelData::Bitmap(BitRows::new(clip, |x, y, n| {
+                    b.bit_row((x - x0) as usize, (y - y0) as usize, n).unwrap_or(0)
+                })?))
             });
         }
         self.state.raster.pos[0] += xmove;

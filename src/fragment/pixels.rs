@@ -17,14 +17,63 @@ use crate::raster::Rect;
 /// Per-pixel data of a pixel rectangle, row by row over `rect`.
 #[derive(Debug)]
 pub enum PixelData {
-    /// glBitmap: 1 where a fragment is generated.
-    Bitmap(Vec<u8>),
+    /// glBitmap: the bits where a fragment is generated.
+    Bitmap(BitRows),
     /// RGBA after pixel transfer and clamping.
     Color(Vec<[f32; 4]>),
     /// Depth in depth-buffer units after transfer and clamping.
     Depth(Vec<u32>),
     /// Stencil indices after transfer, and the stencil write mask.
     Stencil(Vec<u8>, u8),
+}
+
+/// A bitmap's bits, one per window pixel of `rect`, in words aligned to window x: bit
+/// x mod 64 of word `(y - rect.y0) * words + x / 64 - word0`. A block (x0 a multiple of 8)
+/// then finds each row's 8 bits in one word, at one shift.
+#[derive(Debug)]
+pub struct BitRows {
+    word0: i32,
+    words: usize,
+    bits: Vec<u64>,
+}
+
+impl BitRows {
+    /// The bits of `rect` (x >= 0): `row(x, y, n)` gives the n <= 64 bits of row y from x on
+    /// (bit k for pixel x + k). GL_OUT_OF_MEMORY when the storage cannot be had.
+    pub fn new(rect: Rect, mut row: impl FnMut(i32, i32, usize) -> u64) -> Result<BitRows, u32> {
+        let word0 = rect.x0.div_euclid(64);
+        let words = ((rect.x1 - 1).div_euclid(64) - word0 + 1) as usize;
+        let n = words * (rect.y1 - rect.y0) as usize;
+        let mut bits = Vec::new();
+        bits.try_reserve_exact(n).map_err(|_| crate::gl::GL_OUT_OF_MEMORY)?;
+        for y in rect.y0..rect.y1 {
+            for w in 0..words as i32 {
+                let lo = (64 * (word0 + w)).max(rect.x0);
+                let hi = (64 * (word0 + w + 1)).min(rect.x1);
+                bits.push(row(lo, y, (hi - lo) as usize) << (lo - 64 * (word0 + w)));
+            }
+        }
+        Ok(BitRows { word0, words, bits })
+    }
+
+    /// The set bits of the 8x8 block at (x0, y0) (x0 a multiple of 8) as a block mask.
+    #[inline]
+    fn block_mask(&self, rect: Rect, x0: i32, y0: i32) -> u64 {
+        let wx = x0.div_euclid(64) - self.word0;
+        if wx < 0 || wx as usize >= self.words {
+            return 0;
+        }
+        let shift = x0.rem_euclid(64);
+        let mut m = 0u64;
+        for j in 0..8 {
+            let y = y0 + j;
+            if y >= rect.y0 && y < rect.y1 {
+                let w = self.bits[(y - rect.y0) as usize * self.words + wx as usize];
+                m |= ((w >> shift) & 0xFF) << (8 * j);
+            }
+        }
+        m
+    }
 }
 
 #[derive(Debug)]
@@ -60,13 +109,7 @@ fn image<'a>(ctx: &FragCtx<'a>) -> &'a PixelImage {
 fn bitmap_mask(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let img = image(ctx);
     let PixelData::Bitmap(b) = &img.data else { return };
-    let mut mask = f.mask;
-    for i in bits(f.mask) {
-        if b[img.at(f, i)] == 0 {
-            mask &= !(1 << i);
-        }
-    }
-    f.mask = mask;
+    f.mask &= b.block_mask(img.rect, f.x0, f.y0);
 }
 
 /// Color images: the fragment colors are the image's.
@@ -200,4 +243,34 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: std::sync::Ar
     ds.stages = stages;
     ds.pixels = Some(img);
     ds
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Block masks of a bitmap against its bits pixel by pixel, for rectangles that start
+    /// and end inside words and blocks, and blocks partly or wholly outside.
+    #[test]
+    fn bit_rows_block_masks() {
+        let set = |x: i32, y: i32| (x * 7 + y * 13) % 5 < 2;
+        for rect in [
+            Rect { x0: 3, y0: 2, x1: 11, y1: 15 },
+            Rect { x0: 60, y0: 0, x1: 200, y1: 9 },
+            Rect { x0: 0, y0: 5, x1: 64, y1: 6 },
+        ] {
+            let b =
+                BitRows::new(rect, |x, y, n| (0..n).fold(0, |m, k| m | (set(x + k as i32, y) as u64) << k)).unwrap();
+            for by in (0..24).step_by(8) {
+                for bx in (0..208).step_by(8) {
+                    let got = b.block_mask(rect, bx, by);
+                    for i in 0..64 {
+                        let (x, y) = (bx + (i & 7), by + (i >> 3));
+                        let inside = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;
+                        assert_eq!(got >> i & 1 != 0, inside && set(x, y), "{rect:?} ({x}, {y})");
+                    }
+                }
+            }
+        }
+    }
 }

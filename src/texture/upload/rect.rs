@@ -142,6 +142,25 @@ impl RectReader {
         self.rgba(x, y)[0]
     }
 
+    /// For a GL_BITMAP rectangle, the `n` (at most 64) bits of row y from x on, bit k being
+    /// `index(x + k, y)`: a byte at a time. None for other rectangles.
+    pub fn bit_row(&self, x: usize, y: usize, n: usize) -> Option<u64> {
+        let Src::Bits { row, start, skip_bits } = &self.kind else { return None };
+        debug_assert!(n <= 64);
+        let (mut out, mut k, mut bit) = (0u64, 0, skip_bits + x);
+        while k < n {
+            let byte = self.src[start + y * row + bit / 8];
+            // Bit i of `byte` is now the byte's pixel i.
+            let byte = if self.lsb_first { byte } else { byte.reverse_bits() };
+            let off = bit % 8;
+            let take = (8 - off).min(n - k);
+            out |= ((byte >> off) as u64 & ((1u64 << take) - 1)) << k;
+            k += take;
+            bit += take;
+        }
+        Some(out)
+    }
+
     /// The index at (x, y) of a COLOR_INDEX or STENCIL_INDEX rectangle (a bit for GL_BITMAP).
     pub fn index(&self, x: usize, y: usize) -> i64 {
         match &self.kind {
@@ -165,5 +184,52 @@ impl RectReader {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `bit_row` against `index` bit by bit, over bit orders, skips, row lengths,
+    /// alignments, start columns and lengths up to 64 that cross bytes.
+    #[test]
+    fn bit_row_matches_index() {
+        let mut seed = 12345u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            seed >> 8
+        };
+        let mut checked = 0;
+        for lsb_first in [false, true] {
+            for (skip_pixels, row_length, alignment) in [(0, 0, 1), (3, 0, 4), (13, 90, 2), (0, 71, 8)] {
+                let st =
+                    PixelStore { lsb_first, skip_pixels, row_length, skip_rows: 1, alignment, ..Default::default() };
+                let (w, h) = (77, 5);
+                let n = extent(w, h, GL_COLOR_INDEX, GL_BITMAP, &st).unwrap();
+                let src: Vec<u8> = (0..n).map(|_| next() as u8).collect();
+                let r = RectReader::new(src, w, h, GL_COLOR_INDEX, GL_BITMAP, &st).unwrap();
+                for y in 0..h as usize {
+                    for x in [0usize, 1, 7, 8, 13, 40] {
+                        for len in [1usize, 5, 8, 9, 30, 64] {
+                            let len = len.min(w as usize - x);
+                            let got = r.bit_row(x, y, len).unwrap();
+                            for k in 0..len {
+                                assert_eq!(
+                                    (got >> k) & 1,
+                                    r.index(x + k, y) as u64,
+                                    "lsb {lsb_first} x {x} y {y} k {k}"
+                                );
+                            }
+                            if len < 64 {
+                                assert_eq!(got >> len, 0, "bits past n are clear");
+                            }
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 900);
     }
 }
