@@ -162,9 +162,12 @@ impl LightingParams {
             unsafe { self.light_batch_avx2(pos, normal, back, emit) };
             return;
         }
-        self.light_batch_body(pos, normal, back, emit)
+        self.light_batch_body::<false>(pos, normal, back, emit)
     }
 
+    /// The batch path with the lights applied by [`avx::light_lanes`] (explicit AVX2: the
+    /// portable lane loops compiled to full-width code or to per-lane inserts depending on
+    /// how the crate was split into codegen units, measured 10% apart on bench_lit8).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn light_batch_avx2(
@@ -174,12 +177,13 @@ impl LightingParams {
         back: bool,
         emit: &mut impl FnMut(usize, &[f32; 8], &[f32; 8]),
     ) {
-        self.light_batch_body(pos, normal, back, emit)
+        self.light_batch_body::<true>(pos, normal, back, emit)
     }
 
     /// The batch path without color material (the material is the same for every vertex).
+    /// `AVX`: light with [`avx::light_lanes`] (only from the AVX2 build).
     #[inline(always)]
-    fn light_batch_body(
+    fn light_batch_body<const AVX: bool>(
         &self,
         pos: &[[f32; 4]],
         normal: &[[f32; 3]],
@@ -223,6 +227,14 @@ impl LightingParams {
                 let mut prim = [[fc.base.x; LANES], [fc.base.y; LANES], [fc.base.z; LANES]];
                 let mut spec = [[0f32; LANES]; 3];
                 for (l, lc) in self.lights.iter().zip(&fc.lights) {
+                    #[cfg(target_arch = "x86_64")]
+                    if AVX {
+                        // SAFETY: AVX is only set by light_batch_avx2, which runs with AVX2.
+                        unsafe {
+                            avx::light_lanes(l, lc, fc.shininess, local, separate, &v, &n, &e, &mut prim, &mut spec)
+                        };
+                        continue;
+                    }
                     light_lanes(l, lc, fc.shininess, local, separate, &v, &n, &e, &mut prim, &mut spec);
                 }
                 // 2.14.6: both colors are clamped to [0, 1].
@@ -518,20 +530,24 @@ fn light_lanes(
     prim: &mut [Lanes; 3],
     spec: &mut [Lanes; 3],
 ) {
-    let (v, n, e) = (v.map(F8), n.map(F8), e.map(F8));
+    // Arrays are built element by element here, not with `map`: an array map over F8
+    // values was sometimes left as an out-of-line call in this loop (measured).
+    let f8x3 = |a: &[Lanes; 3]| [F8(a[0]), F8(a[1]), F8(a[2])];
+    let (v, n, e) = (f8x3(v), f8x3(n), f8x3(e));
     let lp = [splat(l.pos.x), splat(l.pos.y), splat(l.pos.z)];
     let (vp, mut k) = if l.positional {
         let d = [sub(lp[0], v[0]), sub(lp[1], v[1]), sub(lp[2], v[2])];
         let dist = sqrt(dot(d, d));
         let some = gt0(dist);
         let rcp = div(splat(1.0), dist);
-        let vp = d.map(|dc| select(some, mul(dc, rcp), splat(0.0)));
+        let sel = |dc: F8| select(some, mul(dc, rcp), splat(0.0));
+        let vp = [sel(d[0]), sel(d[1]), sel(d[2])];
         let att = if l.attenuation == [1.0, 0.0, 0.0] {
             // The default attenuation: 1 / (1 + 0 d + 0 d d) is 1 for finite d and NaN
             // otherwise, which is 1 + 0 d, without the division.
             add(splat(1.0), mul(splat(0.0), dist))
         } else {
-            let a = l.attenuation.map(splat);
+            let a = [splat(l.attenuation[0]), splat(l.attenuation[1]), splat(l.attenuation[2])];
             div(splat(1.0), add(add(a[0], mul(a[1], dist)), mul(mul(a[2], dist), dist)))
         };
         (vp, att)
@@ -540,7 +556,7 @@ fn light_lanes(
     };
     if l.spot {
         let sd = [splat(l.spot_dir.x), splat(l.spot_dir.y), splat(l.spot_dir.z)];
-        let c = dot(vp.map(neg), sd);
+        let c = dot([neg(vp[0]), neg(vp[1]), neg(vp[2])], sd);
         for j in 0..LANES {
             let c = c.0[j];
             let spot = if c >= l.cos_cutoff {
@@ -564,7 +580,8 @@ fn light_lanes(
         let s = [add(vp[0], e[0]), add(vp[1], e[1]), add(vp[2], e[2])];
         let rcp = div(splat(1.0), sqrt(dot(s, s)));
         let ok = finite_pos(rcp);
-        s.map(|sc| select(ok, mul(sc, rcp), splat(0.0)))
+        let sel = |sc: F8| select(ok, mul(sc, rcp), splat(0.0));
+        [sel(s[0]), sel(s[1]), sel(s[2])]
     };
     let ndh = max0(dot(n, h));
     let lit = gt0(ndl);
@@ -598,6 +615,179 @@ fn light_lanes(
         }
         let p = F8(prim[c]);
         prim[c] = select(on, add(p, mul(term, k)), p).0;
+    }
+}
+
+/// [`light_lanes`] in explicit AVX2, operation for operation (Rust's `max(0.0)` and
+/// `min(1.0)` are maxps/minps with the constant second, which is what they compile to; masks
+/// are compare results; `select` is a blend), so bit for bit the portable lanes and
+/// `LightingParams::light` (tested).
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use super::{whole_exponent, Lanes, PreLight, LANES};
+    use glam::Vec3;
+    use std::arch::x86_64::*;
+
+    type V3 = [__m256; 3];
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn dot(a: V3, b: V3) -> __m256 {
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a[0], b[0]), _mm256_mul_ps(a[1], b[1])), _mm256_mul_ps(a[2], b[2]))
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn load(a: &[Lanes; 3]) -> V3 {
+        // SAFETY: 8-lane loads of arrays of 8, with AVX2.
+        unsafe { [_mm256_loadu_ps(a[0].as_ptr()), _mm256_loadu_ps(a[1].as_ptr()), _mm256_loadu_ps(a[2].as_ptr())] }
+    }
+
+    /// x * r where `m` holds, else 0 (`select(m, mul(x, r), splat(0.0))`). Helpers rather
+    /// than closures: a closure does not take on its function's target features.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn sel_mul(x: __m256, r: __m256, m: __m256) -> __m256 {
+        _mm256_blendv_ps(_mm256_setzero_ps(), _mm256_mul_ps(x, r), m)
+    }
+
+    /// x^e per lane as `pow_int_lanes`: square-and-multiply in f64, one rounding to f32.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn pow_int(x: __m256, mut e: u32) -> __m256 {
+        let mut b = [_mm256_cvtps_pd(_mm256_castps256_ps128(x)), _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(x))];
+        let mut acc = [_mm256_set1_pd(1.0); 2];
+        while e > 0 {
+            if e & 1 != 0 {
+                acc = [_mm256_mul_pd(acc[0], b[0]), _mm256_mul_pd(acc[1], b[1])];
+            }
+            e >>= 1;
+            if e > 0 {
+                b = [_mm256_mul_pd(b[0], b[0]), _mm256_mul_pd(b[1], b[1])];
+            }
+        }
+        _mm256_set_m128(_mm256_cvtpd_ps(acc[1]), _mm256_cvtpd_ps(acc[0]))
+    }
+
+    /// See [`super::light_lanes`].
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    #[allow(clippy::too_many_arguments)]
+    pub unsafe fn light_lanes(
+        l: &PreLight,
+        [amb, dif, spc]: &[Vec3; 3],
+        shininess: f32,
+        local_viewer: bool,
+        separate: bool,
+        v: &[Lanes; 3],
+        n: &[Lanes; 3],
+        e: &[Lanes; 3],
+        prim: &mut [Lanes; 3],
+        spec: &mut [Lanes; 3],
+    ) {
+        // SAFETY: the AVX2 helpers above, with AVX2; loads and stores of arrays of 8 lanes.
+        unsafe {
+            let zero = _mm256_setzero_ps();
+            let one = _mm256_set1_ps(1.0);
+            let (v, n, e) = (load(v), load(n), load(e));
+            let lp = [_mm256_set1_ps(l.pos.x), _mm256_set1_ps(l.pos.y), _mm256_set1_ps(l.pos.z)];
+            let (vp, mut k) = if l.positional {
+                let d = [_mm256_sub_ps(lp[0], v[0]), _mm256_sub_ps(lp[1], v[1]), _mm256_sub_ps(lp[2], v[2])];
+                let dist = _mm256_sqrt_ps(dot(d, d));
+                let some = _mm256_cmp_ps::<_CMP_GT_OQ>(dist, zero);
+                let rcp = _mm256_div_ps(one, dist);
+                let vp = [sel_mul(d[0], rcp, some), sel_mul(d[1], rcp, some), sel_mul(d[2], rcp, some)];
+                let att = if l.attenuation == [1.0, 0.0, 0.0] {
+                    _mm256_add_ps(one, _mm256_mul_ps(zero, dist))
+                } else {
+                    let at = l.attenuation;
+                    let a = [_mm256_set1_ps(at[0]), _mm256_set1_ps(at[1]), _mm256_set1_ps(at[2])];
+                    let den = _mm256_add_ps(
+                        _mm256_add_ps(a[0], _mm256_mul_ps(a[1], dist)),
+                        _mm256_mul_ps(_mm256_mul_ps(a[2], dist), dist),
+                    );
+                    _mm256_div_ps(one, den)
+                };
+                (vp, att)
+            } else {
+                (lp, one)
+            };
+            if l.spot {
+                let sd = [_mm256_set1_ps(l.spot_dir.x), _mm256_set1_ps(l.spot_dir.y), _mm256_set1_ps(l.spot_dir.z)];
+                let sign = _mm256_set1_ps(-0.0);
+                let c = dot([_mm256_xor_ps(vp[0], sign), _mm256_xor_ps(vp[1], sign), _mm256_xor_ps(vp[2], sign)], sd);
+                let (mut cs, mut ks) = ([0f32; LANES], [0f32; LANES]);
+                _mm256_storeu_ps(cs.as_mut_ptr(), c);
+                _mm256_storeu_ps(ks.as_mut_ptr(), k);
+                for j in 0..LANES {
+                    let c = cs[j];
+                    let spot = if c >= l.cos_cutoff {
+                        // 2.1.1: 0^0 = 1.
+                        if l.spot_exponent == 0.0 {
+                            1.0
+                        } else {
+                            c.max(0.0).powf(l.spot_exponent)
+                        }
+                    } else {
+                        0.0
+                    };
+                    ks[j] *= spot;
+                }
+                k = _mm256_loadu_ps(ks.as_ptr());
+            }
+            let ndl = dot(n, vp);
+            let h = if !l.positional && !local_viewer {
+                [_mm256_set1_ps(l.half_inf.x), _mm256_set1_ps(l.half_inf.y), _mm256_set1_ps(l.half_inf.z)]
+            } else {
+                let s = [_mm256_add_ps(vp[0], e[0]), _mm256_add_ps(vp[1], e[1]), _mm256_add_ps(vp[2], e[2])];
+                let rcp = _mm256_div_ps(one, _mm256_sqrt_ps(dot(s, s)));
+                // Finite and positive: rcp - rcp == 0 (false for infinities and NaN), rcp > 0.
+                let ok = _mm256_and_ps(
+                    _mm256_cmp_ps::<_CMP_EQ_OQ>(_mm256_sub_ps(rcp, rcp), zero),
+                    _mm256_cmp_ps::<_CMP_GT_OQ>(rcp, zero),
+                );
+                [sel_mul(s[0], rcp, ok), sel_mul(s[1], rcp, ok), sel_mul(s[2], rcp, ok)]
+            };
+            let ndh = _mm256_max_ps(dot(n, h), zero);
+            let lit = _mm256_cmp_ps::<_CMP_GT_OQ>(ndl, zero);
+            // k != 0, true for NaN as Rust's !=.
+            let on = _mm256_cmp_ps::<_CMP_NEQ_UQ>(k, zero);
+            let need = _mm256_and_ps(lit, on);
+            let f = if shininess == 0.0 {
+                _mm256_blendv_ps(zero, one, need)
+            } else if let Some(ex) = whole_exponent(shininess) {
+                _mm256_blendv_ps(zero, pow_int(ndh, ex), need)
+            } else {
+                let (mut hs, mut fs, mut ns) = ([0f32; LANES], [0f32; LANES], [0f32; LANES]);
+                _mm256_storeu_ps(hs.as_mut_ptr(), ndh);
+                _mm256_storeu_ps(ns.as_mut_ptr(), need);
+                for j in 0..LANES {
+                    if ns[j].to_bits() != 0 {
+                        fs[j] = hs[j].powf(shininess);
+                    }
+                }
+                _mm256_loadu_ps(fs.as_ptr())
+            };
+            let nd = _mm256_max_ps(ndl, zero);
+            for c in 0..3 {
+                let mut term = _mm256_add_ps(_mm256_set1_ps(amb[c]), _mm256_mul_ps(_mm256_set1_ps(dif[c]), nd));
+                let sp = _mm256_mul_ps(_mm256_set1_ps(spc[c]), f);
+                if separate {
+                    // A light with k == 0 adds nothing (`face` skips it).
+                    let s = _mm256_loadu_ps(spec[c].as_ptr());
+                    let s = _mm256_blendv_ps(s, _mm256_add_ps(s, _mm256_mul_ps(sp, k)), need);
+                    _mm256_storeu_ps(spec[c].as_mut_ptr(), s);
+                } else {
+                    term = _mm256_blendv_ps(term, _mm256_add_ps(term, sp), lit);
+                }
+                let p = _mm256_loadu_ps(prim[c].as_ptr());
+                let p = _mm256_blendv_ps(p, _mm256_add_ps(p, _mm256_mul_ps(term, k)), on);
+                _mm256_storeu_ps(prim[c].as_mut_ptr(), p);
+            }
+        }
     }
 }
 
@@ -692,7 +882,7 @@ mod tests {
                 }
             };
             let mut got = Vec::new();
-            p.light_batch_body(&pos, &nrm, st.two_side, &mut |i, f, b| {
+            p.light_batch_body::<false>(&pos, &nrm, st.two_side, &mut |i, f, b| {
                 assert_eq!(i, got.len());
                 got.push((*f, *b));
             });
