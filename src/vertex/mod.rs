@@ -7,6 +7,8 @@ pub mod clip;
 pub mod feedback;
 pub mod lighting;
 pub mod texgen;
+#[cfg(target_arch = "x86_64")]
+mod transform8;
 
 use crate::gl::*;
 use crate::raster::bins::Recorder;
@@ -114,6 +116,14 @@ pub struct VertexParams {
 }
 
 /// What the fog varying carries (3.10).
+impl VertexParams {
+    /// The viewport mapping (sx, ox, sy, oy, sz, oz).
+    #[inline(always)]
+    pub fn viewport(&self) -> [f32; 6] {
+        [self.sx, self.ox, self.sy, self.oy, self.sz, self.oz]
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub enum FogVarying {
     /// |z_eye| of each vertex, fog factor computed per fragment.
@@ -400,7 +410,7 @@ pub fn draw(
                     for j in 0..2 {
                         select(c.var(idx[j] as usize), (ncol, nvar, two_side, false), &mut vars[j]);
                     }
-                    ([window(c.pos[idx[0] as usize], p), window(c.pos[idx[1] as usize], p)], vars)
+                    ([window(c.pos[idx[0] as usize], p.viewport()), window(c.pos[idx[1] as usize], p.viewport())], vars)
                 };
                 let verts = [vert(&ends[0], &vars[0][..nvar]), vert(&ends[1], &vars[1][..nvar])];
                 let d = DepthArgs { max: dmax, offset: 0.0 };
@@ -444,7 +454,7 @@ fn transform(
         // SAFETY: the CPU has AVX2 (checked at run time just above).
         return unsafe { transform_avx2(batch, p, planes, nuser, track_outside, s) };
     }
-    transform_body(batch, p, planes, nuser, track_outside, s)
+    transform_body::<false>(batch, p, planes, nuser, track_outside, s)
 }
 
 /// [`transform`] compiled for AVX2: the same operations (no FMA), in VEX encodings with
@@ -462,11 +472,11 @@ unsafe fn transform_avx2(
     track_outside: bool,
     s: &mut Scratch,
 ) -> (bool, bool) {
-    transform_body(batch, p, planes, nuser, track_outside, s)
+    transform_body::<true>(batch, p, planes, nuser, track_outside, s)
 }
 
 #[inline(always)]
-fn transform_body(
+fn transform_body<const AVX: bool>(
     batch: &Batch,
     p: &VertexParams,
     planes: &ClipPlanes,
@@ -484,7 +494,29 @@ fn transform_body(
     s.win.reserve(n);
     let mut any_outside = false;
     let mut all_outside = true;
-    for &o in &batch.pos {
+    let mut done = 0;
+    #[cfg(target_arch = "x86_64")]
+    if AVX && nuser == 0 {
+        // Whole groups of eight through the AVX2 pass (bit for bit this loop's results).
+        let vp = p.viewport();
+        for pos in batch.pos.chunks_exact(8) {
+            let pos: &[[f32; 4]; 8] = pos.try_into().expect("chunks of 8");
+            // SAFETY: AVX is only set by transform_avx2, which runs with AVX2.
+            let o = unsafe { transform8::transform8(pos, &p.mvp, vp, planes) };
+            for j in 0..8 {
+                any_outside |= o.outside[j];
+                all_outside &= o.outside[j];
+            }
+            if track_outside {
+                s.outside.extend_from_slice(&o.outside);
+            }
+            s.clip.extend_from_slice(&o.clip);
+            s.code.extend_from_slice(&o.code);
+            s.win.extend_from_slice(&o.win);
+        }
+        done = batch.pos.len() / 8 * 8;
+    }
+    for &o in &batch.pos[done..] {
         let ov = Vec4::from_array(o);
         let c = (p.mvp * ov).to_array();
         let w = c[3];
@@ -508,7 +540,7 @@ fn transform_body(
         }
         s.clip.push(c);
         s.code.push(code);
-        s.win.push(if code == 0 { window(c, p) } else { Win::default() });
+        s.win.push(if code == 0 { window(c, p.viewport()) } else { Win::default() });
     }
     (any_outside, all_outside)
 }
@@ -801,11 +833,11 @@ fn vert<'a>(w: &Win, var: &'a [f32]) -> WinVert<'a> {
 
 /// Divide and map to the viewport (2.11.1), then snap.
 #[inline(always)]
-fn window(c: [f32; 4], p: &VertexParams) -> Win {
+fn window(c: [f32; 4], [sx, ox, sy, oy, sz, oz]: [f32; 6]) -> Win {
     let inv_w = 1.0 / c[3];
-    let x = (c[0] * inv_w) * p.sx + p.ox;
-    let y = (c[1] * inv_w) * p.sy + p.oy;
-    let z = ((c[2] * inv_w) * p.sz + p.oz).clamp(0.0, 1.0);
+    let x = (c[0] * inv_w) * sx + ox;
+    let y = (c[1] * inv_w) * sy + oy;
+    let z = ((c[2] * inv_w) * sz + oz).clamp(0.0, 1.0);
     Win { xf: to_fixed(x), yf: to_fixed(y), x, y, z, inv_w }
 }
 
@@ -934,7 +966,7 @@ fn clip_polygon(
         return;
     }
     let flags: Vec<bool> = c.edge_flags().to_vec();
-    let wins: Vec<Win> = poly.iter().map(|&i| window(c.pos[i as usize], p)).collect();
+    let wins: Vec<Win> = poly.iter().map(|&i| window(c.pos[i as usize], p.viewport())).collect();
     // Facing of the clipped polygon from its exact fixed-point area.
     let mut area: i128 = 0;
     for k in 0..wins.len() {
