@@ -226,7 +226,135 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
     f: &mut Frags,
     v: &mut TileView,
 ) {
+    if !D32 && !BLEND && !FOG {
+        // SAFETY: AVX2 (this function's contract).
+        return unsafe {
+            if ctx.prim.persp {
+                plain_avx2::<C, OPAQUE, true>(ctx, f, v)
+            } else {
+                plain_avx2::<C, OPAQUE, false>(ctx, f, v)
+            }
+        };
+    }
     entry::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
+}
+
+/// `body` for a 24-bit depth buffer without blending or fog, in explicit AVX2 with the same
+/// operations lane by lane (max/min intrinsics are `clamp`/`clamp64`'s compare-selects and
+/// Rust's max/min with a constant second operand; `round_even` by the same constant), so the
+/// same bytes (the unit test compares both with the stage list). Depth rows are all loaded
+/// before any is stored, as in `body`; colors are stored with a masked store of the passing
+/// pixels, which leaves the others as `body`'s select does.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::needless_range_loop)]
+unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use std::arch::x86_64::*;
+    let z = &ctx.prim.z;
+    let zbase = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let off = PERSP as usize;
+    let pl = [ctx.planes[off], ctx.planes[off + 1], ctx.planes[off + 2], ctx.planes[off + 3]];
+    let cbase = pl.map(|p| p.a0 + p.dx * bx + p.dy * by);
+    let q = if PERSP { ctx.planes[0] } else { crate::raster::Plane::default() };
+    let qbase = q.a0 + q.dx * bx + q.dy * by;
+    // LEQUAL passes equal values, LESS does not (known at compile time).
+    let lequal = C::pass(1, 1);
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let idx_lo = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+    let idx_hi = _mm256_setr_pd(4.0, 5.0, 6.0, 7.0);
+    let idx = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+    let mut old = [_mm256_setzero_si256(); 8];
+    for (j, o) in old.iter_mut().enumerate() {
+        if (f.mask >> (8 * j)) as u8 == 0 {
+            continue;
+        }
+        match v.depth(f.x0, f.y0 + j as i32, 8) {
+            // SAFETY: an 8-word row.
+            Some(DepthRow::D24(r)) => *o = unsafe { _mm256_loadu_si256(r.as_ptr() as *const __m256i) },
+            _ => unreachable!("plain fused stage without a 24-bit depth buffer"),
+        }
+    }
+    let (zdx, zmin, zmax) = (_mm256_set1_pd(z.dx), _mm256_set1_pd(z.min), _mm256_set1_pd(z.max));
+    let mut passes = [0u8; 8];
+    let mut mask = 0u64;
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        // As body: clamp64(row_z + dx * i, min, max) + 0.5, truncated.
+        let row_z = _mm256_set1_pd(zbase + z.dy * j as f64);
+        let zz = |i: __m256d| {
+            let x = _mm256_add_pd(row_z, _mm256_mul_pd(zdx, i));
+            let x = _mm256_min_pd(_mm256_max_pd(x, zmin), zmax);
+            _mm256_cvttpd_epi32(_mm256_add_pd(x, _mm256_set1_pd(0.5)))
+        };
+        let zs = _mm256_set_m128i(zz(idx_hi), zz(idx_lo));
+        // 24-bit values: the signed compares order them as unsigned ones.
+        let pass = if lequal {
+            _mm256_xor_si256(_mm256_cmpgt_epi32(zs, old[j]), _mm256_set1_epi32(-1))
+        } else {
+            _mm256_cmpgt_epi32(old[j], zs)
+        };
+        let covered = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+        let pass = _mm256_and_si256(pass, covered);
+        old[j] = _mm256_blendv_epi8(old[j], zs, pass);
+        passes[j] = _mm256_movemask_ps(_mm256_castsi256_ps(pass)) as u8;
+        mask |= (passes[j] as u64) << (8 * j);
+    }
+    for (j, o) in old.iter().enumerate() {
+        if passes[j] == 0 {
+            continue;
+        }
+        match v.depth(f.x0, f.y0 + j as i32, 8) {
+            // SAFETY: an 8-word row.
+            Some(DepthRow::D24(r)) => unsafe { _mm256_storeu_si256(r.as_mut_ptr() as *mut __m256i, *o) },
+            _ => unreachable!("plain fused stage without a 24-bit depth buffer"),
+        }
+    }
+    f.mask = mask;
+    let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
+    let magic = _mm256_set1_ps(12_582_912.0);
+    // to_u8: round_even(c.max(0.0).min(1.0) * 255.0), then an exact conversion.
+    let byte = |c: __m256| {
+        let c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
+        _mm256_cvttps_epi32(_mm256_sub_ps(_mm256_add_ps(_mm256_mul_ps(c, _mm256_set1_ps(255.0)), magic), magic))
+    };
+    for j in 0..8 {
+        let pass = passes[j];
+        if pass == 0 {
+            continue;
+        }
+        let w = if PERSP {
+            let row = _mm256_set1_ps(qbase + q.dy * j as f32);
+            _mm256_div_ps(one, _mm256_add_ps(row, _mm256_mul_ps(_mm256_set1_ps(q.dx), idx)))
+        } else {
+            one
+        };
+        // As body's non-blending, non-fog channels: clamp(row + dx * i (times w), min, max).
+        let ch = |k: usize| {
+            let p = pl[k];
+            let row = _mm256_set1_ps(cbase[k] + p.dy * j as f32);
+            let x = _mm256_add_ps(row, _mm256_mul_ps(_mm256_set1_ps(p.dx), idx));
+            let x = if PERSP { _mm256_mul_ps(x, w) } else { x };
+            _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(p.min)), _mm256_set1_ps(p.max))
+        };
+        let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(ch(3)) };
+        let out = _mm256_or_si256(
+            _mm256_or_si256(byte(ch(0)), _mm256_slli_epi32::<8>(byte(ch(1)))),
+            _mm256_or_si256(_mm256_slli_epi32::<16>(byte(ch(2))), _mm256_slli_epi32::<24>(a)),
+        );
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
+        // SAFETY: an 8-word row.
+        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
