@@ -320,11 +320,15 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
     }
     f.mask = mask;
     let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
-    let magic = _mm256_set1_ps(12_582_912.0);
-    // to_u8: round_even(c.max(0.0).min(1.0) * 255.0), then an exact conversion.
+    // to_u8: round_even(c.max(0.0).min(1.0) * 255.0) as an integer. cvtps2dq rounds to
+    // nearest even (the default MXCSR, which nothing changes), the same integer as
+    // round_even and truncation. The clamp to [0, 1] is skipped when the channel planes'
+    // own clamps already keep every value there (vertex colors are clamped to [0, 1], so
+    // always in practice): it would return its input.
+    let in_unit = pl.iter().all(|p| p.min >= 0.0 && p.max <= 1.0);
     let byte = |c: __m256| {
-        let c = _mm256_min_ps(_mm256_max_ps(c, zero), one);
-        _mm256_cvttps_epi32(_mm256_sub_ps(_mm256_add_ps(_mm256_mul_ps(c, _mm256_set1_ps(255.0)), magic), magic))
+        let c = if in_unit { c } else { _mm256_min_ps(_mm256_max_ps(c, zero), one) };
+        _mm256_cvtps_epi32(_mm256_mul_ps(c, _mm256_set1_ps(255.0)))
     };
     for j in 0..8 {
         let pass = passes[j];
@@ -519,15 +523,18 @@ mod tests {
                                 _ => None,
                             };
                             // Colors and fog distance sometimes outside [min, max] so the
-                            // clamps matter; the depth plane crosses the buffer's values.
+                            // clamps matter, and on every fourth block ranges reaching
+                            // outside [0, 1] so the byte conversion's own clamp does; the
+                            // depth plane crosses the buffer's values.
+                            let wide = n % 4 == 3;
                             let plane = |rng: &mut Rng| {
-                                let lo = rng.unit() * 0.5;
+                                let lo = if wide { rng.unit() - 0.6 } else { rng.unit() * 0.5 };
                                 Plane {
                                     a0: rng.unit() * 1.4 - 0.2,
                                     dx: (rng.unit() - 0.5) * 0.2,
                                     dy: (rng.unit() - 0.5) * 0.2,
                                     min: lo,
-                                    max: lo + 0.5,
+                                    max: lo + if wide { 1.2 } else { 0.5 },
                                 }
                             };
                             let mut planes: Vec<Plane> = (0..6).map(|_| plane(&mut rng)).collect();
