@@ -226,25 +226,27 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
     f: &mut Frags,
     v: &mut TileView,
 ) {
-    if !D32 && !BLEND && !FOG {
+    if !D32 {
         // SAFETY: AVX2 (this function's contract).
         return unsafe {
             if ctx.prim.persp {
-                plain_avx2::<C, OPAQUE, true>(ctx, f, v)
+                kernel_avx2::<C, BLEND, FOG, OPAQUE, true>(ctx, f, v)
             } else {
-                plain_avx2::<C, OPAQUE, false>(ctx, f, v)
+                kernel_avx2::<C, BLEND, FOG, OPAQUE, false>(ctx, f, v)
             }
         };
     }
     entry::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v)
 }
 
-/// `body` for a 24-bit depth buffer without blending or fog, in explicit AVX2 with the same
-/// operations lane by lane (max/min intrinsics are `clamp`/`clamp64`'s compare-selects and
-/// Rust's max/min with a constant second operand; `round_even` by the same constant), so the
-/// same bytes (the unit test compares both with the stage list). Depth rows are all loaded
-/// before any is stored, as in `body`; colors are stored with a masked store of the passing
-/// pixels, which leaves the others as `body`'s select does.
+/// `body` for a 24-bit depth buffer in explicit AVX2 with the same operations lane by lane
+/// (max/min intrinsics are `clamp`/`clamp64`'s compare-selects and Rust's max/min with a
+/// constant second operand, and, for the channel clamps under blending or fog, Rust's
+/// max/min up to the sign of a zero, which no output byte depends on; rounding to even is
+/// roundps/cvtps2dq), so the same bytes (the unit test compares both with the stage list).
+/// Depth rows are all loaded before any is stored, and the destination colors before any
+/// is written, as in `body`; colors are stored with a masked store of the passing pixels,
+/// which leaves the others as `body`'s select does.
 ///
 /// # Safety
 /// The CPU must have AVX2.
@@ -252,7 +254,11 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
 #[inline]
 #[target_feature(enable = "avx2")]
 #[allow(clippy::needless_range_loop)]
-unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+unsafe fn kernel_avx2<C: Cmp, const BLEND: bool, const FOG: bool, const OPAQUE: bool, const PERSP: bool>(
+    ctx: &FragCtx,
+    f: &mut Frags,
+    v: &mut TileView,
+) {
     use std::arch::x86_64::*;
     let z = &ctx.prim.z;
     let zbase = z.a0 + z.dx * (f.x0 - ctx.prim.ref_x) as f64 + z.dy * (f.y0 - ctx.prim.ref_y) as f64;
@@ -277,7 +283,7 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
         match v.depth(f.x0, f.y0 + j as i32, 8) {
             // SAFETY: an 8-word row.
             Some(DepthRow::D24(r)) => *o = unsafe { _mm256_loadu_si256(r.as_ptr() as *const __m256i) },
-            _ => unreachable!("plain fused stage without a 24-bit depth buffer"),
+            _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
         }
     }
     let (zdx, zmin, zmax) = (_mm256_set1_pd(z.dx), _mm256_set1_pd(z.min), _mm256_set1_pd(z.max));
@@ -315,7 +321,7 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
         match v.depth(f.x0, f.y0 + j as i32, 8) {
             // SAFETY: an 8-word row.
             Some(DepthRow::D24(r)) => unsafe { _mm256_storeu_si256(r.as_mut_ptr() as *mut __m256i, *o) },
-            _ => unreachable!("plain fused stage without a 24-bit depth buffer"),
+            _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
         }
     }
     f.mask = mask;
@@ -325,11 +331,29 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
     // round_even and truncation. The clamp to [0, 1] is skipped when the channel planes'
     // own clamps already keep every value there (vertex colors are clamped to [0, 1], so
     // always in practice): it would return its input.
-    let in_unit = pl.iter().all(|p| p.min >= 0.0 && p.max <= 1.0);
+    // (Not under fog, whose mix could round a hair past 1.)
+    let in_unit = !FOG && pl.iter().all(|p| p.min >= 0.0 && p.max <= 1.0);
     let byte = |c: __m256| {
         let c = if in_unit { c } else { _mm256_min_ps(_mm256_max_ps(c, zero), one) };
         _mm256_cvtps_epi32(_mm256_mul_ps(c, _mm256_set1_ps(255.0)))
     };
+    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::raster::Plane::default() };
+    let fbase = fp.a0 + fp.dx * bx + fp.dy * by;
+    let (fend, fden, fcol) = match ctx.state.fog {
+        Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
+        None => (0.0, 1.0, [0.0; 4]),
+    };
+    let mut dst = [_mm256_setzero_si256(); 8];
+    if BLEND {
+        for (j, d) in dst.iter_mut().enumerate() {
+            if passes[j] == 0 {
+                continue;
+            }
+            let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+            // SAFETY: an 8-word row.
+            *d = unsafe { _mm256_loadu_si256(row.as_ptr() as *const __m256i) };
+        }
+    }
     for j in 0..8 {
         let pass = passes[j];
         if pass == 0 {
@@ -341,7 +365,7 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
         } else {
             one
         };
-        // As body's non-blending, non-fog channels: clamp(row + dx * i (times w), min, max).
+        // As body: clamp(row + dx * i (times w), min, max) per channel.
         let ch = |k: usize| {
             let p = pl[k];
             let row = _mm256_set1_ps(cbase[k] + p.dy * j as f32);
@@ -349,11 +373,68 @@ unsafe fn plain_avx2<C: Cmp, const OPAQUE: bool, const PERSP: bool>(ctx: &FragCt
             let x = if PERSP { _mm256_mul_ps(x, w) } else { x };
             _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(p.min)), _mm256_set1_ps(p.max))
         };
-        let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(ch(3)) };
-        let out = _mm256_or_si256(
-            _mm256_or_si256(byte(ch(0)), _mm256_slli_epi32::<8>(byte(ch(1)))),
-            _mm256_or_si256(_mm256_slli_epi32::<16>(byte(ch(2))), _mm256_slli_epi32::<24>(a)),
-        );
+        let mut c = [ch(0), ch(1), ch(2), ch(3)];
+        if FOG {
+            // As body: d = (fbase + dx i) + dy j (divided by (qbase + q.dx i) + q.dy j),
+            // clamped; x = (end - d) / (end - start); 1 where x >= 1 or NaN; then max(x, 0).
+            let jf = j as f32;
+            let d = _mm256_add_ps(
+                _mm256_add_ps(_mm256_set1_ps(fbase), _mm256_mul_ps(_mm256_set1_ps(fp.dx), idx)),
+                _mm256_set1_ps(fp.dy * jf),
+            );
+            let d = if PERSP {
+                let den = _mm256_add_ps(
+                    _mm256_add_ps(_mm256_set1_ps(qbase), _mm256_mul_ps(_mm256_set1_ps(q.dx), idx)),
+                    _mm256_set1_ps(q.dy * jf),
+                );
+                _mm256_div_ps(d, den)
+            } else {
+                d
+            };
+            let d = _mm256_min_ps(_mm256_max_ps(d, _mm256_set1_ps(fp.min)), _mm256_set1_ps(fp.max));
+            let x = _mm256_div_ps(_mm256_sub_ps(_mm256_set1_ps(fend), d), _mm256_set1_ps(fden));
+            let x = _mm256_blendv_ps(x, one, _mm256_cmp_ps::<_CMP_NLT_UQ>(x, one));
+            let t = _mm256_max_ps(x, zero);
+            let u = _mm256_sub_ps(one, t);
+            for (k, ck) in c.iter_mut().take(3).enumerate() {
+                *ck = _mm256_add_ps(_mm256_mul_ps(t, *ck), _mm256_mul_ps(u, _mm256_set1_ps(fcol[k])));
+            }
+        }
+        let out = if BLEND {
+            // As blend::over_rgba8_body: the source at 8-bit precision, over the destination.
+            let inv = _mm256_set1_ps(255.0);
+            let q = |x: __m256| {
+                let x = _mm256_min_ps(_mm256_max_ps(x, zero), one);
+                _mm256_div_ps(
+                    _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm256_mul_ps(x, inv)),
+                    inv,
+                )
+            };
+            let a = q(c[3]);
+            let na = _mm256_sub_ps(one, a);
+            let mut out = _mm256_setzero_si256();
+            for (k, ck) in c.iter().enumerate() {
+                let s = if k == 3 { a } else { q(*ck) };
+                let dk = match k {
+                    0 => _mm256_and_si256(dst[j], _mm256_set1_epi32(0xFF)),
+                    1 => _mm256_and_si256(_mm256_srli_epi32::<8>(dst[j]), _mm256_set1_epi32(0xFF)),
+                    2 => _mm256_and_si256(_mm256_srli_epi32::<16>(dst[j]), _mm256_set1_epi32(0xFF)),
+                    _ => _mm256_srli_epi32::<24>(dst[j]),
+                };
+                let dv = _mm256_div_ps(_mm256_cvtepi32_ps(dk), inv);
+                let r = _mm256_add_ps(_mm256_mul_ps(s, a), _mm256_mul_ps(dv, na));
+                let r = _mm256_min_ps(_mm256_max_ps(r, zero), one);
+                let b = _mm256_cvtps_epi32(_mm256_mul_ps(r, inv));
+                out = _mm256_or_si256(out, _mm256_sllv_epi32(b, _mm256_set1_epi32(8 * k as i32)));
+            }
+            out
+        } else {
+            let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(c[3]) };
+            _mm256_or_si256(
+                _mm256_or_si256(byte(c[0]), _mm256_slli_epi32::<8>(byte(c[1]))),
+                _mm256_or_si256(_mm256_slli_epi32::<16>(byte(c[2])), _mm256_slli_epi32::<24>(a)),
+            )
+        };
         let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
         let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
         // SAFETY: an 8-word row.
