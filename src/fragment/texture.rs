@@ -8,8 +8,10 @@
 //! upper-left pixel (the top-left of a y-down raster, llvmpipe's reference pixel):
 //! ∂/∂x = c(x0 + 1, y0 + 1) - c(x0, y0 + 1), ∂/∂y = c(x0, y0 + 1) - c(x0, y0). These are the
 //! exact derivatives for affine coordinates and a one-pixel secant under perspective.
-//! ρ is the exact formula of 3.8.8 on them (no approximation of the norm or of log2, unlike
-//! llvmpipe's default, so λ = log2 ρ exactly for screen-aligned mappings): λ = ½ log2 ρ².
+//! ρ is the exact formula of 3.8.8 on them (no approximation of the norm, unlike llvmpipe's
+//! default, so λ = log2 ρ exactly for screen-aligned mappings): λ = ½ log2 ρ². log2 is
+//! libm's, except in the AVX2 fast stage, which takes an 8-lane polynomial within 1 ulp of
+//! it and exact at powers of two ([`sample::log2_8_avx2`]).
 //!
 //! Two stages: the general one (any number of units, any target, filter, wrap mode and
 //! environment, through `texture::sample` and `texture::env`), and a fast one for the common
@@ -17,8 +19,9 @@
 //! sizes or CLAMP_TO_EDGE): integer filtering (`texture::fast`) and MODULATE, REPLACE and DECAL
 //! on RGB and RGBA textures applied directly. Its AVX2 build filters two adjacent quads
 //! (8 pixels) at once when they share their levels ([`fast::avx2::filter8`], bit for bit the
-//! scalar sampler). Both stages use the same λ and level selection ([`sample::select_levels`];
-//! the fast stage through the draw's [`LevelSelect`], skipping λ when it cannot matter).
+//! scalar sampler) and selects the levels of a block's 16 quads in vector lanes. Both stages
+//! use the same level selection ([`sample::select_levels`]; the fast stage through the
+//! draw's [`LevelSelect`], skipping λ when it cannot matter).
 
 use super::{FragCtx, Frags, Stage};
 use crate::context::texture::MAX_UNITS;
