@@ -1,7 +1,7 @@
 //! Color interpolation: the primary color of each covered fragment from the primitive's
 //! planes (flat planes have zero gradients). Perspective-correct primitives interpolate c/w
 //! and 1/w and divide per fragment (3.5.1); results clamp to the vertex-value range (with
-//! [`super::clamp`]: one max and one min instruction; the vertex values are never NaN, as the
+//! `fragment::clamp`: one max and one min instruction; the vertex values are never NaN, as the
 //! vertex stage clamps colors to [0, 1]).
 
 use super::{clamp, FragCtx, Frags, Stage};
