@@ -75,6 +75,12 @@ fn quad_bits(q: usize) -> u64 {
 /// (axes of size 0 do not count). See the module doc for the differences used.
 #[inline(always)]
 fn quad_lambda<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> f32 {
+    0.5 * quad_rho2(c, size, q).log2()
+}
+
+/// ρ² of quad `q`: max(|∂/∂x|², |∂/∂y|²) in texels, as [`quad_lambda`] takes its log2.
+#[inline(always)]
+fn quad_rho2<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> f32 {
     let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
     let (px, py) = (p0 + 1, p0 - 8);
     let (mut rx, mut ry) = (0.0f32, 0.0f32);
@@ -86,7 +92,7 @@ fn quad_lambda<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> 
             ry += dy * dy;
         }
     }
-    0.5 * rx.max(ry).log2()
+    rx.max(ry)
 }
 
 fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
@@ -218,27 +224,12 @@ fn quad_levels(
 }
 
 /// λ plus the two biases of all 16 quads, as [`quad_lambda`] + `bias` + `obj_bias` but with
-/// the vector log2 ([`sample::log2_8_avx2`], within 1 ulp of libm's). For two coordinates
-/// with non-zero sizes (2D textures: the fast stage's).
+/// the vector log2 ([`sample::log2_8_avx2`], within 1 ulp of libm's).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn block_lambdas_avx2(c: &[[f32; 64]; 2], size: [f32; 3], bias: f32, obj_bias: f32) -> [f32; 16] {
     use std::arch::x86_64::*;
-    debug_assert!(size[0] != 0.0 && size[1] != 0.0);
-    // max(|d/dx|², |d/dy|²) per quad, the terms in quad_lambda's order.
-    let mut m = [0f32; 16];
-    for (q, o) in m.iter_mut().enumerate() {
-        let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
-        let (px, py) = (p0 + 1, p0 - 8);
-        let (mut rx, mut ry) = (0.0f32, 0.0f32);
-        for k in 0..2 {
-            let dx = (c[k][px] - c[k][p0]) * size[k];
-            let dy = (c[k][p0] - c[k][py]) * size[k];
-            rx += dx * dx;
-            ry += dy * dy;
-        }
-        *o = rx.max(ry);
-    }
+    let m: [f32; 16] = std::array::from_fn(|q| quad_rho2(c, size, q));
     let mut lam = [0f32; 16];
     for h in 0..2 {
         // SAFETY: the AVX2 build (the only caller is the SIMD stage); 8-lane loads and stores
@@ -276,7 +267,7 @@ fn block_levels<const SIMD: bool>(
     let sel = &t.select;
     let fixed = sel.constant();
     #[cfg(target_arch = "x86_64")]
-    if SIMD && fixed.is_none() && sel.vector() && t.size[0] != 0.0 && t.size[1] != 0.0 {
+    if SIMD && fixed.is_none() && sel.vector() {
         let lam = block_lambdas_avx2(c, t.size, t.env.lod_bias, t.obj.lod_bias);
         let (mut l0, mut w) = ([0i32; 16], [0u32; 16]);
         // SAFETY: SIMD is only set by the AVX2 build of the stage (see `choose`); the
