@@ -255,7 +255,9 @@ fn coverage_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
 
 /// Whether the AVX2 variants of the hot stages may be used. Each such stage is the same
 /// Rust code compiled twice (baseline x86-64 and AVX2, chosen when the state snapshot is
-/// built); without fused multiply-add the results are bit-identical, only wider.
+/// built), or an AVX2 kernel in intrinsics beside the portable code it is tested against;
+/// without fused multiply-add the results are bit-identical, only wider (the one exception,
+/// the fast texture stage's log2, is in docs/ARCHITECTURE.md).
 #[inline]
 pub fn use_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]

@@ -18,7 +18,7 @@
 //! case of one unit with a texture [`fast::eligible`] takes (2D, color, REPEAT on power-of-two
 //! sizes or CLAMP_TO_EDGE): integer filtering (`texture::fast`) and MODULATE, REPLACE and DECAL
 //! on RGB and RGBA textures applied directly. Its AVX2 build filters two adjacent quads
-//! (8 pixels) at once when they share their levels ([`fast::avx2::filter8`], bit for bit the
+//! (8 pixels) at once when they share their levels ([`fast::avx2::filter8_regs`], bit for bit the
 //! scalar sampler) and selects the levels of a block's 16 quads in vector lanes. Both stages
 //! use the same level selection ([`sample::select_levels`]; the fast stage through the
 //! draw's [`LevelSelect`], skipping λ when it cannot matter).

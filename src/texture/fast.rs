@@ -192,7 +192,7 @@ fn lerp(a: u64, b: u64, w: u64) -> u64 {
 /// the texels gathered, the filter in 16-bit lanes (four pixels' four components per
 /// register). Every operation is the scalar one lane by lane, so results are bit-identical
 /// (tested below); NaN coordinates, which the scalar `as i32` maps to 0 and the vector
-/// conversion to i32::MIN, select the same texels and weights (see [`avx2::filter8`]).
+/// conversion to i32::MIN, select the same texels and weights (see [`avx2::filter8_regs`]).
 #[cfg(target_arch = "x86_64")]
 pub mod avx2 {
     use super::{Level, ROUND_MAGIC};
@@ -315,7 +315,7 @@ pub mod avx2 {
     unsafe fn level(l: &Level, rs: __m256, rt: __m256, linear: bool) -> (__m256i, __m256i) {
         // SAFETY: the AVX2 helpers of this module, with AVX2. Gathers: every tap is wrapped
         // into 0..w (i) and 0..h (j), so j * w + i < w * h <= l.data.len() (`l.full`,
-        // checked by filter8).
+        // checked by filter8_regs).
         unsafe {
             // j * w: a shift for power-of-two widths (every REPEAT level), else a multiply.
             let row = |j: __m256i| {
@@ -346,12 +346,11 @@ pub mod avx2 {
         }
     }
 
-    /// `out[k]` = the scalar `lvl0.filter(s[k], t[k], linear)`, or with `lvl1`,
-    /// `lerp_words(lvl0.filter(..), lvl1.filter(..), w[k])` (`w[k]` in 0..=255: trilinear
-    /// weights are truncated fractions of 256).
+    /// [`filter8_regs`] on arrays (the tests' form).
     ///
     /// # Safety
     /// The CPU must have AVX2.
+    #[cfg(test)]
     #[inline]
     #[target_feature(enable = "avx2")]
     pub unsafe fn filter8(
@@ -373,9 +372,11 @@ pub mod avx2 {
         }
     }
 
-    /// [`filter8`] on registers: the eight filtered words. The texture stage builds its
-    /// lanes in registers (two 4-pixel row pieces) and passes them here directly: going
-    /// through arrays written as two halves and read whole stalled on store forwarding.
+    /// Lane k of the result = the scalar `lvl0.filter(s[k], t[k], linear)`, or with `lvl1`,
+    /// `lerp_words(lvl0.filter(..), lvl1.filter(..), w[k])` (`w[k]` in 0..=255: trilinear
+    /// weights are truncated fractions of 256). On registers: the texture stage builds its
+    /// lanes there (two 4-pixel row pieces); going through arrays written as two halves and
+    /// read whole stalled on store forwarding.
     ///
     /// # Safety
     /// The CPU must have AVX2.
