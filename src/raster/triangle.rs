@@ -28,8 +28,14 @@ pub fn rect_mask(bx: i32, by: i32, r: Rect) -> u64 {
 pub fn cover(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
     #[cfg(target_arch = "x86_64")]
     if avx2() {
+        let mut emit = emit;
         // SAFETY: avx2() checked that the CPU has AVX2.
-        unsafe { cover_avx2(edges, area, emit) };
+        unsafe {
+            if area.x1 - area.x0 <= SMALL && area.y1 - area.y0 <= SMALL && cover_small_avx2(edges, area, &mut emit) {
+                return;
+            }
+            cover_avx2(edges, area, emit)
+        };
         return;
     }
     cover_body::<false>(edges, area, emit)
@@ -48,6 +54,65 @@ fn avx2() -> bool {
 #[target_feature(enable = "avx2")]
 unsafe fn cover_avx2(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
     cover_body::<true>(edges, area, emit)
+}
+
+/// Boxes up to this many pixels wide and high take [`cover_small_avx2`].
+const SMALL: i32 = 16;
+
+/// Coverage of a small triangle (box at most [`SMALL`] pixels each way, so a few blocks):
+/// every block of the box gets its per-pixel tests at once, only in the box's rows, with no
+/// block-level accept or reject test first (for boxes this size it would cost as much as
+/// the tests it saves). The three edges are tested together in eight i32 lanes, a pixel
+/// being outside when any edge value's sign bit is set; values are exact under the same
+/// bound and clamp as [`partial_mask_avx2`]'s. False (nothing emitted) for edges too steep
+/// for i32 lanes, which the general walk takes.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn cover_small_avx2(edges: &[Edge; 3], area: Rect, emit: &mut impl FnMut(i32, i32, u64)) -> bool {
+    use std::arch::x86_64::*;
+    if area.is_empty() {
+        return true;
+    }
+    let s = edges.map(|e| (e.a * FIXED_ONE, e.b * FIXED_ONE));
+    if s.iter().any(|&(sx, sy)| sx.abs() + sy.abs() >= 1 << 27) {
+        return false;
+    }
+    let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let cols = s.map(|(sx, _)| _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
+    let rows = s.map(|(_, sy)| _mm256_set1_epi32(sy as i32));
+    let mut by = area.y0 & !(BLOCK - 1);
+    while by < area.y1 {
+        let (r0, r1) = ((area.y0 - by).max(0), (area.y1 - by).min(BLOCK));
+        let mut bx = area.x0 & !(BLOCK - 1);
+        while bx < area.x1 {
+            let (c0, c1) = ((area.x0 - bx).max(0), (area.x1 - bx).min(BLOCK));
+            let in_box = ((1u32 << c1) - (1u32 << c0)) as u8;
+            let v = |k: usize| {
+                let e = edges[k].at_pixel(bx, by + r0).clamp(-(1 << 30), 1 << 30);
+                _mm256_add_epi32(_mm256_set1_epi32(e as i32), cols[k])
+            };
+            let (mut v0, mut v1, mut v2) = (v(0), v(1), v(2));
+            let mut mask = 0u64;
+            for j in r0..r1 {
+                let any_neg = _mm256_or_si256(_mm256_or_si256(v0, v1), v2);
+                let outside = _mm256_movemask_ps(_mm256_castsi256_ps(any_neg)) as u8;
+                mask |= ((!outside & in_box) as u64) << (8 * j);
+                v0 = _mm256_add_epi32(v0, rows[0]);
+                v1 = _mm256_add_epi32(v1, rows[1]);
+                v2 = _mm256_add_epi32(v2, rows[2]);
+            }
+            if mask != 0 {
+                emit(bx, by, mask);
+            }
+            bx += BLOCK;
+        }
+        by += BLOCK;
+    }
+    true
 }
 
 /// `AVX2` only from [`cover_avx2`], which runs on CPUs with AVX2.
@@ -270,6 +335,65 @@ mod tests {
         }
         println!("{fast} of {total} blocks took the i32 lanes");
         assert!(fast > total / 4, "too few blocks exercised the fast path");
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn small_cover_matches_pixel_tests() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut seed = 0x0bad_cafe_1234_5678u64;
+        let mut rnd = |m: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * m as u64 + 1)) as i64 - m
+        };
+        let (mut taken, mut total) = (0, 0);
+        for n in 0..20000 {
+            // Vertices within a few pixels of each other (boxes of one to a few blocks, on
+            // and off block boundaries), some with a far vertex clipped by the box.
+            let c = (rnd(40 * 256), rnd(40 * 256));
+            let span = if n % 5 == 0 { 1 << 24 } else { 10 * 256 };
+            let p = [c, (c.0 + rnd(span), c.1 + rnd(span)), (c.0 + rnd(span), c.1 + rnd(span))];
+            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            if area == 0 {
+                continue;
+            }
+            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let (x0, y0) = ((c.0 >> 8) as i32 + rnd(6) as i32, (c.1 >> 8) as i32 + rnd(6) as i32);
+            let r = Rect { x0, y0, x1: x0 + 1 + rnd(8).abs() as i32 * 2, y1: y0 + 1 + rnd(8).abs() as i32 * 2 };
+            let mut want = Vec::new();
+            for y in r.y0..r.y1 {
+                for x in r.x0..r.x1 {
+                    if edges.iter().all(|e| e.at_pixel(x, y) >= 0) {
+                        want.push((x, y));
+                    }
+                }
+            }
+            let mut got = Vec::new();
+            total += 1;
+            // SAFETY: AVX2 checked above.
+            let ok = unsafe {
+                cover_small_avx2(&edges, r, &mut |bx, by, m| {
+                    assert_eq!((bx % 8, by % 8), (0, 0));
+                    for i in crate::fragment::bits(m) {
+                        got.push((bx + (i & 7) as i32, by + (i >> 3) as i32));
+                    }
+                })
+            };
+            if ok {
+                taken += 1;
+                got.sort_by_key(|&(x, y)| (y, x));
+                assert_eq!(got, want, "{p:?} {r:?}");
+            } else {
+                assert!(got.is_empty());
+            }
+        }
+        println!("{taken} of {total} triangles took the small path");
+        assert!(taken > total / 2);
     }
 
     #[test]
