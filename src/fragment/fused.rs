@@ -229,10 +229,13 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
     if !D32 {
         // SAFETY: AVX2 (this function's contract).
         return unsafe {
-            if ctx.prim.persp {
-                kernel_avx2::<C, BLEND, FOG, OPAQUE, true>(ctx, f, v)
-            } else {
-                kernel_avx2::<C, BLEND, FOG, OPAQUE, false>(ctx, f, v)
+            // Blocks with every row covered (inside bigger triangles) loop over the eight
+            // rows unrolled; the others over their covered rows only.
+            match (ctx.prim.persp, super::row_bits(f.mask) == 0xFF) {
+                (true, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, true>(ctx, f, v),
+                (true, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, false>(ctx, f, v),
+                (false, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, true>(ctx, f, v),
+                (false, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, false>(ctx, f, v),
             }
         };
     }
@@ -254,7 +257,14 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
 #[inline]
 #[target_feature(enable = "avx2")]
 #[allow(clippy::needless_range_loop)]
-unsafe fn kernel_avx2<C: Cmp, const BLEND: bool, const FOG: bool, const OPAQUE: bool, const PERSP: bool>(
+unsafe fn kernel_avx2<
+    C: Cmp,
+    const BLEND: bool,
+    const FOG: bool,
+    const OPAQUE: bool,
+    const PERSP: bool,
+    const ALL_ROWS: bool,
+>(
     ctx: &FragCtx,
     f: &mut Frags,
     v: &mut TileView,
@@ -275,25 +285,23 @@ unsafe fn kernel_avx2<C: Cmp, const BLEND: bool, const FOG: bool, const OPAQUE: 
     let idx_lo = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
     let idx_hi = _mm256_setr_pd(4.0, 5.0, 6.0, 7.0);
     let idx = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+    // Loops run over the covered rows only (small triangles cover one or two rows of their
+    // block; a test per row of all eight mispredicted).
+    let covered_rows = super::row_bits(f.mask);
+    let rows = |r: u8| super::Rows::<ALL_ROWS>::new(r);
     let mut old = [_mm256_setzero_si256(); 8];
-    for (j, o) in old.iter_mut().enumerate() {
-        if (f.mask >> (8 * j)) as u8 == 0 {
-            continue;
-        }
+    for j in rows(covered_rows) {
         match v.depth(f.x0, f.y0 + j as i32, 8) {
             // SAFETY: an 8-word row.
-            Some(DepthRow::D24(r)) => *o = unsafe { _mm256_loadu_si256(r.as_ptr() as *const __m256i) },
+            Some(DepthRow::D24(r)) => old[j] = unsafe { _mm256_loadu_si256(r.as_ptr() as *const __m256i) },
             _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
         }
     }
     let (zdx, zmin, zmax) = (_mm256_set1_pd(z.dx), _mm256_set1_pd(z.min), _mm256_set1_pd(z.max));
     let mut passes = [0u8; 8];
     let mut mask = 0u64;
-    for j in 0..8 {
+    for j in rows(covered_rows) {
         let rm = (f.mask >> (8 * j)) as u8;
-        if rm == 0 {
-            continue;
-        }
         // As body: clamp64(row_z + dx * i, min, max) + 0.5, truncated.
         let row_z = _mm256_set1_pd(zbase + z.dy * j as f64);
         let zz = |i: __m256d| {
@@ -314,13 +322,11 @@ unsafe fn kernel_avx2<C: Cmp, const BLEND: bool, const FOG: bool, const OPAQUE: 
         passes[j] = _mm256_movemask_ps(_mm256_castsi256_ps(pass)) as u8;
         mask |= (passes[j] as u64) << (8 * j);
     }
-    for (j, o) in old.iter().enumerate() {
-        if passes[j] == 0 {
-            continue;
-        }
+    let passed_rows = super::row_bits(mask);
+    for j in rows(passed_rows) {
         match v.depth(f.x0, f.y0 + j as i32, 8) {
             // SAFETY: an 8-word row.
-            Some(DepthRow::D24(r)) => unsafe { _mm256_storeu_si256(r.as_mut_ptr() as *mut __m256i, *o) },
+            Some(DepthRow::D24(r)) => unsafe { _mm256_storeu_si256(r.as_mut_ptr() as *mut __m256i, old[j]) },
             _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
         }
     }
@@ -345,20 +351,14 @@ unsafe fn kernel_avx2<C: Cmp, const BLEND: bool, const FOG: bool, const OPAQUE: 
     };
     let mut dst = [_mm256_setzero_si256(); 8];
     if BLEND {
-        for (j, d) in dst.iter_mut().enumerate() {
-            if passes[j] == 0 {
-                continue;
-            }
+        for j in rows(passed_rows) {
             let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
             // SAFETY: an 8-word row.
-            *d = unsafe { _mm256_loadu_si256(row.as_ptr() as *const __m256i) };
+            dst[j] = unsafe { _mm256_loadu_si256(row.as_ptr() as *const __m256i) };
         }
     }
-    for j in 0..8 {
+    for j in rows(passed_rows) {
         let pass = passes[j];
-        if pass == 0 {
-            continue;
-        }
         let w = if PERSP {
             let row = _mm256_set1_ps(qbase + q.dy * j as f32);
             _mm256_div_ps(one, _mm256_add_ps(row, _mm256_mul_ps(_mm256_set1_ps(q.dx), idx)))
@@ -648,8 +648,15 @@ mod tests {
                             };
                             let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
                             let (x0, y0) = ((rng.next() % 8) as i32 * 8, (rng.next() % 8) as i32 * 8);
-                            let mask = match rng.next() % 3 {
+                            // Full blocks, scattered pixels (most rows covered) and a row
+                            // or two (small triangles), for both row loops of the kernel.
+                            let mask = match rng.next() % 4 {
                                 0 => !0,
+                                1 => {
+                                    let rows =
+                                        (0xFFu64 << (8 * (rng.next() % 8))) | (0xFFu64 << (8 * (rng.next() % 8)));
+                                    rng.next() & rows
+                                }
                                 _ => rng.next() & rng.next(),
                             };
                             let rect = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };

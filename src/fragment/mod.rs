@@ -296,6 +296,55 @@ pub fn run_stages(ctx: &FragCtx, frags: &mut Frags, fb: &mut TileView) {
     }
 }
 
+/// Bit j set when row j of a block's mask has a covered pixel.
+#[inline(always)]
+pub(crate) fn row_bits(mask: u64) -> u8 {
+    let mut t = mask | (mask >> 4);
+    t |= t >> 2;
+    t |= t >> 1;
+    // Bit 8j of t is now the OR of row j; the multiply gathers those eight bits into the
+    // top byte (each partial product lands on its own bit, so there are no carries).
+    ((t & 0x0101_0101_0101_0101).wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
+}
+
+/// The set bits of a byte of row numbers: with `ALL`, by testing the eight in turn (a loop
+/// the compiler unrolls, for blocks whose rows are all or mostly set), else one `trailing_zeros` per set bit (for blocks with a row or two set,
+/// whose eight tests would mispredict).
+pub(crate) struct Rows<const ALL: bool> {
+    r: u8,
+    j: usize,
+}
+
+impl<const ALL: bool> Rows<ALL> {
+    #[inline(always)]
+    pub(crate) fn new(r: u8) -> Self {
+        Rows { r, j: 0 }
+    }
+}
+
+impl<const ALL: bool> Iterator for Rows<ALL> {
+    type Item = usize;
+    #[inline(always)]
+    fn next(&mut self) -> Option<usize> {
+        if ALL {
+            while self.j < 8 {
+                let j = self.j;
+                self.j += 1;
+                if self.r >> j & 1 == 1 {
+                    return Some(j);
+                }
+            }
+            None
+        } else if self.r == 0 {
+            None
+        } else {
+            let j = self.r.trailing_zeros() as usize;
+            self.r &= self.r - 1;
+            Some(j)
+        }
+    }
+}
+
 /// Iterate the set bits of a mask as pixel indices 0..64.
 #[inline(always)]
 pub fn bits(mut m: u64) -> impl Iterator<Item = usize> {
@@ -359,5 +408,35 @@ pub(crate) fn lane_bits(m: &[u32; 8]) -> u8 {
             b |= ((v != 0) as u8) << i;
         }
         b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn row_bits_marks_rows_with_coverage() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            // Random rows emptied, so every row pattern occurs.
+            let keep = (seed >> 56) as u8;
+            let m = (0..8).fold(0u64, |m, j| {
+                if keep >> j & 1 == 1 {
+                    m | (seed.rotate_left(j * 8) & (0xFF << (8 * j)))
+                } else {
+                    m
+                }
+            });
+            let want = (0..8).fold(0u8, |r, j| r | (((m >> (8 * j)) as u8 != 0) as u8) << j);
+            assert_eq!(super::row_bits(m), want, "{m:#x}");
+            let set = (0..8).filter(|&j| want >> j & 1 == 1).collect::<Vec<_>>();
+            assert_eq!(super::Rows::<true>::new(want).collect::<Vec<_>>(), set);
+            assert_eq!(super::Rows::<false>::new(want).collect::<Vec<_>>(), set);
+        }
+        assert_eq!(super::row_bits(0), 0);
+        assert_eq!(super::row_bits(!0), 0xFF);
+        assert_eq!(super::row_bits(1 << 63), 0x80);
     }
 }
