@@ -100,7 +100,10 @@ pub fn to_fixed(v: f32) -> i64 {
 
 /// An attribute plane: value at pixel (x, y) is `a0 + dx*(x - ref_x) + dy*(y - ref_y)`,
 /// `a0` being the value at the reference pixel's centre; results clamp to [min, max].
-#[derive(Clone, Copy, Debug, Default)]
+///
+/// `repr(C)`: setup's AVX2 path stores the first four fields as one vector.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct Plane {
     pub a0: f32,
     pub dx: f32,

@@ -303,14 +303,80 @@ fn push_planes_tri(
             out.push(Plane { a0: v, dx: 0.0, dy: 0.0, min: v, max: v });
         }
     }
-    for k in nflat..nvar {
-        let (va, vb, vc) = (a[k], b[k], c[k]);
-        let (a0, dx, dy) = pb.plane(va as f64 * o[0], vb as f64 * o[1], vc as f64 * o[2]);
-        let mn = f32::INFINITY.min(va).min(vb).min(vc);
-        let mx = f32::NEG_INFINITY.max(va).max(vb).max(vc);
-        out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: mn, max: mx });
+    let mut k = nflat;
+    #[cfg(target_arch = "x86_64")]
+    if super::triangle::avx2() {
+        while k + 4 <= nvar {
+            // SAFETY: avx2() checked the CPU; k + 4 <= nvar, the length of a, b and c.
+            unsafe { planes4_avx2(pb, [&a[k..k + 4], &b[k..k + 4], &c[k..k + 4]], o, out) };
+            k += 4;
+        }
+    }
+    for k in k..nvar {
+        out.push(tri_plane(pb, [a[k], b[k], c[k]], o));
     }
     persp
+}
+
+/// One varying's plane from its three vertex values `v` (times the 1/w weights `o`).
+#[inline(always)]
+fn tri_plane(pb: &PlaneBuilder, v: [f32; 3], o: [f64; 3]) -> Plane {
+    let (va, vb, vc) = (v[0], v[1], v[2]);
+    let (a0, dx, dy) = pb.plane(va as f64 * o[0], vb as f64 * o[1], vc as f64 * o[2]);
+    let mn = f32::INFINITY.min(va).min(vb).min(vc);
+    let mx = f32::NEG_INFINITY.max(va).max(vb).max(vc);
+    Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: mn, max: mx }
+}
+
+/// Four consecutive varyings' planes as [`tri_plane`] makes them, in
+/// f64 lanes with the same operations in the same order (no fused multiply-add), so the
+/// same bits: `f = v * o`, `dx = (f1 - f0) w1x + (f2 - f0) w2x` (and dy), `a0 = (f0 + dx rx)
+/// + dy ry`, rounded to f32; min and max of the three f32 values from +-infinity as
+/// `f32::min`/`max` give them (the accumulator is never NaN, so `minps(v, acc)` is
+/// `acc.min(v)`, equal zeros included).
+///
+/// # Safety
+/// The CPU must have AVX2, and each of `v` must hold 4 values.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn planes4_avx2(pb: &PlaneBuilder, v: [&[f32]; 3], o: [f64; 3], out: &mut Vec<Plane>) {
+    use std::arch::x86_64::*;
+    debug_assert!(v.iter().all(|s| s.len() == 4));
+    // SAFETY: four values each (the contract).
+    let (va, vb, vc) =
+        unsafe { (_mm_loadu_ps(v[0].as_ptr()), _mm_loadu_ps(v[1].as_ptr()), _mm_loadu_ps(v[2].as_ptr())) };
+    let f0 = _mm256_mul_pd(_mm256_cvtps_pd(va), _mm256_set1_pd(o[0]));
+    let f1 = _mm256_mul_pd(_mm256_cvtps_pd(vb), _mm256_set1_pd(o[1]));
+    let f2 = _mm256_mul_pd(_mm256_cvtps_pd(vc), _mm256_set1_pd(o[2]));
+    let (d1, d2) = (_mm256_sub_pd(f1, f0), _mm256_sub_pd(f2, f0));
+    let mul = |x: __m256d, w: f64| _mm256_mul_pd(x, _mm256_set1_pd(w));
+    let dx = _mm256_add_pd(mul(d1, pb.w1x), mul(d2, pb.w2x));
+    let dy = _mm256_add_pd(mul(d1, pb.w1y), mul(d2, pb.w2y));
+    let a0 = _mm256_add_pd(_mm256_add_pd(f0, mul(dx, pb.rx)), mul(dy, pb.ry));
+    let (a0, dx, dy) = (_mm256_cvtpd_ps(a0), _mm256_cvtpd_ps(dx), _mm256_cvtpd_ps(dy));
+    let mn = _mm_min_ps(vc, _mm_min_ps(vb, _mm_min_ps(va, _mm_set1_ps(f32::INFINITY))));
+    let mx = _mm_max_ps(vc, _mm_max_ps(vb, _mm_max_ps(va, _mm_set1_ps(f32::NEG_INFINITY))));
+    // Transpose (a0, dx, dy, min) to one vector per plane.
+    let (t0, t1) = (_mm_unpacklo_ps(a0, dx), _mm_unpacklo_ps(dy, mn));
+    let (t2, t3) = (_mm_unpackhi_ps(a0, dx), _mm_unpackhi_ps(dy, mn));
+    let rows = [_mm_movelh_ps(t0, t1), _mm_movehl_ps(t1, t0), _mm_movelh_ps(t2, t3), _mm_movehl_ps(t3, t2)];
+    let mut maxes = [0.0f32; 4];
+    // SAFETY: four floats.
+    unsafe { _mm_storeu_ps(maxes.as_mut_ptr(), mx) };
+    out.reserve(4);
+    let len = out.len();
+    for (i, r) in rows.iter().enumerate() {
+        // SAFETY: reserved above; Plane is repr(C) with a0, dx, dy, min first, so the
+        // vector fills those and the last field is written apart; then the length covers
+        // four fully written planes.
+        unsafe {
+            let p = out.as_mut_ptr().add(len + i);
+            _mm_storeu_ps(p as *mut f32, *r);
+            std::ptr::addr_of_mut!((*p).max).write(maxes[i]);
+        }
+    }
+    // SAFETY: the four planes after len are written.
+    unsafe { out.set_len(len + 4) };
 }
 
 /// Set up a triangle. Vertices may come in either winding (culling is the caller's job).
@@ -624,6 +690,56 @@ mod tests {
         assert!((pl.a0 - 0.0).abs() < 1e-6);
         assert!((pl.a0 + pl.dx * 10.0 - 1.0).abs() < 1e-6);
         assert!((pl.a0 + pl.dy * 10.0 - 0.5).abs() < 1e-6);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_planes_match_scalar() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        // Ordinary values, and on some triangles zeros of both signs, infinities and NaN
+        // among them (the min/max order and the conversions).
+        let special = [0.0f32, -0.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 1.0, -1.0, 1e30];
+        for n in 0..20000 {
+            let val = |next: &mut dyn FnMut() -> u64| {
+                let r = next();
+                if n % 3 == 0 && r % 4 == 0 {
+                    special[(r >> 8) as usize % special.len()]
+                } else {
+                    ((r >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0) as f32
+                }
+            };
+            let v: [[f32; 4]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| val(&mut next)));
+            let g = |next: &mut dyn FnMut() -> u64| ((next() >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 3.0;
+            let pb = PlaneBuilder {
+                w1x: g(&mut next),
+                w1y: g(&mut next),
+                w2x: g(&mut next),
+                w2y: g(&mut next),
+                rx: g(&mut next) * 20.0,
+                ry: g(&mut next) * 20.0,
+            };
+            let o = if n % 2 == 0 { [1.0; 3] } else { [g(&mut next) + 1.6, g(&mut next) + 1.6, 1.0] };
+            let mut got = Vec::new();
+            // SAFETY: AVX2 checked above; four values each.
+            unsafe { planes4_avx2(&pb, [&v[0], &v[1], &v[2]], o, &mut got) };
+            for k in 0..4 {
+                let want = tri_plane(&pb, [v[0][k], v[1][k], v[2][k]], o);
+                let bits = |p: &Plane| [p.a0, p.dx, p.dy, p.min, p.max].map(f32::to_bits);
+                let nan_eq = |x: [u32; 5], y: [u32; 5]| {
+                    x.iter().zip(&y).all(|(&a, &b)| a == b || f32::from_bits(a).is_nan() && f32::from_bits(b).is_nan())
+                };
+                assert!(nan_eq(bits(&got[k]), bits(&want)), "{:?} vs {want:?} from {v:?} {o:?}", got[k]);
+            }
+        }
     }
 
     #[test]

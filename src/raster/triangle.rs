@@ -43,7 +43,7 @@ pub fn cover(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
 
 /// Whether to use the AVX2 build of the coverage loop (fragment::use_avx2, read once).
 #[cfg(target_arch = "x86_64")]
-fn avx2() -> bool {
+pub(super) fn avx2() -> bool {
     static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *ON.get_or_init(crate::fragment::use_avx2)
 }
