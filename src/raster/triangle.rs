@@ -77,13 +77,21 @@ unsafe fn cover_small_avx2(edges: &[Edge; 3], area: Rect, emit: &mut impl FnMut(
     if area.is_empty() {
         return true;
     }
-    let s = edges.map(|e| (e.a * FIXED_ONE, e.b * FIXED_ONE));
-    if s.iter().any(|&(sx, sy)| sx.abs() + sy.abs() >= 1 << 27) {
+    // Written out rather than with array::map and closures, which were not inlined here.
+    let (sx0, sy0) = (edges[0].a * FIXED_ONE, edges[0].b * FIXED_ONE);
+    let (sx1, sy1) = (edges[1].a * FIXED_ONE, edges[1].b * FIXED_ONE);
+    let (sx2, sy2) = (edges[2].a * FIXED_ONE, edges[2].b * FIXED_ONE);
+    let limit = 1 << 27;
+    if sx0.abs() + sy0.abs() >= limit || sx1.abs() + sy1.abs() >= limit || sx2.abs() + sy2.abs() >= limit {
         return false;
     }
     let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let cols = s.map(|(sx, _)| _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
-    let rows = s.map(|(_, sy)| _mm256_set1_epi32(sy as i32));
+    let cols = [
+        _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx0 as i32)),
+        _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx1 as i32)),
+        _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx2 as i32)),
+    ];
+    let rows = [_mm256_set1_epi32(sy0 as i32), _mm256_set1_epi32(sy1 as i32), _mm256_set1_epi32(sy2 as i32)];
     let mut by = area.y0 & !(BLOCK - 1);
     while by < area.y1 {
         let (r0, r1) = ((area.y0 - by).max(0), (area.y1 - by).min(BLOCK));
@@ -91,11 +99,12 @@ unsafe fn cover_small_avx2(edges: &[Edge; 3], area: Rect, emit: &mut impl FnMut(
         while bx < area.x1 {
             let (c0, c1) = ((area.x0 - bx).max(0), (area.x1 - bx).min(BLOCK));
             let in_box = ((1u32 << c1) - (1u32 << c0)) as u8;
-            let v = |k: usize| {
-                let e = edges[k].at_pixel(bx, by + r0).clamp(-(1 << 30), 1 << 30);
-                _mm256_add_epi32(_mm256_set1_epi32(e as i32), cols[k])
-            };
-            let (mut v0, mut v1, mut v2) = (v(0), v(1), v(2));
+            let e0 = edges[0].at_pixel(bx, by + r0).clamp(-(1 << 30), 1 << 30) as i32;
+            let e1 = edges[1].at_pixel(bx, by + r0).clamp(-(1 << 30), 1 << 30) as i32;
+            let e2 = edges[2].at_pixel(bx, by + r0).clamp(-(1 << 30), 1 << 30) as i32;
+            let mut v0 = _mm256_add_epi32(_mm256_set1_epi32(e0), cols[0]);
+            let mut v1 = _mm256_add_epi32(_mm256_set1_epi32(e1), cols[1]);
+            let mut v2 = _mm256_add_epi32(_mm256_set1_epi32(e2), cols[2]);
             let mut mask = 0u64;
             for j in r0..r1 {
                 let any_neg = _mm256_or_si256(_mm256_or_si256(v0, v1), v2);
