@@ -1,10 +1,19 @@
 //! glClear as a binned command: the values, the write masks and the rectangle (the whole
-//! framebuffer, or the scissor box once scissoring exists) are captured when glClear is
-//! called and applied per tile at flush.
+//! framebuffer, or the scissor box) are captured when glClear is called and applied per
+//! tile when the tile is rasterized.
+//!
+//! Clears are lazy per tile: a clear that covers a tile and writes every channel of the
+//! buffers it names is only noted as the tile's pending clear ([`ClearCmd::record`]). It
+//! is written when something else first draws into the tile ([`resolve`], on the thread
+//! rasterizing the tile, just before the tile's pixels are used), or, for the color, into
+//! the caller's buffer directly when a tile nothing drew into is copied out
+//! (`copy_out.rs`); reads of the framebuffer outside rasterization see every pending
+//! clear written first (`Framebuffer::resolve_lazy_clears`). A tile that is cleared every
+//! frame and never drawn into is never written at all.
 
-use super::view::{DepthRow, TileView};
-use super::{pack_rgba8, quantize_u8, Framebuffer};
-use crate::raster::Rect;
+use super::view::{tile_rect, DepthRow, TileView};
+use super::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
+use crate::raster::{Rect, TILE};
 
 #[derive(Clone, Copy, Debug)]
 pub struct ClearCmd {
@@ -25,6 +34,36 @@ impl ClearCmd {
         let depth_ok = fb.depth.is_none() || self.depth.is_some();
         let stencil_ok = fb.stencil.is_none() || matches!(self.stencil, Some((_, 0xFF)));
         full && color_ok && depth_ok && stencil_ok
+    }
+
+    /// The clear as the tile of view `v` (one tile) sees it in command order: kept pending
+    /// when it covers the tile with all channels of each buffer it names (merged with a
+    /// pending one for other buffers), else written after any pending one.
+    pub fn record(&self, v: &mut TileView) {
+        let tile = v.rect();
+        let covers = self.rect.intersect(tile) == tile;
+        let whole_color = !matches!(self.color, Some((_, m)) if m != [true; 4]);
+        let whole_stencil = !matches!(self.stencil, Some((_, m)) if m != 0xFF);
+        if covers && whole_color && whole_stencil {
+            let slot = v.lazy_clear(tile.x0 / TILE, tile.y0 / TILE);
+            let old = slot.take();
+            *slot = Some(ClearCmd {
+                rect: tile,
+                color: self.color.or(old.and_then(|o| o.color)),
+                depth: self.depth.or(old.and_then(|o| o.depth)),
+                stencil: self.stencil.or(old.and_then(|o| o.stencil)),
+            });
+            return;
+        }
+        resolve(v);
+        self.apply(v);
+    }
+
+    /// The color this clear leaves in a pending tile of an 8-bit buffer of `kind`, packed.
+    pub fn packed_color(&self, kind: ColorKind) -> Option<u32> {
+        let (c, _) = self.color?;
+        let q = quantize_u8(kind, c);
+        Some(pack_rgba8(q[0], q[1], q[2], q[3]))
     }
 
     /// Apply inside the view's tile.
@@ -77,5 +116,150 @@ impl ClearCmd {
                 }
             }
         }
+    }
+}
+
+/// Write the pending clear of the tile of view `v` (one tile), if any.
+#[inline]
+pub fn resolve(v: &mut TileView) {
+    let r = v.rect();
+    if let Some(c) = v.lazy_clear(r.x0 / TILE, r.y0 / TILE).take() {
+        c.apply(v);
+    }
+}
+
+/// Write the pending clears of every tile inside view `v`.
+pub fn resolve_all(v: &mut TileView) {
+    let r = v.rect();
+    if r.is_empty() {
+        return;
+    }
+    let (w, h) = (v.width(), v.height());
+    for ty in r.y0 / TILE..=(r.y1 - 1) / TILE {
+        for tx in r.x0 / TILE..=(r.x1 - 1) / TILE {
+            let t = tile_rect(tx, ty, w, h);
+            if t.intersect(r) != t {
+                continue;
+            }
+            if let Some(c) = v.lazy_clear(tx, ty).take() {
+                c.apply(v);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::copy_out::Drawable;
+    use crate::framebuffer::view::FbPtrs;
+    use crate::framebuffer::{ColorData, ColorKind, DepthData};
+    use crate::gl::{GL_RGBA, GL_UNSIGNED_BYTE};
+
+    fn full(fb: &Framebuffer, color: [f32; 4], depth: u32) -> ClearCmd {
+        let rect = Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height };
+        ClearCmd { rect, color: Some((color, [true; 4])), depth: Some(depth), stencil: None }
+    }
+
+    fn color(fb: &Framebuffer) -> &[u32] {
+        match &fb.color {
+            ColorData::U8(c) => c,
+            _ => unreachable!(),
+        }
+    }
+
+    fn depth(fb: &Framebuffer) -> &[u32] {
+        match &fb.depth {
+            Some(DepthData::D24(d)) => d,
+            _ => unreachable!(),
+        }
+    }
+
+    /// Record `c` in every tile, as raster_tile does.
+    fn record_all(fb: &mut Framebuffer, c: &ClearCmd) {
+        let (w, h) = (fb.width, fb.height);
+        for ty in 0..(h + TILE - 1) / TILE {
+            for tx in 0..(w + TILE - 1) / TILE {
+                // SAFETY: one view at a time of a framebuffer borrowed mutably.
+                let mut v = unsafe { TileView::new(FbPtrs::new(fb), tile_rect(tx, ty, w, h)) };
+                c.record(&mut v);
+            }
+        }
+    }
+
+    #[test]
+    fn whole_clears_stay_pending_until_resolved() {
+        // 100x70: edge tiles are cut.
+        let mut fb = Framebuffer::new(100, 70, ColorKind::Rgba8, 24, false, false).unwrap();
+        let c = full(&fb, [1.0, 0.5, 0.0, 1.0], 0xFF_FFFF);
+        record_all(&mut fb, &c);
+        assert!(color(&fb).iter().all(|&p| p == 0) && depth(&fb).iter().all(|&d| d == 0), "written eagerly");
+        assert!(fb.lazy.iter().all(Option::is_some));
+        // A later depth-only clear merges with the pending color.
+        let d = ClearCmd { color: None, depth: Some(7), ..c };
+        record_all(&mut fb, &d);
+        fb.resolve_lazy_clears();
+        assert!(fb.lazy.iter().all(Option::is_none));
+        let want = pack_rgba8(255, 128, 0, 255);
+        assert!(color(&fb).iter().all(|&p| p == want), "{:#x}", color(&fb)[0]);
+        assert!(depth(&fb).iter().all(|&d| d == 7));
+    }
+
+    #[test]
+    fn masked_or_partial_clears_write_the_pending_one_first() {
+        let mut fb = Framebuffer::new(128, 64, ColorKind::Rgba8, 24, false, false).unwrap();
+        let white = full(&fb, [1.0, 1.0, 1.0, 1.0], 5);
+        record_all(&mut fb, &white);
+        // Red channel only, over the whole framebuffer: not lazy, so the white must land first.
+        let masked =
+            ClearCmd { color: Some(([0.0; 4], [true, false, false, false])), depth: None, ..full(&fb, [0.0; 4], 0) };
+        record_all(&mut fb, &masked);
+        // A clear of part of the second tile only.
+        let part = ClearCmd { rect: Rect { x0: 70, y0: 0, x1: 80, y1: 10 }, depth: Some(9), ..full(&fb, [0.0; 4], 0) };
+        record_all(&mut fb, &part);
+        fb.resolve_lazy_clears();
+        let (c, d) = (color(&fb), depth(&fb));
+        assert_eq!(c[0], pack_rgba8(0, 255, 255, 255));
+        assert_eq!(d[0], 5);
+        assert_eq!((c[75], d[75]), (0, 9));
+        assert_eq!((c[128 * 20 + 75], d[128 * 20 + 75]), (pack_rgba8(0, 255, 255, 255), 5));
+    }
+
+    #[test]
+    fn copy_out_fills_pending_tiles_without_writing_them() {
+        let (w, h) = (130, 70);
+        let mut fb = Framebuffer::new(w, h, ColorKind::Rgba8, 24, false, false).unwrap();
+        let blue = full(&fb, [0.0, 0.0, 1.0, 1.0], 0);
+        record_all(&mut fb, &blue);
+        // Tile (1, 0) drawn into: resolved, then one pixel changed.
+        {
+            // SAFETY: the only view.
+            let mut v = unsafe { TileView::new(FbPtrs::new(&mut fb), tile_rect(1, 0, w, h)) };
+            resolve(&mut v);
+            v.color_u8(64, 0, 1).unwrap()[0] = pack_rgba8(9, 9, 9, 9);
+        }
+        let mut out = vec![0u8; (w * h * 4) as usize];
+        let d = Drawable {
+            buffer: out.as_mut_ptr(),
+            format: GL_RGBA,
+            ty: GL_UNSIGNED_BYTE,
+            width: w,
+            height: h,
+            row_length: 0,
+            y_up: true,
+        };
+        d.copy_from(&mut fb);
+        let px = |x: i32, y: i32| {
+            let i = ((y * w + x) * 4) as usize;
+            [out[i], out[i + 1], out[i + 2], out[i + 3]]
+        };
+        for (x, y) in [(0, 0), (63, 63), (129, 69), (100, 5), (70, 3)] {
+            assert_eq!(px(x, y), [0, 0, 255, 255], "({x}, {y})");
+        }
+        assert_eq!(px(64, 0), [9, 9, 9, 9]);
+        // The pending tiles' storage was not written; tile (1, 0)'s was.
+        assert_eq!(color(&fb)[0], 0);
+        assert_eq!(color(&fb)[65], pack_rgba8(0, 0, 255, 255));
+        assert!(fb.lazy[0].is_some() && fb.lazy[1].is_none());
     }
 }

@@ -3,9 +3,11 @@
 //! the caller's buffer in its format, honouring OSMESA_ROW_LENGTH and OSMESA_Y_UP, as Mesa's
 //! Gallium OSMesa does.
 
-use super::view::TileView;
-use super::{ColorData, ColorKind, Framebuffer};
+use super::clear;
+use super::view::{FbPtrs, TileView};
+use super::{ColorKind, Framebuffer};
 use crate::gl::*;
+use crate::raster::{Rect, TILE};
 
 pub const OSMESA_BGRA: GLenum = 0x1;
 pub const OSMESA_ARGB: GLenum = 0x2;
@@ -62,62 +64,78 @@ impl Drawable {
     }
 
     /// Copy the framebuffer into the caller's buffer.
-    pub fn copy_from(&self, fb: &Framebuffer) {
-        if self.buffer.is_null() || fb.width != self.width || fb.height != self.height {
+    pub fn copy_from(&self, fb: &mut Framebuffer) {
+        if fb.width != self.width || fb.height != self.height {
             return;
         }
-        let w = self.width as usize;
-        let stride = if self.row_length > 0 { self.row_length as usize } else { w } * self.bytes_per_pixel();
-        for y in 0..self.height as usize {
-            let dst_row = if self.y_up { y } else { self.height as usize - 1 - y };
-            // SAFETY: OSMesaMakeCurrent's contract is that `buffer` holds `height` rows of
-            // `row_length` (or `width`) pixels of the given type; dst_row < height and the
-            // row slice spans w pixels <= the row length.
-            let dst = unsafe {
-                std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride), w * self.bytes_per_pixel())
-            };
-            match &fb.color {
-                ColorData::U8(px) => {
-                    let src = &px[y * w..(y + 1) * w];
-                    self.write_row_u8(src, dst);
-                }
-                ColorData::F32(px) => {
-                    for (i, p) in px[y * w..(y + 1) * w].iter().enumerate() {
-                        for c in 0..4 {
-                            dst[i * 16 + c * 4..i * 16 + c * 4 + 4].copy_from_slice(&p[c].to_ne_bytes());
-                        }
-                    }
-                }
-            }
-        }
+        let r = Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height };
+        // SAFETY: `fb` is borrowed mutably while the view is used, and it is the only view.
+        let mut v = unsafe { TileView::new(FbPtrs::new(fb), r) };
+        self.copy_rect(&mut v);
     }
 
-    /// Copy the view's rectangle of the framebuffer into the caller's buffer (the raster
-    /// threads copy bands of whole rows in parallel; each writes only its rows).
+    /// Copy the view's rectangle of the framebuffer (whole tiles) into the caller's buffer
+    /// (the raster threads copy bands of whole rows in parallel; each writes only its rows).
+    /// A tile with a pending lazy clear of the color gets the clear color without its
+    /// storage being read (or written: the clear stays pending).
     pub fn copy_rect(&self, v: &mut TileView) {
         let r = v.rect();
         if self.buffer.is_null() || v.width() != self.width || r.y1 > self.height || r.is_empty() {
             return;
         }
+        let kind = v.kind();
+        let float = v.color_f32(r.x0, r.y0, 0).is_some();
+        if float {
+            // Float colors are rare enough to write their pending clears first.
+            clear::resolve_all(v);
+        }
         let bpp = self.bytes_per_pixel();
         let stride = if self.row_length > 0 { self.row_length as usize } else { self.width as usize } * bpp;
-        let n = (r.x1 - r.x0) as usize;
+        let (tx0, tx1) = (r.x0 / TILE, (r.x1 - 1) / TILE);
+        // Per tile column of the current row of tiles: the pending clear color, if any.
+        let mut fills: Vec<Option<u32>> = Vec::with_capacity((tx1 - tx0 + 1) as usize);
+        let mut fill_row = [0u32; TILE as usize];
+        let mut tile_row = -1;
         for y in r.y0..r.y1 {
+            if y / TILE != tile_row {
+                tile_row = y / TILE;
+                fills.clear();
+                for tx in tx0..=tx1 {
+                    let pending = if float { None } else { *v.lazy_clear(tx, tile_row) };
+                    fills.push(pending.and_then(|c| c.packed_color(kind)));
+                }
+            }
             let dst_row = if self.y_up { y as usize } else { (self.height - 1 - y) as usize };
-            // SAFETY: as in `copy_from` (the buffer holds `height` rows of the row length),
-            // restricted to this rectangle's columns of row `dst_row`, which no other
-            // rectangle's copy touches.
-            let dst = unsafe {
-                std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride + r.x0 as usize * bpp), n * bpp)
-            };
-            if let Some(src) = v.color_u8(r.x0, y, n) {
-                self.write_row_u8(src, dst);
-            } else if let Some(src) = v.color_f32(r.x0, y, n) {
-                for (i, p) in src.iter().enumerate() {
-                    for c in 0..4 {
-                        dst[i * 16 + c * 4..i * 16 + c * 4 + 4].copy_from_slice(&p[c].to_ne_bytes());
+            let mut x = r.x0;
+            while x < r.x1 {
+                // A run of tiles to copy, or one tile to fill.
+                let fill = fills[(x / TILE - tx0) as usize];
+                let mut end = ((x / TILE + 1) * TILE).min(r.x1);
+                while fill.is_none() && end < r.x1 && fills[(end / TILE - tx0) as usize].is_none() {
+                    end = ((end / TILE + 1) * TILE).min(r.x1);
+                }
+                let n = (end - x) as usize;
+                // SAFETY: as OSMesaMakeCurrent requires, the buffer holds `height` rows of the
+                // row length (at least `width` pixels); this is part of row `dst_row` within
+                // the view's columns, which no other view's copy touches.
+                let dst = unsafe {
+                    std::slice::from_raw_parts_mut(self.buffer.add(dst_row * stride + x as usize * bpp), n * bpp)
+                };
+                if let Some(val) = fill {
+                    if fill_row[0] != val || fill_row[TILE as usize - 1] != val {
+                        fill_row = [val; TILE as usize];
+                    }
+                    self.write_row_u8(&fill_row[..n], dst);
+                } else if let Some(src) = v.color_u8(x, y, n) {
+                    self.write_row_u8(src, dst);
+                } else if let Some(src) = v.color_f32(x, y, n) {
+                    for (i, p) in src.iter().enumerate() {
+                        for c in 0..4 {
+                            dst[i * 16 + c * 4..i * 16 + c * 4 + 4].copy_from_slice(&p[c].to_ne_bytes());
+                        }
                     }
                 }
+                x = end;
             }
         }
     }

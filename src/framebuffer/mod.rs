@@ -11,6 +11,9 @@ pub mod copy_out;
 pub mod read_pixels;
 pub mod view;
 
+use crate::raster::{Rect, TILE};
+use clear::ClearCmd;
+
 /// How colors are stored and quantized.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColorKind {
@@ -80,6 +83,12 @@ pub struct Framebuffer {
     /// the 16 signed bits Mesa keeps, so long accumulations lose less; values stay within
     /// [-1, 1] as the spec's fixed-point range).
     pub accum: Option<Vec<[f32; 4]>>,
+    /// Per tile of `crate::raster::TILE` pixels (row-major), a clear not yet written (lazy
+    /// clears, see `clear.rs`): the tile's pixels are that clear's values in every buffer
+    /// it names, whatever the storage holds. Raster threads read and write a tile's entry
+    /// only while they own the tile; everything else sees a framebuffer with none pending
+    /// (`resolve_lazy_clears`).
+    pub lazy: Vec<Option<ClearCmd>>,
 }
 
 /// Depth bits rounded to a storage format the way Mesa's OSMesa does: 1..16 -> 16,
@@ -109,12 +118,35 @@ impl Framebuffer {
         };
         let stencil = if stencil { Some(try_vec(n, 0u8)?) } else { None };
         let accum = if accum { Some(try_vec(n, [0.0f32; 4])?) } else { None };
-        Some(Framebuffer { width, height, kind, color, depth, stencil, accum })
+        let lazy = vec![None; tiles(width) * tiles(height)];
+        Some(Framebuffer { width, height, kind, color, depth, stencil, accum, lazy })
+    }
+
+    /// Tiles per row of tiles.
+    pub fn tiles_x(&self) -> usize {
+        tiles(self.width)
+    }
+
+    /// Write every pending lazy clear into the storage.
+    pub fn resolve_lazy_clears(&mut self) {
+        if self.lazy.iter().all(Option::is_none) {
+            return;
+        }
+        let (w, h) = (self.width, self.height);
+        let ptrs = view::FbPtrs::new(self);
+        // SAFETY: `self` is borrowed mutably for the whole loop and one view is used at a time.
+        let mut v = unsafe { view::TileView::new(ptrs, Rect { x0: 0, y0: 0, x1: w, y1: h }) };
+        clear::resolve_all(&mut v);
     }
 
     pub fn depth_bits(&self) -> u32 {
         self.depth.as_ref().map_or(0, |d| d.bits())
     }
+}
+
+/// Tiles along an edge of `n` pixels.
+fn tiles(n: i32) -> usize {
+    (n.max(0) as usize).div_ceil(TILE as usize)
 }
 
 /// A zero-filled vector, or None if the allocation fails (never aborts).

@@ -3,8 +3,9 @@
 //! and the flush creates exactly one view per tile at a time, so no two threads ever touch
 //! the same pixel.
 
+use super::clear::ClearCmd;
 use super::{ColorData, ColorKind, DepthData, Framebuffer};
-use crate::raster::Rect;
+use crate::raster::{Rect, TILE};
 use std::marker::PhantomData;
 
 #[derive(Clone, Copy)]
@@ -30,6 +31,9 @@ pub struct FbPtrs<'a> {
     color: ColorPtr,
     depth: DepthPtr,
     stencil: *mut u8,
+    /// `Framebuffer::lazy`, `tiles_x` entries per row of tiles.
+    lazy: *mut Option<ClearCmd>,
+    tiles_x: usize,
     _fb: PhantomData<&'a mut Framebuffer>,
 }
 
@@ -53,6 +57,7 @@ impl<'a> FbPtrs<'a> {
             Some(DepthData::D32(v)) => DepthPtr::D32(v.as_mut_ptr()),
         };
         let stencil = fb.stencil.as_mut().map_or(std::ptr::null_mut(), |s| s.as_mut_ptr());
+        let tiles_x = fb.tiles_x();
         FbPtrs {
             width: fb.width as usize,
             height: fb.height as usize,
@@ -60,6 +65,8 @@ impl<'a> FbPtrs<'a> {
             color,
             depth,
             stencil,
+            lazy: fb.lazy.as_mut_ptr(),
+            tiles_x,
             _fb: PhantomData,
         }
     }
@@ -79,6 +86,8 @@ impl FbPtrs<'_> {
             color: self.color,
             depth: self.depth,
             stencil: self.stencil,
+            lazy: self.lazy,
+            tiles_x: self.tiles_x,
             _fb: PhantomData,
         }
     }
@@ -110,6 +119,11 @@ impl<'a> TileView<'a> {
         self.p.width as i32
     }
 
+    /// The framebuffer's height.
+    pub fn height(&self) -> i32 {
+        self.p.height as i32
+    }
+
     pub fn kind(&self) -> ColorKind {
         self.p.kind
     }
@@ -126,6 +140,19 @@ impl<'a> TileView<'a> {
 
     pub fn rect(&self) -> Rect {
         self.rect
+    }
+
+    /// The pending lazy clear of tile (tx, ty), which must lie wholly inside this view
+    /// (checked): like its pixels, only the view that owns the tile may touch it.
+    #[inline]
+    pub fn lazy_clear(&mut self, tx: i32, ty: i32) -> &mut Option<ClearCmd> {
+        let t = tile_rect(tx, ty, self.p.width as i32, self.p.height as i32);
+        let r = self.rect;
+        assert!(!t.is_empty() && t.x0 >= r.x0 && t.y0 >= r.y0 && t.x1 <= r.x1 && t.y1 <= r.y1, "tile outside the view");
+        // SAFETY: the tile is inside the framebuffer (it is non-empty and inside this view,
+        // which is), so its index is within `lazy`'s tiles_x * tiles_y entries; the tile is
+        // inside this view, which only this thread may use (TileView::new's contract).
+        unsafe { &mut *self.p.lazy.add(ty as usize * self.p.tiles_x + tx as usize) }
     }
 
     /// Offset of pixel (x, y) after checking that x..x+n of row y lies in the tile.
@@ -184,4 +211,9 @@ impl<'a> TileView<'a> {
         // SAFETY: as in color_u8.
         Some(unsafe { std::slice::from_raw_parts_mut(self.p.stencil.add(o), n) })
     }
+}
+
+/// Pixels of tile (tx, ty) of a `width` x `height` framebuffer (edge tiles are cut).
+pub fn tile_rect(tx: i32, ty: i32, width: i32, height: i32) -> Rect {
+    Rect { x0: tx * TILE, y0: ty * TILE, x1: ((tx + 1) * TILE).min(width), y1: ((ty + 1) * TILE).min(height) }
 }

@@ -16,7 +16,7 @@ use super::triangle::{cover, rect_mask};
 use super::workers;
 use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
-use crate::framebuffer::clear::ClearCmd;
+use crate::framebuffer::clear::{self, ClearCmd};
 use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use crate::framebuffer::Framebuffer;
@@ -119,10 +119,19 @@ impl Frame {
     /// Rasterize tile `t`'s commands in recording order.
     pub(super) fn raster_tile(&self, t: usize, view: &mut TileView, frags: &mut Frags) {
         let tile = view.rect();
+        // Whether the tile's pending clear (if any) is written: before its first primitive.
+        let mut resolved = false;
         for cmd in &self.bins[t] {
             match *cmd {
-                Cmd::Clear(i) => self.clears[i as usize].apply(view),
+                Cmd::Clear(i) => {
+                    self.clears[i as usize].record(view);
+                    resolved = false;
+                }
                 Cmd::Prim(i) => {
+                    if !resolved {
+                        clear::resolve(view);
+                        resolved = true;
+                    }
                     let p = &self.prims[i as usize];
                     let ctx = FragCtx {
                         prim: p,
@@ -302,12 +311,14 @@ impl Renderer {
     /// The framebuffer with everything recorded rasterized into it.
     pub fn pixels(&mut self) -> &Framebuffer {
         self.flush();
+        self.fb.resolve_lazy_clears();
         &self.fb
     }
 
     /// As [`Renderer::pixels`], for writing (accumulation, the OSMesa depth buffer).
     pub fn pixels_mut(&mut self) -> &mut Framebuffer {
         self.flush();
+        self.fb.resolve_lazy_clears();
         &mut self.fb
     }
 
@@ -449,19 +460,9 @@ impl Renderer {
     pub fn clear(&mut self, c: ClearCmd) {
         self.submit_jobs();
         if c.covers_everything(&self.fb) {
+            // Nothing recorded before it survives. Each tile keeps the clear pending until
+            // something draws into it (see framebuffer/clear.rs).
             self.reset_frame();
-            if threads() > 1 {
-                // Nothing recorded before it survives. The clear goes to the raster threads
-                // as a segment of its own whose "tiles" are bands of whole rows: filled in
-                // memory order it is faster than tile by tile (64-pixel runs 4 KiB apart).
-                let (mut bands, geometry) = self.band_frame();
-                for t in 0..bands.ntiles() {
-                    bands.push(t, Cmd::Clear(0));
-                }
-                bands.clears.push(c);
-                self.submit(|fb, owner| workers::Segment::ready(bands, fb, geometry, owner));
-                return;
-            }
         }
         let f = &mut self.rec.frame;
         let idx = f.clears.len() as u32;
@@ -515,7 +516,7 @@ impl Renderer {
         if threads() == 1 || small || d.width != self.fb.width || d.height != self.fb.height {
             // One thread, or an image whose copy costs less than handing it over.
             self.flush();
-            d.copy_from(&self.fb);
+            d.copy_from(&mut self.fb);
             return;
         }
         self.finish_recorded();
