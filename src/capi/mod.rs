@@ -47,18 +47,82 @@ use crate::context::Context;
 use crate::gl::*;
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 
 thread_local! {
     /// The context current in this thread (OSMesaMakeCurrent), or null.
     static CURRENT: Cell<*mut osmesa::Handle> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+/// The commonest case, one thread drawing, without a thread-local lookup: in a shared
+/// library that is a call to `__tls_get_addr` on every GL call (measured: 1% of
+/// bench_smalltris). The slot holds one thread's current handle, keyed by its thread
+/// pointer; it is claimed (from 0) and changed only by that thread, and released by it when
+/// it releases its context or exits (`SlotGuard`), so another thread, or a later one given
+/// the same thread pointer, never sees it as its own.
+static FAST_OWNER: AtomicUsize = AtomicUsize::new(0);
+static FAST_HANDLE: AtomicPtr<osmesa::Handle> = AtomicPtr::new(std::ptr::null_mut());
+
+thread_local! {
+    /// Releases the fast slot when a thread holding it exits.
+    static SLOT_GUARD: SlotGuard = const { SlotGuard };
+}
+
+struct SlotGuard;
+
+impl Drop for SlotGuard {
+    fn drop(&mut self) {
+        let tp = thread_pointer();
+        if tp != 0 && FAST_OWNER.load(Ordering::Relaxed) == tp {
+            FAST_HANDLE.store(std::ptr::null_mut(), Ordering::Relaxed);
+            FAST_OWNER.store(0, Ordering::Release);
+        }
+    }
+}
+
+/// An address unique to the calling thread among live threads (0 where there is none).
+#[inline(always)]
+fn thread_pointer() -> usize {
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    {
+        let tp: usize;
+        // SAFETY: on x86-64 Linux (glibc and musl) %fs:0 holds the thread control block's
+        // own address; reading it has no side effects.
+        unsafe { std::arch::asm!("mov {}, fs:0", out(reg) tp, options(nostack, readonly, preserves_flags)) };
+        tp
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
+    0
+}
+
+#[inline(always)]
 pub(crate) fn current_handle() -> *mut osmesa::Handle {
+    let tp = thread_pointer();
+    if tp != 0 && FAST_OWNER.load(Ordering::Relaxed) == tp {
+        return FAST_HANDLE.load(Ordering::Relaxed);
+    }
     CURRENT.with(|c| c.get())
 }
 
 pub(crate) fn set_current_handle(h: *mut osmesa::Handle) {
     CURRENT.with(|c| c.set(h));
+    let tp = thread_pointer();
+    if tp == 0 {
+        return;
+    }
+    if FAST_OWNER.load(Ordering::Relaxed) == tp {
+        FAST_HANDLE.store(h, Ordering::Relaxed);
+        if h.is_null() {
+            FAST_OWNER.store(0, Ordering::Release);
+        }
+    } else if !h.is_null()
+        // The exit hook first (a thread-local with a destructor is registered on first use;
+        // a thread already exiting cannot, and does not take the slot).
+        && SLOT_GUARD.try_with(|_| {}).is_ok()
+        && FAST_OWNER.compare_exchange(0, tp, Ordering::Acquire, Ordering::Relaxed).is_ok()
+    {
+        FAST_HANDLE.store(h, Ordering::Relaxed);
+    }
 }
 
 /// Run `f` on the current context. Without one, or if `f` panics, returns `R::default()`.
@@ -169,4 +233,47 @@ pub(crate) unsafe fn read_params_i(p: *const GLint, n: usize, color: bool) -> Op
 #[inline(always)]
 pub(crate) fn b(v: GLboolean) -> bool {
     v != 0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn current_handle_is_per_thread_with_the_fast_slot() {
+        // Handles are only compared here, never dereferenced.
+        let fake = |n: usize| n as *mut osmesa::Handle;
+        std::thread::spawn(move || {
+            assert!(current_handle().is_null());
+            set_current_handle(fake(8));
+            assert_eq!(current_handle(), fake(8));
+            // Another thread meanwhile: its own handle, whoever holds the fast slot.
+            std::thread::spawn(move || {
+                assert!(current_handle().is_null());
+                set_current_handle(fake(16));
+                assert_eq!(current_handle(), fake(16));
+                set_current_handle(std::ptr::null_mut());
+                assert!(current_handle().is_null());
+            })
+            .join()
+            .unwrap();
+            assert_eq!(current_handle(), fake(8));
+            set_current_handle(fake(24));
+            assert_eq!(current_handle(), fake(24));
+            // Exits still holding it.
+        })
+        .join()
+        .unwrap();
+        // Threads started later (which may get the exited one's thread pointer) see none.
+        for _ in 0..8 {
+            std::thread::spawn(move || {
+                assert!(current_handle().is_null());
+                set_current_handle(fake(32));
+                assert_eq!(current_handle(), fake(32));
+                set_current_handle(std::ptr::null_mut());
+            })
+            .join()
+            .unwrap();
+        }
+    }
 }
