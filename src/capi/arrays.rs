@@ -409,14 +409,108 @@ const PIECE: usize = 8 * crate::context::EMIT_CHUNK;
 
 /// Draw the elements `idx` (already read and validated).
 fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {
-    let max = idx.iter().copied().max().unwrap_or(0);
-    let min = idx.iter().copied().min().unwrap_or(0);
+    // One pass for both ends (two max_by/min_by folds were 4% of bench_elements).
+    let (mut min, mut max) = (usize::MAX, 0);
+    for &i in idx {
+        min = min.min(i);
+        max = max.max(i);
+    }
+    if idx.is_empty() {
+        min = 0;
+    }
     // Dense index sets (meshes) take the indexed path; sparse ones, where fetching the
     // whole range would cost more than it saves, are sent element by element.
     if c.lists.compiling.is_none() && max - min < 2 * idx.len() + 64 && draw_indexed(c, mode, idx, min, max) {
         return;
     }
     draw(c, mode, max, idx.iter().copied());
+}
+
+/// Capture elements `min..=max` into the batch (inside glBegin) as transferring each with
+/// [`element`] and capturing its vertex would, one array at a time: each batch attribute
+/// gets its array's values, or the current value where its array is disabled, and each
+/// enabled array leaves its last element's value current. (Element by element, the
+/// per-command dispatch cost 12 ns a vertex on bench_elements.)
+///
+/// # Safety
+/// As [`element`], for every element of the range.
+unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize) {
+    /// Elements min..=max of an enabled array (`read` one) into `dst`, the last left in
+    /// `current`; for a disabled one, `current` for each.
+    fn fill<T: Copy>(
+        dst: &mut Vec<T>,
+        enabled: bool,
+        current: &mut T,
+        (min, max): (usize, usize),
+        read: impl Fn(usize) -> T,
+    ) {
+        if enabled {
+            dst.extend((min..=max).map(&read));
+            *current = read(max);
+        } else {
+            dst.extend(std::iter::repeat(*current).take(max - min + 1));
+        }
+    }
+    /// Reads element i of `a` as [`element`] does (`init` for the components it lacks).
+    fn reader<const N: usize>(
+        a: &ClientArray,
+        init: [f32; 4],
+        comps: usize,
+        norm: bool,
+    ) -> impl Fn(usize) -> [f32; N] + '_ {
+        move |i| {
+            let mut v = [0.0; N];
+            v.copy_from_slice(&init[..N]);
+            // SAFETY: capture_range's contract.
+            unsafe { read_into(a, i, &mut v[..comps], norm) };
+            v
+        }
+    }
+    let r = (min, max);
+    let unit = [0.0, 0.0, 0.0, 1.0];
+    let (st, bt) = (&mut c.state, &mut c.batch);
+    let mut pos = unit;
+    fill(&mut bt.pos, true, &mut pos, r, reader::<4>(&ar.vertex, unit, 4, false));
+    fill(&mut bt.color, ar.color.enabled, &mut st.current_color, r, reader::<4>(&ar.color, unit, 4, true));
+    // Arrays whose attribute the batch does not capture still leave their last value current.
+    let fog = |i| {
+        // SAFETY: capture_range's contract.
+        unsafe { read(&ar.fog_coord, i, 0, false) }
+    };
+    if c.capture_fog_coord {
+        fill(&mut bt.fog_coord, ar.fog_coord.enabled, &mut st.current_fog_coord, r, fog);
+    } else if ar.fog_coord.enabled {
+        st.current_fog_coord = fog(max);
+    }
+    let normal = reader::<3>(&ar.normal, unit, 3, true);
+    if c.capture_normal {
+        fill(&mut bt.normal, ar.normal.enabled, &mut st.current_normal, r, normal);
+    } else if ar.normal.enabled {
+        st.current_normal = normal(max);
+    }
+    let edge = |i| {
+        // SAFETY: capture_range's contract.
+        unsafe { read(&ar.edge_flag, i, 0, false) != 0.0 }
+    };
+    if c.capture_edge_flag {
+        fill(&mut bt.edge, ar.edge_flag.enabled, &mut st.current_edge_flag, r, edge);
+    } else if ar.edge_flag.enabled {
+        st.current_edge_flag = edge(max);
+    }
+    for (u, ta) in ar.texcoords.iter().enumerate() {
+        let t = reader::<4>(ta, unit, 4, false);
+        if c.capture_texcoord[u] {
+            fill(&mut bt.texcoord[u], ta.enabled, &mut st.current_texcoord[u], r, t);
+        } else if ta.enabled {
+            st.current_texcoord[u] = t(max);
+        }
+    }
+    let secondary = reader::<4>(&ar.secondary_color, unit, 3, true);
+    if c.capture_secondary {
+        fill(&mut bt.secondary, ar.secondary_color.enabled, &mut st.current_secondary_color, r, secondary);
+    } else if ar.secondary_color.enabled {
+        st.current_secondary_color = secondary(max);
+    }
 }
 
 /// glDrawElements with every vertex of `min..=max` fetched, transformed and lit once, and the
@@ -437,18 +531,10 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
         }
     };
     c.begin(mode);
-    for i in min..=max {
-        // SAFETY: the application provides the elements its indices reference, and with
-        // a dense index set the elements between them (Mesa reads the same range);
-        // buffer-object arrays were checked up to max.
-        unsafe {
-            element(&ar, i, |op| match op {
-                Op::Attr(a) => c.set_attr(a),
-                Op::Vertex(p) => c.capture_vertex(p),
-                _ => {}
-            })
-        };
-    }
+    // SAFETY: the application provides the elements its indices reference, and with a dense
+    // index set the elements between them (Mesa reads the same range); buffer-object arrays
+    // were checked up to max.
+    unsafe { capture_range(c, &ar, min, max) };
     let elements: Vec<u32> = idx.iter().map(|&i| (i - min) as u32).collect();
     c.begin_mode = None;
     c.draw_batch(mode, Some(elements));
