@@ -39,7 +39,8 @@ pub enum Op {
     End,
     Vertex([f32; 4]),
     Attr(Attr),
-    Block(Box<Block>),
+    /// Shared with the deferred draws that read its vertices in place.
+    Block(Arc<Block>),
     /// glCallList: by name, resolved when executed (the list may be redefined).
     CallList(GLuint),
     /// glCallLists: the offsets, added to glListBase when executed.
@@ -99,7 +100,48 @@ pub struct Block {
     pub edge: Track<bool>,
 }
 
+/// Which attributes glVertex records besides position and color (`Context::begin_capture`).
+#[derive(Clone, Copy, Debug)]
+pub struct Captures {
+    pub fog_coord: bool,
+    pub normal: bool,
+    pub edge: bool,
+    pub texcoord: [bool; super::texture::MAX_UNITS],
+    pub secondary: bool,
+}
+
 impl Block {
+    /// Whether the block sets, before its first vertex, every attribute `c` records, and the
+    /// color: then each has a value per vertex and [`Block::verts`] can stand for the batch.
+    pub fn covers(&self, c: Captures) -> bool {
+        self.color.first == 0
+            && (!c.fog_coord || self.fog_coord.first == 0)
+            && (!c.normal || self.normal.first == 0)
+            && (!c.edge || self.edge.first == 0)
+            && (0..self.texcoord.len()).all(|u| !c.texcoord[u] || self.texcoord[u].first == 0)
+            && (!c.secondary || self.secondary.first == 0)
+    }
+
+    /// Vertices `r` as the batch would hold them with captures `c` (the block `covers` them).
+    pub fn verts(&self, r: std::ops::Range<usize>, c: Captures) -> crate::vertex::Verts<'_> {
+        fn pick<'a, T>(t: &'a Track<T>, on: bool, r: &std::ops::Range<usize>) -> &'a [T] {
+            if on {
+                &t.values[r.clone()]
+            } else {
+                &[]
+            }
+        }
+        crate::vertex::Verts {
+            pos: &self.pos[r.clone()],
+            color: pick(&self.color, true, &r),
+            fog_coord: pick(&self.fog_coord, c.fog_coord, &r),
+            normal: pick(&self.normal, c.normal, &r),
+            edge: pick(&self.edge, c.edge, &r),
+            texcoord: std::array::from_fn(|u| pick(&self.texcoord[u], c.texcoord[u], &r)),
+            secondary: pick(&self.secondary, c.secondary, &r),
+        }
+    }
+
     /// Build from the ops between glBegin and glEnd, if they are all attributes and vertices.
     fn from_ops(mode: GLenum, ops: &[Op]) -> Option<Block> {
         let mut b = Block {
@@ -353,7 +395,7 @@ impl Context {
 
     /// Run a compiled block: the batch is filled from its arrays, with the same chunking of
     /// independent primitives as glVertex, so the image equals the commands issued directly.
-    fn replay_block(&mut self, b: &Block) {
+    fn replay_block(&mut self, b: &Arc<Block>) {
         if self.begin_mode.is_some() {
             // Inside an outer glBegin (a list called between glBegin and glEnd): glBegin is an
             // error there and the vertices join the outer primitive; replay command by command.
@@ -371,6 +413,15 @@ impl Context {
             GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => super::EMIT_CHUNK,
             _ => n.max(1),
         };
+        if self.render.mode == GL_RENDER && b.covers(self.captures()) {
+            // Every attribute the vertex stage reads is in the block for every vertex: the
+            // chunks are drawn from the block itself, as the batch would hold them.
+            for start in (0..n).step_by(chunk) {
+                self.draw_block(b.mode, b.clone(), start..(start + chunk).min(n));
+            }
+            self.set_block_attrs(b, None);
+            return self.end();
+        }
         let mut start = 0;
         while start < n {
             let end = (start + chunk).min(n);
@@ -437,7 +488,7 @@ impl Compiling {
                     let Op::Begin(mode) = self.ops[s] else { unreachable!("block starts at a Begin") };
                     if let Some(b) = Block::from_ops(mode, &self.ops[s + 1..]) {
                         self.ops.truncate(s);
-                        self.ops.push(Op::Block(Box::new(b)));
+                        self.ops.push(Op::Block(Arc::new(b)));
                         self.block = None;
                         return;
                     }

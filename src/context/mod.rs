@@ -677,6 +677,34 @@ impl Context {
 
     /// Run the batch through the vertex stage, assembled over `elements` when given.
     pub fn draw_batch(&mut self, mode: GLenum, elements: Option<Vec<u32>>) {
+        self.draw_vertices(mode, elements, None)
+    }
+
+    /// What glVertex records now besides position and color.
+    pub fn captures(&self) -> list::Captures {
+        list::Captures {
+            fog_coord: self.capture_fog_coord,
+            normal: self.capture_normal,
+            edge: self.capture_edge_flag,
+            texcoord: self.capture_texcoord,
+            secondary: self.capture_secondary,
+        }
+    }
+
+    /// Draw vertices `r` of a display-list block that covers this draw's captures in place
+    /// of the batch, as if the batch held them (GL_RENDER mode only); a deferred draw keeps
+    /// the block alive and reads it where it is, without copying it into a batch.
+    pub fn draw_block(&mut self, mode: GLenum, b: std::sync::Arc<list::Block>, r: std::ops::Range<usize>) {
+        debug_assert!(self.render.mode == GL_RENDER && self.batch.is_empty());
+        self.draw_vertices(mode, None, Some((b, r)))
+    }
+
+    fn draw_vertices(
+        &mut self,
+        mode: GLenum,
+        elements: Option<Vec<u32>>,
+        block: Option<(std::sync::Arc<list::Block>, std::ops::Range<usize>)>,
+    ) {
         if self.render.mode != GL_RENDER {
             return self.feedback_batch(mode, elements.as_deref());
         }
@@ -775,10 +803,29 @@ impl Context {
                 caps.get(GL_COLOR_MATERIAL),
             )
         });
+        let caps = self.captures();
         let r = self.renderer.as_mut().expect("checked above");
-        if !r.defers(elements.as_ref().map_or(self.batch.len(), |e| e.len())) {
+        let count = block.as_ref().map_or(self.batch.len(), |(_, r)| r.len());
+        if let Some((b, range)) = block {
+            if !r.defers(count) {
+                let rec = r.record();
+                vertex::with_scratch(|s| {
+                    vertex::draw(mode, &b.verts(range, caps), None, &params, light.as_ref(), s, rec)
+                });
+                r.end_primitive();
+                return;
+            }
+            let draw = move |rec: &mut crate::raster::bins::Recorder| {
+                let v = b.verts(range.clone(), caps);
+                vertex::with_scratch(|s| vertex::draw(mode, &v, None, &params, light.as_ref(), s, rec));
+            };
+            return r.defer(state, count, Box::new(draw));
+        }
+        if !r.defers(elements.as_ref().map_or(count, |e| e.len())) {
             let (batch, rec) = (&self.batch, r.record());
-            vertex::with_scratch(|s| vertex::draw(mode, batch, elements.as_deref(), &params, light.as_ref(), s, rec));
+            vertex::with_scratch(|s| {
+                vertex::draw(mode, &batch.verts(), elements.as_deref(), &params, light.as_ref(), s, rec)
+            });
             r.end_primitive();
             self.batch.clear();
             return;
@@ -794,7 +841,7 @@ impl Context {
             Box::new(move |rec| {
                 let mut batch = batch;
                 vertex::with_scratch(|s| {
-                    vertex::draw(mode, &batch, elements.as_deref(), &params, light.as_ref(), s, rec)
+                    vertex::draw(mode, &batch.verts(), elements.as_deref(), &params, light.as_ref(), s, rec)
                 });
                 batch.clear();
                 spare.lock().unwrap_or_else(|e| e.into_inner()).push(batch);

@@ -41,7 +41,43 @@ pub struct Batch {
     pub secondary: Vec<[f32; 4]>,
 }
 
+/// The vertex stage's input: per-vertex attributes as slices, from a [`Batch`] or straight
+/// from a display list's block (no copy). `pos` and `color` have one entry per vertex; the
+/// others are empty unless captured (see `Batch`).
+#[derive(Clone, Copy)]
+pub struct Verts<'a> {
+    pub pos: &'a [[f32; 4]],
+    pub color: &'a [[f32; 4]],
+    pub fog_coord: &'a [f32],
+    pub normal: &'a [[f32; 3]],
+    pub edge: &'a [bool],
+    pub texcoord: [&'a [[f32; 4]]; crate::context::texture::MAX_UNITS],
+    pub secondary: &'a [[f32; 4]],
+}
+
+impl Verts<'_> {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+}
+
 impl Batch {
+    /// The batch as the vertex stage reads it.
+    pub fn verts(&self) -> Verts<'_> {
+        Verts {
+            pos: &self.pos,
+            color: &self.color,
+            fog_coord: &self.fog_coord,
+            normal: &self.normal,
+            edge: &self.edge,
+            texcoord: std::array::from_fn(|u| &self.texcoord[u][..]),
+            secondary: &self.secondary,
+        }
+    }
+
     pub fn clear(&mut self) {
         self.pos.clear();
         self.color.clear();
@@ -166,7 +202,7 @@ pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
 #[allow(clippy::too_many_arguments)]
 pub fn draw(
     mode: GLenum,
-    batch: &Batch,
+    batch: &Verts,
     elements: Option<&[u32]>,
     p: &VertexParams,
     light: Option<&lighting::LightingParams>,
@@ -208,7 +244,7 @@ pub fn draw(
     match light {
         Some(l) => {
             let var = &mut s.var;
-            l.light_batch(&batch.pos, &batch.normal, &batch.color, two_side, &mut |i, front, back| {
+            l.light_batch(batch.pos, batch.normal, batch.color, two_side, &mut |i, front, back| {
                 let rec = &mut var[i * stride..(i + 1) * stride];
                 rec[..ncol].copy_from_slice(&front[..ncol]);
                 if two_side {
@@ -218,7 +254,7 @@ pub fn draw(
         }
         // 2.14.6: colors are clamped to [0, 1] at the vertex (with lighting off too).
         None => {
-            for (rec, c) in s.var.chunks_exact_mut(stride).zip(&batch.color) {
+            for (rec, c) in s.var.chunks_exact_mut(stride).zip(batch.color) {
                 rec[..4].copy_from_slice(&c.map(|c| c.max(0.0).min(1.0)));
             }
             if p.secondary {
@@ -442,7 +478,7 @@ pub fn draw(
 /// for indexed draws) and its window position when it needs no clipping. Returns whether
 /// any vertex, and whether every vertex, is outside the view volume or a user plane.
 fn transform(
-    batch: &Batch,
+    batch: &Verts,
     p: &VertexParams,
     planes: &ClipPlanes,
     nuser: usize,
@@ -465,7 +501,7 @@ fn transform(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn transform_avx2(
-    batch: &Batch,
+    batch: &Verts,
     p: &VertexParams,
     planes: &ClipPlanes,
     nuser: usize,
@@ -477,7 +513,7 @@ unsafe fn transform_avx2(
 
 #[inline(always)]
 fn transform_body<const AVX: bool>(
-    batch: &Batch,
+    batch: &Verts,
     p: &VertexParams,
     planes: &ClipPlanes,
     nuser: usize,

@@ -651,6 +651,68 @@ static void test_sharing(OSMesaContext first, void *buf) {
     glDeleteTextures(1, &tex2);
 }
 
+/* Big blocks (hundreds of vertices: their draws are deferred to the raster threads, which
+ * read a list's vertices in place when the block gives every recorded attribute per vertex):
+ * lit with normals, textured with texture coordinates, fogged, and one whose first vertices
+ * take the caller's color and normal (the block sets them only later, so it is copied). */
+static void big_blocks(int late_attributes) {
+    static const GLubyte texels[4 * 4 * 4] = {
+        255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255,
+        0, 255, 255, 255, 255, 0, 255, 255, 90, 90, 90, 255, 200, 40, 40, 255,
+        10, 200, 10, 255, 40, 40, 200, 255, 220, 220, 220, 255, 0, 0, 0, 255,
+        255, 128, 0, 255, 128, 0, 255, 255, 0, 128, 255, 255, 128, 255, 0, 255,
+    };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_TEXTURE_2D);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0.0f);
+    glFogf(GL_FOG_END, 2.0f);
+    glColor3f(0.2f, 0.9f, 0.4f);
+    glNormal3f(0.3f, 0.3f, 0.9f);
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 300; i++) {
+        float x = (float)(i % 20) * 3.0f, y = (float)(i / 20) * 4.0f;
+        if (!late_attributes || i >= 30) {
+            glColor3f(0.3f + 0.002f * i, 0.5f, 0.9f - 0.002f * i);
+            glNormal3f(0.1f * (i % 5), 0.2f, 0.5f + 0.1f * (i % 4));
+        }
+        glTexCoord2f(x / 60.0f, y / 60.0f);
+        glVertex3f(2 + x, 2 + y, -0.5f);
+        glTexCoord2f((x + 3) / 60.0f, y / 60.0f);
+        glVertex3f(5 + x, 2 + y, -0.5f);
+        glTexCoord2f(x / 60.0f, (y + 4) / 60.0f);
+        glVertex3f(2 + x, 6 + y, -0.5f);
+    }
+    glEnd();
+    glDisable(GL_FOG);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHT0);
+    glDisable(GL_LIGHTING);
+}
+
+static void test_big_blocks(void) {
+    GLuint l = glGenLists(2);
+    for (int late = 0; late < 2; late++) {
+        reset();
+        big_blocks(late);
+        snapshot_ref();
+        glNewList(l + late, GL_COMPILE);
+        big_blocks(late);
+        glEndList();
+        reset();
+        glCallList(l + late);
+        compare(late ? "big_block_late_attributes_equals_direct" : "big_lit_textured_block_equals_direct");
+    }
+    glDeleteLists(l, 2);
+}
+
 int main(void) {
     static unsigned char buf[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -661,6 +723,7 @@ int main(void) {
     test_errors_and_queries();
     test_compile_semantics();
     test_scene_images();
+    test_big_blocks();
     test_attribute_inheritance();
     test_call_lists_types();
     test_data_copied_at_compile();
