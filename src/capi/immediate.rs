@@ -16,9 +16,14 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
 /// A current-attribute command: recorded as data in a display list, so that glBegin/glEnd
 /// blocks compile to vertex arrays. Inlined (with `set_attr`) into each entry point, so the
 /// values reach the current attribute from registers (see `Context::emit_vertex`).
+///
+/// `make` builds the attribute: each command passes its own closure, so each gets its own
+/// copy of this code with the attribute kind known (one shared copy dispatched on the kind
+/// at run time and read the floats back whole from the four stores that built them).
 #[inline(always)]
-fn attr(a: Attr) {
+fn attr(make: impl Fn() -> Attr) {
     with_ctx(|c| {
+        let a = make();
         if !c.record(|| Op::Attr(a)) {
             c.set_attr(a)
         }
@@ -26,21 +31,21 @@ fn attr(a: Attr) {
 }
 
 pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
-    attr(Attr::Color([r, g, b, a]))
+    attr(|| Attr::Color([r, g, b, a]))
 }
 
 pub(crate) fn normal(x: f32, y: f32, z: f32) {
-    attr(Attr::Normal([x, y, z]))
+    attr(|| Attr::Normal([x, y, z]))
 }
 
 pub(crate) fn tex_coord(s: f32, t: f32, r: f32, q: f32) {
-    attr(Attr::TexCoord(0, [s, t, r, q]))
+    attr(|| Attr::TexCoord(0, [s, t, r, q]))
 }
 
 /// glMultiTexCoord: the current coordinates of unit `target - GL_TEXTURE0`.
 pub(crate) fn multi_tex_coord(target: GLenum, s: f32, t: f32, r: f32, q: f32) {
     match crate::context::texture::unit_index(target) {
-        Some(u) => attr(Attr::TexCoord(u as u8, [s, t, r, q])),
+        Some(u) => attr(|| Attr::TexCoord(u as u8, [s, t, r, q])),
         None => with_ctx_list(|c| c.set_error(GL_INVALID_ENUM)),
     }
 }
@@ -48,17 +53,17 @@ pub(crate) fn multi_tex_coord(target: GLenum, s: f32, t: f32, r: f32, q: f32) {
 /// glSecondaryColor: the current secondary color (2.7). Its alpha is unused by the color
 /// sum (3.9); it reads back as 1, as in Mesa.
 pub(crate) fn secondary_color(r: f32, g: f32, b: f32) {
-    attr(Attr::Secondary([r, g, b, 1.0]))
+    attr(|| Attr::Secondary([r, g, b, 1.0]))
 }
 
 /// glFogCoord.
 pub(crate) fn fog_coord(f: f32) {
-    attr(Attr::FogCoord(f))
+    attr(|| Attr::FogCoord(f))
 }
 
 /// glEdgeFlag.
 pub(crate) fn edge_flag(flag: bool) {
-    attr(Attr::EdgeFlag(flag))
+    attr(|| Attr::EdgeFlag(flag))
 }
 
 #[no_mangle]
