@@ -306,9 +306,10 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         // SAFETY: a live context passed by the caller; only this thread uses it now.
         let h = unsafe { &mut *c };
         let r = h.ctx.renderer.as_mut();
-        // `pixels_mut` rasterizes what is recorded first.
+        // `pixels_exposed` rasterizes what is recorded first, and keeps the storage up to
+        // date at later flushes (the application may keep the pointer).
         let (w, hh, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = match r.and_then(|r| {
-            let fb = r.pixels_mut();
+            let fb = r.pixels_exposed();
             let (w, hh) = (fb.width, fb.height);
             fb.depth.as_mut().map(|d| (w, hh, d))
         }) {

@@ -311,6 +311,9 @@ pub struct Renderer {
     open: Option<JobList>,
     /// This renderer's side of the raster threads (created at the first hand-over).
     owner: Option<Arc<workers::Owner>>,
+    /// The application holds a pointer into the storage (OSMesaGetDepthBuffer): every
+    /// flush then writes pending lazy clears, so what it reads there is the image.
+    exposed: bool,
 }
 
 impl Drop for Renderer {
@@ -325,7 +328,7 @@ impl Renderer {
         let geometry = ((fb.width + TILE - 1) / TILE, fb.width, fb.height);
         let depth_max = fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
         let rec = Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth_max);
-        Renderer { fb, rec, current_state: None, open: None, owner: None }
+        Renderer { fb, rec, current_state: None, open: None, owner: None, exposed: false }
     }
 
     /// The framebuffer's description (size, formats, which buffers exist). Its pixel
@@ -340,6 +343,13 @@ impl Renderer {
         self.flush();
         self.fb.resolve_lazy_clears();
         &self.fb
+    }
+
+    /// As [`Renderer::pixels_mut`], for storage whose address is handed to the application,
+    /// which may read it after later flushes without asking again.
+    pub fn pixels_exposed(&mut self) -> &mut Framebuffer {
+        self.exposed = true;
+        self.pixels_mut()
     }
 
     /// As [`Renderer::pixels`], for writing (accumulation, the OSMesa depth buffer).
@@ -553,6 +563,9 @@ impl Renderer {
         self.submit(|fb, owner| workers::Segment::copy_out(bands, d, fb, geometry, owner));
         self.wait_segments(0);
         self.reset_frame();
+        if self.exposed {
+            self.fb.resolve_lazy_clears();
+        }
     }
 
     /// An empty frame of bands of `TILE` whole rows, and its geometry (see `workers::tile_rect`).
@@ -599,6 +612,9 @@ impl Renderer {
         self.finish_recorded();
         self.wait_segments(0);
         self.reset_frame();
+        if self.exposed {
+            self.fb.resolve_lazy_clears();
+        }
     }
 }
 

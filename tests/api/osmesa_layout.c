@@ -188,6 +188,18 @@ static void test_depth_buffer(int bits) {
           quarter, W / 2, first_in, bad_in);
     check(bad_out == 0, N("depth%d_outside_quad_still_0.5", bits), "expected %.0f +-1, got %u (%d values differ)", mid,
           first_out, bad_out);
+    /* The pointer stays the depth buffer: after a later clear and glFinish, without asking
+     * again, it holds the cleared values everywhere (nothing drawn since). */
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    int stale = 0;
+    for (int i = 0; i < W * H; i++) {
+        unsigned v = bits == 16 ? ((uint16_t *)p)[i] : ((uint32_t *)p)[i] & 0xFFFFFF;
+        stale += v != (unsigned)max;
+    }
+    check(stale == 0, N("depth%d_kept_pointer_sees_clear", bits), "expected %.0f everywhere, %d values differ", max,
+          stale);
     check_error(N("depth%d_no_error", bits), GL_NO_ERROR);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
