@@ -102,23 +102,41 @@ impl Context {
     /// Bin a rectangle covering `rect` (window pixels), its data made by `make` over the
     /// clipped rectangle.
     fn draw_rect(&mut self, rect: Rect, make: impl FnOnce(Rect, f64) -> Result<PixelData, GLenum>) {
-        let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else { return };
-        let clip = rect.intersect(self.scissor_rect(fbw, fbh));
-        if clip.is_empty() {
-            return;
-        }
-        let dmax = self.renderer.as_ref().and_then(|r| r.fb().depth.as_ref()).map_or(1.0, |d| d.max_value() as f64);
+        let Some((clip, dmax)) = self.pixel_clip(rect) else { return };
         let data = match make(clip, dmax) {
             Ok(d) => d,
             Err(e) => return self.set_error(e),
         };
         let fp = self.fragment_params();
+        let r = self.renderer.as_mut().expect("pixel_clip checked it");
+        let img = std::sync::Arc::new(PixelImage { rect: clip, data });
+        let ds = pixel_draw_state(&fp, r.fb(), Some(img));
+        let state = r.push_state(ds);
+        self.push_rect_prim(clip, Coverage::Rect, state, &fp, dmax);
+    }
+
+    /// `rect` clipped to the framebuffer and scissor box, and 2^bits - 1 of the depth
+    /// buffer; None when nothing is left (or there is no framebuffer).
+    fn pixel_clip(&self, rect: Rect) -> Option<(Rect, f64)> {
+        let r = self.renderer.as_ref()?;
+        let clip = rect.intersect(self.scissor_rect(r.fb().width, r.fb().height));
+        let dmax = r.fb().depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
+        (!clip.is_empty()).then_some((clip, dmax))
+    }
+
+    /// Bin the primitive of a pixel rectangle or bitmap over `clip` with snapshot `state`:
+    /// the raster position's values as constant planes.
+    fn push_rect_prim(
+        &mut self,
+        clip: Rect,
+        cov: Coverage,
+        state: u32,
+        fp: &crate::fragment::FragmentParams,
+        dmax: f64,
+    ) {
         let rp = self.state.raster;
         let fog = fp.fog.map(|f| if f.per_vertex { self.fog_params().factor(rp.distance) } else { rp.distance });
-        let r = self.renderer.as_mut().expect("checked above");
-        let img = std::sync::Arc::new(PixelImage { rect: clip, data });
-        let ds = pixel_draw_state(&fp, r.fb(), img);
-        let state = r.push_state(ds);
+        let r = self.renderer.as_mut().expect("pixel_clip checked it");
         let rec = r.record();
         let planes = rec.planes_mut();
         let var_off = planes.len() as u32;
@@ -136,7 +154,7 @@ impl Context {
         let nvar = (planes.len() as u32 - var_off) as u16;
         let z = (rp.pos[2].max(0.0).min(1.0) as f64 * dmax).round();
         rec.add_prim(Prim {
-            cov: Coverage::Rect,
+            cov,
             bbox: clip,
             ref_x: clip.x0,
             ref_y: clip.y0,
@@ -147,6 +165,24 @@ impl Context {
             state,
         });
         r.end_primitive();
+    }
+
+    /// A bitmap's bits over `rect` (clipped) as its coverage: the bits go to the frame's
+    /// arena and one snapshot serves consecutive bitmaps, so a glBitmap allocates nothing
+    /// (each had made a snapshot, an image and a bit vector, and malloc and free were a
+    /// quarter of bench_bitmap_text, the frees on other threads).
+    fn draw_bitmap(&mut self, rect: Rect, row: impl FnMut(i32, i32, usize) -> u64) {
+        let Some((clip, dmax)) = self.pixel_clip(rect) else { return };
+        let fp = self.fragment_params();
+        let r = self.renderer.as_mut().expect("pixel_clip checked it");
+        let state = r.bitmap_state_index(|fb| pixel_draw_state(&fp, fb, None));
+        let bits = r.record().bits_mut();
+        let at = bits.len();
+        if let Err(e) = BitRows::fill(clip, row, bits) {
+            bits.truncate(at);
+            return self.set_error(e);
+        }
+        self.push_rect_prim(clip, Coverage::Bitmap { bits: at as u32 }, state, &fp, dmax);
     }
 
     /// In feedback mode, `token` and the raster position as a feedback vertex (5.3).
@@ -182,11 +218,7 @@ impl Context {
             let c = |v: f32| (v.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
             let (x0, y0) = (c(xr - xorig), c(yr - yorig));
             let rect = Rect { x0, y0, x1: x0.saturating_add(w), y1: y0.saturating_add(h) };
-            self.draw_rect(rect, |clip, _| {
-                Ok(PixelData::Bitmap(BitRows::new(clip, |x, y, n| {
-                    b.bit_row((x - x0) as usize, (y - y0) as usize, n).unwrap_or(0)
-                })?))
-            });
+            self.draw_bitmap(rect, |x, y, n| b.bit_row((x - x0) as usize, (y - y0) as usize, n).unwrap_or(0));
         }
         self.state.raster.pos[0] += xmove;
         self.state.raster.pos[1] += ymove;

@@ -1,8 +1,9 @@
-//! Fragments of pixel rectangles and bitmaps (3.6.4, 3.7, 4.3.2): glDrawPixels, glCopyPixels
-//! and glBitmap bin one rectangle primitive (`Coverage::Rect`) whose draw-state snapshot
+//! Fragments of pixel rectangles and bitmaps (3.6.4, 3.7, 4.3.2): glDrawPixels and
+//! glCopyPixels bin one rectangle primitive (`Coverage::Rect`) whose draw-state snapshot
 //! carries the image ([`PixelImage`], already through unpacking, pixel transfer and zoom,
-//! one value per window pixel of the clipped rectangle). Its stage list is the usual one
-//! ([`pixel_draw_state`]) with these changes: a bitmap first drops the fragments of 0 bits;
+//! one value per window pixel of the clipped rectangle); glBitmap bins a `Coverage::Bitmap`
+//! whose bits ([`BitRows`], in the frame's arena) are its coverage. The stage list is the
+//! usual one ([`pixel_draw_state`]) with these changes:
 //! color images replace color interpolation; depth images supply the fragments' depth to
 //! the depth (or stencil and depth) test; stencil images skip every fragment operation and
 //! write the stencil buffer through the stencil write mask (4.3.1). The other values of the
@@ -17,8 +18,6 @@ use crate::raster::Rect;
 /// Per-pixel data of a pixel rectangle, row by row over `rect`.
 #[derive(Debug)]
 pub enum PixelData {
-    /// glBitmap: the bits where a fragment is generated.
-    Bitmap(BitRows),
     /// RGBA after pixel transfer and clamping.
     Color(Vec<[f32; 4]>),
     /// Depth in depth-buffer units after transfer and clamping.
@@ -28,39 +27,42 @@ pub enum PixelData {
 }
 
 /// A bitmap's bits, one per window pixel of `rect`, in words aligned to window x: bit
-/// x mod 64 of word `(y - rect.y0) * words + x / 64 - word0`. A block (x0 a multiple of 8)
-/// then finds each row's 8 bits in one word, at one shift.
-#[derive(Debug)]
-pub struct BitRows {
-    word0: i32,
-    words: usize,
-    bits: Vec<u64>,
-}
+/// x mod 64 of word `(y - rect.y0) * words + x / 64 - word0`, where word0 = rect.x0 / 64
+/// and `words` spans rect's columns. A block (x0 a multiple of 8) then finds each row's 8
+/// bits in one word, at one shift. The words live in the frame's bit arena
+/// (`Coverage::Bitmap`), so a bitmap costs no allocation of its own.
+pub struct BitRows;
 
 impl BitRows {
-    /// The bits of `rect` (x >= 0): `row(x, y, n)` gives the n <= 64 bits of row y from x on
-    /// (bit k for pixel x + k). GL_OUT_OF_MEMORY when the storage cannot be had.
-    pub fn new(rect: Rect, mut row: impl FnMut(i32, i32, usize) -> u64) -> Result<BitRows, u32> {
+    fn layout(rect: Rect) -> (i32, usize) {
         let word0 = rect.x0.div_euclid(64);
-        let words = ((rect.x1 - 1).div_euclid(64) - word0 + 1) as usize;
+        (word0, ((rect.x1 - 1).div_euclid(64) - word0 + 1) as usize)
+    }
+
+    /// Append the bits of `rect` (x >= 0, not empty) to `out`: `row(x, y, n)` gives the
+    /// n <= 64 bits of row y from x on (bit k for pixel x + k). GL_OUT_OF_MEMORY when the
+    /// storage cannot be had.
+    pub fn fill(rect: Rect, mut row: impl FnMut(i32, i32, usize) -> u64, out: &mut Vec<u64>) -> Result<(), u32> {
+        let (word0, words) = Self::layout(rect);
         let n = words * (rect.y1 - rect.y0) as usize;
-        let mut bits = Vec::new();
-        bits.try_reserve_exact(n).map_err(|_| crate::gl::GL_OUT_OF_MEMORY)?;
+        out.try_reserve(n).map_err(|_| crate::gl::GL_OUT_OF_MEMORY)?;
         for y in rect.y0..rect.y1 {
             for w in 0..words as i32 {
                 let lo = (64 * (word0 + w)).max(rect.x0);
                 let hi = (64 * (word0 + w + 1)).min(rect.x1);
-                bits.push(row(lo, y, (hi - lo) as usize) << (lo - 64 * (word0 + w)));
+                out.push(row(lo, y, (hi - lo) as usize) << (lo - 64 * (word0 + w)));
             }
         }
-        Ok(BitRows { word0, words, bits })
+        Ok(())
     }
 
-    /// The set bits of the 8x8 block at (x0, y0) (x0 a multiple of 8) as a block mask.
+    /// The set bits of the 8x8 block at (x0, y0) (x0 a multiple of 8) as a block mask, from
+    /// the words `bits` that [`BitRows::fill`] wrote for `rect`.
     #[inline]
-    fn block_mask(&self, rect: Rect, x0: i32, y0: i32) -> u64 {
-        let wx = x0.div_euclid(64) - self.word0;
-        if wx < 0 || wx as usize >= self.words {
+    pub fn block_mask(bits: &[u64], rect: Rect, x0: i32, y0: i32) -> u64 {
+        let (word0, words) = Self::layout(rect);
+        let wx = x0.div_euclid(64) - word0;
+        if wx < 0 || wx as usize >= words {
             return 0;
         }
         let shift = x0.rem_euclid(64);
@@ -68,7 +70,7 @@ impl BitRows {
         for j in 0..8 {
             let y = y0 + j;
             if y >= rect.y0 && y < rect.y1 {
-                let w = self.bits[(y - rect.y0) as usize * self.words + wx as usize];
+                let w = bits[(y - rect.y0) as usize * words + wx as usize];
                 m |= ((w >> shift) & 0xFF) << (8 * j);
             }
         }
@@ -103,13 +105,6 @@ impl PixelImage {
 
 fn image<'a>(ctx: &FragCtx<'a>) -> &'a PixelImage {
     ctx.state.pixels.as_deref().expect("pixel stage without an image")
-}
-
-/// glBitmap: keep the fragments of 1 bits.
-fn bitmap_mask(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
-    let img = image(ctx);
-    let PixelData::Bitmap(b) = &img.data else { return };
-    f.mask &= b.block_mask(img.rect, f.x0, f.y0);
 }
 
 /// Color images: the fragment colors are the image's.
@@ -171,26 +166,25 @@ fn stencil_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 }
 
 /// The snapshot of a pixel rectangle: `p` as for other primitives (polygon stipple and
-/// antialiasing coverage do not apply), the image attached, the stages as the module doc says.
-pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: std::sync::Arc<PixelImage>) -> DrawState {
+/// antialiasing coverage do not apply), the image attached, the stages as the module doc
+/// says. Without an image, a bitmap's: its bits are its coverage, so one snapshot serves
+/// every bitmap drawn in the same state.
+pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::sync::Arc<PixelImage>>) -> DrawState {
     let mut p = p.clone();
     p.polygon_stipple = None;
     p.smooth = false;
     let mut ds = DrawState::new(&p, fb);
     ds.fused = None;
     let mut stages: Vec<Stage> = Vec::new();
-    let (is_color, is_depth) = match &img.data {
-        PixelData::Stencil(..) => {
+    let (is_color, is_depth) = match img.as_deref().map(|i| &i.data) {
+        Some(PixelData::Stencil(..)) => {
             ds.stages = vec![stencil_write as Stage];
-            ds.pixels = Some(img);
+            ds.pixels = img;
             return ds;
         }
-        PixelData::Bitmap(_) => {
-            stages.push(bitmap_mask);
-            (false, false)
-        }
-        PixelData::Color(_) => (true, false),
-        PixelData::Depth(_) => (false, true),
+        None => (false, false),
+        Some(PixelData::Color(_)) => (true, false),
+        Some(PixelData::Depth(_)) => (false, true),
     };
     let writes_color = !p.draw_buffer_none && p.color_mask.iter().any(|&m| m);
     let tests = |stages: &mut Vec<Stage>| {
@@ -241,7 +235,7 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: std::sync::Ar
         }
     }
     ds.stages = stages;
-    ds.pixels = Some(img);
+    ds.pixels = img;
     ds
 }
 
@@ -259,11 +253,13 @@ mod tests {
             Rect { x0: 60, y0: 0, x1: 200, y1: 9 },
             Rect { x0: 0, y0: 5, x1: 64, y1: 6 },
         ] {
-            let b =
-                BitRows::new(rect, |x, y, n| (0..n).fold(0, |m, k| m | (set(x + k as i32, y) as u64) << k)).unwrap();
+            // After other words in the arena, as a frame holds them.
+            let mut b = vec![!0u64; 3];
+            BitRows::fill(rect, |x, y, n| (0..n).fold(0, |m, k| m | (set(x + k as i32, y) as u64) << k), &mut b)
+                .unwrap();
             for by in (0..24).step_by(8) {
                 for bx in (0..208).step_by(8) {
-                    let got = b.block_mask(rect, bx, by);
+                    let got = BitRows::block_mask(&b[3..], rect, bx, by);
                     for i in 0..64 {
                         let (x, y) = (bx + (i & 7), by + (i >> 3));
                         let inside = x >= rect.x0 && x < rect.x1 && y >= rect.y0 && y < rect.y1;

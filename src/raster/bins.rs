@@ -64,6 +64,8 @@ pub(super) struct Frame {
     planes: Vec<Plane>,
     /// Ownership and boundary edges of antialiased polygons (`Coverage::SmoothPolygon`).
     edges: Vec<Edge>,
+    /// Bitmaps' bits (`Coverage::Bitmap`).
+    bits: Vec<u64>,
     /// Draw-state snapshots; a primitive's `state` is `state_base` plus an index into them.
     /// Indices grow across frames, so a snapshot carried into the next frame (or segment) keeps
     /// the index primitives set up before the hand-over were given.
@@ -90,6 +92,7 @@ impl Frame {
         self.prims.clear();
         self.planes.clear();
         self.edges.clear();
+        self.bits.clear();
         self.states.clear();
         self.clears.clear();
         self.cmds = 0;
@@ -147,7 +150,7 @@ impl Frame {
                         planes: &self.planes[p.var_off as usize..],
                         state: &self.states[p.state.wrapping_sub(self.state_base) as usize],
                     };
-                    raster_prim(&ctx, &self.edges, tile, frags, view);
+                    raster_prim(&ctx, (&self.edges, &self.bits), tile, frags, view);
                 }
             }
         }
@@ -200,6 +203,11 @@ impl Recorder {
     /// Arena of antialiased polygons' edges.
     pub fn edges_mut(&mut self) -> &mut Vec<Edge> {
         &mut self.frame.edges
+    }
+
+    /// Arena of bitmaps' bits.
+    pub fn bits_mut(&mut self) -> &mut Vec<u64> {
+        &mut self.frame.bits
     }
 
     /// Set up a triangle (as [`super::setup::triangle`]) straight into the frame and bin it.
@@ -307,6 +315,9 @@ pub struct Renderer {
     rec: Recorder,
     /// Index of the snapshot new primitives use; None when state changed since.
     current_state: Option<u32>,
+    /// The same for bitmaps (whose snapshot differs), valid while it is in the frame being
+    /// recorded (it is not carried over to the next).
+    bitmap_state: Option<u32>,
     /// Deferred draws gathered for the next job.
     open: Option<JobList>,
     /// This renderer's side of the raster threads (created at the first hand-over).
@@ -328,7 +339,7 @@ impl Renderer {
         let geometry = ((fb.width + TILE - 1) / TILE, fb.width, fb.height);
         let depth_max = fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
         let rec = Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth_max);
-        Renderer { fb, rec, current_state: None, open: None, owner: None, exposed: false }
+        Renderer { fb, rec, current_state: None, bitmap_state: None, open: None, owner: None, exposed: false }
     }
 
     /// The framebuffer's description (size, formats, which buffers exist). Its pixel
@@ -366,6 +377,22 @@ impl Renderer {
     /// Forget the current snapshot: the next draw records a new one.
     pub fn invalidate_state(&mut self) {
         self.current_state = None;
+        self.bitmap_state = None;
+    }
+
+    /// Snapshot index for a bitmap, recording `make()` if state changed or the snapshot is
+    /// not in the frame being recorded (frames hand over every few thousand commands).
+    pub fn bitmap_state_index(&mut self, make: impl FnOnce(&Framebuffer) -> DrawState) -> u32 {
+        let f = &self.rec.frame;
+        if let Some(i) = self.bitmap_state {
+            if (i.wrapping_sub(f.state_base) as usize) < f.states.len() {
+                return i;
+            }
+        }
+        let s = make(&self.fb);
+        let i = self.push_state(s);
+        self.bitmap_state = Some(i);
+        i
     }
 
     /// Snapshot index for new primitives, recording `make()` if state changed.
@@ -639,7 +666,7 @@ pub fn threads() -> usize {
 }
 
 /// Rasterize one primitive inside one tile.
-fn raster_prim(ctx: &FragCtx, edges: &[Edge], tile: Rect, frags: &mut Frags, fb: &mut TileView) {
+fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frags: &mut Frags, fb: &mut TileView) {
     let area = ctx.prim.bbox.intersect(tile);
     if area.is_empty() {
         return;
@@ -695,6 +722,15 @@ fn raster_prim(ctx: &FragCtx, edges: &[Edge], tile: Rect, frags: &mut Frags, fb:
         },
         Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } | Coverage::SmoothPolygon { .. } => {}
         Coverage::Rect => walk_rect_blocks(area, &mut shade),
+        Coverage::Bitmap { bits: at } => {
+            let (bits, rect) = (&bits[*at as usize..], ctx.prim.bbox);
+            walk_rect_blocks(area, &mut |bx, by, m| {
+                let m = m & crate::fragment::pixels::BitRows::block_mask(bits, rect, bx, by);
+                if m != 0 {
+                    shade(bx, by, m)
+                }
+            })
+        }
         Coverage::Point { x0, y0, size } => {
             let sq = super::point::square(*x0, *y0, *size, area);
             walk_rect_blocks(sq, &mut shade);

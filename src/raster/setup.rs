@@ -97,8 +97,13 @@ impl Edge {
 /// How a primitive covers pixels.
 #[derive(Clone, Copy, Debug)]
 pub enum Coverage {
-    /// Every pixel of the bounding box (pixel rectangles and bitmaps).
+    /// Every pixel of the bounding box (pixel rectangles).
     Rect,
+    /// The pixels of the bounding box whose bit is set: a bitmap, its bits from word `bits`
+    /// of the frame's bit arena, laid out as `fragment::pixels::BitRows` over the box.
+    Bitmap {
+        bits: u32,
+    },
     Triangle([Edge; 3]),
     Line(LineCov),
     /// A single-pixel point at (x, y) for size 1; square of `size` pixels otherwise.

@@ -270,6 +270,24 @@ static void bitmaps(void) {
     read_all();
     /* 0.5 * 0.5 + 0 * 0.5 = 0.25 alpha. */
     check_rgba("bitmap blended with the raster alpha", 4, 6, 128, 128, 128, 64);
+    /* State changes between bitmaps, nothing read in between: each bitmap is drawn with the
+     * state current when it was issued (consecutive bitmaps share a snapshot only while the
+     * state is unchanged). Mesa 22.3 fails the second check: its bitmap cache draws the
+     * cached bitmaps with the state of the first. */
+    clear_black();
+    glColor4f(1, 1, 1, 0.5f);
+    glRasterPos2i(2, 6);
+    glBitmap(8, 5, 0, 0, 0, 0, GLYPH);
+    glEnable(GL_BLEND);
+    glRasterPos2i(12, 6);
+    glBitmap(8, 5, 0, 0, 0, 0, GLYPH);
+    glDisable(GL_BLEND);
+    glRasterPos2i(22, 6);
+    glBitmap(8, 5, 0, 0, 0, 0, GLYPH);
+    read_all();
+    check_rgba("bitmap before enabling blending is not blended", 2, 6, 255, 255, 255, 128);
+    check_rgba("bitmap after enabling blending is blended", 12, 6, 128, 128, 128, 64);
+    check_rgba("bitmap after disabling blending is not blended", 22, 6, 255, 255, 255, 128);
     drain_errors();
     glBitmap(-1, 5, 0, 0, 0, 0, GLYPH);
     check_error("bitmap negative width", GL_INVALID_VALUE);
