@@ -562,8 +562,8 @@ impl Context {
     /// Texture coordinate generation of unit `u`, if any coordinate has it enabled.
     pub fn texgen_params(&self, u: usize) -> Option<crate::vertex::texgen::TexGenParams> {
         let unit = &self.state.texture.units[u];
-        let enabled = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q].map(|c| unit.enabled(c));
-        if !enabled.iter().any(|&e| e) {
+        let (enabled, any) = unit.texgen_enabled();
+        if !any {
             return None;
         }
         let mv = *self.modelview.top();

@@ -125,6 +125,14 @@ impl TextureUnit {
         UNIT_CAPS.iter().position(|&c| c == cap).is_some_and(|b| self.enables & (1 << b) != 0)
     }
 
+    /// Which of GL_TEXTURE_GEN_S, T, R, Q are enabled (bits 4..8 of UNIT_CAPS), and whether
+    /// any is (checked on every glBegin, so without searching UNIT_CAPS).
+    #[inline]
+    pub fn texgen_enabled(&self) -> ([bool; 4], bool) {
+        let g = self.enables >> 4;
+        ([g & 1 != 0, g & 2 != 0, g & 4 != 0, g & 8 != 0], g != 0)
+    }
+
     /// The enabled target by the precedence of 3.8.15 (cube map, 3D, 2D, 1D), as an index
     /// of TARGETS.
     pub fn enabled_target(&self) -> Option<usize> {
@@ -225,5 +233,21 @@ impl TextureState {
 
     pub fn is_texture(&self, name: u32) -> bool {
         name != 0 && self.table().objects.contains_key(&name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn texgen_bits_are_the_texgen_caps() {
+        let gens = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q];
+        for enables in 0..=255u8 {
+            let u = TextureUnit { enables, ..TextureState::default().units[0].clone() };
+            let (bits, any) = u.texgen_enabled();
+            assert_eq!(bits, gens.map(|c| u.enabled(c)), "{enables:#x}");
+            assert_eq!(any, bits.contains(&true));
+        }
     }
 }
