@@ -486,18 +486,23 @@ impl Context {
                 color: st.fog_color.map(clamp01),
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
-            // 3.9: the secondary color is added with separate specular lighting, or with
-            // GL_COLOR_SUM and lighting off (lit vertices without it have a zero secondary).
-            color_sum: if on(GL_LIGHTING) {
-                st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
-            } else {
-                on(GL_COLOR_SUM)
-            },
+            color_sum: self.color_sum(),
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
+        }
+    }
+
+    /// 3.9: the secondary color is added with separate specular lighting, or with
+    /// GL_COLOR_SUM and lighting off (lit vertices without it have a zero secondary).
+    fn color_sum(&self) -> bool {
+        let st = &self.state;
+        if st.caps.get(GL_LIGHTING) {
+            st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
+        } else {
+            st.caps.get(GL_COLOR_SUM)
         }
     }
 
@@ -712,7 +717,14 @@ impl Context {
             self.batch.clear();
             return;
         };
-        let fp = self.fragment_params();
+        // The fragment parameters only when the snapshot must be made (every glEnd of many
+        // small blocks had built and copied them); what the vertex stage needs of them
+        // (the sampled units, the color sum) comes straight from the state.
+        let fp = self.renderer.as_ref().is_some_and(|r| !r.has_current_state()).then(|| self.fragment_params());
+        let textures = match &fp {
+            Some(fp) => fp.texture.clone(),
+            None => self.texture_units(),
+        };
         let [vx, vy, vw, vh] = self.state.viewport;
         let [n, f] = self.state.depth_range;
         let view_rect = self.viewport_rect(fbw, fbh);
@@ -727,12 +739,12 @@ impl Context {
             }
         });
         let mut tex_units = [None; crate::context::texture::MAX_UNITS];
-        for (k, t) in fp.texture.iter().enumerate() {
+        for (k, t) in textures.iter().enumerate() {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }
-        let secondary = fp.color_sum && !self.state.caps.get(GL_LIGHTING);
+        let secondary = self.color_sum() && !self.state.caps.get(GL_LIGHTING);
         let r = self.renderer.as_mut().expect("checked above");
-        let state = r.state_index(|fb| DrawState::new(&fp, fb));
+        let state = r.state_index(|fb| DrawState::new(fp.as_ref().expect("made when there is no snapshot"), fb));
         let params = VertexParams {
             mvp: *self.projection.top() * *self.modelview.top(),
             sx: vw as f32 / 2.0,

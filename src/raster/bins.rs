@@ -395,6 +395,11 @@ impl Renderer {
         i
     }
 
+    /// Whether new primitives have a snapshot (`state_index` will not call its `make`).
+    pub fn has_current_state(&self) -> bool {
+        self.current_state.is_some()
+    }
+
     /// Snapshot index for new primitives, recording `make()` if state changed.
     pub fn state_index(&mut self, make: impl FnOnce(&Framebuffer) -> DrawState) -> u32 {
         if let Some(i) = self.current_state {
