@@ -221,39 +221,81 @@ unsafe fn element(ar: &ArrayState, i: usize, mut out: impl FnMut(Op)) {
     // SAFETY (all reads below): forwarded contract.
     unsafe {
         if ar.edge_flag.enabled {
-            out(Op::Attr(Attr::EdgeFlag(read(&ar.edge_flag, i, 0, false) != 0.0)));
+            out(Op::Attr(Attr::EdgeFlag(edge_at(&ar.edge_flag, i))));
         }
         for (u, ta) in ar.texcoords.iter().enumerate() {
             if ta.enabled {
-                let mut t = [0.0, 0.0, 0.0, 1.0];
-                read_into(ta, i, &mut t, false);
-                out(Op::Attr(Attr::TexCoord(u as u8, t)));
+                out(Op::Attr(Attr::TexCoord(u as u8, texcoord_at(ta, i))));
             }
         }
         if ar.secondary_color.enabled {
-            let mut col = [0.0, 0.0, 0.0, 1.0];
-            read_into(&ar.secondary_color, i, &mut col[..3], true);
-            out(Op::Attr(Attr::Secondary(col)));
+            out(Op::Attr(Attr::Secondary(secondary_at(&ar.secondary_color, i))));
         }
         if ar.fog_coord.enabled {
-            out(Op::Attr(Attr::FogCoord(read(&ar.fog_coord, i, 0, false))));
+            out(Op::Attr(Attr::FogCoord(fog_at(&ar.fog_coord, i))));
         }
         if ar.color.enabled {
-            let mut col = [0.0, 0.0, 0.0, 1.0];
-            read_into(&ar.color, i, &mut col, true);
-            out(Op::Attr(Attr::Color(col)));
+            out(Op::Attr(Attr::Color(color_at(&ar.color, i))));
         }
         if ar.normal.enabled {
-            let mut n = [0.0; 3];
-            read_into(&ar.normal, i, &mut n, true);
-            out(Op::Attr(Attr::Normal(n)));
+            out(Op::Attr(Attr::Normal(normal_at(&ar.normal, i))));
         }
         if ar.vertex.enabled {
-            let mut p = [0.0, 0.0, 0.0, 1.0];
-            read_into(&ar.vertex, i, &mut p, false);
-            out(Op::Vertex(p));
+            out(Op::Vertex(vertex_at(&ar.vertex, i)));
         }
     }
+}
+
+// Element i of each kind of array as an attribute value (2.8): the components an array lacks
+// take the defaults, colors and normals of integer types are normalized, the secondary
+// color reads three components. Used by `element` and `capture_range`.
+//
+// # Safety (each)
+// Element i of `a` lies in readable memory (as for `element`).
+
+unsafe fn vertex_at(a: &ClientArray, i: usize) -> [f32; 4] {
+    let mut v = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: the function's contract.
+    unsafe { read_into(a, i, &mut v, false) };
+    v
+}
+
+unsafe fn color_at(a: &ClientArray, i: usize) -> [f32; 4] {
+    let mut v = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: the function's contract.
+    unsafe { read_into(a, i, &mut v, true) };
+    v
+}
+
+unsafe fn normal_at(a: &ClientArray, i: usize) -> [f32; 3] {
+    let mut v = [0.0; 3];
+    // SAFETY: the function's contract.
+    unsafe { read_into(a, i, &mut v, true) };
+    v
+}
+
+unsafe fn texcoord_at(a: &ClientArray, i: usize) -> [f32; 4] {
+    let mut v = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: the function's contract.
+    unsafe { read_into(a, i, &mut v, false) };
+    v
+}
+
+unsafe fn secondary_at(a: &ClientArray, i: usize) -> [f32; 4] {
+    let mut v = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: the function's contract.
+    unsafe { read_into(a, i, &mut v[..3], true) };
+    v
+}
+
+unsafe fn fog_at(a: &ClientArray, i: usize) -> f32 {
+    // SAFETY: the function's contract.
+    unsafe { read(a, i, 0, false) }
+}
+
+unsafe fn edge_at(a: &ClientArray, i: usize) -> bool {
+    // SAFETY: the function's contract.
+    unsafe { read(a, i, 0, false) != 0.0 }
 }
 
 /// Apply an element's op to the context (immediate execution).
@@ -435,82 +477,43 @@ fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {
 /// # Safety
 /// As [`element`], for every element of the range.
 unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize) {
-    /// Elements min..=max of an enabled array (`read` one) into `dst`, the last left in
-    /// `current`; for a disabled one, `current` for each.
-    fn fill<T: Copy>(
+    /// One attribute over the range: captured, the values of an enabled array (`read` one)
+    /// or else `current` for each; the last value of an enabled array is left current,
+    /// captured or not.
+    fn capture<T: Copy>(
+        captured: bool,
         dst: &mut Vec<T>,
-        enabled: bool,
-        current: &mut T,
+        (a, current): (&ClientArray, &mut T),
         (min, max): (usize, usize),
-        read: impl Fn(usize) -> T,
+        read: unsafe fn(&ClientArray, usize) -> T,
     ) {
-        if enabled {
-            dst.extend((min..=max).map(&read));
-            *current = read(max);
-        } else {
-            dst.extend(std::iter::repeat(*current).take(max - min + 1));
+        // SAFETY (the reads): capture_range's contract.
+        let read = |i| unsafe { read(a, i) };
+        if captured {
+            if a.enabled {
+                dst.extend((min..=max).map(read));
+            } else {
+                dst.extend(std::iter::repeat(*current).take(max - min + 1));
+            }
         }
-    }
-    /// Reads element i of `a` as [`element`] does (`init` for the components it lacks).
-    fn reader<const N: usize>(
-        a: &ClientArray,
-        init: [f32; 4],
-        comps: usize,
-        norm: bool,
-    ) -> impl Fn(usize) -> [f32; N] + '_ {
-        move |i| {
-            let mut v = [0.0; N];
-            v.copy_from_slice(&init[..N]);
-            // SAFETY: capture_range's contract.
-            unsafe { read_into(a, i, &mut v[..comps], norm) };
-            v
+        if a.enabled {
+            *current = read(max);
         }
     }
     let r = (min, max);
-    let unit = [0.0, 0.0, 0.0, 1.0];
     let (st, bt) = (&mut c.state, &mut c.batch);
-    let mut pos = unit;
-    fill(&mut bt.pos, true, &mut pos, r, reader::<4>(&ar.vertex, unit, 4, false));
-    fill(&mut bt.color, ar.color.enabled, &mut st.current_color, r, reader::<4>(&ar.color, unit, 4, true));
-    // Arrays whose attribute the batch does not capture still leave their last value current.
-    let fog = |i| {
-        // SAFETY: capture_range's contract.
-        unsafe { read(&ar.fog_coord, i, 0, false) }
-    };
-    if c.capture_fog_coord {
-        fill(&mut bt.fog_coord, ar.fog_coord.enabled, &mut st.current_fog_coord, r, fog);
-    } else if ar.fog_coord.enabled {
-        st.current_fog_coord = fog(max);
-    }
-    let normal = reader::<3>(&ar.normal, unit, 3, true);
-    if c.capture_normal {
-        fill(&mut bt.normal, ar.normal.enabled, &mut st.current_normal, r, normal);
-    } else if ar.normal.enabled {
-        st.current_normal = normal(max);
-    }
-    let edge = |i| {
-        // SAFETY: capture_range's contract.
-        unsafe { read(&ar.edge_flag, i, 0, false) != 0.0 }
-    };
-    if c.capture_edge_flag {
-        fill(&mut bt.edge, ar.edge_flag.enabled, &mut st.current_edge_flag, r, edge);
-    } else if ar.edge_flag.enabled {
-        st.current_edge_flag = edge(max);
-    }
+    let mut pos = [0.0; 4];
+    capture(true, &mut bt.pos, (&ar.vertex, &mut pos), r, vertex_at);
+    capture(true, &mut bt.color, (&ar.color, &mut st.current_color), r, color_at);
+    capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut st.current_fog_coord), r, fog_at);
+    capture(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current_normal), r, normal_at);
+    capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut st.current_edge_flag), r, edge_at);
     for (u, ta) in ar.texcoords.iter().enumerate() {
-        let t = reader::<4>(ta, unit, 4, false);
-        if c.capture_texcoord[u] {
-            fill(&mut bt.texcoord[u], ta.enabled, &mut st.current_texcoord[u], r, t);
-        } else if ta.enabled {
-            st.current_texcoord[u] = t(max);
-        }
+        let t = (ta, &mut st.current_texcoord[u]);
+        capture(c.capture_texcoord[u], &mut bt.texcoord[u], t, r, texcoord_at);
     }
-    let secondary = reader::<4>(&ar.secondary_color, unit, 3, true);
-    if c.capture_secondary {
-        fill(&mut bt.secondary, ar.secondary_color.enabled, &mut st.current_secondary_color, r, secondary);
-    } else if ar.secondary_color.enabled {
-        st.current_secondary_color = secondary(max);
-    }
+    let sec = (&ar.secondary_color, &mut st.current_secondary_color);
+    capture(c.capture_secondary, &mut bt.secondary, sec, r, secondary_at);
 }
 
 /// glDrawElements with every vertex of `min..=max` fetched, transformed and lit once, and the
