@@ -593,11 +593,7 @@ impl Renderer {
         let d = *d;
         // `d`'s buffer is valid until this returns, after the segment is finished.
         self.submit(|fb, owner| workers::Segment::copy_out(bands, d, fb, geometry, owner));
-        self.wait_segments(0);
-        self.reset_frame();
-        if self.exposed {
-            self.fb.resolve_lazy_clears();
-        }
+        self.wait_all();
     }
 
     /// An empty frame of bands of `TILE` whole rows, and its geometry (see `workers::tile_rect`).
@@ -642,6 +638,12 @@ impl Renderer {
     /// time, segment after segment, so the result does not depend on the number of threads.
     pub fn flush(&mut self) {
         self.finish_recorded();
+        self.wait_all();
+    }
+
+    /// The end of a flush: wait for every segment handed over, start an empty frame, and
+    /// keep storage the application holds up to date (`exposed`).
+    fn wait_all(&mut self) {
         self.wait_segments(0);
         self.reset_frame();
         if self.exposed {
