@@ -563,11 +563,11 @@ mod tests {
 
     fn buffers(fb: &Framebuffer) -> (Vec<u32>, Vec<u32>) {
         let c = match &fb.color {
-            ColorData::U8(c) => c.clone(),
+            ColorData::U8(c) => c.to_vec(),
             ColorData::F32(_) => Vec::new(),
         };
         let d = match &fb.depth {
-            Some(DepthData::D24(d)) | Some(DepthData::D32(d)) => d.clone(),
+            Some(DepthData::D24(d)) | Some(DepthData::D32(d)) => d.to_vec(),
             _ => Vec::new(),
         };
         (c, d)

@@ -9,10 +9,12 @@ pub mod accum;
 pub mod clear;
 pub mod copy_out;
 pub mod read_pixels;
+pub mod storage;
 pub mod view;
 
 use crate::raster::{Rect, TILE};
 use clear::ClearCmd;
+pub use storage::PixelBuf;
 
 /// How colors are stored and quantized.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,16 +43,16 @@ impl ColorKind {
 
 /// Color storage. 8-bit kinds pack R,G,B,A bytes in memory order into a `u32`.
 pub enum ColorData {
-    U8(Vec<u32>),
-    F32(Vec<[f32; 4]>),
+    U8(PixelBuf<u32>),
+    F32(PixelBuf<[f32; 4]>),
 }
 
 /// Depth storage, values in [0, 2^bits - 1].
 pub enum DepthData {
-    D16(Vec<u16>),
+    D16(PixelBuf<u16>),
     /// 24-bit values in the low bits of a u32.
-    D24(Vec<u32>),
-    D32(Vec<u32>),
+    D24(PixelBuf<u32>),
+    D32(PixelBuf<u32>),
 }
 
 impl DepthData {
@@ -78,11 +80,11 @@ pub struct Framebuffer {
     pub kind: ColorKind,
     pub color: ColorData,
     pub depth: Option<DepthData>,
-    pub stencil: Option<Vec<u8>>,
+    pub stencil: Option<PixelBuf<u8>>,
     /// Accumulation buffer: RGBA in f32 per channel (24-bit mantissa and a sign, more than
     /// the 16 signed bits Mesa keeps, so long accumulations lose less; values stay within
     /// [-1, 1] as the spec's fixed-point range).
-    pub accum: Option<Vec<[f32; 4]>>,
+    pub accum: Option<PixelBuf<[f32; 4]>>,
     /// Per tile of `crate::raster::TILE` pixels (row-major), a clear not yet written (lazy
     /// clears, see `clear.rs`): the tile's pixels are that clear's values in every buffer
     /// it names, whatever the storage holds. Raster threads read and write a tile's entry
@@ -107,17 +109,17 @@ impl Framebuffer {
     pub fn new(width: i32, height: i32, kind: ColorKind, depth_bits: u32, stencil: bool, accum: bool) -> Option<Self> {
         let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
         let color = match kind {
-            ColorKind::RgbaF32 => ColorData::F32(try_vec(n, [0.0; 4])?),
-            _ => ColorData::U8(try_vec(n, 0)?),
+            ColorKind::RgbaF32 => ColorData::F32(PixelBuf::try_new(n, [0.0; 4])?),
+            _ => ColorData::U8(PixelBuf::try_new(n, 0)?),
         };
         let depth = match depth_bits {
             0 => None,
-            16 => Some(DepthData::D16(try_vec(n, 0)?)),
-            24 => Some(DepthData::D24(try_vec(n, 0)?)),
-            _ => Some(DepthData::D32(try_vec(n, 0)?)),
+            16 => Some(DepthData::D16(PixelBuf::try_new(n, 0)?)),
+            24 => Some(DepthData::D24(PixelBuf::try_new(n, 0)?)),
+            _ => Some(DepthData::D32(PixelBuf::try_new(n, 0)?)),
         };
-        let stencil = if stencil { Some(try_vec(n, 0u8)?) } else { None };
-        let accum = if accum { Some(try_vec(n, [0.0f32; 4])?) } else { None };
+        let stencil = if stencil { Some(PixelBuf::try_new(n, 0u8)?) } else { None };
+        let accum = if accum { Some(PixelBuf::try_new(n, [0.0f32; 4])?) } else { None };
         let lazy = vec![None; tiles(width) * tiles(height)];
         Some(Framebuffer { width, height, kind, color, depth, stencil, accum, lazy })
     }
@@ -147,14 +149,6 @@ impl Framebuffer {
 /// Tiles along an edge of `n` pixels.
 fn tiles(n: i32) -> usize {
     (n.max(0) as usize).div_ceil(TILE as usize)
-}
-
-/// A zero-filled vector, or None if the allocation fails (never aborts).
-pub fn try_vec<T: Clone>(n: usize, v: T) -> Option<Vec<T>> {
-    let mut out = Vec::new();
-    out.try_reserve_exact(n).ok()?;
-    out.resize(n, v);
-    Some(out)
 }
 
 /// Pack 8-bit channels into the in-memory RGBA byte order.
