@@ -182,12 +182,27 @@ struct Pool {
     queue: Mutex<VecDeque<Arc<Segment>>>,
     /// Signalled when a segment is queued, gets its frame, or is finished.
     changed: Condvar,
+    /// Bumped (under the lock) at each of those signals, so a thread about to sleep can
+    /// spin on it first.
+    generation: AtomicUsize,
+}
+
+impl Pool {
+    /// Wake the waiters: called with the queue locked.
+    fn signal(&self) {
+        self.generation.fetch_add(1, Ordering::Release);
+        self.changed.notify_all();
+    }
 }
 
 fn pool() -> &'static Pool {
     static POOL: OnceLock<Pool> = OnceLock::new();
     static STARTED: OnceLock<()> = OnceLock::new();
-    let p = POOL.get_or_init(|| Pool { queue: Mutex::new(VecDeque::new()), changed: Condvar::new() });
+    let p = POOL.get_or_init(|| Pool {
+        queue: Mutex::new(VecDeque::new()),
+        changed: Condvar::new(),
+        generation: AtomicUsize::new(0),
+    });
     STARTED.get_or_init(|| {
         for i in 1..threads() {
             // A pool thread that cannot start only leaves more work to the waiting thread.
@@ -216,7 +231,7 @@ pub(super) fn submit(s: Segment) {
     let mut q = lock(p);
     s.owner.pending.fetch_add(1, Ordering::AcqRel);
     q.push_back(Arc::new(s));
-    p.changed.notify_all();
+    p.signal();
 }
 
 /// Work with the pool until at most `max` of `owner`'s segments are unfinished.
@@ -256,7 +271,13 @@ fn help(frags: &mut Frags, done: impl Fn() -> bool) {
                 }
                 // Nothing to take: the front's frame is being recorded or its last tiles
                 // are being rasterized; whoever finishes signals.
-                q = p.changed.wait(q).unwrap_or_else(|e| e.into_inner());
+                let g = p.generation.load(Ordering::Acquire);
+                drop(q);
+                spin_while_unchanged(p, g);
+                q = lock(p);
+                if p.generation.load(Ordering::Acquire) == g {
+                    q = p.changed.wait(q).unwrap_or_else(|e| e.into_inner());
+                }
             }
         };
         match task {
@@ -264,8 +285,34 @@ fn help(frags: &mut Frags, done: impl Fn() -> bool) {
             Task::Jobs(s) => {
                 s.run_jobs();
                 let _q = lock(p);
-                p.changed.notify_all();
+                p.signal();
             }
+        }
+    }
+}
+
+/// How long a thread with nothing to take spins before it sleeps on the condition variable.
+/// Waking a sleeping thread took tens of microseconds on the VM measured, which is several
+/// percent of a one-millisecond frame, paid at every hand-over and at the end of every
+/// flush; a bounded spin on a generation counter sees the change at once. Measured on
+/// bench_gears (medians of 5 alternated runs, 2 threads): no spin 0.82 ms, 20 us 0.79,
+/// 100 us 0.73, 1000 us 0.76; the small-triangle scenes did not move. Bounded, so an idle
+/// pool stops using the CPU 0.1 ms after its last work.
+const SPIN_MICROS: u128 = 100;
+
+/// Spin for at most [`SPIN_MICROS`] until the pool's generation moves on from `g`.
+fn spin_while_unchanged(p: &Pool, g: usize) {
+    let start = std::time::Instant::now();
+    loop {
+        // The clock is read once per 64 polls (a few microseconds of pause instructions).
+        for _ in 0..64 {
+            if p.generation.load(Ordering::Acquire) != g {
+                return;
+            }
+            std::hint::spin_loop();
+        }
+        if start.elapsed().as_micros() >= SPIN_MICROS {
+            return;
         }
     }
 }
@@ -300,7 +347,7 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
             let front = q.pop_front();
             debug_assert!(front.as_ref().is_some_and(|f| Arc::ptr_eq(f, seg)));
             seg.owner.pending.fetch_sub(1, Ordering::AcqRel);
-            p.changed.notify_all();
+            p.signal();
             drop(q);
             drop(front);
             return;
