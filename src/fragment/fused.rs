@@ -349,6 +349,19 @@ unsafe fn kernel_avx2<
         Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
         None => (0.0, 1.0, [0.0; 4]),
     };
+    // A channel whose plane has min == max is that value at every pixel whatever the
+    // interpolation gives (the clamp to [min, max] returns one of the two, NaN included),
+    // so with all four such (flat shading, or equal vertex colors) and no per-pixel fog or
+    // blend the output pixel is one value for the block, computed once as each row would.
+    let flat = !BLEND && !FOG && pl.iter().all(|p| p.min == p.max);
+    let pack = |c: [__m256; 4]| {
+        let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(c[3]) };
+        _mm256_or_si256(
+            _mm256_or_si256(byte(c[0]), _mm256_slli_epi32::<8>(byte(c[1]))),
+            _mm256_or_si256(_mm256_slli_epi32::<16>(byte(c[2])), _mm256_slli_epi32::<24>(a)),
+        )
+    };
+    let flat_out = if flat { pack(pl.map(|p| _mm256_set1_ps(p.min))) } else { _mm256_setzero_si256() };
     let mut dst = [_mm256_setzero_si256(); 8];
     if BLEND {
         for j in rows(passed_rows) {
@@ -359,6 +372,13 @@ unsafe fn kernel_avx2<
     }
     for j in rows(passed_rows) {
         let pass = passes[j];
+        if flat {
+            let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+            let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
+            // SAFETY: an 8-word row.
+            unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, flat_out) };
+            continue;
+        }
         let w = if PERSP {
             let row = _mm256_set1_ps(qbase + q.dy * j as f32);
             _mm256_div_ps(one, _mm256_add_ps(row, _mm256_mul_ps(_mm256_set1_ps(q.dx), idx)))
@@ -429,11 +449,7 @@ unsafe fn kernel_avx2<
             }
             out
         } else {
-            let a = if OPAQUE { _mm256_set1_epi32(255) } else { byte(c[3]) };
-            _mm256_or_si256(
-                _mm256_or_si256(byte(c[0]), _mm256_slli_epi32::<8>(byte(c[1]))),
-                _mm256_or_si256(_mm256_slli_epi32::<16>(byte(c[2])), _mm256_slli_epi32::<24>(a)),
-            )
+            pack(c)
         };
         let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
         let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
@@ -628,6 +644,13 @@ mod tests {
                                     min: 0.0,
                                     max: 0.0,
                                 };
+                            }
+                            if n % 5 == 2 {
+                                // Flat colors (min == max: the kernel's one-value path),
+                                // with gradients left in place, which the clamp overrides.
+                                for p in &mut planes[persp as usize..persp as usize + 4] {
+                                    p.max = p.min;
+                                }
                             }
                             let prim = Prim {
                                 cov: Coverage::Rect,
