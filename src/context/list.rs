@@ -98,6 +98,158 @@ pub struct Block {
     pub secondary: Track<[f32; 4]>,
     pub fog_coord: Track<f32>,
     pub edge: Track<bool>,
+    /// For blocks of independent primitives: each `EMIT_CHUNK` of vertices as its distinct
+    /// vertices and an index per vertex, when that saves work (see [`Dedup`]).
+    pub dedup: Option<Box<Dedup>>,
+}
+
+/// A block's vertices with repeats removed, per `EMIT_CHUNK` (the unit independent
+/// primitives are drawn in): a list of a triangle mesh sent as GL_TRIANGLES repeats each
+/// vertex several times (about 6 times in a sphere), and replay then transforms and lights
+/// each distinct vertex once per chunk and assembles the chunk by index, as glDrawElements
+/// does. Vertices are equal when every attribute a replay can read from the block has the
+/// same bits, so they give the same results; assembling each chunk by index gives the same
+/// primitives, in the same order, as drawing the chunk's vertices (`vertex::draw`), so the
+/// image is the same.
+#[derive(Clone, Debug)]
+pub struct Dedup {
+    /// The distinct vertices of every chunk, chunk after chunk (its `dedup` is None).
+    pub verts: Block,
+    /// Where each chunk's distinct vertices start in `verts`, and the end of the last.
+    pub starts: Vec<usize>,
+    /// For each vertex of the block, the index of its copy among its chunk's vertices.
+    pub index: Vec<u32>,
+}
+
+impl Dedup {
+    /// Distinct vertices of the block's chunks, when they are at most three quarters of
+    /// its vertices (otherwise the indices would cost more than they save).
+    fn build(b: &Block) -> Option<Box<Dedup>> {
+        use std::collections::HashMap;
+        let n = b.pos.len();
+        let independent = matches!(b.mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+        if !independent || n < 64 {
+            return None;
+        }
+        // The attributes a covered replay can read: those set from the first vertex on
+        // (`Block::covers`); the others are never read from the block.
+        let whole = |first: usize| first == 0;
+        let (col, nor, sec, fog, edge) = (
+            whole(b.color.first),
+            whole(b.normal.first),
+            whole(b.secondary.first),
+            whole(b.fog_coord.first),
+            whole(b.edge.first),
+        );
+        let tex: [bool; super::texture::MAX_UNITS] = std::array::from_fn(|u| whole(b.texcoord[u].first));
+        if !col {
+            // Not drawn in place (see `covers`).
+            return None;
+        }
+        let mut key: Vec<u32> = Vec::with_capacity(40);
+        let key_of = |i: usize, key: &mut Vec<u32>| {
+            key.clear();
+            key.extend(b.pos[i].iter().map(|v| v.to_bits()));
+            key.extend(b.color.values[i].iter().map(|v| v.to_bits()));
+            if nor {
+                key.extend(b.normal.values[i].iter().map(|v| v.to_bits()));
+            }
+            for (u, &on) in tex.iter().enumerate() {
+                if on {
+                    key.extend(b.texcoord[u].values[i].iter().map(|v| v.to_bits()));
+                }
+            }
+            if sec {
+                key.extend(b.secondary.values[i].iter().map(|v| v.to_bits()));
+            }
+            if fog {
+                key.push(b.fog_coord.values[i].to_bits());
+            }
+            if edge {
+                key.push(b.edge.values[i] as u32);
+            }
+        };
+        // The distinct vertices' block: the same tracks, empty, to be filled below.
+        fn like<T: Copy>(t: &Track<T>, on: bool) -> Track<T> {
+            Track { first: if on { 0 } else { usize::MAX }, values: Vec::new(), last: t.last }
+        }
+        let mut out = Block::empty(b.mode);
+        out.color = like(&b.color, col);
+        out.normal = like(&b.normal, nor);
+        out.secondary = like(&b.secondary, sec);
+        out.fog_coord = like(&b.fog_coord, fog);
+        out.edge = like(&b.edge, edge);
+        for (u, &on) in tex.iter().enumerate() {
+            out.texcoord[u] = like(&b.texcoord[u], on);
+        }
+        let mut starts = vec![0];
+        let mut index = Vec::with_capacity(n);
+        // Chunk-local index of a distinct vertex by a 64-bit hash of its key; a hit is
+        // confirmed against the key of that vertex (`firsts`: where it first occurs), and a
+        // collision just keeps the vertex apart.
+        let mut seen: HashMap<u64, u32> = HashMap::new();
+        let mut firsts: Vec<usize> = Vec::new();
+        let mut other: Vec<u32> = Vec::with_capacity(40);
+        let hash = |key: &[u32]| {
+            key.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &w| {
+                (h.rotate_left(5) ^ w as u64).wrapping_mul(0x517c_c1b7_2722_0a95)
+            })
+        };
+        for start in (0..n).step_by(super::EMIT_CHUNK) {
+            seen.clear();
+            firsts.clear();
+            for i in start..(start + super::EMIT_CHUNK).min(n) {
+                key_of(i, &mut key);
+                let next = firsts.len() as u32;
+                let k = *seen.entry(hash(&key)).or_insert(next);
+                let k = if k == next {
+                    k
+                } else {
+                    key_of(firsts[k as usize], &mut other);
+                    if other == key {
+                        k
+                    } else {
+                        next
+                    }
+                };
+                if k == next {
+                    firsts.push(i);
+                    out.pos.push(b.pos[i]);
+                    out.color.values.push(b.color.values[i]);
+                    if nor {
+                        out.normal.values.push(b.normal.values[i]);
+                    }
+                    for (u, &on) in tex.iter().enumerate() {
+                        if on {
+                            out.texcoord[u].values.push(b.texcoord[u].values[i]);
+                        }
+                    }
+                    if sec {
+                        out.secondary.values.push(b.secondary.values[i]);
+                    }
+                    if fog {
+                        out.fog_coord.values.push(b.fog_coord.values[i]);
+                    }
+                    if edge {
+                        out.edge.values.push(b.edge.values[i]);
+                    }
+                }
+                index.push(k);
+            }
+            starts.push(out.pos.len());
+        }
+        if out.pos.len() * 4 > n * 3 {
+            return None;
+        }
+        Some(Box::new(Dedup { verts: out, starts, index }))
+    }
+
+    /// Chunk `k`'s distinct vertices (as [`Block::verts`] with captures `c`) and indices.
+    pub fn chunk(&self, k: usize, c: Captures) -> (crate::vertex::Verts<'_>, &[u32]) {
+        let n = self.index.len();
+        let r = k * super::EMIT_CHUNK..((k + 1) * super::EMIT_CHUNK).min(n);
+        (self.verts.verts(self.starts[k]..self.starts[k + 1], c), &self.index[r])
+    }
 }
 
 /// Which attributes glVertex records besides position and color (`Context::begin_capture`).
@@ -142,9 +294,8 @@ impl Block {
         }
     }
 
-    /// Build from the ops between glBegin and glEnd, if they are all attributes and vertices.
-    fn from_ops(mode: GLenum, ops: &[Op]) -> Option<Block> {
-        let mut b = Block {
+    fn empty(mode: GLenum) -> Block {
+        Block {
             mode,
             pos: Vec::new(),
             color: Track::new(),
@@ -153,7 +304,13 @@ impl Block {
             secondary: Track::new(),
             fog_coord: Track::new(),
             edge: Track::new(),
-        };
+            dedup: None,
+        }
+    }
+
+    /// Build from the ops between glBegin and glEnd, if they are all attributes and vertices.
+    fn from_ops(mode: GLenum, ops: &[Op]) -> Option<Block> {
+        let mut b = Block::empty(mode);
         for op in ops {
             let n = b.pos.len();
             match *op {
@@ -175,6 +332,7 @@ impl Block {
                 _ => return None,
             }
         }
+        b.dedup = Dedup::build(&b);
         Some(b)
     }
 }
@@ -416,8 +574,12 @@ impl Context {
         if self.render.mode == GL_RENDER && b.covers(self.captures()) {
             // Every attribute the vertex stage reads is in the block for every vertex: the
             // chunks are drawn from the block itself, as the batch would hold them.
-            for start in (0..n).step_by(chunk) {
-                self.draw_block(b.mode, b.clone(), start..(start + chunk).min(n));
+            for (k, start) in (0..n).step_by(chunk).enumerate() {
+                let part = match &b.dedup {
+                    Some(_) => super::BlockPart::Chunk(k),
+                    None => super::BlockPart::Range(start..(start + chunk).min(n)),
+                };
+                self.draw_block(b.mode, b.clone(), part);
             }
             self.set_block_attrs(b, None);
             return self.end();
@@ -508,6 +670,62 @@ impl Compiling {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A block from glColor/glTexCoord/glVertex per vertex of `verts` (position, color).
+    fn block(mode: GLenum, verts: &[([f32; 4], [f32; 4])]) -> Block {
+        let mut ops = Vec::new();
+        for &(p, c) in verts {
+            ops.push(Op::Attr(Attr::Color(c)));
+            ops.push(Op::Attr(Attr::TexCoord(1, [p[0], 0.0, 0.0, 1.0])));
+            ops.push(Op::Vertex(p));
+        }
+        Block::from_ops(mode, &ops).expect("attributes and vertices only")
+    }
+
+    #[test]
+    fn dedup_gives_back_every_vertex() {
+        // A 40 x 40 grid as triangles (each grid vertex sent up to six times, over several
+        // chunks), with a few vertices repeated at the same position in another color, and
+        // a -0.0 beside a 0.0 (other bits: kept apart).
+        let mut verts = Vec::new();
+        for j in 0..39 {
+            for i in 0..39 {
+                for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 0), (1, 1), (0, 1)] {
+                    let (x, y) = ((i + di) as f32, (j + dj) as f32);
+                    let x = if x == 0.0 && j % 2 == 1 { -0.0 } else { x };
+                    let red = if (i + j) % 5 == 0 { 1.0 } else { 0.0 };
+                    verts.push(([x, y, 0.5, 1.0], [red, x / 40.0, y / 40.0, 1.0]));
+                }
+            }
+        }
+        let b = block(GL_TRIANGLES, &verts);
+        let d = b.dedup.as_ref().expect("a mesh of repeated vertices is deduplicated");
+        let n = verts.len();
+        let chunks = n.div_ceil(crate::context::EMIT_CHUNK);
+        assert_eq!((d.starts.len(), d.index.len()), (chunks + 1, n));
+        assert!(d.verts.pos.len() * 2 < n, "{} distinct of {n}", d.verts.pos.len());
+        for (i, &(p, c)) in verts.iter().enumerate() {
+            let k = i / crate::context::EMIT_CHUNK;
+            let at = d.starts[k] + d.index[i] as usize;
+            assert!(at < d.starts[k + 1]);
+            let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&d.verts.pos[at]), bits(&p), "vertex {i}");
+            assert_eq!(bits(&d.verts.color.values[at]), bits(&c), "vertex {i}");
+            assert_eq!(d.verts.texcoord[1].values[at][0].to_bits(), p[0].to_bits(), "vertex {i}");
+        }
+        // Each chunk's vertices are distinct.
+        for k in 0..chunks {
+            let mut seen = std::collections::HashSet::new();
+            for at in d.starts[k]..d.starts[k + 1] {
+                let key = (d.verts.pos[at].map(f32::to_bits), d.verts.color.values[at].map(f32::to_bits));
+                assert!(seen.insert(key), "chunk {k} repeats a vertex");
+            }
+        }
+        // Strips share vertices already; distinct vertices gain nothing.
+        assert!(block(GL_TRIANGLE_STRIP, &verts).dedup.is_none());
+        let distinct: Vec<_> = (0..300).map(|i| ([i as f32, 0.0, 0.0, 1.0], [0.0; 4])).collect();
+        assert!(block(GL_TRIANGLES, &distinct).dedup.is_none());
+    }
 
     #[test]
     fn gen_lists_finds_free_runs() {

@@ -78,6 +78,25 @@ fn initial_hint() -> GLenum {
     })
 }
 
+/// Which vertices of a display-list block one draw takes.
+#[derive(Clone, Debug)]
+pub enum BlockPart {
+    /// These vertices, read in place.
+    Range(std::ops::Range<usize>),
+    /// Chunk `k` (of `EMIT_CHUNK` vertices) from the block's distinct vertices, by index.
+    Chunk(usize),
+}
+
+impl BlockPart {
+    /// Vertices the draw sends to assembly.
+    fn len(&self, b: &list::Block) -> usize {
+        match self {
+            BlockPart::Range(r) => r.len(),
+            BlockPart::Chunk(k) => (b.pos.len() - k * EMIT_CHUNK).min(EMIT_CHUNK),
+        }
+    }
+}
+
 /// Independent primitives go to the vertex stage every this many vertices (divisible by 1, 2,
 /// 3 and 4, so no primitive is split), which keeps the batch in cache.
 pub const EMIT_CHUNK: usize = 1020;
@@ -699,16 +718,16 @@ impl Context {
     /// Draw vertices `r` of a display-list block that covers this draw's captures in place
     /// of the batch, as if the batch held them (GL_RENDER mode only); a deferred draw keeps
     /// the block alive and reads it where it is, without copying it into a batch.
-    pub fn draw_block(&mut self, mode: GLenum, b: std::sync::Arc<list::Block>, r: std::ops::Range<usize>) {
+    pub fn draw_block(&mut self, mode: GLenum, b: std::sync::Arc<list::Block>, part: BlockPart) {
         debug_assert!(self.render.mode == GL_RENDER && self.batch.is_empty());
-        self.draw_vertices(mode, None, Some((b, r)))
+        self.draw_vertices(mode, None, Some((b, part)))
     }
 
     fn draw_vertices(
         &mut self,
         mode: GLenum,
         elements: Option<Vec<u32>>,
-        block: Option<(std::sync::Arc<list::Block>, std::ops::Range<usize>)>,
+        block: Option<(std::sync::Arc<list::Block>, BlockPart)>,
     ) {
         if self.render.mode != GL_RENDER {
             return self.feedback_batch(mode, elements.as_deref());
@@ -817,20 +836,24 @@ impl Context {
         });
         let caps = self.captures();
         let r = self.renderer.as_mut().expect("checked above");
-        let count = block.as_ref().map_or(self.batch.len(), |(_, r)| r.len());
-        if let Some((b, range)) = block {
+        let count = block.as_ref().map_or(self.batch.len(), |(b, part)| part.len(b));
+        if let Some((b, part)) = block {
+            let draw = move |rec: &mut crate::raster::bins::Recorder| {
+                let (v, idx) = match (&part, &b.dedup) {
+                    (BlockPart::Chunk(k), Some(d)) => {
+                        let (v, idx) = d.chunk(*k, caps);
+                        (v, Some(idx))
+                    }
+                    (BlockPart::Range(range), _) => (b.verts(range.clone(), caps), None),
+                    (BlockPart::Chunk(_), None) => unreachable!("chunks are drawn from deduplicated blocks"),
+                };
+                vertex::with_scratch(|s| vertex::draw(mode, &v, idx, &params, light.as_ref(), s, rec));
+            };
             if !r.defers(count) {
-                let rec = r.record();
-                vertex::with_scratch(|s| {
-                    vertex::draw(mode, &b.verts(range, caps), None, &params, light.as_ref(), s, rec)
-                });
+                draw(r.record());
                 r.end_primitive();
                 return;
             }
-            let draw = move |rec: &mut crate::raster::bins::Recorder| {
-                let v = b.verts(range.clone(), caps);
-                vertex::with_scratch(|s| vertex::draw(mode, &v, None, &params, light.as_ref(), s, rec));
-            };
             return r.defer(state, count, Box::new(draw));
         }
         if !r.defers(elements.as_ref().map_or(count, |e| e.len())) {

@@ -713,6 +713,61 @@ static void test_big_blocks(void) {
     glDeleteLists(l, 2);
 }
 
+/* A grid mesh sent as independent primitives, so each grid vertex is sent several times
+ * (the list replays each chunk's distinct vertices once and assembles by index): lit, with
+ * colors and texture coordinates, reaching past the window (vertices outside the view
+ * volume change how quads are split), and with vertices at the same position but another
+ * color, which must stay apart. */
+static void shared_vertex_mesh(GLenum mode) {
+    enum { N = 34 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glBegin(mode);
+    for (int j = 0; j < N - 1; j++) {
+        for (int i = 0; i < N - 1; i++) {
+            int corner[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+            int order[6] = {0, 1, 2, 0, 2, 3};
+            int n = mode == GL_QUADS ? 4 : 6;
+            for (int k = 0; k < n; k++) {
+                int *c = corner[mode == GL_QUADS ? k : order[k]];
+                float x = -4.0f + 2.2f * c[0], y = -4.0f + 2.2f * c[1];
+                /* Every 7th cell repaints its own corners: same positions, other colors. */
+                float tint = (i + j) % 7 == 0 ? 0.5f : 0.0f;
+                glColor3f(0.2f + 0.02f * c[0], 0.8f - 0.02f * c[1], tint);
+                glNormal3f(0.1f * (c[0] % 3), 0.1f * (c[1] % 4), 1.0f);
+                glTexCoord2f(c[0] / 33.0f, c[1] / 33.0f);
+                glVertex3f(x, y, -0.25f + 0.01f * ((c[0] + c[1]) % 5));
+            }
+        }
+    }
+    glEnd();
+    glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHT0);
+    glDisable(GL_LIGHTING);
+}
+
+static void test_shared_vertex_meshes(void) {
+    GLenum modes[4] = {GL_TRIANGLES, GL_QUADS, GL_LINES, GL_POINTS};
+    const char *names[4] = {"shared_vertex_triangles_equal_direct", "shared_vertex_quads_equal_direct",
+                            "shared_vertex_lines_equal_direct", "shared_vertex_points_equal_direct"};
+    GLuint l = glGenLists(1);
+    for (int m = 0; m < 4; m++) {
+        reset();
+        clear();
+        shared_vertex_mesh(modes[m]);
+        snapshot_ref();
+        glNewList(l, GL_COMPILE);
+        shared_vertex_mesh(modes[m]);
+        glEndList();
+        reset();
+        clear();
+        glCallList(l);
+        compare(names[m]);
+    }
+    glDeleteLists(l, 1);
+}
+
 int main(void) {
     static unsigned char buf[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -724,6 +779,7 @@ int main(void) {
     test_compile_semantics();
     test_scene_images();
     test_big_blocks();
+    test_shared_vertex_meshes();
     test_attribute_inheritance();
     test_call_lists_types();
     test_data_copied_at_compile();
