@@ -500,17 +500,56 @@ unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize
             *current = read(max);
         }
     }
+    /// [`capture`] of a float array into `[f32; N]` values (`default` filling the
+    /// components it lacks), with the copies of its sizes written out: the per-element
+    /// reads through `read_into` were most of glDrawElements' own time. Other types, and
+    /// disabled or uncaptured arrays, go through `capture`.
+    fn capture_floats<const N: usize>(
+        captured: bool,
+        dst: &mut Vec<[f32; N]>,
+        (a, current): (&ClientArray, &mut [f32; N]),
+        (min, max): (usize, usize),
+        default: [f32; N],
+        read: unsafe fn(&ClientArray, usize) -> [f32; N],
+    ) {
+        if !(captured && a.enabled && a.ty == GL_FLOAT && (1..=4).contains(&a.size)) {
+            return capture(captured, dst, (a, current), (min, max), read);
+        }
+        fn copy<const K: usize, const N: usize>(
+            dst: &mut Vec<[f32; N]>,
+            a: &ClientArray,
+            r: (usize, usize),
+            d: [f32; N],
+        ) {
+            let (base, step) = (a.element(r.0), a.step());
+            dst.extend((0..=r.1 - r.0).map(|i| {
+                let p = base.wrapping_add(i.wrapping_mul(step)) as *const [f32; K];
+                // SAFETY: capture_range's contract: element min + i holds `size` >= K floats.
+                let v = unsafe { std::ptr::read_unaligned(p) };
+                let mut out = d;
+                out[..K.min(N)].copy_from_slice(&v[..K.min(N)]);
+                out
+            }));
+        }
+        match a.size {
+            1 => copy::<1, N>(dst, a, (min, max), default),
+            2 => copy::<2, N>(dst, a, (min, max), default),
+            3 => copy::<3, N>(dst, a, (min, max), default),
+            _ => copy::<4, N>(dst, a, (min, max), default),
+        }
+        *current = *dst.last().expect("min..=max is not empty");
+    }
     let r = (min, max);
     let (st, bt) = (&mut c.state, &mut c.batch);
     let mut pos = [0.0; 4];
-    capture(true, &mut bt.pos, (&ar.vertex, &mut pos), r, vertex_at);
-    capture(true, &mut bt.color, (&ar.color, &mut st.current_color), r, color_at);
+    capture_floats(true, &mut bt.pos, (&ar.vertex, &mut pos), r, [0.0, 0.0, 0.0, 1.0], vertex_at);
+    capture_floats(true, &mut bt.color, (&ar.color, &mut st.current_color), r, [0.0, 0.0, 0.0, 1.0], color_at);
     capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut st.current_fog_coord), r, fog_at);
-    capture(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current_normal), r, normal_at);
+    capture_floats(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current_normal), r, [0.0; 3], normal_at);
     capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut st.current_edge_flag), r, edge_at);
     for (u, ta) in ar.texcoords.iter().enumerate() {
         let t = (ta, &mut st.current_texcoord[u]);
-        capture(c.capture_texcoord[u], &mut bt.texcoord[u], t, r, texcoord_at);
+        capture_floats(c.capture_texcoord[u], &mut bt.texcoord[u], t, r, [0.0, 0.0, 0.0, 1.0], texcoord_at);
     }
     let sec = (&ar.secondary_color, &mut st.current_secondary_color);
     capture(c.capture_secondary, &mut bt.secondary, sec, r, secondary_at);
