@@ -160,6 +160,11 @@ fn attrib_stacks() {
 }
 
 #[test]
+fn polygon_stipple() {
+    api_program("polygon_stipple");
+}
+
+#[test]
 fn display_lists() {
     api_program("display_lists");
 }

@@ -717,16 +717,27 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
             None => cover(edges, area, shade),
             // 3.5.2: fragment (x, y) survives when bit (x mod 32) of row (y mod 32) is set.
             Some(pat) => cover(edges, area, |bx, by, m| {
-                let mut keep = 0u64;
-                for j in 0..8 {
-                    let row = pat[((by + j) & 31) as usize] >> (bx & 31);
-                    keep |= ((row & 0xFF) as u64) << (8 * j);
-                }
+                let keep = stipple_mask(pat, bx, by);
                 if m & keep != 0 {
                     shade(bx, by, m & keep)
                 }
             }),
         },
+        Coverage::Masks { x0, y0, m } => {
+            for (k, &mask) in m.iter().enumerate() {
+                let (bx, by) = (x0 + BLOCK * (k as i32 & 1), y0 + BLOCK * (k as i32 >> 1));
+                if mask == 0 || bx < tile.x0 || bx >= tile.x1 || by < tile.y0 || by >= tile.y1 {
+                    continue;
+                }
+                let keep = match &ctx.state.polygon_stipple {
+                    None => !0,
+                    Some(pat) => stipple_mask(pat, bx, by),
+                };
+                if mask & keep != 0 {
+                    shade(bx, by, mask & keep);
+                }
+            }
+        }
         Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. } | Coverage::SmoothPolygon { .. } => {}
         Coverage::Rect => walk_rect_blocks(area, &mut shade),
         Coverage::Bitmap { bits: at } => {
@@ -758,6 +769,17 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
             }
         }
     }
+}
+
+/// The polygon stipple's mask for the block at (bx, by) (3.5.2: fragment (x, y) survives
+/// when bit (x mod 32) of row (y mod 32) is set).
+fn stipple_mask(pat: &[u32; 32], bx: i32, by: i32) -> u64 {
+    let mut keep = 0u64;
+    for j in 0..8 {
+        let row = pat[((by + j) & 31) as usize] >> (bx & 31);
+        keep |= ((row & 0xFF) as u64) << (8 * j);
+    }
+    keep
 }
 
 /// Coverage of pixel (x, y) by an antialiased point or line (1 for anything else).

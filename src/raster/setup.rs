@@ -105,6 +105,14 @@ pub enum Coverage {
         bits: u32,
     },
     Triangle([Edge; 3]),
+    /// A small triangle's coverage, computed at setup (`triangle::small_masks`): the masks
+    /// of the 2 x 2 blocks from block (x0, y0), row-major. Triangles that cover no pixel
+    /// are dropped there instead of being binned.
+    Masks {
+        x0: i32,
+        y0: i32,
+        m: [u64; 4],
+    },
     Line(LineCov),
     /// A single-pixel point at (x, y) for size 1; square of `size` pixels otherwise.
     Point {
@@ -463,6 +471,16 @@ pub(crate) fn triangle_in(
     if bbox.is_empty() {
         return None;
     }
+    // Small triangles get their coverage here, and those covering no pixel centre (a
+    // sixth of bench_list's) go no further: no planes, no bins, no rasterization.
+    let cov = match smooth {
+        Some(c) => c,
+        None => match super::triangle::small_masks(&edges, bbox) {
+            Some((_, _, [0, 0, 0, 0])) => return None,
+            Some((x0, y0, m)) => Coverage::Masks { x0, y0, m },
+            None => Coverage::Triangle(edges),
+        },
+    };
     // Barycentric gradients in pixels from the unsnapped positions, so attributes follow
     // the true triangle (as the f64 oracle and llvmpipe do); coverage uses the snapped ones.
     // If rounding made the unsnapped triangle degenerate, fall back to the snapped one.
@@ -490,7 +508,7 @@ pub(crate) fn triangle_in(
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
     let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
-        cov: smooth.unwrap_or(Coverage::Triangle(edges)),
+        cov,
         bbox,
         ref_x: reference.x0,
         ref_y: reference.y0,
@@ -761,5 +779,37 @@ mod tests {
         let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
         let d = DepthArgs { max: 1.0, offset: 0.0 };
         assert!(triangle([&v[0], &v[1], &v[2]], None, clip, clip, d, 0, &mut Vec::new()).is_none());
+    }
+
+    #[test]
+    fn small_triangles_carry_their_masks_and_empty_ones_are_dropped() {
+        if !crate::raster::triangle::avx2() {
+            return;
+        }
+        let a = [0.0f32];
+        let clip = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+        let d = DepthArgs { max: 1.0, offset: 0.0 };
+        let set_up =
+            |v: [WinVert; 3], planes: &mut Vec<Plane>| triangle([&v[0], &v[1], &v[2]], None, clip, clip, d, 0, planes);
+        // Between the centres of pixels (10, 10) and (11, 11): no centre inside, no record
+        // and no planes.
+        let mut planes = Vec::new();
+        assert!(set_up([wv(10.6, 10.6, &a), wv(11.4, 10.6, &a), wv(10.6, 11.4, &a)], &mut planes).is_none());
+        assert!(planes.is_empty());
+        // Around the centre of pixel (15, 9): block (8, 8), bit (9 - 8) * 8 + (15 - 8).
+        let p = set_up([wv(15.2, 9.2, &a), wv(16.0, 9.2, &a), wv(15.2, 10.0, &a)], &mut planes).unwrap();
+        match p.cov {
+            Coverage::Masks { x0, y0, m } => assert_eq!((x0, y0, m), (8, 8, [1 << 15, 0, 0, 0])),
+            c => panic!("{c:?}"),
+        }
+        // Across a block corner: one pixel in each of the four blocks.
+        let p = set_up([wv(7.2, 7.2, &a), wv(9.0, 7.2, &a), wv(7.2, 9.0, &a)], &mut planes).unwrap();
+        match p.cov {
+            Coverage::Masks { x0, y0, m } => assert_eq!((x0, y0, m), (0, 0, [1 << 63, 1 << 56, 1 << 7, 0])),
+            c => panic!("{c:?}"),
+        }
+        // Bigger boxes keep their edges.
+        let p = set_up([wv(1.0, 1.0, &a), wv(30.0, 1.0, &a), wv(1.0, 30.0, &a)], &mut planes).unwrap();
+        assert!(matches!(p.cov, Coverage::Triangle(_)));
     }
 }

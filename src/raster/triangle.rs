@@ -56,6 +56,29 @@ unsafe fn cover_avx2(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u
     cover_body::<true>(edges, area, emit)
 }
 
+/// Coverage of a triangle whose box `area` lies within a square of 2 x 2 blocks, computed
+/// at setup: the square's lower-left block and the masks of its four blocks (row-major:
+/// (x0, y0), (x0 + 8, y0), (x0, y0 + 8), (x0 + 8, y0 + 8)), the same masks `cover` gives.
+/// None when the box is larger, the edges are too steep for the small-triangle lanes, or
+/// the CPU has no AVX2 (the triangle keeps its edges and `cover` runs per tile).
+pub(super) fn small_masks(edges: &[Edge; 3], area: Rect) -> Option<(i32, i32, [u64; 4])> {
+    #[cfg(target_arch = "x86_64")]
+    if avx2() {
+        let (x0, y0) = (area.x0 & !(BLOCK - 1), area.y0 & !(BLOCK - 1));
+        if area.is_empty() || area.x1 > x0 + 2 * BLOCK || area.y1 > y0 + 2 * BLOCK {
+            return None;
+        }
+        let mut m = [0u64; 4];
+        let mut emit = |bx: i32, by: i32, mask: u64| {
+            m[(((by - y0) / BLOCK) * 2 + (bx - x0) / BLOCK) as usize] = mask;
+        };
+        // SAFETY: avx2() checked that the CPU has AVX2.
+        return unsafe { cover_small_avx2(edges, area, &mut emit) }.then_some((x0, y0, m));
+    }
+    let _ = (edges, area);
+    None
+}
+
 /// Boxes up to this many pixels wide and high take [`cover_small_avx2`].
 const SMALL: i32 = 16;
 
@@ -347,6 +370,49 @@ mod tests {
     }
 
     #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn small_masks_match_pixel_tests() {
+        if !avx2() {
+            return;
+        }
+        let mut seed = 0x1234_5678_9abc_def1u64;
+        let mut rnd = |m: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * m as u64 + 1)) as i64 - m
+        };
+        let mut taken = 0;
+        for _ in 0..20000 {
+            let c = (rnd(40 * 256), rnd(40 * 256));
+            let p = [c, (c.0 + rnd(2560), c.1 + rnd(2560)), (c.0 + rnd(2560), c.1 + rnd(2560))];
+            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            if area == 0 {
+                continue;
+            }
+            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
+            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let (x0, y0) = ((c.0 >> 8) as i32 + rnd(6) as i32, (c.1 >> 8) as i32 + rnd(6) as i32);
+            let r = Rect { x0, y0, x1: x0 + 1 + rnd(10).abs() as i32, y1: y0 + 1 + rnd(10).abs() as i32 };
+            let fits = r.x1 <= (r.x0 & !7) + 16 && r.y1 <= (r.y0 & !7) + 16;
+            let Some((bx, by, m)) = small_masks(&edges, r) else {
+                assert!(!fits, "{r:?} fits 2 x 2 blocks");
+                continue;
+            };
+            taken += 1;
+            assert_eq!((bx, by), (r.x0 & !7, r.y0 & !7));
+            for (k, &mask) in m.iter().enumerate() {
+                for i in 0..64 {
+                    let (x, y) = (bx + 8 * (k as i32 & 1) + (i & 7), by + 8 * (k as i32 >> 1) + (i >> 3));
+                    let inside =
+                        x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1 && edges.iter().all(|e| e.at_pixel(x, y) >= 0);
+                    assert_eq!(mask >> i & 1 == 1, inside, "{p:?} {r:?} pixel ({x}, {y})");
+                }
+            }
+        }
+        assert!(taken > 10000, "{taken}");
+    }
+
     #[test]
     fn small_cover_matches_pixel_tests() {
         if !std::arch::is_x86_feature_detected!("avx2") {
