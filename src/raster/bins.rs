@@ -245,11 +245,49 @@ impl Recorder {
         depth: DepthArgs,
         state: u32,
     ) {
+        #[cfg(target_arch = "x86_64")]
+        if super::triangle::avx2() {
+            // SAFETY: avx2() checked the CPU.
+            return unsafe { self.add_triangle_avx2(pos, var, flat, view, clip, depth, state) };
+        }
+        self.add_triangle_body(pos, var, flat, view, clip, depth, state)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn add_triangle_body(
+        &mut self,
+        pos: [&WinPos; 3],
+        var: [&[f32]; 3],
+        flat: Option<&[f32]>,
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
         let planes = &mut self.frame.planes;
         if let Some(p) = super::setup::triangle_in(pos, var, flat, view, clip, depth, state, planes, None) {
             self.frame.prims.push(p);
             self.bin_last();
         }
+    }
+
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[allow(clippy::too_many_arguments)]
+    #[target_feature(enable = "avx2")]
+    unsafe fn add_triangle_avx2(
+        &mut self,
+        pos: [&WinPos; 3],
+        var: [&[f32]; 3],
+        flat: Option<&[f32]>,
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
+        self.add_triangle_body(pos, var, flat, view, clip, depth, state)
     }
 
     /// Bin a set-up primitive into every tile its bounding box touches (and, for triangles,
