@@ -414,6 +414,27 @@ impl ListState {
     }
 }
 
+/// Store four floats with one 16-byte store. The glVertex after a glColor reads the current
+/// color back at once, with one 16-byte load, which cannot be forwarded from the four 4-byte
+/// stores a plain assignment compiled to and waits for them to reach the cache: measured,
+/// that load was 47% of glVertex3f's own time in bench_smalltris (CPU -4% with this). A
+/// load inside one store is always forwarded, whatever loads the compiler picks. (The same
+/// for glNormal's three floats, as an 8-byte and a 4-byte store, moved the time into
+/// glNormal3f itself and was dropped.)
+#[inline(always)]
+fn store4(dst: &mut [f32; 4], v: [f32; 4]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE is part of x86-64; both pointers address four f32.
+        unsafe { _mm_storeu_ps(dst.as_mut_ptr(), _mm_loadu_ps(v.as_ptr())) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        *dst = v;
+    }
+}
+
 impl Context {
     /// Record `op` into the list being compiled. Returns true when the command must not be
     /// executed now (GL_COMPILE); false when no list is being compiled or it is
@@ -538,14 +559,14 @@ impl Context {
         let st = &mut self.state;
         match a {
             Attr::Color(v) => {
-                st.current_color = v;
+                store4(&mut st.current_color, v);
                 if st.caps.get(GL_COLOR_MATERIAL) && self.begin_mode.is_none() {
                     self.track_color_material();
                 }
             }
             Attr::Normal(v) => st.current_normal = v,
-            Attr::TexCoord(u, v) => st.current_texcoord[u as usize] = v,
-            Attr::Secondary(v) => st.current_secondary_color = v,
+            Attr::TexCoord(u, v) => store4(&mut st.current_texcoord[u as usize], v),
+            Attr::Secondary(v) => store4(&mut st.current_secondary_color, v),
             Attr::FogCoord(v) => st.current_fog_coord = v,
             Attr::EdgeFlag(v) => st.current_edge_flag = v,
         }
