@@ -370,15 +370,8 @@ unsafe fn kernel_avx2<
             dst[j] = unsafe { _mm256_loadu_si256(row.as_ptr() as *const __m256i) };
         }
     }
-    for j in rows(passed_rows) {
-        let pass = passes[j];
-        if flat {
-            let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
-            let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
-            // SAFETY: an 8-word row.
-            unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, flat_out) };
-            continue;
-        }
+    // Row j's output pixels.
+    let shade_row = |j: usize| {
         let w = if PERSP {
             let row = _mm256_set1_ps(qbase + q.dy * j as f32);
             _mm256_div_ps(one, _mm256_add_ps(row, _mm256_mul_ps(_mm256_set1_ps(q.dx), idx)))
@@ -420,7 +413,7 @@ unsafe fn kernel_avx2<
                 *ck = _mm256_add_ps(_mm256_mul_ps(t, *ck), _mm256_mul_ps(u, _mm256_set1_ps(fcol[k])));
             }
         }
-        let out = if BLEND {
+        if BLEND {
             // As blend::over_rgba8_body: the source at 8-bit precision, over the destination.
             let inv = _mm256_set1_ps(255.0);
             let q = |x: __m256| {
@@ -450,9 +443,12 @@ unsafe fn kernel_avx2<
             out
         } else {
             pack(c)
-        };
+        }
+    };
+    for j in rows(passed_rows) {
+        let out = if flat { flat_out } else { shade_row(j) };
         let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
-        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(pass as i32), lane_bit), lane_bit);
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(passes[j] as i32), lane_bit), lane_bit);
         // SAFETY: an 8-word row.
         unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
     }
