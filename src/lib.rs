@@ -25,5 +25,7 @@ pub mod framebuffer;
 pub mod gl;
 pub mod glx;
 pub mod raster;
+#[cfg(test)]
+mod test_rng;
 pub mod texture;
 pub mod vertex;

@@ -415,11 +415,9 @@ pub(crate) fn lane_bits(m: &[u32; 8]) -> u8 {
 mod tests {
     #[test]
     fn row_bits_marks_rows_with_coverage() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rng = crate::test_rng::XorShift(0x9e37_79b9_7f4a_7c15);
         for _ in 0..100_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
+            let seed = rng.next();
             // Random rows emptied, so every row pattern occurs.
             let keep = (seed >> 56) as u8;
             let m = (0..8).fold(0u64, |m, j| {

@@ -309,6 +309,15 @@ unsafe fn partial_mask_avx2(edges: &[Edge; 3], e00: &[i64; 3]) -> Option<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_rng::XorShift;
+
+    /// The snapped triangle `p` (either winding) as its doubled signed area and the edges of
+    /// its counter-clockwise order, as setup makes them.
+    fn ccw_edges(p: [(i64, i64); 3]) -> (i64, [Edge; 3]) {
+        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+        let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
+        (area, [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])])
+    }
 
     #[test]
     fn partial_mask_matches_pixel_tests() {
@@ -333,22 +342,15 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
-        let mut seed = 0x1234_5678_9abc_def0u64;
-        let mut rnd = |m: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * m as u64 + 1)) as i64 - m
-        };
+        let mut rng = XorShift(0x1234_5678_9abc_def0u64);
+        let mut rnd = |m: i64| rng.signed(m);
         let (mut fast, mut total) = (0, 0);
         for n in 0..20000 {
             // Small triangles near the block, long ones, and some far away or huge (the
             // i64 fallback and the clamp).
             let span = [64 * 256, 4096 * 256, 1 << 28][n % 3];
             let p = [(rnd(span), rnd(span)), (rnd(span), rnd(span)), (rnd(span), rnd(span))];
-            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
-            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
-            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
+            let (_, edges) = ccw_edges(p);
             let (bx, by) = (8 * (rnd(4) as i32), 8 * (rnd(4) as i32));
             let e00 = edges.map(|e| e.at_pixel(bx, by));
             let mut want = 0u64;
@@ -375,23 +377,16 @@ mod tests {
         if !avx2() {
             return;
         }
-        let mut seed = 0x1234_5678_9abc_def1u64;
-        let mut rnd = |m: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * m as u64 + 1)) as i64 - m
-        };
+        let mut rng = XorShift(0x1234_5678_9abc_def1u64);
+        let mut rnd = |m: i64| rng.signed(m);
         let mut taken = 0;
         for _ in 0..20000 {
             let c = (rnd(40 * 256), rnd(40 * 256));
             let p = [c, (c.0 + rnd(2560), c.1 + rnd(2560)), (c.0 + rnd(2560), c.1 + rnd(2560))];
-            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            let (area, edges) = ccw_edges(p);
             if area == 0 {
                 continue;
             }
-            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
-            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
             let (x0, y0) = ((c.0 >> 8) as i32 + rnd(6) as i32, (c.1 >> 8) as i32 + rnd(6) as i32);
             let r = Rect { x0, y0, x1: x0 + 1 + rnd(10).abs() as i32, y1: y0 + 1 + rnd(10).abs() as i32 };
             let fits = r.x1 <= (r.x0 & !7) + 16 && r.y1 <= (r.y0 & !7) + 16;
@@ -418,13 +413,8 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
-        let mut seed = 0x0bad_cafe_1234_5678u64;
-        let mut rnd = |m: i64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed % (2 * m as u64 + 1)) as i64 - m
-        };
+        let mut rng = XorShift(0x0bad_cafe_1234_5678u64);
+        let mut rnd = |m: i64| rng.signed(m);
         let (mut taken, mut total) = (0, 0);
         for n in 0..20000 {
             // Vertices within a few pixels of each other (boxes of one to a few blocks, on
@@ -432,12 +422,10 @@ mod tests {
             let c = (rnd(40 * 256), rnd(40 * 256));
             let span = if n % 5 == 0 { 1 << 24 } else { 10 * 256 };
             let p = [c, (c.0 + rnd(span), c.1 + rnd(span)), (c.0 + rnd(span), c.1 + rnd(span))];
-            let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+            let (area, edges) = ccw_edges(p);
             if area == 0 {
                 continue;
             }
-            let p = if area < 0 { [p[0], p[2], p[1]] } else { p };
-            let edges = [Edge::new(p[0], p[1]), Edge::new(p[1], p[2]), Edge::new(p[2], p[0])];
             let (x0, y0) = ((c.0 >> 8) as i32 + rnd(6) as i32, (c.1 >> 8) as i32 + rnd(6) as i32);
             let r = Rect { x0, y0, x1: x0 + 1 + rnd(8).abs() as i32 * 2, y1: y0 + 1 + rnd(8).abs() as i32 * 2 };
             let mut want = Vec::new();
