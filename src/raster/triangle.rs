@@ -16,11 +16,9 @@ pub fn rect_mask(bx: i32, by: i32, r: Rect) -> u64 {
         return 0;
     }
     let row = ((1u32 << c1) - (1u32 << c0)) as u64;
-    let mut m = 0u64;
-    for j in r0..r1 {
-        m |= row << (8 * j);
-    }
-    m
+    // The row's bits in every byte, kept in bytes r0..r1 (1 <= r1 - r0 <= 8).
+    let rows = (!0u64 >> (64 - 8 * (r1 - r0))) << (8 * r0);
+    (row * 0x0101_0101_0101_0101) & rows
 }
 
 /// Calls `emit(bx, by, mask)` for every block of `area` with covered pixels.
@@ -284,26 +282,36 @@ fn partial_mask(edges: &[Edge; 3], e00: &[i64; 3], cols: (i32, i32), rows: (i32,
 unsafe fn partial_mask_avx2(edges: &[Edge; 3], e00: &[i64; 3]) -> Option<u64> {
     use std::arch::x86_64::*;
     let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let mut mask = !0u64;
-    for (e, &v0) in edges.iter().zip(e00) {
-        let (sx, sy) = (e.a * FIXED_ONE, e.b * FIXED_ONE);
+    let mut row = [_mm256_setzero_si256(); 3];
+    let mut step = [_mm256_setzero_si256(); 3];
+    for k in 0..3 {
+        let (sx, sy) = (edges[k].a * FIXED_ONE, edges[k].b * FIXED_ONE);
         if sx.abs() + sy.abs() >= 1 << 27 {
             return None;
         }
-        let base = _mm256_set1_epi32(v0.clamp(-(1 << 30), 1 << 30) as i32);
-        let mut row = _mm256_add_epi32(base, _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
-        let step = _mm256_set1_epi32(sy as i32);
-        let mut outside = 0u64;
-        for j in 0..8 {
-            outside |= (_mm256_movemask_ps(_mm256_castsi256_ps(row)) as u64) << (8 * j);
-            row = _mm256_add_epi32(row, step);
-        }
-        mask &= !outside;
-        if mask == 0 {
-            break;
-        }
+        let base = _mm256_set1_epi32(e00[k].clamp(-(1 << 30), 1 << 30) as i32);
+        row[k] = _mm256_add_epi32(base, _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
+        step[k] = _mm256_set1_epi32(sy as i32);
     }
-    Some(mask)
+    // A centre is outside when any edge value is negative: the sign bit of the three values
+    // ored. Four rows' lanes are narrowed to bytes by saturating packs (which keep signs),
+    // put back in row order (the packs interleave the 128-bit halves) and read by one
+    // movemask: two movemasks per block instead of one per edge and row.
+    let order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+    let mut four_rows = || {
+        let mut r = [_mm256_setzero_si256(); 4];
+        for rj in r.iter_mut() {
+            *rj = _mm256_or_si256(_mm256_or_si256(row[0], row[1]), row[2]);
+            for k in 0..3 {
+                row[k] = _mm256_add_epi32(row[k], step[k]);
+            }
+        }
+        let b = _mm256_packs_epi16(_mm256_packs_epi32(r[0], r[1]), _mm256_packs_epi32(r[2], r[3]));
+        _mm256_movemask_epi8(_mm256_permutevar8x32_epi32(b, order)) as u32 as u64
+    };
+    let lo = four_rows();
+    let hi = four_rows();
+    Some(!(lo | hi << 32))
 }
 
 #[cfg(test)]
