@@ -80,6 +80,13 @@ pub(super) struct Frame {
 }
 
 impl Frame {
+    /// Everything recorded, printed (float values in their shortest exact form), for tests
+    /// that compare two ways of recording the same primitives.
+    #[cfg(test)]
+    pub(super) fn dump(&self) -> String {
+        format!("{:?}\n{:?}\n{:?}", self.bins, self.prims, self.planes)
+    }
+
     pub(super) fn new(ntiles: usize) -> Frame {
         Frame { bins: vec![Vec::new(); ntiles], ..Frame::default() }
     }
@@ -288,6 +295,73 @@ impl Recorder {
         state: u32,
     ) {
         self.add_triangle_body(pos, var, flat, view, clip, depth, state)
+    }
+
+    /// Set up and bin triangles `tris` in order, as [`Recorder::add_triangle_at`] does one by
+    /// one without flat shading (the same records and planes), four at a time in AVX2 lanes
+    /// (`setup4`) where the CPU has AVX2 and the polygon offset is 0. A triangle is three
+    /// indices into `verts`: the window positions, and the varyings, the first `nvar` of
+    /// each vertex's `stride` floats.
+    pub fn add_triangles(
+        &mut self,
+        tris: &[[usize; 3]],
+        verts: (&[WinPos], &[f32], usize, usize),
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if super::triangle::avx2() && depth.offset.to_bits() == 0 {
+            // SAFETY: avx2() checked the CPU.
+            return unsafe { self.add_triangles_avx2(tris, verts, view, clip, depth, state) };
+        }
+        let (win, var, stride, nvar) = verts;
+        let var = |i: usize| &var[i * stride..i * stride + nvar];
+        for t in tris {
+            let pos = [&win[t[0]], &win[t[1]], &win[t[2]]];
+            self.add_triangle_at(pos, [var(t[0]), var(t[1]), var(t[2])], None, view, clip, depth, state);
+        }
+    }
+
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn add_triangles_avx2(
+        &mut self,
+        tris: &[[usize; 3]],
+        verts: (&[WinPos], &[f32], usize, usize),
+        view: Rect,
+        clip: Rect,
+        depth: DepthArgs,
+        state: u32,
+    ) {
+        let (win, var, stride, nvar) = verts;
+        let var = |i: usize| &var[i * stride..i * stride + nvar];
+        let mut lanes = super::setup4::Lanes::default();
+        for four in tris.chunks(4) {
+            // Short groups repeat their first triangle in the spare lanes.
+            let t = [
+                four[0],
+                *four.get(1).unwrap_or(&four[0]),
+                *four.get(2).unwrap_or(&four[0]),
+                *four.get(3).unwrap_or(&four[0]),
+            ];
+            // SAFETY: the CPU has AVX2 (this function's contract).
+            if unsafe { lanes.fill(win, &t, view, clip, depth.max) } {
+                for (i, t) in four.iter().enumerate() {
+                    if let Some(p) = lanes.finish(i, [var(t[0]), var(t[1]), var(t[2])], state, &mut self.frame.planes) {
+                        self.add_prim(p);
+                    }
+                }
+            } else {
+                for t in four {
+                    let pos = [&win[t[0]], &win[t[1]], &win[t[2]]];
+                    self.add_triangle_body(pos, [var(t[0]), var(t[1]), var(t[2])], None, view, clip, depth, state);
+                }
+            }
+        }
     }
 
     /// Bin a set-up primitive into every tile its bounding box touches (and, for triangles,

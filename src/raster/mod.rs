@@ -22,6 +22,8 @@ pub mod bins;
 pub mod line;
 pub mod point;
 pub mod setup;
+#[cfg(target_arch = "x86_64")]
+mod setup4;
 pub mod smooth;
 pub mod triangle;
 mod workers;

@@ -4,7 +4,9 @@
 use super::{line::LineCov, DepthPlane, Plane, Rect, FIXED_HALF, FIXED_ONE};
 
 /// A vertex's window position after transform, clipping, division and viewport mapping.
+/// `repr(C)`: the four-triangle set-up (`setup4`) loads it as one 32-byte vector.
 #[derive(Clone, Copy, Debug, Default)]
+#[repr(C)]
 pub struct WinPos {
     /// Snapped window x, y in 1/256 pixel (coverage).
     pub xf: i64,
@@ -177,15 +179,15 @@ pub struct Prim {
 
 /// Planes for `nvar` attributes from per-vertex values, given a linear map from vertex
 /// weights to the gradient. `grad(f0, f1, f2) -> (dfdx, dfdy)` and the reference offset.
-struct PlaneBuilder {
+pub(super) struct PlaneBuilder {
     // Gradient of barycentric weights: d(w1)/dx, d(w1)/dy, d(w2)/dx, d(w2)/dy, with w0 = 1 - w1 - w2.
-    w1x: f64,
-    w1y: f64,
-    w2x: f64,
-    w2y: f64,
+    pub(super) w1x: f64,
+    pub(super) w1y: f64,
+    pub(super) w2x: f64,
+    pub(super) w2y: f64,
     // Reference pixel centre relative to vertex 0, in pixels.
-    rx: f64,
-    ry: f64,
+    pub(super) rx: f64,
+    pub(super) ry: f64,
 }
 
 impl PlaneBuilder {
@@ -299,10 +301,8 @@ fn push_planes_tri(
     flat: Option<&[f32]>,
     out: &mut Vec<Plane>,
 ) -> bool {
-    let nvar = vals[0].len();
-    let (a, b, c) = (&vals[0][..nvar], &vals[1][..nvar], &vals[2][..nvar]);
     let persp = inv_w[1] != inv_w[0] || inv_w[2] != inv_w[0];
-    out.reserve(nvar + 1);
+    out.reserve(vals[0].len() + 1);
     let mut o = [1.0f64; 3];
     if persp {
         let wmax = 0.0f32.max(inv_w[0]).max(inv_w[1]).max(inv_w[2]) as f64;
@@ -310,6 +310,23 @@ fn push_planes_tri(
         let (a0, dx, dy) = pb.plane(o[0], o[1], o[2]);
         out.push(Plane { a0: a0 as f32, dx: dx as f32, dy: dy as f32, min: 0.0, max: 0.0 });
     }
+    push_var_planes(pb, vals, o, flat, out);
+    persp
+}
+
+/// The planes of a triangle's varyings (after its 1/w plane, if any), each value weighted
+/// by `o` (its vertex's 1/w over the largest, or 1).
+#[inline(always)]
+pub(super) fn push_var_planes(
+    pb: &PlaneBuilder,
+    vals: [&[f32]; 3],
+    o: [f64; 3],
+    flat: Option<&[f32]>,
+    out: &mut Vec<Plane>,
+) {
+    let nvar = vals[0].len();
+    let (a, b, c) = (&vals[0][..nvar], &vals[1][..nvar], &vals[2][..nvar]);
+    out.reserve(nvar);
     let nflat = flat.map_or(0, |f| f.len().min(nvar));
     if let Some(fl) = flat {
         for &v in &fl[..nflat] {
@@ -328,7 +345,6 @@ fn push_planes_tri(
     for k in k..nvar {
         out.push(tri_plane(pb, [a[k], b[k], c[k]], o));
     }
-    persp
 }
 
 /// One varying's plane from its three vertex values `v` (times the 1/w weights `o`).

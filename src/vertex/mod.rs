@@ -337,6 +337,22 @@ pub fn draw(
     let whole_polygons = p.smooth_polygon
         && p.polygon_mode == [GL_FILL, GL_FILL]
         && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
+    // Common-case triangles waiting to be set up four at a time; anything else recorded
+    // first sends them on, so the recording order stays that of the primitives.
+    let mut quad = [[0usize; 3]; 4];
+    let mut nquad = 0;
+    let set_up = |quad: &[[usize; 3]], s: &Scratch, r: &mut Recorder| {
+        let d = DepthArgs { max: dmax, offset: 0.0 };
+        r.add_triangles(quad, (&s.win, &s.var, stride, nvar), p.view_rect, p.clip_rect, d, p.state);
+    };
+    macro_rules! flush_quad {
+        () => {
+            if nquad > 0 {
+                set_up(&quad[..nquad], s, r);
+                nquad = 0;
+            }
+        };
+    }
     for k in 0..s.prims.len() {
         match s.prims[k] {
             AsmPrim::Tri { v, provoking, edges, flags, first } => {
@@ -344,6 +360,7 @@ pub fn draw(
                     stipple_counter = 0;
                 }
                 if whole_polygons {
+                    flush_quad!();
                     // GL_POLYGON_SMOOTH: the polygon is antialiased as a whole, from its
                     // first triangle; the others are part of it.
                     if first {
@@ -366,6 +383,14 @@ pub fn draw(
                     if area == 0 || culled(area as f64, p) {
                         continue;
                     }
+                    if !p.flat {
+                        quad[nquad] = v;
+                        nquad += 1;
+                        if nquad == 4 {
+                            flush_quad!();
+                        }
+                        continue;
+                    }
                     let var = |i: usize| &s.var[i * stride..i * stride + nvar];
                     let flat = p.flat.then(|| &s.var[provoking * stride..provoking * stride + ncol]);
                     let d = DepthArgs { max: dmax, offset: 0.0 };
@@ -373,6 +398,7 @@ pub fn draw(
                     r.add_triangle_at(w, vars, flat, p.view_rect, p.clip_rect, d, p.state);
                     continue;
                 }
+                flush_quad!();
                 // Boundary edges (2.6.2): original polygon edges whose first vertex has its
                 // edge flag set, or every edge of strips and fans.
                 let mut boundary = [false; 3];
@@ -415,6 +441,7 @@ pub fn draw(
                 }
             }
             AsmPrim::Line { v, provoking, restart } => {
+                flush_quad!();
                 if restart {
                     stipple_counter = 0;
                 }
@@ -453,6 +480,7 @@ pub fn draw(
                 line(&verts[0], &verts[1], flat_var, d, p, &mut stipple_counter, r);
             }
             AsmPrim::Point { v } => {
+                flush_quad!();
                 // 2.12: a point is drawn only if it lies inside the view volume.
                 let c = s.clip[v];
                 let inside =
@@ -470,6 +498,9 @@ pub fn draw(
                 }
             }
         }
+    }
+    if nquad > 0 {
+        set_up(&quad[..nquad], s, r);
     }
 }
 
