@@ -138,10 +138,12 @@ impl Drawable {
                 x = end;
             }
         }
+        stream_fence();
     }
 
     fn write_row_u8(&self, src: &[u32], dst: &mut [u8]) {
         match self.format {
+            GL_RGBA if stream_row(src, dst) => {}
             GL_RGBA => {
                 for (p, d) in src.iter().zip(dst.chunks_exact_mut(4)) {
                     d.copy_from_slice(&p.to_le_bytes());
@@ -181,4 +183,48 @@ impl Drawable {
             _ => {}
         }
     }
+}
+/// Copy the pixels `src` into `dst` (the same byte order) with non-temporal stores, and
+/// say whether it did (not for a `dst` that is not 16-byte aligned or a row that is not
+/// whole 16-byte pieces; the caller then copies). The image is the caller's, read after
+/// glFinish if at all: non-temporal stores write whole lines without reading them for
+/// ownership first, as cached stores of lines not in the cache do, and leave our caches
+/// alone. Measured on bench_gears (alternated runs): 0.706 -> 0.690 ms per frame, CPU -5%;
+/// the caller's first read of the image then comes from memory.
+#[inline]
+fn stream_row(src: &[u32], dst: &mut [u8]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
+        if dst.as_ptr() as usize % 16 != 0 || src.len() % 4 != 0 || dst.len() < 4 * src.len() {
+            return false;
+        }
+        for (i, c) in src.chunks_exact(4).enumerate() {
+            // SAFETY: SSE2 is part of x86-64. `c` is 16 bytes; `dst` holds 16 bytes at 16 i
+            // (its length is checked), 16-byte aligned since its start is.
+            unsafe {
+                _mm_stream_si128(
+                    dst.as_mut_ptr().add(16 * i) as *mut __m128i,
+                    _mm_loadu_si128(c.as_ptr() as *const __m128i),
+                )
+            };
+        }
+        true
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = (src, dst);
+        false
+    }
+}
+
+/// Order the copy's non-temporal stores before what follows (the segment's completion, which
+/// tells the caller the image is there).
+#[inline]
+fn stream_fence() {
+    // SAFETY: SSE is part of x86-64.
+    #[cfg(target_arch = "x86_64")]
+    unsafe {
+        std::arch::x86_64::_mm_sfence()
+    };
 }
