@@ -311,8 +311,9 @@ impl Recorder {
         depth: DepthArgs,
         state: u32,
     ) {
+        // A lone triangle (a one-triangle glBegin/glEnd) costs less set up alone than in lanes.
         #[cfg(target_arch = "x86_64")]
-        if super::triangle::avx2() && depth.offset.to_bits() == 0 {
+        if tris.len() > 1 && super::triangle::avx2() && depth.offset.to_bits() == 0 {
             // SAFETY: avx2() checked the CPU.
             return unsafe { self.add_triangles_avx2(tris, verts, view, clip, depth, state) };
         }
