@@ -17,6 +17,9 @@ use super::setup::{push_var_planes, Coverage, Edge, PlaneBuilder, Prim, WinPos};
 use super::{DepthPlane, Plane, Rect};
 use std::arch::x86_64::*;
 
+// The lanes load a position as one 32-byte vector (`slot`).
+const _: () = assert!(std::mem::size_of::<WinPos>() == 32);
+
 /// Four triangles' set-up, lane `i` being triangle `i`.
 #[derive(Default)]
 pub(super) struct Lanes {
