@@ -228,3 +228,87 @@ fn stream_fence() {
         std::arch::x86_64::_mm_sfence()
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::framebuffer::view::tile_rect;
+    use crate::framebuffer::{pack_rgba8, ColorKind};
+    use crate::gl::GL_UNSIGNED_BYTE;
+
+    #[test]
+    fn streamed_rows_are_the_pixels_bytes() {
+        let src: Vec<u32> = (0..64u32).map(|i| i.wrapping_mul(0x9E37_79B9)).collect();
+        let want: Vec<u8> = src.iter().flat_map(|p| p.to_le_bytes()).collect();
+        // A 16-byte aligned destination, at an offset of 0 and of 4 bytes.
+        let mut buf = vec![0u128; 20];
+        // SAFETY: a byte view of the u128 buffer (alignment 16), 320 bytes.
+        let bytes = unsafe { std::slice::from_raw_parts_mut(buf.as_mut_ptr() as *mut u8, 320) };
+        for (off, n, streams) in [(0, 64, true), (0, 12, true), (4, 64, false), (0, 6, false)] {
+            bytes.fill(0xAA);
+            let did = stream_row(&src[..n], &mut bytes[off..off + 4 * n]);
+            assert_eq!(did, streams, "offset {off}, {n} pixels");
+            if did {
+                stream_fence();
+                assert_eq!(&bytes[off..off + 4 * n], &want[..4 * n]);
+                assert!(bytes[off + 4 * n..].iter().all(|&b| b == 0xAA), "nothing written past the row");
+            }
+        }
+    }
+
+    /// The copy into a 16-byte aligned buffer (streamed) and into one 4 bytes off (copied
+    /// pixel by pixel) give the same image, with a drawn tile and a pending clear.
+    #[test]
+    fn copy_out_is_the_same_streamed_or_not() {
+        let (w, h) = (200, 70);
+        let mut fb = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
+        let clear = crate::framebuffer::clear::ClearCmd {
+            rect: crate::raster::Rect { x0: 0, y0: 0, x1: w, y1: h },
+            color: Some(([0.0, 0.5, 1.0, 1.0], [true; 4])),
+            depth: None,
+            stencil: None,
+        };
+        for t in 0..8 {
+            let (tx, ty) = (t % 4, t / 4);
+            // SAFETY: one view at a time.
+            let mut v = unsafe { TileView::new(FbPtrs::new(&mut fb), tile_rect(tx, ty, w, h)) };
+            clear.record(&mut v);
+        }
+        {
+            // Tile (1, 0) drawn into: resolved, then a row of pixels changed.
+            // SAFETY: the only view.
+            let mut v = unsafe { TileView::new(FbPtrs::new(&mut fb), tile_rect(1, 0, w, h)) };
+            crate::framebuffer::clear::resolve(&mut v);
+            for (i, p) in v.color_u8(64, 3, 64).unwrap().iter_mut().enumerate() {
+                *p = pack_rgba8(i as u8, 2 * i as u8, 7, 255);
+            }
+        }
+        let n = (w * h * 4) as usize;
+        let mut images = Vec::new();
+        for off in [0usize, 4] {
+            let mut buf = vec![0u128; n / 16 + 2];
+            // SAFETY: a byte view of the u128 buffer (alignment 16), at least n + off bytes.
+            let bytes = unsafe { std::slice::from_raw_parts_mut((buf.as_mut_ptr() as *mut u8).add(off), n) };
+            let d = Drawable {
+                buffer: bytes.as_mut_ptr(),
+                format: GL_RGBA,
+                ty: GL_UNSIGNED_BYTE,
+                width: w,
+                height: h,
+                row_length: 0,
+                y_up: true,
+            };
+            d.copy_from(&mut fb);
+            images.push(bytes.to_vec());
+        }
+        assert_eq!(images[0], images[1]);
+        let px = |x: i32, y: i32| {
+            let i = ((y * w + x) * 4) as usize;
+            [images[0][i], images[0][i + 1], images[0][i + 2], images[0][i + 3]]
+        };
+        assert_eq!(px(0, 0), [0, 128, 255, 255]);
+        assert_eq!(px(199, 69), [0, 128, 255, 255]);
+        assert_eq!(px(64 + 5, 3), [5, 10, 7, 255]);
+        assert_eq!(px(64 + 5, 4), [0, 128, 255, 255]);
+    }
+}
