@@ -487,9 +487,15 @@ pub(crate) fn triangle_in(
     if bbox.is_empty() {
         return None;
     }
+    // Small triangles get their coverage here, and those covering no pixel centre (a
+    // sixth of bench_list's) go no further: no planes, no bins, no rasterization.
     let cov = match smooth {
         Some(c) => c,
-        None => triangle_coverage(edges, bbox)?,
+        None => match super::triangle::small_masks(&edges, bbox) {
+            Some((_, _, [0, 0, 0, 0])) => return None,
+            Some((x0, y0, m)) => Coverage::Masks { x0, y0, m },
+            None => Coverage::Triangle(edges),
+        },
     };
     // Barycentric gradients in pixels from the unsnapped positions, so attributes follow
     // the true triangle (as the f64 oracle and llvmpipe do); coverage uses the snapped ones.
@@ -527,18 +533,6 @@ pub(crate) fn triangle_in(
         var_off,
         nvar: var[0].len() as u16,
         state,
-    })
-}
-
-/// A triangle's coverage within `bbox`: small triangles get theirs here, as block masks,
-/// and those covering no pixel centre (a sixth of bench_list's) go no further (None): no
-/// planes, no bins, no rasterization.
-#[inline(always)]
-pub(super) fn triangle_coverage(edges: [Edge; 3], bbox: Rect) -> Option<Coverage> {
-    Some(match super::triangle::small_masks(&edges, bbox) {
-        Some((_, _, [0, 0, 0, 0])) => return None,
-        Some((x0, y0, m)) => Coverage::Masks { x0, y0, m },
-        None => Coverage::Triangle(edges),
     })
 }
 

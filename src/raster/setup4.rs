@@ -13,7 +13,7 @@
 
 #![cfg(target_arch = "x86_64")]
 
-use super::setup::{push_var_planes, triangle_coverage, Edge, PlaneBuilder, Prim, WinPos};
+use super::setup::{push_var_planes, Coverage, Edge, PlaneBuilder, Prim, WinPos};
 use super::{DepthPlane, Plane, Rect};
 use std::arch::x86_64::*;
 
@@ -284,7 +284,11 @@ impl Lanes {
             Edge { a: e[1][0][i], b: e[1][1][i], c: e[1][2][i] },
             Edge { a: e[2][0][i], b: e[2][1][i], c: e[2][2][i] },
         ];
-        let cov = triangle_coverage(edges, bbox)?;
+        let cov = match super::triangle::small_masks(&edges, bbox) {
+            Some((_, _, [0, 0, 0, 0])) => return None,
+            Some((x0, y0, m)) => Coverage::Masks { x0, y0, m },
+            None => Coverage::Triangle(edges),
+        };
         let p = &self.pb;
         let pb = PlaneBuilder { w1x: p[0][i], w1y: p[1][i], w2x: p[2][i], w2y: p[3][i], rx: p[4][i], ry: p[5][i] };
         let var_off = planes.len() as u32;
