@@ -5,12 +5,41 @@ use super::{with_ctx, with_ctx_list, with_ctx_outside};
 use crate::context::list::{Attr, Op};
 use crate::gl::*;
 
+/// glVertex. The common path (this thread holds the fast slot, no list is being compiled)
+/// makes no call before the vertex is stored, so its floats stay in registers; the other
+/// paths are out of line and take the floats as arguments (kept live across the calls they
+/// make, the entry points had spilled them to the stack at every call).
 pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
+    let h = super::fast_handle();
+    if h.is_null() {
+        return vertex_elsewhere(x, y, z, w);
+    }
+    super::with_handle(h, |c| {
+        if c.lists.compiling.is_some() {
+            return compile_vertex(c, [x, y, z, w]);
+        }
+        c.emit_vertex([x, y, z, w])
+    })
+}
+
+/// glVertex through the thread-local slot.
+#[cold]
+#[inline(never)]
+fn vertex_elsewhere(x: f32, y: f32, z: f32, w: f32) {
     with_ctx(|c| {
         if !c.record(|| Op::Vertex([x, y, z, w])) {
             c.emit_vertex([x, y, z, w])
         }
     })
+}
+
+/// glVertex while a display list is compiled.
+#[cold]
+#[inline(never)]
+fn compile_vertex(c: &mut crate::context::Context, pos: [f32; 4]) {
+    if !c.record(|| Op::Vertex(pos)) {
+        c.emit_vertex(pos)
+    }
 }
 
 /// A current-attribute command: recorded as data in a display list, so that glBegin/glEnd

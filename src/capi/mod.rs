@@ -135,6 +135,24 @@ pub(crate) fn with_ctx<R: Default>(f: impl FnOnce(&mut Context) -> R) -> R {
     if h.is_null() {
         return R::default();
     }
+    with_handle(h, f)
+}
+
+/// The current handle when this thread holds the fast slot, else null: then the caller
+/// goes through [`with_ctx`], which also finds it in the thread-local slot.
+#[inline(always)]
+pub(crate) fn fast_handle() -> *mut osmesa::Handle {
+    let tp = thread_pointer();
+    if tp != 0 && FAST_OWNER.load(Ordering::Relaxed) == tp {
+        FAST_HANDLE.load(Ordering::Relaxed)
+    } else {
+        std::ptr::null_mut()
+    }
+}
+
+/// [`with_ctx`] once the current handle `h` (not null) is known.
+#[inline(always)]
+pub(crate) fn with_handle<R: Default>(h: *mut osmesa::Handle, f: impl FnOnce(&mut Context) -> R) -> R {
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `h` was made current on this thread by OSMesaMakeCurrent, which refuses a
         // context current in another thread; it stays alive until released here (destroying

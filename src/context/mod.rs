@@ -641,8 +641,8 @@ impl Context {
     /// Append a vertex with the current attributes the draw needs to the batch.
     #[inline(always)]
     pub fn capture_vertex(&mut self, pos: [f32; 4]) {
-        self.batch.pos.push(pos);
-        self.batch.color.push(self.state.current_color);
+        push_hot(&mut self.batch.pos, pos);
+        push_hot(&mut self.batch.color, self.state.current_color);
         if !self.capture_extra {
             return;
         }
@@ -883,4 +883,21 @@ impl Context {
             }),
         );
     }
+}
+
+/// `Vec::push` for the glVertex path with the growing out of line, where the value is an
+/// argument: on the common path no call is made that the value must survive.
+#[inline(always)]
+fn push_hot<T>(v: &mut Vec<T>, x: T) {
+    if v.len() < v.capacity() {
+        v.push(x)
+    } else {
+        push_grow(v, x)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn push_grow<T>(v: &mut Vec<T>, x: T) {
+    v.push(x)
 }
