@@ -59,8 +59,34 @@ fn attr(make: impl Fn() -> Attr) {
     })
 }
 
+/// glColor, on the common path with no call before the color is stored (as [`vertex`]).
 pub(crate) fn color(r: f32, g: f32, b: f32, a: f32) {
+    let h = super::fast_handle();
+    if h.is_null() {
+        return color_elsewhere(r, g, b, a);
+    }
+    super::with_handle(h, |c| {
+        if c.lists.compiling.is_some() {
+            return compile_attr(c, Attr::Color([r, g, b, a]));
+        }
+        c.set_attr(Attr::Color([r, g, b, a]))
+    })
+}
+
+/// glColor through the thread-local slot.
+#[cold]
+#[inline(never)]
+fn color_elsewhere(r: f32, g: f32, b: f32, a: f32) {
     attr(|| Attr::Color([r, g, b, a]))
+}
+
+/// A current-attribute command while a display list is compiled.
+#[cold]
+#[inline(never)]
+fn compile_attr(c: &mut crate::context::Context, a: Attr) {
+    if !c.record(|| Op::Attr(a)) {
+        c.set_attr(a)
+    }
 }
 
 pub(crate) fn normal(x: f32, y: f32, z: f32) {
