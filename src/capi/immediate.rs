@@ -89,7 +89,24 @@ fn compile_attr(c: &mut crate::context::Context, a: Attr) {
     }
 }
 
+/// glNormal, on the common path with no call before the normal is stored (as [`vertex`]).
 pub(crate) fn normal(x: f32, y: f32, z: f32) {
+    let h = super::fast_handle();
+    if h.is_null() {
+        return normal_elsewhere(x, y, z);
+    }
+    super::with_handle(h, |c| {
+        if c.lists.compiling.is_some() {
+            return compile_attr(c, Attr::Normal([x, y, z]));
+        }
+        c.set_attr(Attr::Normal([x, y, z]))
+    })
+}
+
+/// glNormal through the thread-local slot.
+#[cold]
+#[inline(never)]
+fn normal_elsewhere(x: f32, y: f32, z: f32) {
     attr(|| Attr::Normal([x, y, z]))
 }
 
