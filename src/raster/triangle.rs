@@ -66,15 +66,68 @@ pub(super) fn small_masks(edges: &[Edge; 3], area: Rect) -> Option<(i32, i32, [u
         if area.is_empty() || area.x1 > x0 + 2 * BLOCK || area.y1 > y0 + 2 * BLOCK {
             return None;
         }
-        let mut m = [0u64; 4];
-        let mut emit = |bx: i32, by: i32, mask: u64| {
-            m[(((by - y0) / BLOCK) * 2 + (bx - x0) / BLOCK) as usize] = mask;
-        };
         // SAFETY: avx2() checked that the CPU has AVX2.
-        return unsafe { cover_small_avx2(edges, area, &mut emit) }.then_some((x0, y0, m));
+        return unsafe { masks16_avx2(edges, area, x0, y0) }.map(|m| (x0, y0, m));
     }
     let _ = (edges, area);
     None
+}
+
+/// [`small_masks`]' masks: the box's rows of the 16 x 16 square at (x0, y0) one at a
+/// time, each row's 16 pixels in two vectors of eight i32 lanes per edge (a pixel is
+/// outside when any edge value's sign bit is set), its bits put into the lower or upper
+/// blocks' masks without a branch, so a triangle costs one loop however its box falls on
+/// the blocks (the block-by-block walk mispredicted its loops' ends). Values are exact:
+/// the start value is clamped to +-2^30 and, with |a| + |b| below 2^26 in subpixel steps,
+/// the 15 steps across the square change it by less than 2^30, so no lane overflows and a
+/// clamped start keeps the sign of every value in the square. None for steeper edges.
+///
+/// # Safety
+/// The CPU must have AVX2; `area` must lie in the square.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn masks16_avx2(edges: &[Edge; 3], area: Rect, x0: i32, y0: i32) -> Option<[u64; 4]> {
+    use std::arch::x86_64::*;
+    let (sx0, sy0) = (edges[0].a * FIXED_ONE, edges[0].b * FIXED_ONE);
+    let (sx1, sy1) = (edges[1].a * FIXED_ONE, edges[1].b * FIXED_ONE);
+    let (sx2, sy2) = (edges[2].a * FIXED_ONE, edges[2].b * FIXED_ONE);
+    let limit = 1 << 26;
+    if sx0.abs() + sy0.abs() >= limit || sx1.abs() + sy1.abs() >= limit || sx2.abs() + sy2.abs() >= limit {
+        return None;
+    }
+    let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let start = |e: &Edge, sx: i64| {
+        let v = e.at_pixel(x0, area.y0).clamp(-(1 << 30), 1 << 30) as i32;
+        let lo = _mm256_add_epi32(_mm256_set1_epi32(v), _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx as i32)));
+        (lo, _mm256_add_epi32(lo, _mm256_set1_epi32(8 * sx as i32)))
+    };
+    let (mut a0, mut b0) = start(&edges[0], sx0);
+    let (mut a1, mut b1) = start(&edges[1], sx1);
+    let (mut a2, mut b2) = start(&edges[2], sx2);
+    let (dy0, dy1, dy2) = (_mm256_set1_epi32(sy0 as i32), _mm256_set1_epi32(sy1 as i32), _mm256_set1_epi32(sy2 as i32));
+    // The box's columns of the square, as a 16-bit row.
+    let in_box = ((1u32 << (area.x1 - x0)) - (1u32 << (area.x0 - x0))) as u64;
+    let mut m = [0u64; 4];
+    for r in area.y0 - y0..area.y1 - y0 {
+        let lo = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_or_si256(_mm256_or_si256(a0, a1), a2))) as u64;
+        let hi = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_or_si256(_mm256_or_si256(b0, b1), b2))) as u64;
+        let row = !(lo | hi << 8) & in_box;
+        // Row r of the square: byte r & 7 of the lower (r < 8) or upper blocks' masks.
+        let upper = ((r >> 3) as u64).wrapping_neg();
+        let shift = 8 * (r & 7) as u32;
+        let (left, right) = ((row & 0xFF) << shift, (row >> 8) << shift);
+        m[0] |= left & !upper;
+        m[1] |= right & !upper;
+        m[2] |= left & upper;
+        m[3] |= right & upper;
+        a0 = _mm256_add_epi32(a0, dy0);
+        a1 = _mm256_add_epi32(a1, dy1);
+        a2 = _mm256_add_epi32(a2, dy2);
+        b0 = _mm256_add_epi32(b0, dy0);
+        b1 = _mm256_add_epi32(b1, dy1);
+        b2 = _mm256_add_epi32(b2, dy2);
+    }
+    Some(m)
 }
 
 /// Boxes up to this many pixels wide and high take [`cover_small_avx2`].
