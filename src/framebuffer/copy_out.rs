@@ -65,13 +65,36 @@ impl Drawable {
 
     /// Copy the framebuffer into the caller's buffer.
     pub fn copy_from(&self, fb: &mut Framebuffer) {
+        self.copy_from_as(fb, self.streams());
+    }
+
+    /// [`Drawable::copy_from`] with streaming stores or without.
+    fn copy_from_as(&self, fb: &mut Framebuffer, stream: bool) {
         if fb.width != self.width || fb.height != self.height {
             return;
         }
         let r = Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height };
         // SAFETY: `fb` is borrowed mutably while the view is used, and it is the only view.
         let mut v = unsafe { TileView::new(FbPtrs::new(fb), r) };
-        self.copy_rect(&mut v);
+        self.copy_rect_as(&mut v, stream);
+    }
+
+    /// Whether the copy writes with non-temporal stores: only an image too big to stay in
+    /// the last-level cache until the caller reads it (over a quarter of it; glibc's memcpy
+    /// makes the same kind of choice), since a cached image is written to memory at all
+    /// only when evicted. Measured on bench_gears (3 MB image, alternated runs): on a
+    /// 2-core AMD EPYC (Zen 5) VM with a 32 MiB L3, cached stores (and a memcpy for the
+    /// RGBA rows) took the frame from 0.494 to 0.439 ms (p50); streaming every image had
+    /// taken it from 0.706 to 0.690 on the Intel Xeon VM of the earlier sessions, whose
+    /// cache size was not recorded. With no size known, it streams.
+    fn streams(&self) -> bool {
+        let bytes = self.row_bytes() as u64 * self.height.max(0) as u64;
+        bytes > last_level_cache_bytes() / 4
+    }
+
+    /// Bytes from one row of the caller's buffer to the next.
+    fn row_bytes(&self) -> usize {
+        (if self.row_length > 0 { self.row_length } else { self.width }).max(0) as usize * self.bytes_per_pixel()
     }
 
     /// Copy the view's rectangle of the framebuffer (whole tiles) into the caller's buffer
@@ -79,6 +102,11 @@ impl Drawable {
     /// A tile with a pending lazy clear of the color gets the clear color without its
     /// storage being read (or written: the clear stays pending).
     pub fn copy_rect(&self, v: &mut TileView) {
+        self.copy_rect_as(v, self.streams())
+    }
+
+    /// [`Drawable::copy_rect`] with streaming stores (where a row allows) or without.
+    fn copy_rect_as(&self, v: &mut TileView, stream: bool) {
         let r = v.rect();
         if self.buffer.is_null() || v.width() != self.width || r.y1 > self.height || r.is_empty() {
             return;
@@ -90,7 +118,7 @@ impl Drawable {
             clear::resolve_all(v);
         }
         let bpp = self.bytes_per_pixel();
-        let stride = if self.row_length > 0 { self.row_length as usize } else { self.width as usize } * bpp;
+        let stride = self.row_bytes();
         let (tx0, tx1) = (r.x0 / TILE, (r.x1 - 1) / TILE);
         // Per tile column of the current row of tiles: the pending clear color, if any.
         let mut fills: Vec<Option<u32>> = Vec::with_capacity((tx1 - tx0 + 1) as usize);
@@ -125,9 +153,9 @@ impl Drawable {
                     if fill_row[0] != val || fill_row[TILE as usize - 1] != val {
                         fill_row = [val; TILE as usize];
                     }
-                    self.write_row_u8(&fill_row[..n], dst);
+                    self.write_row_u8(&fill_row[..n], dst, stream);
                 } else if let Some(src) = v.color_u8(x, y, n) {
-                    self.write_row_u8(src, dst);
+                    self.write_row_u8(src, dst, stream);
                 } else if let Some(src) = v.color_f32(x, y, n) {
                     for (i, p) in src.iter().enumerate() {
                         for c in 0..4 {
@@ -138,17 +166,15 @@ impl Drawable {
                 x = end;
             }
         }
-        stream_fence();
+        if stream {
+            stream_fence();
+        }
     }
 
-    fn write_row_u8(&self, src: &[u32], dst: &mut [u8]) {
+    fn write_row_u8(&self, src: &[u32], dst: &mut [u8], stream: bool) {
         match self.format {
-            GL_RGBA if stream_row(src, dst) => {}
-            GL_RGBA => {
-                for (p, d) in src.iter().zip(dst.chunks_exact_mut(4)) {
-                    d.copy_from_slice(&p.to_le_bytes());
-                }
-            }
+            GL_RGBA if stream && stream_row(src, dst) => {}
+            GL_RGBA => copy_rgba(src, dst),
             OSMESA_BGRA => {
                 for (p, d) in src.iter().zip(dst.chunks_exact_mut(4)) {
                     let [r, g, b, a] = p.to_le_bytes();
@@ -218,6 +244,37 @@ fn stream_row(src: &[u32], dst: &mut [u8]) -> bool {
     }
 }
 
+/// Copy RGBA8 pixels (little-endian words, see `pack_rgba8`) into `dst` as bytes.
+fn copy_rgba(src: &[u32], dst: &mut [u8]) {
+    #[cfg(target_endian = "little")]
+    {
+        // SAFETY: the same memory as `src`, 4 bytes per word, all initialized (u8 has no
+        // alignment); the words' bytes in memory order are the pixels' bytes.
+        let bytes = unsafe { std::slice::from_raw_parts(src.as_ptr() as *const u8, 4 * src.len()) };
+        dst[..bytes.len()].copy_from_slice(bytes);
+    }
+    #[cfg(not(target_endian = "little"))]
+    for (p, d) in src.iter().zip(dst.chunks_exact_mut(4)) {
+        d.copy_from_slice(&p.to_le_bytes());
+    }
+}
+
+/// The size of the last-level cache (glibc's sysconf; 0 where unknown), read once.
+fn last_level_cache_bytes() -> u64 {
+    static BYTES: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    *BYTES.get_or_init(|| {
+        #[cfg(all(target_os = "linux", target_env = "gnu"))]
+        for name in [libc::_SC_LEVEL3_CACHE_SIZE, libc::_SC_LEVEL2_CACHE_SIZE] {
+            // SAFETY: sysconf has no preconditions; it returns -1 or 0 when it does not know.
+            let v = unsafe { libc::sysconf(name) };
+            if v > 0 {
+                return v as u64;
+            }
+        }
+        0
+    })
+}
+
 /// Order the copy's non-temporal stores before what follows (the segment's completion, which
 /// tells the caller the image is there).
 #[inline]
@@ -256,8 +313,9 @@ mod tests {
         }
     }
 
-    /// The copy into a 16-byte aligned buffer (streamed) and into one 4 bytes off (copied
-    /// pixel by pixel) give the same image, with a drawn tile and a pending clear.
+    /// The copy into a 16-byte aligned buffer and into one 4 bytes off (never streamed),
+    /// each with streaming stores and without, gives the same image, with a drawn tile and
+    /// a pending clear.
     #[test]
     fn copy_out_is_the_same_streamed_or_not() {
         let (w, h) = (200, 70);
@@ -298,10 +356,13 @@ mod tests {
                 row_length: 0,
                 y_up: true,
             };
-            d.copy_from(&mut fb);
-            images.push(bytes.to_vec());
+            for stream in [true, false] {
+                bytes.fill(0xAA);
+                d.copy_from_as(&mut fb, stream);
+                images.push(bytes.to_vec());
+            }
         }
-        assert_eq!(images[0], images[1]);
+        assert!(images.iter().all(|i| *i == images[0]));
         let px = |x: i32, y: i32| {
             let i = ((y * w + x) * 4) as usize;
             [images[0][i], images[0][i + 1], images[0][i + 2], images[0][i + 3]]
