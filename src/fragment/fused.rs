@@ -16,7 +16,7 @@
 use super::depth::{Cmp, Lequal, Less};
 use super::{clamp, clamp64, FragCtx, Frags, Stage};
 use crate::framebuffer::round_even;
-use crate::framebuffer::view::{DepthRow, TileView};
+use crate::framebuffer::view::{Block8, DepthRow, TileView};
 use crate::gl::*;
 
 /// Round [0,1] floats of 8 pixels to bytes, as `color_write::to_u8x8`.
@@ -227,15 +227,20 @@ unsafe fn stage_avx2_tf<C: Cmp, const D32: bool, const BLEND: bool, const FOG: b
     v: &mut TileView,
 ) {
     if !D32 {
+        let Some(mut b) = v.block_u8_d32(f.x0, f.y0) else {
+            // A block cut by the tile's edge (the framebuffer's top rows).
+            return entry::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v);
+        };
+        let b = &mut b;
         // SAFETY: AVX2 (this function's contract).
         return unsafe {
             // Blocks with every row covered (inside bigger triangles) loop over the eight
             // rows unrolled; the others over their covered rows only.
             match (ctx.prim.persp, super::row_bits(f.mask) == 0xFF) {
-                (true, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, true>(ctx, f, v),
-                (true, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, false>(ctx, f, v),
-                (false, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, true>(ctx, f, v),
-                (false, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, false>(ctx, f, v),
+                (true, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, true>(ctx, f, b),
+                (true, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, true, false>(ctx, f, b),
+                (false, true) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, true>(ctx, f, b),
+                (false, false) => kernel_avx2::<C, BLEND, FOG, OPAQUE, false, false>(ctx, f, b),
             }
         };
     }
@@ -267,7 +272,7 @@ unsafe fn kernel_avx2<
 >(
     ctx: &FragCtx,
     f: &mut Frags,
-    v: &mut TileView,
+    b: &mut Block8,
 ) {
     use std::arch::x86_64::*;
     let z = &ctx.prim.z;
@@ -291,11 +296,8 @@ unsafe fn kernel_avx2<
     let rows = |r: u8| super::Rows::<ALL_ROWS>::new(r);
     let mut old = [_mm256_setzero_si256(); 8];
     for j in rows(covered_rows) {
-        match v.depth(f.x0, f.y0 + j as i32, 8) {
-            // SAFETY: an 8-word row.
-            Some(DepthRow::D24(r)) => old[j] = unsafe { _mm256_loadu_si256(r.as_ptr() as *const __m256i) },
-            _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
-        }
+        // SAFETY: an 8-word row.
+        old[j] = unsafe { _mm256_loadu_si256(b.depth_row(j).as_ptr() as *const __m256i) };
     }
     let (zdx, zmin, zmax) = (_mm256_set1_pd(z.dx), _mm256_set1_pd(z.min), _mm256_set1_pd(z.max));
     let mut passes = [0u8; 8];
@@ -324,11 +326,8 @@ unsafe fn kernel_avx2<
     }
     let passed_rows = super::row_bits(mask);
     for j in rows(passed_rows) {
-        match v.depth(f.x0, f.y0 + j as i32, 8) {
-            // SAFETY: an 8-word row.
-            Some(DepthRow::D24(r)) => unsafe { _mm256_storeu_si256(r.as_mut_ptr() as *mut __m256i, old[j]) },
-            _ => unreachable!("fused AVX2 kernel without a 24-bit depth buffer"),
-        }
+        // SAFETY: an 8-word row.
+        unsafe { _mm256_storeu_si256(b.depth_row(j).as_mut_ptr() as *mut __m256i, old[j]) };
     }
     f.mask = mask;
     let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
@@ -365,9 +364,8 @@ unsafe fn kernel_avx2<
     let mut dst = [_mm256_setzero_si256(); 8];
     if BLEND {
         for j in rows(passed_rows) {
-            let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
             // SAFETY: an 8-word row.
-            dst[j] = unsafe { _mm256_loadu_si256(row.as_ptr() as *const __m256i) };
+            dst[j] = unsafe { _mm256_loadu_si256(b.color_row(j).as_ptr() as *const __m256i) };
         }
     }
     // Row j's output pixels.
@@ -447,7 +445,7 @@ unsafe fn kernel_avx2<
     };
     for j in rows(passed_rows) {
         let out = if flat { flat_out } else { shade_row(j) };
-        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let row = b.color_row(j);
         let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(passes[j] as i32), lane_bit), lane_bit);
         // SAFETY: an 8-word row.
         unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };

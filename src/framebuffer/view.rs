@@ -201,6 +201,26 @@ impl<'a> TileView<'a> {
         }
     }
 
+    /// The 8 x 8 block at (x, y) of an 8-bit color buffer and a 24- or 32-bit depth buffer,
+    /// checked once to lie in the tile (None when it does not, or for other buffers): its
+    /// rows without the per-row checks of [`TileView::color_u8`] and [`TileView::depth`]
+    /// (measured: a tenth of the fused stage's instructions on bench_gears).
+    #[inline(always)]
+    pub fn block_u8_d32(&mut self, x: i32, y: i32) -> Option<Block8<'_>> {
+        let r = self.rect;
+        let (ColorPtr::U8(color), DepthPtr::D24(depth) | DepthPtr::D32(depth)) = (self.p.color, self.p.depth) else {
+            return None;
+        };
+        if x < r.x0 || y < r.y0 || x + 8 > r.x1 || y + 8 > r.y1 {
+            return None;
+        }
+        let o = y as usize * self.p.width + x as usize;
+        // SAFETY: pixel (x, y) is in the tile, inside the framebuffer, so the offset is in
+        // both buffers, which have a pixel per position.
+        let (color, depth) = unsafe { (color.add(o), depth.add(o)) };
+        Some(Block8 { color, depth, stride: self.p.width, _view: PhantomData })
+    }
+
     /// `n` stencil values of row y from x, or None without a stencil buffer.
     #[inline(always)]
     pub fn stencil(&mut self, x: i32, y: i32, n: usize) -> Option<&mut [u8]> {
@@ -210,6 +230,32 @@ impl<'a> TileView<'a> {
         }
         // SAFETY: as in color_u8.
         Some(unsafe { std::slice::from_raw_parts_mut(self.p.stencil.add(o), n) })
+    }
+}
+
+/// An 8 x 8 block of a tile's 8-bit colors and 32-bit depth words ([`TileView::block_u8_d32`]),
+/// borrowing its view.
+pub struct Block8<'v> {
+    color: *mut u32,
+    depth: *mut u32,
+    stride: usize,
+    _view: PhantomData<&'v mut ()>,
+}
+
+impl Block8<'_> {
+    /// Row `j & 7` of the block's colors.
+    #[inline(always)]
+    pub fn color_row(&mut self, j: usize) -> &mut [u32; 8] {
+        // SAFETY: rows 0..8 of the block lie in the view's tile (checked when it was made),
+        // which only this view may touch, and `&mut self` makes the row the only reference.
+        unsafe { &mut *(self.color.add((j & 7) * self.stride) as *mut [u32; 8]) }
+    }
+
+    /// Row `j & 7` of the block's depth words.
+    #[inline(always)]
+    pub fn depth_row(&mut self, j: usize) -> &mut [u32; 8] {
+        // SAFETY: as in color_row.
+        unsafe { &mut *(self.depth.add((j & 7) * self.stride) as *mut [u32; 8]) }
     }
 }
 
