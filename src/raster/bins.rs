@@ -39,6 +39,10 @@ const JOB_VERTICES: usize = 12 * 1024;
 /// Vertices from which a draw is deferred even when no job is gathering.
 const DEFER_MIN_VERTICES: usize = 48;
 
+/// Deferred vertices at a flush from which they are split into two jobs
+/// (`Renderer::submit_jobs_at_flush`).
+const SPLIT_MIN_VERTICES: usize = 512;
+
 /// Deferred draws per job at most: each holds a batch until the job has run.
 const JOB_DRAWS: usize = 256;
 
@@ -418,6 +422,40 @@ pub(super) struct JobList {
     pub(super) states: Vec<Arc<DrawState>>,
     pub(super) state_base: u32,
     vertices: usize,
+    /// Vertices of each draw.
+    sizes: Vec<usize>,
+}
+
+impl JobList {
+    /// Split into `n` lists (fewer when there are fewer draws) of consecutive draws with
+    /// about the same number of vertices each, in order, each with the same snapshots.
+    fn split(mut self, n: usize) -> Vec<JobList> {
+        let mut parts = Vec::with_capacity(n);
+        for left in (2..=n).rev() {
+            if self.sizes.len() < 2 {
+                break;
+            }
+            // The last draws, at least one, holding about 1 / left of what remains.
+            let want = self.vertices / left;
+            let mut k = self.sizes.len() - 1;
+            let mut tail = self.sizes[k];
+            while k > 1 && tail + self.sizes[k - 1] <= want {
+                k -= 1;
+                tail += self.sizes[k];
+            }
+            parts.push(JobList {
+                jobs: self.jobs.split_off(k),
+                states: self.states.clone(),
+                state_base: self.state_base,
+                vertices: tail,
+                sizes: self.sizes.split_off(k),
+            });
+            self.vertices -= tail;
+        }
+        parts.push(self);
+        parts.reverse();
+        parts
+    }
 }
 
 /// The framebuffer plus the frame being recorded into it.
@@ -600,6 +638,7 @@ impl Renderer {
             states: Vec::new(),
             state_base: state,
             vertices: 0,
+            sizes: Vec::new(),
         });
         // Snapshot indices of successive draws only grow; indices in between (used by
         // nothing in this job) get the same snapshot so the offsets stay dense.
@@ -608,6 +647,7 @@ impl Renderer {
         }
         list.jobs.push(job);
         list.vertices += vertices;
+        list.sizes.push(vertices);
         if list.vertices >= JOB_VERTICES || list.jobs.len() >= JOB_DRAWS {
             self.submit_jobs();
             self.wait_segments(MAX_IN_FLIGHT);
@@ -617,8 +657,27 @@ impl Renderer {
     /// Hand the gathered deferred draws over as one job.
     fn submit_jobs(&mut self) {
         let Some(list) = self.open.take() else { return };
+        self.submit_job(list);
+    }
+
+    fn submit_job(&mut self, list: JobList) {
         let (geometry, depth_max) = (self.geometry(), self.rec.depth_max);
         self.submit(|fb, owner| workers::Segment::job(list, fb, geometry, depth_max, owner));
+    }
+
+    /// At a flush: hand the gathered draws over as one job per thread, each with about the
+    /// same number of vertices, when there are enough, so that every thread runs the vertex
+    /// stage (a frame's last job, or its only one for a scene such as bench_gears, had one
+    /// thread set it up while the others waited; measured there, 99 us of waiting per
+    /// frame). They are rasterized in order like any segments.
+    fn submit_jobs_at_flush(&mut self) {
+        let Some(list) = self.open.take() else { return };
+        if threads() == 1 || list.vertices < SPLIT_MIN_VERTICES {
+            return self.submit_job(list);
+        }
+        for part in list.split(threads()) {
+            self.submit_job(part);
+        }
     }
 
     /// This renderer's side of the pool.
@@ -718,7 +777,7 @@ impl Renderer {
     /// Hand over the gathered jobs and the frame recorded on this thread, or rasterize that
     /// frame here when it is small and nothing else is pending (the first part of a flush).
     fn finish_recorded(&mut self) {
-        self.submit_jobs();
+        self.submit_jobs_at_flush();
         let pending = self.owner.as_ref().is_some_and(|o| !o.idle());
         if !self.rec.frame.is_idle() {
             let f = &self.rec.frame;
@@ -990,5 +1049,44 @@ fn walk_rect_blocks(r: Rect, shade: &mut impl FnMut(i32, i32, u64)) {
             bx += BLOCK;
         }
         by += BLOCK;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::JobList;
+
+    fn list(sizes: &[usize]) -> JobList {
+        JobList {
+            jobs: sizes.iter().map(|_| Box::new(|_: &mut super::Recorder| {}) as super::Job).collect(),
+            states: Vec::new(),
+            state_base: 7,
+            vertices: sizes.iter().sum(),
+            sizes: sizes.to_vec(),
+        }
+    }
+
+    /// Parts keep the draws in order, each draw once, with their vertex counts, and are
+    /// balanced as far as whole draws allow.
+    #[test]
+    fn job_split_keeps_order_and_balances() {
+        type Case<'a> = (&'a [usize], usize, &'a [&'a [usize]]);
+        let cases: [Case; 5] = [
+            (&[100, 100, 100, 100], 2, &[&[100, 100], &[100, 100]]),
+            (&[300, 50, 50, 100], 2, &[&[300], &[50, 50, 100]]),
+            (&[60, 60, 60, 60, 60, 60], 3, &[&[60, 60], &[60, 60], &[60, 60]]),
+            (&[500], 2, &[&[500]]),
+            (&[10, 900], 2, &[&[10], &[900]]),
+        ];
+        for (sizes, n, want) in cases {
+            let parts = list(sizes).split(n);
+            let got: Vec<Vec<usize>> = parts.iter().map(|p| p.sizes.clone()).collect();
+            assert_eq!(got, want.iter().map(|w| w.to_vec()).collect::<Vec<_>>(), "{sizes:?} in {n}");
+            for p in &parts {
+                assert_eq!(p.jobs.len(), p.sizes.len());
+                assert_eq!(p.vertices, p.sizes.iter().sum::<usize>());
+                assert_eq!(p.state_base, 7);
+            }
+        }
     }
 }
