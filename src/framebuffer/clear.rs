@@ -87,7 +87,7 @@ impl ClearCmd {
                     );
                     if keep == 0 {
                         // Every channel written: a plain store, no read of the old pixels.
-                        row.fill(val);
+                        fill_u32(row, val);
                     } else {
                         for p in row {
                             *p = (*p & keep) | (val & !keep);
@@ -106,7 +106,7 @@ impl ClearCmd {
             if let Some(d) = self.depth {
                 match v.depth(r.x0, y, n) {
                     Some(DepthRow::D16(b)) => b.fill(d as u16),
-                    Some(DepthRow::D24(b)) | Some(DepthRow::D32(b)) => b.fill(d),
+                    Some(DepthRow::D24(b)) | Some(DepthRow::D32(b)) => fill_u32(b, d),
                     None => {}
                 }
             }
@@ -117,6 +117,26 @@ impl ClearCmd {
             }
         }
     }
+}
+
+/// `row.fill(v)` in 32-byte stores where the CPU has AVX2 (the baseline build stores 16
+/// bytes at a time, and the clear's stores miss the cache).
+#[inline]
+fn fill_u32(row: &mut [u32], v: u32) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::fragment::use_avx2() {
+        // SAFETY: the CPU has AVX2 (checked).
+        return unsafe { fill_u32_avx2(row, v) };
+    }
+    row.fill(v)
+}
+
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fill_u32_avx2(row: &mut [u32], v: u32) {
+    row.fill(v)
 }
 
 /// Write the pending clear of the tile of view `v` (one tile), if any.
