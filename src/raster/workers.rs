@@ -115,7 +115,13 @@ impl Segment {
     }
 
     /// A frame recorded on the calling thread.
-    pub(super) fn ready(frame: Frame, fb: FbPtrs<'static>, geometry: (i32, i32, i32), owner: Arc<Owner>) -> Segment {
+    pub(super) fn ready(
+        mut frame: Frame,
+        fb: FbPtrs<'static>,
+        geometry: (i32, i32, i32),
+        owner: Arc<Owner>,
+    ) -> Segment {
+        frame.seal();
         let s = Segment::new(fb, geometry, owner);
         let _ = s.frame.set(frame);
         s.claimed.store(true, Ordering::Relaxed);
@@ -164,7 +170,9 @@ impl Segment {
             // the hook.
             let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut rec)));
         }
-        let _ = self.frame.set(rec.frame);
+        let mut frame = rec.frame;
+        frame.seal();
+        let _ = self.frame.set(frame);
     }
 }
 
@@ -323,11 +331,13 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
     let Some(frame) = seg.frame.get() else { return };
     let n = seg.ntiles();
     loop {
-        let t = seg.next.fetch_add(1, Ordering::Relaxed);
-        if t >= n {
+        let k = seg.next.fetch_add(1, Ordering::Relaxed);
+        if k >= n {
             return;
         }
-        // SAFETY: the counter hands tile `t` of this segment to this thread alone, and no
+        let t = frame.tile_at(k);
+        // SAFETY: the counter hands claim `k` to this thread alone and `tile_at` is a
+        // permutation of the tiles (`Frame::seal`), so tile `t` of this segment too; no
         // other segment of the same framebuffer is rasterized before this one is retired;
         // the renderer does not touch the pixels until its segments are finished (see
         // `Renderer::hand_over`).
