@@ -18,8 +18,19 @@ pub(crate) fn vertex(x: f32, y: f32, z: f32, w: f32) {
         if c.lists.compiling.is_some() {
             return compile_vertex(c, [x, y, z, w]);
         }
-        c.emit_vertex([x, y, z, w])
+        if !c.push_vertex_fast([x, y, z, w]) {
+            emit_vertex_slow(c, x, y, z, w)
+        }
     })
+}
+
+/// glVertex between glBegin and glEnd when the fast push does not apply (other attributes
+/// captured, storage to grow, a chunk to send on, or outside glBegin/glEnd): out of line,
+/// so the common path is a leaf that saves no registers.
+#[cold]
+#[inline(never)]
+fn emit_vertex_slow(c: &mut crate::context::Context, x: f32, y: f32, z: f32, w: f32) {
+    c.emit_vertex([x, y, z, w])
 }
 
 /// glVertex through the thread-local slot.

@@ -638,6 +638,26 @@ impl Context {
         }
     }
 
+    /// [`Context::emit_vertex`] for its commonest case, or false (and nothing done) for
+    /// any other: inside glBegin/glEnd, position and color the only attributes captured,
+    /// room in both arrays, and no chunk to send on after this vertex.
+    #[inline(always)]
+    pub fn push_vertex_fast(&mut self, pos: [f32; 4]) -> bool {
+        let b = &mut self.batch;
+        let n = b.pos.len();
+        if self.begin_mode.is_none()
+            || self.capture_extra
+            || n + 1 >= EMIT_CHUNK
+            || n >= b.pos.capacity()
+            || b.color.len() >= b.color.capacity()
+        {
+            return false;
+        }
+        b.pos.push(pos);
+        b.color.push(self.state.current_color);
+        true
+    }
+
     /// Append a vertex with the current attributes the draw needs to the batch.
     #[inline(always)]
     pub fn capture_vertex(&mut self, pos: [f32; 4]) {
