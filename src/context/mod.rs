@@ -685,7 +685,10 @@ impl Context {
         }
     }
 
-    /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3).
+    /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3). Out of
+    /// line: glColor's common path (no color material) then saves no registers.
+    #[cold]
+    #[inline(never)]
     pub fn track_color_material(&mut self) {
         if self.state.caps.get(GL_COLOR_MATERIAL) {
             let c = self.state.current_color;
