@@ -341,6 +341,8 @@ pub struct Context {
     pub capture_secondary: bool,
     /// Any of the captures above: without one, a vertex is its position and color.
     capture_extra: bool,
+    /// The normal is the only one of them (lit, untextured drawing).
+    capture_normal_only: bool,
     /// Batches that deferred draws have finished with (see `draw_batch`).
     spare_batches: std::sync::Arc<std::sync::Mutex<Vec<vertex::Batch>>>,
     pub modelview: MatrixStack,
@@ -381,6 +383,7 @@ impl Context {
             capture_texcoord: [false; crate::context::texture::MAX_UNITS],
             capture_secondary: false,
             capture_extra: false,
+            capture_normal_only: false,
             spare_batches: Default::default(),
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
@@ -614,11 +617,12 @@ impl Context {
         {
             self.capture_texcoord[0] = true;
         }
-        self.capture_extra = self.capture_fog_coord
-            || self.capture_normal
+        let others = self.capture_fog_coord
             || self.capture_edge_flag
             || self.capture_secondary
             || self.capture_texcoord.iter().any(|&t| t);
+        self.capture_extra = others || self.capture_normal;
+        self.capture_normal_only = self.capture_normal && !others;
     }
 
     /// glVertex between glBegin and glEnd: record the position with the current attributes
@@ -638,23 +642,29 @@ impl Context {
         }
     }
 
-    /// [`Context::emit_vertex`] for its commonest case, or false (and nothing done) for
-    /// any other: inside glBegin/glEnd, position and color the only attributes captured,
-    /// room in both arrays, and no chunk to send on after this vertex.
+    /// [`Context::emit_vertex`] for its commonest cases, or false (and nothing done) for
+    /// any other: inside glBegin/glEnd, position and color (and the normal, if lit) the
+    /// only attributes captured, room in their arrays, and no chunk to send on after this
+    /// vertex.
     #[inline(always)]
     pub fn push_vertex_fast(&mut self, pos: [f32; 4]) -> bool {
         let b = &mut self.batch;
         let n = b.pos.len();
+        let normal = self.capture_normal_only;
         if self.begin_mode.is_none()
-            || self.capture_extra
+            || self.capture_extra && !normal
             || n + 1 >= EMIT_CHUNK
             || n >= b.pos.capacity()
             || b.color.len() >= b.color.capacity()
+            || normal && b.normal.len() >= b.normal.capacity()
         {
             return false;
         }
         b.pos.push(pos);
         b.color.push(self.state.current_color);
+        if normal {
+            b.normal.push(self.state.current_normal);
+        }
         true
     }
 
