@@ -629,10 +629,10 @@ impl Context {
     /// the draw needs. Independent primitives are sent on every `EMIT_CHUNK` vertices (divisible by
     /// 1, 2, 3 and 4, so no primitive is split), which keeps the batch in cache.
     ///
-    /// Inlined, with `capture_vertex`, into the glVertex entry points so that the position
-    /// stays in a register: passed through memory, its four floats were stored one by one
-    /// and loaded as one 16-byte value, which stalls on store forwarding (measured: most of
-    /// the per-call time of glVertex3f).
+    /// The glVertex entry points take [`Context::push_vertex_fast`] first and this for the
+    /// other cases, passing the floats as arguments: passed through memory, the four floats
+    /// were stored one by one and loaded as one 16-byte value, which stalls on store
+    /// forwarding (measured: most of the per-call time of glVertex3f).
     #[inline(always)]
     pub fn emit_vertex(&mut self, pos: [f32; 4]) {
         let Some(mode) = self.begin_mode else { return };
