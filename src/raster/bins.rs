@@ -705,8 +705,8 @@ impl Renderer {
     /// At a flush: hand the gathered draws over as one job per thread, each with about the
     /// same number of vertices, when there are enough, so that every thread runs the vertex
     /// stage (a frame's last job, or its only one for a scene such as bench_gears, had one
-    /// thread set it up while the others waited; measured there, 99 us of waiting per
-    /// frame). They are rasterized in order like any segments.
+    /// thread set it up while the others waited; measured there, 60-100 us of waiting
+    /// per frame). They are rasterized in order like any segments.
     fn submit_jobs_at_flush(&mut self) {
         let Some(list) = self.open.take() else { return };
         if threads() == 1 || list.vertices < SPLIT_MIN_VERTICES {
