@@ -4,8 +4,9 @@
 //!
 //! Each scene is drawn by tests/c/runner.c with `--frames 7` (after a warm-up frame) on
 //! softgl, on Mesa llvmpipe with LP_NUM_THREADS=1 and 2, and on softpipe if
-//! SOFTGL_BENCH_SOFTPIPE=1. The table shows the median time per frame, the throughput, and
-//! how each final image differs from llvmpipe's (1 thread).
+//! SOFTGL_BENCH_SOFTPIPE=1. The table shows the median time per frame, the throughput (the
+//! scene's triangles, pixels, glyphs or vertices per frame over that time, see `workload`),
+//! and how each final image differs from llvmpipe's (1 thread).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -17,11 +18,30 @@ const FRAMES: u32 = 7;
 
 /// Work per frame of each benchmark scene, for the throughput column: (amount, unit).
 fn workload(scene: &str) -> Option<(f64, &'static str)> {
+    const SCREEN: f64 = 1024.0 * 768.0;
     match scene {
         // 50 full-screen quads at 1024x768, all passing the depth test.
-        "bench_fill" => Some((50.0 * 1024.0 * 768.0, "Mpix/s")),
-        // 320 slices x (2 x 320 - 2) triangles.
-        "bench_smalltris" => Some((204_160.0, "Mtri/s")),
+        "bench_fill" => Some((50.0 * SCREEN, "Mpix/s")),
+        // 20 full-screen quads, blended and fogged.
+        "bench_blend_fog" => Some((20.0 * SCREEN, "Mpix/s")),
+        // Four quads covering the viewport once.
+        "bench_texture" => Some((SCREEN, "Mpix/s")),
+        // 320 slices x (2 x 320 - 2) triangles, however they are sent.
+        "bench_smalltris" | "bench_list" | "bench_elements" | "bench_lit1" | "bench_lit8" => {
+            Some((204_160.0, "Mtri/s"))
+        }
+        // The sphere's 256 x 196 x 2 triangles (the mask and the background quad aside).
+        "bench_stencil" => Some((100_352.0, "Mtri/s")),
+        // 8 passes of 160 x 160 quads.
+        "bench_accum" => Some((8.0 * 51_200.0, "Mtri/s")),
+        // 320 slices x (2 x 160 - 2) triangles.
+        "bench_tex_sphere" => Some((102_080.0, "Mtri/s")),
+        // 22 triangles per tooth (faces 8, tooth tops 4, outer faces 8, inner cylinder 2),
+        // 20 + 10 + 10 teeth.
+        "bench_gears" | "bench_gears_immediate" => Some((22.0 * 40.0, "Mtri/s")),
+        "bench_small_blocks" => Some((20_000.0, "Mtri/s")),
+        "bench_bitmap_text" => Some((11_520.0, "Mglyph/s")),
+        "bench_vertex_calls" => Some((1e6, "Mvert/s")),
         _ => None,
     }
 }
