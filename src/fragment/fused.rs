@@ -700,4 +700,69 @@ mod tests {
         }
         assert_eq!(checked, 400 * 20);
     }
+
+    /// A block cut by the framebuffer's top edge (height 61: rows 56..61 of its last block
+    /// row exist) takes the scalar body from the AVX2 stage; the result is the stage list's.
+    #[test]
+    fn fused_matches_stage_list_on_cut_blocks() {
+        let mut rng = Rng(0x2545_F491_4F6C_DD1D);
+        let (w, h) = (64, 61);
+        let rect = Rect { x0: 0, y0: 0, x1: w, y1: h };
+        for (func, blend) in [(GL_LESS, false), (GL_LEQUAL, true)] {
+            let mut a = Framebuffer::new(w, h, ColorKind::Rgba8, 24, false, false).unwrap();
+            let state = DrawState::new(&params(func, blend, false), &a);
+            let fused = state.fused.expect("fused stage for this state");
+            for n in 0..200 {
+                fill(&mut a, &mut rng);
+                let mut b = Framebuffer::new(w, h, ColorKind::Rgba8, 24, false, false).unwrap();
+                (b.color, b.depth) = match (&a.color, &a.depth) {
+                    (ColorData::U8(c), Some(DepthData::D24(d))) => {
+                        (ColorData::U8(c.clone()), Some(DepthData::D24(d.clone())))
+                    }
+                    _ => unreachable!("an RGBA8, 24-bit depth framebuffer"),
+                };
+                let planes: Vec<Plane> = (0..4)
+                    .map(|_| {
+                        let lo = rng.unit() * 0.5;
+                        let (a0, dx, dy) = (rng.unit(), (rng.unit() - 0.5) * 0.2, (rng.unit() - 0.5) * 0.2);
+                        Plane { a0, dx, dy, min: lo, max: lo + 0.5 }
+                    })
+                    .collect();
+                let prim = Prim {
+                    cov: Coverage::Rect,
+                    bbox: rect,
+                    ref_x: (rng.next() % 64) as i32,
+                    ref_y: (rng.next() % 61) as i32,
+                    z: DepthPlane {
+                        a0: rng.unit() as f64 * 16_777_215.0,
+                        dx: (rng.unit() as f64 - 0.5) * 500_000.0,
+                        dy: (rng.unit() as f64 - 0.5) * 500_000.0,
+                        min: 0.0,
+                        max: 16_777_215.0,
+                    },
+                    persp: false,
+                    var_off: 0,
+                    nvar: 4,
+                    state: 0,
+                };
+                let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
+                // Every other block in the cut row (rows 0..5 of it exist), the others whole.
+                let y0 = if n % 2 == 0 { 56 } else { 8 * (rng.next() % 7) as i32 };
+                let x0 = 8 * (rng.next() % 8) as i32;
+                let rows = if y0 == 56 { (1u64 << 40) - 1 } else { !0 };
+                let mask = rng.next() & rng.next() & rows;
+                let (mut fa, mut fb_) = (Frags::new(), Frags::new());
+                (fa.x0, fa.y0, fa.mask) = (x0, y0, mask);
+                (fb_.x0, fb_.y0, fb_.mask) = (x0, y0, mask);
+                // SAFETY: the only view of each framebuffer.
+                let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
+                fused(&ctx, &mut fa, &mut va);
+                // SAFETY: as above.
+                let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
+                run_stages(&ctx, &mut fb_, &mut vb);
+                assert_eq!(fa.mask, fb_.mask);
+                assert!(buffers(&a) == buffers(&b), "{func:#x} blend {blend} block ({x0}, {y0})");
+            }
+        }
+    }
 }
