@@ -73,6 +73,21 @@ pub(super) fn small_masks(edges: &[Edge; 3], area: Rect) -> Option<(i32, i32, [u
     None
 }
 
+/// Each edge's change per pixel step in x and in y (a and b in subpixel units), or None
+/// when one edge's |x step| + |y step| reaches `limit` (too steep for the i32 lanes of the
+/// small-triangle coverage). Written out rather than with array::map and closures, which
+/// were not inlined into those loops.
+#[inline(always)]
+fn pixel_steps(edges: &[Edge; 3], limit: i64) -> Option<[(i64, i64); 3]> {
+    let s0 = (edges[0].a * FIXED_ONE, edges[0].b * FIXED_ONE);
+    let s1 = (edges[1].a * FIXED_ONE, edges[1].b * FIXED_ONE);
+    let s2 = (edges[2].a * FIXED_ONE, edges[2].b * FIXED_ONE);
+    if s0.0.abs() + s0.1.abs() >= limit || s1.0.abs() + s1.1.abs() >= limit || s2.0.abs() + s2.1.abs() >= limit {
+        return None;
+    }
+    Some([s0, s1, s2])
+}
+
 /// [`small_masks`]' masks: the box's rows of the 16 x 16 square at (x0, y0) one at a
 /// time, each row's 16 pixels in two vectors of eight i32 lanes per edge (a pixel is
 /// outside when any edge value's sign bit is set), its bits put into the lower or upper
@@ -88,13 +103,7 @@ pub(super) fn small_masks(edges: &[Edge; 3], area: Rect) -> Option<(i32, i32, [u
 #[target_feature(enable = "avx2")]
 unsafe fn masks16_avx2(edges: &[Edge; 3], area: Rect, x0: i32, y0: i32) -> Option<[u64; 4]> {
     use std::arch::x86_64::*;
-    let (sx0, sy0) = (edges[0].a * FIXED_ONE, edges[0].b * FIXED_ONE);
-    let (sx1, sy1) = (edges[1].a * FIXED_ONE, edges[1].b * FIXED_ONE);
-    let (sx2, sy2) = (edges[2].a * FIXED_ONE, edges[2].b * FIXED_ONE);
-    let limit = 1 << 26;
-    if sx0.abs() + sy0.abs() >= limit || sx1.abs() + sy1.abs() >= limit || sx2.abs() + sy2.abs() >= limit {
-        return None;
-    }
+    let [(sx0, sy0), (sx1, sy1), (sx2, sy2)] = pixel_steps(edges, 1 << 26)?;
     let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     let start = |e: &Edge, sx: i64| {
         let v = e.at_pixel(x0, area.y0).clamp(-(1 << 30), 1 << 30) as i32;
@@ -151,14 +160,9 @@ unsafe fn cover_small_avx2(edges: &[Edge; 3], area: Rect, emit: &mut impl FnMut(
     if area.is_empty() {
         return true;
     }
-    // Written out rather than with array::map and closures, which were not inlined here.
-    let (sx0, sy0) = (edges[0].a * FIXED_ONE, edges[0].b * FIXED_ONE);
-    let (sx1, sy1) = (edges[1].a * FIXED_ONE, edges[1].b * FIXED_ONE);
-    let (sx2, sy2) = (edges[2].a * FIXED_ONE, edges[2].b * FIXED_ONE);
-    let limit = 1 << 27;
-    if sx0.abs() + sy0.abs() >= limit || sx1.abs() + sy1.abs() >= limit || sx2.abs() + sy2.abs() >= limit {
+    let Some([(sx0, sy0), (sx1, sy1), (sx2, sy2)]) = pixel_steps(edges, 1 << 27) else {
         return false;
-    }
+    };
     let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     let cols = [
         _mm256_mullo_epi32(lanes, _mm256_set1_epi32(sx0 as i32)),
