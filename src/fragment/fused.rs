@@ -571,6 +571,29 @@ mod tests {
         }
     }
 
+    /// Run `fused` on framebuffer `fb.0` and the stage list on its copy `fb.1` over the
+    /// block (x0, y0) with coverage `mask`, the whole framebuffer being the view: whether
+    /// both leave the same pixels (the surviving masks must match too).
+    fn same_as_stage_list(
+        ctx: &FragCtx,
+        fused: Stage,
+        fb: (&mut Framebuffer, &mut Framebuffer),
+        (x0, y0, mask): (i32, i32, u64),
+    ) -> bool {
+        let rect = Rect { x0: 0, y0: 0, x1: fb.0.width, y1: fb.0.height };
+        let (mut fa, mut fb_) = (Frags::new(), Frags::new());
+        (fa.x0, fa.y0, fa.mask) = (x0, y0, mask);
+        (fb_.x0, fb_.y0, fb_.mask) = (x0, y0, mask);
+        // SAFETY: the only view of each framebuffer.
+        let mut va = unsafe { TileView::new(FbPtrs::new(fb.0), rect) };
+        fused(ctx, &mut fa, &mut va);
+        // SAFETY: as above.
+        let mut vb = unsafe { TileView::new(FbPtrs::new(fb.1), rect) };
+        run_stages(ctx, &mut fb_, &mut vb);
+        assert_eq!(fa.mask, fb_.mask);
+        buffers(fb.0) == buffers(fb.1)
+    }
+
     fn buffers(fb: &Framebuffer) -> (Vec<u32>, Vec<u32>) {
         let c = match &fb.color {
             ColorData::U8(c) => c.to_vec(),
@@ -676,20 +699,8 @@ mod tests {
                                 }
                                 _ => rng.next() & rng.next(),
                             };
-                            let rect = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
-                            let mut fa = Frags::new();
-                            (fa.x0, fa.y0, fa.mask) = (x0, y0, mask);
-                            let mut fb_ = Frags::new();
-                            (fb_.x0, fb_.y0, fb_.mask) = (x0, y0, mask);
-                            // SAFETY: the only view of each framebuffer.
-                            let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
-                            fused(&ctx, &mut fa, &mut va);
-                            // SAFETY: as above.
-                            let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
-                            run_stages(&ctx, &mut fb_, &mut vb);
-                            assert_eq!(fa.mask, fb_.mask);
                             assert!(
-                                buffers(&a) == buffers(&b),
+                                same_as_stage_list(&ctx, fused, (&mut a, &mut b), (x0, y0, mask)),
                                 "{kind:?} {bits} {func:#x} blend {blend} fog {fog} persp {persp}"
                             );
                             checked += 1;
@@ -751,17 +762,10 @@ mod tests {
                 let x0 = 8 * (rng.next() % 8) as i32;
                 let rows = if y0 == 56 { (1u64 << 40) - 1 } else { !0 };
                 let mask = rng.next() & rng.next() & rows;
-                let (mut fa, mut fb_) = (Frags::new(), Frags::new());
-                (fa.x0, fa.y0, fa.mask) = (x0, y0, mask);
-                (fb_.x0, fb_.y0, fb_.mask) = (x0, y0, mask);
-                // SAFETY: the only view of each framebuffer.
-                let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
-                fused(&ctx, &mut fa, &mut va);
-                // SAFETY: as above.
-                let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
-                run_stages(&ctx, &mut fb_, &mut vb);
-                assert_eq!(fa.mask, fb_.mask);
-                assert!(buffers(&a) == buffers(&b), "{func:#x} blend {blend} block ({x0}, {y0})");
+                assert!(
+                    same_as_stage_list(&ctx, fused, (&mut a, &mut b), (x0, y0, mask)),
+                    "{func:#x} blend {blend} block ({x0}, {y0})"
+                );
             }
         }
     }
