@@ -39,7 +39,7 @@ const JOB_VERTICES: usize = 12 * 1024;
 /// Vertices from which a draw is deferred even when no job is gathering.
 const DEFER_MIN_VERTICES: usize = 48;
 
-/// Deferred vertices at a flush from which they are split into two jobs
+/// Deferred vertices at a flush from which they are split into one job per thread
 /// (`Renderer::submit_jobs_at_flush`).
 const SPLIT_MIN_VERTICES: usize = 512;
 
@@ -113,10 +113,11 @@ impl Frame {
         self.order.clear();
     }
 
-    /// Fix the order in which threads claim the tiles: those with the most commands first,
+    /// Fix the order in which threads claim the tiles. When one bin holds over three times
+    /// the mean command count of the used bins, the tiles with the most commands go first,
     /// then the rest (longest processing time first), so that the last tiles claimed are
     /// short ones and no thread is left with a long one while the others wait (measured on
-    /// bench_gears, where a few tiles hold most of the gears).
+    /// bench_gears, where a few tiles hold most of the gears); otherwise index order.
     pub(super) fn seal(&mut self) {
         self.order.clear();
         let (mut longest, mut used) = (0, 0);
