@@ -215,6 +215,11 @@ fn feedback_pixels() {
 }
 
 #[test]
+fn robustness() {
+    api_program("robustness");
+}
+
+#[test]
 fn osmesa_buffer_lifecycle() {
     api_program("osmesa_buffer_lifecycle");
 }

@@ -203,9 +203,32 @@ unsafe fn read_into(a: &ClientArray, i: usize, out: &mut [f32], norm: bool) {
 /// reads, and the buffer must not be mapped: otherwise GL_INVALID_OPERATION and no draw, so
 /// softgl never reads outside a store it owns. Client-memory arrays are the application's
 /// responsibility (2.8), as in every GL.
-fn resolve(c: &Context, max_index: usize) -> Result<ArrayState, GLenum> {
+///
+/// An enabled client array whose pointer is NULL is never read (no program can mean it, and
+/// Mesa would fault), and with `used_only` (a draw executed now, in GL_RENDER or feedback
+/// mode) neither is one the current state does not consume: a normal array with lighting off
+/// and no texture generation from normals, texture coordinates of a disabled unit, the
+/// secondary color with color sum off, fog coordinates with another fog source, edge flags
+/// with both polygon modes GL_FILL, color indices. Array draws leave the current attributes
+/// as they were, so those values could have no effect; display lists (replayed in any
+/// state) and glArrayElement (which sets the current attributes) take every enabled array.
+fn resolve(c: &Context, max_index: usize, used_only: bool) -> Result<ArrayState, GLenum> {
     let mut ar = c.state.arrays.clone();
+    if used_only {
+        let u = c.used_attributes();
+        ar.normal.enabled &= u.normal;
+        ar.edge_flag.enabled &= u.edge_flag;
+        ar.secondary_color.enabled &= u.secondary;
+        ar.fog_coord.enabled &= u.fog_coord;
+        ar.index.enabled = false;
+        for (t, used) in ar.texcoords.iter_mut().zip(u.texcoord) {
+            t.enabled &= used;
+        }
+    }
     for a in ar.each_mut() {
+        if a.enabled && a.buffer == 0 && a.ptr == 0 {
+            a.enabled = false;
+        }
         if !a.enabled || a.buffer == 0 {
             continue;
         }
@@ -324,7 +347,7 @@ fn apply(c: &mut Context, op: Op) {
 pub unsafe extern "C" fn glArrayElement(i: GLint) {
     with_ctx(|c| {
         if i >= 0 {
-            match resolve(c, i as usize) {
+            match resolve(c, i as usize, false) {
                 // SAFETY: the application guarantees element i of its client arrays exists
                 // (2.8); buffer-object arrays were checked. In a list the element is
                 // dereferenced now (5.4) and recorded as its attribute and vertex commands.
@@ -403,7 +426,7 @@ fn with_ctx_draw(f: impl FnOnce(&mut Context)) {
 /// ([`Block::command`]), also inside a glBegin block of that list, where executing it is then
 /// the error.
 fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize> + Clone) {
-    let ar = match resolve(c, max_index) {
+    let ar = match resolve(c, max_index, c.lists.compiling.is_none()) {
         Ok(ar) => ar,
         Err(e) => return c.compiled_error(e),
     };
@@ -442,7 +465,9 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
             return c.compiled_error(GL_INVALID_VALUE);
         }
         if count > 0 {
-            draw(c, mode, (first + count - 1) as usize, first as usize..first as usize + count as usize);
+            // In usize (both are non-negative i32): first + count - 1 can pass i32::MAX.
+            let (first, count) = (first as usize, count as usize);
+            draw(c, mode, first + count - 1, first..first + count);
         }
     })
 }
@@ -451,18 +476,24 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
 ///
 /// # Safety
 /// `indices` points to `count` values of `ty`.
-unsafe fn read_indices(count: usize, ty: GLenum, indices: *const c_void) -> Vec<usize> {
+unsafe fn read_indices(count: usize, ty: GLenum, indices: *const c_void) -> Result<Vec<usize>, GLenum> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
     // SAFETY: per this function's contract.
-    (0..count)
-        .map(|k| unsafe {
-            match ty {
-                GL_UNSIGNED_BYTE => std::ptr::read_unaligned((indices as *const u8).add(k)) as usize,
-                GL_UNSIGNED_SHORT => std::ptr::read_unaligned((indices as *const u16).add(k)) as usize,
-                _ => std::ptr::read_unaligned((indices as *const u32).add(k)) as usize,
-            }
-        })
-        .collect()
+    v.extend((0..count).map(|k| unsafe {
+        match ty {
+            GL_UNSIGNED_BYTE => std::ptr::read_unaligned((indices as *const u8).add(k)) as usize,
+            GL_UNSIGNED_SHORT => std::ptr::read_unaligned((indices as *const u16).add(k)) as usize,
+            _ => std::ptr::read_unaligned((indices as *const u32).add(k)) as usize,
+        }
+    }));
+    Ok(v)
 }
+
+/// Indices a glDrawElements of independent primitives reads and draws at a time when it has
+/// more: held as 8-byte values, 2^31 byte indices would take 16 GiB at once. A multiple of
+/// 12, so no point, line, triangle or quad is split.
+const STREAM_INDICES: usize = 12 << 20;
 
 /// glDrawElements and its variants: the elements drawn as Mesa's indexed draws split quads
 /// (`Context::drawing_elements`).
@@ -497,29 +528,49 @@ fn draw_elements_as_indexed(
         return;
     }
     let n = count as usize;
-    let idx = if c.state.arrays.element_buffer != 0 {
+    let isz = ClientArray::type_size(ty);
+    let vbo = c.state.arrays.element_buffer;
+    if vbo != 0 {
         // 2.9.1: with an element array buffer bound, `indices` is an offset into it.
-        let isz = ClientArray::type_size(ty);
         let off = indices as usize;
-        let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
+        let Some(b) = c.buffers.get(vbo).filter(|b| !b.mapped) else {
             return c.compiled_error(GL_INVALID_OPERATION);
         };
         if n.checked_mul(isz).and_then(|l| l.checked_add(off)).map_or(true, |e| e > b.data.len()) {
             return c.compiled_error(GL_INVALID_OPERATION);
         }
-        // SAFETY: bytes off..off + n * isz lie inside the store (checked above).
-        unsafe { read_indices(n, ty, b.data.as_ptr().add(off) as *const c_void) }
-    } else {
-        if indices.is_null() {
-            return;
+    } else if indices.is_null() {
+        return;
+    }
+    // Indices first..first + len, read from the buffer object's store (bounds checked above)
+    // or the application's memory (glDrawElements contract).
+    let read = |c: &Context, first: usize, len: usize| -> Result<Vec<usize>, GLenum> {
+        if vbo != 0 {
+            let b = c.buffers.get(vbo).expect("checked above");
+            // SAFETY: bytes off + first * isz .. + len * isz lie inside the store.
+            unsafe { read_indices(len, ty, b.data.as_ptr().add(indices as usize + first * isz) as *const c_void) }
+        } else {
+            // SAFETY: the application passes `count` indices of type `ty`.
+            unsafe { read_indices(len, ty, (indices as *const u8).add(first * isz) as *const c_void) }
         }
-        // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
-        unsafe { read_indices(n, ty, indices) }
+    };
+    let independent = matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+    if independent && n > STREAM_INDICES && c.lists.compiling.is_none() {
+        for first in (0..n).step_by(STREAM_INDICES) {
+            match read(c, first, STREAM_INDICES.min(n - first)) {
+                Ok(part) => draw_index_set(c, mode, &part),
+                Err(e) => return c.set_error(e),
+            }
+        }
+        return;
+    }
+    let idx = match read(c, 0, n) {
+        Ok(i) => i,
+        Err(e) => return c.compiled_error(e),
     };
     // A deferred draw is set up by one thread: a big one of independent primitives goes as
     // pieces of whole EMIT_CHUNKs (the unit immediate mode and the indexed path assemble
     // in), so that the threads share it and the primitives are the same.
-    let independent = matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
     if independent && n > 2 * PIECE && c.renderer.as_ref().is_some_and(|r| r.defers(n)) {
         for part in idx.chunks(PIECE) {
             draw_index_set(c, mode, part);
@@ -649,7 +700,7 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
     if !c.state.arrays.vertex.enabled || whole_polygons {
         return false;
     }
-    let ar = match resolve(c, max) {
+    let ar = match resolve(c, max, c.lists.compiling.is_none()) {
         Ok(ar) => ar,
         Err(e) => {
             c.set_error(e);
@@ -713,7 +764,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
         }
         let max = ranges.iter().filter(|r| r.1 > 0).map(|&(f, cnt)| f as usize + cnt as usize - 1).max();
         if let Some(max) = max {
-            if let Err(e) = resolve(c, max) {
+            if let Err(e) = resolve(c, max, c.lists.compiling.is_none()) {
                 return c.compiled_error(e);
             }
         }

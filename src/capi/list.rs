@@ -114,5 +114,5 @@ pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
 
 #[no_mangle]
 pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
-    with_ctx_outside(|c| c.lists.table().lists.contains_key(&list) as GLboolean)
+    with_ctx_outside(|c| c.lists.table().is_list(list) as GLboolean)
 }

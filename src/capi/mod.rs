@@ -181,8 +181,22 @@ pub(crate) fn with_handle<R: Default>(h: *mut osmesa::Handle, f: impl FnOnce(&mu
 #[cold]
 #[inline(never)]
 fn unwound(payload: Box<dyn std::any::Any + Send>) {
+    if debug() {
+        let msg = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "(no message)".into());
+        eprintln!("softgl: a GL call panicked ({msg}); it did nothing and raised GL_OUT_OF_MEMORY");
+    }
     drop(payload);
     internal_error();
+}
+
+/// SOFTGL_DEBUG=1 (read once): report what softgl catches at the C boundary on stderr.
+pub(crate) fn debug() -> bool {
+    static DEBUG: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
 }
 
 /// Like [`with_ctx`] for commands that are not allowed between glBegin and glEnd (2.6.3):

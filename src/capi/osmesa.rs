@@ -218,7 +218,11 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
 ) -> GLboolean {
     guard(GL_FALSE as GLboolean, || {
         if ctx.is_null() {
-            // Mesa: a NULL context releases the current one.
+            // Mesa: a NULL context with a NULL buffer releases the current one; with a buffer
+            // it is a failed call that changes nothing.
+            if !buffer.is_null() {
+                return GL_FALSE as GLboolean;
+            }
             release_current();
             return GL_TRUE as GLboolean;
         }

@@ -35,31 +35,44 @@ use crate::context::pixels::{map_holds_index, map_index, MAX_PIXEL_MAP_TABLE};
 use crate::texture::upload::rect::{self, RectReader};
 use std::ffi::c_void;
 
-/// Copy the client rectangle a glBitmap/glDrawPixels call describes through the current
-/// unpack state (also when compiling: 5.4 unpacks pixel data at compile time). None for a
-/// NULL pointer; an error for a format/type/size the unpack state cannot describe.
+/// The client rectangle a glBitmap/glDrawPixels call describes, through the unpack state
+/// `unpack`: in place for a command executed now (only the pixels that reach the window are
+/// read), or, with `copy`, a copy for a display list (5.4 unpacks pixel data at compile time;
+/// GL_OUT_OF_MEMORY when there is no room for it). None for a NULL pointer; an error for a
+/// format/type/size the unpack state cannot describe.
 ///
 /// # Safety
-/// `pixels` is NULL or points to the image the unpack state describes.
-unsafe fn client_rect(
+/// `pixels` is NULL or points to the image the unpack state describes, alive while a
+/// borrowed reader is used.
+unsafe fn client_rect<'a>(
     w: i32,
     h: i32,
     format: GLenum,
     ty: GLenum,
     pixels: *const c_void,
-) -> Option<Result<RectReader, GLenum>> {
+    unpack: &crate::context::PixelStore,
+    copy: bool,
+) -> Option<Result<RectReader<'a>, GLenum>> {
     if pixels.is_null() {
         return None;
     }
-    super::with_ctx(|c| {
-        let unpack = c.state.unpack;
-        Some(rect::extent(w, h, format, ty, &unpack).and_then(|n| {
-            // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-            // application provides (glDrawPixels/glBitmap contract).
-            let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }.to_vec();
-            RectReader::new(bytes, w, h, format, ty, &unpack)
-        }))
-    })
+    Some(rect::extent(w, h, format, ty, unpack).and_then(|n| {
+        // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
+        // application provides (glDrawPixels/glBitmap contract).
+        let bytes: &'a [u8] = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) };
+        if !copy {
+            return RectReader::new(bytes, w, h, format, ty, unpack);
+        }
+        let mut v = Vec::new();
+        v.try_reserve_exact(n).map_err(|_| GL_OUT_OF_MEMORY)?;
+        v.extend_from_slice(bytes);
+        RectReader::new(v, w, h, format, ty, unpack)
+    }))
+}
+
+/// Whether a display list is being compiled (client data is then copied now, 5.4).
+fn compiling() -> bool {
+    super::with_ctx(|c| c.lists.compiling.is_some())
 }
 
 #[no_mangle]
@@ -72,13 +85,33 @@ pub unsafe extern "C" fn glBitmap(
     ymove: GLfloat,
     bitmap: *const GLubyte,
 ) {
-    let bits = if width > 0 && height > 0 {
-        // SAFETY: forwarded caller contract.
-        unsafe { client_rect(width, height, GL_COLOR_INDEX, GL_BITMAP, bitmap as *const c_void) }.and_then(|r| r.ok())
+    let has = width > 0 && height > 0;
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // SAFETY: forwarded caller contract; read during this call.
+            let bits = if has {
+                unsafe { client_rect(width, height, GL_COLOR_INDEX, GL_BITMAP, bitmap.cast(), &c.state.unpack, false) }
+            } else {
+                None
+            };
+            match bits {
+                Some(Err(GL_OUT_OF_MEMORY)) => c.set_error(GL_OUT_OF_MEMORY),
+                bits => c.bitmap(width, height, xorig, yorig, xmove, ymove, bits.and_then(|r| r.ok()).as_ref()),
+            }
+        });
+    }
+    let unpack = super::with_ctx(|c| c.state.unpack);
+    // SAFETY: forwarded caller contract.
+    let bits = if has {
+        unsafe { client_rect(width, height, GL_COLOR_INDEX, GL_BITMAP, bitmap.cast(), &unpack, true) }
     } else {
         None
     };
-    with_ctx_list_outside(move |c| c.bitmap(width, height, xorig, yorig, xmove, ymove, bits.as_ref()))
+    with_ctx_list_outside(move |c| match &bits {
+        Some(Err(GL_OUT_OF_MEMORY)) => c.set_error(GL_OUT_OF_MEMORY),
+        bits => c.bitmap(width, height, xorig, yorig, xmove, ymove, bits.as_ref().and_then(|r| r.as_ref().ok())),
+    })
 }
 
 #[no_mangle]
@@ -90,8 +123,22 @@ pub unsafe extern "C" fn glDrawPixels(
     pixels: *const c_void,
 ) {
     let valid = width > 0 && height > 0 && rect::check(format, ty).is_ok();
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // SAFETY: forwarded caller contract; read during this call.
+            let src = if valid {
+                unsafe { client_rect(width, height, format, ty, pixels, &c.state.unpack, false) }
+            } else {
+                None
+            };
+            let pixels = src.as_ref().map(|r| r.as_ref().map_err(|e| *e));
+            c.draw_pixels_ref(width, height, format, ty, pixels)
+        });
+    }
+    let unpack = super::with_ctx(|c| c.state.unpack);
     // SAFETY: forwarded caller contract.
-    let src = if valid { unsafe { client_rect(width, height, format, ty, pixels) } } else { None };
+    let src = if valid { unsafe { client_rect(width, height, format, ty, pixels, &unpack, true) } } else { None };
     with_ctx_list_outside(move |c| {
         // A compiled list may run several times: each run reads the same copy.
         let pixels = src.as_ref().map(|r| r.as_ref().map_err(|e| *e));

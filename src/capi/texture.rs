@@ -80,7 +80,10 @@ fn proxy_image(
     border: GLint,
     img: &ClientImage,
 ) {
-    let small = |n: i32| if n >= 2 * border { (2 * border).max(0) } else { n };
+    // In i64: 2 * border of any i32 border does not overflow there (check_tex_image rejects
+    // a border other than 0 or 1 before anything uses its product).
+    let b2 = 2 * border as i64;
+    let small = |n: i32| if n as i64 >= b2 { b2.clamp(0, 2) as i32 } else { n };
     let shape = ClientImage {
         width: small(img.width),
         height: if img.dims >= 2 { small(img.height) } else { img.height },
@@ -121,25 +124,96 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
     }
 }
 
-/// A copy of the client bytes of an image, read through the current unpack state (None for
-/// a NULL pointer or an image whose format the checks will reject). The copy is what a
-/// display list holds (5.4: pixel data is unpacked when the command is compiled), and the
-/// immediate path uses the same code, so both see identical texels.
+/// The client bytes of an image, read through the current unpack state: None for a NULL
+/// pointer or an image the unpack state cannot describe (the checks reject those).
+type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
+
+/// A copy of the client bytes of an image, for a display list (5.4: pixel data is unpacked
+/// when the command is compiled), or `Err(GL_OUT_OF_MEMORY)` when there is no room for it.
 ///
 /// # Safety
 /// `pixels` is NULL or points to the image the unpack state describes.
-unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Option<(Vec<u8>, crate::context::PixelStore)> {
+unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<ClientBytes, GLenum> {
+    let Some(unpack) = with_ctx(|c| Some(c.state.unpack)) else { return Ok(None) };
+    // SAFETY: forwarded caller contract.
+    let Some((bytes, unpack)) = (unsafe { client_view(img, &unpack, pixels) }) else { return Ok(None) };
+    let mut v = Vec::new();
+    v.try_reserve_exact(bytes.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
+    v.extend_from_slice(bytes);
+    Ok(Some((v, unpack)))
+}
+
+/// The client bytes of an image in place, for a command executed now, after its checks
+/// (so a size they reject never makes softgl read past the caller's memory).
+///
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack state describes, alive while the
+/// returned slice is used (during the call).
+unsafe fn client_view<'a>(
+    img: &ClientImage,
+    unpack: &crate::context::PixelStore,
+    pixels: *const c_void,
+) -> Option<(&'a [u8], crate::context::PixelStore)> {
     if pixels.is_null() {
         return None;
     }
-    with_ctx(|c| {
-        let unpack = c.state.unpack;
-        let n = client_extent(img, &unpack).ok()?;
-        // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-        // application provides (glTexImage contract).
-        let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }.to_vec();
-        Some((bytes, unpack))
-    })
+    let unpack = *unpack;
+    let n = client_extent(img, &unpack).ok()?;
+    // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
+    // application provides (glTexImage contract).
+    Some((unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }, unpack))
+}
+
+/// Whether a display list is being compiled: commands with client data then copy it now
+/// (5.4) and check later; executed commands check first and read the data in place.
+fn compiling() -> bool {
+    with_ctx(|c| c.lists.compiling.is_some())
+}
+
+/// glTexImage's checks and upload, the client bytes taken from `src` after the checks.
+#[allow(clippy::too_many_arguments)]
+fn tex_image_exec(
+    c: &mut Context,
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    border: GLint,
+    img: &ClientImage,
+    src: Option<(&[u8], crate::context::PixelStore)>,
+) {
+    let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
+    if let Err(e) = check_tex_image(target, level, internal as GLenum, border, img) {
+        return c.set_error(e);
+    }
+    let image = match src {
+        Some((bytes, unpack)) => match c.transfer_tex_image(bytes, img, &unpack) {
+            // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+            Some(Ok((b, i, u))) => TexImage::from_client(&b, &i, &u, internal as GLenum, border),
+            Some(Err(e)) => Err(e),
+            None => TexImage::from_client(bytes, img, &unpack, internal as GLenum, border),
+        },
+        // Undefined contents: the texels of zeros, of the right size.
+        None => TexImage::zeroed(img, internal as GLenum, border),
+    };
+    let image = match image {
+        Ok(i) => i,
+        Err(e) => return c.set_error(e),
+    };
+    let err = {
+        let mut obj = c.state.texture.bound_mut(ti);
+        obj.set_image(face, level, Some(image));
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if gen {
+            obj.generate_mipmaps(level).err()
+        } else {
+            None
+        }
+    };
+    if let Some(e) = err {
+        c.set_error(e);
+    }
+    c.invalidate();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -161,41 +235,27 @@ unsafe fn tex_image(
         // Proxy queries execute immediately, also while a list is compiled (5.4).
         return with_ctx_outside(|c| proxy_image(c, pi, target, level, internal as GLenum, border, &img));
     }
-    // SAFETY: forwarded caller contract.
-    let src = unsafe { client_copy(&img, pixels) };
-    with_ctx_list_outside(move |c| {
-        let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
-        if let Err(e) = check_tex_image(target, level, internal as GLenum, border, &img) {
-            return c.set_error(e);
-        }
-        let image = match &src {
-            Some((bytes, unpack)) => match c.transfer_tex_image(bytes, &img, unpack) {
-                // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
-                Some(Ok((b, i, u))) => TexImage::from_client(&b, &i, &u, internal as GLenum, border),
-                Some(Err(e)) => Err(e),
-                None => TexImage::from_client(bytes, &img, unpack, internal as GLenum, border),
-            },
-            // Undefined contents: the texels of zeros, of the right size.
-            None => TexImage::zeroed(&img, internal as GLenum, border),
-        };
-        let image = match image {
-            Ok(i) => i,
-            Err(e) => return c.set_error(e),
-        };
-        let err = {
-            let mut obj = c.state.texture.bound_mut(ti);
-            obj.set_image(face, level, Some(image));
-            let gen = obj.generate_mipmap && level == obj.base_level;
-            if gen {
-                obj.generate_mipmaps(level).err()
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // Checked first: `src` reads the client image only for a command that passes.
+            let src = if check_tex_image(target, level, internal as GLenum, border, &img).is_ok() {
+                // SAFETY: forwarded caller contract; the image is read during this call.
+                unsafe { client_view(&img, &c.state.unpack, pixels) }
             } else {
                 None
-            }
-        };
-        if let Some(e) = err {
-            c.set_error(e);
+            };
+            tex_image_exec(c, dims, target, level, internal, border, &img, src)
+        });
+    }
+    // SAFETY: forwarded caller contract.
+    let src = unsafe { client_copy(&img, pixels) };
+    with_ctx_list_outside(move |c| match &src {
+        Err(e) => c.set_error(*e),
+        Ok(s) => {
+            let s = s.as_ref().map(|(b, u)| (b.as_slice(), *u));
+            tex_image_exec(c, dims, target, level, internal, border, &img, s)
         }
-        c.invalidate();
     })
 }
 
@@ -247,6 +307,98 @@ pub unsafe extern "C" fn glTexImage3D(
     unsafe { tex_image(3, target, level, internal, width, height, depth, border, format, ty, pixels) }
 }
 
+/// Where a glTexSubImage writes: the command's dimensions, target, level, offsets and size.
+#[derive(Clone, Copy)]
+struct SubRegion {
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    off: [i32; 3],
+    size: [i32; 3],
+}
+
+/// glTexSubImage's checks (those that need no client data): (binding index, face, the
+/// region's offsets in the stored level, border stripped).
+fn tex_sub_image_check(
+    c: &Context,
+    r: SubRegion,
+    format: GLenum,
+    ty: GLenum,
+) -> Result<(usize, usize, [i64; 3]), GLenum> {
+    let SubRegion { dims, target, level, off, size } = r;
+    let (ti, face) = image_target_dims(target, dims).ok_or(GL_INVALID_ENUM)?;
+    if size.iter().any(|&s| s < 0) {
+        return Err(GL_INVALID_VALUE);
+    }
+    crate::texture::upload::check_tex_format_type(format, ty)?;
+    let bound = c.state.texture.bound(ti);
+    let dst = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
+    let (w, h, d, b) = (dst.width as i64, dst.height as i64, dst.depth as i64, dst.border as i64);
+    // Offsets are relative to the border (3.8.2); the border itself is not stored. In i64:
+    // offset + size of any two i32 values cannot wrap there.
+    let o = |k: usize| off[k] as i64 + b;
+    let x0 = o(0);
+    let y0 = if dims >= 2 { o(1) } else { 0 };
+    let z0 = if dims == 3 { o(2) } else { 0 };
+    let (sw, sh, sd) = (size[0] as i64, size[1] as i64, size[2] as i64);
+    if x0 < 0 || y0 < 0 || z0 < 0 || x0 + sw > w || y0 + sh > h || z0 + sd > d {
+        return Err(GL_INVALID_VALUE);
+    }
+    Ok((ti, face, [x0, y0, z0]))
+}
+
+/// glTexSubImage after its checks: unpack `src` into the region.
+fn tex_sub_image_exec(
+    c: &mut Context,
+    r: SubRegion,
+    img: &ClientImage,
+    src: Option<(&[u8], crate::context::PixelStore)>,
+) {
+    let (ti, face, [x0, y0, z0]) = match tex_sub_image_check(c, r, img.format, img.ty) {
+        Ok(r) => r,
+        Err(e) => return c.set_error(e),
+    };
+    let SubRegion { level, size, .. } = r;
+    let Some((bytes, unpack)) = src else { return };
+    if size.contains(&0) {
+        return;
+    }
+    let (base, w, h) = {
+        let bound = c.state.texture.bound(ti);
+        let dst = bound.image(face, level).expect("checked");
+        (dst.base, dst.width as usize, dst.height as usize)
+    };
+    let texels = match c.transfer_tex_image(bytes, img, &unpack) {
+        // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+        Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
+        Some(Err(e)) => Err(e),
+        None => unpack_image(bytes, img, &unpack, base),
+    };
+    let texels = match texels {
+        Ok(t) => t,
+        Err(e) => return c.set_error(e),
+    };
+    {
+        let mut obj = c.state.texture.bound_mut(ti);
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+            let (sw, sh) = (size[0] as usize, size[1] as usize);
+            let (x0, y0, z0) = (x0 as usize, y0 as usize, z0 as usize);
+            for z in 0..size[2] as usize {
+                for y in 0..sh {
+                    let s = (z * sh + y) * sw;
+                    let t = ((z0 + z) * h + y0 + y) * w + x0;
+                    dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                }
+            }
+        }
+        if gen {
+            let _ = obj.generate_mipmaps(level);
+        }
+    }
+    c.invalidate();
+}
+
 #[allow(clippy::too_many_arguments)]
 unsafe fn tex_sub_image(
     dims: u32,
@@ -259,55 +411,26 @@ unsafe fn tex_sub_image(
     pixels: *const c_void,
 ) {
     let img = ClientImage { dims, width: size[0], height: size[1], depth: size[2], format, ty };
+    let region = SubRegion { dims, target, level, off, size };
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // Checked first (offsets and sizes against the level): only a region that fits is
+            // read from the client image.
+            let ok = size.iter().all(|&s| s > 0) && tex_sub_image_check(c, region, format, ty).is_ok();
+            // SAFETY: forwarded caller contract; the image is read during this call.
+            let src = if ok { unsafe { client_view(&img, &c.state.unpack, pixels) } } else { None };
+            tex_sub_image_exec(c, region, &img, src)
+        });
+    }
     // SAFETY: forwarded caller contract.
-    let src = if size.iter().any(|&s| s <= 0) { None } else { unsafe { client_copy(&img, pixels) } };
-    with_ctx_list_outside(move |c| {
-        let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
-        if size.iter().any(|&s| s < 0) {
-            return c.set_error(GL_INVALID_VALUE);
+    let src = if size.iter().any(|&s| s <= 0) { Ok(None) } else { unsafe { client_copy(&img, pixels) } };
+    with_ctx_list_outside(move |c| match &src {
+        Err(e) => c.set_error(*e),
+        Ok(s) => {
+            let s = s.as_ref().map(|(b, u)| (b.as_slice(), *u));
+            tex_sub_image_exec(c, region, &img, s)
         }
-        if let Err(e) = crate::texture::upload::check_tex_format_type(format, ty) {
-            return c.set_error(e);
-        }
-        let bound = c.state.texture.bound(ti);
-        let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
-        let (w, h, d, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
-        // Released before the write, so the object is not copied for this reference.
-        drop(bound);
-        // Offsets are relative to the border (3.8.2); the border itself is not stored.
-        let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
-        if x0 < 0 || y0 < 0 || z0 < 0 || x0 + size[0] > w || y0 + size[1] > h || z0 + size[2] > d {
-            return c.set_error(GL_INVALID_VALUE);
-        }
-        let Some((bytes, unpack)) = &src else { return };
-        let texels = match c.transfer_tex_image(bytes, &img, unpack) {
-            // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
-            Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
-            Some(Err(e)) => Err(e),
-            None => unpack_image(bytes, &img, unpack, base),
-        };
-        let texels = match texels {
-            Ok(t) => t,
-            Err(e) => return c.set_error(e),
-        };
-        {
-            let mut obj = c.state.texture.bound_mut(ti);
-            let gen = obj.generate_mipmap && level == obj.base_level;
-            if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
-                let (sw, sh) = (size[0] as usize, size[1] as usize);
-                for z in 0..size[2] as usize {
-                    for y in 0..sh {
-                        let s = (z * sh + y) * sw;
-                        let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
-                        dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
-                    }
-                }
-            }
-            if gen {
-                let _ = obj.generate_mipmaps(level);
-            }
-        }
-        c.invalidate();
     })
 }
 
@@ -645,7 +768,13 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| tex_env(c, target, pname, [param, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| {
+        // 3.8.13: the scalar forms set single-valued parameters; the color is a vector.
+        if pname == GL_TEXTURE_ENV_COLOR {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        tex_env(c, target, pname, [param, 0.0, 0.0, 0.0])
+    })
 }
 
 #[no_mangle]

@@ -128,7 +128,13 @@ impl Context {
             GL_ALPHA_TEST_FUNC => return one(st.alpha_func as i64),
             GL_ALPHA_TEST_REF => Norm(vec![st.alpha_ref as f64]),
             GL_STENCIL_FUNC => return one(st.stencil_func as i64),
-            GL_STENCIL_REF => return one(st.stencil_ref as i64),
+            // 4.1.5: the reference value is clamped to [0, 2^s - 1] (s stencil bits) when
+            // specified; kept as given so that a later stencil buffer could use it, clamped
+            // here as the query reports it.
+            GL_STENCIL_REF => {
+                let max = if self.config.stencil_bits > 0 { 255 } else { 0 };
+                return one(st.stencil_ref.clamp(0, max) as i64);
+            }
             // Masks are reported within the 8 stencil bits, as Mesa does.
             GL_STENCIL_VALUE_MASK => return one((st.stencil_value_mask & 0xFF) as i64),
             GL_STENCIL_FAIL => return one(st.stencil_fail as i64),

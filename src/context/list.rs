@@ -357,42 +357,101 @@ pub struct DisplayList {
     pub ops: Vec<Op>,
 }
 
-/// The list namespace; contexts sharing lists share one of these.
+/// The list namespace; contexts sharing lists share one of these. Names glGenLists reserved
+/// and no list has filled yet are kept as ranges, so reserving a hundred million names costs
+/// one entry, not one per name.
 #[derive(Default)]
 pub struct ListTable {
-    pub lists: BTreeMap<GLuint, Arc<DisplayList>>,
+    /// Names with a compiled list.
+    lists: BTreeMap<GLuint, Arc<DisplayList>>,
+    /// Reserved names without a list: first -> last (inclusive), disjoint, not adjacent to
+    /// each other's ends only by chance (ranges are not merged).
+    reserved: BTreeMap<GLuint, GLuint>,
 }
 
 impl ListTable {
-    /// glGenLists: the first of `range` consecutive unused names, reserved with empty lists
-    /// (so glIsList is true for them, as in Mesa); 0 when there is no such run.
-    pub fn gen(&mut self, range: u32) -> GLuint {
-        let mut start: u64 = 1;
-        for &k in self.lists.keys() {
-            if u64::from(k) >= start + u64::from(range) {
-                break;
+    /// The list of `name`, if one was compiled (a reserved name's list is empty).
+    pub fn get(&self, name: GLuint) -> Option<Arc<DisplayList>> {
+        self.lists.get(&name).cloned()
+    }
+
+    /// glIsList: the name has a list or was reserved by glGenLists (as in Mesa).
+    pub fn is_list(&self, name: GLuint) -> bool {
+        self.lists.contains_key(&name) || self.reserved_range(name).is_some()
+    }
+
+    /// glEndList: `name` now holds `list`.
+    pub fn insert(&mut self, name: GLuint, list: Arc<DisplayList>) {
+        self.unreserve(name, name);
+        self.lists.insert(name, list);
+    }
+
+    /// The reserved range holding `name`.
+    fn reserved_range(&self, name: GLuint) -> Option<(GLuint, GLuint)> {
+        self.reserved.range(..=name).next_back().filter(|(_, &last)| last >= name).map(|(&f, &l)| (f, l))
+    }
+
+    /// Names first..=last are no longer reserved (the ranges are cut around them).
+    fn unreserve(&mut self, first: GLuint, last: GLuint) {
+        let overlapping: Vec<(GLuint, GLuint)> =
+            self.reserved.range(..=last).rev().take_while(|(_, &l)| l >= first).map(|(&f, &l)| (f, l)).collect();
+        for (f, l) in overlapping {
+            self.reserved.remove(&f);
+            if f < first {
+                self.reserved.insert(f, first - 1);
             }
-            if u64::from(k) >= start {
-                start = u64::from(k) + 1;
+            if l > last {
+                self.reserved.insert(last + 1, l);
             }
         }
-        if start + u64::from(range) - 1 > u64::from(u32::MAX) {
+    }
+
+    /// glGenLists: `range` consecutive unused names (neither listed nor reserved), reserved
+    /// (so glIsList is true for them, as in Mesa); 0 when there is no such run. As Mesa: the
+    /// names after the largest used one, or when those run out the first free run from 1.
+    pub fn gen(&mut self, range: u32) -> GLuint {
+        if range == 0 {
             return 0;
         }
-        for n in start..start + u64::from(range) {
-            self.lists.insert(n as GLuint, Arc::default());
+        let top = self.lists.keys().next_back().copied().max(self.reserved.values().next_back().copied()).unwrap_or(0);
+        let start = if u64::from(top) + u64::from(range) <= u64::from(u32::MAX) {
+            u64::from(top) + 1
+        } else {
+            // Used names in order (single lists and reserved ranges, merged): the first gap.
+            let mut used: Vec<(u64, u64)> = self.lists.keys().map(|&k| (u64::from(k), u64::from(k))).collect();
+            used.extend(self.reserved.iter().map(|(&f, &l)| (u64::from(f), u64::from(l))));
+            used.sort_unstable();
+            let mut start: u64 = 1;
+            for (f, l) in used {
+                if f >= start + u64::from(range) {
+                    break;
+                }
+                if l >= start {
+                    start = l + 1;
+                }
+            }
+            start
+        };
+        let last = start + u64::from(range) - 1;
+        if last > u64::from(u32::MAX) {
+            return 0;
         }
+        self.reserved.insert(start as GLuint, last as GLuint);
         start as GLuint
     }
 
     /// glDeleteLists: names without a list are ignored.
     pub fn delete(&mut self, first: GLuint, range: u32) {
+        if range == 0 {
+            return;
+        }
         let last = u64::from(first) + u64::from(range) - 1;
         let last = last.min(u64::from(u32::MAX)) as u32;
         let names: Vec<GLuint> = self.lists.range(first..=last).map(|(&k, _)| k).collect();
         for n in names {
             self.lists.remove(&n);
         }
+        self.unreserve(first, last);
     }
 }
 
@@ -508,7 +567,7 @@ impl Context {
         let Some(l) = self.lists.compiling.take() else { return self.set_error(GL_INVALID_OPERATION) };
         let mut ops = l.ops;
         ops.shrink_to_fit();
-        self.lists.table().lists.insert(l.name, Arc::new(DisplayList { ops }));
+        self.lists.table().insert(l.name, Arc::new(DisplayList { ops }));
     }
 
     /// glCallList.
@@ -516,7 +575,7 @@ impl Context {
         if self.lists.depth >= MAX_LIST_NESTING {
             return;
         }
-        let Some(list) = self.lists.table().lists.get(&name).cloned() else { return };
+        let Some(list) = self.lists.table().get(name) else { return };
         self.lists.depth += 1;
         for op in &list.ops {
             self.execute(op);
@@ -778,12 +837,28 @@ mod tests {
         assert_eq!(t.gen(3), 1);
         assert_eq!(t.gen(2), 4);
         t.delete(2, 1);
-        assert_eq!(t.gen(1), 2);
-        assert_eq!(t.gen(2), 6);
+        assert!(t.is_list(1) && !t.is_list(2) && t.is_list(3) && t.is_list(5) && !t.is_list(6));
+        // After the largest used name, as Mesa.
+        assert_eq!(t.gen(1), 6);
+        t.insert(2, Arc::default());
+        assert!(t.is_list(2));
         t.delete(1, u32::MAX);
-        assert!(t.lists.is_empty());
-        t.lists.insert(u32::MAX, Arc::default());
+        assert!(t.lists.is_empty() && t.reserved.is_empty());
+        // With the top name taken, the first free run from 1.
+        t.insert(u32::MAX, Arc::default());
         assert_eq!(t.gen(1), 1);
+        assert_eq!(t.gen(3), 2);
+        t.delete(3, 1);
+        assert_eq!(t.gen(1), 3);
+        assert_eq!(t.gen(u32::MAX), 0);
+        // A hundred million names are one range.
+        let mut t = ListTable::default();
+        assert_eq!(t.gen(100_000_000), 1);
+        assert_eq!(t.reserved.len(), 1);
+        assert!(t.is_list(100_000_000) && !t.is_list(100_000_001));
+        t.insert(50, Arc::default());
+        assert_eq!(t.reserved.len(), 2);
+        assert!(t.is_list(49) && t.is_list(50) && t.is_list(51));
     }
 
     #[test]

@@ -320,6 +320,17 @@ pub struct Config {
     pub accum_bits: i32,
 }
 
+/// Which vertex attributes besides position and color the state consumes
+/// ([`Context::used_attributes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct UsedAttributes {
+    pub fog_coord: bool,
+    pub normal: bool,
+    pub edge_flag: bool,
+    pub texcoord: [bool; crate::context::texture::MAX_UNITS],
+    pub secondary: bool,
+}
+
 pub struct Context {
     pub config: Config,
     pub state: State,
@@ -425,6 +436,11 @@ impl Context {
 
     /// glGetError.
     pub fn take_error(&mut self) -> GLenum {
+        // A panic a raster thread caught in this context's work lost primitives or pixels:
+        // the command is reported failed as the C boundary reports its own panics.
+        if self.renderer.as_ref().is_some_and(|r| r.take_worker_panics()) {
+            self.set_error(GL_OUT_OF_MEMORY);
+        }
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
@@ -685,23 +701,38 @@ impl Context {
         Some(crate::vertex::texgen::TexGenParams { enabled, coords: unit.texgen, modelview: mv, normal_matrix })
     }
 
-    /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
-    /// so which attributes the draw needs is known now.
-    pub fn begin_capture(&mut self) {
+    /// The vertex attributes besides position and color that the current state consumes
+    /// (what glVertex records, and the vertex arrays a draw fetches).
+    pub fn used_attributes(&self) -> UsedAttributes {
         let st = &self.state;
-        self.capture_fog_coord = st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE;
         let units = 0..crate::context::texture::MAX_UNITS;
-        self.capture_normal =
-            st.caps.get(GL_LIGHTING) || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal()));
-        self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
-        self.capture_texcoord = std::array::from_fn(|u| self.state.texture.units[u].enabled_target().is_some());
-        self.capture_secondary = !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM);
+        let mut texcoord: [bool; crate::context::texture::MAX_UNITS] =
+            std::array::from_fn(|u| st.texture.units[u].enabled_target().is_some());
         // Feedback with texture coordinates reports unit 0's, enabled or not (5.3).
         if self.render.mode == GL_FEEDBACK
             && matches!(self.render.feedback_type, GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE)
         {
-            self.capture_texcoord[0] = true;
+            texcoord[0] = true;
         }
+        UsedAttributes {
+            fog_coord: st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE,
+            normal: st.caps.get(GL_LIGHTING)
+                || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal())),
+            edge_flag: st.polygon_mode != [GL_FILL, GL_FILL],
+            texcoord,
+            secondary: !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM),
+        }
+    }
+
+    /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
+    /// so which attributes the draw needs is known now.
+    pub fn begin_capture(&mut self) {
+        let u = self.used_attributes();
+        self.capture_fog_coord = u.fog_coord;
+        self.capture_normal = u.normal;
+        self.capture_edge_flag = u.edge_flag;
+        self.capture_texcoord = u.texcoord;
+        self.capture_secondary = u.secondary;
         let others = self.capture_fog_coord
             || self.capture_edge_flag
             || self.capture_secondary

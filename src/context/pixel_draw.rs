@@ -92,7 +92,7 @@ enum Kind {
 /// The pixels of a rectangle before zoom: read from client memory or copied from the
 /// framebuffer (already through pixel transfer).
 enum Source<'a> {
-    Client(&'a RectReader, GLenum),
+    Client(&'a RectReader<'a>, GLenum),
     Copied(&'a CopiedRect),
 }
 
@@ -218,7 +218,7 @@ impl Context {
         yorig: f32,
         xmove: f32,
         ymove: f32,
-        bits: Option<&RectReader>,
+        bits: Option<&RectReader<'_>>,
     ) {
         if w < 0 || h < 0 {
             return self.set_error(GL_INVALID_VALUE);
@@ -312,7 +312,7 @@ impl Context {
         h: i32,
         format: GLenum,
         ty: GLenum,
-        pixels: Option<Result<&RectReader, GLenum>>,
+        pixels: Option<Result<&RectReader<'_>, GLenum>>,
     ) {
         if w < 0 || h < 0 {
             return self.set_error(GL_INVALID_VALUE);
@@ -471,7 +471,7 @@ impl Context {
         let (w, h, d) = (img.width as usize, img.height as usize, img.depth as usize);
         // A 3D image is read as one 2D image of its slices' rows (same addresses).
         let (rows, rows_per_image, st) = crate::texture::upload::as_rows(img, unpack)?;
-        let reader = match RectReader::new(bytes.to_vec(), img.width, rows, img.format, img.ty, &st) {
+        let reader = match RectReader::new(bytes, img.width, rows, img.format, img.ty, &st) {
             Ok(r) => r,
             Err(e) => return Some(Err(e)),
         };

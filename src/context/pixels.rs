@@ -135,6 +135,8 @@ impl Transfer {
     #[inline]
     pub fn shift_index(&self, i: i64) -> i64 {
         let s = self.index_shift;
+        // In i64: -s of i32::MIN does not overflow there.
+        let s = s as i64;
         let v = if s >= 0 { i.wrapping_shl(s.min(63) as u32) } else { i >> (-s).min(63) };
         v.wrapping_add(self.index_offset as i64)
     }

@@ -15,6 +15,11 @@ fn clamp1(v: f32) -> f32 {
 /// pipeline applies to it (4.2.4).
 pub fn accum(fb: &mut Framebuffer, op: GLenum, value: f32, r: Rect, mask: [bool; 4]) {
     let w = fb.width as usize;
+    // The scissor box may lie partly or wholly outside the buffer.
+    let r = r.intersect(Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height });
+    if r.is_empty() {
+        return;
+    }
     let kind = fb.kind;
     let Some(acc) = fb.accum.as_mut() else { return };
     let keep = !pack_rgba8(
@@ -72,6 +77,11 @@ pub fn accum(fb: &mut Framebuffer, op: GLenum, value: f32, r: Rect, mask: [bool;
 /// glClear(GL_ACCUM_BUFFER_BIT) inside `r`.
 pub fn clear(fb: &mut Framebuffer, value: [f32; 4], r: Rect) {
     let w = fb.width as usize;
+    // The scissor box may lie partly or wholly outside the buffer.
+    let r = r.intersect(Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height });
+    if r.is_empty() {
+        return;
+    }
     let Some(acc) = fb.accum.as_mut() else { return };
     let v = value.map(clamp1);
     for y in r.y0.max(0) as usize..r.y1.max(0) as usize {

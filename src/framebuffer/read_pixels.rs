@@ -41,6 +41,11 @@ pub fn type_size(ty: GLenum) -> Option<usize> {
 /// count the format does not have (3.6.4; depth and stencil have one) and for depth or stencil
 /// without that buffer.
 pub fn check(fb: &Framebuffer, format: GLenum, ty: GLenum) -> Result<(), GLenum> {
+    // A valid format the framebuffer cannot give: color indices of an RGBA buffer (4.3.2).
+    if format == GL_COLOR_INDEX {
+        check_format_type(format, ty)?;
+        return Err(GL_INVALID_OPERATION);
+    }
     if components(format).is_none() && format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX {
         return Err(GL_INVALID_ENUM);
     }

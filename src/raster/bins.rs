@@ -602,6 +602,12 @@ impl Renderer {
         }
     }
 
+    /// Whether the raster threads caught a panic in this renderer's work since the last
+    /// call (each printed when caught).
+    pub fn take_worker_panics(&self) -> bool {
+        self.owner.as_ref().is_some_and(|o| o.take_panics() > 0)
+    }
+
     /// The color buffers drawing writes.
     pub fn target(&self) -> ColorTarget {
         self.target

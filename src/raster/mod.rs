@@ -135,8 +135,11 @@ pub struct Rect {
 }
 
 impl Rect {
+    /// The common part; when there is none, an empty rectangle that is never inverted
+    /// (x1 >= x0, y1 >= y0), so that a width or a slice range taken from it is never negative.
     pub fn intersect(self, o: Rect) -> Rect {
-        Rect { x0: self.x0.max(o.x0), y0: self.y0.max(o.y0), x1: self.x1.min(o.x1), y1: self.y1.min(o.y1) }
+        let (x0, y0) = (self.x0.max(o.x0), self.y0.max(o.y0));
+        Rect { x0, y0, x1: self.x1.min(o.x1).max(x0), y1: self.y1.min(o.y1).max(y0) }
     }
     pub fn is_empty(self) -> bool {
         self.x0 >= self.x1 || self.y0 >= self.y1

@@ -66,9 +66,31 @@ pub(crate) struct Owner {
     /// A thread holds [`Exclusive`]: no segment of this owner starts. Changed under the lock.
     blocked: AtomicBool,
     spare: Mutex<Vec<Frame>>,
+    /// Panics a raster thread caught in this owner's work since the renderer last looked
+    /// ([`Owner::take_panics`]): each lost a job's primitives or a tile's pixels.
+    panics: AtomicUsize,
 }
 
 impl Owner {
+    /// How many panics the raster threads caught in this owner's work since the last call.
+    pub(crate) fn take_panics(&self) -> usize {
+        self.panics.swap(0, Ordering::AcqRel)
+    }
+
+    /// A raster thread caught a panic in this owner's work: counted for the renderer, which
+    /// raises GL_OUT_OF_MEMORY at the next glGetError, and printed (the payload's message;
+    /// the panic hook has printed its location) so that a lost draw is never silent.
+    #[cold]
+    fn caught(&self, what: &str, payload: Box<dyn std::any::Any + Send>) {
+        self.panics.fetch_add(1, Ordering::AcqRel);
+        let msg = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "(no message)".into());
+        eprintln!("softgl: a raster thread caught a panic in {what}: {msg}; GL_OUT_OF_MEMORY is raised");
+    }
+
     pub(super) fn idle(&self) -> bool {
         self.pending.load(Ordering::Acquire) == 0
     }
@@ -170,9 +192,10 @@ impl Segment {
         frame.state_base = list.state_base;
         let mut rec = Recorder::new(frame, self.geometry, depth_max);
         for job in list.jobs {
-            // A panicking draw loses its own primitives only; the panic has been reported by
-            // the hook.
-            let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut rec)));
+            // A panicking draw loses its own primitives only, and is reported.
+            if let Err(p) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut rec))) {
+                self.owner.caught("a deferred draw (its primitives are lost)", p);
+            }
         }
         let mut frame = rec.frame;
         frame.seal();
@@ -385,13 +408,15 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
         // `Renderer::hand_over`).
         let mut view = unsafe { TileView::new(seg.fb, tile_rect(t, seg.geometry)) };
         // A panicking tile still counts as finished, or the segment would never retire and
-        // every later wait would hang; the panic itself has been reported by the hook.
-        let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        // every later wait would hang; the panic is reported.
+        if let Err(p) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             frame.raster_tile(t, &mut view, frags);
             if let Some(CopyTarget(d)) = &seg.copy {
                 d.copy_rect(&mut view);
             }
-        }));
+        })) {
+            seg.owner.caught("a tile (its pixels of this segment are lost)", p);
+        }
         // AcqRel: the retiring thread (and, through the lock, the waiter) sees every tile's
         // writes.
         if seg.done.fetch_add(1, Ordering::AcqRel) + 1 == n {

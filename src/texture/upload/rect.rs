@@ -11,6 +11,7 @@
 use super::{assign, layout, pixel_type, read_elem, to_float, ClientImage, Layout, Ty};
 use crate::context::PixelStore;
 use crate::gl::*;
+use std::borrow::Cow;
 
 /// The format/type checks of glDrawPixels (3.6.4): GL_INVALID_ENUM for an unknown format or
 /// type and for GL_BITMAP with a format that is not an index; GL_INVALID_OPERATION for a packed
@@ -37,8 +38,9 @@ enum Src {
 }
 
 /// A client rectangle ready to be read group by group.
-pub struct RectReader {
-    src: Vec<u8>,
+pub struct RectReader<'a> {
+    /// The client bytes: borrowed for a command executed now, owned by a display list.
+    src: Cow<'a, [u8]>,
     kind: Src,
     swap: bool,
     lsb_first: bool,
@@ -81,10 +83,10 @@ pub fn extent(width: i32, height: i32, format: GLenum, ty: GLenum, st: &PixelSto
     layout(&image(width, height, format, ty), st).map(|l| l.extent)
 }
 
-impl RectReader {
+impl<'a> RectReader<'a> {
     /// `src` must hold [`extent`] bytes (else GL_INVALID_OPERATION).
     pub fn new(
-        src: Vec<u8>,
+        src: impl Into<Cow<'a, [u8]>>,
         width: i32,
         height: i32,
         format: GLenum,
@@ -92,6 +94,7 @@ impl RectReader {
         st: &PixelStore,
     ) -> Result<Self, GLenum> {
         let n = extent(width, height, format, ty, st)?;
+        let src = src.into();
         if src.len() < n {
             return Err(GL_INVALID_OPERATION);
         }
