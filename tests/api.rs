@@ -2,6 +2,10 @@
 //! and its "ok <name>" / "FAIL <name>: ..." lines printed; the test fails when the program
 //! exits non-zero. If Mesa's OSMesa is installed, the same program is also built against it and
 //! run for comparison: its output is printed with a "mesa:" prefix and never fails the test.
+//!
+//! With SOFTGL_MEMCHECK=1 (CI's tests/memcheck/run.sh) each program runs on softgl under
+//! valgrind memcheck instead, and any invalid read or write, use of an uninitialised value or
+//! invalid free fails it (Mesa is not run then).
 
 mod common;
 
@@ -20,17 +24,30 @@ fn api_dir() -> &'static Path {
     DIR.get_or_init(|| common::out_dir("api"))
 }
 
-/// Run `exe`; returns (success, stdout + a note on stderr / a crash / a timeout).
-fn run(exe: &Path) -> (bool, String) {
-    let mut child = match Command::new(exe)
-        .envs(common::MESA_LLVMPIPE_ENV.iter().copied())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-    {
-        Ok(c) => c,
-        Err(e) => return (false, format!("starting {}: {e}", exe.display())),
+/// SOFTGL_MEMCHECK=1: run the softgl programs under valgrind memcheck.
+fn memcheck() -> bool {
+    std::env::var("SOFTGL_MEMCHECK").is_ok_and(|v| v == "1")
+}
+
+/// Run `exe` (under valgrind if `valgrind`); returns (success, stdout + a note on stderr / a
+/// crash / a timeout).
+fn run_with(exe: &Path, valgrind: bool) -> (bool, String) {
+    let mut cmd = if valgrind {
+        let mut c = Command::new("valgrind");
+        // Exit status 99 on any memcheck error; leaks are not errors here (a C program's
+        // process exit frees what it did not).
+        c.args(["-q", "--error-exitcode=99", "--leak-check=no", "--track-origins=yes"]).arg(exe);
+        c
+    } else {
+        Command::new(exe)
     };
+    let timeout = if valgrind { TIMEOUT * 20 } else { TIMEOUT };
+    let mut child =
+        match cmd.envs(common::MESA_LLVMPIPE_ENV.iter().copied()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn()
+        {
+            Ok(c) => c,
+            Err(e) => return (false, format!("starting {}: {e}", exe.display())),
+        };
     let drain = |mut r: Box<dyn Read + Send>| {
         std::thread::spawn(move || {
             let mut s = Vec::new();
@@ -44,7 +61,7 @@ fn run(exe: &Path) -> (bool, String) {
     let status = loop {
         match child.try_wait() {
             Ok(Some(s)) => break Some(s),
-            Ok(None) if start.elapsed() > TIMEOUT => {
+            Ok(None) if start.elapsed() > timeout => {
                 let _ = child.kill();
                 let _ = child.wait();
                 break None;
@@ -65,7 +82,7 @@ fn run(exe: &Path) -> (bool, String) {
             (false, out)
         }
         None => {
-            out.push_str(&format!("killed after {TIMEOUT:?}\n"));
+            out.push_str(&format!("killed after {timeout:?}\n"));
             (false, out)
         }
     }
@@ -85,16 +102,16 @@ fn api_program_with(name: &str, libs: &[&str]) {
     let mut extra = vec!["-lm"];
     extra.extend_from_slice(libs);
     common::cc_softgl(std::slice::from_ref(&src), &exe, &extra);
-    let (ok, out) = run(&exe);
+    let (ok, out) = run_with(&exe, memcheck());
     print!("{out}");
 
-    if let Some(lib) = common::mesa_osmesa() {
+    if let Some(lib) = common::mesa_osmesa().filter(|_| !memcheck()) {
         let mexe = dir.join(format!("{name}-mesa"));
         let l = format!("-L{}", lib.parent().expect("lib dir").display());
         let mut margs = vec![l.as_str(), "-l:libOSMesa.so.8", "-lm"];
         margs.extend_from_slice(libs);
         if common::try_cc(std::slice::from_ref(&src), &mexe, &margs) {
-            let (mok, mout) = run(&mexe);
+            let (mok, mout) = run_with(&mexe, false);
             for line in mout.lines() {
                 println!("mesa: {line}");
             }
@@ -212,6 +229,11 @@ fn occlusion() {
 #[test]
 fn feedback_pixels() {
     api_program("feedback_pixels");
+}
+
+#[test]
+fn limits() {
+    api_program("limits");
 }
 
 #[test]

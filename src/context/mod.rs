@@ -338,6 +338,8 @@ pub struct Context {
     /// The primitive mode while between glBegin and glEnd.
     pub begin_mode: Option<GLenum>,
     pub batch: Batch,
+    /// A vertex of the current glBegin/glEnd could not be stored (`grow_batch`).
+    batch_lost: bool,
     /// Buffer objects (GL 1.5).
     pub buffers: buffer::BufferState,
     /// Set at glBegin: glVertex records the current fog coordinate.
@@ -398,6 +400,7 @@ impl Context {
             error: GL_NO_ERROR,
             begin_mode: None,
             batch: Batch::default(),
+            batch_lost: false,
             buffers: Default::default(),
             capture_fog_coord: false,
             capture_normal: false,
@@ -799,6 +802,9 @@ impl Context {
     /// Append a vertex with the current attributes the draw needs to the batch.
     #[inline(always)]
     pub fn capture_vertex(&mut self, pos: [f32; 4]) {
+        if self.batch.pos.len() == self.batch.pos.capacity() && !self.grow_batch() {
+            return;
+        }
         push_hot(&mut self.batch.pos, pos);
         push_hot(&mut self.batch.color, self.state.current_color);
         if !self.capture_extra {
@@ -821,6 +827,30 @@ impl Context {
         if self.capture_secondary {
             self.batch.secondary.push(self.state.current_secondary_color);
         }
+    }
+
+    /// Room for as many vertices again in every array the batch captures, or false with the
+    /// batch marked lost: an allocation failure (a glBegin of tens of millions of strip,
+    /// fan or polygon vertices under an address-space limit) drops the primitive and raises
+    /// GL_OUT_OF_MEMORY at glEnd instead of aborting the process.
+    #[cold]
+    #[inline(never)]
+    fn grow_batch(&mut self) -> bool {
+        if self.batch_lost {
+            return false;
+        }
+        let n = self.batch.pos.len().max(64);
+        let b = &mut self.batch;
+        let mut ok = b.pos.try_reserve(n).is_ok() && b.color.try_reserve(n).is_ok();
+        ok &= !self.capture_fog_coord || b.fog_coord.try_reserve(n).is_ok();
+        ok &= !self.capture_normal || b.normal.try_reserve(n).is_ok();
+        ok &= !self.capture_edge_flag || b.edge.try_reserve(n).is_ok();
+        for (u, &on) in self.capture_texcoord.iter().enumerate() {
+            ok &= !on || b.texcoord[u].try_reserve(n).is_ok();
+        }
+        ok &= !self.capture_secondary || b.secondary.try_reserve(n).is_ok();
+        self.batch_lost = !ok;
+        ok
     }
 
     /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3), except
@@ -966,6 +996,11 @@ impl Context {
         elements: Option<Vec<u32>>,
         block: Option<(std::sync::Arc<list::Block>, BlockPart)>,
     ) {
+        if self.batch_lost {
+            self.batch_lost = false;
+            self.batch.clear();
+            return self.set_error(GL_OUT_OF_MEMORY);
+        }
         if self.render.mode != GL_RENDER {
             return self.feedback_batch(mode, elements.as_deref());
         }

@@ -188,6 +188,29 @@ pub struct Scratch {
     outside: Vec<bool>,
 }
 
+impl Scratch {
+    /// Room for `n` vertices of `stride` varyings. An allocation failure panics (caught: at
+    /// the C boundary, or by the raster thread running a deferred draw; either raises
+    /// GL_OUT_OF_MEMORY) instead of aborting the process as a failed `Vec` growth would.
+    fn reserve(&mut self, n: usize, stride: usize) {
+        let ok = self.var.try_reserve(n.saturating_mul(stride).saturating_sub(self.var.len())).is_ok()
+            && self.clip.try_reserve(n.saturating_sub(self.clip.len())).is_ok()
+            && self.code.try_reserve(n.saturating_sub(self.code.len())).is_ok()
+            && self.win.try_reserve(n.saturating_sub(self.win.len())).is_ok()
+            && self.outside.try_reserve(n.saturating_sub(self.outside.len())).is_ok()
+            && self.prims.try_reserve(n.saturating_sub(self.prims.len())).is_ok();
+        if !ok {
+            out_of_memory(n);
+        }
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn out_of_memory(n: usize) -> ! {
+    panic!("out of memory for the vertex stage's scratch of {n} vertices")
+}
+
 /// Run `f` with this thread's scratch (each thread that runs the vertex stage keeps one).
 pub fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
     thread_local!(static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default());
@@ -235,6 +258,7 @@ pub fn draw(
     let stride = nvar + if two_side { ncol } else { 0 } + nuser + neye;
     planes.user_off = stride - nuser - neye;
     planes.user_count = nuser;
+    s.reserve(n, stride);
     // Positions: transform, classify, map to the window (one tight pass; the varyings
     // follow in passes of their own).
     let track_outside = elements.is_some();
