@@ -22,10 +22,13 @@ known=()
 if [[ "$LIB" == target/release/libsoftgl.so && "$SEEDS" == 0..2500 && "$CALLS" == 300 ]]; then
     known=(--known tests/fuzz/known-failures.txt)
 fi
+# A panic softgl caught is a bug too (it did nothing and raised GL_OUT_OF_MEMORY); Mesa has none.
+FAIL_ON_PANIC=()
+[[ "$LIB" == *softgl* ]] && FAIL_ON_PANIC=(--fail-on-panic)
 # Mesa's llvmpipe, single-threaded, when Mesa is the library under test.
 export GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=1
 ./target/release/softgl-fuzz --lib "$LIB" --seeds "$SEEDS" --calls "$CALLS" --jobs "$JOBS" \
-    --timeout 60 --quiet --show 3 "${known[@]}"
+    --timeout 60 --quiet --show 3 "${FAIL_ON_PANIC[@]}" "${known[@]}"
 if [[ -n "${VALGRIND_SEEDS:-}" ]]; then
     # Each forked child runs under memcheck too; its errors make it exit 99, reported with
     # valgrind's output as the seed's stderr.
