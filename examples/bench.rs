@@ -6,7 +6,8 @@
 //! softgl, on Mesa llvmpipe with LP_NUM_THREADS=1 and 2, and on softpipe if
 //! SOFTGL_BENCH_SOFTPIPE=1. The table shows the median time per frame, the throughput (the
 //! scene's triangles, pixels, glyphs or vertices per frame over that time, see `workload`),
-//! and how each final image differs from llvmpipe's (1 thread).
+//! the runner process's peak resident memory, and how each final image differs from
+//! llvmpipe's (1 thread).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -56,6 +57,15 @@ fn median_ms(stdout: &str) -> Option<f64> {
     stdout.lines().find_map(|l| l.strip_prefix("median_ms:")).and_then(|v| v.trim().parse().ok())
 }
 
+/// The runner's peak resident memory in MB.
+fn peak_mb(stdout: &str) -> Option<f64> {
+    stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("peak_rss_kb:"))
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .map(|k| k / 1024.0)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let filter = match args.as_slice() {
@@ -100,8 +110,8 @@ fn main() {
     }
 
     println!(
-        "{:<16} {:<19} {:>10} {:>14}  difference from {REFERENCE}",
-        "scene", "implementation", "ms/frame", "throughput"
+        "{:<16} {:<19} {:>10} {:>14} {:>8}  difference from {REFERENCE}",
+        "scene", "implementation", "ms/frame", "throughput", "peak MB"
     );
     for src in &scenes {
         let name = scene_name(src);
@@ -138,7 +148,8 @@ fn main() {
                 (Some(a), Some(b)) if a.rgba.len() == b.rgba.len() => compare_rgba(&a.rgba, &b.rgba, 3).to_string(),
                 _ => "-".to_string(),
             };
-            println!("{name:<16} {label:<19} {ms:>10.2} {rate:>14}  {diff}");
+            let peak = peak_mb(stdout).map_or("-".to_string(), |m| format!("{m:.0}"));
+            println!("{name:<16} {label:<19} {ms:>10.2} {rate:>14} {peak:>8}  {diff}");
         }
         for (label, _, img) in &results {
             if let Some(img) = img {

@@ -102,6 +102,12 @@ fn api_program_with(name: &str, libs: &[&str]) {
     let mut extra = vec!["-lm"];
     extra.extend_from_slice(libs);
     common::cc_softgl(std::slice::from_ref(&src), &exe, &extra);
+    if memcheck() && name == "limits" {
+        // 50 million vertices and 1 GB buffers under memcheck take over ten minutes; the
+        // same allocation and size-check paths run under it in `robustness`.
+        println!("NOT RUN UNDER MEMCHECK: limits (too slow under valgrind; runs in the normal suite)");
+        return;
+    }
     let (ok, out) = run_with(&exe, memcheck());
     print!("{out}");
 

@@ -10,7 +10,8 @@
  *   "SGLR" + u32 width + u32 height + u32 0   (16 bytes, little endian)
  *   width*height*4 RGBA bytes, rows bottom-up (the OSMesa buffer as is)
  *
- * With --frames N it prints "frames_ms: t1 ... tN" and "median_ms: M" on stdout.
+ * With --frames N it prints "frames_ms: t1 ... tN", "median_ms: M" and "peak_rss_kb: K" (the
+ * process's peak resident memory after the frames: implementation, scene and buffers) on stdout.
  * Every failure exits non-zero with a message on stderr.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -19,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 /* The few OSMesa/GL definitions we need, spelled out so the runner does not depend on
@@ -160,6 +162,9 @@ int main(int argc, char **argv)
         for (int i = 0; i < frames; i++)
             printf(" %.3f", t[i]);
         printf("\nmedian_ms: %.3f\n", median);
+        struct rusage ru;
+        getrusage(RUSAGE_SELF, &ru);
+        printf("peak_rss_kb: %ld\n", ru.ru_maxrss);
         fflush(stdout);
         free(t);
         free(sorted);

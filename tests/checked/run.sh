@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CI: softgl under checkers (issue 19).
-#  1. valgrind memcheck on every C API program of tests/api (SOFTGL_MEMCHECK=1 cargo test
+#  1. valgrind memcheck on every C API program of tests/api but limits (too slow there) (SOFTGL_MEMCHECK=1 cargo test
 #     --test api): any invalid read or write, use of an uninitialised value or bad free fails.
 #  2. valgrind memcheck on fuzz seeds (each forked child under memcheck; an error fails the seed).
 #  3. The fuzz set against a debug build of libsoftgl (overflow checks, debug assertions on):

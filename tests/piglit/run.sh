@@ -72,3 +72,6 @@ if [ $UPDATE = 1 ]; then
 else
   python3 $HERE/compare.py $HERE/expected.tsv "$OUT" $([ $FULL = 1 ] || echo --partial)
 fi
+# Every test that passes on Mesa and not on softgl has a recorded reason (tests/piglit/reasons.tsv;
+# the table in docs/COVERAGE.md is `differences.py --markdown`).
+if [ $FULL = 1 ]; then python3 $HERE/differences.py "$OUT" >/dev/null; fi
