@@ -126,20 +126,7 @@ pub unsafe extern "C" fn glLightiv(l: GLenum, pname: GLenum, params: *const GLin
 }
 
 fn light_model(c: &mut Context, pname: GLenum, v: [f32; 4]) {
-    let lm = &mut c.state.lighting;
-    match pname {
-        GL_LIGHT_MODEL_AMBIENT => lm.model_ambient = v,
-        GL_LIGHT_MODEL_LOCAL_VIEWER => lm.local_viewer = v[0] != 0.0,
-        GL_LIGHT_MODEL_TWO_SIDE => lm.two_side = v[0] != 0.0,
-        GL_LIGHT_MODEL_COLOR_CONTROL => {
-            let m = v[0] as GLenum;
-            if !matches!(m, GL_SINGLE_COLOR | GL_SEPARATE_SPECULAR_COLOR) || m as f32 != v[0] {
-                return c.set_error(GL_INVALID_ENUM);
-            }
-            lm.color_control = m;
-        }
-        _ => c.set_error(GL_INVALID_ENUM),
-    }
+    c.light_model(pname, v)
 }
 
 #[no_mangle]

@@ -177,3 +177,26 @@ pub struct MaterialTrack {
     /// them on, which also synchronizes (`capi::with_ctx_list_outside`, glFinish, glFlush).
     pub drawn: bool,
 }
+
+impl super::Context {
+    /// glLightModel with its values converted to floats.
+    pub fn light_model(&mut self, pname: GLenum, v: [f32; 4]) {
+        let lm = &mut self.state.lighting;
+        match pname {
+            GL_LIGHT_MODEL_AMBIENT => lm.model_ambient = v,
+            GL_LIGHT_MODEL_LOCAL_VIEWER => lm.local_viewer = v[0] != 0.0,
+            GL_LIGHT_MODEL_TWO_SIDE => lm.two_side = v[0] != 0.0,
+            GL_LIGHT_MODEL_COLOR_CONTROL => {
+                let m = v[0] as GLenum;
+                if !matches!(m, GL_SINGLE_COLOR | GL_SEPARATE_SPECULAR_COLOR) || m as f32 != v[0] {
+                    return self.set_error(GL_INVALID_ENUM);
+                }
+                lm.color_control = m;
+                // The color sum (3.9) is a fragment parameter of the draw snapshot, and the
+                // vertex stage's outputs follow it.
+                self.invalidate();
+            }
+            _ => self.set_error(GL_INVALID_ENUM),
+        }
+    }
+}
