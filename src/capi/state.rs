@@ -339,31 +339,12 @@ pub unsafe extern "C" fn glReadPixels(
 
 #[no_mangle]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
-    with_ctx_list_outside(move |c| {
-        if c.attrib_stack.len() >= crate::context::attrib::MAX_ATTRIB_STACK_DEPTH {
-            return c.set_error(GL_STACK_OVERFLOW);
-        }
-        c.sync_material();
-        let saved = Box::new(c.state.clone());
-        c.attrib_stack.push((mask, saved));
-    })
+    with_ctx_list_outside(move |c| c.push_attrib(mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glPopAttrib() {
-    with_ctx_list_outside(move |c| {
-        let Some((mask, saved)) = c.attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
-        c.sync_material();
-        crate::context::attrib::restore(&mut c.state, &saved, mask);
-        c.update_draw_target();
-        if mask & GL_LIGHTING_BIT != 0 {
-            // Mesa restores color material through glColorMaterial: the current color goes
-            // into the tracked parameters when it is on.
-            c.material_track.kept = [0, 0];
-            c.track_color_material();
-        }
-        c.invalidate();
-    })
+    with_ctx_list_outside(move |c| c.pop_attrib())
 }
 
 #[no_mangle]

@@ -2,8 +2,11 @@
 //! and glPopAttrib restores exactly those groups; glPushClientAttrib/glPopClientAttrib do the
 //! same for pixel-store and vertex-array client state.
 
-use super::{caps::CAPS, State};
+use super::texture::{MAX_UNITS, TARGETS};
+use super::{caps::CAPS, Context, State};
 use crate::gl::*;
+use crate::texture::object::TextureObject;
+use std::sync::Arc;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH.
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
@@ -38,6 +41,64 @@ fn cap_group(cap: GLenum) -> GLbitfield {
         GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_TEXTURE_GEN_S | GL_TEXTURE_GEN_T
         | GL_TEXTURE_GEN_R | GL_TEXTURE_GEN_Q => GL_TEXTURE_BIT,
         _ => 0,
+    }
+}
+
+/// One glPushAttrib: the mask, the state when pushed, and with GL_TEXTURE_BIT the texture
+/// objects then bound, whose parameters glPopAttrib restores after the bindings (6.1.14;
+/// table 6.16 puts every glTexParameter value in the texture group). Each object is held as
+/// it was: a later change copies it first (`context::texture`, copy on write).
+pub struct Pushed {
+    mask: GLbitfield,
+    state: Box<State>,
+    /// (unit, target index, bound name, the object).
+    bound: Vec<(usize, usize, u32, Arc<TextureObject>)>,
+}
+
+impl Context {
+    /// glPushAttrib.
+    pub fn push_attrib(&mut self, mask: GLbitfield) {
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return self.set_error(GL_STACK_OVERFLOW);
+        }
+        self.sync_material();
+        let mut bound = Vec::new();
+        if mask & GL_TEXTURE_BIT != 0 {
+            let t = &self.state.texture;
+            for u in 0..MAX_UNITS {
+                for ti in 0..TARGETS.len() {
+                    bound.push((u, ti, t.units[u].bound[ti], t.bound_on(u, ti)));
+                }
+            }
+        }
+        self.attrib_stack.push(Pushed { mask, state: Box::new(self.state.clone()), bound });
+    }
+
+    /// glPopAttrib.
+    pub fn pop_attrib(&mut self) {
+        let Some(p) = self.attrib_stack.pop() else { return self.set_error(GL_STACK_UNDERFLOW) };
+        self.sync_material();
+        restore(&mut self.state, &p.state, p.mask);
+        // Objects bound again (not deleted since the push) get their parameters back.
+        let t = &mut self.state.texture;
+        for (u, ti, name, saved) in &p.bound {
+            if t.units[*u].bound[*ti] != *name {
+                continue;
+            }
+            if *name == 0 {
+                Arc::make_mut(&mut t.defaults[*ti]).copy_params(saved);
+            } else {
+                t.with_object_mut(*name, |o| o.copy_params(saved));
+            }
+        }
+        self.update_draw_target();
+        if p.mask & GL_LIGHTING_BIT != 0 {
+            // Mesa restores color material through glColorMaterial: the current color goes
+            // into the tracked parameters when it is on.
+            self.material_track.kept = [0, 0];
+            self.track_color_material();
+        }
+        self.invalidate();
     }
 }
 

@@ -367,7 +367,7 @@ pub struct Context {
     pub clamp_color: bool,
     viewport_initialized: bool,
     /// glPushAttrib / glPushClientAttrib stacks: the mask and the state when pushed.
-    pub attrib_stack: Vec<(GLbitfield, Box<State>)>,
+    pub attrib_stack: Vec<attrib::Pushed>,
     pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
     /// Display lists: the (possibly shared) namespace and the list being compiled.
     pub lists: list::ListState,

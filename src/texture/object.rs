@@ -252,6 +252,47 @@ pub struct TextureObject {
 }
 
 impl TextureObject {
+    /// Take the values glTexParameter sets from `o` (glPopAttrib), leaving the images. The
+    /// pattern names every field, so that a new one has to be sorted in here.
+    pub fn copy_params(&mut self, o: &TextureObject) {
+        let TextureObject {
+            target: _,
+            faces: _,
+            min_filter,
+            mag_filter,
+            wrap_s,
+            wrap_t,
+            wrap_r,
+            border_color,
+            min_lod,
+            max_lod,
+            base_level,
+            max_level,
+            lod_bias,
+            priority,
+            generate_mipmap,
+            compare_mode,
+            compare_func,
+            depth_texture_mode,
+        } = o;
+        self.min_filter = *min_filter;
+        self.mag_filter = *mag_filter;
+        self.wrap_s = *wrap_s;
+        self.wrap_t = *wrap_t;
+        self.wrap_r = *wrap_r;
+        self.border_color = *border_color;
+        self.min_lod = *min_lod;
+        self.max_lod = *max_lod;
+        self.base_level = *base_level;
+        self.max_level = *max_level;
+        self.lod_bias = *lod_bias;
+        self.priority = *priority;
+        self.generate_mipmap = *generate_mipmap;
+        self.compare_mode = *compare_mode;
+        self.compare_func = *compare_func;
+        self.depth_texture_mode = *depth_texture_mode;
+    }
+
     /// Bytes of texel storage in all its images.
     pub fn bytes(&self) -> usize {
         self.faces.iter().flatten().flatten().map(|i| i.data.len() * std::mem::size_of::<u32>()).sum()
