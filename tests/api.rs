@@ -243,3 +243,8 @@ fn material_begin_end() {
 fn texture_streaming() {
     api_program("texture_streaming");
 }
+
+#[test]
+fn osmesa_color_clamp() {
+    api_program("osmesa_color_clamp");
+}

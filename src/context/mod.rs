@@ -451,6 +451,14 @@ impl Context {
         }
     }
 
+    /// OSMesaColorClamp: the clamp is a fragment parameter of the draw snapshot.
+    pub fn set_clamp_color(&mut self, on: bool) {
+        if self.clamp_color != on {
+            self.clamp_color = on;
+            self.invalidate();
+        }
+    }
+
     /// Attach a caller buffer (OSMesaMakeCurrent). Reallocates the framebuffer when the size
     /// or format changed; the first attachment also sets viewport and scissor to its size.
     pub fn bind_drawable(&mut self, d: Drawable) -> bool {
