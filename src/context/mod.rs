@@ -369,7 +369,7 @@ pub struct Context {
     pub clamp_color: bool,
     viewport_initialized: bool,
     /// glPushAttrib / glPushClientAttrib stacks: the mask and the state when pushed.
-    pub attrib_stack: Vec<(GLbitfield, Box<State>)>,
+    pub attrib_stack: Vec<attrib::Pushed>,
     pub client_attrib_stack: Vec<(GLbitfield, Box<State>)>,
     /// Display lists: the (possibly shared) namespace and the list being compiled.
     pub lists: list::ListState,
@@ -451,6 +451,14 @@ impl Context {
     pub fn invalidate(&mut self) {
         if let Some(r) = self.renderer.as_mut() {
             r.invalidate_state();
+        }
+    }
+
+    /// OSMesaColorClamp: the clamp is a fragment parameter of the draw snapshot.
+    pub fn set_clamp_color(&mut self, on: bool) {
+        if self.clamp_color != on {
+            self.clamp_color = on;
+            self.invalidate();
         }
     }
 
