@@ -1187,3 +1187,35 @@ fn push_hot<T>(v: &mut Vec<T>, x: T) {
 fn push_grow<T>(v: &mut Vec<T>, x: T) {
     v.push(x)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::capi::osmesa::{OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+    use crate::fragment::DrawState;
+    use crate::gl::*;
+
+    /// Issue 19 finding 5: a panic in a deferred draw (run by a raster thread when there are
+    /// several) is not dropped silently: the next glGetError says GL_OUT_OF_MEMORY, once.
+    #[test]
+    fn a_panicking_deferred_draw_raises_out_of_memory() {
+        let mut buf = vec![0u8; 64 * 64 * 4];
+        // SAFETY: a live buffer of 64 x 64 RGBA pixels, current only in this test's thread
+        // and released before it is freed.
+        unsafe {
+            let ctx = OSMesaCreateContextExt(GL_RGBA, 0, 0, 0, std::ptr::null_mut());
+            assert!(!ctx.is_null());
+            assert_eq!(OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 64, 64), 1);
+            crate::capi::with_ctx(|c| {
+                let fp = c.fragment_params();
+                let r = c.renderer.as_mut().expect("current with a buffer");
+                let s = r.state_index(|fb| DrawState::new(&fp, fb));
+                r.defer(s, 1000, Box::new(|_| panic!("a deliberate panic in a deferred draw (test)")));
+                r.flush();
+            });
+            assert_eq!(crate::capi::with_ctx(|c| c.take_error()), GL_OUT_OF_MEMORY);
+            assert_eq!(crate::capi::with_ctx(|c| c.take_error()), GL_NO_ERROR);
+            OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
+            OSMesaDestroyContext(ctx);
+        }
+    }
+}
