@@ -257,16 +257,45 @@ fn buffer_exists(mode: GLenum) -> Result<(), GLenum> {
     }
 }
 
+/// Whether a framebuffer object may take `mode` as its draw or read buffer: GL_NONE or a
+/// color attachment point; the window's buffer names (and color attachments past
+/// GL_MAX_COLOR_ATTACHMENTS) are GL_INVALID_OPERATION, other values GL_INVALID_ENUM.
+fn fbo_buffer_ok(mode: GLenum) -> Result<(), GLenum> {
+    if mode == GL_NONE || crate::context::fbo::color_index(mode).is_some() {
+        return Ok(());
+    }
+    match buffer_exists(mode) {
+        Err(GL_INVALID_ENUM) if !(GL_COLOR_ATTACHMENT0..=GL_COLOR_ATTACHMENT15).contains(&mode) => Err(GL_INVALID_ENUM),
+        _ => Err(GL_INVALID_OPERATION),
+    }
+}
+
+/// A color attachment point names no buffer of the window's framebuffer.
+fn window_buffer_ok(mode: GLenum) -> Result<(), GLenum> {
+    if (GL_COLOR_ATTACHMENT0..=GL_COLOR_ATTACHMENT15).contains(&mode) {
+        return Err(GL_INVALID_OPERATION);
+    }
+    buffer_exists(mode)
+}
+
 #[no_mangle]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
     with_ctx_list_outside(move |c| {
-        if mode != GL_NONE {
-            if let Err(e) = buffer_exists(mode) {
-                return c.set_error(e);
-            }
+        let ok = if c.fbo.draw != 0 {
+            fbo_buffer_ok(mode)
+        } else if mode != GL_NONE {
+            window_buffer_ok(mode)
+        } else {
+            Ok(())
+        };
+        if let Err(e) = ok {
+            return c.set_error(e);
         }
         c.state.draw_buffer = mode;
         c.update_draw_target();
+        if c.fbo.draw != 0 {
+            c.fbo_buffers_changed();
+        }
         c.invalidate();
     })
 }
@@ -274,11 +303,18 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
     with_ctx_list_outside(move |c| {
+        if c.fbo.read != 0 {
+            if let Err(e) = fbo_buffer_ok(mode) {
+                return c.set_error(e);
+            }
+            c.state.read_buffer = mode;
+            return c.fbo_buffers_changed();
+        }
         // 4.3.2 lists no GL_FRONT_AND_BACK (nor GL_NONE) for reading.
         if mode == GL_FRONT_AND_BACK {
             return c.set_error(GL_INVALID_ENUM);
         }
-        if let Err(e) = buffer_exists(mode) {
+        if let Err(e) = window_buffer_ok(mode) {
             return c.set_error(e);
         }
         c.state.read_buffer = mode;
@@ -295,6 +331,9 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
     with_ctx_list_outside(move |c| {
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return c.set_error(GL_INVALID_ENUM);
+        }
+        if !c.fbo_complete_or_error(false) {
+            return;
         }
         let has_accum = c.renderer.as_ref().is_some_and(|r| r.fb().accum.is_some());
         if !has_accum {

@@ -2,6 +2,7 @@
 //! buffer, query it, look up entry points.
 
 use super::{current_handle, set_current_handle, with_ctx};
+use crate::context::fbo::FboTable;
 use crate::context::list::ListTable;
 use crate::context::texture::TextureTable;
 use crate::context::{Config, Context, MAX_SIZE};
@@ -39,6 +40,9 @@ pub struct Handle {
     lists: Arc<Mutex<ListTable>>,
     /// The texture-object namespace, likewise.
     textures: Arc<Mutex<TextureTable>>,
+    /// The framebuffer- and renderbuffer-object namespace, likewise (Mesa shares both
+    /// kinds of object between contexts that share display lists).
+    fbos: Arc<Mutex<FboTable>>,
     /// Current in some thread (a context may be current in only one).
     bound: AtomicBool,
     /// OSMesaDestroyContext was called while current elsewhere: free on release.
@@ -63,17 +67,21 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSM
     let mut ctx = Context::new(cfg);
     if !share.is_null() {
         // SAFETY: a non-null sharelist is a live context from OSMesaCreateContext* (Mesa's
-        // contract); only its immutable `lists` and `textures` fields are read.
-        let (lists, textures) = unsafe { (Arc::clone(&(*share).lists), Arc::clone(&(*share).textures)) };
+        // contract); only its immutable `lists`, `textures` and `fbos` fields are read.
+        let (lists, textures, fbos) =
+            unsafe { (Arc::clone(&(*share).lists), Arc::clone(&(*share).textures), Arc::clone(&(*share).fbos)) };
         ctx.lists.table = lists;
         ctx.state.texture.table = textures;
+        ctx.fbo.table = fbos;
     }
     let lists = Arc::clone(&ctx.lists.table);
     let textures = Arc::clone(&ctx.state.texture.table);
+    let fbos = Arc::clone(&ctx.fbo.table);
     Box::into_raw(Box::new(Handle {
         ctx,
         lists,
         textures,
+        fbos,
         bound: AtomicBool::new(false),
         destroy_pending: AtomicBool::new(false),
     }))
@@ -327,7 +335,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         }
         // SAFETY: a live context passed by the caller; only this thread uses it now.
         let h = unsafe { &mut *c };
-        let r = h.ctx.renderer.as_mut();
+        let r = h.ctx.window_renderer_mut();
         // `pixels_exposed` rasterizes what is recorded first, and keeps the storage up to
         // date at later flushes (the application may keep the pointer).
         let (w, hh, bpv, ptr): (GLint, GLint, GLint, *mut c_void) = match r.and_then(|r| {

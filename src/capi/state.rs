@@ -85,17 +85,22 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         if c.render.mode != GL_RENDER {
             return;
         }
-        let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else { return };
+        let Some((w, h)) = c.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
+            return c.no_framebuffer(false);
+        };
         let rect = c.scissor_rect(w, h);
         let st = c.state.clone();
+        // A framebuffer object's color image has only its format's components.
+        let ch = c.draw_channels();
+        let color_mask = [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i]);
         let Some(r) = c.renderer.as_mut() else { return };
         if mask & GL_ACCUM_BUFFER_BIT != 0 {
             crate::framebuffer::accum::clear(&mut r.pixels(), st.clear_accum, rect);
         }
-        let color_on = st.draw_buffer != GL_NONE && st.color_mask.iter().any(|&m| m);
+        let color_on = st.draw_buffer != GL_NONE && color_mask.iter().any(|&m| m);
         let cmd = ClearCmd {
             rect,
-            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.clear_color, st.color_mask)),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.clear_color, color_mask)),
             // The buffers of the draw target, taken when the tile records it.
             color_bufs: 0,
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
@@ -302,7 +307,39 @@ pub unsafe extern "C" fn glReadPixels(
         let buf = c.read_color_buffer();
         let t = crate::context::pixels::Transfer::new(&c.state.pixel);
         let transfer = (!t.is_identity()).then_some(&t);
-        let Some(r) = c.renderer.as_mut() else { return };
+        if !c.fbo_complete_or_error(true) {
+            return;
+        }
+        let color = !matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX | GL_DEPTH_STENCIL);
+        if color && !c.read_color_or_error() {
+            return;
+        }
+        let Some(r) = crate::context::fbo::read_renderer_of(&mut c.fbo, &mut c.renderer) else { return };
+        if format == GL_DEPTH_STENCIL || ty == GL_UNSIGNED_INT_24_8 {
+            // EXT_packed_depth_stencil's groups: UNSIGNED_INT_24_8 with DEPTH_STENCIL only.
+            if format != GL_DEPTH_STENCIL {
+                return c.set_error(GL_INVALID_OPERATION);
+            }
+            if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
+                return c.set_error(e);
+            }
+            let img = crate::texture::upload::ClientImage { dims: 2, width, height, depth: 1, format, ty };
+            let n = match crate::texture::upload::client_extent(&img, &pack) {
+                Ok(n) => n,
+                Err(e) => return c.set_error(e),
+            };
+            if pixels.is_null() || n == 0 {
+                return;
+            }
+            // SAFETY: the pack state describes n bytes at `pixels`, which the application
+            // provides (glReadPixels contract).
+            let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+            let res = crate::framebuffer::depth_stencil::read(&r.pixels(), (x, y, width, height), &pack, transfer, dst);
+            if let Err(e) = res {
+                c.set_error(e);
+            }
+            return;
+        }
         let checked = {
             // Rasterizes what is recorded first.
             let fb = &r.pixels_of(buf);
@@ -333,7 +370,9 @@ pub extern "C" fn glPushAttrib(mask: GLbitfield) {
 pub extern "C" fn glPopAttrib() {
     with_ctx_list_outside(move |c| {
         let Some((mask, saved)) = c.attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
+        let buffers = (c.state.draw_buffer, c.state.read_buffer);
         crate::context::attrib::restore(&mut c.state, &saved, mask);
+        c.restored_buffers(buffers);
         c.update_draw_target();
         c.invalidate();
     })

@@ -36,6 +36,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
         }
         // SAFETY: n names at a non-null pointer (glDeleteTextures contract).
         let names: Vec<u32> = (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(textures.add(i)) }).collect();
+        c.fbo_textures_deleted(&names);
         c.state.texture.delete(&names);
         c.invalidate();
     })
@@ -100,6 +101,7 @@ fn proxy_image(
         internal_format: internal,
         base,
         data: Vec::new(),
+        stencil: None,
     });
 }
 
@@ -181,6 +183,7 @@ unsafe fn tex_image(
             Ok(i) => i,
             Err(e) => return c.set_error(e),
         };
+        let name = c.fbo_before_bound_texture(ti);
         let err = {
             let mut obj = c.state.texture.bound_mut(ti);
             obj.set_image(face, level, Some(image));
@@ -194,6 +197,7 @@ unsafe fn tex_image(
         if let Some(e) = err {
             c.set_error(e);
         }
+        c.fbo_after_texture(name);
         c.invalidate();
     })
 }
@@ -271,6 +275,7 @@ unsafe fn tex_sub_image(
         let bound = c.state.texture.bound(ti);
         let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
         let (w, h, d, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
+        let has_stencil = dst.stencil.is_some();
         // Released before the write, so the object is not copied for this reference.
         drop(bound);
         // Offsets are relative to the border (3.8.2); the border itself is not stored.
@@ -289,6 +294,16 @@ unsafe fn tex_sub_image(
             Ok(t) => t,
             Err(e) => return c.set_error(e),
         };
+        // A DEPTH_STENCIL image takes the stencil indices too (0 from depth-only data).
+        let stencil = if has_stencil {
+            match crate::texture::upload::depth_stencil::unpack_stencil(bytes, &img, unpack) {
+                Ok(s) => s,
+                Err(e) => return c.set_error(e),
+            }
+        } else {
+            Vec::new()
+        };
+        let name = c.fbo_before_bound_texture(ti);
         {
             let mut obj = c.state.texture.bound_mut(ti);
             let gen = obj.generate_mipmap && level == obj.base_level;
@@ -299,6 +314,9 @@ unsafe fn tex_sub_image(
                         let s = (z * sh + y) * sw;
                         let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
                         dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                        if let Some(plane) = dst.stencil.as_mut() {
+                            plane[t..t + sw].copy_from_slice(&stencil[s..s + sw]);
+                        }
                     }
                 }
             }
@@ -306,6 +324,7 @@ unsafe fn tex_sub_image(
                 let _ = obj.generate_mipmaps(level);
             }
         }
+        c.fbo_after_texture(name);
         c.invalidate();
     })
 }
@@ -549,7 +568,10 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         GL_TEXTURE_ALPHA_SIZE => sizes.alpha as f32,
         GL_TEXTURE_LUMINANCE_SIZE => sizes.luminance as f32,
         GL_TEXTURE_INTENSITY_SIZE => sizes.intensity as f32,
+        // A DEPTH_STENCIL image's depth values are 24-bit ones (EXT_packed_depth_stencil).
+        GL_TEXTURE_DEPTH_SIZE if img.is_some_and(|i| i.stencil.is_some()) => 24.0,
         GL_TEXTURE_DEPTH_SIZE => sizes.depth as f32,
+        GL_TEXTURE_STENCIL_SIZE => img.map_or(0.0, |i| if i.stencil.is_some() { 8.0 } else { 0.0 }),
         GL_TEXTURE_COMPRESSED => 0.0,
         _ => {
             c.set_error(GL_INVALID_ENUM);
@@ -763,7 +785,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// the framebuffer read as 0 (undefined in GL).
 fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
     let buf = c.read_color_buffer();
-    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels_of(buf)) else {
+    let Some(fb) = c.read_renderer().map(|r| r.pixels_of(buf)) else {
         return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
@@ -800,7 +822,7 @@ fn read_rect(
 /// for glCopyTexImage of depth components; GL_INVALID_OPERATION without a depth buffer
 /// (3.8.2). Pixels outside the framebuffer read as 0.
 fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f32; 4]>, GLenum> {
-    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
+    let Some(fb) = c.read_renderer().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
     let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
     let max = depth.max_value() as f64;
     Ok(read_rect(&fb, [x, y, w, h], [0.0, 0.0, 0.0, 1.0], |idx| {
@@ -811,6 +833,14 @@ fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f3
         // Stored depth d of 2^n - 1 maps to d / (2^n - 1) (2.11.1), rounded to f32.
         [(d / max) as f32, 0.0, 0.0, 1.0]
     }))
+}
+
+/// Stencil indices of the read framebuffer's rectangle (rows bottom-up), for copies into
+/// DEPTH_STENCIL images; 0 outside the framebuffer or without a stencil buffer.
+fn read_stencil(c: &mut Context, [x, y, w, h]: [i32; 4]) -> Vec<u8> {
+    let Some(fb) = c.read_renderer().map(|r| r.pixels()) else { return vec![0; (w.max(0) * h.max(0)) as usize] };
+    let Some(s) = fb.stencil.as_ref() else { return vec![0; (w.max(0) * h.max(0)) as usize] };
+    read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| [s[idx] as f32, 0.0, 0.0, 0.0]).iter().map(|p| p[0] as u8).collect()
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -827,8 +857,14 @@ fn copy_tex_image(
     border: i32,
 ) {
     let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+    if !c.fbo_complete_or_error(true) {
+        return;
+    }
     // Depth internal formats copy the depth buffer (3.8.2), as DEPTH_COMPONENT floats.
     let depth = crate::texture::format::base_format(internal) == Some(crate::texture::format::Base::Depth);
+    if !depth && !c.read_color_or_error() {
+        return;
+    }
     let format = if depth { GL_DEPTH_COMPONENT } else { GL_RGBA };
     let img = ClientImage { dims, width: w, height: h, depth: 1, format, ty: GL_FLOAT };
     if let Err(e) = check_tex_image(target, level, internal, border, &img) {
@@ -846,10 +882,17 @@ fn copy_tex_image(
     let comps = if depth { 1 } else { 4 };
     let bytes: Vec<u8> = px.iter().flat_map(|p| p[..comps].iter().flat_map(|v| v.to_ne_bytes())).collect();
     let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
-    let image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
+    let mut image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
         Err(e) => return c.set_error(e),
     };
+    if image.stencil.is_some() {
+        // DEPTH_STENCIL: the stencil indices come along (inside the border).
+        let b = border.max(0);
+        let inner_h = if dims >= 2 { h - 2 * b } else { 1 };
+        image.stencil = Some(read_stencil(c, [x + b, y + if dims >= 2 { b } else { 0 }, w - 2 * b, inner_h]));
+    }
+    let name = c.fbo_before_bound_texture(ti);
     {
         let mut obj = c.state.texture.bound_mut(ti);
         obj.set_image(face, level, Some(image));
@@ -857,6 +900,7 @@ fn copy_tex_image(
             let _ = obj.generate_mipmaps(level);
         }
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -904,6 +948,10 @@ fn copy_tex_sub_image(
     if w < 0 || h < 0 {
         return c.set_error(GL_INVALID_VALUE);
     }
+    if !c.fbo_complete_or_error(true) {
+        return;
+    }
+    let name = c.fbo_before_bound_texture(ti);
     let bound = c.state.texture.bound(ti);
     let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
     let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
@@ -911,7 +959,12 @@ fn copy_tex_sub_image(
     if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td || x0 + w > tw || y0 + h > th {
         return c.set_error(GL_INVALID_VALUE);
     }
+    let has_stencil = dst.stencil.is_some();
     drop(bound);
+    if base != crate::texture::format::Base::Depth && !c.read_color_or_error() {
+        return;
+    }
+    let stencil = if has_stencil { read_stencil(c, [x, y, w, h]) } else { Vec::new() };
     let px = if base == crate::texture::format::Base::Depth {
         match read_depth(c, x, y, w, h) {
             Ok(px) => px,
@@ -929,6 +982,9 @@ fn copy_tex_sub_image(
                     let t = ((z0 as usize * th as usize) + y0 as usize + j) * tw as usize + x0 as usize + i;
                     let p = px[j * w as usize + i];
                     dst.data[t] = crate::texture::format::encode(base, crate::texture::format::select(base, p));
+                    if let Some(plane) = dst.stencil.as_mut() {
+                        plane[t] = stencil[j * w as usize + i];
+                    }
                 }
             }
         }
@@ -936,6 +992,7 @@ fn copy_tex_sub_image(
             let _ = obj.generate_mipmaps(level);
         }
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -995,6 +1052,7 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
             return c.set_error(e);
         }
+        c.fbo_before_bound_texture(ti);
         let bound = c.state.texture.bound(ti);
         let Some(img) = bound.image(face, level) else { return };
         let dims = crate::texture::object::target_dims(target).unwrap_or(2);
@@ -1009,7 +1067,19 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         // SAFETY: the pack state describes n bytes at `pixels`, which the application
         // provides (glGetTexImage contract).
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
-        if let Err(e) = crate::texture::upload::pack_image(&img.data, img.base, &ci, &c.state.pack, dst) {
+        let packed = if format == GL_DEPTH_STENCIL {
+            // EXT_packed_depth_stencil: from a DEPTH_STENCIL image only.
+            match img.stencil.as_ref() {
+                Some(s) => crate::texture::upload::depth_stencil::pack(&ci, &c.state.pack, dst, |i| {
+                    let d = f32::from_bits(img.data[i]) as f64;
+                    (crate::texture::upload::depth_stencil::to_depth24(d), s[i])
+                }),
+                None => Err(GL_INVALID_OPERATION),
+            }
+        } else {
+            crate::texture::upload::pack_image(&img.data, img.base, &ci, &c.state.pack, dst)
+        };
+        if let Err(e) = packed {
             c.set_error(e);
         }
     })

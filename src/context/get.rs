@@ -54,7 +54,13 @@ impl Context {
         use Value::*;
         let st = &self.state;
         let fb = self.renderer.as_ref().map(|r| r.fb());
-        let bits = fb.map_or([0; 4], |f| f.kind.bits());
+        // A framebuffer object's: its first color image's bits, its depth and stencil bits
+        // (4.4.5; all 0 while incomplete).
+        let fbo_bits = (self.fbo.draw != 0).then(|| self.fbo.draw_real.as_ref().map_or([0; 6], |r| r.bits));
+        let bits = match fbo_bits {
+            Some(b) => [b[0], b[1], b[2], b[3]],
+            None => fb.map_or([0; 4], |f| f.kind.bits()),
+        };
         let one = |v: i64| Some(Int(vec![v]));
         let tex_depth = self.texture[st.texture.active].depth() as i64;
         Some(match pname {
@@ -96,15 +102,25 @@ impl Context {
             GL_GREEN_BITS => return one(bits[1] as i64),
             GL_BLUE_BITS => return one(bits[2] as i64),
             GL_ALPHA_BITS => return one(bits[3] as i64),
-            GL_DEPTH_BITS => return one(fb.map_or(0, |f| f.depth_bits()) as i64),
-            GL_STENCIL_BITS => return one(if fb.is_some_and(|f| f.stencil.is_some()) { 8 } else { 0 }),
+            GL_DEPTH_BITS => return one(fbo_bits.map_or(fb.map_or(0, |f| f.depth_bits() as i32), |b| b[4]) as i64),
+            GL_STENCIL_BITS => {
+                return one(
+                    fbo_bits.map_or(if fb.is_some_and(|f| f.stencil.is_some()) { 8 } else { 0 }, |b| b[5]) as i64
+                )
+            }
             // The accumulation buffer stores f32 channels.
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
                 return one(if fb.is_some_and(|f| f.accum.is_some()) { 32 } else { 0 })
             }
             GL_INDEX_BITS | GL_AUX_BUFFERS => return one(0),
             GL_RGBA_MODE => Bool(vec![true]),
-            GL_DOUBLEBUFFER => Bool(vec![fb.is_some_and(|f| f.back.is_some())]),
+            GL_DOUBLEBUFFER => Bool(vec![fbo_bits.is_none() && fb.is_some_and(|f| f.back.is_some())]),
+            GL_DRAW_FRAMEBUFFER_BINDING => return one(self.fbo.draw as i64),
+            GL_READ_FRAMEBUFFER_BINDING => return one(self.fbo.read as i64),
+            GL_RENDERBUFFER_BINDING => return one(self.fbo.renderbuffer as i64),
+            GL_MAX_RENDERBUFFER_SIZE => return one(super::fbo::MAX_RENDERBUFFER_SIZE as i64),
+            GL_MAX_COLOR_ATTACHMENTS => return one(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
+            GL_MAX_SAMPLES => return one(super::fbo::MAX_SAMPLES as i64),
             GL_INDEX_MODE | GL_STEREO => Bool(vec![false]),
             GL_DRAW_BUFFER => return one(st.draw_buffer as i64),
             GL_READ_BUFFER => return one(st.read_buffer as i64),

@@ -6,9 +6,12 @@
 
 pub mod arrays;
 pub mod attrib;
+pub mod blit;
 pub mod buffer;
 pub mod caps;
 pub mod eval;
+pub mod fbo;
+pub mod fbo_cmd;
 pub mod get;
 pub mod lighting;
 pub mod list;
@@ -366,6 +369,8 @@ pub struct Context {
     pub eval_maps: eval::Maps,
     /// glRenderMode, selection and feedback (5.2, 5.3).
     pub render: select::RenderModeState,
+    /// Framebuffer and renderbuffer objects, their bindings and framebuffers.
+    pub fbo: fbo::FboState,
 }
 
 impl Context {
@@ -398,6 +403,7 @@ impl Context {
             queries: query::QueryState::default(),
             eval_maps: eval::Maps::default(),
             render: select::RenderModeState::default(),
+            fbo: fbo::FboState::default(),
         }
     }
 
@@ -424,7 +430,7 @@ impl Context {
     /// or format changed; the first attachment also sets viewport and scissor to its size.
     pub fn bind_drawable(&mut self, d: Drawable) -> bool {
         let kind = d.color_kind();
-        let needs_new = match &self.renderer {
+        let needs_new = match self.window_renderer() {
             Some(r) => r.fb().width != d.width || r.fb().height != d.height || r.fb().kind != kind,
             None => true,
         };
@@ -440,7 +446,7 @@ impl Context {
                 Some(fb) => fb,
                 None => return false,
             };
-            self.renderer = Some(Renderer::new(fb));
+            *self.window_renderer_slot() = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
             self.state.viewport = [0, 0, d.width, d.height];
@@ -457,13 +463,14 @@ impl Context {
     /// A new storage gets a new renderer, after what was recorded for the old one is
     /// rasterized; the first framebuffer also sets viewport and scissor to its size.
     pub fn attach_shared(&mut self, fb: Framebuffer) {
-        let same = self.renderer.as_ref().is_some_and(|r| r.fb().same_storage(&fb));
+        let same = self.window_renderer().is_some_and(|r| r.fb().same_storage(&fb));
         let (w, h) = (fb.width, fb.height);
         if !same {
-            if let Some(r) = self.renderer.as_mut() {
+            let slot = self.window_renderer_slot();
+            if let Some(r) = slot.as_mut() {
                 r.flush();
             }
-            self.renderer = Some(Renderer::new(fb));
+            *slot = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
             self.state.viewport = [0, 0, w, h];
@@ -490,6 +497,9 @@ impl Context {
     /// The color buffer glReadBuffer's mode names (4.3.2: GL_FRONT and GL_LEFT are the front
     /// left buffer).
     pub fn read_color_buffer(&self) -> ColorBuffer {
+        if let Some(b) = self.fbo_read_buffer() {
+            return b;
+        }
         match self.state.read_buffer {
             GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
             _ => ColorBuffer::Front,
@@ -514,11 +524,18 @@ impl Context {
         }
     }
 
-    /// glFlush/glFinish: rasterize and copy the image into the caller's buffer.
+    /// glFlush/glFinish: rasterize and copy the image into the caller's buffer. What was
+    /// drawn into framebuffer objects' texture images is copied into the textures (other
+    /// contexts sharing them may read them after this).
     pub fn finish(&mut self) {
-        match (self.renderer.as_mut(), self.drawable.as_ref()) {
+        if self.fbo.draw != 0 {
+            self.fbo_sync();
+        }
+        let d = self.drawable;
+        match (self.window_renderer_mut(), d.as_ref()) {
             (Some(r), Some(d)) => r.finish_into(d),
-            _ => self.flush_raster(),
+            (Some(r), None) => r.flush(),
+            _ => {}
         }
     }
 
@@ -546,7 +563,11 @@ impl Context {
         let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
             depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth_func, write: st.depth_mask }),
-            color_mask: st.color_mask,
+            color_mask: {
+                // A framebuffer object's color image writes only the components it has.
+                let ch = self.draw_channels();
+                [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i])
+            },
             draw_buffer_none: st.draw_buffer == GL_NONE,
             draw_both: matches!(st.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
                 && self.draw_target() == Some(ColorTarget::Both),
@@ -837,7 +858,7 @@ impl Context {
         }
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
             self.batch.clear();
-            return;
+            return self.no_framebuffer(false);
         };
         // The fragment parameters only when the snapshot must be made (every glEnd of many
         // small blocks had built and copied them); what the vertex stage needs of them

@@ -71,6 +71,8 @@ enum Kind {
     Color,
     Depth,
     Stencil,
+    /// EXT_packed_depth_stencil's DEPTH_STENCIL: depth and stencil together.
+    DepthStencil,
 }
 
 /// The pixels of a rectangle before zoom: read from client memory or copied from the
@@ -84,6 +86,7 @@ enum CopiedRect {
     Color(Vec<[f32; 4]>, usize),
     Depth(Vec<f32>, usize),
     Stencil(Vec<u8>, usize),
+    DepthStencil(Vec<f32>, Vec<u8>, usize),
 }
 
 /// RGBA of the color buffer at index `i`, exactly as stored.
@@ -117,8 +120,11 @@ impl Context {
 
     /// `rect` clipped to the framebuffer and scissor box, and 2^bits - 1 of the depth
     /// buffer; None when nothing is left (or there is no framebuffer).
-    fn pixel_clip(&self, rect: Rect) -> Option<(Rect, f64)> {
-        let r = self.renderer.as_ref()?;
+    fn pixel_clip(&mut self, rect: Rect) -> Option<(Rect, f64)> {
+        let Some(r) = self.renderer.as_ref() else {
+            self.no_framebuffer(false);
+            return None;
+        };
         let clip = rect.intersect(self.scissor_rect(r.fb().width, r.fb().height));
         let dmax = r.fb().depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
         (!clip.is_empty()).then_some((clip, dmax))
@@ -226,10 +232,14 @@ impl Context {
 
     /// Errors of glDrawPixels/glCopyPixels for a kind: no depth or stencil buffer.
     fn check_buffers(&mut self, kind: Kind) -> bool {
-        let Some(fb) = self.renderer.as_ref().map(|r| r.fb()) else { return false };
+        let Some(fb) = self.renderer.as_ref().map(|r| r.fb()) else {
+            self.no_framebuffer(false);
+            return false;
+        };
         let ok = match kind {
             Kind::Depth => fb.depth.is_some(),
             Kind::Stencil => fb.stencil.is_some(),
+            Kind::DepthStencil => fb.depth.is_some() && fb.stencil.is_some(),
             Kind::Color => true,
         };
         if !ok {
@@ -247,6 +257,7 @@ impl Context {
         }
         let t = Transfer::new(&self.state.pixel);
         let swm = self.state.stencil_writemask as u8;
+        let dwrite = self.state.depth_mask;
         let map = |x: i32, y: i32| (zoom_src(origin[0], zoom[0], w, x), zoom_src(origin[1], zoom[1], h, y));
         self.draw_rect(rect, |clip, dmax| {
             Ok(match (kind, src) {
@@ -282,6 +293,31 @@ impl Context {
                     })?,
                     swm,
                 ),
+                (Kind::DepthStencil, Source::Client(rd, _)) => PixelData::DepthStencil {
+                    depth: try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        depth_units(t.depth(rd.depth(n, m)), dmax)
+                    })?,
+                    stencil: try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        // The group's low 8 bits (UNSIGNED_INT_24_8).
+                        t.stencil(rd.index(n, m) & 0xFF) as u8
+                    })?,
+                    write_mask: swm,
+                    depth_write: dwrite,
+                },
+                (_, Source::Copied(CopiedRect::DepthStencil(d, s, sw))) => PixelData::DepthStencil {
+                    depth: try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        depth_units(d[m * sw + n], dmax)
+                    })?,
+                    stencil: try_fill(clip, |x, y| {
+                        let (n, m) = map(x, y);
+                        s[m * sw + n]
+                    })?,
+                    write_mask: swm,
+                    depth_write: dwrite,
+                },
             })
         });
     }
@@ -304,6 +340,7 @@ impl Context {
         let kind = match format {
             GL_DEPTH_COMPONENT => Kind::Depth,
             GL_STENCIL_INDEX => Kind::Stencil,
+            GL_DEPTH_STENCIL => Kind::DepthStencil,
             _ => Kind::Color,
         };
         if !self.check_buffers(kind) || !self.state.raster.valid {
@@ -330,6 +367,7 @@ impl Context {
             GL_COLOR => Kind::Color,
             GL_DEPTH => Kind::Depth,
             GL_STENCIL => Kind::Stencil,
+            GL_DEPTH_STENCIL => Kind::DepthStencil,
             _ => return self.set_error(GL_INVALID_ENUM),
         };
         if w < 0 || h < 0 {
@@ -342,8 +380,24 @@ impl Context {
             return self.raster_feedback(GL_COPY_PIXEL_TOKEN);
         }
         let buf = self.read_color_buffer();
-        let Some(guard) = self.renderer.as_mut().map(|r| r.pixels_of(buf)) else { return };
+        if !self.fbo_complete_or_error(true) || kind == Kind::Color && !self.read_color_or_error() {
+            return;
+        }
+        let reader = super::fbo::read_renderer_of(&mut self.fbo, &mut self.renderer);
+        let Some(guard) = reader.map(|r| r.pixels_of(buf)) else { return };
         let fb: &Framebuffer = &guard;
+        // The read framebuffer needs the buffer too (it may be another one than the draw
+        // framebuffer).
+        let missing = match kind {
+            Kind::Depth => fb.depth.is_none(),
+            Kind::Stencil => fb.stencil.is_none(),
+            Kind::DepthStencil => fb.depth.is_none() || fb.stencil.is_none(),
+            Kind::Color => false,
+        };
+        if missing {
+            drop(guard);
+            return self.set_error(GL_INVALID_OPERATION);
+        }
         let src = Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
             x0: 0,
             y0: 0,
@@ -394,6 +448,18 @@ impl Context {
                     v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
                     grid(&mut |k| v.push(t.stencil(s[k] as i64) as u8));
                     CopiedRect::Stencil(v, sw)
+                }
+                Kind::DepthStencil => {
+                    let (d, s) = (fb.depth.as_ref().expect("checked"), fb.stencil.as_ref().expect("checked"));
+                    let max = d.max_value() as f64;
+                    let (mut dv, mut sv) = (Vec::new(), Vec::new());
+                    dv.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
+                    sv.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
+                    grid(&mut |k| {
+                        dv.push(t.depth((d.get(k) as f64 / max) as f32).max(0.0).min(1.0));
+                        sv.push(t.stencil(s[k] as i64) as u8);
+                    });
+                    CopiedRect::DepthStencil(dv, sv, sw)
                 }
             })
         })();

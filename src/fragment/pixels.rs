@@ -24,6 +24,10 @@ pub enum PixelData {
     Depth(Vec<u32>),
     /// Stencil indices after transfer, and the stencil write mask.
     Stencil(Vec<u8>, u8),
+    /// DEPTH_STENCIL (EXT_packed_depth_stencil): depth in buffer units and stencil indices,
+    /// written through the stencil write mask and the depth mask, bypassing every other
+    /// fragment operation.
+    DepthStencil { depth: Vec<u32>, stencil: Vec<u8>, write_mask: u8, depth_write: bool },
 }
 
 /// A bitmap's bits, one per window pixel of `rect`, in words aligned to window x: bit
@@ -165,6 +169,27 @@ fn stencil_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     f.mask = 0;
 }
 
+/// DEPTH_STENCIL images: write depth and stencil through their masks; nothing else applies.
+fn depth_stencil_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    let img = image(ctx);
+    let PixelData::DepthStencil { depth, stencil, write_mask, depth_write } = &img.data else { return };
+    for i in bits(f.mask) {
+        let (x, y) = (f.x0 + (i & 7) as i32, f.y0 + (i >> 3) as i32);
+        let k = img.at(f, i);
+        if let Some(row) = v.stencil(x, y, 1) {
+            row[0] = (row[0] & !write_mask) | (stencil[k] & write_mask);
+        }
+        if *depth_write {
+            match v.depth(x, y, 1) {
+                Some(DepthRow::D16(b)) => b[0] = depth[k] as u16,
+                Some(DepthRow::D24(b)) | Some(DepthRow::D32(b)) => b[0] = depth[k],
+                None => {}
+            }
+        }
+    }
+    f.mask = 0;
+}
+
 /// The snapshot of a pixel rectangle: `p` as for other primitives (polygon stipple and
 /// antialiasing coverage do not apply), the image attached, the stages as the module doc
 /// says. Without an image, a bitmap's: its bits are its coverage, so one snapshot serves
@@ -179,6 +204,11 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::s
     let (is_color, is_depth) = match img.as_deref().map(|i| &i.data) {
         Some(PixelData::Stencil(..)) => {
             ds.stages = vec![stencil_write as Stage];
+            ds.pixels = img;
+            return ds;
+        }
+        Some(PixelData::DepthStencil { .. }) => {
+            ds.stages = vec![depth_stencil_write as Stage];
             ds.pixels = img;
             return ds;
         }

@@ -7,8 +7,11 @@
 //! caller's buffer can hold.
 
 pub mod accum;
+pub mod attach;
+pub mod blit;
 pub mod clear;
 pub mod copy_out;
+pub mod depth_stencil;
 pub mod read_pixels;
 pub mod shared;
 pub mod storage;
@@ -97,6 +100,22 @@ pub enum ColorData {
     F32(PixelBuf<[f32; 4]>),
 }
 
+impl ColorData {
+    /// Another handle on the same storage.
+    ///
+    /// # Safety
+    /// As [`PixelBuf::share`].
+    pub unsafe fn share(&self) -> ColorData {
+        // SAFETY: forwarded contract.
+        unsafe {
+            match self {
+                ColorData::U8(b) => ColorData::U8(b.share()),
+                ColorData::F32(b) => ColorData::F32(b.share()),
+            }
+        }
+    }
+}
+
 /// Depth storage, values in [0, 2^bits - 1].
 pub enum DepthData {
     D16(PixelBuf<u16>),
@@ -113,6 +132,48 @@ impl DepthData {
             DepthData::D32(_) => 32,
         }
     }
+    /// Another handle on the same storage.
+    ///
+    /// # Safety
+    /// As [`PixelBuf::share`].
+    pub unsafe fn share(&self) -> DepthData {
+        // SAFETY: forwarded contract.
+        unsafe {
+            match self {
+                DepthData::D16(b) => DepthData::D16(b.share()),
+                DepthData::D24(b) => DepthData::D24(b.share()),
+                DepthData::D32(b) => DepthData::D32(b.share()),
+            }
+        }
+    }
+
+    /// Zeroed storage of `n` values of `bits` (16, 24 or 32) bits; None if memory is short.
+    pub fn new(bits: u32, n: usize) -> Option<DepthData> {
+        Some(match bits {
+            16 => DepthData::D16(PixelBuf::try_new(n, 0)?),
+            24 => DepthData::D24(PixelBuf::try_new(n, 0)?),
+            _ => DepthData::D32(PixelBuf::try_new(n, 0)?),
+        })
+    }
+
+    /// The value at `i`.
+    #[inline]
+    pub fn get(&self, i: usize) -> u32 {
+        match self {
+            DepthData::D16(b) => b[i] as u32,
+            DepthData::D24(b) | DepthData::D32(b) => b[i],
+        }
+    }
+
+    /// Store `v` (at most [`DepthData::max_value`]) at `i`.
+    #[inline]
+    pub fn set(&mut self, i: usize, v: u32) {
+        match self {
+            DepthData::D16(b) => b[i] = v as u16,
+            DepthData::D24(b) | DepthData::D32(b) => b[i] = v,
+        }
+    }
+
     /// Largest storable value, 2^bits - 1.
     pub fn max_value(&self) -> u32 {
         match self {
@@ -168,14 +229,26 @@ impl Framebuffer {
         let color = color_storage(kind, n)?;
         let depth = match depth_bits {
             0 => None,
-            16 => Some(DepthData::D16(PixelBuf::try_new(n, 0)?)),
-            24 => Some(DepthData::D24(PixelBuf::try_new(n, 0)?)),
-            _ => Some(DepthData::D32(PixelBuf::try_new(n, 0)?)),
+            b => Some(DepthData::new(b, n)?),
         };
         let stencil = if stencil { Some(PixelBuf::try_new(n, 0u8)?) } else { None };
         let accum = if accum { Some(PixelBuf::try_new(n, [0.0f32; 4])?) } else { None };
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
         Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum, lazy, share: None })
+    }
+
+    /// A framebuffer of existing buffers (a framebuffer object's images, each `width` x
+    /// `height`), with no back or accumulation buffer. None if memory is short.
+    pub fn from_parts(
+        width: i32,
+        height: i32,
+        kind: ColorKind,
+        color: ColorData,
+        depth: Option<DepthData>,
+        stencil: Option<PixelBuf<u8>>,
+    ) -> Option<Self> {
+        let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
+        Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum: None, lazy, share: None })
     }
 
     /// The same made shareable ([`Framebuffer::shared_handle`]), with `share` describing how
@@ -193,21 +266,13 @@ impl Framebuffer {
         // threads' segments, which run one at a time, or under `FbShare::exclusive`, whatever
         // handle a renderer holds (`shared.rs`), so accesses through the handles never overlap.
         unsafe {
-            let color = |c: &ColorData| match c {
-                ColorData::U8(b) => ColorData::U8(b.share()),
-                ColorData::F32(b) => ColorData::F32(b.share()),
-            };
             Some(Framebuffer {
                 width: self.width,
                 height: self.height,
                 kind: self.kind,
-                color: color(&self.color),
-                back: self.back.as_ref().map(color),
-                depth: self.depth.as_ref().map(|d| match d {
-                    DepthData::D16(b) => DepthData::D16(b.share()),
-                    DepthData::D24(b) => DepthData::D24(b.share()),
-                    DepthData::D32(b) => DepthData::D32(b.share()),
-                }),
+                color: self.color.share(),
+                back: self.back.as_ref().map(|c| c.share()),
+                depth: self.depth.as_ref().map(|d| d.share()),
                 stencil: self.stencil.as_ref().map(|b| b.share()),
                 accum: self.accum.as_ref().map(|b| b.share()),
                 lazy: self.lazy.share(),
@@ -279,7 +344,7 @@ impl Framebuffer {
 }
 
 /// A zeroed color buffer of `n` pixels.
-fn color_storage(kind: ColorKind, n: usize) -> Option<ColorData> {
+pub fn color_storage(kind: ColorKind, n: usize) -> Option<ColorData> {
     Some(match kind {
         ColorKind::RgbaF32 => ColorData::F32(PixelBuf::try_new(n, [0.0; 4])?),
         _ => ColorData::U8(PixelBuf::try_new(n, 0)?),

@@ -73,6 +73,18 @@ impl FbShare {
         })
     }
 
+    /// The share of a framebuffer object's images, which nothing shows: `owner` is the
+    /// raster pool's side of every renderer drawing into the images of one object namespace
+    /// (an image may be attached to several framebuffer objects and drawn through several
+    /// contexts, so all of them are ordered as one storage).
+    pub(crate) fn offscreen(owner: Arc<Owner>) -> FbShare {
+        FbShare {
+            owner,
+            shown: Mutex::new(Shown { image: Vec::new(), format: GL_RGBA, width: 0, height: 0, front_stale: false }),
+            front_dirty: AtomicBool::new(false),
+        }
+    }
+
     /// Exclusive access to the storage's pixels (see the module doc). The holder must not
     /// wait for the raster threads.
     pub(crate) fn exclusive(&self) -> Exclusive {

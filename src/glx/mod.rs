@@ -563,7 +563,7 @@ pub(crate) fn swap_buffers(dpy: *mut Display, draw: Xid) -> Result<(), Failure> 
     if here {
         // A context drawing into the front buffer goes on from what the swap showed.
         with_ctx(|c| {
-            if let Some(r) = c.renderer.as_mut() {
+            if let Some(r) = c.window_renderer_mut() {
                 r.sync_front();
             }
         });
@@ -601,7 +601,7 @@ fn resize_current(cur: Current) {
         && w <= crate::context::MAX_SIZE
         && h <= crate::context::MAX_SIZE;
     let attached =
-        with_ctx(|c| c.renderer.as_ref().is_some_and(|r| s.fb.as_ref().is_some_and(|f| r.fb().same_storage(f))));
+        with_ctx(|c| c.window_renderer().is_some_and(|r| s.fb.as_ref().is_some_and(|f| r.fb().same_storage(f))));
     if resized || !attached {
         // SAFETY: current in this thread, so alive.
         let ctx = unsafe { &*cur.ctx };

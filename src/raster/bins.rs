@@ -517,6 +517,9 @@ pub struct Renderer {
     /// The color buffers what is recorded draws into: fixed between flushes, so a segment
     /// (and a frame rasterized here) writes one target.
     target: ColorTarget,
+    /// Something was drawn or written since [`Renderer::take_drawn`] last asked (a framebuffer
+    /// object's texture images are copied back only then).
+    drawn: bool,
 }
 
 impl Drop for Renderer {
@@ -543,7 +546,32 @@ impl Renderer {
             owner,
             exposed: false,
             target: ColorTarget::Front,
+            drawn: false,
         }
+    }
+
+    /// Whether anything was drawn into the framebuffer (or written through
+    /// [`Renderer::note_written`]) since the last call.
+    pub fn take_drawn(&mut self) -> bool {
+        std::mem::take(&mut self.drawn)
+    }
+
+    /// Keep the storage free of pending lazy clears after every flush, as for storage the
+    /// application holds: a framebuffer object's images are also reached through other
+    /// framebuffers (each with pending clears of its own) and copied into textures.
+    pub fn keep_resolved(&mut self) {
+        self.exposed = true;
+    }
+
+    /// After a flush, forget the current snapshot, so that nothing here holds the texture
+    /// objects it samples (which would make the next change to them copy the object).
+    pub fn release_snapshots(&mut self) {
+        self.flush();
+        self.invalidate_state();
+        let f = &mut self.rec.frame;
+        let next = f.state_base.wrapping_add(f.states.len() as u32);
+        f.clear();
+        f.state_base = next;
     }
 
     /// Draw into `t` from now on (the front buffer when there is no back one): what is
@@ -568,7 +596,8 @@ impl Renderer {
     }
 
     /// `b` was written directly (through [`Renderer::pixels_of`]).
-    pub fn note_written(&self, b: ColorBuffer) {
+    pub fn note_written(&mut self, b: ColorBuffer) {
+        self.drawn = true;
         if let (ColorBuffer::Front, Some(share)) = (self.fb.buffer(b), &self.fb.share) {
             share.note_front_drawn();
         }
@@ -576,7 +605,8 @@ impl Renderer {
 
     /// Work for the current target has reached (or is on its way to) the storage: a shown
     /// front buffer is out of date.
-    fn note_drawn(&self) {
+    fn note_drawn(&mut self) {
+        self.drawn = true;
         if self.target.bits() & ColorBuffer::Front.bit() != 0 {
             if let Some(share) = &self.fb.share {
                 share.note_front_drawn();

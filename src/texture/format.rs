@@ -61,6 +61,9 @@ pub fn base_format(internal: GLenum) -> Option<Base> {
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16
         | GL_COMPRESSED_RGBA => Base::Rgba,
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => Base::Depth,
+        // EXT_packed_depth_stencil: sampled as depth textures; the stencil values live beside
+        // the depth texels (`TexImage::stencil`).
+        GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => Base::Depth,
         _ => return None,
     })
 }

@@ -127,6 +127,9 @@ pub struct TexImage {
     pub internal_format: GLenum,
     pub base: Base,
     pub data: Vec<u32>,
+    /// The stencil values of a DEPTH_STENCIL image (EXT_packed_depth_stencil), one per texel
+    /// in the order of `data`; None for every other format.
+    pub stencil: Option<Vec<u8>>,
 }
 
 impl TexImage {
@@ -164,6 +167,10 @@ impl TexImage {
             return Err(GL_INVALID_VALUE);
         }
         let data = upload::unpack_image(src, &inner, &st, base)?;
+        let stencil = match internal {
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => Some(upload::depth_stencil::unpack_stencil(src, &inner, &st)?),
+            _ => None,
+        };
         Ok(TexImage {
             width: inner.width,
             height: inner.height,
@@ -172,6 +179,7 @@ impl TexImage {
             internal_format: internal,
             base,
             data,
+            stencil,
         })
     }
 
@@ -390,6 +398,20 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
         internal_format: src.internal_format,
         base: src.base,
         data,
+        // A depth/stencil image's stencil indices are not averaged: each texel takes the
+        // first of its block (GL leaves the generated stencil of such images undefined).
+        stencil: src.stencil.as_ref().map(|s| {
+            let (sw, sh) = (src.width as usize, src.height as usize);
+            let mut out = Vec::with_capacity(w as usize * h as usize * d as usize);
+            for z in 0..d as usize {
+                for y in 0..h as usize {
+                    for x in 0..w as usize {
+                        out.push(s[(z * tz * sh + y * ty) * sw + x * tx]);
+                    }
+                }
+            }
+            out
+        }),
     })
 }
 
@@ -407,6 +429,7 @@ mod tests {
             internal_format: internal,
             base,
             data: vec![word; (w * h * d) as usize],
+            stencil: None,
         }
     }
 

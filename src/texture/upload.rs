@@ -19,6 +19,7 @@
 //!
 //! [`format`]: super::format
 
+pub mod depth_stencil;
 pub mod rect;
 
 use super::format::{self, Base};
@@ -45,6 +46,9 @@ const A: u8 = 3;
 const L: u8 = 4;
 const D: u8 = 5;
 const I: u8 = 6;
+/// The stencil index of a DEPTH_STENCIL group (EXT_packed_depth_stencil): not a color or
+/// depth component; `depth_stencil` reads it.
+const S: u8 = 7;
 
 /// The components of `format`, in element order (table 3.6), or None for an invalid format.
 fn channels(format: GLenum) -> Option<&'static [u8]> {
@@ -61,6 +65,7 @@ fn channels(format: GLenum) -> Option<&'static [u8]> {
         GL_LUMINANCE_ALPHA => &[L, A],
         GL_DEPTH_COMPONENT => &[D],
         GL_COLOR_INDEX => &[I],
+        GL_DEPTH_STENCIL => &[D, S],
         _ => return None,
     })
 }
@@ -111,6 +116,8 @@ fn pixel_type(ty: GLenum) -> Option<Ty> {
         GL_UNSIGNED_INT_8_8_8_8_REV => packed!(4, (0, 8), (8, 8), (16, 8), (24, 8)),
         GL_UNSIGNED_INT_10_10_10_2 => packed!(4, (22, 10), (12, 10), (2, 10), (0, 2)),
         GL_UNSIGNED_INT_2_10_10_10_REV => packed!(4, (0, 10), (10, 10), (20, 10), (30, 2)),
+        // EXT_packed_depth_stencil: depth in the high 24 bits, stencil in the low 8.
+        GL_UNSIGNED_INT_24_8 => packed!(4, (8, 24), (0, 8)),
         _ => return None,
     })
 }
@@ -133,7 +140,16 @@ impl Ty {
 /// or BGRA).
 pub fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     channels(format).ok_or(GL_INVALID_ENUM)?;
-    match pixel_type(ty).ok_or(GL_INVALID_ENUM)? {
+    let ty_ok = pixel_type(ty).ok_or(GL_INVALID_ENUM)?;
+    // EXT_packed_depth_stencil: DEPTH_STENCIL takes UNSIGNED_INT_24_8 only (else
+    // GL_INVALID_ENUM), and that type no other format (GL_INVALID_OPERATION), as Mesa.
+    if format == GL_DEPTH_STENCIL && ty != GL_UNSIGNED_INT_24_8 {
+        return Err(GL_INVALID_ENUM);
+    }
+    if ty == GL_UNSIGNED_INT_24_8 && format != GL_DEPTH_STENCIL {
+        return Err(GL_INVALID_OPERATION);
+    }
+    match ty_ok {
         Ty::Packed(p) if p.fields.len() == 3 && format != GL_RGB => Err(GL_INVALID_OPERATION),
         Ty::Packed(p) if p.fields.len() == 4 && format != GL_RGBA && format != GL_BGRA => Err(GL_INVALID_OPERATION),
         _ => Ok(()),
@@ -144,7 +160,8 @@ pub fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
 /// texture takes only DEPTH_COMPONENT data; otherwise GL_INVALID_OPERATION. glGetTexImage
 /// follows the same rule (as Mesa).
 pub fn check_format_for_base(format: GLenum, base: Base) -> Result<(), GLenum> {
-    if (format == GL_DEPTH_COMPONENT) != (base == Base::Depth) {
+    // DEPTH_STENCIL data is depth data too (EXT_packed_depth_stencil).
+    if matches!(format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL) != (base == Base::Depth) {
         Err(GL_INVALID_OPERATION)
     } else {
         Ok(())
@@ -281,7 +298,7 @@ fn assign(g: &mut [f32; 4], ch: u8, v: f32) {
             g[2] = v;
         }
         D => g[0] = v,
-        I => {}
+        I | S => {}
         c => g[c as usize] = v,
     }
 }
