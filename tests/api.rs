@@ -195,6 +195,11 @@ fn pixel_rects() {
 }
 
 #[test]
+fn cube_map_lod() {
+    api_program("cube_map_lod");
+}
+
+#[test]
 fn occlusion() {
     api_program("occlusion");
 }

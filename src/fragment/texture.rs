@@ -78,6 +78,46 @@ fn quad_lambda<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> 
     0.5 * quad_rho2(c, size, q).log2()
 }
 
+/// λ of quad `q` of a cube map of `size` x `size` faces for its pixel `i`: the differences
+/// are those of the face coordinates (s, t in [0, 1], 3.8.6) at the quad's usual three
+/// pixels, all projected onto the face pixel `i` samples (the direction vector's own
+/// differences span [-1, 1] on a face and leave one axis out, a level too high; and a
+/// quad's reference pixel outside the primitive may lie past a cube edge, on another face).
+#[inline(always)]
+fn quad_lambda_cube(c: &[[f32; 64]; 3], size: f32, q: usize, i: usize) -> f32 {
+    let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
+    let at = |p: usize| [c[0][p], c[1][p], c[2][p]];
+    let d0 = at(i);
+    let (ax, ay, az) = (d0[0].abs(), d0[1].abs(), d0[2].abs());
+    // The major axis of the upper-left pixel, and (sc, tc) per table 3.19 for that face.
+    let face = |d: [f32; 3]| -> (f32, f32) {
+        let (sc, tc, ma) = if ax >= ay && ax >= az {
+            if d0[0] >= 0.0 {
+                (-d[2], -d[1], d[0])
+            } else {
+                (d[2], -d[1], -d[0])
+            }
+        } else if ay >= az {
+            if d0[1] >= 0.0 {
+                (d[0], d[2], d[1])
+            } else {
+                (d[0], -d[2], -d[1])
+            }
+        } else if d0[2] >= 0.0 {
+            (d[0], -d[1], d[2])
+        } else {
+            (-d[0], -d[1], -d[2])
+        };
+        (0.5 * sc / ma, 0.5 * tc / ma)
+    };
+    let (s0, t0) = face(at(p0));
+    let (sx, tx) = face(at(p0 + 1));
+    let (sy, ty) = face(at(p0 - 8));
+    let (dsx, dtx) = ((sx - s0) * size, (tx - t0) * size);
+    let (dsy, dty) = ((s0 - sy) * size, (t0 - ty) * size);
+    0.5 * (dsx * dsx + dtx * dtx).max(dsy * dsy + dty * dty).log2()
+}
+
 /// ρ² of quad `q`: max(|∂/∂x|², |∂/∂y|²) in texels, as [`quad_lambda`] takes its log2.
 #[inline(always)]
 fn quad_rho2<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> f32 {
@@ -106,7 +146,8 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     for (k, t) in units.iter().enumerate() {
         block_coords::<3>(&ctx.planes[base + 4 * k..base + 4 * k + 4], bx, by, &mut coords[k]);
         for (q, l) in lambdas[k].iter_mut().enumerate() {
-            if f.mask & quad_bits(q) != 0 {
+            // Cube maps take λ per pixel (below).
+            if f.mask & quad_bits(q) != 0 && t.obj.target != crate::gl::GL_TEXTURE_CUBE_MAP {
                 *l = quad_lambda(&coords[k], t.size, q) + t.env.lod_bias;
             }
         }
@@ -118,7 +159,12 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
         let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
         for (k, t) in units.iter().enumerate() {
             let c = &coords[k];
-            texels[t.unit] = sample::sample(&t.obj, [c[0][i], c[1][i], c[2][i]], lambdas[k][q]);
+            let lambda = if t.obj.target == crate::gl::GL_TEXTURE_CUBE_MAP {
+                quad_lambda_cube(c, t.size[0], q, i) + t.env.lod_bias
+            } else {
+                lambdas[k][q]
+            };
+            texels[t.unit] = sample::sample(&t.obj, [c[0][i], c[1][i], c[2][i]], lambda);
         }
         let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
         let mut c = primary;
