@@ -470,11 +470,14 @@ fn image_info(
 /// Framebuffer completeness (4.4.4) of `f`, the status glCheckFramebufferStatus returns.
 /// Attachments of any sizes and color formats may be mixed (ARB_framebuffer_object, as Mesa
 /// with it: EXT_framebuffer_object's INCOMPLETE_DIMENSIONS and INCOMPLETE_FORMATS are
-/// never returned); separate depth and stencil images are supported. A draw or read buffer
-/// naming a color attachment point without an image makes the framebuffer incomplete
-/// (INCOMPLETE_DRAW_BUFFER, INCOMPLETE_READ_BUFFER), as EXT_framebuffer_object and
-/// ARB_framebuffer_object say: Mesa's drivers drop these two rules only with
-/// ARB_ES2_compatibility (as GL 4.1 does), which softgl does not offer.
+/// never returned); separate depth and stencil images are supported. As Mesa's drivers do
+/// (with ARB_ES2_compatibility, whose rule GL 4.1 made core), a draw or read buffer naming a
+/// color attachment point without an image does not make the framebuffer incomplete: the
+/// INCOMPLETE_DRAW_BUFFER and INCOMPLETE_READ_BUFFER rules of EXT/ARB_framebuffer_object
+/// are not applied (a difference from those specs, listed in docs/COVERAGE.md). Drawing then
+/// writes no color, and reading color is GL_INVALID_OPERATION. Programs that leave the draw
+/// buffer at GL_COLOR_ATTACHMENT0 on a depth-only framebuffer (shadow maps) work as on
+/// current drivers.
 pub fn status(f: &FramebufferObject, textures: &TextureTable, orphans: &HashMap<u32, Arc<TextureObject>>) -> GLenum {
     let mut any = false;
     for (p, a) in f.points() {
@@ -492,13 +495,6 @@ pub fn status(f: &FramebufferObject, textures: &TextureTable, orphans: &HashMap<
     }
     if !any {
         return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
-    }
-    let named_missing = |b: GLenum| color_index(b).is_some_and(|i| f.color[i].is_none());
-    if f.draw_buffer != GL_NONE && named_missing(f.draw_buffer) {
-        return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
-    }
-    if f.read_buffer != GL_NONE && named_missing(f.read_buffer) {
-        return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER;
     }
     GL_FRAMEBUFFER_COMPLETE
 }
@@ -1316,11 +1312,10 @@ mod tests {
         assert_eq!(st(&f), GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT);
         f.color[0] = tex(6, 0);
         assert_eq!(st(&f), GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT);
-        // The draw and read buffers must name attached color images.
+        // The draw and read buffers need not name attached color images (as Mesa).
         f.color[0] = Attachment::None;
-        assert_eq!(st(&f), GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER);
+        assert_eq!(st(&f), GL_FRAMEBUFFER_COMPLETE);
         f.draw_buffer = GL_NONE;
-        assert_eq!(st(&f), GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER);
         f.read_buffer = GL_NONE;
         assert_eq!(st(&f), GL_FRAMEBUFFER_COMPLETE);
         // A renderbuffer without storage is incomplete.
