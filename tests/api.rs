@@ -145,6 +145,16 @@ fn gl_state() {
 }
 
 #[test]
+fn copy_tex_offsets() {
+    api_program("copy_tex_offsets");
+}
+
+#[test]
+fn param_reads() {
+    api_program("param_reads");
+}
+
+#[test]
 fn read_pixels() {
     api_program("read_pixels");
 }
@@ -210,6 +220,31 @@ fn feedback_pixels() {
 }
 
 #[test]
+fn robustness() {
+    api_program("robustness");
+}
+
+#[test]
+fn osmesa_buffer_lifecycle() {
+    api_program("osmesa_buffer_lifecycle");
+}
+
+#[test]
 fn draw_buffers() {
     api_program("draw_buffers");
+}
+
+#[test]
+fn texture_api() {
+    api_program("texture_api");
+}
+
+#[test]
+fn material_begin_end() {
+    api_program("material_begin_end");
+}
+
+#[test]
+fn texture_streaming() {
+    api_program("texture_streaming");
 }

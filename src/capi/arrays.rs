@@ -11,10 +11,11 @@
 
 use super::{with_ctx, with_ctx_outside};
 use crate::context::arrays::{ArrayState, ClientArray};
-use crate::context::list::{Attr, Op};
+use crate::context::list::{Attr, Block, Op};
 use crate::context::Context;
 use crate::gl::*;
 use std::ffi::c_void;
+use std::sync::Arc;
 
 /// Sets one array's pointer state (2.8); false (with the error set) when an argument is bad.
 pub(super) fn set_pointer(
@@ -202,9 +203,32 @@ unsafe fn read_into(a: &ClientArray, i: usize, out: &mut [f32], norm: bool) {
 /// reads, and the buffer must not be mapped: otherwise GL_INVALID_OPERATION and no draw, so
 /// softgl never reads outside a store it owns. Client-memory arrays are the application's
 /// responsibility (2.8), as in every GL.
-fn resolve(c: &Context, max_index: usize) -> Result<ArrayState, GLenum> {
+///
+/// An enabled client array whose pointer is NULL is never read (no program can mean it, and
+/// Mesa would fault), and with `used_only` (a draw executed now, in GL_RENDER or feedback
+/// mode) neither is one the current state does not consume: a normal array with lighting off
+/// and no texture generation from normals, texture coordinates of a disabled unit, the
+/// secondary color with color sum off, fog coordinates with another fog source, edge flags
+/// with both polygon modes GL_FILL, color indices. Array draws leave the current attributes
+/// as they were, so those values could have no effect; display lists (replayed in any
+/// state) and glArrayElement (which sets the current attributes) take every enabled array.
+fn resolve(c: &Context, max_index: usize, used_only: bool) -> Result<ArrayState, GLenum> {
     let mut ar = c.state.arrays.clone();
+    if used_only {
+        let u = c.used_attributes();
+        ar.normal.enabled &= u.normal;
+        ar.edge_flag.enabled &= u.edge_flag;
+        ar.secondary_color.enabled &= u.secondary;
+        ar.fog_coord.enabled &= u.fog_coord;
+        ar.index.enabled = false;
+        for (t, used) in ar.texcoords.iter_mut().zip(u.texcoord) {
+            t.enabled &= used;
+        }
+    }
     for a in ar.each_mut() {
+        if a.enabled && a.buffer == 0 && a.ptr == 0 {
+            a.enabled = false;
+        }
         if !a.enabled || a.buffer == 0 {
             continue;
         }
@@ -323,7 +347,7 @@ fn apply(c: &mut Context, op: Op) {
 pub unsafe extern "C" fn glArrayElement(i: GLint) {
     with_ctx(|c| {
         if i >= 0 {
-            match resolve(c, i as usize) {
+            match resolve(c, i as usize, false) {
                 // SAFETY: the application guarantees element i of its client arrays exists
                 // (2.8); buffer-object arrays were checked. In a list the element is
                 // dereferenced now (5.4) and recorded as its attribute and vertex commands.
@@ -340,44 +364,100 @@ pub unsafe extern "C" fn glArrayElement(i: GLint) {
     })
 }
 
+/// The current attributes an array draw sets through the elements it transfers (2.8).
+/// "Current values corresponding to disabled arrays are not modified" and those of enabled
+/// arrays are indeterminate after glDrawArrays/glDrawElements; softgl leaves them as they
+/// were, as Mesa does and as piglit draw-vertices requires (a red color array, then white
+/// expected from the current color). glArrayElement does set them, being the attribute
+/// commands (2.8), and a draw compiled into a display list replays as those commands.
+struct Current {
+    color: [f32; 4],
+    normal: [f32; 3],
+    texcoord: [[f32; 4]; crate::context::MAX_TEXTURE_COORDS],
+    secondary: [f32; 4],
+    fog_coord: f32,
+    edge: bool,
+}
+
+impl Current {
+    fn save(c: &Context) -> Current {
+        let st = &c.state;
+        Current {
+            color: st.current_color,
+            normal: st.current_normal,
+            texcoord: st.current_texcoord,
+            secondary: st.current_secondary_color,
+            fog_coord: st.current_fog_coord,
+            edge: st.current_edge_flag,
+        }
+    }
+
+    fn restore(self, c: &mut Context) {
+        let st = &mut c.state;
+        st.current_color = self.color;
+        st.current_normal = self.normal;
+        st.current_texcoord = self.texcoord;
+        st.current_secondary_color = self.secondary;
+        st.current_fog_coord = self.fog_coord;
+        st.current_edge_flag = self.edge;
+    }
+}
+
 fn valid_mode(mode: GLenum) -> bool {
     mode <= GL_POLYGON
 }
 
+/// The array draws (glDrawArrays, glDrawElements, glDrawRangeElements, glMultiDraw*): not
+/// allowed between glBegin and glEnd (2.6.3), but compiled into a display list even inside a
+/// glBegin block of the list (a GL_COMPILE_AND_EXECUTE list has that glBegin in effect), so
+/// that the list raises the error whenever it runs (5.4).
+fn with_ctx_draw(f: impl FnOnce(&mut Context)) {
+    with_ctx(|c| {
+        if c.begin_mode.is_some() && c.lists.compiling.is_none() {
+            c.set_error(GL_INVALID_OPERATION)
+        } else {
+            f(c)
+        }
+    })
+}
+
 /// Run one primitive over the given element indices, all at most `max_index`. While a list
-/// is compiled, the elements are dereferenced now and recorded as a glBegin/glEnd block.
+/// is compiled, the elements are dereferenced now and recorded as the block of one command
+/// ([`Block::command`]), also inside a glBegin block of that list, where executing it is then
+/// the error.
 fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize> + Clone) {
-    let ar = match resolve(c, max_index) {
+    let ar = match resolve(c, max_index, c.lists.compiling.is_none()) {
         Ok(ar) => ar,
         Err(e) => return c.compiled_error(e),
     };
     if c.lists.compiling.is_some() {
-        let mut ops = vec![Op::Begin(mode)];
+        let mut ops = Vec::new();
         for i in indices.clone() {
             // SAFETY: as below.
             unsafe { element(&ar, i, |op| ops.push(op)) };
         }
-        ops.push(Op::End);
-        let mut compile_only = false;
-        for op in ops {
-            compile_only = c.record(|| op);
-        }
-        if compile_only {
+        let block = Block::command(mode, &ops).expect("elements are attributes and vertices");
+        if c.record(|| Op::Block(Arc::new(block))) {
             return;
         }
     }
+    if c.begin_mode.is_some() {
+        return c.set_error(GL_INVALID_OPERATION);
+    }
+    let current = Current::save(c);
     c.begin(mode);
     for i in indices {
         // SAFETY: every index a draw references is an element the application provides;
         // buffer-object arrays were checked up to max_index.
         unsafe { element(&ar, i, |op| apply(c, op)) };
     }
+    current.restore(c);
     c.end();
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    with_ctx_outside(|c| {
+    with_ctx_draw(|c| {
         if !valid_mode(mode) {
             return c.compiled_error(GL_INVALID_ENUM);
         }
@@ -385,7 +465,9 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
             return c.compiled_error(GL_INVALID_VALUE);
         }
         if count > 0 {
-            draw(c, mode, (first + count - 1) as usize, first as usize..first as usize + count as usize);
+            // In usize (both are non-negative i32): first + count - 1 can pass i32::MAX.
+            let (first, count) = (first as usize, count as usize);
+            draw(c, mode, first + count - 1, first..first + count);
         }
     })
 }
@@ -394,20 +476,41 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
 ///
 /// # Safety
 /// `indices` points to `count` values of `ty`.
-unsafe fn read_indices(count: usize, ty: GLenum, indices: *const c_void) -> Vec<usize> {
+unsafe fn read_indices(count: usize, ty: GLenum, indices: *const c_void) -> Result<Vec<usize>, GLenum> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(count).map_err(|_| GL_OUT_OF_MEMORY)?;
     // SAFETY: per this function's contract.
-    (0..count)
-        .map(|k| unsafe {
-            match ty {
-                GL_UNSIGNED_BYTE => std::ptr::read_unaligned((indices as *const u8).add(k)) as usize,
-                GL_UNSIGNED_SHORT => std::ptr::read_unaligned((indices as *const u16).add(k)) as usize,
-                _ => std::ptr::read_unaligned((indices as *const u32).add(k)) as usize,
-            }
-        })
-        .collect()
+    v.extend((0..count).map(|k| unsafe {
+        match ty {
+            GL_UNSIGNED_BYTE => std::ptr::read_unaligned((indices as *const u8).add(k)) as usize,
+            GL_UNSIGNED_SHORT => std::ptr::read_unaligned((indices as *const u16).add(k)) as usize,
+            _ => std::ptr::read_unaligned((indices as *const u32).add(k)) as usize,
+        }
+    }));
+    Ok(v)
 }
 
+/// Indices a glDrawElements of independent primitives reads and draws at a time when it has
+/// more: held as 8-byte values, 2^31 byte indices would take 16 GiB at once. A multiple of
+/// 12, so no point, line, triangle or quad is split.
+const STREAM_INDICES: usize = 12 << 20;
+
+/// glDrawElements and its variants: the elements drawn as Mesa's indexed draws split quads
+/// (`Context::drawing_elements`).
 fn draw_elements(
+    c: &mut Context,
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const c_void,
+    range: Option<(u32, u32)>,
+) {
+    let outer = std::mem::replace(&mut c.drawing_elements, true);
+    draw_elements_as_indexed(c, mode, count, ty, indices, range);
+    c.drawing_elements = outer;
+}
+
+fn draw_elements_as_indexed(
     c: &mut Context,
     mode: GLenum,
     count: GLsizei,
@@ -425,29 +528,49 @@ fn draw_elements(
         return;
     }
     let n = count as usize;
-    let idx = if c.state.arrays.element_buffer != 0 {
+    let isz = ClientArray::type_size(ty);
+    let vbo = c.state.arrays.element_buffer;
+    if vbo != 0 {
         // 2.9.1: with an element array buffer bound, `indices` is an offset into it.
-        let isz = ClientArray::type_size(ty);
         let off = indices as usize;
-        let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
+        let Some(b) = c.buffers.get(vbo).filter(|b| !b.mapped) else {
             return c.compiled_error(GL_INVALID_OPERATION);
         };
         if n.checked_mul(isz).and_then(|l| l.checked_add(off)).map_or(true, |e| e > b.data.len()) {
             return c.compiled_error(GL_INVALID_OPERATION);
         }
-        // SAFETY: bytes off..off + n * isz lie inside the store (checked above).
-        unsafe { read_indices(n, ty, b.data.as_ptr().add(off) as *const c_void) }
-    } else {
-        if indices.is_null() {
-            return;
+    } else if indices.is_null() {
+        return;
+    }
+    // Indices first..first + len, read from the buffer object's store (bounds checked above)
+    // or the application's memory (glDrawElements contract).
+    let read = |c: &Context, first: usize, len: usize| -> Result<Vec<usize>, GLenum> {
+        if vbo != 0 {
+            let b = c.buffers.get(vbo).expect("checked above");
+            // SAFETY: bytes off + first * isz .. + len * isz lie inside the store.
+            unsafe { read_indices(len, ty, b.data.as_ptr().add(indices as usize + first * isz) as *const c_void) }
+        } else {
+            // SAFETY: the application passes `count` indices of type `ty`.
+            unsafe { read_indices(len, ty, (indices as *const u8).add(first * isz) as *const c_void) }
         }
-        // SAFETY: the application passes `count` indices of type `ty` (glDrawElements contract).
-        unsafe { read_indices(n, ty, indices) }
+    };
+    let independent = matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
+    if independent && n > STREAM_INDICES && c.lists.compiling.is_none() {
+        for first in (0..n).step_by(STREAM_INDICES) {
+            match read(c, first, STREAM_INDICES.min(n - first)) {
+                Ok(part) => draw_index_set(c, mode, &part),
+                Err(e) => return c.set_error(e),
+            }
+        }
+        return;
+    }
+    let idx = match read(c, 0, n) {
+        Ok(i) => i,
+        Err(e) => return c.compiled_error(e),
     };
     // A deferred draw is set up by one thread: a big one of independent primitives goes as
     // pieces of whole EMIT_CHUNKs (the unit immediate mode and the indexed path assemble
     // in), so that the threads share it and the primitives are the same.
-    let independent = matches!(mode, GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS);
     if independent && n > 2 * PIECE && c.renderer.as_ref().is_some_and(|r| r.defers(n)) {
         for part in idx.chunks(PIECE) {
             draw_index_set(c, mode, part);
@@ -482,7 +605,8 @@ fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {
 /// Capture elements `min..=max` into the batch (inside glBegin) as transferring each with
 /// [`element`] and capturing its vertex would, one array at a time: each batch attribute
 /// gets its array's values, or the current value where its array is disabled, and each
-/// enabled array leaves its last element's value current. (Element by element, the
+/// enabled array leaves its last element's value current (the draw then restores the current
+/// values, see [`Current`]). (Element by element, the
 /// per-command dispatch cost 12 ns a vertex on bench_elements.)
 ///
 /// # Safety
@@ -576,18 +700,23 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
     if !c.state.arrays.vertex.enabled || whole_polygons {
         return false;
     }
-    let ar = match resolve(c, max) {
+    let ar = match resolve(c, max, c.lists.compiling.is_none()) {
         Ok(ar) => ar,
         Err(e) => {
             c.set_error(e);
             return true;
         }
     };
+    let current = Current::save(c);
     c.begin(mode);
+    if c.state.arrays.color.enabled {
+        c.material_track.varying = true;
+    }
     // SAFETY: the application provides the elements its indices reference, and with a dense
     // index set the elements between them (Mesa reads the same range); buffer-object arrays
     // were checked up to max.
     unsafe { capture_range(c, &ar, min, max) };
+    current.restore(c);
     let elements: Vec<u32> = idx.iter().map(|&i| (i - min) as u32).collect();
     c.begin_mode = None;
     c.draw_batch(mode, Some(elements));
@@ -597,7 +726,7 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
 
 #[no_mangle]
 pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
-    with_ctx_outside(|c| draw_elements(c, mode, count, ty, indices, None))
+    with_ctx_draw(|c| draw_elements(c, mode, count, ty, indices, None))
 }
 
 #[no_mangle]
@@ -609,27 +738,37 @@ pub extern "C" fn glDrawRangeElements(
     ty: GLenum,
     indices: *const c_void,
 ) {
-    with_ctx_outside(|c| draw_elements(c, mode, count, ty, indices, Some((start, end))))
+    with_ctx_draw(|c| draw_elements(c, mode, count, ty, indices, Some((start, end))))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, n: GLsizei) {
-    with_ctx_outside(|c| {
+    with_ctx_draw(|c| {
         if n < 0 {
             return c.compiled_error(GL_INVALID_VALUE);
+        }
+        if !valid_mode(mode) {
+            return c.compiled_error(GL_INVALID_ENUM);
         }
         if first.is_null() || count.is_null() {
             return;
         }
-        for k in 0..n as usize {
-            // SAFETY: n firsts and counts at non-null pointers (glMultiDrawArrays contract).
-            let (f, cnt) = unsafe { (std::ptr::read_unaligned(first.add(k)), std::ptr::read_unaligned(count.add(k))) };
-            if !valid_mode(mode) {
-                return c.compiled_error(GL_INVALID_ENUM);
+        // SAFETY: n firsts and counts at non-null pointers (glMultiDrawArrays contract).
+        let ranges: Vec<(i32, i32)> = (0..n as usize)
+            .map(|k| unsafe { (std::ptr::read_unaligned(first.add(k)), std::ptr::read_unaligned(count.add(k))) })
+            .collect();
+        // Every primitive is checked before the first is drawn: a command that raises an error
+        // has no effect (2.5), here the error of any of the DrawArrays it stands for (2.8).
+        if ranges.iter().any(|&(f, cnt)| f < 0 || cnt < 0) {
+            return c.compiled_error(GL_INVALID_VALUE);
+        }
+        let max = ranges.iter().filter(|r| r.1 > 0).map(|&(f, cnt)| f as usize + cnt as usize - 1).max();
+        if let Some(max) = max {
+            if let Err(e) = resolve(c, max, c.lists.compiling.is_none()) {
+                return c.compiled_error(e);
             }
-            if f < 0 || cnt < 0 {
-                return c.compiled_error(GL_INVALID_VALUE);
-            }
+        }
+        for (f, cnt) in ranges {
             if cnt > 0 {
                 draw(c, mode, (f as usize) + cnt as usize - 1, f as usize..f as usize + cnt as usize);
             }
@@ -645,17 +784,43 @@ pub unsafe extern "C" fn glMultiDrawElements(
     indices: *const *const c_void,
     n: GLsizei,
 ) {
-    with_ctx_outside(|c| {
+    with_ctx_draw(|c| {
         if n < 0 {
             return c.compiled_error(GL_INVALID_VALUE);
+        }
+        if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+            return c.compiled_error(GL_INVALID_ENUM);
         }
         if count.is_null() || indices.is_null() {
             return;
         }
-        for k in 0..n as usize {
-            // SAFETY: n counts and index pointers at non-null pointers.
-            let (cnt, ix) =
-                unsafe { (std::ptr::read_unaligned(count.add(k)), std::ptr::read_unaligned(indices.add(k))) };
+        // SAFETY: n counts and index pointers at non-null pointers.
+        let prims: Vec<(GLsizei, *const c_void)> = (0..n as usize)
+            .map(|k| unsafe { (std::ptr::read_unaligned(count.add(k)), std::ptr::read_unaligned(indices.add(k))) })
+            .collect();
+        // As glMultiDrawArrays: no primitive is drawn when any of them is in error, also when an
+        // index range lies outside the element array buffer.
+        if prims.iter().any(|p| p.0 < 0) {
+            return c.compiled_error(GL_INVALID_VALUE);
+        }
+        if c.state.arrays.element_buffer != 0 {
+            let isz = ClientArray::type_size(ty);
+            let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
+                return c.compiled_error(GL_INVALID_OPERATION);
+            };
+            let len = b.data.len();
+            let outside = |&(cnt, ix): &(GLsizei, *const c_void)| {
+                cnt > 0
+                    && (cnt as usize)
+                        .checked_mul(isz)
+                        .and_then(|l| l.checked_add(ix as usize))
+                        .map_or(true, |e| e > len)
+            };
+            if prims.iter().any(outside) {
+                return c.compiled_error(GL_INVALID_OPERATION);
+            }
+        }
+        for (cnt, ix) in prims {
             draw_elements(c, mode, cnt, ty, ix, None);
         }
     })

@@ -2,24 +2,45 @@
 //! their queries. Integer forms of colors map the full integer range to [-1, 1] (2.14.2);
 //! other integer parameters convert directly.
 
-use super::{read_params_f, read_params_i, with_ctx_list, with_ctx_list_outside, with_ctx_outside};
-use crate::context::lighting::{Material, MAX_LIGHTS};
+use super::{
+    read_params_f, read_params_i, with_ctx_list, with_ctx_list_outside, with_ctx_list_outside_quiet, with_ctx_outside,
+};
+use crate::context::lighting::{material_bits, Material, MAT_AMBIENT, MAT_DIFFUSE, MAX_LIGHTS};
 use crate::context::Context;
 use crate::gl::*;
 use glam::{Mat3, Vec3, Vec4};
 
-/// Values a light/material parameter takes (1, 3 or 4).
-fn count(pname: GLenum) -> usize {
+/// Values glLight*v reads: none for a name glLight does not take (it raises
+/// GL_INVALID_ENUM), so an invalid name never makes softgl read past what the caller passed.
+fn light_count(pname: GLenum) -> usize {
     match pname {
-        GL_AMBIENT
-        | GL_DIFFUSE
-        | GL_SPECULAR
-        | GL_POSITION
-        | GL_EMISSION
-        | GL_AMBIENT_AND_DIFFUSE
-        | GL_LIGHT_MODEL_AMBIENT => 4,
-        GL_SPOT_DIRECTION | GL_COLOR_INDEXES => 3,
-        _ => 1,
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
+        GL_SPOT_DIRECTION => 3,
+        GL_SPOT_EXPONENT
+        | GL_SPOT_CUTOFF
+        | GL_CONSTANT_ATTENUATION
+        | GL_LINEAR_ATTENUATION
+        | GL_QUADRATIC_ATTENUATION => 1,
+        _ => 0,
+    }
+}
+
+/// Values glMaterial*v reads, as [`light_count`].
+fn material_count(pname: GLenum) -> usize {
+    match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
+        GL_COLOR_INDEXES => 3,
+        GL_SHININESS => 1,
+        _ => 0,
+    }
+}
+
+/// Values glLightModel*v reads, as [`light_count`].
+fn light_model_count(pname: GLenum) -> usize {
+    match pname {
+        GL_LIGHT_MODEL_AMBIENT => 4,
+        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => 1,
+        _ => 0,
     }
 }
 
@@ -66,29 +87,32 @@ fn light(c: &mut Context, l: GLenum, pname: GLenum, v: [f32; 4]) {
     }
 }
 
-fn scalar_only(pname: GLenum) -> bool {
-    count(pname) == 1
+/// The parameters of a scalar form (glLightf, glLightModeli, glMaterialf, ...) as its vector
+/// form receives them. 2.14.2 lets the scalar forms set single-valued parameters only, but
+/// Mesa takes a vector parameter there as (param, 0, 0, 0) and programs rely on it (piglit
+/// gl-1.0-beginend-coverage does; docs/COVERAGE.md, differences from the spec): the integer
+/// forms of colors then convert as the iv forms do.
+fn scalar_params(pname: GLenum, param: f64, int: bool) -> [f32; 4] {
+    let x = if int && is_color(pname) { ((2.0 * param + 1.0) / 4294967295.0) as f32 } else { param as f32 };
+    [x, 0.0, 0.0, 0.0]
 }
 
 #[no_mangle]
 pub extern "C" fn glLightf(l: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| {
-        if !scalar_only(pname) {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        light(c, l, pname, [param, 0.0, 0.0, 0.0])
-    })
+    let v = scalar_params(pname, param as f64, false);
+    with_ctx_list_outside(move |c| light(c, l, pname, v))
 }
 
 #[no_mangle]
 pub extern "C" fn glLighti(l: GLenum, pname: GLenum, param: GLint) {
-    glLightf(l, pname, param as f32)
+    let v = scalar_params(pname, param as f64, true);
+    with_ctx_list_outside(move |c| light(c, l, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, light_count(pname)) } {
         with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
@@ -96,7 +120,7 @@ pub unsafe extern "C" fn glLightfv(l: GLenum, pname: GLenum, params: *const GLfl
 #[no_mangle]
 pub unsafe extern "C" fn glLightiv(l: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, light_count(pname), is_color(pname)) } {
         with_ctx_list_outside(move |c| light(c, l, pname, v))
     }
 }
@@ -120,23 +144,20 @@ fn light_model(c: &mut Context, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| {
-        if !scalar_only(pname) {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        light_model(c, pname, [param, 0.0, 0.0, 0.0])
-    })
+    let v = scalar_params(pname, param as f64, false);
+    with_ctx_list_outside(move |c| light_model(c, pname, v))
 }
 
 #[no_mangle]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    glLightModelf(pname, param as f32)
+    let v = scalar_params(pname, param as f64, true);
+    with_ctx_list_outside(move |c| light_model(c, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, light_model_count(pname)) } {
         with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
@@ -144,7 +165,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
 #[no_mangle]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, light_model_count(pname), is_color(pname)) } {
         with_ctx_list_outside(move |c| light_model(c, pname, v))
     }
 }
@@ -159,9 +180,8 @@ fn faces(face: GLenum) -> Option<&'static [usize]> {
 }
 
 /// glMaterial; allowed between glBegin and glEnd (2.6.3), where it applies to the vertices
-/// that follow: the vertices collected so far are sent on first when the primitive type
-/// allows it (independent primitives at a boundary); otherwise the whole primitive uses the
-/// new material, a documented approximation.
+/// that follow: the material the vertices collected so far are lit with is kept for them
+/// (`Context::material_runs`). The glVertex path is untouched: only glMaterial does work.
 fn material(c: &mut Context, face: GLenum, pname: GLenum, v: [f32; 4]) {
     let Some(fs) = faces(face) else { return c.set_error(GL_INVALID_ENUM) };
     if pname == GL_SHININESS && !(0.0..=128.0).contains(&v[0]) {
@@ -173,10 +193,31 @@ fn material(c: &mut Context, face: GLenum, pname: GLenum, v: [f32; 4]) {
     ) {
         return c.set_error(GL_INVALID_ENUM);
     }
-    c.flush_partial_primitive();
+    if c.begin_mode.is_some() {
+        let n = c.batch.len();
+        if n > 0 && c.material_runs.last().map_or(true, |r| r.0 < n) {
+            c.material_runs.push((n, c.state.lighting.material));
+        }
+    }
+    let cm = c.state.caps.get(GL_COLOR_MATERIAL);
     for &f in fs {
+        // As Mesa: while color material is on, glMaterial leaves the parameters it tracks
+        // alone (they follow the color), and the others it sets are held pending against a
+        // later glEnable(GL_COLOR_MATERIAL) (`context::lighting::MaterialTrack`).
+        let tracked = if cm { c.state.lighting.tracked(f) } else { 0 };
+        let bits = material_bits(pname) & !tracked;
+        c.material_track.pending[f] |= bits;
         let m: &mut Material = &mut c.state.lighting.material[f];
         match pname {
+            GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE if bits == 0 => {}
+            GL_AMBIENT_AND_DIFFUSE if bits != MAT_AMBIENT | MAT_DIFFUSE => {
+                if bits & MAT_AMBIENT != 0 {
+                    m.ambient = v;
+                }
+                if bits & MAT_DIFFUSE != 0 {
+                    m.diffuse = v;
+                }
+            }
             GL_AMBIENT => m.ambient = v,
             GL_DIFFUSE => m.diffuse = v,
             GL_SPECULAR => m.specular = v,
@@ -193,23 +234,20 @@ fn material(c: &mut Context, face: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list(move |c| {
-        if pname != GL_SHININESS {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        material(c, face, pname, [param, 0.0, 0.0, 0.0])
-    })
+    let v = scalar_params(pname, param as f64, false);
+    with_ctx_list(move |c| material(c, face, pname, v))
 }
 
 #[no_mangle]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    glMaterialf(face, pname, param as f32)
+    let v = scalar_params(pname, param as f64, true);
+    with_ctx_list(move |c| material(c, face, pname, v))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_f(params, count(pname)) } {
+    if let Some(v) = unsafe { read_params_f(params, material_count(pname)) } {
         with_ctx_list(move |c| material(c, face, pname, v))
     }
 }
@@ -217,22 +255,34 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
 #[no_mangle]
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
-    if let Some(v) = unsafe { read_params_i(params, count(pname), is_color(pname)) } {
+    if let Some(v) = unsafe { read_params_i(params, material_count(pname), is_color(pname)) } {
         with_ctx_list(move |c| material(c, face, pname, v))
     }
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    with_ctx_list_outside(move |c| {
+    with_ctx_list_outside_quiet(move |c| {
         if faces(face).is_none()
             || !matches!(mode, GL_EMISSION | GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_AMBIENT_AND_DIFFUSE)
         {
             return c.set_error(GL_INVALID_ENUM);
         }
+        let l = &c.state.lighting;
+        if l.color_material_face == face && l.color_material_mode == mode {
+            // As Mesa: nothing changes, nothing is synchronized or copied.
+            return;
+        }
+        c.state_command();
         c.state.lighting.color_material_face = face;
         c.state.lighting.color_material_mode = mode;
-        c.track_color_material();
+        if c.state.caps.get(GL_COLOR_MATERIAL) {
+            // As Mesa: with color material on, it synchronizes glMaterial and copies the
+            // current color into the parameters it now tracks (off, it does neither).
+            c.sync_material();
+            c.material_track.kept = [0, 0];
+            c.track_color_material();
+        }
     })
 }
 
@@ -263,6 +313,7 @@ fn get_light(c: &mut Context, l: GLenum, pname: GLenum) -> Option<([f32; 4], usi
 }
 
 fn get_material(c: &mut Context, face: GLenum, pname: GLenum) -> Option<([f32; 4], usize)> {
+    c.sync_material();
     let f = match face {
         GL_FRONT => 0,
         GL_BACK => 1,

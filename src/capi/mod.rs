@@ -168,10 +168,37 @@ pub(crate) fn with_handle<R: Default>(h: *mut osmesa::Handle, f: impl FnOnce(&mu
         let ctx = unsafe { &mut (*h).ctx };
         f(ctx)
     }));
-    r.unwrap_or_else(|_| {
-        internal_error();
-        R::default()
-    })
+    match r {
+        Ok(v) => v,
+        Err(payload) => {
+            unwound(payload);
+            R::default()
+        }
+    }
+}
+
+/// After a panic in a command: the payload dropped and the failure recorded, out of line, so
+/// that the command's own code (the glVertex leaf, say) keeps no registers for it (inlined,
+/// the drop made glVertex3f save three registers on every call).
+#[cold]
+#[inline(never)]
+fn unwound(payload: Box<dyn std::any::Any + Send>) {
+    if debug() {
+        let msg = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "(no message)".into());
+        eprintln!("softgl: a GL call panicked ({msg}); it did nothing and raised GL_OUT_OF_MEMORY");
+    }
+    drop(payload);
+    internal_error();
+}
+
+/// SOFTGL_DEBUG=1 (read once): report what softgl catches at the C boundary on stderr.
+pub(crate) fn debug() -> bool {
+    static DEBUG: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
 }
 
 /// Like [`with_ctx`] for commands that are not allowed between glBegin and glEnd (2.6.3):
@@ -206,7 +233,21 @@ pub(crate) fn with_ctx_list(f: impl Fn(&mut Context) + Send + Sync + 'static) {
 
 /// [`with_ctx_list`] for commands not allowed between glBegin and glEnd.
 #[inline]
+/// A state command (`Context::state_command` first).
 pub(crate) fn with_ctx_list_outside(f: impl Fn(&mut Context) + Send + Sync + 'static) {
+    with_ctx_list(move |c| {
+        if c.begin_mode.is_some() {
+            c.set_error(GL_INVALID_OPERATION)
+        } else {
+            c.state_command();
+            f(c)
+        }
+    })
+}
+
+/// [`with_ctx_list_outside`] for commands that call `Context::state_command` themselves,
+/// only when they change state (as Mesa's, which return early when nothing changes).
+pub(crate) fn with_ctx_list_outside_quiet(f: impl Fn(&mut Context) + Send + Sync + 'static) {
     with_ctx_list(move |c| if c.begin_mode.is_some() { c.set_error(GL_INVALID_OPERATION) } else { f(c) })
 }
 

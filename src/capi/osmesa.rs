@@ -226,7 +226,11 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
 ) -> GLboolean {
     guard(GL_FALSE as GLboolean, || {
         if ctx.is_null() {
-            // Mesa: a NULL context releases the current one.
+            // Mesa: a NULL context with a NULL buffer releases the current one; with a buffer
+            // it is a failed call that changes nothing.
+            if !buffer.is_null() {
+                return GL_FALSE as GLboolean;
+            }
             release_current();
             return GL_TRUE as GLboolean;
         }
@@ -256,10 +260,10 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             row_length: old.map_or(0, |o| o.row_length),
             y_up: old.map_or(true, |o| o.y_up),
         };
-        if old.is_some_and(|o| o.width != width || o.height != height || o.buffer != d.buffer) {
-            // Finish pending work into the old buffer before switching.
-            h.ctx.finish();
-        }
+        // Nothing is copied into the old buffer: as in Mesa, what was drawn since the last
+        // glFinish/glFlush shows in the buffer bound at the next one (the framebuffer is kept
+        // when the size stays), and a buffer the application has moved on from is not
+        // written again.
         if !h.ctx.bind_drawable(d) {
             h.bound.store(false, Ordering::Release);
             return GL_FALSE as GLboolean;

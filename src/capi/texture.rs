@@ -81,7 +81,10 @@ fn proxy_image(
     border: GLint,
     img: &ClientImage,
 ) {
-    let small = |n: i32| if n >= 2 * border { (2 * border).max(0) } else { n };
+    // In i64: 2 * border of any i32 border does not overflow there (check_tex_image rejects
+    // a border other than 0 or 1 before anything uses its product).
+    let b2 = 2 * border as i64;
+    let small = |n: i32| if n as i64 >= b2 { b2.clamp(0, 2) as i32 } else { n };
     let shape = ClientImage {
         width: small(img.width),
         height: if img.dims >= 2 { small(img.height) } else { img.height },
@@ -98,11 +101,18 @@ fn proxy_image(
         height: if img.dims >= 2 { img.height - 2 * border } else { 1 },
         depth: if img.dims >= 3 { img.depth - 2 * border } else { 1 },
         border,
-        internal_format: internal,
+        internal_format: crate::texture::format::stored_internal_format(internal),
         base,
         data: Vec::new(),
         stencil: None,
     });
+}
+
+/// (binding index, face) of a target of the `dims`-dimensional image commands
+/// (glTex[Sub]Image, glCopyTex[Sub]Image): any other target, a 2D one for glTexSubImage1D
+/// say, is GL_INVALID_ENUM (3.8.1, 3.8.2).
+fn image_target_dims(target: GLenum, dims: u32) -> Option<(usize, usize)> {
+    image_target(target).filter(|_| target_dims(target) == Some(dims))
 }
 
 /// (binding index, face) of a glTexImage target.
@@ -116,25 +126,98 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
     }
 }
 
-/// A copy of the client bytes of an image, read through the current unpack state (None for
-/// a NULL pointer or an image whose format the checks will reject). The copy is what a
-/// display list holds (5.4: pixel data is unpacked when the command is compiled), and the
-/// immediate path uses the same code, so both see identical texels.
+/// The client bytes of an image, read through the current unpack state: None for a NULL
+/// pointer or an image the unpack state cannot describe (the checks reject those).
+type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
+
+/// A copy of the client bytes of an image, for a display list (5.4: pixel data is unpacked
+/// when the command is compiled), or `Err(GL_OUT_OF_MEMORY)` when there is no room for it.
 ///
 /// # Safety
 /// `pixels` is NULL or points to the image the unpack state describes.
-unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Option<(Vec<u8>, crate::context::PixelStore)> {
+unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<ClientBytes, GLenum> {
+    let Some(unpack) = with_ctx(|c| Some(c.state.unpack)) else { return Ok(None) };
+    // SAFETY: forwarded caller contract.
+    let Some((bytes, unpack)) = (unsafe { client_view(img, &unpack, pixels) }) else { return Ok(None) };
+    let mut v = Vec::new();
+    v.try_reserve_exact(bytes.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
+    v.extend_from_slice(bytes);
+    Ok(Some((v, unpack)))
+}
+
+/// The client bytes of an image in place, for a command executed now, after its checks
+/// (so a size they reject never makes softgl read past the caller's memory).
+///
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack state describes, alive while the
+/// returned slice is used (during the call).
+unsafe fn client_view<'a>(
+    img: &ClientImage,
+    unpack: &crate::context::PixelStore,
+    pixels: *const c_void,
+) -> Option<(&'a [u8], crate::context::PixelStore)> {
     if pixels.is_null() {
         return None;
     }
-    with_ctx(|c| {
-        let unpack = c.state.unpack;
-        let n = client_extent(img, &unpack).ok()?;
-        // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-        // application provides (glTexImage contract).
-        let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }.to_vec();
-        Some((bytes, unpack))
-    })
+    let unpack = *unpack;
+    let n = client_extent(img, &unpack).ok()?;
+    // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
+    // application provides (glTexImage contract).
+    Some((unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }, unpack))
+}
+
+/// Whether a display list is being compiled: commands with client data then copy it now
+/// (5.4) and check later; executed commands check first and read the data in place.
+fn compiling() -> bool {
+    with_ctx(|c| c.lists.compiling.is_some())
+}
+
+/// glTexImage's checks and upload, the client bytes taken from `src` after the checks.
+#[allow(clippy::too_many_arguments)]
+fn tex_image_exec(
+    c: &mut Context,
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    internal: GLint,
+    border: GLint,
+    img: &ClientImage,
+    src: Option<(&[u8], crate::context::PixelStore)>,
+) {
+    let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
+    if let Err(e) = check_tex_image(target, level, internal as GLenum, border, img) {
+        return c.set_error(e);
+    }
+    let image = match src {
+        Some((bytes, unpack)) => match c.transfer_tex_image(bytes, img, &unpack) {
+            // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+            Some(Ok((b, i, u))) => TexImage::from_client(&b, &i, &u, internal as GLenum, border),
+            Some(Err(e)) => Err(e),
+            None => TexImage::from_client(bytes, img, &unpack, internal as GLenum, border),
+        },
+        // Undefined contents: the texels of zeros, of the right size.
+        None => TexImage::zeroed(img, internal as GLenum, border),
+    };
+    let image = match image {
+        Ok(i) => i,
+        Err(e) => return c.set_error(e),
+    };
+    let name = c.fbo_before_bound_texture(ti);
+    let err = {
+        let mut obj = c.state.texture.bound_mut(ti);
+        obj.set_image(face, level, Some(image));
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if gen {
+            obj.generate_mipmaps(level).err()
+        } else {
+            None
+        }
+    };
+    if let Some(e) = err {
+        c.set_error(e);
+    }
+    c.fbo_after_texture(name);
+    c.invalidate();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -156,49 +239,27 @@ unsafe fn tex_image(
         // Proxy queries execute immediately, also while a list is compiled (5.4).
         return with_ctx_outside(|c| proxy_image(c, pi, target, level, internal as GLenum, border, &img));
     }
-    // SAFETY: forwarded caller contract.
-    let src = unsafe { client_copy(&img, pixels) };
-    with_ctx_list_outside(move |c| {
-        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
-        if let Err(e) = check_tex_image(target, level, internal as GLenum, border, &img) {
-            return c.set_error(e);
-        }
-        let image = match &src {
-            Some((bytes, unpack)) => match c.transfer_tex_image(bytes, &img, unpack) {
-                // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
-                Some(Ok((b, i, u))) => TexImage::from_client(&b, &i, &u, internal as GLenum, border),
-                Some(Err(e)) => Err(e),
-                None => TexImage::from_client(bytes, &img, unpack, internal as GLenum, border),
-            },
-            None => {
-                // Undefined contents: zero texels of the right size.
-                let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
-                match client_extent(&img, &unpack) {
-                    Ok(n) => TexImage::from_client(&vec![0u8; n], &img, &unpack, internal as GLenum, border),
-                    Err(e) => Err(e),
-                }
-            }
-        };
-        let image = match image {
-            Ok(i) => i,
-            Err(e) => return c.set_error(e),
-        };
-        let name = c.fbo_before_bound_texture(ti);
-        let err = {
-            let mut obj = c.state.texture.bound_mut(ti);
-            obj.set_image(face, level, Some(image));
-            let gen = obj.generate_mipmap && level == obj.base_level;
-            if gen {
-                obj.generate_mipmaps(level).err()
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // Checked first: `src` reads the client image only for a command that passes.
+            let src = if check_tex_image(target, level, internal as GLenum, border, &img).is_ok() {
+                // SAFETY: forwarded caller contract; the image is read during this call.
+                unsafe { client_view(&img, &c.state.unpack, pixels) }
             } else {
                 None
-            }
-        };
-        if let Some(e) = err {
-            c.set_error(e);
+            };
+            tex_image_exec(c, dims, target, level, internal, border, &img, src)
+        });
+    }
+    // SAFETY: forwarded caller contract.
+    let src = unsafe { client_copy(&img, pixels) };
+    with_ctx_list_outside(move |c| match &src {
+        Err(e) => c.set_error(*e),
+        Ok(s) => {
+            let s = s.as_ref().map(|(b, u)| (b.as_slice(), *u));
+            tex_image_exec(c, dims, target, level, internal, border, &img, s)
         }
-        c.fbo_after_texture(name);
-        c.invalidate();
     })
 }
 
@@ -250,6 +311,112 @@ pub unsafe extern "C" fn glTexImage3D(
     unsafe { tex_image(3, target, level, internal, width, height, depth, border, format, ty, pixels) }
 }
 
+/// Where a glTexSubImage writes: the command's dimensions, target, level, offsets and size.
+#[derive(Clone, Copy)]
+struct SubRegion {
+    dims: u32,
+    target: GLenum,
+    level: GLint,
+    off: [i32; 3],
+    size: [i32; 3],
+}
+
+/// glTexSubImage's checks (those that need no client data): (binding index, face, the
+/// region's offsets in the stored level, border stripped).
+fn tex_sub_image_check(
+    c: &Context,
+    r: SubRegion,
+    format: GLenum,
+    ty: GLenum,
+) -> Result<(usize, usize, [i64; 3]), GLenum> {
+    let SubRegion { dims, target, level, off, size } = r;
+    let (ti, face) = image_target_dims(target, dims).ok_or(GL_INVALID_ENUM)?;
+    if size.iter().any(|&s| s < 0) {
+        return Err(GL_INVALID_VALUE);
+    }
+    crate::texture::upload::check_tex_format_type(format, ty)?;
+    let bound = c.state.texture.bound(ti);
+    let dst = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
+    let (w, h, d, b) = (dst.width as i64, dst.height as i64, dst.depth as i64, dst.border as i64);
+    // Offsets are relative to the border (3.8.2); the border itself is not stored. In i64:
+    // offset + size of any two i32 values cannot wrap there.
+    let o = |k: usize| off[k] as i64 + b;
+    let x0 = o(0);
+    let y0 = if dims >= 2 { o(1) } else { 0 };
+    let z0 = if dims == 3 { o(2) } else { 0 };
+    let (sw, sh, sd) = (size[0] as i64, size[1] as i64, size[2] as i64);
+    if x0 < 0 || y0 < 0 || z0 < 0 || x0 + sw > w || y0 + sh > h || z0 + sd > d {
+        return Err(GL_INVALID_VALUE);
+    }
+    Ok((ti, face, [x0, y0, z0]))
+}
+
+/// glTexSubImage after its checks: unpack `src` into the region.
+fn tex_sub_image_exec(
+    c: &mut Context,
+    r: SubRegion,
+    img: &ClientImage,
+    src: Option<(&[u8], crate::context::PixelStore)>,
+) {
+    let (ti, face, [x0, y0, z0]) = match tex_sub_image_check(c, r, img.format, img.ty) {
+        Ok(r) => r,
+        Err(e) => return c.set_error(e),
+    };
+    let SubRegion { level, size, .. } = r;
+    let Some((bytes, unpack)) = src else { return };
+    if size.contains(&0) {
+        return;
+    }
+    let (base, w, h, has_stencil) = {
+        let bound = c.state.texture.bound(ti);
+        let dst = bound.image(face, level).expect("checked");
+        (dst.base, dst.width as usize, dst.height as usize, dst.stencil.is_some())
+    };
+    let texels = match c.transfer_tex_image(bytes, img, &unpack) {
+        // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
+        Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
+        Some(Err(e)) => Err(e),
+        None => unpack_image(bytes, img, &unpack, base),
+    };
+    let texels = match texels {
+        Ok(t) => t,
+        Err(e) => return c.set_error(e),
+    };
+    // A DEPTH_STENCIL image takes the stencil indices too (0 from depth-only data).
+    let stencil = if has_stencil {
+        match crate::texture::upload::depth_stencil::unpack_stencil(bytes, img, &unpack) {
+            Ok(s) => s,
+            Err(e) => return c.set_error(e),
+        }
+    } else {
+        Vec::new()
+    };
+    let name = c.fbo_before_bound_texture(ti);
+    {
+        let mut obj = c.state.texture.bound_mut(ti);
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+            let (sw, sh) = (size[0] as usize, size[1] as usize);
+            let (x0, y0, z0) = (x0 as usize, y0 as usize, z0 as usize);
+            for z in 0..size[2] as usize {
+                for y in 0..sh {
+                    let s = (z * sh + y) * sw;
+                    let t = ((z0 + z) * h + y0 + y) * w + x0;
+                    dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                    if let Some(plane) = dst.stencil.as_mut() {
+                        plane[t..t + sw].copy_from_slice(&stencil[s..s + sw]);
+                    }
+                }
+            }
+        }
+        if gen {
+            let _ = obj.generate_mipmaps(level);
+        }
+    }
+    c.fbo_after_texture(name);
+    c.invalidate();
+}
+
 #[allow(clippy::too_many_arguments)]
 unsafe fn tex_sub_image(
     dims: u32,
@@ -262,70 +429,26 @@ unsafe fn tex_sub_image(
     pixels: *const c_void,
 ) {
     let img = ClientImage { dims, width: size[0], height: size[1], depth: size[2], format, ty };
+    let region = SubRegion { dims, target, level, off, size };
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            // Checked first (offsets and sizes against the level): only a region that fits is
+            // read from the client image.
+            let ok = size.iter().all(|&s| s > 0) && tex_sub_image_check(c, region, format, ty).is_ok();
+            // SAFETY: forwarded caller contract; the image is read during this call.
+            let src = if ok { unsafe { client_view(&img, &c.state.unpack, pixels) } } else { None };
+            tex_sub_image_exec(c, region, &img, src)
+        });
+    }
     // SAFETY: forwarded caller contract.
-    let src = if size.iter().any(|&s| s <= 0) { None } else { unsafe { client_copy(&img, pixels) } };
-    with_ctx_list_outside(move |c| {
-        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
-        if size.iter().any(|&s| s < 0) {
-            return c.set_error(GL_INVALID_VALUE);
+    let src = if size.iter().any(|&s| s <= 0) { Ok(None) } else { unsafe { client_copy(&img, pixels) } };
+    with_ctx_list_outside(move |c| match &src {
+        Err(e) => c.set_error(*e),
+        Ok(s) => {
+            let s = s.as_ref().map(|(b, u)| (b.as_slice(), *u));
+            tex_sub_image_exec(c, region, &img, s)
         }
-        if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
-            return c.set_error(e);
-        }
-        let bound = c.state.texture.bound(ti);
-        let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
-        let (w, h, d, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
-        let has_stencil = dst.stencil.is_some();
-        // Released before the write, so the object is not copied for this reference.
-        drop(bound);
-        // Offsets are relative to the border (3.8.2); the border itself is not stored.
-        let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
-        if x0 < 0 || y0 < 0 || z0 < 0 || x0 + size[0] > w || y0 + size[1] > h || z0 + size[2] > d {
-            return c.set_error(GL_INVALID_VALUE);
-        }
-        let Some((bytes, unpack)) = &src else { return };
-        let texels = match c.transfer_tex_image(bytes, &img, unpack) {
-            // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
-            Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
-            Some(Err(e)) => Err(e),
-            None => unpack_image(bytes, &img, unpack, base),
-        };
-        let texels = match texels {
-            Ok(t) => t,
-            Err(e) => return c.set_error(e),
-        };
-        // A DEPTH_STENCIL image takes the stencil indices too (0 from depth-only data).
-        let stencil = if has_stencil {
-            match crate::texture::upload::depth_stencil::unpack_stencil(bytes, &img, unpack) {
-                Ok(s) => s,
-                Err(e) => return c.set_error(e),
-            }
-        } else {
-            Vec::new()
-        };
-        let name = c.fbo_before_bound_texture(ti);
-        {
-            let mut obj = c.state.texture.bound_mut(ti);
-            let gen = obj.generate_mipmap && level == obj.base_level;
-            if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
-                let (sw, sh) = (size[0] as usize, size[1] as usize);
-                for z in 0..size[2] as usize {
-                    for y in 0..sh {
-                        let s = (z * sh + y) * sw;
-                        let t = ((z0 as usize + z) * h as usize + y0 as usize + y) * w as usize + x0 as usize;
-                        dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
-                        if let Some(plane) = dst.stencil.as_mut() {
-                            plane[t..t + sw].copy_from_slice(&stencil[s..s + sw]);
-                        }
-                    }
-                }
-            }
-            if gen {
-                let _ = obj.generate_mipmaps(level);
-            }
-        }
-        c.fbo_after_texture(name);
-        c.invalidate();
     })
 }
 
@@ -437,19 +560,22 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
     c.invalidate();
 }
 
+/// With GL_TEXTURE_BORDER_COLOR the scalar forms take (param, 0, 0, 0), the integer one
+/// converted as glTexParameteriv's, as Mesa does in display lists (docs/COVERAGE.md,
+/// differences from the spec).
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| {
-        if pname == GL_TEXTURE_BORDER_COLOR {
-            return c.set_error(GL_INVALID_ENUM);
-        }
-        tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0])
-    })
+    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    glTexParameterf(target, pname, param as f32)
+    let x = if pname == GL_TEXTURE_BORDER_COLOR {
+        ((2.0 * param as f64 + 1.0) / 4294967295.0) as f32
+    } else {
+        param as f32
+    };
+    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, [x, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
@@ -663,7 +789,13 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 
 #[no_mangle]
 pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| tex_env(c, target, pname, [param, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| {
+        // 3.8.13: the scalar forms set single-valued parameters; the color is a vector.
+        if pname == GL_TEXTURE_ENV_COLOR {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        tex_env(c, target, pname, [param, 0.0, 0.0, 0.0])
+    })
 }
 
 #[no_mangle]
@@ -856,7 +988,13 @@ fn copy_tex_image(
     h: i32,
     border: i32,
 ) {
-    let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+    let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
+    // CopyTexImage takes the internal formats of TexImage except 1, 2, 3 and 4 (3.8.2); the
+    // spec names no error for them, Mesa and later specs say GL_INVALID_ENUM, for any
+    // internal format CopyTexImage does not take.
+    if (1..=4).contains(&internal) || crate::texture::format::base_format(internal).is_none() {
+        return c.set_error(GL_INVALID_ENUM);
+    }
     if !c.fbo_complete_or_error(true) {
         return;
     }
@@ -880,7 +1018,14 @@ fn copy_tex_image(
     };
     // Build a float client image and upload it the usual way (the border is skipped).
     let comps = if depth { 1 } else { 4 };
-    let bytes: Vec<u8> = px.iter().flat_map(|p| p[..comps].iter().flat_map(|v| v.to_ne_bytes())).collect();
+    // A plain loop: the nested flat_map's inner array iterators made valgrind report a branch
+    // on uninitialised bytes (their MaybeUninit storage), in every glCopyTexImage.
+    let mut bytes = Vec::with_capacity(px.len() * comps * 4);
+    for p in &px {
+        for v in &p[..comps] {
+            bytes.extend_from_slice(&v.to_ne_bytes());
+        }
+    }
     let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
     let mut image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
@@ -944,7 +1089,7 @@ fn copy_tex_sub_image(
     w: i32,
     h: i32,
 ) {
-    let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
+    let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
     if w < 0 || h < 0 {
         return c.set_error(GL_INVALID_VALUE);
     }
@@ -955,8 +1100,14 @@ fn copy_tex_sub_image(
     let bound = c.state.texture.bound(ti);
     let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
     let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
-    let (x0, y0, z0) = (off[0] + b, if dims >= 2 { off[1] + b } else { 0 }, if dims == 3 { off[2] + b } else { 0 });
-    if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td || x0 + w > tw || y0 + h > th {
+    // In i64: an offset near INT_MAX plus the border or the size must not wrap past the check.
+    let b = b as i64;
+    let (x0, y0, z0) = (
+        off[0] as i64 + b,
+        if dims >= 2 { off[1] as i64 + b } else { 0 },
+        if dims == 3 { off[2] as i64 + b } else { 0 },
+    );
+    if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td as i64 || x0 + w as i64 > tw as i64 || y0 + h as i64 > th as i64 {
         return c.set_error(GL_INVALID_VALUE);
     }
     let has_stencil = dst.stencil.is_some();
@@ -1123,13 +1274,10 @@ fn tex_gen(c: &mut Context, coord: GLenum, pname: GLenum, v: [f64; 4]) {
 macro_rules! texgen_fns {
     ($($name:ident, $namev:ident, $t:ty);*) => {$(
         #[no_mangle]
+        /// With a plane (GL_OBJECT_PLANE, GL_EYE_PLANE) the scalar forms take
+        /// (param, 0, 0, 0), as Mesa does (docs/COVERAGE.md, differences from the spec).
         pub extern "C" fn $name(coord: GLenum, pname: GLenum, param: $t) {
-            with_ctx_list_outside(move |c| {
-                if pname != GL_TEXTURE_GEN_MODE {
-                    return c.set_error(GL_INVALID_ENUM);
-                }
-                tex_gen(c, coord, pname, [param as f64, 0.0, 0.0, 0.0])
-            })
+            with_ctx_list_outside(move |c| tex_gen(c, coord, pname, [param as f64, 0.0, 0.0, 0.0]))
         }
         #[no_mangle]
         pub unsafe extern "C" fn $namev(coord: GLenum, pname: GLenum, params: *const $t) {

@@ -144,7 +144,13 @@ impl Context {
             GL_ALPHA_TEST_FUNC => return one(st.alpha_func as i64),
             GL_ALPHA_TEST_REF => Norm(vec![st.alpha_ref as f64]),
             GL_STENCIL_FUNC => return one(st.stencil_func as i64),
-            GL_STENCIL_REF => return one(st.stencil_ref as i64),
+            // 4.1.5: the reference value is clamped to [0, 2^s - 1] (s stencil bits) when
+            // specified; kept as given so that a later stencil buffer could use it, clamped
+            // here as the query reports it.
+            GL_STENCIL_REF => {
+                let max = if self.config.stencil_bits > 0 { 255 } else { 0 };
+                return one(st.stencil_ref.clamp(0, max) as i64);
+            }
             // Masks are reported within the 8 stencil bits, as Mesa does.
             GL_STENCIL_VALUE_MASK => return one((st.stencil_value_mask & 0xFF) as i64),
             GL_STENCIL_FAIL => return one(st.stencil_fail as i64),
@@ -225,6 +231,11 @@ impl Context {
             GL_COLOR_ARRAY_SIZE => return one(st.arrays.color.size as i64),
             GL_COLOR_ARRAY_TYPE => return one(st.arrays.color.ty as i64),
             GL_COLOR_ARRAY_STRIDE => return one(st.arrays.color.stride as i64),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => return one(st.arrays.secondary_color.size as i64),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => return one(st.arrays.secondary_color.ty as i64),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => return one(st.arrays.secondary_color.stride as i64),
+            GL_INDEX_ARRAY_TYPE => return one(st.arrays.index.ty as i64),
+            GL_INDEX_ARRAY_STRIDE => return one(st.arrays.index.stride as i64),
             GL_TEXTURE_COORD_ARRAY_SIZE => return one(st.arrays.texcoord().size as i64),
             GL_TEXTURE_COORD_ARRAY_TYPE => return one(st.arrays.texcoord().ty as i64),
             GL_TEXTURE_COORD_ARRAY_STRIDE => return one(st.arrays.texcoord().stride as i64),
@@ -260,7 +271,9 @@ impl Context {
             GL_EDGE_FLAG => Bool(vec![st.current_edge_flag]),
             GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => Float(vec![1.0, super::MAX_POINT_SIZE as f64]),
             GL_ALIASED_LINE_WIDTH_RANGE | GL_LINE_WIDTH_RANGE => Float(vec![1.0, super::MAX_LINE_WIDTH as f64]),
-            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Float(vec![1.0]),
+            // Antialiased sizes are used as given (any value in the range is drawn as is);
+            // 0.1 is Mesa's figure, which programs stepping through widths use.
+            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Float(vec![0.1]),
             GL_RENDER_MODE => return one(self.render.mode as i64),
             GL_NAME_STACK_DEPTH => return one(self.render.names.len() as i64),
             GL_MAX_NAME_STACK_DEPTH => return one(super::select::MAX_NAME_STACK_DEPTH as i64),

@@ -323,6 +323,17 @@ pub struct Config {
     pub accum_bits: i32,
 }
 
+/// Which vertex attributes besides position and color the state consumes
+/// ([`Context::used_attributes`]).
+#[derive(Clone, Copy, Debug)]
+pub struct UsedAttributes {
+    pub fog_coord: bool,
+    pub normal: bool,
+    pub edge_flag: bool,
+    pub texcoord: [bool; crate::context::texture::MAX_UNITS],
+    pub secondary: bool,
+}
+
 pub struct Context {
     pub config: Config,
     pub state: State,
@@ -371,6 +382,17 @@ pub struct Context {
     pub render: select::RenderModeState,
     /// Framebuffer and renderbuffer objects, their bindings and framebuffers.
     pub fbo: fbo::FboState,
+    /// Between glBegin and glEnd, the materials that glMaterial replaced, each with the batch
+    /// length when it did: the vertices before that length are lit with it (see
+    /// `vertex::lighting::LightingParams::material_runs`). Taken by each draw of the batch.
+    pub material_runs: Vec<(usize, [lighting::Material; 2])>,
+    /// Set while glDrawElements/glDrawRangeElements draws: Mesa splits their quads along 1-3
+    /// (`vertex::assemble::Split`).
+    pub drawing_elements: bool,
+    /// Set while glEvalMesh2(GL_FILL) draws its quad strips (`vertex::assemble::Split`).
+    pub drawing_mesh: bool,
+    /// glMaterial against GL_COLOR_MATERIAL as in Mesa.
+    pub material_track: lighting::MaterialTrack,
 }
 
 impl Context {
@@ -404,6 +426,10 @@ impl Context {
             eval_maps: eval::Maps::default(),
             render: select::RenderModeState::default(),
             fbo: fbo::FboState::default(),
+            material_runs: Vec::new(),
+            drawing_elements: false,
+            drawing_mesh: false,
+            material_track: Default::default(),
         }
     }
 
@@ -416,6 +442,11 @@ impl Context {
 
     /// glGetError.
     pub fn take_error(&mut self) -> GLenum {
+        // A panic a raster thread caught in this context's work lost primitives or pixels:
+        // the command is reported failed as the C boundary reports its own panics.
+        if self.renderer.as_ref().is_some_and(|r| r.take_worker_panics()) {
+            self.set_error(GL_OUT_OF_MEMORY);
+        }
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
@@ -691,23 +722,38 @@ impl Context {
         Some(crate::vertex::texgen::TexGenParams { enabled, coords: unit.texgen, modelview: mv, normal_matrix })
     }
 
-    /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
-    /// so which attributes the draw needs is known now.
-    pub fn begin_capture(&mut self) {
+    /// The vertex attributes besides position and color that the current state consumes
+    /// (what glVertex records, and the vertex arrays a draw fetches).
+    pub fn used_attributes(&self) -> UsedAttributes {
         let st = &self.state;
-        self.capture_fog_coord = st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE;
         let units = 0..crate::context::texture::MAX_UNITS;
-        self.capture_normal =
-            st.caps.get(GL_LIGHTING) || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal()));
-        self.capture_edge_flag = st.polygon_mode != [GL_FILL, GL_FILL];
-        self.capture_texcoord = std::array::from_fn(|u| self.state.texture.units[u].enabled_target().is_some());
-        self.capture_secondary = !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM);
+        let mut texcoord: [bool; crate::context::texture::MAX_UNITS] =
+            std::array::from_fn(|u| st.texture.units[u].enabled_target().is_some());
         // Feedback with texture coordinates reports unit 0's, enabled or not (5.3).
         if self.render.mode == GL_FEEDBACK
             && matches!(self.render.feedback_type, GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE)
         {
-            self.capture_texcoord[0] = true;
+            texcoord[0] = true;
         }
+        UsedAttributes {
+            fog_coord: st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE,
+            normal: st.caps.get(GL_LIGHTING)
+                || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal())),
+            edge_flag: st.polygon_mode != [GL_FILL, GL_FILL],
+            texcoord,
+            secondary: !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM),
+        }
+    }
+
+    /// glBegin's choice of what glVertex records: state cannot change inside glBegin/glEnd,
+    /// so which attributes the draw needs is known now.
+    pub fn begin_capture(&mut self) {
+        let u = self.used_attributes();
+        self.capture_fog_coord = u.fog_coord;
+        self.capture_normal = u.normal;
+        self.capture_edge_flag = u.edge_flag;
+        self.capture_texcoord = u.texcoord;
+        self.capture_secondary = u.secondary;
         let others = self.capture_fog_coord
             || self.capture_edge_flag
             || self.capture_secondary
@@ -741,20 +787,32 @@ impl Context {
     pub fn push_vertex_fast(&mut self, pos: [f32; 4]) -> bool {
         let b = &mut self.batch;
         let n = b.pos.len();
+        let (nc, nn) = (b.color.len(), b.normal.len());
         let normal = self.capture_normal_only;
         if self.begin_mode.is_none()
             || self.capture_extra && !normal
             || n + 1 >= EMIT_CHUNK
             || n >= b.pos.capacity()
-            || b.color.len() >= b.color.capacity()
-            || normal && b.normal.len() >= b.normal.capacity()
+            || nc >= b.color.capacity()
+            || normal && nn >= b.normal.capacity()
         {
             return false;
         }
-        b.pos.push(pos);
-        b.color.push(self.state.current_color);
-        if normal {
-            b.normal.push(self.state.current_normal);
+        // Written in place at the lengths read above: with `Vec::push` the compiler could not
+        // always tell that the stored vertex leaves the vectors' lengths alone, so it checked
+        // the normal's capacity again and kept a grow call (two saved registers) in every
+        // glVertex; whether it did changed with unrelated edits to `Context`.
+        // SAFETY: each vector has room for one more element (checked above), and each length
+        // is set only after its element is written.
+        unsafe {
+            b.pos.as_mut_ptr().add(n).write(pos);
+            b.pos.set_len(n + 1);
+            b.color.as_mut_ptr().add(nc).write(self.state.current_color);
+            b.color.set_len(nc + 1);
+            if normal {
+                b.normal.as_mut_ptr().add(nn).write(self.state.current_normal);
+                b.normal.set_len(nn + 1);
+            }
         }
         true
     }
@@ -786,35 +844,111 @@ impl Context {
         }
     }
 
-    /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3). Out of
-    /// line: glColor's common path (no color material) then saves no registers.
+    /// With GL_COLOR_MATERIAL on, the material follows the current color (2.14.3), except
+    /// the parameters kept from glMaterial (`lighting::MaterialTrack`), which wait for the
+    /// next synchronizing command; between glBegin and glEnd (called there only while some
+    /// are kept) it notes that the draw's vertices have colors of their own. Out of line:
+    /// glColor's common path (no color material) then saves no registers.
     #[cold]
     #[inline(never)]
     pub fn track_color_material(&mut self) {
-        if self.state.caps.get(GL_COLOR_MATERIAL) {
-            let c = self.state.current_color;
-            let l = &mut self.state.lighting;
-            let mut m = l.material;
-            for (f, mf) in m.iter_mut().enumerate() {
-                l.color_material(mf, f, c);
-            }
-            l.material = m;
+        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+            return;
+        }
+        if self.begin_mode.is_some() {
+            self.material_track.varying = true;
+            return;
+        }
+        let keep = self.material_track.kept;
+        self.copy_color_to_material(keep);
+    }
+
+    /// The current color into the tracked material parameters but those of `keep`.
+    fn copy_color_to_material(&mut self, keep: [u8; 2]) {
+        let c = self.state.current_color;
+        let l = &mut self.state.lighting;
+        let mut m = l.material;
+        for (f, mf) in m.iter_mut().enumerate() {
+            l.color_material_except(mf, f, c, keep[f]);
+        }
+        l.material = m;
+    }
+
+    /// glEnable(GL_COLOR_MATERIAL) turning it on: the current color goes into the tracked
+    /// parameters except those glMaterial set since the last synchronizing command, which
+    /// Mesa applies after this copy (`lighting::MaterialTrack`).
+    pub fn color_material_enabled(&mut self) {
+        let t = &mut self.material_track;
+        let l = &self.state.lighting;
+        t.kept = [0, 1].map(|f| t.pending[f] & l.tracked(f));
+        t.kept_color = self.state.current_color;
+        let keep = t.kept;
+        self.copy_color_to_material(keep);
+    }
+
+    /// A state command: Mesa sends on the vertices it still holds, which synchronizes
+    /// glMaterial (`lighting::MaterialTrack::drawn`).
+    #[inline]
+    pub fn state_command(&mut self) {
+        if self.material_track.drawn {
+            self.material_track.drawn = false;
+            self.sync_material();
         }
     }
 
-    /// Between glBegin and glEnd, send on the complete independent primitives collected so
-    /// far, so that a state change allowed there (glMaterial) applies only to later vertices.
-    pub fn flush_partial_primitive(&mut self) {
-        let Some(mode) = self.begin_mode else { return };
-        let k = match mode {
-            GL_POINTS => 1,
-            GL_LINES => 2,
-            GL_TRIANGLES => 3,
-            GL_QUADS => 4,
-            _ => return,
-        };
-        if !self.batch.is_empty() && self.batch.len() % k == 0 {
-            self.end_primitive(mode);
+    /// A synchronizing command of Mesa's (`lighting::MaterialTrack`): glMaterial values given
+    /// before it are no longer pending, and kept parameters follow the current color from
+    /// here if it has changed since they were kept.
+    #[inline]
+    pub fn sync_material(&mut self) {
+        let t = &self.material_track;
+        if t.pending != [0, 0] || t.kept != [0, 0] {
+            self.sync_material_cold();
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn sync_material_cold(&mut self) {
+        let t = &mut self.material_track;
+        t.pending = [0, 0];
+        if t.kept == [0, 0] {
+            return;
+        }
+        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+            t.kept = [0, 0];
+        } else if self.state.current_color != t.kept_color {
+            t.kept = [0, 0];
+            self.copy_color_to_material([0, 0]);
+        }
+    }
+
+    /// The lighting state and color-material flag a draw lights with: while tracked
+    /// parameters are kept and the draw's vertices have no colors of their own (`varying`
+    /// false, so each has the current color), the kept parameters come from the material and
+    /// the others from the current color, without per-vertex color material.
+    pub fn draw_lighting(&self, varying: bool) -> (std::borrow::Cow<'_, lighting::LightingState>, bool) {
+        let cm = self.state.caps.get(GL_COLOR_MATERIAL);
+        let t = &self.material_track;
+        if !cm || t.kept == [0, 0] || varying {
+            return (std::borrow::Cow::Borrowed(&self.state.lighting), cm);
+        }
+        let mut l = self.state.lighting.clone();
+        let mut m = l.material;
+        for (f, mf) in m.iter_mut().enumerate() {
+            l.color_material_except(mf, f, self.state.current_color, t.kept[f]);
+        }
+        l.material = m;
+        (std::borrow::Cow::Owned(l), false)
+    }
+
+    /// How this draw splits quads as Mesa would (`vertex::assemble::Split`): display lists
+    /// (replayed while `lists.depth` > 0) and glDrawElements as indexed draws, glEvalMesh2's
+    /// strips as triangle strips.
+    pub fn quad_split(&self) -> crate::vertex::assemble::Split {
+        crate::vertex::assemble::Split {
+            quads_13: self.lists.depth > 0 || self.drawing_elements,
+            mesh: self.drawing_mesh,
         }
     }
 
@@ -856,6 +990,7 @@ impl Context {
         if self.render.mode != GL_RENDER {
             return self.feedback_batch(mode, elements.as_deref());
         }
+        let material_runs = std::mem::take(&mut self.material_runs);
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
             self.batch.clear();
             return self.no_framebuffer(false);
@@ -944,23 +1079,28 @@ impl Context {
             }),
             front_ccw: self.state.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
+            split: self.quad_split(),
             state,
         };
         let caps = self.state.caps;
         let light = caps.get(GL_LIGHTING).then(|| {
             let lights = [GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7];
-            LightingParams::new(
-                &self.state.lighting,
+            let (lighting, color_material) = self.draw_lighting(self.material_track.varying);
+            let mut l = LightingParams::new(
+                &lighting,
                 lights.map(|l| caps.get(l)),
                 self.modelview.top(),
                 caps.get(GL_NORMALIZE),
                 caps.get(GL_RESCALE_NORMAL),
-                caps.get(GL_COLOR_MATERIAL),
-            )
+                color_material,
+            );
+            l.material_runs = material_runs;
+            l
         });
         let caps = self.captures();
         let r = self.renderer.as_mut().expect("checked above");
         let count = block.as_ref().map_or(self.batch.len(), |(b, part)| part.len(b));
+        self.material_track.drawn |= count > 0;
         if let Some((b, part)) = block {
             let draw = move |rec: &mut crate::raster::bins::Recorder| {
                 let (v, idx) = match (&part, &b.dedup) {

@@ -26,6 +26,14 @@ use std::sync::Arc;
 /// drawn with one thread).
 const FLUSH_BYTES: usize = 64 << 20;
 
+/// Bytes of texture images and pixel rectangles that the frame's snapshots hold, beyond
+/// which the frame is handed over (and waited for, as at `SEGMENT_CMDS`), so that the
+/// images it keeps alive stay bounded: a program that makes a new texture for every draw
+/// (piglit streaming-texture-leak: 5000 draws, each with its own 4 MB texture) otherwise
+/// kept a segment's worth of them, 1.8 GB for 450 draws, and paid a page fault for every
+/// 4 KB of the fresh memory each new image took.
+const SNAPSHOT_BYTES: usize = 64 << 20;
+
 /// Binned commands after which the frame recorded on the calling thread (clears, pixel
 /// rectangles) is handed to the raster threads, so they start on it while recording goes
 /// on. Big enough that a hand-over (a lock, a wake-up, a walk over the bins) is noise
@@ -83,6 +91,8 @@ pub(super) struct Frame {
     area: u64,
     /// The order in which the raster threads claim the tiles ([`Frame::seal`]).
     order: Vec<u32>,
+    /// Image bytes the snapshots brought in ([`SNAPSHOT_BYTES`]).
+    snapshot_bytes: usize,
 }
 
 impl Frame {
@@ -111,6 +121,7 @@ impl Frame {
         self.cmds = 0;
         self.area = 0;
         self.order.clear();
+        self.snapshot_bytes = 0;
     }
 
     /// Fix the order in which threads claim the tiles. When one bin holds over three times
@@ -520,6 +531,11 @@ pub struct Renderer {
     /// Something was drawn or written since [`Renderer::take_drawn`] last asked (a framebuffer
     /// object's texture images are copied back only then).
     drawn: bool,
+    /// Something was drawn (or the framebuffer is new) since the image was last copied into
+    /// the caller's buffer: [`Renderer::finish_into`] copies only then, as Mesa's OSMesa
+    /// does, so a buffer the application has moved on from (rebound another, freed, reused
+    /// after glFinish) is never written again.
+    unshown: bool,
 }
 
 impl Drop for Renderer {
@@ -547,6 +563,7 @@ impl Renderer {
             exposed: false,
             target: ColorTarget::Front,
             drawn: false,
+            unshown: true,
         }
     }
 
@@ -598,6 +615,7 @@ impl Renderer {
     /// `b` was written directly (through [`Renderer::pixels_of`]).
     pub fn note_written(&mut self, b: ColorBuffer) {
         self.drawn = true;
+        self.unshown = true;
         if let (ColorBuffer::Front, Some(share)) = (self.fb.buffer(b), &self.fb.share) {
             share.note_front_drawn();
         }
@@ -612,6 +630,12 @@ impl Renderer {
                 share.note_front_drawn();
             }
         }
+    }
+
+    /// Whether the raster threads caught a panic in this renderer's work since the last
+    /// call (each printed when caught).
+    pub fn take_worker_panics(&self) -> bool {
+        self.owner.as_ref().is_some_and(|o| o.take_panics() > 0)
     }
 
     /// The color buffers drawing writes.
@@ -635,7 +659,7 @@ impl Renderer {
         if exchanged {
             self.fb.exchange_color();
         }
-        Pixels { fb: &mut self.fb, exchanged, _exclusive: exclusive }
+        Pixels { fb: &mut self.fb, exchanged, unshown: &mut self.unshown, _exclusive: exclusive }
     }
 
     /// The framebuffer's description (size, formats, which buffers exist). Its pixel
@@ -706,9 +730,27 @@ impl Renderer {
     /// Record a snapshot used only by the primitive added next (a pixel rectangle); the
     /// current snapshot stays current.
     pub fn push_state(&mut self, s: DrawState) -> u32 {
+        let bytes = images_added(self.rec.frame.states.last().map(|p| &**p), &s);
+        if bytes > 0 && self.rec.frame.snapshot_bytes + bytes > SNAPSHOT_BYTES && !self.rec.frame.is_idle() {
+            self.images_full();
+        }
         let f = &mut self.rec.frame;
+        f.snapshot_bytes += bytes;
         f.states.push(Arc::new(s));
         f.state_base.wrapping_add(f.states.len() as u32 - 1)
+    }
+
+    /// The frame's snapshots hold [`SNAPSHOT_BYTES`] of images: hand it over, or flush it with
+    /// one thread, so that its images are released.
+    #[cold]
+    fn images_full(&mut self) {
+        if threads() > 1 {
+            self.submit_jobs();
+            self.hand_over();
+            self.wait_segments(MAX_IN_FLIGHT);
+        } else {
+            self.flush();
+        }
     }
 
     /// What a new frame carries over from the current one: the current snapshot, and the
@@ -743,6 +785,7 @@ impl Renderer {
     /// (after the deferred draws issued before it). Call [`Renderer::end_primitive`] after.
     pub fn record(&mut self) -> &mut Recorder {
         self.submit_jobs();
+        self.unshown = true;
         &mut self.rec
     }
 
@@ -768,6 +811,7 @@ impl Renderer {
     /// Defer a draw of `vertices` vertices that uses snapshot `state` (the current one): it
     /// joins the next job, after everything recorded before it.
     pub fn defer(&mut self, state: u32, vertices: usize, job: Job) {
+        self.unshown = true;
         if !self.rec.frame.is_idle() {
             // Recorded on this thread before the draw: it goes first.
             self.hand_over();
@@ -847,6 +891,7 @@ impl Renderer {
     /// buffer makes everything recorded before it dead, so the frame restarts from it.
     pub fn clear(&mut self, c: ClearCmd) {
         self.submit_jobs();
+        self.unshown = true;
         if c.covers_everything(&self.fb) {
             // Nothing recorded before it survives. Each tile keeps the clear pending until
             // something draws into it (see framebuffer/clear.rs).
@@ -901,6 +946,11 @@ impl Renderer {
     /// the copy is a segment of bands of whole rows after everything else, so the threads
     /// share it and each copies in memory order.
     pub fn finish_into(&mut self, d: &Drawable) {
+        if !std::mem::replace(&mut self.unshown, false) {
+            // Nothing new to show: the buffer keeps what the application made of it.
+            self.flush();
+            return;
+        }
         let small = (self.fb.width as u64) * (self.fb.height.max(0) as u64) < PARALLEL_MIN_AREA;
         if threads() == 1 || small || d.width != self.fb.width || d.height != self.fb.height {
             // One thread, or an image whose copy costs less than handing it over.
@@ -983,6 +1033,8 @@ impl Renderer {
 pub struct Pixels<'a> {
     fb: &'a mut Framebuffer,
     exchanged: bool,
+    /// The renderer's [`Renderer::unshown`], set by a mutable borrow of the pixels.
+    unshown: &'a mut bool,
     /// Released after `Drop` has put the buffers back.
     _exclusive: Option<workers::Exclusive>,
 }
@@ -996,6 +1048,7 @@ impl std::ops::Deref for Pixels<'_> {
 
 impl std::ops::DerefMut for Pixels<'_> {
     fn deref_mut(&mut self) -> &mut Framebuffer {
+        *self.unshown = true;
         self.fb
     }
 }
@@ -1142,7 +1195,10 @@ fn stipple_mask(pat: &[u32; 32], bx: i32, by: i32) -> u64 {
 fn smooth_coverage(c: &Coverage, x: f32, y: f32) -> f32 {
     match *c {
         Coverage::SmoothPoint { cx, cy, radius } => super::smooth::disc_square_area(cx, cy, radius, x, y),
-        Coverage::SmoothLine { seg, width, stipple } => super::smooth::rect_square_coverage(seg, width, stipple, x, y),
+        Coverage::SmoothLine { seg, width, stipple: None } => super::smooth::aa_line_coverage(seg, width, x, y),
+        Coverage::SmoothLine { seg, width, stipple } => {
+            super::smooth::rect_square_coverage(seg, width.max(1.0), stipple, x, y)
+        }
         _ => 1.0,
     }
 }
@@ -1234,6 +1290,23 @@ fn walk_rect_blocks(r: Rect, shade: &mut impl FnMut(i32, i32, u64)) {
         }
         by += BLOCK;
     }
+}
+
+/// Bytes of the texture images and the pixel rectangle that snapshot `s` holds and the
+/// snapshot before it, `prev`, does not (texture objects are compared by identity: an
+/// unchanged binding shares its object between snapshots).
+fn images_added(prev: Option<&DrawState>, s: &DrawState) -> usize {
+    let held = |o: &Arc<crate::texture::object::TextureObject>| {
+        prev.is_some_and(|p| p.texture.iter().any(|t| Arc::ptr_eq(&t.obj, o)))
+    };
+    let textures: usize = s.texture.iter().filter(|t| !held(&t.obj)).map(|t| t.obj.bytes()).sum();
+    let pixels = s.pixels.as_ref().map_or(0, |p| match &p.data {
+        crate::fragment::pixels::PixelData::Color(v) => v.len() * 16,
+        crate::fragment::pixels::PixelData::Depth(v) => v.len() * 4,
+        crate::fragment::pixels::PixelData::Stencil(v, _) => v.len(),
+        crate::fragment::pixels::PixelData::DepthStencil { depth, stencil, .. } => depth.len() * 4 + stencil.len(),
+    });
+    textures + pixels
 }
 
 #[cfg(test)]

@@ -82,7 +82,7 @@ pub fn check_tex_image(
     if target_dims(target) != Some(img.dims) {
         return Err(GL_INVALID_ENUM);
     }
-    upload::check_format_type(img.format, img.ty)?;
+    upload::check_tex_format_type(img.format, img.ty)?;
     let max = max_size(target);
     if level < 0 || level > log2_floor(max) {
         return Err(GL_INVALID_VALUE);
@@ -123,7 +123,8 @@ pub struct TexImage {
     /// The border the image was specified with (0 or 1); GL_TEXTURE_WIDTH etc. report
     /// width + 2 * border.
     pub border: i32,
-    /// As the application passed it (GL_TEXTURE_INTERNAL_FORMAT).
+    /// GL_TEXTURE_INTERNAL_FORMAT: as the application passed it, generic compressed formats
+    /// replaced by their base ([`super::format::stored_internal_format`]).
     pub internal_format: GLenum,
     pub base: Base,
     pub data: Vec<u32>,
@@ -176,7 +177,52 @@ impl TexImage {
             height: inner.height,
             depth: inner.depth,
             border: b,
-            internal_format: internal,
+            internal_format: super::format::stored_internal_format(internal),
+            base,
+            data,
+            stencil,
+        })
+    }
+
+    /// An image of `img`'s size (border included, as for [`TexImage::from_client`]) whose
+    /// texels are what a client image of zeros gives: the undefined contents of glTexImage
+    /// with a NULL pointer, made without unpacking a buffer of zeros (a 512^3 texture's would
+    /// be 512 MB).
+    pub fn zeroed(img: &ClientImage, internal: GLenum, border: i32) -> Result<TexImage, GLenum> {
+        let base = base_format(internal).ok_or(GL_INVALID_VALUE)?;
+        let b = border.max(0);
+        // One group of the client's format and type (a bitmap's as bytes: both are index 0).
+        let ty = if img.ty == GL_BITMAP { GL_UNSIGNED_BYTE } else { img.ty };
+        let one = ClientImage { width: 1, height: 1, depth: 1, ty, ..*img };
+        let st = PixelStore { alignment: 1, ..PixelStore::default() };
+        let zeros = vec![0u8; upload::client_extent(&one, &st)?];
+        let word = upload::unpack_image(&zeros, &one, &st, base)?[0];
+        let (w, h, d) = (
+            img.width - 2 * b,
+            if img.dims >= 2 { img.height - 2 * b } else { img.height },
+            if img.dims == 3 { img.depth - 2 * b } else { img.depth },
+        );
+        if w < 0 || h < 0 || d < 0 {
+            return Err(GL_INVALID_VALUE);
+        }
+        let n = (w as usize).checked_mul(h as usize).and_then(|x| x.checked_mul(d as usize)).ok_or(GL_OUT_OF_MEMORY)?;
+        let mut data = upload::alloc_texels(n)?;
+        data.resize(n, word);
+        let stencil = match internal {
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => {
+                let mut s = Vec::new();
+                s.try_reserve_exact(n).map_err(|_| GL_OUT_OF_MEMORY)?;
+                s.resize(n, 0u8);
+                Some(s)
+            }
+            _ => None,
+        };
+        Ok(TexImage {
+            width: w,
+            height: h,
+            depth: d,
+            border: b,
+            internal_format: super::format::stored_internal_format(internal),
             base,
             data,
             stencil,
@@ -224,6 +270,11 @@ pub struct TextureObject {
 }
 
 impl TextureObject {
+    /// Bytes of texel storage in all its images.
+    pub fn bytes(&self) -> usize {
+        self.faces.iter().flatten().flatten().map(|i| i.data.len() * std::mem::size_of::<u32>()).sum()
+    }
+
     /// A new object with the initial state of table 6.16/6.17.
     pub fn new(target: GLenum) -> TextureObject {
         let nfaces = if target == GL_TEXTURE_CUBE_MAP { 6 } else { 1 };
@@ -587,6 +638,36 @@ mod tests {
         assert_eq!(check_tex_image(GL_TEXTURE_3D, 0, GL_DEPTH_COMPONENT, 0, &depth3), Err(GL_INVALID_OPERATION));
         let packed = ClientImage { format: GL_RGB, ty: GL_UNSIGNED_INT_8_8_8_8, ..im(2, 1, 1, 1) };
         assert_eq!(check_tex_image(GL_TEXTURE_2D, 0, GL_RGBA, 0, &packed), Err(GL_INVALID_OPERATION));
+    }
+
+    /// A NULL glTexImage's image equals the one a client image of zeros gives, with and
+    /// without a border, for color, luminance, packed, index and depth data.
+    #[test]
+    fn zeroed_equals_an_image_of_zeros() {
+        let st = PixelStore { alignment: 1, ..PixelStore::default() };
+        let cases = [
+            (2, GL_RGB, GL_UNSIGNED_BYTE, GL_RGBA8),
+            (2, GL_RGBA, GL_FLOAT, GL_INTENSITY8),
+            (1, GL_LUMINANCE, GL_UNSIGNED_SHORT, GL_LUMINANCE_ALPHA),
+            (3, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, GL_RGB5),
+            (2, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, GL_RGBA),
+            (2, GL_DEPTH_COMPONENT, GL_FLOAT, GL_DEPTH_COMPONENT24),
+        ];
+        for (dims, format, ty, internal) in cases {
+            for border in [0, 1] {
+                let im = ClientImage {
+                    dims,
+                    width: 5 + 2 * border,
+                    height: if dims >= 2 { 3 + 2 * border } else { 1 },
+                    depth: if dims == 3 { 2 + 2 * border } else { 1 },
+                    format,
+                    ty,
+                };
+                let zeros = vec![0u8; upload::client_extent(&im, &st).unwrap()];
+                let want = TexImage::from_client(&zeros, &im, &st, internal, border).unwrap();
+                assert_eq!(TexImage::zeroed(&im, internal, border).unwrap(), want, "{format:#x} {ty:#x} {border}");
+            }
+        }
     }
 
     #[test]

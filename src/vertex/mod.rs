@@ -147,6 +147,9 @@ pub struct VertexParams {
     pub secondary: bool,
     pub front_ccw: bool,
     pub flat: bool,
+    /// How quads and quad strips split (glDrawElements, display lists, evaluator meshes);
+    /// GL_QUADS also split along 1-3 when some vertex of the draw is outside.
+    pub split: assemble::Split,
     /// Index of the fragment-state snapshot.
     pub state: u32,
 }
@@ -213,7 +216,9 @@ pub fn draw(
     if n == 0 {
         return;
     }
-    let mut planes = ClipPlanes::new(p.sx, p.ox, p.sy, p.oy);
+    // Polygons drawn as edges or points are clipped at the view volume (see `clip`).
+    let outlines = p.polygon_mode != [GL_FILL, GL_FILL] && mode >= GL_TRIANGLES;
+    let mut planes = if outlines { ClipPlanes::view_volume() } else { ClipPlanes::new(p.sx, p.ox, p.sy, p.oy) };
     // Color varyings: primary, plus secondary with separate specular.
     let ncol = if light.is_some_and(|l| l.separate_specular()) || p.secondary { 8 } else { 4 };
     let ntex = 4 * p.tex_units.iter().flatten().count();
@@ -305,7 +310,10 @@ pub fn draw(
     }
     s.prims.clear();
     match elements {
-        None => assemble::assemble(mode, n, any_outside, &mut s.prims),
+        None => {
+            let split = assemble::Split { quads_13: p.split.quads_13 || any_outside, ..p.split };
+            assemble::assemble(mode, n, split, &mut s.prims)
+        }
         Some(idx) => {
             // Independent primitives are assembled per EMIT_CHUNK elements, as immediate mode
             // sends them, so that the image equals the same vertices sent by glVertex.
@@ -316,7 +324,8 @@ pub fn draw(
             for part in idx.chunks(chunk) {
                 let any = part.iter().any(|&i| s.outside[i as usize]);
                 let start = s.prims.len();
-                assemble::assemble(mode, part.len(), any, &mut s.prims);
+                let split = assemble::Split { quads_13: p.split.quads_13 || any, ..p.split };
+                assemble::assemble(mode, part.len(), split, &mut s.prims);
                 for pr in &mut s.prims[start..] {
                     pr.remap(part);
                 }
@@ -655,11 +664,21 @@ fn face_of(area: f64, p: &VertexParams, two_side: bool) -> Option<(bool, bool)> 
     Some((front, two_side && !front))
 }
 
+/// r of 3.5.5, "the smallest value that is guaranteed to produce a resolvable difference in
+/// window coordinate depth values", in steps of the depth buffer: 2, as in Mesa (llvmpipe
+/// doubles the units). The spec leaves r to the implementation; one step would be resolvable
+/// too, but vertex coordinates are f32, so next to the near plane of a perspective
+/// projection primitives at adjacent eye distances lie 2^-23 apart in window z, 2 steps of a
+/// 24-bit buffer: piglit gl-1.4-polygon-offset measures that as the resolvable difference and
+/// requires r to reach it, and with Mesa's r offset images compare.
+const RESOLVABLE_STEPS: f64 = 2.0;
+
 /// Polygon offset (3.5.5) in depth-buffer units for the plane through `v`: factor times the
-/// larger window-z slope plus units times one buffer step (r = 1 LSB of the buffer).
+/// larger window-z slope plus units times r ([`RESOLVABLE_STEPS`]).
 fn offset_of(v: &[WinVert], factor: f32, units: f32, dmax: f64) -> f64 {
+    let units = units as f64 * RESOLVABLE_STEPS;
     if v.len() < 3 {
-        return units as f64;
+        return units;
     }
     let (a, b, c) = (&v[0], &v[1], &v[2]);
     let (x1, y1, z1) = (b.x as f64 - a.x as f64, b.y as f64 - a.y as f64, b.z as f64 - a.z as f64);
@@ -672,7 +691,7 @@ fn offset_of(v: &[WinVert], factor: f32, units: f32, dmax: f64) -> f64 {
     } else {
         0.0
     };
-    let o = factor as f64 * m * dmax + units as f64;
+    let o = factor as f64 * m * dmax + units;
     if o.is_finite() {
         o
     } else {

@@ -2,6 +2,7 @@
  * 6.x), each state changed and read back through glGetIntegerv, glGetFloatv, glGetDoublev and
  * glGetBooleanv with the conversions of section 6.1.2, matrices after the matrix commands,
  * and the current-attribute conversions of table 2.9 (glColor*, glNormal*, glTexCoord*). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 #define W 40
@@ -226,6 +227,25 @@ static void test_initial(void) {
         GLboolean is = glIsEnabled(CAPS[i]);
         check(is == want, N("init_cap_0x%04x_glIsEnabled", CAPS[i]), "expected %d, got %d", want, is);
         state(N("init_cap_0x%04x", CAPS[i]), CAPS[i], 1, K_BOOL, D(want));
+    }
+    /* Size ranges and granularities: Mesa's figures (llvmpipe and softpipe report a 0.1
+     * granularity and [1, 255] for every range, measured with glGetFloatv). */
+    struct { const char *name; GLenum pname; int n; } sz[] = {
+        {"LINE_WIDTH_GRANULARITY", GL_LINE_WIDTH_GRANULARITY, 1},
+        {"POINT_SIZE_GRANULARITY", GL_POINT_SIZE_GRANULARITY, 1},
+        {"SMOOTH_LINE_WIDTH_RANGE", GL_LINE_WIDTH_RANGE, 2},
+        {"SMOOTH_POINT_SIZE_RANGE", GL_POINT_SIZE_RANGE, 2},
+        {"ALIASED_LINE_WIDTH_RANGE", 0x846E, 2},
+        {"ALIASED_POINT_SIZE_RANGE", 0x846D, 2},
+    };
+    for (unsigned i = 0; i < sizeof sz / sizeof sz[0]; i++) {
+        GLfloat v[2] = {-1, -1};
+        glGetFloatv(sz[i].pname, v);
+        if (sz[i].n == 1) {
+            check(v[0] == 0.1f, N("init_%s", sz[i].name), "expected 0.1, got %.9g", v[0]);
+        } else {
+            check(v[0] == 1.0f && v[1] == 255.0f, N("init_%s", sz[i].name), "expected 1 255, got %g %g", v[0], v[1]);
+        }
     }
 }
 
@@ -492,6 +512,169 @@ static void test_attribute_conversions(void) {
     check_error("attributes_no_error", GL_NO_ERROR);
 }
 
+/* Vertex array state (tables 6.6 - 6.8): every size, type and stride, initially and after the
+ * pointer commands. */
+static void test_arrays(void) {
+    state("init_VERTEX_ARRAY_SIZE", GL_VERTEX_ARRAY_SIZE, 1, K_INT, D(4));
+    state("init_VERTEX_ARRAY_TYPE", GL_VERTEX_ARRAY_TYPE, 1, K_INT, D(GL_FLOAT));
+    state("init_NORMAL_ARRAY_TYPE", GL_NORMAL_ARRAY_TYPE, 1, K_INT, D(GL_FLOAT));
+    state("init_COLOR_ARRAY_SIZE", GL_COLOR_ARRAY_SIZE, 1, K_INT, D(4));
+    state("init_SECONDARY_COLOR_ARRAY_SIZE", GL_SECONDARY_COLOR_ARRAY_SIZE, 1, K_INT, D(3));
+    state("init_SECONDARY_COLOR_ARRAY_TYPE", GL_SECONDARY_COLOR_ARRAY_TYPE, 1, K_INT, D(GL_FLOAT));
+    state("init_SECONDARY_COLOR_ARRAY_STRIDE", GL_SECONDARY_COLOR_ARRAY_STRIDE, 1, K_INT, D(0));
+    state("init_INDEX_ARRAY_TYPE", GL_INDEX_ARRAY_TYPE, 1, K_INT, D(GL_FLOAT));
+    state("init_INDEX_ARRAY_STRIDE", GL_INDEX_ARRAY_STRIDE, 1, K_INT, D(0));
+    state("init_TEXTURE_COORD_ARRAY_SIZE", GL_TEXTURE_COORD_ARRAY_SIZE, 1, K_INT, D(4));
+    state("init_FOG_COORD_ARRAY_TYPE", GL_FOG_COORDINATE_ARRAY_TYPE, 1, K_INT, D(GL_FLOAT));
+
+    static GLubyte mem[64];
+    glVertexPointer(2, GL_FLOAT, 12, mem);
+    glNormalPointer(GL_BYTE, 6, mem);
+    glColorPointer(3, GL_UNSIGNED_BYTE, 16, mem);
+    glSecondaryColorPointer(3, GL_SHORT, 32, mem);
+    glIndexPointer(GL_SHORT, 10, mem);
+    glTexCoordPointer(3, GL_SHORT, 18, mem);
+    glEdgeFlagPointer(4, mem);
+    glFogCoordPointer(GL_DOUBLE, 8, mem);
+    state("set_VERTEX_ARRAY_SIZE", GL_VERTEX_ARRAY_SIZE, 1, K_INT, D(2));
+    state("set_VERTEX_ARRAY_STRIDE", GL_VERTEX_ARRAY_STRIDE, 1, K_INT, D(12));
+    state("set_NORMAL_ARRAY_TYPE", GL_NORMAL_ARRAY_TYPE, 1, K_INT, D(GL_BYTE));
+    state("set_NORMAL_ARRAY_STRIDE", GL_NORMAL_ARRAY_STRIDE, 1, K_INT, D(6));
+    state("set_COLOR_ARRAY_SIZE", GL_COLOR_ARRAY_SIZE, 1, K_INT, D(3));
+    state("set_COLOR_ARRAY_TYPE", GL_COLOR_ARRAY_TYPE, 1, K_INT, D(GL_UNSIGNED_BYTE));
+    state("set_COLOR_ARRAY_STRIDE", GL_COLOR_ARRAY_STRIDE, 1, K_INT, D(16));
+    state("set_SECONDARY_COLOR_ARRAY_SIZE", GL_SECONDARY_COLOR_ARRAY_SIZE, 1, K_INT, D(3));
+    state("set_SECONDARY_COLOR_ARRAY_TYPE", GL_SECONDARY_COLOR_ARRAY_TYPE, 1, K_INT, D(GL_SHORT));
+    state("set_SECONDARY_COLOR_ARRAY_STRIDE", GL_SECONDARY_COLOR_ARRAY_STRIDE, 1, K_INT, D(32));
+    state("set_INDEX_ARRAY_TYPE", GL_INDEX_ARRAY_TYPE, 1, K_INT, D(GL_SHORT));
+    state("set_INDEX_ARRAY_STRIDE", GL_INDEX_ARRAY_STRIDE, 1, K_INT, D(10));
+    state("set_TEXTURE_COORD_ARRAY_SIZE", GL_TEXTURE_COORD_ARRAY_SIZE, 1, K_INT, D(3));
+    state("set_TEXTURE_COORD_ARRAY_TYPE", GL_TEXTURE_COORD_ARRAY_TYPE, 1, K_INT, D(GL_SHORT));
+    state("set_TEXTURE_COORD_ARRAY_STRIDE", GL_TEXTURE_COORD_ARRAY_STRIDE, 1, K_INT, D(18));
+    state("set_EDGE_FLAG_ARRAY_STRIDE", GL_EDGE_FLAG_ARRAY_STRIDE, 1, K_INT, D(4));
+    state("set_FOG_COORD_ARRAY_TYPE", GL_FOG_COORDINATE_ARRAY_TYPE, 1, K_INT, D(GL_DOUBLE));
+    state("set_FOG_COORD_ARRAY_STRIDE", GL_FOG_COORDINATE_ARRAY_STRIDE, 1, K_INT, D(8));
+
+    /* Mesa's leniency, kept (docs/COVERAGE.md): glEnable/glDisable switch the client arrays as
+     * glEnableClientState/glDisableClientState do. */
+    static const GLenum arrays[] = {GL_VERTEX_ARRAY,         GL_NORMAL_ARRAY,    GL_COLOR_ARRAY,
+                                    GL_SECONDARY_COLOR_ARRAY, GL_INDEX_ARRAY,     GL_TEXTURE_COORD_ARRAY,
+                                    GL_EDGE_FLAG_ARRAY,      GL_FOG_COORDINATE_ARRAY};
+    for (unsigned i = 0; i < sizeof arrays / sizeof arrays[0]; i++) {
+        drain_errors();
+        glEnable(arrays[i]);
+        check_error(N("glEnable_array_0x%x_no_error", arrays[i]), GL_NO_ERROR);
+        check_int(N("glEnable_array_0x%x_enabled", arrays[i]), GL_TRUE, glIsEnabled(arrays[i]));
+        glDisable(arrays[i]);
+        check_int(N("glDisable_array_0x%x_disabled", arrays[i]), GL_FALSE, glIsEnabled(arrays[i]));
+        glEnableClientState(arrays[i]);
+        glDisable(arrays[i]);
+        check_int(N("glDisable_after_EnableClientState_0x%x", arrays[i]), GL_FALSE, glIsEnabled(arrays[i]));
+    }
+    glBegin(GL_POINTS);
+    glEnable(GL_VERTEX_ARRAY);
+    glEnd();
+    check_error("glEnable_array_inside_begin_end", GL_INVALID_OPERATION);
+    check_int("glEnable_array_inside_begin_end_not_enabled", GL_FALSE, glIsEnabled(GL_VERTEX_ARRAY));
+}
+
+/* Mesa's leniency, kept (docs/COVERAGE.md): the scalar forms of the parameter commands take a
+ * vector parameter as (param, 0, 0, 0); the integer forms convert colors as their iv forms
+ * (i -> (2i + 1) / (2^32 - 1)). Each is read back through its vector query. */
+static void test_scalar_vector_params(void) {
+    const double i1 = 3.0 / 4294967295.0; /* (2 * 1 + 1) / (2^32 - 1) */
+    float v[4];
+#define SCALAR(name, call, query, e0)                                                                              \
+    do {                                                                                                           \
+        drain_errors();                                                                                            \
+        call;                                                                                                      \
+        check_error(name "_no_error", GL_NO_ERROR);                                                                \
+        v[0] = v[1] = v[2] = v[3] = -7;                                                                            \
+        query;                                                                                                     \
+        check(fabs(v[0] - (e0)) <= 1e-6 * fabs(e0) && v[1] == 0 && v[2] == 0 && (v[3] == 0), name,                 \
+              "expected (%g, 0, 0, 0), got (%g, %g, %g, %g)", (double)(e0), v[0], v[1], v[2], v[3]);               \
+    } while (0)
+    SCALAR("glMaterialf_AMBIENT", glMaterialf(GL_FRONT, GL_AMBIENT, 0.5f), glGetMaterialfv(GL_FRONT, GL_AMBIENT, v),
+           0.5);
+    SCALAR("glMateriali_EMISSION", glMateriali(GL_BACK, GL_EMISSION, 1), glGetMaterialfv(GL_BACK, GL_EMISSION, v), i1);
+    SCALAR("glLightf_DIFFUSE", glLightf(GL_LIGHT1, GL_DIFFUSE, 0.25f), glGetLightfv(GL_LIGHT1, GL_DIFFUSE, v), 0.25);
+    SCALAR("glLighti_SPECULAR", glLighti(GL_LIGHT1, GL_SPECULAR, 1), glGetLightfv(GL_LIGHT1, GL_SPECULAR, v), i1);
+    SCALAR("glLightModelf_AMBIENT", glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.75f),
+           glGetFloatv(GL_LIGHT_MODEL_AMBIENT, v), 0.75);
+    SCALAR("glLightModeli_AMBIENT", glLightModeli(GL_LIGHT_MODEL_AMBIENT, 1), glGetFloatv(GL_LIGHT_MODEL_AMBIENT, v),
+           i1);
+    SCALAR("glTexGenf_OBJECT_PLANE", glTexGenf(GL_S, GL_OBJECT_PLANE, 2.5f), glGetTexGenfv(GL_S, GL_OBJECT_PLANE, v),
+           2.5);
+    SCALAR("glTexGend_OBJECT_PLANE", glTexGend(GL_T, GL_OBJECT_PLANE, -1.5), glGetTexGenfv(GL_T, GL_OBJECT_PLANE, v),
+           -1.5);
+    SCALAR("glTexGeni_EYE_PLANE", glTexGeni(GL_R, GL_EYE_PLANE, 3), glGetTexGenfv(GL_R, GL_EYE_PLANE, v), 3);
+    SCALAR("glFogf_COLOR", glFogf(GL_FOG_COLOR, 0.5f), glGetFloatv(GL_FOG_COLOR, v), 0.5);
+    SCALAR("glFogi_COLOR", glFogi(GL_FOG_COLOR, 1), glGetFloatv(GL_FOG_COLOR, v), i1);
+    SCALAR("glTexParameterf_BORDER_COLOR", glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 0.5f),
+           glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, v), 0.5);
+    SCALAR("glTexParameteri_BORDER_COLOR", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1),
+           glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, v), i1);
+    v[3] = 0;
+    SCALAR("glPointParameterf_DISTANCE_ATTENUATION", glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 0.5f),
+           (glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, v), v[3] = 0), 0.5);
+#undef SCALAR
+    /* Scalar parameters keep their range checks. */
+    glMaterialf(GL_FRONT, GL_SHININESS, 200);
+    check_error("glMaterialf_SHININESS_200", GL_INVALID_VALUE);
+    glLightf(GL_LIGHT0, 0x1234, 1);
+    check_error("glLightf_bad_pname", GL_INVALID_ENUM);
+    glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1);
+    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.2f); /* back to something near the initial state */
+}
+
+/* glMaterial against GL_COLOR_MATERIAL, as Mesa (llvmpipe and softpipe) leaves the material
+ * (measured with glGetMaterialfv; docs/COVERAGE.md "Where the spec leaves latitude"): a
+ * glMaterial given just before glEnable(GL_COLOR_MATERIAL) survives the enable's copy of the
+ * current color, until a synchronizing command (a draw, a query of current values, a state
+ * command while vertices of an earlier draw are buffered) finds the current color changed;
+ * while color material is on, glMaterial of a tracked parameter is ignored. */
+static void diffuse_is(const char *name, float r, float g, float b) {
+    GLfloat d[4] = {-1, -1, -1, -1};
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, d);
+    check(d[0] == r && d[1] == g && d[2] == b, name, "expected %g %g %g, got %g %g %g", r, g, b, d[0], d[1], d[2]);
+}
+
+static void test_color_material(void) {
+    static const GLfloat red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1}, blue[4] = {0, 0, 1, 1};
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glColor4f(1, 1, 1, 1);
+    /* Sends on what earlier draws left buffered (Mesa holds their vertices until a state
+     * command, which would synchronize the glMaterial below): nothing pending after it. */
+    glFinish();
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red);
+    glEnable(GL_COLOR_MATERIAL);
+    diffuse_is("color_material_enable_keeps_glMaterial", 1, 0, 0);
+    glColor4f(1, 1, 1, 1);
+    diffuse_is("color_material_unchanged_color_keeps_it", 1, 0, 0);
+    glColor4fv(green);
+    glColor4f(1, 1, 1, 1);
+    diffuse_is("color_material_color_changed_back_keeps_it", 1, 0, 0);
+    glColor4fv(green);
+    diffuse_is("color_material_changed_color_tracked", 0, 1, 0);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, blue);
+    diffuse_is("color_material_glMaterial_of_tracked_ignored", 0, 1, 0);
+    glDisable(GL_COLOR_MATERIAL);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red);
+    glBegin(GL_POINTS); /* synchronizes: the enable's copy wins */
+    glEnd();
+    glEnable(GL_COLOR_MATERIAL);
+    diffuse_is("color_material_enable_after_a_draw_copies_color", 0, 1, 0);
+    glDisable(GL_COLOR_MATERIAL);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, red);
+    GLfloat cur[4];
+    glGetFloatv(GL_CURRENT_COLOR, cur);
+    glEnable(GL_COLOR_MATERIAL);
+    diffuse_is("color_material_enable_after_a_query_copies_color", 0, 1, 0);
+    glDisable(GL_COLOR_MATERIAL);
+    glColor4f(1, 1, 1, 1);
+    check_error("color_material_no_error", GL_NO_ERROR);
+}
+
 int main(void) {
     static unsigned char buf[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -502,6 +685,9 @@ int main(void) {
     test_changes();
     test_matrices();
     test_attribute_conversions();
+    test_arrays();
+    test_scalar_vector_params();
+    test_color_material();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
     return api_done();
