@@ -160,7 +160,18 @@ pub fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
 /// glTexImage's and glTexSubImage's format/type check: [`check_format_type`], and GL_BITMAP,
 /// which 3.6.4 allows with COLOR_INDEX (one bit per index, converted to RGBA through the
 /// PIXEL_MAP_I_TO_* maps like every index image) and no other texture format.
+/// GL_STENCIL_INDEX is a pixel format that textures do not take (3.8.1: "The format
+/// STENCIL_INDEX is not allowed", no error named): GL_INVALID_OPERATION for any type
+/// glDrawPixels takes with it, as Mesa does (the depth/color mismatch of ARB_depth_texture
+/// has the same error; piglit teximage-errors expects it for depth internal formats).
 pub fn check_tex_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
+    if format == GL_STENCIL_INDEX {
+        return if ty == GL_BITMAP || pixel_type(ty).is_some() {
+            Err(GL_INVALID_OPERATION)
+        } else {
+            Err(GL_INVALID_ENUM)
+        };
+    }
     if ty == GL_BITMAP {
         return if format == GL_COLOR_INDEX { Ok(()) } else { Err(GL_INVALID_ENUM) };
     }

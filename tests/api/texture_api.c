@@ -260,6 +260,30 @@ static void test_cube_lod(void) {
     glLoadIdentity();
 }
 
+/* GL_STENCIL_INDEX is no texture format (3.8.1: "not allowed", no error named): Mesa gives
+ * GL_INVALID_OPERATION, for color and depth internal formats and any pixel type, and nothing
+ * is specified; an unknown type stays GL_INVALID_ENUM. */
+static const unsigned char buf_zero[4 * 4 * 4];
+
+static void test_stencil_index_format(void) {
+    static const GLenum internal[] = {GL_RGBA8, GL_DEPTH_COMPONENT16, GL_LUMINANCE};
+    static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_INT, GL_FLOAT, GL_BITMAP};
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 4; k++) {
+            glTexImage2D(GL_TEXTURE_2D, 0, internal[i], 4, 4, 0, GL_STENCIL_INDEX, types[k], NULL);
+            check_error(N("glTexImage2D(0x%x, STENCIL_INDEX, 0x%x)", internal[i], types[k]), GL_INVALID_OPERATION);
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_STENCIL_INDEX, 0x1234, NULL);
+    check_error("glTexImage2D(STENCIL_INDEX, bad type)", GL_INVALID_ENUM);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, buf_zero);
+    check_error("glTexSubImage2D(STENCIL_INDEX)", GL_INVALID_OPERATION);
+    glDeleteTextures(1, &t);
+}
+
 int main(void) {
     static unsigned char buf[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -274,6 +298,7 @@ int main(void) {
     test_internal_format_query();
     test_bitmap_index();
     test_cube_lod();
+    test_stencil_index_format();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
     return api_done();
