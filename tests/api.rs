@@ -248,3 +248,8 @@ fn material_begin_end() {
 fn texture_streaming() {
     api_program("texture_streaming");
 }
+
+#[test]
+fn fbo_render_to_texture() {
+    api_program("fbo_render_to_texture");
+}

@@ -791,8 +791,8 @@ GL_EXTENSIONS = [
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
 # but the string does not list them until they are complete.
-UNLISTED = {"GL_EXT_framebuffer_object", "GL_EXT_framebuffer_blit", "GL_EXT_packed_depth_stencil",
-            "GL_ARB_framebuffer_object"}
+UNLISTED = {
+}
 
 # Names Mesa lists that gl.xml does not have, and the registry extension with their content.
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",
