@@ -253,3 +253,8 @@ fn texture_streaming() {
 fn fbo_render_to_texture() {
     api_program("fbo_render_to_texture");
 }
+
+#[test]
+fn pixel_buffer_object() {
+    api_program("pixel_buffer_object");
+}

@@ -787,12 +787,13 @@ GL_EXTENSIONS = [
     ("GL_EXT_framebuffer_blit", 2005, "glBlitFramebuffer: framebuffer/blit.rs"),
     ("GL_EXT_packed_depth_stencil", 2005, "DEPTH_STENCIL renderbuffers, textures and pixel paths"),
     ("GL_ARB_framebuffer_object", 2005, "the core-named FBO commands, MAX_SAMPLES 0: capi/fbo.rs"),
+    ("GL_ARB_pixel_buffer_object", 2004, "pixel pack/unpack buffers: capi/pbo.rs"),
+    ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),
 ]
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
 # but the string does not list them until they are complete.
-UNLISTED = {
-}
+UNLISTED = set()
 
 # Names Mesa lists that gl.xml does not have, and the registry extension with their content.
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",

@@ -1,6 +1,7 @@
 //! Buffer object entry points (2.9, GL 1.5): glGenBuffers, glBindBuffer, glBufferData,
 //! glMapBuffer and the rest. Vertex arrays and element indices read from the bound buffers
-//! (`arrays.rs`); the stores are in `context::buffer`.
+//! (`arrays.rs`), pixel commands from and into the pixel pack/unpack buffers
+//! (ARB_pixel_buffer_object, `pbo.rs`); the stores are in `context::buffer`.
 
 use super::with_ctx_outside;
 use crate::context::buffer::valid_usage;
@@ -13,6 +14,8 @@ fn binding(c: &Context, target: GLenum) -> Result<u32, GLenum> {
     match target {
         GL_ARRAY_BUFFER => Ok(c.state.arrays.array_buffer),
         GL_ELEMENT_ARRAY_BUFFER => Ok(c.state.arrays.element_buffer),
+        GL_PIXEL_PACK_BUFFER_ARB => Ok(c.state.pack.buffer),
+        GL_PIXEL_UNPACK_BUFFER_ARB => Ok(c.state.unpack.buffer),
         _ => Err(GL_INVALID_ENUM),
     }
 }
@@ -67,6 +70,11 @@ pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
                     arr.buffer = 0;
                 }
             }
+            for b in [&mut c.state.pack.buffer, &mut c.state.unpack.buffer] {
+                if *b == name {
+                    *b = 0;
+                }
+            }
             c.buffers.delete(name);
         }
     })
@@ -78,6 +86,8 @@ pub extern "C" fn glBindBuffer(target: GLenum, buffer: GLuint) {
         let slot = match target {
             GL_ARRAY_BUFFER => &mut c.state.arrays.array_buffer,
             GL_ELEMENT_ARRAY_BUFFER => &mut c.state.arrays.element_buffer,
+            GL_PIXEL_PACK_BUFFER_ARB => &mut c.state.pack.buffer,
+            GL_PIXEL_UNPACK_BUFFER_ARB => &mut c.state.unpack.buffer,
             _ => return c.set_error(GL_INVALID_ENUM),
         };
         *slot = buffer;

@@ -22,6 +22,7 @@ pub mod lighting;
 pub mod list;
 pub mod matrix;
 pub mod osmesa;
+pub mod pbo;
 pub mod pixels;
 pub mod primitives;
 pub mod query;

@@ -57,69 +57,85 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     })
 }
 
+/// The bytes of a 32x32 stipple bitmap laid out by `st` (3.6.4: rows of ROW_LENGTH or 32
+/// bits, padded to ALIGNMENT, after SKIP_ROWS rows and SKIP_PIXELS bits): (row stride, bytes
+/// from the pointer to the end of the last row's last bit).
+fn stipple_layout(st: &crate::context::PixelStore) -> (usize, usize) {
+    let row_len = if st.row_length > 0 { st.row_length as usize } else { 32 };
+    let a = st.alignment.max(1) as usize;
+    let stride = row_len.div_ceil(8).div_ceil(a) * a;
+    let (skip_rows, skip_pixels) = (st.skip_rows.max(0) as usize, st.skip_pixels.max(0) as usize);
+    (stride, (skip_rows + 31) * stride + (skip_pixels + 31) / 8 + 1)
+}
+
 /// Read a 32x32 stipple through the unpack state as a bitmap (3.6.4: LSB_FIRST and row
-/// alignment apply; rows are 4 bytes).
+/// alignment apply; rows are 4 bytes), from client memory or the unpack buffer
+/// (ARB_pixel_buffer_object).
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    if mask.is_null() {
-        return;
-    }
     // Unpacked when specified, so a display list holds the pattern (5.4).
-    let Some(pat) = with_ctx(|c| {
+    let got = with_ctx(|c| {
         let u = c.state.unpack;
-        let row_len = if u.row_length > 0 { u.row_length as usize } else { 32 };
-        let a = u.alignment.max(1) as usize;
-        let stride = row_len.div_ceil(8).div_ceil(a) * a;
+        let (stride, n) = stipple_layout(&u);
+        // SAFETY: a polygon stipple is a 32x32 bitmap laid out by the unpack state; the caller
+        // provides it (the GL contract for glPolygonStipple), or `mask` is a buffer offset.
+        let bytes = match unsafe { super::pbo::unpack_bytes(c, &u, mask.cast(), n) } {
+            Ok(Some(b)) => b,
+            Ok(None) => return None,
+            Err(e) => return Some(Err(e)),
+        };
         let mut pat = [0u32; 32];
         for (y, row) in pat.iter_mut().enumerate() {
             for x in 0..32usize {
-                let bitpos = u.skip_pixels as usize + x;
-                let off = (u.skip_rows as usize + y) * stride + bitpos / 8;
-                // SAFETY: a polygon stipple is a 32x32 bitmap laid out by the unpack state;
-                // the caller provides it (the GL contract for glPolygonStipple).
-                let byte = unsafe { *mask.add(off) };
+                let bitpos = u.skip_pixels.max(0) as usize + x;
+                let byte = bytes[(u.skip_rows.max(0) as usize + y) * stride + bitpos / 8];
                 let b = bitpos % 8;
                 let set = if u.lsb_first { byte >> b & 1 } else { byte >> (7 - b) & 1 };
                 *row |= (set as u32) << x;
             }
         }
-        Some(pat)
-    }) else {
-        return;
-    };
-    with_ctx_list_outside(move |c| {
-        c.state.polygon_stipple = pat;
-        c.invalidate();
+        Some(Ok(pat))
+    });
+    let Some(got) = got else { return };
+    with_ctx_list_outside(move |c| match got {
+        Ok(pat) => {
+            c.state.polygon_stipple = pat;
+            c.invalidate();
+        }
+        Err(e) => c.set_error(e),
     })
 }
 
+/// glGetPolygonStipple into client memory or the pack buffer (ARB_pixel_buffer_object).
 #[no_mangle]
 pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    if mask.is_null() {
-        return;
-    }
     with_ctx_outside(|c| {
         c.flush_raster();
         let p = c.state.pack;
-        let row_len = if p.row_length > 0 { p.row_length as usize } else { 32 };
-        let a = p.alignment.max(1) as usize;
-        let stride = row_len.div_ceil(8).div_ceil(a) * a;
-        for (y, row) in c.state.polygon_stipple.iter().enumerate() {
-            for x in 0..32usize {
-                let bitpos = p.skip_pixels as usize + x;
-                let off = (p.skip_rows as usize + y) * stride + bitpos / 8;
-                let b = bitpos % 8;
-                let bit = if p.lsb_first { 1u8 << b } else { 0x80u8 >> b };
-                // SAFETY: the caller provides a 32x32 bitmap laid out by the pack state.
-                unsafe {
-                    let q = mask.add(off);
-                    if row >> x & 1 != 0 {
-                        *q |= bit;
-                    } else {
-                        *q &= !bit;
+        let (stride, n) = stipple_layout(&p);
+        let write = |c: &mut crate::context::Context, dst: *mut u8| {
+            for (y, row) in c.state.polygon_stipple.iter().enumerate() {
+                for x in 0..32usize {
+                    let bitpos = p.skip_pixels.max(0) as usize + x;
+                    let off = (p.skip_rows.max(0) as usize + y) * stride + bitpos / 8;
+                    let b = bitpos % 8;
+                    let bit = if p.lsb_first { 1u8 << b } else { 0x80u8 >> b };
+                    // SAFETY: off < n, and `dst` has room for n bytes (the caller's 32x32
+                    // bitmap laid out by the pack state, or checked against the pack buffer).
+                    unsafe {
+                        let q = dst.add(off);
+                        if row >> x & 1 != 0 {
+                            *q |= bit;
+                        } else {
+                            *q &= !bit;
+                        }
                     }
                 }
             }
+        };
+        // SAFETY: forwarded caller contract; `write` stays within n bytes.
+        if let Err(e) = unsafe { super::pbo::with_pack_dest(c, &p, mask.cast(), n, write) } {
+            c.set_error(e);
         }
     })
 }

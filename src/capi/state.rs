@@ -347,12 +347,17 @@ pub unsafe extern "C" fn glReadPixels(
                 Ok(n) => n,
                 Err(e) => return c.set_error(e),
             };
-            if pixels.is_null() || n == 0 {
+            let dst = match super::pbo::pack_ptr(&mut c.buffers, &pack, pixels, n) {
+                Ok(p) => p,
+                Err(e) => return c.set_error(e),
+            };
+            if dst.is_null() || n == 0 {
                 return;
             }
-            // SAFETY: the pack state describes n bytes at `pixels`, which the application
-            // provides (glReadPixels contract).
-            let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+            // SAFETY: the pack state describes n bytes at `dst`, which the application
+            // provides (glReadPixels contract) or `pack_ptr` checked in the pack buffer.
+            let dst = unsafe { std::slice::from_raw_parts_mut(dst, n) };
+            let pack = super::pbo::resolved(&pack);
             let res = crate::framebuffer::depth_stencil::read(&r.pixels(), (x, y, width, height), &pack, transfer, dst);
             if let Err(e) = res {
                 c.set_error(e);
@@ -362,10 +367,15 @@ pub unsafe extern "C" fn glReadPixels(
         let checked = {
             // Rasterizes what is recorded first.
             let fb = &r.pixels_of(buf);
-            read_pixels::check(fb, format, ty).inspect(|_| {
+            read_pixels::check(fb, format, ty).and_then(|_| {
+                // ARB_pixel_buffer_object's checks come after the others, as in Mesa.
+                let n = crate::texture::upload::rect::extent(width, height, format, ty, &pack)?;
+                let dst = super::pbo::pack_ptr(&mut c.buffers, &pack, pixels, n)?;
+                let pack = super::pbo::resolved(&pack);
                 // SAFETY: the caller passes a buffer large enough for the read (glReadPixels
-                // contract).
-                unsafe { read_pixels::read(fb, x, y, width, height, format, ty, &pack, transfer, pixels as *mut u8) };
+                // contract), or `pack_ptr` checked the n bytes in the pack buffer.
+                unsafe { read_pixels::read(fb, x, y, width, height, format, ty, &pack, transfer, dst) };
+                Ok(())
             })
         };
         if let Err(e) = checked {

@@ -130,40 +130,57 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
 /// pointer or an image the unpack state cannot describe (the checks reject those).
 type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
 
-/// A copy of the client bytes of an image, for a display list (5.4: pixel data is unpacked
-/// when the command is compiled), or `Err(GL_OUT_OF_MEMORY)` when there is no room for it.
+/// A copy of the client bytes of an image (or of the unpack buffer's, ARB_pixel_buffer_object),
+/// for a display list (5.4: pixel data is unpacked when the command is compiled), or the
+/// error: `GL_OUT_OF_MEMORY` when there is no room for it, a pixel-buffer error.
 ///
 /// # Safety
-/// `pixels` is NULL or points to the image the unpack state describes.
+/// `pixels` is NULL or points to the image the unpack state describes (or is an offset into
+/// the bound unpack buffer).
 unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<ClientBytes, GLenum> {
-    let Some(unpack) = with_ctx(|c| Some(c.state.unpack)) else { return Ok(None) };
-    // SAFETY: forwarded caller contract.
-    let Some((bytes, unpack)) = (unsafe { client_view(img, &unpack, pixels) }) else { return Ok(None) };
-    let mut v = Vec::new();
-    v.try_reserve_exact(bytes.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
-    v.extend_from_slice(bytes);
+    let got = with_ctx(|c| {
+        let unpack = c.state.unpack;
+        // SAFETY: forwarded caller contract.
+        Some(unsafe { client_view(c, img, &unpack, pixels) })
+    });
+    let Some((bytes, unpack)) = got.unwrap_or(Ok(None))? else { return Ok(None) };
+    let v = match bytes {
+        std::borrow::Cow::Owned(v) => v,
+        std::borrow::Cow::Borrowed(b) => {
+            let mut v = Vec::new();
+            v.try_reserve_exact(b.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
+            v.extend_from_slice(b);
+            v
+        }
+    };
     Ok(Some((v, unpack)))
 }
 
-/// The client bytes of an image in place, for a command executed now, after its checks
-/// (so a size they reject never makes softgl read past the caller's memory).
+/// Client bytes in place (or copied from the unpack buffer) and the unpack state to read them.
+type ClientView<'a> = (std::borrow::Cow<'a, [u8]>, crate::context::PixelStore);
+
+/// The client bytes of an image, in place for a command executed now (after its checks, so a
+/// size they reject never makes softgl read past the caller's memory), or copied from the
+/// unpack buffer (`pbo::unpack_bytes`, whose errors this returns). The unpack state returned
+/// has no buffer binding: the bytes are resolved.
 ///
 /// # Safety
 /// `pixels` is NULL or points to the image the unpack state describes, alive while the
-/// returned slice is used (during the call).
+/// returned slice is used (during the call); or an offset into the bound unpack buffer.
 unsafe fn client_view<'a>(
+    c: &Context,
     img: &ClientImage,
     unpack: &crate::context::PixelStore,
     pixels: *const c_void,
-) -> Option<(&'a [u8], crate::context::PixelStore)> {
-    if pixels.is_null() {
-        return None;
+) -> Result<Option<ClientView<'a>>, GLenum> {
+    if !super::pbo::has_data(unpack, pixels) {
+        return Ok(None);
     }
-    let unpack = *unpack;
-    let n = client_extent(img, &unpack).ok()?;
+    let Ok(n) = client_extent(img, unpack) else { return Ok(None) };
     // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-    // application provides (glTexImage contract).
-    Some((unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }, unpack))
+    // application provides (glTexImage contract), or `pixels` is a buffer offset.
+    let bytes = unsafe { super::pbo::unpack_bytes(c, unpack, pixels, n) }?;
+    Ok(bytes.map(|b| (b, super::pbo::resolved(unpack))))
 }
 
 /// Whether a display list is being compiled: commands with client data then copy it now
@@ -244,11 +261,16 @@ unsafe fn tex_image(
             c.state_command();
             // Checked first: `src` reads the client image only for a command that passes.
             let src = if check_tex_image(target, level, internal as GLenum, border, &img).is_ok() {
+                let unpack = c.state.unpack;
                 // SAFETY: forwarded caller contract; the image is read during this call.
-                unsafe { client_view(&img, &c.state.unpack, pixels) }
+                match unsafe { client_view(c, &img, &unpack, pixels) } {
+                    Ok(s) => s,
+                    Err(e) => return c.set_error(e),
+                }
             } else {
                 None
             };
+            let src = src.as_ref().map(|(b, u)| (&b[..], *u));
             tex_image_exec(c, dims, target, level, internal, border, &img, src)
         });
     }
@@ -436,8 +458,17 @@ unsafe fn tex_sub_image(
             // Checked first (offsets and sizes against the level): only a region that fits is
             // read from the client image.
             let ok = size.iter().all(|&s| s > 0) && tex_sub_image_check(c, region, format, ty).is_ok();
-            // SAFETY: forwarded caller contract; the image is read during this call.
-            let src = if ok { unsafe { client_view(&img, &c.state.unpack, pixels) } } else { None };
+            let src = if ok {
+                let unpack = c.state.unpack;
+                // SAFETY: forwarded caller contract; the image is read during this call.
+                match unsafe { client_view(c, &img, &unpack, pixels) } {
+                    Ok(s) => s,
+                    Err(e) => return c.set_error(e),
+                }
+            } else {
+                None
+            };
+            let src = src.as_ref().map(|(b, u)| (&b[..], *u));
             tex_sub_image_exec(c, region, &img, src)
         });
     }
@@ -1208,27 +1239,33 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         let Some(img) = bound.image(face, level) else { return };
         let dims = crate::texture::object::target_dims(target).unwrap_or(2);
         let ci = ClientImage { dims, width: img.width, height: img.height, depth: img.depth, format, ty };
-        let n = match client_extent(&ci, &c.state.pack) {
+        let pack = c.state.pack;
+        let n = match client_extent(&ci, &pack) {
             Ok(n) => n,
             Err(e) => return c.set_error(e),
         };
-        if pixels.is_null() {
+        let dst = match super::pbo::pack_ptr(&mut c.buffers, &pack, pixels, n) {
+            Ok(p) => p,
+            Err(e) => return c.set_error(e),
+        };
+        if dst.is_null() {
             return;
         }
-        // SAFETY: the pack state describes n bytes at `pixels`, which the application
-        // provides (glGetTexImage contract).
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
+        // SAFETY: the pack state describes n bytes at `dst`, which the application provides
+        // (glGetTexImage contract), or `pack_ptr` checked them in the pack buffer.
+        let dst = unsafe { std::slice::from_raw_parts_mut(dst, n) };
+        let pack = super::pbo::resolved(&pack);
         let packed = if format == GL_DEPTH_STENCIL {
             // EXT_packed_depth_stencil: from a DEPTH_STENCIL image only.
             match img.stencil.as_ref() {
-                Some(s) => crate::texture::upload::depth_stencil::pack(&ci, &c.state.pack, dst, |i| {
+                Some(s) => crate::texture::upload::depth_stencil::pack(&ci, &pack, dst, |i| {
                     let d = f32::from_bits(img.data[i]) as f64;
                     (crate::texture::upload::depth_stencil::to_depth24(d), s[i])
                 }),
                 None => Err(GL_INVALID_OPERATION),
             }
         } else {
-            crate::texture::upload::pack_image(&img.data, img.base, &ci, &c.state.pack, dst)
+            crate::texture::upload::pack_image(&img.data, img.base, &ci, &pack, dst)
         };
         if let Err(e) = packed {
             c.set_error(e);

@@ -245,6 +245,8 @@ impl Context {
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => return one(1 << 20),
             GL_ARRAY_BUFFER_BINDING => return one(st.arrays.array_buffer as i64),
             GL_ELEMENT_ARRAY_BUFFER_BINDING => return one(st.arrays.element_buffer as i64),
+            GL_PIXEL_PACK_BUFFER_BINDING_ARB => return one(st.pack.buffer as i64),
+            GL_PIXEL_UNPACK_BUFFER_BINDING_ARB => return one(st.unpack.buffer as i64),
             GL_VERTEX_ARRAY_BUFFER_BINDING => return one(st.arrays.vertex.buffer as i64),
             GL_NORMAL_ARRAY_BUFFER_BINDING => return one(st.arrays.normal.buffer as i64),
             GL_COLOR_ARRAY_BUFFER_BINDING => return one(st.arrays.color.buffer as i64),

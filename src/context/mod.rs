@@ -115,6 +115,11 @@ pub struct PixelStore {
     pub alignment: i32,
     pub image_height: i32,
     pub skip_images: i32,
+    /// The buffer object bound to GL_PIXEL_PACK_BUFFER / GL_PIXEL_UNPACK_BUFFER
+    /// (ARB_pixel_buffer_object), 0 for none. Client pointers of the commands using this
+    /// state are offsets into it then (`capi::pbo`). Saved with the pixel-store state by
+    /// glPushClientAttrib, as Mesa does.
+    pub buffer: u32,
 }
 
 impl Default for PixelStore {
@@ -128,6 +133,7 @@ impl Default for PixelStore {
             alignment: 4,
             image_height: 0,
             skip_images: 0,
+            buffer: 0,
         }
     }
 }

@@ -921,6 +921,18 @@ pub const GL_RENDERBUFFER_STENCIL_SIZE_EXT: GLenum = 0x8d55;
 pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;
 pub const GL_DOT3_RGBA_EXT: GLenum = 0x8741;
 
+// GL_ARB_pixel_buffer_object
+pub const GL_PIXEL_PACK_BUFFER_ARB: GLenum = 0x88eb;
+pub const GL_PIXEL_UNPACK_BUFFER_ARB: GLenum = 0x88ec;
+pub const GL_PIXEL_PACK_BUFFER_BINDING_ARB: GLenum = 0x88ed;
+pub const GL_PIXEL_UNPACK_BUFFER_BINDING_ARB: GLenum = 0x88ef;
+
+// GL_EXT_pixel_buffer_object
+pub const GL_PIXEL_PACK_BUFFER_EXT: GLenum = 0x88eb;
+pub const GL_PIXEL_UNPACK_BUFFER_EXT: GLenum = 0x88ec;
+pub const GL_PIXEL_PACK_BUFFER_BINDING_EXT: GLenum = 0x88ed;
+pub const GL_PIXEL_UNPACK_BUFFER_BINDING_EXT: GLenum = 0x88ef;
+
 // GL_ARB_framebuffer_object
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 pub const GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: GLenum = 0x8210;
