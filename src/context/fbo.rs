@@ -986,9 +986,16 @@ impl Context {
                 }
             }
         }
-        let depth = if f.depth.is_none() { None } else { part_of(&f.depth, &mut links).and_then(|p| p.depth) };
-        // A DEPTH_STENCIL image attached at both points is one image: it gets one copy.
-        let stencil = if f.stencil.is_none() { None } else { part_of(&f.stencil, &mut links).and_then(|p| p.stencil) };
+        let depth_part = if f.depth.is_none() { None } else { part_of(&f.depth, &mut links) };
+        // A DEPTH_STENCIL image attached at both points is one image: it gets one copy (a
+        // second one would be copied back after the first, its undrawn depth over the drawn).
+        let (depth, stencil) = if !f.stencil.is_none() && f.stencil.same_image(&f.depth) {
+            depth_part.map_or((None, None), |p| (p.depth, p.stencil))
+        } else {
+            let stencil =
+                if f.stencil.is_none() { None } else { part_of(&f.stencil, &mut links).and_then(|p| p.stencil) };
+            (depth_part.and_then(|p| p.depth), stencil)
+        };
         real.bits[4] = depth.as_ref().map_or(0, |d| d.bits() as i32);
         real.bits[5] = if stencil.is_some() { 8 } else { 0 };
         let (Some(c), kind) = (color.color, color.kind) else { return real };

@@ -173,6 +173,50 @@ int main(void) {
     glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, l1);
     check(l1[0] == 200 && l1[1] == 200 && l1[2] == 200, "level 1 regenerated", "got %d %d %d", l1[0], l1[1], l1[2]);
 
+    /* One DEPTH24_STENCIL8 texture as both depth and stencil attachment (the same image at
+     * two points): drawing writes both, and both reach the texture. */
+    GLuint ds, fb2, color2;
+    glGenTextures(1, &ds);
+    glBindTexture(GL_TEXTURE_2D, ds);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8_EXT, 16, 16, 0, GL_DEPTH_STENCIL_EXT,
+                 GL_UNSIGNED_INT_24_8_EXT, NULL);
+    glGenTextures(1, &color2);
+    glBindTexture(GL_TEXTURE_2D, color2);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glGenFramebuffersEXT(1, &fb2);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fb2);
+    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, color2, 0);
+    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_TEXTURE_2D, ds, 0);
+    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_STENCIL_ATTACHMENT_EXT, GL_TEXTURE_2D, ds, 0);
+    check_int("depth/stencil texture at both points: complete", GL_FRAMEBUFFER_COMPLETE_EXT,
+              glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT));
+    glViewport(0, 0, 16, 16);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    pixel_ortho(16, 16);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 7, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    quad(0, 0, 16, 16, 0.0f); /* window depth 0.5 */
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    GLfloat d = -1;
+    GLubyte st = 0;
+    glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
+    glReadPixels(3, 3, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &st);
+    check_near("depth read from the framebuffer object", 0.5, d, 1e-6);
+    check_int("stencil read from the framebuffer object", 7, st);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    static GLuint packed[16 * 16];
+    glBindTexture(GL_TEXTURE_2D, ds);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, packed);
+    /* 0.5 in 24 bits: 0x7fffff or 0x800000 (rounding), stencil in the low byte. */
+    check(((packed[50] >> 8) == 0x7fffff || (packed[50] >> 8) == 0x800000) && (packed[50] & 0xff) == 7,
+          "depth and stencil reached the texture", "expected 0x7fffff07 or 0x80000007, got 0x%08x", packed[50]);
+    glDeleteFramebuffersEXT(1, &fb2);
+
     /* Errors: an unknown target, a name never generated for the ARB entry point. */
     glBindFramebufferEXT(GL_TEXTURE_2D, fb);
     check_error("glBindFramebufferEXT(bad target)", GL_INVALID_ENUM);
