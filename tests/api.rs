@@ -258,3 +258,8 @@ fn fbo_render_to_texture() {
 fn pixel_buffer_object() {
     api_program("pixel_buffer_object");
 }
+
+#[test]
+fn texture_npot() {
+    api_program("texture_npot");
+}

@@ -788,6 +788,7 @@ GL_EXTENSIONS = [
     ("GL_EXT_packed_depth_stencil", 2005, "DEPTH_STENCIL renderbuffers, textures and pixel paths"),
     ("GL_ARB_framebuffer_object", 2005, "the core-named FBO commands, MAX_SAMPLES 0: capi/fbo.rs"),
     ("GL_ARB_pixel_buffer_object", 2004, "pixel pack/unpack buffers: capi/pbo.rs"),
+    ("GL_ARB_texture_non_power_of_two", 2003, "any texture size, mipmap chains by floor(size / 2): texture/object.rs"),
     ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),
 ]
 
