@@ -228,6 +228,11 @@ fn pixel_rects() {
 }
 
 #[test]
+fn cube_map_lod() {
+    api_program("cube_map_lod");
+}
+
+#[test]
 fn occlusion() {
     api_program("occlusion");
 }
@@ -275,4 +280,19 @@ fn texture_streaming() {
 #[test]
 fn osmesa_color_clamp() {
     api_program("osmesa_color_clamp");
+}
+
+#[test]
+fn fbo_render_to_texture() {
+    api_program("fbo_render_to_texture");
+}
+
+#[test]
+fn pixel_buffer_object() {
+    api_program("pixel_buffer_object");
+}
+
+#[test]
+fn texture_npot() {
+    api_program("texture_npot");
 }

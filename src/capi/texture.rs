@@ -36,6 +36,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
         }
         // SAFETY: n names at a non-null pointer (glDeleteTextures contract).
         let names: Vec<u32> = (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(textures.add(i)) }).collect();
+        c.fbo_textures_deleted(&names);
         c.state.texture.delete(&names);
         c.invalidate();
     })
@@ -103,6 +104,7 @@ fn proxy_image(
         internal_format: crate::texture::format::stored_internal_format(internal),
         base,
         data: Vec::new(),
+        stencil: None,
     });
 }
 
@@ -128,40 +130,57 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
 /// pointer or an image the unpack state cannot describe (the checks reject those).
 type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
 
-/// A copy of the client bytes of an image, for a display list (5.4: pixel data is unpacked
-/// when the command is compiled), or `Err(GL_OUT_OF_MEMORY)` when there is no room for it.
+/// A copy of the client bytes of an image (or of the unpack buffer's, ARB_pixel_buffer_object),
+/// for a display list (5.4: pixel data is unpacked when the command is compiled), or the
+/// error: `GL_OUT_OF_MEMORY` when there is no room for it, a pixel-buffer error.
 ///
 /// # Safety
-/// `pixels` is NULL or points to the image the unpack state describes.
+/// `pixels` is NULL or points to the image the unpack state describes (or is an offset into
+/// the bound unpack buffer).
 unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<ClientBytes, GLenum> {
-    let Some(unpack) = with_ctx(|c| Some(c.state.unpack)) else { return Ok(None) };
-    // SAFETY: forwarded caller contract.
-    let Some((bytes, unpack)) = (unsafe { client_view(img, &unpack, pixels) }) else { return Ok(None) };
-    let mut v = Vec::new();
-    v.try_reserve_exact(bytes.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
-    v.extend_from_slice(bytes);
+    let got = with_ctx(|c| {
+        let unpack = c.state.unpack;
+        // SAFETY: forwarded caller contract.
+        Some(unsafe { client_view(c, img, &unpack, pixels) })
+    });
+    let Some((bytes, unpack)) = got.unwrap_or(Ok(None))? else { return Ok(None) };
+    let v = match bytes {
+        std::borrow::Cow::Owned(v) => v,
+        std::borrow::Cow::Borrowed(b) => {
+            let mut v = Vec::new();
+            v.try_reserve_exact(b.len()).map_err(|_| GL_OUT_OF_MEMORY)?;
+            v.extend_from_slice(b);
+            v
+        }
+    };
     Ok(Some((v, unpack)))
 }
 
-/// The client bytes of an image in place, for a command executed now, after its checks
-/// (so a size they reject never makes softgl read past the caller's memory).
+/// Client bytes in place (or copied from the unpack buffer) and the unpack state to read them.
+type ClientView<'a> = (std::borrow::Cow<'a, [u8]>, crate::context::PixelStore);
+
+/// The client bytes of an image, in place for a command executed now (after its checks, so a
+/// size they reject never makes softgl read past the caller's memory), or copied from the
+/// unpack buffer (`pbo::unpack_bytes`, whose errors this returns). The unpack state returned
+/// has no buffer binding: the bytes are resolved.
 ///
 /// # Safety
 /// `pixels` is NULL or points to the image the unpack state describes, alive while the
-/// returned slice is used (during the call).
+/// returned slice is used (during the call); or an offset into the bound unpack buffer.
 unsafe fn client_view<'a>(
+    c: &Context,
     img: &ClientImage,
     unpack: &crate::context::PixelStore,
     pixels: *const c_void,
-) -> Option<(&'a [u8], crate::context::PixelStore)> {
-    if pixels.is_null() {
-        return None;
+) -> Result<Option<ClientView<'a>>, GLenum> {
+    if !super::pbo::has_data(unpack, pixels) {
+        return Ok(None);
     }
-    let unpack = *unpack;
-    let n = client_extent(img, &unpack).ok()?;
+    let Ok(n) = client_extent(img, unpack) else { return Ok(None) };
     // SAFETY: the unpack state describes an image of n bytes at `pixels`, which the
-    // application provides (glTexImage contract).
-    Some((unsafe { std::slice::from_raw_parts(pixels as *const u8, n) }, unpack))
+    // application provides (glTexImage contract), or `pixels` is a buffer offset.
+    let bytes = unsafe { super::pbo::unpack_bytes(c, unpack, pixels, n) }?;
+    Ok(bytes.map(|b| (b, super::pbo::resolved(unpack))))
 }
 
 /// Whether a display list is being compiled: commands with client data then copy it now
@@ -200,6 +219,7 @@ fn tex_image_exec(
         Ok(i) => i,
         Err(e) => return c.set_error(e),
     };
+    let name = c.fbo_before_bound_texture(ti);
     let err = {
         let mut obj = c.state.texture.bound_mut(ti);
         obj.set_image(face, level, Some(image));
@@ -213,6 +233,7 @@ fn tex_image_exec(
     if let Some(e) = err {
         c.set_error(e);
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -240,11 +261,16 @@ unsafe fn tex_image(
             c.state_command();
             // Checked first: `src` reads the client image only for a command that passes.
             let src = if check_tex_image(target, level, internal as GLenum, border, &img).is_ok() {
+                let unpack = c.state.unpack;
                 // SAFETY: forwarded caller contract; the image is read during this call.
-                unsafe { client_view(&img, &c.state.unpack, pixels) }
+                match unsafe { client_view(c, &img, &unpack, pixels) } {
+                    Ok(s) => s,
+                    Err(e) => return c.set_error(e),
+                }
             } else {
                 None
             };
+            let src = src.as_ref().map(|(b, u)| (&b[..], *u));
             tex_image_exec(c, dims, target, level, internal, border, &img, src)
         });
     }
@@ -363,10 +389,10 @@ fn tex_sub_image_exec(
     if size.contains(&0) {
         return;
     }
-    let (base, w, h) = {
+    let (base, w, h, has_stencil) = {
         let bound = c.state.texture.bound(ti);
         let dst = bound.image(face, level).expect("checked");
-        (dst.base, dst.width as usize, dst.height as usize)
+        (dst.base, dst.width as usize, dst.height as usize, dst.stencil.is_some())
     };
     let texels = match c.transfer_tex_image(bytes, img, &unpack) {
         // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
@@ -378,6 +404,16 @@ fn tex_sub_image_exec(
         Ok(t) => t,
         Err(e) => return c.set_error(e),
     };
+    // A DEPTH_STENCIL image takes the stencil indices too (0 from depth-only data).
+    let stencil = if has_stencil {
+        match crate::texture::upload::depth_stencil::unpack_stencil(bytes, img, &unpack) {
+            Ok(s) => s,
+            Err(e) => return c.set_error(e),
+        }
+    } else {
+        Vec::new()
+    };
+    let name = c.fbo_before_bound_texture(ti);
     {
         let mut obj = c.state.texture.bound_mut(ti);
         let gen = obj.generate_mipmap && level == obj.base_level;
@@ -389,6 +425,9 @@ fn tex_sub_image_exec(
                     let s = (z * sh + y) * sw;
                     let t = ((z0 + z) * h + y0 + y) * w + x0;
                     dst.data[t..t + sw].copy_from_slice(&texels[s..s + sw]);
+                    if let Some(plane) = dst.stencil.as_mut() {
+                        plane[t..t + sw].copy_from_slice(&stencil[s..s + sw]);
+                    }
                 }
             }
         }
@@ -396,6 +435,7 @@ fn tex_sub_image_exec(
             let _ = obj.generate_mipmaps(level);
         }
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -418,8 +458,17 @@ unsafe fn tex_sub_image(
             // Checked first (offsets and sizes against the level): only a region that fits is
             // read from the client image.
             let ok = size.iter().all(|&s| s > 0) && tex_sub_image_check(c, region, format, ty).is_ok();
-            // SAFETY: forwarded caller contract; the image is read during this call.
-            let src = if ok { unsafe { client_view(&img, &c.state.unpack, pixels) } } else { None };
+            let src = if ok {
+                let unpack = c.state.unpack;
+                // SAFETY: forwarded caller contract; the image is read during this call.
+                match unsafe { client_view(c, &img, &unpack, pixels) } {
+                    Ok(s) => s,
+                    Err(e) => return c.set_error(e),
+                }
+            } else {
+                None
+            };
+            let src = src.as_ref().map(|(b, u)| (&b[..], *u));
             tex_sub_image_exec(c, region, &img, src)
         });
     }
@@ -676,7 +725,10 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         GL_TEXTURE_ALPHA_SIZE => sizes.alpha as f32,
         GL_TEXTURE_LUMINANCE_SIZE => sizes.luminance as f32,
         GL_TEXTURE_INTENSITY_SIZE => sizes.intensity as f32,
+        // A DEPTH_STENCIL image's depth values are 24-bit ones (EXT_packed_depth_stencil).
+        GL_TEXTURE_DEPTH_SIZE if img.is_some_and(|i| i.stencil.is_some()) => 24.0,
         GL_TEXTURE_DEPTH_SIZE => sizes.depth as f32,
+        GL_TEXTURE_STENCIL_SIZE => img.map_or(0.0, |i| if i.stencil.is_some() { 8.0 } else { 0.0 }),
         GL_TEXTURE_COMPRESSED => 0.0,
         _ => {
             c.set_error(GL_INVALID_ENUM);
@@ -896,7 +948,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// the framebuffer read as 0 (undefined in GL).
 fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
     let buf = c.read_color_buffer();
-    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels_of(buf)) else {
+    let Some(fb) = c.read_renderer().map(|r| r.pixels_of(buf)) else {
         return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
@@ -933,7 +985,7 @@ fn read_rect(
 /// for glCopyTexImage of depth components; GL_INVALID_OPERATION without a depth buffer
 /// (3.8.2). Pixels outside the framebuffer read as 0.
 fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f32; 4]>, GLenum> {
-    let Some(fb) = c.renderer.as_mut().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
+    let Some(fb) = c.read_renderer().map(|r| r.pixels()) else { return Err(GL_INVALID_OPERATION) };
     let Some(depth) = fb.depth.as_ref() else { return Err(GL_INVALID_OPERATION) };
     let max = depth.max_value() as f64;
     Ok(read_rect(&fb, [x, y, w, h], [0.0, 0.0, 0.0, 1.0], |idx| {
@@ -944,6 +996,14 @@ fn read_depth(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Result<Vec<[f3
         // Stored depth d of 2^n - 1 maps to d / (2^n - 1) (2.11.1), rounded to f32.
         [(d / max) as f32, 0.0, 0.0, 1.0]
     }))
+}
+
+/// Stencil indices of the read framebuffer's rectangle (rows bottom-up), for copies into
+/// DEPTH_STENCIL images; 0 outside the framebuffer or without a stencil buffer.
+fn read_stencil(c: &mut Context, [x, y, w, h]: [i32; 4]) -> Vec<u8> {
+    let Some(fb) = c.read_renderer().map(|r| r.pixels()) else { return vec![0; (w.max(0) * h.max(0)) as usize] };
+    let Some(s) = fb.stencil.as_ref() else { return vec![0; (w.max(0) * h.max(0)) as usize] };
+    read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| [s[idx] as f32, 0.0, 0.0, 0.0]).iter().map(|p| p[0] as u8).collect()
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -966,8 +1026,14 @@ fn copy_tex_image(
     if (1..=4).contains(&internal) || crate::texture::format::base_format(internal).is_none() {
         return c.set_error(GL_INVALID_ENUM);
     }
+    if !c.fbo_complete_or_error(true) {
+        return;
+    }
     // Depth internal formats copy the depth buffer (3.8.2), as DEPTH_COMPONENT floats.
     let depth = crate::texture::format::base_format(internal) == Some(crate::texture::format::Base::Depth);
+    if !depth && !c.read_color_or_error() {
+        return;
+    }
     let format = if depth { GL_DEPTH_COMPONENT } else { GL_RGBA };
     let img = ClientImage { dims, width: w, height: h, depth: 1, format, ty: GL_FLOAT };
     if let Err(e) = check_tex_image(target, level, internal, border, &img) {
@@ -992,10 +1058,17 @@ fn copy_tex_image(
         }
     }
     let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
-    let image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
+    let mut image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
         Err(e) => return c.set_error(e),
     };
+    if image.stencil.is_some() {
+        // DEPTH_STENCIL: the stencil indices come along (inside the border).
+        let b = border.max(0);
+        let inner_h = if dims >= 2 { h - 2 * b } else { 1 };
+        image.stencil = Some(read_stencil(c, [x + b, y + if dims >= 2 { b } else { 0 }, w - 2 * b, inner_h]));
+    }
+    let name = c.fbo_before_bound_texture(ti);
     {
         let mut obj = c.state.texture.bound_mut(ti);
         obj.set_image(face, level, Some(image));
@@ -1003,6 +1076,7 @@ fn copy_tex_image(
             let _ = obj.generate_mipmaps(level);
         }
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -1050,6 +1124,10 @@ fn copy_tex_sub_image(
     if w < 0 || h < 0 {
         return c.set_error(GL_INVALID_VALUE);
     }
+    if !c.fbo_complete_or_error(true) {
+        return;
+    }
+    let name = c.fbo_before_bound_texture(ti);
     let bound = c.state.texture.bound(ti);
     let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
     let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
@@ -1063,7 +1141,12 @@ fn copy_tex_sub_image(
     if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td as i64 || x0 + w as i64 > tw as i64 || y0 + h as i64 > th as i64 {
         return c.set_error(GL_INVALID_VALUE);
     }
+    let has_stencil = dst.stencil.is_some();
     drop(bound);
+    if base != crate::texture::format::Base::Depth && !c.read_color_or_error() {
+        return;
+    }
+    let stencil = if has_stencil { read_stencil(c, [x, y, w, h]) } else { Vec::new() };
     let px = if base == crate::texture::format::Base::Depth {
         match read_depth(c, x, y, w, h) {
             Ok(px) => px,
@@ -1081,6 +1164,9 @@ fn copy_tex_sub_image(
                     let t = ((z0 as usize * th as usize) + y0 as usize + j) * tw as usize + x0 as usize + i;
                     let p = px[j * w as usize + i];
                     dst.data[t] = crate::texture::format::encode(base, crate::texture::format::select(base, p));
+                    if let Some(plane) = dst.stencil.as_mut() {
+                        plane[t] = stencil[j * w as usize + i];
+                    }
                 }
             }
         }
@@ -1088,6 +1174,7 @@ fn copy_tex_sub_image(
             let _ = obj.generate_mipmaps(level);
         }
     }
+    c.fbo_after_texture(name);
     c.invalidate();
 }
 
@@ -1147,21 +1234,40 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
         if let Err(e) = crate::texture::upload::check_format_type(format, ty) {
             return c.set_error(e);
         }
+        c.fbo_before_bound_texture(ti);
         let bound = c.state.texture.bound(ti);
         let Some(img) = bound.image(face, level) else { return };
         let dims = crate::texture::object::target_dims(target).unwrap_or(2);
         let ci = ClientImage { dims, width: img.width, height: img.height, depth: img.depth, format, ty };
-        let n = match client_extent(&ci, &c.state.pack) {
+        let pack = c.state.pack;
+        let n = match client_extent(&ci, &pack) {
             Ok(n) => n,
             Err(e) => return c.set_error(e),
         };
-        if pixels.is_null() {
+        let dst = match super::pbo::pack_ptr(&mut c.buffers, &pack, pixels, n) {
+            Ok(p) => p,
+            Err(e) => return c.set_error(e),
+        };
+        if dst.is_null() {
             return;
         }
-        // SAFETY: the pack state describes n bytes at `pixels`, which the application
-        // provides (glGetTexImage contract).
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, n) };
-        if let Err(e) = crate::texture::upload::pack_image(&img.data, img.base, &ci, &c.state.pack, dst) {
+        // SAFETY: the pack state describes n bytes at `dst`, which the application provides
+        // (glGetTexImage contract), or `pack_ptr` checked them in the pack buffer.
+        let dst = unsafe { std::slice::from_raw_parts_mut(dst, n) };
+        let pack = super::pbo::resolved(&pack);
+        let packed = if format == GL_DEPTH_STENCIL {
+            // EXT_packed_depth_stencil: from a DEPTH_STENCIL image only.
+            match img.stencil.as_ref() {
+                Some(s) => crate::texture::upload::depth_stencil::pack(&ci, &pack, dst, |i| {
+                    let d = f32::from_bits(img.data[i]) as f64;
+                    (crate::texture::upload::depth_stencil::to_depth24(d), s[i])
+                }),
+                None => Err(GL_INVALID_OPERATION),
+            }
+        } else {
+            crate::texture::upload::pack_image(&img.data, img.base, &ci, &pack, dst)
+        };
+        if let Err(e) = packed {
             c.set_error(e);
         }
     })

@@ -78,7 +78,9 @@ impl Context {
     pub fn pop_attrib(&mut self) {
         let Some(p) = self.attrib_stack.pop() else { return self.set_error(GL_STACK_UNDERFLOW) };
         self.sync_material();
+        let buffers = (self.state.draw_buffer, self.state.read_buffer);
         restore(&mut self.state, &p.state, p.mask);
+        self.restored_buffers(buffers);
         // Objects bound again (not deleted since the push) get their parameters back.
         let t = &mut self.state.texture;
         for (u, ti, name, saved) in &p.bound {

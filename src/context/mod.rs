@@ -6,9 +6,12 @@
 
 pub mod arrays;
 pub mod attrib;
+pub mod blit;
 pub mod buffer;
 pub mod caps;
 pub mod eval;
+pub mod fbo;
+pub mod fbo_cmd;
 pub mod get;
 pub mod lighting;
 pub mod list;
@@ -112,6 +115,11 @@ pub struct PixelStore {
     pub alignment: i32,
     pub image_height: i32,
     pub skip_images: i32,
+    /// The buffer object bound to GL_PIXEL_PACK_BUFFER / GL_PIXEL_UNPACK_BUFFER
+    /// (ARB_pixel_buffer_object), 0 for none. Client pointers of the commands using this
+    /// state are offsets into it then (`capi::pbo`). Saved with the pixel-store state by
+    /// glPushClientAttrib, as Mesa does.
+    pub buffer: u32,
 }
 
 impl Default for PixelStore {
@@ -125,6 +133,7 @@ impl Default for PixelStore {
             alignment: 4,
             image_height: 0,
             skip_images: 0,
+            buffer: 0,
         }
     }
 }
@@ -379,6 +388,8 @@ pub struct Context {
     pub eval_maps: eval::Maps,
     /// glRenderMode, selection and feedback (5.2, 5.3).
     pub render: select::RenderModeState,
+    /// Framebuffer and renderbuffer objects, their bindings and framebuffers.
+    pub fbo: fbo::FboState,
     /// Between glBegin and glEnd, the materials that glMaterial replaced, each with the batch
     /// length when it did: the vertices before that length are lit with it (see
     /// `vertex::lighting::LightingParams::material_runs`). Taken by each draw of the batch.
@@ -423,6 +434,7 @@ impl Context {
             queries: query::QueryState::default(),
             eval_maps: eval::Maps::default(),
             render: select::RenderModeState::default(),
+            fbo: fbo::FboState::default(),
             material_runs: Vec::new(),
             drawing_elements: false,
             drawing_mesh: false,
@@ -466,7 +478,7 @@ impl Context {
     /// or format changed; the first attachment also sets viewport and scissor to its size.
     pub fn bind_drawable(&mut self, d: Drawable) -> bool {
         let kind = d.color_kind();
-        let needs_new = match &self.renderer {
+        let needs_new = match self.window_renderer() {
             Some(r) => r.fb().width != d.width || r.fb().height != d.height || r.fb().kind != kind,
             None => true,
         };
@@ -482,7 +494,7 @@ impl Context {
                 Some(fb) => fb,
                 None => return false,
             };
-            self.renderer = Some(Renderer::new(fb));
+            *self.window_renderer_slot() = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
             self.state.viewport = [0, 0, d.width, d.height];
@@ -499,13 +511,14 @@ impl Context {
     /// A new storage gets a new renderer, after what was recorded for the old one is
     /// rasterized; the first framebuffer also sets viewport and scissor to its size.
     pub fn attach_shared(&mut self, fb: Framebuffer) {
-        let same = self.renderer.as_ref().is_some_and(|r| r.fb().same_storage(&fb));
+        let same = self.window_renderer().is_some_and(|r| r.fb().same_storage(&fb));
         let (w, h) = (fb.width, fb.height);
         if !same {
-            if let Some(r) = self.renderer.as_mut() {
+            let slot = self.window_renderer_slot();
+            if let Some(r) = slot.as_mut() {
                 r.flush();
             }
-            self.renderer = Some(Renderer::new(fb));
+            *slot = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
             self.state.viewport = [0, 0, w, h];
@@ -532,6 +545,9 @@ impl Context {
     /// The color buffer glReadBuffer's mode names (4.3.2: GL_FRONT and GL_LEFT are the front
     /// left buffer).
     pub fn read_color_buffer(&self) -> ColorBuffer {
+        if let Some(b) = self.fbo_read_buffer() {
+            return b;
+        }
         match self.state.read_buffer {
             GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
             _ => ColorBuffer::Front,
@@ -556,11 +572,18 @@ impl Context {
         }
     }
 
-    /// glFlush/glFinish: rasterize and copy the image into the caller's buffer.
+    /// glFlush/glFinish: rasterize and copy the image into the caller's buffer. What was
+    /// drawn into framebuffer objects' texture images is copied into the textures (other
+    /// contexts sharing them may read them after this).
     pub fn finish(&mut self) {
-        match (self.renderer.as_mut(), self.drawable.as_ref()) {
+        if self.fbo.draw != 0 {
+            self.fbo_sync();
+        }
+        let d = self.drawable;
+        match (self.window_renderer_mut(), d.as_ref()) {
             (Some(r), Some(d)) => r.finish_into(d),
-            _ => self.flush_raster(),
+            (Some(r), None) => r.flush(),
+            _ => {}
         }
     }
 
@@ -588,7 +611,11 @@ impl Context {
         let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
             depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth_func, write: st.depth_mask }),
-            color_mask: st.color_mask,
+            color_mask: {
+                // A framebuffer object's color image writes only the components it has.
+                let ch = self.draw_channels();
+                [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i])
+            },
             draw_buffer_none: st.draw_buffer == GL_NONE,
             draw_both: matches!(st.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
                 && self.draw_target() == Some(ColorTarget::Both),
@@ -1015,7 +1042,7 @@ impl Context {
         let material_runs = std::mem::take(&mut self.material_runs);
         let Some((fbw, fbh)) = self.renderer.as_ref().map(|r| (r.fb().width, r.fb().height)) else {
             self.batch.clear();
-            return;
+            return self.no_framebuffer(false);
         };
         // The fragment parameters only when the snapshot must be made (every glEnd of many
         // small blocks had built and copied them); what the vertex stage needs of them

@@ -528,6 +528,9 @@ pub struct Renderer {
     /// The color buffers what is recorded draws into: fixed between flushes, so a segment
     /// (and a frame rasterized here) writes one target.
     target: ColorTarget,
+    /// Something was drawn or written since [`Renderer::take_drawn`] last asked (a framebuffer
+    /// object's texture images are copied back only then).
+    drawn: bool,
     /// Something was drawn (or the framebuffer is new) since the image was last copied into
     /// the caller's buffer: [`Renderer::finish_into`] copies only then, as Mesa's OSMesa
     /// does, so a buffer the application has moved on from (rebound another, freed, reused
@@ -559,8 +562,33 @@ impl Renderer {
             owner,
             exposed: false,
             target: ColorTarget::Front,
+            drawn: false,
             unshown: true,
         }
+    }
+
+    /// Whether anything was drawn into the framebuffer (or written through
+    /// [`Renderer::note_written`]) since the last call.
+    pub fn take_drawn(&mut self) -> bool {
+        std::mem::take(&mut self.drawn)
+    }
+
+    /// Keep the storage free of pending lazy clears after every flush, as for storage the
+    /// application holds: a framebuffer object's images are also reached through other
+    /// framebuffers (each with pending clears of its own) and copied into textures.
+    pub fn keep_resolved(&mut self) {
+        self.exposed = true;
+    }
+
+    /// After a flush, forget the current snapshot, so that nothing here holds the texture
+    /// objects it samples (which would make the next change to them copy the object).
+    pub fn release_snapshots(&mut self) {
+        self.flush();
+        self.invalidate_state();
+        let f = &mut self.rec.frame;
+        let next = f.state_base.wrapping_add(f.states.len() as u32);
+        f.clear();
+        f.state_base = next;
     }
 
     /// Draw into `t` from now on (the front buffer when there is no back one): what is
@@ -586,6 +614,7 @@ impl Renderer {
 
     /// `b` was written directly (through [`Renderer::pixels_of`]).
     pub fn note_written(&mut self, b: ColorBuffer) {
+        self.drawn = true;
         self.unshown = true;
         if let (ColorBuffer::Front, Some(share)) = (self.fb.buffer(b), &self.fb.share) {
             share.note_front_drawn();
@@ -594,7 +623,8 @@ impl Renderer {
 
     /// Work for the current target has reached (or is on its way to) the storage: a shown
     /// front buffer is out of date.
-    fn note_drawn(&self) {
+    fn note_drawn(&mut self) {
+        self.drawn = true;
         if self.target.bits() & ColorBuffer::Front.bit() != 0 {
             if let Some(share) = &self.fb.share {
                 share.note_front_drawn();
@@ -1274,6 +1304,7 @@ fn images_added(prev: Option<&DrawState>, s: &DrawState) -> usize {
         crate::fragment::pixels::PixelData::Color(v) => v.len() * 16,
         crate::fragment::pixels::PixelData::Depth(v) => v.len() * 4,
         crate::fragment::pixels::PixelData::Stencil(v, _) => v.len(),
+        crate::fragment::pixels::PixelData::DepthStencil { depth, stencil, .. } => depth.len() * 4 + stencil.len(),
     });
     textures + pixels
 }

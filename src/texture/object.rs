@@ -128,6 +128,9 @@ pub struct TexImage {
     pub internal_format: GLenum,
     pub base: Base,
     pub data: Vec<u32>,
+    /// The stencil values of a DEPTH_STENCIL image (EXT_packed_depth_stencil), one per texel
+    /// in the order of `data`; None for every other format.
+    pub stencil: Option<Vec<u8>>,
 }
 
 impl TexImage {
@@ -165,6 +168,10 @@ impl TexImage {
             return Err(GL_INVALID_VALUE);
         }
         let data = upload::unpack_image(src, &inner, &st, base)?;
+        let stencil = match internal {
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => Some(upload::depth_stencil::unpack_stencil(src, &inner, &st)?),
+            _ => None,
+        };
         Ok(TexImage {
             width: inner.width,
             height: inner.height,
@@ -173,6 +180,7 @@ impl TexImage {
             internal_format: super::format::stored_internal_format(internal),
             base,
             data,
+            stencil,
         })
     }
 
@@ -200,6 +208,15 @@ impl TexImage {
         let n = (w as usize).checked_mul(h as usize).and_then(|x| x.checked_mul(d as usize)).ok_or(GL_OUT_OF_MEMORY)?;
         let mut data = upload::alloc_texels(n)?;
         data.resize(n, word);
+        let stencil = match internal {
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => {
+                let mut s = Vec::new();
+                s.try_reserve_exact(n).map_err(|_| GL_OUT_OF_MEMORY)?;
+                s.resize(n, 0u8);
+                Some(s)
+            }
+            _ => None,
+        };
         Ok(TexImage {
             width: w,
             height: h,
@@ -208,6 +225,7 @@ impl TexImage {
             internal_format: super::format::stored_internal_format(internal),
             base,
             data,
+            stencil,
         })
     }
 
@@ -472,6 +490,20 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
         internal_format: src.internal_format,
         base: src.base,
         data,
+        // A depth/stencil image's stencil indices are not averaged: each texel takes the
+        // first of its block (GL leaves the generated stencil of such images undefined).
+        stencil: src.stencil.as_ref().map(|s| {
+            let (sw, sh) = (src.width as usize, src.height as usize);
+            let mut out = Vec::with_capacity(w as usize * h as usize * d as usize);
+            for z in 0..d as usize {
+                for y in 0..h as usize {
+                    for x in 0..w as usize {
+                        out.push(s[(z * tz * sh + y * ty) * sw + x * tx]);
+                    }
+                }
+            }
+            out
+        }),
     })
 }
 
@@ -489,6 +521,7 @@ mod tests {
             internal_format: internal,
             base,
             data: vec![word; (w * h * d) as usize],
+            stencil: None,
         }
     }
 
