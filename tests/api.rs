@@ -243,6 +243,11 @@ fn feedback_pixels() {
 }
 
 #[test]
+fn compiled_vertex_array() {
+    api_program("compiled_vertex_array");
+}
+
+#[test]
 fn limits() {
     api_program("limits");
 }

@@ -752,6 +752,7 @@ GL_EXTENSIONS = [
     ("GL_EXT_blend_logic_op", 1995, "glBlendEquation(GL_LOGIC_OP): fragment/mod.rs"),
     ("GL_EXT_blend_minmax", 1995, "core 1.4"),
     ("GL_EXT_blend_subtract", 1995, "core 1.4"),
+    ("GL_EXT_compiled_vertex_array", 1996, "glLockArraysEXT as client state, no caching: context/arrays.rs"),
     ("GL_EXT_copy_texture", 1995, "core 1.1/1.2"),
     ("GL_EXT_draw_range_elements", 1997, "core 1.2"),
     ("GL_EXT_fog_coord", 1999, "core 1.4"),

@@ -1,7 +1,7 @@
 //! Extension entry points that are not plain aliases of a GL 1.x command (the aliases are
 //! generated into `ext_gen.rs`): EXT_texture_object's names whose gl.xml entries carry no
-//! alias, EXT_vertex_array's pointer calls with their element count, and EXT_polygon_offset's
-//! bias in depth-range units.
+//! alias, EXT_vertex_array's pointer calls with their element count, EXT_polygon_offset's
+//! bias in depth-range units, and EXT_compiled_vertex_array's lock.
 
 use super::arrays::set_pointer;
 use super::with_ctx_outside;
@@ -103,4 +103,25 @@ pub extern "C" fn glPolygonOffsetEXT(factor: GLfloat, bias: GLfloat) {
 pub(crate) fn proc_address(name: &[u8]) -> Option<*const ()> {
     let i = super::ext_gen::PROCS.binary_search_by(|(n, _)| n.as_bytes().cmp(name)).ok()?;
     Some(super::ext_gen::PROCS[i].1 .0)
+}
+
+// ---- EXT_compiled_vertex_array: client state, executed immediately (not compiled into
+// display lists), GL_INVALID_OPERATION between glBegin and glEnd.
+
+#[no_mangle]
+pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
+    with_ctx_outside(|c| {
+        if let Err(e) = c.state.arrays.lock(first, count) {
+            c.set_error(e)
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glUnlockArraysEXT() {
+    with_ctx_outside(|c| {
+        if let Err(e) = c.state.arrays.unlock() {
+            c.set_error(e)
+        }
+    })
 }

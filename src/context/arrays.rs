@@ -73,6 +73,12 @@ pub struct ArrayState {
     /// table 6.8, so glPushClientAttrib saves them).
     pub array_buffer: u32,
     pub element_buffer: u32,
+    /// EXT_compiled_vertex_array's locked range (GL_ARRAY_ELEMENT_LOCK_FIRST/COUNT_EXT;
+    /// count 0: unlocked). Client vertex-array state, as in Mesa. Locking promises the
+    /// application will not change the locked elements; softgl fetches arrays per draw
+    /// anyway, so the lock changes no result (the extension allows that) and costs nothing.
+    pub lock_first: i32,
+    pub lock_count: i32,
 }
 
 impl Default for ArrayState {
@@ -89,11 +95,35 @@ impl Default for ArrayState {
             fog_coord: ClientArray::new(1, GL_FLOAT),
             array_buffer: 0,
             element_buffer: 0,
+            lock_first: 0,
+            lock_count: 0,
         }
     }
 }
 
 impl ArrayState {
+    /// glLockArraysEXT: GL_INVALID_VALUE for a negative first or a count <= 0,
+    /// GL_INVALID_OPERATION when already locked (as Mesa).
+    pub fn lock(&mut self, first: i32, count: i32) -> Result<(), GLenum> {
+        if first < 0 || count <= 0 {
+            return Err(GL_INVALID_VALUE);
+        }
+        if self.lock_count != 0 {
+            return Err(GL_INVALID_OPERATION);
+        }
+        (self.lock_first, self.lock_count) = (first, count);
+        Ok(())
+    }
+
+    /// glUnlockArraysEXT: GL_INVALID_OPERATION when not locked.
+    pub fn unlock(&mut self) -> Result<(), GLenum> {
+        if self.lock_count == 0 {
+            return Err(GL_INVALID_OPERATION);
+        }
+        (self.lock_first, self.lock_count) = (0, 0);
+        Ok(())
+    }
+
     /// The texture-coordinate array of the client-active unit.
     pub fn texcoord(&self) -> &ClientArray {
         &self.texcoords[self.client_active]

@@ -295,6 +295,8 @@ impl Context {
             GL_INDEX_ARRAY_COUNT_EXT => return one(st.arrays.index.count as i64),
             GL_TEXTURE_COORD_ARRAY_COUNT_EXT => return one(st.arrays.texcoord().count as i64),
             GL_EDGE_FLAG_ARRAY_COUNT_EXT => return one(st.arrays.edge_flag.count as i64),
+            GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => return one(st.arrays.lock_first as i64),
+            GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => return one(st.arrays.lock_count as i64),
             // EXT_polygon_offset: the units in depth-range terms (capi/ext.rs).
             GL_POLYGON_OFFSET_BIAS_EXT => Float(vec![st.polygon_offset_units as f64 / self.depth_max()]),
             // NV_light_max_exponent: the GL 1.x limits of glMaterial/glLight (2.14.1).

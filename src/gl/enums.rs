@@ -860,6 +860,10 @@ pub const GL_INDEX_ARRAY_COUNT_EXT: GLenum = 0x8087;
 pub const GL_TEXTURE_COORD_ARRAY_COUNT_EXT: GLenum = 0x808b;
 pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: GLenum = 0x808d;
 
+// GL_EXT_compiled_vertex_array
+pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81a8;
+pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
+
 // GL_NV_light_max_exponent
 pub const GL_MAX_SHININESS_NV: GLenum = 0x8504;
 pub const GL_MAX_SPOT_EXPONENT_NV: GLenum = 0x8505;
