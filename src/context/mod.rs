@@ -20,13 +20,14 @@ pub mod raster_pos;
 pub mod select;
 pub mod texture;
 
+use crate::base::geom::Rect;
 use crate::fragment::blend::BlendState;
 use crate::fragment::fog::{FogParams, FogState};
 use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
-use crate::raster::{Rect, Renderer};
+use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
 use caps::Caps;

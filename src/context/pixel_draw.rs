@@ -7,11 +7,11 @@
 
 use super::pixels::Transfer;
 use super::Context;
+use crate::base::geom::{DepthPlane, Plane, Rect};
 use crate::fragment::pixels::{pixel_draw_state, BitRows, PixelData, PixelImage};
 use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
 use crate::gl::*;
 use crate::raster::setup::{Coverage, Prim};
-use crate::raster::{DepthPlane, Plane, Rect};
 use crate::texture::upload::rect::RectReader;
 
 /// Which window pixels the groups 0..n of a row (or column) cover at zoom `z` from raster

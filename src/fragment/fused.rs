@@ -43,9 +43,9 @@ fn body<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const OPAQU
     let off = PERSP as usize;
     let pl = [&ctx.planes[off], &ctx.planes[off + 1], &ctx.planes[off + 2], &ctx.planes[off + 3]];
     let cbase = pl.map(|p| p.a0 + p.dx * bx + p.dy * by);
-    let q = if PERSP { ctx.planes[0] } else { crate::raster::Plane::default() };
+    let q = if PERSP { ctx.planes[0] } else { crate::base::geom::Plane::default() };
     let qbase = q.a0 + q.dx * bx + q.dy * by;
-    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::raster::Plane::default() };
+    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::base::geom::Plane::default() };
     let fbase = fp.a0 + fp.dx * bx + fp.dy * by;
     let (fend, fden, fcol) = match ctx.state.fog {
         Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
@@ -282,7 +282,7 @@ unsafe fn kernel_avx2<
     let off = PERSP as usize;
     let pl = [ctx.planes[off], ctx.planes[off + 1], ctx.planes[off + 2], ctx.planes[off + 3]];
     let cbase = pl.map(|p| p.a0 + p.dx * bx + p.dy * by);
-    let q = if PERSP { ctx.planes[0] } else { crate::raster::Plane::default() };
+    let q = if PERSP { ctx.planes[0] } else { crate::base::geom::Plane::default() };
     let qbase = q.a0 + q.dx * bx + q.dy * by;
     // LEQUAL passes equal values, LESS does not (known at compile time).
     let lequal = C::pass(1, 1);
@@ -342,7 +342,7 @@ unsafe fn kernel_avx2<
         let c = if in_unit { c } else { _mm256_min_ps(_mm256_max_ps(c, zero), one) };
         _mm256_cvtps_epi32(_mm256_mul_ps(c, _mm256_set1_ps(255.0)))
     };
-    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::raster::Plane::default() };
+    let fp = if FOG { ctx.planes[off + ctx.state.fog_var] } else { crate::base::geom::Plane::default() };
     let fbase = fp.a0 + fp.dx * bx + fp.dy * by;
     let (fend, fden, fcol) = match ctx.state.fog {
         Some(fs) => (fs.params.end, fs.params.end - fs.params.start, fs.color),
@@ -510,10 +510,10 @@ pub fn choose(func: GLenum, depth_bits: u32, blend: bool, fog: bool, opaque: boo
 mod tests {
     use super::super::{blend::BlendState, fog, run_stages, stencil::DepthState, DrawState, FragmentParams};
     use super::*;
+    use crate::base::geom::{DepthPlane, Plane, Rect};
     use crate::framebuffer::view::FbPtrs;
     use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
     use crate::raster::setup::{Coverage, Prim};
-    use crate::raster::{DepthPlane, Plane, Rect};
 
     /// xorshift64*: deterministic test data.
     struct Rng(u64);

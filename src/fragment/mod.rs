@@ -19,11 +19,11 @@ pub mod shade;
 pub mod stencil;
 pub mod texture;
 
+use crate::base::geom::Plane;
 use crate::framebuffer::view::TileView;
 use crate::framebuffer::{ColorKind, Framebuffer};
 use crate::gl::*;
 use crate::raster::setup::Prim;
-use crate::raster::Plane;
 
 /// Fragments of one primitive in one 8x8 block. Bit `j*8 + i` of `mask` is pixel
 /// (x0 + i, y0 + j). Channel arrays are indexed the same way.

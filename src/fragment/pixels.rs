@@ -11,9 +11,9 @@
 //! distance, secondary color) are the raster position's, as constant attribute planes.
 
 use super::{bits, DrawState, FragCtx, FragmentParams, Frags, Stage};
+use crate::base::geom::Rect;
 use crate::framebuffer::view::{DepthRow, TileView};
 use crate::framebuffer::Framebuffer;
-use crate::raster::Rect;
 
 /// Per-pixel data of a pixel rectangle, row by row over `rect`.
 #[derive(Debug)]

@@ -25,10 +25,10 @@
 //! draw's [`LevelSelect`], skipping λ when it cannot matter).
 
 use super::{FragCtx, Frags, Stage};
+use crate::base::geom::Plane;
 use crate::context::texture::MAX_UNITS;
 use crate::framebuffer::view::TileView;
 use crate::gl::*;
-use crate::raster::Plane;
 use crate::texture::env::{self, TexEnv};
 use crate::texture::fast::{self, Level};
 use crate::texture::format::{self, Base};

@@ -3,9 +3,9 @@
 //! buffer fills it directly.
 
 use super::{pack_rgba8, quantize_u8, ColorData, ColorKind, Framebuffer};
+use crate::base::geom::Rect;
 use crate::fragment::blend::unpack;
 use crate::gl::*;
-use crate::raster::Rect;
 
 fn clamp1(v: f32) -> f32 {
     v.max(-1.0).min(1.0)

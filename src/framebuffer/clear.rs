@@ -13,7 +13,7 @@
 
 use super::view::{tile_rect, DepthRow, TileView};
 use super::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
-use crate::raster::{Rect, TILE};
+use crate::base::geom::{Rect, TILE};
 
 #[derive(Clone, Copy, Debug)]
 pub struct ClearCmd {

@@ -6,8 +6,8 @@
 use super::clear;
 use super::view::{FbPtrs, TileView};
 use super::{pack_rgba8, ColorBuffer, ColorData, ColorKind, ColorTarget, Framebuffer};
+use crate::base::geom::{Rect, TILE};
 use crate::gl::*;
-use crate::raster::{Rect, TILE};
 
 pub const OSMESA_BGRA: GLenum = 0x1;
 pub const OSMESA_ARGB: GLenum = 0x2;
@@ -356,7 +356,7 @@ mod tests {
         let (w, h) = (200, 70);
         let mut fb = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
         let clear = crate::framebuffer::clear::ClearCmd {
-            rect: crate::raster::Rect { x0: 0, y0: 0, x1: w, y1: h },
+            rect: crate::base::geom::Rect { x0: 0, y0: 0, x1: w, y1: h },
             color: Some(([0.0, 0.5, 1.0, 1.0], [true; 4])),
             color_bufs: 0,
             depth: None,

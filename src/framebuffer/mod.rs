@@ -14,7 +14,7 @@ pub mod shared;
 pub mod storage;
 pub mod view;
 
-use crate::raster::{Rect, TILE};
+use crate::base::geom::{Rect, TILE};
 use clear::ClearCmd;
 use shared::FbShare;
 use std::sync::Arc;
@@ -138,7 +138,7 @@ pub struct Framebuffer {
     /// the 16 signed bits Mesa keeps, so long accumulations lose less; values stay within
     /// [-1, 1] as the spec's fixed-point range).
     pub accum: Option<PixelBuf<[f32; 4]>>,
-    /// Per tile of `crate::raster::TILE` pixels (row-major), a clear not yet written (lazy
+    /// Per tile of `crate::base::geom::TILE` pixels (row-major), a clear not yet written (lazy
     /// clears, see `clear.rs`): the tile's pixels are that clear's values in every buffer
     /// it names, whatever the storage holds. Raster threads read and write a tile's entry
     /// only while they own the tile; everything else sees a framebuffer with none pending

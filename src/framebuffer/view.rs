@@ -5,7 +5,7 @@
 
 use super::clear::ClearCmd;
 use super::{ColorData, ColorKind, ColorTarget, DepthData, Framebuffer};
-use crate::raster::{Rect, TILE};
+use crate::base::geom::{Rect, TILE};
 use std::marker::PhantomData;
 
 #[derive(Clone, Copy)]

@@ -14,7 +14,8 @@
 use super::setup::{Coverage, DepthArgs, Edge, Prim, WinPos, WinVert};
 use super::triangle::{cover, rect_mask};
 use super::workers;
-use super::{Plane, Rect, BLOCK, FIXED_ONE, TILE};
+use super::{BLOCK, FIXED_ONE};
+use crate::base::geom::{Plane, Rect, TILE};
 use crate::fragment::{self, DrawState, FragCtx, Frags};
 use crate::framebuffer::clear::{self, ClearCmd};
 use crate::framebuffer::copy_out::Drawable;

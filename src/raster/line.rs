@@ -11,7 +11,8 @@
 //! on the line's edge.
 
 use super::setup::LineStyle;
-use super::{Rect, FIXED_HALF, FIXED_ONE};
+use super::{FIXED_HALF, FIXED_ONE};
+use crate::base::geom::Rect;
 
 #[derive(Clone, Copy, Debug)]
 pub struct LineCov {

@@ -30,6 +30,38 @@ pub(crate) mod workers;
 
 pub use bins::Renderer;
 
+/// Sub-pixel precision of snapped window coordinates (GL_SUBPIXEL_BITS).
+pub const SUBPIXEL_BITS: u32 = 8;
+/// One pixel in fixed point.
+pub const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
+/// Half a pixel in fixed point (pixel centres).
+pub const FIXED_HALF: i64 = FIXED_ONE / 2;
+/// Block edge in pixels: fragments are shaded 8x8 at a time with a 64-bit coverage mask.
+pub const BLOCK: i32 = 8;
+
+/// Snap a window coordinate to fixed point, round to nearest. Callers guarantee a finite
+/// value inside the guard band (+-2^20 px); the clamp to +-2^21 px only keeps the edge
+/// arithmetic inside i64 if rounding pushed a value slightly out (NaN becomes 0).
+///
+/// In f32: v * 256 is exact (a power of two, and |v| * 256 overflows only for |v| > 2^120,
+/// which the clamp catches as infinity), truncation of an f32 is an f32, and s - trunc(s)
+/// is exact, so this is the exact value rounded half away from zero, with one f32 -> i32
+/// conversion (the f64 form spent a third of the per-vertex transform here).
+#[inline(always)]
+pub fn to_fixed(v: f32) -> i64 {
+    const LIM: f32 = (1i64 << 29) as f32;
+    let s = v * FIXED_ONE as f32;
+    // NaN to 0; then one max and one min (the value of clamp for non-NaN s).
+    let s = if !s.is_nan() { s } else { 0.0 };
+    let s = if s > -LIM { s } else { -LIM };
+    let s = if s < LIM { s } else { LIM };
+    // Round half away from zero without a libm call (f32::round is one on baseline x86-64).
+    // SAFETY: s is finite (NaN was replaced) and within +-2^29, so it truncates into i32.
+    let t = unsafe { s.to_int_unchecked::<i32>() };
+    let frac = s - t as f32;
+    (t + (frac >= 0.5) as i32 - (frac <= -0.5) as i32) as i64
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -63,85 +95,5 @@ mod tests {
             }
         }
         assert!(n > 1_000_000);
-    }
-}
-
-/// Sub-pixel precision of snapped window coordinates (GL_SUBPIXEL_BITS).
-pub const SUBPIXEL_BITS: u32 = 8;
-/// One pixel in fixed point.
-pub const FIXED_ONE: i64 = 1 << SUBPIXEL_BITS;
-/// Half a pixel in fixed point (pixel centres).
-pub const FIXED_HALF: i64 = FIXED_ONE / 2;
-/// Tile edge in pixels.
-pub const TILE: i32 = 64;
-/// Block edge in pixels: fragments are shaded 8x8 at a time with a 64-bit coverage mask.
-pub const BLOCK: i32 = 8;
-
-/// Snap a window coordinate to fixed point, round to nearest. Callers guarantee a finite
-/// value inside the guard band (+-2^20 px); the clamp to +-2^21 px only keeps the edge
-/// arithmetic inside i64 if rounding pushed a value slightly out (NaN becomes 0).
-///
-/// In f32: v * 256 is exact (a power of two, and |v| * 256 overflows only for |v| > 2^120,
-/// which the clamp catches as infinity), truncation of an f32 is an f32, and s - trunc(s)
-/// is exact, so this is the exact value rounded half away from zero, with one f32 -> i32
-/// conversion (the f64 form spent a third of the per-vertex transform here).
-#[inline(always)]
-pub fn to_fixed(v: f32) -> i64 {
-    const LIM: f32 = (1i64 << 29) as f32;
-    let s = v * FIXED_ONE as f32;
-    // NaN to 0; then one max and one min (the value of clamp for non-NaN s).
-    let s = if !s.is_nan() { s } else { 0.0 };
-    let s = if s > -LIM { s } else { -LIM };
-    let s = if s < LIM { s } else { LIM };
-    // Round half away from zero without a libm call (f32::round is one on baseline x86-64).
-    // SAFETY: s is finite (NaN was replaced) and within +-2^29, so it truncates into i32.
-    let t = unsafe { s.to_int_unchecked::<i32>() };
-    let frac = s - t as f32;
-    (t + (frac >= 0.5) as i32 - (frac <= -0.5) as i32) as i64
-}
-
-/// An attribute plane: value at pixel (x, y) is `a0 + dx*(x - ref_x) + dy*(y - ref_y)`,
-/// `a0` being the value at the reference pixel's centre; results clamp to [min, max].
-///
-/// `repr(C)`: setup's AVX2 path stores the first four fields as one vector.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C)]
-pub struct Plane {
-    pub a0: f32,
-    pub dx: f32,
-    pub dy: f32,
-    pub min: f32,
-    pub max: f32,
-}
-
-/// Depth plane in depth-buffer units (already scaled by 2^bits - 1), in f64 so that 24- and
-/// 32-bit buffers keep their precision across the bounding box.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct DepthPlane {
-    pub a0: f64,
-    pub dx: f64,
-    pub dy: f64,
-    pub min: f64,
-    pub max: f64,
-}
-
-/// A rectangle of pixels, `x0..x1` by `y0..y1` (exclusive ends).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Rect {
-    pub x0: i32,
-    pub y0: i32,
-    pub x1: i32,
-    pub y1: i32,
-}
-
-impl Rect {
-    /// The common part; when there is none, an empty rectangle that is never inverted
-    /// (x1 >= x0, y1 >= y0), so that a width or a slice range taken from it is never negative.
-    pub fn intersect(self, o: Rect) -> Rect {
-        let (x0, y0) = (self.x0.max(o.x0), self.y0.max(o.y0));
-        Rect { x0, y0, x1: self.x1.min(o.x1).max(x0), y1: self.y1.min(o.y1).max(y0) }
-    }
-    pub fn is_empty(self) -> bool {
-        self.x0 >= self.x1 || self.y0 >= self.y1
     }
 }

@@ -1,7 +1,8 @@
 //! Primitive setup: from snapped window-space vertices to a [`Prim`] record (coverage
 //! description, bounding box, depth and attribute planes) ready for binning.
 
-use super::{line::LineCov, DepthPlane, Plane, Rect, FIXED_HALF, FIXED_ONE};
+use super::{line::LineCov, FIXED_HALF, FIXED_ONE};
+use crate::base::geom::{DepthPlane, Plane, Rect};
 
 /// A vertex's window position after transform, clipping, division and viewport mapping.
 /// `repr(C)`: the four-triangle set-up (`setup4`) loads it as one 32-byte vector.

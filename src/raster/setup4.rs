@@ -14,7 +14,7 @@
 #![cfg(target_arch = "x86_64")]
 
 use super::setup::{push_var_planes, Coverage, Edge, PlaneBuilder, Prim, WinPos};
-use super::{DepthPlane, Plane, Rect};
+use crate::base::geom::{DepthPlane, Plane, Rect};
 use std::arch::x86_64::*;
 
 // The lanes load a position as one 32-byte vector (`slot`).
@@ -320,8 +320,9 @@ impl Lanes {
 mod tests {
     use super::super::bins::{Frame, Recorder};
     use super::super::setup::{DepthArgs, WinPos};
-    use super::super::{workers, Rect};
+    use super::super::workers;
     use super::Lanes;
+    use crate::base::geom::Rect;
     use crate::test_rng::XorShift;
 
     /// Random triangles, mostly the vertex stage's kind (small, perspective, in range), some

@@ -3,7 +3,8 @@
 //! coverage mask of the partial ones.
 
 use super::setup::Edge;
-use super::{Rect, BLOCK, FIXED_ONE};
+use super::{BLOCK, FIXED_ONE};
+use crate::base::geom::Rect;
 
 /// Coverage bits of the pixels of block (bx, by) that lie inside `r`.
 #[inline]

@@ -15,8 +15,8 @@
 //! waiting thread being the last one.
 
 use super::bins::{threads, Frame, JobList, Recorder};
-use super::Rect;
-use super::TILE;
+use crate::base::geom::Rect;
+use crate::base::geom::TILE;
 use crate::fragment::Frags;
 use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};

@@ -10,10 +10,11 @@ pub mod texgen;
 #[cfg(target_arch = "x86_64")]
 mod transform8;
 
+use crate::base::geom::Rect;
 use crate::gl::*;
 use crate::raster::bins::Recorder;
 use crate::raster::setup::{self, Coverage, DepthArgs, Edge, LineStyle, WinPos, WinVert};
-use crate::raster::{to_fixed, Rect, SUBPIXEL_BITS};
+use crate::raster::{to_fixed, SUBPIXEL_BITS};
 use assemble::Prim as AsmPrim;
 use clip::{code_user, ClipBuf, ClipPlanes, CODE_BAD};
 use glam::{Mat4, Vec4};
