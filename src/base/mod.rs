@@ -3,3 +3,4 @@
 //! the pipeline (tools/check_layers.py).
 
 pub mod geom;
+pub mod limits;

@@ -581,7 +581,7 @@ fn draw_elements_as_indexed(
 }
 
 /// Elements per piece of a split glDrawElements (see `draw_elements`).
-const PIECE: usize = 8 * crate::context::EMIT_CHUNK;
+const PIECE: usize = 8 * crate::base::limits::EMIT_CHUNK;
 
 /// Draw the elements `idx` (already read and validated).
 fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {

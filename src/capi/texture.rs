@@ -730,7 +730,7 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             }
         }
         (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB | GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
-            let unit = e.wrapping_sub(GL_TEXTURE0) < crate::context::texture::MAX_UNITS as u32;
+            let unit = e.wrapping_sub(GL_TEXTURE0) < crate::base::limits::MAX_UNITS as u32;
             if !(unit || matches!(e, GL_TEXTURE | GL_CONSTANT | GL_PRIMARY_COLOR | GL_PREVIOUS)) {
                 return c.set_error(GL_INVALID_ENUM);
             }

@@ -65,7 +65,7 @@ pub struct ArrayState {
     pub secondary_color: ClientArray,
     pub index: ClientArray,
     /// One texture-coordinate array per texture unit (glClientActiveTexture selects).
-    pub texcoords: [ClientArray; crate::context::texture::MAX_UNITS],
+    pub texcoords: [ClientArray; crate::base::limits::MAX_UNITS],
     pub client_active: usize,
     pub edge_flag: ClientArray,
     pub fog_coord: ClientArray,
@@ -83,7 +83,7 @@ impl Default for ArrayState {
             color: ClientArray::new(4, GL_FLOAT),
             secondary_color: ClientArray::new(3, GL_FLOAT),
             index: ClientArray::new(1, GL_FLOAT),
-            texcoords: [ClientArray::new(4, GL_FLOAT); crate::context::texture::MAX_UNITS],
+            texcoords: [ClientArray::new(4, GL_FLOAT); crate::base::limits::MAX_UNITS],
             client_active: 0,
             edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
             fog_coord: ClientArray::new(1, GL_FLOAT),

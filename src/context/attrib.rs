@@ -2,8 +2,9 @@
 //! and glPopAttrib restores exactly those groups; glPushClientAttrib/glPopClientAttrib do the
 //! same for pixel-store and vertex-array client state.
 
-use super::texture::{MAX_UNITS, TARGETS};
+use super::texture::TARGETS;
 use super::{caps::CAPS, Context, State};
+use crate::base::limits::MAX_UNITS;
 use crate::gl::*;
 use crate::texture::object::TextureObject;
 use std::sync::Arc;

@@ -178,7 +178,7 @@ impl Context {
             GL_MAX_3D_TEXTURE_SIZE => return one(crate::texture::object::MAX_3D_TEXTURE_SIZE as i64),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
-            GL_MAX_TEXTURE_UNITS => return one(super::texture::MAX_UNITS as i64),
+            GL_MAX_TEXTURE_UNITS => return one(crate::base::limits::MAX_UNITS as i64),
             GL_NUM_COMPRESSED_TEXTURE_FORMATS => return one(0),
             GL_COMPRESSED_TEXTURE_FORMATS => Int(Vec::new()),
             GL_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.texture.active) as i64),
@@ -253,8 +253,12 @@ impl Context {
             GL_POLYGON_OFFSET_FACTOR => Float(vec![st.polygon_offset_factor as f64]),
             GL_POLYGON_OFFSET_UNITS => Float(vec![st.polygon_offset_units as f64]),
             GL_EDGE_FLAG => Bool(vec![st.current_edge_flag]),
-            GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => Float(vec![1.0, super::MAX_POINT_SIZE as f64]),
-            GL_ALIASED_LINE_WIDTH_RANGE | GL_LINE_WIDTH_RANGE => Float(vec![1.0, super::MAX_LINE_WIDTH as f64]),
+            GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => {
+                Float(vec![1.0, crate::base::limits::MAX_POINT_SIZE as f64])
+            }
+            GL_ALIASED_LINE_WIDTH_RANGE | GL_LINE_WIDTH_RANGE => {
+                Float(vec![1.0, crate::base::limits::MAX_LINE_WIDTH as f64])
+            }
             // Antialiased sizes are used as given (any value in the range is drawn as is);
             // 0.1 is Mesa's figure, which programs stepping through widths use.
             GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Float(vec![0.1]),

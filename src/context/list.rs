@@ -94,7 +94,7 @@ pub struct Block {
     pub pos: Vec<[f32; 4]>,
     pub color: Track<[f32; 4]>,
     pub normal: Track<[f32; 3]>,
-    pub texcoord: [Track<[f32; 4]>; super::texture::MAX_UNITS],
+    pub texcoord: [Track<[f32; 4]>; crate::base::limits::MAX_UNITS],
     pub secondary: Track<[f32; 4]>,
     pub fog_coord: Track<f32>,
     pub edge: Track<bool>,
@@ -146,7 +146,7 @@ impl Dedup {
             whole(b.fog_coord.first),
             whole(b.edge.first),
         );
-        let tex: [bool; super::texture::MAX_UNITS] = std::array::from_fn(|u| whole(b.texcoord[u].first));
+        let tex: [bool; crate::base::limits::MAX_UNITS] = std::array::from_fn(|u| whole(b.texcoord[u].first));
         if !col {
             // Not drawn in place (see `covers`).
             return None;
@@ -200,10 +200,10 @@ impl Dedup {
                 (h.rotate_left(5) ^ w as u64).wrapping_mul(0x517c_c1b7_2722_0a95)
             })
         };
-        for start in (0..n).step_by(super::EMIT_CHUNK) {
+        for start in (0..n).step_by(crate::base::limits::EMIT_CHUNK) {
             seen.clear();
             firsts.clear();
-            for i in start..(start + super::EMIT_CHUNK).min(n) {
+            for i in start..(start + crate::base::limits::EMIT_CHUNK).min(n) {
                 key_of(i, &mut key);
                 let next = firsts.len() as u32;
                 let k = *seen.entry(hash(&key)).or_insert(next);
@@ -252,7 +252,7 @@ impl Dedup {
     /// Chunk `k`'s distinct vertices (as [`Block::verts`] with captures `c`) and indices.
     pub fn chunk(&self, k: usize, c: Captures) -> (crate::vertex::Verts<'_>, &[u32]) {
         let n = self.index.len();
-        let r = k * super::EMIT_CHUNK..((k + 1) * super::EMIT_CHUNK).min(n);
+        let r = k * crate::base::limits::EMIT_CHUNK..((k + 1) * crate::base::limits::EMIT_CHUNK).min(n);
         (self.verts.verts(self.starts[k]..self.starts[k + 1], c), &self.index[r])
     }
 }
@@ -263,7 +263,7 @@ pub struct Captures {
     pub fog_coord: bool,
     pub normal: bool,
     pub edge: bool,
-    pub texcoord: [bool; super::texture::MAX_UNITS],
+    pub texcoord: [bool; crate::base::limits::MAX_UNITS],
     pub secondary: bool,
 }
 
@@ -672,7 +672,7 @@ impl Context {
         }
         let n = b.pos.len();
         let chunk = match b.mode {
-            GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => super::EMIT_CHUNK,
+            GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => crate::base::limits::EMIT_CHUNK,
             _ => n.max(1),
         };
         if self.render.mode == GL_RENDER && b.covers(self.captures()) {
@@ -805,11 +805,11 @@ mod tests {
         let b = block(GL_TRIANGLES, &verts);
         let d = b.dedup.as_ref().expect("a mesh of repeated vertices is deduplicated");
         let n = verts.len();
-        let chunks = n.div_ceil(crate::context::EMIT_CHUNK);
+        let chunks = n.div_ceil(crate::base::limits::EMIT_CHUNK);
         assert_eq!((d.starts.len(), d.index.len()), (chunks + 1, n));
         assert!(d.verts.pos.len() * 2 < n, "{} distinct of {n}", d.verts.pos.len());
         for (i, &(p, c)) in verts.iter().enumerate() {
-            let k = i / crate::context::EMIT_CHUNK;
+            let k = i / crate::base::limits::EMIT_CHUNK;
             let at = d.starts[k] + d.index[i] as usize;
             assert!(at < d.starts[k + 1]);
             let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();

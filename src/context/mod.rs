@@ -21,6 +21,7 @@ pub mod select;
 pub mod texture;
 
 use crate::base::geom::Rect;
+use crate::base::limits::{EMIT_CHUNK, MAX_LINE_WIDTH, MAX_POINT_SIZE};
 use crate::fragment::blend::BlendState;
 use crate::fragment::fog::{FogParams, FogState};
 use crate::fragment::stencil::{DepthState, StencilState};
@@ -39,10 +40,6 @@ pub const MAX_PROJECTION_STACK_DEPTH: usize = 32;
 pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
 /// Largest drawable (OSMESA_MAX_WIDTH/HEIGHT, GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = 16384;
-/// Largest aliased line width and point size (GL_ALIASED_LINE_WIDTH_RANGE and
-/// GL_ALIASED_POINT_SIZE_RANGE upper ends; sizes above are clamped).
-pub const MAX_LINE_WIDTH: i32 = 255;
-pub const MAX_POINT_SIZE: i32 = 255;
 /// Texture-coordinate sets kept as current state.
 pub const MAX_TEXTURE_COORDS: usize = 8;
 
@@ -97,10 +94,6 @@ impl BlockPart {
         }
     }
 }
-
-/// Independent primitives go to the vertex stage every this many vertices (divisible by 1, 2,
-/// 3 and 4, so no primitive is split), which keeps the batch in cache.
-pub const EMIT_CHUNK: usize = 1020;
 
 /// glPixelStore state for one direction (pack or unpack).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -328,7 +321,7 @@ pub struct UsedAttributes {
     pub fog_coord: bool,
     pub normal: bool,
     pub edge_flag: bool,
-    pub texcoord: [bool; crate::context::texture::MAX_UNITS],
+    pub texcoord: [bool; crate::base::limits::MAX_UNITS],
     pub secondary: bool,
 }
 
@@ -350,7 +343,7 @@ pub struct Context {
     /// Set at glBegin: glVertex records the edge flag (a polygon mode is not GL_FILL).
     pub capture_edge_flag: bool,
     /// Set at glBegin: glVertex records the texture coordinates of each enabled unit.
-    pub capture_texcoord: [bool; crate::context::texture::MAX_UNITS],
+    pub capture_texcoord: [bool; crate::base::limits::MAX_UNITS],
     /// Set at glBegin: glVertex records the secondary color (GL_COLOR_SUM without lighting).
     pub capture_secondary: bool,
     /// Any of the captures above: without one, a vertex is its position and color.
@@ -406,7 +399,7 @@ impl Context {
             capture_fog_coord: false,
             capture_normal: false,
             capture_edge_flag: false,
-            capture_texcoord: [false; crate::context::texture::MAX_UNITS],
+            capture_texcoord: [false; crate::base::limits::MAX_UNITS],
             capture_secondary: false,
             capture_extra: false,
             capture_normal_only: false,
@@ -643,7 +636,7 @@ impl Context {
 
     /// The textures the next draw samples, in unit order.
     pub fn texture_units(&self) -> Vec<crate::fragment::texture::TextureUnitState> {
-        (0..crate::context::texture::MAX_UNITS).filter_map(|u| self.texture_unit(u)).collect()
+        (0..crate::base::limits::MAX_UNITS).filter_map(|u| self.texture_unit(u)).collect()
     }
 
     /// The texture unit `u` samples: the enabled target's bound object when complete
@@ -717,8 +710,8 @@ impl Context {
     /// (what glVertex records, and the vertex arrays a draw fetches).
     pub fn used_attributes(&self) -> UsedAttributes {
         let st = &self.state;
-        let units = 0..crate::context::texture::MAX_UNITS;
-        let mut texcoord: [bool; crate::context::texture::MAX_UNITS] =
+        let units = 0..crate::base::limits::MAX_UNITS;
+        let mut texcoord: [bool; crate::base::limits::MAX_UNITS] =
             std::array::from_fn(|u| st.texture.units[u].enabled_target().is_some());
         // Feedback with texture coordinates reports unit 0's, enabled or not (5.3).
         if self.render.mode == GL_FEEDBACK
@@ -1039,7 +1032,7 @@ impl Context {
                 (true, true) => FogVarying::VertexFactorCoord(self.fog_params()),
             }
         });
-        let mut tex_units = [None; crate::context::texture::MAX_UNITS];
+        let mut tex_units = [None; crate::base::limits::MAX_UNITS];
         for (k, t) in textures.iter().enumerate() {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }

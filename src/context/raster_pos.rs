@@ -91,7 +91,7 @@ impl Context {
         };
         let mut texcoord = st.current_texcoord;
         for (u, t) in texcoord.iter_mut().enumerate() {
-            if u < crate::context::texture::MAX_UNITS {
+            if u < crate::base::limits::MAX_UNITS {
                 if let Some(g) = self.texgen_params(u) {
                     *t = g.apply(*t, obj, st.current_normal);
                 }

@@ -6,6 +6,7 @@
 //! still holds it (copy on write), so deferred rasterization sees the texture as it was when
 //! the draw was issued.
 
+use crate::base::limits::MAX_UNITS;
 use crate::gl::*;
 use crate::texture::env::TexEnv;
 use crate::texture::object::TextureObject;
@@ -19,9 +20,6 @@ pub const TARGETS: [GLenum; 4] = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, G
 pub fn target_index(target: GLenum) -> Option<usize> {
     TARGETS.iter().position(|&t| t == target)
 }
-
-/// GL_MAX_TEXTURE_UNITS.
-pub const MAX_UNITS: usize = 4;
 
 /// The unit index of GL_TEXTUREi, if it names one of the MAX_UNITS units.
 pub fn unit_index(texture: GLenum) -> Option<usize> {

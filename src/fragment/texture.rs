@@ -26,7 +26,7 @@
 
 use super::{FragCtx, Frags, Stage};
 use crate::base::geom::Plane;
-use crate::context::texture::MAX_UNITS;
+use crate::base::limits::MAX_UNITS;
 use crate::framebuffer::view::TileView;
 use crate::gl::*;
 use crate::texture::env::{self, TexEnv};

@@ -23,7 +23,7 @@ use glam::{Mat4, Vec4};
 /// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting or GL_COLOR_SUM), four texture
 /// coordinates per sampled unit, then the fog varying when fog is on: at most 8 + 4 * 4 + 1
 /// = 25. Flat shading applies to the colors only.
-pub const MAX_VAR: usize = 8 + 4 * crate::context::texture::MAX_UNITS + 1;
+pub const MAX_VAR: usize = 8 + 4 * crate::base::limits::MAX_UNITS + 1;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
@@ -37,7 +37,7 @@ pub struct Batch {
     /// Edge flags, captured only while a polygon mode is not GL_FILL.
     pub edge: Vec<bool>,
     /// Texture coordinates per unit, captured only while the unit is enabled.
-    pub texcoord: [Vec<[f32; 4]>; crate::context::texture::MAX_UNITS],
+    pub texcoord: [Vec<[f32; 4]>; crate::base::limits::MAX_UNITS],
     /// Secondary colors, captured only for GL_COLOR_SUM without lighting.
     pub secondary: Vec<[f32; 4]>,
 }
@@ -52,7 +52,7 @@ pub struct Verts<'a> {
     pub fog_coord: &'a [f32],
     pub normal: &'a [[f32; 3]],
     pub edge: &'a [bool],
-    pub texcoord: [&'a [[f32; 4]]; crate::context::texture::MAX_UNITS],
+    pub texcoord: [&'a [[f32; 4]]; crate::base::limits::MAX_UNITS],
     pub secondary: &'a [[f32; 4]],
 }
 
@@ -143,7 +143,7 @@ pub struct VertexParams {
     pub user_planes: [Option<Vec4>; 6],
     /// Per sampled texture, in unit order: the unit, its texture matrix and its coordinate
     /// generation (its coordinates become four varyings).
-    pub tex_units: [Option<(usize, Mat4, Option<texgen::TexGenParams>)>; crate::context::texture::MAX_UNITS],
+    pub tex_units: [Option<(usize, Mat4, Option<texgen::TexGenParams>)>; crate::base::limits::MAX_UNITS],
     /// The secondary color of each vertex is a varying (GL_COLOR_SUM, lighting off).
     pub secondary: bool,
     pub front_ccw: bool,
@@ -343,7 +343,7 @@ pub fn draw(
             // Independent primitives are assembled per EMIT_CHUNK elements, as immediate mode
             // sends them, so that the image equals the same vertices sent by glVertex.
             let chunk = match mode {
-                GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => crate::context::EMIT_CHUNK,
+                GL_POINTS | GL_LINES | GL_TRIANGLES | GL_QUADS => crate::base::limits::EMIT_CHUNK,
                 _ => idx.len().max(1),
             };
             for part in idx.chunks(chunk) {
@@ -674,7 +674,7 @@ fn attenuated(p: &VertexParams, e: Vec4) -> VertexParams {
     let derived = (size * f).max(min).min(max);
     let derived = if derived.is_finite() { derived } else { size };
     let mut q = *p;
-    q.point_size = (derived.round() as i32).clamp(1, crate::context::MAX_POINT_SIZE);
+    q.point_size = (derived.round() as i32).clamp(1, crate::base::limits::MAX_POINT_SIZE);
     q.smooth_point_size = p.smooth_point_size.map(|_| derived);
     q
 }
