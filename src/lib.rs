@@ -10,7 +10,7 @@
 //! - [`framebuffer`]: color/depth/stencil storage, clears, pixel reads, the copy to the
 //!   caller's OSMesa buffer.
 //! - [`api`]: a safe Rust entry for Rust programs.
-//! - [`base`]: what every stage shares (pixel geometry, limits), below them all.
+//! - [`base`]: what every stage shares (pixel geometry, limits, CPU features), below them all.
 #![warn(unsafe_op_in_unsafe_fn)]
 // `x.max(lo).min(hi)` is used on purpose instead of `clamp`: it maps NaN to a bound, so no NaN
 // from degenerate input reaches the framebuffer.

@@ -2,5 +2,6 @@
 //! module of the crate but `gl`, so any stage may use it without an import running back up
 //! the pipeline (tools/check_layers.py).
 
+pub mod cpu;
 pub mod geom;
 pub mod limits;

@@ -900,7 +900,7 @@ fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32
         return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
-        crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
+        crate::framebuffer::ColorData::U8(px) => crate::framebuffer::unpack(fb.kind, px[idx]),
         crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
     });
     drop(fb);

@@ -6,7 +6,7 @@
 
 use super::{bits, FragCtx, Frags, Stage};
 use crate::framebuffer::view::TileView;
-use crate::framebuffer::{pack_rgba8, quantize_u8, ColorKind};
+use crate::framebuffer::{pack_rgba8, quantize_u8, unpack, ColorKind};
 use crate::gl::*;
 
 /// Blend state of a draw.
@@ -71,17 +71,6 @@ pub fn blend(b: &BlendState, s: &[f32; 4], d: &[f32; 4]) -> [f32; 4] {
         };
     }
     out
-}
-
-/// An 8-bit stored color as floats; 5/6/5 values exactly (v/31, v/63); no alpha reads 1.
-#[inline(always)]
-pub fn unpack(kind: ColorKind, p: u32) -> [f32; 4] {
-    let b = p.to_le_bytes();
-    match kind {
-        ColorKind::Rgb565 => [(b[0] >> 3) as f32 / 31.0, (b[1] >> 2) as f32 / 63.0, (b[2] >> 3) as f32 / 31.0, 1.0],
-        ColorKind::Rgb8 => [b[0] as f32 / 255.0, b[1] as f32 / 255.0, b[2] as f32 / 255.0, 1.0],
-        _ => b.map(|v| v as f32 / 255.0),
-    }
 }
 
 fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
@@ -177,7 +166,7 @@ unsafe fn over_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 
 #[cfg(target_arch = "x86_64")]
 fn over_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { over_rgba8_avx2_tf(ctx, f, v) }
 }
 
@@ -195,7 +184,7 @@ pub fn is_over(b: &BlendState) -> bool {
 pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
     if is_over(b) && kind == ColorKind::Rgba8 && mask == [true; 4] {
         #[cfg(target_arch = "x86_64")]
-        if super::use_avx2() {
+        if crate::base::cpu::use_avx2() {
             return over_rgba8_avx2;
         }
         return over_rgba8;

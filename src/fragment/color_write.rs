@@ -114,7 +114,7 @@ unsafe fn write_rgba8_avx2_tf<const MASKED: bool, const OPAQUE: bool>(ctx: &Frag
 
 #[cfg(target_arch = "x86_64")]
 fn write_rgba8_avx2<const MASKED: bool, const OPAQUE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
-    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { write_rgba8_avx2_tf::<MASKED, OPAQUE>(ctx, f, fb) }
 }
 
@@ -148,7 +148,7 @@ fn write_f32(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 /// The write stage for this mask and buffer.
 pub fn choose(mask: [bool; 4], fb: &Framebuffer) -> Stage {
     #[cfg(target_arch = "x86_64")]
-    if super::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         let all = mask == [true; 4];
         match fb.kind {
             ColorKind::Rgb8 if all => return write_rgba8_avx2::<false, true>,

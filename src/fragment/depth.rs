@@ -172,13 +172,13 @@ unsafe fn test_avx2_tf<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, 
 
 #[cfg(target_arch = "x86_64")]
 fn test_avx2<C: Cmp, const WRITE: bool>(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
-    // SAFETY: only chosen by `with_cmp` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `with_cmp` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { test_avx2_tf::<C, WRITE>(ctx, f, fb) }
 }
 
 fn with_cmp<C: Cmp>(write: bool) -> Stage {
     #[cfg(target_arch = "x86_64")]
-    if super::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         return if write { test_avx2::<C, true> } else { test_avx2::<C, false> };
     }
     if write {

@@ -458,7 +458,7 @@ fn stage_avx2<C: Cmp, const D32: bool, const BLEND: bool, const FOG: bool, const
     f: &mut Frags,
     v: &mut TileView,
 ) {
-    // SAFETY: only chosen by `pick` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `pick` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { stage_avx2_tf::<C, D32, BLEND, FOG, OPAQUE>(ctx, f, v) }
 }
 
@@ -498,7 +498,7 @@ pub fn choose(func: GLenum, depth_bits: u32, blend: bool, fog: bool, opaque: boo
         return None;
     }
     let d32 = depth_bits == 32;
-    let simd = super::use_avx2();
+    let simd = crate::base::cpu::use_avx2();
     match func {
         GL_LESS => Some(with_d32::<Less>(d32, blend, fog, opaque, simd)),
         GL_LEQUAL => Some(with_d32::<Lequal>(d32, blend, fog, opaque, simd)),

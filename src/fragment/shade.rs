@@ -88,14 +88,14 @@ unsafe fn dispatch_avx2_tf(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
 
 #[cfg(target_arch = "x86_64")]
 fn dispatch_avx2(ctx: &FragCtx, f: &mut Frags, fb: &mut TileView) {
-    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { dispatch_avx2_tf(ctx, f, fb) }
 }
 
 /// The color interpolation stage.
 pub fn choose() -> Stage {
     #[cfg(target_arch = "x86_64")]
-    if super::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         return dispatch_avx2;
     }
     dispatch

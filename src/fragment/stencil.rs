@@ -124,7 +124,7 @@ unsafe fn stencil_depth_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) 
 
 #[cfg(target_arch = "x86_64")]
 fn stencil_depth_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { stencil_depth_avx2_tf(ctx, f, v) }
 }
 
@@ -132,7 +132,7 @@ fn stencil_depth_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 /// 4 or 8 at a time; same values).
 pub fn choose() -> Stage {
     #[cfg(target_arch = "x86_64")]
-    if super::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         return stencil_depth_avx2;
     }
     stencil_depth

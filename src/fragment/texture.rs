@@ -448,7 +448,7 @@ unsafe fn fast_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
 
 #[cfg(target_arch = "x86_64")]
 fn fast_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
-    // SAFETY: only chosen by `choose` when the CPU has AVX2 (fragment::use_avx2).
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
     unsafe { fast_avx2_tf(ctx, f) }
 }
 
@@ -463,7 +463,7 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
     if let [t] = units {
         if fast::eligible(&t.obj) {
             #[cfg(target_arch = "x86_64")]
-            if super::use_avx2() {
+            if crate::base::cpu::use_avx2() {
                 return fast_avx2;
             }
             return fast_stage;

@@ -2,9 +2,8 @@
 //! whole buffer) after pending rendering has been rasterized, and glClear of the accumulation
 //! buffer fills it directly.
 
-use super::{pack_rgba8, quantize_u8, ColorData, ColorKind, Framebuffer};
+use super::{pack_rgba8, quantize_u8, unpack, ColorData, ColorKind, Framebuffer};
 use crate::base::geom::Rect;
-use crate::fragment::blend::unpack;
 use crate::gl::*;
 
 fn clamp1(v: f32) -> f32 {

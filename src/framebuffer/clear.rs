@@ -150,7 +150,7 @@ fn color_row(v: &mut TileView, bit: u8, x: i32, y: i32, n: usize, (c, m, val, ke
 #[inline]
 fn fill_u32(row: &mut [u32], v: u32) {
     #[cfg(target_arch = "x86_64")]
-    if crate::fragment::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         // SAFETY: the CPU has AVX2 (checked).
         return unsafe { fill_u32_avx2(row, v) };
     }

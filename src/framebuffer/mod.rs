@@ -340,6 +340,17 @@ pub fn quantize_u8(kind: ColorKind, c: [f32; 4]) -> [u8; 4] {
     }
 }
 
+/// An 8-bit stored color as floats; 5/6/5 values exactly (v/31, v/63); no alpha reads 1.
+#[inline(always)]
+pub fn unpack(kind: ColorKind, p: u32) -> [f32; 4] {
+    let b = p.to_le_bytes();
+    match kind {
+        ColorKind::Rgb565 => [(b[0] >> 3) as f32 / 31.0, (b[1] >> 2) as f32 / 63.0, (b[2] >> 3) as f32 / 31.0, 1.0],
+        ColorKind::Rgb8 => [b[0] as f32 / 255.0, b[1] as f32 / 255.0, b[2] as f32 / 255.0, 1.0],
+        _ => b.map(|v| v as f32 / 255.0),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

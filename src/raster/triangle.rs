@@ -40,11 +40,11 @@ pub fn cover(edges: &[Edge; 3], area: Rect, emit: impl FnMut(i32, i32, u64)) {
     cover_body::<false>(edges, area, emit)
 }
 
-/// Whether to use the AVX2 build of the coverage loop (fragment::use_avx2, read once).
+/// Whether to use the AVX2 build of the coverage loop (base::cpu::use_avx2, read once).
 #[cfg(target_arch = "x86_64")]
 pub(super) fn avx2() -> bool {
     static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *ON.get_or_init(crate::fragment::use_avx2)
+    *ON.get_or_init(crate::base::cpu::use_avx2)
 }
 
 /// [`cover_body`] compiled for AVX2, with the per-pixel tests of partial blocks as

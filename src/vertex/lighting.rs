@@ -195,7 +195,7 @@ impl LightingParams {
             return;
         }
         #[cfg(target_arch = "x86_64")]
-        if crate::fragment::use_avx2() {
+        if crate::base::cpu::use_avx2() {
             // SAFETY: the CPU has AVX2 (checked at run time just above).
             unsafe { self.light_batch_avx2(pos, normal, back, emit) };
             return;

@@ -551,7 +551,7 @@ fn transform(
     s: &mut Scratch,
 ) -> (bool, bool) {
     #[cfg(target_arch = "x86_64")]
-    if crate::fragment::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         // SAFETY: the CPU has AVX2 (checked at run time just above).
         return unsafe { transform_avx2(batch, p, planes, nuser, track_outside, s) };
     }
