@@ -21,6 +21,7 @@
 pub mod bins;
 pub mod line;
 pub mod point;
+pub mod renderer;
 pub mod setup;
 #[cfg(target_arch = "x86_64")]
 mod setup4;
@@ -28,7 +29,7 @@ pub mod smooth;
 pub mod triangle;
 pub(crate) mod workers;
 
-pub use bins::Renderer;
+pub use renderer::Renderer;
 
 /// Sub-pixel precision of snapped window coordinates (GL_SUBPIXEL_BITS).
 pub const SUBPIXEL_BITS: u32 = 8;

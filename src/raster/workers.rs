@@ -14,7 +14,8 @@
 //! The pool is process-wide: `threads() - 1` threads started at the first hand-over, the
 //! waiting thread being the last one.
 
-use super::bins::{threads, Frame, JobList, Recorder};
+use super::bins::{Frame, JobList, Recorder};
+use super::renderer::threads;
 use crate::base::geom::Rect;
 use crate::base::geom::TILE;
 use crate::fragment::Frags;
