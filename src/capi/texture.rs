@@ -782,7 +782,7 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             }
         }
         (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB | GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
-            let unit = e.wrapping_sub(GL_TEXTURE0) < crate::context::texture::MAX_UNITS as u32;
+            let unit = e.wrapping_sub(GL_TEXTURE0) < crate::base::limits::MAX_UNITS as u32;
             if !(unit || matches!(e, GL_TEXTURE | GL_CONSTANT | GL_PRIMARY_COLOR | GL_PREVIOUS)) {
                 return c.set_error(GL_INVALID_ENUM);
             }
@@ -952,7 +952,7 @@ fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32
         return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
-        crate::framebuffer::ColorData::U8(px) => crate::fragment::blend::unpack(fb.kind, px[idx]),
+        crate::framebuffer::ColorData::U8(px) => crate::framebuffer::unpack(fb.kind, px[idx]),
         crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
     });
     drop(fb);

@@ -7,10 +7,10 @@
 //! source as it was before the blit).
 
 use super::Context;
+use crate::base::geom::Rect;
 use crate::framebuffer::blit::Axis;
 use crate::framebuffer::{pack_rgba8, quantize_u8, ColorBuffer, ColorData, ColorKind, Framebuffer};
 use crate::gl::*;
-use crate::raster::Rect;
 
 /// The source pixels a blit reads: a rectangle of the read framebuffer.
 struct Source {

@@ -19,11 +19,11 @@ pub mod shade;
 pub mod stencil;
 pub mod texture;
 
+use crate::base::geom::Plane;
 use crate::framebuffer::view::TileView;
 use crate::framebuffer::{ColorKind, Framebuffer};
 use crate::gl::*;
 use crate::raster::setup::Prim;
-use crate::raster::Plane;
 
 /// Fragments of one primitive in one 8x8 block. Bit `j*8 + i` of `mask` is pixel
 /// (x0 + i, y0 + j). Channel arrays are indexed the same way.
@@ -270,26 +270,6 @@ fn coverage_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     }
     for i in bits(f.mask) {
         f.rgba[3][i] *= f.coverage[i];
-    }
-}
-
-/// Whether the AVX2 variants of the hot stages may be used. Each such stage is the same
-/// Rust code compiled twice (baseline x86-64 and AVX2, chosen when the state snapshot is
-/// built), or an AVX2 kernel in intrinsics beside the portable code it is tested against;
-/// without fused multiply-add the results are bit-identical, only wider (the one exception,
-/// the fast texture stage's log2, is in docs/ARCHITECTURE.md).
-#[inline]
-pub fn use_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        // Read once: the environment lookup cost a measurable share of small draws (one
-        // snapshot per glBitmap).
-        static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-        *ON.get_or_init(|| std::is_x86_feature_detected!("avx2") && std::env::var_os("SOFTGL_NO_SIMD").is_none())
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
     }
 }
 

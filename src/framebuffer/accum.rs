@@ -2,10 +2,9 @@
 //! whole buffer) after pending rendering has been rasterized, and glClear of the accumulation
 //! buffer fills it directly.
 
-use super::{pack_rgba8, quantize_u8, ColorData, ColorKind, Framebuffer};
-use crate::fragment::blend::unpack;
+use super::{pack_rgba8, quantize_u8, unpack, ColorData, ColorKind, Framebuffer};
+use crate::base::geom::Rect;
 use crate::gl::*;
-use crate::raster::Rect;
 
 fn clamp1(v: f32) -> f32 {
     v.max(-1.0).min(1.0)

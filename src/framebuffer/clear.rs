@@ -13,7 +13,7 @@
 
 use super::view::{tile_rect, DepthRow, TileView};
 use super::{pack_rgba8, quantize_u8, ColorKind, Framebuffer};
-use crate::raster::{Rect, TILE};
+use crate::base::geom::{Rect, TILE};
 
 #[derive(Clone, Copy, Debug)]
 pub struct ClearCmd {
@@ -150,7 +150,7 @@ fn color_row(v: &mut TileView, bit: u8, x: i32, y: i32, n: usize, (c, m, val, ke
 #[inline]
 fn fill_u32(row: &mut [u32], v: u32) {
     #[cfg(target_arch = "x86_64")]
-    if crate::fragment::use_avx2() {
+    if crate::base::cpu::use_avx2() {
         // SAFETY: the CPU has AVX2 (checked).
         return unsafe { fill_u32_avx2(row, v) };
     }

@@ -17,7 +17,7 @@ pub mod shared;
 pub mod storage;
 pub mod view;
 
-use crate::raster::{Rect, TILE};
+use crate::base::geom::{Rect, TILE};
 use clear::ClearCmd;
 use shared::FbShare;
 use std::sync::Arc;
@@ -199,7 +199,7 @@ pub struct Framebuffer {
     /// the 16 signed bits Mesa keeps, so long accumulations lose less; values stay within
     /// [-1, 1] as the spec's fixed-point range).
     pub accum: Option<PixelBuf<[f32; 4]>>,
-    /// Per tile of `crate::raster::TILE` pixels (row-major), a clear not yet written (lazy
+    /// Per tile of `crate::base::geom::TILE` pixels (row-major), a clear not yet written (lazy
     /// clears, see `clear.rs`): the tile's pixels are that clear's values in every buffer
     /// it names, whatever the storage holds. Raster threads read and write a tile's entry
     /// only while they own the tile; everything else sees a framebuffer with none pending
@@ -402,6 +402,17 @@ pub fn quantize_u8(kind: ColorKind, c: [f32; 4]) -> [u8; 4] {
             float_to_unorm(c[2], 255.0) as u8,
             float_to_unorm(c[3], 255.0) as u8,
         ],
+    }
+}
+
+/// An 8-bit stored color as floats; 5/6/5 values exactly (v/31, v/63); no alpha reads 1.
+#[inline(always)]
+pub fn unpack(kind: ColorKind, p: u32) -> [f32; 4] {
+    let b = p.to_le_bytes();
+    match kind {
+        ColorKind::Rgb565 => [(b[0] >> 3) as f32 / 31.0, (b[1] >> 2) as f32 / 63.0, (b[2] >> 3) as f32 / 31.0, 1.0],
+        ColorKind::Rgb8 => [b[0] as f32 / 255.0, b[1] as f32 / 255.0, b[2] as f32 / 255.0, 1.0],
+        _ => b.map(|v| v as f32 / 255.0),
     }
 }
 

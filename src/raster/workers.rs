@@ -14,9 +14,10 @@
 //! The pool is process-wide: `threads() - 1` threads started at the first hand-over, the
 //! waiting thread being the last one.
 
-use super::bins::{threads, Frame, JobList, Recorder};
-use super::Rect;
-use super::TILE;
+use super::bins::{Frame, JobList, Recorder};
+use super::renderer::threads;
+use crate::base::geom::Rect;
+use crate::base::geom::TILE;
 use crate::fragment::Frags;
 use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};
