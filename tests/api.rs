@@ -263,3 +263,8 @@ fn pixel_buffer_object() {
 fn texture_npot() {
     api_program("texture_npot");
 }
+
+#[test]
+fn texture_rectangle() {
+    api_program("texture_rectangle");
+}

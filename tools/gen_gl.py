@@ -789,6 +789,9 @@ GL_EXTENSIONS = [
     ("GL_ARB_framebuffer_object", 2005, "the core-named FBO commands, MAX_SAMPLES 0: capi/fbo.rs"),
     ("GL_ARB_pixel_buffer_object", 2004, "pixel pack/unpack buffers: capi/pbo.rs"),
     ("GL_ARB_texture_non_power_of_two", 2003, "any texture size, mipmap chains by floor(size / 2): texture/object.rs"),
+    ("GL_ARB_texture_rectangle", 2004, "unnormalized coordinates, level 0 only, clamping wraps: texture/sample.rs"),
+    ("GL_EXT_texture_rectangle", 2004, "ARB_texture_rectangle's enum values (not in gl.xml)"),
+    ("GL_NV_texture_rectangle", 2000, "ARB_texture_rectangle's enum values"),
     ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),
 ]
 
@@ -798,6 +801,7 @@ UNLISTED = set()
 
 # Names Mesa lists that gl.xml does not have, and the registry extension with their content.
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",
+                "GL_EXT_texture_rectangle": "GL_ARB_texture_rectangle",
                 "GL_APPLE_packed_pixels": "GL_EXT_packed_pixels"}
 
 # C parameter/return types of gl.xml -> Rust (crate::gl::types and core::ffi).

@@ -65,6 +65,7 @@ fn proxy_index(target: GLenum) -> Option<usize> {
         GL_PROXY_TEXTURE_2D => Some(1),
         GL_PROXY_TEXTURE_3D => Some(2),
         GL_PROXY_TEXTURE_CUBE_MAP => Some(3),
+        GL_PROXY_TEXTURE_RECTANGLE_ARB => Some(crate::context::texture::RECT),
         _ => None,
     }
 }
@@ -121,7 +122,7 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
         return Some((3, f));
     }
     match target {
-        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D => Some((target_index(target)?, 0)),
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_RECTANGLE_ARB => Some((target_index(target)?, 0)),
         _ => None,
     }
 }
@@ -561,6 +562,19 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         | GL_GENERATE_MIPMAP => false,
         _ => return c.set_error(GL_INVALID_ENUM),
     };
+    // ARB_texture_rectangle: no repeating wraps, no mipmap filters (GL_INVALID_ENUM), base
+    // level 0 only (GL_INVALID_OPERATION, the error GL 3.1 names and Mesa gives).
+    if target == GL_TEXTURE_RECTANGLE_ARB && !err {
+        let bad = match pname {
+            GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => matches!(e, GL_REPEAT | GL_MIRRORED_REPEAT),
+            GL_TEXTURE_MIN_FILTER => !matches!(e, GL_NEAREST | GL_LINEAR),
+            GL_TEXTURE_BASE_LEVEL => v[0] != 0.0,
+            _ => false,
+        };
+        if bad {
+            return c.set_error(if pname == GL_TEXTURE_BASE_LEVEL { GL_INVALID_OPERATION } else { GL_INVALID_ENUM });
+        }
+    }
     if err {
         return c.set_error(if matches!(pname, GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL) {
             GL_INVALID_VALUE

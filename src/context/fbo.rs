@@ -1223,7 +1223,7 @@ fn make_part(
 pub fn check_textarget(dims: u32, textarget: GLenum, tex_target: GLenum) -> Result<usize, GLenum> {
     let ok_dims = match textarget {
         GL_TEXTURE_1D => dims == 1,
-        GL_TEXTURE_2D => dims == 2,
+        GL_TEXTURE_2D | GL_TEXTURE_RECTANGLE_ARB => dims == 2,
         GL_TEXTURE_3D => dims == 3,
         t if cube_face(t).is_some() => dims == 2,
         _ => return Err(GL_INVALID_ENUM),
@@ -1241,6 +1241,9 @@ pub fn check_textarget(dims: u32, textarget: GLenum, tex_target: GLenum) -> Resu
 
 /// Whether `level` is a valid level for `textarget` (0..=log2 of its size limit).
 pub fn level_ok(textarget: GLenum, level: i32) -> bool {
+    if textarget == GL_TEXTURE_RECTANGLE_ARB {
+        return level == 0;
+    }
     let max = max_size(textarget);
     level >= 0 && level <= 31 - (max as u32).leading_zeros() as i32
 }

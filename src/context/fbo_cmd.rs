@@ -449,7 +449,10 @@ impl Context {
     /// glGenerateMipmap (3.8.8 of GL 3.0): the levels above the base level of the bound
     /// texture of `target` from its base image, by the box filter of GL_GENERATE_MIPMAP.
     pub fn generate_mipmap(&mut self, target: GLenum) {
-        let Some(ti) = target_index(target) else { return self.set_error(GL_INVALID_ENUM) };
+        // Rectangle textures have no mipmaps (ARB_texture_rectangle).
+        let Some(ti) = target_index(target).filter(|_| target != GL_TEXTURE_RECTANGLE_ARB) else {
+            return self.set_error(GL_INVALID_ENUM);
+        };
         let name = self.state.texture.unit().bound[ti];
         self.fbo_before_texture(name);
         let obj = self.state.texture.bound(ti);

@@ -190,6 +190,12 @@ impl Context {
             GL_TEXTURE_BINDING_2D => return one(st.texture.unit().bound[1] as i64),
             GL_TEXTURE_BINDING_3D => return one(st.texture.unit().bound[2] as i64),
             GL_TEXTURE_BINDING_CUBE_MAP => return one(st.texture.unit().bound[3] as i64),
+            GL_TEXTURE_BINDING_RECTANGLE_ARB => {
+                return one(st.texture.unit().bound[super::texture::RECT] as i64);
+            }
+            GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB => {
+                return one(crate::texture::object::MAX_RECTANGLE_TEXTURE_SIZE as i64);
+            }
             GL_MAX_TEXTURE_SIZE => return one(crate::texture::object::MAX_TEXTURE_SIZE as i64),
             GL_MAX_3D_TEXTURE_SIZE => return one(crate::texture::object::MAX_3D_TEXTURE_SIZE as i64),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),

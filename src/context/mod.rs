@@ -672,11 +672,17 @@ impl Context {
         let img = obj.image(0, obj.base_level)?;
         let base = obj.env_base()?;
         let dims = crate::texture::object::target_dims(obj.target).unwrap_or(2);
-        let size = [
-            img.width as f32,
-            if dims >= 2 { img.height as f32 } else { 0.0 },
-            if dims >= 3 { img.depth as f32 } else { 0.0 },
-        ];
+        // λ's scale from coordinates to texels (3.8.8): a rectangle texture's coordinates are
+        // texels already (ARB_texture_rectangle).
+        let size = if obj.target == GL_TEXTURE_RECTANGLE_ARB {
+            [1.0, 1.0, 0.0]
+        } else {
+            [
+                img.width as f32,
+                if dims >= 2 { img.height as f32 } else { 0.0 },
+                if dims >= 3 { img.depth as f32 } else { 0.0 },
+            ]
+        };
         Some(crate::fragment::texture::TextureUnitState {
             unit: u,
             obj: obj.clone(),

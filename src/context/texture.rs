@@ -13,7 +13,11 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 /// Targets with a binding point, in the order of `TextureUnit::bound`.
-pub const TARGETS: [GLenum; 4] = [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP];
+pub const TARGETS: [GLenum; 5] =
+    [GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_RECTANGLE_ARB];
+
+/// The TARGETS index of GL_TEXTURE_RECTANGLE_ARB.
+pub const RECT: usize = 4;
 
 /// Index of a bindable target.
 pub fn target_index(target: GLenum) -> Option<usize> {
@@ -29,8 +33,9 @@ pub fn unit_index(texture: GLenum) -> Option<usize> {
     (u < MAX_UNITS).then_some(u)
 }
 
-/// Per-unit enables (bit order): TEXTURE_1D, 2D, 3D, CUBE_MAP, TEXTURE_GEN_S, T, R, Q.
-pub const UNIT_CAPS: [GLenum; 8] = [
+/// Per-unit enables (bit order): TEXTURE_1D, 2D, 3D, CUBE_MAP, TEXTURE_GEN_S, T, R, Q,
+/// TEXTURE_RECTANGLE_ARB.
+pub const UNIT_CAPS: [GLenum; 9] = [
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
@@ -39,15 +44,16 @@ pub const UNIT_CAPS: [GLenum; 8] = [
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_Q,
+    GL_TEXTURE_RECTANGLE_ARB,
 ];
 
 #[derive(Clone, Debug)]
 pub struct TextureUnit {
     /// Bound texture name per target (0: the default texture).
-    pub bound: [u32; 4],
+    pub bound: [u32; 5],
     pub env: TexEnv,
     /// Bits of UNIT_CAPS.
-    pub enables: u8,
+    pub enables: u16,
     /// Coordinate generation for S, T, R, Q.
     pub texgen: [crate::vertex::texgen::TexGenCoord; 4],
 }
@@ -93,13 +99,13 @@ impl std::ops::DerefMut for BoundMut<'_> {
 pub struct TextureState {
     /// The object namespace (shared with other contexts through the OSMesa sharelist).
     pub table: Arc<Mutex<TextureTable>>,
-    pub defaults: [Arc<TextureObject>; 4],
+    pub defaults: [Arc<TextureObject>; 5],
     pub units: [TextureUnit; MAX_UNITS],
     /// glActiveTexture's unit.
     pub active: usize,
     /// Proxy texture state (3.8.1) per target of TARGETS and level: the image description
     /// (no texels) of the last glTexImage on the proxy target that could be supported.
-    pub proxies: [[Option<crate::texture::object::TexImage>; crate::texture::object::MAX_LEVELS]; 4],
+    pub proxies: [[Option<crate::texture::object::TexImage>; crate::texture::object::MAX_LEVELS]; 5],
 }
 
 impl Default for TextureState {
@@ -108,7 +114,7 @@ impl Default for TextureState {
             table: Arc::default(),
             defaults: TARGETS.map(|t| Arc::new(TextureObject::new(t))),
             units: std::array::from_fn(|_| TextureUnit {
-                bound: [0; 4],
+                bound: [0; 5],
                 env: TexEnv::default(),
                 enables: 0,
                 texgen: crate::vertex::texgen::initial(),
@@ -129,14 +135,18 @@ impl TextureUnit {
     /// any is (checked on every glBegin, so without searching UNIT_CAPS).
     #[inline]
     pub fn texgen_enabled(&self) -> ([bool; 4], bool) {
-        let g = self.enables >> 4;
+        let g = self.enables >> 4 & 15;
         ([g & 1 != 0, g & 2 != 0, g & 4 != 0, g & 8 != 0], g != 0)
     }
 
-    /// The enabled target by the precedence of 3.8.15 (cube map, 3D, 2D, 1D), as an index
-    /// of TARGETS.
+    /// The enabled target by the precedence of 3.8.15 and ARB_texture_rectangle (cube map,
+    /// rectangle, 3D, 2D, 1D), as an index of TARGETS.
     pub fn enabled_target(&self) -> Option<usize> {
-        [3usize, 2, 1, 0].into_iter().find(|&i| self.enables & (1 << i) != 0)
+        // (enable bit, TARGETS index); the rectangle's bit follows the texgen ones.
+        [(3usize, 3usize), (8, RECT), (2, 2), (1, 1), (0, 0)]
+            .into_iter()
+            .find(|&(bit, _)| self.enables & (1 << bit) != 0)
+            .map(|(_, i)| i)
     }
 }
 
@@ -243,11 +253,25 @@ mod tests {
     #[test]
     fn texgen_bits_are_the_texgen_caps() {
         let gens = [GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q];
-        for enables in 0..=255u8 {
+        for enables in 0..=511u16 {
             let u = TextureUnit { enables, ..TextureState::default().units[0].clone() };
             let (bits, any) = u.texgen_enabled();
             assert_eq!(bits, gens.map(|c| u.enabled(c)), "{enables:#x}");
             assert_eq!(any, bits.contains(&true));
         }
+    }
+
+    #[test]
+    fn enabled_target_precedence_cube_rect_3d_2d_1d() {
+        let mut u = TextureState::default().units[0].clone();
+        let bit = |cap| 1u16 << UNIT_CAPS.iter().position(|&c| c == cap).unwrap();
+        u.enables = bit(GL_TEXTURE_1D) | bit(GL_TEXTURE_2D) | bit(GL_TEXTURE_3D) | bit(GL_TEXTURE_RECTANGLE_ARB);
+        assert_eq!(u.enabled_target(), Some(RECT));
+        u.enables |= bit(GL_TEXTURE_CUBE_MAP);
+        assert_eq!(u.enabled_target(), Some(3));
+        u.enables = bit(GL_TEXTURE_2D) | bit(GL_TEXTURE_GEN_S);
+        assert_eq!(u.enabled_target(), Some(1));
+        u.enables = bit(GL_TEXTURE_GEN_Q);
+        assert_eq!(u.enabled_target(), None);
     }
 }

@@ -921,11 +921,23 @@ pub const GL_RENDERBUFFER_STENCIL_SIZE_EXT: GLenum = 0x8d55;
 pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;
 pub const GL_DOT3_RGBA_EXT: GLenum = 0x8741;
 
+// GL_NV_texture_rectangle
+pub const GL_TEXTURE_RECTANGLE_NV: GLenum = 0x84f5;
+pub const GL_TEXTURE_BINDING_RECTANGLE_NV: GLenum = 0x84f6;
+pub const GL_PROXY_TEXTURE_RECTANGLE_NV: GLenum = 0x84f7;
+pub const GL_MAX_RECTANGLE_TEXTURE_SIZE_NV: GLenum = 0x84f8;
+
 // GL_ARB_pixel_buffer_object
 pub const GL_PIXEL_PACK_BUFFER_ARB: GLenum = 0x88eb;
 pub const GL_PIXEL_UNPACK_BUFFER_ARB: GLenum = 0x88ec;
 pub const GL_PIXEL_PACK_BUFFER_BINDING_ARB: GLenum = 0x88ed;
 pub const GL_PIXEL_UNPACK_BUFFER_BINDING_ARB: GLenum = 0x88ef;
+
+// GL_ARB_texture_rectangle
+pub const GL_TEXTURE_RECTANGLE_ARB: GLenum = 0x84f5;
+pub const GL_TEXTURE_BINDING_RECTANGLE_ARB: GLenum = 0x84f6;
+pub const GL_PROXY_TEXTURE_RECTANGLE_ARB: GLenum = 0x84f7;
+pub const GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: GLenum = 0x84f8;
 
 // GL_EXT_pixel_buffer_object
 pub const GL_PIXEL_PACK_BUFFER_EXT: GLenum = 0x88eb;

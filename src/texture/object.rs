@@ -22,6 +22,8 @@ pub const MAX_TEXTURE_SIZE: i32 = 4096;
 pub const MAX_3D_TEXTURE_SIZE: i32 = 512;
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
 pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 4096;
+/// GL_MAX_RECTANGLE_TEXTURE_SIZE (ARB_texture_rectangle): that of 2D textures.
+pub const MAX_RECTANGLE_TEXTURE_SIZE: i32 = MAX_TEXTURE_SIZE;
 /// Mipmap levels per face: log2(4096) + 1.
 pub const MAX_LEVELS: usize = 13;
 /// GL_MAX_TEXTURE_LOD_BIAS, as Mesa.
@@ -32,6 +34,7 @@ pub fn target_dims(target: GLenum) -> Option<u32> {
     Some(match target {
         GL_TEXTURE_1D | GL_PROXY_TEXTURE_1D => 1,
         GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP => 2,
+        GL_TEXTURE_RECTANGLE_ARB | GL_PROXY_TEXTURE_RECTANGLE_ARB => 2,
         t if cube_face(t).is_some() => 2,
         GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => 3,
         _ => return None,
@@ -50,6 +53,7 @@ pub fn max_size(target: GLenum) -> i32 {
     match target {
         GL_TEXTURE_3D | GL_PROXY_TEXTURE_3D => MAX_3D_TEXTURE_SIZE,
         GL_PROXY_TEXTURE_CUBE_MAP => MAX_CUBE_MAP_TEXTURE_SIZE,
+        GL_TEXTURE_RECTANGLE_ARB | GL_PROXY_TEXTURE_RECTANGLE_ARB => MAX_RECTANGLE_TEXTURE_SIZE,
         t if cube_face(t).is_some() => MAX_CUBE_MAP_TEXTURE_SIZE,
         _ => MAX_TEXTURE_SIZE,
     }
@@ -84,11 +88,13 @@ pub fn check_tex_image(
     }
     upload::check_tex_format_type(img.format, img.ty)?;
     let max = max_size(target);
-    if level < 0 || level > log2_floor(max) {
+    // A rectangle texture has level 0 only, and no border (ARB_texture_rectangle).
+    let rect = matches!(target, GL_TEXTURE_RECTANGLE_ARB | GL_PROXY_TEXTURE_RECTANGLE_ARB);
+    if level < 0 || level > log2_floor(max) || (rect && level != 0) {
         return Err(GL_INVALID_VALUE);
     }
     let base = base_format(internal).ok_or(GL_INVALID_VALUE)?;
-    if border != 0 && border != 1 {
+    if border != 0 && (border != 1 || rect) {
         return Err(GL_INVALID_VALUE);
     }
     let limit = (max >> level) + 2 * border;
@@ -278,14 +284,18 @@ impl TextureObject {
     /// A new object with the initial state of table 6.16/6.17.
     pub fn new(target: GLenum) -> TextureObject {
         let nfaces = if target == GL_TEXTURE_CUBE_MAP { 6 } else { 1 };
+        // Rectangle textures start with LINEAR minification and CLAMP_TO_EDGE, the only
+        // kinds of filter and wrap they have besides NEAREST, CLAMP and CLAMP_TO_BORDER.
+        let rect = target == GL_TEXTURE_RECTANGLE_ARB;
+        let wrap = if rect { GL_CLAMP_TO_EDGE } else { GL_REPEAT };
         TextureObject {
             target,
             faces: vec![vec![None; MAX_LEVELS]; nfaces],
-            min_filter: GL_NEAREST_MIPMAP_LINEAR,
+            min_filter: if rect { GL_LINEAR } else { GL_NEAREST_MIPMAP_LINEAR },
             mag_filter: GL_LINEAR,
-            wrap_s: GL_REPEAT,
-            wrap_t: GL_REPEAT,
-            wrap_r: GL_REPEAT,
+            wrap_s: wrap,
+            wrap_t: wrap,
+            wrap_r: wrap,
             border_color: [0.0; 4],
             min_lod: -1000.0,
             max_lod: 1000.0,
@@ -389,6 +399,10 @@ impl TextureObject {
     /// component, rounded to nearest; depth averages as f32. GL_OUT_OF_MEMORY if a level
     /// cannot be allocated (earlier levels stay generated).
     pub fn generate_mipmaps(&mut self, from_level: i32) -> Result<(), GLenum> {
+        if self.target == GL_TEXTURE_RECTANGLE_ARB {
+            // No mipmaps (ARB_texture_rectangle): GENERATE_MIPMAP has nothing to make.
+            return Ok(());
+        }
         for face in 0..self.faces.len() {
             let Some(src) = self.image(face, from_level) else { continue };
             let p = log2_floor(src.width.max(src.height).max(src.depth)) + from_level;

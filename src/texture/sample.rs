@@ -138,19 +138,31 @@ fn repeat(i: i64, n: i64) -> i64 {
     }
 }
 
+/// u = s * n, and s clamped to [0, 1] times n; with `RECT` (ARB_texture_rectangle) `s` is
+/// u already (unnormalized), and the clamp is to [0, n]: the same values without a division.
+#[inline(always)]
+fn texel_coord<const RECT: bool>(s: f64, nf: f64) -> (f64, f64) {
+    if RECT {
+        (s, s.max(0.0).min(nf))
+    } else {
+        (s * nf, clamp01(s) * nf)
+    }
+}
+
 /// The texel index along one axis for NEAREST (3.8.8: i = floor(u), after the wrap mode).
 /// Results are in 0..n except -1 and n (border) for CLAMP_TO_BORDER. Unknown modes act as
-/// CLAMP_TO_EDGE.
+/// CLAMP_TO_EDGE. `RECT`: unnormalized `s` (rectangle textures take no repeating wrap).
 #[inline]
-fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i64 {
+fn wrap_nearest<const RECT: bool>(mode: GLenum, s: f32, n: i32) -> i64 {
     let (s, nf, n) = (s as f64, n as f64, n as i64);
+    let (u, uc) = texel_coord::<RECT>(s, nf);
     match mode {
-        GL_REPEAT => repeat(ifloor(s * nf), n),
+        GL_REPEAT => repeat(ifloor(u), n),
         // s clamped to [0, 1]; s = 1 gives i = n - 1.
-        GL_CLAMP => ifloor(clamp01(s) * nf).min(n - 1),
-        GL_CLAMP_TO_BORDER => ifloor(s * nf).max(-1).min(n),
+        GL_CLAMP => ifloor(uc).min(n - 1),
+        GL_CLAMP_TO_BORDER => ifloor(u).max(-1).min(n),
         GL_MIRRORED_REPEAT => ifloor(mirror(s) * nf).max(0).min(n - 1),
-        _ => ifloor(s * nf).max(0).min(n - 1),
+        _ => ifloor(u).max(0).min(n - 1),
     }
 }
 
@@ -158,31 +170,32 @@ fn wrap_nearest(mode: GLenum, s: f32, n: i32) -> i64 {
 /// weight α = frac(u - 1/2) on i1), after the wrap mode. Out-of-image indices (CLAMP,
 /// CLAMP_TO_BORDER) mean the border.
 #[inline]
-fn wrap_linear(mode: GLenum, s: f32, n: i32) -> (i64, i64, f32) {
+fn wrap_linear<const RECT: bool>(mode: GLenum, s: f32, n: i32) -> (i64, i64, f32) {
     let (s, nf, ni) = (s as f64, n as f64, n as i64);
+    let (su, suc) = texel_coord::<RECT>(s, nf);
     let split = |u: f64| {
         let i0 = ifloor(u);
         (i0, clamp01(u - i0 as f64) as f32)
     };
     match mode {
         GL_REPEAT => {
-            let (i0, a) = split(s * nf - 0.5);
+            let (i0, a) = split(su - 0.5);
             let i0 = repeat(i0, ni);
             (i0, repeat(i0 + 1, ni), a)
         }
         GL_CLAMP => {
-            let (i0, a) = split(clamp01(s) * nf - 0.5);
+            let (i0, a) = split(suc - 0.5);
             (i0, i0 + 1, a)
         }
         GL_CLAMP_TO_BORDER => {
             // s clamped to [-1/2N, 1 + 1/2N]; NaN goes to the border.
-            let (i0, a) = split((s * nf - 0.5).max(-1.0).min(nf));
+            let (i0, a) = split((su - 0.5).max(-1.0).min(nf));
             (i0, i0 + 1, a)
         }
         _ => {
             // CLAMP_TO_EDGE, and MIRRORED_REPEAT after the mirror: indices clamp to the image,
             // which is s clamped to [1/2N, 1 - 1/2N].
-            let u = if mode == GL_MIRRORED_REPEAT { mirror(s) * nf } else { s * nf };
+            let u = if mode == GL_MIRRORED_REPEAT { mirror(s) * nf } else { su };
             let (i0, a) = split((u - 0.5).max(-1.0).min(nf));
             (i0.max(0).min(ni - 1), (i0 + 1).max(0).min(ni - 1), a)
         }
@@ -196,6 +209,8 @@ struct Lookup<'a> {
     border: [f32; 4],
     /// Depth comparison: function and clamped R.
     compare: Option<(GLenum, f32)>,
+    /// A rectangle texture: coordinates are in texels (ARB_texture_rectangle).
+    rect: bool,
 }
 
 /// The ARB_shadow / 1.5 comparison of R with the texture's depth, as 0 or 1.
@@ -232,19 +247,28 @@ impl Lookup<'_> {
 
     /// NEAREST or LINEAR within one image (3.8.8), over `dims` axes.
     fn filter(&self, img: &TexImage, coords: [f32; 3], dims: usize, linear: bool) -> [f32; 4] {
+        if self.rect {
+            self.filter_in::<true>(img, coords, dims, linear)
+        } else {
+            self.filter_in::<false>(img, coords, dims, linear)
+        }
+    }
+
+    #[inline(always)]
+    fn filter_in<const RECT: bool>(&self, img: &TexImage, coords: [f32; 3], dims: usize, linear: bool) -> [f32; 4] {
         let o = self.obj;
         let wraps = [o.wrap_s, o.wrap_t, o.wrap_r];
         let sizes = [img.width, img.height, img.depth];
         if !linear {
             let mut idx = [0i64; 3];
             for a in 0..dims {
-                idx[a] = wrap_nearest(wraps[a], coords[a], sizes[a]);
+                idx[a] = wrap_nearest::<RECT>(wraps[a], coords[a], sizes[a]);
             }
             return self.fetch(img, idx[0], idx[1], idx[2]);
         }
         let mut ax = [(0i64, 0i64, 0.0f32); 3];
         for a in 0..dims {
-            ax[a] = wrap_linear(wraps[a], coords[a], sizes[a]);
+            ax[a] = wrap_linear::<RECT>(wraps[a], coords[a], sizes[a]);
         }
         let mut out = [0.0f32; 4];
         for corner in 0..1usize << dims {
@@ -453,7 +477,7 @@ fn sample_face(
         _ => None,
     };
     let bc = obj.border_color.map(|c| c.max(0.0).min(1.0));
-    let look = Lookup { obj, border: format::select(base, bc), compare };
+    let look = Lookup { obj, border: format::select(base, bc), compare, rect: obj.target == GL_TEXTURE_RECTANGLE_ARB };
     let (levels, n, linear) = select_levels(obj, face, lambda + obj.lod_bias);
     let mut out = [0.0f32; 4];
     for &(lvl, w) in &levels[..n] {
@@ -559,7 +583,7 @@ pub fn sample_shadow(obj: &TextureObject, s: f32, t: f32, r: f32, lambda: f32) -
 pub fn sample(obj: &TextureObject, str: [f32; 3], lambda: f32) -> [f32; 4] {
     let [s, t, r] = str;
     match obj.target {
-        GL_TEXTURE_1D | GL_TEXTURE_2D => sample_shadow(obj, s, t, r, lambda),
+        GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_RECTANGLE_ARB => sample_shadow(obj, s, t, r, lambda),
         GL_TEXTURE_3D => sample_3d(obj, s, t, r, lambda),
         GL_TEXTURE_CUBE_MAP => sample_cube(obj, s, t, r, lambda),
         _ => [0.0, 0.0, 0.0, 1.0],
