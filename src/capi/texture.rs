@@ -358,6 +358,10 @@ fn tex_sub_image_check(
         return Err(GL_INVALID_VALUE);
     }
     crate::texture::upload::check_tex_format_type(format, ty)?;
+    if ti == crate::context::texture::RECT && level != 0 {
+        // Level 0 is a rectangle texture's only level (ARB_texture_rectangle), as Mesa.
+        return Err(GL_INVALID_VALUE);
+    }
     let bound = c.state.texture.bound(ti);
     let dst = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
     let (w, h, d, b) = (dst.width as i64, dst.height as i64, dst.depth as i64, dst.border as i64);
@@ -713,7 +717,9 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         c.set_error(GL_INVALID_ENUM);
         return None;
     };
-    if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
+    // A rectangle texture has level 0 only (ARB_texture_rectangle).
+    let rect = ti == crate::context::texture::RECT;
+    if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) || (rect && level != 0) {
         c.set_error(GL_INVALID_VALUE);
         return None;
     }

@@ -84,6 +84,14 @@ int main(void) {
     glGetTexLevelParameteriv(GL_PROXY_TEXTURE_RECTANGLE_ARB, 0, GL_TEXTURE_WIDTH, &v);
     check_int("proxy too wide: 0", 0, v);
     check_error("after proxies", GL_NO_ERROR);
+    glTexSubImage2D(GL_TEXTURE_RECTANGLE_ARB, 1, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    check_error("glTexSubImage2D level 1", GL_INVALID_VALUE);
+    v = -7;
+    glGetTexLevelParameteriv(GL_TEXTURE_RECTANGLE_ARB, 1, GL_TEXTURE_WIDTH, &v);
+    check_error("glGetTexLevelParameteriv level 1", GL_INVALID_VALUE);
+    check_int("  leaves the result alone", -7, v);
+    glCopyTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 1, GL_RGBA8, 0, 0, 4, 4, 0);
+    check_error("glCopyTexImage2D level 1", GL_INVALID_VALUE);
 
     /* NEAREST, unnormalized coordinates: 40 x 24 pixels over s in [-1, 7], t in [-0.5, 3.5]:
      * CLAMP_TO_EDGE repeats the edge texels outside. */
