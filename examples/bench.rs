@@ -26,6 +26,8 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
         "bench_blend_fog" => Some((20.0 * SCREEN, "Mpix/s")),
         // Four quads covering the viewport once.
         "bench_texture" => Some((SCREEN, "Mpix/s")),
+        // 20 quads over a 512 x 512 framebuffer object, then two full-screen textured layers.
+        "bench_fbo_rtt" => Some((20.0 * 512.0 * 512.0 + 2.0 * SCREEN, "Mpix/s")),
         // 320 slices x (2 x 320 - 2) triangles, however they are sent.
         "bench_smalltris" | "bench_list" | "bench_elements" | "bench_lit1" | "bench_lit8" => {
             Some((204_160.0, "Mtri/s"))
