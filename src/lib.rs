@@ -9,6 +9,8 @@
 //! - [`fragment`]: the per-fragment stage list chosen from the enabled state.
 //! - [`framebuffer`]: color/depth/stencil storage, clears, pixel reads, the copy to the
 //!   caller's OSMesa buffer.
+//! - [`pixel`]: client pixel layout (glPixelStore) and pixel transfer, below texture and
+//!   framebuffer.
 //! - [`api`]: a safe Rust entry for Rust programs.
 //! - [`base`]: what every stage shares (pixel geometry, limits, CPU features), below them all.
 #![warn(unsafe_op_in_unsafe_fn)]
@@ -26,6 +28,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod gl;
 pub mod glx;
+pub mod pixel;
 pub mod raster;
 #[cfg(test)]
 mod test_rng;

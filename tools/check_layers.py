@@ -5,7 +5,7 @@ Run from anywhere:  python3 tools/check_layers.py [--allowlist PATH] [--write-al
 
 The layers, top (calls in) to bottom (is called):
 
-    capi, glx, api  ->  context  ->  vertex  ->  raster  ->  fragment  ->  texture, framebuffer  ->  base, gl
+    capi, glx, api  ->  context  ->  vertex  ->  raster  ->  fragment  ->  texture, framebuffer  ->  pixel  ->  base, gl
 
 A file may use what lives in its own layer or below. The graph has one node per file of
 src/ (src/bin and lib.rs excluded) and an edge A -> B when A names an item of B: a `use`
@@ -38,7 +38,7 @@ SRC = os.path.join(REPO, "src")
 DEFAULT_ALLOWLIST = os.path.join(REPO, "tools", "layers_allowlist.txt")
 
 LAYERS = [["capi", "glx", "api"], ["context"], ["vertex"], ["raster"], ["fragment"],
-          ["texture", "framebuffer"], ["base", "gl", "test_rng"]]
+          ["texture", "framebuffer"], ["pixel"], ["base", "gl", "test_rng"]]
 LAYER = {m: i for i, ms in enumerate(LAYERS) for m in ms}
 
 IDENT = r"[A-Za-z_][A-Za-z0-9_]*"

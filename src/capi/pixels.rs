@@ -31,7 +31,7 @@ pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
 }
 
 use super::with_ctx_outside;
-use crate::context::pixels::{map_holds_index, map_index, MAX_PIXEL_MAP_TABLE};
+use crate::pixel::transfer::{map_holds_index, map_index, MAX_PIXEL_MAP_TABLE};
 use crate::texture::upload::rect::{self, RectReader};
 use std::ffi::c_void;
 
@@ -50,7 +50,7 @@ unsafe fn client_rect<'a>(
     format: GLenum,
     ty: GLenum,
     pixels: *const c_void,
-    unpack: &crate::context::PixelStore,
+    unpack: &crate::pixel::PixelStore,
     copy: bool,
 ) -> Option<Result<RectReader<'a>, GLenum>> {
     if pixels.is_null() {

@@ -319,7 +319,7 @@ pub unsafe extern "C" fn glReadPixels(
         }
         let pack = c.state.pack;
         let buf = c.read_color_buffer();
-        let t = crate::context::pixels::Transfer::new(&c.state.pixel);
+        let t = crate::pixel::transfer::Transfer::new(&c.state.pixel);
         let transfer = (!t.is_identity()).then_some(&t);
         let Some(r) = c.renderer.as_mut() else { return };
         let checked = {

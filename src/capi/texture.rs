@@ -126,7 +126,7 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
 
 /// The client bytes of an image, read through the current unpack state: None for a NULL
 /// pointer or an image the unpack state cannot describe (the checks reject those).
-type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
+type ClientBytes = Option<(Vec<u8>, crate::pixel::PixelStore)>;
 
 /// A copy of the client bytes of an image, for a display list (5.4: pixel data is unpacked
 /// when the command is compiled), or `Err(GL_OUT_OF_MEMORY)` when there is no room for it.
@@ -151,9 +151,9 @@ unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<Client
 /// returned slice is used (during the call).
 unsafe fn client_view<'a>(
     img: &ClientImage,
-    unpack: &crate::context::PixelStore,
+    unpack: &crate::pixel::PixelStore,
     pixels: *const c_void,
-) -> Option<(&'a [u8], crate::context::PixelStore)> {
+) -> Option<(&'a [u8], crate::pixel::PixelStore)> {
     if pixels.is_null() {
         return None;
     }
@@ -180,7 +180,7 @@ fn tex_image_exec(
     internal: GLint,
     border: GLint,
     img: &ClientImage,
-    src: Option<(&[u8], crate::context::PixelStore)>,
+    src: Option<(&[u8], crate::pixel::PixelStore)>,
 ) {
     let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
     if let Err(e) = check_tex_image(target, level, internal as GLenum, border, img) {
@@ -352,7 +352,7 @@ fn tex_sub_image_exec(
     c: &mut Context,
     r: SubRegion,
     img: &ClientImage,
-    src: Option<(&[u8], crate::context::PixelStore)>,
+    src: Option<(&[u8], crate::pixel::PixelStore)>,
 ) {
     let (ti, face, [x0, y0, z0]) = match tex_sub_image_check(c, r, img.format, img.ty) {
         Ok(r) => r,
@@ -991,7 +991,7 @@ fn copy_tex_image(
             bytes.extend_from_slice(&v.to_ne_bytes());
         }
     }
-    let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
+    let unpack = crate::pixel::PixelStore { alignment: 1, ..Default::default() };
     let image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
         Err(e) => return c.set_error(e),

@@ -28,6 +28,7 @@ use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
+use crate::pixel::PixelStore;
 use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
@@ -91,34 +92,6 @@ impl BlockPart {
         match self {
             BlockPart::Range(r) => r.len(),
             BlockPart::Chunk(k) => (b.pos.len() - k * EMIT_CHUNK).min(EMIT_CHUNK),
-        }
-    }
-}
-
-/// glPixelStore state for one direction (pack or unpack).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PixelStore {
-    pub swap_bytes: bool,
-    pub lsb_first: bool,
-    pub row_length: i32,
-    pub skip_rows: i32,
-    pub skip_pixels: i32,
-    pub alignment: i32,
-    pub image_height: i32,
-    pub skip_images: i32,
-}
-
-impl Default for PixelStore {
-    fn default() -> Self {
-        PixelStore {
-            swap_bytes: false,
-            lsb_first: false,
-            row_length: 0,
-            skip_rows: 0,
-            skip_pixels: 0,
-            alignment: 4,
-            image_height: 0,
-            skip_images: 0,
         }
     }
 }
@@ -210,7 +183,7 @@ pub struct State {
     /// The current raster position (2.13).
     pub raster: raster_pos::RasterPos,
     /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
-    pub pixel: pixels::PixelState,
+    pub pixel: crate::pixel::transfer::PixelState,
 }
 
 /// Index of a glHint target in `State::hints`.

@@ -5,12 +5,12 @@
 //! binned as one rectangle primitive whose fragments take the raster position's remaining
 //! values (see `fragment::pixels`).
 
-use super::pixels::Transfer;
 use super::Context;
 use crate::base::geom::{DepthPlane, Plane, Rect};
 use crate::fragment::pixels::{pixel_draw_state, BitRows, PixelData, PixelImage};
 use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
 use crate::gl::*;
+use crate::pixel::transfer::Transfer;
 use crate::raster::setup::{Coverage, Prim};
 use crate::texture::upload::rect::RectReader;
 
@@ -79,7 +79,7 @@ fn depth_units(d: f32, max: f64) -> u32 {
 }
 
 /// A client image after pixel transfer: bytes, description and unpack state to upload.
-pub type TransferredImage = (Vec<u8>, crate::texture::upload::ClientImage, super::PixelStore);
+pub type TransferredImage = (Vec<u8>, crate::texture::upload::ClientImage, crate::pixel::PixelStore);
 
 /// The kind of image glDrawPixels/glCopyPixels draws.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -446,7 +446,7 @@ impl Context {
         &self,
         bytes: &[u8],
         img: &crate::texture::upload::ClientImage,
-        unpack: &super::PixelStore,
+        unpack: &crate::pixel::PixelStore,
     ) -> Option<Result<TransferredImage, GLenum>> {
         let p = &self.state.pixel;
         let t = Transfer::new(p);
@@ -463,7 +463,7 @@ impl Context {
             ty: GL_FLOAT,
             ..*img
         };
-        let new_unpack = super::PixelStore { alignment: 1, ..Default::default() };
+        let new_unpack = crate::pixel::PixelStore { alignment: 1, ..Default::default() };
         if img.width <= 0 || img.height <= 0 || img.depth <= 0 {
             // Nothing to read; an index image (GL_BITMAP maybe) still uploads as RGBA.
             return Some(Ok((Vec::new(), new_img, new_unpack)));

@@ -5,8 +5,8 @@
 //! destination untouched (as Mesa does).
 
 use super::{ColorData, ColorKind, DepthData, Framebuffer};
-use crate::context::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 use crate::texture::upload::{check_format_type, ClientImage, Group, Luminance, Packer};
 
 /// Components a color format delivers, as indices into RGBA; LUMINANCE sums R+G+B (4.3.2).
@@ -112,7 +112,7 @@ pub unsafe fn read(
     format: GLenum,
     ty: GLenum,
     pack: &PixelStore,
-    transfer: Option<&crate::context::pixels::Transfer>,
+    transfer: Option<&crate::pixel::transfer::Transfer>,
     pixels: *mut u8,
 ) {
     if pixels.is_null() || width <= 0 || height <= 0 {
@@ -203,7 +203,7 @@ unsafe fn read_color(
     format: GLenum,
     ty: GLenum,
     pack: &PixelStore,
-    transfer: Option<&crate::context::pixels::Transfer>,
+    transfer: Option<&crate::pixel::transfer::Transfer>,
     pixels: *mut u8,
 ) {
     let img = ClientImage { dims: 2, width, height, depth: 1, format, ty };

@@ -13,8 +13,8 @@
 
 use super::format::{base_format, Base};
 use super::upload::{self, alloc_texels, ClientImage};
-use crate::context::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 
 /// GL_MAX_TEXTURE_SIZE (1D and 2D).
 pub const MAX_TEXTURE_SIZE: i32 = 4096;

@@ -23,8 +23,8 @@
 pub mod rect;
 
 use super::format::{self, Base};
-use crate::context::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 
 /// A client image as glTexImage*/glGetTexImage describe it. `dims` is 1, 2 or 3: SKIP_IMAGES
 /// and IMAGE_HEIGHT apply only to 3D images; SKIP_ROWS applies to 1D images too (as Mesa).

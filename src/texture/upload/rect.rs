@@ -9,8 +9,8 @@
 //! a float, indices as integers.
 
 use super::{assign, layout, pixel_type, read_elem, to_float, ClientImage, Layout, Ty};
-use crate::context::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 use std::borrow::Cow;
 
 /// The format/type checks of glDrawPixels (3.6.4): GL_INVALID_ENUM for an unknown format or
