@@ -5,9 +5,9 @@
 use super::{
     read_params_f, read_params_i, with_ctx_list, with_ctx_list_outside, with_ctx_list_outside_quiet, with_ctx_outside,
 };
-use crate::context::lighting::{material_bits, Material, MAT_AMBIENT, MAT_DIFFUSE, MAX_LIGHTS};
 use crate::context::Context;
 use crate::gl::*;
+use crate::vertex::lighting::state::{material_bits, Material, MAT_AMBIENT, MAT_DIFFUSE, MAX_LIGHTS};
 use glam::{Mat3, Vec3, Vec4};
 
 /// Values glLight*v reads: none for a name glLight does not take (it raises

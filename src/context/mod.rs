@@ -148,7 +148,7 @@ pub struct State {
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
     pub clear_accum: [f32; 4],
-    pub lighting: lighting::LightingState,
+    pub lighting: crate::vertex::lighting::state::LightingState,
     pub point_size: f32,
     pub line_width: f32,
     pub line_stipple_factor: i32,
@@ -248,7 +248,7 @@ impl Default for State {
             draw_buffer: GL_FRONT,
             read_buffer: GL_FRONT,
             clear_accum: [0.0; 4],
-            lighting: lighting::LightingState::default(),
+            lighting: crate::vertex::lighting::state::LightingState::default(),
             point_size: 1.0,
             line_width: 1.0,
             line_stipple_factor: 1,
@@ -349,7 +349,7 @@ pub struct Context {
     /// Between glBegin and glEnd, the materials that glMaterial replaced, each with the batch
     /// length when it did: the vertices before that length are lit with it (see
     /// `vertex::lighting::LightingParams::material_runs`). Taken by each draw of the batch.
-    pub material_runs: Vec<(usize, [lighting::Material; 2])>,
+    pub material_runs: Vec<(usize, [crate::vertex::lighting::state::Material; 2])>,
     /// Set while glDrawElements/glDrawRangeElements draws: Mesa splits their quads along 1-3
     /// (`vertex::assemble::Split`).
     pub drawing_elements: bool,
@@ -911,7 +911,10 @@ impl Context {
     /// parameters are kept and the draw's vertices have no colors of their own (`varying`
     /// false, so each has the current color), the kept parameters come from the material and
     /// the others from the current color, without per-vertex color material.
-    pub fn draw_lighting(&self, varying: bool) -> (std::borrow::Cow<'_, lighting::LightingState>, bool) {
+    pub fn draw_lighting(
+        &self,
+        varying: bool,
+    ) -> (std::borrow::Cow<'_, crate::vertex::lighting::state::LightingState>, bool) {
         let cm = self.state.caps.get(GL_COLOR_MATERIAL);
         let t = &self.material_track;
         if !cm || t.kept == [0, 0] || varying {

@@ -6,9 +6,11 @@
 //! instead: it keeps the normal direction where one is defined (e.g. a scale of 0 in z keeps
 //! z normals), and any NaN that still arises is mapped to 0 by the color clamp.
 
-use crate::context::lighting::{Light, LightingState, Material};
+pub mod state;
+
 use crate::gl::*;
 use glam::{Mat3, Mat4, Vec3, Vec4};
+use state::{Light, LightingState, Material};
 
 /// An enabled light with what does not depend on the vertex computed once per draw.
 #[derive(Clone, Copy, Debug)]
@@ -861,8 +863,8 @@ mod avx {
 
 #[cfg(test)]
 mod tests {
+    use super::state::LightingState;
     use super::*;
-    use crate::context::lighting::LightingState;
 
     fn rnd(seed: &mut u32) -> f32 {
         *seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
