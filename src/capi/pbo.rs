@@ -15,7 +15,8 @@
 //! packing writes into the store in place, taken out of the table for the call.
 
 use crate::context::buffer::BufferObject;
-use crate::context::{Context, PixelStore};
+use crate::context::Context;
+use crate::pixel::PixelStore;
 use crate::gl::*;
 use std::borrow::Cow;
 use std::ffi::c_void;

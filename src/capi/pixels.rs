@@ -31,7 +31,7 @@ pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
 }
 
 use super::with_ctx_outside;
-use crate::context::pixels::{map_holds_index, map_index, MAX_PIXEL_MAP_TABLE};
+use crate::pixel::transfer::{map_holds_index, map_index, MAX_PIXEL_MAP_TABLE};
 use crate::texture::upload::rect::{self, RectReader};
 use std::borrow::Cow;
 use std::ffi::c_void;
@@ -54,7 +54,7 @@ unsafe fn client_rect<'a>(
     format: GLenum,
     ty: GLenum,
     pixels: *const c_void,
-    unpack: &crate::context::PixelStore,
+    unpack: &crate::pixel::PixelStore,
     copy: bool,
 ) -> Option<Result<RectReader<'a>, GLenum>> {
     if !super::pbo::has_data(unpack, pixels) {

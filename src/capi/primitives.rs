@@ -60,7 +60,7 @@ pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
 /// The bytes of a 32x32 stipple bitmap laid out by `st` (3.6.4: rows of ROW_LENGTH or 32
 /// bits, padded to ALIGNMENT, after SKIP_ROWS rows and SKIP_PIXELS bits): (row stride, bytes
 /// from the pointer to the end of the last row's last bit).
-fn stipple_layout(st: &crate::context::PixelStore) -> (usize, usize) {
+fn stipple_layout(st: &crate::pixel::PixelStore) -> (usize, usize) {
     let row_len = if st.row_length > 0 { st.row_length as usize } else { 32 };
     let a = st.alignment.max(1) as usize;
     let stride = row_len.div_ceil(8).div_ceil(a) * a;

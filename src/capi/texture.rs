@@ -129,7 +129,7 @@ fn image_target(target: GLenum) -> Option<(usize, usize)> {
 
 /// The client bytes of an image, read through the current unpack state: None for a NULL
 /// pointer or an image the unpack state cannot describe (the checks reject those).
-type ClientBytes = Option<(Vec<u8>, crate::context::PixelStore)>;
+type ClientBytes = Option<(Vec<u8>, crate::pixel::PixelStore)>;
 
 /// A copy of the client bytes of an image (or of the unpack buffer's, ARB_pixel_buffer_object),
 /// for a display list (5.4: pixel data is unpacked when the command is compiled), or the
@@ -158,7 +158,7 @@ unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<Client
 }
 
 /// Client bytes in place (or copied from the unpack buffer) and the unpack state to read them.
-type ClientView<'a> = (std::borrow::Cow<'a, [u8]>, crate::context::PixelStore);
+type ClientView<'a> = (std::borrow::Cow<'a, [u8]>, crate::pixel::PixelStore);
 
 /// The client bytes of an image, in place for a command executed now (after its checks, so a
 /// size they reject never makes softgl read past the caller's memory), or copied from the
@@ -171,7 +171,7 @@ type ClientView<'a> = (std::borrow::Cow<'a, [u8]>, crate::context::PixelStore);
 unsafe fn client_view<'a>(
     c: &Context,
     img: &ClientImage,
-    unpack: &crate::context::PixelStore,
+    unpack: &crate::pixel::PixelStore,
     pixels: *const c_void,
 ) -> Result<Option<ClientView<'a>>, GLenum> {
     if !super::pbo::has_data(unpack, pixels) {
@@ -200,7 +200,7 @@ fn tex_image_exec(
     internal: GLint,
     border: GLint,
     img: &ClientImage,
-    src: Option<(&[u8], crate::context::PixelStore)>,
+    src: Option<(&[u8], crate::pixel::PixelStore)>,
 ) {
     let Some((ti, face)) = image_target_dims(target, dims) else { return c.set_error(GL_INVALID_ENUM) };
     if let Err(e) = check_tex_image(target, level, internal as GLenum, border, img) {
@@ -383,7 +383,7 @@ fn tex_sub_image_exec(
     c: &mut Context,
     r: SubRegion,
     img: &ClientImage,
-    src: Option<(&[u8], crate::context::PixelStore)>,
+    src: Option<(&[u8], crate::pixel::PixelStore)>,
 ) {
     let (ti, face, [x0, y0, z0]) = match tex_sub_image_check(c, r, img.format, img.ty) {
         Ok(r) => r,
@@ -1077,7 +1077,7 @@ fn copy_tex_image(
             bytes.extend_from_slice(&v.to_ne_bytes());
         }
     }
-    let unpack = crate::context::PixelStore { alignment: 1, ..Default::default() };
+    let unpack = crate::pixel::PixelStore { alignment: 1, ..Default::default() };
     let mut image = match TexImage::from_client(&bytes, &img, &unpack, internal, border) {
         Ok(i) => i,
         Err(e) => return c.set_error(e),

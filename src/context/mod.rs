@@ -31,6 +31,7 @@ use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
+use crate::pixel::PixelStore;
 use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
@@ -98,40 +99,6 @@ impl BlockPart {
     }
 }
 
-/// glPixelStore state for one direction (pack or unpack).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PixelStore {
-    pub swap_bytes: bool,
-    pub lsb_first: bool,
-    pub row_length: i32,
-    pub skip_rows: i32,
-    pub skip_pixels: i32,
-    pub alignment: i32,
-    pub image_height: i32,
-    pub skip_images: i32,
-    /// The buffer object bound to GL_PIXEL_PACK_BUFFER / GL_PIXEL_UNPACK_BUFFER
-    /// (ARB_pixel_buffer_object), 0 for none. Client pointers of the commands using this
-    /// state are offsets into it then (`capi::pbo`). Saved with the pixel-store state by
-    /// glPushClientAttrib, as Mesa does.
-    pub buffer: u32,
-}
-
-impl Default for PixelStore {
-    fn default() -> Self {
-        PixelStore {
-            swap_bytes: false,
-            lsb_first: false,
-            row_length: 0,
-            skip_rows: 0,
-            skip_pixels: 0,
-            alignment: 4,
-            image_height: 0,
-            skip_images: 0,
-            buffer: 0,
-        }
-    }
-}
-
 /// The GL server and client state this version implements.
 #[derive(Clone, Debug)]
 pub struct State {
@@ -184,7 +151,7 @@ pub struct State {
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
     pub clear_accum: [f32; 4],
-    pub lighting: lighting::LightingState,
+    pub lighting: crate::vertex::lighting::state::LightingState,
     pub point_size: f32,
     pub line_width: f32,
     pub line_stipple_factor: i32,
@@ -219,7 +186,7 @@ pub struct State {
     /// The current raster position (2.13).
     pub raster: raster_pos::RasterPos,
     /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
-    pub pixel: pixels::PixelState,
+    pub pixel: crate::pixel::transfer::PixelState,
 }
 
 /// Index of a glHint target in `State::hints`.
@@ -284,7 +251,7 @@ impl Default for State {
             draw_buffer: GL_FRONT,
             read_buffer: GL_FRONT,
             clear_accum: [0.0; 4],
-            lighting: lighting::LightingState::default(),
+            lighting: crate::vertex::lighting::state::LightingState::default(),
             point_size: 1.0,
             line_width: 1.0,
             line_stipple_factor: 1,
@@ -387,7 +354,7 @@ pub struct Context {
     /// Between glBegin and glEnd, the materials that glMaterial replaced, each with the batch
     /// length when it did: the vertices before that length are lit with it (see
     /// `vertex::lighting::LightingParams::material_runs`). Taken by each draw of the batch.
-    pub material_runs: Vec<(usize, [lighting::Material; 2])>,
+    pub material_runs: Vec<(usize, [crate::vertex::lighting::state::Material; 2])>,
     /// Set while glDrawElements/glDrawRangeElements draws: Mesa splits their quads along 1-3
     /// (`vertex::assemble::Split`).
     pub drawing_elements: bool,
@@ -971,7 +938,10 @@ impl Context {
     /// parameters are kept and the draw's vertices have no colors of their own (`varying`
     /// false, so each has the current color), the kept parameters come from the material and
     /// the others from the current color, without per-vertex color material.
-    pub fn draw_lighting(&self, varying: bool) -> (std::borrow::Cow<'_, lighting::LightingState>, bool) {
+    pub fn draw_lighting(
+        &self,
+        varying: bool,
+    ) -> (std::borrow::Cow<'_, crate::vertex::lighting::state::LightingState>, bool) {
         let cm = self.state.caps.get(GL_COLOR_MATERIAL);
         let t = &self.material_track;
         if !cm || t.kept == [0, 0] || varying {

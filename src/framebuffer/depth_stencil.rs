@@ -5,8 +5,8 @@
 //! rescaled to 24 bits, rounded to nearest.
 
 use super::Framebuffer;
-use crate::context::pixels::Transfer;
-use crate::context::PixelStore;
+use crate::pixel::transfer::Transfer;
+use crate::pixel::PixelStore;
 use crate::gl::*;
 use crate::texture::upload::depth_stencil::{pack_some, to_depth24};
 use crate::texture::upload::ClientImage;

@@ -6,7 +6,7 @@
 //! length, skips, byte swapping of the element).
 
 use super::{layout, read_elem, write_elem, ClientImage};
-use crate::context::PixelStore;
+use crate::pixel::PixelStore;
 use crate::gl::*;
 
 /// Largest 24-bit depth value.
