@@ -16,8 +16,8 @@
 
 use crate::context::buffer::BufferObject;
 use crate::context::Context;
-use crate::pixel::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 use std::borrow::Cow;
 use std::ffi::c_void;
 

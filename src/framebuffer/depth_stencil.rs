@@ -5,9 +5,9 @@
 //! rescaled to 24 bits, rounded to nearest.
 
 use super::Framebuffer;
+use crate::gl::*;
 use crate::pixel::transfer::Transfer;
 use crate::pixel::PixelStore;
-use crate::gl::*;
 use crate::texture::upload::depth_stencil::{pack_some, to_depth24};
 use crate::texture::upload::ClientImage;
 

@@ -6,8 +6,8 @@
 //! length, skips, byte swapping of the element).
 
 use super::{layout, read_elem, write_elem, ClientImage};
-use crate::pixel::PixelStore;
 use crate::gl::*;
+use crate::pixel::PixelStore;
 
 /// Largest 24-bit depth value.
 pub const DEPTH24_MAX: u32 = 0xFF_FFFF;
