@@ -248,6 +248,11 @@ fn compiled_vertex_array() {
 }
 
 #[test]
+fn map_buffer_range() {
+    api_program("map_buffer_range");
+}
+
+#[test]
 fn limits() {
     api_program("limits");
 }

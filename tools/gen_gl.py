@@ -531,11 +531,17 @@ def gen_enums_rs(reg):
             L.append("pub const %s: GLenum = %s;" % (e, lit))
     # The listed extensions' enums with values of their own (the rest are 1.x values under
     # other names, which the code spells the core way).
+    # An unsuffixed name is no alias even when its value is a core one (ARB_map_buffer_range's
+    # GL_MAP_READ_BIT is 1, as GL_LINES).
     core_values = {int(reg.enums[e][0], 0) for _, _, es in gl1x_blocks(reg) for e in es}
+    core_names = {e for _, _, es in gl1x_blocks(reg) for e in es}
+    suffixed = re.compile(r"_(ARB|EXT|NV|SGIS|IBM|APPLE|INGR|ATI|S3|SGI|SGIX|MESA|WIN)$")
     seen = set()
     for name, _, _ in listed_extensions(reg):
         _, enums, _ = reg.extension(UNREGISTERED.get(name, name))
-        own = [e for e in uniq(enums, seen) if int(reg.enums[e][0], 0) not in core_values]
+        enums = list(enums) + EXTRA_ENUMS.get(name, [])
+        own = [e for e in uniq(enums, seen) if e not in core_names
+               and (int(reg.enums[e][0], 0) not in core_values or not suffixed.search(e))]
         if own:
             L.append("")
             L.append("// %s" % name)
@@ -730,6 +736,8 @@ def gen_attrib_rs(reg):
 GL_EXTENSIONS = [
     ("GL_APPLE_packed_pixels", 2002, "core 1.2 (not in gl.xml; EXT_packed_pixels' enums)"),
     ("GL_ARB_depth_texture", 2001, "core 1.4"),
+    ("GL_ARB_copy_buffer", 2008, "glCopyBufferSubData and the copy bindings: capi/buffer.rs"),
+    ("GL_ARB_map_buffer_range", 2008, "glMapBufferRange on the store itself: capi/buffer.rs"),
     ("GL_ARB_multisample", 1994, "core 1.3; no visual has sample buffers (SAMPLE_BUFFERS 0 is allowed)"),
     ("GL_ARB_multitexture", 1998, "core 1.3"),
     ("GL_ARB_occlusion_query", 2001, "core 1.5"),
@@ -799,6 +807,14 @@ GL_EXTENSIONS = [
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
 # but the string does not list them until they are complete.
 UNLISTED = set()
+
+# Queries that gl.xml puts in a later core version but that Mesa answers once the extension
+# is present (and programs written against the extension ask): the extension's entry lists
+# them.
+EXTRA_ENUMS = {
+    "GL_ARB_copy_buffer": ["GL_COPY_READ_BUFFER_BINDING", "GL_COPY_WRITE_BUFFER_BINDING"],
+    "GL_ARB_map_buffer_range": ["GL_BUFFER_ACCESS_FLAGS", "GL_BUFFER_MAP_LENGTH", "GL_BUFFER_MAP_OFFSET"],
+}
 
 # Names Mesa lists that gl.xml does not have, and the registry extension with their content.
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",

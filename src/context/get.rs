@@ -252,6 +252,8 @@ impl Context {
             GL_ARRAY_BUFFER_BINDING => return one(st.arrays.array_buffer as i64),
             GL_ELEMENT_ARRAY_BUFFER_BINDING => return one(st.arrays.element_buffer as i64),
             GL_PIXEL_PACK_BUFFER_BINDING_ARB => return one(st.pack.buffer as i64),
+            GL_COPY_READ_BUFFER_BINDING => return one(self.buffers.copy_read as i64),
+            GL_COPY_WRITE_BUFFER_BINDING => return one(self.buffers.copy_write as i64),
             GL_PIXEL_UNPACK_BUFFER_BINDING_ARB => return one(st.unpack.buffer as i64),
             GL_VERTEX_ARRAY_BUFFER_BINDING => return one(st.arrays.vertex.buffer as i64),
             GL_NORMAL_ARRAY_BUFFER_BINDING => return one(st.arrays.normal.buffer as i64),

@@ -1035,3 +1035,20 @@ pub const GL_DEPTH_STENCIL_EXT: GLenum = 0x84f9;
 pub const GL_UNSIGNED_INT_24_8_EXT: GLenum = 0x84fa;
 pub const GL_DEPTH24_STENCIL8_EXT: GLenum = 0x88f0;
 pub const GL_TEXTURE_STENCIL_SIZE_EXT: GLenum = 0x88f1;
+
+// GL_ARB_copy_buffer
+pub const GL_COPY_READ_BUFFER: GLenum = 0x8f36;
+pub const GL_COPY_WRITE_BUFFER: GLenum = 0x8f37;
+pub const GL_COPY_READ_BUFFER_BINDING: GLenum = 0x8f36;
+pub const GL_COPY_WRITE_BUFFER_BINDING: GLenum = 0x8f37;
+
+// GL_ARB_map_buffer_range
+pub const GL_MAP_READ_BIT: GLenum = 0x0001;
+pub const GL_MAP_WRITE_BIT: GLenum = 0x0002;
+pub const GL_MAP_INVALIDATE_RANGE_BIT: GLenum = 0x0004;
+pub const GL_MAP_INVALIDATE_BUFFER_BIT: GLenum = 0x0008;
+pub const GL_MAP_FLUSH_EXPLICIT_BIT: GLenum = 0x0010;
+pub const GL_MAP_UNSYNCHRONIZED_BIT: GLenum = 0x0020;
+pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911f;
+pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
+pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;
