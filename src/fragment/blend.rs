@@ -155,13 +155,70 @@ fn over_rgba8(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     over_rgba8_body(ctx, f, v)
 }
 
-#[cfg(target_arch = "x86_64")]
+/// `over_rgba8_body` in explicit AVX2, eight pixels of a row per operation, with the same
+/// operations lane by lane: the clamps are max/min against constants (NaN becomes 0, as
+/// Rust's max/min with a constant give), rounding to even is roundps / cvtps2dq, products and
+/// sums are separate (Rust does not contract them into FMAs either). Blocks reaching past the
+/// tile's right edge take the scalar body. The compiler did not vectorize the scalar body
+/// (a channel loop inside the pixel loop, with divisions): measured, a blended, fogged
+/// full-screen draw without the depth test spent three quarters of its time there.
+///
 /// # Safety
 /// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
 /// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
+#[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn over_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    over_rgba8_body(ctx, f, v)
+    use std::arch::x86_64::*;
+    if v.width() - f.x0 < 8 {
+        return over_rgba8_body(ctx, f, v);
+    }
+    let (zero, one, s255) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0), _mm256_set1_ps(255.0));
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let byte_mask = _mm256_set1_epi32(0xFF);
+    // q(c) of the scalar body: the source at 8-bit precision.
+    let q = |x: __m256| {
+        let x = _mm256_min_ps(_mm256_max_ps(x, zero), one);
+        _mm256_div_ps(
+            _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm256_mul_ps(x, s255)),
+            s255,
+        )
+    };
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let k = j * 8;
+        // SAFETY: f.rgba[c] has 64 floats, k + 8 <= 64; `row` has 8 words.
+        let (src, d) = unsafe {
+            (
+                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(k))),
+                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
+            )
+        };
+        let a = q(src[3]);
+        let na = _mm256_sub_ps(one, a);
+        let mut out = _mm256_setzero_si256();
+        for (c, &sc) in src.iter().enumerate() {
+            let s = if c == 3 { a } else { q(sc) };
+            let dc = match c {
+                0 => _mm256_and_si256(d, byte_mask),
+                1 => _mm256_and_si256(_mm256_srli_epi32::<8>(d), byte_mask),
+                2 => _mm256_and_si256(_mm256_srli_epi32::<16>(d), byte_mask),
+                _ => _mm256_srli_epi32::<24>(d),
+            };
+            let dv = _mm256_div_ps(_mm256_cvtepi32_ps(dc), s255);
+            let r = _mm256_add_ps(_mm256_mul_ps(s, a), _mm256_mul_ps(dv, na));
+            let r = _mm256_min_ps(_mm256_max_ps(r, zero), one);
+            let b = _mm256_cvtps_epi32(_mm256_mul_ps(r, s255));
+            out = _mm256_or_si256(out, _mm256_sllv_epi32(b, _mm256_set1_epi32(8 * c as i32)));
+        }
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+        // SAFETY: an 8-word row; only the covered pixels are written.
+        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -195,6 +252,94 @@ pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The AVX2 over stage writes the scalar body's bytes on random blocks: source channels
+    /// in and out of [0, 1] and NaN, random destinations and coverage, whole blocks and blocks
+    /// cut by the view's right edge (width 61).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn over_avx2_matches_scalar() {
+        use crate::base::geom::{Plane, Rect};
+        use crate::framebuffer::view::FbPtrs;
+        use crate::framebuffer::{ColorData, Framebuffer};
+        use crate::raster::setup::{Coverage, Prim};
+        if !crate::base::cpu::use_avx2() {
+            eprintln!("SKIPPED over_avx2_matches_scalar: no AVX2 on this CPU");
+            return;
+        }
+        let mut rng = crate::test_rng::XorShift(0x51ED_2701_A3C4_9B15);
+        let (w, h) = (61, 64);
+        let params = super::super::FragmentParams {
+            depth: None,
+            color_mask: [true; 4],
+            draw_buffer_none: false,
+            draw_both: false,
+            alpha_test: None,
+            stencil: None,
+            blend: None,
+            logic_op: None,
+            fog: None,
+            color_sum: false,
+            polygon_stipple: None,
+            smooth: false,
+            clamp_float: false,
+            texture: Vec::new(),
+            occlusion: None,
+        };
+        let probe = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
+        let state = super::super::DrawState::new(&params, &probe);
+        let prim = Prim {
+            cov: Coverage::Rect,
+            bbox: Rect { x0: 0, y0: 0, x1: w, y1: h },
+            ref_x: 0,
+            ref_y: 0,
+            z: Default::default(),
+            persp: false,
+            var_off: 0,
+            nvar: 0,
+            state: 0,
+        };
+        let planes: [Plane; 0] = [];
+        let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
+        let rect = Rect { x0: 0, y0: 0, x1: w, y1: h };
+        for n in 0..2000 {
+            let mut a = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
+            if let ColorData::U8(c) = &mut a.color {
+                c.iter_mut().for_each(|p| *p = rng.next() as u32);
+            }
+            let mut b = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
+            b.color = match &a.color {
+                ColorData::U8(c) => ColorData::U8(c.clone()),
+                _ => unreachable!(),
+            };
+            let mut f = Frags::new();
+            (f.x0, f.y0, f.mask) = (8 * (rng.next() % 8) as i32, 8 * (rng.next() % 8) as i32, rng.next() & rng.next());
+            for c in 0..4 {
+                for k in 0..64 {
+                    let u = (rng.next() >> 40) as f32 / (1u64 << 24) as f32;
+                    f.rgba[c][k] = match rng.next() % 16 {
+                        0 => f32::NAN,
+                        1 => u * 3.0 - 1.0,
+                        2 => (u * 255.0).round() / 255.0,
+                        _ => u,
+                    };
+                }
+            }
+            let mut g = Frags::new();
+            (g.x0, g.y0, g.mask, g.rgba) = (f.x0, f.y0, f.mask, f.rgba);
+            // SAFETY: the only view of each framebuffer.
+            let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
+            over_rgba8_avx2(&ctx, &mut f, &mut va);
+            // SAFETY: as above.
+            let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
+            over_rgba8_body(&ctx, &mut g, &mut vb);
+            let same = match (&a.color, &b.color) {
+                (ColorData::U8(x), ColorData::U8(y)) => x.to_vec() == y.to_vec(),
+                _ => false,
+            };
+            assert!(same, "block {n} at ({}, {})", f.x0, f.y0);
+        }
+    }
 
     fn q(x: f32) -> u8 {
         crate::framebuffer::float_to_unorm(x, 255.0) as u8

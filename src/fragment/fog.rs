@@ -22,7 +22,20 @@ impl FogParams {
     /// linear fog, where the spec leaves the result undefined) becomes 1, no fog.
     #[inline(always)]
     pub fn factor(&self, c: f32) -> f32 {
-        let f = match self.mode {
+        match self.mode {
+            GL_LINEAR => self.factor_in::<GL_LINEAR>(c),
+            GL_EXP => self.factor_in::<GL_EXP>(c),
+            _ => self.factor_in::<GL_EXP2>(c),
+        }
+    }
+
+    /// [`Self::factor`] for a mode known at compile time. The fragment stage is instantiated
+    /// per mode: with the mode matched per fragment, the compiler if-converted the loop and
+    /// called expf for every fragment even under linear fog (measured: a fifth of a blended,
+    /// fogged full-screen draw's time in expf and its overflow path).
+    #[inline(always)]
+    pub fn factor_in<const MODE: GLenum>(&self, c: f32) -> f32 {
+        let f = match MODE {
             GL_LINEAR => (self.end - c) / (self.end - self.start),
             GL_EXP => (-(self.density * c)).exp(),
             _ => {
@@ -40,7 +53,7 @@ impl FogParams {
     }
 }
 
-fn apply<const PER_VERTEX: bool>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+fn apply<const PER_VERTEX: bool, const MODE: GLenum>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let fs = ctx.state.fog.expect("fog stage without fog state");
     let persp = ctx.prim.persp as usize;
     let p = &ctx.planes[persp + ctx.state.fog_var];
@@ -60,7 +73,7 @@ fn apply<const PER_VERTEX: bool>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView
                 c /= qbase + q.dx * i as f32 + q.dy * j as f32;
             }
             let c = c.max(p.min).min(p.max);
-            let t = if PER_VERTEX { c } else { fs.params.factor(c) };
+            let t = if PER_VERTEX { c } else { fs.params.factor_in::<MODE>(c) };
             for ch in 0..3 {
                 f.rgba[ch][k] = t * f.rgba[ch][k] + (1.0 - t) * fs.color[ch];
             }
@@ -78,12 +91,13 @@ pub struct FogState {
     pub per_vertex: bool,
 }
 
-/// The fog stage.
-pub fn choose(per_vertex: bool) -> Stage {
-    if per_vertex {
-        apply::<true>
-    } else {
-        apply::<false>
+/// The fog stage for a per-vertex factor, or per fragment in `mode`.
+pub fn choose(per_vertex: bool, mode: GLenum) -> Stage {
+    match (per_vertex, mode) {
+        (true, _) => apply::<true, GL_LINEAR>,
+        (false, GL_LINEAR) => apply::<false, GL_LINEAR>,
+        (false, GL_EXP) => apply::<false, GL_EXP>,
+        (false, _) => apply::<false, GL_EXP2>,
     }
 }
 

@@ -157,7 +157,7 @@ impl DrawState {
                 stages.push(coverage_stage);
             }
             if let Some(f) = p.fog {
-                stages.push(fog::choose(f.per_vertex));
+                stages.push(fog::choose(f.per_vertex, f.params.mode));
             }
         };
         if let Some((a, _, _)) = alpha {

@@ -237,7 +237,7 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::s
             stages.push(super::color_sum::choose());
         }
         if let Some(f) = p.fog {
-            stages.push(super::fog::choose(f.per_vertex));
+            stages.push(super::fog::choose(f.per_vertex, f.params.mode));
         }
     };
     let alpha = p.alpha_test.and_then(|(f, _)| super::alpha_test::choose(f));
