@@ -116,6 +116,109 @@ fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     }
 }
 
+/// `blend_write` into an RGBA8 buffer in explicit AVX2, a row of eight pixels per operation:
+/// every factor, equation and conversion is the scalar path's, lane by lane (the factor and
+/// equation are matched once per row and channel instead of per pixel; the clamps are
+/// max/min against constants, which map NaN to 0 as `float_to_unorm` does; rounding to even
+/// is cvtps2dq; products and sums stay separate, as Rust keeps them). Blocks reaching past the
+/// view's right edge take the scalar path. Measured: an ONE, ONE full-screen blend had been 12
+/// times the time of the over blend (per-pixel matches and bounds checks).
+///
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn blend_write_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use std::arch::x86_64::*;
+    if v.width() - f.x0 < 8 || v.kind() != ColorKind::Rgba8 {
+        return blend_write(ctx, f, v);
+    }
+    let b = ctx.state.blend.expect("blend stage without blend state");
+    let m = ctx.state.color_mask;
+    let keep = !pack_rgba8(
+        if m[0] { 255 } else { 0 },
+        if m[1] { 255 } else { 0 },
+        if m[2] { 255 } else { 0 },
+        if m[3] { 255 } else { 0 },
+    );
+    // The constant color at the buffer's precision, as blend_write's b8.
+    let kq = quantize_u8(ColorKind::Rgba8, b.color);
+    let k = unpack(ColorKind::Rgba8, pack_rgba8(kq[0], kq[1], kq[2], kq[3])).map(|x| _mm256_set1_ps(x));
+    let (zero, one, s255) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0), _mm256_set1_ps(255.0));
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let byte_mask = _mm256_set1_epi32(0xFF);
+    let keepv = _mm256_set1_epi32(keep as i32);
+    // float_to_unorm(c, 255) as an integer per lane.
+    let unorm = |c: __m256| _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(c, zero), one), s255));
+    let factor = |fac: GLenum, c: usize, s: &[__m256; 4], d: &[__m256; 4]| match fac {
+        GL_ZERO => zero,
+        GL_ONE => one,
+        GL_SRC_COLOR => s[c],
+        GL_ONE_MINUS_SRC_COLOR => _mm256_sub_ps(one, s[c]),
+        GL_DST_COLOR => d[c],
+        GL_ONE_MINUS_DST_COLOR => _mm256_sub_ps(one, d[c]),
+        GL_SRC_ALPHA => s[3],
+        GL_ONE_MINUS_SRC_ALPHA => _mm256_sub_ps(one, s[3]),
+        GL_DST_ALPHA => d[3],
+        GL_ONE_MINUS_DST_ALPHA => _mm256_sub_ps(one, d[3]),
+        GL_CONSTANT_COLOR => k[c],
+        GL_ONE_MINUS_CONSTANT_COLOR => _mm256_sub_ps(one, k[c]),
+        GL_CONSTANT_ALPHA => k[3],
+        GL_ONE_MINUS_CONSTANT_ALPHA => _mm256_sub_ps(one, k[3]),
+        GL_SRC_ALPHA_SATURATE if c == 3 => one,
+        GL_SRC_ALPHA_SATURATE => _mm256_min_ps(s[3], _mm256_sub_ps(one, d[3])),
+        _ => zero,
+    };
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let o = j * 8;
+        // SAFETY: f.rgba[c] has 64 floats, o + 8 <= 64; `row` has 8 words.
+        let (src, dw) = unsafe {
+            (
+                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o))),
+                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
+            )
+        };
+        let s = src.map(|c| _mm256_div_ps(_mm256_cvtepi32_ps(unorm(c)), s255));
+        let d = [0, 1, 2, 3].map(|c| {
+            let byte = _mm256_and_si256(_mm256_srlv_epi32(dw, _mm256_set1_epi32(8 * c)), byte_mask);
+            _mm256_div_ps(_mm256_cvtepi32_ps(byte), s255)
+        });
+        let mut out = _mm256_setzero_si256();
+        for c in 0..4 {
+            let (sf, df, eq) = if c < 3 { (b.src_rgb, b.dst_rgb, b.eq_rgb) } else { (b.src_a, b.dst_a, b.eq_a) };
+            let r = match eq {
+                GL_MIN => _mm256_min_ps(s[c], d[c]),
+                GL_MAX => _mm256_max_ps(s[c], d[c]),
+                _ => {
+                    let a = _mm256_mul_ps(s[c], factor(sf, c, &s, &d));
+                    let e = _mm256_mul_ps(d[c], factor(df, c, &s, &d));
+                    match eq {
+                        GL_FUNC_SUBTRACT => _mm256_sub_ps(a, e),
+                        GL_FUNC_REVERSE_SUBTRACT => _mm256_sub_ps(e, a),
+                        _ => _mm256_add_ps(a, e),
+                    }
+                }
+            };
+            out = _mm256_or_si256(out, _mm256_sllv_epi32(unorm(r), _mm256_set1_epi32(8 * c as i32)));
+        }
+        let out = _mm256_or_si256(_mm256_and_si256(dw, keepv), _mm256_andnot_si256(keepv, out));
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+        // SAFETY: an 8-word row; only the covered pixels are written.
+        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn blend_write_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { blend_write_rgba8_avx2_tf(ctx, f, v) }
+}
+
 /// The common "over" blend (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD for all channels) into
 /// an RGBA8 buffer with all channels written: the same arithmetic as `blend_write`, a row of 8
 /// at a time so it vectorizes.
@@ -246,6 +349,10 @@ pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
         }
         return over_rgba8;
     }
+    #[cfg(target_arch = "x86_64")]
+    if kind == ColorKind::Rgba8 && crate::base::cpu::use_avx2() {
+        return blend_write_rgba8_avx2;
+    }
     blend_write
 }
 
@@ -253,44 +360,26 @@ pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
 mod tests {
     use super::*;
 
-    /// The AVX2 over stage writes the scalar body's bytes on random blocks: source channels
-    /// in and out of [0, 1] and NaN, random destinations and coverage, whole blocks and blocks
-    /// cut by the view's right edge (width 61).
+    /// Runs stages `a` and `b` on copies of a random framebuffer over 2000 random blocks
+    /// (sources in and out of [0, 1], exact k/255 values and NaN; random coverage; blocks cut by
+    /// the view's right edge, width 61) under the blend state `pick` gives per block, and
+    /// asserts identical bytes.
     #[cfg(target_arch = "x86_64")]
-    #[test]
-    fn over_avx2_matches_scalar() {
+    fn same_bytes(
+        a_stage: Stage,
+        b_stage: Stage,
+        pick: &mut dyn FnMut(&mut crate::test_rng::XorShift) -> (BlendState, [bool; 4]),
+    ) {
         use crate::base::geom::{Plane, Rect};
         use crate::framebuffer::view::FbPtrs;
         use crate::framebuffer::{ColorData, Framebuffer};
         use crate::raster::setup::{Coverage, Prim};
-        if !crate::base::cpu::use_avx2() {
-            eprintln!("SKIPPED over_avx2_matches_scalar: no AVX2 on this CPU");
-            return;
-        }
         let mut rng = crate::test_rng::XorShift(0x51ED_2701_A3C4_9B15);
         let (w, h) = (61, 64);
-        let params = super::super::FragmentParams {
-            depth: None,
-            color_mask: [true; 4],
-            draw_buffer_none: false,
-            draw_both: false,
-            alpha_test: None,
-            stencil: None,
-            blend: None,
-            logic_op: None,
-            fog: None,
-            color_sum: false,
-            polygon_stipple: None,
-            smooth: false,
-            clamp_float: false,
-            texture: Vec::new(),
-            occlusion: None,
-        };
-        let probe = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
-        let state = super::super::DrawState::new(&params, &probe);
+        let rect = Rect { x0: 0, y0: 0, x1: w, y1: h };
         let prim = Prim {
             cov: Coverage::Rect,
-            bbox: Rect { x0: 0, y0: 0, x1: w, y1: h },
+            bbox: rect,
             ref_x: 0,
             ref_y: 0,
             z: Default::default(),
@@ -300,10 +389,28 @@ mod tests {
             state: 0,
         };
         let planes: [Plane; 0] = [];
-        let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
-        let rect = Rect { x0: 0, y0: 0, x1: w, y1: h };
         for n in 0..2000 {
+            let (blend, color_mask) = pick(&mut rng);
+            let params = super::super::FragmentParams {
+                depth: None,
+                color_mask,
+                draw_buffer_none: false,
+                draw_both: false,
+                alpha_test: None,
+                stencil: None,
+                blend: Some(blend),
+                logic_op: None,
+                fog: None,
+                color_sum: false,
+                polygon_stipple: None,
+                smooth: false,
+                clamp_float: false,
+                texture: Vec::new(),
+                occlusion: None,
+            };
             let mut a = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
+            let state = super::super::DrawState::new(&params, &a);
+            let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
             if let ColorData::U8(c) = &mut a.color {
                 c.iter_mut().for_each(|p| *p = rng.next() as u32);
             }
@@ -314,6 +421,9 @@ mod tests {
             };
             let mut f = Frags::new();
             (f.x0, f.y0, f.mask) = (8 * (rng.next() % 8) as i32, 8 * (rng.next() % 8) as i32, rng.next() & rng.next());
+            // Coverage stays inside the view, as the rasterizer's does.
+            let lanes = (w - f.x0).min(8) as u32;
+            f.mask &= 0x0101_0101_0101_0101u64 * ((1u64 << lanes) - 1);
             for c in 0..4 {
                 for k in 0..64 {
                     let u = (rng.next() >> 40) as f32 / (1u64 << 24) as f32;
@@ -329,16 +439,79 @@ mod tests {
             (g.x0, g.y0, g.mask, g.rgba) = (f.x0, f.y0, f.mask, f.rgba);
             // SAFETY: the only view of each framebuffer.
             let mut va = unsafe { TileView::new(FbPtrs::new(&mut a), rect) };
-            over_rgba8_avx2(&ctx, &mut f, &mut va);
+            a_stage(&ctx, &mut f, &mut va);
             // SAFETY: as above.
             let mut vb = unsafe { TileView::new(FbPtrs::new(&mut b), rect) };
-            over_rgba8_body(&ctx, &mut g, &mut vb);
+            b_stage(&ctx, &mut g, &mut vb);
             let same = match (&a.color, &b.color) {
                 (ColorData::U8(x), ColorData::U8(y)) => x.to_vec() == y.to_vec(),
                 _ => false,
             };
-            assert!(same, "block {n} at ({}, {})", f.x0, f.y0);
+            assert!(same, "block {n} at ({}, {}) with {blend:?} mask {color_mask:?}", f.x0, f.y0);
         }
+    }
+
+    /// The AVX2 over stage writes the scalar body's bytes.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn over_avx2_matches_scalar() {
+        if !crate::base::cpu::use_avx2() {
+            eprintln!("SKIPPED over_avx2_matches_scalar: no AVX2 on this CPU");
+            return;
+        }
+        let over = BlendState {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_a: GL_SRC_ALPHA,
+            dst_a: GL_ONE_MINUS_SRC_ALPHA,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        same_bytes(over_rgba8_avx2, over_rgba8, &mut |_| (over, [true; 4]));
+    }
+
+    /// The general AVX2 blend writes blend_write's bytes for random factors (all 15),
+    /// equations (all 5), constant colors and color masks.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn general_blend_avx2_matches_scalar() {
+        if !crate::base::cpu::use_avx2() {
+            eprintln!("SKIPPED general_blend_avx2_matches_scalar: no AVX2 on this CPU");
+            return;
+        }
+        const F: [GLenum; 15] = [
+            GL_ZERO,
+            GL_ONE,
+            GL_SRC_COLOR,
+            GL_ONE_MINUS_SRC_COLOR,
+            GL_DST_COLOR,
+            GL_ONE_MINUS_DST_COLOR,
+            GL_SRC_ALPHA,
+            GL_ONE_MINUS_SRC_ALPHA,
+            GL_DST_ALPHA,
+            GL_ONE_MINUS_DST_ALPHA,
+            GL_CONSTANT_COLOR,
+            GL_ONE_MINUS_CONSTANT_COLOR,
+            GL_CONSTANT_ALPHA,
+            GL_ONE_MINUS_CONSTANT_ALPHA,
+            GL_SRC_ALPHA_SATURATE,
+        ];
+        const E: [GLenum; 5] = [GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX];
+        same_bytes(blend_write_rgba8_avx2, blend_write, &mut |rng| {
+            let mut pick = |n: usize| (rng.next() % n as u64) as usize;
+            let b = BlendState {
+                src_rgb: F[pick(15)],
+                dst_rgb: F[pick(15)],
+                src_a: F[pick(15)],
+                dst_a: F[pick(15)],
+                eq_rgb: E[pick(5)],
+                eq_a: E[pick(5)],
+                color: [0, 1, 2, 3].map(|_| pick(1000) as f32 / 700.0 - 0.2),
+            };
+            let m = pick(16);
+            (b, [m & 1 != 0, m & 2 != 0, m & 4 != 0, m & 8 != 0])
+        });
     }
 
     fn q(x: f32) -> u8 {

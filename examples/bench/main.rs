@@ -1,6 +1,8 @@
 //! Benchmark softgl against Mesa's OSMesa on the tests/scenes/bench_* scenes.
 //!
 //! `cargo run --release --example bench [-- --scene NAME]`
+//! `cargo run --release --example bench -- --sweep [--rounds R] [--frames N] [--only TEXT]`
+//! (the state-combination sweep, `sweep.rs`)
 //!
 //! Each scene is drawn by tests/c/runner.c with `--frames 7` (after a warm-up frame) on
 //! softgl, on Mesa llvmpipe with LP_NUM_THREADS=1 and 2, and on softpipe if
@@ -9,8 +11,9 @@
 //! the runner process's peak resident memory, and how each final image differs from
 //! llvmpipe's (1 thread).
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../../tests/common/mod.rs"]
 mod common;
+mod sweep;
 
 use common::*;
 use std::path::PathBuf;
@@ -70,13 +73,13 @@ fn peak_mb(stdout: &str) -> Option<f64> {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--sweep") {
+        return sweep_main(&args[1..]);
+    }
     let filter = match args.as_slice() {
         [] => None,
         [flag, name] if flag == "--scene" => Some(name.clone()),
-        _ => {
-            eprintln!("usage: bench [--scene NAME]");
-            std::process::exit(2);
-        }
+        _ => usage(),
     };
 
     let mut impls = Vec::new();
@@ -161,4 +164,32 @@ fn main() {
         }
     }
     println!("(images in {})", dir.display());
+}
+
+fn usage() -> ! {
+    eprintln!("usage: bench [--scene NAME]\n       bench --sweep [--rounds R] [--frames N] [--only TEXT]");
+    std::process::exit(2);
+}
+
+fn sweep_main(args: &[String]) {
+    let (mut rounds, mut frames, mut only) = (3usize, 5u32, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = || it.next().cloned().unwrap_or_else(|| usage());
+        match a.as_str() {
+            "--rounds" => rounds = value().parse().unwrap_or_else(|_| usage()),
+            "--frames" => frames = value().parse().unwrap_or_else(|_| usage()),
+            "--only" => only = Some(value()),
+            _ => usage(),
+        }
+    }
+    let Some(softgl) = example_softgl() else {
+        eprintln!("libsoftgl.so not found next to the bench binary");
+        std::process::exit(1);
+    };
+    let Some(mesa) = mesa_osmesa() else {
+        eprintln!("the sweep compares with Mesa's OSMesa: apt-get install -y libosmesa6-dev");
+        std::process::exit(1);
+    };
+    sweep::run(rounds.max(1), frames.max(1), only.as_deref(), &softgl, &mesa);
 }
