@@ -79,7 +79,7 @@ fn combinations(filter: Option<&str>) -> Vec<String> {
     for p in PRIMS {
         v.push(format!("work=small {p}"));
     }
-    v.retain(|c| filter.is_none_or(|f| c.contains(f)));
+    v.retain(|c| filter.map_or(true, |f| c.contains(f)));
     v
 }
 
