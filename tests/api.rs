@@ -306,3 +306,8 @@ fn texture_npot() {
 fn texture_rectangle() {
     api_program("texture_rectangle");
 }
+
+#[test]
+fn point_sprite() {
+    api_program("point_sprite");
+}

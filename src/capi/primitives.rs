@@ -258,6 +258,13 @@ fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) 
         GL_POINT_SIZE_MAX => st.point_size_max = v[0],
         GL_POINT_FADE_THRESHOLD_SIZE => st.point_fade_threshold = v[0],
         GL_POINT_DISTANCE_ATTENUATION => st.point_attenuation = v,
+        // NV_point_sprite; a value other than the three is GL_INVALID_VALUE, as Mesa's.
+        // (GL_POINT_SPRITE_COORD_ORIGIN is GL 2.0, and Mesa takes it only from 2.0 on: an
+        // unknown pname here.)
+        GL_POINT_SPRITE_R_MODE_NV => match v[0] as GLenum {
+            m @ (GL_ZERO | GL_S | GL_R) => st.point_sprite_r_mode = m,
+            _ => c.set_error(GL_INVALID_VALUE),
+        },
         _ => c.set_error(GL_INVALID_ENUM),
     }
 }

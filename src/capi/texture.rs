@@ -775,6 +775,22 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, 
 
 /// glTexEnv for GL_TEXTURE_ENV (and GL_TEXTURE_FILTER_CONTROL's LOD bias).
 fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    if target == GL_POINT_SPRITE_ARB {
+        // ARB_point_sprite: COORD_REPLACE of the active unit, TRUE or FALSE (anything else
+        // GL_INVALID_VALUE, as Mesa), the only pname of this target.
+        if pname != GL_COORD_REPLACE_ARB {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        let bit = 1u8 << c.state.texture.active;
+        match v[0] as GLint {
+            1 => c.state.point_coord_replace |= bit,
+            0 => c.state.point_coord_replace &= !bit,
+            _ => return c.set_error(GL_INVALID_VALUE),
+        }
+        // Sprites are set up in the vertex stage, whose parameters are made per draw; the
+        // fragment snapshot does not depend on it.
+        return;
+    }
     let env = &mut c.state.texture.unit_mut().env;
     let e = v[0] as GLenum;
     match (target, pname) {
@@ -875,6 +891,9 @@ fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32
     let env = &c.state.texture.unit().env;
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
+        (GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB) => {
+            vec![(c.state.point_coord_replace >> c.state.texture.active & 1) as f32]
+        }
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode),
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR) => env.color.to_vec(),

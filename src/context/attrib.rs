@@ -33,7 +33,8 @@ fn cap_group(cap: GLenum) -> GLbitfield {
         GL_DEPTH_TEST => GL_DEPTH_BUFFER_BIT,
         GL_FOG => GL_FOG_BIT,
         GL_LINE_SMOOTH | GL_LINE_STIPPLE => GL_LINE_BIT,
-        GL_POINT_SMOOTH => GL_POINT_BIT,
+        // ARB_point_sprite: the enable is in the point group too.
+        GL_POINT_SMOOTH | GL_POINT_SPRITE_ARB => GL_POINT_BIT,
         GL_SCISSOR_TEST => GL_SCISSOR_BIT,
         GL_STENCIL_TEST => GL_STENCIL_BUFFER_BIT,
         GL_MULTISAMPLE | GL_SAMPLE_ALPHA_TO_COVERAGE | GL_SAMPLE_ALPHA_TO_ONE | GL_SAMPLE_COVERAGE => {
@@ -143,6 +144,8 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         st.point_size_max = saved.point_size_max;
         st.point_fade_threshold = saved.point_fade_threshold;
         st.point_attenuation = saved.point_attenuation;
+        st.point_coord_replace = saved.point_coord_replace;
+        st.point_sprite_r_mode = saved.point_sprite_r_mode;
     }
     if has(GL_LINE_BIT) {
         st.line_width = saved.line_width;

@@ -270,6 +270,7 @@ impl Context {
             GL_POINT_FADE_THRESHOLD_SIZE => Float(vec![st.point_fade_threshold as f64]),
             GL_POINT_DISTANCE_ATTENUATION => Float(st.point_attenuation.iter().map(|&v| v as f64).collect()),
             GL_POINT_SIZE => Float(vec![st.point_size as f64]),
+            GL_POINT_SPRITE_R_MODE_NV => return one(st.point_sprite_r_mode as i64),
             GL_LINE_WIDTH => Float(vec![st.line_width as f64]),
             GL_LINE_STIPPLE_PATTERN => return one(st.line_stipple_pattern as i64),
             GL_LINE_STIPPLE_REPEAT => return one(st.line_stipple_factor as i64),

@@ -31,6 +31,7 @@ use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
+use crate::raster::setup::{SpriteCoords, SpriteR};
 use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
@@ -209,6 +210,11 @@ pub struct State {
     pub point_size_max: f32,
     pub point_fade_threshold: f32,
     pub point_attenuation: [f32; 3],
+    /// ARB_point_sprite's GL_COORD_REPLACE, one bit per texture unit (set through glTexEnv,
+    /// but point state: GL_POINT_BIT saves it, GL_TEXTURE_BIT does not).
+    pub point_coord_replace: u8,
+    /// NV_point_sprite's GL_POINT_SPRITE_R_MODE_NV: GL_ZERO, GL_S or GL_R.
+    pub point_sprite_r_mode: GLenum,
     /// glListBase (GL_LIST_BIT).
     pub list_base: GLuint,
     /// glSampleCoverage (GL_MULTISAMPLE_BIT). Contexts have no multisample buffer
@@ -304,6 +310,8 @@ impl Default for State {
             point_size_max: MAX_POINT_SIZE as f32,
             point_fade_threshold: 1.0,
             point_attenuation: [1.0, 0.0, 0.0],
+            point_coord_replace: 0,
+            point_sprite_r_mode: GL_ZERO,
             list_base: 0,
             sample_coverage: (1.0, false),
             eval_grid: eval::Grid::default(),
@@ -643,7 +651,8 @@ impl Context {
             }),
             color_sum: self.color_sum(),
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
-            smooth: on(GL_POINT_SMOOTH) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
+            // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
+            smooth: on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
@@ -1112,6 +1121,20 @@ impl Context {
                     && st.point_size_max >= st.point_size;
                 (!default).then_some((st.point_size, st.point_size_min, st.point_size_max, st.point_attenuation))
             },
+            sprite: self.state.caps.get(GL_POINT_SPRITE_ARB).then(|| {
+                // Bit k for the k-th sampled unit whose GL_COORD_REPLACE is set.
+                let replace = textures
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, t)| self.state.point_coord_replace >> t.unit & 1 != 0)
+                    .fold(0u8, |m, (k, _)| m | 1 << k);
+                let r_mode = match self.state.point_sprite_r_mode {
+                    GL_S => SpriteR::S,
+                    GL_R => SpriteR::R,
+                    _ => SpriteR::Zero,
+                };
+                (self.state.point_size, SpriteCoords { replace, r_mode })
+            }),
             smooth_line_width: self
                 .state
                 .caps

@@ -931,6 +931,15 @@ pub const GL_TEXTURE_BINDING_RECTANGLE_NV: GLenum = 0x84f6;
 pub const GL_PROXY_TEXTURE_RECTANGLE_NV: GLenum = 0x84f7;
 pub const GL_MAX_RECTANGLE_TEXTURE_SIZE_NV: GLenum = 0x84f8;
 
+// GL_NV_point_sprite
+pub const GL_POINT_SPRITE_NV: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_NV: GLenum = 0x8862;
+pub const GL_POINT_SPRITE_R_MODE_NV: GLenum = 0x8863;
+
+// GL_ARB_point_sprite
+pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
+
 // GL_ARB_pixel_buffer_object
 pub const GL_PIXEL_PACK_BUFFER_ARB: GLenum = 0x88eb;
 pub const GL_PIXEL_UNPACK_BUFFER_ARB: GLenum = 0x88ec;

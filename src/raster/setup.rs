@@ -754,6 +754,119 @@ pub fn point(
     })
 }
 
+/// How a point sprite's texture coordinates are replaced (ARB/NV_point_sprite, 3.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SpriteCoords {
+    /// Bit k: the k-th sampled unit's coordinates (varyings `tex_off + 4k ..`) are replaced.
+    pub replace: u8,
+    /// NV_point_sprite's r: 0 (GL_ZERO, ARB_point_sprite's only mode), the vertex's s/q
+    /// (GL_S) or its r/q (GL_R).
+    pub r_mode: SpriteR,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpriteR {
+    Zero,
+    S,
+    R,
+}
+
+/// Subpixel steps of a sprite's side: its size rounded to 1/256 pixel, at least one pixel
+/// (as llvmpipe, whose sprite sizes are the same 8-bit subpixel values), so the sizes
+/// supported are every multiple of 1/256 from 1 up.
+pub fn sprite_side(size: f32) -> i64 {
+    let s = (size as f64 * FIXED_ONE as f64).round();
+    if s.is_nan() {
+        FIXED_ONE
+    } else {
+        s.clamp(FIXED_ONE as f64, (crate::base::limits::MAX_POINT_SIZE as i64 * FIXED_ONE) as f64) as i64
+    }
+}
+
+/// Set up a point sprite (ARB_point_sprite, 3.3): the fragments are the pixels whose
+/// centres lie in the square of side `size` centred on the window position (left and bottom
+/// sides in, right and top out, the triangles' tie rule, as llvmpipe; antialiasing is
+/// ignored), and each unit of `coords.replace` gets
+///   s = 1/2 + (x_f + 1/2 - x_w) / size,  t = 1/2 - (y_f + 1/2 - y_w) / size,
+///   r = 0 (or the vertex's s or r, NV), q = 1,
+/// as planes in x and y (computed in f64 from the unsnapped position); the other varyings
+/// are constant as for any point. `tex_off` is the first texture varying.
+#[allow(clippy::too_many_arguments)]
+pub fn sprite_point(
+    v: &WinVert,
+    size: f32,
+    coords: SpriteCoords,
+    tex_off: usize,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    if !(v.x.is_finite() && v.y.is_finite()) {
+        return None;
+    }
+    let side = sprite_side(size);
+    // The square in subpixels; pixel p is in when lo <= p * 256 + 128 < lo + side.
+    let (lo_x, lo_y) = (v.xf - side / 2, v.yf - side / 2);
+    let first = |lo: i64| (lo - FIXED_HALF + FIXED_ONE - 1).div_euclid(FIXED_ONE);
+    let cl = |a: i64| a.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+    let full =
+        Rect { x0: cl(first(lo_x)), y0: cl(first(lo_y)), x1: cl(first(lo_x + side)), y1: cl(first(lo_y + side)) };
+    let bbox = full.intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    let (ref_x, ref_y) = (full.x0, full.y0);
+    let size = side as f64 / FIXED_ONE as f64;
+    let (xw, yw) = (v.x as f64, v.y as f64);
+    // s and t at the centres of the first and last pixel columns / rows of the square.
+    let s_at = |x: i32| 0.5 + (x as f64 + 0.5 - xw) / size;
+    let t_at = |y: i32| 0.5 - (y as f64 + 0.5 - yw) / size;
+    let var_off = planes.len() as u32;
+    for (i, &c) in v.var.iter().enumerate() {
+        let k = i.wrapping_sub(tex_off) / 4;
+        let replaced = i >= tex_off && k < 8 && coords.replace >> k & 1 != 0;
+        if !replaced {
+            planes.push(Plane { a0: c, dx: 0.0, dy: 0.0, min: c, max: c });
+            continue;
+        }
+        let unit = &v.var[tex_off + 4 * k..tex_off + 4 * k + 4];
+        let p = match (i - tex_off) % 4 {
+            0 => {
+                let (a, b) = (s_at(full.x0), s_at(full.x1 - 1));
+                Plane { a0: a as f32, dx: (1.0 / size) as f32, dy: 0.0, min: a.min(b) as f32, max: a.max(b) as f32 }
+            }
+            1 => {
+                let (a, b) = (t_at(full.y0), t_at(full.y1 - 1));
+                Plane { a0: a as f32, dx: 0.0, dy: (-1.0 / size) as f32, min: a.min(b) as f32, max: a.max(b) as f32 }
+            }
+            2 => {
+                let q = if unit[3] != 0.0 { unit[3] } else { f32::MIN_POSITIVE };
+                let r = match coords.r_mode {
+                    SpriteR::Zero => 0.0,
+                    SpriteR::S => unit[0] / q,
+                    SpriteR::R => unit[2] / q,
+                };
+                Plane { a0: r, dx: 0.0, dy: 0.0, min: r, max: r }
+            }
+            _ => Plane { a0: 1.0, dx: 0.0, dy: 0.0, min: 1.0, max: 1.0 },
+        };
+        planes.push(p);
+    }
+    let (z, _) = depth_range(std::iter::once(v.z), depth.max);
+    Some(Prim {
+        cov: Coverage::Rect,
+        bbox,
+        ref_x,
+        ref_y,
+        z: depth.apply(z, 0.0, 0.0, (z, z)),
+        persp: false,
+        var_off,
+        nvar: v.var.len() as u16,
+        state,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -820,6 +933,64 @@ mod tests {
                     x.iter().zip(&y).all(|(&a, &b)| a == b || f32::from_bits(a).is_nan() && f32::from_bits(b).is_nan())
                 };
                 assert!(nan_eq(bits(&got[k]), bits(&want)), "{:?} vs {want:?} from {v:?} {o:?}", got[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn sprite_planes_give_the_spec_coordinates() {
+        // ARB_point_sprite 3.3: s = 1/2 + (x_f + 1/2 - x_w) / size, t = 1/2 - (y_f + 1/2 -
+        // y_w) / size, r = 0, q = 1, over the pixels whose centres lie in the square, in f64
+        // here against the f32 planes.
+        let clip = Rect { x0: 0, y0: 0, x1: 256, y1: 256 };
+        let d = DepthArgs { max: 1.0, offset: 0.0 };
+        // Colors (4), then two units' (s, t, r, q); the second is replaced.
+        let var = [0.1, 0.2, 0.3, 0.4, 0.3, 0.6, 0.7, 2.0, 0.25, 0.5, 0.75, 2.0];
+        for &(x, y, size) in &[(20.0f32, 30.0f32, 8.0f32), (21.3, 17.7, 10.5), (40.0, 20.0, 7.0), (100.1, 50.9, 3.25)] {
+            for mode in [SpriteR::Zero, SpriteR::S, SpriteR::R] {
+                let mut planes = Vec::new();
+                let v = wv(x, y, &var);
+                let c = SpriteCoords { replace: 0b10, r_mode: mode };
+                let p = sprite_point(&v, size, c, 4, clip, d, 0, &mut planes).unwrap();
+                assert!(matches!(p.cov, Coverage::Rect));
+                let (x, y, size) = (x as f64, y as f64, size as f64);
+                let mut n = 0;
+                for py in 0..256 {
+                    for px in 0..256 {
+                        let (cx, cy) = (px as f64 + 0.5, py as f64 + 0.5);
+                        let inside =
+                            cx >= x - size / 2.0 && cx < x + size / 2.0 && cy >= y - size / 2.0 && cy < y + size / 2.0;
+                        let in_box = px >= p.bbox.x0 && px < p.bbox.x1 && py >= p.bbox.y0 && py < p.bbox.y1;
+                        assert_eq!(inside, in_box, "pixel ({px}, {py}) of ({x}, {y}) size {size}");
+                        if !inside {
+                            continue;
+                        }
+                        n += 1;
+                        let at = |k: usize| {
+                            let pl = planes[k];
+                            pl.a0 as f64 + pl.dx as f64 * (px - p.ref_x) as f64 + pl.dy as f64 * (py - p.ref_y) as f64
+                        };
+                        let s = 0.5 + (cx - x) / size;
+                        let t = 0.5 - (cy - y) / size;
+                        assert!(
+                            (at(8) - s).abs() < 1e-5 && (at(9) - t).abs() < 1e-5,
+                            "({px}, {py}): {} {}",
+                            at(8),
+                            at(9)
+                        );
+                        let r = match mode {
+                            SpriteR::Zero => 0.0,
+                            SpriteR::S => 0.125,
+                            SpriteR::R => 0.375,
+                        };
+                        assert_eq!((at(10), at(11)), (r, 1.0));
+                        // The unit without replacement and the colors stay the vertex's.
+                        for (k, &c) in var.iter().enumerate().take(8) {
+                            assert_eq!(at(k), c as f64);
+                        }
+                    }
+                }
+                assert!(n > 0);
             }
         }
     }

@@ -132,6 +132,9 @@ pub struct VertexParams {
     /// Sizes as specified, for antialiased points and lines (GL_POINT_SMOOTH / GL_LINE_SMOOTH
     /// when set).
     pub smooth_point_size: Option<f32>,
+    /// GL_POINT_SPRITE_ARB on: points are sprites of this (unrounded) size, with these
+    /// coordinate replacements (`setup::sprite_point`); antialiasing is then ignored.
+    pub sprite: Option<(f32, setup::SpriteCoords)>,
     pub smooth_line_width: Option<f32>,
     /// GL_POLYGON_SMOOTH: filled polygons are antialiased (3.5.6).
     pub smooth_polygon: bool,
@@ -527,8 +530,8 @@ pub fn draw(
                 let vert = vert(&s.win[v], &var[..nvar]);
                 let d = DepthArgs { max: dmax, offset: 0.0 };
                 match p.point_params {
-                    None => point(&vert, d, p, r),
-                    Some(_) => point(&vert, d, &attenuated(p, p.modelview * Vec4::from_array(batch.pos[v])), r),
+                    None => point(&vert, d, p, ncol, r),
+                    Some(_) => point(&vert, d, &attenuated(p, p.modelview * Vec4::from_array(batch.pos[v])), ncol, r),
                 }
             }
         }
@@ -676,6 +679,7 @@ fn attenuated(p: &VertexParams, e: Vec4) -> VertexParams {
     let mut q = *p;
     q.point_size = (derived.round() as i32).clamp(1, crate::base::limits::MAX_POINT_SIZE);
     q.smooth_point_size = p.smooth_point_size.map(|_| derived);
+    q.sprite = p.sprite.map(|(_, c)| (derived, c));
     q
 }
 
@@ -759,8 +763,8 @@ fn polygon(
                     let v = v.with_var(&var[..lay.nvar]);
                     match eyes {
                         // 3.3: point parameters apply to polygon vertices drawn as points too.
-                        Some(e) => point(&v, d, &attenuated(p, e[i]), r),
-                        None => point(&v, d, p, r),
+                        Some(e) => point(&v, d, &attenuated(p, e[i]), lay.ncol, r),
+                        None => point(&v, d, p, lay.ncol, r),
                     }
                 }
             }
@@ -922,11 +926,12 @@ fn line(
     }
 }
 
-/// Set up and bin one point of the draw's size.
-fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, r: &mut Recorder) {
-    let pr = match p.smooth_point_size {
-        Some(size) => setup::smooth_point(v, size, p.clip_rect, d, p.state, r.planes_mut()),
-        None => setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()),
+/// Set up and bin one point of the draw's size (`tex_off`: its first texture varying).
+fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, tex_off: usize, r: &mut Recorder) {
+    let pr = match (p.sprite, p.smooth_point_size) {
+        (Some((size, c)), _) => setup::sprite_point(v, size, c, tex_off, p.clip_rect, d, p.state, r.planes_mut()),
+        (None, Some(size)) => setup::smooth_point(v, size, p.clip_rect, d, p.state, r.planes_mut()),
+        (None, None) => setup::point(v, p.point_size, p.clip_rect, d, p.state, r.planes_mut()),
     };
     if let Some(pr) = pr {
         r.add_prim(pr);
