@@ -311,3 +311,8 @@ fn texture_rectangle() {
 fn point_sprite() {
     api_program("point_sprite");
 }
+
+#[test]
+fn texture_swizzle() {
+    api_program("texture_swizzle");
+}

@@ -793,6 +793,8 @@ GL_EXTENSIONS = [
     ("GL_ARB_pixel_buffer_object", 2004, "pixel pack/unpack buffers: capi/pbo.rs"),
     ("GL_ARB_texture_non_power_of_two", 2003, "any texture size, mipmap chains by floor(size / 2): texture/object.rs"),
     ("GL_ARB_texture_rectangle", 2004, "unnormalized coordinates, level 0 only, clamping wraps: texture/sample.rs"),
+    ("GL_EXT_texture_swizzle", 2008, "GL_TEXTURE_SWIZZLE_R/G/B/A/RGBA after base-format expansion: texture/sample.rs"),
+    ("GL_ARB_texture_swizzle", 2008, "EXT_texture_swizzle's functionality and enum values"),
     ("GL_EXT_texture_rectangle", 2004, "ARB_texture_rectangle's enum values (not in gl.xml)"),
     ("GL_NV_texture_rectangle", 2000, "ARB_texture_rectangle's enum values"),
     ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),

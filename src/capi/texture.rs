@@ -540,6 +540,7 @@ pub unsafe extern "C" fn glTexSubImage3D(
 fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
     let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
     let e = v[0] as GLenum;
+    let valid_swizzle = |s: GLenum| matches!(s, GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_ZERO | GL_ONE);
     let valid_wrap =
         |m: GLenum| matches!(m, GL_REPEAT | GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER | GL_MIRRORED_REPEAT);
     let err = match pname {
@@ -558,6 +559,10 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         GL_TEXTURE_COMPARE_MODE => !matches!(e, GL_NONE | GL_COMPARE_R_TO_TEXTURE),
         GL_TEXTURE_COMPARE_FUNC => !(GL_NEVER..=GL_ALWAYS).contains(&e),
         GL_DEPTH_TEXTURE_MODE => !matches!(e, GL_LUMINANCE | GL_INTENSITY | GL_ALPHA),
+        // EXT_texture_swizzle: one of six values each (GL_INVALID_ENUM otherwise, and then
+        // none of the four of GL_TEXTURE_SWIZZLE_RGBA is set).
+        GL_TEXTURE_SWIZZLE_R_EXT..=GL_TEXTURE_SWIZZLE_A_EXT => !valid_swizzle(e),
+        GL_TEXTURE_SWIZZLE_RGBA_EXT => !v.iter().all(|&x| valid_swizzle(x as GLenum)),
         GL_TEXTURE_BORDER_COLOR
         | GL_TEXTURE_MIN_LOD
         | GL_TEXTURE_MAX_LOD
@@ -603,6 +608,10 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         GL_GENERATE_MIPMAP => o.generate_mipmap = v[0] != 0.0,
         GL_TEXTURE_COMPARE_MODE => o.compare_mode = e,
         GL_TEXTURE_COMPARE_FUNC => o.compare_func = e,
+        GL_TEXTURE_SWIZZLE_R_EXT..=GL_TEXTURE_SWIZZLE_A_EXT => {
+            o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize] = e
+        }
+        GL_TEXTURE_SWIZZLE_RGBA_EXT => o.swizzle = v.map(|x| x as GLenum),
         _ => o.depth_texture_mode = e,
     }
     drop(o);
@@ -614,7 +623,13 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 /// differences from the spec).
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| {
+        // GL_TEXTURE_SWIZZLE_RGBA is a vector only (Mesa: GL_INVALID_ENUM).
+        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0])
+    })
 }
 
 #[no_mangle]
@@ -624,13 +639,19 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
     } else {
         param as f32
     };
-    with_ctx_list_outside(move |c| tex_parameter(c, target, pname, [x, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| {
+        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        tex_parameter(c, target, pname, [x, 0.0, 0.0, 0.0])
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: 4 values for the border color, 1 otherwise (the entry point's contract).
-    if let Some(v) = unsafe { read_params_f(params, if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 }) } {
+    let n = if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA_EXT) { 4 } else { 1 };
+    if let Some(v) = unsafe { read_params_f(params, n) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
 }
@@ -638,8 +659,9 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let color = pname == GL_TEXTURE_BORDER_COLOR;
+    let n = if color || pname == GL_TEXTURE_SWIZZLE_RGBA_EXT { 4 } else { 1 };
     // SAFETY: as for glTexParameterfv.
-    if let Some(v) = unsafe { read_params_i(params, if color { 4 } else { 1 }, color) } {
+    if let Some(v) = unsafe { read_params_i(params, n, color) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
 }
@@ -669,6 +691,10 @@ fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(
         GL_TEXTURE_COMPARE_MODE => e(o.compare_mode),
         GL_TEXTURE_COMPARE_FUNC => e(o.compare_func),
         GL_DEPTH_TEXTURE_MODE => e(o.depth_texture_mode),
+        GL_TEXTURE_SWIZZLE_R_EXT..=GL_TEXTURE_SWIZZLE_A_EXT => {
+            e(o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize])
+        }
+        GL_TEXTURE_SWIZZLE_RGBA_EXT => (o.swizzle.iter().map(|&s| s as f32).collect(), false),
         _ => {
             c.set_error(GL_INVALID_ENUM);
             return None;

@@ -1044,3 +1044,17 @@ pub const GL_DEPTH_STENCIL_EXT: GLenum = 0x84f9;
 pub const GL_UNSIGNED_INT_24_8_EXT: GLenum = 0x84fa;
 pub const GL_DEPTH24_STENCIL8_EXT: GLenum = 0x88f0;
 pub const GL_TEXTURE_STENCIL_SIZE_EXT: GLenum = 0x88f1;
+
+// GL_ARB_texture_swizzle
+pub const GL_TEXTURE_SWIZZLE_R: GLenum = 0x8e42;
+pub const GL_TEXTURE_SWIZZLE_G: GLenum = 0x8e43;
+pub const GL_TEXTURE_SWIZZLE_B: GLenum = 0x8e44;
+pub const GL_TEXTURE_SWIZZLE_A: GLenum = 0x8e45;
+pub const GL_TEXTURE_SWIZZLE_RGBA: GLenum = 0x8e46;
+
+// GL_EXT_texture_swizzle
+pub const GL_TEXTURE_SWIZZLE_R_EXT: GLenum = 0x8e42;
+pub const GL_TEXTURE_SWIZZLE_G_EXT: GLenum = 0x8e43;
+pub const GL_TEXTURE_SWIZZLE_B_EXT: GLenum = 0x8e44;
+pub const GL_TEXTURE_SWIZZLE_A_EXT: GLenum = 0x8e45;
+pub const GL_TEXTURE_SWIZZLE_RGBA_EXT: GLenum = 0x8e46;

@@ -34,7 +34,10 @@ pub fn eligible(obj: &TextureObject) -> bool {
     let Some(img) = obj.image(0, obj.base_level) else { return false };
     let pot = |n: i32| n > 0 && n & (n - 1) == 0;
     let wrap_ok = |mode: GLenum, n: i32| mode == GL_CLAMP_TO_EDGE || (mode == GL_REPEAT && pot(n));
+    // A swizzled texture takes the general sampler (which applies it), so the fast one
+    // stays as it was.
     obj.target == GL_TEXTURE_2D
+        && obj.swizzle == super::object::SWIZZLE_IDENTITY
         && img.base != Base::Depth
         && img.width <= super::object::MAX_TEXTURE_SIZE
         && img.height <= super::object::MAX_TEXTURE_SIZE

@@ -273,7 +273,13 @@ pub struct TextureObject {
     pub compare_func: GLenum,
     /// GL_LUMINANCE, GL_INTENSITY or GL_ALPHA.
     pub depth_texture_mode: GLenum,
+    /// EXT_texture_swizzle: the source of each of R, G, B, A (GL_RED, GL_GREEN, GL_BLUE,
+    /// GL_ALPHA, GL_ZERO or GL_ONE), applied to the expanded texel (`texture::sample`).
+    pub swizzle: [GLenum; 4],
 }
+
+/// The swizzle that changes nothing (the initial one).
+pub const SWIZZLE_IDENTITY: [GLenum; 4] = [GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA];
 
 impl TextureObject {
     /// Take the values glTexParameter sets from `o` (glPopAttrib), leaving the images. The
@@ -298,6 +304,7 @@ impl TextureObject {
             compare_mode,
             compare_func,
             depth_texture_mode,
+            swizzle,
         } = o;
         self.min_filter = *min_filter;
         self.mag_filter = *mag_filter;
@@ -315,6 +322,7 @@ impl TextureObject {
         self.compare_mode = *compare_mode;
         self.compare_func = *compare_func;
         self.depth_texture_mode = *depth_texture_mode;
+        self.swizzle = *swizzle;
     }
 
     /// Bytes of texel storage in all its images.
@@ -348,6 +356,7 @@ impl TextureObject {
             compare_mode: GL_NONE,
             compare_func: GL_LEQUAL,
             depth_texture_mode: GL_LUMINANCE,
+            swizzle: SWIZZLE_IDENTITY,
         }
     }
 

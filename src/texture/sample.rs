@@ -495,7 +495,25 @@ fn sample_face(
         // then selects from.
         out = [out[0]; 4];
     }
-    format::expand(base.for_depth_mode(obj.depth_texture_mode), out)
+    let rgba = format::expand(base.for_depth_mode(obj.depth_texture_mode), out);
+    if obj.swizzle == super::object::SWIZZLE_IDENTITY {
+        rgba
+    } else {
+        swizzle(obj.swizzle, rgba)
+    }
+}
+
+/// EXT_texture_swizzle: each component from the expanded texel's R, G, B or A, or 0 or 1.
+/// The border color takes it too, being part of the filtered texel by then.
+pub fn swizzle(sw: [GLenum; 4], c: [f32; 4]) -> [f32; 4] {
+    sw.map(|s| match s {
+        GL_RED => c[0],
+        GL_GREEN => c[1],
+        GL_BLUE => c[2],
+        GL_ALPHA => c[3],
+        GL_ZERO => 0.0,
+        _ => 1.0,
+    })
 }
 
 /// Sample a 1D texture at s. `lambda` is log2 ρ ([`lambda`]) plus the texture unit's LOD bias;
@@ -1153,6 +1171,22 @@ mod tests {
         o.depth_texture_mode = GL_ALPHA;
         assert_eq!(sample(&o, [0.5, 0.5, 0.5], 0.0), [0.0, 0.0, 0.0, 0.5]);
         assert_eq!(o.env_base(), Some(Base::Alpha));
+    }
+
+    #[test]
+    fn swizzle_follows_the_expansion_and_takes_the_border() {
+        // LUMINANCE_ALPHA (L 0.4, A 0.8) expands to (L, L, L, A), then each output takes the
+        // named component; the border color (CLAMP_TO_BORDER, s < 0) is swizzled the same way.
+        let word = u32::from_le_bytes([102, 0, 0, 204]);
+        let mut o = object(GL_TEXTURE_2D, image(1, 1, 1, GL_LUMINANCE8_ALPHA8, vec![word]), GL_NEAREST);
+        let (l, a) = (102.0 / 255.0, 204.0 / 255.0);
+        assert!(crate::texture::fast::eligible(&o), "identity: the fast sampler's");
+        o.swizzle = [GL_ALPHA, GL_ZERO, GL_ONE, GL_RED];
+        assert!(!crate::texture::fast::eligible(&o), "swizzled: the general sampler");
+        assert_eq!(sample_2d(&o, 0.5, 0.5, 0.0), [a, 0.0, 1.0, l]);
+        (o.wrap_s, o.border_color) = (GL_CLAMP_TO_BORDER, [0.5, 0.25, 1.0, 0.75]);
+        assert_eq!(sample_2d(&o, -1.0, 0.5, 0.0), [0.75, 0.0, 1.0, 0.5]);
+        assert_eq!(swizzle([GL_BLUE, GL_GREEN, GL_RED, GL_ALPHA], [0.1, 0.2, 0.3, 0.4]), [0.3, 0.2, 0.1, 0.4]);
     }
 
     #[test]

@@ -42,7 +42,7 @@ if [ ${#INC[@]} -eq 0 ]; then
   INC=('^spec@!opengl 1\.[0-5]@'
        '^spec@(arb_multisample|arb_texture_cube_map|arb_texture_compression|arb_depth_texture|arb_occlusion_query|arb_vertex_buffer_object|arb_point_parameters|arb_texture_env_crossbar|ext_texture_env_combine|ext_fog_coord|ext_texture_lod_bias|sgis_generate_mipmap)@'
        '^spec@(ext_framebuffer_object|arb_framebuffer_object|ext_packed_depth_stencil|ext_framebuffer_blit|arb_pixel_buffer_object|arb_texture_rectangle)@'
-       '^spec@arb_point_sprite@'
+       '^spec@(arb_point_sprite|ext_texture_swizzle)@'
        '^glx@' '^security@' '^hiz@' '^object namespace pollution@')
 fi
 ARGS=()
