@@ -311,3 +311,13 @@ fn texture_npot() {
 fn texture_rectangle() {
     api_program("texture_rectangle");
 }
+
+#[test]
+fn point_sprite() {
+    api_program("point_sprite");
+}
+
+#[test]
+fn texture_swizzle() {
+    api_program("texture_swizzle");
+}

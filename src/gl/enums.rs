@@ -931,6 +931,15 @@ pub const GL_TEXTURE_BINDING_RECTANGLE_NV: GLenum = 0x84f6;
 pub const GL_PROXY_TEXTURE_RECTANGLE_NV: GLenum = 0x84f7;
 pub const GL_MAX_RECTANGLE_TEXTURE_SIZE_NV: GLenum = 0x84f8;
 
+// GL_NV_point_sprite
+pub const GL_POINT_SPRITE_NV: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_NV: GLenum = 0x8862;
+pub const GL_POINT_SPRITE_R_MODE_NV: GLenum = 0x8863;
+
+// GL_ARB_point_sprite
+pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
+
 // GL_ARB_pixel_buffer_object
 pub const GL_PIXEL_PACK_BUFFER_ARB: GLenum = 0x88eb;
 pub const GL_PIXEL_UNPACK_BUFFER_ARB: GLenum = 0x88ec;
@@ -1052,3 +1061,17 @@ pub const GL_MAP_UNSYNCHRONIZED_BIT: GLenum = 0x0020;
 pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911f;
 pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
 pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;
+
+// GL_ARB_texture_swizzle
+pub const GL_TEXTURE_SWIZZLE_R: GLenum = 0x8e42;
+pub const GL_TEXTURE_SWIZZLE_G: GLenum = 0x8e43;
+pub const GL_TEXTURE_SWIZZLE_B: GLenum = 0x8e44;
+pub const GL_TEXTURE_SWIZZLE_A: GLenum = 0x8e45;
+pub const GL_TEXTURE_SWIZZLE_RGBA: GLenum = 0x8e46;
+
+// GL_EXT_texture_swizzle
+pub const GL_TEXTURE_SWIZZLE_R_EXT: GLenum = 0x8e42;
+pub const GL_TEXTURE_SWIZZLE_G_EXT: GLenum = 0x8e43;
+pub const GL_TEXTURE_SWIZZLE_B_EXT: GLenum = 0x8e44;
+pub const GL_TEXTURE_SWIZZLE_A_EXT: GLenum = 0x8e45;
+pub const GL_TEXTURE_SWIZZLE_RGBA_EXT: GLenum = 0x8e46;
