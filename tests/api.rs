@@ -306,3 +306,8 @@ fn texture_npot() {
 fn texture_rectangle() {
     api_program("texture_rectangle");
 }
+
+#[test]
+fn s3tc() {
+    api_program("s3tc");
+}

@@ -736,7 +736,7 @@ GL_EXTENSIONS = [
     ("GL_ARB_point_parameters", 1997, "core 1.4"),
     ("GL_ARB_shadow", 2001, "core 1.4"),
     ("GL_ARB_texture_border_clamp", 2000, "core 1.3"),
-    ("GL_ARB_texture_compression", 2000, "core 1.3; generic compressed formats stored uncompressed"),
+    ("GL_ARB_texture_compression", 2000, "core 1.3; generic RGB/RGBA formats stored as S3TC in 2D/3D, as Mesa"),
     ("GL_ARB_texture_cube_map", 1999, "core 1.3"),
     ("GL_ARB_texture_env_add", 1999, "core 1.3"),
     ("GL_ARB_texture_env_combine", 2001, "core 1.3"),
@@ -794,6 +794,11 @@ GL_EXTENSIONS = [
     ("GL_EXT_texture_rectangle", 2004, "ARB_texture_rectangle's enum values (not in gl.xml)"),
     ("GL_NV_texture_rectangle", 2000, "ARB_texture_rectangle's enum values"),
     ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),
+    ("GL_EXT_texture_compression_s3tc", 2000, "DXT1/3/5 blocks, decoded once per upload: texture/s3tc.rs"),
+    ("GL_EXT_texture_compression_dxt1", 2004, "EXT_texture_compression_s3tc's DXT1 formats"),
+    ("GL_S3_s3tc", 1999, "RGB_S3TC/RGB4_S3TC as DXT1, RGBA_S3TC/RGBA4_S3TC as DXT3, as Mesa"),
+    ("GL_ANGLE_texture_compression_dxt3", 2011, "EXT_texture_compression_s3tc's DXT3 format"),
+    ("GL_ANGLE_texture_compression_dxt5", 2011, "EXT_texture_compression_s3tc's DXT5 format"),
 ]
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
@@ -803,7 +808,11 @@ UNLISTED = set()
 # Names Mesa lists that gl.xml does not have, and the registry extension with their content.
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",
                 "GL_EXT_texture_rectangle": "GL_ARB_texture_rectangle",
-                "GL_APPLE_packed_pixels": "GL_EXT_packed_pixels"}
+                "GL_APPLE_packed_pixels": "GL_EXT_packed_pixels",
+                # OpenGL ES names in gl.xml; Mesa lists them in desktop GL too.
+                "GL_EXT_texture_compression_dxt1": "GL_EXT_texture_compression_s3tc",
+                "GL_ANGLE_texture_compression_dxt3": "GL_EXT_texture_compression_s3tc",
+                "GL_ANGLE_texture_compression_dxt5": "GL_EXT_texture_compression_s3tc"}
 
 # C parameter/return types of gl.xml -> Rust (crate::gl::types and core::ffi).
 C_TO_RUST = {"void": "c_void", "GLsizeiptrARB": "GLsizeiptr", "GLintptrARB": "GLintptr",

@@ -6,6 +6,7 @@ use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
 use crate::texture::object::{check_tex_image, cube_face, target_dims, TexImage};
+use crate::texture::s3tc::{self, Dxt};
 use crate::texture::upload::{client_extent, unpack_image, ClientImage};
 use std::ffi::c_void;
 
@@ -102,9 +103,10 @@ fn proxy_image(
         height: if img.dims >= 2 { img.height - 2 * border } else { 1 },
         depth: if img.dims >= 3 { img.depth - 2 * border } else { 1 },
         border,
-        internal_format: crate::texture::format::stored_internal_format(internal),
+        internal_format: crate::texture::format::stored_internal_format(internal, img.dims),
         base,
         data: Vec::new(),
+        blocks: Vec::new(),
         stencil: None,
     });
 }
@@ -375,6 +377,10 @@ fn tex_sub_image_check(
     if x0 < 0 || y0 < 0 || z0 < 0 || x0 + sw > w || y0 + sh > h || z0 + sd > d {
         return Err(GL_INVALID_VALUE);
     }
+    if dst.dxt().is_some() {
+        // Whole blocks only (re-encoded from the new texels), as Mesa.
+        block_aligned([x0, y0], [sw, sh], [w, h])?;
+    }
     Ok((ti, face, [x0, y0, z0]))
 }
 
@@ -435,6 +441,7 @@ fn tex_sub_image_exec(
                     }
                 }
             }
+            dst.recompress_region([x0, y0, z0], [sw, sh, size[2] as usize]);
         }
         if gen {
             let _ = obj.generate_mipmaps(level);
@@ -732,7 +739,24 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
     if proxy.is_some() && img.is_none() && pname == GL_TEXTURE_INTERNAL_FORMAT {
         return Some(0.0);
     }
-    let sizes = img.map(|i| i.base.sizes()).unwrap_or_default();
+    let mut sizes = img.map(|i| i.base.sizes()).unwrap_or_default();
+    let dxt = img.and_then(|i| i.dxt());
+    if let Some(f) = dxt {
+        // S3TC: 4 bits per color component and alpha (RGBA formats), as Mesa reports.
+        let a = if f.base() == crate::texture::format::Base::Rgba { 4 } else { 0 };
+        sizes = crate::texture::format::ComponentSizes { red: 4, green: 4, blue: 4, alpha: a, ..Default::default() };
+    }
+    if pname == GL_TEXTURE_COMPRESSED_IMAGE_SIZE {
+        // Of a compressed image with blocks only: GL_INVALID_OPERATION for an uncompressed
+        // one, a missing level and proxies (which have none), as Mesa.
+        return match img.filter(|_| proxy.is_none() && dxt.is_some()) {
+            Some(i) => Some(i.blocks.len() as f32),
+            None => {
+                c.set_error(GL_INVALID_OPERATION);
+                None
+            }
+        };
+    }
     Some(match pname {
         GL_TEXTURE_WIDTH => img.map_or(0, |i| i.width + 2 * i.border) as f32,
         GL_TEXTURE_HEIGHT => img.map_or(0, |i| i.height + 2 * i.border) as f32,
@@ -749,7 +773,7 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         GL_TEXTURE_DEPTH_SIZE if img.is_some_and(|i| i.stencil.is_some()) => 24.0,
         GL_TEXTURE_DEPTH_SIZE => sizes.depth as f32,
         GL_TEXTURE_STENCIL_SIZE => img.map_or(0.0, |i| if i.stencil.is_some() { 8.0 } else { 0.0 }),
-        GL_TEXTURE_COMPRESSED => 0.0,
+        GL_TEXTURE_COMPRESSED => dxt.is_some() as i32 as f32,
         _ => {
             c.set_error(GL_INVALID_ENUM);
             return None;
@@ -1161,6 +1185,12 @@ fn copy_tex_sub_image(
     if x0 < 0 || y0 < 0 || z0 < 0 || z0 >= td as i64 || x0 + w as i64 > tw as i64 || y0 + h as i64 > th as i64 {
         return c.set_error(GL_INVALID_VALUE);
     }
+    if dst.dxt().is_some() {
+        // Whole blocks only (re-encoded from the copied texels), as Mesa.
+        if let Err(e) = block_aligned([x0, y0], [w as i64, h as i64], [tw as i64, th as i64]) {
+            return c.set_error(e);
+        }
+    }
     let has_stencil = dst.stencil.is_some();
     drop(bound);
     if base != crate::texture::format::Base::Depth && !c.read_color_or_error() {
@@ -1189,6 +1219,7 @@ fn copy_tex_sub_image(
                     }
                 }
             }
+            dst.recompress_region([x0 as usize, y0 as usize, z0 as usize], [w as usize, h as usize, 1]);
         }
         if gen {
             let _ = obj.generate_mipmaps(level);
@@ -1412,95 +1443,401 @@ pub extern "C" fn glClientActiveTexture(texture: GLenum) {
     })
 }
 
-/// Texture compression (3.8.3, GL 1.3). softgl offers no specific compressed format
-/// (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0), which the spec allows: the generic compressed
-/// internal formats of glTexImage are stored uncompressed, and glCompressedTexImage* and
-/// glCompressedTexSubImage*, which accept only specific formats, reject every format with
-/// GL_INVALID_ENUM after the target and size checks (proxy targets only for the former).
-fn compressed(c: &mut Context, dims: u32, target: GLenum, level: GLint, image_size: GLsizei, proxy_ok: bool) {
-    let known = image_target(target).is_some() || (proxy_ok && proxy_index(target).is_some());
-    if !known || target_dims(target) != Some(dims) {
-        return c.set_error(GL_INVALID_ENUM);
+/// Texture compression (3.8.3, GL 1.3) with EXT_texture_compression_s3tc's formats
+/// (texture::s3tc): glCompressedTexImage2D and glCompressedTexSubImage2D for 2D and cube map
+/// face targets (the only ones S3TC takes: glCompressedTexImage1D/3D are GL_INVALID_ENUM,
+/// glCompressedTexSubImage1D GL_INVALID_ENUM and glCompressedTexSubImage3D of a 3D texture
+/// GL_INVALID_OPERATION, as Mesa), glGetCompressedTexImage. The blocks are copied as they are
+/// (the unpack and pack state other than the buffer bindings does not apply: that is
+/// ARB_compressed_texture_pixel_storage, GL 4.2), decoded once into the texel store.
+///
+/// glCompressedTexImage2D's checks, in Mesa's order: GL_INVALID_ENUM for a target other than
+/// TEXTURE_2D, a cube face, their proxies, or a format that is not an S3TC one; the unpack
+/// buffer's range (GL_INVALID_OPERATION); GL_INVALID_VALUE for a bad level;
+/// GL_INVALID_OPERATION for a border; GL_INVALID_VALUE for an image size that is not
+/// ceil(w/4) * ceil(h/4) blocks, then the sizes as glTexImage2D checks them (a proxy that
+/// does not fit is cleared instead).
+fn compressed_tex_image_check(target: GLenum, internal: GLenum) -> Result<Dxt, GLenum> {
+    let ok_target = matches!(target, GL_TEXTURE_2D | GL_PROXY_TEXTURE_2D | GL_PROXY_TEXTURE_CUBE_MAP)
+        || cube_face(target).is_some();
+    if !ok_target {
+        return Err(GL_INVALID_ENUM);
     }
-    if level < 0 || image_size < 0 {
-        return c.set_error(GL_INVALID_VALUE);
+    Dxt::from_enum(internal).ok_or(GL_INVALID_ENUM)
+}
+
+/// Whether `image_size` is the byte count of a w x h image of `fmt` (a negative one never is).
+fn size_matches(fmt: Dxt, w: GLsizei, h: GLsizei, image_size: GLsizei) -> bool {
+    image_size >= 0 && fmt.image_bytes(w as i64, h as i64, 1) == Some(image_size as usize)
+}
+
+/// The level, border and image-size checks of glCompressedTexImage2D (after the unpack
+/// buffer's; see [`compressed_tex_image_check`]).
+fn compressed_level_checks(
+    fmt: Dxt,
+    level: GLint,
+    w: GLsizei,
+    h: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+) -> Result<(), GLenum> {
+    if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
+        return Err(GL_INVALID_VALUE);
     }
-    c.set_error(GL_INVALID_ENUM)
+    if border != 0 {
+        return Err(GL_INVALID_OPERATION);
+    }
+    if !size_matches(fmt, w, h, image_size) {
+        return Err(GL_INVALID_VALUE);
+    }
+    Ok(())
+}
+
+/// The sizes as glTexImage2D checks them for `target` (level limit, cube faces square):
+/// GL_INVALID_VALUE.
+fn compressed_dims_check(fmt: Dxt, target: GLenum, level: GLint, w: GLsizei, h: GLsizei) -> Result<(), GLenum> {
+    let img = ClientImage { dims: 2, width: w, height: h, depth: 1, format: GL_RGBA, ty: GL_UNSIGNED_BYTE };
+    check_tex_image(target, level, fmt.gl_enum(), 0, &img).map(|_| ())
+}
+
+/// glCompressedTexImage2D after the target, format and unpack-buffer checks, with the blocks
+/// (None: undefined contents, a NULL pointer without an unpack buffer).
+#[allow(clippy::too_many_arguments)]
+fn compressed_tex_image_exec(
+    c: &mut Context,
+    fmt: Dxt,
+    target: GLenum,
+    level: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    blocks: Option<&[u8]>,
+) {
+    if let Err(e) = compressed_level_checks(fmt, level, width, height, border, image_size) {
+        return c.set_error(e);
+    }
+    if let Some(pi) = proxy_index(target) {
+        // A size that does not fit clears the proxy level, with no error (3.8.1).
+        let real = if target == GL_PROXY_TEXTURE_CUBE_MAP { GL_TEXTURE_CUBE_MAP_POSITIVE_X } else { GL_TEXTURE_2D };
+        let fits = compressed_dims_check(fmt, real, level, width, height).is_ok();
+        c.state.texture.proxies[pi][level as usize] = fits.then(|| TexImage {
+            width,
+            height,
+            depth: 1,
+            border: 0,
+            internal_format: fmt.gl_enum(),
+            base: fmt.base(),
+            data: Vec::new(),
+            blocks: Vec::new(),
+            stencil: None,
+        });
+        return;
+    }
+    if let Err(e) = compressed_dims_check(fmt, target, level, width, height) {
+        return c.set_error(e);
+    }
+    let Some((ti, face)) = image_target_dims(target, 2) else { return c.set_error(GL_INVALID_ENUM) };
+    let n = image_size as usize;
+    let mut stored = Vec::new();
+    if stored.try_reserve_exact(n).is_err() {
+        return c.set_error(GL_OUT_OF_MEMORY);
+    }
+    match blocks {
+        Some(b) => stored.extend_from_slice(&b[..n]),
+        None => stored.resize(n, 0),
+    }
+    let data = match s3tc::decode_image(fmt, &stored, width as usize, height as usize, 1) {
+        Ok(d) => d,
+        Err(e) => return c.set_error(e),
+    };
+    let image = TexImage {
+        width,
+        height,
+        depth: 1,
+        border: 0,
+        internal_format: fmt.gl_enum(),
+        base: fmt.base(),
+        data,
+        blocks: stored,
+        stencil: None,
+    };
+    let name = c.fbo_before_bound_texture(ti);
+    let err = {
+        let mut obj = c.state.texture.bound_mut(ti);
+        obj.set_image(face, level, Some(image));
+        if obj.generate_mipmap && level == obj.base_level {
+            obj.generate_mipmaps(level).err()
+        } else {
+            None
+        }
+    };
+    if let Some(e) = err {
+        c.set_error(e);
+    }
+    c.fbo_after_texture(name);
+    c.invalidate();
+}
+
+/// The blocks of a compressed command: `n` bytes at `data`, or in the unpack buffer at that
+/// offset (its range and mapping checked: GL_INVALID_OPERATION). Ok(None) for a NULL pointer
+/// without an unpack buffer.
+///
+/// # Safety
+/// `data` is NULL, an offset into the bound unpack buffer, or points to `n` readable bytes.
+unsafe fn compressed_bytes(c: &Context, data: *const c_void, n: usize) -> Result<Option<Vec<u8>>, GLenum> {
+    let unpack = c.state.unpack;
+    // SAFETY: forwarded caller contract.
+    let b = unsafe { super::pbo::unpack_bytes(c, &unpack, data, n) }?;
+    let Some(b) = b else { return Ok(None) };
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| GL_OUT_OF_MEMORY)?;
+    v.extend_from_slice(&b);
+    Ok(Some(v))
 }
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub extern "C" fn glCompressedTexImage1D(
-    target: GLenum,
-    level: GLint,
+    _target: GLenum,
+    _level: GLint,
     _internal: GLenum,
     _width: GLsizei,
     _border: GLint,
-    image_size: GLsizei,
+    _image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 1, target, level, image_size, true))
+    // No 1D target takes a compressed format (S3TC is 2D-only), as Mesa: GL_INVALID_ENUM
+    // before anything else. Compiled into a display list like the other image commands.
+    with_ctx_list_outside(move |c| c.set_error(GL_INVALID_ENUM))
 }
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexImage2D(
+pub unsafe extern "C" fn glCompressedTexImage2D(
     target: GLenum,
     level: GLint,
-    _internal: GLenum,
-    _width: GLsizei,
-    _height: GLsizei,
-    _border: GLint,
+    internal: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
     image_size: GLsizei,
-    _data: *const c_void,
+    data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 2, target, level, image_size, true))
+    let pre = compressed_tex_image_check(target, internal);
+    if proxy_index(target).is_some() {
+        // Proxy queries execute immediately, also while a list is compiled (5.4).
+        return with_ctx_outside(|c| match pre {
+            Err(e) => c.set_error(e),
+            Ok(f) => compressed_tex_image_exec(c, f, target, level, width, height, border, image_size, None),
+        });
+    }
+    let run = move |c: &mut Context, bytes: &Result<Option<Vec<u8>>, GLenum>| match (pre, bytes) {
+        (Err(e), _) => c.set_error(e),
+        (Ok(_), Err(e)) => c.set_error(*e),
+        (Ok(f), Ok(b)) => {
+            compressed_tex_image_exec(c, f, target, level, width, height, border, image_size, b.as_deref())
+        }
+    };
+    // The bytes are read only for a command whose image size is the format's for its
+    // dimensions, so a wrong image_size never makes softgl read past the caller's memory.
+    let bytes = with_ctx(|c| match pre {
+        Ok(f) if size_matches(f, width, height, image_size) || c.state.unpack.buffer != 0 => {
+            // SAFETY: forwarded caller contract: image_size bytes at `data` (checked to be the
+            // format's size for these dimensions), or an unpack-buffer offset.
+            Some(unsafe { compressed_bytes(c, data, image_size.max(0) as usize) })
+        }
+        _ => Some(Ok(None)),
+    })
+    .unwrap_or(Ok(None));
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            run(c, &bytes)
+        });
+    }
+    with_ctx_list_outside(move |c| run(c, &bytes))
 }
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub extern "C" fn glCompressedTexImage3D(
-    target: GLenum,
-    level: GLint,
+    _target: GLenum,
+    _level: GLint,
     _internal: GLenum,
     _width: GLsizei,
     _height: GLsizei,
     _depth: GLsizei,
     _border: GLint,
-    image_size: GLsizei,
+    _image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 3, target, level, image_size, true))
+    // S3TC takes no 3D target (Mesa: GL_INVALID_ENUM, proxies too); softgl has no other
+    // specific compressed format.
+    with_ctx_list_outside(move |c| c.set_error(GL_INVALID_ENUM))
+}
+
+/// glCompressedTexSubImage2D's checks, in Mesa's order: GL_INVALID_ENUM for a target other
+/// than TEXTURE_2D or a cube face; GL_INVALID_OPERATION for a format that is not an S3TC
+/// one; GL_INVALID_VALUE for a bad level, a negative size, an image size that is not the
+/// region's blocks; GL_INVALID_OPERATION without an image at the level or for a format other
+/// than the image's; GL_INVALID_VALUE for a region outside the image; GL_INVALID_OPERATION for
+/// offsets that are not multiples of 4 or sizes that are not, except where the region reaches
+/// the image's edge. Returns (binding index, face, format).
+fn compressed_sub_check(
+    c: &Context,
+    target: GLenum,
+    level: GLint,
+    off: [i32; 2],
+    size: [i32; 2],
+    format: GLenum,
+    image_size: GLsizei,
+) -> Result<(usize, usize, Dxt), GLenum> {
+    let (ti, face) = image_target_dims(target, 2).ok_or(GL_INVALID_ENUM)?;
+    if ti == crate::context::texture::RECT {
+        return Err(GL_INVALID_ENUM);
+    }
+    let fmt = Dxt::from_enum(format).ok_or(GL_INVALID_OPERATION)?;
+    if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
+        return Err(GL_INVALID_VALUE);
+    }
+    if !size_matches(fmt, size[0], size[1], image_size) {
+        return Err(GL_INVALID_VALUE);
+    }
+    let bound = c.state.texture.bound(ti);
+    let img = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
+    if img.internal_format != format {
+        return Err(GL_INVALID_OPERATION);
+    }
+    let (x0, y0) = (off[0] as i64, off[1] as i64);
+    let (w, h) = (img.width as i64, img.height as i64);
+    if x0 < 0 || y0 < 0 || x0 + size[0] as i64 > w || y0 + size[1] as i64 > h {
+        return Err(GL_INVALID_VALUE);
+    }
+    block_aligned([x0, y0], [size[0] as i64, size[1] as i64], [w, h])?;
+    Ok((ti, face, fmt))
+}
+
+/// The S3TC block rule for a sub-image region of an image of `dims` texels: offsets
+/// multiples of 4, sizes too except where the region ends at the image's edge
+/// (GL_INVALID_OPERATION otherwise, EXT_texture_compression_s3tc).
+fn block_aligned(off: [i64; 2], size: [i64; 2], dims: [i64; 2]) -> Result<(), GLenum> {
+    let b = s3tc::BLOCK as i64;
+    for k in 0..2 {
+        if off[k] % b != 0 || (size[k] % b != 0 && off[k] + size[k] != dims[k]) {
+            return Err(GL_INVALID_OPERATION);
+        }
+    }
+    Ok(())
+}
+
+/// glCompressedTexSubImage2D after its checks: replace the region's blocks and decode them.
+#[allow(clippy::too_many_arguments)]
+fn compressed_sub_exec(
+    c: &mut Context,
+    target: GLenum,
+    level: GLint,
+    off: [i32; 2],
+    size: [i32; 2],
+    format: GLenum,
+    image_size: GLsizei,
+    bytes: Option<&[u8]>,
+) {
+    let (ti, face, fmt) = match compressed_sub_check(c, target, level, off, size, format, image_size) {
+        Ok(r) => r,
+        Err(e) => return c.set_error(e),
+    };
+    let Some(src) = bytes else { return };
+    if size.contains(&0) {
+        return;
+    }
+    let name = c.fbo_before_bound_texture(ti);
+    {
+        let mut obj = c.state.texture.bound_mut(ti);
+        let gen = obj.generate_mipmap && level == obj.base_level;
+        if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
+            let bb = fmt.block_bytes();
+            let (bw, sbw) = ((dst.width as usize).div_ceil(4), (size[0] as usize).div_ceil(4));
+            let (bx0, by0) = (off[0] as usize / 4, off[1] as usize / 4);
+            for j in 0..(size[1] as usize).div_ceil(4) {
+                let at = ((by0 + j) * bw + bx0) * bb;
+                dst.blocks[at..at + sbw * bb].copy_from_slice(&src[j * sbw * bb..(j + 1) * sbw * bb]);
+            }
+            let dims = [dst.width as usize, dst.height as usize, 1];
+            let (o, sz) = ([off[0] as usize, off[1] as usize, 0], [size[0] as usize, size[1] as usize, 1]);
+            s3tc::decode_region(fmt, &dst.blocks, &mut dst.data, dims, o, sz);
+        }
+        if gen {
+            let _ = obj.generate_mipmaps(level);
+        }
+    }
+    c.fbo_after_texture(name);
+    c.invalidate();
 }
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub extern "C" fn glCompressedTexSubImage1D(
-    target: GLenum,
-    level: GLint,
+    _target: GLenum,
+    _level: GLint,
     _x: GLint,
     _width: GLsizei,
     _format: GLenum,
-    image_size: GLsizei,
+    _image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 1, target, level, image_size, false))
+    // No 1D image is compressed (S3TC is 2D-only): GL_INVALID_ENUM, as Mesa.
+    with_ctx_list_outside(move |c| c.set_error(GL_INVALID_ENUM))
 }
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexSubImage2D(
+pub unsafe extern "C" fn glCompressedTexSubImage2D(
     target: GLenum,
     level: GLint,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
     image_size: GLsizei,
-    _data: *const c_void,
+    data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 2, target, level, image_size, false))
+    let (off, size) = ([x, y], [width, height]);
+    let run = move |c: &mut Context, bytes: &Result<Option<Vec<u8>>, GLenum>| match bytes {
+        Err(e) => {
+            // The checks' error first; the unpack buffer's only for a command that passes.
+            match compressed_sub_check(c, target, level, off, size, format, image_size) {
+                Err(e2) => c.set_error(e2),
+                Ok(_) => c.set_error(*e),
+            }
+        }
+        Ok(b) => compressed_sub_exec(c, target, level, off, size, format, image_size, b.as_deref()),
+    };
+    let bytes = with_ctx(|c| {
+        // Executed now: read only for a command that passes every check. Compiled: the image
+        // is checked at execution, so copy whenever the size is the region's (5.4).
+        let ok = if c.lists.compiling.is_some() {
+            Dxt::from_enum(format).is_some_and(|f| size_matches(f, width, height, image_size))
+        } else {
+            compressed_sub_check(c, target, level, off, size, format, image_size).is_ok()
+        };
+        if ok {
+            // SAFETY: forwarded caller contract: image_size bytes at `data`, checked to be the
+            // region's block bytes, or an unpack-buffer offset.
+            Some(unsafe { compressed_bytes(c, data, image_size as usize) })
+        } else {
+            Some(Ok(None))
+        }
+    })
+    .unwrap_or(Ok(None));
+    if !compiling() {
+        return with_ctx_outside(|c| {
+            c.state_command();
+            run(c, &bytes)
+        });
+    }
+    with_ctx_list_outside(move |c| run(c, &bytes))
 }
 
 #[no_mangle]
@@ -1515,23 +1852,50 @@ pub extern "C" fn glCompressedTexSubImage3D(
     _height: GLsizei,
     _depth: GLsizei,
     _format: GLenum,
-    image_size: GLsizei,
+    _image_size: GLsizei,
     _data: *const c_void,
 ) {
-    with_ctx_list_outside(move |c| compressed(c, 3, target, level, image_size, false))
-}
-
-/// glGetCompressedTexImage: no stored image is compressed, so GL_INVALID_OPERATION once the
-/// target and level are valid (3.8.3 / 6.1.4).
-#[no_mangle]
-pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *mut c_void) {
-    with_ctx_outside(|c| {
-        if image_target(target).is_none() {
+    // A 3D texture (the only 3D target) takes no compressed sub-image: S3TC's 3D images
+    // exist only through the generic formats, and Mesa answers GL_INVALID_OPERATION for
+    // them; any other target is GL_INVALID_ENUM.
+    with_ctx_list_outside(move |c| {
+        if target != GL_TEXTURE_3D {
             return c.set_error(GL_INVALID_ENUM);
         }
+        let _ = level;
+        c.set_error(GL_INVALID_OPERATION)
+    })
+}
+
+/// glGetCompressedTexImage: the image's blocks as they were given (or encoded), written to
+/// `img` or at that offset into the pixel pack buffer (its range checked:
+/// GL_INVALID_OPERATION). GL_INVALID_ENUM for a target that is not an image target (proxies,
+/// GL_TEXTURE_CUBE_MAP), GL_INVALID_VALUE for a bad level or one without an image (Mesa),
+/// GL_INVALID_OPERATION for an uncompressed image.
+#[no_mangle]
+pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut c_void) {
+    with_ctx_outside(|c| {
+        let Some((ti, face)) = image_target(target) else { return c.set_error(GL_INVALID_ENUM) };
         if !(0..crate::texture::object::MAX_LEVELS as i32).contains(&level) {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.set_error(GL_INVALID_OPERATION)
+        c.fbo_before_bound_texture(ti);
+        let bound = c.state.texture.bound(ti);
+        let Some(image) = bound.image(face, level) else { return c.set_error(GL_INVALID_VALUE) };
+        if image.dxt().is_none() {
+            return c.set_error(GL_INVALID_OPERATION);
+        }
+        let blocks = &image.blocks;
+        let pack = c.state.pack;
+        let dst = match super::pbo::pack_ptr(&mut c.buffers, &pack, img, blocks.len()) {
+            Ok(p) => p,
+            Err(e) => return c.set_error(e),
+        };
+        if dst.is_null() || blocks.is_empty() {
+            return;
+        }
+        // SAFETY: the caller provides GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes at `img`
+        // (glGetCompressedTexImage contract), or `pack_ptr` checked them in the pack buffer.
+        unsafe { std::ptr::copy_nonoverlapping(blocks.as_ptr(), dst, blocks.len()) };
     })
 }

@@ -136,6 +136,7 @@ pub fn renderbuffer_format(internal: GLenum) -> Option<Renderable> {
         | GL_COMPRESSED_INTENSITY
         | GL_COMPRESSED_RGB
         | GL_COMPRESSED_RGBA => None,
+        f if crate::texture::s3tc::Dxt::from_enum(f).is_some() => None,
         f => color_of_base(base_format(f)?),
     }
 }
@@ -151,7 +152,9 @@ pub fn texture_renderable(img: &TexImage) -> Option<Renderable> {
             | GL_COMPRESSED_INTENSITY
             | GL_COMPRESSED_RGB
             | GL_COMPRESSED_RGBA
-    ) {
+    ) || img.dxt().is_some()
+    {
+        // Compressed images are not color-renderable (FRAMEBUFFER_INCOMPLETE_ATTACHMENT, as Mesa).
         return None;
     }
     match img.base {
@@ -1293,6 +1296,7 @@ mod tests {
                 internal_format: internal,
                 base,
                 data: vec![0; (w * h) as usize],
+                blocks: Vec::new(),
                 stencil: None,
             }
         };

@@ -201,8 +201,12 @@ impl Context {
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
             GL_MAX_TEXTURE_UNITS => return one(crate::base::limits::MAX_UNITS as i64),
-            GL_NUM_COMPRESSED_TEXTURE_FORMATS => return one(0),
-            GL_COMPRESSED_TEXTURE_FORMATS => Int(Vec::new()),
+            // The S3TC formats Mesa lists: not RGBA_DXT1, whose transparent texels turn black
+            // (Mesa and NVIDIA leave it out of the general-purpose list).
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => return one(crate::texture::s3tc::LISTED_FORMATS.len() as i64),
+            GL_COMPRESSED_TEXTURE_FORMATS => {
+                Int(crate::texture::s3tc::LISTED_FORMATS.iter().map(|&f| f as i64).collect())
+            }
             GL_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.texture.active) as i64),
             GL_CLIENT_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.arrays.client_active) as i64),
             cap if super::texture::UNIT_CAPS.contains(&cap) => Bool(vec![st.texture.unit().enabled(cap)]),

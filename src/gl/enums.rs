@@ -868,6 +868,14 @@ pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
 pub const GL_MAX_SHININESS_NV: GLenum = 0x8504;
 pub const GL_MAX_SPOT_EXPONENT_NV: GLenum = 0x8505;
 
+// GL_S3_s3tc
+pub const GL_RGB_S3TC: GLenum = 0x83a0;
+pub const GL_RGB4_S3TC: GLenum = 0x83a1;
+pub const GL_RGBA_S3TC: GLenum = 0x83a2;
+pub const GL_RGBA4_S3TC: GLenum = 0x83a3;
+pub const GL_RGBA_DXT5_S3TC: GLenum = 0x83a4;
+pub const GL_RGBA4_DXT5_S3TC: GLenum = 0x83a5;
+
 // GL_EXT_framebuffer_object
 pub const GL_INVALID_FRAMEBUFFER_OPERATION_EXT: GLenum = 0x0506;
 pub const GL_MAX_RENDERBUFFER_SIZE_EXT: GLenum = 0x84e8;
@@ -920,6 +928,12 @@ pub const GL_RENDERBUFFER_BLUE_SIZE_EXT: GLenum = 0x8d52;
 pub const GL_RENDERBUFFER_ALPHA_SIZE_EXT: GLenum = 0x8d53;
 pub const GL_RENDERBUFFER_DEPTH_SIZE_EXT: GLenum = 0x8d54;
 pub const GL_RENDERBUFFER_STENCIL_SIZE_EXT: GLenum = 0x8d55;
+
+// GL_EXT_texture_compression_s3tc
+pub const GL_COMPRESSED_RGB_S3TC_DXT1_EXT: GLenum = 0x83f0;
+pub const GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: GLenum = 0x83f1;
+pub const GL_COMPRESSED_RGBA_S3TC_DXT3_EXT: GLenum = 0x83f2;
+pub const GL_COMPRESSED_RGBA_S3TC_DXT5_EXT: GLenum = 0x83f3;
 
 // GL_EXT_texture_env_dot3
 pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;

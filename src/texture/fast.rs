@@ -446,6 +446,7 @@ mod tests {
             internal_format: GL_RGBA8,
             base: base_format(GL_RGBA8).unwrap(),
             data,
+            blocks: Vec::new(),
             stencil: None,
         };
         let mut o = TextureObject::new(GL_TEXTURE_2D);

@@ -60,6 +60,8 @@ pub fn base_format(internal: GLenum) -> Option<Base> {
         }
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16
         | GL_COMPRESSED_RGBA => Base::Rgba,
+        // EXT_texture_compression_s3tc, S3_s3tc (texture::s3tc).
+        f if super::s3tc::Dxt::from_enum(f).is_some() => super::s3tc::Dxt::from_enum(f)?.base(),
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => Base::Depth,
         // EXT_packed_depth_stencil: sampled as depth textures; the stencil values live beside
         // the depth texels (`TexImage::stencil`).
@@ -68,11 +70,16 @@ pub fn base_format(internal: GLenum) -> Option<Base> {
     })
 }
 
-/// GL_TEXTURE_INTERNAL_FORMAT of an image specified with `internal`: what the application
-/// passed, except that a generic compressed format, which softgl stores uncompressed, becomes
-/// its base internal format (3.8.3: "If no specific compressed format is available,
-/// internalformat is instead replaced by the corresponding base internal format"), as in Mesa.
-pub fn stored_internal_format(internal: GLenum) -> GLenum {
+/// GL_TEXTURE_INTERNAL_FORMAT of an image specified with `internal` in a `dims`-dimensional
+/// target: the S3TC format it is stored in when it is one or a generic format that maps to
+/// one (`s3tc::Dxt::for_internal`, as Mesa reports); otherwise what the application passed,
+/// except that a generic compressed format, which softgl stores uncompressed, becomes its base
+/// internal format (3.8.3: "If no specific compressed format is available, internalformat is
+/// instead replaced by the corresponding base internal format"), as in Mesa.
+pub fn stored_internal_format(internal: GLenum, dims: u32) -> GLenum {
+    if let Some(f) = super::s3tc::Dxt::for_internal(internal, dims) {
+        return f.gl_enum();
+    }
     match internal {
         GL_COMPRESSED_ALPHA
         | GL_COMPRESSED_LUMINANCE
@@ -222,11 +229,17 @@ mod tests {
             (GL_COMPRESSED_RGB, GL_RGB),
             (GL_COMPRESSED_RGBA, GL_RGBA),
         ];
+        // In 1D targets every generic format is stored uncompressed (Mesa compresses none).
         for (g, b) in generic {
-            assert_eq!(stored_internal_format(g), b);
+            assert_eq!(stored_internal_format(g, 1), b);
         }
+        // In 2D, GL_COMPRESSED_RGB/RGBA pick S3TC formats, as Mesa; the others stay generic.
+        assert_eq!(stored_internal_format(GL_COMPRESSED_RGB, 2), GL_COMPRESSED_RGB_S3TC_DXT1_EXT);
+        assert_eq!(stored_internal_format(GL_COMPRESSED_RGBA, 3), GL_COMPRESSED_RGBA_S3TC_DXT5_EXT);
+        assert_eq!(stored_internal_format(GL_COMPRESSED_ALPHA, 2), GL_ALPHA);
+        assert_eq!(stored_internal_format(GL_RGBA_S3TC, 2), GL_COMPRESSED_RGBA_S3TC_DXT3_EXT);
         for f in [1, 3, GL_RGB5, GL_LUMINANCE12_ALPHA4, GL_DEPTH_COMPONENT16, GL_RGBA] {
-            assert_eq!(stored_internal_format(f), f);
+            assert_eq!(stored_internal_format(f, 2), f);
         }
     }
 

@@ -6,6 +6,8 @@
 //!   RGBA.
 //! - [`upload`]: client image data to the store (glTexImage's unpacking) and back
 //!   (glGetTexImage's packing).
+//! - [`s3tc`]: the S3TC/DXTn block formats: decoding blocks into the store, a simple
+//!   encoder for uploads of uncompressed data.
 //! - [`object`]: texture objects, their images and parameters, image checks, completeness,
 //!   mipmap generation.
 //! - [`sample`]: wrap modes, filters, level selection, cube faces, depth comparison.
@@ -20,6 +22,7 @@ pub mod env;
 pub mod fast;
 pub mod format;
 pub mod object;
+pub mod s3tc;
 pub mod sample;
 pub mod upload;
 

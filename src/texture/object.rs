@@ -12,6 +12,7 @@
 //!   512, [`MAX_CUBE_MAP_TEXTURE_SIZE`] 4096; level n may be at most max >> n (plus border).
 
 use super::format::{base_format, Base};
+use super::s3tc::Dxt;
 use super::upload::{self, alloc_texels, ClientImage};
 use crate::context::PixelStore;
 use crate::gl::*;
@@ -115,6 +116,17 @@ pub fn check_tex_image(
         return Err(GL_INVALID_OPERATION);
     }
     upload::check_format_for_base(img.format, base)?;
+    // A specific S3TC format (EXT_texture_compression_s3tc): 2D and cube map targets only
+    // (GL_INVALID_ENUM for 1D, 3D and rectangle ones, as Mesa), and no border
+    // (GL_INVALID_OPERATION, as Mesa in desktop GL).
+    if Dxt::from_enum(internal).is_some() {
+        if img.dims != 2 || rect {
+            return Err(GL_INVALID_ENUM);
+        }
+        if border != 0 {
+            return Err(GL_INVALID_OPERATION);
+        }
+    }
     Ok(base)
 }
 
@@ -130,10 +142,14 @@ pub struct TexImage {
     /// width + 2 * border.
     pub border: i32,
     /// GL_TEXTURE_INTERNAL_FORMAT: as the application passed it, generic compressed formats
-    /// replaced by their base ([`super::format::stored_internal_format`]).
+    /// replaced by their base or the S3TC format they are stored in
+    /// ([`super::format::stored_internal_format`]).
     pub internal_format: GLenum,
     pub base: Base,
     pub data: Vec<u32>,
+    /// An S3TC image's blocks ([`super::s3tc`]), of which `data` is the decoding; empty for
+    /// every other image (and for proxies, which have no texels).
+    pub blocks: Vec<u8>,
     /// The stencil values of a DEPTH_STENCIL image (EXT_packed_depth_stencil), one per texel
     /// in the order of `data`; None for every other format.
     pub stencil: Option<Vec<u8>>,
@@ -178,16 +194,18 @@ impl TexImage {
             GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => Some(upload::depth_stencil::unpack_stencil(src, &inner, &st)?),
             _ => None,
         };
-        Ok(TexImage {
+        TexImage {
             width: inner.width,
             height: inner.height,
             depth: inner.depth,
             border: b,
-            internal_format: super::format::stored_internal_format(internal),
+            internal_format: super::format::stored_internal_format(internal, img.dims),
             base,
             data,
+            blocks: Vec::new(),
             stencil,
-        })
+        }
+        .compressed()
     }
 
     /// An image of `img`'s size (border included, as for [`TexImage::from_client`]) whose
@@ -223,16 +241,51 @@ impl TexImage {
             }
             _ => None,
         };
-        Ok(TexImage {
+        TexImage {
             width: w,
             height: h,
             depth: d,
             border: b,
-            internal_format: super::format::stored_internal_format(internal),
+            internal_format: super::format::stored_internal_format(internal, img.dims),
             base,
             data,
+            blocks: Vec::new(),
             stencil,
-        })
+        }
+        .compressed()
+    }
+
+    /// The S3TC format of a compressed image (its internal format names it).
+    #[inline]
+    pub fn dxt(&self) -> Option<Dxt> {
+        Dxt::from_enum(self.internal_format)
+    }
+
+    /// An image whose internal format is an S3TC one, made from uncompressed texels: encode
+    /// them into blocks and replace them by the blocks' decoding, so sampling sees what
+    /// glGetCompressedTexImage returns (as Mesa, which stores only the blocks). Other images
+    /// are returned unchanged.
+    pub fn compressed(mut self) -> Result<TexImage, GLenum> {
+        if let Some(fmt) = self.dxt() {
+            let (w, h, d) = (self.width as usize, self.height as usize, self.depth as usize);
+            self.blocks = super::s3tc::encode_image(fmt, &self.data, w, h, d)?;
+            super::s3tc::decode_region(fmt, &self.blocks, &mut self.data, [w, h, d], [0; 3], [w, h, d]);
+        }
+        Ok(self)
+    }
+
+    /// After texels of the region at `off` of size `size` changed in a compressed image:
+    /// re-encode the blocks covering it and decode them back (offsets are block-aligned and
+    /// the region ends at a block boundary or the image edge: the sub-image checks require
+    /// it). Nothing for an uncompressed image.
+    pub fn recompress_region(&mut self, off: [usize; 3], size: [usize; 3]) {
+        let Some(fmt) = self.dxt() else { return };
+        if size.contains(&0) || self.blocks.is_empty() {
+            return;
+        }
+        let dims = [self.width as usize, self.height as usize, self.depth as usize];
+        super::s3tc::encode_region(fmt, &self.data, &mut self.blocks, dims, off, size);
+        super::s3tc::decode_region(fmt, &self.blocks, &mut self.data, dims, off, size);
     }
 
     /// The stored word at (x, y, z), which must be inside the image.
@@ -496,7 +549,7 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
             }
         }
     }
-    Ok(TexImage {
+    TexImage {
         width: w,
         height: h,
         depth: d,
@@ -504,6 +557,7 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
         internal_format: src.internal_format,
         base: src.base,
         data,
+        blocks: Vec::new(),
         // A depth/stencil image's stencil indices are not averaged: each texel takes the
         // first of its block (GL leaves the generated stencil of such images undefined).
         stencil: src.stencil.as_ref().map(|s| {
@@ -518,7 +572,9 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
             }
             out
         }),
-    })
+    }
+    // A compressed level's mipmaps are compressed too (as Mesa's): encoded from the average.
+    .compressed()
 }
 
 #[cfg(test)]
@@ -535,6 +591,7 @@ mod tests {
             internal_format: internal,
             base,
             data: vec![word; (w * h * d) as usize],
+            blocks: Vec::new(),
             stencil: None,
         }
     }

@@ -614,7 +614,17 @@ mod tests {
 
     fn image(w: i32, h: i32, d: i32, internal: GLenum, data: Vec<u32>) -> TexImage {
         let base = base_format(internal).unwrap();
-        TexImage { width: w, height: h, depth: d, border: 0, internal_format: internal, base, data, stencil: None }
+        TexImage {
+            width: w,
+            height: h,
+            depth: d,
+            border: 0,
+            internal_format: internal,
+            base,
+            data,
+            blocks: Vec::new(),
+            stencil: None,
+        }
     }
 
     fn random_image(w: i32, h: i32, d: i32, seed: &mut u64) -> TexImage {
