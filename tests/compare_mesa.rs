@@ -46,6 +46,10 @@ const LINE_SCENE_ALLOWANCE: &[(&str, usize)] =
 /// pixel off by more than 1 lies on that quad, measured 98.28% within +-1, max diff 3.
 const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 96.5, 2), ("glu_scene", 98.0, 0)];
 
+/// Scenes that must be identical to llvmpipe's: s3tc_decode shows decoded S3TC texels one per
+/// pixel (NEAREST), so any difference is the decoder's (measured: 100% exact).
+const EXACT_SCENES: &[&str] = &["s3tc_decode"];
+
 /// RGB only: alpha is not compared.
 const CHANNELS: usize = 3;
 
@@ -114,6 +118,9 @@ fn scenes_match_mesa_llvmpipe() {
             .map_or(0, |&(_, k)| k)
             .max(lod.map_or(0, |&(_, _, k)| k));
         let min_pct = lod.map_or(MIN_PCT_WITHIN1, |&(_, p, _)| p);
+        if EXACT_SCENES.contains(&name.as_str()) && stats.pct_exact() < 100.0 {
+            failures.push(format!("{name}: {stats}: must be identical to llvmpipe's"));
+        }
         if stats.pct_within1() < min_pct || over > allowed {
             failures.push(format!(
                 "{name}: {stats}, {over} pixels off by more than {MAX_DIFF} (need >= {min_pct}% within +-1, at most {allowed} pixels off by more than {MAX_DIFF})"
