@@ -718,10 +718,12 @@ static void delete_case(void) {
  * too large clears the proxy level (width reads 0; softgl's internal format too, Mesa's reads
  * GL_RGBA) without an error;
  * a bad internalformat on a proxy is still GL_INVALID_VALUE. [MUST]
- * (compressed) 3.8.3 with no specific compressed formats: GL_NUM_COMPRESSED_TEXTURE_FORMATS
- * is 0, glCompressedTexImage2D gives GL_INVALID_ENUM for any internalformat,
- * glGetCompressedTexImage gives GL_INVALID_OPERATION, and GL_COMPRESSED_RGB is accepted by
- * glTexImage2D and samples like GL_RGB. [MUST] */
+ * (compressed) 3.8.3: GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0 without a specific compressed
+ * format, at least the three S3TC ones Mesa lists with EXT_texture_compression_s3tc;
+ * glCompressedTexImage2D gives GL_INVALID_ENUM for a generic internalformat, and for S3TC
+ * DXT1 unless the extension is listed; glGetCompressedTexImage of an uncompressed image gives
+ * GL_INVALID_OPERATION, and GL_COMPRESSED_RGB is accepted by glTexImage2D and samples like
+ * GL_RGB (within 8 when compressed). [MUST] */
 static void proxy_compressed_cases(void) {
     hc_result r;
     hc_res_init(&r, "proxy-textures");
@@ -747,15 +749,17 @@ static void proxy_compressed_cases(void) {
     hc_must(&r, glGetError() == GL_INVALID_VALUE, "bad internalformat on a proxy is INVALID_VALUE");
     report(&r);
 
-    hc_res_init(&r, "no-compressed-formats");
+    hc_res_init(&r, "compressed-formats");
     GLint n = -1;
+    int s3tc = strstr((const char *)glGetString(GL_EXTENSIONS), "GL_EXT_texture_compression_s3tc ") != NULL;
     glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &n);
-    hc_must(&r, n == 0, "GL_NUM_COMPRESSED_TEXTURE_FORMATS");
+    hc_extra(&r, "\"s3tc\":%d,\"formats\":%d", s3tc, n);
+    hc_must(&r, s3tc ? n >= 3 : n == 0, "GL_NUM_COMPRESSED_TEXTURE_FORMATS");
     unsigned char blk[64] = {0};
     glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 4, 4, 0, 8, blk);
     hc_must(&r, glGetError() == GL_INVALID_ENUM, "glCompressedTexImage2D with a generic format");
-    glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x83F0 /* S3TC DXT1, not offered */, 4, 4, 0, 8, blk);
-    hc_must(&r, glGetError() == GL_INVALID_ENUM, "glCompressedTexImage2D with an unsupported format");
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x83F0 /* S3TC DXT1 */, 4, 4, 0, 8, blk);
+    hc_must(&r, glGetError() == (s3tc ? GL_NO_ERROR : GL_INVALID_ENUM), "glCompressedTexImage2D with DXT1");
     glBindTexture(GL_TEXTURE_2D, 0);
     unsigned char rgb[4 * 4 * 3];
     for (int i = 0; i < 16; i++) rgb[3 * i] = 200, rgb[3 * i + 1] = 100, rgb[3 * i + 2] = 50;
