@@ -321,3 +321,8 @@ fn point_sprite() {
 fn texture_swizzle() {
     api_program("texture_swizzle");
 }
+
+#[test]
+fn s3tc() {
+    api_program("s3tc");
+}
