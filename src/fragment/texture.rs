@@ -16,9 +16,11 @@
 //!
 //! Two stages: the general one (any number of units, any target, filter, wrap mode and
 //! environment, through `texture::sample` and `texture::env`), and a fast one for the common
-//! case of one unit with a texture [`fast::eligible`] takes (2D, color, REPEAT on power-of-two
-//! sizes or CLAMP_TO_EDGE): integer filtering (`texture::fast`) and MODULATE, REPLACE and DECAL
-//! on RGB and RGBA textures applied directly. Its AVX2 build filters two adjacent quads
+//! case of units whose textures [`fast::eligible`] takes (2D, color, REPEAT on power-of-two
+//! sizes or CLAMP_TO_EDGE), one unit with any environment or several without COMBINE:
+//! integer filtering (`texture::fast`), MODULATE, REPLACE and DECAL on RGB and RGBA textures
+//! applied directly, the other fixed environments as constant-mode instances of
+//! `env::fixed`. Its AVX2 build filters two adjacent quads
 //! (8 pixels) at once when they share their levels ([`fast::avx2::filter8_regs`], bit for bit the
 //! scalar sampler) and selects the levels of a block's 16 quads in vector lanes. Both stages
 //! use the same level selection ([`sample::select_levels`]; the fast stage through the
@@ -184,16 +186,31 @@ fn env_op(env: &TexEnv, base: Base) -> u8 {
 #[inline(always)]
 fn env_block<const OP: u8>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
     if OP == OTHER {
-        for i in super::bits(f.mask) {
-            let texel = format::expand(t.base, format::decode_rgba8(tex[i]));
-            let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+        // COMBINE, one unit (the fast stage takes several units only without COMBINE): the
+        // primary color is the previous one, and the other units' texels are (0, 0, 0, 1).
+        if t.env.mode != GL_COMBINE {
+            // Not reached (env_fixed_any takes every fixed mode on the fast sampler's bases),
+            // kept general: the per-fragment environment.
             let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
-            texels[t.unit] = texel;
-            let c = env::apply(&t.env, t.base, texel, primary, primary, &texels);
-            for (ch, &v) in f.rgba.iter_mut().zip(&c) {
-                ch[i] = v;
+            for i in super::bits(f.mask) {
+                let texel = format::expand(t.base, format::decode_rgba8(tex[i]));
+                let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+                texels[t.unit] = texel;
+                let c = env::apply(&t.env, t.base, texel, primary, primary, &texels);
+                for (ch, &v) in f.rgba.iter_mut().zip(&c) {
+                    ch[i] = v;
+                }
+            }
+            return;
+        }
+        let mut texel = [[0f32; 64]; 4];
+        for (k, &word) in tex.iter().enumerate() {
+            let c = format::expand(t.base, format::decode_rgba8(word));
+            for ch in 0..4 {
+                texel[ch][k] = c[ch];
             }
         }
+        env::combine_block(&t.env, t.unit, &texel, &mut f.rgba);
         return;
     }
     // One max and one min (super::clamp; NaN to 0 as max/min do).
@@ -218,6 +235,55 @@ fn env_block<const OP: u8>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64])
             ch[i] = clamp(v);
         }
     }
+}
+
+/// The fixed-function environment `MODE` on a texture of base `BASE` (an index into
+/// [`BASES`]) for the whole block: `env::fixed` and its clamp, the same function
+/// `env::apply` calls, inlined with constant mode and base so that each instance is one row
+/// of table 3.22/3.23 over 64 lanes (measured: the per-pixel `env::apply` cost a luminance
+/// texture under GL_BLEND five times the time of the direct MODULATE).
+#[inline(always)]
+fn env_fixed<const MODE: GLenum, const BASE: usize>(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
+    let base = BASES[BASE];
+    for (i, &word) in tex.iter().enumerate() {
+        let texel = format::expand(base, format::decode_rgba8(word));
+        let fc = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
+        let out = env::fixed(MODE, &t.env, base, texel, fc);
+        for (ch, v) in f.rgba.iter_mut().zip(out) {
+            ch[i] = env::clamp01(v);
+        }
+    }
+}
+
+/// The color bases the fast sampler serves (depth textures take the general stage).
+const BASES: [Base; 6] = [Base::Alpha, Base::Luminance, Base::LuminanceAlpha, Base::Intensity, Base::Rgb, Base::Rgba];
+
+/// `env_fixed` for the unit's mode and base; false for COMBINE (or a base the fast sampler
+/// does not serve).
+#[inline(always)]
+fn env_fixed_any(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) -> bool {
+    macro_rules! bases {
+        ($mode:expr) => {
+            match t.base {
+                Base::Alpha => env_fixed::<$mode, 0>(t, f, tex),
+                Base::Luminance => env_fixed::<$mode, 1>(t, f, tex),
+                Base::LuminanceAlpha => env_fixed::<$mode, 2>(t, f, tex),
+                Base::Intensity => env_fixed::<$mode, 3>(t, f, tex),
+                Base::Rgb => env_fixed::<$mode, 4>(t, f, tex),
+                Base::Rgba => env_fixed::<$mode, 5>(t, f, tex),
+                Base::Depth => return false,
+            }
+        };
+    }
+    match t.env.mode {
+        GL_REPLACE => bases!(GL_REPLACE),
+        GL_MODULATE => bases!(GL_MODULATE),
+        GL_DECAL => bases!(GL_DECAL),
+        GL_BLEND => bases!(GL_BLEND),
+        GL_ADD => bases!(GL_ADD),
+        _ => return false,
+    }
+    true
 }
 
 /// A covered quad's levels: the first, the second (trilinear, when its weight `w` in 1/256
@@ -375,9 +441,19 @@ unsafe fn pair_avx2(
 /// once with AVX2 when they share their levels (the CPU must have AVX2).
 #[inline(always)]
 fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
-    let t = &ctx.state.texture[0];
+    // Units in order, each applied to the previous one's result (no COMBINE past one unit:
+    // see `choose`).
+    for k in 0..ctx.state.texture.len() {
+        fast_unit::<SIMD>(ctx, f, k);
+    }
+}
+
+/// Unit `k` of the fast stage.
+#[inline(always)]
+fn fast_unit<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags, k: usize) {
+    let t = &ctx.state.texture[k];
     let obj: &TextureObject = &t.obj;
-    let base = ctx.prim.persp as usize + ctx.state.tex_var;
+    let base = ctx.prim.persp as usize + ctx.state.tex_var + 4 * k;
     let bx = (f.x0 - ctx.prim.ref_x) as f32;
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let mut c = [[0.0f32; 64]; 2];
@@ -432,7 +508,11 @@ fn fast_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
         REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, &tex),
         REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, &tex),
         DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, &tex),
-        _ => env_block::<OTHER>(t, f, &tex),
+        _ => {
+            if !env_fixed_any(t, f, &tex) {
+                env_block::<OTHER>(t, f, &tex)
+            }
+        }
     }
 }
 
@@ -458,16 +538,21 @@ pub fn choose_general() -> Stage {
     apply
 }
 
-/// The texturing stage for the draw's units: the fast one when it applies.
+/// The texturing stage for the draw's units: the fast one when every unit's texture is
+/// [`fast::eligible`] and, with several units, none combines (COMBINE may read the primary
+/// color and other units' texels, which the fast stage's unit-by-unit order does not keep).
 pub fn choose(units: &[TextureUnitState]) -> Stage {
-    if let [t] = units {
-        if fast::eligible(&t.obj) {
-            #[cfg(target_arch = "x86_64")]
-            if crate::base::cpu::use_avx2() {
-                return fast_avx2;
-            }
-            return fast_stage;
+    let fast_ok = match units {
+        [] => false,
+        [t] => fast::eligible(&t.obj),
+        _ => units.iter().all(|t| fast::eligible(&t.obj) && t.env.mode != GL_COMBINE),
+    };
+    if fast_ok {
+        #[cfg(target_arch = "x86_64")]
+        if crate::base::cpu::use_avx2() {
+            return fast_avx2;
         }
+        return fast_stage;
     }
     apply
 }

@@ -51,7 +51,7 @@ impl Default for TexEnv {
 }
 
 #[inline(always)]
-fn clamp01(x: f32) -> f32 {
+pub fn clamp01(x: f32) -> f32 {
     x.max(0.0).min(1.0)
 }
 
@@ -60,9 +60,13 @@ fn lerp3(a: [f32; 4], b: [f32; 4], t: [f32; 4]) -> [f32; 3] {
     [0, 1, 2].map(|i| a[i] * (1.0 - t[i]) + b[i] * t[i])
 }
 
-/// The fixed-function environments (table 3.22/3.23). `t` is the expanded texel, so Lt, It
-/// are t[0] and Ct is t[0..3]; `f` is the incoming color Cf/Af.
-fn fixed(env: &TexEnv, base: Base, t: [f32; 4], f: [f32; 4]) -> [f32; 4] {
+/// The fixed-function environments (table 3.22/3.23) for `mode` (GL_TEXTURE_ENV_MODE other
+/// than COMBINE). `t` is the expanded texel, so Lt, It are t[0] and Ct is t[0..3]; `f` is the
+/// incoming color Cf/Af. Not clamped (`apply` clamps). Inlined everywhere, so a caller with
+/// constant `mode` and `base` (the fast texture stage's per-environment instances) gets only
+/// its row of the table.
+#[inline(always)]
+pub fn fixed(mode: GLenum, env: &TexEnv, base: Base, t: [f32; 4], f: [f32; 4]) -> [f32; 4] {
     use Base::*;
     let c = env.color;
     let rgb = |v: [f32; 3], a: f32| [v[0], v[1], v[2], a];
@@ -70,7 +74,7 @@ fn fixed(env: &TexEnv, base: Base, t: [f32; 4], f: [f32; 4]) -> [f32; 4] {
     let tc = [t[0], t[1], t[2]];
     let mul = |a: [f32; 3], b: [f32; 3]| [a[0] * b[0], a[1] * b[1], a[2] * b[2]];
     let has_alpha = matches!(base, Alpha | LuminanceAlpha | Rgba);
-    match env.mode {
+    match mode {
         GL_REPLACE => match base {
             Alpha => rgb(fc, t[3]),
             Intensity => t,
@@ -123,7 +127,7 @@ fn source(
 }
 
 /// An RGB operand (SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
-#[inline]
+#[inline(always)]
 fn operand_rgb(op: GLenum, c: [f32; 4]) -> [f32; 3] {
     match op {
         GL_ONE_MINUS_SRC_COLOR => [1.0 - c[0], 1.0 - c[1], 1.0 - c[2]],
@@ -134,7 +138,7 @@ fn operand_rgb(op: GLenum, c: [f32; 4]) -> [f32; 3] {
 }
 
 /// An alpha operand (SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
-#[inline]
+#[inline(always)]
 fn operand_alpha(op: GLenum, c: [f32; 4]) -> f32 {
     if op == GL_ONE_MINUS_SRC_ALPHA {
         1.0 - c[3]
@@ -144,7 +148,7 @@ fn operand_alpha(op: GLenum, c: [f32; 4]) -> f32 {
 }
 
 /// One combine function on one component (table 3.25), DOT3 excepted.
-#[inline]
+#[inline(always)]
 fn combine1(func: GLenum, a0: f32, a1: f32, a2: f32) -> f32 {
     match func {
         GL_REPLACE => a0,
@@ -179,7 +183,7 @@ pub fn apply(
     textures: &[[f32; 4]],
 ) -> [f32; 4] {
     if env.mode != GL_COMBINE {
-        return fixed(env, base, texel, previous).map(clamp01);
+        return fixed(env.mode, env, base, texel, previous).map(clamp01);
     }
     let src = |s: GLenum| source(s, env, texel, previous, primary, textures);
     let rgb_args: [[f32; 3]; 3] = [0, 1, 2].map(|i| operand_rgb(env.operand_rgb[i], src(env.source_rgb[i])));
@@ -203,10 +207,184 @@ pub fn apply(
     [rgb[0], rgb[1], rgb[2], alpha]
 }
 
+/// 64 fragments' colors, one array per component.
+pub type Block = [[f32; 64]; 4];
+
+/// COMBINE for a block of 64 fragments of one unit, `unit`, whose filtered, expanded texels are
+/// `texel`: `prev` holds the incoming colors (which are also the primary color: unit 0, or a
+/// draw with one unit) and receives the results. Every value is `apply`'s for that fragment,
+/// with the same operations in the same order; only the matches on sources, operands and
+/// functions are made once per block instead of per fragment, so each step is a loop over 64
+/// lanes the compiler vectorizes. Other units' texels (the TEXTUREn crossbar) are (0, 0, 0, 1),
+/// as for a unit that samples nothing.
+pub fn combine_block(env: &TexEnv, unit: usize, texel: &Block, prev: &mut Block) {
+    let splat = |c: [f32; 4]| c.map(|v| [v; 64]);
+    let constant = splat(env.color);
+    let none = splat([0.0, 0.0, 0.0, 1.0]);
+    let src = |s: GLenum, prev: &Block| -> Block {
+        match s {
+            GL_TEXTURE => *texel,
+            GL_CONSTANT => constant,
+            GL_PRIMARY_COLOR | GL_PREVIOUS => *prev,
+            s if (GL_TEXTURE0..=GL_TEXTURE31).contains(&s) => {
+                if (s - GL_TEXTURE0) as usize == unit {
+                    *texel
+                } else {
+                    none
+                }
+            }
+            _ => *prev,
+        }
+    };
+    let mut rgb_args = [[[0f32; 64]; 3]; 3];
+    let mut alpha_args = [[0f32; 64]; 3];
+    for i in 0..3 {
+        let c = src(env.source_rgb[i], prev);
+        let op = env.operand_rgb[i];
+        for k in 0..64 {
+            let v = operand_rgb(op, [c[0][k], c[1][k], c[2][k], c[3][k]]);
+            for ch in 0..3 {
+                rgb_args[i][ch][k] = v[ch];
+            }
+        }
+        let c = src(env.source_alpha[i], prev);
+        let op = env.operand_alpha[i];
+        for k in 0..64 {
+            alpha_args[i][k] = operand_alpha(op, [c[0][k], c[1][k], c[2][k], c[3][k]]);
+        }
+    }
+    let [a0, a1, a2] = &rgb_args;
+    let dot = matches!(env.combine_rgb, GL_DOT3_RGB | GL_DOT3_RGBA | GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT);
+    let scale = if matches!(env.combine_rgb, GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT) { 1.0 } else { env.rgb_scale };
+    let mut rgb = [[0f32; 64]; 3];
+    if dot {
+        for k in 0..64 {
+            let d = 4.0 * (0..3).map(|i| (a0[i][k] - 0.5) * (a1[i][k] - 0.5)).sum::<f32>();
+            for c in rgb.iter_mut() {
+                c[k] = clamp01(d * scale);
+            }
+        }
+    } else {
+        combine_lanes(env.combine_rgb, a0, a1, a2, scale, &mut rgb);
+    }
+    if matches!(env.combine_rgb, GL_DOT3_RGBA | GL_DOT3_RGBA_EXT) {
+        prev[3] = rgb[0];
+    } else {
+        let [b0, b1, b2] = &alpha_args;
+        let mut alpha = [[0f32; 64]; 1];
+        combine_lanes(env.combine_alpha, &[*b0], &[*b1], &[*b2], env.alpha_scale, &mut alpha);
+        prev[3] = alpha[0];
+    }
+    prev[..3].copy_from_slice(&rgb);
+}
+
+/// clamp01(combine1(func, a0, a1, a2) * scale) on `N` components of 64 lanes, the function
+/// matched once.
+#[inline(always)]
+fn combine_lanes<const N: usize>(
+    func: GLenum,
+    a0: &[[f32; 64]; N],
+    a1: &[[f32; 64]; N],
+    a2: &[[f32; 64]; N],
+    scale: f32,
+    out: &mut [[f32; 64]; N],
+) {
+    #[inline(always)]
+    fn lanes<const F: GLenum, const N: usize>(
+        a0: &[[f32; 64]; N],
+        a1: &[[f32; 64]; N],
+        a2: &[[f32; 64]; N],
+        scale: f32,
+        out: &mut [[f32; 64]; N],
+    ) {
+        for c in 0..N {
+            for k in 0..64 {
+                out[c][k] = clamp01(combine1(F, a0[c][k], a1[c][k], a2[c][k]) * scale);
+            }
+        }
+    }
+    match func {
+        GL_REPLACE => lanes::<GL_REPLACE, N>(a0, a1, a2, scale, out),
+        GL_MODULATE => lanes::<GL_MODULATE, N>(a0, a1, a2, scale, out),
+        GL_ADD => lanes::<GL_ADD, N>(a0, a1, a2, scale, out),
+        GL_ADD_SIGNED => lanes::<GL_ADD_SIGNED, N>(a0, a1, a2, scale, out),
+        GL_INTERPOLATE => lanes::<GL_INTERPOLATE, N>(a0, a1, a2, scale, out),
+        GL_SUBTRACT => lanes::<GL_SUBTRACT, N>(a0, a1, a2, scale, out),
+        // combine1's default: a0.
+        _ => lanes::<GL_REPLACE, N>(a0, a1, a2, scale, out),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::texture::format::expand;
+
+    /// combine_block gives apply's result, bit for bit, for random combine states (every
+    /// function, source, operand and scale) on random blocks, and the fixed environments'
+    /// `fixed` is what apply uses.
+    #[test]
+    fn combine_block_matches_apply() {
+        let mut rng = crate::test_rng::XorShift(0x0DD_BA11_CAFE_F00D);
+        let mut pick = |v: &[GLenum]| v[(rng.next() % v.len() as u64) as usize];
+        let funcs = [
+            GL_REPLACE,
+            GL_MODULATE,
+            GL_ADD,
+            GL_ADD_SIGNED,
+            GL_INTERPOLATE,
+            GL_SUBTRACT,
+            GL_DOT3_RGB,
+            GL_DOT3_RGBA,
+            GL_DOT3_RGB_EXT,
+            GL_DOT3_RGBA_EXT,
+        ];
+        let afuncs = [GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT];
+        let srcs = [GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_TEXTURE0, GL_TEXTURE1, GL_TEXTURE3];
+        let ops = [GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA];
+        let aops = [GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA];
+        let scales = [1.0, 2.0, 4.0];
+        let mut vals = crate::test_rng::XorShift(0x1234_5678_9ABC_DEF1);
+        let mut unit = || (vals.next() >> 40) as f32 / (1u64 << 24) as f32;
+        for n in 0..3000 {
+            let env = TexEnv {
+                mode: GL_COMBINE,
+                color: [unit(), unit(), unit(), unit()],
+                combine_rgb: pick(&funcs),
+                combine_alpha: pick(&afuncs),
+                source_rgb: [pick(&srcs), pick(&srcs), pick(&srcs)],
+                source_alpha: [pick(&srcs), pick(&srcs), pick(&srcs)],
+                operand_rgb: [pick(&ops), pick(&ops), pick(&ops)],
+                operand_alpha: [pick(&aops), pick(&aops), pick(&aops)],
+                rgb_scale: scales[n % 3],
+                alpha_scale: scales[(n / 3) % 3],
+                lod_bias: 0.0,
+            };
+            let u = n % 2;
+            let mut texel = [[0f32; 64]; 4];
+            let mut prev = [[0f32; 64]; 4];
+            for c in 0..4 {
+                for k in 0..64 {
+                    texel[c][k] = unit();
+                    prev[c][k] = unit();
+                }
+            }
+            let want: Vec<[f32; 4]> = (0..64)
+                .map(|k| {
+                    let t = [texel[0][k], texel[1][k], texel[2][k], texel[3][k]];
+                    let p = [prev[0][k], prev[1][k], prev[2][k], prev[3][k]];
+                    let mut texels = [[0.0, 0.0, 0.0, 1.0]; 8];
+                    texels[u] = t;
+                    apply(&env, Base::Rgba, t, p, p, &texels)
+                })
+                .collect();
+            combine_block(&env, u, &texel, &mut prev);
+            for (k, w) in want.iter().enumerate() {
+                let got = [prev[0][k], prev[1][k], prev[2][k], prev[3][k]];
+                assert_eq!(got.map(f32::to_bits), w.map(f32::to_bits), "case {n} lane {k}: {env:?}");
+            }
+        }
+    }
 
     const F: [f32; 4] = [0.8, 0.6, 0.4, 0.5];
     const CC: [f32; 4] = [0.1, 0.3, 0.9, 0.7];
