@@ -243,6 +243,11 @@ fn feedback_pixels() {
 }
 
 #[test]
+fn blend_equation_separate() {
+    api_program("blend_equation_separate");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }

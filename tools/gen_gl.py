@@ -757,6 +757,8 @@ GL_EXTENSIONS = [
     ("GL_ARB_window_pos", 2001, "core 1.4"),
     ("GL_EXT_bgra", 1995, "core 1.2"),
     ("GL_EXT_blend_color", 1995, "core 1.4"),
+    ("GL_EXT_blend_equation_separate", 2003, "glBlendEquationSeparateEXT: capi/fragment.rs"),
+    ("GL_ATI_blend_equation_separate", 2003, "EXT_blend_equation_separate, named glBlendEquationSeparateATI (not in gl.xml)"),
     ("GL_EXT_blend_func_separate", 1999, "core 1.4"),
     ("GL_EXT_blend_logic_op", 1995, "glBlendEquation(GL_LOGIC_OP): fragment/mod.rs"),
     ("GL_EXT_blend_minmax", 1995, "core 1.4"),
@@ -829,10 +831,16 @@ EXTRA_ENUMS = {
 UNREGISTERED = {"GL_EXT_texture_edge_clamp": "GL_SGIS_texture_edge_clamp",
                 "GL_EXT_texture_rectangle": "GL_ARB_texture_rectangle",
                 "GL_APPLE_packed_pixels": "GL_EXT_packed_pixels",
+                # Mesa's name for EXT_blend_equation_separate (its entry point below).
+                "GL_ATI_blend_equation_separate": "GL_EXT_blend_equation_separate",
                 # OpenGL ES names in gl.xml; Mesa lists them in desktop GL too.
                 "GL_EXT_texture_compression_dxt1": "GL_EXT_texture_compression_s3tc",
                 "GL_ANGLE_texture_compression_dxt3": "GL_EXT_texture_compression_s3tc",
                 "GL_ANGLE_texture_compression_dxt5": "GL_EXT_texture_compression_s3tc"}
+
+# Entry points of listed extensions that gl.xml does not have (Mesa resolves them by name):
+# hand-written in crate::capi, in the GetProcAddress table.
+EXTRA_COMMANDS = {"GL_ATI_blend_equation_separate": ["glBlendEquationSeparateATI"]}
 
 # C parameter/return types of gl.xml -> Rust (crate::gl::types and core::ffi).
 C_TO_RUST = {"void": "c_void", "GLsizeiptrARB": "GLsizeiptr", "GLintptrARB": "GLintptr",
@@ -938,6 +946,7 @@ def gen_ext_rs(reg, glx_path):
             target = reg.commands[target].alias
         aliases.append((c, target))
     hand |= unaliased
+    hand |= {c for n, _, _ in exts for c in EXTRA_COMMANDS.get(n, [])}
     seen = set()
     for c, target in sorted(set(aliases)):
         if c in seen:

@@ -115,6 +115,29 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
     })
 }
 
+/// EXT_blend_equation_separate. Only the five arithmetic equations: GL_LOGIC_OP (which
+/// EXT_blend_logic_op allows in glBlendEquation) is GL_INVALID_ENUM in either argument, as in
+/// Mesa 22.3, so a logic-op blend always has both equations GL_LOGIC_OP.
+fn blend_equation_separate(c: &mut Context, rgb: GLenum, alpha: GLenum) {
+    let ok = |m| matches!(m, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX);
+    if !(ok(rgb) && ok(alpha)) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
+    c.state.blend_equation = [rgb, alpha];
+    c.invalidate();
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
+    with_ctx_list_outside(move |c| blend_equation_separate(c, mode_rgb, mode_alpha))
+}
+
+/// ATI_blend_equation_separate: Mesa's name for the same command (not in gl.xml).
+#[no_mangle]
+pub extern "C" fn glBlendEquationSeparateATI(mode_rgb: GLenum, mode_alpha: GLenum) {
+    glBlendEquationSeparateEXT(mode_rgb, mode_alpha)
+}
+
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     with_ctx_list_outside(move |c| {

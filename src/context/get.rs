@@ -160,7 +160,9 @@ impl Context {
             GL_BLEND_DST | GL_BLEND_DST_RGB => return one(st.blend_func[1] as i64),
             GL_BLEND_SRC_ALPHA => return one(st.blend_func[2] as i64),
             GL_BLEND_DST_ALPHA => return one(st.blend_func[3] as i64),
+            // GL_BLEND_EQUATION_RGB_EXT is GL_BLEND_EQUATION's value.
             GL_BLEND_EQUATION => return one(st.blend_equation[0] as i64),
+            GL_BLEND_EQUATION_ALPHA_EXT => return one(st.blend_equation[1] as i64),
             GL_BLEND_COLOR => Norm(st.blend_color.iter().map(|&v| v as f64).collect()),
             GL_LOGIC_OP_MODE => return one(st.logic_op as i64),
             GL_FOG_MODE => return one(st.fog_mode as i64),

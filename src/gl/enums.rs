@@ -954,6 +954,9 @@ pub const GL_POINT_SPRITE_R_MODE_NV: GLenum = 0x8863;
 pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
 pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
 
+// GL_ATI_blend_equation_separate
+pub const GL_BLEND_EQUATION_ALPHA_EXT: GLenum = 0x883d;
+
 // GL_ARB_pixel_buffer_object
 pub const GL_PIXEL_PACK_BUFFER_ARB: GLenum = 0x88eb;
 pub const GL_PIXEL_UNPACK_BUFFER_ARB: GLenum = 0x88ec;
