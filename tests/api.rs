@@ -248,6 +248,11 @@ fn blend_equation_separate() {
 }
 
 #[test]
+fn stencil_two_side() {
+    api_program("stencil_two_side");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }

@@ -775,6 +775,8 @@ GL_EXTENSIONS = [
     ("GL_EXT_secondary_color", 1999, "core 1.4"),
     ("GL_EXT_separate_specular_color", 1997, "core 1.2"),
     ("GL_EXT_shadow_funcs", 2002, "core 1.5"),
+    ("GL_EXT_stencil_two_side", 2001, "back-face stencil state by glActiveStencilFaceEXT: fragment/stencil.rs"),
+    ("GL_ATI_separate_stencil", 2006, "glStencilFuncSeparateATI/glStencilOpSeparateATI: capi/fragment.rs"),
     ("GL_EXT_stencil_wrap", 2002, "core 1.4"),
     ("GL_EXT_subtexture", 1995, "core 1.1/1.2"),
     ("GL_EXT_texture3D", 1996, "core 1.2"),

@@ -38,10 +38,11 @@ pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.stencil_func = func;
-        c.state.stencil_ref = reference;
-        c.state.stencil_value_mask = mask;
-        c.invalidate();
+        c.update_stencil(|f| {
+            f.func = func;
+            f.reference = reference;
+            f.value_mask = mask;
+        });
     })
 }
 
@@ -55,10 +56,59 @@ pub extern "C" fn glStencilOp(sfail: GLenum, zfail: GLenum, zpass: GLenum) {
         if !(valid_stencil_op(sfail) && valid_stencil_op(zfail) && valid_stencil_op(zpass)) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.stencil_fail = sfail;
-        c.state.stencil_zfail = zfail;
-        c.state.stencil_zpass = zpass;
-        c.invalidate();
+        c.update_stencil(|f| {
+            f.fail = sfail;
+            f.zfail = zfail;
+            f.zpass = zpass;
+        });
+    })
+}
+
+/// EXT_stencil_two_side: which face glStencilFunc/Op/Mask set and the GL_STENCIL_* queries
+/// report (the enable, not this, picks what back-facing polygons use). Compiled into display
+/// lists, as Mesa does.
+#[no_mangle]
+pub extern "C" fn glActiveStencilFaceEXT(face: GLenum) {
+    with_ctx_list_outside(move |c| match face {
+        GL_FRONT | GL_BACK => c.state.active_stencil_face = face,
+        _ => c.set_error(GL_INVALID_ENUM),
+    })
+}
+
+/// ATI_separate_stencil: the front and back (ATI) faces' functions, one reference and mask.
+#[no_mangle]
+pub extern "C" fn glStencilFuncSeparateATI(frontfunc: GLenum, backfunc: GLenum, reference: GLint, mask: GLuint) {
+    with_ctx_list_outside(move |c| {
+        if !(valid_func(frontfunc) && valid_func(backfunc)) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.update_stencil_faces(true, false, |f| f.func = frontfunc);
+        c.update_stencil_faces(false, true, |f| f.func = backfunc);
+        c.update_stencil_faces(true, true, |f| {
+            f.reference = reference;
+            f.value_mask = mask;
+        });
+    })
+}
+
+/// ATI_separate_stencil: the operations of GL_FRONT, GL_BACK (the ATI back face) or both.
+#[no_mangle]
+pub extern "C" fn glStencilOpSeparateATI(face: GLenum, sfail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_ctx_list_outside(move |c| {
+        let (front, back) = match face {
+            GL_FRONT => (true, false),
+            GL_BACK => (false, true),
+            GL_FRONT_AND_BACK => (true, true),
+            _ => return c.set_error(GL_INVALID_ENUM),
+        };
+        if !(valid_stencil_op(sfail) && valid_stencil_op(zfail) && valid_stencil_op(zpass)) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        c.update_stencil_faces(front, back, |f| {
+            f.fail = sfail;
+            f.zfail = zfail;
+            f.zpass = zpass;
+        });
     })
 }
 

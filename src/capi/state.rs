@@ -187,8 +187,7 @@ pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLbo
 #[no_mangle]
 pub extern "C" fn glStencilMask(mask: GLuint) {
     with_ctx_list_outside(move |c| {
-        c.state.stencil_writemask = mask;
-        c.invalidate();
+        c.update_stencil(|f| f.write_mask = mask);
     })
 }
 

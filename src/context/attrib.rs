@@ -36,7 +36,7 @@ fn cap_group(cap: GLenum) -> GLbitfield {
         // ARB_point_sprite: the enable is in the point group too.
         GL_POINT_SMOOTH | GL_POINT_SPRITE_ARB => GL_POINT_BIT,
         GL_SCISSOR_TEST => GL_SCISSOR_BIT,
-        GL_STENCIL_TEST => GL_STENCIL_BUFFER_BIT,
+        GL_STENCIL_TEST | GL_STENCIL_TEST_TWO_SIDE_EXT => GL_STENCIL_BUFFER_BIT,
         GL_MULTISAMPLE | GL_SAMPLE_ALPHA_TO_COVERAGE | GL_SAMPLE_ALPHA_TO_ONE | GL_SAMPLE_COVERAGE => {
             GL_MULTISAMPLE_BIT
         }
@@ -196,6 +196,8 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         st.stencil_zpass = saved.stencil_zpass;
         st.clear_stencil = saved.clear_stencil;
         st.stencil_writemask = saved.stencil_writemask;
+        st.stencil_back = saved.stencil_back;
+        st.active_stencil_face = saved.active_stencil_face;
     }
     if has(GL_VIEWPORT_BIT) {
         st.viewport = saved.viewport;

@@ -79,7 +79,7 @@ impl Context {
             GL_DEPTH_WRITEMASK => Bool(vec![st.depth_mask]),
             GL_COLOR_WRITEMASK => Bool(st.color_mask.to_vec()),
             // Reported within the 8 stencil bits, as Mesa does.
-            GL_STENCIL_WRITEMASK => return one((st.stencil_writemask & 0xFF) as i64),
+            GL_STENCIL_WRITEMASK => return one((st.stencil_active().write_mask & 0xFF) as i64),
             GL_CULL_FACE_MODE => return one(st.cull_face_mode as i64),
             GL_FRONT_FACE => return one(st.front_face as i64),
             GL_SHADE_MODEL => return one(st.shade_model as i64),
@@ -143,19 +143,24 @@ impl Context {
             GL_SCISSOR_BOX => Int(st.scissor.iter().map(|&v| v as i64).collect()),
             GL_ALPHA_TEST_FUNC => return one(st.alpha_func as i64),
             GL_ALPHA_TEST_REF => Norm(vec![st.alpha_ref as f64]),
-            GL_STENCIL_FUNC => return one(st.stencil_func as i64),
             // 4.1.5: the reference value is clamped to [0, 2^s - 1] (s stencil bits) when
             // specified; kept as given so that a later stencil buffer could use it, clamped
             // here as the query reports it.
             GL_STENCIL_REF => {
                 let max = if self.config.stencil_bits > 0 { 255 } else { 0 };
-                return one(st.stencil_ref.clamp(0, max) as i64);
+                return one(st.stencil_active().reference.clamp(0, max) as i64);
             }
             // Masks are reported within the 8 stencil bits, as Mesa does.
-            GL_STENCIL_VALUE_MASK => return one((st.stencil_value_mask & 0xFF) as i64),
-            GL_STENCIL_FAIL => return one(st.stencil_fail as i64),
-            GL_STENCIL_PASS_DEPTH_FAIL => return one(st.stencil_zfail as i64),
-            GL_STENCIL_PASS_DEPTH_PASS => return one(st.stencil_zpass as i64),
+            GL_STENCIL_VALUE_MASK => return one((st.stencil_active().value_mask & 0xFF) as i64),
+            GL_STENCIL_FUNC => return one(st.stencil_active().func as i64),
+            GL_STENCIL_FAIL => return one(st.stencil_active().fail as i64),
+            GL_STENCIL_PASS_DEPTH_FAIL => return one(st.stencil_active().zfail as i64),
+            GL_STENCIL_PASS_DEPTH_PASS => return one(st.stencil_active().zpass as i64),
+            GL_STENCIL_BACK_FUNC_ATI => return one(st.stencil_back[0].func as i64),
+            GL_STENCIL_BACK_FAIL_ATI => return one(st.stencil_back[0].fail as i64),
+            GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI => return one(st.stencil_back[0].zfail as i64),
+            GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI => return one(st.stencil_back[0].zpass as i64),
+            GL_ACTIVE_STENCIL_FACE_EXT => return one(st.active_stencil_face as i64),
             GL_BLEND_SRC | GL_BLEND_SRC_RGB => return one(st.blend_func[0] as i64),
             GL_BLEND_DST | GL_BLEND_DST_RGB => return one(st.blend_func[1] as i64),
             GL_BLEND_SRC_ALPHA => return one(st.blend_func[2] as i64),

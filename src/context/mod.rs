@@ -133,6 +133,14 @@ pub struct State {
     pub stencil_fail: GLenum,
     pub stencil_zfail: GLenum,
     pub stencil_zpass: GLenum,
+    /// Back-face stencil state, as Mesa keeps it: [0] is ATI_separate_stencil's back face
+    /// (what back-facing polygons use with GL_STENCIL_TEST_TWO_SIDE_EXT off; glStencilFunc,
+    /// glStencilOp and glStencilMask with the front face active set it with the front
+    /// fields), [1] EXT_stencil_two_side's (used with the enable on; set by those calls
+    /// while glActiveStencilFaceEXT(GL_BACK) is active, and only then).
+    pub stencil_back: [StencilFace; 2],
+    /// glActiveStencilFaceEXT: GL_FRONT or GL_BACK.
+    pub active_stencil_face: GLenum,
     /// Source/destination factors for RGB and alpha (glBlendFuncSeparate).
     pub blend_func: [GLenum; 4],
     /// Equations for RGB and alpha.
@@ -241,6 +249,8 @@ impl Default for State {
             stencil_fail: GL_KEEP,
             stencil_zfail: GL_KEEP,
             stencil_zpass: GL_KEEP,
+            stencil_back: [StencilFace::INITIAL; 2],
+            active_stencil_face: GL_FRONT,
             blend_func: [GL_ONE, GL_ZERO, GL_ONE, GL_ZERO],
             blend_equation: [GL_FUNC_ADD, GL_FUNC_ADD],
             blend_color: [0.0; 4],
@@ -574,6 +584,19 @@ impl Context {
         }
     }
 
+    /// The stencil state back-facing polygons use when the stencil test is on and it differs
+    /// from the front face's: EXT_stencil_two_side's with GL_STENCIL_TEST_TWO_SIDE_EXT on,
+    /// else ATI_separate_stencil's (Mesa's faces 2 and 1). Chosen here, once per snapshot:
+    /// with equal faces the one-sided stage runs.
+    fn stencil_back_state(&self) -> Option<StencilState> {
+        let st = &self.state;
+        let two = st.caps.get(GL_STENCIL_TEST_TWO_SIDE_EXT) as usize;
+        st.caps
+            .get(GL_STENCIL_TEST)
+            .then(|| st.stencil_back[two].draw_state())
+            .filter(|b| *b != st.stencil_front().draw_state())
+    }
+
     fn fragment_params(&self) -> FragmentParams {
         let st = &self.state;
         let on = |c| st.caps.get(c);
@@ -589,15 +612,9 @@ impl Context {
             draw_both: matches!(st.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
                 && self.draw_target() == Some(ColorTarget::Both),
             alpha_test: on(GL_ALPHA_TEST).then_some((st.alpha_func, st.alpha_ref)),
-            stencil: on(GL_STENCIL_TEST).then(|| StencilState {
-                func: st.stencil_func,
-                reference: st.stencil_ref.clamp(0, 255) as u8,
-                value_mask: st.stencil_value_mask as u8,
-                write_mask: st.stencil_writemask as u8,
-                sfail: st.stencil_fail,
-                zfail: st.stencil_zfail,
-                zpass: st.stencil_zpass,
-            }),
+            stencil: on(GL_STENCIL_TEST).then(|| st.stencil_front().draw_state()),
+            // Chosen here, once per snapshot: with equal faces the one-sided stage runs.
+            stencil_back: self.stencil_back_state(),
             // EXT_blend_logic_op: with the blend equation LOGIC_OP, enabling blending
             // enables the logic op instead (as COLOR_LOGIC_OP, which takes precedence anyway).
             blend: (on(GL_BLEND) && st.blend_equation[0] != GL_LOGIC_OP).then(|| BlendState {
@@ -1049,6 +1066,7 @@ impl Context {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }
         let secondary = self.color_sum() && !self.state.caps.get(GL_LIGHTING);
+        let two_sided_stencil = self.stencil_back_state().is_some();
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(fp.as_ref().expect("made when there is no snapshot"), fb));
         let params = VertexParams {
@@ -1123,6 +1141,7 @@ impl Context {
             flat: self.state.shade_model == GL_FLAT,
             split: self.quad_split(),
             state,
+            two_sided_stencil,
         };
         let caps = self.state.caps;
         let light = caps.get(GL_LIGHTING).then(|| {
@@ -1237,5 +1256,105 @@ mod tests {
             OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0);
             OSMesaDestroyContext(ctx);
         }
+    }
+}
+
+/// One face's stencil state (the front face's is `State`'s `stencil_*` fields).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilFace {
+    pub func: GLenum,
+    /// As given: clamped to the stencil range when drawn and queried.
+    pub reference: i32,
+    pub value_mask: u32,
+    pub write_mask: u32,
+    pub fail: GLenum,
+    pub zfail: GLenum,
+    pub zpass: GLenum,
+}
+
+impl StencilFace {
+    /// Table 6.21's initial values.
+    pub const INITIAL: StencilFace = StencilFace {
+        func: GL_ALWAYS,
+        reference: 0,
+        value_mask: !0,
+        write_mask: !0,
+        fail: GL_KEEP,
+        zfail: GL_KEEP,
+        zpass: GL_KEEP,
+    };
+
+    /// The fragment stage's form: the reference clamped to [0, 255], masks to 8 bits.
+    pub fn draw_state(&self) -> StencilState {
+        StencilState {
+            func: self.func,
+            reference: self.reference.clamp(0, 255) as u8,
+            value_mask: self.value_mask as u8,
+            write_mask: self.write_mask as u8,
+            sfail: self.fail,
+            zfail: self.zfail,
+            zpass: self.zpass,
+        }
+    }
+}
+
+impl State {
+    pub fn stencil_front(&self) -> StencilFace {
+        StencilFace {
+            func: self.stencil_func,
+            reference: self.stencil_ref,
+            value_mask: self.stencil_value_mask,
+            write_mask: self.stencil_writemask,
+            fail: self.stencil_fail,
+            zfail: self.stencil_zfail,
+            zpass: self.stencil_zpass,
+        }
+    }
+
+    fn set_stencil_front(&mut self, f: StencilFace) {
+        self.stencil_func = f.func;
+        self.stencil_ref = f.reference;
+        self.stencil_value_mask = f.value_mask;
+        self.stencil_writemask = f.write_mask;
+        self.stencil_fail = f.fail;
+        self.stencil_zfail = f.zfail;
+        self.stencil_zpass = f.zpass;
+    }
+
+    /// The face glGetIntegerv's GL_STENCIL_* queries report: the active face's
+    /// (EXT_stencil_two_side), as Mesa.
+    pub fn stencil_active(&self) -> StencilFace {
+        if self.active_stencil_face == GL_BACK {
+            self.stencil_back[1]
+        } else {
+            self.stencil_front()
+        }
+    }
+}
+
+impl Context {
+    /// glStencilFunc/glStencilOp/glStencilMask: with the back face active
+    /// (glActiveStencilFaceEXT) only EXT_stencil_two_side's back face changes; otherwise the
+    /// front face and ATI_separate_stencil's back face both do, as in Mesa.
+    pub fn update_stencil(&mut self, f: impl Fn(&mut StencilFace)) {
+        if self.state.active_stencil_face == GL_BACK {
+            f(&mut self.state.stencil_back[1]);
+            self.invalidate();
+        } else {
+            self.update_stencil_faces(true, true, f);
+        }
+    }
+
+    /// Change the front face and/or ATI_separate_stencil's back face.
+    pub fn update_stencil_faces(&mut self, front: bool, back: bool, f: impl Fn(&mut StencilFace)) {
+        if front {
+            let mut s = self.state.stencil_front();
+            f(&mut s);
+            self.state.set_stencil_front(s);
+        }
+        if back {
+            f(&mut self.state.stencil_back[0]);
+        }
+        self.invalidate();
     }
 }

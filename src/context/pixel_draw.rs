@@ -176,6 +176,7 @@ impl Context {
         let nvar = (planes.len() as u32 - var_off) as u16;
         let z = (rp.pos[2].max(0.0).min(1.0) as f64 * dmax).round();
         rec.add_prim(Prim {
+            back: false,
             cov,
             bbox: clip,
             ref_x: clip.x0,

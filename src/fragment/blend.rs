@@ -378,6 +378,7 @@ mod tests {
         let (w, h) = (61, 64);
         let rect = Rect { x0: 0, y0: 0, x1: w, y1: h };
         let prim = Prim {
+            back: false,
             cov: Coverage::Rect,
             bbox: rect,
             ref_x: 0,
@@ -398,6 +399,7 @@ mod tests {
                 draw_both: false,
                 alpha_test: None,
                 stencil: None,
+                stencil_back: None,
                 blend: Some(blend),
                 logic_op: None,
                 fog: None,

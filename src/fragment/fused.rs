@@ -537,6 +537,7 @@ mod tests {
             draw_both: false,
             alpha_test: None,
             stencil: None,
+            stencil_back: None,
             blend: blend.then_some(BlendState {
                 src_rgb: GL_SRC_ALPHA,
                 dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
@@ -671,6 +672,7 @@ mod tests {
                                 }
                             }
                             let prim = Prim {
+                                back: false,
                                 cov: Coverage::Rect,
                                 bbox: Rect { x0: 0, y0: 0, x1: 64, y1: 64 },
                                 ref_x: (rng.next() % 64) as i32,
@@ -741,6 +743,7 @@ mod tests {
                     })
                     .collect();
                 let prim = Prim {
+                    back: false,
                     cov: Coverage::Rect,
                     bbox: rect,
                     ref_x: (rng.next() % 64) as i32,

@@ -65,6 +65,8 @@ pub struct DrawState {
     pub depth: Option<stencil::DepthState>,
     pub alpha_test: Option<(GLenum, f32)>,
     pub stencil: Option<stencil::StencilState>,
+    /// Back-facing polygons' stencil state, when it differs from `stencil`'s.
+    pub stencil_back: Option<stencil::StencilState>,
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
@@ -103,6 +105,9 @@ pub struct FragmentParams {
     pub draw_both: bool,
     pub alpha_test: Option<(GLenum, f32)>,
     pub stencil: Option<stencil::StencilState>,
+    /// The state back-facing polygons use when it differs from `stencil` (EXT_stencil_two_side,
+    /// ATI_separate_stencil; None otherwise, and whenever `stencil` is None).
+    pub stencil_back: Option<stencil::StencilState>,
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
@@ -134,11 +139,12 @@ impl DrawState {
         // buffer the stencil test does.
         let depth = p.depth.filter(|_| fb.depth.is_some());
         let stencil = p.stencil.filter(|_| fb.stencil.is_some());
+        let stencil_back = p.stencil_back.filter(|_| stencil.is_some());
         let alpha = p.alpha_test.and_then(|(f, r)| alpha_test::choose(f).map(|s| (s, f, r)));
         let writes_color = !p.draw_buffer_none && p.color_mask.iter().any(|&m| m);
         let tests = |stages: &mut Vec<Stage>| {
             if stencil.is_some() {
-                stages.push(stencil::choose());
+                stages.push(stencil::choose(stencil_back.is_some()));
             } else if let Some(d) = depth {
                 if let Some(s) = depth::choose(d.func, d.write, fb) {
                     stages.push(s);
@@ -210,6 +216,7 @@ impl DrawState {
             depth,
             alpha_test: alpha.map(|(_, f, r)| (f, r)),
             stencil,
+            stencil_back,
             blend: p.blend,
             logic_op: p.logic_op,
             fog: p.fog,

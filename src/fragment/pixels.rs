@@ -219,7 +219,8 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::s
     let writes_color = !p.draw_buffer_none && p.color_mask.iter().any(|&m| m);
     let tests = |stages: &mut Vec<Stage>| {
         if ds.stencil.is_some() {
-            stages.push(super::stencil::choose());
+            // Pixel rectangles are front-facing: the one-sided stage.
+            stages.push(super::stencil::choose(false));
         } else if let Some(d) = ds.depth {
             if is_depth {
                 stages.push(image_depth);

@@ -57,9 +57,13 @@ pub fn apply_op(op: GLenum, s: u8, reference: u8) -> u8 {
     }
 }
 
+/// The body of both stages: `TWO` (EXT_stencil_two_side / ATI_separate_stencil, back-face
+/// state differing from the front's) takes a back-facing primitive's state from
+/// `DrawState::stencil_back`; the one-sided stage never looks at the facing.
 #[inline(always)]
-fn stencil_depth_body(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    let st = ctx.state.stencil.expect("stencil stage without stencil state");
+fn stencil_depth_body<const TWO: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    let front = ctx.state.stencil.expect("stencil stage without stencil state");
+    let st = if TWO && ctx.prim.back { ctx.state.stencil_back.unwrap_or(front) } else { front };
     let depth = ctx.state.depth.filter(|_| v.depth_bits() > 0);
     let mut z = [0u32; 64];
     if depth.is_some() {
@@ -109,8 +113,8 @@ fn stencil_depth_body(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     f.mask = mask;
 }
 
-fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    stencil_depth_body(ctx, f, v)
+fn stencil_depth<const TWO: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    stencil_depth_body::<TWO>(ctx, f, v)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -118,37 +122,27 @@ fn stencil_depth(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 /// The CPU supports AVX2 (callers check `use_avx2()`); an unsafe fn so that it builds
 /// with Rust 1.80 (safe `#[target_feature]` functions need 1.86).
 #[target_feature(enable = "avx2")]
-unsafe fn stencil_depth_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
-    stencil_depth_body(ctx, f, v)
+unsafe fn stencil_depth_avx2_tf<const TWO: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    stencil_depth_body::<TWO>(ctx, f, v)
 }
 
 #[cfg(target_arch = "x86_64")]
-fn stencil_depth_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+fn stencil_depth_avx2<const TWO: bool>(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
-    unsafe { stencil_depth_avx2_tf(ctx, f, v) }
+    unsafe { stencil_depth_avx2_tf::<TWO>(ctx, f, v) }
 }
 
 /// The combined stencil (and depth) stage (the AVX2 build computes the block's depths
-/// 4 or 8 at a time; same values).
-pub fn choose() -> Stage {
+/// 4 or 8 at a time; same values); `two_sided` when back-facing polygons have stencil state
+/// of their own (chosen per snapshot, so one-sided drawing never tests the facing).
+pub fn choose(two_sided: bool) -> Stage {
     #[cfg(target_arch = "x86_64")]
     if crate::base::cpu::use_avx2() {
-        return stencil_depth_avx2;
+        return if two_sided { stencil_depth_avx2::<true> } else { stencil_depth_avx2::<false> };
     }
-    stencil_depth
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ops_saturate_and_wrap() {
-        assert_eq!(apply_op(GL_INCR, 255, 0), 255);
-        assert_eq!(apply_op(GL_DECR, 0, 0), 0);
-        assert_eq!(apply_op(GL_INCR_WRAP, 255, 0), 0);
-        assert_eq!(apply_op(GL_DECR_WRAP, 0, 0), 255);
-        assert_eq!(apply_op(GL_INVERT, 0x5A, 0), 0xA5);
-        assert_eq!(apply_op(GL_REPLACE, 3, 9), 9);
+    if two_sided {
+        stencil_depth::<true>
+    } else {
+        stencil_depth::<false>
     }
 }

@@ -945,6 +945,10 @@ pub const GL_TEXTURE_BINDING_RECTANGLE_NV: GLenum = 0x84f6;
 pub const GL_PROXY_TEXTURE_RECTANGLE_NV: GLenum = 0x84f7;
 pub const GL_MAX_RECTANGLE_TEXTURE_SIZE_NV: GLenum = 0x84f8;
 
+// GL_EXT_stencil_two_side
+pub const GL_STENCIL_TEST_TWO_SIDE_EXT: GLenum = 0x8910;
+pub const GL_ACTIVE_STENCIL_FACE_EXT: GLenum = 0x8911;
+
 // GL_NV_point_sprite
 pub const GL_POINT_SPRITE_NV: GLenum = 0x8861;
 pub const GL_COORD_REPLACE_NV: GLenum = 0x8862;
@@ -1061,6 +1065,12 @@ pub const GL_DEPTH_STENCIL_EXT: GLenum = 0x84f9;
 pub const GL_UNSIGNED_INT_24_8_EXT: GLenum = 0x84fa;
 pub const GL_DEPTH24_STENCIL8_EXT: GLenum = 0x88f0;
 pub const GL_TEXTURE_STENCIL_SIZE_EXT: GLenum = 0x88f1;
+
+// GL_ATI_separate_stencil
+pub const GL_STENCIL_BACK_FUNC_ATI: GLenum = 0x8800;
+pub const GL_STENCIL_BACK_FAIL_ATI: GLenum = 0x8801;
+pub const GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI: GLenum = 0x8802;
+pub const GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI: GLenum = 0x8803;
 
 // GL_ARB_copy_buffer
 pub const GL_COPY_READ_BUFFER: GLenum = 0x8f36;

@@ -215,6 +215,19 @@ impl Recorder {
     }
 
     /// Arena where set-up writes attribute planes.
+    /// How many primitives the frame holds (see [`Recorder::mark_back`]).
+    pub fn prim_count(&self) -> usize {
+        self.frame.prims.len()
+    }
+
+    /// Mark the primitives recorded since `from` back-facing (a back-facing polygon's
+    /// triangles, edges or vertices, for the two-sided stencil stage).
+    pub fn mark_back(&mut self, from: usize) {
+        for p in &mut self.frame.prims[from..] {
+            p.back = true;
+        }
+    }
+
     pub fn planes_mut(&mut self) -> &mut Vec<Plane> {
         &mut self.frame.planes
     }

@@ -178,6 +178,9 @@ pub struct Prim {
     pub nvar: u16,
     /// Index of the draw-state snapshot.
     pub state: u32,
+    /// A back-facing polygon's fragments (points, lines, bitmaps and pixel rectangles are
+    /// front-facing): only the two-sided stencil stage reads it (EXT_stencil_two_side).
+    pub back: bool,
 }
 
 /// Planes for `nvar` attributes from per-vertex values, given a linear map from vertex
@@ -527,6 +530,7 @@ pub(crate) fn triangle_in(
     let (za, zdx, zdy) = pb.plane(v[0].z as f64 * depth_max, v[1].z as f64 * depth_max, v[2].z as f64 * depth_max);
     let (zmin, zmax) = depth_range(v.iter().map(|p| p.z), depth_max);
     Some(Prim {
+        back: false,
         cov,
         bbox,
         ref_x: reference.x0,
@@ -581,6 +585,7 @@ pub fn line(
     let (z0, z1) = (v[0].z as f64 * depth_max, v[1].z as f64 * depth_max);
     let (za, zdx, zdy) = pb.plane(z0, z1, z1);
     Some(Prim {
+        back: false,
         cov: Coverage::Line(cov),
         bbox,
         ref_x: reference.x0,
@@ -619,6 +624,7 @@ pub fn smooth_point(
     }
     let (z, _) = depth_range(std::iter::once(v.z), depth.max);
     Some(Prim {
+        back: false,
         cov: Coverage::SmoothPoint { cx, cy, radius: r },
         bbox,
         ref_x: bbox.x0,
@@ -692,6 +698,7 @@ pub fn smooth_line(
     let (z0, z1) = (v[0].z as f64 * depth.max, v[1].z as f64 * depth.max);
     let (za, zdx, zdy) = pb.plane(z0, z1, z1);
     Some(Prim {
+        back: false,
         cov: Coverage::SmoothLine { seg, width, stipple },
         bbox,
         ref_x,
@@ -742,6 +749,7 @@ pub fn point(
     }
     let (z, _) = depth_range(std::iter::once(v.z), depth.max);
     Some(Prim {
+        back: false,
         cov: Coverage::Point { x0: x, y0: y, size },
         bbox,
         ref_x: x,
@@ -855,6 +863,7 @@ pub fn sprite_point(
     }
     let (z, _) = depth_range(std::iter::once(v.z), depth.max);
     Some(Prim {
+        back: false,
         cov: Coverage::Rect,
         bbox,
         ref_x,

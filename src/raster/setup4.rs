@@ -303,6 +303,7 @@ impl Lanes {
         push_var_planes(&pb, var, o, None, planes);
         let z = &self.z;
         Some(Prim {
+            back: false,
             cov,
             bbox,
             ref_x: self.reference[0][i],

@@ -156,6 +156,10 @@ pub struct VertexParams {
     pub split: assemble::Split,
     /// Index of the fragment-state snapshot.
     pub state: u32,
+    /// Back-facing polygons have stencil state of their own (the snapshot's
+    /// `stencil_back`): their primitives are marked ([`Recorder::mark_back`]), and filled
+    /// triangles take the general path, which knows the facing.
+    pub two_sided_stencil: bool,
 }
 
 /// What the fog varying carries (3.10).
@@ -365,6 +369,7 @@ pub fn draw(
     let mut stipple_counter = 0u32;
     // Filled triangles without polygon offset, back colors or polygon-mode points.
     let simple_fill = !two_side
+        && !p.two_sided_stencil
         && p.polygon_mode == [GL_FILL, GL_FILL]
         && !p.smooth_polygon
         && (p.offset.is_none() || !p.offset_enable[0])
@@ -732,6 +737,28 @@ fn offset_of(v: &[WinVert], factor: f32, units: f32, dmax: f64) -> f64 {
 /// or its boundary edges as lines, or the vertices that start boundary edges as points.
 #[allow(clippy::too_many_arguments)]
 fn polygon(
+    verts: &[WinVert],
+    boundary: &[bool],
+    eyes: Option<&[Vec4]>,
+    front: bool,
+    flat: Option<&[f32]>,
+    lay: Layout,
+    p: &VertexParams,
+    dmax: f64,
+    stipple_counter: &mut u32,
+    r: &mut Recorder,
+) {
+    // EXT_stencil_two_side: whatever a back-facing polygon is drawn as (filled, edges or
+    // vertices) is back-facing for the stencil test.
+    let mark = (!front && p.two_sided_stencil).then(|| r.prim_count());
+    polygon_body(verts, boundary, eyes, front, flat, lay, p, dmax, stipple_counter, r);
+    if let Some(from) = mark {
+        r.mark_back(from);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn polygon_body(
     verts: &[WinVert],
     boundary: &[bool],
     eyes: Option<&[Vec4]>,

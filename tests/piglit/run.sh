@@ -44,6 +44,7 @@ if [ ${#INC[@]} -eq 0 ]; then
        '^spec@(ext_framebuffer_object|arb_framebuffer_object|ext_packed_depth_stencil|ext_framebuffer_blit|arb_pixel_buffer_object|arb_texture_rectangle|ext_texture_compression_s3tc)@'
        '^spec@(arb_map_buffer_range|arb_copy_buffer)@'
        '^spec@(arb_point_sprite|ext_texture_swizzle)@'
+       '^spec@!opengl 2\.0@stencil-twoside$'
        '^glx@' '^security@' '^hiz@' '^object namespace pollution@')
 fi
 ARGS=()
