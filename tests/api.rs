@@ -243,6 +243,16 @@ fn feedback_pixels() {
 }
 
 #[test]
+fn blend_equation_separate() {
+    api_program("blend_equation_separate");
+}
+
+#[test]
+fn stencil_two_side() {
+    api_program("stencil_two_side");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }
