@@ -258,6 +258,11 @@ fn compiled_vertex_array() {
 }
 
 #[test]
+fn abgr() {
+    api_program("abgr");
+}
+
+#[test]
 fn map_buffer_range() {
     api_program("map_buffer_range");
 }

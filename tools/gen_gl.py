@@ -531,8 +531,9 @@ def gen_enums_rs(reg):
             L.append("pub const %s: GLenum = %s;" % (e, lit))
     # The listed extensions' enums with values of their own (the rest are 1.x values under
     # other names, which the code spells the core way).
-    # An unsuffixed name is no alias even when its value is a core one (ARB_map_buffer_range's
-    # GL_MAP_READ_BIT is 1, as GL_LINES).
+    # An extension enum is an alias only when a core enum has its value and its name without
+    # the suffix: GL_MAP_READ_BIT (1, as GL_LINES) and GL_ABGR_EXT (0x8000, as GL_HINT_BIT)
+    # are not.
     core_values = {int(reg.enums[e][0], 0) for _, _, es in gl1x_blocks(reg) for e in es}
     core_names = {e for _, _, es in gl1x_blocks(reg) for e in es}
     suffixed = re.compile(r"_(ARB|EXT|NV|SGIS|IBM|APPLE|INGR|ATI|S3|SGI|SGIX|MESA|WIN)$")
@@ -541,7 +542,8 @@ def gen_enums_rs(reg):
         _, enums, _ = reg.extension(UNREGISTERED.get(name, name))
         enums = list(enums) + EXTRA_ENUMS.get(name, [])
         own = [e for e in uniq(enums, seen) if e not in core_names
-               and (int(reg.enums[e][0], 0) not in core_values or not suffixed.search(e))]
+               and (int(reg.enums[e][0], 0) not in core_values or not suffixed.search(e)
+                    or suffixed.sub("", e) not in core_names)]
         if own:
             L.append("")
             L.append("// %s" % name)
@@ -755,6 +757,7 @@ GL_EXTENSIONS = [
     ("GL_ARB_transpose_matrix", 1999, "core 1.3"),
     ("GL_ARB_vertex_buffer_object", 2003, "core 1.5"),
     ("GL_ARB_window_pos", 2001, "core 1.4"),
+    ("GL_EXT_abgr", 1995, "GL_ABGR_EXT pixel groups in every pixel command: texture/upload.rs, framebuffer/read_pixels.rs"),
     ("GL_EXT_bgra", 1995, "core 1.2"),
     ("GL_EXT_blend_color", 1995, "core 1.4"),
     ("GL_EXT_blend_equation_separate", 2003, "glBlendEquationSeparateEXT: capi/fragment.rs"),

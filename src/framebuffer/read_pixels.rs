@@ -16,6 +16,8 @@ fn components(format: GLenum) -> Option<&'static [usize]> {
         GL_RGB => &[0, 1, 2],
         GL_BGRA => &[2, 1, 0, 3],
         GL_BGR => &[2, 1, 0],
+        // EXT_abgr.
+        GL_ABGR_EXT => &[3, 2, 1, 0],
         GL_RED => &[0],
         GL_GREEN => &[1],
         GL_BLUE => &[2],

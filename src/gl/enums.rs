@@ -849,8 +849,17 @@ pub const GL_CONSTANT_BORDER: GLenum = 0x8151;
 pub const GL_REPLICATE_BORDER: GLenum = 0x8153;
 pub const GL_CONVOLUTION_BORDER_COLOR: GLenum = 0x8154;
 
+// GL_EXT_abgr
+pub const GL_ABGR_EXT: GLenum = 0x8000;
+
 // GL_EXT_polygon_offset
+pub const GL_POLYGON_OFFSET_EXT: GLenum = 0x8037;
 pub const GL_POLYGON_OFFSET_BIAS_EXT: GLenum = 0x8039;
+
+// GL_EXT_texture_object
+pub const GL_TEXTURE_1D_BINDING_EXT: GLenum = 0x8068;
+pub const GL_TEXTURE_2D_BINDING_EXT: GLenum = 0x8069;
+pub const GL_TEXTURE_3D_BINDING_EXT: GLenum = 0x806a;
 
 // GL_EXT_vertex_array
 pub const GL_VERTEX_ARRAY_COUNT_EXT: GLenum = 0x807d;
@@ -863,6 +872,9 @@ pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: GLenum = 0x808d;
 // GL_EXT_compiled_vertex_array
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81a8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
+
+// GL_EXT_point_parameters
+pub const GL_DISTANCE_ATTENUATION_EXT: GLenum = 0x8129;
 
 // GL_NV_light_max_exponent
 pub const GL_MAX_SHININESS_NV: GLenum = 0x8504;
@@ -959,6 +971,7 @@ pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
 pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
 
 // GL_ATI_blend_equation_separate
+pub const GL_BLEND_EQUATION_RGB_EXT: GLenum = 0x8009;
 pub const GL_BLEND_EQUATION_ALPHA_EXT: GLenum = 0x883d;
 
 // GL_ARB_pixel_buffer_object

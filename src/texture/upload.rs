@@ -62,6 +62,8 @@ fn channels(format: GLenum) -> Option<&'static [u8]> {
         GL_BGR => &[B, G, R],
         GL_RGBA => &[R, G, B, A],
         GL_BGRA => &[B, G, R, A],
+        // EXT_abgr.
+        GL_ABGR_EXT => &[A, B, G, R],
         GL_LUMINANCE => &[L],
         GL_LUMINANCE_ALPHA => &[L, A],
         GL_DEPTH_COMPONENT => &[D],
@@ -138,7 +140,7 @@ impl Ty {
 /// glTexImage's format/type check: GL_INVALID_ENUM for an unknown format or type (BITMAP
 /// included, see the module doc), GL_INVALID_OPERATION for a packed type whose component count
 /// does not match the format (3.6.4: the 3-component types need RGB, the 4-component ones RGBA
-/// or BGRA).
+/// or BGRA, or EXT_abgr's ABGR).
 pub fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     channels(format).ok_or(GL_INVALID_ENUM)?;
     let ty_ok = pixel_type(ty).ok_or(GL_INVALID_ENUM)?;
@@ -152,7 +154,10 @@ pub fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     }
     match ty_ok {
         Ty::Packed(p) if p.fields.len() == 3 && format != GL_RGB => Err(GL_INVALID_OPERATION),
-        Ty::Packed(p) if p.fields.len() == 4 && format != GL_RGBA && format != GL_BGRA => Err(GL_INVALID_OPERATION),
+        // The 4-component packed types take ABGR_EXT too, as Mesa.
+        Ty::Packed(p) if p.fields.len() == 4 && !matches!(format, GL_RGBA | GL_BGRA | GL_ABGR_EXT) => {
+            Err(GL_INVALID_OPERATION)
+        }
         _ => Ok(()),
     }
 }
