@@ -221,36 +221,44 @@ pub fn combine_block(env: &TexEnv, unit: usize, texel: &Block, prev: &mut Block)
     let splat = |c: [f32; 4]| c.map(|v| [v; 64]);
     let constant = splat(env.color);
     let none = splat([0.0, 0.0, 0.0, 1.0]);
-    let src = |s: GLenum, prev: &Block| -> Block {
-        match s {
-            GL_TEXTURE => *texel,
-            GL_CONSTANT => constant,
-            GL_PRIMARY_COLOR | GL_PREVIOUS => *prev,
-            s if (GL_TEXTURE0..=GL_TEXTURE31).contains(&s) => {
-                if (s - GL_TEXTURE0) as usize == unit {
-                    *texel
-                } else {
-                    none
-                }
-            }
-            _ => *prev,
-        }
-    };
     let mut rgb_args = [[[0f32; 64]; 3]; 3];
     let mut alpha_args = [[0f32; 64]; 3];
-    for i in 0..3 {
-        let c = src(env.source_rgb[i], prev);
-        let op = env.operand_rgb[i];
-        for k in 0..64 {
-            let v = operand_rgb(op, [c[0][k], c[1][k], c[2][k], c[3][k]]);
-            for ch in 0..3 {
-                rgb_args[i][ch][k] = v[ch];
+    {
+        // Sources by reference (blocks are 1 KiB: copying six per block cost a third of
+        // the stage).
+        let incoming: &Block = prev;
+        let src = |s: GLenum| -> &Block {
+            match s {
+                GL_TEXTURE => texel,
+                GL_CONSTANT => &constant,
+                GL_PRIMARY_COLOR | GL_PREVIOUS => incoming,
+                s if (GL_TEXTURE0..=GL_TEXTURE31).contains(&s) => {
+                    if (s - GL_TEXTURE0) as usize == unit {
+                        texel
+                    } else {
+                        &none
+                    }
+                }
+                _ => incoming,
             }
-        }
-        let c = src(env.source_alpha[i], prev);
-        let op = env.operand_alpha[i];
-        for k in 0..64 {
-            alpha_args[i][k] = operand_alpha(op, [c[0][k], c[1][k], c[2][k], c[3][k]]);
+        };
+        for i in 0..3 {
+            // operand_rgb and operand_alpha with the operand matched once.
+            let c = src(env.source_rgb[i]);
+            for (ch, out) in rgb_args[i].iter_mut().enumerate() {
+                match env.operand_rgb[i] {
+                    GL_ONE_MINUS_SRC_COLOR => out.iter_mut().zip(&c[ch]).for_each(|(o, &x)| *o = 1.0 - x),
+                    GL_SRC_ALPHA => *out = c[3],
+                    GL_ONE_MINUS_SRC_ALPHA => out.iter_mut().zip(&c[3]).for_each(|(o, &x)| *o = 1.0 - x),
+                    _ => *out = c[ch],
+                }
+            }
+            let c = src(env.source_alpha[i]);
+            if env.operand_alpha[i] == GL_ONE_MINUS_SRC_ALPHA {
+                alpha_args[i].iter_mut().zip(&c[3]).for_each(|(o, &x)| *o = 1.0 - x);
+            } else {
+                alpha_args[i] = c[3];
+            }
         }
     }
     let [a0, a1, a2] = &rgb_args;
