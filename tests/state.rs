@@ -85,6 +85,13 @@ fn listed_setters() -> Vec<String> {
 
 #[test]
 fn setter_list_is_generated() {
+    // The generator's input is the project's shared GL 1.x table beside the repository (as
+    // tests/headers.rs needs the registry there); a clone without it cannot regenerate.
+    let table = common::repo_root().join("../shared/gl-1x-functions.tsv");
+    if !table.exists() {
+        eprintln!("SKIP: {} not found; cannot regenerate tests/state/setters.tsv", table.display());
+        return;
+    }
     let dir = common::out_dir("state-gen");
     let status = Command::new("python3")
         .arg(common::repo_root().join("tools/gen_state_setters.py"))
