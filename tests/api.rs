@@ -336,3 +336,8 @@ fn texture_swizzle() {
 fn s3tc() {
     api_program("s3tc");
 }
+
+#[test]
+fn texture_srgb() {
+    api_program("texture_srgb");
+}

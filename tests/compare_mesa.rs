@@ -46,6 +46,18 @@ const LINE_SCENE_ALLOWANCE: &[(&str, usize)] =
 /// pixel off by more than 1 lies on that quad, measured 98.28% within +-1, max diff 3.
 const LOD_SCENE_ALLOWANCE: &[(&str, f64, usize)] = &[("tex_floor", 96.5, 2), ("glu_scene", 98.0, 0)];
 
+/// texture_srgb (EXT_texture_sRGB): softgl decodes with the spec's formula exactly (a table
+/// of the f64 values rounded to f32); llvmpipe approximates it, so 30 of the 256 byte values
+/// land one step off after the framebuffer's rounding (measured by drawing all 256 NEAREST:
+/// softgl's value is always round(255 * decode(c)), e.g. 65 -> 13.48 -> 13 where llvmpipe
+/// gives 14): the top panels are 39-89% exact, 99.6-100% within +-1, max diff 2. The bottom
+/// panels sample generated mipmaps, which both make by decode, average, re-encode but round
+/// differently (glGetTexImage of levels 1-3: 67-76% exact, 99.4-100% within +-1, max 2); at
+/// bright values one encoded step is about 2.2 linear steps, so after decoding those panels
+/// are 65-91% within +-1, max diff 4. Whole scene measured: 60.6% exact, 89.0% within +-1,
+/// max diff 4, no pixel over 8.
+const SRGB_SCENE_ALLOWANCE: &[(&str, f64)] = &[("texture_srgb", 88.5)];
+
 /// Scenes that must be identical to llvmpipe's: s3tc_decode shows decoded S3TC texels one per
 /// pixel (NEAREST), so any difference is the decoder's (measured: 100% exact).
 const EXACT_SCENES: &[&str] = &["s3tc_decode"];
@@ -117,7 +129,8 @@ fn scenes_match_mesa_llvmpipe() {
             .find(|(n, _)| *n == name)
             .map_or(0, |&(_, k)| k)
             .max(lod.map_or(0, |&(_, _, k)| k));
-        let min_pct = lod.map_or(MIN_PCT_WITHIN1, |&(_, p, _)| p);
+        let srgb = SRGB_SCENE_ALLOWANCE.iter().find(|(n, _)| *n == name).map(|&(_, p)| p);
+        let min_pct = lod.map(|&(_, p, _)| p).or(srgb).unwrap_or(MIN_PCT_WITHIN1);
         if EXACT_SCENES.contains(&name.as_str()) && stats.pct_exact() < 100.0 {
             failures.push(format!("{name}: {stats}: must be identical to llvmpipe's"));
         }

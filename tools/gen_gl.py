@@ -808,6 +808,7 @@ GL_EXTENSIONS = [
     ("GL_EXT_texture_swizzle", 2008, "GL_TEXTURE_SWIZZLE_R/G/B/A/RGBA after base-format expansion: texture/sample.rs"),
     ("GL_ARB_texture_swizzle", 2008, "EXT_texture_swizzle's functionality and enum values"),
     ("GL_EXT_texture_rectangle", 2004, "ARB_texture_rectangle's enum values (not in gl.xml)"),
+    ("GL_EXT_texture_sRGB", 2004, "sRGB formats decoded per texel before filtering: texture/format.rs, sample.rs"),
     ("GL_NV_texture_rectangle", 2000, "ARB_texture_rectangle's enum values"),
     ("GL_EXT_pixel_buffer_object", 2004, "ARB_pixel_buffer_object's functionality and enum values"),
     ("GL_EXT_texture_compression_s3tc", 2000, "DXT1/3/5 blocks, decoded once per upload: texture/s3tc.rs"),

@@ -108,6 +108,7 @@ fn proxy_image(
         data: Vec::new(),
         blocks: Vec::new(),
         stencil: None,
+        srgb: crate::texture::format::is_srgb(internal),
     });
 }
 
@@ -1551,6 +1552,7 @@ fn compressed_dims_check(fmt: Dxt, target: GLenum, level: GLint, w: GLsizei, h: 
 fn compressed_tex_image_exec(
     c: &mut Context,
     fmt: Dxt,
+    internal: GLenum,
     target: GLenum,
     level: GLint,
     width: GLsizei,
@@ -1562,6 +1564,9 @@ fn compressed_tex_image_exec(
     if let Err(e) = compressed_level_checks(fmt, level, width, height, border, image_size) {
         return c.set_error(e);
     }
+    // EXT_texture_sRGB's S3TC formats are the same blocks with sRGB-encoded colors.
+    let srgb = crate::texture::format::is_srgb(internal);
+    let internal_format = if srgb { fmt.srgb_enum() } else { fmt.gl_enum() };
     if let Some(pi) = proxy_index(target) {
         // A size that does not fit clears the proxy level, with no error (3.8.1).
         let real = if target == GL_PROXY_TEXTURE_CUBE_MAP { GL_TEXTURE_CUBE_MAP_POSITIVE_X } else { GL_TEXTURE_2D };
@@ -1571,11 +1576,12 @@ fn compressed_tex_image_exec(
             height,
             depth: 1,
             border: 0,
-            internal_format: fmt.gl_enum(),
+            internal_format,
             base: fmt.base(),
             data: Vec::new(),
             blocks: Vec::new(),
             stencil: None,
+            srgb,
         });
         return;
     }
@@ -1601,11 +1607,12 @@ fn compressed_tex_image_exec(
         height,
         depth: 1,
         border: 0,
-        internal_format: fmt.gl_enum(),
+        internal_format,
         base: fmt.base(),
         data,
         blocks: stored,
         stencil: None,
+        srgb,
     };
     let name = c.fbo_before_bound_texture(ti);
     let err = {
@@ -1674,14 +1681,14 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
         // Proxy queries execute immediately, also while a list is compiled (5.4).
         return with_ctx_outside(|c| match pre {
             Err(e) => c.set_error(e),
-            Ok(f) => compressed_tex_image_exec(c, f, target, level, width, height, border, image_size, None),
+            Ok(f) => compressed_tex_image_exec(c, f, internal, target, level, width, height, border, image_size, None),
         });
     }
     let run = move |c: &mut Context, bytes: &Result<Option<Vec<u8>>, GLenum>| match (pre, bytes) {
         (Err(e), _) => c.set_error(e),
         (Ok(_), Err(e)) => c.set_error(*e),
         (Ok(f), Ok(b)) => {
-            compressed_tex_image_exec(c, f, target, level, width, height, border, image_size, b.as_deref())
+            compressed_tex_image_exec(c, f, internal, target, level, width, height, border, image_size, b.as_deref())
         }
     };
     // The bytes are read only for a command whose image size is the format's for its

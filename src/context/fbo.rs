@@ -137,8 +137,17 @@ pub fn renderbuffer_format(internal: GLenum) -> Option<Renderable> {
         | GL_COMPRESSED_RGB
         | GL_COMPRESSED_RGBA => None,
         f if crate::texture::s3tc::Dxt::from_enum(f).is_some() => None,
+        // EXT_texture_sRGB: the four sRGB(_ALPHA) formats are color-renderable (Mesa's
+        // _mesa_base_fbo_format), the sluminance and compressed ones are not.
+        f if crate::texture::format::is_srgb(f) && !srgb_renderable(f) => None,
         f => color_of_base(base_format(f)?),
     }
+}
+
+/// The sRGB internal formats an FBO can render to (without EXT_framebuffer_sRGB, values are
+/// written unconverted, as GL 2.1 specifies for FRAMEBUFFER_SRGB disabled).
+fn srgb_renderable(internal: GLenum) -> bool {
+    matches!(internal, GL_SRGB_EXT | GL_SRGB8_EXT | GL_SRGB_ALPHA_EXT | GL_SRGB8_ALPHA8_EXT)
 }
 
 /// How a texture image can be attached (None: not renderable, e.g. a generic compressed
@@ -153,6 +162,7 @@ pub fn texture_renderable(img: &TexImage) -> Option<Renderable> {
             | GL_COMPRESSED_RGB
             | GL_COMPRESSED_RGBA
     ) || img.dxt().is_some()
+        || (img.srgb && !srgb_renderable(img.internal_format))
     {
         // Compressed images are not color-renderable (FRAMEBUFFER_INCOMPLETE_ATTACHMENT, as Mesa).
         return None;
@@ -1298,6 +1308,7 @@ mod tests {
                 data: vec![0; (w * h) as usize],
                 blocks: Vec::new(),
                 stencil: None,
+                srgb: false,
             }
         };
         obj.set_image(0, 0, Some(img(8, 4, GL_RGBA8)));

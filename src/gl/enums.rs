@@ -979,6 +979,24 @@ pub const GL_PIXEL_UNPACK_BUFFER_EXT: GLenum = 0x88ec;
 pub const GL_PIXEL_PACK_BUFFER_BINDING_EXT: GLenum = 0x88ed;
 pub const GL_PIXEL_UNPACK_BUFFER_BINDING_EXT: GLenum = 0x88ef;
 
+// GL_EXT_texture_sRGB
+pub const GL_SRGB_EXT: GLenum = 0x8c40;
+pub const GL_SRGB8_EXT: GLenum = 0x8c41;
+pub const GL_SRGB_ALPHA_EXT: GLenum = 0x8c42;
+pub const GL_SRGB8_ALPHA8_EXT: GLenum = 0x8c43;
+pub const GL_SLUMINANCE_ALPHA_EXT: GLenum = 0x8c44;
+pub const GL_SLUMINANCE8_ALPHA8_EXT: GLenum = 0x8c45;
+pub const GL_SLUMINANCE_EXT: GLenum = 0x8c46;
+pub const GL_SLUMINANCE8_EXT: GLenum = 0x8c47;
+pub const GL_COMPRESSED_SRGB_EXT: GLenum = 0x8c48;
+pub const GL_COMPRESSED_SRGB_ALPHA_EXT: GLenum = 0x8c49;
+pub const GL_COMPRESSED_SLUMINANCE_EXT: GLenum = 0x8c4a;
+pub const GL_COMPRESSED_SLUMINANCE_ALPHA_EXT: GLenum = 0x8c4b;
+pub const GL_COMPRESSED_SRGB_S3TC_DXT1_EXT: GLenum = 0x8c4c;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT: GLenum = 0x8c4d;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT: GLenum = 0x8c4e;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT: GLenum = 0x8c4f;
+
 // GL_ARB_framebuffer_object
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
 pub const GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: GLenum = 0x8210;

@@ -39,6 +39,9 @@ pub fn eligible(obj: &TextureObject) -> bool {
     obj.target == GL_TEXTURE_2D
         && obj.swizzle == super::object::SWIZZLE_IDENTITY
         && img.base != Base::Depth
+        // sRGB textures decode each texel before filtering (EXT_texture_sRGB): the general
+        // sampler does that, so this integer path stays as it was for every other texture.
+        && !img.srgb
         && img.width <= super::object::MAX_TEXTURE_SIZE
         && img.height <= super::object::MAX_TEXTURE_SIZE
         && wrap_ok(obj.wrap_s, img.width)
@@ -451,6 +454,7 @@ mod tests {
             data,
             blocks: Vec::new(),
             stencil: None,
+            srgb: false,
         };
         let mut o = TextureObject::new(GL_TEXTURE_2D);
         o.set_image(0, 0, Some(img));

@@ -60,7 +60,14 @@ pub fn base_format(internal: GLenum) -> Option<Base> {
         }
         4 | GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12 | GL_RGBA16
         | GL_COMPRESSED_RGBA => Base::Rgba,
-        // EXT_texture_compression_s3tc, S3_s3tc (texture::s3tc).
+        // EXT_texture_sRGB: stored as their linear counterparts, decoded when sampled.
+        GL_SRGB_EXT | GL_SRGB8_EXT | GL_COMPRESSED_SRGB_EXT => Base::Rgb,
+        GL_SRGB_ALPHA_EXT | GL_SRGB8_ALPHA8_EXT | GL_COMPRESSED_SRGB_ALPHA_EXT => Base::Rgba,
+        GL_SLUMINANCE_EXT | GL_SLUMINANCE8_EXT | GL_COMPRESSED_SLUMINANCE_EXT => Base::Luminance,
+        GL_SLUMINANCE_ALPHA_EXT | GL_SLUMINANCE8_ALPHA8_EXT | GL_COMPRESSED_SLUMINANCE_ALPHA_EXT => {
+            Base::LuminanceAlpha
+        }
+        // EXT_texture_compression_s3tc, S3_s3tc, EXT_texture_sRGB's S3TC formats (texture::s3tc).
         f if super::s3tc::Dxt::from_enum(f).is_some() => super::s3tc::Dxt::from_enum(f)?.base(),
         GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => Base::Depth,
         // EXT_packed_depth_stencil: sampled as depth textures; the stencil values live beside
@@ -76,12 +83,19 @@ pub fn base_format(internal: GLenum) -> Option<Base> {
 /// except that a generic compressed format, which softgl stores uncompressed, becomes its base
 /// internal format (3.8.3: "If no specific compressed format is available, internalformat is
 /// instead replaced by the corresponding base internal format"), as in Mesa.
+/// EXT_texture_sRGB's generic GL_COMPRESSED_SRGB(_ALPHA) take the sRGB S3TC formats Mesa 22.3
+/// picks (DXT1, DXT3; not in 1D targets), the generic sluminance ones stay uncompressed, and
+/// all four report their base internal format when uncompressed, as Mesa (measured).
 pub fn stored_internal_format(internal: GLenum, dims: u32) -> GLenum {
     if let Some(f) = super::s3tc::Dxt::for_internal(internal, dims) {
-        return f.gl_enum();
+        return if is_srgb(internal) { f.srgb_enum() } else { f.gl_enum() };
     }
     match internal {
-        GL_COMPRESSED_ALPHA
+        GL_COMPRESSED_SRGB_EXT
+        | GL_COMPRESSED_SRGB_ALPHA_EXT
+        | GL_COMPRESSED_SLUMINANCE_EXT
+        | GL_COMPRESSED_SLUMINANCE_ALPHA_EXT
+        | GL_COMPRESSED_ALPHA
         | GL_COMPRESSED_LUMINANCE
         | GL_COMPRESSED_LUMINANCE_ALPHA
         | GL_COMPRESSED_INTENSITY
@@ -89,6 +103,47 @@ pub fn stored_internal_format(internal: GLenum, dims: u32) -> GLenum {
         | GL_COMPRESSED_RGBA => base_format(internal).map_or(internal, Base::gl_enum),
         _ => internal,
     }
+}
+
+/// Whether `internal` (as the application passes it) is one of EXT_texture_sRGB's formats,
+/// whose stored R, G, B (L for the sluminance ones) are sRGB-encoded and decoded to linear
+/// per texel when sampled (alpha stays linear).
+pub fn is_srgb(internal: GLenum) -> bool {
+    (GL_SRGB_EXT..=GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT).contains(&internal)
+}
+
+/// The sRGB decoding of every 8-bit value (EXT_texture_sRGB, eq. 3.21):
+/// c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055)^2.4, c = k / 255, evaluated in f64 and
+/// rounded once to f32, so each entry is the correctly rounded value (within 2^-25 relative).
+pub static SRGB_TO_LINEAR: std::sync::LazyLock<[f32; 256]> =
+    std::sync::LazyLock::new(|| std::array::from_fn(|k| srgb_to_linear_f64(k as f64 / 255.0) as f32));
+
+/// The sRGB decoding of a component c in [0, 1].
+pub fn srgb_to_linear_f64(c: f64) -> f64 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The sRGB encoding of a linear component l in [0, 1] (the inverse of
+/// [`srgb_to_linear_f64`], as EXT_texture_sRGB's issues and EXT_framebuffer_sRGB give it).
+pub fn linear_to_srgb_f64(l: f64) -> f64 {
+    if l <= 0.0031308 {
+        l * 12.92
+    } else {
+        1.055 * l.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// A stored RGBA8 word of an sRGB image decoded to table 6.1 slots: R, G, B through
+/// [`SRGB_TO_LINEAR`] (for the sluminance bases G and B hold 0, which decodes to 0), A as
+/// [`decode_rgba8`].
+#[inline]
+pub fn decode_srgb8(t: u32, table: &[f32; 256]) -> [f32; 4] {
+    let b = t.to_le_bytes();
+    [table[b[0] as usize], table[b[1] as usize], table[b[2] as usize], b[3] as f32 / 255.0]
 }
 
 /// Bits per component of the stored image, as the GL_TEXTURE_*_SIZE queries report them.
@@ -288,6 +343,40 @@ mod tests {
         assert_eq!(Base::Depth.for_depth_mode(GL_ALPHA), Base::Alpha);
         assert_eq!(Base::Depth.for_depth_mode(GL_LUMINANCE), Base::Luminance);
         assert_eq!(Base::Rgb.for_depth_mode(GL_ALPHA), Base::Rgb);
+    }
+
+    #[test]
+    fn srgb_formats_and_decoding() {
+        for (f, b) in [
+            (GL_SRGB8_EXT, Base::Rgb),
+            (GL_SRGB_ALPHA_EXT, Base::Rgba),
+            (GL_SLUMINANCE8_EXT, Base::Luminance),
+            (GL_SLUMINANCE_ALPHA_EXT, Base::LuminanceAlpha),
+            (GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT, Base::Rgba),
+            (GL_COMPRESSED_SRGB_S3TC_DXT1_EXT, Base::Rgb),
+        ] {
+            assert_eq!(base_format(f), Some(b), "{f:#x}");
+            assert!(is_srgb(f));
+        }
+        assert!(!is_srgb(GL_RGBA8) && !is_srgb(GL_COMPRESSED_RGB_S3TC_DXT1_EXT));
+        assert_eq!(stored_internal_format(GL_COMPRESSED_SRGB_EXT, 2), GL_COMPRESSED_SRGB_S3TC_DXT1_EXT);
+        assert_eq!(stored_internal_format(GL_COMPRESSED_SRGB_ALPHA_EXT, 2), GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT);
+        assert_eq!(stored_internal_format(GL_COMPRESSED_SRGB_ALPHA_EXT, 1), GL_RGBA);
+        assert_eq!(stored_internal_format(GL_COMPRESSED_SLUMINANCE_EXT, 2), GL_LUMINANCE);
+        assert_eq!(stored_internal_format(GL_SLUMINANCE8_ALPHA8_EXT, 2), GL_SLUMINANCE8_ALPHA8_EXT);
+        // The table against the formula's two branches at known points; monotonic; ends exact.
+        let t = &*SRGB_TO_LINEAR;
+        assert_eq!((t[0], t[255]), (0.0, 1.0));
+        assert_eq!(t[10], (10.0f64 / 255.0 / 12.92) as f32);
+        assert_eq!(t[128], ((128.0f64 / 255.0 + 0.055) / 1.055).powf(2.4) as f32);
+        assert!(t.windows(2).all(|w| w[0] < w[1]));
+        // Encoding inverts decoding: every byte comes back.
+        for k in 0..=255u8 {
+            assert_eq!(to_unorm8(linear_to_srgb_f64(t[k as usize] as f64) as f32), k);
+        }
+        // Alpha stays linear.
+        let w = u32::from_le_bytes([128, 0, 255, 128]);
+        assert_eq!(decode_srgb8(w, t), [t[128], 0.0, 1.0, 128.0 / 255.0]);
     }
 
     #[test]

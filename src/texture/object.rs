@@ -153,6 +153,10 @@ pub struct TexImage {
     /// The stencil values of a DEPTH_STENCIL image (EXT_packed_depth_stencil), one per texel
     /// in the order of `data`; None for every other format.
     pub stencil: Option<Vec<u8>>,
+    /// EXT_texture_sRGB: the image was specified with an sRGB internal format (also a generic
+    /// compressed one, whose GL_TEXTURE_INTERNAL_FORMAT no longer says so), so its stored
+    /// R, G, B are sRGB-encoded and the general sampler decodes them per texel.
+    pub srgb: bool,
 }
 
 impl TexImage {
@@ -204,6 +208,7 @@ impl TexImage {
             data,
             blocks: Vec::new(),
             stencil,
+            srgb: super::format::is_srgb(internal),
         }
         .compressed()
     }
@@ -251,6 +256,7 @@ impl TexImage {
             data,
             blocks: Vec::new(),
             stencil,
+            srgb: super::format::is_srgb(internal),
         }
         .compressed()
     }
@@ -531,11 +537,22 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
     let taps = |n: i32| if n > 1 { 2 } else { 1 };
     let (tx, ty, tz) = (taps(src.width), taps(src.height), taps(src.depth));
     let count = (tx * ty * tz) as u32;
+    // EXT_texture_sRGB, as Mesa 22.3 llvmpipe generates (measured on a random 64x64 image):
+    // an uncompressed sRGB/sRGB_ALPHA image averages decoded R, G, B and re-encodes the mean
+    // (rounded to nearest; Mesa matches this on 90% of texels, the rest within 1), alpha as
+    // other colors; an sluminance image (a format llvmpipe cannot render to, so Mesa's
+    // software path does it) averages the stored bytes truncating (Mesa: identical on all
+    // texels); compressed sRGB images average the stored bytes as the linear ones (Mesa's
+    // decompress-average-recompress path does not decode).
+    let linear_mean = src.srgb && src.dxt().is_none() && matches!(src.base, Base::Rgb | Base::Rgba);
+    let truncate = src.srgb && matches!(src.base, Base::Luminance | Base::LuminanceAlpha);
+    let table: &[f32; 256] = &super::format::SRGB_TO_LINEAR;
     for z in 0..d as usize {
         for y in 0..h as usize {
             for x in 0..w as usize {
                 let mut sum = [0u32; 4];
                 let mut dsum = 0.0f32;
+                let mut lsum = [0.0f64; 3];
                 for dz in 0..tz {
                     for dy in 0..ty {
                         for dx in 0..tx {
@@ -546,12 +563,26 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
                                 for (s, b) in sum.iter_mut().zip(t.to_le_bytes()) {
                                     *s += b as u32;
                                 }
+                                if linear_mean {
+                                    for (l, b) in lsum.iter_mut().zip(t.to_le_bytes()) {
+                                        *l += table[b as usize] as f64;
+                                    }
+                                }
                             }
                         }
                     }
                 }
                 data.push(if src.base == Base::Depth {
                     (dsum / count as f32).to_bits()
+                } else if linear_mean {
+                    let mut b = sum.map(|s| ((s + count / 2) / count) as u8);
+                    for (b, l) in b.iter_mut().zip(lsum) {
+                        let e = super::format::linear_to_srgb_f64(l / count as f64);
+                        *b = (e.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+                    }
+                    u32::from_le_bytes(b)
+                } else if truncate {
+                    u32::from_le_bytes(sum.map(|s| (s / count) as u8))
                 } else {
                     u32::from_le_bytes(sum.map(|s| ((s + count / 2) / count) as u8))
                 });
@@ -567,6 +598,7 @@ fn downsample(src: &TexImage) -> Result<TexImage, GLenum> {
         base: src.base,
         data,
         blocks: Vec::new(),
+        srgb: src.srgb,
         // A depth/stencil image's stencil indices are not averaged: each texel takes the
         // first of its block (GL leaves the generated stencil of such images undefined).
         stencil: src.stencil.as_ref().map(|s| {
@@ -602,6 +634,7 @@ mod tests {
             data: vec![word; (w * h * d) as usize],
             blocks: Vec::new(),
             stencil: None,
+            srgb: crate::texture::format::is_srgb(internal),
         }
     }
 
@@ -721,6 +754,30 @@ mod tests {
         d.generate_mipmaps(0).unwrap();
         assert_eq!(f32::from_bits(d.image(0, 1).unwrap().data[0]), 0.4375);
         assert!(d.image(0, 2).is_none());
+    }
+
+    #[test]
+    fn srgb_mipmaps_average_decoded_colors() {
+        // Two texels per 2x2 block of each color: level 1 is the encoded mean of the decoded
+        // colors (f64 reference), alpha the rounded linear mean.
+        let (a, b) = ([0u8, 10, 100, 0], [255u8, 128, 150, 255]);
+        let words: Vec<u32> = (0..16).map(|i| u32::from_le_bytes(if i % 2 == 0 { a } else { b })).collect();
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        o.set_image(0, 0, Some(TexImage { data: words.clone(), ..solid(4, 4, 1, GL_SRGB8_ALPHA8_EXT, 0) }));
+        o.generate_mipmaps(0).unwrap();
+        let got = o.image(0, 1).unwrap().texel(0, 0, 0).to_le_bytes();
+        let dec = |v: u8| crate::texture::format::srgb_to_linear_f64(v as f64 / 255.0);
+        for c in 0..3 {
+            let want = crate::texture::format::linear_to_srgb_f64((dec(a[c]) + dec(b[c])) / 2.0);
+            assert_eq!(got[c], (want * 255.0 + 0.5) as u8, "component {c}");
+        }
+        assert_eq!(got[3], 128);
+        assert!(o.image(0, 1).unwrap().srgb);
+        // Sluminance: the stored bytes' mean, truncated (Mesa's software path).
+        let mut l = TextureObject::new(GL_TEXTURE_2D);
+        l.set_image(0, 0, Some(TexImage { data: words, ..solid(4, 4, 1, GL_SLUMINANCE8_ALPHA8_EXT, 0) }));
+        l.generate_mipmaps(0).unwrap();
+        assert_eq!(l.image(0, 1).unwrap().texel(0, 0, 0).to_le_bytes(), [127, 69, 125, 127]);
     }
 
     #[test]

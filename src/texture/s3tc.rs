@@ -55,6 +55,12 @@ impl Dxt {
             GL_COMPRESSED_RGBA_S3TC_DXT1_EXT => Dxt::Rgba1,
             GL_COMPRESSED_RGBA_S3TC_DXT3_EXT | GL_RGBA_S3TC | GL_RGBA4_S3TC => Dxt::Rgba3,
             GL_COMPRESSED_RGBA_S3TC_DXT5_EXT => Dxt::Rgba5,
+            // EXT_texture_sRGB: the same blocks, the decoded texels sRGB-encoded
+            // (TexImage::srgb says so).
+            GL_COMPRESSED_SRGB_S3TC_DXT1_EXT => Dxt::Rgb1,
+            GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT => Dxt::Rgba1,
+            GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT => Dxt::Rgba3,
+            GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT => Dxt::Rgba5,
             _ => return None,
         })
     }
@@ -62,12 +68,15 @@ impl Dxt {
     /// The format an image specified by glTexImage/glCopyTexImage with `internal` in a
     /// `dims`-dimensional target is stored in: a specific format's own, and for the generic
     /// GL_COMPRESSED_RGB / GL_COMPRESSED_RGBA the formats Mesa 22.3 llvmpipe picks (DXT1 and
-    /// DXT5; 2D, cube, rectangle and 3D targets, not 1D). The other generic formats stay
-    /// uncompressed (Mesa picks LATC for luminance ones, which softgl does not have).
+    /// DXT5; 2D, cube, rectangle and 3D targets, not 1D; for EXT_texture_sRGB's
+    /// GL_COMPRESSED_SRGB / GL_COMPRESSED_SRGB_ALPHA the sRGB DXT1 and DXT3, measured). The
+    /// other generic formats stay uncompressed (Mesa picks LATC for luminance ones, which softgl does not have).
     pub fn for_internal(internal: GLenum, dims: u32) -> Option<Dxt> {
         match internal {
             GL_COMPRESSED_RGB if dims >= 2 => Some(Dxt::Rgb1),
             GL_COMPRESSED_RGBA if dims >= 2 => Some(Dxt::Rgba5),
+            GL_COMPRESSED_SRGB_EXT if dims >= 2 => Some(Dxt::Rgb1),
+            GL_COMPRESSED_SRGB_ALPHA_EXT if dims >= 2 => Some(Dxt::Rgba3),
             _ => Dxt::from_enum(internal),
         }
     }
@@ -80,6 +89,16 @@ impl Dxt {
             Dxt::Rgba1 => GL_COMPRESSED_RGBA_S3TC_DXT1_EXT,
             Dxt::Rgba3 => GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
             Dxt::Rgba5 => GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
+        }
+    }
+
+    /// GL_TEXTURE_INTERNAL_FORMAT of an sRGB image in this format (EXT_texture_sRGB).
+    pub fn srgb_enum(self) -> GLenum {
+        match self {
+            Dxt::Rgb1 => GL_COMPRESSED_SRGB_S3TC_DXT1_EXT,
+            Dxt::Rgba1 => GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT,
+            Dxt::Rgba3 => GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT,
+            Dxt::Rgba5 => GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT,
         }
     }
 

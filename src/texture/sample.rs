@@ -211,6 +211,10 @@ struct Lookup<'a> {
     compare: Option<(GLenum, f32)>,
     /// A rectangle texture: coordinates are in texels (ARB_texture_rectangle).
     rect: bool,
+    /// An sRGB texture (EXT_texture_sRGB): the decoding table, applied to each texel's R, G, B
+    /// as it is fetched, before filtering (the spec's preferred order, and llvmpipe's). The
+    /// border color is not decoded (it is linear, as in Mesa).
+    srgb: Option<&'static [f32; 256]>,
 }
 
 /// The ARB_shadow / 1.5 comparison of R with the texture's depth, as 0 or 1.
@@ -233,12 +237,19 @@ impl Lookup<'_> {
     /// Texel (i, j, k) of `img` in stored slots, the border color outside the image, and the
     /// comparison result in R for a comparing depth texture.
     #[inline]
-    fn fetch(&self, img: &TexImage, i: i64, j: i64, k: i64) -> [f32; 4] {
+    fn fetch<const SRGB: bool>(&self, img: &TexImage, i: i64, j: i64, k: i64) -> [f32; 4] {
         let inside = (0..img.width as i64).contains(&i)
             && (0..img.height as i64).contains(&j)
             && (0..img.depth as i64).contains(&k);
-        let mut c =
-            if inside { format::decode(img.base, img.texel(i as usize, j as usize, k as usize)) } else { self.border };
+        let mut c = if !inside {
+            self.border
+        } else {
+            let t = img.texel(i as usize, j as usize, k as usize);
+            match self.srgb {
+                Some(table) if SRGB => format::decode_srgb8(t, table),
+                _ => format::decode(img.base, t),
+            }
+        };
         if let Some((func, r)) = self.compare {
             c[0] = compare(func, r, c[0]);
         }
@@ -247,15 +258,23 @@ impl Lookup<'_> {
 
     /// NEAREST or LINEAR within one image (3.8.8), over `dims` axes.
     fn filter(&self, img: &TexImage, coords: [f32; 3], dims: usize, linear: bool) -> [f32; 4] {
-        if self.rect {
-            self.filter_in::<true>(img, coords, dims, linear)
-        } else {
-            self.filter_in::<false>(img, coords, dims, linear)
+        // Chosen once per sample, so a linear texture's texel loop has no sRGB test.
+        match (self.rect, self.srgb.is_some()) {
+            (true, false) => self.filter_in::<true, false>(img, coords, dims, linear),
+            (false, false) => self.filter_in::<false, false>(img, coords, dims, linear),
+            (true, true) => self.filter_in::<true, true>(img, coords, dims, linear),
+            (false, true) => self.filter_in::<false, true>(img, coords, dims, linear),
         }
     }
 
     #[inline(always)]
-    fn filter_in<const RECT: bool>(&self, img: &TexImage, coords: [f32; 3], dims: usize, linear: bool) -> [f32; 4] {
+    fn filter_in<const RECT: bool, const SRGB: bool>(
+        &self,
+        img: &TexImage,
+        coords: [f32; 3],
+        dims: usize,
+        linear: bool,
+    ) -> [f32; 4] {
         let o = self.obj;
         let wraps = [o.wrap_s, o.wrap_t, o.wrap_r];
         let sizes = [img.width, img.height, img.depth];
@@ -264,7 +283,7 @@ impl Lookup<'_> {
             for a in 0..dims {
                 idx[a] = wrap_nearest::<RECT>(wraps[a], coords[a], sizes[a]);
             }
-            return self.fetch(img, idx[0], idx[1], idx[2]);
+            return self.fetch::<SRGB>(img, idx[0], idx[1], idx[2]);
         }
         let mut ax = [(0i64, 0i64, 0.0f32); 3];
         for a in 0..dims {
@@ -281,7 +300,7 @@ impl Lookup<'_> {
                 w *= if hi { al } else { 1.0 - al };
             }
             if w != 0.0 {
-                let t = self.fetch(img, idx[0], idx[1], idx[2]);
+                let t = self.fetch::<SRGB>(img, idx[0], idx[1], idx[2]);
                 for (o, t) in out.iter_mut().zip(t) {
                     *o += w * t;
                 }
@@ -477,7 +496,9 @@ fn sample_face(
         _ => None,
     };
     let bc = obj.border_color.map(|c| c.max(0.0).min(1.0));
-    let look = Lookup { obj, border: format::select(base, bc), compare, rect: obj.target == GL_TEXTURE_RECTANGLE_ARB };
+    let srgb = base_img.srgb.then(|| &*format::SRGB_TO_LINEAR);
+    let look =
+        Lookup { obj, border: format::select(base, bc), compare, rect: obj.target == GL_TEXTURE_RECTANGLE_ARB, srgb };
     let (levels, n, linear) = select_levels(obj, face, lambda + obj.lod_bias);
     let mut out = [0.0f32; 4];
     for &(lvl, w) in &levels[..n] {
@@ -642,6 +663,7 @@ mod tests {
             data,
             blocks: Vec::new(),
             stencil: None,
+            srgb: crate::texture::format::is_srgb(internal),
         }
     }
 
@@ -1197,6 +1219,29 @@ mod tests {
         (o.wrap_s, o.border_color) = (GL_CLAMP_TO_BORDER, [0.5, 0.25, 1.0, 0.75]);
         assert_eq!(sample_2d(&o, -1.0, 0.5, 0.0), [0.75, 0.0, 1.0, 0.5]);
         assert_eq!(swizzle([GL_BLUE, GL_GREEN, GL_RED, GL_ALPHA], [0.1, 0.2, 0.3, 0.4]), [0.3, 0.2, 0.1, 0.4]);
+    }
+
+    #[test]
+    fn srgb_texels_decode_before_filtering() {
+        let t = &*format::SRGB_TO_LINEAR;
+        let data = vec![u32::from_le_bytes([0, 50, 255, 0]), u32::from_le_bytes([255, 200, 255, 255])];
+        let mut o = object(GL_TEXTURE_2D, image(2, 1, 1, GL_SRGB8_ALPHA8_EXT, data.clone()), GL_LINEAR);
+        o.wrap_s = GL_CLAMP_TO_EDGE;
+        // s = 0.5: half of each texel.
+        let c = sample_2d(&o, 0.5, 0.5, 0.0);
+        let want = [(t[0] + t[255]) / 2.0, (t[50] + t[200]) / 2.0, 1.0, 0.5];
+        for k in 0..4 {
+            assert!((c[k] - want[k]).abs() < 1e-6, "{k}: {c:?} {want:?}");
+        }
+        assert!(!crate::texture::fast::eligible(&o), "sRGB takes the general sampler");
+        // The border color is not decoded.
+        o.wrap_s = GL_CLAMP_TO_BORDER;
+        o.border_color = [0.5, 0.25, 0.0, 1.0];
+        let c = sample_2d(&o, -4.0, 0.5, 0.0);
+        assert_eq!(c, [0.5, 0.25, 0.0, 1.0]);
+        // A linear texture of the same bytes is not decoded.
+        let l = object(GL_TEXTURE_2D, image(2, 1, 1, GL_RGBA8, data), GL_NEAREST);
+        assert_eq!(sample_2d(&l, 0.25, 0.5, 0.0), [0.0, 50.0 / 255.0, 1.0, 0.0]);
     }
 
     #[test]
