@@ -253,6 +253,11 @@ fn stencil_two_side() {
 }
 
 #[test]
+fn texture_filter_anisotropic() {
+    api_program("texture_filter_anisotropic");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }

@@ -570,7 +570,11 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         // none of the four of GL_TEXTURE_SWIZZLE_RGBA is set).
         GL_TEXTURE_SWIZZLE_R_EXT..=GL_TEXTURE_SWIZZLE_A_EXT => !valid_swizzle(e),
         GL_TEXTURE_SWIZZLE_RGBA_EXT => !v.iter().all(|&x| valid_swizzle(x as GLenum)),
-        GL_TEXTURE_BORDER_COLOR
+        // EXT_texture_filter_anisotropic: GL_INVALID_VALUE below 1 (NaN passes and clamps
+        // to the maximum, as Mesa's `MIN2`).
+        GL_TEXTURE_MAX_ANISOTROPY_EXT if v[0] < 1.0 => return c.set_error(GL_INVALID_VALUE),
+        GL_TEXTURE_MAX_ANISOTROPY_EXT
+        | GL_TEXTURE_BORDER_COLOR
         | GL_TEXTURE_MIN_LOD
         | GL_TEXTURE_MAX_LOD
         | GL_TEXTURE_LOD_BIAS
@@ -619,6 +623,10 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize] = e
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => o.swizzle = v.map(|x| x as GLenum),
+        GL_TEXTURE_MAX_ANISOTROPY_EXT => {
+            let max = crate::texture::object::MAX_ANISOTROPY;
+            o.max_anisotropy = if v[0] < max { v[0] } else { max }
+        }
         _ => o.depth_texture_mode = e,
     }
     drop(o);
@@ -702,6 +710,7 @@ fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(
             e(o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize])
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => (o.swizzle.iter().map(|&s| s as f32).collect(), false),
+        GL_TEXTURE_MAX_ANISOTROPY_EXT => (vec![o.max_anisotropy], false),
         _ => {
             c.set_error(GL_INVALID_ENUM);
             return None;

@@ -207,6 +207,7 @@ impl Context {
             GL_MAX_3D_TEXTURE_SIZE => return one(crate::texture::object::MAX_3D_TEXTURE_SIZE as i64),
             GL_MAX_CUBE_MAP_TEXTURE_SIZE => return one(crate::texture::object::MAX_CUBE_MAP_TEXTURE_SIZE as i64),
             GL_MAX_TEXTURE_LOD_BIAS => Float(vec![crate::texture::object::MAX_TEXTURE_LOD_BIAS as f64]),
+            GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT => Float(vec![crate::texture::object::MAX_ANISOTROPY as f64]),
             GL_MAX_TEXTURE_UNITS => return one(crate::base::limits::MAX_UNITS as i64),
             // The S3TC formats Mesa lists: not RGBA_DXT1, whose transparent texels turn black
             // (Mesa and NVIDIA leave it out of the general-purpose list).

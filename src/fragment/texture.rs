@@ -118,7 +118,31 @@ fn quad_rho2_cube(c: &[[f32; 64]; 3], size: [f32; 3], q: usize, mask: u64) -> f3
     (dsx * dsx + dtx * dtx).max(dsy * dsy + dty * dty)
 }
 
-fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+/// The footprint of quad `q` for an anisotropic lookup: (|∂/∂x|², |∂/∂y|²) in texels and
+/// the coordinate derivative (s, t) of the longer one, from the same differences as
+/// [`quad_rho2`] (so max of the two squares is its ρ²).
+#[inline(always)]
+fn quad_footprint(c: &[[f32; 64]; 3], size: [f32; 3], q: usize) -> (f32, f32, [f32; 2]) {
+    let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
+    let (px, py) = (p0 + 1, p0 - 8);
+    let (mut rx, mut ry) = (0.0f32, 0.0f32);
+    let (mut ax, mut ay) = ([0.0f32; 2], [0.0f32; 2]);
+    for k in 0..2 {
+        if size[k] != 0.0 {
+            ax[k] = c[k][px] - c[k][p0];
+            ay[k] = c[k][p0] - c[k][py];
+            let (dx, dy) = (ax[k] * size[k], ay[k] * size[k]);
+            rx += dx * dx;
+            ry += dy * dy;
+        }
+    }
+    (rx, ry, if rx >= ry { ax } else { ay })
+}
+
+/// The general stage. `ANISO`: some unit's texture is [`sample::anisotropic`]; those units
+/// take [`sample::probe_count`] probes per pixel along the quad's major axis. Without it
+/// (every isotropic draw) the anisotropic code is not compiled in.
+fn apply<const ANISO: bool>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let units = &ctx.state.texture;
     let persp = ctx.prim.persp as usize;
     let base = persp + ctx.state.tex_var;
@@ -126,13 +150,28 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let mut coords = [[[0.0f32; 64]; 3]; MAX_UNITS];
     let mut lambdas = [[0.0f32; 16]; MAX_UNITS];
+    // Per unit and quad: the probe count (1: isotropic) and the major axis in coordinates.
+    let mut probes = [[(1u32, [0.0f32; 2]); 16]; MAX_UNITS];
     for (k, t) in units.iter().enumerate() {
         block_coords::<3>(&ctx.planes[base + 4 * k..base + 4 * k + 4], bx, by, &mut coords[k]);
         let cube = t.obj.target == GL_TEXTURE_CUBE_MAP;
+        let aniso = ANISO && sample::anisotropic(&t.obj);
         for (q, l) in lambdas[k].iter_mut().enumerate() {
             if f.mask & quad_bits(q) != 0 {
                 let lambda = if cube {
                     0.5 * quad_rho2_cube(&coords[k], t.size, q, f.mask).log2()
+                } else if aniso {
+                    let (rx, ry, axis) = quad_footprint(&coords[k], t.size, q);
+                    let n = sample::probe_count(rx, ry, t.obj.max_anisotropy);
+                    probes[k][q] = (n, axis);
+                    // λ' = log2(Pmax / N); for N = 1 the isotropic λ of `quad_lambda`
+                    // (the same operations on the same values).
+                    let lam = 0.5 * rx.max(ry).log2();
+                    if n > 1 {
+                        lam - (n as f32).log2()
+                    } else {
+                        lam
+                    }
                 } else {
                     quad_lambda(&coords[k], t.size, q)
                 };
@@ -147,7 +186,13 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
         let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
         for (k, t) in units.iter().enumerate() {
             let c = &coords[k];
-            texels[t.unit] = sample::sample(&t.obj, [c[0][i], c[1][i], c[2][i]], lambdas[k][q]);
+            let str = [c[0][i], c[1][i], c[2][i]];
+            texels[t.unit] = if ANISO {
+                let (n, axis) = probes[k][q];
+                sample::sample_aniso(&t.obj, str, lambdas[k][q], n, axis)
+            } else {
+                sample::sample(&t.obj, str, lambdas[k][q])
+            };
         }
         let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
         let mut c = primary;
@@ -535,7 +580,7 @@ fn fast_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
 /// The general texturing stage (every unit, format and mode), for pixel rectangles, whose
 /// fragments all carry the raster position's coordinates.
 pub fn choose_general() -> Stage {
-    apply
+    apply::<false>
 }
 
 /// The texturing stage for the draw's units: the fast one when every unit's texture is
@@ -554,5 +599,8 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
         }
         return fast_stage;
     }
-    apply
+    if units.iter().any(|t| sample::anisotropic(&t.obj)) {
+        return apply::<true>;
+    }
+    apply::<false>
 }

@@ -864,6 +864,10 @@ pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: GLenum = 0x808d;
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81a8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
 
+// GL_EXT_texture_filter_anisotropic
+pub const GL_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84fe;
+pub const GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84ff;
+
 // GL_NV_light_max_exponent
 pub const GL_MAX_SHININESS_NV: GLenum = 0x8504;
 pub const GL_MAX_SPOT_EXPONENT_NV: GLenum = 0x8505;
@@ -1102,3 +1106,7 @@ pub const GL_TEXTURE_SWIZZLE_G_EXT: GLenum = 0x8e43;
 pub const GL_TEXTURE_SWIZZLE_B_EXT: GLenum = 0x8e44;
 pub const GL_TEXTURE_SWIZZLE_A_EXT: GLenum = 0x8e45;
 pub const GL_TEXTURE_SWIZZLE_RGBA_EXT: GLenum = 0x8e46;
+
+// GL_ARB_texture_filter_anisotropic
+pub const GL_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84fe;
+pub const GL_MAX_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84ff;

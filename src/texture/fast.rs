@@ -43,6 +43,8 @@ pub fn eligible(obj: &TextureObject) -> bool {
         && img.height <= super::object::MAX_TEXTURE_SIZE
         && wrap_ok(obj.wrap_s, img.width)
         && wrap_ok(obj.wrap_t, img.height)
+        // Anisotropic textures take the general stage's probes.
+        && !super::sample::anisotropic(obj)
 }
 
 /// One image prepared for fast lookups.

@@ -27,6 +27,10 @@ pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 4096;
 pub const MAX_RECTANGLE_TEXTURE_SIZE: i32 = MAX_TEXTURE_SIZE;
 /// Mipmap levels per face: log2(4096) + 1.
 pub const MAX_LEVELS: usize = 13;
+/// GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, as Mesa (llvmpipe and softpipe): the most probes
+/// an anisotropic lookup takes.
+pub const MAX_ANISOTROPY: f32 = 16.0;
+
 /// GL_MAX_TEXTURE_LOD_BIAS, as Mesa.
 pub const MAX_TEXTURE_LOD_BIAS: f32 = 14.0;
 
@@ -329,6 +333,9 @@ pub struct TextureObject {
     /// EXT_texture_swizzle: the source of each of R, G, B, A (GL_RED, GL_GREEN, GL_BLUE,
     /// GL_ALPHA, GL_ZERO or GL_ONE), applied to the expanded texel (`texture::sample`).
     pub swizzle: [GLenum; 4],
+    /// EXT_texture_filter_anisotropic: GL_TEXTURE_MAX_ANISOTROPY_EXT, in [1, MAX_ANISOTROPY]
+    /// (glTexParameter clamps above, as Mesa). 1 samples isotropically.
+    pub max_anisotropy: f32,
 }
 
 /// The swizzle that changes nothing (the initial one).
@@ -358,6 +365,7 @@ impl TextureObject {
             compare_func,
             depth_texture_mode,
             swizzle,
+            max_anisotropy,
         } = o;
         self.min_filter = *min_filter;
         self.mag_filter = *mag_filter;
@@ -376,6 +384,7 @@ impl TextureObject {
         self.compare_func = *compare_func;
         self.depth_texture_mode = *depth_texture_mode;
         self.swizzle = *swizzle;
+        self.max_anisotropy = *max_anisotropy;
     }
 
     /// Bytes of texel storage in all its images.
@@ -410,6 +419,7 @@ impl TextureObject {
             compare_func: GL_LEQUAL,
             depth_texture_mode: GL_LUMINANCE,
             swizzle: SWIZZLE_IDENTITY,
+            max_anisotropy: 1.0,
         }
     }
 

@@ -595,6 +595,61 @@ pub fn sample_shadow(obj: &TextureObject, s: f32, t: f32, r: f32, lambda: f32) -
     sample_face(obj, 0, [s, t, 0.0], dims, lambda, Some(r))
 }
 
+/// EXT_texture_filter_anisotropic: whether lookups in `obj` take anisotropic probes. The
+/// extension leaves the scheme to the implementation and lets it consider the filters; here
+/// MAX_ANISOTROPY > 1 with a minification filter other than NEAREST (a NEAREST texture keeps
+/// its one texel, as llvmpipe), on 1D, 2D and rectangle textures. 3D and cube map textures
+/// stay isotropic (their footprint is not a 2D ellipse in one image; docs/COVERAGE.md).
+pub fn anisotropic(obj: &TextureObject) -> bool {
+    obj.max_anisotropy > 1.0
+        && obj.min_filter != GL_NEAREST
+        && matches!(obj.target, GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_RECTANGLE_ARB)
+}
+
+/// The probe count of an anisotropic lookup, the extension's suggested scheme: with the
+/// footprint's axes Px = |∂(u, v)/∂x| and Py = |∂(u, v)/∂y| in texels (given squared, as
+/// `rx`, `ry`), Pmax = max, Pmin = min, N = min(ceil(Pmax / Pmin), maxAniso), and each
+/// probe is filtered at λ' = log2(Pmax / N) = λ - log2 N. N is an integer no larger than
+/// `max_aniso` (floor of it: the degree used never exceeds the one asked for). A zero minor
+/// axis gives N = maxAniso; a zero or NaN footprint gives 1 (the isotropic lookup, exactly).
+#[inline]
+pub fn probe_count(rx: f32, ry: f32, max_aniso: f32) -> u32 {
+    let (max, min) = if rx >= ry { (rx, ry) } else { (ry, rx) };
+    // f64: the ratio of two squares of f32 neither overflows nor loses the ceil's integer.
+    let ratio = (max as f64 / min as f64).sqrt();
+    let cap = (max_aniso as f64).floor().min(MAX_PROBES as f64);
+    if ratio > 1.0 {
+        // ratio is +inf for min = 0; the cap is at least 1 (MAX_ANISOTROPY >= 1).
+        ratio.ceil().min(cap).max(1.0) as u32
+    } else {
+        1
+    }
+}
+
+/// The most probes [`probe_count`] returns (GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT).
+pub const MAX_PROBES: u32 = super::object::MAX_ANISOTROPY as u32;
+
+/// An anisotropic lookup: the mean of `n` lookups ([`sample`]) at (s, t, r) + k * `axis`,
+/// k = (i + 1/2) / n - 1/2 for i in 0..n (evenly spaced over the footprint's major axis, `axis`
+/// being that axis's derivative in coordinates, not texels), each at `lambda` (already λ'
+/// of [`probe_count`], plus the unit's bias). n = 1 is [`sample`] itself.
+pub fn sample_aniso(obj: &TextureObject, str: [f32; 3], lambda: f32, n: u32, axis: [f32; 2]) -> [f32; 4] {
+    if n <= 1 {
+        return sample(obj, str, lambda);
+    }
+    let [s, t, r] = str;
+    let mut acc = [0.0f32; 4];
+    let nf = n as f32;
+    for i in 0..n {
+        let k = (i as f32 + 0.5) / nf - 0.5;
+        let c = sample(obj, [s + k * axis[0], t + k * axis[1], r], lambda);
+        for (a, c) in acc.iter_mut().zip(c) {
+            *a += c;
+        }
+    }
+    acc.map(|a| a / nf)
+}
+
 /// The general entry: sample `obj` by its target at texture coordinates (s, t, r) (already
 /// divided by q), comparing with R for depth textures when enabled. `lambda` as for
 /// [`sample_1d`].
