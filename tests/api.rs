@@ -258,6 +258,11 @@ fn texture_filter_anisotropic() {
 }
 
 #[test]
+fn aniso_accuracy() {
+    api_program("aniso_accuracy");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }
