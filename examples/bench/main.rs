@@ -34,6 +34,8 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
         "bench_fbo_rtt" => Some((20.0 * 512.0 * 512.0 + 2.0 * SCREEN, "Mpix/s")),
         // Two full-screen S3TC layers (DXT1, and a DXT5 one re-uploaded every frame).
         "bench_dxt" => Some((2.0 * SCREEN, "Mpix/s")),
+        // The anisotropic floor's pixels (computed from its geometry; the sky quad aside).
+        "bench_aniso" => Some((426_232.0, "Mpix/s")),
         // 320 slices x (2 x 320 - 2) triangles, however they are sent.
         "bench_smalltris" | "bench_list" | "bench_elements" | "bench_lit1" | "bench_lit8" => {
             Some((204_160.0, "Mtri/s"))
