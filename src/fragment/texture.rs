@@ -122,7 +122,7 @@ fn quad_rho2_cube(c: &[[f32; 64]; 3], size: [f32; 3], q: usize, mask: u64) -> f3
 /// the coordinate derivative (s, t) of the longer one, from the same differences as
 /// [`quad_rho2`] (so max of the two squares is its ρ²).
 #[inline(always)]
-fn quad_footprint(c: &[[f32; 64]; 3], size: [f32; 3], q: usize) -> (f32, f32, [f32; 2]) {
+fn quad_footprint<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> (f32, f32, [f32; 2]) {
     let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
     let (px, py) = (p0 + 1, p0 - 8);
     let (mut rx, mut ry) = (0.0f32, 0.0f32);
@@ -547,16 +547,96 @@ fn fast_unit<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags, k: usize) {
             }
         }
     }
+    env_unit(t, f, &tex);
+}
+
+/// The unit's environment on the block's stored texel words `tex`.
+#[inline(always)]
+fn env_unit(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
     match env_op(&t.env, t.base) {
-        MODULATE_RGBA => env_block::<MODULATE_RGBA>(t, f, &tex),
-        MODULATE_RGB => env_block::<MODULATE_RGB>(t, f, &tex),
-        REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, &tex),
-        REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, &tex),
-        DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, &tex),
+        MODULATE_RGBA => env_block::<MODULATE_RGBA>(t, f, tex),
+        MODULATE_RGB => env_block::<MODULATE_RGB>(t, f, tex),
+        REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, tex),
+        REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, tex),
+        DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, tex),
         _ => {
-            if !env_fixed_any(t, f, &tex) {
-                env_block::<OTHER>(t, f, &tex)
+            if !env_fixed_any(t, f, tex) {
+                env_block::<OTHER>(t, f, tex)
             }
+        }
+    }
+}
+
+/// Unit `k` of the fast stage for an anisotropic texture ([`sample::anisotropic`]): per quad
+/// the probe count N and λ' of [`sample::probe_count`], the levels selected at λ' as the
+/// isotropic stage selects them at λ, and per pixel the mean ([`fast::mean_words`]) of N
+/// fast-sampler lookups spaced along the major axis as in [`sample::sample_aniso`]. A quad
+/// with N = 1 takes exactly the isotropic stage's λ, levels and lookups (`quad_scalar`).
+#[inline(always)]
+fn fast_unit_aniso(ctx: &FragCtx, f: &mut Frags, k: usize) {
+    let t = &ctx.state.texture[k];
+    let obj: &TextureObject = &t.obj;
+    let base = ctx.prim.persp as usize + ctx.state.tex_var + 4 * k;
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let mut c = [[0.0f32; 64]; 2];
+    block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
+    let mut tex = [0u32; 64];
+    let sel = &t.select;
+    let fixed = sel.constant();
+    for q in 0..16 {
+        let m = f.mask & quad_bits(q);
+        if m == 0 {
+            continue;
+        }
+        let (rx, ry, axis) = quad_footprint(&c, t.size, q);
+        let n = sample::probe_count(rx, ry, obj.max_anisotropy);
+        if n <= 1 {
+            if let Some(l) = quad_levels(t, sel, fixed, &c, q) {
+                quad_scalar(obj, l, &c, m, &mut tex);
+            }
+            continue;
+        }
+        let (levels, cnt, linear) = match fixed {
+            Some(f) => f,
+            None => {
+                let lam = 0.5 * rx.max(ry).log2() - (n as f32).log2();
+                sel.select(lam + t.env.lod_bias + obj.lod_bias)
+            }
+        };
+        let w = if cnt == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
+        let Some(l) = quad_from(sel, levels[0].0, levels[1].0, w, linear) else { continue };
+        let Some(img0) = obj.image(0, l.l0) else { continue };
+        let l0 = Level::new(obj, img0);
+        let l1 = l.l1.and_then(|x| obj.image(0, x)).map(|img| Level::new(obj, img));
+        let nf = n as f32;
+        for i in super::bits(m) {
+            let (s0, t0) = (c[0][i], c[1][i]);
+            let mut sum = 0u64;
+            for p in 0..n {
+                let kk = (p as f32 + 0.5) / nf - 0.5;
+                let (s, tt) = (s0 + kk * axis[0], t0 + kk * axis[1]);
+                let a = l0.filter(s, tt, l.linear);
+                let word = match &l1 {
+                    Some(l1) => fast::lerp_words(a, l1.filter(s, tt, l.linear), l.w),
+                    None => a,
+                };
+                sum += fast::spread_word(word);
+            }
+            tex[i] = fast::mean_words(sum, n);
+        }
+    }
+    env_unit(t, f, &tex);
+}
+
+/// The fast stage for draws with an anisotropic unit (scalar: the isotropic units take the
+/// scalar `fast_unit`, bit for bit its AVX2 form).
+fn fast_aniso_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    for k in 0..ctx.state.texture.len() {
+        if sample::anisotropic(&ctx.state.texture[k].obj) {
+            fast_unit_aniso(ctx, f, k);
+        } else {
+            fast_unit::<false>(ctx, f, k);
         }
     }
 }
@@ -592,6 +672,10 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
         [t] => fast::eligible(&t.obj),
         _ => units.iter().all(|t| fast::eligible(&t.obj) && t.env.mode != GL_COMBINE),
     };
+    let aniso = units.iter().any(|t| sample::anisotropic(&t.obj));
+    if fast_ok && aniso {
+        return fast_aniso_stage;
+    }
     if fast_ok {
         #[cfg(target_arch = "x86_64")]
         if crate::base::cpu::use_avx2() {
@@ -599,7 +683,7 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
         }
         return fast_stage;
     }
-    if units.iter().any(|t| sample::anisotropic(&t.obj)) {
+    if aniso {
         return apply::<true>;
     }
     apply::<false>

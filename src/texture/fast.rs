@@ -43,8 +43,23 @@ pub fn eligible(obj: &TextureObject) -> bool {
         && img.height <= super::object::MAX_TEXTURE_SIZE
         && wrap_ok(obj.wrap_s, img.width)
         && wrap_ok(obj.wrap_t, img.height)
-        // Anisotropic textures take the general stage's probes.
-        && !super::sample::anisotropic(obj)
+}
+
+/// The mean of `n` (1..=16) stored words, per component rounded to nearest
+/// ((sum + n/2) / n, sums at most 16 * 255 in a 16-bit lane): an anisotropic lookup's
+/// probes ([`super::sample::probe_count`]) averaged as the general sampler averages them.
+#[inline(always)]
+pub fn mean_words(sum: u64, n: u32) -> u32 {
+    let n = n.max(1) as u64;
+    let half = n / 2;
+    let lanes = (0..4).fold(0u64, |m, k| m | (((sum >> (16 * k) & 0xFFFF) + half) / n) << (16 * k));
+    pack(lanes)
+}
+
+/// A stored word's four bytes in 16-bit lanes, to sum probes for [`mean_words`].
+#[inline(always)]
+pub fn spread_word(w: u32) -> u64 {
+    spread(w)
 }
 
 /// One image prepared for fast lookups.
@@ -622,5 +637,21 @@ mod tests {
         assert!(!eligible(&o));
         o.wrap_t = GL_MIRRORED_REPEAT;
         assert!(!eligible(&o));
+    }
+}
+
+#[cfg(test)]
+mod mean_tests {
+    use super::*;
+
+    #[test]
+    fn mean_words_rounds_each_component() {
+        let words = [0x0102_03FFu32, 0x0304_0500, 0x0506_07FF];
+        let sum: u64 = words.iter().map(|&w| spread_word(w)).sum();
+        // (255 + 0 + 255 + 1) / 3 = 170; 3 + 5 + 7 = 15 -> 5; 2 + 4 + 6 -> 4; 1 + 3 + 5 -> 3.
+        assert_eq!(mean_words(sum, 3), 0x0304_05AA);
+        let full: u64 = (0..16).map(|_| spread_word(0xFFFF_FFFF)).sum();
+        assert_eq!(mean_words(full, 16), 0xFFFF_FFFF, "16 probes of 255 stay in the lanes");
+        assert_eq!(mean_words(spread_word(0x1234_5678), 1), 0x1234_5678);
     }
 }

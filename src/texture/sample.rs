@@ -1267,3 +1267,63 @@ mod tests {
         assert_eq!(sample_2d(&o, -1.0, 0.5, 0.0), [0.5; 4]);
     }
 }
+
+#[cfg(test)]
+mod aniso_tests {
+    use super::*;
+
+    #[test]
+    fn probe_count_follows_the_ratio_of_the_axes() {
+        // Pmax / Pmin = sqrt(rx / ry) (the squares are given).
+        assert_eq!(probe_count(64.0, 1.0, 16.0), 8);
+        assert_eq!(probe_count(1.0, 64.0, 16.0), 8);
+        assert_eq!(probe_count(65.0, 1.0, 16.0), 9, "ceil");
+        assert_eq!(probe_count(64.0, 1.0, 4.0), 4, "capped by max anisotropy");
+        assert_eq!(probe_count(64.0, 1.0, 2.5), 2, "a fractional maximum is floored");
+        assert_eq!(probe_count(4.0, 4.0, 16.0), 1, "isotropic");
+        assert_eq!(probe_count(9.0, 0.0, 16.0), 16, "zero minor axis: the maximum");
+        assert_eq!(probe_count(0.0, 0.0, 16.0), 1, "no footprint");
+        assert_eq!(probe_count(f32::NAN, 1.0, 16.0), 1);
+        assert_eq!(probe_count(f32::INFINITY, 1.0, 16.0), 16);
+        assert_eq!(probe_count(1e6, 1.0, 1000.0), MAX_PROBES, "never above 16");
+    }
+
+    #[test]
+    fn active_only_for_filtering_2d_like_textures() {
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        assert!(!anisotropic(&o), "max anisotropy 1");
+        o.max_anisotropy = 2.0;
+        assert!(anisotropic(&o));
+        o.min_filter = GL_NEAREST;
+        assert!(!anisotropic(&o), "NEAREST keeps its one texel");
+        let mut c = TextureObject::new(GL_TEXTURE_CUBE_MAP);
+        c.max_anisotropy = 16.0;
+        assert!(!anisotropic(&c));
+    }
+
+    #[test]
+    fn sample_aniso_averages_probes_along_the_axis() {
+        // A 4 x 1 texture of 0, 255, 0, 255 (red), NEAREST magnification at λ = -1: probes at
+        // s = 0.5 + k * 0.5 for k = -3/8, -1/8, 1/8, 3/8 hit texels 1, 1, 2, 2: mean 0.5.
+        use crate::texture::format::base_format;
+        let img = TexImage {
+            width: 4,
+            height: 1,
+            depth: 1,
+            border: 0,
+            internal_format: GL_RGBA8,
+            base: base_format(GL_RGBA8).unwrap(),
+            data: vec![0xFF00_0000, 0xFF00_00FF, 0xFF00_0000, 0xFF00_00FF],
+            blocks: Vec::new(),
+            stencil: None,
+        };
+        let mut o = TextureObject::new(GL_TEXTURE_2D);
+        o.set_image(0, 0, Some(img));
+        o.min_filter = GL_LINEAR;
+        o.mag_filter = GL_NEAREST;
+        o.max_anisotropy = 4.0;
+        let c = sample_aniso(&o, [0.5, 0.5, 0.0], -1.0, 4, [0.5, 0.0]);
+        assert_eq!(c[0], 0.5);
+        assert_eq!(sample_aniso(&o, [0.3, 0.5, 0.0], -1.0, 1, [0.5, 0.0]), sample(&o, [0.3, 0.5, 0.0], -1.0));
+    }
+}

@@ -138,27 +138,38 @@ int main(void) {
     glEnable(GL_TEXTURE_2D);
     check_error("setup_no_error", GL_NO_ERROR);
 
-    static const float levels[] = {1, 2, 4, 8, 16};
-    double mean[5], max[5];
-    for (int k = 0; k < 5; k++) {
-        measure(levels[k], &mean[k], &max[k]);
-        printf("  %-10s aniso %2g: mean |error| %.4f, max %.4f\n", k ? "anisotropic" : "trilinear", levels[k], mean[k],
-               max[k]);
+    /* Twice: as is, and with a swizzle that changes nothing on a luminance texture
+     * ((L, L, L, 1) either way) but that softgl's fast sampler does not take, so that both
+     * of its samplers are measured (the fixed-point fast one and the float general one). */
+    for (int pass = 0; pass < 2; pass++) {
+        const char *tag = pass ? "swizzled_" : "";
+        if (pass) {
+            GLint sw[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+            glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, sw);
+            check_error("swizzle_no_error", GL_NO_ERROR);
+        }
+        static const float levels[] = {1, 2, 4, 8, 16};
+        double mean[5], max[5];
+        for (int k = 0; k < 5; k++) {
+            measure(levels[k], &mean[k], &max[k]);
+            printf("  %s%-10s aniso %2g: mean |error| %.4f, max %.4f\n", tag, k ? "anisotropic" : "trilinear",
+                   levels[k], mean[k], max[k]);
+        }
+        check_error(N("%sdraw_no_error", tag), GL_NO_ERROR);
+        /* Margins: softgl measures mean 0.0865 (trilinear), 0.0494, 0.0301, 0.0221, 0.0219
+         * (ratios 0.57, 0.35, 0.26, 0.25), both samplers alike to 4 digits. */
+        check(mean[4] < 0.30 * mean[0], N("%saniso16_closer", tag), "aniso 16 mean %.4f below 0.30 x trilinear %.4f",
+              mean[4], mean[0]);
+        check(mean[3] < 0.30 * mean[0], N("%saniso8_closer", tag), "aniso 8 mean %.4f below 0.30 x trilinear %.4f",
+              mean[3], mean[0]);
+        check(mean[2] < 0.40 * mean[0], N("%saniso4_closer", tag), "aniso 4 mean %.4f below 0.40 x trilinear %.4f",
+              mean[2], mean[0]);
+        check(mean[1] < 0.65 * mean[0], N("%saniso2_closer", tag), "aniso 2 mean %.4f below 0.65 x trilinear %.4f",
+              mean[1], mean[0]);
+        for (int k = 1; k < 5; k++)
+            check(mean[k] <= mean[k - 1] * 1.02, N("%saniso%g_no_worse_than_%g", tag, levels[k], levels[k - 1]),
+                  "mean %.4f no more than %.4f", mean[k], mean[k - 1]);
     }
-    check_error("draw_no_error", GL_NO_ERROR);
-    /* Margins: softgl measures mean 0.0865 (trilinear), 0.0494, 0.0301, 0.0221, 0.0219
-     * (ratios 0.57, 0.35, 0.26, 0.25). */
-    check(mean[4] < 0.30 * mean[0], "aniso16_closer", "aniso 16 mean %.4f below 0.30 x trilinear %.4f", mean[4],
-          mean[0]);
-    check(mean[3] < 0.30 * mean[0], "aniso8_closer", "aniso 8 mean %.4f below 0.30 x trilinear %.4f", mean[3],
-          mean[0]);
-    check(mean[2] < 0.40 * mean[0], "aniso4_closer", "aniso 4 mean %.4f below 0.40 x trilinear %.4f", mean[2],
-          mean[0]);
-    check(mean[1] < 0.65 * mean[0], "aniso2_closer", "aniso 2 mean %.4f below 0.65 x trilinear %.4f", mean[1],
-          mean[0]);
-    for (int k = 1; k < 5; k++)
-        check(mean[k] <= mean[k - 1] * 1.02, N("aniso%g_no_worse_than_%g", levels[k], levels[k - 1]),
-              "mean %.4f no more than %.4f", mean[k], mean[k - 1]);
     OSMesaDestroyContext(ctx);
     return api_done();
 }

@@ -3,7 +3,8 @@
  * for NaN, as Mesa 22.3 measured), its f/i/fv/iv forms (the integer query rounds), every
  * texture target, texture objects, glPushAttrib(GL_TEXTURE_BIT), display lists (the error at
  * execution), GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT = 16, and what anisotropy draws:
- * - a face-on quad (equal axes: one probe) draws the same image at every max anisotropy;
+ * - a face-on quad (equal axes: one probe) draws the same image, bit for bit, at every max
+ *   anisotropy;
  * - a texture of alternating black and white rows squeezed 8:1 across the rows' direction
  *   (∂u/∂x = 8 texels, ∂v/∂y = 1): isotropic filtering picks level 3 (λ = 3), where the
  *   rows are averaged to gray; with max anisotropy 8 the 8 probes along x filter level 0
@@ -236,8 +237,7 @@ int main(void) {
     draw(1.0f);
     memcpy(iso, buf, sizeof buf);
     draw(16.0f);
-    /* Anisotropic textures take another sampler stage than isotropic ones (float filtering,
-     * not the fixed-point fast one): the same filter within rounding. */
+    /* The same image, bit for bit (one probe is the isotropic lookup). */
     int exact = 0, maxd = 0;
     for (int k = 0; k < W * H * 4; k++) {
         int d = abs(iso[k] - buf[k]);
@@ -245,7 +245,7 @@ int main(void) {
         maxd = d > maxd ? d : maxd;
     }
     printf("  face-on aniso 16 vs 1: %.1f%% exact, max diff %d\n", 100.0 * exact / (W * H * 4), maxd);
-    check_int("face_on_same_image_within_1", 1, maxd <= 1);
+    check_int("face_on_same_image", 0, maxd);
     check_error("draw_no_error", GL_NO_ERROR);
 
     glDeleteTextures(2, tex);
