@@ -22,7 +22,12 @@
 //! applied directly, the other fixed environments as constant-mode instances of
 //! `env::fixed`. Its AVX2 build filters two adjacent quads
 //! (8 pixels) at once when they share their levels ([`fast::avx2::filter8_regs`], bit for bit the
-//! scalar sampler) and selects the levels of a block's 16 quads in vector lanes. Both stages
+//! scalar sampler) and selects the levels of a block's 16 quads in vector lanes.
+//! Anisotropic textures (EXT_texture_filter_anisotropic, [`sample::anisotropic`]) take
+//! stages of their own, chosen at validation so that isotropic draws run exactly the code
+//! above: `fast_aniso_stage` for fast-eligible ones (N fixed-point lookups per pixel along
+//! the quad's major axis, averaged) and the general stage's `ANISO` instance for the rest
+//! ([`sample::sample_aniso`]); N and λ' per quad by [`sample::probe_count`]. Both stages
 //! use the same level selection ([`sample::select_levels`]; the fast stage through the
 //! draw's [`LevelSelect`], skipping λ when it cannot matter).
 
@@ -572,8 +577,10 @@ fn env_unit(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
 /// isotropic stage selects them at λ, and per pixel the mean ([`fast::mean_words`]) of N
 /// fast-sampler lookups spaced along the major axis as in [`sample::sample_aniso`]. A quad
 /// with N = 1 takes exactly the isotropic stage's λ, levels and lookups (`quad_scalar`).
+/// `SIMD`: the probes go through the 8-lane AVX2 filter ([`fast::avx2::filter8_regs`], bit
+/// for bit the scalar one), 8 (pixel, probe) pairs at a time.
 #[inline(always)]
-fn fast_unit_aniso(ctx: &FragCtx, f: &mut Frags, k: usize) {
+fn fast_unit_aniso<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags, k: usize) {
     let t = &ctx.state.texture[k];
     let obj: &TextureObject = &t.obj;
     let base = ctx.prim.persp as usize + ctx.state.tex_var + 4 * k;
@@ -610,6 +617,40 @@ fn fast_unit_aniso(ctx: &FragCtx, f: &mut Frags, k: usize) {
         let l0 = Level::new(obj, img0);
         let l1 = l.l1.and_then(|x| obj.image(0, x)).map(|img| Level::new(obj, img));
         let nf = n as f32;
+        #[cfg(target_arch = "x86_64")]
+        if SIMD {
+            // (pixel, probe) pairs: at most 4 pixels x 16 probes.
+            let (mut ps, mut pt, mut pix) = ([0f32; 64], [0f32; 64], [0usize; 64]);
+            let mut len = 0;
+            for i in super::bits(m) {
+                for p in 0..n {
+                    let kk = (p as f32 + 0.5) / nf - 0.5;
+                    (ps[len], pt[len], pix[len]) = (c[0][i] + kk * axis[0], c[1][i] + kk * axis[1], i);
+                    len += 1;
+                }
+            }
+            let mut sums = [0u64; 64];
+            let mut words = [0u32; 8];
+            for chunk in (0..len).step_by(8) {
+                use std::arch::x86_64::*;
+                // SAFETY: SIMD is only set by the AVX2 stage (see `choose`); the loads read 8
+                // of 64 lanes at chunk <= 56, the store 8 lanes into an array of 8. Lanes past
+                // `len` hold coordinates 0 (some texel) and are not summed.
+                unsafe {
+                    let w = _mm256_set1_epi32(l.w as i32);
+                    let (s8, t8) = (_mm256_loadu_ps(ps[chunk..].as_ptr()), _mm256_loadu_ps(pt[chunk..].as_ptr()));
+                    let out = fast::avx2::filter8_regs(&l0, l1.as_ref(), w, s8, t8, l.linear);
+                    _mm256_storeu_si256(words.as_mut_ptr() as *mut __m256i, out);
+                }
+                for (j, &word) in words.iter().enumerate().take(len - chunk) {
+                    sums[pix[chunk + j]] += fast::spread_word(word);
+                }
+            }
+            for i in super::bits(m) {
+                tex[i] = fast::mean_words(sums[i], n);
+            }
+            continue;
+        }
         for i in super::bits(m) {
             let (s0, t0) = (c[0][i], c[1][i]);
             let mut sum = 0u64;
@@ -629,16 +670,32 @@ fn fast_unit_aniso(ctx: &FragCtx, f: &mut Frags, k: usize) {
     env_unit(t, f, &tex);
 }
 
-/// The fast stage for draws with an anisotropic unit (scalar: the isotropic units take the
-/// scalar `fast_unit`, bit for bit its AVX2 form).
-fn fast_aniso_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+/// The fast stage for draws with an anisotropic unit (the isotropic units take `fast_unit`).
+#[inline(always)]
+fn fast_aniso_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
     for k in 0..ctx.state.texture.len() {
         if sample::anisotropic(&ctx.state.texture[k].obj) {
-            fast_unit_aniso(ctx, f, k);
+            fast_unit_aniso::<SIMD>(ctx, f, k);
         } else {
-            fast_unit::<false>(ctx, f, k);
+            fast_unit::<SIMD>(ctx, f, k);
         }
     }
+}
+
+fn fast_aniso_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    fast_aniso_body::<false>(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fast_aniso_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
+    fast_aniso_body::<true>(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn fast_aniso_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { fast_aniso_avx2_tf(ctx, f) }
 }
 
 fn fast_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
@@ -674,6 +731,10 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
     };
     let aniso = units.iter().any(|t| sample::anisotropic(&t.obj));
     if fast_ok && aniso {
+        #[cfg(target_arch = "x86_64")]
+        if crate::base::cpu::use_avx2() {
+            return fast_aniso_avx2;
+        }
         return fast_aniso_stage;
     }
     if fast_ok {
