@@ -268,6 +268,11 @@ fn compiled_vertex_array() {
 }
 
 #[test]
+fn abgr() {
+    api_program("abgr");
+}
+
+#[test]
 fn map_buffer_range() {
     api_program("map_buffer_range");
 }
@@ -345,4 +350,9 @@ fn texture_swizzle() {
 #[test]
 fn s3tc() {
     api_program("s3tc");
+}
+
+#[test]
+fn texture_srgb() {
+    api_program("texture_srgb");
 }

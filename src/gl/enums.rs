@@ -849,8 +849,17 @@ pub const GL_CONSTANT_BORDER: GLenum = 0x8151;
 pub const GL_REPLICATE_BORDER: GLenum = 0x8153;
 pub const GL_CONVOLUTION_BORDER_COLOR: GLenum = 0x8154;
 
+// GL_EXT_abgr
+pub const GL_ABGR_EXT: GLenum = 0x8000;
+
 // GL_EXT_polygon_offset
+pub const GL_POLYGON_OFFSET_EXT: GLenum = 0x8037;
 pub const GL_POLYGON_OFFSET_BIAS_EXT: GLenum = 0x8039;
+
+// GL_EXT_texture_object
+pub const GL_TEXTURE_1D_BINDING_EXT: GLenum = 0x8068;
+pub const GL_TEXTURE_2D_BINDING_EXT: GLenum = 0x8069;
+pub const GL_TEXTURE_3D_BINDING_EXT: GLenum = 0x806a;
 
 // GL_EXT_vertex_array
 pub const GL_VERTEX_ARRAY_COUNT_EXT: GLenum = 0x807d;
@@ -863,6 +872,9 @@ pub const GL_EDGE_FLAG_ARRAY_COUNT_EXT: GLenum = 0x808d;
 // GL_EXT_compiled_vertex_array
 pub const GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: GLenum = 0x81a8;
 pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
+
+// GL_EXT_point_parameters
+pub const GL_DISTANCE_ATTENUATION_EXT: GLenum = 0x8129;
 
 // GL_EXT_texture_filter_anisotropic
 pub const GL_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84fe;
@@ -963,6 +975,7 @@ pub const GL_POINT_SPRITE_ARB: GLenum = 0x8861;
 pub const GL_COORD_REPLACE_ARB: GLenum = 0x8862;
 
 // GL_ATI_blend_equation_separate
+pub const GL_BLEND_EQUATION_RGB_EXT: GLenum = 0x8009;
 pub const GL_BLEND_EQUATION_ALPHA_EXT: GLenum = 0x883d;
 
 // GL_ARB_pixel_buffer_object
@@ -982,6 +995,24 @@ pub const GL_PIXEL_PACK_BUFFER_EXT: GLenum = 0x88eb;
 pub const GL_PIXEL_UNPACK_BUFFER_EXT: GLenum = 0x88ec;
 pub const GL_PIXEL_PACK_BUFFER_BINDING_EXT: GLenum = 0x88ed;
 pub const GL_PIXEL_UNPACK_BUFFER_BINDING_EXT: GLenum = 0x88ef;
+
+// GL_EXT_texture_sRGB
+pub const GL_SRGB_EXT: GLenum = 0x8c40;
+pub const GL_SRGB8_EXT: GLenum = 0x8c41;
+pub const GL_SRGB_ALPHA_EXT: GLenum = 0x8c42;
+pub const GL_SRGB8_ALPHA8_EXT: GLenum = 0x8c43;
+pub const GL_SLUMINANCE_ALPHA_EXT: GLenum = 0x8c44;
+pub const GL_SLUMINANCE8_ALPHA8_EXT: GLenum = 0x8c45;
+pub const GL_SLUMINANCE_EXT: GLenum = 0x8c46;
+pub const GL_SLUMINANCE8_EXT: GLenum = 0x8c47;
+pub const GL_COMPRESSED_SRGB_EXT: GLenum = 0x8c48;
+pub const GL_COMPRESSED_SRGB_ALPHA_EXT: GLenum = 0x8c49;
+pub const GL_COMPRESSED_SLUMINANCE_EXT: GLenum = 0x8c4a;
+pub const GL_COMPRESSED_SLUMINANCE_ALPHA_EXT: GLenum = 0x8c4b;
+pub const GL_COMPRESSED_SRGB_S3TC_DXT1_EXT: GLenum = 0x8c4c;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT1_EXT: GLenum = 0x8c4d;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT3_EXT: GLenum = 0x8c4e;
+pub const GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT: GLenum = 0x8c4f;
 
 // GL_ARB_framebuffer_object
 pub const GL_INVALID_FRAMEBUFFER_OPERATION: GLenum = 0x0506;
