@@ -1361,6 +1361,7 @@ mod aniso_tests {
             data: vec![0xFF00_0000, 0xFF00_00FF, 0xFF00_0000, 0xFF00_00FF],
             blocks: Vec::new(),
             stencil: None,
+            srgb: false,
         };
         let mut o = TextureObject::new(GL_TEXTURE_2D);
         o.set_image(0, 0, Some(img));
