@@ -253,6 +253,16 @@ fn stencil_two_side() {
 }
 
 #[test]
+fn texture_filter_anisotropic() {
+    api_program("texture_filter_anisotropic");
+}
+
+#[test]
+fn aniso_accuracy() {
+    api_program("aniso_accuracy");
+}
+
+#[test]
 fn compiled_vertex_array() {
     api_program("compiled_vertex_array");
 }

@@ -22,7 +22,12 @@
 //! applied directly, the other fixed environments as constant-mode instances of
 //! `env::fixed`. Its AVX2 build filters two adjacent quads
 //! (8 pixels) at once when they share their levels ([`fast::avx2::filter8_regs`], bit for bit the
-//! scalar sampler) and selects the levels of a block's 16 quads in vector lanes. Both stages
+//! scalar sampler) and selects the levels of a block's 16 quads in vector lanes.
+//! Anisotropic textures (EXT_texture_filter_anisotropic, [`sample::anisotropic`]) take
+//! stages of their own, chosen at validation so that isotropic draws run exactly the code
+//! above: `fast_aniso_stage` for fast-eligible ones (N fixed-point lookups per pixel along
+//! the quad's major axis, averaged) and the general stage's `ANISO` instance for the rest
+//! ([`sample::sample_aniso`]); N and λ' per quad by [`sample::probe_count`]. Both stages
 //! use the same level selection ([`sample::select_levels`]; the fast stage through the
 //! draw's [`LevelSelect`], skipping λ when it cannot matter).
 
@@ -118,7 +123,31 @@ fn quad_rho2_cube(c: &[[f32; 64]; 3], size: [f32; 3], q: usize, mask: u64) -> f3
     (dsx * dsx + dtx * dtx).max(dsy * dsy + dty * dty)
 }
 
-fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+/// The footprint of quad `q` for an anisotropic lookup: (|∂/∂x|², |∂/∂y|²) in texels and
+/// the coordinate derivative (s, t) of the longer one, from the same differences as
+/// [`quad_rho2`] (so max of the two squares is its ρ²).
+#[inline(always)]
+fn quad_footprint<const N: usize>(c: &[[f32; 64]; N], size: [f32; 3], q: usize) -> (f32, f32, [f32; 2]) {
+    let p0 = (q >> 2) * 16 + 8 + (q & 3) * 2;
+    let (px, py) = (p0 + 1, p0 - 8);
+    let (mut rx, mut ry) = (0.0f32, 0.0f32);
+    let (mut ax, mut ay) = ([0.0f32; 2], [0.0f32; 2]);
+    for k in 0..2 {
+        if size[k] != 0.0 {
+            ax[k] = c[k][px] - c[k][p0];
+            ay[k] = c[k][p0] - c[k][py];
+            let (dx, dy) = (ax[k] * size[k], ay[k] * size[k]);
+            rx += dx * dx;
+            ry += dy * dy;
+        }
+    }
+    (rx, ry, if rx >= ry { ax } else { ay })
+}
+
+/// The general stage. `ANISO`: some unit's texture is [`sample::anisotropic`]; those units
+/// take [`sample::probe_count`] probes per pixel along the quad's major axis. Without it
+/// (every isotropic draw) the anisotropic code is not compiled in.
+fn apply<const ANISO: bool>(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let units = &ctx.state.texture;
     let persp = ctx.prim.persp as usize;
     let base = persp + ctx.state.tex_var;
@@ -126,13 +155,28 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
     let by = (f.y0 - ctx.prim.ref_y) as f32;
     let mut coords = [[[0.0f32; 64]; 3]; MAX_UNITS];
     let mut lambdas = [[0.0f32; 16]; MAX_UNITS];
+    // Per unit and quad: the probe count (1: isotropic) and the major axis in coordinates.
+    let mut probes = [[(1u32, [0.0f32; 2]); 16]; MAX_UNITS];
     for (k, t) in units.iter().enumerate() {
         block_coords::<3>(&ctx.planes[base + 4 * k..base + 4 * k + 4], bx, by, &mut coords[k]);
         let cube = t.obj.target == GL_TEXTURE_CUBE_MAP;
+        let aniso = ANISO && sample::anisotropic(&t.obj);
         for (q, l) in lambdas[k].iter_mut().enumerate() {
             if f.mask & quad_bits(q) != 0 {
                 let lambda = if cube {
                     0.5 * quad_rho2_cube(&coords[k], t.size, q, f.mask).log2()
+                } else if aniso {
+                    let (rx, ry, axis) = quad_footprint(&coords[k], t.size, q);
+                    let n = sample::probe_count(rx, ry, t.obj.max_anisotropy);
+                    probes[k][q] = (n, axis);
+                    // λ' = log2(Pmax / N); for N = 1 the isotropic λ of `quad_lambda`
+                    // (the same operations on the same values).
+                    let lam = 0.5 * rx.max(ry).log2();
+                    if n > 1 {
+                        lam - (n as f32).log2()
+                    } else {
+                        lam
+                    }
                 } else {
                     quad_lambda(&coords[k], t.size, q)
                 };
@@ -147,7 +191,13 @@ fn apply(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
         let mut texels = [[0.0, 0.0, 0.0, 1.0]; MAX_UNITS];
         for (k, t) in units.iter().enumerate() {
             let c = &coords[k];
-            texels[t.unit] = sample::sample(&t.obj, [c[0][i], c[1][i], c[2][i]], lambdas[k][q]);
+            let str = [c[0][i], c[1][i], c[2][i]];
+            texels[t.unit] = if ANISO {
+                let (n, axis) = probes[k][q];
+                sample::sample_aniso(&t.obj, str, lambdas[k][q], n, axis)
+            } else {
+                sample::sample(&t.obj, str, lambdas[k][q])
+            };
         }
         let primary = [f.rgba[0][i], f.rgba[1][i], f.rgba[2][i], f.rgba[3][i]];
         let mut c = primary;
@@ -502,18 +552,150 @@ fn fast_unit<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags, k: usize) {
             }
         }
     }
+    env_unit(t, f, &tex);
+}
+
+/// The unit's environment on the block's stored texel words `tex`.
+#[inline(always)]
+fn env_unit(t: &TextureUnitState, f: &mut Frags, tex: &[u32; 64]) {
     match env_op(&t.env, t.base) {
-        MODULATE_RGBA => env_block::<MODULATE_RGBA>(t, f, &tex),
-        MODULATE_RGB => env_block::<MODULATE_RGB>(t, f, &tex),
-        REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, &tex),
-        REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, &tex),
-        DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, &tex),
+        MODULATE_RGBA => env_block::<MODULATE_RGBA>(t, f, tex),
+        MODULATE_RGB => env_block::<MODULATE_RGB>(t, f, tex),
+        REPLACE_RGBA => env_block::<REPLACE_RGBA>(t, f, tex),
+        REPLACE_RGB => env_block::<REPLACE_RGB>(t, f, tex),
+        DECAL_RGBA => env_block::<DECAL_RGBA>(t, f, tex),
         _ => {
-            if !env_fixed_any(t, f, &tex) {
-                env_block::<OTHER>(t, f, &tex)
+            if !env_fixed_any(t, f, tex) {
+                env_block::<OTHER>(t, f, tex)
             }
         }
     }
+}
+
+/// Unit `k` of the fast stage for an anisotropic texture ([`sample::anisotropic`]): per quad
+/// the probe count N and λ' of [`sample::probe_count`], the levels selected at λ' as the
+/// isotropic stage selects them at λ, and per pixel the mean ([`fast::mean_words`]) of N
+/// fast-sampler lookups spaced along the major axis as in [`sample::sample_aniso`]. A quad
+/// with N = 1 takes exactly the isotropic stage's λ, levels and lookups (`quad_scalar`).
+/// `SIMD`: the probes go through the 8-lane AVX2 filter ([`fast::avx2::filter8_regs`], bit
+/// for bit the scalar one), 8 (pixel, probe) pairs at a time.
+#[inline(always)]
+fn fast_unit_aniso<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags, k: usize) {
+    let t = &ctx.state.texture[k];
+    let obj: &TextureObject = &t.obj;
+    let base = ctx.prim.persp as usize + ctx.state.tex_var + 4 * k;
+    let bx = (f.x0 - ctx.prim.ref_x) as f32;
+    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let mut c = [[0.0f32; 64]; 2];
+    block_coords::<2>(&ctx.planes[base..base + 4], bx, by, &mut c);
+    let mut tex = [0u32; 64];
+    let sel = &t.select;
+    let fixed = sel.constant();
+    for q in 0..16 {
+        let m = f.mask & quad_bits(q);
+        if m == 0 {
+            continue;
+        }
+        let (rx, ry, axis) = quad_footprint(&c, t.size, q);
+        let n = sample::probe_count(rx, ry, obj.max_anisotropy);
+        if n <= 1 {
+            if let Some(l) = quad_levels(t, sel, fixed, &c, q) {
+                quad_scalar(obj, l, &c, m, &mut tex);
+            }
+            continue;
+        }
+        let (levels, cnt, linear) = match fixed {
+            Some(f) => f,
+            None => {
+                let lam = 0.5 * rx.max(ry).log2() - (n as f32).log2();
+                sel.select(lam + t.env.lod_bias + obj.lod_bias)
+            }
+        };
+        let w = if cnt == 2 { (levels[1].1 * 256.0) as u32 } else { 0 };
+        let Some(l) = quad_from(sel, levels[0].0, levels[1].0, w, linear) else { continue };
+        let Some(img0) = obj.image(0, l.l0) else { continue };
+        let l0 = Level::new(obj, img0);
+        let l1 = l.l1.and_then(|x| obj.image(0, x)).map(|img| Level::new(obj, img));
+        let nf = n as f32;
+        #[cfg(target_arch = "x86_64")]
+        if SIMD {
+            // (pixel, probe) pairs: at most 4 pixels x 16 probes.
+            let (mut ps, mut pt, mut pix) = ([0f32; 64], [0f32; 64], [0usize; 64]);
+            let mut len = 0;
+            for i in super::bits(m) {
+                for p in 0..n {
+                    let kk = (p as f32 + 0.5) / nf - 0.5;
+                    (ps[len], pt[len], pix[len]) = (c[0][i] + kk * axis[0], c[1][i] + kk * axis[1], i);
+                    len += 1;
+                }
+            }
+            let mut sums = [0u64; 64];
+            let mut words = [0u32; 8];
+            for chunk in (0..len).step_by(8) {
+                use std::arch::x86_64::*;
+                // SAFETY: SIMD is only set by the AVX2 stage (see `choose`); the loads read 8
+                // of 64 lanes at chunk <= 56, the store 8 lanes into an array of 8. Lanes past
+                // `len` hold coordinates 0 (some texel) and are not summed.
+                unsafe {
+                    let w = _mm256_set1_epi32(l.w as i32);
+                    let (s8, t8) = (_mm256_loadu_ps(ps[chunk..].as_ptr()), _mm256_loadu_ps(pt[chunk..].as_ptr()));
+                    let out = fast::avx2::filter8_regs(&l0, l1.as_ref(), w, s8, t8, l.linear);
+                    _mm256_storeu_si256(words.as_mut_ptr() as *mut __m256i, out);
+                }
+                for (j, &word) in words.iter().enumerate().take(len - chunk) {
+                    sums[pix[chunk + j]] += fast::spread_word(word);
+                }
+            }
+            for i in super::bits(m) {
+                tex[i] = fast::mean_words(sums[i], n);
+            }
+            continue;
+        }
+        for i in super::bits(m) {
+            let (s0, t0) = (c[0][i], c[1][i]);
+            let mut sum = 0u64;
+            for p in 0..n {
+                let kk = (p as f32 + 0.5) / nf - 0.5;
+                let (s, tt) = (s0 + kk * axis[0], t0 + kk * axis[1]);
+                let a = l0.filter(s, tt, l.linear);
+                let word = match &l1 {
+                    Some(l1) => fast::lerp_words(a, l1.filter(s, tt, l.linear), l.w),
+                    None => a,
+                };
+                sum += fast::spread_word(word);
+            }
+            tex[i] = fast::mean_words(sum, n);
+        }
+    }
+    env_unit(t, f, &tex);
+}
+
+/// The fast stage for draws with an anisotropic unit (the isotropic units take `fast_unit`).
+#[inline(always)]
+fn fast_aniso_body<const SIMD: bool>(ctx: &FragCtx, f: &mut Frags) {
+    for k in 0..ctx.state.texture.len() {
+        if sample::anisotropic(&ctx.state.texture[k].obj) {
+            fast_unit_aniso::<SIMD>(ctx, f, k);
+        } else {
+            fast_unit::<SIMD>(ctx, f, k);
+        }
+    }
+}
+
+fn fast_aniso_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    fast_aniso_body::<false>(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fast_aniso_avx2_tf(ctx: &FragCtx, f: &mut Frags) {
+    fast_aniso_body::<true>(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn fast_aniso_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { fast_aniso_avx2_tf(ctx, f) }
 }
 
 fn fast_stage(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
@@ -535,7 +717,7 @@ fn fast_avx2(ctx: &FragCtx, f: &mut Frags, _v: &mut TileView) {
 /// The general texturing stage (every unit, format and mode), for pixel rectangles, whose
 /// fragments all carry the raster position's coordinates.
 pub fn choose_general() -> Stage {
-    apply
+    apply::<false>
 }
 
 /// The texturing stage for the draw's units: the fast one when every unit's texture is
@@ -547,6 +729,14 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
         [t] => fast::eligible(&t.obj),
         _ => units.iter().all(|t| fast::eligible(&t.obj) && t.env.mode != GL_COMBINE),
     };
+    let aniso = units.iter().any(|t| sample::anisotropic(&t.obj));
+    if fast_ok && aniso {
+        #[cfg(target_arch = "x86_64")]
+        if crate::base::cpu::use_avx2() {
+            return fast_aniso_avx2;
+        }
+        return fast_aniso_stage;
+    }
     if fast_ok {
         #[cfg(target_arch = "x86_64")]
         if crate::base::cpu::use_avx2() {
@@ -554,5 +744,8 @@ pub fn choose(units: &[TextureUnitState]) -> Stage {
         }
         return fast_stage;
     }
-    apply
+    if aniso {
+        return apply::<true>;
+    }
+    apply::<false>
 }
