@@ -316,7 +316,10 @@ impl Renderer {
         if threads() > 1 {
             self.submit_jobs();
             self.hand_over();
-            self.wait_segments(MAX_IN_FLIGHT);
+            // At most one other segment in flight: with MAX_IN_FLIGHT, raster threads slowed
+            // by other processes let 6 segments of SNAPSHOT_BYTES each pile up (measured: a
+            // 739 MB peak in CI where an idle machine peaks near 200 MB).
+            self.wait_segments(1);
         } else {
             self.flush();
         }
