@@ -138,22 +138,8 @@ mod tests {
             }
             let mut state = crate::fragment::DrawState::new(
                 &crate::fragment::FragmentParams {
-                    depth: None,
-                    color_mask: [true; 4],
                     draw_buffer_none: true,
-                    draw_both: false,
-                    alpha_test: None,
-                    stencil: None,
-                    stencil_back: None,
-                    blend: None,
-                    logic_op: None,
-                    fog: None,
-                    color_sum: false,
-                    polygon_stipple: None,
-                    smooth: false,
-                    clamp_float: false,
-                    texture: Vec::new(),
-                    occlusion: None,
+                    ..crate::fragment::FragmentParams::all_off()
                 },
                 &fb,
             );

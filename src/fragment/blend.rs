@@ -393,22 +393,9 @@ mod tests {
         for n in 0..2000 {
             let (blend, color_mask) = pick(&mut rng);
             let params = super::super::FragmentParams {
-                depth: None,
                 color_mask,
-                draw_buffer_none: false,
-                draw_both: false,
-                alpha_test: None,
-                stencil: None,
-                stencil_back: None,
                 blend: Some(blend),
-                logic_op: None,
-                fog: None,
-                color_sum: false,
-                polygon_stipple: None,
-                smooth: false,
-                clamp_float: false,
-                texture: Vec::new(),
-                occlusion: None,
+                ..super::super::FragmentParams::all_off()
             };
             let mut a = Framebuffer::new(w, h, ColorKind::Rgba8, 0, false, false).unwrap();
             let state = super::super::DrawState::new(&params, &a);

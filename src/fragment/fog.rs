@@ -379,24 +379,8 @@ mod tests {
                 color: [unit(&mut rng), unit(&mut rng), unit(&mut rng), 1.0],
                 per_vertex: false,
             };
-            let params = crate::fragment::FragmentParams {
-                depth: None,
-                color_mask: [true; 4],
-                draw_buffer_none: false,
-                draw_both: false,
-                alpha_test: None,
-                stencil: None,
-                stencil_back: None,
-                blend: None,
-                logic_op: None,
-                fog: Some(fog),
-                color_sum: false,
-                polygon_stipple: None,
-                smooth: false,
-                clamp_float: false,
-                texture: Vec::new(),
-                occlusion: None,
-            };
+            let params =
+                crate::fragment::FragmentParams { fog: Some(fog), ..crate::fragment::FragmentParams::all_off() };
             let state = crate::fragment::DrawState::new(&params, &fb);
             let ctx = FragCtx { prim: &prim, planes: &planes, state: &state };
             let mut f = Frags::new();

@@ -532,12 +532,6 @@ mod tests {
     fn params(func: GLenum, blend: bool, fog: bool) -> FragmentParams {
         FragmentParams {
             depth: Some(DepthState { func, write: true }),
-            color_mask: [true; 4],
-            draw_buffer_none: false,
-            draw_both: false,
-            alpha_test: None,
-            stencil: None,
-            stencil_back: None,
             blend: blend.then_some(BlendState {
                 src_rgb: GL_SRC_ALPHA,
                 dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
@@ -547,18 +541,12 @@ mod tests {
                 eq_a: GL_FUNC_ADD,
                 color: [0.0; 4],
             }),
-            logic_op: None,
             fog: fog.then_some(fog::FogState {
                 params: fog::FogParams { mode: GL_LINEAR, density: 1.0, start: 0.1, end: 0.9 },
                 color: [0.5, 0.55, 0.6, 1.0],
                 per_vertex: false,
             }),
-            color_sum: false,
-            polygon_stipple: None,
-            smooth: false,
-            clamp_float: false,
-            texture: Vec::new(),
-            occlusion: None,
+            ..FragmentParams::all_off()
         }
     }
 

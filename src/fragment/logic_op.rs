@@ -241,22 +241,9 @@ mod tests {
             let color_mask = [mb & 1 != 0, mb & 2 != 0, mb & 4 != 0, mb & 8 != 0 || n % 3 == 0];
             let kind = [ColorKind::Rgba8, ColorKind::Rgb8, ColorKind::Rgb565][(rng.next() % 3) as usize];
             let params = crate::fragment::FragmentParams {
-                depth: None,
                 color_mask,
-                draw_buffer_none: false,
-                draw_both: false,
-                alpha_test: None,
-                stencil: None,
-                stencil_back: None,
-                blend: None,
                 logic_op: Some(op),
-                fog: None,
-                color_sum: false,
-                polygon_stipple: None,
-                smooth: false,
-                clamp_float: false,
-                texture: Vec::new(),
-                occlusion: None,
+                ..crate::fragment::FragmentParams::all_off()
             };
             let mut a = Framebuffer::new(w, h, kind, 0, false, false).unwrap();
             if let ColorData::U8(c) = &mut a.color {

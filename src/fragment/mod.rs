@@ -125,6 +125,32 @@ pub struct FragmentParams {
     pub occlusion: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
 }
 
+#[cfg(test)]
+impl FragmentParams {
+    /// Every fragment operation off and all channels written: the state a stage's unit test
+    /// starts from, naming only what it turns on.
+    pub(crate) fn all_off() -> FragmentParams {
+        FragmentParams {
+            depth: None,
+            color_mask: [true; 4],
+            draw_buffer_none: false,
+            draw_both: false,
+            alpha_test: None,
+            stencil: None,
+            stencil_back: None,
+            blend: None,
+            logic_op: None,
+            fog: None,
+            color_sum: false,
+            polygon_stipple: None,
+            smooth: false,
+            clamp_float: false,
+            texture: Vec::new(),
+            occlusion: None,
+        }
+    }
+}
+
 impl DrawState {
     /// Choose the smallest stage list for `p` on framebuffer `fb`, in the spec's order (4.1)
     /// except that the depth/stencil tests move before color interpolation when nothing

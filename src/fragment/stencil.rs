@@ -397,21 +397,10 @@ mod tests {
             };
             let params = super::super::FragmentParams {
                 depth,
-                color_mask: [true; 4],
                 draw_buffer_none: true,
-                draw_both: false,
-                alpha_test: None,
                 stencil: Some(st),
                 stencil_back: two.then_some(st_back),
-                blend: None,
-                logic_op: None,
-                fog: None,
-                color_sum: false,
-                polygon_stipple: None,
-                smooth: false,
-                clamp_float: false,
-                texture: Vec::new(),
-                occlusion: None,
+                ..super::super::FragmentParams::all_off()
             };
             let mut a = Framebuffer::new(w, h, ColorKind::Rgba8, bits, true, false).unwrap();
             for p in a.stencil.as_mut().unwrap().iter_mut() {
