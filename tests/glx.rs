@@ -110,11 +110,11 @@ fn run(cmd: &mut Command) -> (bool, String, String) {
         std::thread::sleep(Duration::from_millis(10));
     }
     let out = child.wait_with_output().expect("output");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let mut err = String::from_utf8_lossy(&out.stderr).into_owned();
+    if !out.status.success() {
+        err += &format!("\n({})\n", out.status);
+    }
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), err)
 }
 
 /// An image written by glx_triangles: u32 width, u32 height, RGB rows top-down; as RGBA.
@@ -529,4 +529,25 @@ fn teapot_matches_system_freeglut() {
     assert!(teapot_px > 8000, "the teapots are drawn ({teapot_px} pixels)");
     assert!(100.0 * within8 as f64 / n >= 95.0, "teapot differs from freeglut's: {d}");
     assert!((silhouette as f64) < 0.025 * n, "teapot silhouettes differ: {silhouette} pixels");
+}
+
+/// exit() while other threads are inside glXMakeCurrent (tests/glx/glx_exit_race.c) exits
+/// cleanly every time: softgl stops calling Xlib from other threads once exit has begun
+/// (before, between one run in seven and one in forty faulted in libX11's freed global lock).
+#[test]
+fn exit_while_threads_are_in_glx() {
+    let dir = out_dir("glx_exit_race");
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let exe = dir.join("glx_exit_race");
+    cc_softgl(&[repo_root().join("tests/glx/glx_exit_race.c")], &exe, &["-lX11", "-lpthread"]);
+    let runs = 200;
+    let mut bad = Vec::new();
+    for i in 0..runs {
+        let (ok, out, err) = run(Command::new(&exe).env("DISPLAY", &x.display));
+        if !ok || !out.contains("all 12 threads running") {
+            bad.push(format!("run {i}: {out}{err}"));
+        }
+    }
+    println!("glx_exit_race: {} of {runs} runs exited 0", runs - bad.len());
+    assert!(bad.is_empty(), "{bad:?}");
 }

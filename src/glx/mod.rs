@@ -14,6 +14,9 @@
 //! next make-current, glViewport or swap. Xlib is loaded at run time (`xlib.rs`); without it
 //! every GLX call fails.
 //!
+//! Once exit() has begun on one thread, other threads block at their next X error trap
+//! instead of calling Xlib (whose destructor frees its global lock): see `on_exit`.
+//!
 //! Limits: the read drawable of glXMakeContextCurrent is recorded but reads come from the
 //! draw drawable; no MIT-SHM; pbuffers are never clobbered (no GLX_PbufferClobber events).
 
@@ -53,12 +56,47 @@ unsafe extern "C" fn on_x_error(_: *mut Display, _: *mut xlib::XErrorEvent) -> c
     0
 }
 
+thread_local! {
+    /// Set by `on_exit` on the thread that called exit().
+    static EXIT_THREAD: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Registered with atexit() when GLX first loads Xlib. exit() runs atexit handlers before
+/// the shared libraries' destructors, and libX11's destructor frees the global lock that
+/// XSetErrorHandler takes: a second thread inside `trap_errors` (glXMakeCurrent during
+/// another thread's exit(), as piglit's glx-multithread tests do) would then lock freed
+/// memory. Holding TRAP_LOCK from here to the end of the process keeps other threads out.
+extern "C" fn on_exit() {
+    EXIT_THREAD.with(|t| t.set(true));
+    // Wait for a thread inside trap_errors to leave it; bounded, because exit() may come
+    // from an X I/O error handler called inside this thread's own trap_errors.
+    for _ in 0..2000 {
+        match TRAP_LOCK.try_lock() {
+            Ok(g) => return std::mem::forget(g),
+            Err(std::sync::TryLockError::Poisoned(e)) => return std::mem::forget(e.into_inner()),
+            Err(std::sync::TryLockError::WouldBlock) => std::thread::sleep(std::time::Duration::from_micros(500)),
+        }
+    }
+}
+
+/// Registers `on_exit` once; called where GLX first needs Xlib.
+fn guard_exit() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    // SAFETY: atexit with a function that never unwinds (it only locks and sleeps).
+    ONCE.call_once(|| unsafe {
+        libc::atexit(on_exit);
+    });
+}
+
 /// Run `f` (X requests on `dpy` whose errors must not reach the application's handler,
 /// whose default exits) and report whether an X error arrived. Earlier requests are synced
 /// first so their errors still go to the application.
 fn trap_errors<R>(dpy: *mut Display, f: impl FnOnce() -> R) -> (R, bool) {
     let x = xlib().expect("trap_errors needs Xlib");
-    let _g = lock(&TRAP_LOCK);
+    guard_exit();
+    // Once exit() has begun, only the exiting thread may go on (its atexit handlers still
+    // run before libX11's destructors); any other thread waits here until the process ends.
+    let _g = (!EXIT_THREAD.with(Cell::get)).then(|| lock(&TRAP_LOCK));
     // SAFETY: a live Display from the caller; the handler is restored before returning.
     unsafe {
         (x.sync)(dpy, 0);
