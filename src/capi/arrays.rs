@@ -383,23 +383,23 @@ impl Current {
     fn save(c: &Context) -> Current {
         let st = &c.state;
         Current {
-            color: st.current_color,
-            normal: st.current_normal,
-            texcoord: st.current_texcoord,
-            secondary: st.current_secondary_color,
-            fog_coord: st.current_fog_coord,
-            edge: st.current_edge_flag,
+            color: st.current.color,
+            normal: st.current.normal,
+            texcoord: st.current.texcoord,
+            secondary: st.current.secondary_color,
+            fog_coord: st.current.fog_coord,
+            edge: st.current.edge_flag,
         }
     }
 
     fn restore(self, c: &mut Context) {
         let st = &mut c.state;
-        st.current_color = self.color;
-        st.current_normal = self.normal;
-        st.current_texcoord = self.texcoord;
-        st.current_secondary_color = self.secondary;
-        st.current_fog_coord = self.fog_coord;
-        st.current_edge_flag = self.edge;
+        st.current.color = self.color;
+        st.current.normal = self.normal;
+        st.current.texcoord = self.texcoord;
+        st.current.secondary_color = self.secondary;
+        st.current.fog_coord = self.fog_coord;
+        st.current.edge_flag = self.edge;
     }
 }
 
@@ -678,15 +678,15 @@ unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize
     let (st, bt) = (&mut c.state, &mut c.batch);
     let mut pos = [0.0; 4];
     capture_floats(true, &mut bt.pos, (&ar.vertex, &mut pos), r, [0.0, 0.0, 0.0, 1.0], vertex_at);
-    capture_floats(true, &mut bt.color, (&ar.color, &mut st.current_color), r, [0.0, 0.0, 0.0, 1.0], color_at);
-    capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut st.current_fog_coord), r, fog_at);
-    capture_floats(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current_normal), r, [0.0; 3], normal_at);
-    capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut st.current_edge_flag), r, edge_at);
+    capture_floats(true, &mut bt.color, (&ar.color, &mut st.current.color), r, [0.0, 0.0, 0.0, 1.0], color_at);
+    capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut st.current.fog_coord), r, fog_at);
+    capture_floats(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current.normal), r, [0.0; 3], normal_at);
+    capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut st.current.edge_flag), r, edge_at);
     for (u, ta) in ar.texcoords.iter().enumerate() {
-        let t = (ta, &mut st.current_texcoord[u]);
+        let t = (ta, &mut st.current.texcoord[u]);
         capture_floats(c.capture_texcoord[u], &mut bt.texcoord[u], t, r, [0.0, 0.0, 0.0, 1.0], texcoord_at);
     }
-    let sec = (&ar.secondary_color, &mut st.current_secondary_color);
+    let sec = (&ar.secondary_color, &mut st.current.secondary_color);
     capture(c.capture_secondary, &mut bt.secondary, sec, r, secondary_at);
 }
 

@@ -26,8 +26,8 @@ pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.alpha_func = func;
-        c.state.alpha_ref = if reference > 0.0 { reference.min(1.0) } else { 0.0 };
+        c.state.color.alpha_func = func;
+        c.state.color.alpha_ref = if reference > 0.0 { reference.min(1.0) } else { 0.0 };
         c.invalidate();
     })
 }
@@ -70,7 +70,7 @@ pub extern "C" fn glStencilOp(sfail: GLenum, zfail: GLenum, zpass: GLenum) {
 #[no_mangle]
 pub extern "C" fn glActiveStencilFaceEXT(face: GLenum) {
     with_ctx_list_outside(move |c| match face {
-        GL_FRONT | GL_BACK => c.state.active_stencil_face = face,
+        GL_FRONT | GL_BACK => c.state.stencil.active_face = face,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -139,7 +139,7 @@ fn blend_func(c: &mut Context, f: [GLenum; 4]) {
     {
         return c.set_error(GL_INVALID_ENUM);
     }
-    c.state.blend_func = f;
+    c.state.color.blend_func = f;
     c.invalidate();
 }
 
@@ -160,7 +160,7 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
         if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX | GL_LOGIC_OP) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.blend_equation = [mode, mode];
+        c.state.color.blend_equation = [mode, mode];
         c.invalidate();
     })
 }
@@ -173,7 +173,7 @@ fn blend_equation_separate(c: &mut Context, rgb: GLenum, alpha: GLenum) {
     if !(ok(rgb) && ok(alpha)) {
         return c.set_error(GL_INVALID_ENUM);
     }
-    c.state.blend_equation = [rgb, alpha];
+    c.state.color.blend_equation = [rgb, alpha];
     c.invalidate();
 }
 
@@ -191,7 +191,7 @@ pub extern "C" fn glBlendEquationSeparateATI(mode_rgb: GLenum, mode_alpha: GLenu
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     with_ctx_list_outside(move |c| {
-        c.state.blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
+        c.state.color.blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
         c.invalidate();
     })
 }
@@ -202,7 +202,7 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
         if !(GL_CLEAR..=GL_SET).contains(&opcode) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.logic_op = opcode;
+        c.state.color.logic_op = opcode;
         c.invalidate();
     })
 }
@@ -216,24 +216,24 @@ fn fog(c: &mut Context, pname: GLenum, v: &[f32]) {
             if !matches!(m, GL_LINEAR | GL_EXP | GL_EXP2) || v[0] != m as f32 {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            st.fog_mode = m;
+            st.fog.mode = m;
         }
         GL_FOG_DENSITY => {
             if v[0] < 0.0 {
                 return c.set_error(GL_INVALID_VALUE);
             }
-            st.fog_density = v[0];
+            st.fog.density = v[0];
         }
-        GL_FOG_START => st.fog_start = v[0],
-        GL_FOG_END => st.fog_end = v[0],
-        GL_FOG_INDEX => st.fog_index = v[0],
-        GL_FOG_COLOR => st.fog_color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
+        GL_FOG_START => st.fog.start = v[0],
+        GL_FOG_END => st.fog.end = v[0],
+        GL_FOG_INDEX => st.fog.index = v[0],
+        GL_FOG_COLOR => st.fog.color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
         GL_FOG_COORDINATE_SOURCE => {
             let m = v[0] as GLenum;
             if !matches!(m, GL_FOG_COORDINATE | GL_FRAGMENT_DEPTH) || v[0] != m as f32 {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            st.fog_coord_src = m;
+            st.fog.coord_src = m;
         }
         _ => return c.set_error(GL_INVALID_ENUM),
     }
@@ -358,7 +358,7 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
         if let Err(e) = ok {
             return c.set_error(e);
         }
-        c.state.draw_buffer = mode;
+        c.state.color.draw_buffer = mode;
         c.update_draw_target();
         if c.fbo.draw != 0 {
             c.fbo_buffers_changed();
@@ -410,7 +410,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         if c.render.mode != GL_RENDER {
             return;
         }
-        let mask = if c.state.draw_buffer == GL_NONE { [false; 4] } else { c.state.color_mask };
+        let mask = if c.state.color.draw_buffer == GL_NONE { [false; 4] } else { c.state.color.mask };
         let r = c.renderer.as_mut().expect("checked");
         let rect = {
             let (w, h) = (r.fb().width, r.fb().height);

@@ -11,7 +11,7 @@ pub extern "C" fn glPointSize(size: GLfloat) {
         if !(size > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.state.point_size = size;
+        c.state.point.size = size;
     })
 }
 
@@ -21,7 +21,7 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
         if !(width > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.state.line_width = width;
+        c.state.line.width = width;
     })
 }
 
@@ -29,8 +29,8 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     with_ctx_list_outside(move |c| {
         // 3.4.2: the factor is clamped to [1, 256].
-        c.state.line_stipple_factor = factor.clamp(1, 256);
-        c.state.line_stipple_pattern = pattern;
+        c.state.line.stipple_factor = factor.clamp(1, 256);
+        c.state.line.stipple_pattern = pattern;
     })
 }
 
@@ -41,9 +41,9 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
             return c.set_error(GL_INVALID_ENUM);
         }
         match face {
-            GL_FRONT => c.state.polygon_mode[0] = mode,
-            GL_BACK => c.state.polygon_mode[1] = mode,
-            GL_FRONT_AND_BACK => c.state.polygon_mode = [mode, mode],
+            GL_FRONT => c.state.polygon.mode[0] = mode,
+            GL_BACK => c.state.polygon.mode[1] = mode,
+            GL_FRONT_AND_BACK => c.state.polygon.mode = [mode, mode],
             _ => c.set_error(GL_INVALID_ENUM),
         }
     })
@@ -52,8 +52,8 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     with_ctx_list_outside(move |c| {
-        c.state.polygon_offset_factor = factor;
-        c.state.polygon_offset_units = units;
+        c.state.polygon.offset_factor = factor;
+        c.state.polygon.offset_units = units;
     })
 }
 
@@ -224,7 +224,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
         let p = glam::DVec4::from_array(e);
         // Row vector times the inverse: (M^-1)^T p.
         let q = inv.transpose() * p;
-        c.state.clip_planes[k] = if q.is_finite() && m.determinant() != 0.0 { q.to_array() } else { e };
+        c.state.transform.clip_planes[k] = if q.is_finite() && m.determinant() != 0.0 { q.to_array() } else { e };
     })
 }
 
@@ -236,7 +236,7 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
             c.set_error(GL_INVALID_ENUM);
             return None;
         }
-        Some(c.state.clip_planes[k])
+        Some(c.state.transform.clip_planes[k])
     });
     if let (Some(v), false) = (v, equation.is_null()) {
         for (i, x) in v.iter().enumerate() {
@@ -254,15 +254,15 @@ fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) 
         GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if v[0] < 0.0 || v[0].is_nan() => {
             c.set_error(GL_INVALID_VALUE)
         }
-        GL_POINT_SIZE_MIN => st.point_size_min = v[0],
-        GL_POINT_SIZE_MAX => st.point_size_max = v[0],
-        GL_POINT_FADE_THRESHOLD_SIZE => st.point_fade_threshold = v[0],
-        GL_POINT_DISTANCE_ATTENUATION => st.point_attenuation = v,
+        GL_POINT_SIZE_MIN => st.point.size_min = v[0],
+        GL_POINT_SIZE_MAX => st.point.size_max = v[0],
+        GL_POINT_FADE_THRESHOLD_SIZE => st.point.fade_threshold = v[0],
+        GL_POINT_DISTANCE_ATTENUATION => st.point.attenuation = v,
         // NV_point_sprite; a value other than the three is GL_INVALID_VALUE, as Mesa's.
         // (GL_POINT_SPRITE_COORD_ORIGIN is GL 2.0, and Mesa takes it only from 2.0 on: an
         // unknown pname here.)
         GL_POINT_SPRITE_R_MODE_NV => match v[0] as GLenum {
-            m @ (GL_ZERO | GL_S | GL_R) => st.point_sprite_r_mode = m,
+            m @ (GL_ZERO | GL_S | GL_R) => st.point.sprite_r_mode = m,
             _ => c.set_error(GL_INVALID_VALUE),
         },
         _ => c.set_error(GL_INVALID_ENUM),

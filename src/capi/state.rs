@@ -80,17 +80,19 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 #[no_mangle]
 pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, bl: GLclampf, a: GLclampf) {
     // Clamped when specified (GL 1.5 ClearColor takes clampf).
-    with_ctx_list_outside(move |c| c.state.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 }))
+    with_ctx_list_outside(move |c| {
+        c.state.color.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 })
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_ctx_list_outside(move |c| c.state.clear_depth = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
+    with_ctx_list_outside(move |c| c.state.depth.clear = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_ctx_list_outside(move |c| c.state.clear_stencil = s)
+    with_ctx_list_outside(move |c| c.state.stencil.clear = s)
 }
 
 #[no_mangle]
@@ -111,22 +113,22 @@ pub extern "C" fn glClear(mask: GLbitfield) {
         let st = c.state.clone();
         // A framebuffer object's color image has only its format's components.
         let ch = c.draw_channels();
-        let color_mask = [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i]);
+        let color_mask = [0, 1, 2, 3].map(|i| st.color.mask[i] && ch[i]);
         let Some(r) = c.renderer.as_mut() else { return };
         if mask & GL_ACCUM_BUFFER_BIT != 0 {
             crate::framebuffer::accum::clear(&mut r.pixels(), st.clear_accum, rect);
         }
-        let color_on = st.draw_buffer != GL_NONE && color_mask.iter().any(|&m| m);
+        let color_on = st.color.draw_buffer != GL_NONE && color_mask.iter().any(|&m| m);
         let cmd = ClearCmd {
             rect,
-            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.clear_color, color_mask)),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.color.clear_color, color_mask)),
             // The buffers of the draw target, taken when the tile records it.
             color_bufs: 0,
-            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth_mask)
-                .then(|| r.fb().depth.as_ref().map(|d| (st.clear_depth * d.max_value() as f64).round() as u32))
+            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth.mask)
+                .then(|| r.fb().depth.as_ref().map(|d| (st.depth.clear * d.max_value() as f64).round() as u32))
                 .flatten(),
-            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0 && st.stencil_writemask & 0xFF != 0)
-                .then_some((st.clear_stencil as u8, st.stencil_writemask as u8)),
+            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0 && st.stencil.front.write_mask & 0xFF != 0)
+                .then_some((st.stencil.clear as u8, st.stencil.front.write_mask as u8)),
         };
         if cmd.color.is_some() || cmd.depth.is_some() || cmd.stencil.is_some() {
             r.clear(cmd);
@@ -143,14 +145,14 @@ pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei
         }
         // Clamped to GL_MAX_VIEWPORT_DIMS (2.11.1).
         let m = crate::context::MAX_SIZE;
-        c.state.viewport = [x, y, width.min(m), height.min(m)];
+        c.state.view.rect = [x, y, width.min(m), height.min(m)];
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
     let cl = |v: f64| if v > 0.0 { v.min(1.0) } else { 0.0 };
-    with_ctx_list_outside(move |c| c.state.depth_range = [cl(n), cl(f)])
+    with_ctx_list_outside(move |c| c.state.view.depth_range = [cl(n), cl(f)])
 }
 
 fn valid_func(f: GLenum) -> bool {
@@ -163,7 +165,7 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.depth_func = func;
+        c.state.depth.func = func;
         c.invalidate();
     })
 }
@@ -171,7 +173,7 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
     with_ctx_list_outside(move |c| {
-        c.state.depth_mask = b(flag);
+        c.state.depth.mask = b(flag);
         c.invalidate();
     })
 }
@@ -179,7 +181,7 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 #[no_mangle]
 pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
     with_ctx_list_outside(move |c| {
-        c.state.color_mask = [b(r), b(g), b(bl), b(a)];
+        c.state.color.mask = [b(r), b(g), b(bl), b(a)];
         c.invalidate();
     })
 }
@@ -194,7 +196,7 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.state.cull_face_mode = mode,
+        GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.state.polygon.cull_face_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -202,7 +204,7 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_CW | GL_CCW => c.state.front_face = mode,
+        GL_CW | GL_CCW => c.state.polygon.front_face = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -418,14 +420,14 @@ macro_rules! index_fns {
     ($($name:ident, $namev:ident, $t:ty);*) => {$(
         #[no_mangle]
         pub extern "C" fn $name(c: $t) {
-            with_ctx_list(move |ctx| ctx.state.current_index = c as f32)
+            with_ctx_list(move |ctx| ctx.state.current.index = c as f32)
         }
         #[no_mangle]
         pub unsafe extern "C" fn $namev(c: *const $t) {
             if !c.is_null() {
                 // SAFETY: one value at a non-null pointer.
                 let v = unsafe { std::ptr::read_unaligned(c) };
-                with_ctx_list(move |ctx| ctx.state.current_index = v as f32)
+                with_ctx_list(move |ctx| ctx.state.current.index = v as f32)
             }
         }
     )*};
@@ -435,12 +437,12 @@ index_fns!(glIndexs, glIndexsv, GLshort; glIndexi, glIndexiv, GLint; glIndexf, g
 
 #[no_mangle]
 pub extern "C" fn glClearIndex(c: GLfloat) {
-    with_ctx_list_outside(move |ctx| ctx.state.clear_index = c)
+    with_ctx_list_outside(move |ctx| ctx.state.color.clear_index = c)
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexMask(mask: GLuint) {
-    with_ctx_list_outside(move |ctx| ctx.state.index_mask = mask)
+    with_ctx_list_outside(move |ctx| ctx.state.color.index_mask = mask)
 }
 
 /// glSampleCoverage (3.2.1): stored, clamped to [0, 1]; with no multisample buffer it has no

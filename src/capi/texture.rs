@@ -843,8 +843,8 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         }
         let bit = 1u8 << c.state.texture.active;
         match v[0] as GLint {
-            1 => c.state.point_coord_replace |= bit,
-            0 => c.state.point_coord_replace &= !bit,
+            1 => c.state.point.coord_replace |= bit,
+            0 => c.state.point.coord_replace &= !bit,
             _ => return c.set_error(GL_INVALID_VALUE),
         }
         // Sprites are set up in the vertex stage, whose parameters are made per draw; the
@@ -952,7 +952,7 @@ fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
         (GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB) => {
-            vec![(c.state.point_coord_replace >> c.state.texture.active & 1) as f32]
+            vec![(c.state.point.coord_replace >> c.state.texture.active & 1) as f32]
         }
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode),

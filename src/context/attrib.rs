@@ -87,7 +87,7 @@ impl Context {
     pub fn pop_attrib(&mut self) {
         let Some(p) = self.attrib_stack.pop() else { return self.set_error(GL_STACK_UNDERFLOW) };
         self.sync_material();
-        let buffers = (self.state.draw_buffer, self.state.read_buffer);
+        let buffers = (self.state.color.draw_buffer, self.state.read_buffer);
         restore(&mut self.state, &p.state, p.mask);
         self.restored_buffers(buffers);
         // Objects bound again (not deleted since the push) get their parameters back.
@@ -129,35 +129,16 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         }
     }
     if has(GL_CURRENT_BIT) {
-        st.current_index = saved.current_index;
-        st.current_color = saved.current_color;
-        st.current_secondary_color = saved.current_secondary_color;
-        st.current_normal = saved.current_normal;
-        st.current_texcoord = saved.current_texcoord;
-        st.current_fog_coord = saved.current_fog_coord;
-        st.current_edge_flag = saved.current_edge_flag;
-        st.raster = saved.raster;
+        st.current = saved.current;
     }
     if has(GL_POINT_BIT) {
-        st.point_size = saved.point_size;
-        st.point_size_min = saved.point_size_min;
-        st.point_size_max = saved.point_size_max;
-        st.point_fade_threshold = saved.point_fade_threshold;
-        st.point_attenuation = saved.point_attenuation;
-        st.point_coord_replace = saved.point_coord_replace;
-        st.point_sprite_r_mode = saved.point_sprite_r_mode;
+        st.point = saved.point;
     }
     if has(GL_LINE_BIT) {
-        st.line_width = saved.line_width;
-        st.line_stipple_factor = saved.line_stipple_factor;
-        st.line_stipple_pattern = saved.line_stipple_pattern;
+        st.line = saved.line;
     }
     if has(GL_POLYGON_BIT) {
-        st.cull_face_mode = saved.cull_face_mode;
-        st.front_face = saved.front_face;
-        st.polygon_mode = saved.polygon_mode;
-        st.polygon_offset_factor = saved.polygon_offset_factor;
-        st.polygon_offset_units = saved.polygon_offset_units;
+        st.polygon = saved.polygon;
     }
     if has(GL_POLYGON_STIPPLE_BIT) {
         st.polygon_stipple = saved.polygon_stipple;
@@ -171,54 +152,25 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
         st.shade_model = saved.shade_model;
     }
     if has(GL_FOG_BIT) {
-        st.fog_mode = saved.fog_mode;
-        st.fog_density = saved.fog_density;
-        st.fog_start = saved.fog_start;
-        st.fog_end = saved.fog_end;
-        st.fog_index = saved.fog_index;
-        st.fog_color = saved.fog_color;
-        st.fog_coord_src = saved.fog_coord_src;
+        st.fog = saved.fog;
     }
     if has(GL_DEPTH_BUFFER_BIT) {
-        st.depth_func = saved.depth_func;
-        st.clear_depth = saved.clear_depth;
-        st.depth_mask = saved.depth_mask;
+        st.depth = saved.depth;
     }
     if has(GL_ACCUM_BUFFER_BIT) {
         st.clear_accum = saved.clear_accum;
     }
     if has(GL_STENCIL_BUFFER_BIT) {
-        st.stencil_func = saved.stencil_func;
-        st.stencil_ref = saved.stencil_ref;
-        st.stencil_value_mask = saved.stencil_value_mask;
-        st.stencil_fail = saved.stencil_fail;
-        st.stencil_zfail = saved.stencil_zfail;
-        st.stencil_zpass = saved.stencil_zpass;
-        st.clear_stencil = saved.clear_stencil;
-        st.stencil_writemask = saved.stencil_writemask;
-        st.stencil_back = saved.stencil_back;
-        st.active_stencil_face = saved.active_stencil_face;
+        st.stencil = saved.stencil;
     }
     if has(GL_VIEWPORT_BIT) {
-        st.viewport = saved.viewport;
-        st.depth_range = saved.depth_range;
+        st.view = saved.view;
     }
     if has(GL_TRANSFORM_BIT) {
-        st.matrix_mode = saved.matrix_mode;
-        st.clip_planes = saved.clip_planes;
+        st.transform = saved.transform;
     }
     if has(GL_COLOR_BUFFER_BIT) {
-        st.alpha_func = saved.alpha_func;
-        st.alpha_ref = saved.alpha_ref;
-        st.blend_func = saved.blend_func;
-        st.blend_equation = saved.blend_equation;
-        st.blend_color = saved.blend_color;
-        st.logic_op = saved.logic_op;
-        st.draw_buffer = saved.draw_buffer;
-        st.clear_color = saved.clear_color;
-        st.color_mask = saved.color_mask;
-        st.clear_index = saved.clear_index;
-        st.index_mask = saved.index_mask;
+        st.color = saved.color;
     }
     if has(GL_HINT_BIT) {
         st.hints = saved.hints;

@@ -249,18 +249,18 @@ impl Context {
         let on = |c: &Context, s: usize| c.state.caps.get(base + s as GLenum);
         let saved = self.save_current();
         if on(self, INDEX) {
-            self.state.current_index = eval1(&self.eval_maps.map1[INDEX], 1, u).0[0] as f32;
+            self.state.current.index = eval1(&self.eval_maps.map1[INDEX], 1, u).0[0] as f32;
         }
         if on(self, COLOR_4) {
-            self.state.current_color = f32x4(eval1(&self.eval_maps.map1[COLOR_4], 4, u).0);
+            self.state.current.color = f32x4(eval1(&self.eval_maps.map1[COLOR_4], 4, u).0);
         }
         if on(self, NORMAL) {
             let n = eval1(&self.eval_maps.map1[NORMAL], 3, u).0;
-            self.state.current_normal = [n[0] as f32, n[1] as f32, n[2] as f32];
+            self.state.current.normal = [n[0] as f32, n[1] as f32, n[2] as f32];
         }
         if let Some(s) = self.enabled_slot(base, TEXTURE_COORD_1..=TEXTURE_COORD_1 + 3) {
             let k = COMPONENTS[s];
-            self.state.current_texcoord[0] = tex_of(eval1(&self.eval_maps.map1[s], k, u).0, k);
+            self.state.current.texcoord[0] = tex_of(eval1(&self.eval_maps.map1[s], k, u).0, k);
         }
         if let Some(s) = self.enabled_slot(base, VERTEX_3..=VERTEX_4) {
             let k = COMPONENTS[s];
@@ -276,24 +276,24 @@ impl Context {
         let on = |c: &Context, s: usize| c.state.caps.get(base + s as GLenum);
         let saved = self.save_current();
         if on(self, INDEX) {
-            self.state.current_index = eval2(&self.eval_maps.map2[INDEX], 1, u, v).0[0] as f32;
+            self.state.current.index = eval2(&self.eval_maps.map2[INDEX], 1, u, v).0[0] as f32;
         }
         if on(self, COLOR_4) {
-            self.state.current_color = f32x4(eval2(&self.eval_maps.map2[COLOR_4], 4, u, v).0);
+            self.state.current.color = f32x4(eval2(&self.eval_maps.map2[COLOR_4], 4, u, v).0);
         }
         if on(self, NORMAL) {
             let n = eval2(&self.eval_maps.map2[NORMAL], 3, u, v).0;
-            self.state.current_normal = [n[0] as f32, n[1] as f32, n[2] as f32];
+            self.state.current.normal = [n[0] as f32, n[1] as f32, n[2] as f32];
         }
         if let Some(s) = self.enabled_slot(base, TEXTURE_COORD_1..=TEXTURE_COORD_1 + 3) {
             let k = COMPONENTS[s];
-            self.state.current_texcoord[0] = tex_of(eval2(&self.eval_maps.map2[s], k, u, v).0, k);
+            self.state.current.texcoord[0] = tex_of(eval2(&self.eval_maps.map2[s], k, u, v).0, k);
         }
         if let Some(s) = self.enabled_slot(base, VERTEX_3..=VERTEX_4) {
             let k = COMPONENTS[s];
             let (p, du, dv) = eval2(&self.eval_maps.map2[s], k, u, v);
             if self.state.caps.get(GL_AUTO_NORMAL) {
-                self.state.current_normal = auto_normal(p, du, dv, k == 4);
+                self.state.current.normal = auto_normal(p, du, dv, k == 4);
             }
             self.emit_vertex([p[0] as f32, p[1] as f32, p[2] as f32, if k == 4 { p[3] as f32 } else { 1.0 }]);
         }
@@ -302,12 +302,12 @@ impl Context {
 
     fn save_current(&self) -> (f32, [f32; 4], [f32; 3], [f32; 4]) {
         let st = &self.state;
-        (st.current_index, st.current_color, st.current_normal, st.current_texcoord[0])
+        (st.current.index, st.current.color, st.current.normal, st.current.texcoord[0])
     }
 
     fn restore_current(&mut self, s: (f32, [f32; 4], [f32; 3], [f32; 4])) {
         let st = &mut self.state;
-        (st.current_index, st.current_color, st.current_normal, st.current_texcoord[0]) = s;
+        (st.current.index, st.current.color, st.current.normal, st.current.texcoord[0]) = s;
     }
 
     /// glMapGrid1.

@@ -666,7 +666,7 @@ impl Context {
         self.fbo.read = read;
         {
             let t = lock(&self.fbo.table);
-            self.state.draw_buffer = match draw {
+            self.state.color.draw_buffer = match draw {
                 0 => self.fbo.window_draw_buffer,
                 n => t.fbos.get(&n).map_or(GL_COLOR_ATTACHMENT0, |f| f.draw_buffer),
             };
@@ -680,7 +680,7 @@ impl Context {
 
     /// Save GL_DRAW_BUFFER and GL_READ_BUFFER into the framebuffers they belong to.
     fn store_fbo_buffers(&mut self) {
-        let (db, rb) = (self.state.draw_buffer, self.state.read_buffer);
+        let (db, rb) = (self.state.color.draw_buffer, self.state.read_buffer);
         let (d, r) = (self.fbo.draw, self.fbo.read);
         if d == 0 {
             self.fbo.window_draw_buffer = db;
@@ -718,13 +718,13 @@ impl Context {
                 color_index(b).is_none()
             }
         };
-        if !fits(self.fbo.draw, self.state.draw_buffer) {
-            self.state.draw_buffer = old.0;
+        if !fits(self.fbo.draw, self.state.color.draw_buffer) {
+            self.state.color.draw_buffer = old.0;
         }
         if !fits(self.fbo.read, self.state.read_buffer) {
             self.state.read_buffer = old.1;
         }
-        if (self.state.draw_buffer, self.state.read_buffer) != old {
+        if (self.state.color.draw_buffer, self.state.read_buffer) != old {
             self.fbo_buffers_changed();
         }
     }

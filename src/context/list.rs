@@ -636,16 +636,16 @@ impl Context {
         let st = &mut self.state;
         match a {
             Attr::Color(v) => {
-                store4(&mut st.current_color, v);
+                store4(&mut st.current.color, v);
                 if st.caps.get(GL_COLOR_MATERIAL) && (self.begin_mode.is_none() || self.material_track.kept != [0, 0]) {
                     self.track_color_material();
                 }
             }
-            Attr::Normal(v) => st.current_normal = v,
-            Attr::TexCoord(u, v) => store4(&mut st.current_texcoord[u as usize], v),
-            Attr::Secondary(v) => store4(&mut st.current_secondary_color, v),
-            Attr::FogCoord(v) => st.current_fog_coord = v,
-            Attr::EdgeFlag(v) => st.current_edge_flag = v,
+            Attr::Normal(v) => st.current.normal = v,
+            Attr::TexCoord(u, v) => store4(&mut st.current.texcoord[u as usize], v),
+            Attr::Secondary(v) => store4(&mut st.current.secondary_color, v),
+            Attr::FogCoord(v) => st.current.fog_coord = v,
+            Attr::EdgeFlag(v) => st.current.edge_flag = v,
         }
     }
 
@@ -694,23 +694,23 @@ impl Context {
             let st = &self.state;
             let bt = &mut self.batch;
             bt.pos.extend_from_slice(&b.pos[start..end]);
-            b.color.fill(&mut bt.color, st.current_color, start..end);
+            b.color.fill(&mut bt.color, st.current.color, start..end);
             if self.capture_fog_coord {
-                b.fog_coord.fill(&mut bt.fog_coord, st.current_fog_coord, start..end);
+                b.fog_coord.fill(&mut bt.fog_coord, st.current.fog_coord, start..end);
             }
             if self.capture_normal {
-                b.normal.fill(&mut bt.normal, st.current_normal, start..end);
+                b.normal.fill(&mut bt.normal, st.current.normal, start..end);
             }
             if self.capture_edge_flag {
-                b.edge.fill(&mut bt.edge, st.current_edge_flag, start..end);
+                b.edge.fill(&mut bt.edge, st.current.edge_flag, start..end);
             }
             for (u, &on) in self.capture_texcoord.iter().enumerate() {
                 if on {
-                    b.texcoord[u].fill(&mut bt.texcoord[u], st.current_texcoord[u], start..end);
+                    b.texcoord[u].fill(&mut bt.texcoord[u], st.current.texcoord[u], start..end);
                 }
             }
             if self.capture_secondary {
-                b.secondary.fill(&mut bt.secondary, st.current_secondary_color, start..end);
+                b.secondary.fill(&mut bt.secondary, st.current.secondary_color, start..end);
             }
             if end - start == chunk && end < n {
                 self.end_primitive(b.mode);

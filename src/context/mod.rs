@@ -13,6 +13,7 @@ pub mod eval;
 pub mod fbo;
 pub mod fbo_cmd;
 pub mod get;
+pub mod groups;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
@@ -31,12 +32,10 @@ use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
-use crate::pixel::PixelStore;
 use crate::raster::setup::{SpriteCoords, SpriteR};
 use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
-use caps::Caps;
 use matrix::MatrixStack;
 
 /// Stack depths: as Mesa (GL minimums are 32 / 2 / 2).
@@ -100,109 +99,6 @@ impl BlockPart {
     }
 }
 
-/// The GL server and client state this version implements.
-#[derive(Clone, Debug)]
-pub struct State {
-    pub caps: Caps,
-    pub clear_color: [f32; 4],
-    pub clear_depth: f64,
-    pub clear_stencil: i32,
-    pub viewport: [i32; 4],
-    pub depth_range: [f64; 2],
-    pub depth_func: GLenum,
-    pub depth_mask: bool,
-    pub color_mask: [bool; 4],
-    pub stencil_writemask: u32,
-    pub cull_face_mode: GLenum,
-    pub front_face: GLenum,
-    pub shade_model: GLenum,
-    pub matrix_mode: GLenum,
-    pub current_color: [f32; 4],
-    pub current_normal: [f32; 3],
-    pub current_texcoord: [[f32; 4]; MAX_TEXTURE_COORDS],
-    /// glSecondaryColor (alpha unused, 1 as in Mesa).
-    pub current_secondary_color: [f32; 4],
-    pub pack: PixelStore,
-    pub unpack: PixelStore,
-    pub scissor: [i32; 4],
-    pub alpha_func: GLenum,
-    pub alpha_ref: f32,
-    pub stencil_func: GLenum,
-    pub stencil_ref: i32,
-    pub stencil_value_mask: u32,
-    pub stencil_fail: GLenum,
-    pub stencil_zfail: GLenum,
-    pub stencil_zpass: GLenum,
-    /// Back-face stencil state, as Mesa keeps it: [0] is ATI_separate_stencil's back face
-    /// (what back-facing polygons use with GL_STENCIL_TEST_TWO_SIDE_EXT off; glStencilFunc,
-    /// glStencilOp and glStencilMask with the front face active set it with the front
-    /// fields), [1] EXT_stencil_two_side's (used with the enable on; set by those calls
-    /// while glActiveStencilFaceEXT(GL_BACK) is active, and only then).
-    pub stencil_back: [StencilFace; 2],
-    /// glActiveStencilFaceEXT: GL_FRONT or GL_BACK.
-    pub active_stencil_face: GLenum,
-    /// Source/destination factors for RGB and alpha (glBlendFuncSeparate).
-    pub blend_func: [GLenum; 4],
-    /// Equations for RGB and alpha.
-    pub blend_equation: [GLenum; 2],
-    pub blend_color: [f32; 4],
-    pub logic_op: GLenum,
-    pub fog_mode: GLenum,
-    pub fog_density: f32,
-    pub fog_start: f32,
-    pub fog_end: f32,
-    pub fog_index: f32,
-    pub fog_color: [f32; 4],
-    pub fog_coord_src: GLenum,
-    pub current_fog_coord: f32,
-    /// glHint values, by target (see `hint_index`).
-    pub hints: [GLenum; 7],
-    pub draw_buffer: GLenum,
-    pub read_buffer: GLenum,
-    pub clear_accum: [f32; 4],
-    pub lighting: crate::vertex::lighting::state::LightingState,
-    pub point_size: f32,
-    pub line_width: f32,
-    pub line_stipple_factor: i32,
-    pub line_stipple_pattern: u16,
-    /// glPolygonMode for front and back faces.
-    pub polygon_mode: [GLenum; 2],
-    pub polygon_offset_factor: f32,
-    pub polygon_offset_units: f32,
-    /// glPolygonStipple pattern, 32 rows of 32 bits (bit x of row y).
-    pub polygon_stipple: [u32; 32],
-    pub current_edge_flag: bool,
-    /// User clip planes in eye coordinates (transformed when specified).
-    pub clip_planes: [[f64; 4]; 6],
-    pub texture: texture::TextureState,
-    pub arrays: arrays::ArrayState,
-    /// Color-index state, kept but unused (RGBA contexts only).
-    pub current_index: f32,
-    pub clear_index: f32,
-    pub index_mask: u32,
-    /// GL 1.4 point parameters.
-    pub point_size_min: f32,
-    pub point_size_max: f32,
-    pub point_fade_threshold: f32,
-    pub point_attenuation: [f32; 3],
-    /// ARB_point_sprite's GL_COORD_REPLACE, one bit per texture unit (set through glTexEnv,
-    /// but point state: GL_POINT_BIT saves it, GL_TEXTURE_BIT does not).
-    pub point_coord_replace: u8,
-    /// NV_point_sprite's GL_POINT_SPRITE_R_MODE_NV: GL_ZERO, GL_S or GL_R.
-    pub point_sprite_r_mode: GLenum,
-    /// glListBase (GL_LIST_BIT).
-    pub list_base: GLuint,
-    /// glSampleCoverage (GL_MULTISAMPLE_BIT). Contexts have no multisample buffer
-    /// (GL_SAMPLE_BUFFERS 0), so, as 3.2.1 says, it does not affect rendering.
-    pub sample_coverage: (f32, bool),
-    /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
-    pub eval_grid: eval::Grid,
-    /// The current raster position (2.13).
-    pub raster: raster_pos::RasterPos,
-    /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
-    pub pixel: crate::pixel::transfer::PixelState,
-}
-
 /// Index of a glHint target in `State::hints`.
 pub fn hint_index(target: GLenum) -> Option<usize> {
     Some(match target {
@@ -217,86 +113,10 @@ pub fn hint_index(target: GLenum) -> Option<usize> {
     })
 }
 
-impl Default for State {
-    fn default() -> Self {
-        State {
-            caps: Caps::default(),
-            clear_color: [0.0; 4],
-            clear_depth: 1.0,
-            clear_stencil: 0,
-            viewport: [0; 4],
-            depth_range: [0.0, 1.0],
-            depth_func: GL_LESS,
-            depth_mask: true,
-            color_mask: [true; 4],
-            stencil_writemask: !0,
-            cull_face_mode: GL_BACK,
-            front_face: GL_CCW,
-            shade_model: GL_SMOOTH,
-            matrix_mode: GL_MODELVIEW,
-            current_color: [1.0; 4],
-            current_normal: [0.0, 0.0, 1.0],
-            current_texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_COORDS],
-            current_secondary_color: [0.0, 0.0, 0.0, 1.0],
-            pack: PixelStore::default(),
-            unpack: PixelStore::default(),
-            scissor: [0; 4],
-            alpha_func: GL_ALWAYS,
-            alpha_ref: 0.0,
-            stencil_func: GL_ALWAYS,
-            stencil_ref: 0,
-            stencil_value_mask: !0,
-            stencil_fail: GL_KEEP,
-            stencil_zfail: GL_KEEP,
-            stencil_zpass: GL_KEEP,
-            stencil_back: [StencilFace::INITIAL; 2],
-            active_stencil_face: GL_FRONT,
-            blend_func: [GL_ONE, GL_ZERO, GL_ONE, GL_ZERO],
-            blend_equation: [GL_FUNC_ADD, GL_FUNC_ADD],
-            blend_color: [0.0; 4],
-            logic_op: GL_COPY,
-            fog_mode: GL_EXP,
-            fog_density: 1.0,
-            fog_start: 0.0,
-            fog_end: 1.0,
-            fog_index: 0.0,
-            fog_color: [0.0; 4],
-            fog_coord_src: GL_FRAGMENT_DEPTH,
-            current_fog_coord: 0.0,
-            hints: [initial_hint(); 7],
-            draw_buffer: GL_FRONT,
-            read_buffer: GL_FRONT,
-            clear_accum: [0.0; 4],
-            lighting: crate::vertex::lighting::state::LightingState::default(),
-            point_size: 1.0,
-            line_width: 1.0,
-            line_stipple_factor: 1,
-            line_stipple_pattern: 0xFFFF,
-            polygon_mode: [GL_FILL, GL_FILL],
-            polygon_offset_factor: 0.0,
-            polygon_offset_units: 0.0,
-            polygon_stipple: [!0; 32],
-            current_edge_flag: true,
-            clip_planes: [[0.0; 4]; 6],
-            texture: texture::TextureState::default(),
-            arrays: arrays::ArrayState::default(),
-            current_index: 1.0,
-            clear_index: 0.0,
-            index_mask: !0,
-            point_size_min: 0.0,
-            point_size_max: MAX_POINT_SIZE as f32,
-            point_fade_threshold: 1.0,
-            point_attenuation: [1.0, 0.0, 0.0],
-            point_coord_replace: 0,
-            point_sprite_r_mode: GL_ZERO,
-            list_base: 0,
-            sample_coverage: (1.0, false),
-            eval_grid: eval::Grid::default(),
-            raster: Default::default(),
-            pixel: Default::default(),
-        }
-    }
-}
+pub use groups::{
+    ColorBufferAttrib, CurrentAttrib, DepthAttrib, FogAttrib, LineAttrib, PointAttrib, PolygonAttrib, State,
+    StencilAttrib, TransformAttrib, ViewportAttrib,
+};
 
 /// What the context was created with (OSMesaCreateContextExt).
 #[derive(Clone, Copy, Debug)]
@@ -476,7 +296,7 @@ impl Context {
             *self.window_renderer_slot() = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.viewport = [0, 0, d.width, d.height];
+            self.state.view.rect = [0, 0, d.width, d.height];
             self.state.scissor = [0, 0, d.width, d.height];
             self.viewport_initialized = true;
         }
@@ -500,7 +320,7 @@ impl Context {
             *slot = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.viewport = [0, 0, w, h];
+            self.state.view.rect = [0, 0, w, h];
             self.state.scissor = [0, 0, w, h];
             self.viewport_initialized = true;
         }
@@ -512,7 +332,7 @@ impl Context {
     /// both left buffers; a framebuffer without a back buffer draws every mode into its
     /// front one. None for GL_NONE.
     pub fn draw_target(&self) -> Option<ColorTarget> {
-        let t = match self.state.draw_buffer {
+        let t = match self.state.color.draw_buffer {
             GL_NONE => return None,
             GL_BACK | GL_BACK_LEFT => ColorTarget::Back,
             GL_FRONT_AND_BACK | GL_LEFT => ColorTarget::Both,
@@ -568,7 +388,7 @@ impl Context {
 
     /// The matrix stack glMatrixMode selects.
     pub fn current_stack(&mut self) -> &mut MatrixStack {
-        match self.state.matrix_mode {
+        match self.state.transform.matrix_mode {
             GL_PROJECTION => &mut self.projection,
             GL_TEXTURE => &mut self.texture[self.state.texture.active],
             _ => &mut self.modelview,
@@ -593,7 +413,7 @@ impl Context {
         let two = st.caps.get(GL_STENCIL_TEST_TWO_SIDE_EXT) as usize;
         st.caps
             .get(GL_STENCIL_TEST)
-            .then(|| st.stencil_back[two].draw_state())
+            .then(|| st.stencil.back[two].draw_state())
             .filter(|b| *b != st.stencil_front().draw_state())
     }
 
@@ -602,35 +422,35 @@ impl Context {
         let on = |c| st.caps.get(c);
         let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
-            depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth_func, write: st.depth_mask }),
+            depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth.func, write: st.depth.mask }),
             color_mask: {
                 // A framebuffer object's color image writes only the components it has.
                 let ch = self.draw_channels();
-                [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i])
+                [0, 1, 2, 3].map(|i| st.color.mask[i] && ch[i])
             },
-            draw_buffer_none: st.draw_buffer == GL_NONE,
-            draw_both: matches!(st.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
+            draw_buffer_none: st.color.draw_buffer == GL_NONE,
+            draw_both: matches!(st.color.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
                 && self.draw_target() == Some(ColorTarget::Both),
-            alpha_test: on(GL_ALPHA_TEST).then_some((st.alpha_func, st.alpha_ref)),
+            alpha_test: on(GL_ALPHA_TEST).then_some((st.color.alpha_func, st.color.alpha_ref)),
             stencil: on(GL_STENCIL_TEST).then(|| st.stencil_front().draw_state()),
             // Chosen here, once per snapshot: with equal faces the one-sided stage runs.
             stencil_back: self.stencil_back_state(),
             // EXT_blend_logic_op: with the blend equation LOGIC_OP, enabling blending
             // enables the logic op instead (as COLOR_LOGIC_OP, which takes precedence anyway).
-            blend: (on(GL_BLEND) && st.blend_equation[0] != GL_LOGIC_OP).then(|| BlendState {
-                src_rgb: st.blend_func[0],
-                dst_rgb: st.blend_func[1],
-                src_a: st.blend_func[2],
-                dst_a: st.blend_func[3],
-                eq_rgb: st.blend_equation[0],
-                eq_a: st.blend_equation[1],
-                color: st.blend_color,
+            blend: (on(GL_BLEND) && st.color.blend_equation[0] != GL_LOGIC_OP).then(|| BlendState {
+                src_rgb: st.color.blend_func[0],
+                dst_rgb: st.color.blend_func[1],
+                src_a: st.color.blend_func[2],
+                dst_a: st.color.blend_func[3],
+                eq_rgb: st.color.blend_equation[0],
+                eq_a: st.color.blend_equation[1],
+                color: st.color.blend_color,
             }),
-            logic_op: (on(GL_COLOR_LOGIC_OP) || on(GL_BLEND) && st.blend_equation[0] == GL_LOGIC_OP)
-                .then_some(st.logic_op),
+            logic_op: (on(GL_COLOR_LOGIC_OP) || on(GL_BLEND) && st.color.blend_equation[0] == GL_LOGIC_OP)
+                .then_some(st.color.logic_op),
             fog: on(GL_FOG).then(|| FogState {
                 params: self.fog_params(),
-                color: st.fog_color.map(clamp01),
+                color: st.fog.color.map(clamp01),
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
             color_sum: self.color_sum(),
@@ -694,7 +514,7 @@ impl Context {
     /// The fog equation's parameters.
     pub fn fog_params(&self) -> FogParams {
         let st = &self.state;
-        FogParams { mode: st.fog_mode, density: st.fog_density, start: st.fog_start, end: st.fog_end }
+        FogParams { mode: st.fog.mode, density: st.fog.density, start: st.fog.start, end: st.fog.end }
     }
 
     /// The scissor box within the framebuffer when GL_SCISSOR_TEST is on, else the framebuffer.
@@ -709,7 +529,7 @@ impl Context {
 
     /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
     fn viewport_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
-        let [x, y, w, h] = self.state.viewport;
+        let [x, y, w, h] = self.state.view.rect;
         Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
             x0: 0,
             y0: 0,
@@ -746,10 +566,10 @@ impl Context {
             texcoord[0] = true;
         }
         UsedAttributes {
-            fog_coord: st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE,
+            fog_coord: st.caps.get(GL_FOG) && st.fog.coord_src == GL_FOG_COORDINATE,
             normal: st.caps.get(GL_LIGHTING)
                 || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal())),
-            edge_flag: st.polygon_mode != [GL_FILL, GL_FILL],
+            edge_flag: st.polygon.mode != [GL_FILL, GL_FILL],
             texcoord,
             secondary: !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM),
         }
@@ -817,10 +637,10 @@ impl Context {
         unsafe {
             b.pos.as_mut_ptr().add(n).write(pos);
             b.pos.set_len(n + 1);
-            b.color.as_mut_ptr().add(nc).write(self.state.current_color);
+            b.color.as_mut_ptr().add(nc).write(self.state.current.color);
             b.color.set_len(nc + 1);
             if normal {
-                b.normal.as_mut_ptr().add(nn).write(self.state.current_normal);
+                b.normal.as_mut_ptr().add(nn).write(self.state.current.normal);
                 b.normal.set_len(nn + 1);
             }
         }
@@ -834,26 +654,26 @@ impl Context {
             return;
         }
         push_hot(&mut self.batch.pos, pos);
-        push_hot(&mut self.batch.color, self.state.current_color);
+        push_hot(&mut self.batch.color, self.state.current.color);
         if !self.capture_extra {
             return;
         }
         if self.capture_fog_coord {
-            self.batch.fog_coord.push(self.state.current_fog_coord);
+            self.batch.fog_coord.push(self.state.current.fog_coord);
         }
         if self.capture_normal {
-            self.batch.normal.push(self.state.current_normal);
+            self.batch.normal.push(self.state.current.normal);
         }
         if self.capture_edge_flag {
-            self.batch.edge.push(self.state.current_edge_flag);
+            self.batch.edge.push(self.state.current.edge_flag);
         }
         for (u, &on) in self.capture_texcoord.iter().enumerate() {
             if on {
-                self.batch.texcoord[u].push(self.state.current_texcoord[u]);
+                self.batch.texcoord[u].push(self.state.current.texcoord[u]);
             }
         }
         if self.capture_secondary {
-            self.batch.secondary.push(self.state.current_secondary_color);
+            self.batch.secondary.push(self.state.current.secondary_color);
         }
     }
 
@@ -902,7 +722,7 @@ impl Context {
 
     /// The current color into the tracked material parameters but those of `keep`.
     fn copy_color_to_material(&mut self, keep: [u8; 2]) {
-        let c = self.state.current_color;
+        let c = self.state.current.color;
         let l = &mut self.state.lighting;
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
@@ -918,7 +738,7 @@ impl Context {
         let t = &mut self.material_track;
         let l = &self.state.lighting;
         t.kept = [0, 1].map(|f| t.pending[f] & l.tracked(f));
-        t.kept_color = self.state.current_color;
+        t.kept_color = self.state.current.color;
         let keep = t.kept;
         self.copy_color_to_material(keep);
     }
@@ -954,7 +774,7 @@ impl Context {
         }
         if !self.state.caps.get(GL_COLOR_MATERIAL) {
             t.kept = [0, 0];
-        } else if self.state.current_color != t.kept_color {
+        } else if self.state.current.color != t.kept_color {
             t.kept = [0, 0];
             self.copy_color_to_material([0, 0]);
         }
@@ -976,7 +796,7 @@ impl Context {
         let mut l = self.state.lighting.clone();
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
-            l.color_material_except(mf, f, self.state.current_color, t.kept[f]);
+            l.color_material_except(mf, f, self.state.current.color, t.kept[f]);
         }
         l.material = m;
         (std::borrow::Cow::Owned(l), false)
@@ -1048,12 +868,12 @@ impl Context {
             Some(fp) => fp.texture.clone(),
             None => self.texture_units(),
         };
-        let [vx, vy, vw, vh] = self.state.viewport;
-        let [n, f] = self.state.depth_range;
+        let [vx, vy, vw, vh] = self.state.view.rect;
+        let [n, f] = self.state.view.depth_range;
         let view_rect = self.viewport_rect(fbw, fbh);
         let clip_rect = view_rect.intersect(self.scissor_rect(fbw, fbh));
         let fog = self.state.caps.get(GL_FOG).then(|| {
-            let coord = self.state.fog_coord_src == GL_FOG_COORDINATE;
+            let coord = self.state.fog.coord_src == GL_FOG_COORDINATE;
             match (self.state.hints[4] == GL_FASTEST, coord) {
                 (false, false) => FogVarying::Distance,
                 (false, true) => FogVarying::Coord,
@@ -1081,63 +901,63 @@ impl Context {
             clip_rect,
             fog,
             modelview: *self.modelview.top(),
-            cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.cull_face_mode) } else { None },
-            polygon_mode: self.state.polygon_mode,
-            offset: Some((self.state.polygon_offset_factor, self.state.polygon_offset_units)),
+            cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.polygon.cull_face_mode) } else { None },
+            polygon_mode: self.state.polygon.mode,
+            offset: Some((self.state.polygon.offset_factor, self.state.polygon.offset_units)),
             offset_enable: [
                 self.state.caps.get(GL_POLYGON_OFFSET_FILL),
                 self.state.caps.get(GL_POLYGON_OFFSET_LINE),
                 self.state.caps.get(GL_POLYGON_OFFSET_POINT),
             ],
             // 3.4.2 / 3.3: non-antialiased widths round to the nearest integer, 0 acts as 1.
-            line_width: (self.state.line_width.round() as i32).clamp(1, MAX_LINE_WIDTH),
+            line_width: (self.state.line.width.round() as i32).clamp(1, MAX_LINE_WIDTH),
             line_stipple: self
                 .state
                 .caps
                 .get(GL_LINE_STIPPLE)
-                .then_some((self.state.line_stipple_factor.clamp(1, 256) as u32, self.state.line_stipple_pattern)),
-            point_size: (self.state.point_size.round() as i32).clamp(1, MAX_POINT_SIZE),
+                .then_some((self.state.line.stipple_factor.clamp(1, 256) as u32, self.state.line.stipple_pattern)),
+            point_size: (self.state.point.size.round() as i32).clamp(1, MAX_POINT_SIZE),
             smooth_point_size: self
                 .state
                 .caps
                 .get(GL_POINT_SMOOTH)
-                .then_some(self.state.point_size.min(MAX_POINT_SIZE as f32)),
+                .then_some(self.state.point.size.min(MAX_POINT_SIZE as f32)),
             point_params: {
                 let st = &self.state;
-                let default = st.point_attenuation == [1.0, 0.0, 0.0]
-                    && st.point_size_min <= st.point_size.min(1.0)
-                    && st.point_size_max >= st.point_size;
-                (!default).then_some((st.point_size, st.point_size_min, st.point_size_max, st.point_attenuation))
+                let default = st.point.attenuation == [1.0, 0.0, 0.0]
+                    && st.point.size_min <= st.point.size.min(1.0)
+                    && st.point.size_max >= st.point.size;
+                (!default).then_some((st.point.size, st.point.size_min, st.point.size_max, st.point.attenuation))
             },
             sprite: self.state.caps.get(GL_POINT_SPRITE_ARB).then(|| {
                 // Bit k for the k-th sampled unit whose GL_COORD_REPLACE is set.
                 let replace = textures
                     .iter()
                     .enumerate()
-                    .filter(|(_, t)| self.state.point_coord_replace >> t.unit & 1 != 0)
+                    .filter(|(_, t)| self.state.point.coord_replace >> t.unit & 1 != 0)
                     .fold(0u8, |m, (k, _)| m | 1 << k);
-                let r_mode = match self.state.point_sprite_r_mode {
+                let r_mode = match self.state.point.sprite_r_mode {
                     GL_S => SpriteR::S,
                     GL_R => SpriteR::R,
                     _ => SpriteR::Zero,
                 };
-                (self.state.point_size, SpriteCoords { replace, r_mode })
+                (self.state.point.size, SpriteCoords { replace, r_mode })
             }),
             smooth_line_width: self
                 .state
                 .caps
                 .get(GL_LINE_SMOOTH)
-                .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
+                .then_some(self.state.line.width.min(MAX_LINE_WIDTH as f32)),
             smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {
                 self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
-                    let q = self.state.clip_planes[k];
+                    let q = self.state.transform.clip_planes[k];
                     glam::Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
                 })
             }),
-            front_ccw: self.state.front_face == GL_CCW,
+            front_ccw: self.state.polygon.front_face == GL_CCW,
             flat: self.state.shade_model == GL_FLAT,
             split: self.quad_split(),
             state,
@@ -1300,32 +1120,18 @@ impl StencilFace {
 
 impl State {
     pub fn stencil_front(&self) -> StencilFace {
-        StencilFace {
-            func: self.stencil_func,
-            reference: self.stencil_ref,
-            value_mask: self.stencil_value_mask,
-            write_mask: self.stencil_writemask,
-            fail: self.stencil_fail,
-            zfail: self.stencil_zfail,
-            zpass: self.stencil_zpass,
-        }
+        self.stencil.front
     }
 
     fn set_stencil_front(&mut self, f: StencilFace) {
-        self.stencil_func = f.func;
-        self.stencil_ref = f.reference;
-        self.stencil_value_mask = f.value_mask;
-        self.stencil_writemask = f.write_mask;
-        self.stencil_fail = f.fail;
-        self.stencil_zfail = f.zfail;
-        self.stencil_zpass = f.zpass;
+        self.stencil.front = f;
     }
 
     /// The face glGetIntegerv's GL_STENCIL_* queries report: the active face's
     /// (EXT_stencil_two_side), as Mesa.
     pub fn stencil_active(&self) -> StencilFace {
-        if self.active_stencil_face == GL_BACK {
-            self.stencil_back[1]
+        if self.stencil.active_face == GL_BACK {
+            self.stencil.back[1]
         } else {
             self.stencil_front()
         }
@@ -1337,8 +1143,8 @@ impl Context {
     /// (glActiveStencilFaceEXT) only EXT_stencil_two_side's back face changes; otherwise the
     /// front face and ATI_separate_stencil's back face both do, as in Mesa.
     pub fn update_stencil(&mut self, f: impl Fn(&mut StencilFace)) {
-        if self.state.active_stencil_face == GL_BACK {
-            f(&mut self.state.stencil_back[1]);
+        if self.state.stencil.active_face == GL_BACK {
+            f(&mut self.state.stencil.back[1]);
             self.invalidate();
         } else {
             self.update_stencil_faces(true, true, f);
@@ -1353,7 +1159,7 @@ impl Context {
             self.state.set_stencil_front(s);
         }
         if back {
-            f(&mut self.state.stencil_back[0]);
+            f(&mut self.state.stencil.back[0]);
         }
         self.invalidate();
     }

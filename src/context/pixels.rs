@@ -47,7 +47,7 @@ impl Context {
     pub fn get_pixels(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
         let p = &self.state.pixel;
-        let r = &self.state.raster;
+        let r = &self.state.current.raster;
         let f = |v: f32| Some(Float(vec![v as f64]));
         let fv = |v: &[f32]| Float(v.iter().map(|&x| x as f64).collect());
         let nv = |v: &[f32]| Norm(v.iter().map(|&x| x as f64).collect());

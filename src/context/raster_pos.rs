@@ -55,17 +55,17 @@ impl Context {
         // 2.12: a user plane keeps the points with p_eye . v_eye >= 0.
         let user_ok = (0..6).all(|k| {
             !st.caps.get(GL_CLIP_PLANE0 + k as GLenum) || {
-                let q = st.clip_planes[k];
+                let q = st.transform.clip_planes[k];
                 let p = Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32);
                 p.dot(eye) >= 0.0
             }
         });
         if !(inside && user_ok) {
-            self.state.raster.valid = false;
+            self.state.current.raster.valid = false;
             return;
         }
-        let [vx, vy, vw, vh] = st.viewport;
-        let [n, f] = st.depth_range;
+        let [vx, vy, vw, vh] = st.view.rect;
+        let [n, f] = st.view.depth_range;
         let inv_w = 1.0 / clip.w;
         let x = clip.x * inv_w * (vw as f32 / 2.0) + vx as f32 + vw as f32 / 2.0;
         let y = clip.y * inv_w * (vh as f32 / 2.0) + vy as f32 + vh as f32 / 2.0;
@@ -83,35 +83,35 @@ impl Context {
                 color_material,
             );
             // The raster position takes the front color (2.13).
-            let (front, _) = l.light(obj, st.current_normal, st.current_color, false);
+            let (front, _) = l.light(obj, st.current.normal, st.current.color, false);
             let sec = if l.separate_specular() { [front[4], front[5], front[6], 1.0] } else { [0.0, 0.0, 0.0, 1.0] };
             (clamp01([front[0], front[1], front[2], front[3]]), clamp01(sec))
         } else {
-            (clamp01(st.current_color), clamp01(st.current_secondary_color))
+            (clamp01(st.current.color), clamp01(st.current.secondary_color))
         };
-        let mut texcoord = st.current_texcoord;
+        let mut texcoord = st.current.texcoord;
         for (u, t) in texcoord.iter_mut().enumerate() {
             if u < crate::base::limits::MAX_UNITS {
                 if let Some(g) = self.texgen_params(u) {
-                    *t = g.apply(*t, obj, st.current_normal);
+                    *t = g.apply(*t, obj, st.current.normal);
                 }
             }
             *t = (*self.texture[u].top() * Vec4::from_array(*t)).to_array();
         }
-        let distance = if st.fog_coord_src == GL_FOG_COORDINATE {
-            st.current_fog_coord
+        let distance = if st.fog.coord_src == GL_FOG_COORDINATE {
+            st.current.fog_coord
         } else {
             let e = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
             e.length()
         };
-        self.state.raster = RasterPos {
+        self.state.current.raster = RasterPos {
             pos: [x, y, z, clip.w],
             valid: true,
             color,
             secondary,
             texcoord,
             distance,
-            index: st.current_index,
+            index: st.current.index,
         };
         // 5.2: a valid raster position is a hit in selection mode.
         self.raster_pos_hit(z as f64);
@@ -121,17 +121,17 @@ impl Context {
     /// current color, secondary color and texture coordinates unchanged; always valid.
     pub fn window_pos(&mut self, x: f32, y: f32, z: f32) {
         let st = &self.state;
-        let [n, f] = st.depth_range;
+        let [n, f] = st.view.depth_range;
         let zw = (n + z.clamp(0.0, 1.0) as f64 * (f - n)) as f32;
-        let distance = if st.fog_coord_src == GL_FOG_COORDINATE { st.current_fog_coord } else { 0.0 };
-        self.state.raster = RasterPos {
+        let distance = if st.fog.coord_src == GL_FOG_COORDINATE { st.current.fog_coord } else { 0.0 };
+        self.state.current.raster = RasterPos {
             pos: [x, y, zw, 1.0],
             valid: true,
-            color: clamp01(st.current_color),
-            secondary: clamp01(st.current_secondary_color),
-            texcoord: st.current_texcoord,
+            color: clamp01(st.current.color),
+            secondary: clamp01(st.current.secondary_color),
+            texcoord: st.current.texcoord,
             distance,
-            index: st.current_index,
+            index: st.current.index,
         };
         self.raster_pos_hit(zw as f64);
     }

@@ -372,8 +372,8 @@ impl Context {
         let feedback = self.render.mode == GL_FEEDBACK;
         let colors = feedback && matches!(ty, GL_3D_COLOR | GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE);
         let tex = feedback && matches!(ty, GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE);
-        let [vx, vy, vw, vh] = st.viewport.map(|v| v as f64);
-        let [n, f] = st.depth_range;
+        let [vx, vy, vw, vh] = st.view.rect.map(|v| v as f64);
+        let [n, f] = st.view.depth_range;
         let params = FeedbackParams {
             mvp: *self.projection.top() * *self.modelview.top(),
             modelview: *self.modelview.top(),
@@ -385,12 +385,12 @@ impl Context {
             oz: (n + f) / 2.0,
             user_planes: std::array::from_fn(|k| {
                 st.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
-                    let q = st.clip_planes[k];
+                    let q = st.transform.clip_planes[k];
                     glam::Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
                 })
             }),
-            cull: st.caps.get(GL_CULL_FACE).then_some(st.cull_face_mode),
-            front_ccw: st.front_face == GL_CCW,
+            cull: st.caps.get(GL_CULL_FACE).then_some(st.polygon.cull_face_mode),
+            front_ccw: st.polygon.front_face == GL_CCW,
             flat: st.shade_model == GL_FLAT,
             colors,
             tex: tex.then(|| (*self.texture[0].top(), self.texgen_params(0))),
@@ -413,7 +413,7 @@ impl Context {
             l.material_runs = material_runs;
             l
         });
-        let polygon_mode = st.polygon_mode;
+        let polygon_mode = st.polygon.mode;
         let mut scratch = std::mem::take(&mut self.render.scratch);
         let r = &mut self.render;
         feedback::run(mode, &self.batch, elements, &params, light.as_ref(), &mut scratch, &mut |p| {

@@ -330,7 +330,7 @@ pub(crate) fn create_context(
         // (4.2.1, 4.3.2).
         // SAFETY: just created, current nowhere.
         let st = unsafe { &mut (*h).ctx.state };
-        st.draw_buffer = GL_BACK;
+        st.color.draw_buffer = GL_BACK;
         st.read_buffer = GL_BACK;
     }
     let c = Box::into_raw(Box::new(GlxContext { handle: h, config, render_type, state: Mutex::default() }));
