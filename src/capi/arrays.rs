@@ -46,8 +46,8 @@ pub(super) fn set_pointer(
         c.set_error(GL_INVALID_ENUM);
         return false;
     }
-    let buffer = c.state.arrays.array_buffer;
-    if let Some(a) = c.state.arrays.by_cap(which) {
+    let buffer = c.state().arrays.array_buffer;
+    if let Some(a) = c.arrays_mut().by_cap(which) {
         // With an array buffer bound, the pointer is an offset into it (2.9).
         *a = ClientArray { enabled: a.enabled, size, ty, stride, ptr: ptr as usize, buffer, count: a.count };
     }
@@ -96,7 +96,7 @@ pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_v
 }
 
 fn client_state(cap: GLenum, on: bool) {
-    with_ctx_outside(|c| match c.state.arrays.by_cap(cap) {
+    with_ctx_outside(|c| match c.arrays_mut().by_cap(cap) {
         Some(a) => a.enabled = on,
         None => c.set_error(GL_INVALID_ENUM),
     })
@@ -213,7 +213,7 @@ unsafe fn read_into(a: &ClientArray, i: usize, out: &mut [f32], norm: bool) {
 /// as they were, so those values could have no effect; display lists (replayed in any
 /// state) and glArrayElement (which sets the current attributes) take every enabled array.
 fn resolve(c: &Context, max_index: usize, used_only: bool) -> Result<ArrayState, GLenum> {
-    let mut ar = c.state.arrays.clone();
+    let mut ar = c.state().arrays.clone();
     if used_only {
         let u = c.used_attributes();
         ar.normal.enabled &= u.normal;
@@ -381,7 +381,7 @@ struct Current {
 
 impl Current {
     fn save(c: &Context) -> Current {
-        let st = &c.state;
+        let st = &c.state();
         Current {
             color: st.current.color,
             normal: st.current.normal,
@@ -393,13 +393,13 @@ impl Current {
     }
 
     fn restore(self, c: &mut Context) {
-        let st = &mut c.state;
-        st.current.color = self.color;
-        st.current.normal = self.normal;
-        st.current.texcoord = self.texcoord;
-        st.current.secondary_color = self.secondary;
-        st.current.fog_coord = self.fog_coord;
-        st.current.edge_flag = self.edge;
+        let cur = c.current_mut();
+        cur.color = self.color;
+        cur.normal = self.normal;
+        cur.texcoord = self.texcoord;
+        cur.secondary_color = self.secondary;
+        cur.fog_coord = self.fog_coord;
+        cur.edge_flag = self.edge;
     }
 }
 
@@ -529,7 +529,7 @@ fn draw_elements_as_indexed(
     }
     let n = count as usize;
     let isz = ClientArray::type_size(ty);
-    let vbo = c.state.arrays.element_buffer;
+    let vbo = c.state().arrays.element_buffer;
     if vbo != 0 {
         // 2.9.1: with an element array buffer bound, `indices` is an offset into it.
         let off = indices as usize;
@@ -675,19 +675,22 @@ unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize
         *current = *dst.last().expect("min..=max is not empty");
     }
     let r = (min, max);
-    let (st, bt) = (&mut c.state, &mut c.batch);
+    // The current values are updated by the capture: copied out, then set as a whole.
+    let mut cur = c.state().current;
+    let bt = &mut c.batch;
     let mut pos = [0.0; 4];
     capture_floats(true, &mut bt.pos, (&ar.vertex, &mut pos), r, [0.0, 0.0, 0.0, 1.0], vertex_at);
-    capture_floats(true, &mut bt.color, (&ar.color, &mut st.current.color), r, [0.0, 0.0, 0.0, 1.0], color_at);
-    capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut st.current.fog_coord), r, fog_at);
-    capture_floats(c.capture_normal, &mut bt.normal, (&ar.normal, &mut st.current.normal), r, [0.0; 3], normal_at);
-    capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut st.current.edge_flag), r, edge_at);
+    capture_floats(true, &mut bt.color, (&ar.color, &mut cur.color), r, [0.0, 0.0, 0.0, 1.0], color_at);
+    capture(c.capture_fog_coord, &mut bt.fog_coord, (&ar.fog_coord, &mut cur.fog_coord), r, fog_at);
+    capture_floats(c.capture_normal, &mut bt.normal, (&ar.normal, &mut cur.normal), r, [0.0; 3], normal_at);
+    capture(c.capture_edge_flag, &mut bt.edge, (&ar.edge_flag, &mut cur.edge_flag), r, edge_at);
     for (u, ta) in ar.texcoords.iter().enumerate() {
-        let t = (ta, &mut st.current.texcoord[u]);
+        let t = (ta, &mut cur.texcoord[u]);
         capture_floats(c.capture_texcoord[u], &mut bt.texcoord[u], t, r, [0.0, 0.0, 0.0, 1.0], texcoord_at);
     }
-    let sec = (&ar.secondary_color, &mut st.current.secondary_color);
+    let sec = (&ar.secondary_color, &mut cur.secondary_color);
     capture(c.capture_secondary, &mut bt.secondary, sec, r, secondary_at);
+    *c.current_mut() = cur;
 }
 
 /// glDrawElements with every vertex of `min..=max` fetched, transformed and lit once, and the
@@ -696,8 +699,8 @@ unsafe fn capture_range(c: &mut Context, ar: &ArrayState, min: usize, max: usize
 /// done nothing, when the vertex array is disabled.
 fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: usize) -> bool {
     // Antialiased quads and polygons are drawn whole from their vertices in sequence.
-    let whole_polygons = c.state.caps.get(GL_POLYGON_SMOOTH) && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
-    if !c.state.arrays.vertex.enabled || whole_polygons {
+    let whole_polygons = c.state().caps.get(GL_POLYGON_SMOOTH) && matches!(mode, GL_QUADS | GL_QUAD_STRIP | GL_POLYGON);
+    if !c.state().arrays.vertex.enabled || whole_polygons {
         return false;
     }
     let ar = match resolve(c, max, c.lists.compiling.is_none()) {
@@ -709,7 +712,7 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
     };
     let current = Current::save(c);
     c.begin(mode);
-    if c.state.arrays.color.enabled {
+    if c.state().arrays.color.enabled {
         c.material_track.varying = true;
     }
     // SAFETY: the application provides the elements its indices reference, and with a dense
@@ -803,9 +806,9 @@ pub unsafe extern "C" fn glMultiDrawElements(
         if prims.iter().any(|p| p.0 < 0) {
             return c.compiled_error(GL_INVALID_VALUE);
         }
-        if c.state.arrays.element_buffer != 0 {
+        if c.state().arrays.element_buffer != 0 {
             let isz = ClientArray::type_size(ty);
-            let Some(b) = c.buffers.get(c.state.arrays.element_buffer).filter(|b| !b.mapped) else {
+            let Some(b) = c.buffers.get(c.state().arrays.element_buffer).filter(|b| !b.mapped) else {
                 return c.compiled_error(GL_INVALID_OPERATION);
             };
             let len = b.data.len();
@@ -863,7 +866,7 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
         let s = pv + v as usize * f;
         let stride = if stride == 0 { s as i32 } else { stride };
         let base = pointer as usize;
-        let a = &mut c.state.arrays;
+        let a = c.arrays_mut();
         let buffer = a.array_buffer;
         a.edge_flag.enabled = false;
         a.index.enabled = false;
@@ -884,7 +887,7 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
 #[no_mangle]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
     let v = with_ctx_outside(|c| {
-        let a = &c.state.arrays;
+        let a = &c.state().arrays;
         Some(match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.ptr,
             GL_NORMAL_ARRAY_POINTER => a.normal.ptr,

@@ -12,10 +12,10 @@ use std::ffi::c_void;
 /// The name bound to a buffer target, or the error for a bad target.
 fn binding(c: &Context, target: GLenum) -> Result<u32, GLenum> {
     match target {
-        GL_ARRAY_BUFFER => Ok(c.state.arrays.array_buffer),
-        GL_ELEMENT_ARRAY_BUFFER => Ok(c.state.arrays.element_buffer),
-        GL_PIXEL_PACK_BUFFER_ARB => Ok(c.state.pack.buffer),
-        GL_PIXEL_UNPACK_BUFFER_ARB => Ok(c.state.unpack.buffer),
+        GL_ARRAY_BUFFER => Ok(c.state().arrays.array_buffer),
+        GL_ELEMENT_ARRAY_BUFFER => Ok(c.state().arrays.element_buffer),
+        GL_PIXEL_PACK_BUFFER_ARB => Ok(c.state().pack.buffer),
+        GL_PIXEL_UNPACK_BUFFER_ARB => Ok(c.state().unpack.buffer),
         GL_COPY_READ_BUFFER => Ok(c.buffers.copy_read),
         GL_COPY_WRITE_BUFFER => Ok(c.buffers.copy_write),
         _ => Err(GL_INVALID_ENUM),
@@ -61,7 +61,7 @@ pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
                 continue;
             }
             // 2.9: bindings to a deleted buffer revert to 0 (the array bindings too, as Mesa).
-            let a = &mut c.state.arrays;
+            let a = c.arrays_mut();
             for b in [&mut a.array_buffer, &mut a.element_buffer] {
                 if *b == name {
                     *b = 0;
@@ -73,10 +73,16 @@ pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
                 }
             }
             let bufs = &mut c.buffers;
-            for b in [&mut c.state.pack.buffer, &mut c.state.unpack.buffer, &mut bufs.copy_read, &mut bufs.copy_write] {
+            for b in [&mut bufs.copy_read, &mut bufs.copy_write] {
                 if *b == name {
                     *b = 0;
                 }
+            }
+            if c.state().pack.buffer == name {
+                c.pack_mut().buffer = 0;
+            }
+            if c.state().unpack.buffer == name {
+                c.unpack_mut().buffer = 0;
             }
             c.buffers.delete(name);
         }
@@ -87,10 +93,10 @@ pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
 pub extern "C" fn glBindBuffer(target: GLenum, buffer: GLuint) {
     with_ctx_outside(|c| {
         let slot = match target {
-            GL_ARRAY_BUFFER => &mut c.state.arrays.array_buffer,
-            GL_ELEMENT_ARRAY_BUFFER => &mut c.state.arrays.element_buffer,
-            GL_PIXEL_PACK_BUFFER_ARB => &mut c.state.pack.buffer,
-            GL_PIXEL_UNPACK_BUFFER_ARB => &mut c.state.unpack.buffer,
+            GL_ARRAY_BUFFER => &mut c.arrays_mut().array_buffer,
+            GL_ELEMENT_ARRAY_BUFFER => &mut c.arrays_mut().element_buffer,
+            GL_PIXEL_PACK_BUFFER_ARB => &mut c.pack_mut().buffer,
+            GL_PIXEL_UNPACK_BUFFER_ARB => &mut c.unpack_mut().buffer,
             GL_COPY_READ_BUFFER => &mut c.buffers.copy_read,
             GL_COPY_WRITE_BUFFER => &mut c.buffers.copy_write,
             _ => return c.set_error(GL_INVALID_ENUM),

@@ -48,7 +48,7 @@ fn pointer_ext(which: GLenum, size: i32, ty: GLenum, stride: i32, count: GLsizei
             return c.set_error(GL_INVALID_VALUE);
         }
         if set_pointer(c, which, size, ty, stride, ptr) {
-            if let Some(a) = c.state.arrays.by_cap(which) {
+            if let Some(a) = c.arrays_mut().by_cap(which) {
                 a.count = count;
             }
         }
@@ -111,7 +111,7 @@ pub(crate) fn proc_address(name: &[u8]) -> Option<*const ()> {
 #[no_mangle]
 pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
     with_ctx_outside(|c| {
-        if let Err(e) = c.state.arrays.lock(first, count) {
+        if let Err(e) = c.arrays_mut().lock(first, count) {
             c.set_error(e)
         }
     })
@@ -120,7 +120,7 @@ pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
 #[no_mangle]
 pub extern "C" fn glUnlockArraysEXT() {
     with_ctx_outside(|c| {
-        if let Err(e) = c.state.arrays.unlock() {
+        if let Err(e) = c.arrays_mut().unlock() {
             c.set_error(e)
         }
     })

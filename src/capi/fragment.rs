@@ -16,7 +16,7 @@ pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei)
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.state.scissor = [x, y, width, height];
+        *c.scissor_mut() = [x, y, width, height];
     })
 }
 
@@ -26,9 +26,8 @@ pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.color.alpha_func = func;
-        c.state.color.alpha_ref = if reference > 0.0 { reference.min(1.0) } else { 0.0 };
-        c.invalidate();
+        c.color_mut().alpha_func = func;
+        c.color_mut().alpha_ref = if reference > 0.0 { reference.min(1.0) } else { 0.0 };
     })
 }
 
@@ -70,7 +69,7 @@ pub extern "C" fn glStencilOp(sfail: GLenum, zfail: GLenum, zpass: GLenum) {
 #[no_mangle]
 pub extern "C" fn glActiveStencilFaceEXT(face: GLenum) {
     with_ctx_list_outside(move |c| match face {
-        GL_FRONT | GL_BACK => c.state.stencil.active_face = face,
+        GL_FRONT | GL_BACK => c.stencil_mut().active_face = face,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -139,8 +138,7 @@ fn blend_func(c: &mut Context, f: [GLenum; 4]) {
     {
         return c.set_error(GL_INVALID_ENUM);
     }
-    c.state.color.blend_func = f;
-    c.invalidate();
+    c.color_mut().blend_func = f;
 }
 
 #[no_mangle]
@@ -160,8 +158,7 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
         if !matches!(mode, GL_FUNC_ADD | GL_FUNC_SUBTRACT | GL_FUNC_REVERSE_SUBTRACT | GL_MIN | GL_MAX | GL_LOGIC_OP) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.color.blend_equation = [mode, mode];
-        c.invalidate();
+        c.color_mut().blend_equation = [mode, mode];
     })
 }
 
@@ -173,8 +170,7 @@ fn blend_equation_separate(c: &mut Context, rgb: GLenum, alpha: GLenum) {
     if !(ok(rgb) && ok(alpha)) {
         return c.set_error(GL_INVALID_ENUM);
     }
-    c.state.color.blend_equation = [rgb, alpha];
-    c.invalidate();
+    c.color_mut().blend_equation = [rgb, alpha];
 }
 
 #[no_mangle]
@@ -191,8 +187,7 @@ pub extern "C" fn glBlendEquationSeparateATI(mode_rgb: GLenum, mode_alpha: GLenu
 #[no_mangle]
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     with_ctx_list_outside(move |c| {
-        c.state.color.blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
-        c.invalidate();
+        c.color_mut().blend_color = [r, g, b, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 });
     })
 }
 
@@ -202,42 +197,39 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
         if !(GL_CLEAR..=GL_SET).contains(&opcode) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.color.logic_op = opcode;
-        c.invalidate();
+        c.color_mut().logic_op = opcode;
     })
 }
 
 /// glFog for one parameter given as floats (`v` holds 4 values for GL_FOG_COLOR).
 fn fog(c: &mut Context, pname: GLenum, v: &[f32]) {
-    let st = &mut c.state;
     match pname {
         GL_FOG_MODE => {
             let m = v[0] as GLenum;
             if !matches!(m, GL_LINEAR | GL_EXP | GL_EXP2) || v[0] != m as f32 {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            st.fog.mode = m;
+            c.fog_mut().mode = m;
         }
         GL_FOG_DENSITY => {
             if v[0] < 0.0 {
                 return c.set_error(GL_INVALID_VALUE);
             }
-            st.fog.density = v[0];
+            c.fog_mut().density = v[0];
         }
-        GL_FOG_START => st.fog.start = v[0],
-        GL_FOG_END => st.fog.end = v[0],
-        GL_FOG_INDEX => st.fog.index = v[0],
-        GL_FOG_COLOR => st.fog.color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
+        GL_FOG_START => c.fog_mut().start = v[0],
+        GL_FOG_END => c.fog_mut().end = v[0],
+        GL_FOG_INDEX => c.fog_mut().index = v[0],
+        GL_FOG_COLOR => c.fog_mut().color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
         GL_FOG_COORDINATE_SOURCE => {
             let m = v[0] as GLenum;
             if !matches!(m, GL_FOG_COORDINATE | GL_FRAGMENT_DEPTH) || v[0] != m as f32 {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            st.fog.coord_src = m;
+            c.fog_mut().coord_src = m;
         }
-        _ => return c.set_error(GL_INVALID_ENUM),
+        _ => c.set_error(GL_INVALID_ENUM),
     }
-    c.invalidate();
 }
 
 /// glFogf/glFogi with GL_FOG_COLOR take (param, 0, 0, 0), as Mesa does (3.10 allows only
@@ -306,8 +298,7 @@ pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
         if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.hints[i] = mode;
-        c.invalidate();
+        c.hints_mut()[i] = mode;
     })
 }
 
@@ -358,12 +349,11 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
         if let Err(e) = ok {
             return c.set_error(e);
         }
-        c.state.color.draw_buffer = mode;
+        c.color_mut().draw_buffer = mode;
         c.update_draw_target();
         if c.fbo.draw != 0 {
             c.fbo_buffers_changed();
         }
-        c.invalidate();
     })
 }
 
@@ -374,7 +364,7 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
             if let Err(e) = fbo_buffer_ok(mode) {
                 return c.set_error(e);
             }
-            c.state.read_buffer = mode;
+            *c.read_buffer_mut() = mode;
             return c.fbo_buffers_changed();
         }
         // 4.3.2 lists no GL_FRONT_AND_BACK (nor GL_NONE) for reading.
@@ -384,13 +374,13 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
         if let Err(e) = window_buffer_ok(mode) {
             return c.set_error(e);
         }
-        c.state.read_buffer = mode;
+        *c.read_buffer_mut() = mode;
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearAccum(r: GLfloat, g: GLfloat, b: GLfloat, a: GLfloat) {
-    with_ctx_list_outside(move |c| c.state.clear_accum = [r, g, b, a].map(|v| v.max(-1.0).min(1.0)))
+    with_ctx_list_outside(move |c| *c.clear_accum_mut() = [r, g, b, a].map(|v| v.max(-1.0).min(1.0)))
 }
 
 #[no_mangle]
@@ -410,7 +400,7 @@ pub extern "C" fn glAccum(op: GLenum, value: GLfloat) {
         if c.render.mode != GL_RENDER {
             return;
         }
-        let mask = if c.state.color.draw_buffer == GL_NONE { [false; 4] } else { c.state.color.mask };
+        let mask = if c.state().color.draw_buffer == GL_NONE { [false; 4] } else { c.state().color.mask };
         let r = c.renderer.as_mut().expect("checked");
         let rect = {
             let (w, h) = (r.fb().width, r.fb().height);

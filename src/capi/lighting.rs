@@ -57,7 +57,7 @@ fn light(c: &mut Context, l: GLenum, pname: GLenum, v: [f32; 4]) {
         return c.set_error(GL_INVALID_ENUM);
     }
     let mv = *c.modelview.top();
-    let li = &mut c.state.lighting.lights[i];
+    let li = &mut c.lighting_mut().lights[i];
     match pname {
         GL_AMBIENT => li.ambient = v,
         GL_DIFFUSE => li.diffuse = v,
@@ -183,18 +183,18 @@ fn material(c: &mut Context, face: GLenum, pname: GLenum, v: [f32; 4]) {
     if c.begin_mode.is_some() {
         let n = c.batch.len();
         if n > 0 && c.material_runs.last().map_or(true, |r| r.0 < n) {
-            c.material_runs.push((n, c.state.lighting.material));
+            c.material_runs.push((n, c.state().lighting.material));
         }
     }
-    let cm = c.state.caps.get(GL_COLOR_MATERIAL);
+    let cm = c.state().caps.get(GL_COLOR_MATERIAL);
     for &f in fs {
         // As Mesa: while color material is on, glMaterial leaves the parameters it tracks
         // alone (they follow the color), and the others it sets are held pending against a
         // later glEnable(GL_COLOR_MATERIAL) (`context::lighting::MaterialTrack`).
-        let tracked = if cm { c.state.lighting.tracked(f) } else { 0 };
+        let tracked = if cm { c.state().lighting.tracked(f) } else { 0 };
         let bits = material_bits(pname) & !tracked;
         c.material_track.pending[f] |= bits;
-        let m: &mut Material = &mut c.state.lighting.material[f];
+        let m: &mut Material = &mut c.material_mut()[f];
         match pname {
             GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE if bits == 0 => {}
             GL_AMBIENT_AND_DIFFUSE if bits != MAT_AMBIENT | MAT_DIFFUSE => {
@@ -255,15 +255,15 @@ pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
         {
             return c.set_error(GL_INVALID_ENUM);
         }
-        let l = &c.state.lighting;
+        let l = &c.state().lighting;
         if l.color_material_face == face && l.color_material_mode == mode {
             // As Mesa: nothing changes, nothing is synchronized or copied.
             return;
         }
         c.state_command();
-        c.state.lighting.color_material_face = face;
-        c.state.lighting.color_material_mode = mode;
-        if c.state.caps.get(GL_COLOR_MATERIAL) {
+        c.lighting_mut().color_material_face = face;
+        c.lighting_mut().color_material_mode = mode;
+        if c.state().caps.get(GL_COLOR_MATERIAL) {
             // As Mesa: with color material on, it synchronizes glMaterial and copies the
             // current color into the parameters it now tracks (off, it does neither).
             c.sync_material();
@@ -279,7 +279,7 @@ fn get_light(c: &mut Context, l: GLenum, pname: GLenum) -> Option<([f32; 4], usi
         c.set_error(GL_INVALID_ENUM);
         return None;
     }
-    let li = c.state.lighting.lights[i];
+    let li = c.state().lighting.lights[i];
     let s = |x: f32| [x, 0.0, 0.0, 0.0];
     Some(match pname {
         GL_AMBIENT => (li.ambient, 4),
@@ -309,7 +309,7 @@ fn get_material(c: &mut Context, face: GLenum, pname: GLenum) -> Option<([f32; 4
             return None;
         }
     };
-    let m = c.state.lighting.material[f];
+    let m = c.state().lighting.material[f];
     Some(match pname {
         GL_AMBIENT => (m.ambient, 4),
         GL_DIFFUSE => (m.diffuse, 4),

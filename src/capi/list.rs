@@ -75,7 +75,7 @@ pub unsafe extern "C" fn glCallLists(n: GLsizei, ty: GLenum, lists: *const c_voi
             }
             c.lists.depth = 0;
             for &o in &offsets {
-                c.call_list(c.state.list_base.wrapping_add(o));
+                c.call_list(c.state().list_base.wrapping_add(o));
             }
         }),
     }
@@ -83,7 +83,7 @@ pub unsafe extern "C" fn glCallLists(n: GLsizei, ty: GLenum, lists: *const c_voi
 
 #[no_mangle]
 pub extern "C" fn glListBase(base: GLuint) {
-    with_ctx_list_outside(move |c| c.state.list_base = base)
+    with_ctx_list_outside(move |c| *c.list_base_mut() = base)
 }
 
 #[no_mangle]

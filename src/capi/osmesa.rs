@@ -71,11 +71,11 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSM
         let (lists, textures, fbos) =
             unsafe { (Arc::clone(&(*share).lists), Arc::clone(&(*share).textures), Arc::clone(&(*share).fbos)) };
         ctx.lists.table = lists;
-        ctx.state.texture.table = textures;
+        ctx.texture_mut().table = textures;
         ctx.fbo.table = fbos;
     }
     let lists = Arc::clone(&ctx.lists.table);
-    let textures = Arc::clone(&ctx.state.texture.table);
+    let textures = Arc::clone(&ctx.state().texture.table);
     let fbos = Arc::clone(&ctx.fbo.table);
     Box::into_raw(Box::new(Handle {
         ctx,

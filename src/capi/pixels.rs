@@ -17,7 +17,7 @@ pub(crate) fn window_pos(x: f32, y: f32, z: f32) {
 
 #[no_mangle]
 pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
-    with_ctx_list_outside(move |c| c.state.pixel.zoom = [xfactor, yfactor])
+    with_ctx_list_outside(move |c| c.pixel_mut().zoom = [xfactor, yfactor])
 }
 
 #[no_mangle]
@@ -97,7 +97,7 @@ pub unsafe extern "C" fn glBitmap(
         return with_ctx_outside(|c| {
             c.state_command();
             // SAFETY: forwarded caller contract; read during this call.
-            let unpack = c.state.unpack;
+            let unpack = c.state().unpack;
             let bits = if has {
                 unsafe { client_rect(c, width, height, GL_COLOR_INDEX, GL_BITMAP, bitmap.cast(), &unpack, false) }
             } else {
@@ -113,7 +113,7 @@ pub unsafe extern "C" fn glBitmap(
     // SAFETY: forwarded caller contract.
     let bits = if has {
         super::with_ctx(|c| unsafe {
-            let unpack = c.state.unpack;
+            let unpack = c.state().unpack;
             client_rect(c, width, height, GL_COLOR_INDEX, GL_BITMAP, bitmap.cast(), &unpack, true)
         })
     } else {
@@ -138,7 +138,7 @@ pub unsafe extern "C" fn glDrawPixels(
         return with_ctx_outside(|c| {
             c.state_command();
             // SAFETY: forwarded caller contract; read during this call.
-            let unpack = c.state.unpack;
+            let unpack = c.state().unpack;
             let src =
                 if valid { unsafe { client_rect(c, width, height, format, ty, pixels, &unpack, false) } } else { None };
             let pixels = src.as_ref().map(|r| r.as_ref().map_err(|e| *e));
@@ -148,7 +148,7 @@ pub unsafe extern "C" fn glDrawPixels(
     // SAFETY: forwarded caller contract.
     let src = if valid {
         super::with_ctx(|c| unsafe {
-            let unpack = c.state.unpack;
+            let unpack = c.state().unpack;
             client_rect(c, width, height, format, ty, pixels, &unpack, true)
         })
     } else {
@@ -180,7 +180,7 @@ unsafe fn pixel_map<T: Copy>(map: GLenum, mapsize: GLsizei, values: *const T, co
         Some(Ok(Vec::new()))
     } else {
         super::with_ctx(|c| {
-            let unpack = c.state.unpack;
+            let unpack = c.state().unpack;
             let n = mapsize as usize * std::mem::size_of::<T>();
             let read = || -> Result<Option<Vec<f32>>, GLenum> {
                 super::pbo::check_aligned(&unpack, values.cast(), std::mem::size_of::<T>())?;
@@ -236,13 +236,13 @@ pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *c
 unsafe fn get_pixel_map<T: Copy>(map: GLenum, values: *mut T, conv: impl Fn(f32, bool) -> T) {
     with_ctx_outside(|c| {
         let Some(i) = map_index(map) else { return c.set_error(GL_INVALID_ENUM) };
-        let pack = c.state.pack;
+        let pack = c.state().pack;
         if let Err(e) = super::pbo::check_aligned(&pack, values.cast(), std::mem::size_of::<T>()) {
             return c.set_error(e);
         }
-        let n = c.state.pixel.maps[i].len();
+        let n = c.state().pixel.maps[i].len();
         let write = |c: &mut crate::context::Context, dst: *mut u8| {
-            for (k, &v) in c.state.pixel.maps[i].iter().enumerate() {
+            for (k, &v) in c.state().pixel.maps[i].iter().enumerate() {
                 // SAFETY: `dst` has room for the n values (caller contract, or checked
                 // against the pack buffer by `with_pack_dest`).
                 unsafe { (dst as *mut T).add(k).write_unaligned(conv(v, map_holds_index(i))) }

@@ -11,7 +11,7 @@ pub extern "C" fn glPointSize(size: GLfloat) {
         if !(size > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.state.point.size = size;
+        c.point_mut().size = size;
     })
 }
 
@@ -21,7 +21,7 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
         if !(width > 0.0) {
             return c.set_error(GL_INVALID_VALUE);
         }
-        c.state.line.width = width;
+        c.line_mut().width = width;
     })
 }
 
@@ -29,8 +29,8 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     with_ctx_list_outside(move |c| {
         // 3.4.2: the factor is clamped to [1, 256].
-        c.state.line.stipple_factor = factor.clamp(1, 256);
-        c.state.line.stipple_pattern = pattern;
+        c.line_mut().stipple_factor = factor.clamp(1, 256);
+        c.line_mut().stipple_pattern = pattern;
     })
 }
 
@@ -41,9 +41,9 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
             return c.set_error(GL_INVALID_ENUM);
         }
         match face {
-            GL_FRONT => c.state.polygon.mode[0] = mode,
-            GL_BACK => c.state.polygon.mode[1] = mode,
-            GL_FRONT_AND_BACK => c.state.polygon.mode = [mode, mode],
+            GL_FRONT => c.polygon_mut().mode[0] = mode,
+            GL_BACK => c.polygon_mut().mode[1] = mode,
+            GL_FRONT_AND_BACK => c.polygon_mut().mode = [mode, mode],
             _ => c.set_error(GL_INVALID_ENUM),
         }
     })
@@ -52,8 +52,8 @@ pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     with_ctx_list_outside(move |c| {
-        c.state.polygon.offset_factor = factor;
-        c.state.polygon.offset_units = units;
+        c.polygon_mut().offset_factor = factor;
+        c.polygon_mut().offset_units = units;
     })
 }
 
@@ -75,7 +75,7 @@ fn stipple_layout(st: &crate::pixel::PixelStore) -> (usize, usize) {
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     // Unpacked when specified, so a display list holds the pattern (5.4).
     let got = with_ctx(|c| {
-        let u = c.state.unpack;
+        let u = c.state().unpack;
         let (stride, n) = stipple_layout(&u);
         // SAFETY: a polygon stipple is a 32x32 bitmap laid out by the unpack state; the caller
         // provides it (the GL contract for glPolygonStipple), or `mask` is a buffer offset.
@@ -99,8 +99,7 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     let Some(got) = got else { return };
     with_ctx_list_outside(move |c| match got {
         Ok(pat) => {
-            c.state.polygon_stipple = pat;
-            c.invalidate();
+            *c.polygon_stipple_mut() = pat;
         }
         Err(e) => c.set_error(e),
     })
@@ -111,10 +110,10 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
 pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
     with_ctx_outside(|c| {
         c.flush_raster();
-        let p = c.state.pack;
+        let p = c.state().pack;
         let (stride, n) = stipple_layout(&p);
         let write = |c: &mut crate::context::Context, dst: *mut u8| {
-            for (y, row) in c.state.polygon_stipple.iter().enumerate() {
+            for (y, row) in c.state().polygon_stipple.iter().enumerate() {
                 for x in 0..32usize {
                     let bitpos = p.skip_pixels.max(0) as usize + x;
                     let off = (p.skip_rows.max(0) as usize + y) * stride + bitpos / 8;
@@ -224,7 +223,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
         let p = glam::DVec4::from_array(e);
         // Row vector times the inverse: (M^-1)^T p.
         let q = inv.transpose() * p;
-        c.state.transform.clip_planes[k] = if q.is_finite() && m.determinant() != 0.0 { q.to_array() } else { e };
+        c.transform_mut().clip_planes[k] = if q.is_finite() && m.determinant() != 0.0 { q.to_array() } else { e };
     })
 }
 
@@ -236,7 +235,7 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
             c.set_error(GL_INVALID_ENUM);
             return None;
         }
-        Some(c.state.transform.clip_planes[k])
+        Some(c.state().transform.clip_planes[k])
     });
     if let (Some(v), false) = (v, equation.is_null()) {
         for (i, x) in v.iter().enumerate() {
@@ -249,20 +248,19 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
 /// glPointParameter (1.4). The fade threshold is stored; it only changes rendering with
 /// multisampling, which OSMesa buffers do not have (3.3).
 fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) {
-    let st = &mut c.state;
     match pname {
         GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if v[0] < 0.0 || v[0].is_nan() => {
             c.set_error(GL_INVALID_VALUE)
         }
-        GL_POINT_SIZE_MIN => st.point.size_min = v[0],
-        GL_POINT_SIZE_MAX => st.point.size_max = v[0],
-        GL_POINT_FADE_THRESHOLD_SIZE => st.point.fade_threshold = v[0],
-        GL_POINT_DISTANCE_ATTENUATION => st.point.attenuation = v,
+        GL_POINT_SIZE_MIN => c.point_mut().size_min = v[0],
+        GL_POINT_SIZE_MAX => c.point_mut().size_max = v[0],
+        GL_POINT_FADE_THRESHOLD_SIZE => c.point_mut().fade_threshold = v[0],
+        GL_POINT_DISTANCE_ATTENUATION => c.point_mut().attenuation = v,
         // NV_point_sprite; a value other than the three is GL_INVALID_VALUE, as Mesa's.
         // (GL_POINT_SPRITE_COORD_ORIGIN is GL 2.0, and Mesa takes it only from 2.0 on: an
         // unknown pname here.)
         GL_POINT_SPRITE_R_MODE_NV => match v[0] as GLenum {
-            m @ (GL_ZERO | GL_S | GL_R) => st.point.sprite_r_mode = m,
+            m @ (GL_ZERO | GL_S | GL_R) => c.point_mut().sprite_r_mode = m,
             _ => c.set_error(GL_INVALID_VALUE),
         },
         _ => c.set_error(GL_INVALID_ENUM),

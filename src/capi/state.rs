@@ -12,32 +12,34 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
     // Mesa lets glEnable/glDisable switch the client arrays as glEnableClientState does, and
     // programs (piglit's among them) rely on it; 2.8 lists them only for EnableClientState
     // (docs/COVERAGE.md, differences from the spec).
-    if let Some(a) = c.state.arrays.by_cap(cap) {
+    if let Some(a) = c.arrays_mut().by_cap(cap) {
         a.enabled = on;
         return;
     }
     // Texture enables belong to the active texture unit.
     if let Some(b) = crate::context::texture::UNIT_CAPS.iter().position(|&x| x == cap) {
-        if (c.state.texture.unit_mut().enables & (1 << b) != 0) != on {
+        if (c.texture_mut().unit_mut().enables & (1 << b) != 0) != on {
             c.state_command();
         }
-        let u = c.state.texture.unit_mut();
+        let u = c.texture_mut().unit_mut();
         if on {
             u.enables |= 1 << b;
         } else {
             u.enables &= !(1 << b);
         }
-        return c.invalidate();
+        return;
     }
-    let before = c.state.caps;
+    let before = c.state().caps;
     if before.get(cap) != on {
         c.state_command();
     }
-    if !c.state.caps.set(cap, on) {
+    let mut caps = before;
+    if !caps.set(cap, on) {
         return c.set_error(GL_INVALID_ENUM);
     }
-    if before != c.state.caps {
-        c.invalidate();
+    // Only a change marks the enable group: programs repeat glEnable at every draw.
+    if caps != before {
+        *c.caps_mut() = caps;
     }
     if cap == GL_COLOR_MATERIAL && on != before.get(GL_COLOR_MATERIAL) {
         // As Mesa: enabling copies the current color (but into what glMaterial just set, see
@@ -63,17 +65,17 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_ctx_outside(|c| {
-        if let Some(a) = c.state.arrays.by_cap(cap) {
+        if let Some(a) = c.arrays_mut().by_cap(cap) {
             return a.enabled as GLboolean;
         }
         if crate::context::texture::UNIT_CAPS.contains(&cap) {
-            return c.state.texture.unit().enabled(cap) as GLboolean;
+            return c.state().texture.unit().enabled(cap) as GLboolean;
         }
         if crate::context::caps::cap_bit(cap).is_none() {
             c.set_error(GL_INVALID_ENUM);
             return GL_FALSE as GLboolean;
         }
-        c.state.caps.get(cap) as GLboolean
+        c.state().caps.get(cap) as GLboolean
     })
 }
 
@@ -81,18 +83,18 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, bl: GLclampf, a: GLclampf) {
     // Clamped when specified (GL 1.5 ClearColor takes clampf).
     with_ctx_list_outside(move |c| {
-        c.state.color.clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 })
+        c.color_mut().clear_color = [r, g, bl, a].map(|v| if v > 0.0 { v.min(1.0) } else { 0.0 })
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_ctx_list_outside(move |c| c.state.depth.clear = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
+    with_ctx_list_outside(move |c| c.depth_mut().clear = if depth > 0.0 { depth.min(1.0) } else { 0.0 })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_ctx_list_outside(move |c| c.state.stencil.clear = s)
+    with_ctx_list_outside(move |c| c.stencil_mut().clear = s)
 }
 
 #[no_mangle]
@@ -110,7 +112,7 @@ pub extern "C" fn glClear(mask: GLbitfield) {
             return c.no_framebuffer(false);
         };
         let rect = c.scissor_rect(w, h);
-        let st = c.state.clone();
+        let st = c.state().clone();
         // A framebuffer object's color image has only its format's components.
         let ch = c.draw_channels();
         let color_mask = [0, 1, 2, 3].map(|i| st.color.mask[i] && ch[i]);
@@ -145,14 +147,14 @@ pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei
         }
         // Clamped to GL_MAX_VIEWPORT_DIMS (2.11.1).
         let m = crate::context::MAX_SIZE;
-        c.state.view.rect = [x, y, width.min(m), height.min(m)];
+        c.view_mut().rect = [x, y, width.min(m), height.min(m)];
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
     let cl = |v: f64| if v > 0.0 { v.min(1.0) } else { 0.0 };
-    with_ctx_list_outside(move |c| c.state.view.depth_range = [cl(n), cl(f)])
+    with_ctx_list_outside(move |c| c.view_mut().depth_range = [cl(n), cl(f)])
 }
 
 fn valid_func(f: GLenum) -> bool {
@@ -165,24 +167,21 @@ pub extern "C" fn glDepthFunc(func: GLenum) {
         if !valid_func(func) {
             return c.set_error(GL_INVALID_ENUM);
         }
-        c.state.depth.func = func;
-        c.invalidate();
+        c.depth_mut().func = func;
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
     with_ctx_list_outside(move |c| {
-        c.state.depth.mask = b(flag);
-        c.invalidate();
+        c.depth_mut().mask = b(flag);
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
     with_ctx_list_outside(move |c| {
-        c.state.color.mask = [b(r), b(g), b(bl), b(a)];
-        c.invalidate();
+        c.color_mut().mask = [b(r), b(g), b(bl), b(a)];
     })
 }
 
@@ -196,7 +195,7 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.state.polygon.cull_face_mode = mode,
+        GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => c.polygon_mut().cull_face_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -204,7 +203,7 @@ pub extern "C" fn glCullFace(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_CW | GL_CCW => c.state.polygon.front_face = mode,
+        GL_CW | GL_CCW => c.polygon_mut().front_face = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -212,7 +211,7 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_FLAT | GL_SMOOTH => c.state.shade_model = mode,
+        GL_FLAT | GL_SMOOTH => *c.shade_model_mut() = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -253,11 +252,10 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
 
 fn pixel_store(c: &mut Context, pname: GLenum, v: i32) {
     let neg = v < 0;
-    let st = &mut c.state;
     let (store, field) = match pname {
-        GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (&mut st.pack, pname),
+        GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (c.pack_mut(), pname),
         GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => {
-            (&mut st.unpack, pname)
+            (c.unpack_mut(), pname)
         }
         _ => return c.set_error(GL_INVALID_ENUM),
     };
@@ -323,9 +321,9 @@ pub unsafe extern "C" fn glReadPixels(
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }
-        let pack = c.state.pack;
+        let pack = c.state().pack;
         let buf = c.read_color_buffer();
-        let t = crate::pixel::transfer::Transfer::new(&c.state.pixel);
+        let t = crate::pixel::transfer::Transfer::new(&c.state().pixel);
         let transfer = (!t.is_identity()).then_some(&t);
         if !c.fbo_complete_or_error(true) {
             return;
@@ -401,7 +399,7 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
         if c.client_attrib_stack.len() >= crate::context::attrib::MAX_ATTRIB_STACK_DEPTH {
             return c.set_error(GL_STACK_OVERFLOW);
         }
-        let saved = Box::new(c.state.clone());
+        let saved = Box::new(c.state().clone());
         c.client_attrib_stack.push((mask, saved));
     })
 }
@@ -410,7 +408,7 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
 pub extern "C" fn glPopClientAttrib() {
     with_ctx_outside(|c| {
         let Some((mask, saved)) = c.client_attrib_stack.pop() else { return c.set_error(GL_STACK_UNDERFLOW) };
-        crate::context::attrib::restore_client(&mut c.state, &saved, mask);
+        c.restore_client(&saved, mask);
     })
 }
 
@@ -420,14 +418,14 @@ macro_rules! index_fns {
     ($($name:ident, $namev:ident, $t:ty);*) => {$(
         #[no_mangle]
         pub extern "C" fn $name(c: $t) {
-            with_ctx_list(move |ctx| ctx.state.current.index = c as f32)
+            with_ctx_list(move |ctx| ctx.current_mut().index = c as f32)
         }
         #[no_mangle]
         pub unsafe extern "C" fn $namev(c: *const $t) {
             if !c.is_null() {
                 // SAFETY: one value at a non-null pointer.
                 let v = unsafe { std::ptr::read_unaligned(c) };
-                with_ctx_list(move |ctx| ctx.state.current.index = v as f32)
+                with_ctx_list(move |ctx| ctx.current_mut().index = v as f32)
             }
         }
     )*};
@@ -437,12 +435,12 @@ index_fns!(glIndexs, glIndexsv, GLshort; glIndexi, glIndexiv, GLint; glIndexf, g
 
 #[no_mangle]
 pub extern "C" fn glClearIndex(c: GLfloat) {
-    with_ctx_list_outside(move |ctx| ctx.state.color.clear_index = c)
+    with_ctx_list_outside(move |ctx| ctx.color_mut().clear_index = c)
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexMask(mask: GLuint) {
-    with_ctx_list_outside(move |ctx| ctx.state.color.index_mask = mask)
+    with_ctx_list_outside(move |ctx| ctx.color_mut().index_mask = mask)
 }
 
 /// glSampleCoverage (3.2.1): stored, clamped to [0, 1]; with no multisample buffer it has no
@@ -450,6 +448,6 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
 #[no_mangle]
 pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
     with_ctx_list_outside(move |c| {
-        c.state.sample_coverage = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert != 0)
+        *c.sample_coverage_mut() = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert != 0)
     })
 }

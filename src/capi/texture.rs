@@ -19,7 +19,7 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
         if textures.is_null() {
             return;
         }
-        for (i, name) in c.state.texture.gen(n as usize).into_iter().enumerate() {
+        for (i, name) in c.texture_mut().gen(n as usize).into_iter().enumerate() {
             // SAFETY: the caller provides room for n names (glGenTextures contract).
             unsafe { std::ptr::write_unaligned(textures.add(i), name) };
         }
@@ -38,8 +38,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
         // SAFETY: n names at a non-null pointer (glDeleteTextures contract).
         let names: Vec<u32> = (0..n as usize).map(|i| unsafe { std::ptr::read_unaligned(textures.add(i)) }).collect();
         c.fbo_textures_deleted(&names);
-        c.state.texture.delete(&names);
-        c.invalidate();
+        c.texture_mut().delete(&names);
     })
 }
 
@@ -47,16 +46,15 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
     with_ctx_list_outside(move |c| {
         let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
-        if let Err(e) = c.state.texture.bind(ti, texture) {
-            return c.set_error(e);
+        if let Err(e) = c.texture_mut().bind(ti, texture) {
+            c.set_error(e)
         }
-        c.invalidate();
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
-    with_ctx_outside(|c| c.state.texture.is_texture(texture) as GLboolean)
+    with_ctx_outside(|c| c.state().texture.is_texture(texture) as GLboolean)
 }
 
 /// The TARGETS index of a proxy target.
@@ -98,7 +96,7 @@ fn proxy_image(
         Err(e) => return c.set_error(e),
     };
     let fits = check_tex_image(target, level, internal, border, img).is_ok();
-    c.state.texture.proxies[pi][level as usize] = fits.then(|| TexImage {
+    c.texture_mut().proxies[pi][level as usize] = fits.then(|| TexImage {
         width: img.width - 2 * border,
         height: if img.dims >= 2 { img.height - 2 * border } else { 1 },
         depth: if img.dims >= 3 { img.depth - 2 * border } else { 1 },
@@ -143,7 +141,7 @@ type ClientBytes = Option<(Vec<u8>, crate::pixel::PixelStore)>;
 /// the bound unpack buffer).
 unsafe fn client_copy(img: &ClientImage, pixels: *const c_void) -> Result<ClientBytes, GLenum> {
     let got = with_ctx(|c| {
-        let unpack = c.state.unpack;
+        let unpack = c.state().unpack;
         // SAFETY: forwarded caller contract.
         Some(unsafe { client_view(c, img, &unpack, pixels) })
     });
@@ -225,7 +223,7 @@ fn tex_image_exec(
     };
     let name = c.fbo_before_bound_texture(ti);
     let err = {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         obj.set_image(face, level, Some(image));
         let gen = obj.generate_mipmap && level == obj.base_level;
         if gen {
@@ -238,7 +236,6 @@ fn tex_image_exec(
         c.set_error(e);
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -265,7 +262,7 @@ unsafe fn tex_image(
             c.state_command();
             // Checked first: `src` reads the client image only for a command that passes.
             let src = if check_tex_image(target, level, internal as GLenum, border, &img).is_ok() {
-                let unpack = c.state.unpack;
+                let unpack = c.state().unpack;
                 // SAFETY: forwarded caller contract; the image is read during this call.
                 match unsafe { client_view(c, &img, &unpack, pixels) } {
                     Ok(s) => s,
@@ -365,7 +362,7 @@ fn tex_sub_image_check(
         // Level 0 is a rectangle texture's only level (ARB_texture_rectangle), as Mesa.
         return Err(GL_INVALID_VALUE);
     }
-    let bound = c.state.texture.bound(ti);
+    let bound = c.state().texture.bound(ti);
     let dst = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
     let (w, h, d, b) = (dst.width as i64, dst.height as i64, dst.depth as i64, dst.border as i64);
     // Offsets are relative to the border (3.8.2); the border itself is not stored. In i64:
@@ -402,7 +399,7 @@ fn tex_sub_image_exec(
         return;
     }
     let (base, w, h, has_stencil) = {
-        let bound = c.state.texture.bound(ti);
+        let bound = c.state().texture.bound(ti);
         let dst = bound.image(face, level).expect("checked");
         (dst.base, dst.width as usize, dst.height as usize, dst.stencil.is_some())
     };
@@ -427,7 +424,7 @@ fn tex_sub_image_exec(
     };
     let name = c.fbo_before_bound_texture(ti);
     {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         let gen = obj.generate_mipmap && level == obj.base_level;
         if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
             let (sw, sh) = (size[0] as usize, size[1] as usize);
@@ -449,7 +446,6 @@ fn tex_sub_image_exec(
         }
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -472,7 +468,7 @@ unsafe fn tex_sub_image(
             // read from the client image.
             let ok = size.iter().all(|&s| s > 0) && tex_sub_image_check(c, region, format, ty).is_ok();
             let src = if ok {
-                let unpack = c.state.unpack;
+                let unpack = c.state().unpack;
                 // SAFETY: forwarded caller contract; the image is read during this call.
                 match unsafe { client_view(c, &img, &unpack, pixels) } {
                     Ok(s) => s,
@@ -603,7 +599,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             GL_INVALID_ENUM
         });
     }
-    let mut o = c.state.texture.bound_mut(ti);
+    let mut o = c.texture_mut().bound_mut(ti);
     match pname {
         GL_TEXTURE_MIN_FILTER => o.min_filter = e,
         GL_TEXTURE_MAG_FILTER => o.mag_filter = e,
@@ -631,7 +627,6 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         _ => o.depth_texture_mode = e,
     }
     drop(o);
-    c.invalidate();
 }
 
 /// With GL_TEXTURE_BORDER_COLOR the scalar forms take (param, 0, 0, 0), the integer one
@@ -687,7 +682,7 @@ fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(
         c.set_error(GL_INVALID_ENUM);
         return None;
     };
-    let o = c.state.texture.bound(ti);
+    let o = c.state().texture.bound(ti);
     let e = |v: GLenum| (vec![v as f32], false);
     Some(match pname {
         GL_TEXTURE_MIN_FILTER => e(o.min_filter),
@@ -766,9 +761,9 @@ fn get_level_parameter(c: &mut Context, target: GLenum, level: GLint, pname: GLe
         c.set_error(GL_INVALID_VALUE);
         return None;
     }
-    let bound = c.state.texture.bound(ti);
+    let bound = c.state().texture.bound(ti);
     let img = match proxy {
-        Some(p) => c.state.texture.proxies[p][level as usize].as_ref(),
+        Some(p) => c.state().texture.proxies[p][level as usize].as_ref(),
         None => bound.image(face, level),
     };
     // A cleared proxy level reads as 0 throughout, internal format included (3.8.1).
@@ -841,17 +836,17 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         if pname != GL_COORD_REPLACE_ARB {
             return c.set_error(GL_INVALID_ENUM);
         }
-        let bit = 1u8 << c.state.texture.active;
+        let bit = 1u8 << c.state().texture.active;
         match v[0] as GLint {
-            1 => c.state.point.coord_replace |= bit,
-            0 => c.state.point.coord_replace &= !bit,
+            1 => c.point_mut().coord_replace |= bit,
+            0 => c.point_mut().coord_replace &= !bit,
             _ => return c.set_error(GL_INVALID_VALUE),
         }
         // Sprites are set up in the vertex stage, whose parameters are made per draw; the
         // fragment snapshot does not depend on it.
         return;
     }
-    let env = &mut c.state.texture.unit_mut().env;
+    let env = &mut c.texture_mut().unit_mut().env;
     let e = v[0] as GLenum;
     match (target, pname) {
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => env.lod_bias = v[0],
@@ -874,7 +869,7 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             } else if pname == GL_COMBINE_ALPHA && common {
                 env.combine_alpha = e;
             } else {
-                return c.set_error(GL_INVALID_ENUM);
+                c.set_error(GL_INVALID_ENUM)
             }
         }
         (GL_TEXTURE_ENV, GL_SOURCE0_RGB..=GL_SOURCE2_RGB | GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA) => {
@@ -895,7 +890,7 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             } else if pname >= GL_OPERAND0_ALPHA && alpha_op {
                 env.operand_alpha[(pname - GL_OPERAND0_ALPHA) as usize] = e;
             } else {
-                return c.set_error(GL_INVALID_ENUM);
+                c.set_error(GL_INVALID_ENUM)
             }
         }
         (GL_TEXTURE_ENV, GL_RGB_SCALE | GL_ALPHA_SCALE) => {
@@ -908,10 +903,9 @@ fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
                 env.alpha_scale = v[0];
             }
         }
-        (GL_TEXTURE_ENV | GL_TEXTURE_FILTER_CONTROL, _) => return c.set_error(GL_INVALID_ENUM),
-        _ => return c.set_error(GL_INVALID_ENUM),
+        (GL_TEXTURE_ENV | GL_TEXTURE_FILTER_CONTROL, _) => c.set_error(GL_INVALID_ENUM),
+        _ => c.set_error(GL_INVALID_ENUM),
     }
-    c.invalidate();
 }
 
 #[no_mangle]
@@ -948,11 +942,11 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
-    let env = &c.state.texture.unit().env;
+    let env = &c.state().texture.unit().env;
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
         (GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB) => {
-            vec![(c.state.point.coord_replace >> c.state.texture.active & 1) as f32]
+            vec![(c.state().point.coord_replace >> c.state().texture.active & 1) as f32]
         }
         (GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) => vec![env.lod_bias],
         (GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) => e(env.mode),
@@ -1009,7 +1003,7 @@ pub unsafe extern "C" fn glAreTexturesResident(
             }
             // SAFETY: n names at a non-null pointer.
             let t = unsafe { std::ptr::read_unaligned(textures.add(i)) };
-            if !c.state.texture.is_texture(t) {
+            if !c.state().texture.is_texture(t) {
                 c.set_error(GL_INVALID_VALUE);
                 return GL_FALSE as GLboolean;
             }
@@ -1038,7 +1032,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
             return c.set_error(GL_INVALID_VALUE);
         }
         for &(t, p) in &pairs {
-            c.state.texture.with_object_mut(t, |o| o.priority = p.max(0.0).min(1.0));
+            c.texture_mut().with_object_mut(t, |o| o.priority = p.max(0.0).min(1.0));
         }
     })
 }
@@ -1169,14 +1163,13 @@ fn copy_tex_image(
     }
     let name = c.fbo_before_bound_texture(ti);
     {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         obj.set_image(face, level, Some(image));
         if obj.generate_mipmap && level == obj.base_level {
             let _ = obj.generate_mipmaps(level);
         }
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 #[no_mangle]
@@ -1227,7 +1220,7 @@ fn copy_tex_sub_image(
         return;
     }
     let name = c.fbo_before_bound_texture(ti);
-    let bound = c.state.texture.bound(ti);
+    let bound = c.state().texture.bound(ti);
     let Some(dst) = bound.image(face, level) else { return c.set_error(GL_INVALID_OPERATION) };
     let (tw, th, td, b, base) = (dst.width, dst.height, dst.depth, dst.border, dst.base);
     // In i64: an offset near INT_MAX plus the border or the size must not wrap past the check.
@@ -1261,7 +1254,7 @@ fn copy_tex_sub_image(
         read_framebuffer(c, x, y, w, h)
     };
     {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         let gen = obj.generate_mipmap && level == obj.base_level;
         if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
             for j in 0..h as usize {
@@ -1281,7 +1274,6 @@ fn copy_tex_sub_image(
         }
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 #[no_mangle]
@@ -1341,11 +1333,11 @@ pub unsafe extern "C" fn glGetTexImage(target: GLenum, level: GLint, format: GLe
             return c.set_error(e);
         }
         c.fbo_before_bound_texture(ti);
-        let bound = c.state.texture.bound(ti);
+        let bound = c.state().texture.bound(ti);
         let Some(img) = bound.image(face, level) else { return };
         let dims = crate::texture::object::target_dims(target).unwrap_or(2);
         let ci = ClientImage { dims, width: img.width, height: img.height, depth: img.depth, format, ty };
-        let pack = c.state.pack;
+        let pack = c.state().pack;
         let n = match client_extent(&ci, &pack) {
             Ok(n) => n,
             Err(e) => return c.set_error(e),
@@ -1399,19 +1391,18 @@ fn tex_gen(c: &mut Context, coord: GLenum, pname: GLenum, v: [f64; 4]) {
             if !ok || m as f64 != v[0] {
                 return c.set_error(GL_INVALID_ENUM);
             }
-            c.state.texture.unit_mut().texgen[i].mode = m;
+            c.texture_mut().unit_mut().texgen[i].mode = m;
         }
-        GL_OBJECT_PLANE => c.state.texture.unit_mut().texgen[i].object_plane = v.map(|x| x as f32),
+        GL_OBJECT_PLANE => c.texture_mut().unit_mut().texgen[i].object_plane = v.map(|x| x as f32),
         GL_EYE_PLANE => {
             // Stored in eye coordinates: p M^-1 with M the modelview when specified (2.11.4).
             let m = c.modelview.top().as_dmat4();
             let q = m.inverse().transpose() * glam::DVec4::from_array(v);
             let q = if q.is_finite() { q.to_array() } else { v };
-            c.state.texture.unit_mut().texgen[i].eye_plane = q.map(|x| x as f32);
+            c.texture_mut().unit_mut().texgen[i].eye_plane = q.map(|x| x as f32);
         }
-        _ => return c.set_error(GL_INVALID_ENUM),
+        _ => c.set_error(GL_INVALID_ENUM),
     }
-    c.invalidate();
 }
 
 macro_rules! texgen_fns {
@@ -1451,7 +1442,7 @@ fn get_tex_gen(c: &mut Context, coord: GLenum, pname: GLenum) -> Option<Vec<f64>
             return None;
         }
     };
-    let g = c.state.texture.unit().texgen[i];
+    let g = c.state().texture.unit().texgen[i];
     Some(match pname {
         GL_TEXTURE_GEN_MODE => vec![g.mode as f64],
         GL_OBJECT_PLANE => g.object_plane.iter().map(|&x| x as f64).collect(),
@@ -1485,7 +1476,7 @@ get_texgen_fns!(glGetTexGeniv, GLint; glGetTexGenfv, GLfloat; glGetTexGendv, GLd
 #[no_mangle]
 pub extern "C" fn glActiveTexture(texture: GLenum) {
     with_ctx_list_outside(move |c| match crate::context::texture::unit_index(texture) {
-        Some(u) => c.state.texture.active = u,
+        Some(u) => c.texture_mut().active = u,
         None => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -1493,7 +1484,7 @@ pub extern "C" fn glActiveTexture(texture: GLenum) {
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture(texture: GLenum) {
     with_ctx_outside(|c| match crate::context::texture::unit_index(texture) {
-        Some(u) => c.state.arrays.client_active = u,
+        Some(u) => c.arrays_mut().client_active = u,
         None => c.set_error(GL_INVALID_ENUM),
     })
 }
@@ -1580,7 +1571,7 @@ fn compressed_tex_image_exec(
         // A size that does not fit clears the proxy level, with no error (3.8.1).
         let real = if target == GL_PROXY_TEXTURE_CUBE_MAP { GL_TEXTURE_CUBE_MAP_POSITIVE_X } else { GL_TEXTURE_2D };
         let fits = compressed_dims_check(fmt, real, level, width, height).is_ok();
-        c.state.texture.proxies[pi][level as usize] = fits.then(|| TexImage {
+        c.texture_mut().proxies[pi][level as usize] = fits.then(|| TexImage {
             width,
             height,
             depth: 1,
@@ -1625,7 +1616,7 @@ fn compressed_tex_image_exec(
     };
     let name = c.fbo_before_bound_texture(ti);
     let err = {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         obj.set_image(face, level, Some(image));
         if obj.generate_mipmap && level == obj.base_level {
             obj.generate_mipmaps(level).err()
@@ -1637,7 +1628,6 @@ fn compressed_tex_image_exec(
         c.set_error(e);
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 /// The blocks of a compressed command: `n` bytes at `data`, or in the unpack buffer at that
@@ -1647,7 +1637,7 @@ fn compressed_tex_image_exec(
 /// # Safety
 /// `data` is NULL, an offset into the bound unpack buffer, or points to `n` readable bytes.
 unsafe fn compressed_bytes(c: &Context, data: *const c_void, n: usize) -> Result<Option<Vec<u8>>, GLenum> {
-    let unpack = c.state.unpack;
+    let unpack = c.state().unpack;
     // SAFETY: forwarded caller contract.
     let b = unsafe { super::pbo::unpack_bytes(c, &unpack, data, n) }?;
     let Some(b) = b else { return Ok(None) };
@@ -1703,7 +1693,7 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
     // The bytes are read only for a command whose image size is the format's for its
     // dimensions, so a wrong image_size never makes softgl read past the caller's memory.
     let bytes = with_ctx(|c| match pre {
-        Ok(f) if size_matches(f, width, height, image_size) || c.state.unpack.buffer != 0 => {
+        Ok(f) if size_matches(f, width, height, image_size) || c.state().unpack.buffer != 0 => {
             // SAFETY: forwarded caller contract: image_size bytes at `data` (checked to be the
             // format's size for these dimensions), or an unpack-buffer offset.
             Some(unsafe { compressed_bytes(c, data, image_size.max(0) as usize) })
@@ -1765,7 +1755,7 @@ fn compressed_sub_check(
     if !size_matches(fmt, size[0], size[1], image_size) {
         return Err(GL_INVALID_VALUE);
     }
-    let bound = c.state.texture.bound(ti);
+    let bound = c.state().texture.bound(ti);
     let img = bound.image(face, level).ok_or(GL_INVALID_OPERATION)?;
     if img.internal_format != format {
         return Err(GL_INVALID_OPERATION);
@@ -1814,7 +1804,7 @@ fn compressed_sub_exec(
     }
     let name = c.fbo_before_bound_texture(ti);
     {
-        let mut obj = c.state.texture.bound_mut(ti);
+        let mut obj = c.texture_mut().bound_mut(ti);
         let gen = obj.generate_mipmap && level == obj.base_level;
         if let Some(Some(dst)) = obj.faces.get_mut(face).and_then(|f| f.get_mut(level as usize)) {
             let bb = fmt.block_bytes();
@@ -1833,7 +1823,6 @@ fn compressed_sub_exec(
         }
     }
     c.fbo_after_texture(name);
-    c.invalidate();
 }
 
 #[no_mangle]
@@ -1941,13 +1930,13 @@ pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, i
             return c.set_error(GL_INVALID_VALUE);
         }
         c.fbo_before_bound_texture(ti);
-        let bound = c.state.texture.bound(ti);
+        let bound = c.state().texture.bound(ti);
         let Some(image) = bound.image(face, level) else { return c.set_error(GL_INVALID_VALUE) };
         if image.dxt().is_none() {
             return c.set_error(GL_INVALID_OPERATION);
         }
         let blocks = &image.blocks;
-        let pack = c.state.pack;
+        let pack = c.state().pack;
         let dst = match super::pbo::pack_ptr(&mut c.buffers, &pack, img, blocks.len()) {
             Ok(p) => p,
             Err(e) => return c.set_error(e),

@@ -73,25 +73,26 @@ impl Context {
         self.sync_material();
         let mut bound = Vec::new();
         if mask & GL_TEXTURE_BIT != 0 {
-            let t = &self.state.texture;
+            let t = &self.state.get().texture;
             for u in 0..MAX_UNITS {
                 for ti in 0..TARGETS.len() {
                     bound.push((u, ti, t.units[u].bound[ti], t.bound_on(u, ti)));
                 }
             }
         }
-        self.attrib_stack.push(Pushed { mask, state: Box::new(self.state.clone()), bound });
+        self.attrib_stack.push(Pushed { mask, state: Box::new(self.state.get().clone()), bound });
     }
 
     /// glPopAttrib.
     pub fn pop_attrib(&mut self) {
         let Some(p) = self.attrib_stack.pop() else { return self.set_error(GL_STACK_UNDERFLOW) };
         self.sync_material();
-        let buffers = (self.state.color.draw_buffer, self.state.read_buffer);
-        restore(&mut self.state, &p.state, p.mask);
+        let buffers = (self.state.get().color.draw_buffer, self.state.get().read_buffer);
+        restore(self.state.raw_mut(), &p.state, p.mask);
+        self.changed_all();
         self.restored_buffers(buffers);
         // Objects bound again (not deleted since the push) get their parameters back.
-        let t = &mut self.state.texture;
+        let t = &mut self.texture_mut();
         for (u, ti, name, saved) in &p.bound {
             if t.units[*u].bound[*ti] != *name {
                 continue;
@@ -109,7 +110,6 @@ impl Context {
             self.material_track.kept = [0, 0];
             self.track_color_material();
         }
-        self.invalidate();
     }
 }
 
@@ -202,8 +202,22 @@ pub fn restore(st: &mut State, saved: &State, mask: GLbitfield) {
     }
 }
 
+impl Context {
+    /// glXCopyContext: the server groups of `mask` from `saved`.
+    pub fn copy_groups(&mut self, saved: &State, mask: GLbitfield) {
+        restore(self.state.raw_mut(), saved, mask);
+        self.changed_all();
+    }
+
+    /// glPopClientAttrib: the client groups of `mask` from `saved`.
+    pub fn restore_client(&mut self, saved: &State, mask: GLbitfield) {
+        restore_client(self.state.raw_mut(), saved, mask);
+        self.changed_all();
+    }
+}
+
 /// Copy the client groups of `mask` from `saved` into `st`.
-pub fn restore_client(st: &mut State, saved: &State, mask: GLbitfield) {
+fn restore_client(st: &mut State, saved: &State, mask: GLbitfield) {
     if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
         st.pack = saved.pack;
         st.unpack = saved.unpack;

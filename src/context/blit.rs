@@ -100,7 +100,7 @@ impl Context {
             return self.set_error(GL_INVALID_OPERATION);
         }
         let read_buf = self.read_color_buffer();
-        let read_none = self.state.read_buffer == GL_NONE || !self.has_read_color();
+        let read_none = self.state.get().read_buffer == GL_NONE || !self.has_read_color();
         let Some((rdepth, rstencil)) = self.read_renderer().map(|r| (r.fb().depth_bits(), r.fb().stencil.is_some()))
         else {
             return;

@@ -202,7 +202,7 @@ impl Context {
         }
         // Maps belong to texture unit 0: GL_INVALID_OPERATION while another unit is active
         // (GL 1.2.1 spec F.2.13, GL_ARB_multitexture; Mesa raises it for every target).
-        if self.state.texture.active != 0 {
+        if self.state.get().texture.active != 0 {
             return self.set_error(GL_INVALID_OPERATION);
         }
         let order = [order[0] as usize, if dims == 2 { order[1] as usize } else { 1 }];
@@ -240,27 +240,27 @@ impl Context {
     /// The enabled map of the highest dimension among `slots` (5.1: of MAP_VERTEX_3 and
     /// _4, or of the texture-coordinate maps, only the highest is evaluated).
     fn enabled_slot(&self, base: GLenum, slots: std::ops::RangeInclusive<usize>) -> Option<usize> {
-        slots.rev().find(|&s| self.state.caps.get(base + s as GLenum))
+        slots.rev().find(|&s| self.state.get().caps.get(base + s as GLenum))
     }
 
     /// glEvalCoord1.
     pub fn eval_coord1(&mut self, u: f64) {
         let base = GL_MAP1_COLOR_4;
-        let on = |c: &Context, s: usize| c.state.caps.get(base + s as GLenum);
+        let on = |c: &Context, s: usize| c.state().caps.get(base + s as GLenum);
         let saved = self.save_current();
         if on(self, INDEX) {
-            self.state.current.index = eval1(&self.eval_maps.map1[INDEX], 1, u).0[0] as f32;
+            self.current_mut().index = eval1(&self.eval_maps.map1[INDEX], 1, u).0[0] as f32;
         }
         if on(self, COLOR_4) {
-            self.state.current.color = f32x4(eval1(&self.eval_maps.map1[COLOR_4], 4, u).0);
+            self.current_mut().color = f32x4(eval1(&self.eval_maps.map1[COLOR_4], 4, u).0);
         }
         if on(self, NORMAL) {
             let n = eval1(&self.eval_maps.map1[NORMAL], 3, u).0;
-            self.state.current.normal = [n[0] as f32, n[1] as f32, n[2] as f32];
+            self.current_mut().normal = [n[0] as f32, n[1] as f32, n[2] as f32];
         }
         if let Some(s) = self.enabled_slot(base, TEXTURE_COORD_1..=TEXTURE_COORD_1 + 3) {
             let k = COMPONENTS[s];
-            self.state.current.texcoord[0] = tex_of(eval1(&self.eval_maps.map1[s], k, u).0, k);
+            self.current_mut().texcoord[0] = tex_of(eval1(&self.eval_maps.map1[s], k, u).0, k);
         }
         if let Some(s) = self.enabled_slot(base, VERTEX_3..=VERTEX_4) {
             let k = COMPONENTS[s];
@@ -273,27 +273,27 @@ impl Context {
     /// glEvalCoord2.
     pub fn eval_coord2(&mut self, u: f64, v: f64) {
         let base = GL_MAP2_COLOR_4;
-        let on = |c: &Context, s: usize| c.state.caps.get(base + s as GLenum);
+        let on = |c: &Context, s: usize| c.state().caps.get(base + s as GLenum);
         let saved = self.save_current();
         if on(self, INDEX) {
-            self.state.current.index = eval2(&self.eval_maps.map2[INDEX], 1, u, v).0[0] as f32;
+            self.current_mut().index = eval2(&self.eval_maps.map2[INDEX], 1, u, v).0[0] as f32;
         }
         if on(self, COLOR_4) {
-            self.state.current.color = f32x4(eval2(&self.eval_maps.map2[COLOR_4], 4, u, v).0);
+            self.current_mut().color = f32x4(eval2(&self.eval_maps.map2[COLOR_4], 4, u, v).0);
         }
         if on(self, NORMAL) {
             let n = eval2(&self.eval_maps.map2[NORMAL], 3, u, v).0;
-            self.state.current.normal = [n[0] as f32, n[1] as f32, n[2] as f32];
+            self.current_mut().normal = [n[0] as f32, n[1] as f32, n[2] as f32];
         }
         if let Some(s) = self.enabled_slot(base, TEXTURE_COORD_1..=TEXTURE_COORD_1 + 3) {
             let k = COMPONENTS[s];
-            self.state.current.texcoord[0] = tex_of(eval2(&self.eval_maps.map2[s], k, u, v).0, k);
+            self.current_mut().texcoord[0] = tex_of(eval2(&self.eval_maps.map2[s], k, u, v).0, k);
         }
         if let Some(s) = self.enabled_slot(base, VERTEX_3..=VERTEX_4) {
             let k = COMPONENTS[s];
             let (p, du, dv) = eval2(&self.eval_maps.map2[s], k, u, v);
-            if self.state.caps.get(GL_AUTO_NORMAL) {
-                self.state.current.normal = auto_normal(p, du, dv, k == 4);
+            if self.state.get().caps.get(GL_AUTO_NORMAL) {
+                self.current_mut().normal = auto_normal(p, du, dv, k == 4);
             }
             self.emit_vertex([p[0] as f32, p[1] as f32, p[2] as f32, if k == 4 { p[3] as f32 } else { 1.0 }]);
         }
@@ -301,13 +301,13 @@ impl Context {
     }
 
     fn save_current(&self) -> (f32, [f32; 4], [f32; 3], [f32; 4]) {
-        let st = &self.state;
+        let st = self.state.get();
         (st.current.index, st.current.color, st.current.normal, st.current.texcoord[0])
     }
 
     fn restore_current(&mut self, s: (f32, [f32; 4], [f32; 3], [f32; 4])) {
-        let st = &mut self.state;
-        (st.current.index, st.current.color, st.current.normal, st.current.texcoord[0]) = s;
+        let cur = self.current_mut();
+        (cur.index, cur.color, cur.normal, cur.texcoord[0]) = s;
     }
 
     /// glMapGrid1.
@@ -315,7 +315,7 @@ impl Context {
         if n <= 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let g = &mut self.state.eval_grid;
+        let g = &mut self.eval_grid_mut();
         g.n1 = n;
         g.u1 = [u1, u2];
     }
@@ -325,20 +325,20 @@ impl Context {
         if un <= 0 || vn <= 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        let g = &mut self.state.eval_grid;
+        let g = &mut self.eval_grid_mut();
         g.n2 = [un, vn];
         g.u2 = [u1, u2, v1, v2];
     }
 
     /// glEvalPoint1.
     pub fn eval_point1(&mut self, i: i32) {
-        let g = self.state.eval_grid;
+        let g = self.state.get().eval_grid;
         self.eval_coord1(grid_coord(i as i64, g.n1, g.u1[0], g.u1[1]));
     }
 
     /// glEvalPoint2.
     pub fn eval_point2(&mut self, i: i32, j: i32) {
-        let g = self.state.eval_grid;
+        let g = self.state.get().eval_grid;
         let u = grid_coord(i as i64, g.n2[0], g.u2[0], g.u2[1]);
         let v = grid_coord(j as i64, g.n2[1], g.u2[2], g.u2[3]);
         self.eval_coord2(u, v);
@@ -358,7 +358,7 @@ impl Context {
         if count > MAX_MESH_POINTS {
             return self.set_error(GL_OUT_OF_MEMORY);
         }
-        let g = self.state.eval_grid;
+        let g = self.state.get().eval_grid;
         self.begin(prim);
         for i in i1 as i64..=i2 as i64 {
             self.eval_coord1(grid_coord(i, g.n1, g.u1[0], g.u1[1]));
@@ -380,7 +380,7 @@ impl Context {
         if ni.saturating_mul(nj).saturating_mul(2) > MAX_MESH_POINTS {
             return self.set_error(GL_OUT_OF_MEMORY);
         }
-        let g = self.state.eval_grid;
+        let g = self.state.get().eval_grid;
         let u = |i: i64| grid_coord(i, g.n2[0], g.u2[0], g.u2[1]);
         let v = |j: i64| grid_coord(j, g.n2[1], g.u2[2], g.u2[3]);
         let (i1, i2, j1, j2) = (i1 as i64, i2 as i64, j1 as i64, j2 as i64);

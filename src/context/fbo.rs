@@ -664,23 +664,26 @@ impl Context {
         self.store_fbo_buffers();
         self.fbo.draw = draw;
         self.fbo.read = read;
-        {
+        let (draw_buffer, read_buffer) = {
             let t = lock(&self.fbo.table);
-            self.state.color.draw_buffer = match draw {
+            let d = match draw {
                 0 => self.fbo.window_draw_buffer,
                 n => t.fbos.get(&n).map_or(GL_COLOR_ATTACHMENT0, |f| f.draw_buffer),
             };
-            self.state.read_buffer = match read {
+            let r = match read {
                 0 => self.fbo.window_read_buffer,
                 n => t.fbos.get(&n).map_or(GL_COLOR_ATTACHMENT0, |f| f.read_buffer),
             };
-        }
+            (d, r)
+        };
+        self.color_mut().draw_buffer = draw_buffer;
+        *self.read_buffer_mut() = read_buffer;
         self.fbo_rebuild();
     }
 
     /// Save GL_DRAW_BUFFER and GL_READ_BUFFER into the framebuffers they belong to.
     fn store_fbo_buffers(&mut self) {
-        let (db, rb) = (self.state.color.draw_buffer, self.state.read_buffer);
+        let (db, rb) = (self.state.get().color.draw_buffer, self.state.get().read_buffer);
         let (d, r) = (self.fbo.draw, self.fbo.read);
         if d == 0 {
             self.fbo.window_draw_buffer = db;
@@ -718,13 +721,13 @@ impl Context {
                 color_index(b).is_none()
             }
         };
-        if !fits(self.fbo.draw, self.state.color.draw_buffer) {
-            self.state.color.draw_buffer = old.0;
+        if !fits(self.fbo.draw, self.state.get().color.draw_buffer) {
+            self.color_mut().draw_buffer = old.0;
         }
-        if !fits(self.fbo.read, self.state.read_buffer) {
-            self.state.read_buffer = old.1;
+        if !fits(self.fbo.read, self.state.get().read_buffer) {
+            *self.read_buffer_mut() = old.1;
         }
-        if (self.state.color.draw_buffer, self.state.read_buffer) != old {
+        if (self.state.get().color.draw_buffer, self.state.get().read_buffer) != old {
             self.fbo_buffers_changed();
         }
     }
@@ -835,7 +838,7 @@ impl Context {
         let table = self.fbo.table.clone();
         let mut t = lock(&table);
         let _x = workers::exclusive(&t.owner);
-        let mut textures = self.state.texture.table();
+        let mut textures = self.state.get().texture.table();
         for l in links {
             let (w, h) = l.size;
             match &l.target {
@@ -933,7 +936,7 @@ impl Context {
     fn realize(&mut self, name: u32, for_draw: bool) -> Realized {
         let table = self.fbo.table.clone();
         let t = lock(&table);
-        let textures = self.state.texture.table();
+        let textures = self.state.get().texture.table();
         let f = t.fbos.get(&name).cloned().unwrap_or_default();
         let status = status(&f, &textures, &t.orphans);
         let mut real = Realized {
@@ -1066,7 +1069,7 @@ impl Context {
     /// [`Context::fbo_before_texture`] for the texture bound to target `ti` (an index of
     /// `texture::TARGETS`) of the active unit; returns its name.
     pub fn fbo_before_bound_texture(&mut self, ti: usize) -> u32 {
-        let name = self.state.texture.unit().bound[ti];
+        let name = self.state.get().texture.unit().bound[ti];
         self.fbo_before_texture(name);
         name
     }
@@ -1094,7 +1097,7 @@ impl Context {
             if t.fbos.is_empty() {
                 return;
             }
-            let textures = self.state.texture.table();
+            let textures = self.state.get().texture.table();
             for &n in names.iter().filter(|&&n| n != 0) {
                 for b in bound.iter().filter(|&&b| b != 0) {
                     if let Some(f) = t.fbos.get_mut(b) {

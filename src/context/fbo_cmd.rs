@@ -180,7 +180,7 @@ impl Context {
             return Ok(GL_FRAMEBUFFER_COMPLETE);
         }
         let t = self.fbo.table();
-        let textures = self.state.texture.table();
+        let textures = self.state.get().texture.table();
         let f = t.fbos.get(&name).cloned().unwrap_or_default();
         Ok(status(&f, &textures, &t.orphans))
     }
@@ -257,7 +257,7 @@ impl Context {
         }
         let mut att = Attachment::None;
         if texture != 0 {
-            let found = self.state.texture.table().objects.get(&texture).map(|o| o.target);
+            let found = self.state.get().texture.table().objects.get(&texture).map(|o| o.target);
             let Some(tex_target) = found else { return self.set_error(GL_INVALID_OPERATION) };
             let (textarget, face) = if dims == 0 {
                 // Layers of 3D textures only (no array textures).
@@ -317,7 +317,7 @@ impl Context {
             // DEPTH_STENCIL_ATTACHMENT names one image only when both points hold it.
             return Err(GL_INVALID_OPERATION);
         }
-        let textures = self.state.texture.table();
+        let textures = self.state.get().texture.table();
         let renderable = match &a {
             Attachment::None => None,
             Attachment::Renderbuffer(_, rb) => rb.lock().unwrap_or_else(|e| e.into_inner()).renderable,
@@ -453,9 +453,9 @@ impl Context {
         let Some(ti) = target_index(target).filter(|_| target != GL_TEXTURE_RECTANGLE_ARB) else {
             return self.set_error(GL_INVALID_ENUM);
         };
-        let name = self.state.texture.unit().bound[ti];
+        let name = self.state.get().texture.unit().bound[ti];
         self.fbo_before_texture(name);
-        let obj = self.state.texture.bound(ti);
+        let obj = self.state.get().texture.bound(ti);
         let Some(base) = obj.image(0, obj.base_level) else { return };
         if super::fbo::is_depth_stencil_format(base.internal_format) {
             return self.set_error(GL_INVALID_OPERATION);
@@ -473,7 +473,7 @@ impl Context {
         }
         let level = obj.base_level;
         drop(obj);
-        let res = self.state.texture.bound_mut(ti).generate_mipmaps(level);
+        let res = self.texture_mut().bound_mut(ti).generate_mipmaps(level);
         if let Err(e) = res {
             self.set_error(e);
         }

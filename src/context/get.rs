@@ -52,7 +52,7 @@ impl Context {
     /// The value of `pname`, or None for an enum that is not a state query.
     pub fn get(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
-        let st = &self.state;
+        let st = self.state.get();
         let fb = self.renderer.as_ref().map(|r| r.fb());
         // A framebuffer object's: its first color image's bits, its depth and stencil bits
         // (4.4.5; all 0 while incomplete).

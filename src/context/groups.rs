@@ -15,6 +15,41 @@ use crate::base::limits::MAX_POINT_SIZE;
 use crate::gl::*;
 use crate::pixel::PixelStore;
 
+/// A set of attribute groups that changed (`Context::changed`), one bit per group.
+pub type Dirty = u32;
+pub const ENABLE: Dirty = 1 << 0;
+pub const CURRENT: Dirty = 1 << 1;
+pub const POINT: Dirty = 1 << 2;
+pub const LINE: Dirty = 1 << 3;
+pub const POLYGON: Dirty = 1 << 4;
+pub const POLYGON_STIPPLE: Dirty = 1 << 5;
+pub const LIGHTING: Dirty = 1 << 6;
+pub const FOG: Dirty = 1 << 7;
+pub const DEPTH: Dirty = 1 << 8;
+pub const STENCIL: Dirty = 1 << 9;
+pub const COLOR: Dirty = 1 << 10;
+pub const VIEWPORT: Dirty = 1 << 11;
+pub const TRANSFORM: Dirty = 1 << 12;
+pub const PIXEL_MODE: Dirty = 1 << 13;
+pub const HINT: Dirty = 1 << 14;
+pub const SCISSOR: Dirty = 1 << 15;
+pub const ACCUM: Dirty = 1 << 16;
+pub const LIST: Dirty = 1 << 17;
+pub const MULTISAMPLE: Dirty = 1 << 18;
+pub const EVAL: Dirty = 1 << 19;
+pub const TEXTURE: Dirty = 1 << 20;
+pub const CLIENT_PIXEL_STORE: Dirty = 1 << 21;
+pub const CLIENT_VERTEX_ARRAY: Dirty = 1 << 22;
+/// The material parameters of GL_LIGHTING_BIT (`Context::material_mut`).
+pub const MATERIAL: Dirty = 1 << 23;
+
+/// The groups the per-draw fragment snapshot (`Context::fragment_params`, then
+/// `fragment::DrawState`) is made from: a change to one of them makes the next draw record
+/// a new snapshot. The others (current values, point, line, polygon, viewport, transform,
+/// ...) are read by the vertex and raster stages at every draw. Lighting is here for
+/// GL_LIGHT_MODEL_COLOR_CONTROL (the color sum).
+pub const SNAPSHOT: Dirty = ENABLE | LIGHTING | FOG | DEPTH | STENCIL | COLOR | HINT | POLYGON_STIPPLE | TEXTURE;
+
 /// GL_CURRENT_BIT: the current vertex attributes and the raster position (table 6.5).
 #[derive(Clone, Copy, Debug)]
 pub struct CurrentAttrib {
@@ -259,5 +294,24 @@ impl Default for State {
             unpack: PixelStore::default(),
             arrays: arrays::ArrayState::default(),
         }
+    }
+}
+
+/// The context's `State` behind its accessors: reading through [`Tracked::get`], writing
+/// only through the group accessors (`Context::color_mut` ...), which mark the group
+/// changed. `raw_mut` is for those accessors and for glPopAttrib, which marks every group
+/// it restores.
+#[derive(Default)]
+pub struct Tracked {
+    state: State,
+}
+
+impl Tracked {
+    pub fn get(&self) -> &State {
+        &self.state
+    }
+
+    pub(super) fn raw_mut(&mut self) -> &mut State {
+        &mut self.state
     }
 }

@@ -33,7 +33,7 @@ pub struct MaterialTrack {
 impl super::Context {
     /// glLightModel with its values converted to floats.
     pub fn light_model(&mut self, pname: GLenum, v: [f32; 4]) {
-        let lm = &mut self.state.lighting;
+        let lm = &mut self.lighting_mut();
         match pname {
             GL_LIGHT_MODEL_AMBIENT => lm.model_ambient = v,
             GL_LIGHT_MODEL_LOCAL_VIEWER => lm.local_viewer = v[0] != 0.0,
@@ -44,9 +44,6 @@ impl super::Context {
                     return self.set_error(GL_INVALID_ENUM);
                 }
                 lm.color_control = m;
-                // The color sum (3.9) is a fragment parameter of the draw snapshot, and the
-                // vertex stage's outputs follow it.
-                self.invalidate();
             }
             _ => self.set_error(GL_INVALID_ENUM),
         }

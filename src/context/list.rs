@@ -594,7 +594,7 @@ impl Context {
             Op::CallList(n) => self.call_list(*n),
             Op::CallLists(offsets) => {
                 for &o in offsets {
-                    self.call_list(self.state.list_base.wrapping_add(o));
+                    self.call_list(self.state.get().list_base.wrapping_add(o));
                 }
             }
         }
@@ -633,19 +633,20 @@ impl Context {
     /// narrower stores (measured: most of glColor3f's time).
     #[inline(always)]
     pub fn set_attr(&mut self, a: Attr) {
-        let st = &mut self.state;
         match a {
             Attr::Color(v) => {
-                store4(&mut st.current.color, v);
-                if st.caps.get(GL_COLOR_MATERIAL) && (self.begin_mode.is_none() || self.material_track.kept != [0, 0]) {
+                store4(&mut self.current_mut().color, v);
+                if self.state.get().caps.get(GL_COLOR_MATERIAL)
+                    && (self.begin_mode.is_none() || self.material_track.kept != [0, 0])
+                {
                     self.track_color_material();
                 }
             }
-            Attr::Normal(v) => st.current.normal = v,
-            Attr::TexCoord(u, v) => store4(&mut st.current.texcoord[u as usize], v),
-            Attr::Secondary(v) => store4(&mut st.current.secondary_color, v),
-            Attr::FogCoord(v) => st.current.fog_coord = v,
-            Attr::EdgeFlag(v) => st.current.edge_flag = v,
+            Attr::Normal(v) => self.current_mut().normal = v,
+            Attr::TexCoord(u, v) => store4(&mut self.current_mut().texcoord[u as usize], v),
+            Attr::Secondary(v) => store4(&mut self.current_mut().secondary_color, v),
+            Attr::FogCoord(v) => self.current_mut().fog_coord = v,
+            Attr::EdgeFlag(v) => self.current_mut().edge_flag = v,
         }
     }
 
@@ -691,7 +692,7 @@ impl Context {
         let mut start = 0;
         while start < n {
             let end = (start + chunk).min(n);
-            let st = &self.state;
+            let st = self.state.get();
             let bt = &mut self.batch;
             bt.pos.extend_from_slice(&b.pos[start..end]);
             b.color.fill(&mut bt.color, st.current.color, start..end);

@@ -114,7 +114,7 @@ pub fn hint_index(target: GLenum) -> Option<usize> {
 }
 
 pub use groups::{
-    ColorBufferAttrib, CurrentAttrib, DepthAttrib, FogAttrib, LineAttrib, PointAttrib, PolygonAttrib, State,
+    ColorBufferAttrib, CurrentAttrib, DepthAttrib, Dirty, FogAttrib, LineAttrib, PointAttrib, PolygonAttrib, State,
     StencilAttrib, TransformAttrib, ViewportAttrib,
 };
 
@@ -141,7 +141,7 @@ pub struct UsedAttributes {
 
 pub struct Context {
     pub config: Config,
-    pub state: State,
+    state: groups::Tracked,
     error: GLenum,
     /// The primitive mode while between glBegin and glEnd.
     pub begin_mode: Option<GLenum>,
@@ -206,7 +206,7 @@ impl Context {
     pub fn new(config: Config) -> Context {
         Context {
             config,
-            state: State::default(),
+            state: Default::default(),
             error: GL_NO_ERROR,
             begin_mode: None,
             batch: Batch::default(),
@@ -258,8 +258,35 @@ impl Context {
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
-    /// The fragment snapshot must be rebuilt before the next draw.
-    pub fn invalidate(&mut self) {
+    /// The GL state, for reading; it changes only through the group accessors below.
+    pub fn state(&self) -> &State {
+        self.state.get()
+    }
+
+    /// A change to the groups `bits`: what is derived from them is made again before the
+    /// next draw (the fragment snapshot, for the groups in `groups::SNAPSHOT`). The group
+    /// accessors call it, so no setter can forget it.
+    fn changed(&mut self, bits: Dirty) {
+        if bits & groups::SNAPSHOT != 0 {
+            self.invalidate();
+        }
+    }
+
+    /// GL_LIGHTING_BIT's material parameters, which change between vertices (glMaterial,
+    /// color material): the fragment snapshot does not depend on them.
+    pub fn material_mut(&mut self) -> &mut [crate::vertex::lighting::state::Material; 2] {
+        self.changed(groups::MATERIAL);
+        &mut self.state.raw_mut().lighting.material
+    }
+
+    /// Every group may have changed (glPopAttrib, glPopClientAttrib).
+    fn changed_all(&mut self) {
+        self.changed(!0);
+    }
+
+    /// The fragment snapshot must be rebuilt before the next draw: for what it reads
+    /// beside `State` (the draw target, texture objects, the active occlusion query).
+    fn invalidate(&mut self) {
         if let Some(r) = self.renderer.as_mut() {
             r.invalidate_state();
         }
@@ -296,8 +323,8 @@ impl Context {
             *self.window_renderer_slot() = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.view.rect = [0, 0, d.width, d.height];
-            self.state.scissor = [0, 0, d.width, d.height];
+            self.view_mut().rect = [0, 0, d.width, d.height];
+            *self.scissor_mut() = [0, 0, d.width, d.height];
             self.viewport_initialized = true;
         }
         self.drawable = Some(d);
@@ -320,8 +347,8 @@ impl Context {
             *slot = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.view.rect = [0, 0, w, h];
-            self.state.scissor = [0, 0, w, h];
+            self.view_mut().rect = [0, 0, w, h];
+            *self.scissor_mut() = [0, 0, w, h];
             self.viewport_initialized = true;
         }
         self.drawable = None;
@@ -332,7 +359,7 @@ impl Context {
     /// both left buffers; a framebuffer without a back buffer draws every mode into its
     /// front one. None for GL_NONE.
     pub fn draw_target(&self) -> Option<ColorTarget> {
-        let t = match self.state.color.draw_buffer {
+        let t = match self.state.get().color.draw_buffer {
             GL_NONE => return None,
             GL_BACK | GL_BACK_LEFT => ColorTarget::Back,
             GL_FRONT_AND_BACK | GL_LEFT => ColorTarget::Both,
@@ -347,7 +374,7 @@ impl Context {
         if let Some(b) = self.fbo_read_buffer() {
             return b;
         }
-        match self.state.read_buffer {
+        match self.state.get().read_buffer {
             GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
             _ => ColorBuffer::Front,
         }
@@ -388,9 +415,9 @@ impl Context {
 
     /// The matrix stack glMatrixMode selects.
     pub fn current_stack(&mut self) -> &mut MatrixStack {
-        match self.state.transform.matrix_mode {
+        match self.state.get().transform.matrix_mode {
             GL_PROJECTION => &mut self.projection,
-            GL_TEXTURE => &mut self.texture[self.state.texture.active],
+            GL_TEXTURE => &mut self.texture[self.state.get().texture.active],
             _ => &mut self.modelview,
         }
     }
@@ -409,7 +436,7 @@ impl Context {
     /// else ATI_separate_stencil's (Mesa's faces 2 and 1). Chosen here, once per snapshot:
     /// with equal faces the one-sided stage runs.
     fn stencil_back_state(&self) -> Option<StencilState> {
-        let st = &self.state;
+        let st = self.state.get();
         let two = st.caps.get(GL_STENCIL_TEST_TWO_SIDE_EXT) as usize;
         st.caps
             .get(GL_STENCIL_TEST)
@@ -418,7 +445,7 @@ impl Context {
     }
 
     fn fragment_params(&self) -> FragmentParams {
-        let st = &self.state;
+        let st = self.state.get();
         let on = |c| st.caps.get(c);
         let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
@@ -466,7 +493,7 @@ impl Context {
     /// 3.9: the secondary color is added with separate specular lighting, or with
     /// GL_COLOR_SUM and lighting off (lit vertices without it have a zero secondary).
     fn color_sum(&self) -> bool {
-        let st = &self.state;
+        let st = self.state.get();
         if st.caps.get(GL_LIGHTING) {
             st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
         } else {
@@ -482,8 +509,8 @@ impl Context {
     /// The texture unit `u` samples: the enabled target's bound object when complete
     /// (3.8.10: an incomplete texture disables the unit).
     pub fn texture_unit(&self, u: usize) -> Option<crate::fragment::texture::TextureUnitState> {
-        let ti = self.state.texture.units[u].enabled_target()?;
-        let obj = self.state.texture.bound_on(u, ti);
+        let ti = self.state.get().texture.units[u].enabled_target()?;
+        let obj = self.state.get().texture.bound_on(u, ti);
         if !obj.is_complete() {
             return None;
         }
@@ -504,7 +531,7 @@ impl Context {
         Some(crate::fragment::texture::TextureUnitState {
             unit: u,
             obj: obj.clone(),
-            env: self.state.texture.units[u].env,
+            env: self.state.get().texture.units[u].env,
             base,
             size,
             select: crate::texture::sample::LevelSelect::new(&obj, 0),
@@ -513,23 +540,23 @@ impl Context {
 
     /// The fog equation's parameters.
     pub fn fog_params(&self) -> FogParams {
-        let st = &self.state;
+        let st = self.state.get();
         FogParams { mode: st.fog.mode, density: st.fog.density, start: st.fog.start, end: st.fog.end }
     }
 
     /// The scissor box within the framebuffer when GL_SCISSOR_TEST is on, else the framebuffer.
     pub fn scissor_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
         let fbr = Rect { x0: 0, y0: 0, x1: fb_w, y1: fb_h };
-        if !self.state.caps.get(GL_SCISSOR_TEST) {
+        if !self.state.get().caps.get(GL_SCISSOR_TEST) {
             return fbr;
         }
-        let [x, y, w, h] = self.state.scissor;
+        let [x, y, w, h] = self.state.get().scissor;
         Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(fbr)
     }
 
     /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
     fn viewport_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
-        let [x, y, w, h] = self.state.view.rect;
+        let [x, y, w, h] = self.state.get().view.rect;
         Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
             x0: 0,
             y0: 0,
@@ -540,7 +567,7 @@ impl Context {
 
     /// Texture coordinate generation of unit `u`, if any coordinate has it enabled.
     pub fn texgen_params(&self, u: usize) -> Option<crate::vertex::texgen::TexGenParams> {
-        let unit = &self.state.texture.units[u];
+        let unit = &self.state.get().texture.units[u];
         let (enabled, any) = unit.texgen_enabled();
         if !any {
             return None;
@@ -555,7 +582,7 @@ impl Context {
     /// The vertex attributes besides position and color that the current state consumes
     /// (what glVertex records, and the vertex arrays a draw fetches).
     pub fn used_attributes(&self) -> UsedAttributes {
-        let st = &self.state;
+        let st = self.state.get();
         let units = 0..crate::base::limits::MAX_UNITS;
         let mut texcoord: [bool; crate::base::limits::MAX_UNITS] =
             std::array::from_fn(|u| st.texture.units[u].enabled_target().is_some());
@@ -637,10 +664,10 @@ impl Context {
         unsafe {
             b.pos.as_mut_ptr().add(n).write(pos);
             b.pos.set_len(n + 1);
-            b.color.as_mut_ptr().add(nc).write(self.state.current.color);
+            b.color.as_mut_ptr().add(nc).write(self.state.get().current.color);
             b.color.set_len(nc + 1);
             if normal {
-                b.normal.as_mut_ptr().add(nn).write(self.state.current.normal);
+                b.normal.as_mut_ptr().add(nn).write(self.state.get().current.normal);
                 b.normal.set_len(nn + 1);
             }
         }
@@ -654,26 +681,26 @@ impl Context {
             return;
         }
         push_hot(&mut self.batch.pos, pos);
-        push_hot(&mut self.batch.color, self.state.current.color);
+        push_hot(&mut self.batch.color, self.state.get().current.color);
         if !self.capture_extra {
             return;
         }
         if self.capture_fog_coord {
-            self.batch.fog_coord.push(self.state.current.fog_coord);
+            self.batch.fog_coord.push(self.state.get().current.fog_coord);
         }
         if self.capture_normal {
-            self.batch.normal.push(self.state.current.normal);
+            self.batch.normal.push(self.state.get().current.normal);
         }
         if self.capture_edge_flag {
-            self.batch.edge.push(self.state.current.edge_flag);
+            self.batch.edge.push(self.state.get().current.edge_flag);
         }
         for (u, &on) in self.capture_texcoord.iter().enumerate() {
             if on {
-                self.batch.texcoord[u].push(self.state.current.texcoord[u]);
+                self.batch.texcoord[u].push(self.state.get().current.texcoord[u]);
             }
         }
         if self.capture_secondary {
-            self.batch.secondary.push(self.state.current.secondary_color);
+            self.batch.secondary.push(self.state.get().current.secondary_color);
         }
     }
 
@@ -709,7 +736,7 @@ impl Context {
     #[cold]
     #[inline(never)]
     pub fn track_color_material(&mut self) {
-        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+        if !self.state.get().caps.get(GL_COLOR_MATERIAL) {
             return;
         }
         if self.begin_mode.is_some() {
@@ -722,13 +749,13 @@ impl Context {
 
     /// The current color into the tracked material parameters but those of `keep`.
     fn copy_color_to_material(&mut self, keep: [u8; 2]) {
-        let c = self.state.current.color;
-        let l = &mut self.state.lighting;
+        let c = self.state.get().current.color;
+        let l = &self.state.get().lighting;
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
             l.color_material_except(mf, f, c, keep[f]);
         }
-        l.material = m;
+        *self.material_mut() = m;
     }
 
     /// glEnable(GL_COLOR_MATERIAL) turning it on: the current color goes into the tracked
@@ -736,9 +763,9 @@ impl Context {
     /// Mesa applies after this copy (`lighting::MaterialTrack`).
     pub fn color_material_enabled(&mut self) {
         let t = &mut self.material_track;
-        let l = &self.state.lighting;
+        let l = &self.state.get().lighting;
         t.kept = [0, 1].map(|f| t.pending[f] & l.tracked(f));
-        t.kept_color = self.state.current.color;
+        t.kept_color = self.state.get().current.color;
         let keep = t.kept;
         self.copy_color_to_material(keep);
     }
@@ -772,9 +799,9 @@ impl Context {
         if t.kept == [0, 0] {
             return;
         }
-        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+        if !self.state.get().caps.get(GL_COLOR_MATERIAL) {
             t.kept = [0, 0];
-        } else if self.state.current.color != t.kept_color {
+        } else if self.state.get().current.color != t.kept_color {
             t.kept = [0, 0];
             self.copy_color_to_material([0, 0]);
         }
@@ -788,15 +815,15 @@ impl Context {
         &self,
         varying: bool,
     ) -> (std::borrow::Cow<'_, crate::vertex::lighting::state::LightingState>, bool) {
-        let cm = self.state.caps.get(GL_COLOR_MATERIAL);
+        let cm = self.state.get().caps.get(GL_COLOR_MATERIAL);
         let t = &self.material_track;
         if !cm || t.kept == [0, 0] || varying {
-            return (std::borrow::Cow::Borrowed(&self.state.lighting), cm);
+            return (std::borrow::Cow::Borrowed(&self.state.get().lighting), cm);
         }
-        let mut l = self.state.lighting.clone();
+        let mut l = self.state.get().lighting.clone();
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
-            l.color_material_except(mf, f, self.state.current.color, t.kept[f]);
+            l.color_material_except(mf, f, self.state.get().current.color, t.kept[f]);
         }
         l.material = m;
         (std::borrow::Cow::Owned(l), false)
@@ -868,13 +895,13 @@ impl Context {
             Some(fp) => fp.texture.clone(),
             None => self.texture_units(),
         };
-        let [vx, vy, vw, vh] = self.state.view.rect;
-        let [n, f] = self.state.view.depth_range;
+        let [vx, vy, vw, vh] = self.state.get().view.rect;
+        let [n, f] = self.state.get().view.depth_range;
         let view_rect = self.viewport_rect(fbw, fbh);
         let clip_rect = view_rect.intersect(self.scissor_rect(fbw, fbh));
-        let fog = self.state.caps.get(GL_FOG).then(|| {
-            let coord = self.state.fog.coord_src == GL_FOG_COORDINATE;
-            match (self.state.hints[4] == GL_FASTEST, coord) {
+        let fog = self.state.get().caps.get(GL_FOG).then(|| {
+            let coord = self.state.get().fog.coord_src == GL_FOG_COORDINATE;
+            match (self.state.get().hints[4] == GL_FASTEST, coord) {
                 (false, false) => FogVarying::Distance,
                 (false, true) => FogVarying::Coord,
                 (true, false) => FogVarying::VertexFactor(self.fog_params()),
@@ -885,7 +912,7 @@ impl Context {
         for (k, t) in textures.iter().enumerate() {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }
-        let secondary = self.color_sum() && !self.state.caps.get(GL_LIGHTING);
+        let secondary = self.color_sum() && !self.state.get().caps.get(GL_LIGHTING);
         let two_sided_stencil = self.stencil_back_state().is_some();
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(fp.as_ref().expect("made when there is no snapshot"), fb));
@@ -901,69 +928,74 @@ impl Context {
             clip_rect,
             fog,
             modelview: *self.modelview.top(),
-            cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.polygon.cull_face_mode) } else { None },
-            polygon_mode: self.state.polygon.mode,
-            offset: Some((self.state.polygon.offset_factor, self.state.polygon.offset_units)),
+            cull: if self.state.get().caps.get(GL_CULL_FACE) {
+                Some(self.state.get().polygon.cull_face_mode)
+            } else {
+                None
+            },
+            polygon_mode: self.state.get().polygon.mode,
+            offset: Some((self.state.get().polygon.offset_factor, self.state.get().polygon.offset_units)),
             offset_enable: [
-                self.state.caps.get(GL_POLYGON_OFFSET_FILL),
-                self.state.caps.get(GL_POLYGON_OFFSET_LINE),
-                self.state.caps.get(GL_POLYGON_OFFSET_POINT),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_FILL),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_LINE),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_POINT),
             ],
             // 3.4.2 / 3.3: non-antialiased widths round to the nearest integer, 0 acts as 1.
-            line_width: (self.state.line.width.round() as i32).clamp(1, MAX_LINE_WIDTH),
-            line_stipple: self
-                .state
-                .caps
-                .get(GL_LINE_STIPPLE)
-                .then_some((self.state.line.stipple_factor.clamp(1, 256) as u32, self.state.line.stipple_pattern)),
-            point_size: (self.state.point.size.round() as i32).clamp(1, MAX_POINT_SIZE),
+            line_width: (self.state.get().line.width.round() as i32).clamp(1, MAX_LINE_WIDTH),
+            line_stipple: self.state.get().caps.get(GL_LINE_STIPPLE).then_some((
+                self.state.get().line.stipple_factor.clamp(1, 256) as u32,
+                self.state.get().line.stipple_pattern,
+            )),
+            point_size: (self.state.get().point.size.round() as i32).clamp(1, MAX_POINT_SIZE),
             smooth_point_size: self
                 .state
+                .get()
                 .caps
                 .get(GL_POINT_SMOOTH)
-                .then_some(self.state.point.size.min(MAX_POINT_SIZE as f32)),
+                .then_some(self.state.get().point.size.min(MAX_POINT_SIZE as f32)),
             point_params: {
-                let st = &self.state;
+                let st = self.state.get();
                 let default = st.point.attenuation == [1.0, 0.0, 0.0]
                     && st.point.size_min <= st.point.size.min(1.0)
                     && st.point.size_max >= st.point.size;
                 (!default).then_some((st.point.size, st.point.size_min, st.point.size_max, st.point.attenuation))
             },
-            sprite: self.state.caps.get(GL_POINT_SPRITE_ARB).then(|| {
+            sprite: self.state.get().caps.get(GL_POINT_SPRITE_ARB).then(|| {
                 // Bit k for the k-th sampled unit whose GL_COORD_REPLACE is set.
                 let replace = textures
                     .iter()
                     .enumerate()
-                    .filter(|(_, t)| self.state.point.coord_replace >> t.unit & 1 != 0)
+                    .filter(|(_, t)| self.state.get().point.coord_replace >> t.unit & 1 != 0)
                     .fold(0u8, |m, (k, _)| m | 1 << k);
-                let r_mode = match self.state.point.sprite_r_mode {
+                let r_mode = match self.state.get().point.sprite_r_mode {
                     GL_S => SpriteR::S,
                     GL_R => SpriteR::R,
                     _ => SpriteR::Zero,
                 };
-                (self.state.point.size, SpriteCoords { replace, r_mode })
+                (self.state.get().point.size, SpriteCoords { replace, r_mode })
             }),
             smooth_line_width: self
                 .state
+                .get()
                 .caps
                 .get(GL_LINE_SMOOTH)
-                .then_some(self.state.line.width.min(MAX_LINE_WIDTH as f32)),
-            smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH),
+                .then_some(self.state.get().line.width.min(MAX_LINE_WIDTH as f32)),
+            smooth_polygon: self.state.get().caps.get(GL_POLYGON_SMOOTH),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {
-                self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
-                    let q = self.state.transform.clip_planes[k];
+                self.state.get().caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
+                    let q = self.state.get().transform.clip_planes[k];
                     glam::Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
                 })
             }),
-            front_ccw: self.state.polygon.front_face == GL_CCW,
-            flat: self.state.shade_model == GL_FLAT,
+            front_ccw: self.state.get().polygon.front_face == GL_CCW,
+            flat: self.state.get().shade_model == GL_FLAT,
             split: self.quad_split(),
             state,
             two_sided_stencil,
         };
-        let caps = self.state.caps;
+        let caps = self.state.get().caps;
         let light = caps.get(GL_LIGHTING).then(|| {
             let lights = [GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7];
             let (lighting, color_material) = self.draw_lighting(self.material_track.varying);
@@ -1123,10 +1155,6 @@ impl State {
         self.stencil.front
     }
 
-    fn set_stencil_front(&mut self, f: StencilFace) {
-        self.stencil.front = f;
-    }
-
     /// The face glGetIntegerv's GL_STENCIL_* queries report: the active face's
     /// (EXT_stencil_two_side), as Mesa.
     pub fn stencil_active(&self) -> StencilFace {
@@ -1143,9 +1171,8 @@ impl Context {
     /// (glActiveStencilFaceEXT) only EXT_stencil_two_side's back face changes; otherwise the
     /// front face and ATI_separate_stencil's back face both do, as in Mesa.
     pub fn update_stencil(&mut self, f: impl Fn(&mut StencilFace)) {
-        if self.state.stencil.active_face == GL_BACK {
-            f(&mut self.state.stencil.back[1]);
-            self.invalidate();
+        if self.state.get().stencil.active_face == GL_BACK {
+            f(&mut self.stencil_mut().back[1]);
         } else {
             self.update_stencil_faces(true, true, f);
         }
@@ -1154,13 +1181,82 @@ impl Context {
     /// Change the front face and/or ATI_separate_stencil's back face.
     pub fn update_stencil_faces(&mut self, front: bool, back: bool, f: impl Fn(&mut StencilFace)) {
         if front {
-            let mut s = self.state.stencil_front();
+            let mut s = self.state.get().stencil_front();
             f(&mut s);
-            self.state.set_stencil_front(s);
+            self.stencil_mut().front = s;
         }
         if back {
-            f(&mut self.state.stencil.back[0]);
+            f(&mut self.stencil_mut().back[0]);
         }
-        self.invalidate();
     }
+}
+
+/// One accessor per attribute group: `&mut` to the group, after marking it changed.
+macro_rules! group_accessors {
+    ($($(#[$m:meta])* $name:ident => $field:ident: $t:ty, $bit:ident;)*) => {
+        impl Context {
+            $(
+                $(#[$m])*
+                pub fn $name(&mut self) -> &mut $t {
+                    self.changed(groups::$bit);
+                    &mut self.state.raw_mut().$field
+                }
+            )*
+        }
+    };
+}
+
+group_accessors! {
+    /// GL_ENABLE_BIT.
+    caps_mut => caps: caps::Caps, ENABLE;
+    /// GL_CURRENT_BIT.
+    current_mut => current: CurrentAttrib, CURRENT;
+    /// GL_POINT_BIT.
+    point_mut => point: PointAttrib, POINT;
+    /// GL_LINE_BIT.
+    line_mut => line: LineAttrib, LINE;
+    /// GL_POLYGON_BIT.
+    polygon_mut => polygon: PolygonAttrib, POLYGON;
+    /// GL_POLYGON_STIPPLE_BIT.
+    polygon_stipple_mut => polygon_stipple: [u32; 32], POLYGON_STIPPLE;
+    /// GL_LIGHTING_BIT.
+    lighting_mut => lighting: crate::vertex::lighting::state::LightingState, LIGHTING;
+    /// GL_LIGHTING_BIT.
+    shade_model_mut => shade_model: GLenum, LIGHTING;
+    /// GL_FOG_BIT.
+    fog_mut => fog: FogAttrib, FOG;
+    /// GL_DEPTH_BUFFER_BIT.
+    depth_mut => depth: DepthAttrib, DEPTH;
+    /// GL_STENCIL_BUFFER_BIT.
+    stencil_mut => stencil: StencilAttrib, STENCIL;
+    /// GL_COLOR_BUFFER_BIT.
+    color_mut => color: ColorBufferAttrib, COLOR;
+    /// GL_VIEWPORT_BIT.
+    view_mut => view: ViewportAttrib, VIEWPORT;
+    /// GL_TRANSFORM_BIT.
+    transform_mut => transform: TransformAttrib, TRANSFORM;
+    /// GL_PIXEL_MODE_BIT.
+    pixel_mut => pixel: crate::pixel::transfer::PixelState, PIXEL_MODE;
+    /// GL_PIXEL_MODE_BIT.
+    read_buffer_mut => read_buffer: GLenum, PIXEL_MODE;
+    /// GL_HINT_BIT.
+    hints_mut => hints: [GLenum; 7], HINT;
+    /// GL_SCISSOR_BIT.
+    scissor_mut => scissor: [i32; 4], SCISSOR;
+    /// GL_ACCUM_BUFFER_BIT.
+    clear_accum_mut => clear_accum: [f32; 4], ACCUM;
+    /// GL_LIST_BIT.
+    list_base_mut => list_base: GLuint, LIST;
+    /// GL_MULTISAMPLE_BIT.
+    sample_coverage_mut => sample_coverage: (f32, bool), MULTISAMPLE;
+    /// GL_EVAL_BIT.
+    eval_grid_mut => eval_grid: eval::Grid, EVAL;
+    /// GL_TEXTURE_BIT (and the texture objects).
+    texture_mut => texture: texture::TextureState, TEXTURE;
+    /// GL_CLIENT_PIXEL_STORE_BIT.
+    pack_mut => pack: crate::pixel::PixelStore, CLIENT_PIXEL_STORE;
+    /// GL_CLIENT_PIXEL_STORE_BIT.
+    unpack_mut => unpack: crate::pixel::PixelStore, CLIENT_PIXEL_STORE;
+    /// GL_CLIENT_VERTEX_ARRAY_BIT.
+    arrays_mut => arrays: arrays::ArrayState, CLIENT_VERTEX_ARRAY;
 }

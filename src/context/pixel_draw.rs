@@ -156,7 +156,7 @@ impl Context {
         fp: &crate::fragment::FragmentParams,
         dmax: f64,
     ) {
-        let rp = self.state.current.raster;
+        let rp = self.state.get().current.raster;
         let fog = fp.fog.map(|f| if f.per_vertex { self.fog_params().factor(rp.distance) } else { rp.distance });
         let r = self.renderer.as_mut().expect("pixel_clip checked it");
         let rec = r.record();
@@ -210,7 +210,7 @@ impl Context {
 
     /// In feedback mode, `token` and the raster position as a feedback vertex (5.3).
     fn raster_feedback(&mut self, token: GLenum) {
-        let r = self.state.current.raster;
+        let r = self.state.get().current.raster;
         let v = crate::vertex::feedback::FbVertex { win: r.pos.map(f64::from), color: r.color, tex: r.texcoord[0] };
         self.feedback_raster_token(token, &v);
     }
@@ -230,14 +230,14 @@ impl Context {
         if w < 0 || h < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if !self.state.current.raster.valid {
+        if !self.state.get().current.raster.valid {
             return;
         }
         if self.render.mode != GL_RENDER {
             // 5.2/5.3: no pixels in selection or feedback mode; feedback records the token.
             self.raster_feedback(GL_BITMAP_TOKEN);
         } else if let Some(b) = bits.filter(|_| w > 0 && h > 0) {
-            let [xr, yr, ..] = self.state.current.raster.pos;
+            let [xr, yr, ..] = self.state.get().current.raster.pos;
             let c = |v: f32| (v.floor() as i64).clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
             // 3.7 puts the bitmap's lower left corner at floor(xr - xo); Mesa first adds 1e-4
             // (in f32, as here), so a raster position a rounding error short of an integer
@@ -246,8 +246,8 @@ impl Context {
             let rect = Rect { x0, y0, x1: x0.saturating_add(w), y1: y0.saturating_add(h) };
             self.draw_bitmap(rect, |x, y, n| b.bit_row((x - x0) as usize, (y - y0) as usize, n).unwrap_or(0));
         }
-        self.state.current.raster.pos[0] += xmove;
-        self.state.current.raster.pos[1] += ymove;
+        self.current_mut().raster.pos[0] += xmove;
+        self.current_mut().raster.pos[1] += ymove;
     }
 
     /// Errors of glDrawPixels/glCopyPixels for a kind: no depth or stencil buffer.
@@ -270,14 +270,14 @@ impl Context {
 
     /// Zoom a `w` x `h` source at the raster position and bin it.
     fn draw_source(&mut self, origin: [f32; 2], w: usize, h: usize, kind: Kind, src: Source) {
-        let zoom = self.state.pixel.zoom;
+        let zoom = self.state.get().pixel.zoom;
         let rect = zoom_rect(origin[0], origin[1], zoom, w, h);
         if rect.is_empty() {
             return;
         }
-        let t = Transfer::new(&self.state.pixel);
-        let swm = self.state.stencil.front.write_mask as u8;
-        let dwrite = self.state.depth.mask;
+        let t = Transfer::new(&self.state.get().pixel);
+        let swm = self.state.get().stencil.front.write_mask as u8;
+        let dwrite = self.state.get().depth.mask;
         let map = |x: i32, y: i32| (zoom_src(origin[0], zoom[0], w, x), zoom_src(origin[1], zoom[1], h, y));
         self.draw_rect(rect, |clip, dmax| {
             Ok(match (kind, src) {
@@ -363,7 +363,7 @@ impl Context {
             GL_DEPTH_STENCIL => Kind::DepthStencil,
             _ => Kind::Color,
         };
-        if !self.check_buffers(kind) || !self.state.current.raster.valid {
+        if !self.check_buffers(kind) || !self.state.get().current.raster.valid {
             return;
         }
         if self.render.mode != GL_RENDER {
@@ -374,7 +374,7 @@ impl Context {
             Some(Err(e)) => return self.set_error(e),
             Some(Ok(rd)) => rd,
         };
-        let [xr, yr, ..] = self.state.current.raster.pos;
+        let [xr, yr, ..] = self.state.get().current.raster.pos;
         self.draw_source(
             [pixel_origin(xr), pixel_origin(yr)],
             w as usize,
@@ -399,7 +399,7 @@ impl Context {
         if w < 0 || h < 0 {
             return self.set_error(GL_INVALID_VALUE);
         }
-        if !self.check_buffers(kind) || !self.state.current.raster.valid {
+        if !self.check_buffers(kind) || !self.state.get().current.raster.valid {
             return;
         }
         if self.render.mode != GL_RENDER {
@@ -434,7 +434,7 @@ impl Context {
             return;
         }
         let (sw, sh) = ((src.x1 - src.x0) as usize, (src.y1 - src.y0) as usize);
-        let t = Transfer::new(&self.state.pixel);
+        let t = Transfer::new(&self.state.get().pixel);
         let fbw = fb.width as usize;
         let idx = |i: usize, j: usize| (src.y0 as usize + j) * fbw + src.x0 as usize + i;
         let read = (|| -> Result<CopiedRect, GLenum> {
@@ -494,8 +494,8 @@ impl Context {
             Ok(c) => c,
             Err(e) => return self.set_error(e),
         };
-        let zoom = self.state.pixel.zoom;
-        let [xr, yr, ..] = self.state.current.raster.pos;
+        let zoom = self.state.get().pixel.zoom;
+        let [xr, yr, ..] = self.state.get().current.raster.pos;
         let (xr, yr) = (pixel_origin(xr), pixel_origin(yr));
         let origin = [xr + zoom[0] * (src.x0 - x) as f32, yr + zoom[1] * (src.y0 - y) as f32];
         self.draw_source(origin, sw, sh, kind, Source::Copied(&copied));
@@ -515,7 +515,7 @@ impl Context {
         img: &crate::texture::upload::ClientImage,
         unpack: &crate::pixel::PixelStore,
     ) -> Option<Result<TransferredImage, GLenum>> {
-        let p = &self.state.pixel;
+        let p = &self.state.get().pixel;
         let t = Transfer::new(p);
         let needed = match img.format {
             GL_COLOR_INDEX => true,
@@ -572,7 +572,7 @@ impl Context {
 
     /// Pixel transfer of colors read from the framebuffer (glCopyTexImage, glReadPixels).
     pub fn transfer_colors(&self, px: &mut [[f32; 4]]) {
-        let t = Transfer::new(&self.state.pixel);
+        let t = Transfer::new(&self.state.get().pixel);
         if t.color_identity() {
             return;
         }

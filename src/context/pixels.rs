@@ -13,7 +13,7 @@ pub const GL_CURRENT_RASTER_SECONDARY_COLOR: GLenum = 0x845f;
 impl Context {
     /// glPixelTransfer{i,f}.
     pub fn pixel_transfer(&mut self, pname: GLenum, v: f32) {
-        let p = &mut self.state.pixel;
+        let p = &mut self.pixel_mut();
         match pname {
             GL_MAP_COLOR => p.map_color = v != 0.0,
             GL_MAP_STENCIL => p.map_stencil = v != 0.0,
@@ -40,14 +40,14 @@ impl Context {
         if !(1..=MAX_PIXEL_MAP_TABLE).contains(&n) || (map_is_indexed(i) && !n.is_power_of_two()) {
             return self.set_error(GL_INVALID_VALUE);
         }
-        self.state.pixel.maps[i] = values;
+        self.pixel_mut().maps[i] = values;
     }
 
     /// The pixel-state queries (zoom, transfer, map sizes) and the raster position's.
     pub fn get_pixels(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
-        let p = &self.state.pixel;
-        let r = &self.state.current.raster;
+        let p = &self.state.get().pixel;
+        let r = &self.state.get().current.raster;
         let f = |v: f32| Some(Float(vec![v as f64]));
         let fv = |v: &[f32]| Float(v.iter().map(|&x| x as f64).collect());
         let nv = |v: &[f32]| Norm(v.iter().map(|&x| x as f64).collect());
@@ -56,7 +56,7 @@ impl Context {
             GL_CURRENT_RASTER_POSITION_VALID => Bool(vec![r.valid]),
             GL_CURRENT_RASTER_COLOR => nv(&r.color),
             GL_CURRENT_RASTER_SECONDARY_COLOR => nv(&r.secondary),
-            GL_CURRENT_RASTER_TEXTURE_COORDS => fv(&r.texcoord[self.state.texture.active]),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => fv(&r.texcoord[self.state.get().texture.active]),
             GL_CURRENT_RASTER_DISTANCE => return f(r.distance),
             GL_CURRENT_RASTER_INDEX => return f(r.index),
             GL_ZOOM_X => return f(p.zoom[0]),

@@ -46,7 +46,7 @@ impl Context {
     pub fn raster_pos(&mut self, obj: [f32; 4]) {
         // It reads the current values, which synchronizes glMaterial as in Mesa.
         self.sync_material();
-        let st = &self.state;
+        let st = self.state.get();
         let o = Vec4::from_array(obj);
         let mv = *self.modelview.top();
         let eye = mv * o;
@@ -61,7 +61,7 @@ impl Context {
             }
         });
         if !(inside && user_ok) {
-            self.state.current.raster.valid = false;
+            self.current_mut().raster.valid = false;
             return;
         }
         let [vx, vy, vw, vh] = st.view.rect;
@@ -104,7 +104,7 @@ impl Context {
             let e = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
             e.length()
         };
-        self.state.current.raster = RasterPos {
+        self.current_mut().raster = RasterPos {
             pos: [x, y, z, clip.w],
             valid: true,
             color,
@@ -120,11 +120,11 @@ impl Context {
     /// glWindowPos (GL 1.4): window x and y as given, z mapped into the depth range; the
     /// current color, secondary color and texture coordinates unchanged; always valid.
     pub fn window_pos(&mut self, x: f32, y: f32, z: f32) {
-        let st = &self.state;
+        let st = self.state.get();
         let [n, f] = st.view.depth_range;
         let zw = (n + z.clamp(0.0, 1.0) as f64 * (f - n)) as f32;
         let distance = if st.fog.coord_src == GL_FOG_COORDINATE { st.current.fog_coord } else { 0.0 };
-        self.state.current.raster = RasterPos {
+        self.current_mut().raster = RasterPos {
             pos: [x, y, zw, 1.0],
             valid: true,
             color: clamp01(st.current.color),

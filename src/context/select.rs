@@ -367,7 +367,7 @@ impl Context {
 
     /// The vertex stage of selection and feedback (see the module documentation).
     pub(crate) fn feedback_batch(&mut self, mode: GLenum, elements: Option<&[u32]>) {
-        let st = &self.state;
+        let st = self.state.get();
         let ty = self.render.feedback_type;
         let feedback = self.render.mode == GL_FEEDBACK;
         let colors = feedback && matches!(ty, GL_3D_COLOR | GL_3D_COLOR_TEXTURE | GL_4D_COLOR_TEXTURE);
@@ -398,7 +398,7 @@ impl Context {
         };
         let caps = st.caps;
         let material_runs = std::mem::take(&mut self.material_runs);
-        let st = &self.state;
+        let st = self.state.get();
         let light = (colors && caps.get(GL_LIGHTING)).then(|| {
             let lights = [GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7];
             let (lighting, color_material) = self.draw_lighting(self.material_track.varying);

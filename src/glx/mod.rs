@@ -329,9 +329,9 @@ pub(crate) fn create_context(
         // GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK in a double-buffered context
         // (4.2.1, 4.3.2).
         // SAFETY: just created, current nowhere.
-        let st = unsafe { &mut (*h).ctx.state };
-        st.color.draw_buffer = GL_BACK;
-        st.read_buffer = GL_BACK;
+        let ctx = unsafe { &mut (*h).ctx };
+        ctx.color_mut().draw_buffer = GL_BACK;
+        *ctx.read_buffer_mut() = GL_BACK;
     }
     let c = Box::into_raw(Box::new(GlxContext { handle: h, config, render_type, state: Mutex::default() }));
     lock(&CONTEXTS).push(c as usize);
@@ -824,10 +824,9 @@ pub(crate) fn copy_context(src: GLXContext, dst: GLXContext, mask: GLbitfield) -
     // SAFETY: src is current nowhere or in this thread (not in use during this call), dst
     // is current nowhere and its lock is held; they are distinct.
     unsafe {
-        let saved = (*s.handle).ctx.state.clone();
+        let saved = (*s.handle).ctx.state().clone();
         let dc = &mut (*d.handle).ctx;
-        crate::context::attrib::restore(&mut dc.state, &saved, mask);
-        dc.invalidate();
+        dc.copy_groups(&saved, mask);
     }
     Ok(())
 }
