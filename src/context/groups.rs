@@ -307,10 +307,12 @@ pub struct Tracked {
 }
 
 impl Tracked {
+    #[inline]
     pub fn get(&self) -> &State {
         &self.state
     }
 
+    #[inline]
     pub(super) fn raw_mut(&mut self) -> &mut State {
         &mut self.state
     }

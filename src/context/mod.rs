@@ -259,6 +259,7 @@ impl Context {
     }
 
     /// The GL state, for reading; it changes only through the group accessors below.
+    #[inline]
     pub fn state(&self) -> &State {
         self.state.get()
     }
@@ -266,6 +267,7 @@ impl Context {
     /// A change to the groups `bits`: what is derived from them is made again before the
     /// next draw (the fragment snapshot, for the groups in `groups::SNAPSHOT`). The group
     /// accessors call it, so no setter can forget it.
+    #[inline]
     fn changed(&mut self, bits: Dirty) {
         if bits & groups::SNAPSHOT != 0 {
             self.invalidate();
@@ -274,6 +276,7 @@ impl Context {
 
     /// GL_LIGHTING_BIT's material parameters, which change between vertices (glMaterial,
     /// color material): the fragment snapshot does not depend on them.
+    #[inline]
     pub fn material_mut(&mut self) -> &mut [crate::vertex::lighting::state::Material; 2] {
         self.changed(groups::MATERIAL);
         &mut self.state.raw_mut().lighting.material
@@ -1197,6 +1200,7 @@ macro_rules! group_accessors {
         impl Context {
             $(
                 $(#[$m])*
+                #[inline]
                 pub fn $name(&mut self) -> &mut $t {
                     self.changed(groups::$bit);
                     &mut self.state.raw_mut().$field
