@@ -356,3 +356,26 @@ fn s3tc() {
 fn texture_srgb() {
     api_program("texture_srgb");
 }
+
+/// SOFTGL_DEBUG=1: each GL error printed once per error and entry point, naming both
+/// (tests/c/debug_errors.c: glEnable(bad) twice, glTexParameteri(bad), glBegin in glBegin);
+/// without it, nothing is printed.
+#[test]
+fn debug_prints_gl_errors() {
+    let src = common::repo_root().join("tests/c/debug_errors.c");
+    let exe = api_dir().join("debug_errors");
+    common::cc_softgl(std::slice::from_ref(&src), &exe, &["-lm"]);
+    let out = Command::new(&exe).env("SOFTGL_DEBUG", "1").output().expect("run debug_errors");
+    let err = String::from_utf8_lossy(&out.stderr);
+    print!("{err}");
+    assert!(out.status.success());
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("softgl: GL_")).collect();
+    let want =
+        ["GL_INVALID_ENUM in glEnable ", "GL_INVALID_ENUM in glTexParameteri ", "GL_INVALID_OPERATION in glBegin "];
+    for w in want {
+        assert_eq!(lines.iter().filter(|l| l.contains(w)).count(), 1, "{w:?} once in {lines:?}");
+    }
+    assert_eq!(lines.len(), want.len(), "{lines:?}");
+    let quiet = Command::new(&exe).output().expect("run debug_errors");
+    assert!(quiet.stderr.is_empty(), "nothing without SOFTGL_DEBUG: {}", String::from_utf8_lossy(&quiet.stderr));
+}

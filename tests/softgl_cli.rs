@@ -8,13 +8,19 @@ use std::path::Path;
 use std::process::Command;
 
 fn softgl(args: &[&str]) -> (bool, String, String) {
+    let (code, out, err) = softgl_status(args);
+    (code == Some(0), out, err)
+}
+
+/// Exit code (None for a signal), stdout, stderr.
+fn softgl_status(args: &[&str]) -> (Option<i32>, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_softgl"))
         .args(args)
         .env("SOFTGL_LIBDIR", softgl_lib_dir())
         .output()
         .expect("run softgl");
     (
-        out.status.success(),
+        out.status.code(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
@@ -90,5 +96,170 @@ fn clear_errors() {
     if try_cc(&[src], &exe, &[]) {
         let (ok, _, err) = softgl(&["run", "--out", dir.to_str().unwrap(), "--", exe.to_str().unwrap()]);
         assert!(!ok && err.contains("signal 11"), "crash: {err}");
+    }
+}
+
+/// --help, -h, help and SUBCOMMAND --help print the whole help on stdout and exit 0;
+/// --version prints the version; no arguments, an unknown subcommand or option exit 2.
+#[test]
+fn help_version_and_usage_errors() {
+    for args in [&["--help"][..], &["-h"], &["help"], &["run", "--help"], &["compare", "-h"]] {
+        let (code, out, err) = softgl_status(args);
+        assert_eq!(code, Some(0), "{args:?}: {err}");
+        for want in [
+            "USAGE",
+            "--out DIR",
+            "--frames N",
+            "--input SCRIPT",
+            "--every-frame",
+            "--softpipe",
+            "--within N",
+            "--json FILE",
+            "--tsv FILE",
+            "--max-diff N",
+            "--min-psnr DB",
+            "--min-within PCT",
+            "--reference DIR",
+            "--save-reference DIR",
+            "EXIT STATUS",
+            "INPUT SCRIPT",
+            "mouse:BUTTON:STATE:X:Y",
+            "ENVIRONMENT",
+            "SOFTGL_THREADS",
+            "SOFTGL_LIBDIR",
+            "EXAMPLES",
+        ] {
+            assert!(out.contains(want), "{args:?}: help lacks {want:?}");
+        }
+    }
+    let (code, out, _) = softgl_status(&["--version"]);
+    assert_eq!(code, Some(0));
+    assert_eq!(out.trim(), format!("softgl {}", env!("CARGO_PKG_VERSION")));
+    for (args, want) in [
+        (&[][..], "usage"),
+        (&["frobnicate"], "unknown subcommand"),
+        (&["run", "--frobnicate", "--", "x"], "unknown option --frobnicate"),
+        (&["compare", "--max-diff", "lots", "--", "x"], "--max-diff needs a number"),
+    ] {
+        let (code, _, err) = softgl_status(args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+}
+
+/// `softgl compare --reference` against stored images (softgl's own frame, then the same
+/// frame with a 3x3 block changed by 50): the JSON figures, and the exit status of each
+/// threshold both ways. Stale files of an earlier run in --out are removed.
+#[test]
+fn compare_thresholds_json_and_reference() {
+    let dir = out_dir("softgl_cli_compare");
+    let src = repo_root().join("tests/glut/spin_scene.c");
+    let exe = dir.join("spin_scene");
+    if !try_cc(&[src], &exe, &["-lglut", "-lGL", "-lm"]) {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "cannot link against the system libglut/libGL");
+        eprintln!("SKIP: no system libglut/libGL to link against");
+        return;
+    }
+    let (exe, out, refd) = (exe.to_str().unwrap(), dir.join("out"), dir.join("ref"));
+    let o = out.to_str().unwrap();
+    std::fs::create_dir_all(&out).unwrap();
+    let stale = out.join("diff-llvmpipe-0007.png");
+    std::fs::write(&stale, b"stale").unwrap();
+    let (ok, _, err) = softgl(&["run", "--out", o, "--", exe]);
+    assert!(ok, "{err}");
+    assert!(!stale.exists(), "a file of an earlier run is removed");
+    std::fs::create_dir_all(&refd).unwrap();
+    std::fs::copy(out.join("softgl-last.png"), refd.join("last.png")).unwrap();
+    let r = refd.to_str().unwrap();
+
+    // Equal images.
+    let (code, json, err) =
+        softgl_status(&["compare", "--reference", r, "--json", "-", "--max-diff", "0", "--out", o, "--", exe]);
+    assert_eq!(code, Some(0), "{err}");
+    print!("{json}");
+    for want in [
+        "\"frame\": \"last\"",
+        "\"against\": \"reference\"",
+        "\"exact_pct\": 100.0000",
+        "\"max_diff\": 0",
+        "\"psnr\": null",
+        "\"pass\": true",
+    ] {
+        assert!(json.contains(want), "JSON lacks {want}");
+    }
+    assert!(json.trim_start().starts_with('{') && json.trim_end().ends_with('}'), "only JSON on stdout");
+
+    // A 3x3 block 50 brighter in the reference.
+    let mut img = image::open(refd.join("last.png")).unwrap().to_rgba8();
+    for y in 10..13 {
+        for x in 20..23 {
+            let p = img.get_pixel_mut(x, y);
+            p[0] = if p[0] < 128 { p[0] + 50 } else { p[0] - 50 };
+        }
+    }
+    img.save(refd.join("last.png")).unwrap();
+    let n = (img.width() * img.height()) as f64;
+    // RMSE over the RGB values: nine values of 50 among 3n.
+    let rmse = (9.0 * 2500.0 / (3.0 * n)).sqrt();
+    let psnr = 20.0 * (255.0 / rmse).log10();
+    let within = 100.0 * (n - 9.0) / n;
+    println!("expected: max diff 50, RMSE {rmse:.4}, PSNR {psnr:.3}, within {within:.4}%");
+    let (code, json, err) =
+        softgl_status(&["compare", "--reference", r, "--json", "-", "--max-diff", "2", "--out", o, "--", exe]);
+    print!("{json}");
+    assert_eq!(code, Some(1), "max diff 50 > 2 fails: {err}");
+    assert!(err.contains("threshold failed: frame last vs reference: max diff 50 > 2"), "{err}");
+    for want in [
+        "\"max_diff\": 50".to_string(),
+        format!("\"rmse\": {rmse:.4}"),
+        format!("\"psnr\": {psnr:.3}"),
+        format!("\"within_pct\": {within:.4}"),
+        "\"over\": 9".to_string(),
+        "\"pass\": false".to_string(),
+    ] {
+        assert!(json.contains(&want), "JSON lacks {want}");
+    }
+    let cases: [(&[&str], Option<i32>); 7] = [
+        (&["--max-diff", "50"], Some(0)),
+        (&["--min-psnr", &format!("{:.1}", psnr - 0.1)], Some(0)),
+        (&["--min-psnr", &format!("{:.1}", psnr + 0.1)], Some(1)),
+        (&["--min-within", "99.9"], Some(0)),
+        (&["--min-within", "100"], Some(1)),
+        (&["--within", "50", "--min-within", "100"], Some(0)),
+        (&["--within", "49", "--min-within", "100"], Some(1)),
+    ];
+    for (extra, want) in cases {
+        let mut args = vec!["compare", "--reference", r, "--out", o];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--", exe]);
+        let (code, _, err) = softgl_status(&args);
+        assert_eq!(code, want, "{extra:?}: {err}");
+    }
+    let tsv_path = out.join("figures.tsv");
+    let (code, _, err) =
+        softgl_status(&["compare", "--reference", r, "--tsv", tsv_path.to_str().unwrap(), "--out", o, "--", exe]);
+    assert_eq!(code, Some(0), "{err}");
+    let tsv = std::fs::read_to_string(&tsv_path).unwrap();
+    let rows: Vec<Vec<&str>> = tsv.lines().map(|l| l.split('\t').collect()).collect();
+    assert_eq!(rows[0], ["frame", "against", "pixels", "exact_pct", "within_pct", "max_diff", "rmse", "psnr", "over"]);
+    assert_eq!((rows[1][0], rows[1][1], rows[1][5], rows[1][8]), ("last", "reference", "50", "9"));
+    // The difference image marks exactly the changed block in red.
+    let diff = image::open(out.join("diff-reference-last.png")).unwrap().to_rgba8();
+    let red = diff.pixels().filter(|p| p.0 == [255, 0, 0, 255]).count();
+    assert_eq!(red, 9, "red pixels in the difference image");
+
+    // A missing reference frame is an error (exit 2).
+    let (code, _, err) = softgl_status(&["compare", "--reference", dir.to_str().unwrap(), "--out", o, "--", exe]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no reference image"), "{err}");
+
+    // --save-reference stores Mesa's frames.
+    if mesa_osmesa().is_some() {
+        let saved = dir.join("saved");
+        let _ = std::fs::remove_dir_all(&saved);
+        let (code, _, err) =
+            softgl_status(&["compare", "--save-reference", saved.to_str().unwrap(), "--out", o, "--", exe]);
+        assert_eq!(code, Some(0), "{err}");
+        assert!(saved.join("last.png").is_file(), "Mesa's frame saved");
     }
 }

@@ -3,5 +3,6 @@
 //! the pipeline (tools/check_layers.py).
 
 pub mod cpu;
+pub mod debug;
 pub mod geom;
 pub mod limits;

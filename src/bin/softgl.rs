@@ -1,14 +1,6 @@
-//! `softgl`: run legacy GL programs on softgl and compare them with Mesa.
-//!
-//! ```text
-//! softgl run [OPTIONS] -- PROGRAM [ARGS]      run on softgl, frames as PNG
-//! softgl compare [OPTIONS] -- PROGRAM [ARGS]  run on softgl and on Mesa's OSMesa, compare
-//! softgl info                                 version, entry points, drop-in directory
-//!
-//! OPTIONS: --out DIR (default softgl-out), --frames N (GLUT loop iterations, default 100),
-//!          --input SCRIPT (SOFTGL_GLUT_INPUT), --every-frame (one PNG per swap, default the
-//!          last frame only), --softpipe (compare also with Mesa's softpipe)
-//! ```
+//! `softgl`: run legacy GL programs on softgl and compare them with Mesa: `softgl --help`
+//! (`HELP` below) lists the subcommands, options, exit status, input grammar and
+//! environment.
 //!
 //! Programs are dynamically linked GLUT/OSMesa/libGL programs (built against the system
 //! headers and libraries, or against softgl's): they run with a drop-in directory (made in
@@ -21,7 +13,95 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 use std::time::Instant;
 
-const USAGE: &str = "usage: softgl run|compare [--out DIR] [--frames N] [--input SCRIPT] [--every-frame] [--softpipe] -- PROGRAM [ARGS]\n       softgl info";
+const USAGE: &str = "usage: softgl run|compare [OPTIONS] -- PROGRAM [ARGS]\n       softgl info | --help | --version\n(softgl --help for the options)";
+
+/// `softgl --help`.
+const HELP: &str = concat!(
+    "softgl ",
+    env!("CARGO_PKG_VERSION"),
+    r#": run legacy OpenGL programs on softgl and compare them with Mesa.
+
+USAGE
+  softgl run     [OPTIONS] -- PROGRAM [ARGS]   run on softgl, save frames as PNG
+  softgl compare [OPTIONS] -- PROGRAM [ARGS]   run on softgl and on Mesa's OSMesa (or
+                                              against stored images), compare the frames
+  softgl info                                  version, entry points, drop-in directory
+  softgl help | --help | -h                    this text;  softgl SUBCOMMAND --help
+  softgl --version | -V                        the version
+
+PROGRAM is a dynamically linked GLUT or libGL program (built against the system headers
+and libraries, or against softgl's). It runs with a drop-in directory first in
+LD_LIBRARY_PATH, so libGL.so.1, libOSMesa.so.8 and libglut.so.3 resolve to softgl and its
+headless GLUT; for Mesa they resolve to Mesa's libOSMesa with the same headless GLUT, so
+both runs see identical input. Frames are captured at glutSwapBuffers.
+
+OPTIONS (run and compare)
+  --out DIR          output directory (default softgl-out); files of an earlier run there
+                     (frames, differences, reports) are removed first
+  --frames N         GLUT main-loop iterations before the program is ended (default 100)
+  --input SCRIPT     scripted input (SOFTGL_GLUT_INPUT, grammar below)
+  --every-frame      one PNG per swap (default: the last frame only)
+
+OPTIONS (compare)
+  --softpipe         compare with Mesa's softpipe too
+  --within N         the tolerance of "% within" and of "pixels over" (default 1)
+  --json FILE        write the figures as JSON (FILE "-": standard output)
+  --tsv FILE         write the figures as tab-separated values (FILE "-": standard output)
+  --max-diff N       fail if a frame's largest channel difference exceeds N
+  --min-psnr DB      fail if a frame's PSNR is below DB
+  --min-within PCT   fail if fewer than PCT % of a frame's pixels are within +-N
+  --reference DIR    compare against DIR/<frame>.png (e.g. DIR/last.png) instead of Mesa
+  --save-reference DIR
+                     save Mesa llvmpipe's frames as DIR/<frame>.png for later --reference
+
+Figures per frame and against each reference: % exact, % within +-N, max diff (largest
+difference of a red, green or blue value, 0-255), RMSE (over the RGB values), PSNR in dB
+(inf for equal images; null in JSON), pixels over N. side-<ref>-<frame>.png shows softgl | reference |
+difference (differing pixels red over a faded copy of softgl's image, as ImageMagick's
+compare draws it); report.md has the table.
+
+EXIT STATUS
+  0  success (compare: every frame meets every threshold given)
+  1  compare: a threshold failed (the failures are printed)
+  2  usage error, or the program could not be run or compared
+
+INPUT SCRIPT
+  FRAME:EVENT items separated by ';' or newlines, delivered at the start of that main-loop
+  iteration to the first window. EVENT is one of
+    key:C                  a character, a decimal code, or esc/space/enter/tab/backspace/delete
+    special:NAME           F1..F12, LEFT, UP, RIGHT, DOWN, PAGE_UP, PAGE_DOWN, HOME, END, INSERT
+    mouse:BUTTON:STATE:X:Y BUTTON left/middle/right or a number, STATE down/up
+    click:BUTTON:X:Y       down then up
+    motion:X:Y             drag;   passive:X:Y  move without a button
+    wheel:DIR:X:Y          reshape:W:H          menu:BUTTON:VALUE (the item of that value)
+  Prefix key, special and mouse events with shift+, ctrl+ or alt+ for glutGetModifiers.
+  Example: --input '3:key:w; 10:click:left:20:30; 12:reshape:320:240'
+
+ENVIRONMENT
+  SOFTGL_LIBDIR          directory of libsoftgl.so and libglut.so (default: beside softgl)
+  SOFTGL_THREADS         raster threads (default: one per CPU)
+  SOFTGL_NO_SIMD=1       no AVX2 paths (the scalar code)
+  SOFTGL_DEBUG=1         print GL errors and caught panics as they happen
+  SOFTGL_DEFAULT_HINT    fastest|nicest: the initial value of every glHint target
+  SOFTGL_GLUT_FRAMES, SOFTGL_GLUT_FRAME_MS, SOFTGL_GLUT_INPUT, SOFTGL_GLUT_OUTPUT
+                         the headless GLUT's loop length, virtual frame time (default 16),
+                         input script and frame file pattern (what run and compare set)
+  SOFTGL_LIBX11          the libX11 GLX loads (default libX11.so.6)
+  docs/USAGE.md has the full list.
+
+EXAMPLES
+  softgl run --every-frame -- ./gears
+  softgl compare --json - --max-diff 2 -- ./lesson05
+  softgl compare --save-reference ref -- ./prog && softgl compare --reference ref -- ./prog
+"#
+);
+
+/// What `compare` measures against and how it decides.
+struct Thresholds {
+    max_diff: Option<u8>,
+    min_psnr: Option<f64>,
+    min_within: Option<f64>,
+}
 
 struct Options {
     out: PathBuf,
@@ -29,6 +109,12 @@ struct Options {
     input: Option<String>,
     every_frame: bool,
     softpipe: bool,
+    within: u8,
+    json: Option<String>,
+    tsv: Option<String>,
+    limits: Thresholds,
+    reference: Option<PathBuf>,
+    save_reference: Option<PathBuf>,
     program: Vec<String>,
 }
 
@@ -39,8 +125,17 @@ fn parse(args: &[String]) -> Result<Options, String> {
         input: None,
         every_frame: false,
         softpipe: false,
+        within: 1,
+        json: None,
+        tsv: None,
+        limits: Thresholds { max_diff: None, min_psnr: None, min_within: None },
+        reference: None,
+        save_reference: None,
         program: Vec::new(),
     };
+    fn num<T: std::str::FromStr>(opt: &str, v: String) -> Result<T, String> {
+        v.parse().map_err(|_| format!("{opt} needs a number, not {v:?}"))
+    }
     let mut i = 0;
     while i < args.len() {
         let a = args[i].as_str();
@@ -50,10 +145,18 @@ fn parse(args: &[String]) -> Result<Options, String> {
         };
         match a {
             "--out" => o.out = PathBuf::from(value()?),
-            "--frames" => o.frames = value()?.parse().map_err(|_| "--frames needs a number".to_string())?,
+            "--frames" => o.frames = num(a, value()?)?,
             "--input" => o.input = Some(value()?),
             "--every-frame" => o.every_frame = true,
             "--softpipe" => o.softpipe = true,
+            "--within" => o.within = num(a, value()?)?,
+            "--json" => o.json = Some(value()?),
+            "--tsv" => o.tsv = Some(value()?),
+            "--max-diff" => o.limits.max_diff = Some(num(a, value()?)?),
+            "--min-psnr" => o.limits.min_psnr = Some(num(a, value()?)?),
+            "--min-within" => o.limits.min_within = Some(num(a, value()?)?),
+            "--reference" => o.reference = Some(PathBuf::from(value()?)),
+            "--save-reference" => o.save_reference = Some(PathBuf::from(value()?)),
             "--" => {
                 o.program = args[i + 1..].to_vec();
                 break;
@@ -168,6 +271,10 @@ fn run_with(
     for (k, v) in env {
         cmd.env(k, v);
     }
+    if o.json.as_deref() == Some("-") || o.tsv.as_deref() == Some("-") {
+        // Standard output carries the figures: the program's own output goes to stderr.
+        cmd.stdout(std::io::stderr());
+    }
     let t = Instant::now();
     let status = cmd.status().map_err(|e| format!("{}: cannot start: {e}", exe.display()))?;
     let seconds = t.elapsed().as_secs_f64();
@@ -255,17 +362,86 @@ fn load(p: &Path) -> Result<image::RgbaImage, String> {
     Ok(image::open(p).map_err(|e| format!("{}: {e}", p.display()))?.to_rgba8())
 }
 
+/// The figures of one comparison (RGB; alpha is not compared).
+#[derive(Clone, Copy, Default)]
 struct Diff {
-    exact: f64,
-    within1: f64,
+    pixels: u64,
+    exact: u64,
+    /// Pixels whose every channel is within +-`within`.
+    within: u64,
     max: u8,
+    /// Sum of squared channel differences.
+    sq: f64,
 }
 
-/// Compare RGB; write a difference image (|a - b| scaled by 8, saturated) and a side-by-side
-/// image (a | b | difference).
+impl Diff {
+    fn add(&mut self, d: &Diff) {
+        self.pixels += d.pixels;
+        self.exact += d.exact;
+        self.within += d.within;
+        self.max = self.max.max(d.max);
+        self.sq += d.sq;
+    }
+
+    fn pct(&self, n: u64) -> f64 {
+        100.0 * n as f64 / self.pixels.max(1) as f64
+    }
+
+    fn rmse(&self) -> f64 {
+        (self.sq / (3 * self.pixels.max(1)) as f64).sqrt()
+    }
+
+    /// PSNR in dB for 8-bit values; infinite for equal images.
+    fn psnr(&self) -> f64 {
+        let r = self.rmse();
+        if r == 0.0 {
+            f64::INFINITY
+        } else {
+            20.0 * (255.0 / r).log10()
+        }
+    }
+
+    fn over(&self) -> u64 {
+        self.pixels - self.within
+    }
+
+    /// The thresholds this comparison fails, as sentences.
+    fn failures(&self, t: &Thresholds, within: u8) -> Vec<String> {
+        let mut f = Vec::new();
+        if let Some(m) = t.max_diff.filter(|&m| self.max > m) {
+            f.push(format!("max diff {} > {m}", self.max));
+        }
+        if let Some(m) = t.min_psnr.filter(|&m| self.psnr() < m) {
+            f.push(format!("PSNR {:.2} dB < {m}", self.psnr()));
+        }
+        if let Some(m) = t.min_within.filter(|&m| self.pct(self.within) < m) {
+            f.push(format!("{:.3}% within +-{within} < {m}%", self.pct(self.within)));
+        }
+        f
+    }
+
+    fn json(&self) -> String {
+        let psnr = self.psnr();
+        format!(
+            "\"pixels\": {}, \"exact_pct\": {:.4}, \"within_pct\": {:.4}, \"max_diff\": {}, \"rmse\": {:.4}, \"psnr\": {}, \"over\": {}",
+            self.pixels,
+            self.pct(self.exact),
+            self.pct(self.within),
+            self.max,
+            self.rmse(),
+            if psnr.is_finite() { format!("{psnr:.3}") } else { "null".into() },
+            self.over()
+        )
+    }
+}
+
+/// Compare RGB of `a` (softgl) with `b` (the reference); write the ImageMagick-style
+/// difference image (pixels over +-`within` red, the others a faded copy of `a`) and the
+/// side-by-side image (a | b | difference).
 fn compare_images(
     a: &image::RgbaImage,
     b: &image::RgbaImage,
+    within: u8,
     diff_png: &Path,
     side_png: &Path,
 ) -> Result<Diff, String> {
@@ -274,15 +450,23 @@ fn compare_images(
     }
     let (w, h) = a.dimensions();
     let mut diff = image::RgbaImage::new(w, h);
-    let (mut exact, mut within1, mut max) = (0usize, 0usize, 0u8);
+    let mut r = Diff { pixels: w as u64 * h as u64, ..Diff::default() };
     for (x, y, pa) in a.enumerate_pixels() {
         let pb = b.get_pixel(x, y);
-        let d = (0..3).map(|c| pa[c].abs_diff(pb[c])).max().unwrap_or(0);
-        exact += (d == 0) as usize;
-        within1 += (d <= 1) as usize;
-        max = max.max(d);
-        let v = d.saturating_mul(8);
-        diff.put_pixel(x, y, image::Rgba([v, v, v, 255]));
+        let ds = [0, 1, 2].map(|c| pa[c].abs_diff(pb[c]));
+        let d = ds.into_iter().max().unwrap_or(0);
+        r.exact += (d == 0) as u64;
+        r.within += (d <= within) as u64;
+        r.max = r.max.max(d);
+        r.sq += ds.iter().map(|&v| (v as f64) * (v as f64)).sum::<f64>();
+        // As ImageMagick's compare: the highlight colour over a faded (80% white) image.
+        let px = if d > within {
+            [255, 0, 0, 255]
+        } else {
+            let fade = |v: u8| 204 + v / 5;
+            [fade(pa[0]), fade(pa[1]), fade(pa[2]), 255]
+        };
+        diff.put_pixel(x, y, image::Rgba(px));
     }
     let mut side = image::RgbaImage::new(w * 3, h);
     for (x, y, p) in a.enumerate_pixels() {
@@ -292,57 +476,206 @@ fn compare_images(
     }
     diff.save(diff_png).map_err(|e| e.to_string())?;
     side.save(side_png).map_err(|e| e.to_string())?;
-    let n = (w * h).max(1) as f64;
-    Ok(Diff { exact: 100.0 * exact as f64 / n, within1: 100.0 * within1 as f64 / n, max })
+    Ok(r)
 }
 
-fn cmd_compare(o: &Options) -> Result<(), String> {
+/// Remove what an earlier run wrote into `out` (frames, differences, reports), so the
+/// directory shows this run only; other files are left alone.
+fn clean_out(out: &Path) -> Result<(), String> {
+    let Ok(entries) = std::fs::read_dir(out) else { return Ok(()) };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let ours = ["softgl-", "llvmpipe-", "softpipe-", "reference-", "diff-", "side-"]
+            .iter()
+            .any(|p| name.starts_with(p) && name.ends_with(".png"))
+            || matches!(name.as_str(), "report.md" | "report.json" | "report.tsv");
+        if ours {
+            std::fs::remove_file(e.path()).map_err(|e| format!("{}: {e}", out.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// A frame's name: `last` or its number, from `prefix-NAME.png`.
+fn frame_stem(p: &Path) -> String {
+    let s = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    s.split_once('-').map(|(_, r)| r.to_string()).unwrap_or(s)
+}
+
+/// JSON string literal.
+fn jstr(s: &str) -> String {
+    let mut o = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => o += "\\\"",
+            '\\' => o += "\\\\",
+            c if (c as u32) < 0x20 => o += &format!("\\u{:04x}", c as u32),
+            c => o.push(c),
+        }
+    }
+    o + "\""
+}
+
+fn write_output(dest: &str, text: &str, default: &Path) -> Result<(), String> {
+    if dest == "-" {
+        print!("{text}");
+        Ok(())
+    } else {
+        let p = if dest.is_empty() { default.to_path_buf() } else { PathBuf::from(dest) };
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))
+    }
+}
+
+/// Compare; Ok(true) when every frame meets every threshold.
+fn cmd_compare(o: &Options) -> Result<bool, String> {
+    clean_out(&o.out)?;
     let exe = prepare(o)?;
     let soft = run_with(o, &exe, &softgl_dropin(&o.out)?, &[], &o.out, "softgl")?;
-    let mesa_dir = mesa_dropin(&o.out)?;
-    let mut refs =
-        vec![("llvmpipe", run_with(o, &exe, &mesa_dir, &[("GALLIUM_DRIVER", "llvmpipe")], &o.out, "llvmpipe")?)];
-    if o.softpipe {
-        refs.push(("softpipe", run_with(o, &exe, &mesa_dir, &[("GALLIUM_DRIVER", "softpipe")], &o.out, "softpipe")?));
-    }
-    let mut report = format!("# softgl compare: {}\n\nsoftgl ran in {:.2} s", o.program.join(" "), soft.seconds);
-    for (name, r) in &refs {
-        report += &format!(", Mesa {name} in {:.2} s", r.seconds);
-    }
-    report += ".\n\n| frame | against | % exact | % within +-1 | max diff | side by side (softgl, Mesa, difference x8) |\n|---|---|---:|---:|---:|---|\n";
-    println!("softgl: {} frame(s) in {:.2} s", soft.frames.len(), soft.seconds);
-    let mut worst = 0u8;
-    for (name, r) in &refs {
-        println!("Mesa {name}: {} frame(s) in {:.2} s", r.frames.len(), r.seconds);
-        if r.frames.len() != soft.frames.len() {
-            println!("warning: softgl wrote {} frame(s), Mesa {name} {}", soft.frames.len(), r.frames.len());
+    // The references: stored images, or Mesa run now.
+    let mut refs: Vec<(&str, Option<f64>, Vec<PathBuf>)> = Vec::new();
+    if let Some(dir) = &o.reference {
+        let frames = soft
+            .frames
+            .iter()
+            .map(|f| {
+                let p = dir.join(format!("{}.png", frame_stem(f)));
+                if p.is_file() {
+                    Ok(p)
+                } else {
+                    Err(format!("{}: no reference image for frame {}", p.display(), frame_stem(f)))
+                }
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        refs.push(("reference", None, frames));
+    } else {
+        let mesa_dir = mesa_dropin(&o.out)?;
+        let r = run_with(o, &exe, &mesa_dir, &[("GALLIUM_DRIVER", "llvmpipe")], &o.out, "llvmpipe")?;
+        refs.push(("llvmpipe", Some(r.seconds), r.frames));
+        if o.softpipe {
+            let r = run_with(o, &exe, &mesa_dir, &[("GALLIUM_DRIVER", "softpipe")], &o.out, "softpipe")?;
+            refs.push(("softpipe", Some(r.seconds), r.frames));
         }
-        for (fs, fm) in soft.frames.iter().zip(&r.frames) {
-            let stem = fs.file_stem().map(|s| s.to_string_lossy().replace("softgl-", "")).unwrap_or_default();
+    }
+    if let Some(dir) = &o.save_reference {
+        let (_, _, frames) = refs
+            .iter()
+            .find(|r| r.0 == "llvmpipe")
+            .ok_or("--save-reference needs a Mesa run (not with --reference)")?;
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for f in frames {
+            let to = dir.join(format!("{}.png", frame_stem(f)));
+            std::fs::copy(f, &to).map_err(|e| format!("{}: {e}", to.display()))?;
+        }
+        println!("saved {} reference frame(s) in {}", frames.len(), dir.display());
+    }
+    let n = o.within;
+    let mut report = format!("# softgl compare: {}\n\nsoftgl ran in {:.2} s", o.program.join(" "), soft.seconds);
+    for (name, secs, _) in &refs {
+        if let Some(t) = secs {
+            report += &format!(", Mesa {name} in {t:.2} s");
+        }
+    }
+    report += &format!(
+        ".\n\n| frame | against | % exact | % within +-{n} | max diff | RMSE | PSNR (dB) | pixels over {n} | side by side (softgl, reference, difference) |\n|---|---|---:|---:|---:|---:|---:|---:|---|\n"
+    );
+    let mut tsv = "frame\tagainst\tpixels\texact_pct\twithin_pct\tmax_diff\trmse\tpsnr\tover\n".to_string();
+    let mut jframes = Vec::new();
+    let mut total = Diff::default();
+    let mut failures = Vec::new();
+    let quiet = o.json.as_deref() == Some("-") || o.tsv.as_deref() == Some("-");
+    let say = |s: String| {
+        if quiet {
+            eprintln!("{s}");
+        } else {
+            println!("{s}");
+        }
+    };
+    say(format!("softgl: {} frame(s) in {:.2} s", soft.frames.len(), soft.seconds));
+    for (name, secs, frames) in &refs {
+        match secs {
+            Some(t) => say(format!("Mesa {name}: {} frame(s) in {t:.2} s", frames.len())),
+            None => say(format!(
+                "{name}: {} frame(s) from {}",
+                frames.len(),
+                o.reference.as_ref().expect("reference").display()
+            )),
+        }
+        if frames.len() != soft.frames.len() {
+            say(format!("warning: softgl wrote {} frame(s), {name} {}", soft.frames.len(), frames.len()));
+        }
+        for (fs, fm) in soft.frames.iter().zip(frames) {
+            let stem = frame_stem(fs);
             let diff_png = o.out.join(format!("diff-{name}-{stem}.png"));
             let side_png = o.out.join(format!("side-{name}-{stem}.png"));
-            let d = compare_images(&load(fs)?, &load(fm)?, &diff_png, &side_png)?;
-            worst = worst.max(d.max);
-            println!(
-                "frame {stem} vs {name}: {:.3}% exact, {:.3}% within +-1, max diff {} ({})",
-                d.exact,
-                d.within1,
+            let d = compare_images(&load(fs)?, &load(fm)?, n, &diff_png, &side_png)?;
+            total.add(&d);
+            say(format!(
+                "frame {stem} vs {name}: {:.3}% exact, {:.3}% within +-{n}, max diff {}, RMSE {:.3}, PSNR {:.2} dB, {} pixel(s) over {n} ({})",
+                d.pct(d.exact),
+                d.pct(d.within),
                 d.max,
+                d.rmse(),
+                d.psnr(),
+                d.over(),
                 side_png.display()
-            );
+            ));
             report += &format!(
-                "| {stem} | {name} | {:.3} | {:.3} | {} | ![]({}) |\n",
-                d.exact,
-                d.within1,
+                "| {stem} | {name} | {:.3} | {:.3} | {} | {:.3} | {:.2} | {} | ![]({}) |\n",
+                d.pct(d.exact),
+                d.pct(d.within),
                 d.max,
+                d.rmse(),
+                d.psnr(),
+                d.over(),
                 side_png.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
             );
+            tsv += &format!(
+                "{stem}\t{name}\t{}\t{:.4}\t{:.4}\t{}\t{:.4}\t{:.3}\t{}\n",
+                d.pixels,
+                d.pct(d.exact),
+                d.pct(d.within),
+                d.max,
+                d.rmse(),
+                d.psnr(),
+                d.over()
+            );
+            let fails = d.failures(&o.limits, n);
+            jframes.push(format!(
+                "    {{\"frame\": {}, \"against\": {}, {}, \"pass\": {}}}",
+                jstr(&stem),
+                jstr(name),
+                d.json(),
+                fails.is_empty()
+            ));
+            failures.extend(fails.into_iter().map(|f| format!("frame {stem} vs {name}: {f}")));
         }
     }
     let report_path = o.out.join("report.md");
     std::fs::write(&report_path, report).map_err(|e| e.to_string())?;
-    println!("report: {}", report_path.display());
-    Ok(())
+    say(format!("report: {}", report_path.display()));
+    let opt = |v: Option<String>| v.unwrap_or_else(|| "null".into());
+    let json = format!(
+        "{{\n  \"program\": [{}],\n  \"softgl_seconds\": {:.3},\n  \"within\": {n},\n  \"thresholds\": {{\"max_diff\": {}, \"min_psnr\": {}, \"min_within\": {}}},\n  \"frames\": [\n{}\n  ],\n  \"overall\": {{{}}},\n  \"failures\": [{}],\n  \"pass\": {}\n}}\n",
+        o.program.iter().map(|a| jstr(a)).collect::<Vec<_>>().join(", "),
+        soft.seconds,
+        opt(o.limits.max_diff.map(|v| v.to_string())),
+        opt(o.limits.min_psnr.map(|v| v.to_string())),
+        opt(o.limits.min_within.map(|v| v.to_string())),
+        jframes.join(",\n"),
+        total.json(),
+        failures.iter().map(|f| jstr(f)).collect::<Vec<_>>().join(", "),
+        failures.is_empty()
+    );
+    if let Some(dest) = &o.json {
+        write_output(dest, &json, &o.out.join("report.json"))?;
+    }
+    if let Some(dest) = &o.tsv {
+        write_output(dest, &tsv, &o.out.join("report.tsv"))?;
+    }
+    for f in &failures {
+        eprintln!("softgl: threshold failed: {f}");
+    }
+    Ok(failures.is_empty())
 }
 
 fn cmd_info() -> Result<(), String> {
@@ -393,18 +726,42 @@ fn cmd_info() -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
+    // A closed pipe (`softgl compare ... | head`) ends the process quietly, as for C tools,
+    // instead of making println! panic.
+    // SAFETY: resetting a signal disposition to the default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let help = |a: &[String]| a.iter().take_while(|x| *x != "--").any(|x| x == "--help" || x == "-h");
     let result = match args.first().map(String::as_str) {
-        Some("run") => parse(&args[1..]).and_then(|o| cmd_run(&o)),
+        None => Err(USAGE.to_string()),
+        Some("help" | "--help" | "-h") => {
+            print!("{HELP}");
+            Ok(true)
+        }
+        Some("--version" | "-V" | "version") => {
+            println!("softgl {}", env!("CARGO_PKG_VERSION"));
+            Ok(true)
+        }
+        Some("run" | "compare" | "info") if help(&args[1..]) => {
+            print!("{HELP}");
+            Ok(true)
+        }
+        Some("run") => parse(&args[1..]).and_then(|o| {
+            clean_out(&o.out)?;
+            cmd_run(&o).map(|()| true)
+        }),
         Some("compare") => parse(&args[1..]).and_then(|o| cmd_compare(&o)),
-        Some("info") => cmd_info(),
-        _ => Err(USAGE.to_string()),
+        Some("info") => cmd_info().map(|()| true),
+        Some(other) => Err(format!("unknown subcommand {other:?}\n{USAGE}")),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::from(1),
         Err(e) => {
             eprintln!("softgl: {e}");
-            ExitCode::FAILURE
+            ExitCode::from(2)
         }
     }
 }

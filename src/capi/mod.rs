@@ -198,8 +198,7 @@ fn unwound(payload: Box<dyn std::any::Any + Send>) {
 
 /// SOFTGL_DEBUG=1 (read once): report what softgl catches at the C boundary on stderr.
 pub(crate) fn debug() -> bool {
-    static DEBUG: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
+    crate::base::debug::enabled()
 }
 
 /// Like [`with_ctx`] for commands that are not allowed between glBegin and glEnd (2.6.3):

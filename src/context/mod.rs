@@ -243,6 +243,9 @@ impl Context {
 
     /// Record an error: the first one sticks until glGetError reads it (as Mesa does).
     pub fn set_error(&mut self, e: GLenum) {
+        if crate::base::debug::enabled() {
+            crate::base::debug::gl_error(e);
+        }
         if self.error == GL_NO_ERROR {
             self.error = e;
         }
