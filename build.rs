@@ -33,9 +33,13 @@ fn main() {
         let _ = std::os::unix::fs::symlink(Path::new("..").join(target), &link);
     }
     let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
+    // The libraries have no SONAME (one file answers to libGL.so.1 and libOSMesa.so.8), so a
+    // program linked through these records the drop-in name it was linked with; the rpath
+    // makes that name resolve to softgl at run time without LD_LIBRARY_PATH (without it the
+    // loader would take the system's Mesa library of the same name).
     let pc = |name: &str, desc: &str, libs: &str| {
         format!(
-            "prefix={}\nincludedir={}\nlibdir={}\n\nName: {name}\nDescription: {desc}\nVersion: {}\nCflags: -I${{includedir}}\nLibs: -L${{libdir}} {libs}\n",
+            "prefix={}\nincludedir={}\nlibdir={}\n\nName: {name}\nDescription: {desc}\nVersion: {}\nCflags: -I${{includedir}}\nLibs: -L${{libdir}} -Wl,-rpath,${{libdir}} {libs}\n",
             dropin.display(),
             include.display(),
             dropin.display(),

@@ -84,3 +84,46 @@ fn extension_names_from_a_mesa_built_binary() {
     // Measured: byte-identical to llvmpipe (a few pixels of slack for rounding).
     assert!(d.pct_exact() >= 99.9 && d.max_diff <= 2, "image too far from Mesa's: {d:?}");
 }
+
+/// A program built with `pkg-config --cflags --libs osmesa gl` against
+/// target/<profile>/dropin/pkgconfig runs on softgl without LD_LIBRARY_PATH (the .pc files
+/// carry an rpath to the drop-in directory): GL_RENDERER is softgl's, not Mesa's.
+#[test]
+fn pkg_config_build_runs_on_softgl() {
+    let dir = out_dir("dropin_pkgconfig");
+    // target/<profile>/dropin/pkgconfig (the test binary is in target/<profile>/deps).
+    let lib_dir = softgl_lib_dir();
+    let pc_dir = lib_dir.parent().unwrap_or(&lib_dir).join("dropin").join("pkgconfig");
+    assert!(pc_dir.join("osmesa.pc").is_file(), "{} made by build.rs", pc_dir.display());
+    // PKG_CONFIG_LIBDIR, not _PATH: the system's own gl.pc and osmesa.pc must not answer.
+    let flags = Command::new("pkg-config")
+        .args(["--cflags", "--libs", "osmesa", "gl"])
+        .env("PKG_CONFIG_LIBDIR", &pc_dir)
+        .output();
+    let flags = match flags {
+        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout).into_owned(),
+        r => {
+            assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "pkg-config failed: {r:?}");
+            eprintln!("SKIP: pkg-config not available ({r:?})");
+            return;
+        }
+    };
+    println!("pkg-config: {}", flags.trim());
+    assert!(flags.contains("-Wl,-rpath,"), "rpath in the flags: {flags}");
+    let src = dir.join("renderer.c");
+    std::fs::write(
+        &src,
+        "#include <GL/osmesa.h>\n#include <GL/gl.h>\n#include <stdio.h>\nint main(void) {\n  static unsigned char b[4 * 4 * 4];\n  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);\n  if (!c || !OSMesaMakeCurrent(c, b, GL_UNSIGNED_BYTE, 4, 4)) return 1;\n  printf(\"%s\\n\", (const char *)glGetString(GL_RENDERER));\n  return 0;\n}\n",
+    )
+    .unwrap();
+    let exe = dir.join("renderer");
+    let mut cmd = Command::new("cc");
+    cmd.arg(&src).arg("-o").arg(&exe).args(flags.split_whitespace());
+    let st = cmd.status().expect("cc");
+    assert!(st.success(), "cc {flags}");
+    let out = Command::new(&exe).env_remove("LD_LIBRARY_PATH").output().expect("run");
+    let text = String::from_utf8_lossy(&out.stdout);
+    println!("GL_RENDERER: {}", text.trim());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(text.starts_with("softgl"), "ran on softgl: {text}");
+}
