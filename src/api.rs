@@ -60,8 +60,10 @@ pub struct Context {
 
 impl Context {
     pub fn new(width: u32, height: u32, opts: ContextOptions) -> Result<Context, Error> {
-        let handle =
-            OSMesaCreateContextExt(GL_RGBA, opts.depth_bits, opts.stencil_bits, opts.accum_bits, std::ptr::null_mut());
+        // SAFETY: no share context (NULL is allowed).
+        let handle = unsafe {
+            OSMesaCreateContextExt(GL_RGBA, opts.depth_bits, opts.stencil_bits, opts.accum_bits, std::ptr::null_mut())
+        };
         if handle.is_null() {
             return Err(Error::Create);
         }

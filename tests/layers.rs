@@ -39,3 +39,17 @@ fn a_violation_missing_from_the_allowlist_fails() {
     assert!(!ok, "check_layers.py passed without allowing {first}:\n{out}");
     assert!(out.contains(&format!("NEW {first}")), "check_layers.py did not name {first}:\n{out}");
 }
+
+/// Every C entry point that takes a pointer is an `unsafe fn` (tools/check_unsafe_ptrs.py),
+/// so safe Rust cannot hand softgl a dangling pointer (issue 23: `glVertexPointer` was safe,
+/// and a safe caller's `glDrawArrays` then read through whatever it had been given).
+#[test]
+fn pointer_taking_entry_points_are_unsafe() {
+    let out = Command::new("python3")
+        .arg(common::repo_root().join("tools/check_unsafe_ptrs.py"))
+        .output()
+        .expect("running python3 tools/check_unsafe_ptrs.py");
+    let text = String::from_utf8_lossy(&out.stdout);
+    print!("{text}");
+    assert!(out.status.success() && text.contains("0 entry point(s) to fix"), "{text}");
+}

@@ -54,44 +54,68 @@ pub(super) fn set_pointer(
     true
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_VERTEX_ARRAY, size, ty, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_NORMAL_ARRAY, 3, ty, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_COLOR_ARRAY, size, ty, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glSecondaryColorPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_SECONDARY_COLOR_ARRAY, size, ty, stride, ptr))
 }
 
 /// Color-index arrays are state only (color-index mode is out of scope).
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_INDEX_ARRAY, 1, ty, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_TEXTURE_COORD_ARRAY, size, ty, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, ptr))
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     with_ctx_outside(|c| _ = set_pointer(c, GL_FOG_COORDINATE_ARRAY, 1, ty, stride, ptr))
 }
 
@@ -727,13 +751,16 @@ fn draw_indexed(c: &mut Context, mode: GLenum, idx: &[usize], min: usize, max: u
     true
 }
 
+/// # Safety
+/// Without a bound element buffer, `indices` must point at `count` indices of `ty`; the
+/// enabled client arrays must be valid for every index.
 #[no_mangle]
-pub extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
+pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, ty: GLenum, indices: *const c_void) {
     with_ctx_draw(|c| draw_elements(c, mode, count, ty, indices, None))
 }
 
 #[no_mangle]
-pub extern "C" fn glDrawRangeElements(
+pub unsafe extern "C" fn glDrawRangeElements(
     mode: GLenum,
     start: GLuint,
     end: GLuint,
@@ -830,8 +857,11 @@ pub unsafe extern "C" fn glMultiDrawElements(
 }
 
 /// glInterleavedArrays (2.8, table 2.5): sets and enables the arrays of one of 14 layouts.
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+pub unsafe extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
     with_ctx_outside(|c| {
         // (texcoord size, color size and type, normal, vertex size), offsets follow.
         let (t, col, n, v): (i32, Option<(i32, GLenum)>, bool, i32) = match format {

@@ -55,33 +55,69 @@ fn pointer_ext(which: GLenum, size: i32, ty: GLenum, stride: i32, count: GLsizei
     })
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glVertexPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glVertexPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_VERTEX_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glNormalPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glNormalPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
     pointer_ext(GL_NORMAL_ARRAY, 3, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glColorPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glColorPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_COLOR_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glIndexPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glIndexPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
     pointer_ext(GL_INDEX_ARRAY, 1, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glTexCoordPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glTexCoordPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_TEXTURE_COORD_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
+pub unsafe extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
     pointer_ext(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, count, ptr.cast())
 }
 

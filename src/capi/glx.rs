@@ -136,8 +136,10 @@ fn string(name: c_int) -> *const c_char {
     }
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXQueryExtensionsString(dpy: *mut Display, _screen: c_int) -> *const c_char {
+pub unsafe extern "C" fn glXQueryExtensionsString(dpy: *mut Display, _screen: c_int) -> *const c_char {
     if ok(dpy) {
         EXTENSIONS.as_ptr()
     } else {
@@ -145,8 +147,10 @@ pub extern "C" fn glXQueryExtensionsString(dpy: *mut Display, _screen: c_int) ->
     }
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXQueryServerString(dpy: *mut Display, _screen: c_int, name: c_int) -> *const c_char {
+pub unsafe extern "C" fn glXQueryServerString(dpy: *mut Display, _screen: c_int, name: c_int) -> *const c_char {
     if ok(dpy) {
         string(name)
     } else {
@@ -154,8 +158,10 @@ pub extern "C" fn glXQueryServerString(dpy: *mut Display, _screen: c_int, name: 
     }
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXGetClientString(_dpy: *mut Display, name: c_int) -> *const c_char {
+pub unsafe extern "C" fn glXGetClientString(_dpy: *mut Display, name: c_int) -> *const c_char {
     string(name)
 }
 
@@ -331,8 +337,10 @@ pub unsafe extern "C" fn glXGetFBConfigAttrib(
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, cfg: GLXFBConfig) -> *mut XVisualInfo {
+pub unsafe extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, cfg: GLXFBConfig) -> *mut XVisualInfo {
     guard(std::ptr::null_mut(), || match (ok(dpy), config::validate(cfg)) {
         (true, Some(c)) => g::visual_info(dpy, c),
         _ => std::ptr::null_mut(),
@@ -342,7 +350,7 @@ pub extern "C" fn glXGetVisualFromFBConfig(dpy: *mut Display, cfg: GLXFBConfig) 
 // ---- Contexts ----
 
 #[no_mangle]
-pub extern "C" fn glXCreateContext(
+pub unsafe extern "C" fn glXCreateContext(
     dpy: *mut Display,
     vis: *mut XVisualInfo,
     share: GLXContext,
@@ -361,7 +369,7 @@ pub extern "C" fn glXCreateContext(
 }
 
 #[no_mangle]
-pub extern "C" fn glXCreateNewContext(
+pub unsafe extern "C" fn glXCreateNewContext(
     dpy: *mut Display,
     cfg: GLXFBConfig,
     render_type: c_int,
@@ -456,8 +464,10 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
+pub unsafe extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::destroy_context(ctx), op::DESTROY_CONTEXT, ())
@@ -465,18 +475,24 @@ pub extern "C" fn glXDestroyContext(dpy: *mut Display, ctx: GLXContext) {
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXMakeCurrent(dpy: *mut Display, drawable: Xid, ctx: GLXContext) -> Bool {
+pub unsafe extern "C" fn glXMakeCurrent(dpy: *mut Display, drawable: Xid, ctx: GLXContext) -> Bool {
     guard(FALSE, || report(dpy, g::make_current(dpy, drawable, drawable, ctx).map(|_| TRUE), op::MAKE_CURRENT, FALSE))
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXMakeContextCurrent(dpy: *mut Display, draw: Xid, read: Xid, ctx: GLXContext) -> Bool {
+pub unsafe extern "C" fn glXMakeContextCurrent(dpy: *mut Display, draw: Xid, read: Xid, ctx: GLXContext) -> Bool {
     guard(FALSE, || report(dpy, g::make_current(dpy, draw, read, ctx).map(|_| TRUE), op::MAKE_CONTEXT_CURRENT, FALSE))
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
+pub unsafe extern "C" fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXContext, mask: c_ulong) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::copy_context(src, dst, mask as u32), op::COPY_CONTEXT, ())
@@ -484,8 +500,10 @@ pub extern "C" fn glXCopyContext(dpy: *mut Display, src: GLXContext, dst: GLXCon
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
+pub unsafe extern "C" fn glXIsDirect(dpy: *mut Display, ctx: GLXContext) -> Bool {
     guard(FALSE, || {
         if !ok(dpy) {
             return FALSE;
@@ -548,8 +566,10 @@ pub extern "C" fn glXGetCurrentDisplay() -> *mut Display {
 
 // ---- Drawing ----
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
+pub unsafe extern "C" fn glXSwapBuffers(dpy: *mut Display, drawable: Xid) {
     guard((), || report(dpy, g::swap_buffers(dpy, drawable), op::SWAP_BUFFERS, ()))
 }
 
@@ -574,8 +594,10 @@ pub extern "C" fn glXWaitX() {
 
 // ---- GLX 1.3 drawables ----
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXCreateWindow(dpy: *mut Display, cfg: GLXFBConfig, win: Xid, _attribs: *const c_int) -> Xid {
+pub unsafe extern "C" fn glXCreateWindow(dpy: *mut Display, cfg: GLXFBConfig, win: Xid, _attribs: *const c_int) -> Xid {
     guard(0, || {
         if !ok(dpy) {
             return 0;
@@ -588,8 +610,10 @@ pub extern "C" fn glXCreateWindow(dpy: *mut Display, cfg: GLXFBConfig, win: Xid,
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: Xid) {
+pub unsafe extern "C" fn glXDestroyWindow(dpy: *mut Display, win: Xid) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::destroy_drawable(dpy, win, Kind::Window), op::DESTROY_WINDOW, ())
@@ -597,8 +621,15 @@ pub extern "C" fn glXDestroyWindow(dpy: *mut Display, win: Xid) {
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXCreatePixmap(dpy: *mut Display, cfg: GLXFBConfig, pixmap: Xid, _attribs: *const c_int) -> Xid {
+pub unsafe extern "C" fn glXCreatePixmap(
+    dpy: *mut Display,
+    cfg: GLXFBConfig,
+    pixmap: Xid,
+    _attribs: *const c_int,
+) -> Xid {
     guard(0, || {
         if !ok(dpy) {
             return 0;
@@ -611,8 +642,10 @@ pub extern "C" fn glXCreatePixmap(dpy: *mut Display, cfg: GLXFBConfig, pixmap: X
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: Xid) {
+pub unsafe extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: Xid) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::destroy_drawable(dpy, pixmap, Kind::Pixmap), op::DESTROY_PIXMAP, ())
@@ -620,8 +653,10 @@ pub extern "C" fn glXDestroyPixmap(dpy: *mut Display, pixmap: Xid) {
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXCreateGLXPixmap(dpy: *mut Display, vis: *mut XVisualInfo, pixmap: Xid) -> Xid {
+pub unsafe extern "C" fn glXCreateGLXPixmap(dpy: *mut Display, vis: *mut XVisualInfo, pixmap: Xid) -> Xid {
     guard(0, || {
         if !ok(dpy) {
             return 0;
@@ -634,8 +669,10 @@ pub extern "C" fn glXCreateGLXPixmap(dpy: *mut Display, vis: *mut XVisualInfo, p
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: Xid) {
+pub unsafe extern "C" fn glXDestroyGLXPixmap(dpy: *mut Display, pixmap: Xid) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::destroy_drawable(dpy, pixmap, Kind::Pixmap), op::DESTROY_GLX_PIXMAP, ())
@@ -669,8 +706,10 @@ pub unsafe extern "C" fn glXCreatePbuffer(dpy: *mut Display, cfg: GLXFBConfig, a
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: Xid) {
+pub unsafe extern "C" fn glXDestroyPbuffer(dpy: *mut Display, pbuf: Xid) {
     guard((), || {
         if ok(dpy) {
             report(dpy, g::destroy_drawable(dpy, pbuf, Kind::Pbuffer), op::DESTROY_PBUFFER, ())
@@ -717,8 +756,10 @@ pub unsafe extern "C" fn glXQueryDrawable(dpy: *mut Display, draw: Xid, attrib: 
     })
 }
 
+/// # Safety
+/// `dpy` must be a live Xlib display (and the other handles ones it made).
 #[no_mangle]
-pub extern "C" fn glXSelectEvent(dpy: *mut Display, draw: Xid, mask: c_ulong) {
+pub unsafe extern "C" fn glXSelectEvent(dpy: *mut Display, draw: Xid, mask: c_ulong) {
     guard((), || {
         if ok(dpy) && g::with_surface(dpy, draw, |s| s.event_mask = mask).is_none() {
             error::send(dpy, Failure::glx(GLX_BAD_DRAWABLE, draw), op::CHANGE_DRAWABLE_ATTRIBUTES);

@@ -90,12 +90,12 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint, share: OSM
 /// OSMesaCreateContext: 24 depth bits, 8 stencil bits, no accumulation buffer, as Mesa's
 /// Gallium OSMesa.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+pub unsafe extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
     guard(std::ptr::null_mut(), || create(format, 24, 8, 0, sharelist))
 }
 
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContextExt(
+pub unsafe extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     stencil_bits: GLint,

@@ -5,13 +5,17 @@
 use super::{with_ctx, with_ctx_list_outside, with_ctx_outside};
 use crate::gl::*;
 
+/// # Safety
+/// `buffer` must stay valid for `size` values until the mode changes back to GL_RENDER.
 #[no_mangle]
-pub extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+pub unsafe extern "C" fn glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
     with_ctx_outside(|c| c.select_buffer(size, buffer as usize))
 }
 
+/// # Safety
+/// `buffer` must stay valid for `size` values until the mode changes back to GL_RENDER.
 #[no_mangle]
-pub extern "C" fn glFeedbackBuffer(size: GLsizei, ty: GLenum, buffer: *mut GLfloat) {
+pub unsafe extern "C" fn glFeedbackBuffer(size: GLsizei, ty: GLenum, buffer: *mut GLfloat) {
     with_ctx_outside(|c| c.feedback_buffer(size, ty, buffer as usize))
 }
 

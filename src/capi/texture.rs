@@ -1649,7 +1649,7 @@ unsafe fn compressed_bytes(c: &Context, data: *const c_void, n: usize) -> Result
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexImage1D(
+pub unsafe extern "C" fn glCompressedTexImage1D(
     _target: GLenum,
     _level: GLint,
     _internal: GLenum,
@@ -1712,7 +1712,7 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexImage3D(
+pub unsafe extern "C" fn glCompressedTexImage3D(
     _target: GLenum,
     _level: GLint,
     _internal: GLenum,
@@ -1827,7 +1827,7 @@ fn compressed_sub_exec(
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexSubImage1D(
+pub unsafe extern "C" fn glCompressedTexSubImage1D(
     _target: GLenum,
     _level: GLint,
     _x: GLint,
@@ -1892,7 +1892,7 @@ pub unsafe extern "C" fn glCompressedTexSubImage2D(
 
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub extern "C" fn glCompressedTexSubImage3D(
+pub unsafe extern "C" fn glCompressedTexSubImage3D(
     target: GLenum,
     level: GLint,
     _x: GLint,

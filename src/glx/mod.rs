@@ -321,7 +321,8 @@ pub(crate) fn create_context(
     }
     // SAFETY: `share` is live (checked); its handle is read only.
     let share_h = if share.is_null() { std::ptr::null_mut() } else { unsafe { (*share).handle } };
-    let h = OSMesaCreateContextExt(config.format, DEPTH_BITS, STENCIL_BITS, ACCUM_BITS, share_h);
+    // SAFETY: `share_h` is NULL or the handle of a live context.
+    let h = unsafe { OSMesaCreateContextExt(config.format, DEPTH_BITS, STENCIL_BITS, ACCUM_BITS, share_h) };
     if h.is_null() {
         return Err(Failure::core(BAD_ALLOC, 0));
     }
