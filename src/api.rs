@@ -1,7 +1,7 @@
 //! A safe entry for Rust programs: create a context with its own buffer, make it current,
 //! call GL through the same functions C uses (`softgl::capi::*`), read the image back.
 //!
-//! ```no_run
+//! ```
 //! use softgl::api::{Context, ContextOptions};
 //! use softgl::capi::*;
 //! use softgl::gl::*;
@@ -30,18 +30,30 @@ impl Default for ContextOptions {
     }
 }
 
-/// Errors from context creation.
+/// Why a context could not be made.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Error {
-    /// OSMesaCreateContextExt refused the options.
+    /// Width or height 0 or above `max` (GL_MAX_VIEWPORT_DIMS, OSMESA_MAX_WIDTH/HEIGHT).
+    Size { width: u32, height: u32, max: u32 },
+    /// A buffer size softgl does not store (`what` is "depth", "stencil" or
+    /// "accumulation", `allowed` the accepted range).
+    Bits { what: &'static str, bits: i32, allowed: &'static str },
+    /// The color buffer (`bytes` long) could not be allocated.
+    OutOfMemory { bytes: usize },
+    /// OSMesaCreateContextExt failed for another reason.
     Create,
-    /// OSMesaMakeCurrent refused the size or the context is current in another thread.
+    /// OSMesaMakeCurrent refused the buffer.
     MakeCurrent,
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
+            Error::Size { width, height, max } => {
+                write!(f, "a {width}x{height} context: width and height must be 1 to {max}")
+            }
+            Error::Bits { what, bits, allowed } => write!(f, "{bits} {what} bits: softgl stores {allowed}"),
+            Error::OutOfMemory { bytes } => write!(f, "cannot allocate the {bytes}-byte color buffer"),
             Error::Create => write!(f, "context creation failed"),
             Error::MakeCurrent => write!(f, "making the context current failed"),
         }
@@ -49,6 +61,10 @@ impl std::fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// The image crate, so that callers can name [`Context::read_image`]'s type without a
+/// dependency of their own.
+pub use image;
 
 /// An RGBA8 context that owns its color buffer.
 pub struct Context {
@@ -59,7 +75,28 @@ pub struct Context {
 }
 
 impl Context {
+    /// A `width` x `height` RGBA8 context with the buffers `opts` asks for: depth 0, 16, 24
+    /// or 32 bits, stencil 0 or 8, accumulation 0 or 16 (per channel); other values are
+    /// an error that says so.
     pub fn new(width: u32, height: u32, opts: ContextOptions) -> Result<Context, Error> {
+        let max = crate::context::MAX_SIZE as u32;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(Error::Size { width, height, max });
+        }
+        let checks: [(&'static str, i32, &[i32], &'static str); 3] = [
+            ("depth", opts.depth_bits, &[0, 16, 24, 32], "0, 16, 24 or 32"),
+            ("stencil", opts.stencil_bits, &[0, 8], "0 or 8"),
+            ("accumulation", opts.accum_bits, &[0, 16], "0 or 16 per channel"),
+        ];
+        for (what, bits, ok, allowed) in checks {
+            if !ok.contains(&bits) {
+                return Err(Error::Bits { what, bits, allowed });
+            }
+        }
+        let bytes = width as usize * height as usize * 4;
+        let mut buffer = Vec::new();
+        buffer.try_reserve_exact(bytes).map_err(|_| Error::OutOfMemory { bytes })?;
+        buffer.resize(bytes, 0);
         // SAFETY: no share context (NULL is allowed).
         let handle = unsafe {
             OSMesaCreateContextExt(GL_RGBA, opts.depth_bits, opts.stencil_bits, opts.accum_bits, std::ptr::null_mut())
@@ -67,8 +104,7 @@ impl Context {
         if handle.is_null() {
             return Err(Error::Create);
         }
-        let n = (width as usize).checked_mul(height as usize).and_then(|n| n.checked_mul(4)).ok_or(Error::Create)?;
-        Ok(Context { handle, buffer: vec![0; n], width, height })
+        Ok(Context { handle, buffer, width, height })
     }
 
     /// Make this context current in the calling thread, rendering into its buffer.
@@ -89,6 +125,20 @@ impl Context {
         } else {
             Err(Error::MakeCurrent)
         }
+    }
+
+    /// Finish this context's rendering and return its RGBA8 pixels, top row first.
+    pub fn read_rgba(&mut self) -> Vec<u8> {
+        self.read_image().into_raw()
+    }
+
+    /// [`Context::read_rgba`] into `out`, which must hold width * height * 4 bytes.
+    pub fn read_rgba_into(&mut self, out: &mut [u8]) -> Result<(), Error> {
+        if out.len() != self.buffer.len() {
+            return Err(Error::Size { width: self.width, height: self.height, max: crate::context::MAX_SIZE as u32 });
+        }
+        out.copy_from_slice(&self.read_rgba());
+        Ok(())
     }
 
     /// Finish this context's rendering and return the image, top row first. Works whether

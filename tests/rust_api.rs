@@ -195,3 +195,44 @@ fn contexts_on_threads_share_the_raster_threads() {
         assert_eq!(differing, 0, "scene {s} depends on the other contexts");
     }
 }
+
+/// Context::new says why it refuses: sizes and buffer bits softgl does not store.
+#[test]
+fn context_errors_say_why() {
+    use softgl::api::Error;
+    let d = ContextOptions::default();
+    let e = Context::new(70000, 10, d).err().expect("70000 wide refused");
+    assert_eq!(e, Error::Size { width: 70000, height: 10, max: 16384 });
+    assert_eq!(e.to_string(), "a 70000x10 context: width and height must be 1 to 16384");
+    assert!(matches!(Context::new(0, 10, d), Err(Error::Size { .. })));
+    let e = Context::new(8, 8, ContextOptions { depth_bits: 99, ..d }).err().expect("99 depth bits refused");
+    assert_eq!(e.to_string(), "99 depth bits: softgl stores 0, 16, 24 or 32");
+    assert!(matches!(
+        Context::new(8, 8, ContextOptions { stencil_bits: 4, ..d }),
+        Err(Error::Bits { what: "stencil", .. })
+    ));
+    assert!(matches!(
+        Context::new(8, 8, ContextOptions { accum_bits: 8, ..d }),
+        Err(Error::Bits { what: "accumulation", .. })
+    ));
+    for depth_bits in [0, 16, 24, 32] {
+        assert!(Context::new(8, 8, ContextOptions { depth_bits, ..d }).is_ok(), "{depth_bits} depth bits");
+    }
+}
+
+/// read_rgba and read_rgba_into give the image's bytes, top row first.
+#[test]
+fn read_rgba_matches_read_image() {
+    let mut ctx = new_current(N, N);
+    pixel_ortho();
+    glClearColor(0.0, 0.0, 0.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    draw_triangle();
+    let img: softgl::api::image::RgbaImage = ctx.read_image();
+    let bytes = ctx.read_rgba();
+    assert_eq!(bytes, img.as_raw().clone());
+    let mut out = vec![0u8; (N * N * 4) as usize];
+    ctx.read_rgba_into(&mut out).expect("right size");
+    assert_eq!(out, bytes);
+    assert!(ctx.read_rgba_into(&mut out[1..]).is_err(), "wrong size refused");
+}
