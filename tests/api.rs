@@ -273,6 +273,11 @@ fn abgr() {
 }
 
 #[test]
+fn imaging() {
+    api_program("imaging");
+}
+
+#[test]
 fn map_buffer_range() {
     api_program("map_buffer_range");
 }

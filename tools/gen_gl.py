@@ -274,10 +274,12 @@ def gen_gl_h(reg):
 extern "C" {
 #endif
 """)
-    # GL_ARB_imaging's declarations are here (as in Mesa's gl.h), but its macro is not: the
-    # imaging subset is not implemented, and a program testing the macro must not take it.
+    # GL_ARB_imaging's declarations are here (as in Mesa's gl.h); its macro only once the
+    # extension is listed, so that a program testing the macro takes it only then.
     for f in GL1X_FEATURES:
         L.append("#define %s 1" % f)
+    if IMAGING not in UNLISTED:
+        L.append("#define %s 1" % IMAGING)
     L.append("")
     L.append("/* Data types */")
     for name, ctype in GL_H_TYPES:
@@ -821,6 +823,7 @@ GL_EXTENSIONS = [
     ("GL_S3_s3tc", 1999, "RGB_S3TC/RGB4_S3TC as DXT1, RGBA_S3TC/RGBA4_S3TC as DXT3, as Mesa"),
     ("GL_ANGLE_texture_compression_dxt3", 2011, "EXT_texture_compression_s3tc's DXT3 format"),
     ("GL_ANGLE_texture_compression_dxt5", 2011, "EXT_texture_compression_s3tc's DXT5 format"),
+    ("GL_ARB_imaging", 1998, "color tables, convolution, color matrix, histogram, minmax: pixel/imaging.rs"),
 ]
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,

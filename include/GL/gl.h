@@ -76,6 +76,7 @@ extern "C" {
 #define GL_VERSION_1_3 1
 #define GL_VERSION_1_4 1
 #define GL_VERSION_1_5 1
+#define GL_ARB_imaging 1
 
 /* Data types */
 typedef unsigned int GLenum;

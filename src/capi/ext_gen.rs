@@ -11,7 +11,7 @@ use crate::gl::types::*;
 use core::ffi::c_void;
 
 /// GL_EXTENSIONS as Mesa formats it: each name followed by one space.
-pub const EXTENSIONS: &[u8] = b"GL_ARB_multisample GL_EXT_abgr GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_logic_op GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_polygon_offset GL_EXT_subtexture GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_compiled_vertex_array GL_EXT_texture3D GL_ARB_point_parameters GL_EXT_draw_range_elements GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_ARB_multitexture GL_IBM_texture_mirrored_repeat GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_transpose_matrix GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_INGR_blend_func_separate GL_NV_blend_square GL_NV_light_max_exponent GL_NV_texgen_reflection GL_S3_s3tc GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_EXT_framebuffer_object GL_EXT_texture_compression_s3tc GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_NV_texture_rectangle GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_shadow GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_window_pos GL_EXT_stencil_two_side GL_EXT_texture_cube_map GL_NV_point_sprite GL_APPLE_packed_pixels GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_ARB_point_sprite GL_ARB_texture_non_power_of_two GL_ARB_vertex_buffer_object GL_ATI_blend_equation_separate GL_EXT_blend_equation_separate GL_ARB_pixel_buffer_object GL_ARB_texture_rectangle GL_EXT_pixel_buffer_object GL_EXT_texture_compression_dxt1 GL_EXT_texture_rectangle GL_EXT_texture_sRGB GL_ARB_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_packed_depth_stencil GL_ATI_separate_stencil GL_ARB_copy_buffer GL_ARB_map_buffer_range GL_ARB_texture_swizzle GL_EXT_texture_swizzle GL_ANGLE_texture_compression_dxt3 GL_ANGLE_texture_compression_dxt5 GL_ARB_texture_filter_anisotropic \0";
+pub const EXTENSIONS: &[u8] = b"GL_ARB_multisample GL_EXT_abgr GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_logic_op GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_polygon_offset GL_EXT_subtexture GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_compiled_vertex_array GL_EXT_texture3D GL_ARB_point_parameters GL_EXT_draw_range_elements GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_ARB_imaging GL_ARB_multitexture GL_IBM_texture_mirrored_repeat GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_transpose_matrix GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_INGR_blend_func_separate GL_NV_blend_square GL_NV_light_max_exponent GL_NV_texgen_reflection GL_S3_s3tc GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_EXT_framebuffer_object GL_EXT_texture_compression_s3tc GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_NV_texture_rectangle GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_shadow GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_window_pos GL_EXT_stencil_two_side GL_EXT_texture_cube_map GL_NV_point_sprite GL_APPLE_packed_pixels GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_ARB_point_sprite GL_ARB_texture_non_power_of_two GL_ARB_vertex_buffer_object GL_ATI_blend_equation_separate GL_EXT_blend_equation_separate GL_ARB_pixel_buffer_object GL_ARB_texture_rectangle GL_EXT_pixel_buffer_object GL_EXT_texture_compression_dxt1 GL_EXT_texture_rectangle GL_EXT_texture_sRGB GL_ARB_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_packed_depth_stencil GL_ATI_separate_stencil GL_ARB_copy_buffer GL_ARB_map_buffer_range GL_ARB_texture_swizzle GL_EXT_texture_swizzle GL_ANGLE_texture_compression_dxt3 GL_ANGLE_texture_compression_dxt5 GL_ARB_texture_filter_anisotropic \0";
 
 /// GLX_EXTENSIONS: the names separated by spaces, as Mesa's GLX.
 pub const GLX_EXTENSIONS: &[u8] = b"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info\0";
@@ -899,7 +899,7 @@ pub(crate) struct Proc(pub *const ());
 unsafe impl Sync for Proc {}
 
 /// Every exported entry point, sorted by name (binary search).
-pub(crate) static PROCS: [(&str, Proc); 694] = [
+pub(crate) static PROCS: [(&str, Proc); 726] = [
     ("OSMesaColorClamp", Proc(super::OSMesaColorClamp as *const ())),
     ("OSMesaCreateContext", Proc(super::OSMesaCreateContext as *const ())),
     ("OSMesaCreateContextAttribs", Proc(super::OSMesaCreateContextAttribs as *const ())),
@@ -998,6 +998,10 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glColorMaterial", Proc(super::glColorMaterial as *const ())),
     ("glColorPointer", Proc(super::glColorPointer as *const ())),
     ("glColorPointerEXT", Proc(super::glColorPointerEXT as *const ())),
+    ("glColorSubTable", Proc(super::glColorSubTable as *const ())),
+    ("glColorTable", Proc(super::glColorTable as *const ())),
+    ("glColorTableParameterfv", Proc(super::glColorTableParameterfv as *const ())),
+    ("glColorTableParameteriv", Proc(super::glColorTableParameteriv as *const ())),
     ("glCompressedTexImage1D", Proc(super::glCompressedTexImage1D as *const ())),
     ("glCompressedTexImage1DARB", Proc(super::glCompressedTexImage1DARB as *const ())),
     ("glCompressedTexImage2D", Proc(super::glCompressedTexImage2D as *const ())),
@@ -1010,7 +1014,17 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glCompressedTexSubImage2DARB", Proc(super::glCompressedTexSubImage2DARB as *const ())),
     ("glCompressedTexSubImage3D", Proc(super::glCompressedTexSubImage3D as *const ())),
     ("glCompressedTexSubImage3DARB", Proc(super::glCompressedTexSubImage3DARB as *const ())),
+    ("glConvolutionFilter1D", Proc(super::glConvolutionFilter1D as *const ())),
+    ("glConvolutionFilter2D", Proc(super::glConvolutionFilter2D as *const ())),
+    ("glConvolutionParameterf", Proc(super::glConvolutionParameterf as *const ())),
+    ("glConvolutionParameterfv", Proc(super::glConvolutionParameterfv as *const ())),
+    ("glConvolutionParameteri", Proc(super::glConvolutionParameteri as *const ())),
+    ("glConvolutionParameteriv", Proc(super::glConvolutionParameteriv as *const ())),
     ("glCopyBufferSubData", Proc(super::glCopyBufferSubData as *const ())),
+    ("glCopyColorSubTable", Proc(super::glCopyColorSubTable as *const ())),
+    ("glCopyColorTable", Proc(super::glCopyColorTable as *const ())),
+    ("glCopyConvolutionFilter1D", Proc(super::glCopyConvolutionFilter1D as *const ())),
+    ("glCopyConvolutionFilter2D", Proc(super::glCopyConvolutionFilter2D as *const ())),
     ("glCopyPixels", Proc(super::glCopyPixels as *const ())),
     ("glCopyTexImage1D", Proc(super::glCopyTexImage1D as *const ())),
     ("glCopyTexImage1DEXT", Proc(super::glCopyTexImage1DEXT as *const ())),
@@ -1118,13 +1132,22 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glGetBufferSubData", Proc(super::glGetBufferSubData as *const ())),
     ("glGetBufferSubDataARB", Proc(super::glGetBufferSubDataARB as *const ())),
     ("glGetClipPlane", Proc(super::glGetClipPlane as *const ())),
+    ("glGetColorTable", Proc(super::glGetColorTable as *const ())),
+    ("glGetColorTableParameterfv", Proc(super::glGetColorTableParameterfv as *const ())),
+    ("glGetColorTableParameteriv", Proc(super::glGetColorTableParameteriv as *const ())),
     ("glGetCompressedTexImage", Proc(super::glGetCompressedTexImage as *const ())),
     ("glGetCompressedTexImageARB", Proc(super::glGetCompressedTexImageARB as *const ())),
+    ("glGetConvolutionFilter", Proc(super::glGetConvolutionFilter as *const ())),
+    ("glGetConvolutionParameterfv", Proc(super::glGetConvolutionParameterfv as *const ())),
+    ("glGetConvolutionParameteriv", Proc(super::glGetConvolutionParameteriv as *const ())),
     ("glGetDoublev", Proc(super::glGetDoublev as *const ())),
     ("glGetError", Proc(super::glGetError as *const ())),
     ("glGetFloatv", Proc(super::glGetFloatv as *const ())),
     ("glGetFramebufferAttachmentParameteriv", Proc(super::glGetFramebufferAttachmentParameteriv as *const ())),
     ("glGetFramebufferAttachmentParameterivEXT", Proc(super::glGetFramebufferAttachmentParameterivEXT as *const ())),
+    ("glGetHistogram", Proc(super::glGetHistogram as *const ())),
+    ("glGetHistogramParameterfv", Proc(super::glGetHistogramParameterfv as *const ())),
+    ("glGetHistogramParameteriv", Proc(super::glGetHistogramParameteriv as *const ())),
     ("glGetIntegerv", Proc(super::glGetIntegerv as *const ())),
     ("glGetLightfv", Proc(super::glGetLightfv as *const ())),
     ("glGetLightiv", Proc(super::glGetLightiv as *const ())),
@@ -1133,6 +1156,9 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glGetMapiv", Proc(super::glGetMapiv as *const ())),
     ("glGetMaterialfv", Proc(super::glGetMaterialfv as *const ())),
     ("glGetMaterialiv", Proc(super::glGetMaterialiv as *const ())),
+    ("glGetMinmax", Proc(super::glGetMinmax as *const ())),
+    ("glGetMinmaxParameterfv", Proc(super::glGetMinmaxParameterfv as *const ())),
+    ("glGetMinmaxParameteriv", Proc(super::glGetMinmaxParameteriv as *const ())),
     ("glGetPixelMapfv", Proc(super::glGetPixelMapfv as *const ())),
     ("glGetPixelMapuiv", Proc(super::glGetPixelMapuiv as *const ())),
     ("glGetPixelMapusv", Proc(super::glGetPixelMapusv as *const ())),
@@ -1147,6 +1173,7 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glGetQueryivARB", Proc(super::glGetQueryivARB as *const ())),
     ("glGetRenderbufferParameteriv", Proc(super::glGetRenderbufferParameteriv as *const ())),
     ("glGetRenderbufferParameterivEXT", Proc(super::glGetRenderbufferParameterivEXT as *const ())),
+    ("glGetSeparableFilter", Proc(super::glGetSeparableFilter as *const ())),
     ("glGetString", Proc(super::glGetString as *const ())),
     ("glGetTexEnvfv", Proc(super::glGetTexEnvfv as *const ())),
     ("glGetTexEnviv", Proc(super::glGetTexEnviv as *const ())),
@@ -1159,6 +1186,7 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glGetTexParameterfv", Proc(super::glGetTexParameterfv as *const ())),
     ("glGetTexParameteriv", Proc(super::glGetTexParameteriv as *const ())),
     ("glHint", Proc(super::glHint as *const ())),
+    ("glHistogram", Proc(super::glHistogram as *const ())),
     ("glIndexMask", Proc(super::glIndexMask as *const ())),
     ("glIndexPointer", Proc(super::glIndexPointer as *const ())),
     ("glIndexPointerEXT", Proc(super::glIndexPointerEXT as *const ())),
@@ -1223,6 +1251,7 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glMateriali", Proc(super::glMateriali as *const ())),
     ("glMaterialiv", Proc(super::glMaterialiv as *const ())),
     ("glMatrixMode", Proc(super::glMatrixMode as *const ())),
+    ("glMinmax", Proc(super::glMinmax as *const ())),
     ("glMultMatrixd", Proc(super::glMultMatrixd as *const ())),
     ("glMultMatrixf", Proc(super::glMultMatrixf as *const ())),
     ("glMultTransposeMatrixd", Proc(super::glMultTransposeMatrixd as *const ())),
@@ -1383,6 +1412,8 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glRenderbufferStorage", Proc(super::glRenderbufferStorage as *const ())),
     ("glRenderbufferStorageEXT", Proc(super::glRenderbufferStorageEXT as *const ())),
     ("glRenderbufferStorageMultisample", Proc(super::glRenderbufferStorageMultisample as *const ())),
+    ("glResetHistogram", Proc(super::glResetHistogram as *const ())),
+    ("glResetMinmax", Proc(super::glResetMinmax as *const ())),
     ("glRotated", Proc(super::glRotated as *const ())),
     ("glRotatef", Proc(super::glRotatef as *const ())),
     ("glSampleCoverage", Proc(super::glSampleCoverage as *const ())),
@@ -1425,6 +1456,7 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glSecondaryColorPointer", Proc(super::glSecondaryColorPointer as *const ())),
     ("glSecondaryColorPointerEXT", Proc(super::glSecondaryColorPointerEXT as *const ())),
     ("glSelectBuffer", Proc(super::glSelectBuffer as *const ())),
+    ("glSeparableFilter2D", Proc(super::glSeparableFilter2D as *const ())),
     ("glShadeModel", Proc(super::glShadeModel as *const ())),
     ("glStencilFunc", Proc(super::glStencilFunc as *const ())),
     ("glStencilFuncSeparateATI", Proc(super::glStencilFuncSeparateATI as *const ())),

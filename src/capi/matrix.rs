@@ -29,7 +29,8 @@ unsafe fn read16<T: Copy + Into<f64>>(p: *const T) -> Option<[f32; 16]> {
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE => c.state.matrix_mode = mode,
+        // GL_COLOR: the color matrix of ARB_imaging (3.6.3).
+        GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE | GL_COLOR => c.state.matrix_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }

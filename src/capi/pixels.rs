@@ -47,7 +47,7 @@ use std::ffi::c_void;
 /// `pixels` is NULL or points to the image the unpack state describes, alive while a
 /// borrowed reader is used; or it is an offset into the bound unpack buffer.
 #[allow(clippy::too_many_arguments)]
-unsafe fn client_rect<'a>(
+pub(crate) unsafe fn client_rect<'a>(
     c: &crate::context::Context,
     w: i32,
     h: i32,

@@ -332,6 +332,15 @@ pub unsafe extern "C" fn glReadPixels(
         if color && !c.read_color_or_error() {
             return;
         }
+        let stages = if color && format != GL_COLOR_INDEX {
+            c.imaging_stages(crate::pixel::imaging::Dims::Two)
+        } else {
+            Default::default()
+        };
+        if stages.any() {
+            // SAFETY: forwarded caller contract.
+            return unsafe { read_pixels_imaging(c, [x, y, width, height], format, ty, pixels, &t, &stages) };
+        }
         let Some(r) = crate::context::fbo::read_renderer_of(&mut c.fbo, &mut c.renderer) else { return };
         if format == GL_DEPTH_STENCIL || ty == GL_UNSIGNED_INT_24_8 {
             // EXT_packed_depth_stencil's groups: UNSIGNED_INT_24_8 with DEPTH_STENCIL only.
@@ -381,6 +390,49 @@ pub unsafe extern "C" fn glReadPixels(
             c.set_error(e);
         }
     })
+}
+
+/// glReadPixels of colors through the imaging stages (ARB_imaging): the rectangle is read
+/// whole through scale, bias and maps, the stages run on it (a GL_REDUCE convolution packs a
+/// smaller image; a sink writes nothing), and it is packed, clamped.
+///
+/// # Safety
+/// As glReadPixels.
+unsafe fn read_pixels_imaging(
+    c: &mut crate::context::Context,
+    [x, y, width, height]: [i32; 4],
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut c_void,
+    t: &crate::pixel::transfer::Transfer,
+    stages: &crate::pixel::imaging::Stages,
+) {
+    let pack = c.state.pack;
+    let buf = c.read_color_buffer();
+    let Some(r) = crate::context::fbo::read_renderer_of(&mut c.fbo, &mut c.renderer) else { return };
+    let read = {
+        let fb = &r.pixels_of(buf);
+        read_pixels::check(fb, format, ty).and_then(|_| read_pixels::read_rgba(fb, x, y, width, height, t))
+    };
+    let px = match read {
+        Ok(px) => px,
+        Err(e) => return c.set_error(e),
+    };
+    let dst = crate::texture::upload::rect::extent(width, height, format, ty, &pack)
+        .and_then(|n| super::pbo::pack_ptr(&mut c.buffers, &pack, pixels, n));
+    let dst = match dst {
+        Ok(d) => d,
+        Err(e) => return c.set_error(e),
+    };
+    let mut img = crate::pixel::imaging::Image { width: width as usize, height: height as usize, px };
+    if !c.imaging_apply(stages, &mut img) {
+        return;
+    }
+    let pack = super::pbo::resolved(&pack);
+    // SAFETY: the caller passes a buffer large enough for the width x height read (the
+    // glReadPixels contract), or `pack_ptr` checked it in the pack buffer; the image packed
+    // is at most that large.
+    unsafe { read_pixels::pack_rgba(&img.px, img.width, img.height, format, ty, &pack, dst) };
 }
 
 #[no_mangle]

@@ -396,7 +396,7 @@ fn tex_sub_image_exec(
         Ok(r) => r,
         Err(e) => return c.set_error(e),
     };
-    let SubRegion { level, size, .. } = r;
+    let SubRegion { level, mut size, .. } = r;
     let Some((bytes, unpack)) = src else { return };
     if size.contains(&0) {
         return;
@@ -407,8 +407,12 @@ fn tex_sub_image_exec(
         (dst.base, dst.width as usize, dst.height as usize, dst.stencil.is_some())
     };
     let texels = match c.transfer_tex_image(bytes, img, &unpack) {
-        // Pixel transfer (3.6.3) changes the image: upload the transferred copy.
-        Some(Ok((b, i, u))) => unpack_image(&b, &i, &u, base),
+        // Pixel transfer (3.6.3) changes the image: upload the transferred copy (which
+        // GL_REDUCE convolution makes smaller: that much of the region is replaced).
+        Some(Ok((b, i, u))) => {
+            size = [i.width, i.height, i.depth];
+            unpack_image(&b, &i, &u, base)
+        }
         Some(Err(e)) => Err(e),
         None => unpack_image(bytes, img, &unpack, base),
     };
@@ -1045,18 +1049,21 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 
 /// Colors of the framebuffer rectangle (rows bottom-up), for glCopyTexImage; pixels outside
 /// the framebuffer read as 0 (undefined in GL).
-fn read_framebuffer(c: &mut Context, x: i32, y: i32, w: i32, h: i32) -> Vec<[f32; 4]> {
+/// The pixel transfer and the imaging stages of a `dims`-dimensional image (2 for
+/// glCopyTexSubImage3D's rectangle) apply, which may make it smaller: its size is returned.
+fn read_framebuffer(c: &mut Context, dims: u32, x: i32, y: i32, w: i32, h: i32) -> (Vec<[f32; 4]>, i32, i32) {
     let buf = c.read_color_buffer();
     let Some(fb) = c.read_renderer().map(|r| r.pixels_of(buf)) else {
-        return vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize];
+        return (vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize], w, h);
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {
         crate::framebuffer::ColorData::U8(px) => crate::framebuffer::unpack(fb.kind, px[idx]),
         crate::framebuffer::ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
     });
     drop(fb);
-    c.transfer_colors(&mut out);
-    out
+    let dims = if dims == 1 { crate::pixel::imaging::Dims::One } else { crate::pixel::imaging::Dims::Two };
+    let (nw, nh) = c.transfer_colors(&mut out, w.max(0) as usize, h.max(0) as usize, dims);
+    (out, nw as i32, nh as i32)
 }
 
 /// The rectangle [x, y, w, h] of the framebuffer (rows bottom-up), each pixel from `at` of
@@ -1138,14 +1145,16 @@ fn copy_tex_image(
     if let Err(e) = check_tex_image(target, level, internal, border, &img) {
         return c.set_error(e);
     }
-    let px = if depth {
+    let (px, w, h) = if depth {
         match read_depth(c, x, y, w, h) {
-            Ok(px) => px,
+            Ok(px) => (px, w, h),
             Err(e) => return c.set_error(e),
         }
     } else {
-        read_framebuffer(c, x, y, w, h)
+        read_framebuffer(c, dims, x, y, w, h)
     };
+    // GL_REDUCE convolution makes the image smaller (3.6.3): the texture takes its size.
+    let img = ClientImage { width: w, height: h, ..img };
     // Build a float client image and upload it the usual way (the border is skipped).
     let comps = if depth { 1 } else { 4 };
     // A plain loop: the nested flat_map's inner array iterators made valgrind report a branch
@@ -1254,12 +1263,15 @@ fn copy_tex_sub_image(
     let stencil = if has_stencil { read_stencil(c, [x, y, w, h]) } else { Vec::new() };
     let px = if base == crate::texture::format::Base::Depth {
         match read_depth(c, x, y, w, h) {
-            Ok(px) => px,
+            Ok(px) => (px, w, h),
             Err(e) => return c.set_error(e),
         }
     } else {
-        read_framebuffer(c, x, y, w, h)
+        // GL_REDUCE convolution makes the rectangle smaller: that much is replaced (inside
+        // the region checked above).
+        read_framebuffer(c, dims, x, y, w, h)
     };
+    let (px, w, h) = px;
     {
         let mut obj = c.state.texture.bound_mut(ti);
         let gen = obj.generate_mipmap && level == obj.base_level;

@@ -49,6 +49,15 @@ fn cap_group(cap: GLenum) -> GLbitfield {
         | GL_TEXTURE_GEN_T
         | GL_TEXTURE_GEN_R
         | GL_TEXTURE_GEN_Q => GL_TEXTURE_BIT,
+        // Tables 6.17-6.20: the imaging enables are pixel state too.
+        GL_COLOR_TABLE
+        | GL_POST_CONVOLUTION_COLOR_TABLE
+        | GL_POST_COLOR_MATRIX_COLOR_TABLE
+        | GL_CONVOLUTION_1D
+        | GL_CONVOLUTION_2D
+        | GL_SEPARABLE_2D
+        | GL_HISTOGRAM
+        | GL_MINMAX => GL_PIXEL_MODE_BIT,
         _ => 0,
     }
 }

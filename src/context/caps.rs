@@ -1,5 +1,5 @@
 //! glEnable/glDisable capabilities (GL 1.5, table 6.x "enable" entries), as a bitset.
-//! Imaging-subset capabilities are rejected (GL_ARB_imaging is not offered).
+//! The imaging subset's (ARB_imaging) are among them.
 
 use crate::gl::*;
 
@@ -75,6 +75,15 @@ pub const CAPS: &[GLenum] = &[
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_Q,
+    // ARB_imaging (3.6.3).
+    GL_COLOR_TABLE,
+    GL_POST_CONVOLUTION_COLOR_TABLE,
+    GL_POST_COLOR_MATRIX_COLOR_TABLE,
+    GL_CONVOLUTION_1D,
+    GL_CONVOLUTION_2D,
+    GL_SEPARABLE_2D,
+    GL_HISTOGRAM,
+    GL_MINMAX,
 ];
 
 /// Bit index of a capability, None for an enum glEnable does not accept.

@@ -13,6 +13,7 @@ pub mod eval;
 pub mod fbo;
 pub mod fbo_cmd;
 pub mod get;
+pub mod imaging;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
@@ -349,6 +350,10 @@ pub struct Context {
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
     pub texture: Vec<MatrixStack>,
+    /// The color matrix stack (ARB_imaging; glMatrixMode(GL_COLOR)).
+    pub color_matrix: MatrixStack,
+    /// The imaging subset's color tables, filters, histogram and minmax (no attribute group).
+    pub imaging: crate::pixel::imaging::Imaging,
     /// The framebuffer and the frame recorded into it; None until first made current.
     pub renderer: Option<Renderer>,
     pub drawable: Option<Drawable>,
@@ -403,6 +408,8 @@ impl Context {
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
             texture: (0..MAX_TEXTURE_COORDS).map(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)).collect(),
+            color_matrix: MatrixStack::new(crate::pixel::imaging::MAX_COLOR_MATRIX_STACK_DEPTH),
+            imaging: Default::default(),
             renderer: None,
             drawable: None,
             clamp_color: false,
@@ -571,6 +578,7 @@ impl Context {
         match self.state.matrix_mode {
             GL_PROJECTION => &mut self.projection,
             GL_TEXTURE => &mut self.texture[self.state.texture.active],
+            GL_COLOR => &mut self.color_matrix,
             _ => &mut self.modelview,
         }
     }

@@ -10,6 +10,7 @@ use crate::base::geom::{DepthPlane, Plane, Rect};
 use crate::fragment::pixels::{pixel_draw_state, BitRows, PixelData, PixelImage};
 use crate::framebuffer::{ColorData, ColorKind, DepthData, Framebuffer};
 use crate::gl::*;
+use crate::pixel::imaging::{Dims, Image, Stages};
 use crate::pixel::transfer::Transfer;
 use crate::raster::setup::{Coverage, Prim};
 use crate::texture::upload::rect::RectReader;
@@ -375,13 +376,35 @@ impl Context {
             Some(Ok(rd)) => rd,
         };
         let [xr, yr, ..] = self.state.raster.pos;
-        self.draw_source(
-            [pixel_origin(xr), pixel_origin(yr)],
-            w as usize,
-            h as usize,
-            kind,
-            Source::Client(rd, format),
-        );
+        let origin = [pixel_origin(xr), pixel_origin(yr)];
+        let stages = if kind == Kind::Color { self.imaging_stages(Dims::Two) } else { Stages::default() };
+        if stages.any() {
+            // The imaging stages take the whole image (convolution reads neighbours, and may
+            // shrink it): transfer it first, then draw the result like a copied rectangle.
+            let t = Transfer::new(&self.state.pixel);
+            let (w, h) = (w as usize, h as usize);
+            let mut px = Vec::new();
+            if px.try_reserve_exact(w * h).is_err() {
+                return self.set_error(GL_OUT_OF_MEMORY);
+            }
+            for m in 0..h {
+                for n in 0..w {
+                    px.push(if format == GL_COLOR_INDEX {
+                        t.index_to_rgba(rd.index(n, m))
+                    } else {
+                        t.color(rd.rgba(n, m))
+                    });
+                }
+            }
+            let mut img = Image { width: w, height: h, px };
+            if !self.imaging_apply(&stages, &mut img) {
+                return;
+            }
+            let v = img.px.iter().map(|g| g.map(|c| c.max(0.0).min(1.0))).collect();
+            let copied = CopiedRect::Color(v, img.width);
+            return self.draw_source(origin, img.width, img.height, kind, Source::Copied(&copied));
+        }
+        self.draw_source(origin, w as usize, h as usize, kind, Source::Client(rd, format));
     }
 
     /// glCopyPixels (4.3.3): the source rectangle is read completely (through pixel
@@ -409,6 +432,9 @@ impl Context {
         if !self.fbo_complete_or_error(true) || kind == Kind::Color && !self.read_color_or_error() {
             return;
         }
+        let stages = if kind == Kind::Color { self.imaging_stages(Dims::Two) } else { Stages::default() };
+        // With imaging stages the colors are clamped after them, not after the transfer.
+        let clamp = |c: f32| if stages.any() { c } else { c.max(0.0).min(1.0) };
         let reader = super::fbo::read_renderer_of(&mut self.fbo, &mut self.renderer);
         let Some(guard) = reader.map(|r| r.pixels_of(buf)) else { return };
         let fb: &Framebuffer = &guard;
@@ -451,7 +477,7 @@ impl Context {
                 Kind::Color => {
                     let mut v = Vec::new();
                     v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
-                    grid(&mut |k| v.push(t.color(fb_color(fb, k)).map(|c| c.max(0.0).min(1.0))));
+                    grid(&mut |k| v.push(t.color(fb_color(fb, k)).map(clamp)));
                     CopiedRect::Color(v, sw)
                 }
                 Kind::Depth => {
@@ -490,10 +516,21 @@ impl Context {
             })
         })();
         drop(guard);
-        let copied = match read {
+        let mut copied = match read {
             Ok(c) => c,
             Err(e) => return self.set_error(e),
         };
+        let (mut sw, mut sh) = (sw, sh);
+        if stages.any() {
+            let CopiedRect::Color(px, _) = &mut copied else { unreachable!("stages only for colors") };
+            let mut img = Image { width: sw, height: sh, px: std::mem::take(px) };
+            if !self.imaging_apply(&stages, &mut img) {
+                return;
+            }
+            (sw, sh) = (img.width, img.height);
+            let v = img.px.iter().map(|g| g.map(|c| c.max(0.0).min(1.0))).collect();
+            copied = CopiedRect::Color(v, sw);
+        }
         let zoom = self.state.pixel.zoom;
         let [xr, yr, ..] = self.state.raster.pos;
         let (xr, yr) = (pixel_origin(xr), pixel_origin(yr));
@@ -510,17 +547,23 @@ impl Context {
     /// packed GL_FLOAT RGBA (or depth) with its description and unpack state, to be uploaded
     /// instead. None when the image passes unchanged.
     pub fn transfer_tex_image(
-        &self,
+        &mut self,
         bytes: &[u8],
         img: &crate::texture::upload::ClientImage,
         unpack: &crate::pixel::PixelStore,
     ) -> Option<Result<TransferredImage, GLenum>> {
+        let dims = match img.dims {
+            1 => Dims::One,
+            2 => Dims::Two,
+            _ => Dims::Three,
+        };
+        let stages = if img.format == GL_DEPTH_COMPONENT { Stages::default() } else { self.imaging_stages(dims) };
         let p = &self.state.pixel;
         let t = Transfer::new(p);
         let needed = match img.format {
             GL_COLOR_INDEX => true,
             GL_DEPTH_COMPONENT => p.depth_scale != 1.0 || p.depth_bias != 0.0,
-            _ => !t.color_identity(),
+            _ => !t.color_identity() || stages.any(),
         };
         if !needed {
             return None;
@@ -567,18 +610,60 @@ impl Context {
                 }
             }
         }
+        if !stages.any() {
+            return Some(Ok((out, new_img, new_unpack)));
+        }
+        // The imaging stages on the transferred image (a 3D image as one image of its
+        // slices' rows: no convolution applies to it). A sink leaves the texture image as
+        // it was transferred (3.6.3 discards the groups; the spec gives the texture no
+        // contents then: softgl keeps them).
+        let px: Vec<[f32; 4]> = out
+            .chunks_exact(16)
+            .map(|b| std::array::from_fn(|c| f32::from_ne_bytes(b[c * 4..c * 4 + 4].try_into().expect("4 bytes"))))
+            .collect();
+        let mut image = Image { width: w, height: h * d, px };
+        let keep = image.clone();
+        if !self.imaging_apply(&stages, &mut image) {
+            image = keep;
+        }
+        let (nw, nh) = if dims == Dims::Three { (w, h) } else { (image.width, image.height) };
+        let new_img = crate::texture::upload::ClientImage { width: nw as i32, height: nh as i32, ..new_img };
+        let mut out = Vec::with_capacity(image.px.len() * 16);
+        for g in &image.px {
+            for c in g {
+                out.extend_from_slice(&c.to_ne_bytes());
+            }
+        }
         Some(Ok((out, new_img, new_unpack)))
     }
 
-    /// Pixel transfer of colors read from the framebuffer (glCopyTexImage, glReadPixels).
-    pub fn transfer_colors(&self, px: &mut [[f32; 4]]) {
+    /// Pixel transfer of colors read from the framebuffer (glCopyTexImage): scale, bias,
+    /// maps, then the imaging stages for an image of `dims` (which may make it smaller:
+    /// the result's size is returned). A sink keeps the image as it was transferred (see
+    /// `transfer_tex_image`).
+    pub fn transfer_colors(&mut self, px: &mut Vec<[f32; 4]>, w: usize, h: usize, dims: Dims) -> (usize, usize) {
         let t = Transfer::new(&self.state.pixel);
-        if t.color_identity() {
-            return;
+        let stages = self.imaging_stages(dims);
+        if t.color_identity() && !stages.any() {
+            return (w, h);
         }
-        for p in px {
-            *p = t.color(*p).map(|c| c.max(0.0).min(1.0));
+        let clamp = |c: f32| c.max(0.0).min(1.0);
+        for p in px.iter_mut() {
+            *p = t.color(*p);
+            if !stages.any() {
+                *p = p.map(clamp);
+            }
         }
+        if !stages.any() {
+            return (w, h);
+        }
+        let mut img = Image { width: w, height: h, px: std::mem::take(px) };
+        let keep = img.clone();
+        if !self.imaging_apply(&stages, &mut img) {
+            img = keep;
+        }
+        *px = img.px.iter().map(|g| g.map(clamp)).collect();
+        (img.width, img.height)
     }
 }
 

@@ -29,6 +29,19 @@ impl Context {
             GL_ALPHA_BIAS => p.bias[3] = v,
             GL_DEPTH_SCALE => p.depth_scale = v,
             GL_DEPTH_BIAS => p.depth_bias = v,
+            // ARB_imaging.
+            n if (GL_POST_CONVOLUTION_RED_SCALE..=GL_POST_CONVOLUTION_ALPHA_SCALE).contains(&n) => {
+                p.imaging.post_conv_scale[(n - GL_POST_CONVOLUTION_RED_SCALE) as usize] = v
+            }
+            n if (GL_POST_CONVOLUTION_RED_BIAS..=GL_POST_CONVOLUTION_ALPHA_BIAS).contains(&n) => {
+                p.imaging.post_conv_bias[(n - GL_POST_CONVOLUTION_RED_BIAS) as usize] = v
+            }
+            n if (GL_POST_COLOR_MATRIX_RED_SCALE..=GL_POST_COLOR_MATRIX_ALPHA_SCALE).contains(&n) => {
+                p.imaging.post_cm_scale[(n - GL_POST_COLOR_MATRIX_RED_SCALE) as usize] = v
+            }
+            n if (GL_POST_COLOR_MATRIX_RED_BIAS..=GL_POST_COLOR_MATRIX_ALPHA_BIAS).contains(&n) => {
+                p.imaging.post_cm_bias[(n - GL_POST_COLOR_MATRIX_RED_BIAS) as usize] = v
+            }
             _ => self.set_error(GL_INVALID_ENUM),
         }
     }
@@ -76,6 +89,18 @@ impl Context {
             GL_INDEX_SHIFT => Int(vec![p.index_shift as i64]),
             GL_INDEX_OFFSET => Int(vec![p.index_offset as i64]),
             GL_MAX_PIXEL_MAP_TABLE => Int(vec![MAX_PIXEL_MAP_TABLE as i64]),
+            n if (GL_POST_CONVOLUTION_RED_SCALE..=GL_POST_CONVOLUTION_ALPHA_SCALE).contains(&n) => {
+                return f(p.imaging.post_conv_scale[(n - GL_POST_CONVOLUTION_RED_SCALE) as usize])
+            }
+            n if (GL_POST_CONVOLUTION_RED_BIAS..=GL_POST_CONVOLUTION_ALPHA_BIAS).contains(&n) => {
+                return f(p.imaging.post_conv_bias[(n - GL_POST_CONVOLUTION_RED_BIAS) as usize])
+            }
+            n if (GL_POST_COLOR_MATRIX_RED_SCALE..=GL_POST_COLOR_MATRIX_ALPHA_SCALE).contains(&n) => {
+                return f(p.imaging.post_cm_scale[(n - GL_POST_COLOR_MATRIX_RED_SCALE) as usize])
+            }
+            n if (GL_POST_COLOR_MATRIX_RED_BIAS..=GL_POST_COLOR_MATRIX_ALPHA_BIAS).contains(&n) => {
+                return f(p.imaging.post_cm_bias[(n - GL_POST_COLOR_MATRIX_RED_BIAS) as usize])
+            }
             m if (GL_PIXEL_MAP_I_TO_I_SIZE..=GL_PIXEL_MAP_A_TO_A_SIZE).contains(&m) => {
                 Int(vec![p.maps[(m - GL_PIXEL_MAP_I_TO_I_SIZE) as usize].len() as i64])
             }

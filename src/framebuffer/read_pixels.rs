@@ -260,6 +260,65 @@ unsafe fn read_color(
     }
 }
 
+/// The rectangle's colors (rows bottom-up) through `transfer`'s scale, bias and maps,
+/// unclamped, for the imaging stages that follow (pixels outside the framebuffer are 0).
+pub fn read_rgba(
+    fb: &Framebuffer,
+    x: i32,
+    y: i32,
+    width: i32,
+    height: i32,
+    transfer: &crate::pixel::transfer::Transfer,
+) -> Result<Vec<[f32; 4]>, GLenum> {
+    let (w, h) = (width.max(0) as usize, height.max(0) as usize);
+    let mut out = Vec::new();
+    out.try_reserve_exact(w * h).map_err(|_| GL_OUT_OF_MEMORY)?;
+    for j in 0..h {
+        for i in 0..w {
+            let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);
+            if sx < 0 || sy < 0 || sx >= fb.width as i64 || sy >= fb.height as i64 {
+                out.push([0.0; 4]);
+                continue;
+            }
+            let idx = sy as usize * fb.width as usize + sx as usize;
+            let g: [f32; 4] = match &fb.color {
+                ColorData::U8(px) => super::unpack(fb.kind, px[idx]),
+                ColorData::F32(px) => px[idx].map(|v| v.max(0.0).min(1.0)),
+            };
+            out.push(transfer.color(g));
+        }
+    }
+    Ok(out)
+}
+
+/// Pack a `width` x `height` image of colors (clamped to [0, 1] here) as glReadPixels does.
+///
+/// # Safety
+/// `pixels` must be writable for the extent the pack state describes for the image (or null).
+pub unsafe fn pack_rgba(
+    px: &[[f32; 4]],
+    width: usize,
+    height: usize,
+    format: GLenum,
+    ty: GLenum,
+    pack: &PixelStore,
+    pixels: *mut u8,
+) {
+    if pixels.is_null() || width == 0 || height == 0 {
+        return;
+    }
+    let img = ClientImage { dims: 2, width: width as i32, height: height as i32, depth: 1, format, ty };
+    let Ok(packer) = Packer::new(&img, pack, Luminance::Sum) else { return };
+    // SAFETY: the caller's contract: `extent` bytes at `pixels`.
+    let dst = unsafe { std::slice::from_raw_parts_mut(pixels, packer.extent()) };
+    for j in 0..height {
+        for i in 0..width {
+            let g: Group = px[j * width + i].map(|c| (c.max(0.0).min(1.0) as f64, 1.0));
+            packer.put(dst, packer.offset(i, j, 0), &g);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,6 +2,7 @@
 //! operations, shared by texture upload and glGetTexImage, glDrawPixels, glReadPixels and
 //! glCopyPixels. Below texture and framebuffer, above `base`.
 
+pub mod imaging;
 pub mod transfer;
 
 /// glPixelStore state for one direction (pack or unpack).

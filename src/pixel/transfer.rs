@@ -1,7 +1,7 @@
 //! Pixel transfer (3.6.3): the glPixelZoom, glPixelTransfer and glPixelMap state
 //! (GL_PIXEL_MODE_BIT) and the operations that glDrawPixels, glCopyPixels, glReadPixels and
-//! texture uploads apply to pixel groups. The imaging subset (color table, convolution,
-//! color matrix, histogram, minmax) is not implemented.
+//! texture uploads apply to pixel groups. The imaging subset's stages, which follow these
+//! on whole images, are in `imaging.rs`.
 
 use crate::gl::*;
 
@@ -45,6 +45,8 @@ pub struct PixelState {
     pub index_offset: i32,
     /// The ten tables (see [`NUM_MAPS`]); each holds 1..=MAX_PIXEL_MAP_TABLE entries.
     pub maps: [Vec<f32>; NUM_MAPS],
+    /// The imaging subset's scale, bias and border state (GL_PIXEL_MODE_BIT too).
+    pub imaging: super::imaging::ImagingParams,
 }
 
 impl Default for PixelState {
@@ -60,6 +62,7 @@ impl Default for PixelState {
             index_shift: 0,
             index_offset: 0,
             maps: std::array::from_fn(|_| vec![0.0]),
+            imaging: Default::default(),
         }
     }
 }
