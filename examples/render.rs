@@ -11,7 +11,9 @@
 //! Then each GLUT program in examples/glut is built against the system freeglut and libGL
 //! and run, unchanged, through `softgl compare` (after `cargo build --release`): its frames
 //! on softgl and on Mesa's llvmpipe, a side-by-side image and a report in
-//! target/examples/<name>/.
+//! target/examples/<name>/. The Red Book imaging examples (colortable, colormatrix,
+//! convolution, histogram, minmax: GL_ARB_imaging, which Mesa 22 lacks) run through
+//! `softgl run`, on softgl only.
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
@@ -197,8 +199,11 @@ fn glut_programs(root: &Path, lib_dir: &Path, out_dir: &Path) -> Vec<String> {
             continue;
         }
         let out = out_dir.join(&name);
+        // The Red Book imaging examples need GL_ARB_imaging, which Mesa 22 does not offer
+        // (they exit there): they run on softgl alone.
+        let imaging = std::fs::read_to_string(src).is_ok_and(|t| t.contains("require_imaging()"));
         let status = Command::new(profile.join("softgl"))
-            .args(["compare", "--out"])
+            .args([if imaging { "run" } else { "compare" }, "--out"])
             .arg(&out)
             .arg("--")
             .arg(&exe)

@@ -86,6 +86,36 @@ pub const CAPS: &[GLenum] = &[
     GL_MINMAX,
 ];
 
+/// The bits of `caps` in a [`Caps`] set (each must be in CAPS).
+pub const fn caps_mask(caps: &[GLenum]) -> u128 {
+    let mut m = 0u128;
+    let mut i = 0;
+    while i < CAPS.len() {
+        let mut j = 0;
+        while j < caps.len() {
+            if CAPS[i] == caps[j] {
+                m |= 1u128 << i;
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    m
+}
+
+/// The imaging subset's enables: with none of them on (and an identity color matrix), a
+/// pixel command runs no imaging stage, decided by one test of this mask.
+pub const IMAGING_CAPS: u128 = caps_mask(&[
+    GL_COLOR_TABLE,
+    GL_POST_CONVOLUTION_COLOR_TABLE,
+    GL_POST_COLOR_MATRIX_COLOR_TABLE,
+    GL_CONVOLUTION_1D,
+    GL_CONVOLUTION_2D,
+    GL_SEPARABLE_2D,
+    GL_HISTOGRAM,
+    GL_MINMAX,
+]);
+
 /// Bit index of a capability, None for an enum glEnable does not accept.
 pub fn cap_bit(cap: GLenum) -> Option<u32> {
     CAPS.iter().position(|&c| c == cap).map(|i| i as u32)
@@ -137,5 +167,7 @@ mod tests {
         }
         let d = Caps::default();
         assert!(d.get(GL_DITHER) && !d.get(GL_DEPTH_TEST));
+        assert_eq!(IMAGING_CAPS.count_ones(), 8);
+        assert_eq!(IMAGING_CAPS & d.0, 0);
     }
 }

@@ -30,14 +30,18 @@ impl Context {
     /// The imaging stages in effect for a pixel command's image of `dims`.
     pub fn imaging_stages(&self, dims: Dims) -> Stages {
         let caps = &self.state.caps;
-        let mut s = self.imaging.stages(
-            |c| caps.get(c),
-            dims,
-            &self.color_matrix.top().to_cols_array(),
-            &self.state.pixel.imaging,
-        );
-        // A filter never specified (width 0) convolves nothing.
-        if s.conv.is_some_and(|k| self.imaging.filters[k].width == 0) {
+        let p = &self.state.pixel.imaging;
+        // The common case, in one mask test and a 16-float compare: nothing to do.
+        if caps.0 & super::caps::IMAGING_CAPS == 0
+            && *self.color_matrix.top() == glam::Mat4::IDENTITY
+            && p.post_cm_scale == [1.0; 4]
+            && p.post_cm_bias == [0.0; 4]
+        {
+            return Stages::default();
+        }
+        let mut s = self.imaging.stages(|c| caps.get(c), dims, &self.color_matrix.top().to_cols_array(), p);
+        // A filter never specified (or of no taps) convolves nothing.
+        if s.conv.is_some_and(|k| self.imaging.filters[k].width == 0 || self.imaging.filters[k].height == 0) {
             s.conv = None;
         }
         s

@@ -494,7 +494,7 @@ pub fn convolve(img: &Image, f: &Filter, separable: bool, mode: GLenum, border: 
     let (w, h) = (img.width, img.height);
     let reduce = mode == GL_REDUCE;
     let (ow, oh) = if reduce { ((w + 1).saturating_sub(wf), (h + 1).saturating_sub(hf)) } else { (w, h) };
-    if wf == 0 {
+    if wf == 0 || f.height == 0 {
         return img.clone();
     }
     if ow == 0 || oh == 0 {

@@ -504,8 +504,23 @@ static void test_convolution(void) {
         glDeleteTextures(1, &tex);
     }
 
+    /* A filter of no taps (height 0) convolves nothing: the image is drawn as it is. */
+    {
+        glConvolutionFilter2D(GL_CONVOLUTION_2D, GL_RGBA, 3, 0, GL_RGBA, GL_FLOAT, NULL);
+        check_error("3 x 0 filter: no error", GL_NO_ERROR);
+        glEnable(GL_CONVOLUTION_2D);
+        clear();
+        draw_image();
+        glDisable(GL_CONVOLUTION_2D);
+        unsigned char px[4];
+        glReadPixels(3, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        check(memcmp(px, img + (2 * 8 + 3) * 4, 4) == 0, "a filter of no taps leaves the image", "the image");
+    }
+
     /* Queries and errors. */
     GLint v = 0;
+    glConvolutionFilter2D(GL_CONVOLUTION_2D, GL_RGBA, 3, 3, GL_RGBA, GL_FLOAT, ff);
+    glConvolutionParameteri(GL_CONVOLUTION_2D, GL_CONVOLUTION_BORDER_MODE, GL_REPLICATE_BORDER);
     glGetConvolutionParameteriv(GL_CONVOLUTION_2D, GL_MAX_CONVOLUTION_WIDTH, &v);
     check_true("MAX_CONVOLUTION_WIDTH >= 3", v >= 3, "at least 3");
     int maxw = v;
