@@ -198,6 +198,31 @@ static void test_color_tables(void) {
     glColorSubTable(GL_COLOR_TABLE, 7, 2, GL_RGBA, GL_FLOAT, sub);
     check_error("ColorSubTable past the end: INVALID_VALUE", GL_INVALID_VALUE);
 
+    /* From a pixel unpack buffer, and glGetColorTable into a pack buffer
+     * (ARB_pixel_buffer_object, core in GL 2.1; softgl lists the extension). */
+    {
+        GLuint pb[2];
+        glGenBuffers(2, pb);
+        glBindBuffer(GL_PIXEL_UNPACK_BUFFER_ARB, pb[0]);
+        glBufferData(GL_PIXEL_UNPACK_BUFFER_ARB, sizeof sub + 16, NULL, GL_STATIC_DRAW);
+        glBufferSubData(GL_PIXEL_UNPACK_BUFFER_ARB, 16, sizeof sub, sub);
+        glColorTable(GL_COLOR_TABLE, GL_RGBA, 2, GL_RGBA, GL_FLOAT, (const void *)16);
+        glBindBuffer(GL_PIXEL_UNPACK_BUFFER_ARB, 0);
+        check_error("ColorTable from an unpack buffer: no error", GL_NO_ERROR);
+        glBindBuffer(GL_PIXEL_PACK_BUFFER_ARB, pb[1]);
+        glBufferData(GL_PIXEL_PACK_BUFFER_ARB, 8 * 4, NULL, GL_STREAM_READ);
+        glGetColorTable(GL_COLOR_TABLE, GL_RGBA, GL_FLOAT, (void *)0);
+        float pk[8] = {0};
+        glGetBufferSubData(GL_PIXEL_PACK_BUFFER_ARB, 0, sizeof pk, pk);
+        glGetColorTable(GL_COLOR_TABLE, GL_RGBA, GL_FLOAT, (void *)4);
+        check_error("GetColorTable past the pack buffer's end: INVALID_OPERATION", GL_INVALID_OPERATION);
+        glBindBuffer(GL_PIXEL_PACK_BUFFER_ARB, 0);
+        check(memcmp(pk, sub, sizeof pk) == 0, "ColorTable through unpack and pack buffers", "the entries back");
+        glDeleteBuffers(2, pb);
+        glColorTable(GL_COLOR_TABLE, GL_RGBA, 8, GL_RGBA, GL_FLOAT, table);
+        glColorSubTable(GL_COLOR_TABLE, 6, 2, GL_RGBA, GL_FLOAT, sub);
+    }
+
     /* CopyColorTable from a framebuffer row. */
     clear();
     draw_image();
