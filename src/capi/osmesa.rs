@@ -419,7 +419,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     })
 }
 
-/// OSMesaColorClamp: whether fragment colors are clamped to [0,1] in float buffers.
+/// OSMesaColorClamp: whether fragment colors are clamped to \[0,1\] in float buffers.
 #[no_mangle]
 pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
     with_ctx(|c| c.set_clamp_color(enable != 0))

@@ -124,10 +124,10 @@ pub struct DepthAttrib {
 #[derive(Clone, Copy, Debug)]
 pub struct StencilAttrib {
     pub front: StencilFace,
-    /// Back-face stencil state, as Mesa keeps it: [0] is ATI_separate_stencil's back face
+    /// Back-face stencil state, as Mesa keeps it: `[0]` is ATI_separate_stencil's back face
     /// (what back-facing polygons use with GL_STENCIL_TEST_TWO_SIDE_EXT off; glStencilFunc,
     /// glStencilOp and glStencilMask with the front face active set it with the front
-    /// face), [1] EXT_stencil_two_side's (used with the enable on; set by those calls
+    /// face), `[1]` EXT_stencil_two_side's (used with the enable on; set by those calls
     /// while glActiveStencilFaceEXT(GL_BACK) is active, and only then).
     pub back: [StencilFace; 2],
     /// glActiveStencilFaceEXT: GL_FRONT or GL_BACK.

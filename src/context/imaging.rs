@@ -311,7 +311,7 @@ impl Context {
             Filter::new(internal, w, h, src, p.filter_scale[k], p.filter_bias[k]).expect("checked");
     }
 
-    /// glConvolutionParameter{if}[v]; `vector` for the v forms (which take every pname), `int`
+    /// glConvolutionParameter{if}\[v\]; `vector` for the v forms (which take every pname), `int`
     /// for the integer forms (a border color then maps as a signed normalized integer).
     pub fn convolution_parameter(&mut self, target: GLenum, pname: GLenum, v: [f64; 4], vector: bool, int: bool) {
         let Some(k) = conv_index(target) else { return self.set_error(GL_INVALID_ENUM) };

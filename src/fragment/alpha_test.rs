@@ -1,5 +1,5 @@
 //! Alpha test (4.1.4): compare the fragment's alpha with the reference. As Mesa does, both
-//! are compared at the color buffer's precision: the reference (clamped to [0,1] when set)
+//! are compared at the color buffer's precision: the reference (clamped to \[0,1\] when set)
 //! and the fragment alpha are rounded to 8 bits, so glColor4ub alphas compare exactly.
 
 use super::{FragCtx, Frags, Stage};

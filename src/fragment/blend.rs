@@ -1,5 +1,5 @@
 //! Blending (4.1.8) and the color write behind it: source and destination are combined with
-//! the factors and equations of glBlendFuncSeparate/glBlendEquation in f32, clamped to [0,1]
+//! the factors and equations of glBlendFuncSeparate/glBlendEquation in f32, clamped to \[0,1\]
 //! and rounded to nearest at the buffer's precision (exact k/255 inputs give the correctly
 //! rounded 8-bit result; hardcases H20), then stored through the color mask. Float buffers
 //! clamp only when OSMesaColorClamp asked for it.

@@ -10,7 +10,7 @@
 //! exact derivatives for affine coordinates and a one-pixel secant under perspective.
 //! ρ is the exact formula of 3.8.8 on them (no approximation of the norm, unlike llvmpipe's
 //! default, so λ = log2 ρ exactly for screen-aligned mappings): λ = ½ log2 ρ². For cube maps
-//! the differences are those of the face coordinates ([`quad_rho2_cube`]). log2 is
+//! the differences are those of the face coordinates (`quad_rho2_cube`). log2 is
 //! libm's, except in the AVX2 fast stage, which takes an 8-lane polynomial within 1 ulp of
 //! it and exact at powers of two ([`sample::log2_8_avx2`]).
 //!

@@ -18,7 +18,7 @@ use crate::base::geom::{Rect, TILE};
 #[derive(Clone, Copy, Debug)]
 pub struct ClearCmd {
     pub rect: Rect,
-    /// Clear color (already clamped to [0,1]) and the per-channel write mask.
+    /// Clear color (already clamped to \[0,1\]) and the per-channel write mask.
     pub color: Option<([f32; 4], [bool; 4])>,
     /// The color buffers a pending clear's color is for (`ColorTarget::bits`: front 1,
     /// back 2), set when it becomes pending; a clear being recorded writes the buffers the

@@ -371,7 +371,7 @@ pub fn round_even(v: f32) -> f32 {
     (v + MAGIC) - MAGIC
 }
 
-/// Round a [0,1] float to an n-bit unsigned normalized value: to nearest, ties to even, as
+/// Round a \[0,1\] float to an n-bit unsigned normalized value: to nearest, ties to even, as
 /// Mesa's float-to-unorm conversion (and llvmpipe's) does, so that e.g. a clear color of 0.3
 /// (76.5 in 8 bits) stores 76 as there. NaN becomes 0.
 #[inline(always)]

@@ -3,7 +3,7 @@
 //! storage, `Framebuffer::shared_handle`). Pixels of shared storage are reached in two ways
 //! only: by the raster threads' segments, which run one at a time across the whole pool
 //! (`raster::workers`), and by a thread holding the storage's exclusive access
-//! ([`FbShare::exclusive`]: glReadPixels and the other reads, rasterizing on the calling
+//! (`FbShare::exclusive`: glReadPixels and the other reads, rasterizing on the calling
 //! thread, copying the image out), during which no segment runs. So two contexts drawing
 //! into one window from two threads without synchronizing get an undefined image, as GLX
 //! says, but never touch the same pixels at once.

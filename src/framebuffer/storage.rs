@@ -33,7 +33,7 @@ unsafe impl<T: Send> Send for Alloc<T> {}
 // SAFETY: as above.
 unsafe impl<T: Send> Sync for Alloc<T> {}
 
-/// A fixed-length buffer of `T` starting on an [`ALIGN`]-byte boundary: a `Vec` with a few
+/// A fixed-length buffer of `T` starting on an `ALIGN`-byte boundary: a `Vec` with a few
 /// extra elements in front, held by reference count so that a drawable's buffers can be
 /// shared by the contexts drawing into it ([`PixelBuf::share`]).
 pub struct PixelBuf<T> {

@@ -1,4 +1,4 @@
-//! Binning: set-up primitives and clears are recorded into per-tile bins (a [`Frame`], filled
+//! Binning: set-up primitives and clears are recorded into per-tile bins (a `Frame`, filled
 //! through a [`Recorder`]) and rasterized tile by tile later, each primitive by
 //! `raster_prim`. When that happens (glFinish, glFlush, glReadPixels, access to the OSMesa
 //! buffers, or on the raster threads while recording goes on) is the renderer's choice

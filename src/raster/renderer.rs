@@ -212,7 +212,7 @@ impl Renderer {
         self.target
     }
 
-    /// As [`Renderer::pixels_mut`] with color buffer `b` (the front one without a back
+    /// As `Renderer::pixels_mut` with color buffer `b` (the front one without a back
     /// buffer) as the framebuffer's `color`, for reading it (glReadPixels, glCopyPixels,
     /// glCopyTexImage, glAccum) or writing it directly (glAccum's GL_RETURN). The back buffer
     /// trades places with the front one until the guard is dropped.

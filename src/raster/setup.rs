@@ -640,7 +640,7 @@ pub fn smooth_point(
 /// Set up an antialiased line (3.4.3) as llvmpipe draws one (3.4.3 leaves the coverage
 /// computation to the implementation; measured against llvmpipe): a rectangle reaching
 /// `aa_half_width` from the segment on each side and half a pixel past each end, whose
-/// fragments (pixel centres inside it) take the coverage of [`aa_line_coverage`]. The
+/// fragments (pixel centres inside it) take the coverage of `aa_line_coverage`. The
 /// attributes interpolate along the rectangle, from the first endpoint's values at its near
 /// end to the second's at its far end (llvmpipe stretches them so over the extra half pixel
 /// at each end, rather than extrapolating), the same across the width. With a stipple the

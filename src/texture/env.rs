@@ -61,7 +61,7 @@ fn lerp3(a: [f32; 4], b: [f32; 4], t: [f32; 4]) -> [f32; 3] {
 }
 
 /// The fixed-function environments (table 3.22/3.23) for `mode` (GL_TEXTURE_ENV_MODE other
-/// than COMBINE). `t` is the expanded texel, so Lt, It are t[0] and Ct is t[0..3]; `f` is the
+/// than COMBINE). `t` is the expanded texel, so Lt, It are `t[0]` and Ct is `t[0..3]`; `f` is the
 /// incoming color Cf/Af. Not clamped (`apply` clamps). Inlined everywhere, so a caller with
 /// constant `mode` and `base` (the fast texture stage's per-environment instances) gets only
 /// its row of the table.

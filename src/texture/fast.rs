@@ -1,7 +1,7 @@
 //! The fast sampler for the common case: a 2D texture with a color base (stored RGBA8, see
 //! [`format`](super::format)), wrap modes REPEAT (power-of-two sizes) or CLAMP_TO_EDGE on
 //! both axes, no depth comparison, any filter. The caller (the fragment texture stage)
-//! computes λ once per 2x2 quad and picks the levels with [`select_levels`], exactly as the
+//! computes λ once per 2x2 quad and picks the levels with `select_levels`, exactly as the
 //! general sampler does; this module only replaces the per-texel work: wrap, fetch and filter
 //! in integers, on the four stored bytes at once.
 //!
@@ -11,7 +11,7 @@
 //!   u = round(s * width * 256) - 128 (round to nearest, ties to even), i0 = u >> 8,
 //!   i1 = i0 + 1, weight of i1 = (u & 255) / 256. 8 bits because every product of a weight
 //!   with a byte then fits a 16-bit lane, so one u64 multiply filters all four components
-//!   (see [`lerp`]); 1/256 texel is below what an RGBA8 framebuffer can show.
+//!   (see `lerp`); 1/256 texel is below what an RGBA8 framebuffer can show.
 //! - Each 1D interpolation is a + floor(((b - a) * w + 128) / 256), the rounded 8.8 product
 //!   llvmpipe gets from pmulhrsw, computed as (a * (256 - w) + b * w + 128) >> 8 (the same
 //!   value, never negative, at most 255 * 256 + 128 < 2^16). Bilinear

@@ -2,7 +2,7 @@
 //! Being built; not yet wired into the pipeline.
 //!
 //! One file per stage, in the order data flows:
-//! - [`format`]: internal formats, their base formats, the texel store and the expansion to
+//! - [`format`](mod@format): internal formats, their base formats, the texel store and the expansion to
 //!   RGBA.
 //! - [`upload`]: client image data to the store (glTexImage's unpacking) and back
 //!   (glGetTexImage's packing).
@@ -13,7 +13,7 @@
 //! - [`sample`]: wrap modes, filters, level selection, cube faces, depth comparison.
 //! - [`fast`]: the integer sampler for 2D RGBA8 textures with the common wrap modes, used by
 //!   the fast fragment texture stage.
-//! - [`env`]: the texture environment functions, COMBINE included.
+//! - [`env`](mod@env): the texture environment functions, COMBINE included.
 //!
 //! Nothing here touches raw pointers: the C boundary turns client pointers into slices of the
 //! length [`upload::client_extent`] computes.

@@ -29,7 +29,7 @@ pub enum Prim {
         provoking: usize,
         restart: bool,
     },
-    /// `edges`: bit k set when edge k (v[k] -> v[k+1 mod 3]) is an edge of the original
+    /// `edges`: bit k set when edge k (`v[k]` -> `v[k+1 mod 3]`) is an edge of the original
     /// polygon (not a diagonal added by splitting it); `flags`: whether those edges are
     /// boundary only when their first vertex's edge flag is set (independent triangles,
     /// quads and polygons; 2.6.2) or always (strips and fans).

@@ -400,7 +400,7 @@ impl LightingParams {
 /// is computed by square-and-multiply in f64 and rounded once to f32: at most 14 f64
 /// products, each off by at most 2^-53 relatively, so the result is within 0.5 ulp of f32
 /// plus 2e-15 relatively of the exact power, never worse than libm's `powf` (glibc: within
-/// 0.82 ulp), and it vectorizes ([`pow_int_lanes`]). Other exponents use `powf`.
+/// 0.82 ulp), and it vectorizes (`pow_int_lanes`). Other exponents use `powf`.
 #[inline]
 pub fn spec_pow(x: f32, s: f32) -> f32 {
     if s == 0.0 {
