@@ -3,7 +3,8 @@
 //! libglut.so in the profile directory, and pkg-config files (gl, osmesa, glut) pointing at
 //! this repository's include/ and at the drop-in directory. The links are made before the
 //! libraries exist and resolve once `cargo build` has put them there; nothing outside
-//! target/ is touched.
+//! target/ is touched, and nothing at all when softgl is built as another crate's
+//! dependency.
 
 use std::path::{Path, PathBuf};
 
@@ -12,6 +13,15 @@ fn main() {
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     // OUT_DIR is target/<profile>/build/<pkg>-<hash>/out.
     let Some(profile) = out.ancestors().nth(3) else { return };
+    // Only for softgl's own build (its target/ or an explicit CARGO_TARGET_DIR): a crate
+    // that depends on softgl gets no drop-in directory written into its target/.
+    let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
+    let own = profile.starts_with(manifest.join("target"))
+        || std::env::var_os("CARGO_TARGET_DIR").is_some_and(|t| profile.starts_with(PathBuf::from(t)));
+    println!("cargo:rerun-if-env-changed=CARGO_TARGET_DIR");
+    if !own {
+        return;
+    }
     let dropin = profile.join("dropin");
     if std::fs::create_dir_all(&dropin).is_err() {
         return;

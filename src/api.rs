@@ -173,3 +173,208 @@ pub fn get_proc_address(name: &str) -> *const std::ffi::c_void {
     }
     crate::capi::ext::proc_address(name.as_bytes()).map_or(std::ptr::null(), |p| p.cast())
 }
+
+// ---- Safe forms of the calls that take pointers ----
+//
+// The C entry points that read through a pointer are `unsafe fn`s; these take slices and
+// check their length against what the call reads, so a program with
+// `#![forbid(unsafe_code)]` can light, fog and texture (tests/safe_api.rs).
+
+/// A slice shorter than what the call reads.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ShortSlice {
+    pub needed: usize,
+    pub got: usize,
+}
+
+impl std::fmt::Display for ShortSlice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the call reads {} values, the slice has {}", self.needed, self.got)
+    }
+}
+
+impl std::error::Error for ShortSlice {}
+
+fn check(v: &[f32], needed: usize) -> Result<(), ShortSlice> {
+    if v.len() < needed {
+        Err(ShortSlice { needed, got: v.len() })
+    } else {
+        Ok(())
+    }
+}
+
+/// glLightfv: 4 values for GL_AMBIENT/DIFFUSE/SPECULAR/POSITION, 3 for
+/// GL_SPOT_DIRECTION, 1 otherwise.
+pub fn light(light: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
+    let n = match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
+        GL_SPOT_DIRECTION => 3,
+        _ => 1,
+    };
+    check(v, n)?;
+    // SAFETY: `v` holds at least the values glLightfv reads for `pname`.
+    unsafe { crate::capi::glLightfv(light, pname, v.as_ptr()) };
+    Ok(())
+}
+
+/// glMaterialfv: 4 values for colors, 3 for GL_COLOR_INDEXES, 1 for GL_SHININESS.
+pub fn material(face: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
+    let n = match pname {
+        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
+        GL_COLOR_INDEXES => 3,
+        _ => 1,
+    };
+    check(v, n)?;
+    // SAFETY: as in `light`.
+    unsafe { crate::capi::glMaterialfv(face, pname, v.as_ptr()) };
+    Ok(())
+}
+
+/// glLightModelfv: 4 values for GL_LIGHT_MODEL_AMBIENT, 1 otherwise.
+pub fn light_model(pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
+    check(v, if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 })?;
+    // SAFETY: as in `light`.
+    unsafe { crate::capi::glLightModelfv(pname, v.as_ptr()) };
+    Ok(())
+}
+
+/// glFogfv: 4 values for GL_FOG_COLOR, 1 otherwise.
+pub fn fog(pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
+    check(v, if pname == GL_FOG_COLOR { 4 } else { 1 })?;
+    // SAFETY: as in `light`.
+    unsafe { crate::capi::glFogfv(pname, v.as_ptr()) };
+    Ok(())
+}
+
+/// glTexEnvfv: 4 values for GL_TEXTURE_ENV_COLOR, 1 otherwise.
+pub fn tex_env(target: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
+    check(v, if pname == GL_TEXTURE_ENV_COLOR { 4 } else { 1 })?;
+    // SAFETY: as in `light`.
+    unsafe { crate::capi::glTexEnvfv(target, pname, v.as_ptr()) };
+    Ok(())
+}
+
+/// glLoadMatrixf / glMultMatrixf (column-major).
+pub fn load_matrix(m: &[f32; 16]) {
+    // SAFETY: 16 floats.
+    unsafe { crate::capi::glLoadMatrixf(m.as_ptr()) }
+}
+
+/// glMultMatrixf (column-major).
+pub fn mult_matrix(m: &[f32; 16]) {
+    // SAFETY: 16 floats.
+    unsafe { crate::capi::glMultMatrixf(m.as_ptr()) }
+}
+
+/// The context current on this thread (its handle), to tie objects to it.
+fn current() -> OSMesaContext {
+    crate::capi::OSMesaGetCurrentContext()
+}
+
+/// A texture object of the context current when it was made, deleted when dropped (if that
+/// context is current then; otherwise it goes with its context).
+pub struct Texture {
+    name: GLuint,
+    owner: OSMesaContext,
+}
+
+impl Texture {
+    /// A GL_TEXTURE_2D texture from RGBA8 `pixels` (width * height * 4 bytes, the bottom row
+    /// first, as glTexImage2D takes them), bound to the active unit, with `filter` as its
+    /// minification and magnification filter (GL_NEAREST or GL_LINEAR) and REPEAT wrapping.
+    /// The unpack state is the default for the upload (pixel store and unpack buffer are
+    /// saved and restored), so the slice is read exactly.
+    pub fn rgba8_2d(width: u32, height: u32, pixels: &[u8], filter: GLenum) -> Result<Texture, ShortSlice> {
+        let needed = width as usize * height as usize * 4;
+        if pixels.len() < needed {
+            return Err(ShortSlice { needed, got: pixels.len() });
+        }
+        let mut name = 0;
+        // SAFETY: one name into a local.
+        unsafe { crate::capi::glGenTextures(1, &mut name) };
+        crate::capi::glBindTexture(GL_TEXTURE_2D, name);
+        crate::capi::glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+        crate::capi::glBindBuffer(GL_PIXEL_UNPACK_BUFFER_ARB, 0);
+        for (p, v) in
+            [(GL_UNPACK_ALIGNMENT, 1), (GL_UNPACK_ROW_LENGTH, 0), (GL_UNPACK_SKIP_ROWS, 0), (GL_UNPACK_SKIP_PIXELS, 0)]
+        {
+            crate::capi::glPixelStorei(p, v);
+        }
+        crate::capi::glPixelStorei(GL_UNPACK_SWAP_BYTES, 0);
+        crate::capi::glPixelStorei(GL_UNPACK_LSB_FIRST, 0);
+        // SAFETY: with tight rows, no skips and no unpack buffer, glTexImage2D reads
+        // width * height * 4 bytes, which `pixels` holds (checked above).
+        unsafe {
+            crate::capi::glTexImage2D(
+                GL_TEXTURE_2D,
+                0,
+                GL_RGBA8 as i32,
+                width as i32,
+                height as i32,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                pixels.as_ptr().cast(),
+            )
+        };
+        crate::capi::glPopClientAttrib();
+        crate::capi::glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter as i32);
+        crate::capi::glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter as i32);
+        crate::capi::glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT as i32);
+        crate::capi::glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT as i32);
+        Ok(Texture { name, owner: current() })
+    }
+
+    /// glBindTexture(GL_TEXTURE_2D, this) on the active unit.
+    pub fn bind(&self) {
+        crate::capi::glBindTexture(GL_TEXTURE_2D, self.name);
+    }
+
+    pub fn name(&self) -> GLuint {
+        self.name
+    }
+}
+
+impl Drop for Texture {
+    fn drop(&mut self) {
+        if !self.owner.is_null() && current() == self.owner {
+            // SAFETY: one name from a local.
+            unsafe { crate::capi::glDeleteTextures(1, &self.name) };
+        }
+    }
+}
+
+/// A display list of the context current when it was made, deleted when dropped (as
+/// [`Texture`]).
+pub struct DisplayList {
+    name: GLuint,
+    owner: OSMesaContext,
+}
+
+impl DisplayList {
+    /// A list compiled from the GL calls `f` makes (glNewList(GL_COMPILE) ... glEndList).
+    pub fn compile(f: impl FnOnce()) -> DisplayList {
+        let name = crate::capi::glGenLists(1);
+        crate::capi::glNewList(name, GL_COMPILE);
+        f();
+        crate::capi::glEndList();
+        DisplayList { name, owner: current() }
+    }
+
+    /// glCallList.
+    pub fn call(&self) {
+        crate::capi::glCallList(self.name);
+    }
+
+    pub fn name(&self) -> GLuint {
+        self.name
+    }
+}
+
+impl Drop for DisplayList {
+    fn drop(&mut self) {
+        if !self.owner.is_null() && current() == self.owner {
+            crate::capi::glDeleteLists(self.name, 1);
+        }
+    }
+}
