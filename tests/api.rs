@@ -356,3 +356,8 @@ fn s3tc() {
 fn texture_srgb() {
     api_program("texture_srgb");
 }
+
+#[test]
+fn multisample() {
+    api_program("multisample");
+}

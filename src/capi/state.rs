@@ -325,7 +325,7 @@ pub unsafe extern "C" fn glReadPixels(
         let buf = c.read_color_buffer();
         let t = crate::pixel::transfer::Transfer::new(&c.state.pixel);
         let transfer = (!t.is_identity()).then_some(&t);
-        if !c.fbo_complete_or_error(true) {
+        if !c.fbo_complete_or_error(true) || !c.single_sample_read_or_error() {
             return;
         }
         let color = !matches!(format, GL_DEPTH_COMPONENT | GL_STENCIL_INDEX | GL_DEPTH_STENCIL);
@@ -443,11 +443,9 @@ pub extern "C" fn glIndexMask(mask: GLuint) {
     with_ctx_list_outside(move |ctx| ctx.state.index_mask = mask)
 }
 
-/// glSampleCoverage (3.2.1): stored, clamped to [0, 1]; with no multisample buffer it has no
-/// effect on rendering.
+/// glSampleCoverage (3.2.1): stored, clamped to [0, 1]; it affects drawing into multisample
+/// framebuffers only.
 #[no_mangle]
 pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
-    with_ctx_list_outside(move |c| {
-        c.state.sample_coverage = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert != 0)
-    })
+    with_ctx_list_outside(move |c| c.set_sample_coverage(value, invert != 0))
 }

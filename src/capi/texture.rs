@@ -1125,7 +1125,7 @@ fn copy_tex_image(
     if (1..=4).contains(&internal) || crate::texture::format::base_format(internal).is_none() {
         return c.set_error(GL_INVALID_ENUM);
     }
-    if !c.fbo_complete_or_error(true) {
+    if !c.fbo_complete_or_error(true) || !c.single_sample_read_or_error() {
         return;
     }
     // Depth internal formats copy the depth buffer (3.8.2), as DEPTH_COMPONENT floats.
@@ -1223,7 +1223,7 @@ fn copy_tex_sub_image(
     if w < 0 || h < 0 {
         return c.set_error(GL_INVALID_VALUE);
     }
-    if !c.fbo_complete_or_error(true) {
+    if !c.fbo_complete_or_error(true) || !c.single_sample_read_or_error() {
         return;
     }
     let name = c.fbo_before_bound_texture(ti);

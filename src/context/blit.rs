@@ -49,8 +49,12 @@ fn unpack(kind: ColorKind, w: u32) -> [f32; 4] {
     }
 }
 
-/// Copy rectangle `r` (inside `fb`) of the front color buffer, depth and stencil.
-fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool) -> Source {
+/// Copy rectangle `r` (inside `fb`) of the front color buffer, depth and stencil: of sample
+/// plane `plane`, or with `None` of a multisample framebuffer resolved (EXT_framebuffer_
+/// multisample): each color the average of its samples, rounded to nearest, halves up (as
+/// llvmpipe's resolve: measured, one of four samples at 255 gives 64, two 128, three 191),
+/// and depth and stencil of sample 0 (the extension lets the implementation pick one).
+fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool, plane: Option<u32>) -> Source {
     let mut s = Source {
         rect: r,
         size: (fb.width, fb.height),
@@ -61,11 +65,35 @@ fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool) -
         stencil: Vec::new(),
     };
     let w = fb.width as usize;
+    let n = w * fb.height as usize;
+    let base = plane.unwrap_or(0) as usize * n;
+    let resolve = plane.is_none() && fb.samples > 1;
+    let ns = fb.samples as usize;
     for y in r.y0..r.y1 {
-        let row = y as usize * w;
+        let row = base + y as usize * w;
         let span = row + r.x0 as usize..row + r.x1 as usize;
         if color {
             match &fb.color {
+                ColorData::U8(p) if resolve => s.words.extend(span.clone().map(|i| {
+                    let mut sum = [0u32; 4];
+                    for k in 0..ns {
+                        let b = p[i + k * n].to_le_bytes();
+                        for c in 0..4 {
+                            sum[c] += b[c] as u32;
+                        }
+                    }
+                    let avg = sum.map(|v| ((2 * v + ns as u32) / (2 * ns as u32)) as u8);
+                    pack_rgba8(avg[0], avg[1], avg[2], avg[3])
+                })),
+                ColorData::F32(p) if resolve => s.floats.extend(span.clone().map(|i| {
+                    let mut sum = [0f32; 4];
+                    for k in 0..ns {
+                        for c in 0..4 {
+                            sum[c] += p[i + k * n][c];
+                        }
+                    }
+                    sum.map(|v| v / ns as f32)
+                })),
                 ColorData::U8(p) => s.words.extend_from_slice(&p[span.clone()]),
                 ColorData::F32(p) => s.floats.extend_from_slice(&p[span.clone()]),
             }
@@ -125,6 +153,25 @@ impl Context {
             None => &[],
         };
         let color = mask & GL_COLOR_BUFFER_BIT != 0 && !read_none && !targets.is_empty();
+        // EXT_framebuffer_multisample (and Mesa): sample counts must agree when both sides
+        // have samples, rectangles of a multisample side have equal sizes, and a resolved
+        // color buffer has the draw buffer's format.
+        let (rsamples, dsamples) = (self.read_samples(), self.draw_samples());
+        if rsamples > 0 && dsamples > 0 && rsamples != dsamples {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        let span = |a: i32, b: i32| (b as i64 - a as i64).abs();
+        if (rsamples > 0 || dsamples > 0)
+            && (span(src[0], src[2]) != span(dst[0], dst[2]) || span(src[1], src[3]) != span(dst[1], dst[3]))
+        {
+            return self.set_error(GL_INVALID_OPERATION);
+        }
+        if rsamples > 0 && color {
+            let rkind = self.read_renderer().map(|r| r.fb().kind);
+            if rkind != self.renderer.as_ref().map(|r| r.fb().kind) {
+                return self.set_error(GL_INVALID_OPERATION);
+            }
+        }
         let ax = Axis { src0: src[0], src1: src[2], dst0: dst[0], dst1: dst[2] };
         let ay = Axis { src0: src[1], src1: src[3], dst0: dst[1], dst1: dst[3] };
         if !(color || depth || stencil) || src[0] == src[2] || src[1] == src[3] || dst[0] == dst[2] || dst[1] == dst[3]
@@ -148,14 +195,21 @@ impl Context {
                 y1: hi(src[1], src[3], size.1),
             }
         };
-        let source = {
+        // Into a multisample framebuffer each sample plane is written: from the same plane of
+        // a multisample source, or from the one image of a single-sample one.
+        let dplanes = dsamples.max(1) as u32;
+        let sources: Vec<Source> = {
             let r = self.read_renderer().expect("checked");
             let px = r.pixels_of(read_buf);
             let rect = src_rect((px.width, px.height));
             if rect.is_empty() {
                 return;
             }
-            capture(&px, rect, color, depth, stencil)
+            if rsamples > 0 && dsamples > 0 {
+                (0..dplanes).map(|p| capture(&px, rect, color, depth, stencil, Some(p))).collect()
+            } else {
+                vec![capture(&px, rect, color, depth, stencil, None)]
+            }
         };
         let channels = self.draw_channels();
         let keep = !pack_rgba8(
@@ -164,7 +218,7 @@ impl Context {
             if channels[2] { 255 } else { 0 },
             if channels[3] { 255 } else { 0 },
         );
-        let (sw, sh) = source.size;
+        let (sw, sh) = sources[0].size;
         let r = self.renderer.as_mut().expect("checked");
         let mut first = true;
         let buffers: &[ColorBuffer] = if color { targets } else { &[ColorBuffer::Front] };
@@ -172,63 +226,69 @@ impl Context {
             let mut px = r.pixels_of(b);
             let fb: &mut Framebuffer = &mut px;
             let w = fb.width as usize;
+            let n = w * fb.height as usize;
             let kind = fb.kind;
-            let raw = !source.words.is_empty()
-                && matches!(fb.color, ColorData::U8(_))
-                && (kind == source.kind || kind != ColorKind::Rgb565 && source.kind != ColorKind::Rgb565);
-            for y in out.y0..out.y1 {
-                let Some(sy) = ay.nearest(y, sh) else { continue };
-                let ly = if filter == GL_LINEAR { ay.linear(y, sh) } else { None };
-                for x in out.x0..out.x1 {
-                    let Some(sx) = ax.nearest(x, sw) else { continue };
-                    let i = y as usize * w + x as usize;
-                    if color {
-                        let lin = (filter == GL_LINEAR).then(|| ax.linear(x, sw)).flatten();
-                        let c = match (lin, ly) {
-                            (Some((xa, xb, wx)), Some((ya, yb, wy))) => {
-                                let lerp =
-                                    |a: [f32; 4], b: [f32; 4], t: f32| [0, 1, 2, 3].map(|k| a[k] + (b[k] - a[k]) * t);
-                                let top = lerp(source.rgba(xa, ya), source.rgba(xb, ya), wx);
-                                let bot = lerp(source.rgba(xa, yb), source.rgba(xb, yb), wx);
-                                Err(lerp(top, bot, wy))
-                            }
-                            _ if raw => Ok(source.words[source.at(sx, sy)]),
-                            _ => Err(source.rgba(sx, sy)),
-                        };
-                        match &mut fb.color {
-                            ColorData::U8(p) => {
-                                let v = match c {
-                                    Ok(wd) => wd,
-                                    Err(f) => {
-                                        let q = quantize_u8(kind, f);
-                                        pack_rgba8(q[0], q[1], q[2], q[3])
-                                    }
-                                };
-                                p[i] = (p[i] & keep) | (v & !keep);
-                            }
-                            ColorData::F32(p) => {
-                                let f = match c {
-                                    Ok(wd) => unpack(source.kind, wd),
-                                    Err(f) => f,
-                                };
-                                for k in 0..4 {
-                                    if channels[k] {
-                                        p[i][k] = f[k];
+            for plane in 0..dplanes {
+                let source = &sources[(plane as usize).min(sources.len() - 1)];
+                let at = plane as usize * n;
+                let raw = !source.words.is_empty()
+                    && matches!(fb.color, ColorData::U8(_))
+                    && (kind == source.kind || kind != ColorKind::Rgb565 && source.kind != ColorKind::Rgb565);
+                for y in out.y0..out.y1 {
+                    let Some(sy) = ay.nearest(y, sh) else { continue };
+                    let ly = if filter == GL_LINEAR { ay.linear(y, sh) } else { None };
+                    for x in out.x0..out.x1 {
+                        let Some(sx) = ax.nearest(x, sw) else { continue };
+                        let i = at + y as usize * w + x as usize;
+                        if color {
+                            let lin = (filter == GL_LINEAR).then(|| ax.linear(x, sw)).flatten();
+                            let c = match (lin, ly) {
+                                (Some((xa, xb, wx)), Some((ya, yb, wy))) => {
+                                    let lerp = |a: [f32; 4], b: [f32; 4], t: f32| {
+                                        [0, 1, 2, 3].map(|k| a[k] + (b[k] - a[k]) * t)
+                                    };
+                                    let top = lerp(source.rgba(xa, ya), source.rgba(xb, ya), wx);
+                                    let bot = lerp(source.rgba(xa, yb), source.rgba(xb, yb), wx);
+                                    Err(lerp(top, bot, wy))
+                                }
+                                _ if raw => Ok(source.words[source.at(sx, sy)]),
+                                _ => Err(source.rgba(sx, sy)),
+                            };
+                            match &mut fb.color {
+                                ColorData::U8(p) => {
+                                    let v = match c {
+                                        Ok(wd) => wd,
+                                        Err(f) => {
+                                            let q = quantize_u8(kind, f);
+                                            pack_rgba8(q[0], q[1], q[2], q[3])
+                                        }
+                                    };
+                                    p[i] = (p[i] & keep) | (v & !keep);
+                                }
+                                ColorData::F32(p) => {
+                                    let f = match c {
+                                        Ok(wd) => unpack(source.kind, wd),
+                                        Err(f) => f,
+                                    };
+                                    for k in 0..4 {
+                                        if channels[k] {
+                                            p[i][k] = f[k];
+                                        }
                                     }
                                 }
                             }
                         }
-                    }
-                    if first {
-                        let s = source.at(sx, sy);
-                        if depth {
-                            if let Some(d) = fb.depth.as_mut() {
-                                d.set(i, source.depth[s]);
+                        if first {
+                            let s = source.at(sx, sy);
+                            if depth {
+                                if let Some(d) = fb.depth.as_mut() {
+                                    d.set(i, source.depth[s]);
+                                }
                             }
-                        }
-                        if stencil {
-                            if let Some(st) = fb.stencil.as_mut() {
-                                st[i] = source.stencil[s];
+                            if stencil {
+                                if let Some(st) = fb.stencil.as_mut() {
+                                    st[i] = source.stencil[s];
+                                }
                             }
                         }
                     }

@@ -47,8 +47,8 @@ use std::sync::{Arc, Mutex, MutexGuard};
 pub const MAX_COLOR_ATTACHMENTS: usize = 8;
 /// GL_MAX_RENDERBUFFER_SIZE: the largest drawable.
 pub const MAX_RENDERBUFFER_SIZE: i32 = MAX_SIZE;
-/// GL_MAX_SAMPLES: no multisample renderbuffers (ARB_framebuffer_object allows 0).
-pub const MAX_SAMPLES: i32 = 0;
+/// GL_MAX_SAMPLES: 4, as llvmpipe; a request of 1 to 4 samples gets 4 (as there).
+pub const MAX_SAMPLES: i32 = crate::fragment::multisample::MAX_SAMPLES as i32;
 
 /// What an image can be attached as, with the storage it gets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -192,6 +192,9 @@ pub struct Renderbuffer {
     pub color: Option<PixelBuf<u32>>,
     pub depth: Option<DepthData>,
     pub stencil: Option<PixelBuf<u8>>,
+    /// GL_RENDERBUFFER_SAMPLES: 0, or the sample planes the storage holds one after another
+    /// (`Framebuffer::samples`).
+    pub samples: i32,
 }
 
 impl Default for Renderbuffer {
@@ -204,6 +207,7 @@ impl Default for Renderbuffer {
             color: None,
             depth: None,
             stencil: None,
+            samples: 0,
         }
     }
 }
@@ -211,8 +215,16 @@ impl Default for Renderbuffer {
 impl Renderbuffer {
     /// glRenderbufferStorage: new zeroed storage (the contents are undefined in GL; Mesa's
     /// llvmpipe gives zeros too). Err(GL_OUT_OF_MEMORY) leaves the object unchanged.
-    pub fn storage(&mut self, internal: GLenum, r: Renderable, width: i32, height: i32) -> Result<(), GLenum> {
-        let n = width as usize * height as usize;
+    /// `samples` > 0 gives that many sample planes.
+    pub fn storage(
+        &mut self,
+        internal: GLenum,
+        r: Renderable,
+        width: i32,
+        height: i32,
+        samples: i32,
+    ) -> Result<(), GLenum> {
+        let n = (width as usize * height as usize).checked_mul(samples.max(1) as usize).ok_or(GL_OUT_OF_MEMORY)?;
         let oom = GL_OUT_OF_MEMORY;
         let (mut color, mut depth, mut stencil) = (None, None, None);
         if n > 0 {
@@ -230,7 +242,16 @@ impl Renderbuffer {
                 }
             }
         }
-        *self = Renderbuffer { internal_format: internal, width, height, renderable: Some(r), color, depth, stencil };
+        *self = Renderbuffer {
+            internal_format: internal,
+            width,
+            height,
+            renderable: Some(r),
+            color,
+            depth,
+            stencil,
+            samples,
+        };
         Ok(())
     }
 }
@@ -448,6 +469,8 @@ struct ImageInfo {
     width: i32,
     height: i32,
     renderable: Renderable,
+    /// GL_RENDERBUFFER_SAMPLES (0 for textures).
+    samples: i32,
 }
 
 /// The image attached at `a`, if it exists and has a size and a renderable format
@@ -463,7 +486,7 @@ fn image_info(
             let rb = lock(rb);
             match rb.renderable {
                 Some(r) if rb.width > 0 && rb.height > 0 => {
-                    Ok(Some(ImageInfo { width: rb.width, height: rb.height, renderable: r }))
+                    Ok(Some(ImageInfo { width: rb.width, height: rb.height, renderable: r, samples: rb.samples }))
                 }
                 _ => Err(()),
             }
@@ -475,7 +498,7 @@ fn image_info(
                 return Err(());
             }
             let r = texture_renderable(img).ok_or(())?;
-            Ok(Some(ImageInfo { width: img.width, height: img.height, renderable: r }))
+            Ok(Some(ImageInfo { width: img.width, height: img.height, renderable: r, samples: 0 }))
         }
     }
 }
@@ -493,6 +516,7 @@ fn image_info(
 /// current drivers.
 pub fn status(f: &FramebufferObject, textures: &TextureTable, orphans: &HashMap<u32, Arc<TextureObject>>) -> GLenum {
     let mut any = false;
+    let (mut samples, mut multisample_mismatch) = (None, false);
     for (p, a) in f.points() {
         let Ok(info) = image_info(a, textures, orphans) else { return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT };
         let Some(info) = info else { continue };
@@ -505,9 +529,16 @@ pub fn status(f: &FramebufferObject, textures: &TextureTable, orphans: &HashMap<
             return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }
         any = true;
+        // EXT_framebuffer_multisample: every image has the same GL_RENDERBUFFER_SAMPLES.
+        if *samples.get_or_insert(info.samples) != info.samples {
+            multisample_mismatch = true;
+        }
     }
     if !any {
         return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+    }
+    if multisample_mismatch {
+        return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
     }
     GL_FRAMEBUFFER_COMPLETE
 }
@@ -555,6 +586,8 @@ pub struct Realized {
     /// The renderer of a read framebuffer that is not the draw framebuffer (the draw
     /// framebuffer's is the context's `renderer`).
     pub renderer: Option<Renderer>,
+    /// GL_SAMPLES: the images' GL_RENDERBUFFER_SAMPLES (0 when single-sample).
+    pub samples: i32,
 }
 
 /// A context's framebuffer-object state.
@@ -945,10 +978,14 @@ impl Context {
             read_is_back: false,
             read_color: false,
             renderer: None,
+            samples: 0,
         };
         if status != GL_FRAMEBUFFER_COMPLETE {
             return real;
         }
+        real.samples =
+            f.points().find_map(|(_, a)| image_info(a, &textures, &t.orphans).ok().flatten()).map_or(0, |i| i.samples);
+        let planes = real.samples.max(1) as usize;
         // The framebuffer is the intersection of the attached images (ARB_framebuffer_object).
         let mut size: Option<(i32, i32)> = None;
         for (_, a) in f.points() {
@@ -965,7 +1002,7 @@ impl Context {
             real.bits[..4].copy_from_slice(&b);
         }
         let _x = workers::exclusive(&t.owner);
-        let n = w as usize * h as usize;
+        let n = w as usize * h as usize * planes;
         let draw_i = color_index(f.draw_buffer).filter(|&i| !f.color[i].is_none());
         let read_i = color_index(f.read_buffer).filter(|&i| !f.color[i].is_none());
         real.read_color = read_i.is_some();
@@ -1014,6 +1051,7 @@ impl Context {
         let (Some(c), kind) = (color.color, color.kind) else { return real };
         let Some(mut fb) = Framebuffer::from_parts(w, h, kind, c, depth, stencil) else { return real };
         fb.back = back;
+        let Some(fb) = fb.with_samples(planes as u32) else { return real };
         let fb = fb.into_shared(FbShare::offscreen(t.owner.clone()));
         let mut r = Renderer::new(fb);
         r.keep_resolved();
@@ -1040,6 +1078,34 @@ impl Context {
     /// be GL_NONE or name a point without an image); raises GL_INVALID_OPERATION if not.
     pub fn read_color_or_error(&mut self) -> bool {
         let ok = self.has_read_color();
+        if !ok {
+            self.set_error(GL_INVALID_OPERATION);
+        }
+        ok
+    }
+
+    /// GL_SAMPLES of the draw framebuffer (0 for the window's, which has no sample buffers).
+    pub fn draw_samples(&self) -> i32 {
+        if self.fbo.draw == 0 {
+            return 0;
+        }
+        self.fbo.draw_real.as_ref().map_or(0, |r| r.samples)
+    }
+
+    /// GL_SAMPLES of the read framebuffer.
+    pub fn read_samples(&self) -> i32 {
+        match self.fbo.read {
+            0 => 0,
+            r if r == self.fbo.draw => self.draw_samples(),
+            _ => self.fbo.read_real.as_ref().map_or(0, |r| r.samples),
+        }
+    }
+
+    /// EXT_framebuffer_multisample: glReadPixels, glCopyPixels and glCopyTex(Sub)Image read
+    /// no multisample framebuffer (GL_INVALID_OPERATION, raised here); the images are read
+    /// after glBlitFramebuffer resolves them.
+    pub fn single_sample_read_or_error(&mut self) -> bool {
+        let ok = self.read_samples() == 0;
         if !ok {
             self.set_error(GL_INVALID_OPERATION);
         }
@@ -1136,6 +1202,11 @@ fn make_part(
                 part.kind = kind;
             }
             let rw = rb.width as usize;
+            if rb.samples > 0 && (rb.width != w || rb.height != h) {
+                // Multisample images of another size than the framebuffer are not copied
+                // (each sample plane would be): no framebuffer is made (docs/COVERAGE.md).
+                return None;
+            }
             if rb.width == w && rb.height == h {
                 // SAFETY: renderbuffer storage is reached only by the segments of the
                 // namespace's renderers (one at a time) or under its exclusive access, which
@@ -1281,10 +1352,10 @@ mod tests {
         assert_eq!(renderbuffer_format(GL_LUMINANCE8).unwrap().color_bits(), [8, 0, 0, 0]);
         assert_eq!(renderbuffer_format(GL_RGB8).unwrap().color_bits(), [8, 8, 8, 0]);
         let mut rb = Renderbuffer::default();
-        rb.storage(GL_RGB8, renderbuffer_format(GL_RGB8).unwrap(), 3, 2).unwrap();
+        rb.storage(GL_RGB8, renderbuffer_format(GL_RGB8).unwrap(), 3, 2, 0).unwrap();
         // An RGB image stores alpha 1, as an RGB texture does.
         assert!(rb.color.as_ref().unwrap().iter().all(|&p| p == 0xFF00_0000));
-        rb.storage(GL_DEPTH24_STENCIL8, Renderable::DepthStencil(24), 2, 2).unwrap();
+        rb.storage(GL_DEPTH24_STENCIL8, Renderable::DepthStencil(24), 2, 2, 0).unwrap();
         assert!(rb.color.is_none() && rb.depth.as_ref().unwrap().bits() == 24 && rb.stencil.is_some());
     }
 

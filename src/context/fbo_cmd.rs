@@ -125,7 +125,9 @@ impl Context {
         let rb = self.fbo.table().renderbuffer_or_new(name);
         // What was drawn into the old storage through a copy is copied back first.
         self.fbo_sync();
-        let res = rb.lock().unwrap_or_else(|e| e.into_inner()).storage(internal, r, w, h);
+        // Mesa's llvmpipe gives 4 samples for any request of 1 to 4.
+        let samples = if samples.unwrap_or(0) > 0 { MAX_SAMPLES } else { 0 };
+        let res = rb.lock().unwrap_or_else(|e| e.into_inner()).storage(internal, r, w, h, samples);
         if let Err(e) = res {
             return self.set_error(e);
         }
@@ -168,7 +170,7 @@ impl Context {
             GL_RENDERBUFFER_ALPHA_SIZE => bits[3],
             GL_RENDERBUFFER_DEPTH_SIZE => r.map_or(0, |r| r.depth_bits() as i32),
             GL_RENDERBUFFER_STENCIL_SIZE => r.map_or(0, |r| if r.has_stencil() { 8 } else { 0 }),
-            GL_RENDERBUFFER_SAMPLES => 0,
+            GL_RENDERBUFFER_SAMPLES => rb.samples,
             _ => return Err(GL_INVALID_ENUM),
         })
     }

@@ -275,8 +275,9 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => return one(st.arrays.edge_flag.buffer as i64),
             GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => return one(st.arrays.secondary_color.buffer as i64),
             GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING => return one(st.arrays.fog_coord.buffer as i64),
-            // No multisample buffer (3.2.1).
-            GL_SAMPLE_BUFFERS | GL_SAMPLES => return one(0),
+            // 3.2.1: the draw framebuffer's (windows have no sample buffers).
+            GL_SAMPLE_BUFFERS => return one((self.draw_samples() > 0) as i64),
+            GL_SAMPLES => return one(self.draw_samples() as i64),
             GL_SAMPLE_COVERAGE_VALUE => Float(vec![st.sample_coverage.0 as f64]),
             GL_SAMPLE_COVERAGE_INVERT => Bool(vec![st.sample_coverage.1]),
             GL_POINT_SIZE_MIN => Float(vec![st.point_size_min as f64]),

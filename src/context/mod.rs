@@ -192,8 +192,8 @@ pub struct State {
     pub point_sprite_r_mode: GLenum,
     /// glListBase (GL_LIST_BIT).
     pub list_base: GLuint,
-    /// glSampleCoverage (GL_MULTISAMPLE_BIT). Contexts have no multisample buffer
-    /// (GL_SAMPLE_BUFFERS 0), so, as 3.2.1 says, it does not affect rendering.
+    /// glSampleCoverage (GL_MULTISAMPLE_BIT): (value, invert). It affects only drawing into
+    /// a multisample framebuffer object (3.2.1).
     pub sample_coverage: (f32, bool),
     /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
     pub eval_grid: eval::Grid,
@@ -445,6 +445,16 @@ impl Context {
         }
     }
 
+    /// glSampleCoverage (3.2.1): the value clamped to [0, 1]; a fragment parameter of the
+    /// draw snapshot (the mask of a multisample framebuffer's draws).
+    pub fn set_sample_coverage(&mut self, value: f32, invert: bool) {
+        let v = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert);
+        if self.state.sample_coverage != v {
+            self.state.sample_coverage = v;
+            self.invalidate();
+        }
+    }
+
     /// OSMesaColorClamp: the clamp is a fragment parameter of the draw snapshot.
     pub fn set_clamp_color(&mut self, on: bool) {
         if self.clamp_color != on {
@@ -638,6 +648,12 @@ impl Context {
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
             smooth: on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
+            multisample: crate::fragment::multisample::MsParams {
+                enabled: on(GL_MULTISAMPLE),
+                alpha_to_coverage: on(GL_SAMPLE_ALPHA_TO_COVERAGE),
+                alpha_to_one: on(GL_SAMPLE_ALPHA_TO_ONE),
+                coverage: on(GL_SAMPLE_COVERAGE).then_some(st.sample_coverage),
+            },
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }

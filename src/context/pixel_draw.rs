@@ -406,7 +406,10 @@ impl Context {
             return self.raster_feedback(GL_COPY_PIXEL_TOKEN);
         }
         let buf = self.read_color_buffer();
-        if !self.fbo_complete_or_error(true) || kind == Kind::Color && !self.read_color_or_error() {
+        if !self.fbo_complete_or_error(true)
+            || !self.single_sample_read_or_error()
+            || kind == Kind::Color && !self.read_color_or_error()
+        {
             return;
         }
         let reader = super::fbo::read_renderer_of(&mut self.fbo, &mut self.renderer);

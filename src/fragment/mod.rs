@@ -14,6 +14,7 @@ pub mod depth;
 pub mod fog;
 pub mod fused;
 pub mod logic_op;
+pub mod multisample;
 pub mod pixels;
 pub mod shade;
 pub mod stencil;
@@ -35,11 +36,21 @@ pub struct Frags {
     /// Coverage of antialiased points, lines and polygons (fraction of each pixel), applied
     /// to alpha.
     pub coverage: [f32; 64],
+    /// In a multisample framebuffer, the pixels whose sample s is covered, as `mask` (which
+    /// has every pixel with one), for the multisample stages (`multisample::run`).
+    pub samples: [u64; multisample::MAX_SAMPLES],
 }
 
 impl Frags {
     pub fn new() -> Frags {
-        Frags { x0: 0, y0: 0, mask: 0, rgba: [[0.0; 64]; 4], coverage: [1.0; 64] }
+        Frags {
+            x0: 0,
+            y0: 0,
+            mask: 0,
+            rgba: [[0.0; 64]; 4],
+            coverage: [1.0; 64],
+            samples: [0; multisample::MAX_SAMPLES],
+        }
     }
 }
 
@@ -90,6 +101,9 @@ pub struct DrawState {
     pub pixels: Option<std::sync::Arc<pixels::PixelImage>>,
     /// The sample counter of the active occlusion query.
     pub occlusion: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
+    /// Multisample rasterization and fragment operations: a framebuffer with sample planes
+    /// and GL_MULTISAMPLE on (`stages` then shade only; see `multisample`).
+    pub ms: Option<Box<multisample::Multisample>>,
 }
 
 /// GL state the fragment stages depend on, as the context passes it in. Disabled features
@@ -123,6 +137,9 @@ pub struct FragmentParams {
     pub texture: Vec<texture::TextureUnitState>,
     /// The active occlusion query's sample counter (GL_SAMPLES_PASSED, 4.1.7).
     pub occlusion: Option<std::sync::Arc<std::sync::atomic::AtomicU64>>,
+    /// GL_MULTISAMPLE and the multisample fragment operations (used only when the framebuffer
+    /// has sample planes).
+    pub multisample: multisample::MsParams,
 }
 
 #[cfg(test)]
@@ -147,6 +164,7 @@ impl FragmentParams {
             clamp_float: false,
             texture: Vec::new(),
             occlusion: None,
+            multisample: Default::default(),
         }
     }
 }
@@ -192,6 +210,54 @@ impl DrawState {
                 stages.push(fog::choose(f.per_vertex, f.params.mode));
             }
         };
+        let ms_on = fb.samples > 1 && p.multisample.enabled;
+        if ms_on {
+            // Shading once per fragment, then per sample (`multisample`): no fused stage.
+            let mut sample_stages = Vec::new();
+            color(&mut stages);
+            let mp = p.multisample;
+            if mp.alpha_to_coverage || mp.alpha_to_one {
+                stages.push(multisample::alpha_ops);
+            }
+            if let Some((a, _, _)) = alpha {
+                stages.push(a);
+            }
+            tests(&mut sample_stages);
+            if p.occlusion.is_some() {
+                sample_stages.push(occlusion_count);
+            }
+            if writes_color {
+                push_store(&mut sample_stages, p, fb);
+            }
+            let ms = multisample::Multisample {
+                samples: fb.samples,
+                sample_stages,
+                coverage: multisample::coverage_mask(fb.samples, mp.coverage),
+                alpha_to_coverage: mp.alpha_to_coverage,
+                alpha_to_one: mp.alpha_to_one,
+            };
+            return DrawState {
+                fused: None,
+                color_mask: p.color_mask,
+                depth,
+                alpha_test: alpha.map(|(_, f, r)| (f, r)),
+                stencil,
+                stencil_back,
+                blend: p.blend,
+                logic_op: p.logic_op,
+                fog: p.fog,
+                fog_var: if p.color_sum { 8 } else { 4 } + tex_vars,
+                secondary_var: 4,
+                tex_var: if p.color_sum { 8 } else { 4 },
+                texture: p.texture.clone(),
+                clamp_float: p.clamp_float,
+                polygon_stipple: p.polygon_stipple,
+                stages,
+                pixels: None,
+                occlusion: p.occlusion.clone(),
+                ms: Some(Box::new(ms)),
+            };
+        }
         if let Some((a, _, _)) = alpha {
             color(&mut stages);
             stages.push(a);
@@ -255,6 +321,7 @@ impl DrawState {
             stages,
             pixels: None,
             occlusion: p.occlusion.clone(),
+            ms: None,
         }
     }
 }

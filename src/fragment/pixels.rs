@@ -200,6 +200,9 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::s
     p.smooth = false;
     let mut ds = DrawState::new(&p, fb);
     ds.fused = None;
+    // Every sample of a pixel rectangle's pixels is covered: in a multisample framebuffer
+    // the stage list runs in each sample plane (`multisample::run_all_samples`).
+    ds.ms = None;
     let mut stages: Vec<Stage> = Vec::new();
     let (is_color, is_depth) = match img.as_deref().map(|i| &i.data) {
         Some(PixelData::Stencil(..)) => {

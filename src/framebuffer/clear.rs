@@ -78,8 +78,22 @@ impl ClearCmd {
         Some(pack_rgba8(q[0], q[1], q[2], q[3]))
     }
 
-    /// Apply inside the view's tile, the color to the buffers `bufs` (front 1, back 2).
+    /// Apply inside the view's tile, the color to the buffers `bufs` (front 1, back 2), in
+    /// every sample plane of a multisample framebuffer (the view is left on plane 0).
     pub fn apply(&self, v: &mut TileView, bufs: u8) {
+        let n = v.samples();
+        if n == 1 {
+            return self.apply_plane(v, bufs);
+        }
+        for s in 0..n {
+            v.set_sample(s);
+            self.apply_plane(v, bufs);
+        }
+        v.set_sample(0);
+    }
+
+    /// [`ClearCmd::apply`] in the view's current sample plane.
+    fn apply_plane(&self, v: &mut TileView, bufs: u8) {
         let r = self.rect.intersect(v.rect());
         if r.is_empty() {
             return;

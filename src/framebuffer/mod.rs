@@ -114,6 +114,15 @@ impl ColorData {
             }
         }
     }
+
+    /// Pixels stored.
+    #[allow(clippy::len_without_is_empty)]
+    pub fn len(&self) -> usize {
+        match self {
+            ColorData::U8(b) => b.len(),
+            ColorData::F32(b) => b.len(),
+        }
+    }
 }
 
 /// Depth storage, values in [0, 2^bits - 1].
@@ -125,6 +134,15 @@ pub enum DepthData {
 }
 
 impl DepthData {
+    /// Values stored.
+    #[allow(clippy::len_without_is_empty)]
+    pub fn len(&self) -> usize {
+        match self {
+            DepthData::D16(b) => b.len(),
+            DepthData::D24(b) | DepthData::D32(b) => b.len(),
+        }
+    }
+
     pub fn bits(&self) -> u32 {
         match self {
             DepthData::D16(_) => 16,
@@ -208,6 +226,11 @@ pub struct Framebuffer {
     /// Set when the storage is shared with other handles (a GLX drawable's buffers, see
     /// `shared.rs`): its pixels are then reached only under that protocol.
     pub share: Option<Arc<FbShare>>,
+    /// Sample planes (1 for a single-sample framebuffer): a multisample framebuffer's color,
+    /// depth and stencil storage hold `samples` images of width x height one after another
+    /// (`view::FbPtrs`); only the drawing pipeline (per-sample views) and the resolve read
+    /// planes past the first.
+    pub samples: u32,
 }
 
 /// Depth bits rounded to a storage format the way Mesa's OSMesa does: 1..16 -> 16,
@@ -234,7 +257,19 @@ impl Framebuffer {
         let stencil = if stencil { Some(PixelBuf::try_new(n, 0u8)?) } else { None };
         let accum = if accum { Some(PixelBuf::try_new(n, [0.0f32; 4])?) } else { None };
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
-        Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum, lazy, share: None })
+        Some(Framebuffer {
+            width,
+            height,
+            kind,
+            color,
+            back: None,
+            depth,
+            stencil,
+            accum,
+            lazy,
+            share: None,
+            samples: 1,
+        })
     }
 
     /// A framebuffer of existing buffers (a framebuffer object's images, each `width` x
@@ -248,7 +283,32 @@ impl Framebuffer {
         stencil: Option<PixelBuf<u8>>,
     ) -> Option<Self> {
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
-        Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum: None, lazy, share: None })
+        Some(Framebuffer {
+            width,
+            height,
+            kind,
+            color,
+            back: None,
+            depth,
+            stencil,
+            accum: None,
+            lazy,
+            share: None,
+            samples: 1,
+        })
+    }
+
+    /// The same as a multisample framebuffer of `samples` sample planes, whose buffers hold
+    /// `samples` times the pixels (checked: a short buffer would put planes outside it).
+    pub fn with_samples(mut self, samples: u32) -> Option<Self> {
+        let n = (self.width.max(0) as usize * self.height.max(0) as usize).checked_mul(samples.max(1) as usize)?;
+        let ok = self.color.len() == n
+            && self.back.as_ref().map_or(true, |b| b.len() == n)
+            && self.depth.as_ref().map_or(true, |d| d.len() == n)
+            && self.stencil.as_ref().map_or(true, |s| s.len() == n)
+            && self.accum.is_none();
+        self.samples = samples.max(1);
+        ok.then_some(self)
     }
 
     /// The same made shareable ([`Framebuffer::shared_handle`]), with `share` describing how
@@ -277,6 +337,7 @@ impl Framebuffer {
                 accum: self.accum.as_ref().map(|b| b.share()),
                 lazy: self.lazy.share(),
                 share: Some(share),
+                samples: self.samples,
             })
         }
     }

@@ -42,6 +42,12 @@ pub struct FbPtrs<'a> {
     /// `Framebuffer::lazy`, `tiles_x` entries per row of tiles.
     lazy: *mut Option<ClearCmd>,
     tiles_x: usize,
+    /// Pixels per sample plane (width * height) and the number of planes: a multisample
+    /// framebuffer's storage holds its samples as `samples` whole images one after another
+    /// (sample s of pixel i at s * plane + i), so a view of one sample plane is a view of an
+    /// ordinary framebuffer ([`TileView::set_sample`]).
+    plane: usize,
+    samples: u32,
     _fb: PhantomData<&'a mut Framebuffer>,
 }
 
@@ -96,6 +102,8 @@ impl<'a> FbPtrs<'a> {
             stencil,
             lazy: fb.lazy.as_raw(),
             tiles_x,
+            plane: fb.width.max(0) as usize * fb.height.max(0) as usize,
+            samples: fb.samples.max(1),
             _fb: PhantomData,
         }
     }
@@ -121,7 +129,38 @@ impl FbPtrs<'_> {
             stencil: self.stencil,
             lazy: self.lazy,
             tiles_x: self.tiles_x,
+            plane: self.plane,
+            samples: self.samples,
             _fb: PhantomData,
+        }
+    }
+
+    /// Sample planes of the framebuffer (1 for a single-sample one).
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// The pointers of sample plane `s` (< `samples`): every buffer's pointer moved by
+    /// `s` planes (the lazy clears stay, they are the pixels' for every sample).
+    fn of_sample(self, s: u32) -> Self {
+        let k = s as usize * self.plane;
+        let c = |p: ColorPtr| match p {
+            ColorPtr::U8(p) => ColorPtr::U8(p.wrapping_add(k)),
+            ColorPtr::F32(p) => ColorPtr::F32(p.wrapping_add(k)),
+        };
+        FbPtrs {
+            color: c(self.color),
+            color2: self.color2.map(c),
+            front: c(self.front),
+            back: self.back.map(c),
+            depth: match self.depth {
+                DepthPtr::None => DepthPtr::None,
+                DepthPtr::D16(p) => DepthPtr::D16(p.wrapping_add(k)),
+                DepthPtr::D24(p) => DepthPtr::D24(p.wrapping_add(k)),
+                DepthPtr::D32(p) => DepthPtr::D32(p.wrapping_add(k)),
+            },
+            stencil: if self.stencil.is_null() { self.stencil } else { self.stencil.wrapping_add(k) },
+            ..self
         }
     }
 }
@@ -136,6 +175,8 @@ pub enum DepthRow<'v> {
 /// One tile's pixels.
 pub struct TileView<'a> {
     p: FbPtrs<'a>,
+    /// Sample plane 0's pointers ([`TileView::set_sample`] moves `p` from them).
+    base: FbPtrs<'a>,
     rect: Rect,
 }
 
@@ -145,7 +186,23 @@ impl<'a> TileView<'a> {
     /// nothing else may access the framebuffer.
     pub unsafe fn new(p: FbPtrs<'a>, rect: Rect) -> TileView<'a> {
         debug_assert!(rect.x0 >= 0 && rect.y0 >= 0 && rect.x1 as usize <= p.width && rect.y1 as usize <= p.height);
-        TileView { p, rect }
+        TileView { p, base: p, rect }
+    }
+
+    /// Sample planes of the framebuffer (1 for a single-sample one).
+    #[inline]
+    pub fn samples(&self) -> u32 {
+        self.base.samples
+    }
+
+    /// Make the rows this view hands out those of sample plane `s` (0 is the first, and the
+    /// only one of a single-sample framebuffer). The pointers of a multisample framebuffer's
+    /// other planes are the same tile's pixels in another image of the storage, so the view
+    /// still only reaches its own tile. A color swap (`swap_colors`) is undone.
+    #[inline]
+    pub fn set_sample(&mut self, s: u32) {
+        assert!(s < self.base.samples, "sample outside the framebuffer");
+        self.p = self.base.of_sample(s);
     }
 
     pub fn width(&self) -> i32 {

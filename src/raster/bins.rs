@@ -202,11 +202,14 @@ pub struct Recorder {
     pub(super) width: i32,
     pub(super) height: i32,
     pub(super) depth_max: f64,
+    /// The framebuffer has sample planes: triangles keep their edges and a box of every pixel
+    /// whose square they may meet (`setup::triangle_ms`), for coverage per sample.
+    pub(super) ms: bool,
 }
 
 impl Recorder {
-    pub(super) fn new(frame: Frame, (tiles_x, width, height): (i32, i32, i32), depth_max: f64) -> Recorder {
-        Recorder { frame, tiles_x, width, height, depth_max }
+    pub(super) fn new(frame: Frame, (tiles_x, width, height): (i32, i32, i32), depth_max: f64, ms: bool) -> Recorder {
+        Recorder { frame, tiles_x, width, height, depth_max, ms }
     }
 
     /// 2^bits - 1 of the depth buffer (1 without one).
@@ -298,6 +301,13 @@ impl Recorder {
         state: u32,
     ) {
         let planes = &mut self.frame.planes;
+        if self.ms {
+            if let Some(p) = super::setup::triangle_ms(pos, var, flat, view, clip, depth, state, planes) {
+                self.frame.prims.push(p);
+                self.bin_last();
+            }
+            return;
+        }
         if let Some(p) = super::setup::triangle_in(pos, var, flat, view, clip, depth, state, planes, None) {
             self.frame.prims.push(p);
             self.bin_last();
@@ -338,7 +348,7 @@ impl Recorder {
     ) {
         // A lone triangle (a one-triangle glBegin/glEnd) costs less set up alone than in lanes.
         #[cfg(target_arch = "x86_64")]
-        if tris.len() > 1 && super::triangle::avx2() && depth.offset.to_bits() == 0 {
+        if tris.len() > 1 && super::triangle::avx2() && depth.offset.to_bits() == 0 && !self.ms {
             // SAFETY: avx2() checked the CPU.
             return unsafe { self.add_triangles_avx2(tris, verts, view, clip, depth, state) };
         }
@@ -419,14 +429,25 @@ impl Recorder {
 
     fn bin_range(&mut self, idx: u32, (tx0, ty0, tx1, ty1): (i32, i32, i32, i32)) {
         let f = &mut self.frame;
+        let ms = self.ms;
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 if let Coverage::Triangle(edges) = &f.prims[idx as usize].cov {
-                    let step = FIXED_ONE * (TILE as i64 - 1);
-                    let outside = edges.iter().any(|e| {
-                        let v = e.at_pixel(tx * TILE, ty * TILE);
-                        v + (e.a * step).max(0) + (e.b * step).max(0) < 0
-                    });
+                    // The tile's pixel centres; with sample planes, its whole square (samples
+                    // lie anywhere inside their pixels).
+                    let outside = if ms {
+                        let step = FIXED_ONE * TILE as i64;
+                        edges.iter().any(|e| {
+                            let v = e.at_corner(tx * TILE, ty * TILE);
+                            v + (e.a * step).max(0) + (e.b * step).max(0) < 0
+                        })
+                    } else {
+                        let step = FIXED_ONE * (TILE as i64 - 1);
+                        edges.iter().any(|e| {
+                            let v = e.at_pixel(tx * TILE, ty * TILE);
+                            v + (e.a * step).max(0) + (e.b * step).max(0) < 0
+                        })
+                    };
                     if outside {
                         continue;
                     }
@@ -480,7 +501,29 @@ impl JobList {
 }
 
 /// Rasterize one primitive inside one tile.
-fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frags: &mut Frags, fb: &mut TileView) {
+#[inline]
+fn raster_prim(ctx: &FragCtx, arenas: (&[Edge], &[u64]), tile: Rect, frags: &mut Frags, fb: &mut TileView) {
+    if fb.samples() > 1 {
+        return super::multisample::raster_prim(ctx, arenas, tile, frags, fb);
+    }
+    raster_prim_with(ctx, arenas, tile, frags, fb, &fragment::run)
+}
+
+/// How a block of fragments is processed: `fragment::run`, or in a multisample framebuffer
+/// a function writing the sample planes.
+pub(super) trait RunBlock: Fn(&FragCtx, &mut Frags, &mut TileView) {}
+impl<F: Fn(&FragCtx, &mut Frags, &mut TileView)> RunBlock for F {}
+
+/// [`raster_prim`] with each block's fragments handed to `run`.
+#[inline(always)]
+pub(super) fn raster_prim_with(
+    ctx: &FragCtx,
+    (edges, bits): (&[Edge], &[u64]),
+    tile: Rect,
+    frags: &mut Frags,
+    fb: &mut TileView,
+    run: &impl RunBlock,
+) {
     let area = ctx.prim.bbox.intersect(tile);
     if area.is_empty() {
         return;
@@ -488,7 +531,7 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
     if let Coverage::SmoothPolygon { edges: e, n, own, n_own } = ctx.prim.cov {
         let boundary = &edges[e as usize..e as usize + n as usize];
         let own = &edges[own as usize..own as usize + n_own as usize];
-        smooth_polygon(ctx, own, boundary, area, frags, fb);
+        smooth_polygon(ctx, own, boundary, area, frags, fb, run);
         return;
     }
     if matches!(ctx.prim.cov, Coverage::SmoothPoint { .. } | Coverage::SmoothLine { .. }) {
@@ -508,7 +551,7 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
                 frags.x0 = bx;
                 frags.y0 = by;
                 frags.mask = mask;
-                fragment::run(ctx, frags, fb);
+                run(ctx, frags, fb);
             }
         });
         return;
@@ -517,7 +560,7 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
         frags.x0 = bx;
         frags.y0 = by;
         frags.mask = mask;
-        fragment::run(ctx, frags, fb);
+        run(ctx, frags, fb);
     };
     match &ctx.prim.cov {
         Coverage::Triangle(edges) => match &ctx.state.polygon_stipple {
@@ -580,7 +623,7 @@ fn raster_prim(ctx: &FragCtx, (edges, bits): (&[Edge], &[u64]), tile: Rect, frag
 
 /// The polygon stipple's mask for the block at (bx, by) (3.5.2: fragment (x, y) survives
 /// when bit (x mod 32) of row (y mod 32) is set).
-fn stipple_mask(pat: &[u32; 32], bx: i32, by: i32) -> u64 {
+pub(super) fn stipple_mask(pat: &[u32; 32], bx: i32, by: i32) -> u64 {
     let mut keep = 0u64;
     for j in 0..8 {
         let row = pat[((by + j) & 31) as usize] >> (bx & 31);
@@ -605,7 +648,15 @@ fn smooth_coverage(c: &Coverage, x: f32, y: f32) -> f32 {
 /// inside every edge of `own`) whose squares meet the polygon bounded by `boundary`, with the
 /// covered area as coverage. Blocks wholly outside one edge are skipped; blocks wholly inside
 /// the polygon get coverage 1 without computing areas.
-fn smooth_polygon(ctx: &FragCtx, own: &[Edge], boundary: &[Edge], area: Rect, frags: &mut Frags, fb: &mut TileView) {
+fn smooth_polygon(
+    ctx: &FragCtx,
+    own: &[Edge],
+    boundary: &[Edge],
+    area: Rect,
+    frags: &mut Frags,
+    fb: &mut TileView,
+    run: &impl RunBlock,
+) {
     let mut buf = [Vec::new(), Vec::new()];
     let b = BLOCK as i64 * FIXED_ONE;
     // Range of an edge over the block square's corners [bx, bx + 8] x [by, by + 8].
@@ -667,7 +718,7 @@ fn smooth_polygon(ctx: &FragCtx, own: &[Edge], boundary: &[Edge], area: Rect, fr
             frags.x0 = bx;
             frags.y0 = by;
             frags.mask = out;
-            fragment::run(ctx, frags, fb);
+            run(ctx, frags, fb);
         }
     });
 }

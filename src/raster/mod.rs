@@ -20,6 +20,7 @@
 
 pub mod bins;
 pub mod line;
+mod multisample;
 pub mod point;
 pub mod renderer;
 pub mod setup;

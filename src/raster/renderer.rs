@@ -118,7 +118,7 @@ impl Renderer {
     pub fn new(fb: Framebuffer) -> Renderer {
         let geometry = ((fb.width + TILE - 1) / TILE, fb.width, fb.height);
         let depth_max = fb.depth.as_ref().map_or(1.0, |d| d.max_value() as f64);
-        let rec = Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth_max);
+        let rec = Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth_max, fb.samples > 1);
         // Renderers drawing into shared storage share its side of the pool, so that their
         // segments are ordered and exclusive access waits for all of them.
         let owner = fb.share.as_ref().map(|s| s.owner.clone());

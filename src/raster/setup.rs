@@ -543,6 +543,50 @@ pub(crate) fn triangle_in(
     })
 }
 
+/// Set up a triangle for a framebuffer with sample planes: as [`triangle_in`], but always
+/// with its edges (no small-triangle masks, which are of pixel centres, and no dropping of
+/// triangles that cover no centre: they may cover samples) and with every pixel whose square
+/// meets the vertices' box as its box.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn triangle_ms(
+    v: [&WinPos; 3],
+    var: [&[f32]; 3],
+    flat: Option<&[f32]>,
+    view: Rect,
+    clip: Rect,
+    depth: DepthArgs,
+    state: u32,
+    planes: &mut Vec<Plane>,
+) -> Option<Prim> {
+    let (dx1, dy1) = (v[1].xf - v[0].xf, v[1].yf - v[0].yf);
+    let (dx2, dy2) = (v[2].xf - v[0].xf, v[2].yf - v[0].yf);
+    let area = dx1 * dy2 - dx2 * dy1;
+    if area == 0 {
+        return None;
+    }
+    let pts = if area > 0 {
+        [(v[0].xf, v[0].yf), (v[1].xf, v[1].yf), (v[2].xf, v[2].yf)]
+    } else {
+        [(v[0].xf, v[0].yf), (v[2].xf, v[2].yf), (v[1].xf, v[1].yf)]
+    };
+    let edges = [Edge::new(pts[0], pts[1]), Edge::new(pts[1], pts[2]), Edge::new(pts[2], pts[0])];
+    let xs = [v[0].xf, v[1].xf, v[2].xf];
+    let ys = [v[0].yf, v[1].yf, v[2].yf];
+    let c = |v: i64| v.clamp(-(1 << 40), 1 << 40);
+    let px = |v: i64| (c(v) >> 8).clamp(i32::MIN as i64, i32::MAX as i64 - 1) as i32;
+    let squares = Rect {
+        x0: px(*xs.iter().min().unwrap()),
+        y0: px(*ys.iter().min().unwrap()),
+        x1: px(*xs.iter().max().unwrap()) + 1,
+        y1: px(*ys.iter().max().unwrap()) + 1,
+    };
+    let bbox = squares.intersect(clip);
+    if bbox.is_empty() {
+        return None;
+    }
+    triangle_in(v, var, flat, view, bbox, depth, state, planes, Some(Coverage::Triangle(edges)))
+}
+
 /// Set up a width-1 line segment from `v[0]` to `v[1]` (diamond-exit rasterization).
 /// `view` and `clip` as for [`triangle`].
 #[allow(clippy::too_many_arguments)]

@@ -379,7 +379,7 @@ mod tests {
             let tris: Vec<[usize; 3]> = (0..n / 3).map(|t| [3 * t, 3 * t + 1, 3 * t + 2]).collect();
             let clip = if round % 5 == 0 { Rect { x0: 20, y0: 10, x1: 200, y1: 150 } } else { view };
             let depth = DepthArgs { max: 16777215.0, offset: 0.0 };
-            let new = || Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth.max);
+            let new = || Recorder::new(Frame::new(workers::ntiles(geometry)), geometry, depth.max, false);
             let (mut lanes, mut one) = (new(), new());
             lanes.add_triangles(&tris, (&win, &var, nvar, nvar), view, clip, depth, 7);
             for t in &tris {

@@ -191,7 +191,7 @@ impl Segment {
         let mut frame = self.owner.spare(self.ntiles()).unwrap_or_else(|| Frame::new(self.ntiles()));
         frame.states = list.states;
         frame.state_base = list.state_base;
-        let mut rec = Recorder::new(frame, self.geometry, depth_max);
+        let mut rec = Recorder::new(frame, self.geometry, depth_max, self.fb.samples() > 1);
         for job in list.jobs {
             // A panicking draw loses its own primitives only, and is reported.
             if let Err(p) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(&mut rec))) {

@@ -824,10 +824,7 @@ fn polygon_body(
                 if !fan_kept(a, b, c, area > 0) {
                     continue;
                 }
-                if let Some(pr) = setup::triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state, r.planes_mut())
-                {
-                    r.add_prim(pr);
-                }
+                r.add_triangle([a, b, c], flat, p.view_rect, p.clip_rect, d, p.state);
             }
         }
     }
