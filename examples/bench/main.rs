@@ -25,7 +25,7 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
     const SCREEN: f64 = 1024.0 * 768.0;
     match scene {
         // 50 full-screen quads at 1024x768, all passing the depth test.
-        "bench_fill" => Some((50.0 * SCREEN, "Mpix/s")),
+        "bench_fill" | "bench_ms_fill" => Some((50.0 * SCREEN, "Mpix/s")),
         // 20 full-screen quads, blended and fogged.
         "bench_blend_fog" => Some((20.0 * SCREEN, "Mpix/s")),
         // Four quads covering the viewport once.
@@ -37,7 +37,7 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
         // The anisotropic floor's pixels (computed from its geometry; the sky quad aside).
         "bench_aniso" => Some((426_232.0, "Mpix/s")),
         // 320 slices x (2 x 320 - 2) triangles, however they are sent.
-        "bench_smalltris" | "bench_list" | "bench_elements" | "bench_lit1" | "bench_lit8" => {
+        "bench_smalltris" | "bench_ms_smalltris" | "bench_list" | "bench_elements" | "bench_lit1" | "bench_lit8" => {
             Some((204_160.0, "Mtri/s"))
         }
         // The sphere's 256 x 196 x 2 triangles (the mask and the background quad aside).
