@@ -445,6 +445,12 @@ impl Context {
         }
     }
 
+    /// Multisample rasterization is on (3.2.1): the draw framebuffer has sample buffers and
+    /// GL_MULTISAMPLE is enabled.
+    pub fn multisample_raster(&self) -> bool {
+        self.state.caps.get(GL_MULTISAMPLE) && self.draw_samples() > 0
+    }
+
     /// glSampleCoverage (3.2.1): the value clamped to [0, 1]; a fragment parameter of the
     /// draw snapshot (the mask of a multisample framebuffer's draws).
     pub fn set_sample_coverage(&mut self, value: f32, invert: bool) {
@@ -646,7 +652,8 @@ impl Context {
             color_sum: self.color_sum(),
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
-            smooth: on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
+            smooth: (on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH))
+                && !self.multisample_raster(),
             clamp_float: self.clamp_color,
             multisample: crate::fragment::multisample::MsParams {
                 enabled: on(GL_MULTISAMPLE),
@@ -1144,7 +1151,12 @@ impl Context {
                 .caps
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
-            smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH),
+            // 3.3.3, 3.4.4, 3.5.6: with multisample rasterization antialiasing is off.
+            smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH) && !self.multisample_raster(),
+            ms: self.multisample_raster().then(|| crate::vertex::multisample::MsRaster {
+                line_width: self.state.line_width.min(MAX_LINE_WIDTH as f32),
+                point_size: self.state.point_size.min(MAX_POINT_SIZE as f32),
+            }),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {

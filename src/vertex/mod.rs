@@ -6,6 +6,7 @@ pub mod assemble;
 pub mod clip;
 pub mod feedback;
 pub mod lighting;
+pub mod multisample;
 pub mod texgen;
 #[cfg(target_arch = "x86_64")]
 mod transform8;
@@ -138,6 +139,9 @@ pub struct VertexParams {
     pub smooth_line_width: Option<f32>,
     /// GL_POLYGON_SMOOTH: filled polygons are antialiased (3.5.6).
     pub smooth_polygon: bool,
+    /// Multisample rasterization (a framebuffer with sample planes and GL_MULTISAMPLE on):
+    /// points and lines are squares and rectangles (`multisample`), antialiasing is off.
+    pub ms: Option<multisample::MsRaster>,
     /// GL 1.4 point parameters when they change anything: (size, min, max, attenuation
     /// coefficients a, b, c). The derived size is size * sqrt(1 / (a + b d + c d^2)) clamped
     /// to [min, max], d the eye distance of the point (3.3).
@@ -685,6 +689,7 @@ fn attenuated(p: &VertexParams, e: Vec4) -> VertexParams {
     q.point_size = (derived.round() as i32).clamp(1, crate::base::limits::MAX_POINT_SIZE);
     q.smooth_point_size = p.smooth_point_size.map(|_| derived);
     q.sprite = p.sprite.map(|(_, c)| (derived, c));
+    q.ms = p.ms.map(|m| multisample::MsRaster { point_size: derived, ..m });
     q
 }
 
@@ -928,6 +933,9 @@ fn line(
     counter: &mut u32,
     r: &mut Recorder,
 ) {
+    if let Some(ms) = p.ms {
+        return multisample::line(a, b, flat, d, p, ms, counter, r);
+    }
     if let Some(w) = p.smooth_line_width {
         let stipple = p.line_stipple.map(|(f, pat)| (f, pat, *counter));
         let pr = setup::smooth_line([a, b], flat, w, stipple, p.view_rect, p.clip_rect, d, p.state, r.planes_mut());
@@ -952,6 +960,9 @@ fn line(
 
 /// Set up and bin one point of the draw's size (`tex_off`: its first texture varying).
 fn point(v: &WinVert, d: DepthArgs, p: &VertexParams, tex_off: usize, r: &mut Recorder) {
+    if let Some(ms) = p.ms {
+        return multisample::point(v, ms.point_size, d, p, tex_off, r);
+    }
     let pr = match (p.sprite, p.smooth_point_size) {
         (Some((size, c)), _) => setup::sprite_point(v, size, c, tex_off, p.clip_rect, d, p.state, r.planes_mut()),
         (None, Some(size)) => setup::smooth_point(v, size, p.clip_rect, d, p.state, r.planes_mut()),

@@ -228,33 +228,111 @@ int main(void) {
     glDisable(GL_SAMPLE_COVERAGE);
     check_error("drawing: no error", GL_NO_ERROR);
 
-    /* A triangle against its coverage computed here. */
-    const double tri[3][2] = {{2.03125, 1.09375}, {29.96875, 9.53125}, {11.46875, 30.90625}};
+    /* Lines (3.4.4): the rectangle of the line's width around the segment. y = 5.25, width 1:
+     * rows y in [4.75, 5.75], so row 5 has s0, s1, s2 (y 0.125, 0.375, 0.625) and row 4 s3
+     * (0.875); x from 2.5 to 12.5: pixel 2 keeps the samples right of 0.5 (s1, s3), pixel 12
+     * those left of it (s0, s2). */
     clear();
-    glBegin(GL_TRIANGLES);
-    for (int i = 0; i < 3; i++)
-        glVertex2d(tri[i][0], tri[i][1]);
+    glBegin(GL_LINES);
+    glVertex2f(2.5f, 5.25f);
+    glVertex2f(12.5f, 5.25f);
     glEnd();
     resolve();
-    int exact = 0, within = 0, maxd = 0, partial = 0;
-    for (int y = 0; y < H; y++) {
-        for (int x = 0; x < W; x++) {
-            int k = 0;
-            for (int s = 0; s < 4; s++) {
-                double sx = x + POS[s][0], sy = y + POS[s][1];
-                k += side(tri[0], tri[1], sx, sy) > 0 && side(tri[1], tri[2], sx, sy) > 0 &&
-                     side(tri[2], tri[0], sx, sy) > 0;
-            }
-            partial += k > 0 && k < 4;
-            int d = abs(red(x, y) - level(k));
-            exact += d == 0;
-            within += d <= 1;
-            maxd = d > maxd ? d : maxd;
-        }
+    check_int("line: pixel (3, 5) has s0 s1 s2", level(3), red(3, 5));
+    check_int("line: pixel (3, 4) has s3", level(1), red(3, 4));
+    check_int("line: pixel (2, 5) has s1", level(1), red(2, 5));
+    check_int("line: pixel (12, 5) has s0 s2", level(2), red(12, 5));
+    check_int("line: pixel (12, 4) nothing (s3 is right of 0.5)", 0, red(12, 4));
+    /* Width 2.5: rows y in [4, 6.5]: rows 4, 5 full, row 6 s0, s1. */
+    glLineWidth(2.5f);
+    clear();
+    glBegin(GL_LINES);
+    glVertex2f(2.5f, 5.25f);
+    glVertex2f(12.5f, 5.25f);
+    glEnd();
+    glLineWidth(1);
+    resolve();
+    check_int("width 2.5 line: row 6 has s0 s1", level(2), red(5, 6));
+    check_int("width 2.5 line: row 4 full", 255, red(5, 4));
+    /* Stipple factor 2, pattern 0x3333 (on 2 bits, off 2): from x = 0.5 on over [0.5, 4.5],
+     * off [4.5, 8.5], on [8.5, 12.5]; row 5 samples s0 s1 s2. */
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x3333);
+    clear();
+    glBegin(GL_LINES);
+    glVertex2f(0.5f, 5.25f);
+    glVertex2f(14.5f, 5.25f);
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    resolve();
+    check_int("stippled line: pixel 4 has s0 s2 (left of 0.5)", level(2), red(4, 5));
+    check_int("stippled line: pixel 6 off", 0, red(6, 5));
+    check_int("stippled line: pixel 8 has s1 (right of 0.5)", level(1), red(8, 5));
+    check_int("stippled line: pixel 10 on", level(3), red(10, 5));
+    /* Points (3.3.3, as llvmpipe: a square of the unrounded size, antialiased or not):
+     * size 1 at (5.25, 5.25) is [4.75, 5.75]^2: pixel (5, 5) s0 s2, (4, 5) s1, (5, 4) s3. */
+    for (int smooth = 0; smooth < 2; smooth++) {
+        if (smooth)
+            glEnable(GL_POINT_SMOOTH);
+        clear();
+        glBegin(GL_POINTS);
+        glVertex2f(5.25f, 5.25f);
+        glEnd();
+        resolve();
+        const char *k = smooth ? "smooth point" : "point";
+        check_int(N("%s: pixel (5, 5) has s0 s2", k), level(2), red(5, 5));
+        check_int(N("%s: pixel (4, 5) has s1", k), level(1), red(4, 5));
+        check_int(N("%s: pixel (5, 4) has s3", k), level(1), red(5, 4));
+        check_int(N("%s: pixel (4, 4) nothing", k), 0, red(4, 4));
     }
-    printf("triangle vs double reference: %.2f%% exact, %.2f%% within 1, max diff %d (%d partly covered pixels)\n",
-           100.0 * exact / (W * H), 100.0 * within / (W * H), maxd, partial);
-    check_true("triangle coverage: every pixel as the reference", exact == W * H, "all pixels equal");
-    check_true("triangle has partly covered pixels", partial > 20, "over 20");
+    glDisable(GL_POINT_SMOOTH);
+    /* Size 2.5 at (5.5, 5.5): [4.25, 6.75]^2; pixel (4, 5) keeps x > 0.25 (s0 s1 s3), pixel
+     * (4, 4) x > 0.25 and y > 0.25 (s1 s3). */
+    glPointSize(2.5f);
+    clear();
+    glBegin(GL_POINTS);
+    glVertex2f(5.5f, 5.5f);
+    glEnd();
+    glPointSize(1);
+    resolve();
+    check_int("point 2.5: pixel (4, 5) has s0 s1 s3", level(3), red(4, 5));
+    check_int("point 2.5: pixel (4, 4) has s1 s3", level(2), red(4, 4));
+    check_int("point 2.5: pixel (5, 5) full", 255, red(5, 5));
+
+    /* A triangle against its coverage computed here (and again with GL_POLYGON_SMOOTH, which
+     * multisampling ignores, 3.5.6). */
+    const double tri[3][2] = {{2.03125, 1.09375}, {29.96875, 9.53125}, {11.46875, 30.90625}};
+    for (int smooth = 0; smooth < 2; smooth++) {
+        if (smooth)
+            glEnable(GL_POLYGON_SMOOTH);
+        clear();
+        glBegin(GL_TRIANGLES);
+        for (int i = 0; i < 3; i++)
+            glVertex2d(tri[i][0], tri[i][1]);
+        glEnd();
+        resolve();
+        int exact = 0, within = 0, maxd = 0, partial = 0;
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int k = 0;
+                for (int s = 0; s < 4; s++) {
+                    double sx = x + POS[s][0], sy = y + POS[s][1];
+                    k += side(tri[0], tri[1], sx, sy) > 0 && side(tri[1], tri[2], sx, sy) > 0 &&
+                         side(tri[2], tri[0], sx, sy) > 0;
+                }
+                partial += k > 0 && k < 4;
+                int d = abs(red(x, y) - level(k));
+                exact += d == 0;
+                within += d <= 1;
+                maxd = d > maxd ? d : maxd;
+            }
+        }
+        const char *k = smooth ? "GL_POLYGON_SMOOTH triangle" : "triangle";
+        printf("%s vs double reference: %.2f%% exact, %.2f%% within 1, max diff %d (%d partly covered pixels)\n", k,
+               100.0 * exact / (W * H), 100.0 * within / (W * H), maxd, partial);
+        check_true(N("%s coverage: every pixel as the reference", k), exact == W * H, "all pixels equal");
+        check_true(N("%s has partly covered pixels", k), partial > 20, "over 20");
+        glDisable(GL_POLYGON_SMOOTH);
+    }
     return api_done();
 }
