@@ -905,17 +905,32 @@ impl Context {
                     if rw < w || (rb.height as usize) < h {
                         continue;
                     }
-                    match (&l.store, &mut *rb) {
-                        (LinkStore::Color(b), Renderbuffer { color: Some(c), .. }) => {
-                            attach::copy_rows(b, w, c, rw, (w, h), |v| v)
+                    // Sample plane by sample plane for a multisample image (`make_part`).
+                    let (planes, src_plane, dst_plane) = (rb.samples.max(1) as usize, w * h, rw * rb.height as usize);
+                    // Planes the copy has (fewer if the renderbuffer was respecified meanwhile).
+                    let have = match &l.store {
+                        LinkStore::Color(b) => b.len(),
+                        LinkStore::Depth(d) => d.len(),
+                        LinkStore::Stencil(s) => s.len(),
+                    } / src_plane.max(1);
+                    for k in 0..planes.min(have) {
+                        let (so, dof) = (k * src_plane, k * dst_plane);
+                        match (&l.store, &mut *rb) {
+                            (LinkStore::Color(b), Renderbuffer { color: Some(c), .. }) => {
+                                attach::copy_rows(&b[so..], w, &mut c[dof..], rw, (w, h), |v| v)
+                            }
+                            (LinkStore::Depth(d), Renderbuffer { depth: Some(dd), .. }) if dd.bits() == d.bits() => {
+                                for y in 0..h {
+                                    for x in 0..w {
+                                        dd.set(dof + y * rw + x, d.get(so + y * w + x));
+                                    }
+                                }
+                            }
+                            (LinkStore::Stencil(s), Renderbuffer { stencil: Some(ss), .. }) => {
+                                attach::copy_rows(&s[so..], w, &mut ss[dof..], rw, (w, h), |v| v)
+                            }
+                            _ => {}
                         }
-                        (LinkStore::Depth(d), Renderbuffer { depth: Some(dd), .. }) if dd.bits() == d.bits() => {
-                            attach::depth_copy_back(d, (w, h), dd, rw)
-                        }
-                        (LinkStore::Stencil(s), Renderbuffer { stencil: Some(ss), .. }) => {
-                            attach::copy_rows(s, w, ss, rw, (w, h), |v| v)
-                        }
-                        _ => {}
                     }
                 }
             }
@@ -1202,11 +1217,10 @@ fn make_part(
                 part.kind = kind;
             }
             let rw = rb.width as usize;
-            if rb.samples > 0 && (rb.width != w || rb.height != h) {
-                // Multisample images of another size than the framebuffer are not copied
-                // (each sample plane would be): no framebuffer is made (docs/COVERAGE.md).
-                return None;
-            }
+            // A multisample image's sample planes are copied each (rows of `rw` in planes of
+            // `rw` x height, into planes of the framebuffer's size).
+            let planes = rb.samples.max(1) as usize;
+            let (src_plane, dst_plane) = (rw * rb.height as usize, size.0 * size.1);
             if rb.width == w && rb.height == h {
                 // SAFETY: renderbuffer storage is reached only by the segments of the
                 // namespace's renderers (one at a time) or under its exclusive access, which
@@ -1219,7 +1233,10 @@ fn make_part(
                 return Some(part);
             }
             if let Some(c) = &rb.color {
-                let b = attach::color_in(c, rw, size)?;
+                let mut b = PixelBuf::try_new(dst_plane * planes, 0u32)?;
+                for k in 0..planes {
+                    attach::copy_rows(&c[k * src_plane..], rw, &mut b[k * dst_plane..], size.0, size, |v| v);
+                }
                 // SAFETY: the copy is this framebuffer's own; the link is only used after
                 // its renderer's segments are finished.
                 links.push(Link {
@@ -1230,7 +1247,14 @@ fn make_part(
                 part.color = Some(ColorData::U8(b));
             }
             if let Some(d) = &rb.depth {
-                let c = attach::depth_copy(d, rw, size)?;
+                let mut c = DepthData::new(d.bits(), dst_plane * planes)?;
+                for k in 0..planes {
+                    for y in 0..size.1 {
+                        for x in 0..size.0 {
+                            c.set(k * dst_plane + y * size.0 + x, d.get(k * src_plane + y * rw + x));
+                        }
+                    }
+                }
                 // SAFETY: as above.
                 links.push(Link {
                     target: LinkTarget::Renderbuffer(rbref.clone()),
@@ -1240,8 +1264,10 @@ fn make_part(
                 part.depth = Some(c);
             }
             if let Some(s) = &rb.stencil {
-                let mut c = PixelBuf::try_new(size.0 * size.1, 0u8)?;
-                attach::copy_rows(s, rw, &mut c, size.0, size, |v| v);
+                let mut c = PixelBuf::try_new(dst_plane * planes, 0u8)?;
+                for k in 0..planes {
+                    attach::copy_rows(&s[k * src_plane..], rw, &mut c[k * dst_plane..], size.0, size, |v| v);
+                }
                 // SAFETY: as above.
                 links.push(Link {
                     target: LinkTarget::Renderbuffer(rbref.clone()),

@@ -174,6 +174,34 @@ int main(void) {
         check_int("per-sample depth: pixel 5 green", 255, px[(5 * W + 5) * 4 + 1]);
     }
     glColor4f(1, 1, 1, 1);
+    /* The same with a 4-sample depth image larger than the framebuffer (ARB_framebuffer_object
+     * allows mixed sizes; the framebuffer is their intersection), drawn twice with a rebind
+     * in between: its samples keep the first pass's depths. */
+    {
+        GLuint big;
+        glGenRenderbuffersEXT(1, &big);
+        glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, big);
+        storage_ms(GL_RENDERBUFFER_EXT, 4, GL_DEPTH_COMPONENT24, W + 8, H + 8);
+        glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, big);
+        check_hex("larger 4-sample depth image: complete", GL_FRAMEBUFFER_COMPLETE_EXT,
+                  glCheckFramebufferStatusEXT(GL_FRAMEBUFFER_EXT));
+        clear();
+        glEnable(GL_DEPTH_TEST);
+        glColor3f(1, 0, 0);
+        quad(0, 0, 4.5f, H, 0.5f);
+        glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+        glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, msfb);
+        glColor3f(0, 1, 0);
+        quad(0, 0, W, H, -0.5f);
+        glDisable(GL_DEPTH_TEST);
+        resolve();
+        const unsigned char *p = &px[(5 * W + 4) * 4];
+        check(p[0] == level(2) && p[1] == level(2) && p[2] == 0, "larger depth image: pixel 4 half red, half green",
+              "expected (%d, %d, 0), got (%d, %d, %d)", level(2), level(2), p[0], p[1], p[2]);
+        glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb[1]);
+        glDeleteRenderbuffersEXT(1, &big);
+        glColor4f(1, 1, 1, 1);
+    }
 
     /* Alpha to coverage: sample s kept where alpha > s / 4 (llvmpipe's rule). */
     glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
