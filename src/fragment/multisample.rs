@@ -5,8 +5,8 @@
 //! (the snapshot's `stages`: color, texturing, fog, the multisample operations, the alpha
 //! test), then the depth and stencil tests, the occlusion count and the store run once per
 //! sample plane ([`Multisample::sample_stages`]) on the pixels whose sample is covered, with
-//! the view switched to that plane: each sample keeps its own depth, stencil and color, and
-//! gets the fragment's one color. Nothing of this runs for single-sample framebuffers or with
+//! the view switched to that plane: each sample keeps its own depth (interpolated at its
+//! position), stencil and color, and gets the fragment's one color. Nothing of this runs for single-sample framebuffers or with
 //! GL_MULTISAMPLE off (then every sample of a covered pixel is written, `raster::bins`).
 
 use super::{bits, FragCtx, Frags, Stage};
@@ -104,11 +104,18 @@ pub fn run(ctx: &FragCtx, f: &mut Frags, v: &mut TileView, ms: &Multisample) {
         }
         f.mask = m;
         v.set_sample(s);
+        // Depth at the sample's position, as llvmpipe interpolates it (the depth stages
+        // evaluate the plane at pixel centres, so its constant moves by the offset; the
+        // primitive's depth range still clamps it).
+        let (sx, sy) = POSITIONS_4[s as usize];
+        let mut prim = *ctx.prim;
+        prim.z.a0 += prim.z.dx * (sx as f64 - 0.5) + prim.z.dy * (sy as f64 - 0.5);
+        let at = FragCtx { prim: &prim, planes: ctx.planes, state: ctx.state };
         for stage in &ms.sample_stages {
             if f.mask == 0 {
                 break;
             }
-            stage(ctx, f, v);
+            stage(&at, f, v);
         }
     }
     v.set_sample(0);
