@@ -29,8 +29,13 @@ const MAX_DIFF: u8 = 8;
 /// has 3 such pixels: a line's end pixel at a clip-created vertex (2), and a point centred
 /// exactly on the viewport's right side, whose pixel, outside the viewport, llvmpipe draws
 /// and softgl does not (softgl keeps every primitive inside the viewport).
+/// multisample_prims (4 samples): its lines, points and triangles resolve to llvmpipe's bytes
+/// in the hand-made cases of tests/api/multisample.c, but where a stipple cuts a line strip
+/// into pieces, and at a few edges of wide and crossing primitives, one sample of a pixel
+/// lies on the other side of an edge (corner positions computed and snapped in a different
+/// order): measured 53 pixels, each one sample (a quarter of the color) off.
 const LINE_SCENE_ALLOWANCE: &[(&str, usize)] =
-    &[("prims_all", 6), ("prims_flat", 6), ("wire_offset", 8), ("clip_polygon", 4)];
+    &[("prims_all", 6), ("prims_flat", 6), ("wire_offset", 8), ("clip_polygon", 4), ("multisample_prims", 60)];
 
 /// Trilinear (mipmapped) scenes: (name, minimum % within +-1, pixels allowed over MAX_DIFF).
 /// softgl and llvmpipe both compute one lambda per 2x2 quad from the same differences, but

@@ -11,7 +11,7 @@ use crate::gl::types::*;
 use core::ffi::c_void;
 
 /// GL_EXTENSIONS as Mesa formats it: each name followed by one space.
-pub const EXTENSIONS: &[u8] = b"GL_ARB_multisample GL_EXT_abgr GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_logic_op GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_polygon_offset GL_EXT_subtexture GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_compiled_vertex_array GL_EXT_texture3D GL_ARB_point_parameters GL_EXT_draw_range_elements GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_ARB_multitexture GL_IBM_texture_mirrored_repeat GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_transpose_matrix GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_INGR_blend_func_separate GL_NV_blend_square GL_NV_light_max_exponent GL_NV_texgen_reflection GL_S3_s3tc GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_EXT_framebuffer_object GL_EXT_texture_compression_s3tc GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_NV_texture_rectangle GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_shadow GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_window_pos GL_EXT_stencil_two_side GL_EXT_texture_cube_map GL_NV_point_sprite GL_APPLE_packed_pixels GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_ARB_point_sprite GL_ARB_texture_non_power_of_two GL_ARB_vertex_buffer_object GL_ATI_blend_equation_separate GL_EXT_blend_equation_separate GL_ARB_pixel_buffer_object GL_ARB_texture_rectangle GL_EXT_pixel_buffer_object GL_EXT_texture_compression_dxt1 GL_EXT_texture_rectangle GL_EXT_texture_sRGB GL_ARB_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_packed_depth_stencil GL_ATI_separate_stencil GL_ARB_copy_buffer GL_ARB_map_buffer_range GL_ARB_texture_swizzle GL_EXT_texture_swizzle GL_ANGLE_texture_compression_dxt3 GL_ANGLE_texture_compression_dxt5 GL_ARB_texture_filter_anisotropic \0";
+pub const EXTENSIONS: &[u8] = b"GL_ARB_multisample GL_EXT_abgr GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_logic_op GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_polygon_offset GL_EXT_subtexture GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_compiled_vertex_array GL_EXT_texture3D GL_ARB_point_parameters GL_EXT_draw_range_elements GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_ARB_multitexture GL_IBM_texture_mirrored_repeat GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_transpose_matrix GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_INGR_blend_func_separate GL_NV_blend_square GL_NV_light_max_exponent GL_NV_texgen_reflection GL_S3_s3tc GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_EXT_framebuffer_object GL_EXT_texture_compression_s3tc GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_NV_texture_rectangle GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_shadow GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_window_pos GL_EXT_stencil_two_side GL_EXT_texture_cube_map GL_NV_point_sprite GL_APPLE_packed_pixels GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_ARB_point_sprite GL_ARB_texture_non_power_of_two GL_ARB_vertex_buffer_object GL_ATI_blend_equation_separate GL_EXT_blend_equation_separate GL_ARB_pixel_buffer_object GL_ARB_texture_rectangle GL_EXT_pixel_buffer_object GL_EXT_texture_compression_dxt1 GL_EXT_texture_rectangle GL_EXT_texture_sRGB GL_ARB_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_packed_depth_stencil GL_ATI_separate_stencil GL_ARB_copy_buffer GL_ARB_map_buffer_range GL_ARB_texture_swizzle GL_EXT_texture_swizzle GL_ANGLE_texture_compression_dxt3 GL_ANGLE_texture_compression_dxt5 GL_ARB_texture_filter_anisotropic \0";
 
 /// GLX_EXTENSIONS: the names separated by spaces, as Mesa's GLX.
 pub const GLX_EXTENSIONS: &[u8] = b"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_EXT_visual_info\0";
@@ -659,6 +659,12 @@ pub extern "C" fn glRenderbufferStorageEXT(target: GLenum, internalformat: GLenu
 }
 
 #[no_mangle]
+pub extern "C" fn glRenderbufferStorageMultisampleEXT(target: GLenum, samples: GLsizei, internalformat: GLenum, width: GLsizei, height: GLsizei) {
+    // SAFETY: gl.xml declares glRenderbufferStorageMultisampleEXT an alias of glRenderbufferStorageMultisample: same arguments, same contract.
+    unsafe { super::glRenderbufferStorageMultisample(target, samples, internalformat, width, height) }
+}
+
+#[no_mangle]
 pub extern "C" fn glSampleCoverageARB(value: GLfloat, invert: GLboolean) {
     // SAFETY: gl.xml declares glSampleCoverageARB an alias of glSampleCoverage: same arguments, same contract.
     unsafe { super::glSampleCoverage(value, invert) }
@@ -899,7 +905,7 @@ pub(crate) struct Proc(pub *const ());
 unsafe impl Sync for Proc {}
 
 /// Every exported entry point, sorted by name (binary search).
-pub(crate) static PROCS: [(&str, Proc); 694] = [
+pub(crate) static PROCS: [(&str, Proc); 695] = [
     ("OSMesaColorClamp", Proc(super::OSMesaColorClamp as *const ())),
     ("OSMesaCreateContext", Proc(super::OSMesaCreateContext as *const ())),
     ("OSMesaCreateContextAttribs", Proc(super::OSMesaCreateContextAttribs as *const ())),
@@ -1383,6 +1389,7 @@ pub(crate) static PROCS: [(&str, Proc); 694] = [
     ("glRenderbufferStorage", Proc(super::glRenderbufferStorage as *const ())),
     ("glRenderbufferStorageEXT", Proc(super::glRenderbufferStorageEXT as *const ())),
     ("glRenderbufferStorageMultisample", Proc(super::glRenderbufferStorageMultisample as *const ())),
+    ("glRenderbufferStorageMultisampleEXT", Proc(super::glRenderbufferStorageMultisampleEXT as *const ())),
     ("glRotated", Proc(super::glRotated as *const ())),
     ("glRotatef", Proc(super::glRotatef as *const ())),
     ("glSampleCoverage", Proc(super::glSampleCoverage as *const ())),

@@ -1095,6 +1095,11 @@ pub const GL_DRAW_FRAMEBUFFER_EXT: GLenum = 0x8ca9;
 pub const GL_DRAW_FRAMEBUFFER_BINDING_EXT: GLenum = 0x8ca6;
 pub const GL_READ_FRAMEBUFFER_BINDING_EXT: GLenum = 0x8caa;
 
+// GL_EXT_framebuffer_multisample
+pub const GL_RENDERBUFFER_SAMPLES_EXT: GLenum = 0x8cab;
+pub const GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE_EXT: GLenum = 0x8d56;
+pub const GL_MAX_SAMPLES_EXT: GLenum = 0x8d57;
+
 // GL_EXT_packed_depth_stencil
 pub const GL_DEPTH_STENCIL_EXT: GLenum = 0x84f9;
 pub const GL_UNSIGNED_INT_24_8_EXT: GLenum = 0x84fa;

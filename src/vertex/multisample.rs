@@ -6,7 +6,7 @@
 //! corners carry the endpoints' (or the point's) attributes, so coverage per sample is the
 //! triangles' (`raster::multisample`) and attributes interpolate along the line only.
 //! Measured on llvmpipe: lines are exactly those rectangles, a stipple cuts them at
-//! whole multiples of its factor along the major axis, and points are squares of their
+//! whole pixel steps along the major axis (Euclidean with GL_LINE_SMOOTH), and points are squares of their
 //! unrounded size (also antialiased ones and sprites, where the spec asks for a circle
 //! for antialiased points; llvmpipe's squares are followed, as the images compare).
 
@@ -76,9 +76,12 @@ pub(super) fn line(
     match p.line_stipple {
         None => piece(0.0, 1.0, r),
         Some((factor, pattern)) => {
-            // Pixel k along the major axis is on when bit (counter + k) / factor of the
-            // pattern is; runs of on pixels are one rectangle each.
-            let n = major.ceil().min(1e6) as u32;
+            // As llvmpipe (Mesa's draw module): the segment's length is its major-axis
+            // length, or its Euclidean one when GL_LINE_SMOOTH is on; step k of the
+            // ceil(length) steps is on when bit (counter + k) / factor of the pattern is,
+            // each run of on steps is one rectangle, and the counter advances by the steps.
+            let length = if p.smooth_line_width.is_some() { len } else { major };
+            let n = length.ceil().min(1e6) as u32;
             let on = |k: u32| pattern >> ((counter.wrapping_add(k) / factor) & 15) & 1 != 0;
             let mut k = 0;
             while k < n {
@@ -90,9 +93,9 @@ pub(super) fn line(
                 while k < n && on(k) {
                     k += 1;
                 }
-                piece(start as f32 / major, (k as f32 / major).min(1.0), r);
+                piece(start as f32 / length, (k as f32 / length).min(1.0), r);
             }
-            *counter = counter.wrapping_add(major.round() as u32);
+            *counter = counter.wrapping_add(n);
         }
     }
 }
