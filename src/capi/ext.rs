@@ -48,40 +48,76 @@ fn pointer_ext(which: GLenum, size: i32, ty: GLenum, stride: i32, count: GLsizei
             return c.set_error(GL_INVALID_VALUE);
         }
         if set_pointer(c, which, size, ty, stride, ptr) {
-            if let Some(a) = c.state.arrays.by_cap(which) {
+            if let Some(a) = c.arrays_mut().by_cap(which) {
                 a.count = count;
             }
         }
     })
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glVertexPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glVertexPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_VERTEX_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glNormalPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glNormalPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
     pointer_ext(GL_NORMAL_ARRAY, 3, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glColorPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glColorPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_COLOR_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glIndexPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glIndexPointerEXT(ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
     pointer_ext(GL_INDEX_ARRAY, 1, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glTexCoordPointerEXT(size: GLint, ty: GLenum, stride: GLsizei, count: GLsizei, ptr: *const c_void) {
+pub unsafe extern "C" fn glTexCoordPointerEXT(
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    ptr: *const c_void,
+) {
     pointer_ext(GL_TEXTURE_COORD_ARRAY, size, ty, stride, count, ptr)
 }
 
+/// # Safety
+/// `ptr` (unless a buffer object is bound, when it is an offset) must stay valid for
+/// every draw that reads the array, for the elements the draw reads.
 #[no_mangle]
-pub extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
+pub unsafe extern "C" fn glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, ptr: *const GLboolean) {
     pointer_ext(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, count, ptr.cast())
 }
 
@@ -111,7 +147,7 @@ pub(crate) fn proc_address(name: &[u8]) -> Option<*const ()> {
 #[no_mangle]
 pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
     with_ctx_outside(|c| {
-        if let Err(e) = c.state.arrays.lock(first, count) {
+        if let Err(e) = c.arrays_mut().lock(first, count) {
             c.set_error(e)
         }
     })
@@ -120,7 +156,7 @@ pub extern "C" fn glLockArraysEXT(first: GLint, count: GLsizei) {
 #[no_mangle]
 pub extern "C" fn glUnlockArraysEXT() {
     with_ctx_outside(|c| {
-        if let Err(e) = c.state.arrays.unlock() {
+        if let Err(e) = c.arrays_mut().unlock() {
             c.set_error(e)
         }
     })

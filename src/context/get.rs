@@ -52,7 +52,7 @@ impl Context {
     /// The value of `pname`, or None for an enum that is not a state query.
     pub fn get(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
-        let st = &self.state;
+        let st = self.state.get();
         let fb = self.renderer.as_ref().map(|r| r.fb());
         // A framebuffer object's: its first color image's bits, its depth and stencil bits
         // (4.4.5; all 0 while incomplete).
@@ -64,26 +64,26 @@ impl Context {
         let one = |v: i64| Some(Int(vec![v]));
         let tex_depth = self.texture[st.texture.active].depth() as i64;
         Some(match pname {
-            GL_CURRENT_COLOR => Norm(st.current_color.iter().map(|&v| v as f64).collect()),
-            GL_CURRENT_NORMAL => Norm(st.current_normal.iter().map(|&v| v as f64).collect()),
-            GL_CURRENT_SECONDARY_COLOR => Norm(st.current_secondary_color.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_COLOR => Norm(st.current.color.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_NORMAL => Norm(st.current.normal.iter().map(|&v| v as f64).collect()),
+            GL_CURRENT_SECONDARY_COLOR => Norm(st.current.secondary_color.iter().map(|&v| v as f64).collect()),
             GL_CURRENT_TEXTURE_COORDS => {
-                Float(st.current_texcoord[st.texture.active].iter().map(|&v| v as f64).collect())
+                Float(st.current.texcoord[st.texture.active].iter().map(|&v| v as f64).collect())
             }
-            GL_COLOR_CLEAR_VALUE => Norm(st.clear_color.iter().map(|&v| v as f64).collect()),
-            GL_DEPTH_CLEAR_VALUE => Norm(vec![st.clear_depth]),
-            GL_STENCIL_CLEAR_VALUE => return one(st.clear_stencil as i64),
-            GL_VIEWPORT => Int(st.viewport.iter().map(|&v| v as i64).collect()),
-            GL_DEPTH_RANGE => Norm(st.depth_range.to_vec()),
-            GL_DEPTH_FUNC => return one(st.depth_func as i64),
-            GL_DEPTH_WRITEMASK => Bool(vec![st.depth_mask]),
-            GL_COLOR_WRITEMASK => Bool(st.color_mask.to_vec()),
+            GL_COLOR_CLEAR_VALUE => Norm(st.color.clear_color.iter().map(|&v| v as f64).collect()),
+            GL_DEPTH_CLEAR_VALUE => Norm(vec![st.depth.clear]),
+            GL_STENCIL_CLEAR_VALUE => return one(st.stencil.clear as i64),
+            GL_VIEWPORT => Int(st.view.rect.iter().map(|&v| v as i64).collect()),
+            GL_DEPTH_RANGE => Norm(st.view.depth_range.to_vec()),
+            GL_DEPTH_FUNC => return one(st.depth.func as i64),
+            GL_DEPTH_WRITEMASK => Bool(vec![st.depth.mask]),
+            GL_COLOR_WRITEMASK => Bool(st.color.mask.to_vec()),
             // Reported within the 8 stencil bits, as Mesa does.
             GL_STENCIL_WRITEMASK => return one((st.stencil_active().write_mask & 0xFF) as i64),
-            GL_CULL_FACE_MODE => return one(st.cull_face_mode as i64),
-            GL_FRONT_FACE => return one(st.front_face as i64),
+            GL_CULL_FACE_MODE => return one(st.polygon.cull_face_mode as i64),
+            GL_FRONT_FACE => return one(st.polygon.front_face as i64),
             GL_SHADE_MODEL => return one(st.shade_model as i64),
-            GL_MATRIX_MODE => return one(st.matrix_mode as i64),
+            GL_MATRIX_MODE => return one(st.transform.matrix_mode as i64),
             GL_MODELVIEW_MATRIX => mat(self.modelview.top(), false),
             GL_PROJECTION_MATRIX => mat(self.projection.top(), false),
             GL_TEXTURE_MATRIX => mat(self.texture[st.texture.active].top(), false),
@@ -122,7 +122,7 @@ impl Context {
             GL_MAX_COLOR_ATTACHMENTS => return one(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
             GL_MAX_SAMPLES => return one(super::fbo::MAX_SAMPLES as i64),
             GL_INDEX_MODE | GL_STEREO => Bool(vec![false]),
-            GL_DRAW_BUFFER => return one(st.draw_buffer as i64),
+            GL_DRAW_BUFFER => return one(st.color.draw_buffer as i64),
             GL_READ_BUFFER => return one(st.read_buffer as i64),
             GL_PACK_SWAP_BYTES => Bool(vec![st.pack.swap_bytes]),
             GL_PACK_LSB_FIRST => Bool(vec![st.pack.lsb_first]),
@@ -141,8 +141,8 @@ impl Context {
             GL_UNPACK_IMAGE_HEIGHT => return one(st.unpack.image_height as i64),
             GL_UNPACK_SKIP_IMAGES => return one(st.unpack.skip_images as i64),
             GL_SCISSOR_BOX => Int(st.scissor.iter().map(|&v| v as i64).collect()),
-            GL_ALPHA_TEST_FUNC => return one(st.alpha_func as i64),
-            GL_ALPHA_TEST_REF => Norm(vec![st.alpha_ref as f64]),
+            GL_ALPHA_TEST_FUNC => return one(st.color.alpha_func as i64),
+            GL_ALPHA_TEST_REF => Norm(vec![st.color.alpha_ref as f64]),
             // 4.1.5: the reference value is clamped to [0, 2^s - 1] (s stencil bits) when
             // specified; kept as given so that a later stencil buffer could use it, clamped
             // here as the query reports it.
@@ -156,28 +156,28 @@ impl Context {
             GL_STENCIL_FAIL => return one(st.stencil_active().fail as i64),
             GL_STENCIL_PASS_DEPTH_FAIL => return one(st.stencil_active().zfail as i64),
             GL_STENCIL_PASS_DEPTH_PASS => return one(st.stencil_active().zpass as i64),
-            GL_STENCIL_BACK_FUNC_ATI => return one(st.stencil_back[0].func as i64),
-            GL_STENCIL_BACK_FAIL_ATI => return one(st.stencil_back[0].fail as i64),
-            GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI => return one(st.stencil_back[0].zfail as i64),
-            GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI => return one(st.stencil_back[0].zpass as i64),
-            GL_ACTIVE_STENCIL_FACE_EXT => return one(st.active_stencil_face as i64),
-            GL_BLEND_SRC | GL_BLEND_SRC_RGB => return one(st.blend_func[0] as i64),
-            GL_BLEND_DST | GL_BLEND_DST_RGB => return one(st.blend_func[1] as i64),
-            GL_BLEND_SRC_ALPHA => return one(st.blend_func[2] as i64),
-            GL_BLEND_DST_ALPHA => return one(st.blend_func[3] as i64),
+            GL_STENCIL_BACK_FUNC_ATI => return one(st.stencil.back[0].func as i64),
+            GL_STENCIL_BACK_FAIL_ATI => return one(st.stencil.back[0].fail as i64),
+            GL_STENCIL_BACK_PASS_DEPTH_FAIL_ATI => return one(st.stencil.back[0].zfail as i64),
+            GL_STENCIL_BACK_PASS_DEPTH_PASS_ATI => return one(st.stencil.back[0].zpass as i64),
+            GL_ACTIVE_STENCIL_FACE_EXT => return one(st.stencil.active_face as i64),
+            GL_BLEND_SRC | GL_BLEND_SRC_RGB => return one(st.color.blend_func[0] as i64),
+            GL_BLEND_DST | GL_BLEND_DST_RGB => return one(st.color.blend_func[1] as i64),
+            GL_BLEND_SRC_ALPHA => return one(st.color.blend_func[2] as i64),
+            GL_BLEND_DST_ALPHA => return one(st.color.blend_func[3] as i64),
             // GL_BLEND_EQUATION_RGB_EXT is GL_BLEND_EQUATION's value.
-            GL_BLEND_EQUATION => return one(st.blend_equation[0] as i64),
-            GL_BLEND_EQUATION_ALPHA_EXT => return one(st.blend_equation[1] as i64),
-            GL_BLEND_COLOR => Norm(st.blend_color.iter().map(|&v| v as f64).collect()),
-            GL_LOGIC_OP_MODE => return one(st.logic_op as i64),
-            GL_FOG_MODE => return one(st.fog_mode as i64),
-            GL_FOG_DENSITY => Float(vec![st.fog_density as f64]),
-            GL_FOG_START => Float(vec![st.fog_start as f64]),
-            GL_FOG_END => Float(vec![st.fog_end as f64]),
-            GL_FOG_INDEX => Float(vec![st.fog_index as f64]),
-            GL_FOG_COLOR => Norm(st.fog_color.iter().map(|&v| v as f64).collect()),
-            GL_FOG_COORDINATE_SOURCE => return one(st.fog_coord_src as i64),
-            GL_CURRENT_FOG_COORDINATE => Float(vec![st.current_fog_coord as f64]),
+            GL_BLEND_EQUATION => return one(st.color.blend_equation[0] as i64),
+            GL_BLEND_EQUATION_ALPHA_EXT => return one(st.color.blend_equation[1] as i64),
+            GL_BLEND_COLOR => Norm(st.color.blend_color.iter().map(|&v| v as f64).collect()),
+            GL_LOGIC_OP_MODE => return one(st.color.logic_op as i64),
+            GL_FOG_MODE => return one(st.fog.mode as i64),
+            GL_FOG_DENSITY => Float(vec![st.fog.density as f64]),
+            GL_FOG_START => Float(vec![st.fog.start as f64]),
+            GL_FOG_END => Float(vec![st.fog.end as f64]),
+            GL_FOG_INDEX => Float(vec![st.fog.index as f64]),
+            GL_FOG_COLOR => Norm(st.fog.color.iter().map(|&v| v as f64).collect()),
+            GL_FOG_COORDINATE_SOURCE => return one(st.fog.coord_src as i64),
+            GL_CURRENT_FOG_COORDINATE => Float(vec![st.current.fog_coord as f64]),
             GL_PERSPECTIVE_CORRECTION_HINT
             | GL_POINT_SMOOTH_HINT
             | GL_LINE_SMOOTH_HINT
@@ -218,9 +218,9 @@ impl Context {
             GL_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.texture.active) as i64),
             GL_CLIENT_ACTIVE_TEXTURE => return one((GL_TEXTURE0 as usize + st.arrays.client_active) as i64),
             cap if super::texture::UNIT_CAPS.contains(&cap) => Bool(vec![st.texture.unit().enabled(cap)]),
-            GL_CURRENT_INDEX => Float(vec![st.current_index as f64]),
-            GL_INDEX_CLEAR_VALUE => Float(vec![st.clear_index as f64]),
-            GL_INDEX_WRITEMASK => return one(st.index_mask as i32 as i64),
+            GL_CURRENT_INDEX => Float(vec![st.current.index as f64]),
+            GL_INDEX_CLEAR_VALUE => Float(vec![st.color.clear_index as f64]),
+            GL_INDEX_WRITEMASK => return one(st.color.index_mask as i32 as i64),
             GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
                 return one(super::attrib::MAX_ATTRIB_STACK_DEPTH as i64)
             }
@@ -280,19 +280,19 @@ impl Context {
             GL_SAMPLES => return one(self.draw_samples() as i64),
             GL_SAMPLE_COVERAGE_VALUE => Float(vec![st.sample_coverage.0 as f64]),
             GL_SAMPLE_COVERAGE_INVERT => Bool(vec![st.sample_coverage.1]),
-            GL_POINT_SIZE_MIN => Float(vec![st.point_size_min as f64]),
-            GL_POINT_SIZE_MAX => Float(vec![st.point_size_max as f64]),
-            GL_POINT_FADE_THRESHOLD_SIZE => Float(vec![st.point_fade_threshold as f64]),
-            GL_POINT_DISTANCE_ATTENUATION => Float(st.point_attenuation.iter().map(|&v| v as f64).collect()),
-            GL_POINT_SIZE => Float(vec![st.point_size as f64]),
-            GL_POINT_SPRITE_R_MODE_NV => return one(st.point_sprite_r_mode as i64),
-            GL_LINE_WIDTH => Float(vec![st.line_width as f64]),
-            GL_LINE_STIPPLE_PATTERN => return one(st.line_stipple_pattern as i64),
-            GL_LINE_STIPPLE_REPEAT => return one(st.line_stipple_factor as i64),
-            GL_POLYGON_MODE => Int(st.polygon_mode.iter().map(|&m| m as i64).collect()),
-            GL_POLYGON_OFFSET_FACTOR => Float(vec![st.polygon_offset_factor as f64]),
-            GL_POLYGON_OFFSET_UNITS => Float(vec![st.polygon_offset_units as f64]),
-            GL_EDGE_FLAG => Bool(vec![st.current_edge_flag]),
+            GL_POINT_SIZE_MIN => Float(vec![st.point.size_min as f64]),
+            GL_POINT_SIZE_MAX => Float(vec![st.point.size_max as f64]),
+            GL_POINT_FADE_THRESHOLD_SIZE => Float(vec![st.point.fade_threshold as f64]),
+            GL_POINT_DISTANCE_ATTENUATION => Float(st.point.attenuation.iter().map(|&v| v as f64).collect()),
+            GL_POINT_SIZE => Float(vec![st.point.size as f64]),
+            GL_POINT_SPRITE_R_MODE_NV => return one(st.point.sprite_r_mode as i64),
+            GL_LINE_WIDTH => Float(vec![st.line.width as f64]),
+            GL_LINE_STIPPLE_PATTERN => return one(st.line.stipple_pattern as i64),
+            GL_LINE_STIPPLE_REPEAT => return one(st.line.stipple_factor as i64),
+            GL_POLYGON_MODE => Int(st.polygon.mode.iter().map(|&m| m as i64).collect()),
+            GL_POLYGON_OFFSET_FACTOR => Float(vec![st.polygon.offset_factor as f64]),
+            GL_POLYGON_OFFSET_UNITS => Float(vec![st.polygon.offset_units as f64]),
+            GL_EDGE_FLAG => Bool(vec![st.current.edge_flag]),
             GL_ALIASED_POINT_SIZE_RANGE | GL_POINT_SIZE_RANGE => {
                 Float(vec![1.0, crate::base::limits::MAX_POINT_SIZE as f64])
             }
@@ -324,7 +324,7 @@ impl Context {
             GL_ARRAY_ELEMENT_LOCK_FIRST_EXT => return one(st.arrays.lock_first as i64),
             GL_ARRAY_ELEMENT_LOCK_COUNT_EXT => return one(st.arrays.lock_count as i64),
             // EXT_polygon_offset: the units in depth-range terms (capi/ext.rs).
-            GL_POLYGON_OFFSET_BIAS_EXT => Float(vec![st.polygon_offset_units as f64 / self.depth_max()]),
+            GL_POLYGON_OFFSET_BIAS_EXT => Float(vec![st.polygon.offset_units as f64 / self.depth_max()]),
             // NV_light_max_exponent: the GL 1.x limits of glMaterial/glLight (2.14.1).
             GL_MAX_SHININESS_NV | GL_MAX_SPOT_EXPONENT_NV => Float(vec![128.0]),
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),

@@ -594,7 +594,7 @@ impl Context {
             Op::CallList(n) => self.call_list(*n),
             Op::CallLists(offsets) => {
                 for &o in offsets {
-                    self.call_list(self.state.list_base.wrapping_add(o));
+                    self.call_list(self.state.get().list_base.wrapping_add(o));
                 }
             }
         }
@@ -633,19 +633,20 @@ impl Context {
     /// narrower stores (measured: most of glColor3f's time).
     #[inline(always)]
     pub fn set_attr(&mut self, a: Attr) {
-        let st = &mut self.state;
         match a {
             Attr::Color(v) => {
-                store4(&mut st.current_color, v);
-                if st.caps.get(GL_COLOR_MATERIAL) && (self.begin_mode.is_none() || self.material_track.kept != [0, 0]) {
+                store4(&mut self.current_mut().color, v);
+                if self.state.get().caps.get(GL_COLOR_MATERIAL)
+                    && (self.begin_mode.is_none() || self.material_track.kept != [0, 0])
+                {
                     self.track_color_material();
                 }
             }
-            Attr::Normal(v) => st.current_normal = v,
-            Attr::TexCoord(u, v) => store4(&mut st.current_texcoord[u as usize], v),
-            Attr::Secondary(v) => store4(&mut st.current_secondary_color, v),
-            Attr::FogCoord(v) => st.current_fog_coord = v,
-            Attr::EdgeFlag(v) => st.current_edge_flag = v,
+            Attr::Normal(v) => self.current_mut().normal = v,
+            Attr::TexCoord(u, v) => store4(&mut self.current_mut().texcoord[u as usize], v),
+            Attr::Secondary(v) => store4(&mut self.current_mut().secondary_color, v),
+            Attr::FogCoord(v) => self.current_mut().fog_coord = v,
+            Attr::EdgeFlag(v) => self.current_mut().edge_flag = v,
         }
     }
 
@@ -691,26 +692,26 @@ impl Context {
         let mut start = 0;
         while start < n {
             let end = (start + chunk).min(n);
-            let st = &self.state;
+            let st = self.state.get();
             let bt = &mut self.batch;
             bt.pos.extend_from_slice(&b.pos[start..end]);
-            b.color.fill(&mut bt.color, st.current_color, start..end);
+            b.color.fill(&mut bt.color, st.current.color, start..end);
             if self.capture_fog_coord {
-                b.fog_coord.fill(&mut bt.fog_coord, st.current_fog_coord, start..end);
+                b.fog_coord.fill(&mut bt.fog_coord, st.current.fog_coord, start..end);
             }
             if self.capture_normal {
-                b.normal.fill(&mut bt.normal, st.current_normal, start..end);
+                b.normal.fill(&mut bt.normal, st.current.normal, start..end);
             }
             if self.capture_edge_flag {
-                b.edge.fill(&mut bt.edge, st.current_edge_flag, start..end);
+                b.edge.fill(&mut bt.edge, st.current.edge_flag, start..end);
             }
             for (u, &on) in self.capture_texcoord.iter().enumerate() {
                 if on {
-                    b.texcoord[u].fill(&mut bt.texcoord[u], st.current_texcoord[u], start..end);
+                    b.texcoord[u].fill(&mut bt.texcoord[u], st.current.texcoord[u], start..end);
                 }
             }
             if self.capture_secondary {
-                b.secondary.fill(&mut bt.secondary, st.current_secondary_color, start..end);
+                b.secondary.fill(&mut bt.secondary, st.current.secondary_color, start..end);
             }
             if end - start == chunk && end < n {
                 self.end_primitive(b.mode);

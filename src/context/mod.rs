@@ -13,6 +13,7 @@ pub mod eval;
 pub mod fbo;
 pub mod fbo_cmd;
 pub mod get;
+pub mod groups;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
@@ -31,12 +32,10 @@ use crate::fragment::stencil::{DepthState, StencilState};
 use crate::fragment::{DrawState, FragmentParams};
 use crate::framebuffer::{copy_out::Drawable, depth_storage_bits, ColorBuffer, ColorTarget, Framebuffer};
 use crate::gl::*;
-use crate::pixel::PixelStore;
 use crate::raster::setup::{SpriteCoords, SpriteR};
 use crate::raster::Renderer;
 use crate::vertex::lighting::LightingParams;
 use crate::vertex::{self, Batch, FogVarying, VertexParams};
-use caps::Caps;
 use matrix::MatrixStack;
 
 /// Stack depths: as Mesa (GL minimums are 32 / 2 / 2).
@@ -100,109 +99,6 @@ impl BlockPart {
     }
 }
 
-/// The GL server and client state this version implements.
-#[derive(Clone, Debug)]
-pub struct State {
-    pub caps: Caps,
-    pub clear_color: [f32; 4],
-    pub clear_depth: f64,
-    pub clear_stencil: i32,
-    pub viewport: [i32; 4],
-    pub depth_range: [f64; 2],
-    pub depth_func: GLenum,
-    pub depth_mask: bool,
-    pub color_mask: [bool; 4],
-    pub stencil_writemask: u32,
-    pub cull_face_mode: GLenum,
-    pub front_face: GLenum,
-    pub shade_model: GLenum,
-    pub matrix_mode: GLenum,
-    pub current_color: [f32; 4],
-    pub current_normal: [f32; 3],
-    pub current_texcoord: [[f32; 4]; MAX_TEXTURE_COORDS],
-    /// glSecondaryColor (alpha unused, 1 as in Mesa).
-    pub current_secondary_color: [f32; 4],
-    pub pack: PixelStore,
-    pub unpack: PixelStore,
-    pub scissor: [i32; 4],
-    pub alpha_func: GLenum,
-    pub alpha_ref: f32,
-    pub stencil_func: GLenum,
-    pub stencil_ref: i32,
-    pub stencil_value_mask: u32,
-    pub stencil_fail: GLenum,
-    pub stencil_zfail: GLenum,
-    pub stencil_zpass: GLenum,
-    /// Back-face stencil state, as Mesa keeps it: [0] is ATI_separate_stencil's back face
-    /// (what back-facing polygons use with GL_STENCIL_TEST_TWO_SIDE_EXT off; glStencilFunc,
-    /// glStencilOp and glStencilMask with the front face active set it with the front
-    /// fields), [1] EXT_stencil_two_side's (used with the enable on; set by those calls
-    /// while glActiveStencilFaceEXT(GL_BACK) is active, and only then).
-    pub stencil_back: [StencilFace; 2],
-    /// glActiveStencilFaceEXT: GL_FRONT or GL_BACK.
-    pub active_stencil_face: GLenum,
-    /// Source/destination factors for RGB and alpha (glBlendFuncSeparate).
-    pub blend_func: [GLenum; 4],
-    /// Equations for RGB and alpha.
-    pub blend_equation: [GLenum; 2],
-    pub blend_color: [f32; 4],
-    pub logic_op: GLenum,
-    pub fog_mode: GLenum,
-    pub fog_density: f32,
-    pub fog_start: f32,
-    pub fog_end: f32,
-    pub fog_index: f32,
-    pub fog_color: [f32; 4],
-    pub fog_coord_src: GLenum,
-    pub current_fog_coord: f32,
-    /// glHint values, by target (see `hint_index`).
-    pub hints: [GLenum; 7],
-    pub draw_buffer: GLenum,
-    pub read_buffer: GLenum,
-    pub clear_accum: [f32; 4],
-    pub lighting: crate::vertex::lighting::state::LightingState,
-    pub point_size: f32,
-    pub line_width: f32,
-    pub line_stipple_factor: i32,
-    pub line_stipple_pattern: u16,
-    /// glPolygonMode for front and back faces.
-    pub polygon_mode: [GLenum; 2],
-    pub polygon_offset_factor: f32,
-    pub polygon_offset_units: f32,
-    /// glPolygonStipple pattern, 32 rows of 32 bits (bit x of row y).
-    pub polygon_stipple: [u32; 32],
-    pub current_edge_flag: bool,
-    /// User clip planes in eye coordinates (transformed when specified).
-    pub clip_planes: [[f64; 4]; 6],
-    pub texture: texture::TextureState,
-    pub arrays: arrays::ArrayState,
-    /// Color-index state, kept but unused (RGBA contexts only).
-    pub current_index: f32,
-    pub clear_index: f32,
-    pub index_mask: u32,
-    /// GL 1.4 point parameters.
-    pub point_size_min: f32,
-    pub point_size_max: f32,
-    pub point_fade_threshold: f32,
-    pub point_attenuation: [f32; 3],
-    /// ARB_point_sprite's GL_COORD_REPLACE, one bit per texture unit (set through glTexEnv,
-    /// but point state: GL_POINT_BIT saves it, GL_TEXTURE_BIT does not).
-    pub point_coord_replace: u8,
-    /// NV_point_sprite's GL_POINT_SPRITE_R_MODE_NV: GL_ZERO, GL_S or GL_R.
-    pub point_sprite_r_mode: GLenum,
-    /// glListBase (GL_LIST_BIT).
-    pub list_base: GLuint,
-    /// glSampleCoverage (GL_MULTISAMPLE_BIT): (value, invert). It affects only drawing into
-    /// a multisample framebuffer object (3.2.1).
-    pub sample_coverage: (f32, bool),
-    /// glMapGrid1/glMapGrid2 (GL_EVAL_BIT).
-    pub eval_grid: eval::Grid,
-    /// The current raster position (2.13).
-    pub raster: raster_pos::RasterPos,
-    /// Pixel zoom, transfer modes and maps (GL_PIXEL_MODE_BIT).
-    pub pixel: crate::pixel::transfer::PixelState,
-}
-
 /// Index of a glHint target in `State::hints`.
 pub fn hint_index(target: GLenum) -> Option<usize> {
     Some(match target {
@@ -217,86 +113,10 @@ pub fn hint_index(target: GLenum) -> Option<usize> {
     })
 }
 
-impl Default for State {
-    fn default() -> Self {
-        State {
-            caps: Caps::default(),
-            clear_color: [0.0; 4],
-            clear_depth: 1.0,
-            clear_stencil: 0,
-            viewport: [0; 4],
-            depth_range: [0.0, 1.0],
-            depth_func: GL_LESS,
-            depth_mask: true,
-            color_mask: [true; 4],
-            stencil_writemask: !0,
-            cull_face_mode: GL_BACK,
-            front_face: GL_CCW,
-            shade_model: GL_SMOOTH,
-            matrix_mode: GL_MODELVIEW,
-            current_color: [1.0; 4],
-            current_normal: [0.0, 0.0, 1.0],
-            current_texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_COORDS],
-            current_secondary_color: [0.0, 0.0, 0.0, 1.0],
-            pack: PixelStore::default(),
-            unpack: PixelStore::default(),
-            scissor: [0; 4],
-            alpha_func: GL_ALWAYS,
-            alpha_ref: 0.0,
-            stencil_func: GL_ALWAYS,
-            stencil_ref: 0,
-            stencil_value_mask: !0,
-            stencil_fail: GL_KEEP,
-            stencil_zfail: GL_KEEP,
-            stencil_zpass: GL_KEEP,
-            stencil_back: [StencilFace::INITIAL; 2],
-            active_stencil_face: GL_FRONT,
-            blend_func: [GL_ONE, GL_ZERO, GL_ONE, GL_ZERO],
-            blend_equation: [GL_FUNC_ADD, GL_FUNC_ADD],
-            blend_color: [0.0; 4],
-            logic_op: GL_COPY,
-            fog_mode: GL_EXP,
-            fog_density: 1.0,
-            fog_start: 0.0,
-            fog_end: 1.0,
-            fog_index: 0.0,
-            fog_color: [0.0; 4],
-            fog_coord_src: GL_FRAGMENT_DEPTH,
-            current_fog_coord: 0.0,
-            hints: [initial_hint(); 7],
-            draw_buffer: GL_FRONT,
-            read_buffer: GL_FRONT,
-            clear_accum: [0.0; 4],
-            lighting: crate::vertex::lighting::state::LightingState::default(),
-            point_size: 1.0,
-            line_width: 1.0,
-            line_stipple_factor: 1,
-            line_stipple_pattern: 0xFFFF,
-            polygon_mode: [GL_FILL, GL_FILL],
-            polygon_offset_factor: 0.0,
-            polygon_offset_units: 0.0,
-            polygon_stipple: [!0; 32],
-            current_edge_flag: true,
-            clip_planes: [[0.0; 4]; 6],
-            texture: texture::TextureState::default(),
-            arrays: arrays::ArrayState::default(),
-            current_index: 1.0,
-            clear_index: 0.0,
-            index_mask: !0,
-            point_size_min: 0.0,
-            point_size_max: MAX_POINT_SIZE as f32,
-            point_fade_threshold: 1.0,
-            point_attenuation: [1.0, 0.0, 0.0],
-            point_coord_replace: 0,
-            point_sprite_r_mode: GL_ZERO,
-            list_base: 0,
-            sample_coverage: (1.0, false),
-            eval_grid: eval::Grid::default(),
-            raster: Default::default(),
-            pixel: Default::default(),
-        }
-    }
-}
+pub use groups::{
+    ColorBufferAttrib, CurrentAttrib, DepthAttrib, Dirty, FogAttrib, LineAttrib, PointAttrib, PolygonAttrib, State,
+    StencilAttrib, TransformAttrib, ViewportAttrib,
+};
 
 /// What the context was created with (OSMesaCreateContextExt).
 #[derive(Clone, Copy, Debug)]
@@ -321,7 +141,7 @@ pub struct UsedAttributes {
 
 pub struct Context {
     pub config: Config,
-    pub state: State,
+    state: groups::Tracked,
     error: GLenum,
     /// The primitive mode while between glBegin and glEnd.
     pub begin_mode: Option<GLenum>,
@@ -386,7 +206,7 @@ impl Context {
     pub fn new(config: Config) -> Context {
         Context {
             config,
-            state: State::default(),
+            state: Default::default(),
             error: GL_NO_ERROR,
             begin_mode: None,
             batch: Batch::default(),
@@ -423,6 +243,9 @@ impl Context {
 
     /// Record an error: the first one sticks until glGetError reads it (as Mesa does).
     pub fn set_error(&mut self, e: GLenum) {
+        if crate::base::debug::enabled() {
+            crate::base::debug::gl_error(e);
+        }
         if self.error == GL_NO_ERROR {
             self.error = e;
         }
@@ -438,8 +261,38 @@ impl Context {
         std::mem::replace(&mut self.error, GL_NO_ERROR)
     }
 
-    /// The fragment snapshot must be rebuilt before the next draw.
-    pub fn invalidate(&mut self) {
+    /// The GL state, for reading; it changes only through the group accessors below.
+    #[inline]
+    pub fn state(&self) -> &State {
+        self.state.get()
+    }
+
+    /// A change to the groups `bits`: what is derived from them is made again before the
+    /// next draw (the fragment snapshot, for the groups in `groups::SNAPSHOT`). The group
+    /// accessors call it, so no setter can forget it.
+    #[inline]
+    fn changed(&mut self, bits: Dirty) {
+        if bits & groups::SNAPSHOT != 0 {
+            self.invalidate();
+        }
+    }
+
+    /// GL_LIGHTING_BIT's material parameters, which change between vertices (glMaterial,
+    /// color material): the fragment snapshot does not depend on them.
+    #[inline]
+    pub fn material_mut(&mut self) -> &mut [crate::vertex::lighting::state::Material; 2] {
+        self.changed(groups::MATERIAL);
+        &mut self.state.raw_mut().lighting.material
+    }
+
+    /// Every group may have changed (glPopAttrib, glPopClientAttrib).
+    fn changed_all(&mut self) {
+        self.changed(!0);
+    }
+
+    /// The fragment snapshot must be rebuilt before the next draw: for what it reads
+    /// beside `State` (the draw target, texture objects, the active occlusion query).
+    fn invalidate(&mut self) {
         if let Some(r) = self.renderer.as_mut() {
             r.invalidate_state();
         }
@@ -448,17 +301,7 @@ impl Context {
     /// Multisample rasterization is on (3.2.1): the draw framebuffer has sample buffers and
     /// GL_MULTISAMPLE is enabled.
     pub fn multisample_raster(&self) -> bool {
-        self.state.caps.get(GL_MULTISAMPLE) && self.draw_samples() > 0
-    }
-
-    /// glSampleCoverage (3.2.1): the value clamped to [0, 1]; a fragment parameter of the
-    /// draw snapshot (the mask of a multisample framebuffer's draws).
-    pub fn set_sample_coverage(&mut self, value: f32, invert: bool) {
-        let v = (if value > 0.0 { value.min(1.0) } else { 0.0 }, invert);
-        if self.state.sample_coverage != v {
-            self.state.sample_coverage = v;
-            self.invalidate();
-        }
+        self.state.get().caps.get(GL_MULTISAMPLE) && self.draw_samples() > 0
     }
 
     /// OSMesaColorClamp: the clamp is a fragment parameter of the draw snapshot.
@@ -492,8 +335,8 @@ impl Context {
             *self.window_renderer_slot() = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.viewport = [0, 0, d.width, d.height];
-            self.state.scissor = [0, 0, d.width, d.height];
+            self.view_mut().rect = [0, 0, d.width, d.height];
+            *self.scissor_mut() = [0, 0, d.width, d.height];
             self.viewport_initialized = true;
         }
         self.drawable = Some(d);
@@ -516,8 +359,8 @@ impl Context {
             *slot = Some(Renderer::new(fb));
         }
         if !self.viewport_initialized {
-            self.state.viewport = [0, 0, w, h];
-            self.state.scissor = [0, 0, w, h];
+            self.view_mut().rect = [0, 0, w, h];
+            *self.scissor_mut() = [0, 0, w, h];
             self.viewport_initialized = true;
         }
         self.drawable = None;
@@ -528,7 +371,7 @@ impl Context {
     /// both left buffers; a framebuffer without a back buffer draws every mode into its
     /// front one. None for GL_NONE.
     pub fn draw_target(&self) -> Option<ColorTarget> {
-        let t = match self.state.draw_buffer {
+        let t = match self.state.get().color.draw_buffer {
             GL_NONE => return None,
             GL_BACK | GL_BACK_LEFT => ColorTarget::Back,
             GL_FRONT_AND_BACK | GL_LEFT => ColorTarget::Both,
@@ -543,7 +386,7 @@ impl Context {
         if let Some(b) = self.fbo_read_buffer() {
             return b;
         }
-        match self.state.read_buffer {
+        match self.state.get().read_buffer {
             GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
             _ => ColorBuffer::Front,
         }
@@ -584,9 +427,9 @@ impl Context {
 
     /// The matrix stack glMatrixMode selects.
     pub fn current_stack(&mut self) -> &mut MatrixStack {
-        match self.state.matrix_mode {
+        match self.state.get().transform.matrix_mode {
             GL_PROJECTION => &mut self.projection,
-            GL_TEXTURE => &mut self.texture[self.state.texture.active],
+            GL_TEXTURE => &mut self.texture[self.state.get().texture.active],
             _ => &mut self.modelview,
         }
     }
@@ -605,48 +448,48 @@ impl Context {
     /// else ATI_separate_stencil's (Mesa's faces 2 and 1). Chosen here, once per snapshot:
     /// with equal faces the one-sided stage runs.
     fn stencil_back_state(&self) -> Option<StencilState> {
-        let st = &self.state;
+        let st = self.state.get();
         let two = st.caps.get(GL_STENCIL_TEST_TWO_SIDE_EXT) as usize;
         st.caps
             .get(GL_STENCIL_TEST)
-            .then(|| st.stencil_back[two].draw_state())
+            .then(|| st.stencil.back[two].draw_state())
             .filter(|b| *b != st.stencil_front().draw_state())
     }
 
     fn fragment_params(&self) -> FragmentParams {
-        let st = &self.state;
+        let st = self.state.get();
         let on = |c| st.caps.get(c);
         let clamp01 = |v: f32| v.max(0.0).min(1.0);
         FragmentParams {
-            depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth_func, write: st.depth_mask }),
+            depth: on(GL_DEPTH_TEST).then_some(DepthState { func: st.depth.func, write: st.depth.mask }),
             color_mask: {
                 // A framebuffer object's color image writes only the components it has.
                 let ch = self.draw_channels();
-                [0, 1, 2, 3].map(|i| st.color_mask[i] && ch[i])
+                [0, 1, 2, 3].map(|i| st.color.mask[i] && ch[i])
             },
-            draw_buffer_none: st.draw_buffer == GL_NONE,
-            draw_both: matches!(st.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
+            draw_buffer_none: st.color.draw_buffer == GL_NONE,
+            draw_both: matches!(st.color.draw_buffer, GL_FRONT_AND_BACK | GL_LEFT)
                 && self.draw_target() == Some(ColorTarget::Both),
-            alpha_test: on(GL_ALPHA_TEST).then_some((st.alpha_func, st.alpha_ref)),
+            alpha_test: on(GL_ALPHA_TEST).then_some((st.color.alpha_func, st.color.alpha_ref)),
             stencil: on(GL_STENCIL_TEST).then(|| st.stencil_front().draw_state()),
             // Chosen here, once per snapshot: with equal faces the one-sided stage runs.
             stencil_back: self.stencil_back_state(),
             // EXT_blend_logic_op: with the blend equation LOGIC_OP, enabling blending
             // enables the logic op instead (as COLOR_LOGIC_OP, which takes precedence anyway).
-            blend: (on(GL_BLEND) && st.blend_equation[0] != GL_LOGIC_OP).then(|| BlendState {
-                src_rgb: st.blend_func[0],
-                dst_rgb: st.blend_func[1],
-                src_a: st.blend_func[2],
-                dst_a: st.blend_func[3],
-                eq_rgb: st.blend_equation[0],
-                eq_a: st.blend_equation[1],
-                color: st.blend_color,
+            blend: (on(GL_BLEND) && st.color.blend_equation[0] != GL_LOGIC_OP).then(|| BlendState {
+                src_rgb: st.color.blend_func[0],
+                dst_rgb: st.color.blend_func[1],
+                src_a: st.color.blend_func[2],
+                dst_a: st.color.blend_func[3],
+                eq_rgb: st.color.blend_equation[0],
+                eq_a: st.color.blend_equation[1],
+                color: st.color.blend_color,
             }),
-            logic_op: (on(GL_COLOR_LOGIC_OP) || on(GL_BLEND) && st.blend_equation[0] == GL_LOGIC_OP)
-                .then_some(st.logic_op),
+            logic_op: (on(GL_COLOR_LOGIC_OP) || on(GL_BLEND) && st.color.blend_equation[0] == GL_LOGIC_OP)
+                .then_some(st.color.logic_op),
             fog: on(GL_FOG).then(|| FogState {
                 params: self.fog_params(),
-                color: st.fog_color.map(clamp01),
+                color: st.fog.color.map(clamp01),
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
             color_sum: self.color_sum(),
@@ -669,7 +512,7 @@ impl Context {
     /// 3.9: the secondary color is added with separate specular lighting, or with
     /// GL_COLOR_SUM and lighting off (lit vertices without it have a zero secondary).
     fn color_sum(&self) -> bool {
-        let st = &self.state;
+        let st = self.state.get();
         if st.caps.get(GL_LIGHTING) {
             st.lighting.color_control == GL_SEPARATE_SPECULAR_COLOR
         } else {
@@ -685,8 +528,8 @@ impl Context {
     /// The texture unit `u` samples: the enabled target's bound object when complete
     /// (3.8.10: an incomplete texture disables the unit).
     pub fn texture_unit(&self, u: usize) -> Option<crate::fragment::texture::TextureUnitState> {
-        let ti = self.state.texture.units[u].enabled_target()?;
-        let obj = self.state.texture.bound_on(u, ti);
+        let ti = self.state.get().texture.units[u].enabled_target()?;
+        let obj = self.state.get().texture.bound_on(u, ti);
         if !obj.is_complete() {
             return None;
         }
@@ -707,7 +550,7 @@ impl Context {
         Some(crate::fragment::texture::TextureUnitState {
             unit: u,
             obj: obj.clone(),
-            env: self.state.texture.units[u].env,
+            env: self.state.get().texture.units[u].env,
             base,
             size,
             select: crate::texture::sample::LevelSelect::new(&obj, 0),
@@ -716,23 +559,23 @@ impl Context {
 
     /// The fog equation's parameters.
     pub fn fog_params(&self) -> FogParams {
-        let st = &self.state;
-        FogParams { mode: st.fog_mode, density: st.fog_density, start: st.fog_start, end: st.fog_end }
+        let st = self.state.get();
+        FogParams { mode: st.fog.mode, density: st.fog.density, start: st.fog.start, end: st.fog.end }
     }
 
     /// The scissor box within the framebuffer when GL_SCISSOR_TEST is on, else the framebuffer.
     pub fn scissor_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
         let fbr = Rect { x0: 0, y0: 0, x1: fb_w, y1: fb_h };
-        if !self.state.caps.get(GL_SCISSOR_TEST) {
+        if !self.state.get().caps.get(GL_SCISSOR_TEST) {
             return fbr;
         }
-        let [x, y, w, h] = self.state.scissor;
+        let [x, y, w, h] = self.state.get().scissor;
         Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(fbr)
     }
 
     /// The viewport rectangle within the framebuffer: primitives never touch pixels outside.
     fn viewport_rect(&self, fb_w: i32, fb_h: i32) -> Rect {
-        let [x, y, w, h] = self.state.viewport;
+        let [x, y, w, h] = self.state.get().view.rect;
         Rect { x0: x, y0: y, x1: x.saturating_add(w), y1: y.saturating_add(h) }.intersect(Rect {
             x0: 0,
             y0: 0,
@@ -743,7 +586,7 @@ impl Context {
 
     /// Texture coordinate generation of unit `u`, if any coordinate has it enabled.
     pub fn texgen_params(&self, u: usize) -> Option<crate::vertex::texgen::TexGenParams> {
-        let unit = &self.state.texture.units[u];
+        let unit = &self.state.get().texture.units[u];
         let (enabled, any) = unit.texgen_enabled();
         if !any {
             return None;
@@ -758,7 +601,7 @@ impl Context {
     /// The vertex attributes besides position and color that the current state consumes
     /// (what glVertex records, and the vertex arrays a draw fetches).
     pub fn used_attributes(&self) -> UsedAttributes {
-        let st = &self.state;
+        let st = self.state.get();
         let units = 0..crate::base::limits::MAX_UNITS;
         let mut texcoord: [bool; crate::base::limits::MAX_UNITS] =
             std::array::from_fn(|u| st.texture.units[u].enabled_target().is_some());
@@ -769,10 +612,10 @@ impl Context {
             texcoord[0] = true;
         }
         UsedAttributes {
-            fog_coord: st.caps.get(GL_FOG) && st.fog_coord_src == GL_FOG_COORDINATE,
+            fog_coord: st.caps.get(GL_FOG) && st.fog.coord_src == GL_FOG_COORDINATE,
             normal: st.caps.get(GL_LIGHTING)
                 || units.clone().any(|u| self.texgen_params(u).is_some_and(|g| g.needs_normal())),
-            edge_flag: st.polygon_mode != [GL_FILL, GL_FILL],
+            edge_flag: st.polygon.mode != [GL_FILL, GL_FILL],
             texcoord,
             secondary: !st.caps.get(GL_LIGHTING) && st.caps.get(GL_COLOR_SUM),
         }
@@ -840,10 +683,10 @@ impl Context {
         unsafe {
             b.pos.as_mut_ptr().add(n).write(pos);
             b.pos.set_len(n + 1);
-            b.color.as_mut_ptr().add(nc).write(self.state.current_color);
+            b.color.as_mut_ptr().add(nc).write(self.state.get().current.color);
             b.color.set_len(nc + 1);
             if normal {
-                b.normal.as_mut_ptr().add(nn).write(self.state.current_normal);
+                b.normal.as_mut_ptr().add(nn).write(self.state.get().current.normal);
                 b.normal.set_len(nn + 1);
             }
         }
@@ -857,26 +700,26 @@ impl Context {
             return;
         }
         push_hot(&mut self.batch.pos, pos);
-        push_hot(&mut self.batch.color, self.state.current_color);
+        push_hot(&mut self.batch.color, self.state.get().current.color);
         if !self.capture_extra {
             return;
         }
         if self.capture_fog_coord {
-            self.batch.fog_coord.push(self.state.current_fog_coord);
+            self.batch.fog_coord.push(self.state.get().current.fog_coord);
         }
         if self.capture_normal {
-            self.batch.normal.push(self.state.current_normal);
+            self.batch.normal.push(self.state.get().current.normal);
         }
         if self.capture_edge_flag {
-            self.batch.edge.push(self.state.current_edge_flag);
+            self.batch.edge.push(self.state.get().current.edge_flag);
         }
         for (u, &on) in self.capture_texcoord.iter().enumerate() {
             if on {
-                self.batch.texcoord[u].push(self.state.current_texcoord[u]);
+                self.batch.texcoord[u].push(self.state.get().current.texcoord[u]);
             }
         }
         if self.capture_secondary {
-            self.batch.secondary.push(self.state.current_secondary_color);
+            self.batch.secondary.push(self.state.get().current.secondary_color);
         }
     }
 
@@ -912,7 +755,7 @@ impl Context {
     #[cold]
     #[inline(never)]
     pub fn track_color_material(&mut self) {
-        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+        if !self.state.get().caps.get(GL_COLOR_MATERIAL) {
             return;
         }
         if self.begin_mode.is_some() {
@@ -925,13 +768,13 @@ impl Context {
 
     /// The current color into the tracked material parameters but those of `keep`.
     fn copy_color_to_material(&mut self, keep: [u8; 2]) {
-        let c = self.state.current_color;
-        let l = &mut self.state.lighting;
+        let c = self.state.get().current.color;
+        let l = &self.state.get().lighting;
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
             l.color_material_except(mf, f, c, keep[f]);
         }
-        l.material = m;
+        *self.material_mut() = m;
     }
 
     /// glEnable(GL_COLOR_MATERIAL) turning it on: the current color goes into the tracked
@@ -939,9 +782,9 @@ impl Context {
     /// Mesa applies after this copy (`lighting::MaterialTrack`).
     pub fn color_material_enabled(&mut self) {
         let t = &mut self.material_track;
-        let l = &self.state.lighting;
+        let l = &self.state.get().lighting;
         t.kept = [0, 1].map(|f| t.pending[f] & l.tracked(f));
-        t.kept_color = self.state.current_color;
+        t.kept_color = self.state.get().current.color;
         let keep = t.kept;
         self.copy_color_to_material(keep);
     }
@@ -975,9 +818,9 @@ impl Context {
         if t.kept == [0, 0] {
             return;
         }
-        if !self.state.caps.get(GL_COLOR_MATERIAL) {
+        if !self.state.get().caps.get(GL_COLOR_MATERIAL) {
             t.kept = [0, 0];
-        } else if self.state.current_color != t.kept_color {
+        } else if self.state.get().current.color != t.kept_color {
             t.kept = [0, 0];
             self.copy_color_to_material([0, 0]);
         }
@@ -991,15 +834,15 @@ impl Context {
         &self,
         varying: bool,
     ) -> (std::borrow::Cow<'_, crate::vertex::lighting::state::LightingState>, bool) {
-        let cm = self.state.caps.get(GL_COLOR_MATERIAL);
+        let cm = self.state.get().caps.get(GL_COLOR_MATERIAL);
         let t = &self.material_track;
         if !cm || t.kept == [0, 0] || varying {
-            return (std::borrow::Cow::Borrowed(&self.state.lighting), cm);
+            return (std::borrow::Cow::Borrowed(&self.state.get().lighting), cm);
         }
-        let mut l = self.state.lighting.clone();
+        let mut l = self.state.get().lighting.clone();
         let mut m = l.material;
         for (f, mf) in m.iter_mut().enumerate() {
-            l.color_material_except(mf, f, self.state.current_color, t.kept[f]);
+            l.color_material_except(mf, f, self.state.get().current.color, t.kept[f]);
         }
         l.material = m;
         (std::borrow::Cow::Owned(l), false)
@@ -1071,13 +914,13 @@ impl Context {
             Some(fp) => fp.texture.clone(),
             None => self.texture_units(),
         };
-        let [vx, vy, vw, vh] = self.state.viewport;
-        let [n, f] = self.state.depth_range;
+        let [vx, vy, vw, vh] = self.state.get().view.rect;
+        let [n, f] = self.state.get().view.depth_range;
         let view_rect = self.viewport_rect(fbw, fbh);
         let clip_rect = view_rect.intersect(self.scissor_rect(fbw, fbh));
-        let fog = self.state.caps.get(GL_FOG).then(|| {
-            let coord = self.state.fog_coord_src == GL_FOG_COORDINATE;
-            match (self.state.hints[4] == GL_FASTEST, coord) {
+        let fog = self.state.get().caps.get(GL_FOG).then(|| {
+            let coord = self.state.get().fog.coord_src == GL_FOG_COORDINATE;
+            match (self.state.get().hints[4] == GL_FASTEST, coord) {
                 (false, false) => FogVarying::Distance,
                 (false, true) => FogVarying::Coord,
                 (true, false) => FogVarying::VertexFactor(self.fog_params()),
@@ -1088,7 +931,7 @@ impl Context {
         for (k, t) in textures.iter().enumerate() {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }
-        let secondary = self.color_sum() && !self.state.caps.get(GL_LIGHTING);
+        let secondary = self.color_sum() && !self.state.get().caps.get(GL_LIGHTING);
         let two_sided_stencil = self.stencil_back_state().is_some();
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(fp.as_ref().expect("made when there is no snapshot"), fb));
@@ -1104,74 +947,79 @@ impl Context {
             clip_rect,
             fog,
             modelview: *self.modelview.top(),
-            cull: if self.state.caps.get(GL_CULL_FACE) { Some(self.state.cull_face_mode) } else { None },
-            polygon_mode: self.state.polygon_mode,
-            offset: Some((self.state.polygon_offset_factor, self.state.polygon_offset_units)),
+            cull: if self.state.get().caps.get(GL_CULL_FACE) {
+                Some(self.state.get().polygon.cull_face_mode)
+            } else {
+                None
+            },
+            polygon_mode: self.state.get().polygon.mode,
+            offset: Some((self.state.get().polygon.offset_factor, self.state.get().polygon.offset_units)),
             offset_enable: [
-                self.state.caps.get(GL_POLYGON_OFFSET_FILL),
-                self.state.caps.get(GL_POLYGON_OFFSET_LINE),
-                self.state.caps.get(GL_POLYGON_OFFSET_POINT),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_FILL),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_LINE),
+                self.state.get().caps.get(GL_POLYGON_OFFSET_POINT),
             ],
             // 3.4.2 / 3.3: non-antialiased widths round to the nearest integer, 0 acts as 1.
-            line_width: (self.state.line_width.round() as i32).clamp(1, MAX_LINE_WIDTH),
-            line_stipple: self
-                .state
-                .caps
-                .get(GL_LINE_STIPPLE)
-                .then_some((self.state.line_stipple_factor.clamp(1, 256) as u32, self.state.line_stipple_pattern)),
-            point_size: (self.state.point_size.round() as i32).clamp(1, MAX_POINT_SIZE),
+            line_width: (self.state.get().line.width.round() as i32).clamp(1, MAX_LINE_WIDTH),
+            line_stipple: self.state.get().caps.get(GL_LINE_STIPPLE).then_some((
+                self.state.get().line.stipple_factor.clamp(1, 256) as u32,
+                self.state.get().line.stipple_pattern,
+            )),
+            point_size: (self.state.get().point.size.round() as i32).clamp(1, MAX_POINT_SIZE),
             smooth_point_size: self
                 .state
+                .get()
                 .caps
                 .get(GL_POINT_SMOOTH)
-                .then_some(self.state.point_size.min(MAX_POINT_SIZE as f32)),
+                .then_some(self.state.get().point.size.min(MAX_POINT_SIZE as f32)),
             point_params: {
-                let st = &self.state;
-                let default = st.point_attenuation == [1.0, 0.0, 0.0]
-                    && st.point_size_min <= st.point_size.min(1.0)
-                    && st.point_size_max >= st.point_size;
-                (!default).then_some((st.point_size, st.point_size_min, st.point_size_max, st.point_attenuation))
+                let st = self.state.get();
+                let default = st.point.attenuation == [1.0, 0.0, 0.0]
+                    && st.point.size_min <= st.point.size.min(1.0)
+                    && st.point.size_max >= st.point.size;
+                (!default).then_some((st.point.size, st.point.size_min, st.point.size_max, st.point.attenuation))
             },
-            sprite: self.state.caps.get(GL_POINT_SPRITE_ARB).then(|| {
+            sprite: self.state.get().caps.get(GL_POINT_SPRITE_ARB).then(|| {
                 // Bit k for the k-th sampled unit whose GL_COORD_REPLACE is set.
                 let replace = textures
                     .iter()
                     .enumerate()
-                    .filter(|(_, t)| self.state.point_coord_replace >> t.unit & 1 != 0)
+                    .filter(|(_, t)| self.state.get().point.coord_replace >> t.unit & 1 != 0)
                     .fold(0u8, |m, (k, _)| m | 1 << k);
-                let r_mode = match self.state.point_sprite_r_mode {
+                let r_mode = match self.state.get().point.sprite_r_mode {
                     GL_S => SpriteR::S,
                     GL_R => SpriteR::R,
                     _ => SpriteR::Zero,
                 };
-                (self.state.point_size, SpriteCoords { replace, r_mode })
+                (self.state.get().point.size, SpriteCoords { replace, r_mode })
             }),
             smooth_line_width: self
                 .state
+                .get()
                 .caps
                 .get(GL_LINE_SMOOTH)
-                .then_some(self.state.line_width.min(MAX_LINE_WIDTH as f32)),
+                .then_some(self.state.get().line.width.min(MAX_LINE_WIDTH as f32)),
             // 3.3.3, 3.4.4, 3.5.6: with multisample rasterization antialiasing is off.
-            smooth_polygon: self.state.caps.get(GL_POLYGON_SMOOTH) && !self.multisample_raster(),
+            smooth_polygon: self.state.get().caps.get(GL_POLYGON_SMOOTH) && !self.multisample_raster(),
             ms: self.multisample_raster().then(|| crate::vertex::multisample::MsRaster {
-                line_width: self.state.line_width.min(MAX_LINE_WIDTH as f32),
-                point_size: self.state.point_size.min(MAX_POINT_SIZE as f32),
+                line_width: self.state.get().line.width.min(MAX_LINE_WIDTH as f32),
+                point_size: self.state.get().point.size.min(MAX_POINT_SIZE as f32),
             }),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {
-                self.state.caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
-                    let q = self.state.clip_planes[k];
+                self.state.get().caps.get(GL_CLIP_PLANE0 + k as GLenum).then(|| {
+                    let q = self.state.get().transform.clip_planes[k];
                     glam::Vec4::new(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32)
                 })
             }),
-            front_ccw: self.state.front_face == GL_CCW,
-            flat: self.state.shade_model == GL_FLAT,
+            front_ccw: self.state.get().polygon.front_face == GL_CCW,
+            flat: self.state.get().shade_model == GL_FLAT,
             split: self.quad_split(),
             state,
             two_sided_stencil,
         };
-        let caps = self.state.caps;
+        let caps = self.state.get().caps;
         let light = caps.get(GL_LIGHTING).then(|| {
             let lights = [GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7];
             let (lighting, color_material) = self.draw_lighting(self.material_track.varying);
@@ -1328,32 +1176,14 @@ impl StencilFace {
 
 impl State {
     pub fn stencil_front(&self) -> StencilFace {
-        StencilFace {
-            func: self.stencil_func,
-            reference: self.stencil_ref,
-            value_mask: self.stencil_value_mask,
-            write_mask: self.stencil_writemask,
-            fail: self.stencil_fail,
-            zfail: self.stencil_zfail,
-            zpass: self.stencil_zpass,
-        }
-    }
-
-    fn set_stencil_front(&mut self, f: StencilFace) {
-        self.stencil_func = f.func;
-        self.stencil_ref = f.reference;
-        self.stencil_value_mask = f.value_mask;
-        self.stencil_writemask = f.write_mask;
-        self.stencil_fail = f.fail;
-        self.stencil_zfail = f.zfail;
-        self.stencil_zpass = f.zpass;
+        self.stencil.front
     }
 
     /// The face glGetIntegerv's GL_STENCIL_* queries report: the active face's
     /// (EXT_stencil_two_side), as Mesa.
     pub fn stencil_active(&self) -> StencilFace {
-        if self.active_stencil_face == GL_BACK {
-            self.stencil_back[1]
+        if self.stencil.active_face == GL_BACK {
+            self.stencil.back[1]
         } else {
             self.stencil_front()
         }
@@ -1365,9 +1195,8 @@ impl Context {
     /// (glActiveStencilFaceEXT) only EXT_stencil_two_side's back face changes; otherwise the
     /// front face and ATI_separate_stencil's back face both do, as in Mesa.
     pub fn update_stencil(&mut self, f: impl Fn(&mut StencilFace)) {
-        if self.state.active_stencil_face == GL_BACK {
-            f(&mut self.state.stencil_back[1]);
-            self.invalidate();
+        if self.state.get().stencil.active_face == GL_BACK {
+            f(&mut self.stencil_mut().back[1]);
         } else {
             self.update_stencil_faces(true, true, f);
         }
@@ -1376,13 +1205,83 @@ impl Context {
     /// Change the front face and/or ATI_separate_stencil's back face.
     pub fn update_stencil_faces(&mut self, front: bool, back: bool, f: impl Fn(&mut StencilFace)) {
         if front {
-            let mut s = self.state.stencil_front();
+            let mut s = self.state.get().stencil_front();
             f(&mut s);
-            self.state.set_stencil_front(s);
+            self.stencil_mut().front = s;
         }
         if back {
-            f(&mut self.state.stencil_back[0]);
+            f(&mut self.stencil_mut().back[0]);
         }
-        self.invalidate();
     }
+}
+
+/// One accessor per attribute group: `&mut` to the group, after marking it changed.
+macro_rules! group_accessors {
+    ($($(#[$m:meta])* $name:ident => $field:ident: $t:ty, $bit:ident;)*) => {
+        impl Context {
+            $(
+                $(#[$m])*
+                #[inline]
+                pub fn $name(&mut self) -> &mut $t {
+                    self.changed(groups::$bit);
+                    &mut self.state.raw_mut().$field
+                }
+            )*
+        }
+    };
+}
+
+group_accessors! {
+    /// GL_ENABLE_BIT.
+    caps_mut => caps: caps::Caps, ENABLE;
+    /// GL_CURRENT_BIT.
+    current_mut => current: CurrentAttrib, CURRENT;
+    /// GL_POINT_BIT.
+    point_mut => point: PointAttrib, POINT;
+    /// GL_LINE_BIT.
+    line_mut => line: LineAttrib, LINE;
+    /// GL_POLYGON_BIT.
+    polygon_mut => polygon: PolygonAttrib, POLYGON;
+    /// GL_POLYGON_STIPPLE_BIT.
+    polygon_stipple_mut => polygon_stipple: [u32; 32], POLYGON_STIPPLE;
+    /// GL_LIGHTING_BIT.
+    lighting_mut => lighting: crate::vertex::lighting::state::LightingState, LIGHTING;
+    /// GL_LIGHTING_BIT.
+    shade_model_mut => shade_model: GLenum, LIGHTING;
+    /// GL_FOG_BIT.
+    fog_mut => fog: FogAttrib, FOG;
+    /// GL_DEPTH_BUFFER_BIT.
+    depth_mut => depth: DepthAttrib, DEPTH;
+    /// GL_STENCIL_BUFFER_BIT.
+    stencil_mut => stencil: StencilAttrib, STENCIL;
+    /// GL_COLOR_BUFFER_BIT.
+    color_mut => color: ColorBufferAttrib, COLOR;
+    /// GL_VIEWPORT_BIT.
+    view_mut => view: ViewportAttrib, VIEWPORT;
+    /// GL_TRANSFORM_BIT.
+    transform_mut => transform: TransformAttrib, TRANSFORM;
+    /// GL_PIXEL_MODE_BIT.
+    pixel_mut => pixel: crate::pixel::transfer::PixelState, PIXEL_MODE;
+    /// GL_PIXEL_MODE_BIT.
+    read_buffer_mut => read_buffer: GLenum, PIXEL_MODE;
+    /// GL_HINT_BIT.
+    hints_mut => hints: [GLenum; 7], HINT;
+    /// GL_SCISSOR_BIT.
+    scissor_mut => scissor: [i32; 4], SCISSOR;
+    /// GL_ACCUM_BUFFER_BIT.
+    clear_accum_mut => clear_accum: [f32; 4], ACCUM;
+    /// GL_LIST_BIT.
+    list_base_mut => list_base: GLuint, LIST;
+    /// GL_MULTISAMPLE_BIT.
+    sample_coverage_mut => sample_coverage: (f32, bool), MULTISAMPLE;
+    /// GL_EVAL_BIT.
+    eval_grid_mut => eval_grid: eval::Grid, EVAL;
+    /// GL_TEXTURE_BIT (and the texture objects).
+    texture_mut => texture: texture::TextureState, TEXTURE;
+    /// GL_CLIENT_PIXEL_STORE_BIT.
+    pack_mut => pack: crate::pixel::PixelStore, CLIENT_PIXEL_STORE;
+    /// GL_CLIENT_PIXEL_STORE_BIT.
+    unpack_mut => unpack: crate::pixel::PixelStore, CLIENT_PIXEL_STORE;
+    /// GL_CLIENT_VERTEX_ARRAY_BIT.
+    arrays_mut => arrays: arrays::ArrayState, CLIENT_VERTEX_ARRAY;
 }
