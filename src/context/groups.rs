@@ -47,8 +47,10 @@ pub const MATERIAL: Dirty = 1 << 23;
 /// `fragment::DrawState`) is made from: a change to one of them makes the next draw record
 /// a new snapshot. The others (current values, point, line, polygon, viewport, transform,
 /// ...) are read by the vertex and raster stages at every draw. Lighting is here for
-/// GL_LIGHT_MODEL_COLOR_CONTROL (the color sum).
-pub const SNAPSHOT: Dirty = ENABLE | LIGHTING | FOG | DEPTH | STENCIL | COLOR | HINT | POLYGON_STIPPLE | TEXTURE;
+/// GL_LIGHT_MODEL_COLOR_CONTROL (the color sum), multisample for glSampleCoverage (the
+/// sample mask of draws into multisample framebuffers).
+pub const SNAPSHOT: Dirty =
+    ENABLE | LIGHTING | FOG | DEPTH | STENCIL | COLOR | HINT | POLYGON_STIPPLE | TEXTURE | MULTISAMPLE;
 
 /// GL_CURRENT_BIT: the current vertex attributes and the raster position (table 6.5).
 #[derive(Clone, Copy, Debug)]
@@ -201,8 +203,8 @@ pub struct State {
     pub clear_accum: [f32; 4],
     /// GL_LIST_BIT: glListBase.
     pub list_base: GLuint,
-    /// GL_MULTISAMPLE_BIT: glSampleCoverage. Contexts have no multisample buffer
-    /// (GL_SAMPLE_BUFFERS 0), so, as 3.2.1 says, it does not affect rendering.
+    /// GL_MULTISAMPLE_BIT: glSampleCoverage (value, invert). It affects only drawing into a
+    /// multisample framebuffer object (3.2.1).
     pub sample_coverage: (f32, bool),
     /// GL_EVAL_BIT: glMapGrid1/glMapGrid2.
     pub eval_grid: eval::Grid,

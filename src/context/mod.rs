@@ -305,6 +305,12 @@ impl Context {
         }
     }
 
+    /// Multisample rasterization is on (3.2.1): the draw framebuffer has sample buffers and
+    /// GL_MULTISAMPLE is enabled.
+    pub fn multisample_raster(&self) -> bool {
+        self.state.get().caps.get(GL_MULTISAMPLE) && self.draw_samples() > 0
+    }
+
     /// OSMesaColorClamp: the clamp is a fragment parameter of the draw snapshot.
     pub fn set_clamp_color(&mut self, on: bool) {
         if self.clamp_color != on {
@@ -497,8 +503,15 @@ impl Context {
             color_sum: self.color_sum(),
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
-            smooth: on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
+            smooth: (on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH))
+                && !self.multisample_raster(),
             clamp_float: self.clamp_color,
+            multisample: crate::fragment::multisample::MsParams {
+                enabled: on(GL_MULTISAMPLE),
+                alpha_to_coverage: on(GL_SAMPLE_ALPHA_TO_COVERAGE),
+                alpha_to_one: on(GL_SAMPLE_ALPHA_TO_ONE),
+                coverage: on(GL_SAMPLE_COVERAGE).then_some(st.sample_coverage),
+            },
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }
@@ -994,7 +1007,12 @@ impl Context {
                 .caps
                 .get(GL_LINE_SMOOTH)
                 .then_some(self.state.get().line.width.min(MAX_LINE_WIDTH as f32)),
-            smooth_polygon: self.state.get().caps.get(GL_POLYGON_SMOOTH),
+            // 3.3.3, 3.4.4, 3.5.6: with multisample rasterization antialiasing is off.
+            smooth_polygon: self.state.get().caps.get(GL_POLYGON_SMOOTH) && !self.multisample_raster(),
+            ms: self.multisample_raster().then(|| crate::vertex::multisample::MsRaster {
+                line_width: self.state.get().line.width.min(MAX_LINE_WIDTH as f32),
+                point_size: self.state.get().point.size.min(MAX_POINT_SIZE as f32),
+            }),
             tex_units,
             secondary,
             user_planes: std::array::from_fn(|k| {
