@@ -201,56 +201,25 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
     })
 }
 
-/// glFog for one parameter given as floats (`v` holds 4 values for GL_FOG_COLOR).
-fn fog(c: &mut Context, pname: GLenum, v: &[f32]) {
-    match pname {
-        GL_FOG_MODE => {
-            let m = v[0] as GLenum;
-            if !matches!(m, GL_LINEAR | GL_EXP | GL_EXP2) || v[0] != m as f32 {
-                return c.set_error(GL_INVALID_ENUM);
-            }
-            c.fog_mut().mode = m;
-        }
-        GL_FOG_DENSITY => {
-            if v[0] < 0.0 {
-                return c.set_error(GL_INVALID_VALUE);
-            }
-            c.fog_mut().density = v[0];
-        }
-        GL_FOG_START => c.fog_mut().start = v[0],
-        GL_FOG_END => c.fog_mut().end = v[0],
-        GL_FOG_INDEX => c.fog_mut().index = v[0],
-        GL_FOG_COLOR => c.fog_mut().color = [v[0], v[1], v[2], v[3]].map(|x| if x > 0.0 { x.min(1.0) } else { 0.0 }),
-        GL_FOG_COORDINATE_SOURCE => {
-            let m = v[0] as GLenum;
-            if !matches!(m, GL_FOG_COORDINATE | GL_FRAGMENT_DEPTH) || v[0] != m as f32 {
-                return c.set_error(GL_INVALID_ENUM);
-            }
-            c.fog_mut().coord_src = m;
-        }
-        _ => c.set_error(GL_INVALID_ENUM),
-    }
-}
-
 /// glFogf/glFogi with GL_FOG_COLOR take (param, 0, 0, 0), as Mesa does (3.10 allows only
 /// the vector forms there; docs/COVERAGE.md, differences from the spec); glFogi's color
 /// converts as glFogiv's.
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| fog(c, pname, &[param, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| c.fog(pname, &[param, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
     let x = if pname == GL_FOG_COLOR { ((2.0 * param as f64 + 1.0) / 4294967295.0) as f32 } else { param as f32 };
-    with_ctx_list_outside(move |c| fog(c, pname, &[x, 0.0, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| c.fog(pname, &[x, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
     // SAFETY: glFogfv reads 4 values for GL_FOG_COLOR and 1 otherwise (3.10).
     if let Some(v) = unsafe { read_params_f(params, if pname == GL_FOG_COLOR { 4 } else { 1 }) } {
-        with_ctx_list_outside(move |c| fog(c, pname, &v))
+        with_ctx_list_outside(move |c| c.fog(pname, &v))
     }
 }
 
@@ -259,7 +228,7 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     let color = pname == GL_FOG_COLOR;
     // SAFETY: as for glFogfv.
     if let Some(v) = unsafe { read_params_i(params, if color { 4 } else { 1 }, color) } {
-        with_ctx_list_outside(move |c| fog(c, pname, &v))
+        with_ctx_list_outside(move |c| c.fog(pname, &v))
     }
 }
 

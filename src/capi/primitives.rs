@@ -245,33 +245,11 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
     }
 }
 
-/// glPointParameter (1.4). The fade threshold is stored; it only changes rendering with
-/// multisampling, which OSMesa buffers do not have (3.3).
-fn point_parameter(c: &mut crate::context::Context, pname: GLenum, v: [f32; 3]) {
-    match pname {
-        GL_POINT_SIZE_MIN | GL_POINT_SIZE_MAX | GL_POINT_FADE_THRESHOLD_SIZE if v[0] < 0.0 || v[0].is_nan() => {
-            c.set_error(GL_INVALID_VALUE)
-        }
-        GL_POINT_SIZE_MIN => c.point_mut().size_min = v[0],
-        GL_POINT_SIZE_MAX => c.point_mut().size_max = v[0],
-        GL_POINT_FADE_THRESHOLD_SIZE => c.point_mut().fade_threshold = v[0],
-        GL_POINT_DISTANCE_ATTENUATION => c.point_mut().attenuation = v,
-        // NV_point_sprite; a value other than the three is GL_INVALID_VALUE, as Mesa's.
-        // (GL_POINT_SPRITE_COORD_ORIGIN is GL 2.0, and Mesa takes it only from 2.0 on: an
-        // unknown pname here.)
-        GL_POINT_SPRITE_R_MODE_NV => match v[0] as GLenum {
-            m @ (GL_ZERO | GL_S | GL_R) => c.point_mut().sprite_r_mode = m,
-            _ => c.set_error(GL_INVALID_VALUE),
-        },
-        _ => c.set_error(GL_INVALID_ENUM),
-    }
-}
-
 /// With GL_POINT_DISTANCE_ATTENUATION the scalar forms take (param, 0, 0), as Mesa does
 /// (docs/COVERAGE.md, differences from the spec).
 #[no_mangle]
 pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
-    with_ctx_list_outside(move |c| point_parameter(c, pname, [param, 0.0, 0.0]))
+    with_ctx_list_outside(move |c| c.point_parameter(pname, [param, 0.0, 0.0]))
 }
 
 #[no_mangle]
@@ -284,7 +262,7 @@ pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloa
     let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
     // SAFETY: 3 values for GL_POINT_DISTANCE_ATTENUATION, 1 otherwise.
     if let Some(v) = unsafe { read_params_f(params, n) } {
-        with_ctx_list_outside(move |c| point_parameter(c, pname, [v[0], v[1], v[2]]))
+        with_ctx_list_outside(move |c| c.point_parameter(pname, [v[0], v[1], v[2]]))
     }
 }
 
@@ -293,6 +271,6 @@ pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint)
     let n = if pname == GL_POINT_DISTANCE_ATTENUATION { 3 } else { 1 };
     // SAFETY: as for glPointParameterfv.
     if let Some(v) = unsafe { read_params_i(params, n, false) } {
-        with_ctx_list_outside(move |c| point_parameter(c, pname, [v[0], v[1], v[2]]))
+        with_ctx_list_outside(move |c| c.point_parameter(pname, [v[0], v[1], v[2]]))
     }
 }

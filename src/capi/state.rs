@@ -250,46 +250,9 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
     })
 }
 
-fn pixel_store(c: &mut Context, pname: GLenum, v: i32) {
-    let neg = v < 0;
-    let (store, field) = match pname {
-        GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => (c.pack_mut(), pname),
-        GL_UNPACK_SWAP_BYTES..=GL_UNPACK_ALIGNMENT | GL_UNPACK_IMAGE_HEIGHT | GL_UNPACK_SKIP_IMAGES => {
-            (c.unpack_mut(), pname)
-        }
-        _ => return c.set_error(GL_INVALID_ENUM),
-    };
-    let is = |p: GLenum, q: GLenum| field == p || field == q;
-    if is(GL_PACK_SWAP_BYTES, GL_UNPACK_SWAP_BYTES) {
-        store.swap_bytes = v != 0;
-    } else if is(GL_PACK_LSB_FIRST, GL_UNPACK_LSB_FIRST) {
-        store.lsb_first = v != 0;
-    } else if is(GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT) {
-        if !matches!(v, 1 | 2 | 4 | 8) {
-            return c.set_error(GL_INVALID_VALUE);
-        }
-        store.alignment = v;
-    } else {
-        if neg {
-            return c.set_error(GL_INVALID_VALUE);
-        }
-        if is(GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH) {
-            store.row_length = v;
-        } else if is(GL_PACK_SKIP_ROWS, GL_UNPACK_SKIP_ROWS) {
-            store.skip_rows = v;
-        } else if is(GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS) {
-            store.skip_pixels = v;
-        } else if is(GL_PACK_IMAGE_HEIGHT, GL_UNPACK_IMAGE_HEIGHT) {
-            store.image_height = v;
-        } else {
-            store.skip_images = v;
-        }
-    }
-}
-
 #[no_mangle]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    with_ctx_outside(|c| pixel_store(c, pname, param))
+    with_ctx_outside(|c| c.pixel_store(pname, param))
 }
 
 #[no_mangle]
@@ -304,7 +267,7 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
     } else {
         v
     };
-    with_ctx_outside(|c| pixel_store(c, pname, v))
+    with_ctx_outside(|c| c.pixel_store(pname, v))
 }
 
 #[no_mangle]

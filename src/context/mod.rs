@@ -18,6 +18,7 @@ pub mod imaging;
 pub mod lighting;
 pub mod list;
 pub mod matrix;
+pub mod params;
 pub mod pixel_draw;
 pub mod pixels;
 pub mod query;
