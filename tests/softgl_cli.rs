@@ -263,3 +263,76 @@ fn compare_thresholds_json_and_reference() {
         assert!(saved.join("last.png").is_file(), "Mesa's frame saved");
     }
 }
+
+/// An OSMesa program (examples/c/sphere.c, built against the system's libOSMesa) under
+/// `softgl run`: softgl writes its color buffer when the program destroys its context, and
+/// that frame equals the PPM the program wrote itself from the same buffer; `compare
+/// --reference` then works on it (a live Mesa run captures nothing: exit 2, said why).
+#[test]
+fn run_and_compare_an_osmesa_program() {
+    let dir = out_dir("softgl_cli_osmesa");
+    let src = repo_root().join("examples/c/sphere.c");
+    let exe = dir.join("sphere");
+    if !try_cc(&[src], &exe, &["-I", repo_root().join("examples/c").to_str().unwrap(), "-lOSMesa", "-lm"]) {
+        assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").is_err(), "cannot link against the system libOSMesa");
+        eprintln!("SKIP: no system libOSMesa to link against");
+        return;
+    }
+    let (out, ppm) = (dir.join("out"), dir.join("own.ppm"));
+    let (ok, stdout, err) =
+        softgl(&["run", "--out", out.to_str().unwrap(), "--", exe.to_str().unwrap(), ppm.to_str().unwrap()]);
+    print!("{stdout}");
+    assert!(ok, "softgl run: {err}");
+    let png = out.join("softgl-osmesa1.png");
+    let captured = image::open(&png).expect("captured frame").to_rgb8();
+    let own = read_ppm(&ppm);
+    assert_eq!(captured.dimensions(), own.dimensions());
+    let same = captured.pixels().zip(own.pixels()).filter(|(a, b)| a == b).count();
+    println!("captured vs the program's own image: {same} of {} pixels equal", own.pixels().len());
+    assert_eq!(same, own.pixels().len());
+
+    let refd = dir.join("ref");
+    std::fs::create_dir_all(&refd).unwrap();
+    std::fs::copy(&png, refd.join("osmesa1.png")).unwrap();
+    let args = ["compare", "--reference", refd.to_str().unwrap(), "--max-diff", "0", "--out", out.to_str().unwrap()];
+    let (code, _, err) = softgl_status(&[&args[..], &["--", exe.to_str().unwrap(), ppm.to_str().unwrap()]].concat());
+    assert_eq!(code, Some(0), "{err}");
+    if mesa_osmesa().is_some() {
+        let (code, _, err) = softgl_status(&[
+            "compare",
+            "--out",
+            out.to_str().unwrap(),
+            "--",
+            exe.to_str().unwrap(),
+            ppm.to_str().unwrap(),
+        ]);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("compare them with --reference"), "{err}");
+    }
+}
+
+/// A binary PPM (P6, maxval 255, `#` comments allowed in the header).
+fn read_ppm(path: &Path) -> image::RgbImage {
+    let data = std::fs::read(path).expect("read ppm");
+    let (mut fields, mut i) = (Vec::new(), 0);
+    while fields.len() < 4 {
+        while data[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        if data[i] == b'#' {
+            while data[i] != b'\n' {
+                i += 1;
+            }
+            continue;
+        }
+        let start = i;
+        while !data[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        fields.push(String::from_utf8_lossy(&data[start..i]).into_owned());
+    }
+    assert_eq!((fields[0].as_str(), fields[3].as_str()), ("P6", "255"), "{}", path.display());
+    let (w, h): (u32, u32) = (fields[1].parse().unwrap(), fields[2].parse().unwrap());
+    let px = data[i + 1..i + 1 + (w * h * 3) as usize].to_vec();
+    image::RgbImage::from_raw(w, h, px).expect("ppm size")
+}

@@ -33,7 +33,9 @@ PROGRAM is a dynamically linked GLUT or libGL program (built against the system 
 and libraries, or against softgl's). It runs with a drop-in directory first in
 LD_LIBRARY_PATH, so libGL.so.1, libOSMesa.so.8 and libglut.so.3 resolve to softgl and its
 headless GLUT; for Mesa they resolve to Mesa's libOSMesa with the same headless GLUT, so
-both runs see identical input. Frames are captured at glutSwapBuffers.
+both runs see identical input. Frames are captured at glutSwapBuffers; an OSMesa program's
+image is captured on softgl when it destroys its context (frame "osmesa1", "osmesa2", ...;
+compare such programs against stored images with --reference).
 
 OPTIONS (run and compare)
   --out DIR          output directory (default softgl-out); files of an earlier run there
@@ -87,6 +89,7 @@ ENVIRONMENT
                          the headless GLUT's loop length, virtual frame time (default 16),
                          input script and frame file pattern (what run and compare set)
   SOFTGL_LIBX11          the libX11 GLX loads (default libX11.so.6)
+  SOFTGL_OSMESA_OUTPUT   PNG path (%d: a count) each destroyed OSMesa context writes
   docs/USAGE.md has the full list.
 
 EXAMPLES
@@ -264,7 +267,9 @@ fn run_with(
     cmd.args(&o.program[1..])
         .env("LD_LIBRARY_PATH", ld)
         .env("SOFTGL_GLUT_OUTPUT", &pattern)
-        .env("SOFTGL_GLUT_FRAMES", o.frames.to_string());
+        .env("SOFTGL_GLUT_FRAMES", o.frames.to_string())
+        // OSMesa programs: softgl writes each context's image when it is destroyed.
+        .env("SOFTGL_OSMESA_OUTPUT", dir.join(format!("{prefix}-osmesa%d.png")));
     if let Some(i) = &o.input {
         cmd.env("SOFTGL_GLUT_INPUT", i);
     }
@@ -298,7 +303,7 @@ fn run_with(
     frames.sort();
     if frames.is_empty() {
         return Err(format!(
-            "{} ({prefix}) finished without drawing a frame (no glutSwapBuffers, or not a GLUT program: OSMesa programs write their own images)",
+            "{} ({prefix}) finished without drawing a frame (no glutSwapBuffers and no OSMesa context destroyed; Mesa's OSMesa does not capture OSMesa programs: compare them with --reference)",
             exe.display()
         ));
     }

@@ -155,6 +155,34 @@ fn free(h: OSMesaContext) {
     drop(unsafe { Box::from_raw(h) });
 }
 
+/// SOFTGL_OSMESA_OUTPUT=PATH (set by `softgl run` and `softgl compare`): when a context
+/// bound to a buffer is destroyed, its color buffer is written to PATH as a PNG (top row
+/// first); a `%d` in PATH takes a count of the images written, so each context gets its
+/// own file. This is how the `softgl` command captures OSMesa programs, which write their
+/// images themselves.
+fn capture_on_destroy(h: &mut Handle) {
+    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let Some(pattern) = std::env::var_os("SOFTGL_OSMESA_OUTPUT") else { return };
+    let Some((w, hgt)) = h.ctx.window_renderer().map(|r| (r.fb().width, r.fb().height)) else { return };
+    if h.ctx.fbo.read != 0 || w <= 0 || hgt <= 0 {
+        return;
+    }
+    h.ctx.finish();
+    let px = h.ctx.read_colors(0, 0, w, hgt);
+    let (wu, hu) = (w as usize, hgt as usize);
+    let mut rgba = Vec::with_capacity(wu * hu * 4);
+    for y in (0..hu).rev() {
+        for p in &px[y * wu..(y + 1) * wu] {
+            rgba.extend(p.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8));
+        }
+    }
+    let n = COUNT.fetch_add(1, Ordering::Relaxed) + 1;
+    let path = pattern.to_string_lossy().replace("%d", &n.to_string());
+    if let Err(e) = image::save_buffer(&path, &rgba, w as u32, hgt as u32, image::ExtendedColorType::Rgba8) {
+        eprintln!("softgl: SOFTGL_OSMESA_OUTPUT {path}: {e}");
+    }
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     guard((), || {
@@ -162,6 +190,8 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
             return;
         }
         if current_handle() == ctx {
+            // SAFETY: current in this thread, so alive and not used elsewhere.
+            capture_on_destroy(unsafe { &mut *ctx });
             set_current_handle(std::ptr::null_mut());
             // SAFETY: current in this thread, so alive and not used elsewhere.
             unsafe { (*ctx).bound.store(false, Ordering::Release) };
@@ -173,6 +203,8 @@ pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
         if h.bound.load(Ordering::Acquire) {
             h.destroy_pending.store(true, Ordering::Release);
         } else {
+            // SAFETY: bound nowhere, so no other thread uses it.
+            capture_on_destroy(unsafe { &mut *ctx });
             free(ctx);
         }
     })
