@@ -362,6 +362,11 @@ fn texture_srgb() {
     api_program("texture_srgb");
 }
 
+#[test]
+fn framebuffer_srgb() {
+    api_program("framebuffer_srgb");
+}
+
 /// SOFTGL_DEBUG=1: each GL error printed once per error and entry point, naming both
 /// (tests/c/debug_errors.c: glEnable(bad) twice, glTexParameteri(bad), glBegin in glBegin);
 /// without it, nothing is printed.

@@ -823,6 +823,8 @@ GL_EXTENSIONS = [
     ("GL_S3_s3tc", 1999, "RGB_S3TC/RGB4_S3TC as DXT1, RGBA_S3TC/RGBA4_S3TC as DXT3, as Mesa"),
     ("GL_ANGLE_texture_compression_dxt3", 2011, "EXT_texture_compression_s3tc's DXT3 format"),
     ("GL_ANGLE_texture_compression_dxt5", 2011, "EXT_texture_compression_s3tc's DXT5 format"),
+    ("GL_ARB_framebuffer_sRGB", 1998, "EXT_framebuffer_sRGB's functionality under GL_FRAMEBUFFER_SRGB"),
+    ("GL_EXT_framebuffer_sRGB", 1998, "encoded writes, linear blending into sRGB FBO images: fragment/srgb.rs"),
     ("GL_ARB_imaging", 1998, "color tables, convolution, color matrix, histogram, minmax: pixel/imaging.rs"),
 ]
 

@@ -121,9 +121,18 @@ pub extern "C" fn glClear(mask: GLbitfield) {
             crate::framebuffer::accum::clear(&mut r.pixels(), st.clear_accum, rect);
         }
         let color_on = st.color.draw_buffer != GL_NONE && color_mask.iter().any(|&m| m);
+        // EXT_framebuffer_sRGB (GL 4.6 17.4.3: a clear takes the sRGB conversion): into an
+        // sRGB image with FRAMEBUFFER_SRGB on, the clear color's R, G, B are encoded; k / 255
+        // quantizes back to k exactly.
+        let mut clear_color = st.color.clear_color;
+        if st.caps.get(GL_FRAMEBUFFER_SRGB) && r.fb().srgb {
+            for v in &mut clear_color[..3] {
+                *v = crate::pixel::srgb::encode_u8(*v) as f32 / 255.0;
+            }
+        }
         let cmd = ClearCmd {
             rect,
-            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((st.color.clear_color, color_mask)),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0 && color_on).then_some((clear_color, color_mask)),
             // The buffers of the draw target, taken when the tile records it.
             color_bufs: 0,
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && st.depth.mask)

@@ -15,7 +15,10 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 /// The attribute group a capability belongs to besides GL_ENABLE_BIT (table 6.x).
 fn cap_group(cap: GLenum) -> GLbitfield {
     match cap {
-        GL_ALPHA_TEST | GL_BLEND | GL_DITHER | GL_COLOR_LOGIC_OP | GL_INDEX_LOGIC_OP => GL_COLOR_BUFFER_BIT,
+        // EXT_framebuffer_sRGB: FRAMEBUFFER_SRGB is color-buffer state too (as in Mesa).
+        GL_ALPHA_TEST | GL_BLEND | GL_DITHER | GL_COLOR_LOGIC_OP | GL_INDEX_LOGIC_OP | GL_FRAMEBUFFER_SRGB => {
+            GL_COLOR_BUFFER_BIT
+        }
         GL_AUTO_NORMAL => GL_EVAL_BIT,
         c if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&c) || (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&c) => {
             GL_EVAL_BIT

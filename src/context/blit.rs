@@ -23,6 +23,8 @@ struct Source {
     floats: Vec<[f32; 4]>,
     depth: Vec<u32>,
     stencil: Vec<u8>,
+    /// EXT_framebuffer_sRGB: the 8-bit words are sRGB-encoded and read decoded.
+    srgb: bool,
 }
 
 impl Source {
@@ -35,7 +37,13 @@ impl Source {
         if self.words.is_empty() {
             return self.floats[i];
         }
-        unpack(self.kind, self.words[i])
+        let mut c = unpack(self.kind, self.words[i]);
+        if self.srgb {
+            let t = &*crate::pixel::srgb::SRGB_TO_LINEAR;
+            let b = self.words[i].to_le_bytes();
+            c[..3].copy_from_slice(&[t[b[0] as usize], t[b[1] as usize], t[b[2] as usize]]);
+        }
+        c
     }
 }
 
@@ -58,6 +66,7 @@ fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool) -
         words: Vec::new(),
         floats: Vec::new(),
         depth: Vec::new(),
+        srgb: false,
         stencil: Vec::new(),
     };
     let w = fb.width as usize;
@@ -157,6 +166,13 @@ impl Context {
             }
             capture(&px, rect, color, depth, stencil)
         };
+        // EXT_framebuffer_sRGB with FRAMEBUFFER_SRGB on (GL 4.4 18.3.1, as Mesa 22.3 does in
+        // compatibility contexts, measured): an sRGB source is decoded, and an sRGB
+        // destination encoded; with it off, or between two linear buffers, values are copied.
+        let srgb_on = self.state.get().caps.get(GL_FRAMEBUFFER_SRGB);
+        let mut source = source;
+        source.srgb = srgb_on && !source.words.is_empty() && self.read_srgb();
+        let encode = srgb_on && self.renderer.as_ref().is_some_and(|r| r.fb().srgb);
         let channels = self.draw_channels();
         let keep = !pack_rgba8(
             if channels[0] { 255 } else { 0 },
@@ -174,6 +190,8 @@ impl Context {
             let w = fb.width as usize;
             let kind = fb.kind;
             let raw = !source.words.is_empty()
+                && !source.srgb
+                && !encode
                 && matches!(fb.color, ColorData::U8(_))
                 && (kind == source.kind || kind != ColorKind::Rgb565 && source.kind != ColorKind::Rgb565);
             for y in out.y0..out.y1 {
@@ -199,6 +217,11 @@ impl Context {
                             ColorData::U8(p) => {
                                 let v = match c {
                                     Ok(wd) => wd,
+                                    Err(f) if encode => {
+                                        let e = crate::pixel::srgb::encode_u8;
+                                        let a = quantize_u8(kind, f)[3];
+                                        pack_rgba8(e(f[0]), e(f[1]), e(f[2]), a)
+                                    }
                                     Err(f) => {
                                         let q = quantize_u8(kind, f);
                                         pack_rgba8(q[0], q[1], q[2], q[3])

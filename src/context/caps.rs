@@ -84,6 +84,8 @@ pub const CAPS: &[GLenum] = &[
     GL_SEPARABLE_2D,
     GL_HISTOGRAM,
     GL_MINMAX,
+    // EXT/ARB_framebuffer_sRGB.
+    GL_FRAMEBUFFER_SRGB,
 ];
 
 /// The bits of `caps` in a [`Caps`] set (each must be in CAPS).

@@ -480,6 +480,18 @@ fn image_info(
     }
 }
 
+/// Whether the image attached at `a` is sRGB-encoded (EXT_framebuffer_sRGB: an sRGB
+/// texture image or renderbuffer; only the color-renderable sRGB formats get attached).
+pub fn attachment_srgb(a: &Attachment, textures: &TextureTable, orphans: &HashMap<u32, Arc<TextureObject>>) -> bool {
+    match a {
+        Attachment::None => false,
+        Attachment::Renderbuffer(_, rb) => crate::texture::format::is_srgb(lock(rb).internal_format),
+        Attachment::Texture(t) => {
+            texture_object(t, textures, orphans).and_then(|o| o.image(t.face, t.level).map(|i| i.srgb)).unwrap_or(false)
+        }
+    }
+}
+
 /// Framebuffer completeness (4.4.4) of `f`, the status glCheckFramebufferStatus returns.
 /// Attachments of any sizes and color formats may be mixed (ARB_framebuffer_object, as Mesa
 /// with it: EXT_framebuffer_object's INCOMPLETE_DIMENSIONS and INCOMPLETE_FORMATS are
@@ -552,6 +564,11 @@ pub struct Realized {
     pub read_is_back: bool,
     /// The read buffer names an attached color image.
     pub read_color: bool,
+    /// GL_FRAMEBUFFER_SRGB_CAPABLE_EXT: a color attachment is sRGB (as Mesa's
+    /// Visual.sRGBCapable).
+    pub srgb_capable: bool,
+    /// The read buffer's image is sRGB (glBlitFramebuffer decodes it with FRAMEBUFFER_SRGB on).
+    pub read_srgb: bool,
     /// The renderer of a read framebuffer that is not the draw framebuffer (the draw
     /// framebuffer's is the context's `renderer`).
     pub renderer: Option<Renderer>,
@@ -947,6 +964,8 @@ impl Context {
             channels: [true; 4],
             read_is_back: false,
             read_color: false,
+            srgb_capable: false,
+            read_srgb: false,
             renderer: None,
         };
         if status != GL_FRAMEBUFFER_COMPLETE {
@@ -972,6 +991,9 @@ impl Context {
         let draw_i = color_index(f.draw_buffer).filter(|&i| !f.color[i].is_none());
         let read_i = color_index(f.read_buffer).filter(|&i| !f.color[i].is_none());
         real.read_color = read_i.is_some();
+        real.srgb_capable = f.color.iter().any(|a| attachment_srgb(a, &textures, &t.orphans));
+        real.read_srgb = read_i.is_some_and(|i| attachment_srgb(&f.color[i], &textures, &t.orphans));
+        let draw_srgb = for_draw && draw_i.is_some_and(|i| attachment_srgb(&f.color[i], &textures, &t.orphans));
         let color_i = if for_draw { draw_i } else { read_i };
         let mut links = Vec::new();
         let part_of = |a: &Attachment, links: &mut Vec<Link>| -> Option<Part> {
@@ -1017,6 +1039,7 @@ impl Context {
         let (Some(c), kind) = (color.color, color.kind) else { return real };
         let Some(mut fb) = Framebuffer::from_parts(w, h, kind, c, depth, stencil) else { return real };
         fb.back = back;
+        fb.srgb = draw_srgb;
         let fb = fb.into_shared(FbShare::offscreen(t.owner.clone()));
         let mut r = Renderer::new(fb);
         r.keep_resolved();
@@ -1047,6 +1070,15 @@ impl Context {
             self.set_error(GL_INVALID_OPERATION);
         }
         ok
+    }
+
+    /// Whether the read framebuffer's read buffer is an sRGB image (EXT_framebuffer_sRGB).
+    pub fn read_srgb(&self) -> bool {
+        if self.fbo.read == 0 {
+            return false;
+        }
+        let real = if self.fbo.read == self.fbo.draw { &self.fbo.draw_real } else { &self.fbo.read_real };
+        real.as_ref().is_some_and(|r| r.read_srgb)
     }
 
     /// Whether the read framebuffer has a color buffer to read.

@@ -385,7 +385,14 @@ impl Context {
                     None => GL_NONE as i32,
                 }
             }
-            (GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, _) => GL_LINEAR as i32,
+            // EXT_framebuffer_sRGB with ARB_framebuffer_object: SRGB for sRGB images.
+            (GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, _) => {
+                if super::fbo::attachment_srgb(&a, &textures, &t.orphans) {
+                    GL_SRGB_EXT as i32
+                } else {
+                    GL_LINEAR as i32
+                }
+            }
             _ => {
                 let _ = is_tex;
                 return Err(GL_INVALID_ENUM);

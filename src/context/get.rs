@@ -330,6 +330,11 @@ impl Context {
             GL_POLYGON_OFFSET_BIAS_EXT => Float(vec![st.polygon.offset_units as f64 / self.depth_max()]),
             // NV_light_max_exponent: the GL 1.x limits of glMaterial/glLight (2.14.1).
             GL_MAX_SHININESS_NV | GL_MAX_SPOT_EXPONENT_NV => Float(vec![128.0]),
+            // EXT_framebuffer_sRGB: a framebuffer object with an sRGB color image (window
+            // buffers are linear).
+            GL_FRAMEBUFFER_SRGB_CAPABLE_EXT => {
+                Bool(vec![self.fbo.draw != 0 && self.fbo.draw_real.as_ref().is_some_and(|r| r.srgb_capable)])
+            }
             cap if cap_bit(cap).is_some() => Bool(vec![st.caps.get(cap)]),
             _ => return self.get_pixels(pname),
         })

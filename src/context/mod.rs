@@ -499,6 +499,7 @@ impl Context {
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
             smooth: on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH),
             clamp_float: self.clamp_color,
+            framebuffer_srgb: on(GL_FRAMEBUFFER_SRGB),
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }

@@ -16,6 +16,7 @@ pub mod fused;
 pub mod logic_op;
 pub mod pixels;
 pub mod shade;
+pub mod srgb;
 pub mod stencil;
 pub mod texture;
 
@@ -119,6 +120,9 @@ pub struct FragmentParams {
     /// (3.3.1, 3.4.3, 3.5.6).
     pub smooth: bool,
     pub clamp_float: bool,
+    /// GL_FRAMEBUFFER_SRGB is enabled (EXT_framebuffer_sRGB): writes into an sRGB color
+    /// buffer (`Framebuffer::srgb`) are encoded, blending reads it linearized ([`srgb`]).
+    pub framebuffer_srgb: bool,
     /// The sampled textures in unit order.
     pub texture: Vec<texture::TextureUnitState>,
     /// The active occlusion query's sample counter (GL_SAMPLES_PASSED, 4.1.7).
@@ -145,6 +149,7 @@ impl FragmentParams {
             polygon_stipple: None,
             smooth: false,
             clamp_float: false,
+            framebuffer_srgb: false,
             texture: Vec::new(),
             occlusion: None,
         }
@@ -211,6 +216,7 @@ impl DrawState {
             push_store(&mut stages, p, fb);
         }
         let fused = (!p.draw_both
+            && !srgb_store(p, fb)
             && stencil.is_none()
             && alpha.is_none()
             && p.occlusion.is_none()
@@ -266,7 +272,9 @@ impl DrawState {
 pub fn push_store(stages: &mut Vec<Stage>, p: &FragmentParams, fb: &Framebuffer) {
     // 4.1.10: a logic op replaces blending for fixed-point buffers.
     let logic = p.logic_op.filter(|_| fb.kind != ColorKind::RgbaF32);
-    let store = if logic.is_some() {
+    let store = if srgb_store(p, fb) {
+        srgb::choose(p.blend.is_some(), p.logic_op.is_some())
+    } else if logic.is_some() {
         logic_op::choose()
     } else if let Some(b) = &p.blend {
         blend::choose(b, fb.kind, p.color_mask)
@@ -277,6 +285,12 @@ pub fn push_store(stages: &mut Vec<Stage>, p: &FragmentParams, fb: &Framebuffer)
     if p.draw_both {
         stages.extend([swap_colors as Stage, store, swap_colors as Stage]);
     }
+}
+
+/// Whether writes into `fb` take the sRGB stores (EXT_framebuffer_sRGB: the enable, and an
+/// sRGB color buffer, which is always 8-bit RGBA or RGB).
+fn srgb_store(p: &FragmentParams, fb: &Framebuffer) -> bool {
+    p.framebuffer_srgb && fb.srgb && matches!(fb.kind, ColorKind::Rgba8 | ColorKind::Rgb8)
 }
 
 fn swap_colors(_ctx: &FragCtx, _f: &mut Frags, v: &mut TileView) {

@@ -208,6 +208,10 @@ pub struct Framebuffer {
     /// Set when the storage is shared with other handles (a GLX drawable's buffers, see
     /// `shared.rs`): its pixels are then reached only under that protocol.
     pub share: Option<Arc<FbShare>>,
+    /// The color buffer holds sRGB-encoded R, G, B (a framebuffer object's sRGB texture or
+    /// renderbuffer, EXT_framebuffer_sRGB's FRAMEBUFFER_SRGB_CAPABLE): with
+    /// GL_FRAMEBUFFER_SRGB on, writes encode and blending decodes. Window buffers are linear.
+    pub srgb: bool,
 }
 
 /// Depth bits rounded to a storage format the way Mesa's OSMesa does: 1..16 -> 16,
@@ -234,7 +238,19 @@ impl Framebuffer {
         let stencil = if stencil { Some(PixelBuf::try_new(n, 0u8)?) } else { None };
         let accum = if accum { Some(PixelBuf::try_new(n, [0.0f32; 4])?) } else { None };
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
-        Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum, lazy, share: None })
+        Some(Framebuffer {
+            width,
+            height,
+            kind,
+            color,
+            back: None,
+            depth,
+            stencil,
+            accum,
+            lazy,
+            share: None,
+            srgb: false,
+        })
     }
 
     /// A framebuffer of existing buffers (a framebuffer object's images, each `width` x
@@ -248,7 +264,19 @@ impl Framebuffer {
         stencil: Option<PixelBuf<u8>>,
     ) -> Option<Self> {
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
-        Some(Framebuffer { width, height, kind, color, back: None, depth, stencil, accum: None, lazy, share: None })
+        Some(Framebuffer {
+            width,
+            height,
+            kind,
+            color,
+            back: None,
+            depth,
+            stencil,
+            accum: None,
+            lazy,
+            share: None,
+            srgb: false,
+        })
     }
 
     /// The same made shareable ([`Framebuffer::shared_handle`]), with `share` describing how
@@ -277,6 +305,7 @@ impl Framebuffer {
                 accum: self.accum.as_ref().map(|b| b.share()),
                 lazy: self.lazy.share(),
                 share: Some(share),
+                srgb: self.srgb,
             })
         }
     }

@@ -876,6 +876,13 @@ pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
 // GL_EXT_point_parameters
 pub const GL_DISTANCE_ATTENUATION_EXT: GLenum = 0x8129;
 
+// GL_ARB_framebuffer_sRGB
+pub const GL_FRAMEBUFFER_SRGB: GLenum = 0x8db9;
+
+// GL_EXT_framebuffer_sRGB
+pub const GL_FRAMEBUFFER_SRGB_EXT: GLenum = 0x8db9;
+pub const GL_FRAMEBUFFER_SRGB_CAPABLE_EXT: GLenum = 0x8dba;
+
 // GL_EXT_texture_filter_anisotropic
 pub const GL_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84fe;
 pub const GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: GLenum = 0x84ff;

@@ -59,6 +59,8 @@ pub const GLX_PBUFFER_BIT: c_int = 4;
 pub const GLX_RGBA_BIT: c_int = 1;
 pub const GLX_SAMPLE_BUFFERS: c_int = 100000;
 pub const GLX_SAMPLES: c_int = 100001;
+/// GLX_ARB/EXT_framebuffer_sRGB's attribute (both extensions give it this value).
+pub const GLX_FRAMEBUFFER_SRGB_CAPABLE_EXT: c_int = 0x20B2;
 
 pub const GLX_BAD_SCREEN: c_int = 1;
 pub const GLX_BAD_ATTRIBUTE: c_int = 2;
@@ -249,6 +251,11 @@ pub(crate) fn attrib(c: &FbConfig, attr: c_int) -> Option<c_int> {
         GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT => crate::context::MAX_SIZE,
         GLX_MAX_PBUFFER_PIXELS => crate::context::MAX_SIZE.saturating_mul(crate::context::MAX_SIZE),
         GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+        // Window, pixmap and pbuffer buffers are linear (only framebuffer objects' sRGB
+        // images take GL_FRAMEBUFFER_SRGB), so no config is sRGB-capable and the GLX part
+        // of EXT/ARB_framebuffer_sRGB is not in GLX_EXTENSIONS; the attribute answers False,
+        // as a GLX without sRGB visuals does.
+        GLX_FRAMEBUFFER_SRGB_CAPABLE_EXT => 0,
         _ => return None,
     })
 }
@@ -293,7 +300,8 @@ fn rule(attr: c_int) -> Option<Rule> {
         | GLX_TRANSPARENT_ALPHA_VALUE
         | GLX_FBCONFIG_ID
         | GLX_VISUAL_ID
-        | GLX_SCREEN => Rule::Exact,
+        | GLX_SCREEN
+        | GLX_FRAMEBUFFER_SRGB_CAPABLE_EXT => Rule::Exact,
         GLX_DRAWABLE_TYPE | GLX_RENDER_TYPE => Rule::Mask,
         _ => return None,
     })

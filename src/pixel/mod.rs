@@ -3,6 +3,7 @@
 //! glCopyPixels. Below texture and framebuffer, above `base`.
 
 pub mod imaging;
+pub mod srgb;
 pub mod transfer;
 
 /// glPixelStore state for one direction (pack or unpack).

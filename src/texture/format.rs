@@ -112,30 +112,9 @@ pub fn is_srgb(internal: GLenum) -> bool {
     (GL_SRGB_EXT..=GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT).contains(&internal)
 }
 
-/// The sRGB decoding of every 8-bit value (EXT_texture_sRGB, eq. 3.21):
-/// c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055)^2.4, c = k / 255, evaluated in f64 and
-/// rounded once to f32, so each entry is the correctly rounded value (within 2^-25 relative).
-pub static SRGB_TO_LINEAR: std::sync::LazyLock<[f32; 256]> =
-    std::sync::LazyLock::new(|| std::array::from_fn(|k| srgb_to_linear_f64(k as f64 / 255.0) as f32));
-
-/// The sRGB decoding of a component c in [0, 1].
-pub fn srgb_to_linear_f64(c: f64) -> f64 {
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// The sRGB encoding of a linear component l in [0, 1] (the inverse of
-/// [`srgb_to_linear_f64`], as EXT_texture_sRGB's issues and EXT_framebuffer_sRGB give it).
-pub fn linear_to_srgb_f64(l: f64) -> f64 {
-    if l <= 0.0031308 {
-        l * 12.92
-    } else {
-        1.055 * l.powf(1.0 / 2.4) - 0.055
-    }
-}
+// The transfer functions live below texture and framebuffer (both use them: sampling
+// decodes, EXT_framebuffer_sRGB's writes encode).
+pub use crate::pixel::srgb::{linear_to_srgb_f64, srgb_to_linear_f64, SRGB_TO_LINEAR};
 
 /// A stored RGBA8 word of an sRGB image decoded to table 6.1 slots: R, G, B through
 /// [`SRGB_TO_LINEAR`] (for the sluminance bases G and B hold 0, which decodes to 0), A as
