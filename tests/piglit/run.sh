@@ -2,7 +2,8 @@
 # Run piglit's GL 1.x set (the tests that apply to an OpenGL 1.0-1.5 implementation without
 # GLSL: the GL 1.0-1.5 groups, the extension groups whose functionality is core in 1.5, the
 # groups of the framebuffer-object, pixel-buffer-object, rectangle-texture, S3TC, buffer-mapping,
-# buffer-copy, point-sprite, texture-swizzle and texture-sRGB extensions softgl lists, GLX)
+# buffer-copy, point-sprite, texture-swizzle, texture-sRGB and framebuffer-sRGB extensions softgl
+# lists, GLX)
 # on softgl's libGL.so.1 under Xvfb, and compare with tests/piglit/expected.tsv: a test
 # recorded as passing that no longer passes, or any new crash, fails the run.
 #
@@ -23,7 +24,7 @@ while [ $# -gt 0 ]; do
     -d) DNUM=$2; shift;;
     -j) JOBS=$2; shift;;
     -t) INC+=("$2"); shift;;
-    *) sed -n '2,15p' "$0"; exit 2;;
+    *) sed -n '2,16p' "$0"; exit 2;;
   esac
   shift
 done
@@ -43,7 +44,7 @@ if [ ${#INC[@]} -eq 0 ]; then
        '^spec@(arb_multisample|arb_texture_cube_map|arb_texture_compression|arb_depth_texture|arb_occlusion_query|arb_vertex_buffer_object|arb_point_parameters|arb_texture_env_crossbar|ext_texture_env_combine|ext_fog_coord|ext_texture_lod_bias|sgis_generate_mipmap)@'
        '^spec@(ext_framebuffer_object|arb_framebuffer_object|ext_packed_depth_stencil|ext_framebuffer_blit|arb_pixel_buffer_object|arb_texture_rectangle|ext_texture_compression_s3tc)@'
        '^spec@(arb_map_buffer_range|arb_copy_buffer)@'
-       '^spec@(arb_point_sprite|ext_texture_swizzle|ext_texture_srgb)@'
+       '^spec@(arb_point_sprite|ext_texture_swizzle|ext_texture_srgb|arb_framebuffer_srgb)@'
        '^spec@!opengl 2\.0@stencil-twoside$'
        '^glx@' '^security@' '^hiz@' '^object namespace pollution@')
 fi
