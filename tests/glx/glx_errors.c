@@ -94,6 +94,30 @@ int main(int argc, char **argv) {
     char d[100];
     snprintf(d, sizeof d, "buffer size %d, visual depth %d", bsize, vi->depth);
     check("GLX_BUFFER_SIZE is the visual depth", bsize == vi->depth, d);
+    /* EXT/ARB_framebuffer_sRGB: window buffers are linear, so every config answers False,
+     * none matches a request for True, all match False, and the GLX extension is not listed
+     * (GL_FRAMEBUFFER_SRGB applies to framebuffer objects' sRGB images only). */
+    int srgb_true = 0, srgb_err = 0;
+    for (int i = 0; i < n; i++) {
+        int v = -1;
+        srgb_err |= glXGetFBConfigAttrib(dpy, cfgs[i], 0x20B2 /* GLX_FRAMEBUFFER_SRGB_CAPABLE_EXT */, &v) != Success;
+        srgb_true |= v != False;
+    }
+    check("GLX_FRAMEBUFFER_SRGB_CAPABLE_EXT False on every config", !srgb_true && !srgb_err, NULL);
+    int want_srgb[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, 0x20B2, True, None};
+    int nsrgb = -1;
+    GLXFBConfig *srgb = glXChooseFBConfig(dpy, scr, want_srgb, &nsrgb);
+    check("glXChooseFBConfig(sRGB capable True): none", nsrgb == 0, NULL);
+    if (srgb) XFree(srgb);
+    int want_linear[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, 0x20B2, False, None};
+    int nlin = -1, nall = -1;
+    GLXFBConfig *lin = glXChooseFBConfig(dpy, scr, want_linear, &nlin);
+    GLXFBConfig *all = glXChooseFBConfig(dpy, scr, want_linear + 4, &nall);
+    check("glXChooseFBConfig(sRGB capable False): every config", nlin > 0 && nlin == nall, NULL);
+    if (lin) XFree(lin);
+    if (all) XFree(all);
+    const char *gx = glXQueryExtensionsString(dpy, scr);
+    check("GLX framebuffer_sRGB not listed", gx && !strstr(gx, "framebuffer_sRGB"), gx);
 
     XSetWindowAttributes wa;
     wa.colormap = XCreateColormap(dpy, root, vi->visual, AllocNone);
