@@ -118,6 +118,20 @@ fn fb_color(fb: &Framebuffer, i: usize) -> [f32; 4] {
     }
 }
 
+/// [`fb_color`] of an sRGB image read with GL_FRAMEBUFFER_SRGB on (glCopyPixels): R, G, B
+/// decoded, so that the copy's fragments, encoded again on the way into an sRGB draw buffer,
+/// keep their values (as Mesa 22.3 does, measured: an sRGB-to-sRGB copy is exact).
+fn fb_color_decoded(fb: &Framebuffer, i: usize) -> [f32; 4] {
+    match &fb.color {
+        ColorData::U8(px) if fb.kind != ColorKind::Rgb565 => {
+            let t = &*crate::pixel::srgb::SRGB_TO_LINEAR;
+            let b = px[i].to_le_bytes();
+            [t[b[0] as usize], t[b[1] as usize], t[b[2] as usize], b[3] as f32 / 255.0]
+        }
+        _ => fb_color(fb, i),
+    }
+}
+
 impl Context {
     /// Bin a rectangle covering `rect` (window pixels), its data made by `make` over the
     /// clipped rectangle.
@@ -435,6 +449,13 @@ impl Context {
         let stages = if kind == Kind::Color { self.imaging_stages(Dims::Two) } else { Stages::default() };
         // With imaging stages the colors are clamped after them, not after the transfer.
         let clamp = |c: f32| if stages.any() { c } else { c.max(0.0).min(1.0) };
+        // EXT_framebuffer_sRGB: an sRGB read buffer is decoded with the enable on.
+        let read_color: fn(&Framebuffer, usize) -> [f32; 4] =
+            if kind == Kind::Color && self.state.get().caps.get(GL_FRAMEBUFFER_SRGB) && self.read_srgb() {
+                fb_color_decoded
+            } else {
+                fb_color
+            };
         let reader = super::fbo::read_renderer_of(&mut self.fbo, &mut self.renderer);
         let Some(guard) = reader.map(|r| r.pixels_of(buf)) else { return };
         let fb: &Framebuffer = &guard;
@@ -477,7 +498,7 @@ impl Context {
                 Kind::Color => {
                     let mut v = Vec::new();
                     v.try_reserve_exact(sw * sh).map_err(|_| GL_OUT_OF_MEMORY)?;
-                    grid(&mut |k| v.push(t.color(fb_color(fb, k)).map(clamp)));
+                    grid(&mut |k| v.push(t.color(read_color(fb, k)).map(clamp)));
                     CopiedRect::Color(v, sw)
                 }
                 Kind::Depth => {

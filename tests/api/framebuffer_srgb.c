@@ -4,7 +4,7 @@
  * linear; with it disabled, or into a linear buffer, nothing is converted. Clears and
  * glDrawPixels take the conversion; glReadPixels and glCopyTexImage copy the stored values;
  * glBlitFramebuffer decodes an sRGB source and encodes an sRGB destination when it is on
- * (what Mesa 22.3 does, measured). The logic op has no effect on such a buffer (GL 4.6
+ * and glCopyPixels decodes an sRGB source (what Mesa 22.3 does, measured). The logic op has no effect on such a buffer (GL 4.6
  * 17.3.11; Mesa does the same). Queries, attribute stacks, errors.
  *
  * Expected values come from the spec's formulas in double precision:
@@ -295,6 +295,25 @@ int main(void) {
     px(0, 0, q);
     near_px("DrawPixels encoded", q,
             (int[]){to8(enc(64 / 255.0)), to8(enc(128 / 255.0)), to8(enc(191 / 255.0)), 255}, 0);
+
+    /* glCopyPixels within the sRGB image: with the enable on the source is decoded and the
+     * fragments encoded again, so the values are kept (as Mesa does); with it off, copied. */
+    clear_raw(d);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 256, 0, 4, -1, 1);
+    for (int on = 0; on < 2; on++) {
+        if (on)
+            glEnable(GL_FRAMEBUFFER_SRGB);
+        else
+            glDisable(GL_FRAMEBUFFER_SRGB);
+        glRasterPos2i(100 + 4 * on, 0);
+        glCopyPixels(0, 0, 2, 2, GL_COLOR);
+        px(101 + 4 * on, 1, q);
+        near_px(N("CopyPixels sRGB -> sRGB, enable %s: values kept", on ? "on" : "off"), q, d, 0);
+    }
+    glLoadIdentity();
+    glEnable(GL_FRAMEBUFFER_SRGB);
 
     /* glCopyTexImage copies the stored values (into linear and sRGB textures, either way). */
     clear_raw(d);
