@@ -367,6 +367,11 @@ fn multisample() {
     api_program("multisample");
 }
 
+#[test]
+fn framebuffer_srgb() {
+    api_program("framebuffer_srgb");
+}
+
 /// SOFTGL_DEBUG=1: each GL error printed once per error and entry point, naming both
 /// (tests/c/debug_errors.c: glEnable(bad) twice, glTexParameteri(bad), glBegin in glBegin);
 /// without it, nothing is printed.

@@ -513,6 +513,7 @@ impl Context {
                 alpha_to_one: on(GL_SAMPLE_ALPHA_TO_ONE),
                 coverage: on(GL_SAMPLE_COVERAGE).then_some(st.sample_coverage),
             },
+            framebuffer_srgb: on(GL_FRAMEBUFFER_SRGB),
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }

@@ -226,6 +226,10 @@ pub struct Framebuffer {
     /// Set when the storage is shared with other handles (a GLX drawable's buffers, see
     /// `shared.rs`): its pixels are then reached only under that protocol.
     pub share: Option<Arc<FbShare>>,
+    /// The color buffer holds sRGB-encoded R, G, B (a framebuffer object's sRGB texture or
+    /// renderbuffer, EXT_framebuffer_sRGB's FRAMEBUFFER_SRGB_CAPABLE): with
+    /// GL_FRAMEBUFFER_SRGB on, writes encode and blending decodes. Window buffers are linear.
+    pub srgb: bool,
     /// Sample planes (1 for a single-sample framebuffer): a multisample framebuffer's color,
     /// depth and stencil storage hold `samples` images of width x height one after another
     /// (`view::FbPtrs`); only the drawing pipeline (per-sample views) and the resolve read
@@ -268,6 +272,7 @@ impl Framebuffer {
             accum,
             lazy,
             share: None,
+            srgb: false,
             samples: 1,
         })
     }
@@ -295,6 +300,7 @@ impl Framebuffer {
             lazy,
             share: None,
             samples: 1,
+            srgb: false,
         })
     }
 
@@ -337,6 +343,7 @@ impl Framebuffer {
                 accum: self.accum.as_ref().map(|b| b.share()),
                 lazy: self.lazy.share(),
                 share: Some(share),
+                srgb: self.srgb,
                 samples: self.samples,
             })
         }
