@@ -206,12 +206,8 @@ fn check(v: &[f32], needed: usize) -> Result<(), ShortSlice> {
 /// glLightfv: 4 values for GL_AMBIENT/DIFFUSE/SPECULAR/POSITION, 3 for
 /// GL_SPOT_DIRECTION, 1 otherwise.
 pub fn light(light: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
-    let n = match pname {
-        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
-        GL_SPOT_DIRECTION => 3,
-        _ => 1,
-    };
-    check(v, n)?;
+    // The count the entry point itself reads (an unknown pname: 1, refused by the GL).
+    check(v, crate::capi::lighting::light_count(pname).max(1))?;
     // SAFETY: `v` holds at least the values glLightfv reads for `pname`.
     unsafe { crate::capi::glLightfv(light, pname, v.as_ptr()) };
     Ok(())
@@ -219,12 +215,7 @@ pub fn light(light: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> 
 
 /// glMaterialfv: 4 values for colors, 3 for GL_COLOR_INDEXES, 1 for GL_SHININESS.
 pub fn material(face: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
-    let n = match pname {
-        GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
-        GL_COLOR_INDEXES => 3,
-        _ => 1,
-    };
-    check(v, n)?;
+    check(v, crate::capi::lighting::material_count(pname).max(1))?;
     // SAFETY: as in `light`.
     unsafe { crate::capi::glMaterialfv(face, pname, v.as_ptr()) };
     Ok(())
@@ -232,7 +223,7 @@ pub fn material(face: GLenum, pname: GLenum, v: &[f32]) -> Result<(), ShortSlice
 
 /// glLightModelfv: 4 values for GL_LIGHT_MODEL_AMBIENT, 1 otherwise.
 pub fn light_model(pname: GLenum, v: &[f32]) -> Result<(), ShortSlice> {
-    check(v, if pname == GL_LIGHT_MODEL_AMBIENT { 4 } else { 1 })?;
+    check(v, crate::capi::lighting::light_model_count(pname).max(1))?;
     // SAFETY: as in `light`.
     unsafe { crate::capi::glLightModelfv(pname, v.as_ptr()) };
     Ok(())

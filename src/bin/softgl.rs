@@ -121,6 +121,14 @@ struct Options {
     program: Vec<String>,
 }
 
+impl Options {
+    /// Whether standard output carries the JSON or TSV figures (`--json -`, `--tsv -`), so
+    /// messages and the program's own output go to stderr.
+    fn figures_on_stdout(&self) -> bool {
+        self.json.as_deref() == Some("-") || self.tsv.as_deref() == Some("-")
+    }
+}
+
 fn parse(args: &[String]) -> Result<Options, String> {
     let mut o = Options {
         out: PathBuf::from("softgl-out"),
@@ -276,7 +284,7 @@ fn run_with(
     for (k, v) in env {
         cmd.env(k, v);
     }
-    if o.json.as_deref() == Some("-") || o.tsv.as_deref() == Some("-") {
+    if o.figures_on_stdout() {
         // Standard output carries the figures: the program's own output goes to stderr.
         cmd.stdout(std::io::stderr());
     }
@@ -587,7 +595,7 @@ fn cmd_compare(o: &Options) -> Result<bool, String> {
     let mut jframes = Vec::new();
     let mut total = Diff::default();
     let mut failures = Vec::new();
-    let quiet = o.json.as_deref() == Some("-") || o.tsv.as_deref() == Some("-");
+    let quiet = o.figures_on_stdout();
     let say = |s: String| {
         if quiet {
             eprintln!("{s}");

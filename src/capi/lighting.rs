@@ -12,7 +12,7 @@ use glam::{Mat3, Vec3, Vec4};
 
 /// Values glLight*v reads: none for a name glLight does not take (it raises
 /// GL_INVALID_ENUM), so an invalid name never makes softgl read past what the caller passed.
-fn light_count(pname: GLenum) -> usize {
+pub(crate) fn light_count(pname: GLenum) -> usize {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
         GL_SPOT_DIRECTION => 3,
@@ -26,7 +26,7 @@ fn light_count(pname: GLenum) -> usize {
 }
 
 /// Values glMaterial*v reads, as [`light_count`].
-fn material_count(pname: GLenum) -> usize {
+pub(crate) fn material_count(pname: GLenum) -> usize {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
         GL_COLOR_INDEXES => 3,
@@ -36,7 +36,7 @@ fn material_count(pname: GLenum) -> usize {
 }
 
 /// Values glLightModel*v reads, as [`light_count`].
-fn light_model_count(pname: GLenum) -> usize {
+pub(crate) fn light_model_count(pname: GLenum) -> usize {
     match pname {
         GL_LIGHT_MODEL_AMBIENT => 4,
         GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => 1,
