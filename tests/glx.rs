@@ -309,6 +309,48 @@ fn glx_drawables_own_their_buffers() {
     assert!(checks >= 34, "all checks ran ({checks})");
 }
 
+/// A window of a multisample config (tests/glx/glx_multisample.c): configs and queries,
+/// a triangle whose every pixel equals the resolve of its 4x coverage computed in double
+/// (llvmpipe's sample positions), the swap showing the resolved image, GL_MULTISAMPLE off,
+/// glCopyPixels and glAccum reading resolved colors. The same program on Mesa's GLX
+/// (llvmpipe) is run for its figures only: Mesa 22.3's multisample windows resolve to
+/// halves (0, 128, 255; measured 80 of 3072 pixels off the 4-sample resolve, and its window
+/// differs from its own glReadPixels), so softgl is held to the analytic image instead.
+#[test]
+fn multisample_windows_resolve() {
+    let dir = out_dir("glx_multisample");
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let exe = dir.join("glx_multisample");
+    cc_softgl(&[repo_root().join("tests/glx/glx_multisample.c")], &exe, &["-lX11", "-lm"]);
+    let ppm = dir.join("softgl.ppm");
+    let (ok, out, err) = run(Command::new(&exe).arg(&ppm).env("DISPLAY", &x.display));
+    print!("{out}");
+    eprint!("{err}");
+    let checks = out.lines().filter(|l| l.starts_with("check ")).count();
+    let failed: Vec<&str> = out.lines().filter(|l| l.starts_with("check ") && l.contains(" FAIL")).collect();
+    assert!(ok && failed.is_empty() && out.contains("failures 0"), "{failed:?}\n{err}");
+    assert!(checks >= 11, "all checks ran ({checks})");
+    let (w, h, win) = read_ppm(&ppm);
+    save_png(&dir.join("softgl.png"), w, h, &win);
+
+    let mesa_exe = dir.join("glx_multisample_mesa");
+    if try_cc(&[repo_root().join("tests/glx/glx_multisample.c")], &mesa_exe, &["-lGL", "-lX11", "-lm"]) {
+        let mppm = dir.join("mesa.ppm");
+        let (_, mout, _) = run(Command::new(&mesa_exe)
+            .arg(&mppm)
+            .env("DISPLAY", &x.display)
+            .env("LIBGL_ALWAYS_SOFTWARE", "1")
+            .env("GALLIUM_DRIVER", "llvmpipe"));
+        let mfailed = mout.lines().filter(|l| l.starts_with("check ") && l.contains(" FAIL")).count();
+        println!("Mesa's GLX on the same program: {mfailed} checks fail");
+        if mppm.exists() {
+            let (mw, mh, mesa) = read_ppm(&mppm);
+            assert_eq!((mw, mh), (w, h), "window sizes");
+            println!("softgl window vs Mesa window: {}", compare_rgba(&win, &mesa, 3));
+        }
+    }
+}
+
 /// glXUseXFont: the glyph lists light exactly the pixels XDrawString lights.
 #[test]
 fn use_x_font_matches_the_server() {

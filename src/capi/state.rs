@@ -346,7 +346,7 @@ pub unsafe extern "C" fn glReadPixels(
         }
         let checked = {
             // Rasterizes what is recorded first.
-            let fb = &r.pixels_of(buf);
+            let fb = &r.resolved_of(buf);
             read_pixels::check(fb, format, ty).and_then(|_| {
                 // ARB_pixel_buffer_object's checks come after the others, as in Mesa.
                 let n = crate::texture::upload::rect::extent(width, height, format, ty, &pack)?;
@@ -383,7 +383,7 @@ unsafe fn read_pixels_imaging(
     let buf = c.read_color_buffer();
     let Some(r) = crate::context::fbo::read_renderer_of(&mut c.fbo, &mut c.renderer) else { return };
     let read = {
-        let fb = &r.pixels_of(buf);
+        let fb = &r.resolved_of(buf);
         read_pixels::check(fb, format, ty).and_then(|_| read_pixels::read_rgba(fb, x, y, width, height, t))
     };
     let px = match read {

@@ -1047,7 +1047,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(n: GLsizei, textures: *const GLuin
 /// glCopyTexSubImage3D's rectangle) apply, which may make it smaller: its size is returned.
 fn read_framebuffer(c: &mut Context, dims: u32, x: i32, y: i32, w: i32, h: i32) -> (Vec<[f32; 4]>, i32, i32) {
     let buf = c.read_color_buffer();
-    let Some(fb) = c.read_renderer().map(|r| r.pixels_of(buf)) else {
+    let Some(fb) = c.read_renderer().map(|r| r.resolved_of(buf)) else {
         return (vec![[0.0; 4]; (w.max(0) * h.max(0)) as usize], w, h);
     };
     let mut out = read_rect(&fb, [x, y, w, h], [0.0; 4], |idx| match &fb.color {

@@ -9,6 +9,7 @@
 use super::Context;
 use crate::base::geom::Rect;
 use crate::framebuffer::blit::Axis;
+use crate::framebuffer::resolve::{resolve_f32, resolve_u8};
 use crate::framebuffer::{pack_rgba8, quantize_u8, ColorBuffer, ColorData, ColorKind, Framebuffer};
 use crate::gl::*;
 
@@ -59,9 +60,7 @@ fn unpack(kind: ColorKind, w: u32) -> [f32; 4] {
 
 /// Copy rectangle `r` (inside `fb`) of the front color buffer, depth and stencil: of sample
 /// plane `plane`, or with `None` of a multisample framebuffer resolved (EXT_framebuffer_
-/// multisample): each color the average of its samples, rounded to nearest, halves up (as
-/// llvmpipe's resolve: measured, one of four samples at 255 gives 64, two 128, three 191),
-/// and depth and stencil of sample 0 (the extension lets the implementation pick one).
+/// multisample) as `framebuffer::resolve` says.
 fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool, plane: Option<u32>) -> Source {
     let mut s = Source {
         rect: r,
@@ -83,26 +82,8 @@ fn capture(fb: &Framebuffer, r: Rect, color: bool, depth: bool, stencil: bool, p
         let span = row + r.x0 as usize..row + r.x1 as usize;
         if color {
             match &fb.color {
-                ColorData::U8(p) if resolve => s.words.extend(span.clone().map(|i| {
-                    let mut sum = [0u32; 4];
-                    for k in 0..ns {
-                        let b = p[i + k * n].to_le_bytes();
-                        for c in 0..4 {
-                            sum[c] += b[c] as u32;
-                        }
-                    }
-                    let avg = sum.map(|v| ((2 * v + ns as u32) / (2 * ns as u32)) as u8);
-                    pack_rgba8(avg[0], avg[1], avg[2], avg[3])
-                })),
-                ColorData::F32(p) if resolve => s.floats.extend(span.clone().map(|i| {
-                    let mut sum = [0f32; 4];
-                    for k in 0..ns {
-                        for c in 0..4 {
-                            sum[c] += p[i + k * n][c];
-                        }
-                    }
-                    sum.map(|v| v / ns as f32)
-                })),
+                ColorData::U8(p) if resolve => s.words.extend(span.clone().map(|i| resolve_u8(p, i, n, ns))),
+                ColorData::F32(p) if resolve => s.floats.extend(span.clone().map(|i| resolve_f32(p, i, n, ns))),
                 ColorData::U8(p) => s.words.extend_from_slice(&p[span.clone()]),
                 ColorData::F32(p) => s.floats.extend_from_slice(&p[span.clone()]),
             }

@@ -1125,10 +1125,10 @@ impl Context {
         ok
     }
 
-    /// GL_SAMPLES of the draw framebuffer (0 for the window's, which has no sample buffers).
+    /// GL_SAMPLES of the draw framebuffer (0 for a single-sample one).
     pub fn draw_samples(&self) -> i32 {
         if self.fbo.draw == 0 {
-            return 0;
+            return self.window_samples();
         }
         self.fbo.draw_real.as_ref().map_or(0, |r| r.samples)
     }
@@ -1136,17 +1136,27 @@ impl Context {
     /// GL_SAMPLES of the read framebuffer.
     pub fn read_samples(&self) -> i32 {
         match self.fbo.read {
-            0 => 0,
+            0 => self.window_samples(),
             r if r == self.fbo.draw => self.draw_samples(),
             _ => self.fbo.read_real.as_ref().map_or(0, |r| r.samples),
         }
     }
 
+    /// GL_SAMPLES of the window's framebuffer (a GLX drawable of a multisample config; 0
+    /// without sample buffers).
+    fn window_samples(&self) -> i32 {
+        match self.window_renderer().map_or(1, |r| r.fb().samples) {
+            1 => 0,
+            s => s as i32,
+        }
+    }
+
     /// EXT_framebuffer_multisample: glReadPixels, glCopyPixels and glCopyTex(Sub)Image read
-    /// no multisample framebuffer (GL_INVALID_OPERATION, raised here); the images are read
-    /// after glBlitFramebuffer resolves them.
+    /// no multisample framebuffer object (GL_INVALID_OPERATION, raised here); the images are
+    /// read after glBlitFramebuffer resolves them. A window's sample buffers are resolved
+    /// by the read itself (GL 1.3, 4.3.2: `Renderer::resolved_of`).
     pub fn single_sample_read_or_error(&mut self) -> bool {
-        let ok = self.read_samples() == 0;
+        let ok = self.fbo.read == 0 || self.read_samples() == 0;
         if !ok {
             self.set_error(GL_INVALID_OPERATION);
         }

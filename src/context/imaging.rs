@@ -60,7 +60,7 @@ impl Context {
         let (w, h) = (w.max(0) as usize, h.max(0) as usize);
         let mut out = vec![[0.0; 4]; w * h];
         let buf = self.read_color_buffer();
-        let Some(fb) = self.read_renderer().map(|r| r.pixels_of(buf)) else { return out };
+        let Some(fb) = self.read_renderer().map(|r| r.resolved_of(buf)) else { return out };
         for j in 0..h {
             for i in 0..w {
                 let (sx, sy) = (x as i64 + i as i64, y as i64 + j as i64);

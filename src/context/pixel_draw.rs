@@ -460,7 +460,7 @@ impl Context {
                 fb_color
             };
         let reader = super::fbo::read_renderer_of(&mut self.fbo, &mut self.renderer);
-        let Some(guard) = reader.map(|r| r.pixels_of(buf)) else { return };
+        let Some(guard) = reader.map(|r| r.resolved_of(buf)) else { return };
         let fb: &Framebuffer = &guard;
         // The read framebuffer needs the buffer too (it may be another one than the draw
         // framebuffer).

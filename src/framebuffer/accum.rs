@@ -2,6 +2,7 @@
 //! whole buffer) after pending rendering has been rasterized, and glClear of the accumulation
 //! buffer fills it directly.
 
+use super::resolve::{resolve_f32, resolve_u8};
 use super::{pack_rgba8, quantize_u8, unpack, ColorData, ColorKind, Framebuffer};
 use crate::base::geom::Rect;
 use crate::gl::*;
@@ -11,9 +12,13 @@ fn clamp1(v: f32) -> f32 {
 }
 
 /// glAccum(op, value) over `r`. RETURN writes through `mask`; nothing else of the fragment
-/// pipeline applies to it (4.2.4).
+/// pipeline applies to it (4.2.4). Of a multisample buffer (a window with sample buffers;
+/// the accumulation buffer has one value per pixel) the color read is the resolved one and
+/// RETURN writes every sample.
 pub fn accum(fb: &mut Framebuffer, op: GLenum, value: f32, r: Rect, mask: [bool; 4]) {
     let w = fb.width as usize;
+    let n = w * fb.height.max(0) as usize;
+    let ns = fb.samples.max(1) as usize;
     // The scissor box may lie partly or wholly outside the buffer.
     let r = r.intersect(Rect { x0: 0, y0: 0, x1: fb.width, y1: fb.height });
     if r.is_empty() {
@@ -31,8 +36,8 @@ pub fn accum(fb: &mut Framebuffer, op: GLenum, value: f32, r: Rect, mask: [bool;
         for x in r.x0.max(0) as usize..r.x1.max(0) as usize {
             let i = y * w + x;
             let color = || match &fb.color {
-                ColorData::U8(px) => unpack(kind, px[i]),
-                ColorData::F32(px) => px[i],
+                ColorData::U8(px) => unpack(kind, resolve_u8(px, i, n, ns)),
+                ColorData::F32(px) => resolve_f32(px, i, n, ns),
             };
             let a = &mut acc[i];
             match op {
@@ -57,12 +62,17 @@ pub fn accum(fb: &mut Framebuffer, op: GLenum, value: f32, r: Rect, mask: [bool;
                         ColorData::U8(px) => {
                             let q = quantize_u8(kind, c);
                             let v = pack_rgba8(q[0], q[1], q[2], if kind == ColorKind::Rgba8 { q[3] } else { 255 });
-                            px[i] = (px[i] & keep) | (v & !keep);
+                            for s in 0..ns {
+                                let p = &mut px[i + s * n];
+                                *p = (*p & keep) | (v & !keep);
+                            }
                         }
                         ColorData::F32(px) => {
-                            for k in 0..4 {
-                                if mask[k] {
-                                    px[i][k] = c[k];
+                            for s in 0..ns {
+                                for k in 0..4 {
+                                    if mask[k] {
+                                        px[i + s * n][k] = c[k];
+                                    }
                                 }
                             }
                         }

@@ -13,6 +13,7 @@ pub mod clear;
 pub mod copy_out;
 pub mod depth_stencil;
 pub mod read_pixels;
+pub mod resolve;
 pub mod shared;
 pub mod storage;
 pub mod view;
@@ -252,14 +253,30 @@ impl Framebuffer {
     /// Allocates the buffers (one color buffer). Returns None when the size overflows or
     /// memory is short.
     pub fn new(width: i32, height: i32, kind: ColorKind, depth_bits: u32, stencil: bool, accum: bool) -> Option<Self> {
-        let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
+        Framebuffer::with_planes(width, height, kind, depth_bits, stencil, accum, 1)
+    }
+
+    /// As [`Framebuffer::new`] with `samples` sample planes of color, depth and stencil (a
+    /// window of a multisample config); the accumulation buffer has one value per pixel.
+    pub fn with_planes(
+        width: i32,
+        height: i32,
+        kind: ColorKind,
+        depth_bits: u32,
+        stencil: bool,
+        accum: bool,
+        samples: u32,
+    ) -> Option<Self> {
+        let samples = samples.max(1);
+        let pixels = (width.max(0) as usize).checked_mul(height.max(0) as usize)?;
+        let n = pixels.checked_mul(samples as usize)?;
         let color = color_storage(kind, n)?;
         let depth = match depth_bits {
             0 => None,
             b => Some(DepthData::new(b, n)?),
         };
         let stencil = if stencil { Some(PixelBuf::try_new(n, 0u8)?) } else { None };
-        let accum = if accum { Some(PixelBuf::try_new(n, [0.0f32; 4])?) } else { None };
+        let accum = if accum { Some(PixelBuf::try_new(pixels, [0.0f32; 4])?) } else { None };
         let lazy = PixelBuf::try_new(tiles(width) * tiles(height), None)?;
         Some(Framebuffer {
             width,
@@ -273,7 +290,7 @@ impl Framebuffer {
             lazy,
             share: None,
             srgb: false,
-            samples: 1,
+            samples,
         })
     }
 
@@ -356,7 +373,7 @@ impl Framebuffer {
 
     /// The same with a back color buffer (None if memory is short).
     pub fn with_back_buffer(mut self) -> Option<Self> {
-        let n = self.width.max(0) as usize * self.height.max(0) as usize;
+        let n = self.width.max(0) as usize * self.height.max(0) as usize * self.samples.max(1) as usize;
         self.back = Some(color_storage(self.kind, n)?);
         Some(self)
     }

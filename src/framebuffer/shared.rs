@@ -111,7 +111,23 @@ impl FbShare {
         if fb.width == shown.width && fb.height == shown.height {
             let d = shown.drawable();
             let _x = self.exclusive();
-            d.copy_buffer_from(fb, b);
+            if fb.samples > 1 {
+                // A multisample window shows its resolved image (GL 1.3, 3.2.1).
+                fb.resolve_lazy_clears();
+                let exchanged = b == ColorBuffer::Back;
+                if exchanged {
+                    fb.exchange_color();
+                }
+                let resolved = super::resolve::resolved_color(fb);
+                if exchanged {
+                    fb.exchange_color();
+                }
+                if let Some(mut r) = resolved {
+                    d.copy_buffer_from(&mut r, ColorBuffer::Front);
+                }
+            } else {
+                d.copy_buffer_from(fb, b);
+            }
         }
         match b {
             ColorBuffer::Back => shown.front_stale = true,
@@ -148,6 +164,9 @@ impl FbShare {
                 }
             }
             d.copy_into_front(fb);
+            if fb.samples > 1 {
+                super::resolve::replicate_front(fb);
+            }
         }
         shown.front_stale = false;
     }

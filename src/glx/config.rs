@@ -70,6 +70,9 @@ pub const GLX_BAD_VISUAL: c_int = 4;
 pub const DEPTH_BITS: c_int = 24;
 pub const STENCIL_BITS: c_int = 8;
 pub const ACCUM_BITS: c_int = 16;
+/// The samples of a multisample config: the framebuffer objects' only count (4, llvmpipe's
+/// positions, see `raster::multisample`), so windows and renderbuffers rasterize alike.
+pub const MULTISAMPLE_SAMPLES: c_int = 4;
 
 /// One framebuffer configuration.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,6 +88,8 @@ pub struct FbConfig {
     /// OSMESA_BGRA (red in bits 16..24 of the pixel) or GL_RGBA (red in bits 0..8).
     pub format: GLenum,
     pub double: bool,
+    /// GLX_SAMPLES: 0 (no sample buffers) or [`MULTISAMPLE_SAMPLES`].
+    pub samples: c_int,
     /// Listed by glXGetFBConfigs / chosen by glXChooseFBConfig.
     pub listed: bool,
     pub red_mask: c_ulong,
@@ -175,7 +180,7 @@ pub(crate) fn screen_configs(dpy: *mut Display, screen: c_int) -> Vec<&'static F
     let mut out = Vec::new();
     for ((class, depth, format), mut list) in kinds {
         list.sort_by_key(|v| v.visualid);
-        let make = |v: &XVisualInfo, double: bool, listed: bool| {
+        let make = |v: &XVisualInfo, double: bool, listed: bool, samples: c_int| {
             intern(FbConfig {
                 id: 0,
                 screen,
@@ -184,6 +189,7 @@ pub(crate) fn screen_configs(dpy: *mut Display, screen: c_int) -> Vec<&'static F
                 depth,
                 format,
                 double,
+                samples,
                 listed,
                 red_mask: v.red_mask,
                 green_mask: v.green_mask,
@@ -191,11 +197,18 @@ pub(crate) fn screen_configs(dpy: *mut Display, screen: c_int) -> Vec<&'static F
             })
         };
         for (i, v) in list.iter().enumerate() {
-            out.push(make(v, i % 2 == 0, i < 2));
+            out.push(make(v, i % 2 == 0, i < 2, 0));
         }
         if list.len() == 1 {
-            out.push(make(&list[0], false, true));
+            out.push(make(&list[0], false, true, 0));
         }
+        // A multisample config beside each listed one, on the same visual (a visual's own
+        // config, which glXGetConfig describes, stays the one without sample buffers;
+        // glXChooseVisual and glXGetVisualFromFBConfig hand out the visual of a
+        // multisample config as that config's).
+        let (first, second) = (&list[0], list.get(1).unwrap_or(&list[0]));
+        out.push(make(first, true, true, MULTISAMPLE_SAMPLES));
+        out.push(make(second, false, true, MULTISAMPLE_SAMPLES));
     }
     out
 }
@@ -250,7 +263,8 @@ pub(crate) fn attrib(c: &FbConfig, attr: c_int) -> Option<c_int> {
         GLX_FBCONFIG_ID => c.id,
         GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT => crate::context::MAX_SIZE,
         GLX_MAX_PBUFFER_PIXELS => crate::context::MAX_SIZE.saturating_mul(crate::context::MAX_SIZE),
-        GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+        GLX_SAMPLE_BUFFERS => (c.samples > 0) as c_int,
+        GLX_SAMPLES => c.samples,
         // Window, pixmap and pbuffer buffers are linear (only framebuffer objects' sRGB
         // images take GL_FRAMEBUFFER_SRGB), so no config is sRGB-capable and the GLX part
         // of EXT/ARB_framebuffer_sRGB is not in GLX_EXTENSIONS; the attribute answers False,
@@ -361,11 +375,11 @@ impl Request {
     }
 
     /// The matching listed configs in the order of GLX 1.4 table 3.5 (caveat, color bits,
-    /// buffer size, single before double, ...; our configs differ only in buffering and
-    /// visual type), keeping the screen order otherwise.
+    /// buffer size, single before double, fewer samples first, ...; our configs differ only
+    /// in buffering, samples and visual type), keeping the screen order otherwise.
     pub fn choose(&self, configs: &[&'static FbConfig]) -> Vec<&'static FbConfig> {
         let mut v: Vec<&'static FbConfig> = configs.iter().copied().filter(|c| c.listed && self.matches(c)).collect();
-        v.sort_by_key(|c| (c.double, c.class != xlib::TRUE_COLOR));
+        v.sort_by_key(|c| (c.double, c.samples, c.class != xlib::TRUE_COLOR));
         v
     }
 }

@@ -211,7 +211,8 @@ fn free_surface(dpy: *mut Display, s: Surface) {
 }
 
 /// The drawable's buffers at w x h: a back buffer for a double-buffered window or pbuffer
-/// (pixmaps are single-buffered), and what the config has of the rest.
+/// (pixmaps are single-buffered), and what the config has of the rest (with a multisample
+/// config, sample planes of color, depth and stencil).
 fn new_framebuffer(config: &FbConfig, kind: Kind, w: i32, h: i32) -> Option<Framebuffer> {
     let layout = Drawable {
         buffer: std::ptr::null_mut(),
@@ -222,8 +223,15 @@ fn new_framebuffer(config: &FbConfig, kind: Kind, w: i32, h: i32) -> Option<Fram
         row_length: 0,
         y_up: false,
     };
-    let fb =
-        Framebuffer::new(w, h, layout.color_kind(), depth_storage_bits(DEPTH_BITS), STENCIL_BITS > 0, ACCUM_BITS > 0)?;
+    let fb = Framebuffer::with_planes(
+        w,
+        h,
+        layout.color_kind(),
+        depth_storage_bits(DEPTH_BITS),
+        STENCIL_BITS > 0,
+        ACCUM_BITS > 0,
+        config.samples.max(1) as u32,
+    )?;
     let fb = if config.double && kind != Kind::Pixmap { fb.with_back_buffer()? } else { fb };
     Some(fb.into_shared(FbShare::new(w, h, config.format)?))
 }

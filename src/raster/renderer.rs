@@ -231,6 +231,15 @@ impl Renderer {
         Pixels { fb: &mut self.fb, exchanged, unshown: &mut self.unshown, _exclusive: exclusive }
     }
 
+    /// As [`Renderer::pixels_of`], for reading only: a multisample framebuffer's pixels
+    /// resolved into a single-sample copy (`framebuffer::resolve`), as every read of a
+    /// window with sample buffers sees them (GL 1.3, 4.3.2); a single-sample one's own.
+    pub fn resolved_of(&mut self, b: ColorBuffer) -> Readable<'_> {
+        let px = self.pixels_of(b);
+        let copy = if px.samples > 1 { crate::framebuffer::resolve::resolved(&px) } else { None };
+        Readable { copy, px }
+    }
+
     /// The framebuffer's description (size, formats, which buffers exist). Its pixel
     /// contents are only meaningful through [`Renderer::pixels`], which waits for the
     /// raster threads.
@@ -630,6 +639,20 @@ impl Drop for Pixels<'_> {
         if self.exchanged {
             self.fb.exchange_color();
         }
+    }
+}
+
+/// A framebuffer's pixels for reading ([`Renderer::resolved_of`]): its own, or a resolved
+/// copy of a multisample one (sample 0's, the first plane, if memory for the copy was short).
+pub struct Readable<'a> {
+    copy: Option<Framebuffer>,
+    px: Pixels<'a>,
+}
+
+impl std::ops::Deref for Readable<'_> {
+    type Target = Framebuffer;
+    fn deref(&self) -> &Framebuffer {
+        self.copy.as_ref().unwrap_or(&self.px)
     }
 }
 
