@@ -171,12 +171,14 @@ fn main() {
 }
 
 fn usage() -> ! {
-    eprintln!("usage: bench [--scene NAME]\n       bench --sweep [--rounds R] [--frames N] [--only TEXT]");
+    eprintln!(
+        "usage: bench [--scene NAME]\n       bench --sweep [--rounds R] [--frames N] [--only TEXT] [--against LIB]"
+    );
     std::process::exit(2);
 }
 
 fn sweep_main(args: &[String]) {
-    let (mut rounds, mut frames, mut only) = (3usize, 5u32, None);
+    let (mut rounds, mut frames, mut only, mut against) = (3usize, 5u32, None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || it.next().cloned().unwrap_or_else(|| usage());
@@ -184,6 +186,9 @@ fn sweep_main(args: &[String]) {
             "--rounds" => rounds = value().parse().unwrap_or_else(|_| usage()),
             "--frames" => frames = value().parse().unwrap_or_else(|_| usage()),
             "--only" => only = Some(value()),
+            // A/B of a change: another libsoftgl.so in the place of Mesa's OSMesa (the
+            // second column is then that build's).
+            "--against" => against = Some(PathBuf::from(value())),
             _ => usage(),
         }
     }
@@ -191,7 +196,7 @@ fn sweep_main(args: &[String]) {
         eprintln!("libsoftgl.so not found next to the bench binary");
         std::process::exit(1);
     };
-    let Some(mesa) = mesa_osmesa() else {
+    let Some(mesa) = against.or_else(mesa_osmesa) else {
         eprintln!("the sweep compares with Mesa's OSMesa: apt-get install -y libosmesa6-dev");
         std::process::exit(1);
     };

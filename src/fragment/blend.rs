@@ -330,6 +330,144 @@ fn over_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     unsafe { over_rgba8_avx2_tf(ctx, f, v) }
 }
 
+/// The additive blend (ONE, ONE, FUNC_ADD for all channels: glow, particles, light
+/// accumulation) into an RGBA8 buffer with all channels written, in integers: the source at
+/// 8-bit precision plus the destination, saturated. This is `blend_write`'s result exactly:
+/// there s/255 + d/255 (f32) times 255 is within 1e-4 of the integer s + d <= 510, which
+/// rounds to it, and the clamp to 1 is the saturation at 255.
+///
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn add_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use std::arch::x86_64::*;
+    if v.width() - f.x0 < 8 {
+        return blend_write(ctx, f, v);
+    }
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let o = j * 8;
+        // SAFETY: f.rgba[c] has 64 floats, o + 8 <= 64; `row` has 8 words.
+        let (src, dw) = unsafe {
+            (
+                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o))),
+                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
+            )
+        };
+        // SAFETY: AVX2 (this function's contract).
+        let out = _mm256_adds_epu8(unsafe { pack_unorm8(src) }, dw);
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+        // SAFETY: an 8-word row; only the covered pixels are written.
+        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
+    }
+}
+
+/// The modulating blend (DST_COLOR, ZERO, FUNC_ADD for all channels: multi-pass light
+/// maps, shadows darkening what is drawn) into an RGBA8 buffer with all channels written, in
+/// integers: the source at 8-bit precision s times the destination d, divided by 255 and
+/// rounded to nearest. This is `blend_write`'s result exactly: its f32 s/255 * d/255 * 255
+/// is within 1e-4 of s d / 255, whose fraction k/255 is never within 0.0019 of a half, so
+/// both round to the same integer (`modulate_is_blend_write_exactly` checks all 65536 pairs).
+///
+/// # Safety
+/// The CPU supports AVX2 (callers check `use_avx2()`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn modulate_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    use std::arch::x86_64::*;
+    if v.width() - f.x0 < 8 {
+        return blend_write(ctx, f, v);
+    }
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let zero = _mm256_setzero_si256();
+    let half = _mm256_set1_epi16(128);
+    // round(x / 255) for x = s d <= 65025: t = x + 128, (t + t / 256) / 256.
+    let div255 = |x: __m256i| {
+        let t = _mm256_add_epi16(x, half);
+        _mm256_srli_epi16::<8>(_mm256_add_epi16(t, _mm256_srli_epi16::<8>(t)))
+    };
+    for j in 0..8 {
+        let rm = (f.mask >> (8 * j)) as u8;
+        if rm == 0 {
+            continue;
+        }
+        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+        let o = j * 8;
+        // SAFETY: f.rgba[c] has 64 floats, o + 8 <= 64; `row` has 8 words.
+        let (src, dw) = unsafe {
+            (
+                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o))),
+                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
+            )
+        };
+        // SAFETY: AVX2 (this function's contract).
+        let sw = unsafe { pack_unorm8(src) };
+        // Bytes widened to 16 bits within each 128-bit lane; packus undoes the same split.
+        let lo = div255(_mm256_mullo_epi16(_mm256_unpacklo_epi8(sw, zero), _mm256_unpacklo_epi8(dw, zero)));
+        let hi = div255(_mm256_mullo_epi16(_mm256_unpackhi_epi8(sw, zero), _mm256_unpackhi_epi8(dw, zero)));
+        let out = _mm256_packus_epi16(lo, hi);
+        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+        // SAFETY: an 8-word row; only the covered pixels are written.
+        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn modulate_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { modulate_rgba8_avx2_tf(ctx, f, v) }
+}
+
+/// Whether `b` is the modulating blend (DST_COLOR, ZERO, FUNC_ADD everywhere).
+pub fn is_modulate(b: &BlendState) -> bool {
+    b.src_rgb == GL_DST_COLOR
+        && b.src_a == GL_DST_COLOR
+        && b.dst_rgb == GL_ZERO
+        && b.dst_a == GL_ZERO
+        && b.eq_rgb == GL_FUNC_ADD
+        && b.eq_a == GL_FUNC_ADD
+}
+
+/// Eight RGBA colors as RGBA8 words: each channel `float_to_unorm(c, 255)` (clamped to
+/// [0, 1], NaN to 0, as max/min against constants give; rounded to even by cvtps2dq).
+///
+/// # Safety
+/// The CPU supports AVX2.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn pack_unorm8(c: [std::arch::x86_64::__m256; 4]) -> std::arch::x86_64::__m256i {
+    use std::arch::x86_64::*;
+    let (zero, one, s255) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0), _mm256_set1_ps(255.0));
+    let unorm = |c: __m256| _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(c, zero), one), s255));
+    _mm256_or_si256(
+        _mm256_or_si256(unorm(c[0]), _mm256_slli_epi32::<8>(unorm(c[1]))),
+        _mm256_or_si256(_mm256_slli_epi32::<16>(unorm(c[2])), _mm256_slli_epi32::<24>(unorm(c[3]))),
+    )
+}
+
+#[cfg(target_arch = "x86_64")]
+fn add_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { add_rgba8_avx2_tf(ctx, f, v) }
+}
+
+/// Whether `b` is the additive blend (ONE, ONE, FUNC_ADD everywhere).
+pub fn is_add(b: &BlendState) -> bool {
+    b.src_rgb == GL_ONE
+        && b.src_a == GL_ONE
+        && b.dst_rgb == GL_ONE
+        && b.dst_a == GL_ONE
+        && b.eq_rgb == GL_FUNC_ADD
+        && b.eq_a == GL_FUNC_ADD
+}
+
 /// Whether `b` is the "over" blend (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD everywhere).
 pub fn is_over(b: &BlendState) -> bool {
     b.src_rgb == GL_SRC_ALPHA
@@ -351,6 +489,12 @@ pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
     }
     #[cfg(target_arch = "x86_64")]
     if kind == ColorKind::Rgba8 && crate::base::cpu::use_avx2() {
+        if is_add(b) && mask == [true; 4] {
+            return add_rgba8_avx2;
+        }
+        if is_modulate(b) && mask == [true; 4] {
+            return modulate_rgba8_avx2;
+        }
         return blend_write_rgba8_avx2;
     }
     blend_write
@@ -458,6 +602,71 @@ mod tests {
             color: [0.0; 4],
         };
         same_bytes(over_rgba8_avx2, over_rgba8, &mut |_| (over, [true; 4]));
+    }
+
+    /// The integer additive stage writes blend_write's bytes.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn add_avx2_matches_scalar() {
+        if !crate::base::cpu::use_avx2() {
+            eprintln!("SKIPPED add_avx2_matches_scalar: no AVX2 on this CPU");
+            return;
+        }
+        let add = BlendState {
+            src_rgb: GL_ONE,
+            dst_rgb: GL_ONE,
+            src_a: GL_ONE,
+            dst_a: GL_ONE,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        assert!(is_add(&add));
+        same_bytes(add_rgba8_avx2, blend_write, &mut |_| (add, [true; 4]));
+    }
+
+    /// The modulating stage writes blend_write's bytes.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn modulate_avx2_matches_scalar() {
+        if !crate::base::cpu::use_avx2() {
+            eprintln!("SKIPPED modulate_avx2_matches_scalar: no AVX2 on this CPU");
+            return;
+        }
+        let m = BlendState {
+            src_rgb: GL_DST_COLOR,
+            dst_rgb: GL_ZERO,
+            src_a: GL_DST_COLOR,
+            dst_a: GL_ZERO,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        assert!(is_modulate(&m));
+        same_bytes(modulate_rgba8_avx2, blend_write, &mut |_| (m, [true; 4]));
+    }
+
+    /// The integer modulation equals the f32 blend of every pair of 8-bit source and
+    /// destination values.
+    #[test]
+    fn modulate_is_blend_write_exactly() {
+        let m = BlendState {
+            src_rgb: GL_DST_COLOR,
+            dst_rgb: GL_ZERO,
+            src_a: GL_DST_COLOR,
+            dst_a: GL_ZERO,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        };
+        for s in 0..=255u32 {
+            for d in 0..=255u32 {
+                let (sf, df) = ([s as f32 / 255.0; 4], [d as f32 / 255.0; 4]);
+                let want = quantize_u8(ColorKind::Rgba8, blend(&m, &sf, &df))[0] as u32;
+                let t = s * d + 128;
+                assert_eq!((t + (t >> 8)) >> 8, want, "{s} * {d}");
+            }
+        }
     }
 
     /// The general AVX2 blend writes blend_write's bytes for random factors (all 15),
