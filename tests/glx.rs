@@ -351,6 +351,35 @@ fn multisample_windows_resolve() {
     }
 }
 
+/// GLX_MESA_query_renderer (tests/glx/glx_query_renderer.c): value counts, the current
+/// form agreeing, versions and strings matching glGetString, False/NULL for bad screens,
+/// renderers, attributes and without a current context. The same program passes on Mesa's
+/// GLX (run when it is there), so the checks are Mesa's behaviour too.
+#[test]
+fn query_renderer_answers_as_mesa() {
+    let dir = out_dir("glx_query_renderer");
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let src = repo_root().join("tests/glx/glx_query_renderer.c");
+    let exe = dir.join("glx_query_renderer");
+    cc_softgl(std::slice::from_ref(&src), &exe, &["-lX11"]);
+    let check = |out: &str, ok: bool, who: &str| {
+        let checks = out.lines().filter(|l| l.starts_with("check ")).count();
+        let failed: Vec<&str> = out.lines().filter(|l| l.starts_with("check ") && l.contains(" FAIL")).collect();
+        assert!(ok && failed.is_empty() && out.contains("failures 0"), "{who}: {failed:?}\n{out}");
+        assert!(checks >= 12, "{who}: all checks ran ({checks})");
+    };
+    let (ok, out, err) = run(Command::new(&exe).env("DISPLAY", &x.display));
+    print!("{out}");
+    eprint!("{err}");
+    check(&out, ok, "softgl");
+    let mesa_exe = dir.join("glx_query_renderer_mesa");
+    if try_cc(&[src], &mesa_exe, &["-lGL", "-lX11"]) {
+        let (ok, out, _) = run(Command::new(&mesa_exe).env("DISPLAY", &x.display).env("LIBGL_ALWAYS_SOFTWARE", "1"));
+        println!("Mesa's GLX:\n{out}");
+        check(&out, ok, "Mesa");
+    }
+}
+
 /// glXUseXFont: the glyph lists light exactly the pixels XDrawString lights.
 #[test]
 fn use_x_font_matches_the_server() {

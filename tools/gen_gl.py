@@ -899,7 +899,8 @@ def listed_extensions(reg):
 
 # GLX_EXTENSIONS (glXQueryExtensionsString, glXGetClientString(GLX_EXTENSIONS)).
 GLX_EXTENSIONS = ["GLX_ARB_create_context", "GLX_ARB_create_context_profile",
-                  "GLX_ARB_get_proc_address", "GLX_ARB_multisample", "GLX_EXT_visual_info"]
+                  "GLX_ARB_get_proc_address", "GLX_ARB_multisample", "GLX_EXT_visual_info",
+                  "GLX_MESA_query_renderer"]
 GLX_FEATURES = ["GLX_VERSION_1_0", "GLX_VERSION_1_1", "GLX_VERSION_1_2", "GLX_VERSION_1_3",
                 "GLX_VERSION_1_4"]
 DEFAULT_GLX_REGISTRY = os.path.join(REPO, "..", "shared", "khronos", "glx.xml")

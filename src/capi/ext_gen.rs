@@ -14,7 +14,7 @@ use core::ffi::c_void;
 pub const EXTENSIONS: &[u8] = b"GL_ARB_multisample GL_EXT_abgr GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_logic_op GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_copy_texture GL_EXT_polygon_offset GL_EXT_subtexture GL_EXT_texture_object GL_EXT_vertex_array GL_EXT_compiled_vertex_array GL_EXT_texture3D GL_ARB_point_parameters GL_EXT_draw_range_elements GL_EXT_packed_pixels GL_EXT_point_parameters GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_SGIS_generate_mipmap GL_SGIS_texture_border_clamp GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod GL_ARB_framebuffer_sRGB GL_ARB_imaging GL_ARB_multitexture GL_EXT_framebuffer_sRGB GL_IBM_texture_mirrored_repeat GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_transpose_matrix GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_multi_draw_arrays GL_EXT_secondary_color GL_EXT_texture_env_add GL_EXT_texture_filter_anisotropic GL_EXT_texture_lod_bias GL_INGR_blend_func_separate GL_NV_blend_square GL_NV_light_max_exponent GL_NV_texgen_reflection GL_S3_s3tc GL_ARB_texture_border_clamp GL_ARB_texture_compression GL_EXT_framebuffer_object GL_EXT_texture_compression_s3tc GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_NV_texture_rectangle GL_ARB_depth_texture GL_ARB_occlusion_query GL_ARB_shadow GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat GL_ARB_window_pos GL_EXT_stencil_two_side GL_EXT_texture_cube_map GL_NV_point_sprite GL_APPLE_packed_pixels GL_EXT_shadow_funcs GL_EXT_stencil_wrap GL_ARB_point_sprite GL_ARB_texture_non_power_of_two GL_ARB_vertex_buffer_object GL_ATI_blend_equation_separate GL_EXT_blend_equation_separate GL_ARB_pixel_buffer_object GL_ARB_texture_rectangle GL_EXT_pixel_buffer_object GL_EXT_texture_compression_dxt1 GL_EXT_texture_rectangle GL_EXT_texture_sRGB GL_ARB_framebuffer_object GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_packed_depth_stencil GL_ATI_separate_stencil GL_ARB_copy_buffer GL_ARB_map_buffer_range GL_ARB_texture_swizzle GL_EXT_texture_swizzle GL_ANGLE_texture_compression_dxt3 GL_ANGLE_texture_compression_dxt5 GL_ARB_texture_filter_anisotropic \0";
 
 /// GLX_EXTENSIONS: the names separated by spaces, as Mesa's GLX.
-pub const GLX_EXTENSIONS: &[u8] = b"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_ARB_multisample GLX_EXT_visual_info\0";
+pub const GLX_EXTENSIONS: &[u8] = b"GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_ARB_multisample GLX_EXT_visual_info GLX_MESA_query_renderer\0";
 
 #[no_mangle]
 pub extern "C" fn glActiveTextureARB(texture: GLenum) {
@@ -905,7 +905,7 @@ pub(crate) struct Proc(pub *const ());
 unsafe impl Sync for Proc {}
 
 /// Every exported entry point, sorted by name (binary search).
-pub(crate) static PROCS: [(&str, Proc); 727] = [
+pub(crate) static PROCS: [(&str, Proc); 731] = [
     ("OSMesaColorClamp", Proc(super::OSMesaColorClamp as *const ())),
     ("OSMesaCreateContext", Proc(super::OSMesaCreateContext as *const ())),
     ("OSMesaCreateContextAttribs", Proc(super::OSMesaCreateContextAttribs as *const ())),
@@ -1623,9 +1623,13 @@ pub(crate) static PROCS: [(&str, Proc); 727] = [
     ("glXMakeContextCurrent", Proc(super::glXMakeContextCurrent as *const ())),
     ("glXMakeCurrent", Proc(super::glXMakeCurrent as *const ())),
     ("glXQueryContext", Proc(super::glXQueryContext as *const ())),
+    ("glXQueryCurrentRendererIntegerMESA", Proc(super::glXQueryCurrentRendererIntegerMESA as *const ())),
+    ("glXQueryCurrentRendererStringMESA", Proc(super::glXQueryCurrentRendererStringMESA as *const ())),
     ("glXQueryDrawable", Proc(super::glXQueryDrawable as *const ())),
     ("glXQueryExtension", Proc(super::glXQueryExtension as *const ())),
     ("glXQueryExtensionsString", Proc(super::glXQueryExtensionsString as *const ())),
+    ("glXQueryRendererIntegerMESA", Proc(super::glXQueryRendererIntegerMESA as *const ())),
+    ("glXQueryRendererStringMESA", Proc(super::glXQueryRendererStringMESA as *const ())),
     ("glXQueryServerString", Proc(super::glXQueryServerString as *const ())),
     ("glXQueryVersion", Proc(super::glXQueryVersion as *const ())),
     ("glXSelectEvent", Proc(super::glXSelectEvent as *const ())),

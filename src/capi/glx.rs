@@ -825,3 +825,84 @@ pub extern "C" fn glXUseXFont(font: Xid, first: c_int, count: c_int, list_base: 
         unsafe { crate::glx::xfont::use_x_font(dpy, font, first, count, list_base as u32) };
     })
 }
+
+// ---- GLX_MESA_query_renderer ----
+
+/// Write the values of renderer attribute `attribute` to `value`; False (nothing written)
+/// for an unknown attribute.
+unsafe fn renderer_integer(attribute: c_int, value: *mut c_uint) -> Bool {
+    match g::renderer::integer(attribute) {
+        Some(v) if !value.is_null() => {
+            // SAFETY: the caller provides room for the attribute's values (1 to 3; the
+            // extension's contract).
+            unsafe { std::ptr::copy_nonoverlapping(v.as_ptr(), value, v.len()) };
+            TRUE
+        }
+        _ => FALSE,
+    }
+}
+
+/// Whether renderer `renderer` of `screen` exists: renderer 0 of each screen.
+fn renderer_exists(dpy: *mut Display, screen: c_int, renderer: c_int) -> bool {
+    // SAFETY: ok() checked that Xlib is loaded and dpy is not null; XScreenCount reads it.
+    ok(dpy) && renderer == 0 && screen >= 0 && screen < unsafe { (xlib().expect("checked").screen_count)(dpy) }
+}
+
+/// # Safety
+/// `dpy` must be a live Xlib display; `value` must have room for the attribute's values.
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryRendererIntegerMESA(
+    dpy: *mut Display,
+    screen: c_int,
+    renderer: c_int,
+    attribute: c_int,
+    value: *mut c_uint,
+) -> Bool {
+    guard(FALSE, || {
+        if !renderer_exists(dpy, screen, renderer) {
+            return FALSE;
+        }
+        // SAFETY: forwarded caller contract.
+        unsafe { renderer_integer(attribute, value) }
+    })
+}
+
+/// # Safety
+/// `value` must have room for the attribute's values.
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryCurrentRendererIntegerMESA(attribute: c_int, value: *mut c_uint) -> Bool {
+    guard(FALSE, || {
+        if g::current().ctx.is_null() {
+            return FALSE;
+        }
+        // SAFETY: forwarded caller contract.
+        unsafe { renderer_integer(attribute, value) }
+    })
+}
+
+/// # Safety
+/// `dpy` must be a live Xlib display.
+#[no_mangle]
+pub unsafe extern "C" fn glXQueryRendererStringMESA(
+    dpy: *mut Display,
+    screen: c_int,
+    renderer: c_int,
+    attribute: c_int,
+) -> *const c_char {
+    guard(std::ptr::null(), || {
+        if !renderer_exists(dpy, screen, renderer) {
+            return std::ptr::null();
+        }
+        g::renderer::string(attribute).map_or(std::ptr::null(), CStr::as_ptr)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glXQueryCurrentRendererStringMESA(attribute: c_int) -> *const c_char {
+    guard(std::ptr::null(), || {
+        if g::current().ctx.is_null() {
+            return std::ptr::null();
+        }
+        g::renderer::string(attribute).map_or(std::ptr::null(), CStr::as_ptr)
+    })
+}

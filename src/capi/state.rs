@@ -237,8 +237,8 @@ pub extern "C" fn glGetError() -> GLenum {
     })
 }
 
-const VENDOR: &[u8] = b"softgl\0";
-const RENDERER: &[u8] = b"softgl software rasterizer\0";
+pub(crate) const VENDOR: &[u8] = b"softgl\0";
+pub(crate) const RENDERER: &[u8] = b"softgl software rasterizer\0";
 const VERSION: &[u8] = concat!("1.5 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 use super::ext_gen::EXTENSIONS;
 

@@ -22,6 +22,7 @@
 
 pub mod config;
 pub mod error;
+pub mod renderer;
 pub mod xfont;
 pub mod xlib;
 
