@@ -34,12 +34,20 @@ fn ceil_px(a: i64) -> i64 {
 }
 
 impl LineCov {
-    pub fn new(a: (i64, i64), b: (i64, i64), style: LineStyle) -> Option<LineCov> {
+    /// The line from `a` to `b` (1/256 pixel). `x_major`: the major axis as the caller
+    /// decided it (from the unsnapped coordinates, as llvmpipe decides it: a line whose
+    /// snapped ends are exactly diagonal may be y-major there), taken unless the snapped
+    /// line has no extent along that axis; None: decided here, x on ties.
+    pub fn new(a: (i64, i64), b: (i64, i64), style: LineStyle, x_major: Option<bool>) -> Option<LineCov> {
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
         if dx == 0 && dy == 0 {
             return None;
         }
-        let x_major = dx.abs() >= dy.abs();
+        let x_major = match x_major {
+            Some(true) if dx != 0 => true,
+            Some(false) if dy != 0 => false,
+            _ => dx.abs() >= dy.abs(),
+        };
         let sw = |p: (i64, i64)| if x_major { p } else { (p.1, p.0) };
         let (p0, p1) = (sw(a), sw(b));
         // Fragments along the major axis: pixel centres from the start (inclusive) to the
@@ -74,6 +82,11 @@ impl LineCov {
         };
         let clampi = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         Some(LineCov { p0, p1, x_major, m_start: clampi(s), m_end: clampi(e), reversed: p1.0 < p0.0, style })
+    }
+
+    /// Whether fragments run along x (one per column).
+    pub fn x_major(&self) -> bool {
+        self.x_major
     }
 
     /// Minor-axis pixel of the fragment at major-axis pixel `m`.
@@ -183,6 +196,7 @@ mod tests {
             (to_fixed(a.0), to_fixed(a.1)),
             (to_fixed(b.0), to_fixed(b.1)),
             LineStyle { width: 1, stipple: None },
+            None,
         )
         .unwrap();
         let mut v = Vec::new();
@@ -204,6 +218,21 @@ mod tests {
         assert_eq!(frags((0.5, 0.5), (0.5, 5.5)), (0..5).map(|y| (0, y)).collect::<Vec<_>>());
         assert_eq!(frags((0.5, 0.5), (5.5, 5.5)), (0..5).map(|k| (k, k)).collect::<Vec<_>>());
         assert_eq!(frags((0.5, 0.5), (5.5, 3.5)), vec![(0, 0), (1, 1), (2, 1), (3, 2), (4, 2)]);
+    }
+
+    /// An exactly diagonal snapped line takes the caller's major axis (its fragments are
+    /// the same either way; the axis decides which way a wide line's runs share their
+    /// attributes, `setup::line`); without extent along the requested axis the snapped
+    /// line decides.
+    #[test]
+    fn a_diagonal_line_takes_the_given_axis() {
+        let (a, b) = ((to_fixed(10.5), to_fixed(10.5)), (to_fixed(20.5), to_fixed(20.5)));
+        let style = LineStyle { width: 3, stipple: None };
+        for (asked, got) in [(Some(false), false), (Some(true), true), (None, true)] {
+            assert_eq!(LineCov::new(a, b, style, asked).unwrap().x_major(), got, "{asked:?}");
+        }
+        let l = LineCov::new((0, 0), (0, 512), LineStyle { width: 1, stipple: None }, Some(true)).unwrap();
+        assert!(!l.x_major());
     }
 
     #[test]

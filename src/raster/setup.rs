@@ -601,7 +601,13 @@ pub fn line(
     planes: &mut Vec<Plane>,
 ) -> Option<Prim> {
     let depth_max = depth.max;
-    let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf), style)?;
+    // The major axis from the unsnapped window coordinates in f32, as llvmpipe decides it
+    // (|dx| >= |dy|): cell outlines that are diagonal after snapping to 1/256 were y-major
+    // there, and the runs of a wide line's fragments and their attributes follow the axis
+    // (measured on the sweep's wide-line grid: 97.3% -> 98.5% of pixels equal to
+    // llvmpipe's; its width-1 lines came out the same either way).
+    let x_major = Some((v[1].x - v[0].x).abs() >= (v[1].y - v[0].y).abs());
+    let cov = LineCov::new((v[0].xf, v[0].yf), (v[1].xf, v[1].yf), style, x_major)?;
     let reference = cov.bbox().intersect(view);
     let bbox = cov.bbox().intersect(clip);
     if bbox.is_empty() {
@@ -615,7 +621,7 @@ pub fn line(
     let s = FIXED_ONE as f64;
     let dx = (v[1].xf - v[0].xf) as f64 / s;
     let dy = (v[1].yf - v[0].yf) as f64 / s;
-    let (tx, ty) = if dx.abs() >= dy.abs() { (1.0 / dx, 0.0) } else { (0.0, 1.0 / dy) };
+    let (tx, ty) = if cov.x_major() { (1.0 / dx, 0.0) } else { (0.0, 1.0 / dy) };
     let pb = PlaneBuilder {
         w1x: tx,
         w1y: ty,
