@@ -218,69 +218,86 @@ pub type Block = [[f32; 64]; 4];
 /// lanes the compiler vectorizes. Other units' texels (the TEXTUREn crossbar) are (0, 0, 0, 1),
 /// as for a unit that samples nothing.
 pub fn combine_block(env: &TexEnv, unit: usize, texel: &Block, prev: &mut Block) {
+    // Arguments are references into their source blocks wherever the operand leaves the
+    // value as it is; only the complemented ones (1 - x) are written out, and the constant
+    // and "no texture" blocks are filled only when a source names them (blocks are 1 KiB:
+    // measured, copying and filling them was a quarter of a COMBINE draw's time).
     let splat = |c: [f32; 4]| c.map(|v| [v; 64]);
-    let constant = splat(env.color);
-    let none = splat([0.0, 0.0, 0.0, 1.0]);
-    let mut rgb_args = [[[0f32; 64]; 3]; 3];
-    let mut alpha_args = [[0f32; 64]; 3];
-    {
-        // Sources by reference (blocks are 1 KiB: copying six per block cost a third of
-        // the stage).
-        let incoming: &Block = prev;
-        let src = |s: GLenum| -> &Block {
-            match s {
-                GL_TEXTURE => texel,
-                GL_CONSTANT => &constant,
-                GL_PRIMARY_COLOR | GL_PREVIOUS => incoming,
-                s if (GL_TEXTURE0..=GL_TEXTURE31).contains(&s) => {
-                    if (s - GL_TEXTURE0) as usize == unit {
-                        texel
-                    } else {
-                        &none
-                    }
+    let constant = std::cell::OnceCell::new();
+    let none = std::cell::OnceCell::new();
+    let mut rgb_rest = [[[0f32; 64]; 3]; 3];
+    let mut alpha_rest = [[0f32; 64]; 3];
+    let incoming: &Block = prev;
+    let src = |s: GLenum| -> &Block {
+        match s {
+            GL_TEXTURE => texel,
+            GL_CONSTANT => constant.get_or_init(|| splat(env.color)),
+            GL_PRIMARY_COLOR | GL_PREVIOUS => incoming,
+            s if (GL_TEXTURE0..=GL_TEXTURE31).contains(&s) => {
+                if (s - GL_TEXTURE0) as usize == unit {
+                    texel
+                } else {
+                    none.get_or_init(|| splat([0.0, 0.0, 0.0, 1.0]))
                 }
-                _ => incoming,
             }
-        };
+            _ => incoming,
+        }
+    };
+    {
+        // The complemented arguments (operand_rgb / operand_alpha matched once).
         for i in 0..3 {
-            // operand_rgb and operand_alpha with the operand matched once.
             let c = src(env.source_rgb[i]);
-            for (ch, out) in rgb_args[i].iter_mut().enumerate() {
+            for (ch, out) in rgb_rest[i].iter_mut().enumerate() {
                 match env.operand_rgb[i] {
                     GL_ONE_MINUS_SRC_COLOR => out.iter_mut().zip(&c[ch]).for_each(|(o, &x)| *o = 1.0 - x),
-                    GL_SRC_ALPHA => *out = c[3],
                     GL_ONE_MINUS_SRC_ALPHA => out.iter_mut().zip(&c[3]).for_each(|(o, &x)| *o = 1.0 - x),
-                    _ => *out = c[ch],
+                    _ => {}
                 }
             }
-            let c = src(env.source_alpha[i]);
             if env.operand_alpha[i] == GL_ONE_MINUS_SRC_ALPHA {
-                alpha_args[i].iter_mut().zip(&c[3]).for_each(|(o, &x)| *o = 1.0 - x);
-            } else {
-                alpha_args[i] = c[3];
+                let c = src(env.source_alpha[i]);
+                alpha_rest[i].iter_mut().zip(&c[3]).for_each(|(o, &x)| *o = 1.0 - x);
             }
         }
     }
-    let [a0, a1, a2] = &rgb_args;
-    let dot = matches!(env.combine_rgb, GL_DOT3_RGB | GL_DOT3_RGBA | GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT);
-    let scale = if matches!(env.combine_rgb, GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT) { 1.0 } else { env.rgb_scale };
     let mut rgb = [[0f32; 64]; 3];
-    if dot {
-        for k in 0..64 {
-            let d = 4.0 * (0..3).map(|i| (a0[i][k] - 0.5) * (a1[i][k] - 0.5)).sum::<f32>();
-            for c in rgb.iter_mut() {
-                c[k] = clamp01(d * scale);
+    let mut alpha = [[0f32; 64]; 1];
+    {
+        let rgb_arg = |i: usize| -> [&[f32; 64]; 3] {
+            let c = src(env.source_rgb[i]);
+            std::array::from_fn(|ch| match env.operand_rgb[i] {
+                GL_ONE_MINUS_SRC_COLOR | GL_ONE_MINUS_SRC_ALPHA => &rgb_rest[i][ch],
+                GL_SRC_ALPHA => &c[3],
+                _ => &c[ch],
+            })
+        };
+        let alpha_arg = |i: usize| -> [&[f32; 64]; 1] {
+            if env.operand_alpha[i] == GL_ONE_MINUS_SRC_ALPHA {
+                [&alpha_rest[i]]
+            } else {
+                [&src(env.source_alpha[i])[3]]
             }
+        };
+        let (a0, a1, a2) = (rgb_arg(0), rgb_arg(1), rgb_arg(2));
+        let dot = matches!(env.combine_rgb, GL_DOT3_RGB | GL_DOT3_RGBA | GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT);
+        let scale = if matches!(env.combine_rgb, GL_DOT3_RGB_EXT | GL_DOT3_RGBA_EXT) { 1.0 } else { env.rgb_scale };
+        if dot {
+            for k in 0..64 {
+                let d = 4.0 * (0..3).map(|i| (a0[i][k] - 0.5) * (a1[i][k] - 0.5)).sum::<f32>();
+                for c in rgb.iter_mut() {
+                    c[k] = clamp01(d * scale);
+                }
+            }
+        } else {
+            combine_lanes(env.combine_rgb, a0, a1, a2, scale, &mut rgb);
         }
-    } else {
-        combine_lanes(env.combine_rgb, a0, a1, a2, scale, &mut rgb);
+        if !matches!(env.combine_rgb, GL_DOT3_RGBA | GL_DOT3_RGBA_EXT) {
+            combine_lanes(env.combine_alpha, alpha_arg(0), alpha_arg(1), alpha_arg(2), env.alpha_scale, &mut alpha);
+        }
     }
     if matches!(env.combine_rgb, GL_DOT3_RGBA | GL_DOT3_RGBA_EXT) {
         prev[3] = rgb[0];
     } else {
-        let [b0, b1, b2] = &alpha_args;
-        let mut alpha = [[0f32; 64]; 1];
-        combine_lanes(env.combine_alpha, &[*b0], &[*b1], &[*b2], env.alpha_scale, &mut alpha);
         prev[3] = alpha[0];
     }
     prev[..3].copy_from_slice(&rgb);
@@ -291,17 +308,17 @@ pub fn combine_block(env: &TexEnv, unit: usize, texel: &Block, prev: &mut Block)
 #[inline(always)]
 fn combine_lanes<const N: usize>(
     func: GLenum,
-    a0: &[[f32; 64]; N],
-    a1: &[[f32; 64]; N],
-    a2: &[[f32; 64]; N],
+    a0: [&[f32; 64]; N],
+    a1: [&[f32; 64]; N],
+    a2: [&[f32; 64]; N],
     scale: f32,
     out: &mut [[f32; 64]; N],
 ) {
     #[inline(always)]
     fn lanes<const F: GLenum, const N: usize>(
-        a0: &[[f32; 64]; N],
-        a1: &[[f32; 64]; N],
-        a2: &[[f32; 64]; N],
+        a0: [&[f32; 64]; N],
+        a1: [&[f32; 64]; N],
+        a2: [&[f32; 64]; N],
         scale: f32,
         out: &mut [[f32; 64]; N],
     ) {
