@@ -268,6 +268,11 @@ fn compiled_vertex_array() {
 }
 
 #[test]
+fn phong() {
+    api_program("phong");
+}
+
+#[test]
 fn abgr() {
     api_program("abgr");
 }

@@ -827,11 +827,12 @@ GL_EXTENSIONS = [
     ("GL_ARB_framebuffer_sRGB", 1998, "EXT_framebuffer_sRGB's functionality under GL_FRAMEBUFFER_SRGB"),
     ("GL_EXT_framebuffer_sRGB", 1998, "encoded writes, linear blending into sRGB FBO images: fragment/srgb.rs"),
     ("GL_ARB_imaging", 1998, "color tables, convolution, color matrix, histogram, minmax: pixel/imaging.rs"),
+    ("GL_WIN_phong_shading", 1997, "glShadeModel(GL_PHONG_WIN): per-fragment lighting, fragment/phong.rs (not in Mesa)"),
 ]
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
 # but the string does not list them until they are complete.
-UNLISTED = set()
+UNLISTED = {"GL_WIN_phong_shading"}
 
 # Queries that gl.xml puts in a later core version but that Mesa answers once the extension
 # is present (and programs written against the extension ask): the extension's entry lists

@@ -5,4 +5,5 @@
 pub mod cpu;
 pub mod debug;
 pub mod geom;
+pub mod light;
 pub mod limits;

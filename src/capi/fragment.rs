@@ -259,7 +259,9 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
 }
 
 /// glHint: stored for every target. GL_FOG_HINT GL_FASTEST computes fog per vertex (other
-/// values per fragment); the other hints do not change rendering yet.
+/// values per fragment); GL_PHONG_HINT_WIN GL_FASTEST approximates Phong shading's
+/// normalizations and powers (`base::light::Fast`); the other hints do not change rendering
+/// yet.
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     with_ctx_list_outside(move |c| {

@@ -220,7 +220,8 @@ pub extern "C" fn glFrontFace(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
-        GL_FLAT | GL_SMOOTH => *c.shade_model_mut() = mode,
+        // GL_WIN_phong_shading: GL_PHONG_WIN lights per fragment (fragment/phong.rs).
+        GL_FLAT | GL_SMOOTH | GL_PHONG_WIN => *c.shade_model_mut() = mode,
         _ => c.set_error(GL_INVALID_ENUM),
     })
 }

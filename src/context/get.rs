@@ -188,7 +188,8 @@ impl Context {
             | GL_POLYGON_SMOOTH_HINT
             | GL_FOG_HINT
             | GL_TEXTURE_COMPRESSION_HINT
-            | GL_GENERATE_MIPMAP_HINT => return one(st.hints[super::hint_index(pname).expect("hint target")] as i64),
+            | GL_GENERATE_MIPMAP_HINT
+            | GL_PHONG_HINT_WIN => return one(st.hints[super::hint_index(pname).expect("hint target")] as i64),
             GL_MAX_LIGHTS => return one(crate::vertex::lighting::state::MAX_LIGHTS as i64),
             GL_LIGHT_MODEL_AMBIENT => Norm(st.lighting.model_ambient.iter().map(|&v| v as f64).collect()),
             GL_LIGHT_MODEL_LOCAL_VIEWER => Bool(vec![st.lighting.local_viewer]),

@@ -196,7 +196,7 @@ pub struct State {
     pub pixel: crate::pixel::transfer::PixelState,
     pub read_buffer: GLenum,
     /// GL_HINT_BIT: glHint values, by target (see `attrib::hint_index`).
-    pub hints: [GLenum; 7],
+    pub hints: [GLenum; 8],
     /// GL_SCISSOR_BIT.
     pub scissor: [i32; 4],
     /// GL_ACCUM_BUFFER_BIT.
@@ -285,7 +285,7 @@ impl Default for State {
             transform: TransformAttrib { matrix_mode: GL_MODELVIEW, clip_planes: [[0.0; 4]; 6] },
             pixel: Default::default(),
             read_buffer: GL_FRONT,
-            hints: [super::initial_hint(); 7],
+            hints: [super::initial_hint(); 8],
             scissor: [0; 4],
             clear_accum: [0.0; 4],
             list_base: 0,

@@ -72,7 +72,8 @@ pub fn gen_names(
 
 /// The initial value of every glHint target: GL_DONT_CARE (table 6.32), unless the
 /// environment variable SOFTGL_DEFAULT_HINT is `fastest` or `nicest`, a speed-against-error
-/// knob for programs that never call glHint (only GL_FOG_HINT changes rendering).
+/// knob for programs that never call glHint (only GL_FOG_HINT and GL_PHONG_HINT_WIN change
+/// rendering).
 fn initial_hint() -> GLenum {
     static HINT: std::sync::OnceLock<GLenum> = std::sync::OnceLock::new();
     *HINT.get_or_init(|| match std::env::var("SOFTGL_DEFAULT_HINT").as_deref() {
@@ -111,6 +112,7 @@ pub fn hint_index(target: GLenum) -> Option<usize> {
         GL_FOG_HINT => 4,
         GL_TEXTURE_COMPRESSION_HINT => 5,
         GL_GENERATE_MIPMAP_HINT => 6,
+        GL_PHONG_HINT_WIN => 7,
         _ => return None,
     })
 }
@@ -502,6 +504,7 @@ impl Context {
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
             color_sum: self.color_sum(),
+            phong: self.phong_state(),
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
             smooth: (on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH))
@@ -517,6 +520,37 @@ impl Context {
             texture: self.texture_units(),
             occlusion: self.queries.active.as_ref().map(|(_, c)| c.clone()),
         }
+    }
+
+    /// GL_WIN_phong_shading: with glShadeModel(GL_PHONG_WIN) and lighting on, what the
+    /// fragment stage lights with (with lighting off GL_PHONG_WIN shades as GL_SMOOTH, as
+    /// the extension says). The materials are those the vertex stage would light this draw
+    /// with (`draw_lighting`: color material's kept parameters resolved), which are not in
+    /// the snapshot's groups: `draw_vertices` compares them with the current snapshot's.
+    fn phong_state(&self) -> Option<std::sync::Arc<crate::fragment::phong::PhongState>> {
+        let st = self.state.get();
+        if st.shade_model != GL_PHONG_WIN || !st.caps.get(GL_LIGHTING) {
+            return None;
+        }
+        let (lighting, color_material) = self.draw_lighting(self.material_track.varying);
+        let lights: Vec<_> = (0..crate::vertex::lighting::state::MAX_LIGHTS)
+            .filter(|&i| st.caps.get(GL_LIGHT0 + i as GLenum))
+            .map(|i| crate::vertex::lighting::pre_light(&lighting.lights[i]))
+            .collect();
+        let position = crate::fragment::phong::PhongState::needs_position(&lights, lighting.local_viewer);
+        Some(std::sync::Arc::new(crate::fragment::phong::PhongState {
+            lights,
+            material: lighting.material,
+            model: crate::base::light::Model {
+                ambient: lighting.model_ambient,
+                local_viewer: lighting.local_viewer,
+                separate: lighting.color_control == GL_SEPARATE_SPECULAR_COLOR,
+            },
+            two_side: lighting.two_side,
+            track: if color_material { [lighting.tracked(0), lighting.tracked(1)] } else { [0, 0] },
+            fast: st.hints[7] == GL_FASTEST,
+            position,
+        }))
     }
 
     /// 3.9: the secondary color is added with separate specular lighting, or with
@@ -916,6 +950,19 @@ impl Context {
             self.batch.clear();
             return self.no_framebuffer(false);
         };
+        // Phong shading's lights and materials are in the snapshot, but the materials are
+        // not in its groups (they change between vertices): a snapshot made with others is
+        // replaced. Shade model, lighting and hints are in the groups, so outside Phong
+        // shading this is one comparison of None with None.
+        let phong = self.phong_state();
+        if self
+            .renderer
+            .as_ref()
+            .and_then(|r| r.current_state())
+            .is_some_and(|s| s.phong.as_deref() != phong.as_deref())
+        {
+            self.invalidate();
+        }
         // The fragment parameters only when the snapshot must be made (every glEnd of many
         // small blocks had built and copied them); what the vertex stage needs of them
         // (the sampled units, the color sum) comes straight from the state.
@@ -942,7 +989,7 @@ impl Context {
             tex_units[k] = Some((t.unit, *self.texture[t.unit].top(), self.texgen_params(t.unit)));
         }
         let secondary = self.color_sum() && !self.state.get().caps.get(GL_LIGHTING);
-        let two_sided_stencil = self.stencil_back_state().is_some();
+        let mark_back = self.stencil_back_state().is_some() || phong.as_ref().is_some_and(|p| p.two_side);
         let r = self.renderer.as_mut().expect("checked above");
         let state = r.state_index(|fb| DrawState::new(fp.as_ref().expect("made when there is no snapshot"), fb));
         let params = VertexParams {
@@ -1027,7 +1074,7 @@ impl Context {
             flat: self.state.get().shade_model == GL_FLAT,
             split: self.quad_split(),
             state,
-            two_sided_stencil,
+            mark_back,
         };
         let caps = self.state.get().caps;
         let light = caps.get(GL_LIGHTING).then(|| {
@@ -1042,6 +1089,7 @@ impl Context {
                 color_material,
             );
             l.material_runs = material_runs;
+            l.phong = phong.as_ref().map(|p| p.position);
             l
         });
         let caps = self.captures();
@@ -1275,7 +1323,7 @@ group_accessors! {
     /// GL_PIXEL_MODE_BIT.
     read_buffer_mut => read_buffer: GLenum, PIXEL_MODE;
     /// GL_HINT_BIT.
-    hints_mut => hints: [GLenum; 7], HINT;
+    hints_mut => hints: [GLenum; 8], HINT;
     /// GL_SCISSOR_BIT.
     scissor_mut => scissor: [i32; 4], SCISSOR;
     /// GL_ACCUM_BUFFER_BIT.

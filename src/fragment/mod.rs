@@ -15,6 +15,7 @@ pub mod fog;
 pub mod fused;
 pub mod logic_op;
 pub mod multisample;
+pub mod phong;
 pub mod pixels;
 pub mod shade;
 pub mod srgb;
@@ -37,6 +38,9 @@ pub struct Frags {
     /// Coverage of antialiased points, lines and polygons (fraction of each pixel), applied
     /// to alpha.
     pub coverage: [f32; 64],
+    /// The secondary colors Phong shading computes per fragment (separate specular), for its
+    /// color sum ([`phong`]); unused otherwise.
+    pub secondary: [[f32; 64]; 3],
     /// In a multisample framebuffer, the pixels whose sample s is covered, as `mask` (which
     /// has every pixel with one), for the multisample stages (`multisample::run`).
     pub samples: [u64; multisample::MAX_SAMPLES],
@@ -50,6 +54,7 @@ impl Frags {
             mask: 0,
             rgba: [[0.0; 64]; 4],
             coverage: [1.0; 64],
+            secondary: [[0.0; 64]; 3],
             samples: [0; multisample::MAX_SAMPLES],
         }
     }
@@ -90,6 +95,10 @@ pub struct DrawState {
     pub tex_var: usize,
     /// The sampled textures in unit order (coordinates at tex_var + 4k).
     pub texture: Vec<texture::TextureUnitState>,
+    /// GL_PHONG_WIN shading's lighting ([`phong`]), and the index of its first varying (the
+    /// eye normal, after the fog varying).
+    pub phong: Option<std::sync::Arc<phong::PhongState>>,
+    pub phong_var: usize,
     /// Float buffers clamp blended colors (OSMesaColorClamp).
     pub clamp_float: bool,
     /// Polygon stipple applied to triangle coverage (3.5.2), at rasterization.
@@ -126,8 +135,11 @@ pub struct FragmentParams {
     pub blend: Option<blend::BlendState>,
     pub logic_op: Option<GLenum>,
     pub fog: Option<fog::FogState>,
-    /// A secondary color varying is present (separate specular lighting) and is added.
+    /// A secondary color varying is present (separate specular lighting) and is added
+    /// (with `phong`, the stage's own secondary color is added instead).
     pub color_sum: bool,
+    /// glShadeModel(GL_PHONG_WIN) with lighting on: lighting per fragment ([`phong`]).
+    pub phong: Option<std::sync::Arc<phong::PhongState>>,
     /// GL_POLYGON_STIPPLE pattern (filled polygons only).
     pub polygon_stipple: Option<[u32; 32]>,
     /// Antialiased points, lines or polygons may be drawn: their coverage multiplies alpha
@@ -163,6 +175,7 @@ impl FragmentParams {
             logic_op: None,
             fog: None,
             color_sum: false,
+            phong: None,
             polygon_stipple: None,
             smooth: false,
             clamp_float: false,
@@ -183,6 +196,8 @@ impl DrawState {
     /// it has no stage either.
     pub fn new(p: &FragmentParams, fb: &Framebuffer) -> DrawState {
         let tex_vars = 4 * p.texture.len();
+        // Phong shading computes the secondary color per fragment: no varying.
+        let color_sum = p.color_sum && p.phong.is_none();
         let mut stages: Vec<Stage> = Vec::new();
         // 4.1.5/4.1.6: without a depth buffer the depth test always passes; without a stencil
         // buffer the stencil test does.
@@ -201,12 +216,15 @@ impl DrawState {
             }
         };
         let color = |stages: &mut Vec<Stage>| {
-            stages.push(shade::choose());
+            stages.push(p.phong.as_deref().map_or_else(shade::choose, phong::choose));
             if !p.texture.is_empty() {
                 stages.push(texture::choose(&p.texture));
             }
-            if p.color_sum {
+            if color_sum {
                 stages.push(color_sum::choose());
+            }
+            if p.phong.as_ref().is_some_and(|ph| ph.model.separate) {
+                stages.push(phong::color_sum());
             }
             if p.smooth {
                 stages.push(coverage_stage);
@@ -251,10 +269,12 @@ impl DrawState {
                 blend: p.blend,
                 logic_op: p.logic_op,
                 fog: p.fog,
-                fog_var: if p.color_sum { 8 } else { 4 } + tex_vars,
+                fog_var: if color_sum { 8 } else { 4 } + tex_vars,
                 secondary_var: 4,
-                tex_var: if p.color_sum { 8 } else { 4 },
+                tex_var: if color_sum { 8 } else { 4 },
                 texture: p.texture.clone(),
+                phong: p.phong.clone(),
+                phong_var: phong_var(p),
                 clamp_float: p.clamp_float,
                 polygon_stipple: p.polygon_stipple,
                 stages,
@@ -290,7 +310,8 @@ impl DrawState {
             && p.color_mask == [true; 4]
             && p.logic_op.is_none()
             && p.texture.is_empty()
-            && !p.color_sum
+            && !color_sum
+            && p.phong.is_none()
             && !p.smooth
             && p.fog.map_or(true, |f| !f.per_vertex && f.params.mode == GL_LINEAR))
         .then_some(())
@@ -318,10 +339,12 @@ impl DrawState {
             blend: p.blend,
             logic_op: p.logic_op,
             fog: p.fog,
-            fog_var: if p.color_sum { 8 } else { 4 } + tex_vars,
+            fog_var: if color_sum { 8 } else { 4 } + tex_vars,
             secondary_var: 4,
-            tex_var: if p.color_sum { 8 } else { 4 },
+            tex_var: if color_sum { 8 } else { 4 },
             texture: p.texture.clone(),
+            phong: p.phong.clone(),
+            phong_var: phong_var(p),
             clamp_float: p.clamp_float,
             polygon_stipple: p.polygon_stipple,
             stages,
@@ -330,6 +353,12 @@ impl DrawState {
             ms: None,
         }
     }
+}
+
+/// The index of the first Phong varying: after the colors (primary, and secondary with a
+/// color sum), the texture coordinates and the fog varying, as the vertex stage lays them out.
+fn phong_var(p: &FragmentParams) -> usize {
+    (if p.color_sum && p.phong.is_none() { 8 } else { 4 }) + 4 * p.texture.len() + p.fog.is_some() as usize
 }
 
 /// The stage that stores colors (blending, a logic op, or a plain write, 4.1.8-4.1.10), once

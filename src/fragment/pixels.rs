@@ -198,6 +198,8 @@ pub fn pixel_draw_state(p: &FragmentParams, fb: &Framebuffer, img: Option<std::s
     let mut p = p.clone();
     p.polygon_stipple = None;
     p.smooth = false;
+    // The raster position was lit per vertex: no Phong stage.
+    p.phong = None;
     let mut ds = DrawState::new(&p, fb);
     ds.fused = None;
     // Every sample of a pixel rectangle's pixels is covered: in a multisample framebuffer

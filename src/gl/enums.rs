@@ -876,6 +876,10 @@ pub const GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: GLenum = 0x81a9;
 // GL_EXT_point_parameters
 pub const GL_DISTANCE_ATTENUATION_EXT: GLenum = 0x8129;
 
+// GL_WIN_phong_shading
+pub const GL_PHONG_WIN: GLenum = 0x80ea;
+pub const GL_PHONG_HINT_WIN: GLenum = 0x80eb;
+
 // GL_ARB_framebuffer_sRGB
 pub const GL_FRAMEBUFFER_SRGB: GLenum = 0x8db9;
 

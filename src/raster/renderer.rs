@@ -280,6 +280,12 @@ impl Renderer {
         i
     }
 
+    /// The current snapshot, if any (the one `state_index` returns without calling `make`).
+    pub fn current_state(&self) -> Option<&DrawState> {
+        let f = &self.rec.frame;
+        self.current_state.and_then(|i| f.states.get(i.wrapping_sub(f.state_base) as usize)).map(|s| &**s)
+    }
+
     /// Whether new primitives have a snapshot (`state_index` will not call its `make`).
     pub fn has_current_state(&self) -> bool {
         self.current_state.is_some()

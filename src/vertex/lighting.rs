@@ -12,43 +12,27 @@ use crate::gl::*;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use state::{Light, LightingState, Material};
 
-/// An enabled light with what does not depend on the vertex computed once per draw.
-#[derive(Clone, Copy, Debug)]
-pub struct PreLight {
-    /// Dehomogenized eye position (positional lights) or unit direction (directional).
-    pos: Vec3,
-    positional: bool,
-    /// Half vector of a directional light with an infinite viewer.
-    half_inf: Vec3,
-    spot: bool,
-    spot_dir: Vec3,
-    cos_cutoff: f32,
-    spot_exponent: f32,
-    attenuation: [f32; 3],
-    ambient: Vec3,
-    diffuse: Vec3,
-    specular: Vec3,
-}
+use crate::base::light::whole_exponent;
+pub use crate::base::light::{spec_pow, PreLight};
 
-impl PreLight {
-    fn new(l: &Light) -> PreLight {
-        let p = Vec4::from_array(l.position);
-        let positional = p.w != 0.0;
-        let pos = if positional { p.truncate() / p.w } else { p.truncate().normalize_or_zero() };
-        let rgb = |a: [f32; 4]| Vec3::new(a[0], a[1], a[2]);
-        PreLight {
-            pos,
-            positional,
-            half_inf: (pos + Vec3::Z).normalize_or_zero(),
-            spot: l.spot_cutoff != 180.0,
-            spot_dir: Vec3::from_array(l.spot_direction).normalize_or_zero(),
-            cos_cutoff: l.spot_cutoff.to_radians().cos(),
-            spot_exponent: l.spot_exponent,
-            attenuation: l.attenuation,
-            ambient: rgb(l.ambient),
-            diffuse: rgb(l.diffuse),
-            specular: rgb(l.specular),
-        }
+/// An enabled light with what does not depend on the vertex computed once per draw.
+pub fn pre_light(l: &Light) -> PreLight {
+    let p = Vec4::from_array(l.position);
+    let positional = p.w != 0.0;
+    let pos = if positional { p.truncate() / p.w } else { p.truncate().normalize_or_zero() };
+    let rgb = |a: [f32; 4]| Vec3::new(a[0], a[1], a[2]);
+    PreLight {
+        pos,
+        positional,
+        half_inf: (pos + Vec3::Z).normalize_or_zero(),
+        spot: l.spot_cutoff != 180.0,
+        spot_dir: Vec3::from_array(l.spot_direction).normalize_or_zero(),
+        cos_cutoff: l.spot_cutoff.to_radians().cos(),
+        spot_exponent: l.spot_exponent,
+        attenuation: l.attenuation,
+        ambient: rgb(l.ambient),
+        diffuse: rgb(l.diffuse),
+        specular: rgb(l.specular),
     }
 }
 
@@ -68,6 +52,9 @@ pub struct LightingParams {
     /// (end, front and back) covers the vertices from the previous run's end up to `end`;
     /// the vertices after the last run use `state.material`. Empty in the common case.
     pub material_runs: Vec<(usize, [Material; 2])>,
+    /// GL_PHONG_WIN shading: the vertex stage passes eye normals (and eye positions when
+    /// this is true) to `fragment::phong` instead of lighting.
+    pub phong: Option<bool>,
 }
 
 impl LightingParams {
@@ -98,7 +85,7 @@ impl LightingParams {
         } else {
             1.0
         };
-        let lights = (0..8).filter(|&i| enabled[i]).map(|i| PreLight::new(&state.lights[i])).collect();
+        let lights = (0..8).filter(|&i| enabled[i]).map(|i| pre_light(&state.lights[i])).collect();
         LightingParams {
             lights,
             state: state.clone(),
@@ -108,6 +95,7 @@ impl LightingParams {
             color_material,
             modelview: *modelview,
             material_runs: Vec::new(),
+            phong: None,
         }
     }
 
@@ -156,7 +144,7 @@ impl LightingParams {
 
     /// The eye position (dehomogenized) and eye normal of a vertex.
     #[inline(always)]
-    fn eye_normal(&self, obj: [f32; 4], normal: [f32; 3]) -> (Vec3, Vec3) {
+    pub(crate) fn eye_normal(&self, obj: [f32; 4], normal: [f32; 3]) -> (Vec3, Vec3) {
         let eye = self.modelview * Vec4::from_array(obj);
         let v = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
         let mut n = self.normal_matrix * Vec3::from_array(normal) * self.rescale;
@@ -333,105 +321,17 @@ impl LightingParams {
         if self.color_material {
             self.state.color_material(&mut m, face, color);
         }
-        let v4 = |a: [f32; 4]| Vec3::new(a[0], a[1], a[2]);
-        let mut prim = v4(m.emission) + v4(m.ambient) * v4(self.state.model_ambient);
-        let mut spec_sum = Vec3::ZERO;
-        let eye_dir = if self.state.local_viewer { (-v).normalize_or_zero() } else { Vec3::Z };
-        let (ma, md, ms) = (v4(m.ambient), v4(m.diffuse), v4(m.specular));
-        for l in &self.lights {
-            let (vp, att) = if l.positional {
-                let d = l.pos - v;
-                let dist = d.length();
-                let k = l.attenuation;
-                let vp = if dist > 0.0 { d * (1.0 / dist) } else { Vec3::ZERO };
-                (vp, 1.0 / (k[0] + k[1] * dist + k[2] * dist * dist))
-            } else {
-                (l.pos, 1.0)
-            };
-            let spot = if !l.spot {
-                1.0
-            } else {
-                let c = (-vp).dot(l.spot_dir);
-                if c >= l.cos_cutoff {
-                    // 2.1.1: 0^0 = 1.
-                    if l.spot_exponent == 0.0 {
-                        1.0
-                    } else {
-                        c.max(0.0).powf(l.spot_exponent)
-                    }
-                } else {
-                    0.0
-                }
-            };
-            let k = att * spot;
-            if k == 0.0 {
-                continue;
-            }
-            let ndl = n.dot(vp);
-            let mut term = ma * l.ambient + md * l.diffuse * ndl.max(0.0);
-            if ndl > 0.0 {
-                let h = if !l.positional && !self.state.local_viewer {
-                    l.half_inf
-                } else {
-                    (vp + eye_dir).normalize_or_zero()
-                };
-                let ndh = n.dot(h).max(0.0);
-                let f = spec_pow(ndh, m.shininess);
-                let sp = ms * l.specular * f;
-                if self.state.color_control == GL_SEPARATE_SPECULAR_COLOR {
-                    spec_sum += sp * k;
-                } else {
-                    term += sp;
-                }
-            }
-            prim += term * k;
-        }
-        // 2.14.6: both colors are clamped to [0, 1]; the secondary one is added per fragment
-        // by the color-sum stage (3.9).
-        let clamp = |x: f32| x.max(0.0).min(1.0);
-        let c = prim.to_array().map(clamp);
-        let s = spec_sum.to_array().map(clamp);
-        [c[0], c[1], c[2], clamp(m.diffuse[3]), s[0], s[1], s[2], 0.0]
+        crate::base::light::eval::<crate::base::light::Exact>(&self.lights, &m, &self.model(), v, n)
     }
-}
 
-/// The specular factor `x^s` for `x = max(n . h, 0)` and the material shininess `s`
-/// (2.14.1; 0^0 = 1). For a whole `s` up to 128 (GL's range; shininess is usually whole) it
-/// is computed by square-and-multiply in f64 and rounded once to f32: at most 14 f64
-/// products, each off by at most 2^-53 relatively, so the result is within 0.5 ulp of f32
-/// plus 2e-15 relatively of the exact power, never worse than libm's `powf` (glibc: within
-/// 0.82 ulp), and it vectorizes (`pow_int_lanes`). Other exponents use `powf`.
-#[inline]
-pub fn spec_pow(x: f32, s: f32) -> f32 {
-    if s == 0.0 {
-        return 1.0;
-    }
-    match whole_exponent(s) {
-        Some(e) => pow_int(x as f64, e) as f32,
-        None => x.powf(s),
-    }
-}
-
-/// `s` as a whole exponent in 1..=128, if it is one.
-#[inline]
-fn whole_exponent(s: f32) -> Option<u32> {
-    ((1.0..=128.0).contains(&s) && s.fract() == 0.0).then_some(s as u32)
-}
-
-/// x^e by square-and-multiply (the low bit first), in f64.
-#[inline(always)]
-fn pow_int(mut x: f64, mut e: u32) -> f64 {
-    let mut acc = 1.0f64;
-    while e > 0 {
-        if e & 1 != 0 {
-            acc *= x;
-        }
-        e >>= 1;
-        if e > 0 {
-            x *= x;
+    /// The light model's values the lighting equation reads.
+    pub fn model(&self) -> crate::base::light::Model {
+        crate::base::light::Model {
+            ambient: self.state.model_ambient,
+            local_viewer: self.state.local_viewer,
+            separate: self.separate_specular(),
         }
     }
-    acc
 }
 
 /// [`pow_int`] over eight lanes (the same products in the same order), rounded to f32.

@@ -24,7 +24,10 @@ use glam::{Mat4, Vec4};
 /// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting or GL_COLOR_SUM), four texture
 /// coordinates per sampled unit, then the fog varying when fog is on: at most 8 + 4 * 4 + 1
 /// = 25. Flat shading applies to the colors only.
-pub const MAX_VAR: usize = 8 + 4 * crate::base::limits::MAX_UNITS + 1;
+pub const MAX_VAR: usize = 8 + 4 * crate::base::limits::MAX_UNITS + 1 + PHONG_VARS;
+
+/// The most varyings GL_PHONG_WIN shading adds: the eye normal and the eye position.
+pub const PHONG_VARS: usize = 6;
 
 /// Vertices of the current glBegin/glEnd, with the attributes current at each glVertex.
 #[derive(Default)]
@@ -161,9 +164,10 @@ pub struct VertexParams {
     /// Index of the fragment-state snapshot.
     pub state: u32,
     /// Back-facing polygons have stencil state of their own (the snapshot's
-    /// `stencil_back`): their primitives are marked ([`Recorder::mark_back`]), and filled
-    /// triangles take the general path, which knows the facing.
-    pub two_sided_stencil: bool,
+    /// `stencil_back`), or GL_PHONG_WIN shading lights back faces with the back material
+    /// (two-sided lighting): their primitives are marked ([`Recorder::mark_back`]), and
+    /// filled triangles take the general path, which knows the facing.
+    pub mark_back: bool,
 }
 
 /// What the fog varying carries (3.10).
@@ -254,11 +258,17 @@ pub fn draw(
     // Polygons drawn as edges or points are clipped at the view volume (see `clip`).
     let outlines = p.polygon_mode != [GL_FILL, GL_FILL] && mode >= GL_TRIANGLES;
     let mut planes = if outlines { ClipPlanes::view_volume() } else { ClipPlanes::new(p.sx, p.ox, p.sy, p.oy) };
+    // GL_PHONG_WIN (`LightingParams::phong`): the vertex is not lit; its varyings are its
+    // color (for color material), then after the texture coordinates and fog its eye normal
+    // and, when the lighting reads it, its eye position, all interpolated for
+    // `fragment::phong`. One color set serves both faces (the fragment stage knows the face).
+    let phong = light.and_then(|l| l.phong);
     // Color varyings: primary, plus secondary with separate specular.
-    let ncol = if light.is_some_and(|l| l.separate_specular()) || p.secondary { 8 } else { 4 };
+    let ncol = if phong.is_none() && light.is_some_and(|l| l.separate_specular()) || p.secondary { 8 } else { 4 };
     let ntex = 4 * p.tex_units.iter().flatten().count();
-    let nvar = ncol + ntex + p.fog.is_some() as usize;
-    let two_side = light.is_some_and(|l| l.state.two_side);
+    let nphong = phong.map_or(0, |pos| 3 + 3 * pos as usize);
+    let nvar = ncol + ntex + p.fog.is_some() as usize + nphong;
+    let two_side = phong.is_none() && light.is_some_and(|l| l.state.two_side);
     // User clip-plane distances go last, after the back colors.
     let nuser = p.user_planes.iter().flatten().count();
     // Points of polygon mode GL_POINT need the eye position of every polygon vertex for the
@@ -283,6 +293,21 @@ pub fn draw(
     s.var.clear();
     s.var.resize(n * stride, 0.0);
     match light {
+        Some(l) if phong.is_some() => {
+            let off = nvar - nphong;
+            for (i, rec) in s.var.chunks_exact_mut(stride).enumerate() {
+                if l.color_material {
+                    // 2.14.6's clamp, as the color of an unlit vertex.
+                    let c = batch.color.get(i).copied().unwrap_or([1.0; 4]);
+                    rec[..4].copy_from_slice(&c.map(|c| c.max(0.0).min(1.0)));
+                }
+                let (v, n) = l.eye_normal(batch.pos[i], batch.normal.get(i).copied().unwrap_or([0.0, 0.0, 1.0]));
+                rec[off..off + 3].copy_from_slice(&n.to_array());
+                if nphong == 6 {
+                    rec[off + 3..off + 6].copy_from_slice(&v.to_array());
+                }
+            }
+        }
         Some(l) => {
             let var = &mut s.var;
             l.light_batch(batch.pos, batch.normal, batch.color, two_side, &mut |i, front, back| {
@@ -373,7 +398,7 @@ pub fn draw(
     let mut stipple_counter = 0u32;
     // Filled triangles without polygon offset, back colors or polygon-mode points.
     let simple_fill = !two_side
-        && !p.two_sided_stencil
+        && !p.mark_back
         && p.polygon_mode == [GL_FILL, GL_FILL]
         && !p.smooth_polygon
         && (p.offset.is_none() || !p.offset_enable[0])
@@ -754,8 +779,8 @@ fn polygon(
     r: &mut Recorder,
 ) {
     // EXT_stencil_two_side: whatever a back-facing polygon is drawn as (filled, edges or
-    // vertices) is back-facing for the stencil test.
-    let mark = (!front && p.two_sided_stencil).then(|| r.prim_count());
+    // vertices) is back-facing for the stencil test (and for two-sided Phong lighting).
+    let mark = (!front && p.mark_back).then(|| r.prim_count());
     polygon_body(verts, boundary, eyes, front, flat, lay, p, dmax, stipple_counter, r);
     if let Some(from) = mark {
         r.mark_back(from);

@@ -38,27 +38,7 @@ impl Light {
     }
 }
 
-/// A material (front or back).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Material {
-    pub ambient: [f32; 4],
-    pub diffuse: [f32; 4],
-    pub specular: [f32; 4],
-    pub emission: [f32; 4],
-    pub shininess: f32,
-}
-
-impl Default for Material {
-    fn default() -> Self {
-        Material {
-            ambient: [0.2, 0.2, 0.2, 1.0],
-            diffuse: [0.8, 0.8, 0.8, 1.0],
-            specular: [0.0, 0.0, 0.0, 1.0],
-            emission: [0.0, 0.0, 0.0, 1.0],
-            shininess: 0.0,
-        }
-    }
-}
+pub use crate::base::light::Material;
 
 /// Lighting state besides the enables.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,11 +69,7 @@ impl Default for LightingState {
     }
 }
 
-/// Material parameters as bits (`LightingState::tracked`, `MaterialTrack`).
-pub const MAT_AMBIENT: u8 = 1;
-pub const MAT_DIFFUSE: u8 = 2;
-pub const MAT_SPECULAR: u8 = 4;
-pub const MAT_EMISSION: u8 = 8;
+pub use crate::base::light::{MAT_AMBIENT, MAT_DIFFUSE, MAT_EMISSION, MAT_SPECULAR};
 
 /// The material bits a glMaterial pname sets (none for GL_SHININESS and GL_COLOR_INDEXES).
 pub fn material_bits(pname: GLenum) -> u8 {
@@ -136,18 +112,6 @@ impl LightingState {
 
     /// [`LightingState::color_material`] leaving the parameters of `keep` as they are.
     pub fn color_material_except(&self, m: &mut Material, face: usize, color: [f32; 4], keep: u8) {
-        let bits = self.tracked(face) & !keep;
-        if bits & MAT_AMBIENT != 0 {
-            m.ambient = color;
-        }
-        if bits & MAT_DIFFUSE != 0 {
-            m.diffuse = color;
-        }
-        if bits & MAT_SPECULAR != 0 {
-            m.specular = color;
-        }
-        if bits & MAT_EMISSION != 0 {
-            m.emission = color;
-        }
+        m.take_color(self.tracked(face) & !keep, color);
     }
 }
