@@ -49,6 +49,8 @@ fn workload(scene: &str) -> Option<(f64, &'static str)> {
         // 22 triangles per tooth (faces 8, tooth tops 4, outer faces 8, inner cylinder 2),
         // 20 + 10 + 10 teeth.
         "bench_gears" | "bench_gears_immediate" => Some((22.0 * 40.0, "Mtri/s")),
+        // The lit sphere's pixels (320510 in frame 0, counted in the image).
+        "bench_phong" | "bench_phong_fast" | "bench_phong_gouraud" => Some((320_000.0, "Mpix/s")),
         "bench_small_blocks" => Some((20_000.0, "Mtri/s")),
         "bench_bitmap_text" => Some((11_520.0, "Mglyph/s")),
         "bench_vertex_calls" => Some((1e6, "Mvert/s")),

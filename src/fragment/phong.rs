@@ -8,11 +8,14 @@
 //! (the back material and the reversed normal on back faces, `Prim::back`), color material
 //! (the interpolated color), emission, global ambient, separate specular (the specular sum
 //! is the fragment's secondary color, which [`color_sum`] adds after texturing). Texturing,
-//! color sum and fog then run as in the fixed pipeline. GL_PHONG_HINT_WIN GL_FASTEST takes
-//! `base::light::Fast` (approximate normalization and power), the other hints exact f32.
+//! color sum and fog then run as in the fixed pipeline. GL_PHONG_HINT_WIN GL_FASTEST
+//! renormalises with the CPU's reciprocal square root estimate
+//! (`base::light::fast_normalize_or_zero`), the other hints exactly in f32.
 
-use super::{bits, clamp, FragCtx, Frags, Stage};
-use crate::base::light::{eval, Exact, Fast, Material, Math, Model, PreLight};
+use super::{bits, clamp, row_bits, FragCtx, Frags, Rows, Stage};
+#[cfg(target_arch = "x86_64")]
+use crate::base::light::avx;
+use crate::base::light::{eval, fast_normalize_or_zero, light_lanes, FaceConst, Material, Model, PreLight, LANES};
 use crate::framebuffer::view::TileView;
 use glam::Vec3;
 
@@ -43,42 +46,53 @@ impl PhongState {
     }
 }
 
+/// Plane `k`'s value at pixel (i, j) of the block whose offset from the primitive's
+/// reference pixel is (bx, by), times `w` (1/(1/w) for perspective-correct primitives), as
+/// `shade` evaluates planes.
 #[inline(always)]
-fn body<M: Math>(ctx: &FragCtx, f: &mut Frags) {
+fn at(ctx: &FragCtx, persp: usize, (bx, by): (f32, f32), k: usize, i: f32, j: f32, w: f32) -> f32 {
+    let p = &ctx.planes[persp + k];
+    let row = p.a0 + p.dx * bx + p.dy * by + p.dy * j;
+    clamp((row + p.dx * i) * w, p.min, p.max)
+}
+
+/// The renormalised normal: exact (glam's normalize_or_zero) or `FAST`.
+#[inline(always)]
+fn renormalise<const FAST: bool>(n: Vec3) -> Vec3 {
+    if FAST {
+        fast_normalize_or_zero(n)
+    } else {
+        n.normalize_or_zero()
+    }
+}
+
+/// One fragment at a time with [`eval`]: with color material, where each fragment has its
+/// own material.
+#[inline(always)]
+fn scalar<const FAST: bool>(ctx: &FragCtx, f: &mut Frags) {
     let Some(ph) = ctx.state.phong.as_deref() else { return };
     let persp = ctx.prim.persp as usize;
-    let bx = (f.x0 - ctx.prim.ref_x) as f32;
-    let by = (f.y0 - ctx.prim.ref_y) as f32;
+    let b = ((f.x0 - ctx.prim.ref_x) as f32, (f.y0 - ctx.prim.ref_y) as f32);
     let q = &ctx.planes[0];
-    let qbase = q.a0 + q.dx * bx + q.dy * by;
-    // Plane k's value at pixel (i, j) of the block, as `shade` evaluates planes.
-    let at = |k: usize, i: f32, j: f32, w: f32| {
-        let p = &ctx.planes[persp + k];
-        let row = p.a0 + p.dx * bx + p.dy * by + p.dy * j;
-        clamp((row + p.dx * i) * w, p.min, p.max)
-    };
+    let qbase = q.a0 + q.dx * b.0 + q.dy * b.1;
     let back = ph.two_side && ctx.prim.back;
     let face = back as usize;
     let track = ph.track[face];
-    let nvar = ctx.state.phong_var;
+    let nv = ctx.state.phong_var;
     for k in bits(f.mask) {
         let (i, j) = ((k & 7) as f32, (k >> 3) as f32);
         let w = if persp == 1 { 1.0 / (qbase + q.dy * j + q.dx * i) } else { 1.0 };
-        let mut n = M::normalize_or_zero(Vec3::new(at(nvar, i, j, w), at(nvar + 1, i, j, w), at(nvar + 2, i, j, w)));
+        let at = |k: usize| at(ctx, persp, b, k, i, j, w);
+        let mut n = renormalise::<FAST>(Vec3::new(at(nv), at(nv + 1), at(nv + 2)));
         if back {
             n = -n;
         }
-        let v = if ph.position {
-            Vec3::new(at(nvar + 3, i, j, w), at(nvar + 4, i, j, w), at(nvar + 5, i, j, w))
-        } else {
-            Vec3::ZERO
-        };
+        let v = if ph.position { Vec3::new(at(nv + 3), at(nv + 4), at(nv + 5)) } else { Vec3::ZERO };
         let mut m = ph.material[face];
         if track != 0 {
-            let c = [at(0, i, j, w), at(1, i, j, w), at(2, i, j, w), at(3, i, j, w)];
-            m.take_color(track, c);
+            m.take_color(track, [at(0), at(1), at(2), at(3)]);
         }
-        let out = eval::<M>(&ph.lights, &m, &ph.model, v, n);
+        let out = eval(&ph.lights, &m, &ph.model, v, n);
         for (ch, &o) in f.rgba.iter_mut().zip(&out[..4]) {
             ch[k] = o;
         }
@@ -90,20 +104,132 @@ fn body<M: Math>(ctx: &FragCtx, f: &mut Frags) {
     }
 }
 
-fn exact(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
-    body::<Exact>(ctx, f)
+/// A block row's eight pixels at a time with [`light_lanes`] (`AVX`: its explicit AVX2 form),
+/// without color material: the material is the face's. The lane functions are bit for bit
+/// [`eval`] (the vertex stage's batch path relies on it, and tests it), and the interpolation
+/// and renormalisation are [`scalar`]'s per lane, so both paths give the same colors.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn rows<const AVX: bool, const FAST: bool>(ctx: &FragCtx, f: &mut Frags) {
+    let Some(ph) = ctx.state.phong.as_deref() else { return };
+    let persp = ctx.prim.persp as usize;
+    let b = ((f.x0 - ctx.prim.ref_x) as f32, (f.y0 - ctx.prim.ref_y) as f32);
+    let q = &ctx.planes[0];
+    let qbase = q.a0 + q.dx * b.0 + q.dy * b.1;
+    let back = ph.two_side && ctx.prim.back;
+    let face = back as usize;
+    let fc = FaceConst::new(&ph.material[face], ph.model.ambient, &ph.lights);
+    let nv = ctx.state.phong_var;
+    let local = ph.model.local_viewer;
+    for j in Rows::<false>::new(row_bits(f.mask)) {
+        let jf = j as f32;
+        let mut n = [[0f32; LANES]; 3];
+        let mut v = [[0f32; LANES]; 3];
+        let mut e = [[0f32; LANES], [0.0; LANES], [1.0; LANES]];
+        for i in 0..LANES {
+            let fi = i as f32;
+            let w = if persp == 1 { 1.0 / (qbase + q.dy * jf + q.dx * fi) } else { 1.0 };
+            let at = |k: usize| at(ctx, persp, b, k, fi, jf, w);
+            let mut ni = renormalise::<FAST>(Vec3::new(at(nv), at(nv + 1), at(nv + 2)));
+            if back {
+                ni = -ni;
+            }
+            for c in 0..3 {
+                n[c][i] = ni[c];
+            }
+            if ph.position {
+                let vi = Vec3::new(at(nv + 3), at(nv + 4), at(nv + 5));
+                for c in 0..3 {
+                    v[c][i] = vi[c];
+                }
+                if local {
+                    let ei = (-vi).normalize_or_zero();
+                    for c in 0..3 {
+                        e[c][i] = ei[c];
+                    }
+                }
+            }
+        }
+        let mut prim = [[fc.base.x; LANES], [fc.base.y; LANES], [fc.base.z; LANES]];
+        let mut spec = [[0f32; LANES]; 3];
+        for (l, lc) in ph.lights.iter().zip(&fc.lights) {
+            #[cfg(target_arch = "x86_64")]
+            if AVX {
+                // SAFETY: AVX is only set by the AVX2 stage, chosen when the CPU has AVX2.
+                unsafe {
+                    avx::light_lanes(l, lc, fc.shininess, local, ph.model.separate, &v, &n, &e, &mut prim, &mut spec)
+                };
+                continue;
+            }
+            light_lanes(l, lc, fc.shininess, local, ph.model.separate, &v, &n, &e, &mut prim, &mut spec);
+        }
+        // 2.14.6: both colors are clamped to [0, 1].
+        let cl = |x: f32| x.max(0.0).min(1.0);
+        for i in 0..LANES {
+            let k = j * 8 + i;
+            for c in 0..3 {
+                f.rgba[c][k] = cl(prim[c][i]);
+            }
+            f.rgba[3][k] = cl(fc.alpha);
+            if ph.model.separate {
+                for c in 0..3 {
+                    f.secondary[c][k] = cl(spec[c][i]);
+                }
+            }
+        }
+    }
 }
 
-fn fast(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
-    body::<Fast>(ctx, f)
+fn scalar_exact(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    scalar::<false>(ctx, f)
 }
 
-/// The Phong lighting stage for `s`.
+fn scalar_fast(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    scalar::<true>(ctx, f)
+}
+
+fn rows_exact(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    rows::<false, false>(ctx, f)
+}
+
+fn rows_fast(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    rows::<false, true>(ctx, f)
+}
+
+/// # Safety
+/// The CPU supports AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn rows_avx2<const FAST: bool>(ctx: &FragCtx, f: &mut Frags) {
+    rows::<true, FAST>(ctx, f)
+}
+
+#[cfg(target_arch = "x86_64")]
+fn rows_exact_avx2(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { rows_avx2::<false>(ctx, f) }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn rows_fast_avx2(ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
+    // SAFETY: only chosen by `choose` when the CPU has AVX2 (base::cpu::use_avx2).
+    unsafe { rows_avx2::<true>(ctx, f) }
+}
+
+/// The Phong lighting stage for `s`: per fragment with color material, else per block row
+/// in lanes (AVX2 when the CPU has it).
 pub fn choose(s: &PhongState) -> Stage {
+    if s.track != [0, 0] {
+        return if s.fast { scalar_fast } else { scalar_exact };
+    }
+    #[cfg(target_arch = "x86_64")]
+    if crate::base::cpu::use_avx2() {
+        return if s.fast { rows_fast_avx2 } else { rows_exact_avx2 };
+    }
     if s.fast {
-        fast
+        rows_fast
     } else {
-        exact
+        rows_exact
     }
 }
 

@@ -15,7 +15,7 @@
  * color, infinite viewer), then with separate specular, a local viewer and color material
  * (a per-vertex diffuse color); a large floor quad (two triangles) under a spot light
  * whose highlight lies inside one triangle, away from every vertex; a two-sided quad seen
- * from the back. Also: the enum and hint state, glPushAttrib(GL_LIGHTING_BIT), display
+ * from the back; the per-fragment (color material) and eight-lane paths agree. Also: the enum and hint state, glPushAttrib(GL_LIGHTING_BIT), display
  * lists, GL_PHONG_WIN with lighting off drawing as GL_SMOOTH byte for byte. */
 #define GL_GLEXT_PROTOTYPES
 #include "check.h"
@@ -477,6 +477,22 @@ int main(void) {
     /* ---- sphere, separate specular, local viewer, color material (per-vertex diffuse) ---- */
     separate = local_viewer = cm_diffuse = 1;
     run_scene("sphere separate/local/color-material", 1.0, 3.0, 20.0);
+
+    /* Color material with every vertex color equal to the material's diffuse color: the
+     * per-fragment path (color material) and the block-row lanes path (without) must give
+     * the same image. */
+    default_scene();
+    for (int t = 0; t < ntri; t++)
+        for (int k = 0; k < 3; k++)
+            for (int c = 0; c < 4; c++)
+                tri[t][k].c[c] = (float)M[0].dif[c];
+    draw(GL_PHONG_WIN, GL_NICEST);
+    memcpy(smooth_img, buf, sizeof buf);
+    cm_diffuse = 1;
+    draw(GL_PHONG_WIN, GL_NICEST);
+    check(memcmp(smooth_img, buf, sizeof buf) == 0, "color material path equals the lanes path",
+          "expected equal images");
+    build_sphere();
 
     /* GL_SMOOTH unchanged: with lighting off GL_PHONG_WIN shades as GL_SMOOTH, byte for byte;
      * and GL_SMOOTH after Phong draws is the GL_SMOOTH image from before them. */
