@@ -832,7 +832,7 @@ GL_EXTENSIONS = [
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
 # but the string does not list them until they are complete.
-UNLISTED = {"GL_WIN_phong_shading"}
+UNLISTED = set()
 
 # Queries that gl.xml puts in a later core version but that Mesa answers once the extension
 # is present (and programs written against the extension ask): the extension's entry lists

@@ -504,7 +504,9 @@ impl Context {
                 per_vertex: st.hints[4] == GL_FASTEST,
             }),
             color_sum: self.color_sum(),
-            phong: self.phong_state(),
+            // Set by `draw_vertices`, the only draw that lights (pixel rectangles' raster
+            // position is lit per vertex).
+            phong: None,
             polygon_stipple: on(GL_POLYGON_STIPPLE).then_some(st.polygon_stipple),
             // Sprites ignore GL_POINT_SMOOTH (ARB_point_sprite 3.3).
             smooth: (on(GL_POINT_SMOOTH) && !on(GL_POINT_SPRITE_ARB) || on(GL_LINE_SMOOTH) || on(GL_POLYGON_SMOOTH))
@@ -954,7 +956,10 @@ impl Context {
         // not in its groups (they change between vertices): a snapshot made with others is
         // replaced. Shade model, lighting and hints are in the groups, so outside Phong
         // shading this is one comparison of None with None.
-        let phong = self.phong_state();
+        // glMaterial between glBegin and glEnd gives vertices materials of their own, which
+        // per-vertex lighting applies and a per-fragment material cannot: such a draw is lit
+        // per vertex (Gouraud), as GL_SMOOTH.
+        let phong = self.phong_state().filter(|_| material_runs.is_empty());
         if self
             .renderer
             .as_ref()
@@ -966,7 +971,11 @@ impl Context {
         // The fragment parameters only when the snapshot must be made (every glEnd of many
         // small blocks had built and copied them); what the vertex stage needs of them
         // (the sampled units, the color sum) comes straight from the state.
-        let fp = self.renderer.as_ref().is_some_and(|r| !r.has_current_state()).then(|| self.fragment_params());
+        let fp = self
+            .renderer
+            .as_ref()
+            .is_some_and(|r| !r.has_current_state())
+            .then(|| FragmentParams { phong: phong.clone(), ..self.fragment_params() });
         let textures = match &fp {
             Some(fp) => fp.texture.clone(),
             None => self.texture_units(),

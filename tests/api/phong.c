@@ -15,8 +15,9 @@
  * color, infinite viewer), then with separate specular, a local viewer and color material
  * (a per-vertex diffuse color); a large floor quad (two triangles) under a spot light
  * whose highlight lies inside one triangle, away from every vertex; a two-sided quad seen
- * from the back; the per-fragment (color material) and eight-lane paths agree. Also: the enum and hint state, glPushAttrib(GL_LIGHTING_BIT), display
- * lists, GL_PHONG_WIN with lighting off drawing as GL_SMOOTH byte for byte. */
+ * from the back; the floor again textured and fogged with separate specular; the per-fragment (color material) and eight-lane paths agree. Also: the enum and hint state, glPushAttrib(GL_LIGHTING_BIT), display
+ * lists, GL_PHONG_WIN with lighting off drawing as GL_SMOOTH byte for byte, a material
+ * changed between draws, glMaterial between glBegin and glEnd (lit per vertex). */
 #define GL_GLEXT_PROTOTYPES
 #include "check.h"
 #include <GL/glext.h>
@@ -94,6 +95,7 @@ static void send_tris(void) {
         for (int k = 0; k < 3; k++) {
             const Vtx *v = &tri[t][k];
             glColor4d(v->c[0], v->c[1], v->c[2], v->c[3]);
+            glTexCoord2f(0.5f, 0.5f);
             glNormal3d(v->n[0], v->n[1], v->n[2]);
             glVertex3d(v->p[0], v->p[1], v->p[2]);
         }
@@ -112,6 +114,12 @@ static RLight L[8];
 static RMat M[2];
 static double model_amb[4] = {0.2, 0.2, 0.2, 1};
 static int local_viewer, separate, two_side, cm_diffuse;
+/* A 1x1 GL_MODULATE texture's texel (textured) and linear fog from FOG_START to FOG_END
+ * (fogged): applied after lighting, before and after the color sum as in 3.8-3.10. */
+static int textured, fogged;
+static const double texel[3] = {0.5, 1.0, 0.75}, fog_color[3] = {0.2, 0.3, 0.6};
+#define FOG_START 4.0
+#define FOG_END 14.0
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 static void norm3(double *a) {
@@ -183,8 +191,15 @@ static void light_ref(const double *v, const double *n_in, const double *color, 
             prim[k] += att * spot * a;
         }
     }
-    for (int k = 0; k < 3; k++)
-        out[k] = clamp01(clamp01(prim[k]) + clamp01(sec[k]));
+    for (int k = 0; k < 3; k++) {
+        double c = clamp01(prim[k]) * (textured ? floor(texel[k] * 255) / 255 : 1.0); /* the stored texel */
+        out[k] = clamp01(c + clamp01(sec[k]));
+        if (fogged) {
+            /* |z_eye| as the fog distance (3.10 allows it; Mesa and softgl use it). */
+            double f = clamp01((FOG_END - fabs(v[2])) / (FOG_END - FOG_START));
+            out[k] = f * out[k] + (1 - f) * fog_color[k];
+        }
+    }
     out[3] = clamp01(m.dif[3]);
 }
 
@@ -365,6 +380,27 @@ static void draw(GLenum model, GLenum hint) {
     } else {
         glDisable(GL_COLOR_MATERIAL);
     }
+    if (textured) {
+        GLubyte t[4] = {(GLubyte)(texel[0] * 255), (GLubyte)(texel[1] * 255), (GLubyte)(texel[2] * 255), 255};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, t);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glEnable(GL_TEXTURE_2D);
+    } else {
+        glDisable(GL_TEXTURE_2D);
+    }
+    if (fogged) {
+        GLfloat fc[4] = {(GLfloat)fog_color[0], (GLfloat)fog_color[1], (GLfloat)fog_color[2], 1};
+        glFogi(GL_FOG_MODE, GL_LINEAR);
+        glFogf(GL_FOG_START, (GLfloat)FOG_START);
+        glFogf(GL_FOG_END, (GLfloat)FOG_END);
+        glFogfv(GL_FOG_COLOR, fc);
+        glHint(GL_FOG_HINT, GL_NICEST);
+        glEnable(GL_FOG);
+    } else {
+        glDisable(GL_FOG);
+    }
     glShadeModel(model);
     glHint(GL_PHONG_HINT_WIN, hint);
     send_tris();
@@ -395,7 +431,7 @@ static void default_scene(void) {
     model_amb[1] = 0.1;
     model_amb[2] = 0.14;
     model_amb[3] = 1;
-    local_viewer = separate = two_side = cm_diffuse = 0;
+    local_viewer = separate = two_side = cm_diffuse = textured = fogged = 0;
 }
 
 static unsigned char smooth_img[W * H * 4];
@@ -435,6 +471,11 @@ int main(void) {
     }
 
     /* ---- state ---- */
+    {
+        const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+        check(ext && strstr(ext, "GL_WIN_phong_shading ") != NULL, "GL_EXTENSIONS lists GL_WIN_phong_shading",
+              "expected the name");
+    }
     check_int("GL_PHONG_WIN value", 0x80EA, GL_PHONG_WIN);
     check_int("GL_PHONG_HINT_WIN value", 0x80EB, GL_PHONG_HINT_WIN);
     check_int("initial GL_PHONG_HINT_WIN", GL_DONT_CARE, geti(GL_PHONG_HINT_WIN));
@@ -472,11 +513,92 @@ int main(void) {
     /* ---- sphere, single color ---- */
     default_scene();
     build_sphere();
-    run_scene("sphere", 1.0, 3.0, 20.0);
+    run_scene("sphere", 0.55, 2.0, 20.0);
 
     /* ---- sphere, separate specular, local viewer, color material (per-vertex diffuse) ---- */
     separate = local_viewer = cm_diffuse = 1;
-    run_scene("sphere separate/local/color-material", 1.0, 3.0, 20.0);
+    run_scene("sphere separate/local/color-material", 0.55, 2.0, 20.0);
+
+    /* Only the material changes between two draws (glMaterial is outside the usual
+     * per-draw state): the second draw is lit with the new material. */
+    default_scene();
+    draw(GL_PHONG_WIN, GL_NICEST);
+    M[0].dif[0] = 0.9;
+    M[0].dif[1] = 0.3;
+    M[0].shin = 8;
+    {
+        GLfloat d[4] = {0.9f, 0.3f, (GLfloat)M[0].dif[2], 1.0f};
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, d);
+        glMaterialf(GL_FRONT, GL_SHININESS, 8.0f);
+    }
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    send_tris();
+    glFinish();
+    make_ref();
+    {
+        Err e = compare();
+        print_err("sphere after a glMaterial-only change, Phong NICEST", e);
+        check(e.max <= 1.0, "glMaterial between draws reaches Phong shading", "expected <= 1 LSB, got %g", e.max);
+    }
+
+    /* glMaterial between glBegin and glEnd: vertices with materials of their own are lit
+     * per vertex, so the draw is GL_SMOOTH's, byte for byte. */
+    for (int pass = 0; pass < 2; pass++) {
+        default_scene();
+        draw(pass ? GL_PHONG_WIN : GL_SMOOTH, GL_NICEST);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        GLfloat red[4] = {0.9f, 0.1f, 0.1f, 1}, blue[4] = {0.1f, 0.2f, 0.9f, 1};
+        glBegin(GL_TRIANGLES);
+        for (int t = 0; t < ntri; t++)
+            for (int k = 0; k < 3; k++) {
+                const Vtx *v = &tri[t][k];
+                glMaterialfv(GL_FRONT, GL_DIFFUSE, (t + k) % 2 ? red : blue);
+                glNormal3d(v->n[0], v->n[1], v->n[2]);
+                glVertex3d(v->p[0], v->p[1], v->p[2]);
+            }
+        glEnd();
+        glFinish();
+        if (!pass)
+            memcpy(smooth_img, buf, sizeof buf);
+    }
+    check(memcmp(smooth_img, buf, sizeof buf) == 0, "glMaterial inside glBegin/glEnd lights per vertex",
+          "expected the GL_SMOOTH image");
+
+    /* Points: a point's varyings are its vertex's, so Phong shading evaluates the vertex's
+     * own equation (after renormalising an already unit normal): within 1 of GL_SMOOTH. */
+    {
+        static unsigned char pts[W * H * 4];
+        int maxd = 0;
+        for (int pass = 0; pass < 2; pass++) {
+            default_scene();
+            draw(pass ? GL_PHONG_WIN : GL_SMOOTH, GL_NICEST);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glPointSize(3);
+            glBegin(GL_POINTS);
+            for (int t = 0; t < ntri; t++) {
+                const Vtx *v = &tri[t][0];
+                glNormal3d(v->n[0], v->n[1], v->n[2]);
+                glVertex3d(v->p[0], v->p[1], v->p[2]);
+            }
+            glEnd();
+            glPointSize(1);
+            glFinish();
+            if (!pass)
+                memcpy(pts, buf, sizeof buf);
+        }
+        for (size_t i = 0; i < sizeof buf; i++) {
+            int d = abs((int)pts[i] - (int)buf[i]);
+            if (d > maxd)
+                maxd = d;
+        }
+        int lit = 0;
+        for (int i = 0; i < W * H; i++)
+            lit += pts[4 * i] || pts[4 * i + 1] || pts[4 * i + 2];
+        printf("points, Phong against GL_SMOOTH: %d lit pixels, max diff %d\n", lit, maxd);
+        check(lit > 200, "points drawn", "expected > 200 lit pixels, got %d", lit);
+        check(maxd <= 1, "points under GL_PHONG_WIN are lit as their vertices", "expected max diff <= 1, got %d",
+              maxd);
+    }
 
     /* Color material with every vertex color equal to the material's diffuse color: the
      * per-fragment path (color material) and the block-row lanes path (without) must give
@@ -535,7 +657,11 @@ int main(void) {
     }
     M[0].shin = 20;
     build_floor();
-    run_scene("floor spot", 1.0, 3.0, 100.0);
+    run_scene("floor spot", 0.55, 2.0, 100.0);
+
+    /* ---- the same with separate specular, a texture and fog after the lighting ---- */
+    separate = textured = fogged = 1;
+    run_scene("floor spot textured fogged separate", 0.55, 2.0, 50.0);
 
     /* ---- two-sided lighting: the floor seen from below is back-facing ---- */
     default_scene();
@@ -552,7 +678,7 @@ int main(void) {
                     {1, 0, 0.05}, 1};
         L[1] = p;
     }
-    run_scene("ceiling two-sided", 1.0, 3.0, 0.0);
+    run_scene("ceiling two-sided", 0.55, 2.0, 100.0);
 
     check_error("no errors", GL_NO_ERROR);
     OSMesaDestroyContext(ctx);
