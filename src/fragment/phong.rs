@@ -13,6 +13,7 @@
 //! (`base::light::fast_normalize_or_zero`), the other hints exactly in f32.
 
 use super::{bits, clamp, row_bits, FragCtx, Frags, Rows, Stage};
+use crate::base::geom::Plane;
 #[cfg(target_arch = "x86_64")]
 use crate::base::light::avx;
 use crate::base::light::{eval, fast_normalize_or_zero, light_lanes, FaceConst, Material, Model, PreLight, LANES};
@@ -63,6 +64,71 @@ fn renormalise<const FAST: bool>(n: Vec3) -> Vec3 {
         fast_normalize_or_zero(n)
     } else {
         n.normalize_or_zero()
+    }
+}
+
+/// Plane `p` over a block row's eight pixels (row `j`, block offset `b`), times `w`, as
+/// [`at`] per lane.
+#[inline(always)]
+fn plane_lanes(p: &Plane, b: (f32, f32), j: f32, w: &[f32; LANES]) -> [f32; LANES] {
+    let row = p.a0 + p.dx * b.0 + p.dy * b.1 + p.dy * j;
+    let mut o = [0f32; LANES];
+    for (i, oi) in o.iter_mut().enumerate() {
+        *oi = clamp((row + p.dx * i as f32) * w[i], p.min, p.max);
+    }
+    o
+}
+
+/// [`renormalise`] over lanes (`neg`: then reversed, for back faces): exactly glam's
+/// `normalize_or_zero` per lane (1 / sqrt of the dot product in its order, zero unless that
+/// is finite and positive), or with `FAST` [`fast_normalize_or_zero`]'s estimate (rsqrtps,
+/// the instruction rsqrtss is the one-lane form of).
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn renormalise_lanes<const FAST: bool>(n: &mut [[f32; LANES]; 3], neg: bool) {
+    let mut l2 = [0f32; LANES];
+    for i in 0..LANES {
+        l2[i] = n[0][i] * n[0][i] + n[1][i] * n[1][i] + n[2][i] * n[2][i];
+    }
+    let mut r = [0f32; LANES];
+    if FAST {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::x86_64::*;
+            // SAFETY: SSE is part of x86-64; unaligned loads and stores of 4 of the 8 lanes.
+            unsafe {
+                for h in [0, 4] {
+                    _mm_storeu_ps(r.as_mut_ptr().add(h), _mm_rsqrt_ps(_mm_loadu_ps(l2.as_ptr().add(h))));
+                }
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        for i in 0..LANES {
+            r[i] = crate::base::light::fast_rsqrt(l2[i]);
+        }
+        for i in 0..LANES {
+            // fast_normalize_or_zero's test: a zero or non-finite length gives zero.
+            #[allow(clippy::eq_op)]
+            let ok = l2[i] > 0.0 && l2[i] - l2[i] == 0.0;
+            r[i] = if ok { r[i] } else { 0.0 };
+        }
+    } else {
+        for i in 0..LANES {
+            let rcp = 1.0 / l2[i].sqrt();
+            #[allow(clippy::eq_op)]
+            let ok = rcp > 0.0 && rcp - rcp == 0.0;
+            r[i] = if ok { rcp } else { 0.0 };
+        }
+    }
+    if neg {
+        for x in &mut r {
+            *x = -*x;
+        }
+    }
+    for c in n.iter_mut() {
+        for i in 0..LANES {
+            c[i] *= r[i];
+        }
     }
 }
 
@@ -123,31 +189,24 @@ fn rows<const AVX: bool, const FAST: bool>(ctx: &FragCtx, f: &mut Frags) {
     let local = ph.model.local_viewer;
     for j in Rows::<false>::new(row_bits(f.mask)) {
         let jf = j as f32;
-        let mut n = [[0f32; LANES]; 3];
+        // Per lane, `scalar`'s operations in its order (plain loops over the lanes, which
+        // the compiler vectorizes): 1/(1/w), the planes, the renormalisation.
+        let mut w = [1f32; LANES];
+        if persp == 1 {
+            for (i, wi) in w.iter_mut().enumerate() {
+                *wi = 1.0 / (qbase + q.dy * jf + q.dx * i as f32);
+            }
+        }
+        let lanes = |k: usize| plane_lanes(&ctx.planes[persp + k], b, jf, &w);
+        let mut n = [lanes(nv), lanes(nv + 1), lanes(nv + 2)];
+        renormalise_lanes::<FAST>(&mut n, back);
         let mut v = [[0f32; LANES]; 3];
         let mut e = [[0f32; LANES], [0.0; LANES], [1.0; LANES]];
-        for i in 0..LANES {
-            let fi = i as f32;
-            let w = if persp == 1 { 1.0 / (qbase + q.dy * jf + q.dx * fi) } else { 1.0 };
-            let at = |k: usize| at(ctx, persp, b, k, fi, jf, w);
-            let mut ni = renormalise::<FAST>(Vec3::new(at(nv), at(nv + 1), at(nv + 2)));
-            if back {
-                ni = -ni;
-            }
-            for c in 0..3 {
-                n[c][i] = ni[c];
-            }
-            if ph.position {
-                let vi = Vec3::new(at(nv + 3), at(nv + 4), at(nv + 5));
-                for c in 0..3 {
-                    v[c][i] = vi[c];
-                }
-                if local {
-                    let ei = (-vi).normalize_or_zero();
-                    for c in 0..3 {
-                        e[c][i] = ei[c];
-                    }
-                }
+        if ph.position {
+            v = [lanes(nv + 3), lanes(nv + 4), lanes(nv + 5)];
+            if local {
+                e = [v[0].map(|x| -x), v[1].map(|x| -x), v[2].map(|x| -x)];
+                renormalise_lanes::<false>(&mut e, false);
             }
         }
         let mut prim = [[fc.base.x; LANES], [fc.base.y; LANES], [fc.base.z; LANES]];
