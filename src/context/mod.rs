@@ -955,17 +955,17 @@ impl Context {
         // Phong shading's lights and materials are in the snapshot, but the materials are
         // not in its groups (they change between vertices): a snapshot made with others is
         // replaced. Shade model, lighting and hints are in the groups, so outside Phong
-        // shading this is one comparison of None with None.
-        // glMaterial between glBegin and glEnd gives vertices materials of their own, which
-        // per-vertex lighting applies and a per-fragment material cannot: such a draw is lit
-        // per vertex (Gouraud), as GL_SMOOTH.
+        // shading this is one comparison of None with None. (A current snapshot missing from
+        // the frame, which carries it over, is replaced too when it matters.) glMaterial
+        // between glBegin and glEnd gives vertices materials of their own, which per-vertex
+        // lighting applies and a per-fragment material cannot: such a draw is lit per vertex
+        // (Gouraud), as GL_SMOOTH.
         let phong = self.phong_state().filter(|_| material_runs.is_empty());
-        if self
-            .renderer
-            .as_ref()
-            .and_then(|r| r.current_state())
-            .is_some_and(|s| s.phong.as_deref() != phong.as_deref())
-        {
+        let stale = self.renderer.as_ref().is_some_and(|r| {
+            r.has_current_state()
+                && r.current_state().map_or(phong.is_some(), |s| s.phong.as_deref() != phong.as_deref())
+        });
+        if stale {
             self.invalidate();
         }
         // The fragment parameters only when the snapshot must be made (every glEnd of many
