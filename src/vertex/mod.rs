@@ -22,8 +22,9 @@ use glam::{Mat4, Vec4};
 
 /// Varyings carried per vertex: the primary color RGBA, the secondary color (RGB and a 0
 /// alpha, only with GL_SEPARATE_SPECULAR_COLOR lighting or GL_COLOR_SUM), four texture
-/// coordinates per sampled unit, then the fog varying when fog is on: at most 8 + 4 * 4 + 1
-/// = 25. Flat shading applies to the colors only.
+/// coordinates per sampled unit, then the fog varying when fog is on, then with GL_PHONG_WIN
+/// shading the eye normal and position ([`PHONG_VARS`]): at most 8 + 4 * 4 + 1 + 6 = 31.
+/// Flat shading applies to the colors only.
 pub const MAX_VAR: usize = 8 + 4 * crate::base::limits::MAX_UNITS + 1 + PHONG_VARS;
 
 /// The most varyings GL_PHONG_WIN shading adds: the eye normal and the eye position.
