@@ -306,3 +306,134 @@ fn add_secondary(_ctx: &FragCtx, f: &mut Frags, _fb: &mut TileView) {
 pub fn color_sum() -> Stage {
     add_secondary
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::base::geom::Rect;
+    use crate::framebuffer::{ColorKind, Framebuffer};
+    use crate::raster::setup::{Coverage, Prim};
+
+    /// The block-row lanes (portable and AVX2) give the per-fragment path's colors, for random
+    /// planes, lights (directional, point, spot, attenuated), local and infinite viewers,
+    /// two-sided lighting on back faces, separate specular, both hints.
+    #[test]
+    fn lanes_match_per_fragment() {
+        let mut rng = crate::test_rng::XorShift(0x5EED_0F9A_0B0E_5A11);
+        let unit = |rng: &mut crate::test_rng::XorShift| (rng.next() >> 40) as f32 / (1u64 << 24) as f32;
+        let fb = Framebuffer::new(64, 64, ColorKind::Rgba8, 0, false, false).unwrap();
+        let avx2 = cfg!(target_arch = "x86_64") && crate::base::cpu::use_avx2();
+        let mut compared = 0usize;
+        for n in 0..400 {
+            let mut lights = Vec::new();
+            for k in 0..1 + rng.next() % 4 {
+                let positional = k % 2 == 1 || rng.next() % 3 == 0;
+                let pos = Vec3::new(unit(&mut rng) * 4.0 - 2.0, unit(&mut rng) * 4.0 - 2.0, unit(&mut rng) * 2.0 - 3.0);
+                let pos = if positional { pos } else { pos.normalize() };
+                let spot = positional && rng.next() % 2 == 0;
+                lights.push(PreLight {
+                    pos,
+                    positional,
+                    half_inf: (pos + Vec3::Z).normalize_or_zero(),
+                    spot,
+                    spot_dir: Vec3::new(0.1, -0.2, -1.0).normalize(),
+                    cos_cutoff: 0.8,
+                    spot_exponent: if rng.next() % 2 == 0 { 0.0 } else { 4.5 },
+                    attenuation: if rng.next() % 2 == 0 { [1.0, 0.0, 0.0] } else { [0.5, 0.2, 0.05] },
+                    ambient: Vec3::splat(0.05),
+                    diffuse: Vec3::new(0.7, 0.6, 0.5),
+                    specular: Vec3::splat(0.9),
+                });
+            }
+            let local_viewer = rng.next() % 2 == 0;
+            let mut material = [Material::default(); 2];
+            material[0].specular = [0.8, 0.8, 0.8, 1.0];
+            material[0].shininess = [0.0, 10.0, 37.5, 128.0][(rng.next() % 4) as usize];
+            material[1].diffuse = [0.2, 0.9, 0.3, 0.5];
+            material[1].shininess = 5.0;
+            let ph = PhongState {
+                position: PhongState::needs_position(&lights, local_viewer),
+                lights,
+                material,
+                model: Model { ambient: [0.1, 0.1, 0.1, 1.0], local_viewer, separate: rng.next() % 2 == 0 },
+                two_side: rng.next() % 2 == 0,
+                track: [0, 0],
+                fast: n % 2 == 1,
+            };
+            let params = crate::fragment::FragmentParams {
+                phong: Some(std::sync::Arc::new(ph.clone())),
+                ..crate::fragment::FragmentParams::all_off()
+            };
+            let state = crate::fragment::DrawState::new(&params, &fb);
+            let persp = rng.next() % 2 == 0;
+            // Colors (unused without color material), then the normal and position planes.
+            let mut planes = vec![Plane { a0: 0.5, dx: 0.0, dy: 0.0, min: 0.5, max: 0.5 }; 1 + state.phong_var + 6];
+            planes[0] =
+                Plane { a0: 0.5 + unit(&mut rng), dx: 0.01 * (unit(&mut rng) - 0.5), dy: 0.01, min: 0.0, max: 1e30 };
+            for p in &mut planes[1 + state.phong_var..] {
+                let a0 = unit(&mut rng) * 2.0 - 1.0;
+                *p = Plane {
+                    a0,
+                    dx: (unit(&mut rng) - 0.5) * 0.1,
+                    dy: (unit(&mut rng) - 0.5) * 0.1,
+                    min: -3.0,
+                    max: 3.0,
+                };
+            }
+            let prim = Prim {
+                cov: Coverage::Rect,
+                bbox: Rect { x0: 0, y0: 0, x1: 64, y1: 64 },
+                ref_x: 0,
+                ref_y: 0,
+                z: Default::default(),
+                persp,
+                var_off: 0,
+                nvar: 0,
+                state: 0,
+                back: rng.next() % 2 == 0,
+            };
+            let ctx = FragCtx { prim: &prim, planes: &planes[persp as usize ^ 1..], state: &state };
+            let mut f = Frags::new();
+            (f.x0, f.y0, f.mask) = (8 * (rng.next() % 8) as i32, 8 * (rng.next() % 8) as i32, rng.next() | 1);
+            let mut outs = Vec::new();
+            let mut g = Frags::new();
+            (g.x0, g.y0, g.mask) = (f.x0, f.y0, f.mask);
+            if ph.fast {
+                scalar::<true>(&ctx, &mut f);
+                rows::<false, true>(&ctx, &mut g);
+            } else {
+                scalar::<false>(&ctx, &mut f);
+                rows::<false, false>(&ctx, &mut g);
+            }
+            outs.push(g);
+            #[cfg(target_arch = "x86_64")]
+            if avx2 {
+                let mut h = Frags::new();
+                (h.x0, h.y0, h.mask) = (f.x0, f.y0, f.mask);
+                // SAFETY: the CPU has AVX2 (checked above).
+                unsafe {
+                    if ph.fast {
+                        rows_avx2::<true>(&ctx, &mut h)
+                    } else {
+                        rows_avx2::<false>(&ctx, &mut h)
+                    }
+                };
+                outs.push(h);
+            }
+            for g in &outs {
+                for k in bits(f.mask) {
+                    for c in 0..4 {
+                        assert_eq!(f.rgba[c][k], g.rgba[c][k], "block {n} pixel {k} channel {c}");
+                    }
+                    if ph.model.separate {
+                        for c in 0..3 {
+                            assert_eq!(f.secondary[c][k], g.secondary[c][k], "block {n} pixel {k} secondary {c}");
+                        }
+                    }
+                    compared += 1;
+                }
+            }
+        }
+        eprintln!("phong lanes against per-fragment: {compared} pixels equal");
+    }
+}
