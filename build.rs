@@ -29,6 +29,8 @@ fn main() {
     let links = [
         ("libGL.so.1", "libsoftgl.so"),
         ("libGL.so", "libsoftgl.so"),
+        ("libEGL.so.1", "libsoftgl.so"),
+        ("libEGL.so", "libsoftgl.so"),
         ("libOSMesa.so.8", "libsoftgl.so"),
         ("libOSMesa.so.6", "libsoftgl.so"),
         ("libOSMesa.so", "libsoftgl.so"),

@@ -2,11 +2,12 @@
 # Install what softgl's examples and tests need on Debian 12: a C compiler, Mesa's OSMesa
 # (the reference the tests compare against), GLU, freeglut and libGL (the system libraries
 # the GLUT tests link against before running on softgl), pkg-config, and Xvfb with the X fonts and Xlib
-# headers (the GLX tests draw into X windows). Safe to run again: apt is
+# headers (the GLX tests draw into X windows), the EGL headers and Mesa's EGL (the EGL tests build
+# against them and compare with Mesa). Safe to run again: apt is
 # skipped when everything is installed, and is only run as root. Then check for Rust.
 set -euo pipefail
 
-packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev pkg-config xvfb xfonts-base libx11-dev)
+packages=(gcc g++ python3 libosmesa6-dev libglu1-mesa-dev libglut-dev libgl-dev libegl-dev libegl-mesa0 pkg-config xvfb xfonts-base libx11-dev)
 
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then

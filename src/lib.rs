@@ -24,6 +24,7 @@ pub mod api;
 pub mod base;
 pub mod capi;
 pub mod context;
+pub mod egl;
 pub mod fragment;
 pub mod framebuffer;
 pub mod gl;

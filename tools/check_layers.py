@@ -37,7 +37,7 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SRC = os.path.join(REPO, "src")
 DEFAULT_ALLOWLIST = os.path.join(REPO, "tools", "layers_allowlist.txt")
 
-LAYERS = [["capi", "glx", "api"], ["context"], ["vertex"], ["raster"], ["fragment"],
+LAYERS = [["capi", "glx", "egl", "api"], ["context"], ["vertex"], ["raster"], ["fragment"],
           ["texture", "framebuffer"], ["pixel"], ["base", "gl", "test_rng"]]
 LAYER = {m: i for i, ms in enumerate(LAYERS) for m in ms}
 

@@ -23,6 +23,7 @@ mod attrib_gen;
 mod ext_gen;
 pub mod arrays;
 pub mod buffer;
+pub mod egl;
 pub mod eval;
 pub mod ext;
 pub mod fbo;

@@ -248,6 +248,28 @@ pub(crate) fn make_current_shared(ctx: OSMesaContext, fb: crate::framebuffer::Fr
     })
 }
 
+/// Make `ctx` current in this thread with no window framebuffer (EGL_KHR_surfaceless_context):
+/// what was drawn into its old one is rasterized and the context lets go of it. False if
+/// the context is current in another thread.
+pub(crate) fn make_current_surfaceless(ctx: OSMesaContext) -> bool {
+    guard(false, || {
+        if ctx.is_null() {
+            return false;
+        }
+        // SAFETY: the caller (glx) passes a live context.
+        let h = unsafe { &mut *ctx };
+        if current_handle() != ctx {
+            if h.bound.swap(true, Ordering::AcqRel) {
+                return false;
+            }
+            release_current();
+        }
+        h.ctx.detach_window();
+        set_current_handle(ctx);
+        true
+    })
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaMakeCurrent(
     ctx: OSMesaContext,

@@ -375,6 +375,19 @@ impl Context {
         self.update_draw_target();
     }
 
+    /// Let go of the window framebuffer (made current with no surface, EGL_KHR_surfaceless_context):
+    /// what was recorded for it is rasterized first; drawing then reaches only framebuffer
+    /// objects (the window framebuffer is absent, as with an incomplete object).
+    pub fn detach_window(&mut self) {
+        let slot = self.window_renderer_slot();
+        if let Some(r) = slot.as_mut() {
+            r.flush();
+        }
+        *slot = None;
+        self.drawable = None;
+        self.update_draw_target();
+    }
+
     /// The color buffers glDrawBuffer's mode names (4.2.1): GL_FRONT_AND_BACK and GL_LEFT
     /// both left buffers; a framebuffer without a back buffer draws every mode into its
     /// front one. None for GL_NONE.

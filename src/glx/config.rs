@@ -200,6 +200,25 @@ pub(crate) fn screen_configs(dpy: *mut Display, screen: c_int) -> Vec<&'static F
     out
 }
 
+/// The configs of a display with no X server (EGL's surfaceless and device platforms): one
+/// double-buffered RGBA 8888 config like the X visuals' (depth 24, stencil 8, accumulation
+/// 16), for pbuffers only, with no visual (id 0) and no screen (-1).
+pub(crate) fn offscreen_configs() -> Vec<&'static FbConfig> {
+    vec![intern(FbConfig {
+        id: 0,
+        screen: -1,
+        visualid: 0,
+        class: xlib::TRUE_COLOR,
+        depth: 32,
+        format: GL_RGBA,
+        double: true,
+        listed: true,
+        red_mask: 0xff,
+        green_mask: 0xff00,
+        blue_mask: 0xff0000,
+    })]
+}
+
 /// The listed configs of a screen (glXGetFBConfigs).
 pub(crate) fn listed_configs(dpy: *mut Display, screen: c_int) -> Vec<&'static FbConfig> {
     screen_configs(dpy, screen).into_iter().filter(|c| c.listed).collect()

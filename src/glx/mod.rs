@@ -26,7 +26,10 @@ pub mod xfont;
 pub mod xlib;
 
 use crate::capi::osmesa::OSMesaMakeCurrent;
-use crate::capi::osmesa::{make_current_shared, OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext};
+use crate::capi::osmesa::{
+    make_current_shared, make_current_surfaceless as make_current_surfaceless_handle, OSMesaContext,
+    OSMesaCreateContextExt, OSMesaDestroyContext,
+};
 use crate::capi::{current_handle, with_ctx};
 use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::shared::{FbShare, Shown};
@@ -465,6 +468,12 @@ pub(crate) fn make_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContex
     if xlib().is_none() {
         return Err(Failure::core(BAD_MATCH, 0));
     }
+    bind_current(dpy, draw, read, c)
+}
+
+/// [`make_current`] without the need for Xlib: EGL's surfaceless and device displays bind
+/// pbuffers (keyed by a display pointer that is no X connection) on systems without libX11.
+pub(crate) fn bind_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContext) -> Result<(), Failure> {
     let cur = CURRENT.with(|c| c.get());
     if c.is_null() {
         if draw != 0 || read != 0 {
@@ -569,6 +578,40 @@ pub(crate) fn make_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContex
         unbind_context(cur.ctx);
     }
     CURRENT.with(|x| x.set(Current { ctx: c, dpy, draw, read }));
+    Ok(())
+}
+
+/// Make `c` current in this thread with no drawable (EGL_KHR_surfaceless_context): the
+/// context keeps its state but has no window framebuffer, so only framebuffer objects are
+/// drawn into. BadAccess if `c` is current in another thread.
+pub(crate) fn make_current_surfaceless(c: GLXContext) -> Result<(), Failure> {
+    if !is_live(c) {
+        return Err(Failure::glx(GLX_BAD_CONTEXT, 0));
+    }
+    let cur = CURRENT.with(|c| c.get());
+    // SAFETY: live (checked); contexts are freed only when current nowhere.
+    let ctx = unsafe { &*c };
+    let mut st = lock(&ctx.state);
+    if st.bound && cur.ctx != c {
+        return Err(Failure::core(BAD_ACCESS, 0));
+    }
+    if !cur.ctx.is_null() {
+        flush_current();
+    }
+    if !make_current_surfaceless_handle(ctx.handle) {
+        return Err(Failure::core(BAD_ACCESS, 0));
+    }
+    if !cur.ctx.is_null() && cur.draw != 0 {
+        if let Some(m) = surfaces().as_mut() {
+            unbind_surface(m, (cur.dpy as usize, cur.draw));
+        }
+    }
+    st.bound = true;
+    drop(st);
+    if cur.ctx != c {
+        unbind_context(cur.ctx);
+    }
+    CURRENT.with(|x| x.set(Current { ctx: c, dpy: std::ptr::null_mut(), draw: 0, read: 0 }));
     Ok(())
 }
 

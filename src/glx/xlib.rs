@@ -182,6 +182,10 @@ pub struct Xlib {
     pub query_extension: unsafe extern "C" fn(*mut Display, *const c_char, *mut c_int, *mut c_int, *mut c_int) -> c_int,
     #[allow(clippy::type_complexity)]
     pub query_tree: unsafe extern "C" fn(*mut Display, Xid, *mut Xid, *mut Xid, *mut *mut Xid, *mut c_uint) -> c_int,
+    /// XOpenDisplay and XCloseDisplay: EGL opens the X connection of an X11 display made
+    /// from EGL_DEFAULT_DISPLAY itself.
+    pub open_display: Option<unsafe extern "C" fn(*const c_char) -> *mut Display>,
+    pub close_display: Option<unsafe extern "C" fn(*mut Display) -> c_int>,
     /// `_XError`: hands an error event from the wire to the error handlers (libX11's own,
     /// exported for extension libraries).
     pub x_error: Option<unsafe extern "C" fn(*mut Display, *mut c_void) -> c_int>,
@@ -253,6 +257,11 @@ fn load() -> Option<Xlib> {
         list_pixmap_formats: f!("XListPixmapFormats"),
         query_extension: f!("XQueryExtension"),
         query_tree: f!("XQueryTree"),
+        // SAFETY: XOpenDisplay(const char *) -> Display * and XCloseDisplay(Display *) -> int
+        // (Xlib.h).
+        open_display: sym("XOpenDisplay").map(|p| unsafe { cast(p) }),
+        // SAFETY: as above.
+        close_display: sym("XCloseDisplay").map(|p| unsafe { cast(p) }),
         // SAFETY: `_XError(Display *, xError *)` returning int (Xlibint.h).
         x_error: sym("_XError").map(|p| unsafe { cast(p) }),
     })

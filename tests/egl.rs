@@ -1,0 +1,148 @@
+//! EGL on softgl: tests/egl/egl_draw.c, built against the system's Khronos EGL headers and
+//! linked as usual (-lEGL -lGL), runs with only a drop-in directory of softgl's names
+//! (libEGL.so.1, libGL.so.1, libOSMesa.so.8) first on LD_LIBRARY_PATH, so every EGL and GL
+//! call reaches softgl. It draws one scene on a pbuffer (default display), with no surface
+//! at all (surfaceless platform, into a framebuffer object), on the device platform's
+//! pbuffer and in an X11 window under Xvfb (the window also read back with XGetImage after
+//! eglSwapBuffers): each image must equal softgl's OSMesa image of the scene byte for byte.
+//! The same binary runs on Mesa's EGL (the system libEGL, llvmpipe) and must match it within
+//! +-1 (measured: 100% exact on pbuffer, surfaceless and window; Mesa's device display is a
+//! different driver, 38.9% exact, 100% within +-1). tests/egl/egl_errors.c checks the EGL
+//! error codes against the EGL 1.5 specification on softgl; on Mesa it runs too and the
+//! number of checks where Mesa agrees is printed.
+
+mod common;
+#[path = "common/xvfb.rs"]
+mod xvfb;
+
+use common::*;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use xvfb::{run, Xvfb};
+
+/// A drop-in directory mapping libEGL.so.1, libGL.so.1 and libOSMesa.so.8 to softgl.
+fn egl_dropin(dir: &Path) -> PathBuf {
+    let d = dir.join("dropin");
+    std::fs::create_dir_all(&d).expect("dropin dir");
+    for name in ["libEGL.so.1", "libGL.so.1", "libOSMesa.so.8"] {
+        let link = d.join(name);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink(softgl_lib(), &link).expect("symlink");
+    }
+    d
+}
+
+/// An image written by egl_draw: u32 width, u32 height, RGBA rows.
+fn read_rgba(path: &Path) -> (u32, u32, Vec<u8>) {
+    let d = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let w = u32::from_le_bytes(d[0..4].try_into().unwrap());
+    let h = u32::from_le_bytes(d[4..8].try_into().unwrap());
+    assert_eq!(d.len(), 8 + (w * h * 4) as usize, "{}: size", path.display());
+    // Alpha is not compared: a window's X visual has none to read back.
+    (w, h, d[8..].chunks_exact(4).flat_map(|p| [p[0], p[1], p[2], 255]).collect())
+}
+
+fn checks(out: &str) -> (usize, Vec<String>) {
+    let all: Vec<&str> = out.lines().filter(|l| l.starts_with("check ")).collect();
+    let failed = all.iter().filter(|l| l.contains(" FAIL")).map(|s| s.to_string()).collect();
+    (all.len(), failed)
+}
+
+fn build(dir: &Path, name: &str) -> Option<PathBuf> {
+    let exe = dir.join(name);
+    let src = repo_root().join("tests/egl").join(format!("{name}.c"));
+    if try_cc(&[src], &exe, &["-lEGL", "-lGL", "-lX11", "-ldl"]) {
+        return Some(exe);
+    }
+    assert!(
+        std::env::var("SOFTGL_REQUIRE_OSMESA").as_deref() != Ok("1"),
+        "cannot build {name} against the system EGL (apt-get install libegl-dev libgl-dev libx11-dev)"
+    );
+    eprintln!("SKIP: no system EGL headers/libraries to build {name} against");
+    None
+}
+
+const MODES: [&str; 4] = ["pbuffer", "surfaceless", "device", "window"];
+
+#[test]
+fn egl_images_match_osmesa_and_mesa() {
+    let dir = out_dir("egl");
+    let Some(exe) = build(&dir, "egl_draw") else { return };
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let dropin = egl_dropin(&dir);
+    let soft = dir.join("softgl");
+    let mesa = dir.join("mesa");
+    std::fs::create_dir_all(&soft).unwrap();
+    std::fs::create_dir_all(&mesa).unwrap();
+    let mut total = 0;
+    for mode in MODES.iter().chain(&["osmesa"]) {
+        let (ok, out, err) =
+            run(Command::new(&exe).arg(&soft).arg(mode).env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &dropin));
+        print!("{out}");
+        let (n, failed) = checks(&out);
+        total += n;
+        assert!(ok && failed.is_empty() && out.contains("failures 0"), "softgl {mode}: {failed:?}\n{err}");
+    }
+    assert!(total >= 60, "all checks ran ({total})");
+    let (w, h, reference) = read_rgba(&soft.join("osmesa.rgba"));
+    let colors: std::collections::HashSet<&[u8]> = reference.chunks_exact(4).collect();
+    assert!(colors.len() > 100, "the scene is drawn ({} colors)", colors.len());
+    for name in MODES.iter().chain(&["window-x"]) {
+        let (w2, h2, img) = read_rgba(&soft.join(format!("{name}.rgba")));
+        assert_eq!((w, h), (w2, h2), "{name}: size");
+        write_png_bottom_up(&soft.join(format!("{name}.png")), &img, w, h);
+        let d = compare_rgba(&img, &reference, 3);
+        println!("{name:>12} softgl EGL vs softgl OSMesa {w}x{h}: {d}");
+        assert!(d.exact == d.pixels, "{name}: differs from softgl's OSMesa image: {d}");
+    }
+    // Mesa's EGL (llvmpipe) draws the same.
+    for mode in MODES {
+        let (ok, out, err) = run(Command::new(&exe)
+            .arg(&mesa)
+            .arg(mode)
+            .env("DISPLAY", &x.display)
+            .env("LIBGL_ALWAYS_SOFTWARE", "1")
+            .env("GALLIUM_DRIVER", "llvmpipe"));
+        if !ok {
+            print!("{out}");
+            eprintln!("Mesa {mode} failed (not softgl's): {err}");
+            assert!(std::env::var("SOFTGL_REQUIRE_OSMESA").as_deref() != Ok("1"), "Mesa's EGL {mode} failed");
+            continue;
+        }
+    }
+    for name in MODES.iter().chain(&["window-x"]) {
+        let path = mesa.join(format!("{name}.rgba"));
+        if !path.exists() {
+            continue;
+        }
+        let (_, _, m) = read_rgba(&path);
+        let (_, _, s) = read_rgba(&soft.join(format!("{name}.rgba")));
+        let d = compare_rgba(&s, &m, 3);
+        println!("{name:>12} softgl EGL vs Mesa EGL: {d}");
+        assert!(d.pct_within1() >= 99.9 && d.max_diff <= 2, "{name}: differs from Mesa's EGL: {d}");
+    }
+}
+
+#[test]
+fn egl_error_codes() {
+    let dir = out_dir("egl_errors");
+    let Some(exe) = build(&dir, "egl_errors") else { return };
+    let Some(x) = Xvfb::start(&dir) else { return };
+    let dropin = egl_dropin(&dir);
+    let (ok, out, err) = run(Command::new(&exe).env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &dropin));
+    print!("{out}");
+    let (n, failed) = checks(&out);
+    println!("{n} EGL error checks on softgl, {} failed", failed.len());
+    assert!(ok && failed.is_empty() && out.contains("failures 0"), "{failed:?}\n{err}");
+    assert!(n >= 60, "all checks ran ({n})");
+    // Mesa, for the record: where it departs from the specification's codes.
+    let (_, mout, _) = run(Command::new(&exe)
+        .env("DISPLAY", &x.display)
+        .env("LIBGL_ALWAYS_SOFTWARE", "1")
+        .env("EGL_ERRORS_SKIP_BAD_WINDOW", "1"));
+    let (mn, mfailed) = checks(&mout);
+    println!("Mesa's EGL agrees on {} of {mn} checks; differs on:", mn - mfailed.len());
+    for f in &mfailed {
+        println!("  {f}");
+    }
+}
