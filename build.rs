@@ -1,6 +1,7 @@
 //! Makes target/<profile>/dropin/: the library names legacy programs load (libGL.so.1,
-//! libOSMesa.so.8, libglut.so.3, ...) as links to softgl's libsoftgl.so and headless
-//! libglut.so in the profile directory, and pkg-config files (gl, osmesa, glut) pointing at
+//! libEGL.so.1, libOSMesa.so.8, libglut.so.3, ...) as links to softgl's libsoftgl.so and
+//! headless libglut.so in the profile directory, libglvnd's EGL vendor file for softgl
+//! (glvnd/egl_vendor.d/50_softgl.json), and pkg-config files (gl, osmesa, glut) pointing at
 //! this repository's include/ and at the drop-in directory. The links are made before the
 //! libraries exist and resolve once `cargo build` has put them there; nothing outside
 //! target/ is touched, and nothing at all when softgl is built as another crate's
@@ -10,6 +11,13 @@ use std::path::{Path, PathBuf};
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    // libsoftgl.so's own references to its exported functions (the gl*/egl* addresses that
+    // glXGetProcAddress, eglGetProcAddress and the glvnd vendor tables hand out, and calls
+    // between entry points) bind to its own definitions, not to a same-named function of a
+    // library loaded before it: as a glvnd vendor it sits beside libglvnd's libEGL.so.1 and
+    // libGL.so.1, which export every one of those names as dispatch stubs that would lead
+    // back into softgl without end.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-Bsymbolic-functions");
     let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     // OUT_DIR is target/<profile>/build/<pkg>-<hash>/out.
     let Some(profile) = out.ancestors().nth(3) else { return };
@@ -43,6 +51,23 @@ fn main() {
         let link = dropin.join(name);
         let _ = std::fs::remove_file(&link);
         let _ = std::os::unix::fs::symlink(Path::new("..").join(target), &link);
+    }
+    // libglvnd's EGL vendor file: `__EGL_VENDOR_LIBRARY_FILENAMES=<this file>` makes the
+    // system libEGL.so.1 load softgl as its vendor (absolute path: glvnd resolves a bare
+    // name through the loader's search path, where Mesa's libraries are).
+    // The vendor library name is in a directory of its own, dropin/glvnd/, which holds no
+    // libGL.so.1 or libEGL.so.1 to shadow the system's dispatchers.
+    let glvnd = dropin.join("glvnd");
+    let vendor_dir = glvnd.join("egl_vendor.d");
+    if std::fs::create_dir_all(&vendor_dir).is_ok() {
+        let link = glvnd.join("libEGL_softgl.so.0");
+        let _ = std::fs::remove_file(&link);
+        let _ = std::os::unix::fs::symlink(Path::new("../..").join("libsoftgl.so"), &link);
+        let json = format!(
+            "{{\n    \"file_format_version\" : \"1.0.0\",\n    \"ICD\" : {{\n        \"library_path\" : \"{}\"\n    }}\n}}\n",
+            glvnd.join("libEGL_softgl.so.0").display()
+        );
+        let _ = std::fs::write(vendor_dir.join("50_softgl.json"), json);
     }
     let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
     // The libraries have no SONAME (one file answers to libGL.so.1 and libOSMesa.so.8), so a

@@ -7,7 +7,11 @@
 //! eglSwapBuffers): each image must equal softgl's OSMesa image of the scene byte for byte.
 //! The same binary runs on Mesa's EGL (the system libEGL, llvmpipe) and must match it within
 //! +-1 (measured: 100% exact on pbuffer, surfaceless and window; Mesa's device display is a
-//! different driver, 38.9% exact, 100% within +-1). tests/egl/egl_errors.c checks the EGL
+//! different driver, 38.9% exact, 100% within +-1). The same binary, unchanged and with no
+//! LD_LIBRARY_PATH, runs through the system's libglvnd libEGL.so.1 / libGL.so.1 with softgl
+//! selected as the EGL vendor (`__EGL_VENDOR_LIBRARY_FILENAMES`, src/capi/egl_vendor.rs)
+//! while Mesa stays installed: GL_RENDERER is softgl's and the images are the OSMesa image
+//! byte for byte. tests/egl/egl_errors.c checks the EGL
 //! error codes against the EGL 1.5 specification on softgl; on Mesa it runs too and the
 //! number of checks where Mesa agrees is printed.
 
@@ -81,19 +85,46 @@ fn egl_images_match_osmesa_and_mesa() {
         print!("{out}");
         let (n, failed) = checks(&out);
         total += n;
+        assert!(*mode == "osmesa" || out.contains("renderer softgl"), "softgl {mode}: softgl draws:\n{out}");
         assert!(ok && failed.is_empty() && out.contains("failures 0"), "softgl {mode}: {failed:?}\n{err}");
     }
     assert!(total >= 60, "all checks ran ({total})");
+    // Through libglvnd with softgl as the EGL vendor (the vendor file names the library this
+    // test run built).
+    let vendor = dir.join("50_softgl.json");
+    std::fs::write(
+        &vendor,
+        format!(
+            "{{\"file_format_version\" : \"1.0.0\", \"ICD\" : {{\"library_path\" : \"{}\"}}}}\n",
+            softgl_lib().display()
+        ),
+    )
+    .unwrap();
+    let glvnd = dir.join("glvnd");
+    std::fs::create_dir_all(&glvnd).unwrap();
+    for mode in MODES {
+        let (ok, out, err) = run(Command::new(&exe)
+            .arg(&glvnd)
+            .arg(mode)
+            .env("DISPLAY", &x.display)
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", &vendor)
+            .env_remove("LD_LIBRARY_PATH"));
+        let (_, failed) = checks(&out);
+        assert!(ok && failed.is_empty() && out.contains("failures 0"), "glvnd {mode}: {failed:?}\n{out}{err}");
+        assert!(out.contains("renderer softgl"), "glvnd {mode}: softgl draws:\n{out}");
+    }
     let (w, h, reference) = read_rgba(&soft.join("osmesa.rgba"));
     let colors: std::collections::HashSet<&[u8]> = reference.chunks_exact(4).collect();
     assert!(colors.len() > 100, "the scene is drawn ({} colors)", colors.len());
-    for name in MODES.iter().chain(&["window-x"]) {
-        let (w2, h2, img) = read_rgba(&soft.join(format!("{name}.rgba")));
-        assert_eq!((w, h), (w2, h2), "{name}: size");
-        write_png_bottom_up(&soft.join(format!("{name}.png")), &img, w, h);
-        let d = compare_rgba(&img, &reference, 3);
-        println!("{name:>12} softgl EGL vs softgl OSMesa {w}x{h}: {d}");
-        assert!(d.exact == d.pixels, "{name}: differs from softgl's OSMesa image: {d}");
+    for (how, d) in [("drop-in", &soft), ("glvnd vendor", &glvnd)] {
+        for name in MODES.iter().chain(&["window-x"]) {
+            let (w2, h2, img) = read_rgba(&d.join(format!("{name}.rgba")));
+            assert_eq!((w, h), (w2, h2), "{name}: size");
+            write_png_bottom_up(&d.join(format!("{name}.png")), &img, w, h);
+            let diff = compare_rgba(&img, &reference, 3);
+            println!("{name:>12} softgl EGL ({how}) vs softgl OSMesa {w}x{h}: {diff}");
+            assert!(diff.exact == diff.pixels, "{name} ({how}): differs from softgl's OSMesa image: {diff}");
+        }
     }
     // Mesa's EGL (llvmpipe) draws the same.
     for mode in MODES {

@@ -38,11 +38,11 @@ fn boolean(f: impl FnOnce() -> Res<()>) -> EGLBoolean {
     call(FALSE, || f().map(|_| TRUE))
 }
 
-/// Read an EGL_NONE-terminated list of (attribute, value) pairs.
+/// Read an EGL_NONE-terminated list of (attribute, value) pairs of EGLint or EGLAttrib.
 ///
 /// # Safety
 /// `list` is null or an EGL_NONE-terminated attribute list.
-unsafe fn pairs<T: Copy + Into<i64>>(list: *const T) -> Vec<(T, T)> {
+unsafe fn pairs<T: Copy>(list: *const T, widen: impl Fn(T) -> isize) -> Vec<(isize, isize)> {
     let mut v = Vec::new();
     if list.is_null() {
         return v;
@@ -51,30 +51,41 @@ unsafe fn pairs<T: Copy + Into<i64>>(list: *const T) -> Vec<(T, T)> {
     loop {
         // SAFETY: terminated by EGL_NONE, each attribute followed by its value (EGL's
         // contract); read up to the terminator (bounded, against a list with none).
-        let a = unsafe { *list.add(i) };
-        if a.into() == i64::from(EGL_NONE) || v.len() > 4096 {
+        let a = widen(unsafe { *list.add(i) });
+        if a == EGL_NONE as isize || v.len() > 4096 {
             return v;
         }
         // SAFETY: as above.
-        v.push((a, unsafe { *list.add(i + 1) }));
+        v.push((a, widen(unsafe { *list.add(i + 1) })));
         i += 2;
     }
 }
 
+/// An EGLint list.
+///
 /// # Safety
 /// As [`pairs`].
 unsafe fn int_pairs(list: *const EGLint) -> Vec<(c_int, c_int)> {
     // SAFETY: the caller's contract.
-    unsafe { pairs(list) }
+    unsafe { pairs(list, |x| x as isize) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
 }
 
-/// EGLAttrib lists whose values are EGLint-sized (surface attributes).
+/// An EGLAttrib list.
+///
+/// # Safety
+/// As [`pairs`].
+unsafe fn attrib_pairs(list: *const EGLAttrib) -> Vec<(isize, isize)> {
+    // SAFETY: the caller's contract.
+    unsafe { pairs(list, |x| x) }
+}
+
+/// An EGLAttrib list whose values are EGLint-sized (surface attributes).
 ///
 /// # Safety
 /// As [`pairs`].
 unsafe fn attrib_pairs_int(list: *const EGLAttrib) -> Vec<(c_int, c_int)> {
     // SAFETY: the caller's contract.
-    unsafe { pairs(list.cast::<i64>()) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
+    unsafe { attrib_pairs(list) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
 }
 
 /// # Safety
@@ -93,8 +104,11 @@ pub extern "C" fn eglGetError() -> EGLint {
     catch_unwind(e::get_error).unwrap_or(EGL_BAD_ALLOC)
 }
 
+/// # Safety
+/// `native` is EGL_DEFAULT_DISPLAY or an Xlib `Display *` (it is only compared here, and
+/// used as the X connection once the display is initialized).
 #[no_mangle]
-pub extern "C" fn eglGetDisplay(native: *mut c_void) -> EGLDisplay {
+pub unsafe extern "C" fn eglGetDisplay(native: *mut c_void) -> EGLDisplay {
     call(NULL, || Ok(e::get_display(native as usize) as EGLDisplay))
 }
 
@@ -107,8 +121,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplay(
     attribs: *const EGLAttrib,
 ) -> EGLDisplay {
     // SAFETY: the caller's list.
-    let list: Vec<(isize, isize)> =
-        unsafe { pairs(attribs.cast::<i64>()) }.into_iter().map(|(a, v)| (a as isize, v as isize)).collect();
+    let list = unsafe { attrib_pairs(attribs) };
     call(NULL, || Ok(e::get_platform_display(platform as c_int, native as usize, &list)? as EGLDisplay))
 }
 
@@ -121,8 +134,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplayEXT(
     attribs: *const EGLint,
 ) -> EGLDisplay {
     // SAFETY: the caller's list.
-    let list: Vec<(isize, isize)> =
-        unsafe { int_pairs(attribs) }.into_iter().map(|(a, v)| (a as isize, v as isize)).collect();
+    let list: Vec<(isize, isize)> = unsafe { pairs(attribs, |x| x as isize) };
     call(NULL, || Ok(e::get_platform_display(platform as c_int, native as usize, &list)? as EGLDisplay))
 }
 
@@ -366,8 +378,11 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
     call(NULL, || Ok(e::create_pbuffer_surface(dpy as usize, config, &list)? as EGLSurface))
 }
 
+/// # Safety
+/// The pointer arguments are not read (a native display is only compared; no pixmap,
+/// client buffer or image source exists here); any value is accepted.
 #[no_mangle]
-pub extern "C" fn eglCreatePixmapSurface(
+pub unsafe extern "C" fn eglCreatePixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
     _pixmap: std::ffi::c_ulong,
@@ -376,8 +391,11 @@ pub extern "C" fn eglCreatePixmapSurface(
     call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
 }
 
+/// # Safety
+/// The pointer arguments are not read (a native display is only compared; no pixmap,
+/// client buffer or image source exists here); any value is accepted.
 #[no_mangle]
-pub extern "C" fn eglCreatePlatformPixmapSurface(
+pub unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
     _pixmap: *mut c_void,
@@ -386,8 +404,11 @@ pub extern "C" fn eglCreatePlatformPixmapSurface(
     call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
 }
 
+/// # Safety
+/// The pointer arguments are not read (a native display is only compared; no pixmap,
+/// client buffer or image source exists here); any value is accepted.
 #[no_mangle]
-pub extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
+pub unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
     dpy: EGLDisplay,
     config: EGLConfig,
     _pixmap: *mut c_void,
@@ -396,8 +417,11 @@ pub extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
     call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
 }
 
+/// # Safety
+/// The pointer arguments are not read (a native display is only compared; no pixmap,
+/// client buffer or image source exists here); any value is accepted.
 #[no_mangle]
-pub extern "C" fn eglCreatePbufferFromClientBuffer(
+pub unsafe extern "C" fn eglCreatePbufferFromClientBuffer(
     dpy: EGLDisplay,
     _buftype: EGLenum,
     _buffer: *mut c_void,
@@ -566,8 +590,7 @@ pub extern "C" fn eglReleaseThread() -> EGLBoolean {
 #[no_mangle]
 pub unsafe extern "C" fn eglCreateSync(dpy: EGLDisplay, ty: EGLenum, attribs: *const EGLAttrib) -> EGLSync {
     // SAFETY: the caller's list.
-    let list: Vec<(isize, isize)> =
-        unsafe { pairs(attribs.cast::<i64>()) }.into_iter().map(|(a, v)| (a as isize, v as isize)).collect();
+    let list = unsafe { attrib_pairs(attribs) };
     call(NULL, || Ok(e::create_sync(dpy as usize, ty as c_int, &list)? as EGLSync))
 }
 
@@ -606,8 +629,11 @@ pub unsafe extern "C" fn eglGetSyncAttrib(
     })
 }
 
+/// # Safety
+/// The pointer arguments are not read (a native display is only compared; no pixmap,
+/// client buffer or image source exists here); any value is accepted.
 #[no_mangle]
-pub extern "C" fn eglCreateImage(
+pub unsafe extern "C" fn eglCreateImage(
     dpy: EGLDisplay,
     _ctx: EGLContext,
     _target: EGLenum,

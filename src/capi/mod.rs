@@ -24,6 +24,7 @@ mod ext_gen;
 pub mod arrays;
 pub mod buffer;
 pub mod egl;
+pub mod egl_vendor;
 pub mod eval;
 pub mod ext;
 pub mod fbo;

@@ -8,7 +8,8 @@
  *   window       EGL_KHR_platform_x11, an X window surface; after eglSwapBuffers the window
  *                is also read back with XGetImage (OUTDIR/window-x.rgba) and must equal it
  *   osmesa       the same scene through libOSMesa.so.8 (dlopen), for the comparison
- * It runs unchanged on Mesa's libEGL and on softgl's libEGL.so.1 drop-in; each step prints
+ * It runs unchanged on Mesa's libEGL, on softgl's libEGL.so.1 drop-in and through libglvnd's
+ * libEGL.so.1 with softgl as the vendor; each step prints
  * "check NAME ok|FAIL ...", then "failures N". */
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -33,6 +34,12 @@ static void checkerr(const char *name, int ok) {
     char d[64];
     snprintf(d, sizeof d, "(eglGetError 0x%x)", ok ? 0x3000 : eglGetError());
     check(name, ok, d);
+}
+
+/* Which GL implementation draws: the harness checks it is softgl (or Mesa's llvmpipe). */
+static void print_renderer(void) {
+    const char *r = (const char *)glGetString(GL_RENDERER);
+    printf("renderer %s\n", r ? r : "(null)");
 }
 
 static void scene(void) {
@@ -152,6 +159,7 @@ static int offscreen(const char *dir, const char *mode, EGLDisplay d, int use_su
         attach(0x8D40, 0x8D00 /* DEPTH_ATTACHMENT */, 0x8D41, rb[1]);
         check("framebuffer complete", status(0x8D40) == 0x8CD5, NULL);
     }
+    print_renderer();
     scene();
     read_and_save(dir, mode);
     if (use_surface) checkerr("eglSwapBuffers(pbuffer)", eglSwapBuffers(d, s));
@@ -194,6 +202,7 @@ static int window(const char *dir) {
     eglQueryContext(d, ctx, EGL_RENDER_BUFFER, &rb);
     check("context renders into the back buffer", rb == EGL_BACK_BUFFER, NULL);
     eglSwapInterval(d, 0);
+    print_renderer();
     scene();
     read_and_save(dir, "window");
     checkerr("eglSwapBuffers", eglSwapBuffers(d, s));
