@@ -116,6 +116,40 @@ fn blend_write(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     }
 }
 
+/// The row loop of the integer AVX2 blend stages: for each covered row of the block, `op` maps
+/// the row's 8 source colors (f32 lanes, one vector per channel) and its 8 destination words
+/// to the 8 words to store, which are written at the covered pixels only. Inlined into each
+/// stage's AVX2 body (its caller must have AVX2, and the block must lie inside the view).
+/// The over and general stages keep loops of their own: the over stage measured 14% slower
+/// through this one.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn rgba8_rows(
+    f: &Frags,
+    v: &mut TileView,
+    op: impl Fn([std::arch::x86_64::__m256; 4], std::arch::x86_64::__m256i) -> std::arch::x86_64::__m256i,
+) {
+    use std::arch::x86_64::*;
+    // SAFETY: AVX2 (every caller is an AVX2 stage body); f.rgba[c] has 64 floats and o + 8 <=
+    // 64; `row` has 8 words and only the covered pixels are written.
+    unsafe {
+        let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+        for j in 0..8 {
+            let rm = (f.mask >> (8 * j)) as u8;
+            if rm == 0 {
+                continue;
+            }
+            let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
+            let o = j * 8;
+            let src = [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o)));
+            let dw = _mm256_loadu_si256(row.as_ptr() as *const __m256i);
+            let out = op(src, dw);
+            let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
+            _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out);
+        }
+    }
+}
+
 /// `blend_write` into an RGBA8 buffer in explicit AVX2, a row of eight pixels per operation:
 /// every factor, equation and conversion is the scalar path's, lane by lane (the factor and
 /// equation are matched once per row and channel instead of per pixel; the clamps are
@@ -345,27 +379,8 @@ unsafe fn add_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
     if v.width() - f.x0 < 8 {
         return blend_write(ctx, f, v);
     }
-    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
-    for j in 0..8 {
-        let rm = (f.mask >> (8 * j)) as u8;
-        if rm == 0 {
-            continue;
-        }
-        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
-        let o = j * 8;
-        // SAFETY: f.rgba[c] has 64 floats, o + 8 <= 64; `row` has 8 words.
-        let (src, dw) = unsafe {
-            (
-                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o))),
-                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
-            )
-        };
-        // SAFETY: AVX2 (this function's contract).
-        let out = _mm256_adds_epu8(unsafe { pack_unorm8(src) }, dw);
-        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
-        // SAFETY: an 8-word row; only the covered pixels are written.
-        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
-    }
+    // SAFETY: AVX2 (this function's contract).
+    rgba8_rows(f, v, |src, dw| unsafe { _mm256_adds_epu8(pack_unorm8(src), dw) });
 }
 
 /// The modulating blend (DST_COLOR, ZERO, FUNC_ADD for all channels: multi-pass light
@@ -384,7 +399,6 @@ unsafe fn modulate_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView)
     if v.width() - f.x0 < 8 {
         return blend_write(ctx, f, v);
     }
-    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
     let zero = _mm256_setzero_si256();
     let half = _mm256_set1_epi16(128);
     // round(x / 255) for x = s d <= 65025: t = x + 128, (t + t / 256) / 256.
@@ -392,30 +406,14 @@ unsafe fn modulate_rgba8_avx2_tf(ctx: &FragCtx, f: &mut Frags, v: &mut TileView)
         let t = _mm256_add_epi16(x, half);
         _mm256_srli_epi16::<8>(_mm256_add_epi16(t, _mm256_srli_epi16::<8>(t)))
     };
-    for j in 0..8 {
-        let rm = (f.mask >> (8 * j)) as u8;
-        if rm == 0 {
-            continue;
-        }
-        let Some(row) = v.color_u8(f.x0, f.y0 + j as i32, 8) else { return };
-        let o = j * 8;
-        // SAFETY: f.rgba[c] has 64 floats, o + 8 <= 64; `row` has 8 words.
-        let (src, dw) = unsafe {
-            (
-                [0, 1, 2, 3].map(|c| _mm256_loadu_ps(f.rgba[c].as_ptr().add(o))),
-                _mm256_loadu_si256(row.as_ptr() as *const __m256i),
-            )
-        };
+    rgba8_rows(f, v, |src, dw| {
         // SAFETY: AVX2 (this function's contract).
         let sw = unsafe { pack_unorm8(src) };
         // Bytes widened to 16 bits within each 128-bit lane; packus undoes the same split.
         let lo = div255(_mm256_mullo_epi16(_mm256_unpacklo_epi8(sw, zero), _mm256_unpacklo_epi8(dw, zero)));
         let hi = div255(_mm256_mullo_epi16(_mm256_unpackhi_epi8(sw, zero), _mm256_unpackhi_epi8(dw, zero)));
-        let out = _mm256_packus_epi16(lo, hi);
-        let sel = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(rm as i32), lane_bit), lane_bit);
-        // SAFETY: an 8-word row; only the covered pixels are written.
-        unsafe { _mm256_maskstore_epi32(row.as_mut_ptr() as *mut i32, sel, out) };
-    }
+        _mm256_packus_epi16(lo, hi)
+    });
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -503,6 +501,19 @@ pub fn choose(b: &BlendState, kind: ColorKind, mask: [bool; 4]) -> Stage {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// FUNC_ADD with the factors `src`, `dst` for color and alpha alike.
+    fn same_for_all(src: GLenum, dst: GLenum) -> BlendState {
+        BlendState {
+            src_rgb: src,
+            dst_rgb: dst,
+            src_a: src,
+            dst_a: dst,
+            eq_rgb: GL_FUNC_ADD,
+            eq_a: GL_FUNC_ADD,
+            color: [0.0; 4],
+        }
+    }
 
     /// Runs stages `a` and `b` on copies of a random framebuffer over 2000 random blocks
     /// (sources in and out of [0, 1], exact k/255 values and NaN; random coverage; blocks cut by
@@ -592,15 +603,7 @@ mod tests {
             eprintln!("SKIPPED over_avx2_matches_scalar: no AVX2 on this CPU");
             return;
         }
-        let over = BlendState {
-            src_rgb: GL_SRC_ALPHA,
-            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
-            src_a: GL_SRC_ALPHA,
-            dst_a: GL_ONE_MINUS_SRC_ALPHA,
-            eq_rgb: GL_FUNC_ADD,
-            eq_a: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let over = same_for_all(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         same_bytes(over_rgba8_avx2, over_rgba8, &mut |_| (over, [true; 4]));
     }
 
@@ -612,15 +615,7 @@ mod tests {
             eprintln!("SKIPPED add_avx2_matches_scalar: no AVX2 on this CPU");
             return;
         }
-        let add = BlendState {
-            src_rgb: GL_ONE,
-            dst_rgb: GL_ONE,
-            src_a: GL_ONE,
-            dst_a: GL_ONE,
-            eq_rgb: GL_FUNC_ADD,
-            eq_a: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let add = same_for_all(GL_ONE, GL_ONE);
         assert!(is_add(&add));
         same_bytes(add_rgba8_avx2, blend_write, &mut |_| (add, [true; 4]));
     }
@@ -633,15 +628,7 @@ mod tests {
             eprintln!("SKIPPED modulate_avx2_matches_scalar: no AVX2 on this CPU");
             return;
         }
-        let m = BlendState {
-            src_rgb: GL_DST_COLOR,
-            dst_rgb: GL_ZERO,
-            src_a: GL_DST_COLOR,
-            dst_a: GL_ZERO,
-            eq_rgb: GL_FUNC_ADD,
-            eq_a: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let m = same_for_all(GL_DST_COLOR, GL_ZERO);
         assert!(is_modulate(&m));
         same_bytes(modulate_rgba8_avx2, blend_write, &mut |_| (m, [true; 4]));
     }
@@ -650,15 +637,7 @@ mod tests {
     /// destination values.
     #[test]
     fn modulate_is_blend_write_exactly() {
-        let m = BlendState {
-            src_rgb: GL_DST_COLOR,
-            dst_rgb: GL_ZERO,
-            src_a: GL_DST_COLOR,
-            dst_a: GL_ZERO,
-            eq_rgb: GL_FUNC_ADD,
-            eq_a: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let m = same_for_all(GL_DST_COLOR, GL_ZERO);
         for s in 0..=255u32 {
             for d in 0..=255u32 {
                 let (sf, df) = ([s as f32 / 255.0; 4], [d as f32 / 255.0; 4]);
@@ -718,15 +697,7 @@ mod tests {
 
     #[test]
     fn h20_rounding_table() {
-        let b = BlendState {
-            src_rgb: GL_SRC_ALPHA,
-            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
-            src_a: GL_SRC_ALPHA,
-            dst_a: GL_ONE_MINUS_SRC_ALPHA,
-            eq_rgb: GL_FUNC_ADD,
-            eq_a: GL_FUNC_ADD,
-            color: [0.0; 4],
-        };
+        let b = same_for_all(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         for (cs, a, cd, want) in [
             (200, 100, 50, 109),
             (255, 128, 0, 128),
