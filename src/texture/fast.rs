@@ -295,6 +295,32 @@ pub mod avx2 {
         unsafe { _mm256_i32gather_epi32::<4>(lvl.data.as_ptr() as *const i32, idx) }
     }
 
+    /// The texel pairs (idx, idx + 1) of eight pixels as [`unpack`] lays out single texels:
+    /// ((first, second) of pixels 0, 1 | 4, 5), ((first, second) of pixels 2, 3 | 6, 7), from
+    /// two 4-lane 64-bit gathers. SAFETY (callers): `lvl.full` and every lane of `idx` is
+    /// j * w + i with i in 0..w - 1, j in 0..h, so idx + 1 < `lvl.data.len()`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    unsafe fn gather_pairs(lvl: &Level, idx: __m256i) -> ((__m256i, __m256i), (__m256i, __m256i)) {
+        debug_assert!(lvl.full);
+        let base = lvl.data.as_ptr() as *const i64;
+        let z = _mm256_setzero_si256();
+        // Lanes (0, 1, 4, 5) and (2, 3, 6, 7) of idx: its 64-bit elements 0, 2 and 1, 3.
+        let ia = _mm256_castsi256_si128(_mm256_permute4x64_epi64::<0b10_00>(idx));
+        let ib = _mm256_castsi256_si128(_mm256_permute4x64_epi64::<0b11_01>(idx));
+        // SAFETY: see above; the scale 4 is the size of a u32 texel (the 8-byte elements
+        // are unaligned, which gathers allow).
+        let (ga, gb) = unsafe { (_mm256_i32gather_epi64::<4>(base, ia), _mm256_i32gather_epi64::<4>(base, ib)) };
+        // Per half (p, p') = [p.first, p.second, p'.first, p'.second] -> [p.first,
+        // p'.first, p.second, p'.second], whose low and high 64 bits unpack to the firsts and
+        // the seconds.
+        let (ga, gb) = (_mm256_shuffle_epi32::<0b11_01_10_00>(ga), _mm256_shuffle_epi32::<0b11_01_10_00>(gb));
+        (
+            (_mm256_unpacklo_epi8(ga, z), _mm256_unpackhi_epi8(ga, z)),
+            (_mm256_unpacklo_epi8(gb, z), _mm256_unpackhi_epi8(gb, z)),
+        )
+    }
+
     /// Per 128-bit half, the weights of pixels 0, 1 (`lo`) or 2, 3 (`hi`) repeated over
     /// their four 16-bit component lanes, as `unpack{lo,hi}_epi8` lays the texels out.
     #[inline]
@@ -338,7 +364,8 @@ pub mod avx2 {
     unsafe fn level(l: &Level, rs: __m256, rt: __m256, linear: bool) -> (__m256i, __m256i) {
         // SAFETY: the AVX2 helpers of this module, with AVX2. Gathers: every tap is wrapped
         // into 0..w (i) and 0..h (j), so j * w + i < w * h <= l.data.len() (`l.full`,
-        // checked by filter8_regs).
+        // checked by filter8_regs); the pair gathers only when i1 = i0 + 1 in every lane,
+        // so i0 + 1 < w as well.
         unsafe {
             // j * w: a shift for power-of-two widths (every REPEAT level), else a multiply.
             let row = |j: __m256i| {
@@ -356,12 +383,23 @@ pub mod avx2 {
             let (i0, i1, a) = linear_taps(rs, l.ws, l.w, l.repeat_s);
             let (j0, j1, b) = linear_taps(rt, l.hs, l.h, l.repeat_t);
             let (r0, r1) = (row(j0), row(j1));
+            let (alo, ahi) = spread_weights(a);
+            let (blo, bhi) = spread_weights(b);
+            // Away from the wrap seam and the clamped edges i1 = i0 + 1 in every lane: each
+            // row's two taps are adjacent words, fetched as one 64-bit element (half the
+            // gathered elements; measured in the sweep, see docs/PERFORMANCE.md).
+            let adjacent = _mm256_cmpeq_epi32(i1, _mm256_add_epi32(i0, _mm256_set1_epi32(1)));
+            if _mm256_movemask_ps(_mm256_castsi256_ps(adjacent)) == 0xFF {
+                let ((a0, b0), (a1, b1)) = gather_pairs(l, _mm256_add_epi32(r0, i0));
+                let ((c0, d0), (c1, d1)) = gather_pairs(l, _mm256_add_epi32(r1, i0));
+                let lo = lerp(lerp(a0, b0, alo), lerp(c0, d0, alo), blo);
+                let hi = lerp(lerp(a1, b1, ahi), lerp(c1, d1, ahi), bhi);
+                return (lo, hi);
+            }
             let t00 = gather(l, _mm256_add_epi32(r0, i0));
             let t10 = gather(l, _mm256_add_epi32(r0, i1));
             let t01 = gather(l, _mm256_add_epi32(r1, i0));
             let t11 = gather(l, _mm256_add_epi32(r1, i1));
-            let (alo, ahi) = spread_weights(a);
-            let (blo, bhi) = spread_weights(b);
             let ((a0, a1), (b0, b1), (c0, c1), (d0, d1)) = (unpack(t00), unpack(t10), unpack(t01), unpack(t11));
             let lo = lerp(lerp(a0, b0, alo), lerp(c0, d0, alo), blo);
             let hi = lerp(lerp(a1, b1, ahi), lerp(c1, d1, ahi), bhi);
@@ -614,6 +652,66 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Rows of eight pixels as a rasterizer makes them (s stepping by a fraction of a texel)
+    /// placed across the REPEAT seam, the CLAMP_TO_EDGE edges, the last texel row and column
+    /// (where a pair fetch past i0 = w - 2 would read outside the level), and inside: the
+    /// AVX2 sampler (pair gathers when every lane's taps are adjacent, else one gather per
+    /// tap) against the scalar one bit for bit, and both forms counted as exercised.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_bilinear_rows_across_seams_and_edges() {
+        if !std::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut seed = 4242;
+        let (mut paired, mut split) = (0, 0);
+        for (w, h) in [(2, 2), (4, 4), (8, 2), (64, 16), (256, 256), (5, 3), (13, 13)] {
+            for ws in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+                for wt in [GL_REPEAT, GL_CLAMP_TO_EDGE] {
+                    let pot = |n: i32| n & (n - 1) == 0;
+                    if (ws == GL_REPEAT && !pot(w)) || (wt == GL_REPEAT && !pot(h)) {
+                        continue;
+                    }
+                    let mut o = object(w, h, &mut seed);
+                    (o.wrap_s, o.wrap_t) = (ws, wt);
+                    let img = o.image(0, 0).unwrap().clone();
+                    let lvl = Level::new(&o, &img);
+                    for _ in 0..300 {
+                        // Start near s = 0 or 1 (the seam / edges) or anywhere, t near the
+                        // last row or anywhere; steps from 1/16 to 2 texels.
+                        let r = lcg(&mut seed);
+                        let near = [0.0, 1.0, -1.0, 2.0, (lcg(&mut seed) % 1000) as f32 / 1000.0][r as usize % 5];
+                        let s0 = near + ((lcg(&mut seed) % 64) as f32 - 32.0) / (8 * w) as f32;
+                        let ds = [1.0 / 16.0, 0.25, 0.5, 1.0, 2.0][(r >> 4) as usize % 5] / w as f32;
+                        let t0 = if r >> 8 & 1 == 0 {
+                            1.0 - ((lcg(&mut seed) % 16) as f32) / (16 * h) as f32
+                        } else {
+                            lcg(&mut seed) as f32 / 2f32.powi(32)
+                        };
+                        let s: [f32; 8] = std::array::from_fn(|k| s0 + k as f32 * ds);
+                        let t = [t0; 8];
+                        let adjacent = (0..8).all(|k| {
+                            let (i0, i1, _) = linear_taps(s[k], lvl.ws, w, ws == GL_REPEAT);
+                            i1 == i0 + 1
+                        });
+                        if adjacent {
+                            paired += 1;
+                        } else {
+                            split += 1;
+                        }
+                        let mut got = [0u32; 8];
+                        // SAFETY: AVX2 checked above.
+                        unsafe { avx2::filter8(&lvl, None, &[0; 8], &s, &t, true, &mut got) };
+                        for k in 0..8 {
+                            assert_eq!(got[k], lvl.bilinear(s[k], t[k]), "{w}x{h} {ws:#x}/{wt:#x} at ({}, {t0})", s[k]);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(paired > 500 && split > 500, "paired {paired}, split {split}");
     }
 
     #[test]
