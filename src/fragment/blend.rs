@@ -424,12 +424,7 @@ fn modulate_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 
 /// Whether `b` is the modulating blend (DST_COLOR, ZERO, FUNC_ADD everywhere).
 pub fn is_modulate(b: &BlendState) -> bool {
-    b.src_rgb == GL_DST_COLOR
-        && b.src_a == GL_DST_COLOR
-        && b.dst_rgb == GL_ZERO
-        && b.dst_a == GL_ZERO
-        && b.eq_rgb == GL_FUNC_ADD
-        && b.eq_a == GL_FUNC_ADD
+    adds_with(b, GL_DST_COLOR, GL_ZERO)
 }
 
 /// Eight RGBA colors as RGBA8 words: each channel `float_to_unorm(c, 255)` (clamped to
@@ -458,22 +453,23 @@ fn add_rgba8_avx2(ctx: &FragCtx, f: &mut Frags, v: &mut TileView) {
 
 /// Whether `b` is the additive blend (ONE, ONE, FUNC_ADD everywhere).
 pub fn is_add(b: &BlendState) -> bool {
-    b.src_rgb == GL_ONE
-        && b.src_a == GL_ONE
-        && b.dst_rgb == GL_ONE
-        && b.dst_a == GL_ONE
+    adds_with(b, GL_ONE, GL_ONE)
+}
+
+/// Whether `b` is FUNC_ADD with source factor `src` and destination factor `dst` for color
+/// and alpha alike (the blends with stages of their own).
+fn adds_with(b: &BlendState, src: GLenum, dst: GLenum) -> bool {
+    b.src_rgb == src
+        && b.src_a == src
+        && b.dst_rgb == dst
+        && b.dst_a == dst
         && b.eq_rgb == GL_FUNC_ADD
         && b.eq_a == GL_FUNC_ADD
 }
 
 /// Whether `b` is the "over" blend (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD everywhere).
 pub fn is_over(b: &BlendState) -> bool {
-    b.src_rgb == GL_SRC_ALPHA
-        && b.src_a == GL_SRC_ALPHA
-        && b.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
-        && b.dst_a == GL_ONE_MINUS_SRC_ALPHA
-        && b.eq_rgb == GL_FUNC_ADD
-        && b.eq_a == GL_FUNC_ADD
+    adds_with(b, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)
 }
 
 /// The blend-and-write stage for `b` into a buffer of `kind` through `mask`.

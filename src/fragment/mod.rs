@@ -233,6 +233,31 @@ impl DrawState {
                 stages.push(fog::choose(f.per_vertex, f.params.mode));
             }
         };
+        // The state around the chosen stages, which both paths below build.
+        let draw_state =
+            |fused: Option<Stage>, stages: Vec<Stage>, ms: Option<Box<multisample::Multisample>>| DrawState {
+                fused,
+                color_mask: p.color_mask,
+                depth,
+                alpha_test: alpha.map(|(_, f, r)| (f, r)),
+                stencil,
+                stencil_back,
+                blend: p.blend,
+                logic_op: p.logic_op,
+                fog: p.fog,
+                fog_var: if color_sum { 8 } else { 4 } + tex_vars,
+                secondary_var: 4,
+                tex_var: if color_sum { 8 } else { 4 },
+                texture: p.texture.clone(),
+                phong: p.phong.clone(),
+                phong_var: phong_var(p),
+                clamp_float: p.clamp_float,
+                polygon_stipple: p.polygon_stipple,
+                stages,
+                pixels: None,
+                occlusion: p.occlusion.clone(),
+                ms,
+            };
         let ms_on = fb.samples > 1 && p.multisample.enabled;
         if ms_on {
             // Shading once per fragment, then per sample (`multisample`): no fused stage.
@@ -259,29 +284,7 @@ impl DrawState {
                 alpha_to_coverage: mp.alpha_to_coverage,
                 alpha_to_one: mp.alpha_to_one,
             };
-            return DrawState {
-                fused: None,
-                color_mask: p.color_mask,
-                depth,
-                alpha_test: alpha.map(|(_, f, r)| (f, r)),
-                stencil,
-                stencil_back,
-                blend: p.blend,
-                logic_op: p.logic_op,
-                fog: p.fog,
-                fog_var: if color_sum { 8 } else { 4 } + tex_vars,
-                secondary_var: 4,
-                tex_var: if color_sum { 8 } else { 4 },
-                texture: p.texture.clone(),
-                phong: p.phong.clone(),
-                phong_var: phong_var(p),
-                clamp_float: p.clamp_float,
-                polygon_stipple: p.polygon_stipple,
-                stages,
-                pixels: None,
-                occlusion: p.occlusion.clone(),
-                ms: Some(Box::new(ms)),
-            };
+            return draw_state(None, stages, Some(Box::new(ms)));
         }
         if let Some((a, _, _)) = alpha {
             color(&mut stages);
@@ -329,29 +332,7 @@ impl DrawState {
             };
             fused::choose(d.func, fb.depth.as_ref().map_or(0, |z| z.bits()), over, p.fog.is_some(), opaque)
         });
-        DrawState {
-            fused,
-            color_mask: p.color_mask,
-            depth,
-            alpha_test: alpha.map(|(_, f, r)| (f, r)),
-            stencil,
-            stencil_back,
-            blend: p.blend,
-            logic_op: p.logic_op,
-            fog: p.fog,
-            fog_var: if color_sum { 8 } else { 4 } + tex_vars,
-            secondary_var: 4,
-            tex_var: if color_sum { 8 } else { 4 },
-            texture: p.texture.clone(),
-            phong: p.phong.clone(),
-            phong_var: phong_var(p),
-            clamp_float: p.clamp_float,
-            polygon_stipple: p.polygon_stipple,
-            stages,
-            pixels: None,
-            occlusion: p.occlusion.clone(),
-            ms: None,
-        }
+        draw_state(fused, stages, None)
     }
 }
 
