@@ -16,10 +16,31 @@ import os
 import sys
 
 
-def load(results_dir):
+def load_full(results_dir):
     with bz2.open(os.path.join(results_dir, "results.json.bz2"), "rt") as fh:
-        tests = json.load(fh)["tests"]
-    return {name: t["result"] for name, t in tests.items()}
+        return json.load(fh)["tests"]
+
+
+def load(results_dir):
+    return {name: t["result"] for name, t in load_full(results_dir).items()}
+
+
+def show_details(results_dir, names, limit=6):
+    """Print what the first regressed tests ran and printed, so a failure seen only on
+    another machine (CI) can be read from its log."""
+    tests = load_full(results_dir)
+    for name in names[:limit]:
+        t = tests.get(name) or {}
+        print("--- %s: %s (exit %s)" % (name, t.get("result"), t.get("returncode")))
+        print("    command: %s" % t.get("command"))
+        for key in ("out", "err"):
+            text = (t.get(key) or "").strip()
+            if text:
+                lines = text.splitlines()
+                for line in lines[:12]:
+                    print("    %s| %s" % (key, line[:300]))
+                if len(lines) > 12:
+                    print("    %s| ... (%d more lines)" % (key, len(lines) - 12))
 
 
 def main(argv):
@@ -72,6 +93,10 @@ def main(argv):
             print("%s: %d" % (title, len(rows)))
             for name, want, have in rows:
                 print("  %s: %s -> %s" % (name, want, have))
+    if regressions:
+        print("first regressions in detail:")
+        show_details(argv[1], [name for name, _, have in regressions if have != "missing"])
+        print("piglit: %d REGRESSIONS of %d tests (%s)" % (len(regressions), len(got), ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
     return 1 if regressions else 0
 
 

@@ -52,26 +52,47 @@ ARGS=()
 for r in "${INC[@]}"; do ARGS+=(-t "$r"); done
 
 export DISPLAY=:$DNUM
+# Whether an X server accepts connections on the display's socket (a socket file left by a
+# server that is gone refuses them).
+x_alive() {
+  python3 -c 'import socket, sys; s = socket.socket(socket.AF_UNIX); s.settimeout(5); s.connect(sys.argv[1])' \
+    /tmp/.X11-unix/X$DNUM 2>/dev/null
+}
 XPID=""
-if [ ! -S /tmp/.X11-unix/X$DNUM ]; then
+XLOG=$PWD/target/piglit/xvfb.log
+if x_alive; then
+  echo "piglit: using the X server already answering on :$DNUM" >&2
+else
+  # A lock and socket left by a server that was killed would make Xvfb refuse the display.
+  rm -f /tmp/.X$DNUM-lock /tmp/.X11-unix/X$DNUM
   # -noreset: piglit closes its display and reopens it after its first context attempt
   # (a 3.1 core context) fails, as it does on a GL 1.x library; a resetting server drops
   # that second connection.
-  Xvfb :$DNUM -screen 0 1024x768x24 -nolisten tcp -noreset >/dev/null 2>&1 &
+  Xvfb :$DNUM -screen 0 1024x768x24 -nolisten tcp -noreset >"$XLOG" 2>&1 &
   XPID=$!
   trap 'kill $XPID 2>/dev/null || true' EXIT
-  for _ in $(seq 50); do
-    [ -e /tmp/.X11-unix/X$DNUM ] && break
+  for _ in $(seq 200); do
+    x_alive && break
+    kill -0 $XPID 2>/dev/null || break
     sleep 0.1
   done
+  if ! x_alive; then
+    echo "piglit: Xvfb :$DNUM did not come up; its log:" >&2
+    cat "$XLOG" >&2
+    exit 1
+  fi
 fi
-
 start=$(date +%s)
 # piglit's exit status says whether it ran, not whether tests passed.
 env PIGLIT_PLATFORM=glx LD_LIBRARY_PATH="$GLDIR" \
   piglit run -p glx -j "$JOBS" --timeout 60 -o -n softgl "${ARGS[@]}" opengl "$OUT" >"$OUT.log" 2>&1 || {
     tail -20 "$OUT.log" >&2; echo "piglit run failed" >&2; exit 1; }
 echo "piglit: $(( $(date +%s) - start )) s" >&2
+if ! x_alive; then
+  # Every test after the server went away fails: say so, or the regressions read as softgl's.
+  echo "piglit: the X server on :$DNUM is gone after the run; its log:" >&2
+  cat "$XLOG" >&2 2>/dev/null || true
+fi
 
 if [ $UPDATE = 1 ]; then
   [ $FULL = 1 ] || { echo "--update needs the full set (no -t)" >&2; exit 2; }
