@@ -10,14 +10,15 @@
 # usage: tests/piglit/run.sh [--update] [-d DISPLAY_NUM] [-j JOBS] [-t REGEX]...
 #   --update   rewrite expected.tsv from this run's results (after a change that is meant
 #              to change them; review the diff)
-#   -d N       Xvfb display number (default 42); an X server already answering there is used
+#   -d N       use display :N (an X server already answering there, or an Xvfb started on it);
+#              default: an Xvfb of its own on a display no other server holds
 #   -t REGEX   run only the tests matching REGEX (no comparison for the rest)
 # Needs: piglit and xvfb (apt-get install -y piglit xvfb), target/release/libsoftgl.so
 # (cargo build --release). Results: target/piglit/softgl/ (piglit's results.json.bz2).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=tests/piglit
-UPDATE=0; DNUM=42; JOBS=2; INC=()
+UPDATE=0; DNUM=""; JOBS=2; INC=()
 while [ $# -gt 0 ]; do
   case $1 in
     --update) UPDATE=1;;
@@ -51,44 +52,61 @@ fi
 ARGS=()
 for r in "${INC[@]}"; do ARGS+=(-t "$r"); done
 
-export DISPLAY=:$DNUM
-# Whether an X server accepts connections on the display's socket (a socket file left by a
+# Whether an X server accepts connections on display :$1's socket (a socket file left by a
 # server that is gone refuses them).
 x_alive() {
   python3 -c 'import socket, sys; s = socket.socket(socket.AF_UNIX); s.settimeout(5); s.connect(sys.argv[1])' \
-    /tmp/.X11-unix/X$DNUM 2>/dev/null
+    "/tmp/.X11-unix/X$1" 2>/dev/null
 }
 XPID=""
 XLOG=$PWD/target/piglit/xvfb.log
-if x_alive; then
+# -noreset: piglit closes its display and reopens it after its first context attempt
+# (a 3.1 core context) fails, as it does on a GL 1.x library; a resetting server drops
+# that second connection.
+XARGS=(-screen 0 1024x768x24 -nolisten tcp -noreset)
+if [ -n "$DNUM" ] && x_alive "$DNUM"; then
   echo "piglit: using the X server already answering on :$DNUM" >&2
 else
-  # A lock and socket left by a server that was killed would make Xvfb refuse the display.
-  rm -f /tmp/.X$DNUM-lock /tmp/.X11-unix/X$DNUM
-  # -noreset: piglit closes its display and reopens it after its first context attempt
-  # (a 3.1 core context) fails, as it does on a GL 1.x library; a resetting server drops
-  # that second connection.
-  Xvfb :$DNUM -screen 0 1024x768x24 -nolisten tcp -noreset >"$XLOG" 2>&1 &
-  XPID=$!
+  if [ -n "$DNUM" ]; then
+    # A lock and socket left by a server that was killed would make Xvfb refuse the display.
+    rm -f "/tmp/.X$DNUM-lock" "/tmp/.X11-unix/X$DNUM"
+    Xvfb ":$DNUM" "${XARGS[@]}" >"$XLOG" 2>&1 &
+    XPID=$!
+  else
+    # -displayfd: Xvfb takes the first display no other server holds and writes its number,
+    # so a server of someone else's (another run, a desktop, a CI service) is never used.
+    DFILE=$PWD/target/piglit/display
+    rm -f "$DFILE"
+    Xvfb -displayfd 3 "${XARGS[@]}" 3>"$DFILE" >"$XLOG" 2>&1 &
+    XPID=$!
+    for _ in $(seq 200); do
+      [ -s "$DFILE" ] && break
+      kill -0 $XPID 2>/dev/null || break
+      sleep 0.1
+    done
+    DNUM=$(tr -dc 0-9 <"$DFILE" 2>/dev/null || true)
+  fi
   trap 'kill $XPID 2>/dev/null || true' EXIT
   for _ in $(seq 200); do
-    x_alive && break
+    [ -n "$DNUM" ] && x_alive "$DNUM" && break
     kill -0 $XPID 2>/dev/null || break
     sleep 0.1
   done
-  if ! x_alive; then
-    echo "piglit: Xvfb :$DNUM did not come up; its log:" >&2
+  if [ -z "$DNUM" ] || ! x_alive "$DNUM"; then
+    echo "piglit: Xvfb ${DNUM:+:$DNUM }did not come up; its log:" >&2
     cat "$XLOG" >&2
     exit 1
   fi
+  echo "piglit: Xvfb on :$DNUM" >&2
 fi
+export DISPLAY=:$DNUM
 start=$(date +%s)
 # piglit's exit status says whether it ran, not whether tests passed.
 env PIGLIT_PLATFORM=glx LD_LIBRARY_PATH="$GLDIR" \
   piglit run -p glx -j "$JOBS" --timeout 60 -o -n softgl "${ARGS[@]}" opengl "$OUT" >"$OUT.log" 2>&1 || {
     tail -20 "$OUT.log" >&2; echo "piglit run failed" >&2; exit 1; }
 echo "piglit: $(( $(date +%s) - start )) s" >&2
-if ! x_alive; then
+if ! x_alive "$DNUM"; then
   # Every test after the server went away fails: say so, or the regressions read as softgl's.
   echo "piglit: the X server on :$DNUM is gone after the run; its log:" >&2
   cat "$XLOG" >&2 2>/dev/null || true
