@@ -1,18 +1,36 @@
-//! softgl: OpenGL 1.x on a software rasterizer, exported as a C ABI with Mesa's OSMesa API.
+//! softgl: OpenGL 1.x on a software rasterizer, exported as a C ABI with Mesa's OSMesa API
+//! (and GLX, EGL and GLUT beside it).
 //!
-//! The pipeline, in the order data flows (see docs/ARCHITECTURE.md):
-//! - [`capi`]: the C entry points. Thin: convert arguments, check the errors that do not need
-//!   state, call into the current [`context::Context`].
-//! - [`context`]: GL state, errors, matrix stacks, queries.
-//! - [`vertex`]: immediate-mode batches, transform, primitive assembly, homogeneous clipping.
-//! - [`raster`]: triangle/line/point setup in fixed point, tile binning, coverage.
-//! - [`fragment`]: the per-fragment stage list chosen from the enabled state.
-//! - [`framebuffer`]: color/depth/stencil storage, clears, pixel reads, the copy to the
-//!   caller's OSMesa buffer.
-//! - [`pixel`]: client pixel layout (glPixelStore) and pixel transfer, below texture and
-//!   framebuffer.
-//! - [`api`]: a safe Rust entry for Rust programs.
-//! - [`base`]: what every stage shares (pixel geometry, limits, CPU features), below them all.
+//! For Rust programs the public surface is three modules:
+//! - [`api`]: the safe entry: a [`Context`](api::Context) that owns its buffer, images read
+//!   back, safe forms of the calls that take pointers, GL objects dropped with their owner.
+//! - [`capi`]: the C entry points (`glClear`, `OSMesaCreateContextExt`, ...), callable from
+//!   Rust; those that read or keep a pointer are `unsafe fn`.
+//! - [`gl`]: the GL types and enums.
+//!
+//! ```
+//! use softgl::api::{Context, ContextOptions};
+//! use softgl::{capi::*, gl::*};
+//! let mut ctx = Context::new(32, 32, ContextOptions::default()).unwrap();
+//! ctx.make_current().unwrap();
+//! glClearColor(1.0, 0.0, 0.0, 1.0);
+//! glClear(GL_COLOR_BUFFER_BIT);
+//! glColor3f(0.0, 1.0, 0.0);
+//! glBegin(GL_TRIANGLES);
+//! glVertex2f(-1.0, -1.0);
+//! glVertex2f(3.0, -1.0);
+//! glVertex2f(-1.0, 3.0);
+//! glEnd();
+//! assert_eq!(ctx.read_image().get_pixel(16, 16).0, [0, 255, 0, 255]);
+//! ```
+//!
+//! Everything else is internal (`pub(crate)`), one module per pipeline stage in the order
+//! data flows (docs/ARCHITECTURE.md): `context` (GL state, errors, matrix stacks, queries) ->
+//! `vertex` (batches, transform, lighting, assembly, homogeneous clipping) -> `raster`
+//! (fixed-point setup, tile binning, coverage) -> `fragment` (the per-fragment stage list
+//! chosen from the enabled state) -> `texture` and `framebuffer` (storage, clears, reads, the
+//! copy to the caller's buffer) -> `pixel` (client pixel layout and transfer) -> `base`
+//! (what every stage shares); `glx` and `egl` beside `capi`.
 #![warn(unsafe_op_in_unsafe_fn)]
 // `x.max(lo).min(hi)` is used on purpose instead of `clamp`: it maps NaN to a bound, so no NaN
 // from degenerate input reaches the framebuffer.
@@ -21,17 +39,17 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod api;
-pub mod base;
+pub(crate) mod base;
 pub mod capi;
-pub mod context;
-pub mod egl;
-pub mod fragment;
-pub mod framebuffer;
+pub(crate) mod context;
+pub(crate) mod egl;
+pub(crate) mod fragment;
+pub(crate) mod framebuffer;
 pub mod gl;
-pub mod glx;
-pub mod pixel;
-pub mod raster;
+pub(crate) mod glx;
+pub(crate) mod pixel;
+pub(crate) mod raster;
 #[cfg(test)]
 mod test_rng;
-pub mod texture;
-pub mod vertex;
+pub(crate) mod texture;
+pub(crate) mod vertex;

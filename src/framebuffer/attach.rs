@@ -73,27 +73,6 @@ pub fn depth_out(d: &DepthData, (w, h): (usize, usize), texels: &mut [u32], tw: 
     }
 }
 
-/// `w` x `h` depth values of another depth buffer with rows of `sw` values (its bits).
-pub fn depth_copy(src: &DepthData, sw: usize, (w, h): (usize, usize)) -> Option<DepthData> {
-    let mut d = DepthData::new(src.bits(), w * h)?;
-    for y in 0..h {
-        for x in 0..w {
-            d.set(y * w + x, src.get(y * sw + x));
-        }
-    }
-    Some(d)
-}
-
-/// The values of a `w` x `h` depth buffer into the depth buffer `dst` (rows of `dw`, the
-/// same bits).
-pub fn depth_copy_back(src: &DepthData, (w, h): (usize, usize), dst: &mut DepthData, dw: usize) {
-    for y in 0..h {
-        for x in 0..w {
-            dst.set(y * dw + x, src.get(y * w + x));
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -43,6 +43,7 @@ pub fn resolve_f32(planes: &[[f32; 4]], i: usize, n: usize, ns: usize) -> [f32; 
 }
 
 /// The resolved color of pixel `i` of the front (or only) color buffer, as stored.
+#[cfg(test)]
 #[inline]
 pub fn resolve_pixel_u8(fb: &Framebuffer, i: usize) -> Option<u32> {
     let n = fb.width.max(0) as usize * fb.height.max(0) as usize;

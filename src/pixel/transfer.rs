@@ -11,7 +11,6 @@ pub const MAX_PIXEL_MAP_TABLE: usize = 256;
 /// The maps in enum order: I_TO_I, S_TO_S, I_TO_R, I_TO_G, I_TO_B, I_TO_A, R_TO_R, G_TO_G,
 /// B_TO_B, A_TO_A.
 pub const NUM_MAPS: usize = 10;
-pub const MAP_I_TO_I: usize = 0;
 pub const MAP_S_TO_S: usize = 1;
 pub const MAP_I_TO_R: usize = 2;
 pub const MAP_R_TO_R: usize = 6;

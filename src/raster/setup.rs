@@ -419,6 +419,7 @@ unsafe fn planes4_avx2(pb: &PlaneBuilder, v: [&[f32]; 3], o: [f64; 3], out: &mut
 /// to a pixel of the bounding box within `view` (the viewport), not within `clip`, so the
 /// scissor box never changes interpolated values (Appendix A, rule 2).
 /// `flat` holds the provoking vertex's leading (color) varyings for GL_FLAT.
+#[cfg(test)]
 #[allow(clippy::too_many_arguments)]
 pub fn triangle(
     v: [&WinVert; 3],

@@ -114,7 +114,7 @@ pub fn is_srgb(internal: GLenum) -> bool {
 
 // The transfer functions live below texture and framebuffer (both use them: sampling
 // decodes, EXT_framebuffer_sRGB's writes encode).
-pub use crate::pixel::srgb::{linear_to_srgb_f64, srgb_to_linear_f64, SRGB_TO_LINEAR};
+pub use crate::pixel::srgb::{linear_to_srgb_f64, SRGB_TO_LINEAR};
 
 /// A stored RGBA8 word of an sRGB image decoded to table 6.1 slots: R, G, B through
 /// [`SRGB_TO_LINEAR`] (for the sluminance bases G and B hold 0, which decodes to 0), A as

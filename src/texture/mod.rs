@@ -25,7 +25,3 @@ pub mod object;
 pub mod s3tc;
 pub mod sample;
 pub mod upload;
-
-pub use env::TexEnv;
-pub use format::Base;
-pub use object::{TexImage, TextureObject};

@@ -776,7 +776,7 @@ mod tests {
         o.set_image(0, 0, Some(TexImage { data: words.clone(), ..solid(4, 4, 1, GL_SRGB8_ALPHA8_EXT, 0) }));
         o.generate_mipmaps(0).unwrap();
         let got = o.image(0, 1).unwrap().texel(0, 0, 0).to_le_bytes();
-        let dec = |v: u8| crate::texture::format::srgb_to_linear_f64(v as f64 / 255.0);
+        let dec = |v: u8| crate::pixel::srgb::srgb_to_linear_f64(v as f64 / 255.0);
         for c in 0..3 {
             let want = crate::texture::format::linear_to_srgb_f64((dec(a[c]) + dec(b[c])) / 2.0);
             assert_eq!(got[c], (want * 255.0 + 0.5) as u8, "component {c}");

@@ -24,6 +24,7 @@ use crate::gl::*;
 /// derivatives in texels (u = s * width, v = t * height) per window pixel. This is the exact
 /// formula, not one of the approximations the spec allows. ρ = 0 gives -inf, which the LOD
 /// clamp maps to MIN_LOD.
+#[cfg(test)]
 pub fn lambda(dudx: f32, dvdx: f32, dudy: f32, dvdy: f32) -> f32 {
     let x = (dudx * dudx + dvdx * dvdx).sqrt();
     let y = (dudy * dudy + dvdy * dvdy).sqrt();
@@ -31,6 +32,7 @@ pub fn lambda(dudx: f32, dvdx: f32, dudy: f32, dvdy: f32) -> f32 {
 }
 
 /// [`lambda`] for 3D textures, with the w = r * depth derivatives.
+#[cfg(test)]
 pub fn lambda_3d(d_dx: [f32; 3], d_dy: [f32; 3]) -> f32 {
     let len = |d: [f32; 3]| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
     len(d_dx).max(len(d_dy)).log2()
@@ -539,11 +541,13 @@ pub fn swizzle(sw: [GLenum; 4], c: [f32; 4]) -> [f32; 4] {
 
 /// Sample a 1D texture at s. `lambda` is log2 ρ ([`lambda`]) plus the texture unit's LOD bias;
 /// the object's LOD_BIAS is added here. No depth comparison (see [`sample`]).
+#[cfg(test)]
 pub fn sample_1d(obj: &TextureObject, s: f32, lambda: f32) -> [f32; 4] {
     sample_face(obj, 0, [s, 0.0, 0.0], 1, lambda, None)
 }
 
 /// Sample a 2D texture at (s, t); `lambda` as for [`sample_1d`]. No depth comparison.
+#[cfg(test)]
 pub fn sample_2d(obj: &TextureObject, s: f32, t: f32, lambda: f32) -> [f32; 4] {
     sample_face(obj, 0, [s, t, 0.0], 2, lambda, None)
 }

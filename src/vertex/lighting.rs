@@ -14,10 +14,10 @@ use state::{Light, LightingState, Material};
 
 #[cfg(target_arch = "x86_64")]
 use crate::base::light::avx;
+pub use crate::base::light::PreLight;
 use crate::base::light::{light_lanes, FaceConst, LANES};
 #[cfg(test)]
-use crate::base::light::{pow_int_lanes, F8};
-pub use crate::base::light::{spec_pow, PreLight};
+use crate::base::light::{pow_int_lanes, spec_pow, F8};
 
 /// An enabled light with what does not depend on the vertex computed once per draw.
 pub fn pre_light(l: &Light) -> PreLight {
