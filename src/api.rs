@@ -16,6 +16,18 @@
 use crate::capi::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
 use crate::gl::*;
 
+mod arrays;
+mod enums;
+
+pub use arrays::{
+    draw_arrays, draw_buffer_arrays, draw_buffer_elements, draw_elements, ArrayError, Arrays, Attrib, Buffer,
+    BufferArrays, BufferAttrib, BufferData,
+};
+pub use enums::{
+    alpha_func, begin, blend_func, depth_func, disable, enable, is_enabled, matrix_mode, BlendFactor, BufferTarget,
+    BufferUsage, Capability, Compare, MatrixMode, Primitive,
+};
+
 /// Buffers a context asks for.
 #[derive(Clone, Copy, Debug)]
 pub struct ContextOptions {
