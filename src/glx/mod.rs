@@ -23,6 +23,7 @@
 pub mod config;
 pub mod error;
 pub mod renderer;
+pub mod shm;
 pub mod xfont;
 pub mod xlib;
 
@@ -168,6 +169,10 @@ pub struct Surface {
     /// first make-current and remade when the size changes.
     fb: Option<Framebuffer>,
     gc: usize,
+    /// A window's MIT-SHM segment for presenting (shm.rs), made at the first swap and remade
+    /// when the size changes; `shm_off` once the display refused one (then XPutImage).
+    shm: Option<shm::ShmImage>,
+    shm_off: bool,
     pub event_mask: c_ulong,
     /// Threads that have this surface as their draw drawable.
     bound: u32,
@@ -197,6 +202,8 @@ fn new_surface(kind: Kind, x: Xid, config: &'static FbConfig, width: i32, height
         height,
         fb: None,
         gc: 0,
+        shm: None,
+        shm_off: false,
         event_mask: 0,
         bound: 0,
         destroyed: false,
@@ -205,7 +212,10 @@ fn new_surface(kind: Kind, x: Xid, config: &'static FbConfig, width: i32, height
     }
 }
 
-fn free_surface(dpy: *mut Display, s: Surface) {
+fn free_surface(dpy: *mut Display, mut s: Surface) {
+    if let Some(shm) = s.shm.take() {
+        shm.free(dpy, |f| trap_errors(dpy, f).1);
+    }
     if s.gc != 0 {
         if let Some(x) = xlib() {
             // SAFETY: the GC was created on this display by `present`.
@@ -251,11 +261,32 @@ fn present(dpy: *mut Display, s: &mut Surface, b: ColorBuffer) {
     if s.kind == Kind::Pbuffer || xlib().is_none() {
         return;
     }
-    let (d, depth, config, gc) = (s.x, s.depth, s.config, &mut s.gc);
-    let _ = trap_errors(dpy, || put_image(dpy, d, depth, config, gc, &mut shown));
+    if matches!(s.kind, Kind::Window | Kind::ImplicitWindow)
+        && !s.shm_off
+        && !s.shm.as_ref().is_some_and(|m| (m.width, m.height) == (shown.width, shown.height))
+    {
+        if let Some(old) = s.shm.take() {
+            old.free(dpy, |f| trap_errors(dpy, f).1);
+        }
+        s.shm = shm::ShmImage::new(dpy, shown.width, shown.height, |f| trap_errors(dpy, f).1);
+        s.shm_off = s.shm.is_none();
+    }
+    let (d, depth, config, gc, shm) = (s.x, s.depth, s.config, &mut s.gc, s.shm.as_mut());
+    let _ = trap_errors(dpy, || put_image(dpy, d, depth, config, gc, shm, &mut shown));
 }
 
-fn put_image(dpy: *mut Display, d: Xid, depth: c_int, config: &FbConfig, gc: &mut usize, shown: &mut Shown) {
+/// Send the shown image to `d`: through the MIT-SHM segment when there is one, else through
+/// the socket (XPutImage). Runs inside an error trap, whose closing XSync also means the
+/// server has read the segment before the next frame overwrites it.
+fn put_image(
+    dpy: *mut Display,
+    d: Xid,
+    depth: c_int,
+    config: &FbConfig,
+    gc: &mut usize,
+    shm: Option<&mut shm::ShmImage>,
+    shown: &mut Shown,
+) {
     let Some(x) = xlib() else { return };
     if shown.image.len() != shown.width as usize * shown.height as usize * 4 || shown.image.is_empty() {
         return;
@@ -291,6 +322,11 @@ fn put_image(dpy: *mut Display, d: Xid, depth: c_int, config: &FbConfig, gc: &mu
         };
         if (x.init_image)(&mut img) == 0 {
             return;
+        }
+        if let Some(shm) = shm {
+            if shm.put(dpy, d, *gc as xlib::Gc, &shown.image, &img) {
+                return;
+            }
         }
         (x.put_image)(dpy, d, *gc as xlib::Gc, &mut img, 0, 0, 0, 0, shown.width as c_uint, shown.height as c_uint);
     }
