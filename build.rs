@@ -69,6 +69,12 @@ fn main() {
         );
         let _ = std::fs::write(vendor_dir.join("50_softgl.json"), json);
     }
+    // libglvnd's GLX vendor: `__GLX_VENDOR_LIBRARY_NAME=softgl` makes the system libGLX.so.0
+    // dlopen `libGLX_softgl.so.0` by that bare name (it takes no path), found through
+    // `LD_LIBRARY_PATH=<dropin>/glvnd`.
+    let link = glvnd.join("libGLX_softgl.so.0");
+    let _ = std::fs::remove_file(&link);
+    let _ = std::os::unix::fs::symlink(Path::new("../..").join("libsoftgl.so"), &link);
     let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
     // The libraries have no SONAME (one file answers to libGL.so.1 and libOSMesa.so.8), so a
     // program linked through these records the drop-in name it was linked with; the rpath

@@ -523,3 +523,84 @@ fn exit_while_threads_are_in_glx() {
     println!("glx_exit_race: {} of {runs} runs exited 0", runs - bad.len());
     assert!(bad.is_empty(), "{bad:?}");
 }
+
+/// softgl as libglvnd's GLX vendor (src/capi/glx_vendor.rs): tests/glx/glx_glvnd.c, linked
+/// against the system's libGL.so.1 (libglvnd) with -z now and a GL 2.0 import it never calls,
+/// runs with only `__GLX_VENDOR_LIBRARY_NAME=softgl` and the vendor directory
+/// (`dropin/glvnd`, holding `libGLX_softgl.so.0` and no libGL) on LD_LIBRARY_PATH, while
+/// Mesa stays installed: GL_RENDERER is softgl's, its GLX checks pass (contexts made by
+/// glXCreateContext and glXCreateContextAttribsARB, glXCreateWindow windows, pbuffers,
+/// GLX_MESA_query_renderer through the vendor's dispatch stubs), and its three images
+/// equal, byte for byte, those of the same program (without the import, which softgl's
+/// libGL.so.1 drop-in cannot satisfy: measured, the loader refuses it) run on the drop-in,
+/// and match Mesa's (measured 100% exact on all three).
+#[test]
+fn glx_through_glvnd_vendor() {
+    let dir = out_dir("glx_glvnd");
+    let src = repo_root().join("tests/glx/glx_glvnd.c");
+    let exe = dir.join("glx_glvnd");
+    let exe_gl2 = dir.join("glx_glvnd_gl2");
+    let built = try_cc(std::slice::from_ref(&src), &exe, &["-lGL", "-lX11"])
+        && try_cc(std::slice::from_ref(&src), &exe_gl2, &["-DGL2_IMPORT", "-Wl,-z,now", "-lGL", "-lX11"]);
+    if !built {
+        assert!(
+            std::env::var("SOFTGL_REQUIRE_OSMESA").as_deref() != Ok("1"),
+            "cannot build glx_glvnd against the system libGL (apt-get install libgl-dev libx11-dev)"
+        );
+        eprintln!("SKIP: no system libGL/libX11 to build glx_glvnd against");
+        return;
+    }
+    let Some(x) = Xvfb::start(&dir) else { return };
+    // The vendor directory: libGLX_softgl.so.0 naming the library this test run built.
+    let vendor = dir.join("vendor");
+    std::fs::create_dir_all(&vendor).unwrap();
+    let link = vendor.join("libGLX_softgl.so.0");
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink(softgl_lib(), &link).unwrap();
+    let dropin = dropin_dir(&dir.join("dropin"), &softgl_lib(), false);
+    type Env<'a> = Vec<(&'a str, &'a std::ffi::OsStr)>;
+    let modes: [(&str, &Path, Env); 3] = [
+        (
+            "glvnd",
+            &exe_gl2,
+            vec![("LD_LIBRARY_PATH", vendor.as_os_str()), ("__GLX_VENDOR_LIBRARY_NAME", "softgl".as_ref())],
+        ),
+        ("dropin", &exe, vec![("LD_LIBRARY_PATH", dropin.as_os_str())]),
+        ("mesa", &exe, vec![("LIBGL_ALWAYS_SOFTWARE", "1".as_ref()), ("GALLIUM_DRIVER", "llvmpipe".as_ref())]),
+    ];
+    for (name, prog, env) in &modes {
+        let out_dir = dir.join(name);
+        std::fs::create_dir_all(&out_dir).unwrap();
+        let mut cmd = Command::new(prog);
+        cmd.arg(&out_dir).env("DISPLAY", &x.display).env_remove("LD_LIBRARY_PATH");
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        let (ok, out, err) = run(&mut cmd);
+        println!("{name}:\n{out}");
+        let checks = out.lines().filter(|l| l.starts_with("check ")).count();
+        let failed: Vec<&str> = out.lines().filter(|l| l.starts_with("check ") && l.contains(" FAIL")).collect();
+        assert!(ok && failed.is_empty() && out.contains("failures 0"), "{name}: {failed:?}\n{out}{err}");
+        assert!(checks >= 25, "{name}: all checks ran ({checks})");
+        let softgl = out.contains("renderer softgl");
+        assert_eq!(softgl, *name != "mesa", "{name}: the renderer:\n{out}");
+    }
+    // The drop-in cannot load the BIND_NOW binary that imports a GL 2.0 name: what the
+    // vendor path is for.
+    let (ok, _, err) = run(Command::new(&exe_gl2).arg(&dir).env("DISPLAY", &x.display).env("LD_LIBRARY_PATH", &dropin));
+    assert!(!ok && err.contains("glCreateShader"), "the drop-in refuses the GL 2.0 import: {err}");
+    for image in ["window", "glxwindow", "pbuffer"] {
+        let (w, h, glvnd) = read_rgb(&dir.join("glvnd").join(format!("{image}.rgb")));
+        let (_, _, dropin) = read_rgb(&dir.join("dropin").join(format!("{image}.rgb")));
+        let (_, _, mesa) = read_rgb(&dir.join("mesa").join(format!("{image}.rgb")));
+        save_png(&dir.join(format!("{image}-glvnd.png")), w, h, &glvnd);
+        let colors: std::collections::HashSet<&[u8]> = glvnd.chunks_exact(4).collect();
+        assert!(colors.len() > 100, "{image}: the triangles are drawn ({} colors)", colors.len());
+        let d = compare_rgba(&glvnd, &dropin, 3);
+        println!("{image:>10} {w}x{h} glvnd vendor vs drop-in: {d}");
+        assert!(d.exact == d.pixels, "{image}: the vendor path draws another image: {d}");
+        let d = compare_rgba(&glvnd, &mesa, 3);
+        println!("{image:>10} {w}x{h} glvnd vendor vs Mesa: {d}");
+        assert!(d.pct_exact() >= 99.5 && d.max_diff <= 1, "{image}: differs from Mesa: {d}");
+    }
+}

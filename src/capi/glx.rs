@@ -57,7 +57,7 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
 }
 
 /// Xlib is loaded and `dpy` is not null.
-fn ok(dpy: *mut Display) -> bool {
+pub(crate) fn ok(dpy: *mut Display) -> bool {
     !dpy.is_null() && xlib().is_some()
 }
 

@@ -31,6 +31,7 @@ pub mod fbo;
 pub mod fragment;
 pub mod get;
 pub mod glx;
+pub mod glx_vendor;
 pub mod imaging;
 pub mod immediate;
 pub mod lighting;

@@ -7,25 +7,29 @@
 # on softgl's libGL.so.1 under Xvfb, and compare with tests/piglit/expected.tsv: a test
 # recorded as passing that no longer passes, or any new crash, fails the run.
 #
-# usage: tests/piglit/run.sh [--update] [-d DISPLAY_NUM] [-j JOBS] [-t REGEX]...
+# usage: tests/piglit/run.sh [--update] [--glvnd] [-d DISPLAY_NUM] [-j JOBS] [-t REGEX]...
 #   --update   rewrite expected.tsv from this run's results (after a change that is meant
 #              to change them; review the diff)
 #   -d N       use display :N (an X server already answering there, or an Xvfb started on it);
 #              default: an Xvfb of its own on a display no other server holds
 #   -t REGEX   run only the tests matching REGEX (no comparison for the rest)
+#   --glvnd    run piglit's unmodified binaries through the system's libglvnd libGL.so.1 with
+#              softgl as the GLX vendor (__GLX_VENDOR_LIBRARY_NAME=softgl), not through
+#              softgl's libGL.so.1 drop-in; compared with the same expected.tsv
 # Needs: piglit and xvfb (apt-get install -y piglit xvfb), target/release/libsoftgl.so
 # (cargo build --release). Results: target/piglit/softgl/ (piglit's results.json.bz2).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 HERE=tests/piglit
-UPDATE=0; DNUM=""; JOBS=2; INC=()
+UPDATE=0; GLVND=0; DNUM=""; JOBS=2; INC=()
 while [ $# -gt 0 ]; do
   case $1 in
     --update) UPDATE=1;;
+    --glvnd) GLVND=1;;
     -d) DNUM=$2; shift;;
     -j) JOBS=$2; shift;;
     -t) INC+=("$2"); shift;;
-    *) sed -n '2,16p' "$0"; exit 2;;
+    *) sed -n '2,19p' "$0"; exit 2;;
   esac
   shift
 done
@@ -33,8 +37,15 @@ command -v piglit >/dev/null || { echo "piglit not installed: apt-get install -y
 LIB=$PWD/target/release/libsoftgl.so
 [ -e "$LIB" ] || { echo "$LIB missing: cargo build --release" >&2; exit 1; }
 GLDIR=$PWD/target/piglit/gl
+VENDOR=()
+if [ $GLVND = 1 ]; then
+  # A directory with only the vendor library's name: libglvnd's libGL.so.1 stays the system's.
+  GLDIR=$PWD/target/piglit/glvnd
+  VENDOR=(__GLX_VENDOR_LIBRARY_NAME=softgl)
+fi
+rm -rf "$GLDIR"
 mkdir -p "$GLDIR"
-ln -sf "$LIB" "$GLDIR/libGL.so.1"
+if [ $GLVND = 1 ]; then ln -sf "$LIB" "$GLDIR/libGLX_softgl.so.0"; else ln -sf "$LIB" "$GLDIR/libGL.so.1"; fi
 OUT=$PWD/target/piglit/softgl
 rm -rf "$OUT"
 
@@ -102,7 +113,7 @@ fi
 export DISPLAY=:$DNUM
 start=$(date +%s)
 # piglit's exit status says whether it ran, not whether tests passed.
-env PIGLIT_PLATFORM=glx LD_LIBRARY_PATH="$GLDIR" \
+env PIGLIT_PLATFORM=glx LD_LIBRARY_PATH="$GLDIR" "${VENDOR[@]}" \
   piglit run -p glx -j "$JOBS" --timeout 60 -o -n softgl "${ARGS[@]}" opengl "$OUT" >"$OUT.log" 2>&1 || {
     tail -20 "$OUT.log" >&2; echo "piglit run failed" >&2; exit 1; }
 echo "piglit: $(( $(date +%s) - start )) s" >&2
