@@ -3,6 +3,8 @@
 //! `cargo run --release --example bench [-- --scene NAME]`
 //! `cargo run --release --example bench -- --sweep [--rounds R] [--frames N] [--only TEXT]`
 //! (the state-combination sweep, `sweep.rs`)
+//! `cargo run --release --example bench -- --scale [--rounds R] [--frames N] [--only TEXT]`
+//! (thread scaling, `scale.rs`)
 //!
 //! Each scene is drawn by tests/c/runner.c with `--frames 7` (after a warm-up frame) on
 //! softgl, on Mesa llvmpipe with LP_NUM_THREADS=1 and 2, and on softpipe if
@@ -13,6 +15,7 @@
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
+mod scale;
 mod sweep;
 
 use common::*;
@@ -81,6 +84,9 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.first().map(String::as_str) == Some("--sweep") {
         return sweep_main(&args[1..]);
+    }
+    if args.first().map(String::as_str) == Some("--scale") {
+        return scale_main(&args[1..]);
     }
     let filter = match args.as_slice() {
         [] => None,
@@ -174,9 +180,28 @@ fn main() {
 
 fn usage() -> ! {
     eprintln!(
-        "usage: bench [--scene NAME]\n       bench --sweep [--rounds R] [--frames N] [--only TEXT] [--against LIB]"
+        "usage: bench [--scene NAME]\n       bench --sweep [--rounds R] [--frames N] [--only TEXT] [--against LIB]\n       bench --scale [--rounds R] [--frames N] [--only TEXT]"
     );
     std::process::exit(2);
+}
+
+fn scale_main(args: &[String]) {
+    let (mut rounds, mut frames, mut only) = (3usize, 5u32, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = || it.next().cloned().unwrap_or_else(|| usage());
+        match a.as_str() {
+            "--rounds" => rounds = value().parse().unwrap_or_else(|_| usage()),
+            "--frames" => frames = value().parse().unwrap_or_else(|_| usage()),
+            "--only" => only = Some(value()),
+            _ => usage(),
+        }
+    }
+    let Some(softgl) = example_softgl() else {
+        eprintln!("libsoftgl.so not found next to the bench binary");
+        std::process::exit(1);
+    };
+    scale::run_all(rounds.max(1), frames.max(1), only.as_deref(), &softgl);
 }
 
 fn sweep_main(args: &[String]) {

@@ -184,5 +184,9 @@ pub extern "C" fn glFinish() {
         c.state_command();
         c.finish();
         crate::glx::after_flush()
-    })
+    });
+    // SOFTGL_PROFILE's frames end here.
+    if crate::raster::profile::enabled() {
+        crate::raster::profile::frame_end();
+    }
 }

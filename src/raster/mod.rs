@@ -22,6 +22,7 @@ pub mod bins;
 pub mod line;
 mod multisample;
 pub mod point;
+pub(crate) mod profile;
 pub mod renderer;
 pub mod setup;
 #[cfg(target_arch = "x86_64")]

@@ -585,12 +585,16 @@ impl Renderer {
         let geometry = self.geometry();
         let ptrs = FbPtrs::with_target(&mut self.fb, self.target);
         let mut frags = Frags::new();
+        let t0 = super::profile::enabled().then(super::profile::thread_cpu_ns);
         for t in 0..self.rec.frame.ntiles() {
             // SAFETY: one view at a time on this thread, the raster threads are idle for this
             // framebuffer (waited above, and kept so by the exclusive access for shared
             // storage), and `fb` is borrowed by `ptrs`.
             let mut view = unsafe { TileView::new(ptrs, workers::tile_rect(t, geometry)) };
             self.rec.frame.raster_tile(t, &mut view, &mut frags);
+        }
+        if let Some(t0) = t0 {
+            super::profile::here(super::profile::thread_cpu_ns() - t0);
         }
     }
 

@@ -15,6 +15,7 @@
 //! waiting thread being the last one.
 
 use super::bins::{Frame, JobList, Recorder};
+use super::profile;
 use super::renderer::threads;
 use crate::base::geom::Rect;
 use crate::base::geom::TILE;
@@ -22,7 +23,7 @@ use crate::fragment::Frags;
 use crate::framebuffer::copy_out::Drawable;
 use crate::framebuffer::view::{FbPtrs, TileView};
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 
 /// Tile `t`'s pixels for a framebuffer of `(tiles_x, width, height)`. With `tiles_x` 0 the
@@ -124,6 +125,8 @@ pub(super) struct Segment {
     next: AtomicUsize,
     done: AtomicUsize,
     owner: Arc<Owner>,
+    /// With SOFTGL_PROFILE: each claim's tile CPU time and the thread that ran it.
+    times: Option<Box<[(AtomicU64, AtomicUsize)]>>,
 }
 
 impl Segment {
@@ -138,6 +141,8 @@ impl Segment {
             next: AtomicUsize::new(0),
             done: AtomicUsize::new(0),
             owner,
+            times: profile::enabled()
+                .then(|| (0..ntiles(geometry)).map(|_| (AtomicU64::new(0), AtomicUsize::new(0))).collect()),
         }
     }
 
@@ -188,6 +193,7 @@ impl Segment {
     /// Run the deferred draws into a new frame.
     fn run_jobs(&self) {
         let Some((list, depth_max)) = self.jobs.lock().unwrap_or_else(|e| e.into_inner()).take() else { return };
+        let t0 = profile::enabled().then(profile::thread_cpu_ns);
         let mut frame = self.owner.spare(self.ntiles()).unwrap_or_else(|| Frame::new(self.ntiles()));
         frame.states = list.states;
         frame.state_base = list.state_base;
@@ -201,6 +207,9 @@ impl Segment {
         let mut frame = rec.frame;
         frame.seal();
         let _ = self.frame.set(frame);
+        if let Some(t0) = t0 {
+            profile::job(profile::thread_cpu_ns() - t0);
+        }
     }
 }
 
@@ -242,7 +251,8 @@ fn pool() -> &'static Pool {
     STARTED.get_or_init(|| {
         for i in 1..threads() {
             // A pool thread that cannot start only leaves more work to the waiting thread.
-            let _ = std::thread::Builder::new().name(format!("softgl-raster-{i}")).spawn(|| {
+            let _ = std::thread::Builder::new().name(format!("softgl-raster-{i}")).spawn(move || {
+                profile::set_worker(i);
                 let mut frags = Frags::new();
                 help(&mut frags, || false);
             });
@@ -276,7 +286,11 @@ pub(super) fn wait(owner: &Arc<Owner>, max: usize) {
         return;
     }
     let mut frags = Frags::new();
+    let t0 = profile::enabled().then(profile::thread_cpu_ns);
     help(&mut frags, || owner.pending.load(Ordering::Acquire) <= max);
+    if let Some(t0) = t0 {
+        profile::helped(profile::thread_cpu_ns() - t0);
+    }
 }
 
 /// The calling thread's access to an owner's framebuffer outside the segments: while it is
@@ -408,6 +422,7 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
         // the renderer does not touch the pixels until its segments are finished (see
         // `Renderer::hand_over`).
         let mut view = unsafe { TileView::new(seg.fb, tile_rect(t, seg.geometry)) };
+        let t0 = seg.times.as_ref().map(|_| profile::thread_cpu_ns());
         // A panicking tile still counts as finished, or the segment would never retire and
         // every later wait would hang; the panic is reported.
         if let Err(p) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -418,9 +433,20 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
         })) {
             seg.owner.caught("a tile (its pixels of this segment are lost)", p);
         }
+        if let (Some(times), Some(t0)) = (&seg.times, t0) {
+            times[k].0.store(profile::thread_cpu_ns() - t0, Ordering::Relaxed);
+            times[k].1.store(profile::worker(), Ordering::Relaxed);
+        }
         // AcqRel: the retiring thread (and, through the lock, the waiter) sees every tile's
         // writes.
         if seg.done.fetch_add(1, Ordering::AcqRel) + 1 == n {
+            if let Some(times) = &seg.times {
+                // Every tile's time is in (the AcqRel count above orders their stores).
+                let by: Vec<(usize, u64)> =
+                    times.iter().map(|(t, w)| (w.load(Ordering::Relaxed), t.load(Ordering::Relaxed))).collect();
+                let tiles: Vec<u64> = by.iter().map(|b| b.1).collect();
+                profile::segment(&tiles, &by);
+            }
             let mut q = lock(p);
             let front = q.pop_front();
             debug_assert!(front.as_ref().is_some_and(|f| Arc::ptr_eq(f, seg)));
