@@ -3,8 +3,9 @@
 //! (libEGL.so.1, libGL.so.1, libOSMesa.so.8) first on LD_LIBRARY_PATH, so every EGL and GL
 //! call reaches softgl. It draws one scene on a pbuffer (default display), with no surface
 //! at all (surfaceless platform, into a framebuffer object), on the device platform's
-//! pbuffer and in an X11 window under Xvfb (the window also read back with XGetImage after
-//! eglSwapBuffers): each image must equal softgl's OSMesa image of the scene byte for byte.
+//! pbuffer, in an X11 window under Xvfb (the window also read back with XGetImage after
+//! eglSwapBuffers) and in an X pixmap (a pixmap surface, read back with XGetImage after
+//! eglWaitClient): each image must equal softgl's OSMesa image of the scene byte for byte.
 //! The same binary runs on Mesa's EGL (the system libEGL, llvmpipe) and must match it within
 //! +-1 (measured: 100% exact on pbuffer, surfaceless and window; Mesa's device display is a
 //! different driver, 38.9% exact, 100% within +-1). The same binary, unchanged and with no
@@ -66,7 +67,7 @@ fn build(dir: &Path, name: &str) -> Option<PathBuf> {
     None
 }
 
-const MODES: [&str; 4] = ["pbuffer", "surfaceless", "device", "window"];
+const MODES: [&str; 5] = ["pbuffer", "surfaceless", "device", "window", "pixmap"];
 
 #[test]
 fn egl_images_match_osmesa_and_mesa() {
@@ -117,7 +118,7 @@ fn egl_images_match_osmesa_and_mesa() {
     let colors: std::collections::HashSet<&[u8]> = reference.chunks_exact(4).collect();
     assert!(colors.len() > 100, "the scene is drawn ({} colors)", colors.len());
     for (how, d) in [("drop-in", &soft), ("glvnd vendor", &glvnd)] {
-        for name in MODES.iter().chain(&["window-x"]) {
+        for name in MODES.iter().chain(&["window-x", "pixmap-x"]) {
             let (w2, h2, img) = read_rgba(&d.join(format!("{name}.rgba")));
             assert_eq!((w, h), (w2, h2), "{name}: size");
             write_png_bottom_up(&d.join(format!("{name}.png")), &img, w, h);
@@ -141,6 +142,9 @@ fn egl_images_match_osmesa_and_mesa() {
             continue;
         }
     }
+    // Mesa 22.3's llvmpipe leaves an EGL pixmap surface's X pixmap black (measured: every
+    // pixel 0 after eglWaitClient, and after glFinish too), though its glReadPixels image of
+    // the surface is the scene: pixmap-x is not compared with it.
     for name in MODES.iter().chain(&["window-x"]) {
         let path = mesa.join(format!("{name}.rgba"));
         if !path.exists() {

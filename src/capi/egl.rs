@@ -379,42 +379,56 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
 }
 
 /// # Safety
-/// The pointer arguments are not read (a native display is only compared; no pixmap,
-/// client buffer or image source exists here); any value is accepted.
+/// `attribs` is null or EGL_NONE-terminated.
 #[no_mangle]
 pub unsafe extern "C" fn eglCreatePixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: std::ffi::c_ulong,
-    _attribs: *const EGLint,
+    pixmap: std::ffi::c_ulong,
+    attribs: *const EGLint,
 ) -> EGLSurface {
-    call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
+    // SAFETY: the caller's list.
+    let list = unsafe { int_pairs(attribs) };
+    call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config, pixmap, &list)? as EGLSurface))
+}
+
+/// The platform forms: `native` points to an X Pixmap id (EGL_EXT_platform_x11).
+unsafe fn platform_pixmap(dpy: EGLDisplay, config: EGLConfig, native: *mut c_void, list: &[(c_int, c_int)]) -> EGLSurface {
+    call(NULL, || {
+        let pixmap = if native.is_null() {
+            0
+        } else {
+            // SAFETY: the caller's pointer to a Pixmap.
+            unsafe { *(native as *const std::ffi::c_ulong) }
+        };
+        Ok(e::create_pixmap_surface(dpy as usize, config, pixmap, list)? as EGLSurface)
+    })
 }
 
 /// # Safety
-/// The pointer arguments are not read (a native display is only compared; no pixmap,
-/// client buffer or image source exists here); any value is accepted.
+/// `native` is null or points to an X Pixmap id; `attribs` null or EGL_NONE-terminated.
 #[no_mangle]
 pub unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: *mut c_void,
-    _attribs: *const EGLAttrib,
+    native: *mut c_void,
+    attribs: *const EGLAttrib,
 ) -> EGLSurface {
-    call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
+    // SAFETY: the caller's list and pixmap pointer.
+    unsafe { platform_pixmap(dpy, config, native, &attrib_pairs_int(attribs)) }
 }
 
 /// # Safety
-/// The pointer arguments are not read (a native display is only compared; no pixmap,
-/// client buffer or image source exists here); any value is accepted.
+/// `native` is null or points to an X Pixmap id; `attribs` null or EGL_NONE-terminated.
 #[no_mangle]
 pub unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: *mut c_void,
-    _attribs: *const EGLint,
+    native: *mut c_void,
+    attribs: *const EGLint,
 ) -> EGLSurface {
-    call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config)? as EGLSurface))
+    // SAFETY: the caller's list and pixmap pointer.
+    unsafe { platform_pixmap(dpy, config, native, &int_pairs(attribs)) }
 }
 
 /// # Safety

@@ -65,11 +65,11 @@ pub fn attrib(c: &FbConfig, attr: c_int, x11: bool) -> Option<c_int> {
     })
 }
 
-/// Windows on X11, pbuffers everywhere; the back buffer is kept as it was after a swap
-/// (the swap copies it out), so EGL_BUFFER_PRESERVED is available.
+/// Windows and pixmaps on X11, pbuffers everywhere; the back buffer is kept as it was after
+/// a swap (the swap copies it out), so EGL_BUFFER_PRESERVED is available.
 pub fn surface_type(x11: bool) -> c_int {
-    let w = if x11 { EGL_WINDOW_BIT } else { 0 };
-    w | EGL_PBUFFER_BIT | EGL_SWAP_BEHAVIOR_PRESERVED_BIT
+    let native = if x11 { EGL_WINDOW_BIT | EGL_PIXMAP_BIT } else { 0 };
+    native | EGL_PBUFFER_BIT | EGL_SWAP_BEHAVIOR_PRESERVED_BIT
 }
 
 /// How eglChooseConfig compares an attribute (table 3.4).
@@ -117,16 +117,13 @@ pub struct Request {
 
 impl Request {
     /// The request of an attribute list (None-terminated pairs already read), or
-    /// EGL_BAD_ATTRIBUTE for an attribute that is none, EGL_BAD_NATIVE_PIXMAP for an
-    /// EGL_MATCH_NATIVE_PIXMAP pixmap (this EGL has no pixmap surfaces to match one).
+    /// EGL_BAD_ATTRIBUTE for an attribute that is none. EGL_MATCH_NATIVE_PIXMAP is the
+    /// caller's to apply (it needs the display: `egl::choose_config`).
     pub fn new(list: &[(c_int, c_int)]) -> Result<Request, c_int> {
         let mut pairs: Vec<(c_int, c_int)> = Vec::new();
         for &(a, v) in list {
             if rule(a).is_none() {
                 return Err(EGL_BAD_ATTRIBUTE);
-            }
-            if a == EGL_MATCH_NATIVE_PIXMAP && v != EGL_NONE {
-                return Err(EGL_BAD_NATIVE_PIXMAP);
             }
             match pairs.iter_mut().find(|p| p.0 == a) {
                 Some(p) => p.1 = v,

@@ -94,6 +94,7 @@ pub struct EglContext {
 pub enum SurfaceKind {
     Window,
     Pbuffer,
+    Pixmap,
 }
 
 pub struct EglSurface {
@@ -390,7 +391,16 @@ pub fn configs(d: usize) -> Res<Vec<&'static FbConfig>> {
 pub fn choose_config(d: usize, attribs: &[(c_int, c_int)]) -> Res<Vec<&'static FbConfig>> {
     let disp = display(d, true)?;
     let req = config::Request::new(attribs)?;
-    Ok(req.choose(&disp.state().configs, disp.x11()))
+    let mut chosen = req.choose(&disp.state().configs, disp.x11());
+    // EGL_MATCH_NATIVE_PIXMAP (3.4.1.2): only the configs a pixmap surface of that pixmap can
+    // have (its depth; pixmap surfaces at all), EGL_BAD_NATIVE_PIXMAP for no pixmap.
+    let pixmap = attribs.iter().rev().find(|p| p.0 == EGL_MATCH_NATIVE_PIXMAP).map_or(EGL_NONE, |p| p.1);
+    if pixmap != EGL_NONE {
+        let depth = if disp.x11() { glx::pixmap_depth(disp.glx_display(), pixmap as u32 as Xid) } else { None };
+        let depth = depth.ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        chosen.retain(|c| c.depth == depth);
+    }
+    Ok(chosen)
 }
 
 /// A config of display `disp` (EGL_BAD_CONFIG otherwise).
@@ -526,10 +536,24 @@ pub fn create_pbuffer_surface(d: usize, c: *const FbConfig, attribs: &[(c_int, c
 }
 
 /// eglCreatePixmapSurface: no config has EGL_PIXMAP_BIT.
-pub fn create_pixmap_surface(d: usize, c: *const FbConfig) -> Res<usize> {
+pub fn create_pixmap_surface(d: usize, c: *const FbConfig, pixmap: Xid, attribs: &[(c_int, c_int)]) -> Res<usize> {
     let disp = display(d, true)?;
-    config_of(disp, c)?;
-    Err(EGL_BAD_MATCH)
+    let config = config_of(disp, c)?;
+    if config::surface_type(disp.x11()) & EGL_PIXMAP_BIT == 0 {
+        return Err(EGL_BAD_MATCH);
+    }
+    for &(a, v) in attribs {
+        common_surface_attrib(a, v)?;
+    }
+    if pixmap == 0 {
+        return Err(EGL_BAD_NATIVE_PIXMAP);
+    }
+    // A GLX pixmap of the X pixmap (BadPixmap: not one; BadMatch: another depth). Its one
+    // color buffer is drawn into and reaches the pixmap at glFlush/glFinish/eglWaitClient.
+    let id = glx::create_drawable(disp.glx_display(), config, pixmap, Kind::Pixmap).map_err(map_failure)?;
+    let mut s = new_surface(disp, d, SurfaceKind::Pixmap, config, id);
+    s.render_buffer = EGL_SINGLE_BUFFER;
+    Ok(register_surface(s))
 }
 
 /// A live surface of display `d` (EGL_BAD_SURFACE otherwise).
@@ -547,7 +571,11 @@ fn destroy_surface_unchecked(s: usize) {
         Some((x.gdpy, x.id, x.kind, x.bound))
     });
     let Some((gdpy, id, kind, bound)) = info else { return };
-    let k = if kind == SurfaceKind::Window { Kind::Window } else { Kind::Pbuffer };
+    let k = match kind {
+        SurfaceKind::Window => Kind::Window,
+        SurfaceKind::Pbuffer => Kind::Pbuffer,
+        SurfaceKind::Pixmap => Kind::Pixmap,
+    };
     // GLX frees the drawable now or when no thread has it current any more; a window whose
     // X window is already gone goes too (the error GLX gives for that is no EGL error).
     let _ = glx::destroy_drawable(gdpy as *mut Display, id, k);
@@ -587,11 +615,12 @@ pub fn query_surface(d: usize, s: usize, attr: c_int) -> Res<Option<c_int>> {
         EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
         EGL_MIPMAP_TEXTURE => 0,
         EGL_MIPMAP_LEVEL => mip,
+        // A window's as created; a pbuffer is back-buffered, a pixmap single-buffered (3.5).
         EGL_RENDER_BUFFER => {
-            if kind == SurfaceKind::Window {
-                rb
-            } else {
+            if kind == SurfaceKind::Pbuffer {
                 EGL_BACK_BUFFER
+            } else {
+                rb
             }
         }
         EGL_SWAP_BEHAVIOR => sb,
@@ -937,7 +966,8 @@ pub fn swap_buffers(d: usize, s: usize) -> Res<()> {
         let x = find_surface(r, s).expect("checked");
         (x.gdpy, x.id, x.kind)
     });
-    if kind == SurfaceKind::Pbuffer {
+    // No effect on a pbuffer or pixmap surface (3.10.1).
+    if kind != SurfaceKind::Window {
         return Ok(());
     }
     glx::swap_buffers(gdpy as *mut Display, id).map_err(map_failure)

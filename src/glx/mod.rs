@@ -127,6 +127,12 @@ fn geometry(dpy: *mut Display, d: Xid) -> Option<(i32, i32, i32)> {
 }
 
 /// Whether `d` is a window (XQueryTree fails on pixmaps).
+/// The depth of X pixmap `p`, or None if it is not one.
+pub(crate) fn pixmap_depth(dpy: *mut Display, p: Xid) -> Option<i32> {
+    let (_, _, depth) = geometry(dpy, p)?;
+    (!is_window(dpy, p)).then_some(depth)
+}
+
 fn is_window(dpy: *mut Display, d: Xid) -> bool {
     let Some(x) = xlib() else { return false };
     let (mut root, mut parent, mut children, mut n): (Xid, Xid, *mut Xid, c_uint) = (0, 0, std::ptr::null_mut(), 0);

@@ -7,6 +7,9 @@
  *   device       EGL_EXT_platform_device's first device, a pbuffer
  *   window       EGL_KHR_platform_x11, an X window surface; after eglSwapBuffers the window
  *                is also read back with XGetImage (OUTDIR/window-x.rgba) and must equal it
+ *   pixmap       EGL_KHR_platform_x11, a pixmap surface of an X pixmap (its config chosen
+ *                with EGL_MATCH_NATIVE_PIXMAP); after eglWaitClient the pixmap is read back
+ *                with XGetImage (OUTDIR/pixmap-x.rgba) and must equal the glReadPixels image
  *   osmesa       the same scene through libOSMesa.so.8 (dlopen), for the comparison
  * It runs unchanged on Mesa's libEGL, on softgl's libEGL.so.1 drop-in and through libglvnd's
  * libEGL.so.1 with softgl as the vendor; each step prints
@@ -251,6 +254,77 @@ static int window(const char *dir) {
     return 0;
 }
 
+/* An X image of the scene's size as RGBA rows bottom-up (as glReadPixels gives them). */
+static void save_x(const char *dir, const char *name, Display *x, Drawable dr) {
+    XImage *img = XGetImage(x, dr, 0, 0, W, H, AllPlanes, ZPixmap);
+    check("XGetImage", img != NULL, NULL);
+    if (!img) return;
+    /* A pixmap has no visual, so XGetImage leaves the masks 0: the default visual's apply
+     * (the pixmap has its depth). */
+    Visual *v = DefaultVisual(x, DefaultScreen(x));
+    unsigned long rm = img->red_mask ? img->red_mask : v->red_mask;
+    unsigned long gm = img->green_mask ? img->green_mask : v->green_mask;
+    unsigned long bm = img->blue_mask ? img->blue_mask : v->blue_mask;
+    static unsigned char px[W * H * 4];
+    for (int y = 0; y < H; y++)
+        for (int i = 0; i < W; i++) {
+            unsigned long p = XGetPixel(img, i, y);
+            unsigned char *o = px + ((H - 1 - y) * W + i) * 4;
+            o[0] = (p & rm) >> __builtin_ctzl(rm);
+            o[1] = (p & gm) >> __builtin_ctzl(gm);
+            o[2] = (p & bm) >> __builtin_ctzl(bm);
+            o[3] = 255;
+        }
+    save(dir, name, px);
+    XDestroyImage(img);
+}
+
+static int pixmap(const char *dir) {
+    Display *x = XOpenDisplay(NULL);
+    if (!x) { check("XOpenDisplay", 0, NULL); return 1; }
+    EGLDisplay d = eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL);
+    checkerr("eglGetPlatformDisplay(X11)", d != EGL_NO_DISPLAY);
+    EGLint major, minor;
+    checkerr("eglInitialize", eglInitialize(d, &major, &minor));
+    int depth = DefaultDepth(x, DefaultScreen(x));
+    Pixmap pm = XCreatePixmap(x, DefaultRootWindow(x), W, H, (unsigned)depth);
+    XSync(x, False);
+    const EGLint attrs[] = {EGL_SURFACE_TYPE, EGL_PIXMAP_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_DEPTH_SIZE, 24,
+                            EGL_MATCH_NATIVE_PIXMAP, (EGLint)pm, EGL_NONE};
+    EGLConfig c = 0;
+    EGLint n = 0;
+    checkerr("eglChooseConfig(EGL_MATCH_NATIVE_PIXMAP)", eglChooseConfig(d, attrs, &c, 1, &n) && n == 1);
+    EGLint st = 0, bufsize = 0;
+    eglGetConfigAttrib(d, c, EGL_SURFACE_TYPE, &st);
+    eglGetConfigAttrib(d, c, EGL_BUFFER_SIZE, &bufsize);
+    check("the config has EGL_PIXMAP_BIT", (st & EGL_PIXMAP_BIT) != 0, NULL);
+    check("the config's buffer size fits the pixmap's depth", bufsize == depth || bufsize == 32, NULL);
+    EGLSurface s = eglCreatePixmapSurface(d, c, (EGLNativePixmapType)pm, NULL);
+    checkerr("eglCreatePixmapSurface", s != EGL_NO_SURFACE);
+    EGLint rb = 0, w = 0, h = 0;
+    eglQuerySurface(d, s, EGL_RENDER_BUFFER, &rb);
+    eglQuerySurface(d, s, EGL_WIDTH, &w);
+    eglQuerySurface(d, s, EGL_HEIGHT, &h);
+    check("pixmap surface: EGL_SINGLE_BUFFER", rb == EGL_SINGLE_BUFFER, NULL);
+    check("pixmap surface size", w == W && h == H, NULL);
+    EGLContext ctx = context(d, c);
+    checkerr("eglMakeCurrent(pixmap)", eglMakeCurrent(d, s, s, ctx));
+    print_renderer();
+    scene();
+    read_and_save(dir, "pixmap");
+    checkerr("eglWaitClient", eglWaitClient());
+    checkerr("eglSwapBuffers(pixmap) has no effect", eglSwapBuffers(d, s));
+    XSync(x, False);
+    save_x(dir, "pixmap-x", x, pm);
+    checkerr("eglMakeCurrent(release)", eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT));
+    checkerr("eglDestroySurface", eglDestroySurface(d, s));
+    checkerr("eglDestroyContext", eglDestroyContext(d, ctx));
+    checkerr("eglTerminate", eglTerminate(d));
+    XFreePixmap(x, pm);
+    XCloseDisplay(x);
+    return 0;
+}
+
 static int osmesa(const char *dir) {
     void *lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
     if (!lib) { check("dlopen libOSMesa.so.8", 0, dlerror()); return 1; }
@@ -290,6 +364,8 @@ int main(int argc, char **argv) {
         offscreen(dir, mode, d, 1);
     } else if (!strcmp(mode, "window")) {
         window(dir);
+    } else if (!strcmp(mode, "pixmap")) {
+        pixmap(dir);
     } else if (!strcmp(mode, "osmesa")) {
         osmesa(dir);
     } else {

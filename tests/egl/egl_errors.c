@@ -75,8 +75,22 @@ int main(void) {
     ERR("eglGetConfigAttrib(bad config) BAD_CONFIG", eglGetConfigAttrib(d, (EGLConfig)(void *)0x99, EGL_RED_SIZE, &a), EGL_BAD_CONFIG);
     ERR("eglGetConfigAttrib(bad attribute) BAD_ATTRIBUTE", eglGetConfigAttrib(d, cfg, 0x7777, &a), EGL_BAD_ATTRIBUTE);
     OK("eglGetConfigAttrib(EGL_CONFIG_ID)", eglGetConfigAttrib(d, cfg, EGL_CONFIG_ID, &a));
+    /* 3.4.1.2: EGL_MATCH_NATIVE_PIXMAP names a valid native pixmap (a window is none). */
+    const EGLint match_window[] = {EGL_MATCH_NATIVE_PIXMAP, (EGLint)DefaultRootWindow(x), EGL_NONE};
+    ERR("eglChooseConfig(EGL_MATCH_NATIVE_PIXMAP of a window) BAD_NATIVE_PIXMAP",
+        eglChooseConfig(d, match_window, &none, 1, &n), EGL_BAD_NATIVE_PIXMAP);
 
     /* Surfaces (3.5). */
+    const EGLint want_pixmap[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PIXMAP_BIT, EGL_NONE};
+    EGLConfig pcfg = 0;
+    OK("eglChooseConfig(OpenGL, pixmap)", eglChooseConfig(d, want_pixmap, &pcfg, 1, &n) && n == 1);
+    ERR("eglCreatePixmapSurface(None) BAD_NATIVE_PIXMAP",
+        eglCreatePixmapSurface(d, pcfg, 0, NULL) != EGL_NO_SURFACE, EGL_BAD_NATIVE_PIXMAP);
+    const EGLint pixmap_bad_attr[] = {EGL_RENDER_BUFFER, EGL_BACK_BUFFER, EGL_NONE};
+    Pixmap pm = XCreatePixmap(x, DefaultRootWindow(x), 8, 8, (unsigned)DefaultDepth(x, DefaultScreen(x)));
+    XSync(x, False);
+    ERR("eglCreatePixmapSurface(EGL_RENDER_BUFFER) BAD_ATTRIBUTE",
+        eglCreatePixmapSurface(d, pcfg, pm, pixmap_bad_attr) != EGL_NO_SURFACE, EGL_BAD_ATTRIBUTE);
     ERR("eglCreatePbufferSurface(bad config) BAD_CONFIG", eglCreatePbufferSurface(d, (EGLConfig)(void *)0x99, NULL) != EGL_NO_SURFACE, EGL_BAD_CONFIG);
     const EGLint pb_bad[] = {0x7777, 1, EGL_NONE};
     ERR("eglCreatePbufferSurface(bad attribute) BAD_ATTRIBUTE", eglCreatePbufferSurface(d, cfg, pb_bad) != EGL_NO_SURFACE, EGL_BAD_ATTRIBUTE);
