@@ -118,7 +118,7 @@ fn egl_images_match_osmesa_and_mesa() {
     let colors: std::collections::HashSet<&[u8]> = reference.chunks_exact(4).collect();
     assert!(colors.len() > 100, "the scene is drawn ({} colors)", colors.len());
     for (how, d) in [("drop-in", &soft), ("glvnd vendor", &glvnd)] {
-        for name in MODES.iter().chain(&["window-x", "pixmap-x"]) {
+        for name in MODES.iter().chain(&["window-x", "pixmap-x", "copy-x"]) {
             let (w2, h2, img) = read_rgba(&d.join(format!("{name}.rgba")));
             assert_eq!((w, h), (w2, h2), "{name}: size");
             write_png_bottom_up(&d.join(format!("{name}.png")), &img, w, h);
@@ -145,7 +145,7 @@ fn egl_images_match_osmesa_and_mesa() {
     // Mesa 22.3's llvmpipe leaves an EGL pixmap surface's X pixmap black (measured: every
     // pixel 0 after eglWaitClient, and after glFinish too), though its glReadPixels image of
     // the surface is the scene: pixmap-x is not compared with it.
-    for name in MODES.iter().chain(&["window-x"]) {
+    for name in MODES.iter().chain(&["window-x", "copy-x"]) {
         let path = mesa.join(format!("{name}.rgba"));
         if !path.exists() {
             continue;

@@ -393,7 +393,12 @@ pub unsafe extern "C" fn eglCreatePixmapSurface(
 }
 
 /// The platform forms: `native` points to an X Pixmap id (EGL_EXT_platform_x11).
-unsafe fn platform_pixmap(dpy: EGLDisplay, config: EGLConfig, native: *mut c_void, list: &[(c_int, c_int)]) -> EGLSurface {
+unsafe fn platform_pixmap(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    native: *mut c_void,
+    list: &[(c_int, c_int)],
+) -> EGLSurface {
     call(NULL, || {
         let pixmap = if native.is_null() {
             0
@@ -488,8 +493,8 @@ pub extern "C" fn eglReleaseTexImage(dpy: EGLDisplay, surface: EGLSurface, buffe
 }
 
 #[no_mangle]
-pub extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, _target: std::ffi::c_ulong) -> EGLBoolean {
-    boolean(|| e::copy_buffers(dpy as usize, surface as usize))
+pub extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, target: std::ffi::c_ulong) -> EGLBoolean {
+    boolean(|| e::copy_buffers(dpy as usize, surface as usize, target))
 }
 
 // ---- Contexts ----

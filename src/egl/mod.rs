@@ -1084,11 +1084,20 @@ pub fn create_image(d: usize) -> Res<usize> {
     Err(EGL_BAD_PARAMETER)
 }
 
-/// A check used by surfaces and displays alike (for eglCopyBuffers: no pixmaps).
-pub fn copy_buffers(d: usize, s: usize) -> Res<()> {
-    display(d, true)?;
+/// eglCopyBuffers: surface `s`'s color buffer into X pixmap `pixmap` (3.9.2): the
+/// context current on the surface is finished first; EGL_BAD_NATIVE_PIXMAP for no pixmap
+/// (or a display without X), EGL_BAD_MATCH for a pixmap of another depth.
+pub fn copy_buffers(d: usize, s: usize, pixmap: Xid) -> Res<()> {
+    let disp = display(d, true)?;
     surface(d, s)?;
-    Err(EGL_BAD_NATIVE_PIXMAP)
+    if !disp.x11() || pixmap == 0 {
+        return Err(EGL_BAD_NATIVE_PIXMAP);
+    }
+    let (gdpy, id) = with_reg(|r| {
+        let x = find_surface(r, s).expect("checked");
+        (x.gdpy, x.id)
+    });
+    glx::copy_to_pixmap(gdpy as *mut Display, id, pixmap).map_err(map_failure)
 }
 
 /// eglCreatePbufferFromClientBuffer: only OpenVG buffers exist for it, and no OpenVG.

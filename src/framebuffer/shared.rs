@@ -108,32 +108,58 @@ impl FbShare {
             self.front_dirty.store(false, Ordering::Relaxed);
             return shown;
         }
-        if fb.width == shown.width && fb.height == shown.height {
-            let d = shown.drawable();
-            let _x = self.exclusive();
-            if fb.samples > 1 {
-                // A multisample window shows its resolved image (GL 1.3, 3.2.1).
-                fb.resolve_lazy_clears();
-                let exchanged = b == ColorBuffer::Back;
-                if exchanged {
-                    fb.exchange_color();
-                }
-                let resolved = super::resolve::resolved_color(fb);
-                if exchanged {
-                    fb.exchange_color();
-                }
-                if let Some(mut r) = resolved {
-                    d.copy_buffer_from(&mut r, ColorBuffer::Front);
-                }
-            } else {
-                d.copy_buffer_from(fb, b);
-            }
-        }
+        self.copy_into(fb, b, &mut shown);
         match b {
             ColorBuffer::Back => shown.front_stale = true,
             ColorBuffer::Front => self.front_dirty.store(false, Ordering::Relaxed),
         }
         shown
+    }
+
+    /// Copy color buffer `b` of `fb` (resolved, if multisampled: GL 1.3, 3.2.1) into `out`
+    /// when it has `fb`'s size.
+    fn copy_into(&self, fb: &mut Framebuffer, b: ColorBuffer, out: &mut Shown) {
+        if fb.width != out.width || fb.height != out.height {
+            return;
+        }
+        let d = out.drawable();
+        let _x = self.exclusive();
+        if fb.samples > 1 {
+            fb.resolve_lazy_clears();
+            let exchanged = b == ColorBuffer::Back;
+            if exchanged {
+                fb.exchange_color();
+            }
+            let resolved = super::resolve::resolved_color(fb);
+            if exchanged {
+                fb.exchange_color();
+            }
+            if let Some(mut r) = resolved {
+                d.copy_buffer_from(&mut r, ColorBuffer::Front);
+            }
+        } else {
+            d.copy_buffer_from(fb, b);
+        }
+    }
+
+    /// A copy of the image color buffer `b` of `fb` holds, as `show` would show it, without
+    /// showing it (eglCopyBuffers): a front buffer whose content is the shown image gives
+    /// that image. None if memory is short.
+    pub fn snapshot(&self, fb: &mut Framebuffer, b: ColorBuffer) -> Option<Shown> {
+        let b = fb.buffer(b);
+        let shown = lock(&self.shown);
+        if b == ColorBuffer::Front && shown.front_stale {
+            return Some(Shown { image: shown.image.clone(), front_stale: false, ..*shown });
+        }
+        let (format, width, height) = (shown.format, shown.width, shown.height);
+        drop(shown);
+        let n = (width.max(0) as usize).checked_mul(height.max(0) as usize)?.checked_mul(4)?;
+        let mut image = Vec::new();
+        image.try_reserve_exact(n).ok()?;
+        image.resize(n, 0);
+        let mut out = Shown { image, format, width, height, front_stale: false };
+        self.copy_into(fb, b, &mut out);
+        Some(out)
     }
 
     /// Whether the front buffer was drawn into since it was last shown (cleared).

@@ -127,6 +127,43 @@ fn geometry(dpy: *mut Display, d: Xid) -> Option<(i32, i32, i32)> {
 }
 
 /// Whether `d` is a window (XQueryTree fails on pixmaps).
+/// eglCopyBuffers: the color buffer surface `draw` is drawn through (the back buffer of a
+/// double-buffered one) into X pixmap `p`, after finishing the current context's rendering
+/// into it. BadPixmap if `p` is no pixmap, BadMatch if its depth is not the config's.
+pub(crate) fn copy_to_pixmap(dpy: *mut Display, draw: Xid, p: Xid) -> Result<(), Failure> {
+    if dpy.is_null() || xlib().is_none() {
+        return Err(Failure::core(BAD_PIXMAP, p));
+    }
+    let Some(depth) = pixmap_depth(dpy, p) else { return Err(Failure::core(BAD_PIXMAP, p)) };
+    let cur = current();
+    if !cur.ctx.is_null() && cur.dpy == dpy && cur.draw == draw {
+        with_ctx(|c| c.finish());
+    }
+    let mut g = surfaces();
+    let Some(s) = g.as_mut().and_then(|m| m.get_mut(&(dpy as usize, draw))) else {
+        return Err(Failure::glx(GLX_BAD_DRAWABLE, draw));
+    };
+    if depth != s.config.depth {
+        return Err(Failure::core(BAD_MATCH, p));
+    }
+    // Buffers are made at the first make-current: before it nothing was drawn to copy.
+    let Some(fb) = s.fb.as_mut() else { return Ok(()) };
+    let Some(share) = fb.share.clone() else { return Ok(()) };
+    let b = if fb.back.is_some() { ColorBuffer::Back } else { ColorBuffer::Front };
+    let Some(mut image) = share.snapshot(fb, b) else { return Err(Failure::core(BAD_ALLOC, p)) };
+    let config = s.config;
+    drop(g);
+    let mut gc = 0usize;
+    let _ = trap_errors(dpy, || put_image(dpy, p, depth, config, &mut gc, None, &mut image));
+    if gc != 0 {
+        if let Some(x) = xlib() {
+            // SAFETY: the GC `put_image` created on this display.
+            unsafe { (x.free_gc)(dpy, gc as xlib::Gc) };
+        }
+    }
+    Ok(())
+}
+
 /// The depth of X pixmap `p`, or None if it is not one.
 pub(crate) fn pixmap_depth(dpy: *mut Display, p: Xid) -> Option<i32> {
     let (_, _, depth) = geometry(dpy, p)?;

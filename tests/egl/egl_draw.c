@@ -173,6 +173,8 @@ static int offscreen(const char *dir, const char *mode, EGLDisplay d, int use_su
     return 0;
 }
 
+static void save_x(const char *dir, const char *name, Display *x, Drawable dr);
+
 static int window(const char *dir) {
     Display *x = XOpenDisplay(NULL);
     if (!x) { check("XOpenDisplay", 0, NULL); return 1; }
@@ -226,6 +228,14 @@ static int window(const char *dir) {
     print_renderer();
     scene();
     read_and_save(dir, "window");
+    /* eglCopyBuffers (3.9.2) into a pixmap of the window's depth, before the swap (after it
+     * the back buffer is undefined: EGL_BUFFER_DESTROYED). */
+    Pixmap pm = XCreatePixmap(x, win, W, H, (unsigned)vi->depth);
+    XSync(x, False);
+    checkerr("eglCopyBuffers", eglCopyBuffers(d, s, (EGLNativePixmapType)pm));
+    XSync(x, False);
+    save_x(dir, "copy-x", x, pm);
+    XFreePixmap(x, pm);
     checkerr("eglSwapBuffers", eglSwapBuffers(d, s));
     XSync(x, False);
     XImage *img = XGetImage(x, win, 0, 0, W, H, AllPlanes, ZPixmap);

@@ -106,6 +106,9 @@ int main(void) {
     ERR("eglQuerySurface(bad surface) BAD_SURFACE", eglQuerySurface(d, (EGLSurface)(void *)0x99, EGL_WIDTH, &a), EGL_BAD_SURFACE);
     ERR("eglSurfaceAttrib(bad attribute) BAD_ATTRIBUTE", eglSurfaceAttrib(d, s, 0x7777, 0), EGL_BAD_ATTRIBUTE);
     ERR("eglBindTexImage(no texture format) BAD_MATCH", eglBindTexImage(d, s, EGL_BACK_BUFFER), EGL_BAD_MATCH);
+    /* 3.9.2: eglCopyBuffers needs a native pixmap. */
+    ERR("eglCopyBuffers(None) BAD_NATIVE_PIXMAP", eglCopyBuffers(d, s, 0), EGL_BAD_NATIVE_PIXMAP);
+    OK("eglCopyBuffers(pixmap)", eglCopyBuffers(d, s, pm));
     ERR("eglCreateWindowSurface(window 0) BAD_NATIVE_WINDOW", eglCreateWindowSurface(d, cfg, 0, NULL) != EGL_NO_SURFACE, EGL_BAD_NATIVE_WINDOW);
     /* Mesa 22.3 crashes here (SIGSEGV in its X11 surface code): its run skips the case. */
     if (!getenv("EGL_ERRORS_SKIP_BAD_WINDOW"))
