@@ -828,6 +828,7 @@ GL_EXTENSIONS = [
     ("GL_EXT_framebuffer_sRGB", 1998, "encoded writes, linear blending into sRGB FBO images: fragment/srgb.rs"),
     ("GL_ARB_imaging", 1998, "color tables, convolution, color matrix, histogram, minmax: pixel/imaging.rs"),
     ("GL_WIN_phong_shading", 1997, "glShadeModel(GL_PHONG_WIN): per-fragment lighting, fragment/phong.rs (not in Mesa)"),
+    ("GL_KHR_context_flush_control", 2014, "GL_CONTEXT_RELEASE_BEHAVIOR of GLX_ARB_context_flush_control: glx/mod.rs"),
 ]
 
 # Extensions of GL_EXTENSIONS being implemented: their enums and entry points are generated,
@@ -899,7 +900,7 @@ def listed_extensions(reg):
 
 
 # GLX_EXTENSIONS (glXQueryExtensionsString, glXGetClientString(GLX_EXTENSIONS)).
-GLX_EXTENSIONS = ["GLX_ARB_create_context", "GLX_ARB_create_context_profile",
+GLX_EXTENSIONS = ["GLX_ARB_context_flush_control", "GLX_ARB_create_context", "GLX_ARB_create_context_profile",
                   "GLX_ARB_get_proc_address", "GLX_ARB_multisample", "GLX_EXT_visual_info",
                   "GLX_MESA_query_renderer"]
 GLX_FEATURES = ["GLX_VERSION_1_0", "GLX_VERSION_1_1", "GLX_VERSION_1_2", "GLX_VERSION_1_3",

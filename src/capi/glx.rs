@@ -38,6 +38,9 @@ const GLX_CONTEXT_MAJOR_VERSION_ARB: c_int = 0x2091;
 const GLX_CONTEXT_MINOR_VERSION_ARB: c_int = 0x2092;
 const GLX_CONTEXT_FLAGS_ARB: c_int = 0x2094;
 const GLX_CONTEXT_PROFILE_MASK_ARB: c_int = 0x9126;
+const GLX_CONTEXT_RELEASE_BEHAVIOR_ARB: c_int = 0x2097;
+const GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB: c_int = 0;
+const GLX_CONTEXT_RELEASE_BEHAVIOR_FLUSH_ARB: c_int = 0x2098;
 const GLX_CONTEXT_DEBUG_BIT_ARB: c_int = 1;
 const GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB: c_int = 2;
 const GLX_CONTEXT_CORE_PROFILE_BIT_ARB: c_int = 1;
@@ -401,8 +404,15 @@ pub unsafe extern "C" fn glXCreateNewContext(
 fn attribs_context(cfg: GLXFBConfig, share: GLXContext, attribs: &[(c_int, c_int)]) -> Result<GLXContext, Failure> {
     let Some(c) = config::validate(cfg) else { return Err(Failure::glx(GLX_BAD_FBCONFIG, 0)) };
     let (mut major, mut minor, mut flags, mut profile, mut render_type) = (1, 0, 0, None, config::GLX_RGBA_TYPE);
+    let mut release_flush = true;
     for &(a, v) in attribs {
         match a {
+            // GLX_ARB_context_flush_control: BadValue for a value that is neither.
+            GLX_CONTEXT_RELEASE_BEHAVIOR_ARB => match v {
+                GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB => release_flush = false,
+                GLX_CONTEXT_RELEASE_BEHAVIOR_FLUSH_ARB => release_flush = true,
+                _ => return Err(Failure::core(BAD_VALUE, 0)),
+            },
             GLX_CONTEXT_MAJOR_VERSION_ARB => major = v,
             GLX_CONTEXT_MINOR_VERSION_ARB => minor = v,
             GLX_CONTEXT_FLAGS_ARB => flags = v,
@@ -441,7 +451,9 @@ fn attribs_context(cfg: GLXFBConfig, share: GLXContext, attribs: &[(c_int, c_int
     if render_type != config::GLX_RGBA_TYPE {
         return Err(Failure::core(BAD_MATCH, 0));
     }
-    g::create_context(c, share, render_type)
+    let ctx = g::create_context(c, share, render_type)?;
+    g::set_release_flush(ctx, release_flush);
+    Ok(ctx)
 }
 
 /// GLX_ARB_create_context(_profile): OpenGL 1.0 to 1.5, compatibility profile (a profile

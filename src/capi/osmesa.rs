@@ -218,7 +218,11 @@ fn release_current() {
     }
     // SAFETY: current in this thread, hence alive.
     let h = unsafe { &mut *cur };
-    let _ = catch_unwind(AssertUnwindSafe(|| h.ctx.finish()));
+    // A GLX context made with GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB keeps what it recorded
+    // pending (KHR_context_flush_control); every other context is finished.
+    if h.ctx.release_flush {
+        let _ = catch_unwind(AssertUnwindSafe(|| h.ctx.finish()));
+    }
     set_current_handle(std::ptr::null_mut());
     h.bound.store(false, Ordering::Release);
     if h.destroy_pending.load(Ordering::Acquire) {

@@ -125,6 +125,9 @@ impl Context {
             GL_MAX_RENDERBUFFER_SIZE => return one(super::fbo::MAX_RENDERBUFFER_SIZE as i64),
             GL_MAX_COLOR_ATTACHMENTS => return one(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
             GL_MAX_SAMPLES => return one(super::fbo::MAX_SAMPLES as i64),
+            GL_CONTEXT_RELEASE_BEHAVIOR => {
+                return one(if self.release_flush { GL_CONTEXT_RELEASE_BEHAVIOR_FLUSH } else { GL_NONE } as i64)
+            }
             GL_INDEX_MODE | GL_STEREO => Bool(vec![false]),
             GL_DRAW_BUFFER => return one(st.color.draw_buffer as i64),
             GL_READ_BUFFER => return one(st.read_buffer as i64),

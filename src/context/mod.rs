@@ -208,6 +208,9 @@ pub struct Context {
     pub drawing_mesh: bool,
     /// glMaterial against GL_COLOR_MATERIAL as in Mesa.
     pub material_track: lighting::MaterialTrack,
+    /// KHR_context_flush_control: whether releasing the context flushes it (the default;
+    /// a GLX context made with GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB does not).
+    pub release_flush: bool,
 }
 
 impl Context {
@@ -248,6 +251,7 @@ impl Context {
             drawing_elements: false,
             drawing_mesh: false,
             material_track: Default::default(),
+            release_flush: true,
         }
     }
 

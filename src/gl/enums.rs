@@ -1154,6 +1154,10 @@ pub const GL_TEXTURE_SWIZZLE_B_EXT: GLenum = 0x8e44;
 pub const GL_TEXTURE_SWIZZLE_A_EXT: GLenum = 0x8e45;
 pub const GL_TEXTURE_SWIZZLE_RGBA_EXT: GLenum = 0x8e46;
 
+// GL_KHR_context_flush_control
+pub const GL_CONTEXT_RELEASE_BEHAVIOR: GLenum = 0x82fb;
+pub const GL_CONTEXT_RELEASE_BEHAVIOR_FLUSH: GLenum = 0x82fc;
+
 // GL_ARB_texture_filter_anisotropic
 pub const GL_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84fe;
 pub const GL_MAX_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84ff;

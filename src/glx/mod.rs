@@ -551,6 +551,27 @@ fn flush_current() {
     after_flush();
 }
 
+/// The current context is released for `next` (null: for none): flush it unless it was made
+/// with GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB (KHR_context_flush_control), which leaves what
+/// it recorded pending until it is current and flushed again. Rebinding the same context to
+/// another drawable is no release and flushes.
+fn release_current(cur: Current, next: GLXContext) {
+    if cur.ctx.is_null() {
+        return;
+    }
+    if cur.ctx == next || with_ctx(|c| c.release_flush) {
+        flush_current();
+    }
+}
+
+/// Whether releasing `c` flushes it (GLX_CONTEXT_RELEASE_BEHAVIOR_ARB at creation).
+pub(crate) fn set_release_flush(c: GLXContext, flush: bool) {
+    if is_live(c) {
+        // SAFETY: live (checked) and just created by the caller, current nowhere.
+        unsafe { (*(*c).handle).ctx.release_flush = flush };
+    }
+}
+
 /// glXMakeContextCurrent, with the error of GLX 1.4 section 3.3.7 when it fails.
 pub(crate) fn make_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContext) -> Result<(), Failure> {
     if xlib().is_none() {
@@ -568,7 +589,7 @@ pub(crate) fn bind_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContex
             return Err(Failure::core(BAD_MATCH, if draw != 0 { draw } else { read }));
         }
         if !cur.ctx.is_null() {
-            flush_current();
+            release_current(cur, std::ptr::null_mut());
             // SAFETY: a null context releases the current one.
             unsafe { OSMesaMakeCurrent(std::ptr::null_mut(), std::ptr::null_mut(), 0, 0, 0) };
             if let Some(m) = surfaces().as_mut() {
@@ -633,9 +654,7 @@ pub(crate) fn bind_current(dpy: *mut Display, draw: Xid, read: Xid, c: GLXContex
     if w <= 0 || h <= 0 || w > crate::context::MAX_SIZE || h > crate::context::MAX_SIZE {
         return Err(Failure::core(BAD_ALLOC, draw));
     }
-    if !cur.ctx.is_null() {
-        flush_current();
-    }
+    release_current(cur, c);
     let mut g = surfaces();
     let map = g.as_mut().expect("surfaces initialised");
     let s = map.entry(key).or_insert_with(|| {
@@ -683,9 +702,7 @@ pub(crate) fn make_current_surfaceless(c: GLXContext) -> Result<(), Failure> {
     if st.bound && cur.ctx != c {
         return Err(Failure::core(BAD_ACCESS, 0));
     }
-    if !cur.ctx.is_null() {
-        flush_current();
-    }
+    release_current(cur, c);
     if !make_current_surfaceless_handle(ctx.handle) {
         return Err(Failure::core(BAD_ACCESS, 0));
     }

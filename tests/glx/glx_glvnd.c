@@ -180,6 +180,14 @@ int main(int argc, char **argv) {
             check("glXCreateWindow", gw != None);
             check("glXMakeContextCurrent", glXMakeContextCurrent(dpy, gw, gw, ctx2));
             check("current context is the new one", glXGetCurrentContext() == ctx2);
+            GLint rb = -1;
+            glGetIntegerv(GL_CONTEXT_RELEASE_BEHAVIOR, &rb);
+            check("GL_CONTEXT_RELEASE_BEHAVIOR defaults to FLUSH", rb == GL_CONTEXT_RELEASE_BEHAVIOR_FLUSH);
+            const char *glx_ext = glXQueryExtensionsString(dpy, scr);
+            const char *gl_ext = (const char *)glGetString(GL_EXTENSIONS);
+            check("GLX_ARB_context_flush_control and GL_KHR_context_flush_control listed",
+                  glx_ext && strstr(glx_ext, "GLX_ARB_context_flush_control") && gl_ext &&
+                      strstr(gl_ext, "GL_KHR_context_flush_control"));
             unsigned int width = 0;
             glXQueryDrawable(dpy, gw, GLX_WIDTH, &width);
             check("glXQueryDrawable width", width == W);
@@ -203,6 +211,17 @@ int main(int argc, char **argv) {
             glXDestroyWindow(dpy, gw);
             XDestroyWindow(dpy, xw);
             glXDestroyContext(dpy, ctx2);
+            /* A context that is not flushed when released reports GL_NONE. */
+            int nattrs[] = {GLX_CONTEXT_RELEASE_BEHAVIOR_ARB, GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB, None};
+            GLXContext ctx3 = create_attribs(dpy, cfgs[0], NULL, True, nattrs);
+            check("GLX_CONTEXT_RELEASE_BEHAVIOR_NONE_ARB context", ctx3 != NULL);
+            if (ctx3 && glXMakeCurrent(dpy, win, ctx3)) {
+                rb = -1;
+                glGetIntegerv(GL_CONTEXT_RELEASE_BEHAVIOR, &rb);
+                check("GL_CONTEXT_RELEASE_BEHAVIOR NONE", rb == GL_NONE);
+                glXMakeCurrent(dpy, None, NULL);
+            }
+            if (ctx3) glXDestroyContext(dpy, ctx3);
         }
         if (vi2) XFree(vi2);
     }
