@@ -71,7 +71,7 @@ run_one() { # mode hack -> "status<TAB>frames<TAB>lit"
         if [ $rc -gt 128 ]; then status="crash($((rc - 128)))"; else status="exit($rc)"; fi
     fi
     [ "${lit:-0}" -gt 0 ] && status="draws/$status" || status="black/$status"
-    printf '%s\t%s\t%s' "$status" "$(cat "$frames" 2>/dev/null || echo 0)" "${lit:-0}"
+    printf '%s\t%s\t%s' "$status" "$(f=$(tr -dc 0-9 <"$frames" 2>/dev/null); echo "${f:-0}")" "${lit:-0}"
 }
 
 printf 'hack\tmode\tstatus\tframes\tlit_pixels\n' >"$out/results.tsv"
