@@ -39,6 +39,9 @@ fn main() {
         ("libGL.so", "libsoftgl.so"),
         ("libEGL.so.1", "libsoftgl.so"),
         ("libEGL.so", "libsoftgl.so"),
+        // OpenGL ES 1.1 (common profile): the same library, contexts from EGL.
+        ("libGLESv1_CM.so.1", "libsoftgl.so"),
+        ("libGLESv1_CM.so", "libsoftgl.so"),
         ("libOSMesa.so.8", "libsoftgl.so"),
         ("libOSMesa.so.6", "libsoftgl.so"),
         ("libOSMesa.so", "libsoftgl.so"),

@@ -13,7 +13,10 @@
 //! while Mesa stays installed: GL_RENDERER is softgl's and the images are the OSMesa image
 //! byte for byte. tests/egl/egl_errors.c checks the EGL
 //! error codes against the EGL 1.5 specification on softgl; on Mesa it runs too and the
-//! number of checks where Mesa agrees is printed.
+//! number of checks where Mesa agrees is printed. tests/egl/gles1_draw.c is an OpenGL ES 1.1
+//! program (linked with -lEGL -lGLESv1_CM) drawing with fixed-point calls on a pbuffer,
+//! checked against an f64 reference of its arithmetic, run on softgl and on Mesa, the two
+//! images compared.
 
 mod common;
 #[path = "common/xvfb.rs"]
@@ -28,7 +31,7 @@ use xvfb::{run, Xvfb};
 fn egl_dropin(dir: &Path) -> PathBuf {
     let d = dir.join("dropin");
     std::fs::create_dir_all(&d).expect("dropin dir");
-    for name in ["libEGL.so.1", "libGL.so.1", "libOSMesa.so.8"] {
+    for name in ["libEGL.so.1", "libGL.so.1", "libOSMesa.so.8", "libGLESv1_CM.so.1"] {
         let link = d.join(name);
         let _ = std::fs::remove_file(&link);
         std::os::unix::fs::symlink(softgl_lib(), &link).expect("symlink");
@@ -176,4 +179,51 @@ fn egl_error_codes() {
     for f in &mfailed {
         println!("  {f}");
     }
+}
+
+#[test]
+fn gles1_fixed_point_draw() {
+    let dir = out_dir("gles1_draw");
+    let exe = dir.join("gles1_draw");
+    let src = repo_root().join("tests/egl/gles1_draw.c");
+    if !try_cc(&[src], &exe, &["-lEGL", "-lGLESv1_CM", "-lm"]) {
+        assert!(
+            std::env::var("SOFTGL_REQUIRE_OSMESA").as_deref() != Ok("1"),
+            "cannot build gles1_draw against the system EGL/GLES (apt-get install libegl-dev libgles-dev)"
+        );
+        eprintln!("SKIP: no system GLES 1 headers/libraries");
+        return;
+    }
+    let dropin = egl_dropin(&dir);
+    let soft = dir.join("softgl.rgba");
+    let (ok, out, err) = run(Command::new(&exe).arg(&soft).env("LD_LIBRARY_PATH", &dropin));
+    print!("{out}");
+    let (n, failed) = checks(&out);
+    assert!(ok && failed.is_empty() && out.contains("failures 0"), "{failed:?}\n{err}");
+    assert!(out.contains("version OpenGL ES-CM 1.1 softgl"), "softgl's ES context:\n{out}");
+    assert!(n >= 20, "all checks ran ({n})");
+    // Mesa (llvmpipe through the system libEGL / libGLESv1_CM): the same image. Measured:
+    // equal bytes (100% exact); the tolerance is +-1 as for the other EGL comparisons.
+    let mesa = dir.join("mesa.rgba");
+    let (_, mout, _) =
+        run(Command::new(&exe).arg(&mesa).env("EGL_PLATFORM", "surfaceless").env("LIBGL_ALWAYS_SOFTWARE", "1"));
+    let (mn, mfailed) = checks(&mout);
+    println!("Mesa agrees on {} of {mn} checks; differs on: {mfailed:?}", mn - mfailed.len());
+    if !mesa.exists() {
+        eprintln!("SKIP: Mesa drew no ES image");
+        return;
+    }
+    let (w, h, a) = read_rgba(&soft);
+    let (_, _, b) = read_rgba(&mesa);
+    let px = (w * h) as usize;
+    let diff: Vec<u8> = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).collect();
+    let exact = diff.chunks_exact(4).filter(|d| d.iter().all(|&v| v == 0)).count();
+    let within1 = diff.chunks_exact(4).filter(|d| d.iter().all(|&v| v <= 1)).count();
+    let max = diff.iter().copied().max().unwrap_or(0);
+    println!(
+        "gles1_draw softgl vs Mesa: exact {:.2}% within1 {:.2}% maxdiff {max}",
+        100.0 * exact as f64 / px as f64,
+        100.0 * within1 as f64 / px as f64
+    );
+    assert!(within1 == px && max <= 1, "softgl and Mesa images differ beyond +-1");
 }

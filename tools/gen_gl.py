@@ -161,6 +161,19 @@ class Registry:
                 return self.requires(x)
         raise KeyError(name)
 
+    def extension_any(self, name):
+        """(commands, enums, types) of an extension for any api (ES extensions included)."""
+        for x in self.root.iter("extension"):
+            if x.get("name") == name:
+                cmds, enums, types = [], [], []
+                for req in x.findall("require"):
+                    if req.get("api") not in (None, "gles1"):
+                        continue
+                    for ch in req:
+                        {"command": cmds, "enum": enums, "type": types}[ch.tag].append(ch.get("name"))
+                return cmds, enums, types
+        raise KeyError(name)
+
     def c_value(self, name):
         v, suffix = self.enums[name]
         return v + suffix
@@ -551,6 +564,16 @@ def gen_enums_rs(reg):
             L.append("// %s" % name)
             for e in own:
                 L.append("pub const %s: GLenum = %s;" % (e, reg.enums[e][0].lower()))
+    # OpenGL ES 1.1's own enums (GL_FIXED) and those of the ES extensions an ES context lists.
+    es = list(GLES1_ENUMS)
+    for name, _ in sorted(GLES1_EXTENSIONS):
+        es += reg.extension_any(name)[1]
+    es = [e for e in uniq(es, seen) if e not in core_names]
+    if es:
+        L.append("")
+        L.append("// OpenGL ES 1.1 and its extensions")
+        for e in es:
+            L.append("pub const %s: GLenum = %s;" % (e, reg.enums[e][0].lower()))
     return "\n".join(L) + "\n"
 
 
@@ -980,7 +1003,8 @@ def gen_ext_rs(reg, glx_path):
         L.append("    // SAFETY: gl.xml declares %s an alias of %s: same arguments, same contract." % (c, target))
         L.append("    unsafe { super::%s(%s) }" % (target, ", ".join(n for n, _ in params)))
         L.append("}")
-    procs = sorted(hand | seen)
+    gles_text, gles_names = gen_gles1_rs(reg, core | hand)
+    procs = sorted(hand | seen | gles_names)
     L.append("")
     L.append("/// A function's address in [`PROCS`].")
     L.append("#[derive(Clone, Copy)]")
@@ -993,7 +1017,136 @@ def gen_ext_rs(reg, glx_path):
     for n in procs:
         L.append("    (\"%s\", Proc(super::%s as *const ())),"  % (n, n))
     L.append("];")
-    return "\n".join(L) + "\n"
+    return "\n".join(L) + "\n", gles_text
+
+
+# ------------------------------------------------------------------------------ OpenGL ES 1.1
+
+# OpenGL ES 1.1 common profile (gl.xml's gles1 feature GL_VERSION_ES_CM_1_0, which is 1.1's
+# command list) and the ES extensions softgl implements completely in an ES context: the
+# list of GL_EXTENSIONS an ES 1.1 context reports, in Mesa's ES1 order (by name).
+GLES1_FEATURE = "GL_VERSION_ES_CM_1_0"
+GLES1_EXTENSIONS = [
+    ("GL_OES_fixed_point", "the x commands under their OES names (aliases of ES 1.1's)"),
+    ("GL_OES_matrix_get", "the FLOAT_AS_INT_BITS matrix queries: capi/gles.rs"),
+    ("GL_OES_point_size_array", "glPointSizePointerOES; points drawn one size at a time: capi/gles.rs"),
+    ("GL_OES_point_sprite", "ARB_point_sprite's enums and functionality"),
+    ("GL_OES_read_format", "IMPLEMENTATION_COLOR_READ_FORMAT/TYPE: GL_RGBA, GL_UNSIGNED_BYTE"),
+    ("GL_OES_single_precision", "the f commands under their OES names (aliases of ES 1.1's)"),
+]
+# ES 1.1 commands whose scalar GLfixed parameters are all real values (each converted with
+# f = x / 65536): generated as calls of their float counterpart.  The other x commands take
+# an enum or a vector in a GLfixed, or return values; they are written in capi/gles.rs.
+GLES1_HAND = {"glClearDepthf", "glClipPlanef", "glDepthRangef", "glFrustumf", "glGetClipPlanef",
+              "glOrthof", "glClipPlanex", "glGetClipPlanex", "glFogx", "glFogxv", "glGetFixedv",
+              "glGetLightxv", "glGetMaterialxv", "glGetTexEnvxv", "glGetTexParameterxv",
+              "glLightModelx", "glLightModelxv", "glLightxv", "glLoadMatrixx", "glMaterialxv",
+              "glMultMatrixx", "glPointParameterxv", "glTexEnvx", "glTexEnvxv", "glTexParameterx",
+              "glTexParameterxv", "glPointSizePointerOES"}
+# Not yet: OES_compressed_paletted_texture (which ES 1.1 requires), OES_draw_texture.
+# ES enums that no GL 1.x block or listed desktop extension has given crate::gl.
+GLES1_ENUMS = ["GL_FIXED"]
+
+
+def gles1_commands(reg):
+    """ES 1.1's commands (common profile) and the ES extensions' (with OES alias targets)."""
+    cmds = []
+    for f in reg.root.findall("feature"):
+        if f.get("name") == GLES1_FEATURE:
+            for req in f.findall("require"):
+                if req.get("profile") not in (None, "common"):
+                    continue
+                cmds += [c.get("name") for c in req.findall("command")]
+    aliases = {}
+    for x in reg.root.iter("extension"):
+        if x.get("name") not in dict(GLES1_EXTENSIONS):
+            continue
+        for req in x.findall("require"):
+            if req.get("api") not in (None, "gles1"):
+                continue
+            for c in req.findall("command"):
+                n = c.get("name")
+                # gl.xml marks only some OES names aliases; every one is its ES 1.1 command
+                # without the suffix (OES_fixed_point, OES_single_precision).
+                if n.endswith("OES") and n[:-3] in cmds:
+                    aliases[n] = n[:-3]
+                else:
+                    cmds.append(n)
+    return uniq(cmds, set()), aliases
+
+
+def fixed_target(reg, name, known):
+    """The float command an ES x command converts to: glTranslatex -> glTranslatef,
+    glClearColorx -> glClearColor, glClearDepthx -> glClearDepthf."""
+    base = name[:-1]
+    for t in (base + "f", base):
+        if t in known:
+            return t
+    raise KeyError(name)
+
+
+def gen_gles1_rs(reg, core):
+    """src/capi/gles1_gen.rs and the ES names for PROCS."""
+    cmds, oes = gles1_commands(reg)
+    known = set(core) | GLES1_HAND
+    missing = [c for c in cmds if c.endswith("x") and c not in GLES1_HAND and c not in known]
+    L = ["//! Generated by tools/gen_gl.py from the Khronos registry; do not edit.",
+         "//!",
+         "//! OpenGL ES 1.1 (common profile): the fixed-point commands whose GLfixed arguments",
+         "//! are all real values, as calls of their float counterparts (GLfixed is s15.16:",
+         "//! f32 = x as f32 / 65536.0, exact to 24 significant bits; an f64 parameter takes the",
+         "//! exact x as f64 / 65536.0), the OES-suffixed names of OES_fixed_point and",
+         "//! OES_single_precision, and the GL_EXTENSIONS string of an ES 1.1 context.",
+         "#![allow(missing_docs, non_snake_case, unused_unsafe)]",
+         "#![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]",
+         "",
+         "use crate::gl::types::*;",
+         "",
+         "/// GLfixed (s15.16) as a float, for the float command's parameter.",
+         "#[inline]",
+         "fn fx(x: GLfixed) -> f32 {",
+         "    x as f32 / 65536.0",
+         "}",
+         "",
+         "/// GL_EXTENSIONS of an OpenGL ES 1.1 context, each name followed by one space.",
+         "pub const ES1_EXTENSIONS: &[u8] = b\"%s\\0\";" % "".join(n + " " for n, _ in sorted(GLES1_EXTENSIONS))]
+    gen = []
+    for c in cmds:
+        if c in GLES1_HAND or c in core or not re.search(r"x$", c) or c == "glGetFixedv":
+            continue
+        cmd = reg.commands[c]
+        t = reg.commands[fixed_target(reg, c, known)]
+        params = rust_params(cmd)
+        tparams = rust_params(t)
+        assert len(params) == len(tparams), c
+        args = []
+        for (n, ty), (_, tty) in zip(params, tparams):
+            if ty in ("GLfixed", "GLclampx"):
+                args.append("fxd(%s)" % n if tty in ("GLdouble", "GLclampd") else "fx(%s)" % n)
+            else:
+                assert ty == tty, (c, ty, tty)
+                args.append(n)
+        sig = ", ".join("%s: %s" % p for p in params)
+        L += ["", "#[no_mangle]", "pub extern \"C\" fn %s(%s) {" % (c, sig),
+              "    super::%s(%s)" % (t.name, ", ".join(args)), "}"]
+        gen.append(c)
+    for a, t in sorted(oes.items()):
+        cmd = reg.commands[t]
+        params = rust_params(cmd)
+        ptr = any("*" in ty for _, ty in params)
+        sig = ", ".join("%s: %s" % p for p in params)
+        ret = rust_type(cmd.ret) if cmd.ret != "void" else None
+        L += ["", "#[no_mangle]",
+              "pub %sextern \"C\" fn %s(%s)%s {" % ("unsafe " if ptr else "", a, sig, " -> %s" % ret if ret else ""),
+              "    // SAFETY: %s is OES_fixed_point's / OES_single_precision's name of %s." % (a, t),
+              "    unsafe { super::%s(%s) }" % (t, ", ".join(n for n, _ in params)), "}"]
+    names = set(cmds) | set(oes)
+    text = "\n".join(L) + "\n"
+    if "fxd(" in text:
+        at = text.index("/// GL_EXTENSIONS of an OpenGL ES")
+        text = (text[:at] + "/// GLfixed as a double (exact).\n#[inline]\nfn fxd(x: GLfixed) -> f64 {\n"
+                "    x as f64 / 65536.0\n}\n\n" + text[at:])
+    return text, names
 
 
 # ------------------------------------------------------------------------------ main
@@ -1019,7 +1172,9 @@ def main():
     write(os.path.join(REPO, "include", "GL", "osmesa.h"), gen_osmesa_h(args.osmesa_list))
     write(os.path.join(REPO, "src", "gl", "enums.rs"), gen_enums_rs(reg))
     write(os.path.join(REPO, "src", "capi", "attrib_gen.rs"), gen_attrib_rs(reg))
-    write(os.path.join(REPO, "src", "capi", "ext_gen.rs"), gen_ext_rs(reg, args.glx_registry))
+    ext_text, gles_text = gen_ext_rs(reg, args.glx_registry)
+    write(os.path.join(REPO, "src", "capi", "ext_gen.rs"), ext_text)
+    write(os.path.join(REPO, "src", "capi", "gles1_gen.rs"), gles_text)
 
 
 if __name__ == "__main__":

@@ -26,17 +26,19 @@ pub(super) fn set_pointer(
     stride: i32,
     ptr: *const c_void,
 ) -> bool {
-    let (sizes, types): (&[i32], &[GLenum]) = match which {
-        GL_VERTEX_ARRAY => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        GL_COLOR_ARRAY | GL_SECONDARY_COLOR_ARRAY => (
-            if which == GL_COLOR_ARRAY { &[3, 4] } else { &[3] },
-            &[GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE],
-        ),
-        GL_INDEX_ARRAY => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        GL_TEXTURE_COORD_ARRAY => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-        GL_EDGE_FLAG_ARRAY => (&[1], &[GL_UNSIGNED_BYTE]),
-        _ => (&[1], &[GL_FLOAT, GL_DOUBLE]), // GL_FOG_COORDINATE_ARRAY
+    let (sizes, types): (&[i32], &[GLenum]) = if c.api == crate::context::Api::Es1 {
+        // OpenGL ES 1.1 table 2.4 (as Mesa's ES1): GL_FIXED (s15.16, never normalized) and
+        // GL_FLOAT everywhere, the integer types each array keeps, colors of 4 components.
+        match which {
+            GL_VERTEX_ARRAY | GL_TEXTURE_COORD_ARRAY => (&[2, 3, 4], &[GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT]),
+            GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT]),
+            GL_COLOR_ARRAY => (&[4], &[GL_UNSIGNED_BYTE, GL_FIXED, GL_FLOAT]),
+            GL_POINT_SIZE_ARRAY_OES => (&[1], &[GL_FIXED, GL_FLOAT]),
+            // Desktop-only arrays have no ES entry point; nothing reaches here for them.
+            _ => (&[], &[]),
+        }
+    } else {
+        set_pointer_gl_formats(which)
     };
     if !sizes.contains(&size) || stride < 0 {
         c.set_error(GL_INVALID_VALUE);
@@ -47,11 +49,28 @@ pub(super) fn set_pointer(
         return false;
     }
     let buffer = c.state().arrays.array_buffer;
-    if let Some(a) = c.arrays_mut().by_cap(which) {
+    let es = c.api == crate::context::Api::Es1;
+    if let Some(a) = c.arrays_mut().by_cap_api(which, es) {
         // With an array buffer bound, the pointer is an offset into it (2.9).
         *a = ClientArray { enabled: a.enabled, size, ty, stride, ptr: ptr as usize, buffer, count: a.count };
     }
     true
+}
+
+/// The sizes and types OpenGL 1.5's pointer commands accept (2.8, table 2.4).
+fn set_pointer_gl_formats(which: GLenum) -> (&'static [i32], &'static [GLenum]) {
+    match which {
+        GL_VERTEX_ARRAY => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_COLOR_ARRAY | GL_SECONDARY_COLOR_ARRAY => (
+            if which == GL_COLOR_ARRAY { &[3, 4] } else { &[3] },
+            &[GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE],
+        ),
+        GL_INDEX_ARRAY => (&[1], &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_TEXTURE_COORD_ARRAY => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        GL_EDGE_FLAG_ARRAY => (&[1], &[GL_UNSIGNED_BYTE]),
+        _ => (&[1], &[GL_FLOAT, GL_DOUBLE]), // GL_FOG_COORDINATE_ARRAY
+    }
 }
 
 /// # Safety
@@ -120,9 +139,12 @@ pub unsafe extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, ptr: *co
 }
 
 fn client_state(cap: GLenum, on: bool) {
-    with_ctx_outside(|c| match c.arrays_mut().by_cap(cap) {
-        Some(a) => a.enabled = on,
-        None => c.set_error(GL_INVALID_ENUM),
+    with_ctx_outside(|c| {
+        let es = c.api == crate::context::Api::Es1;
+        match c.arrays_mut().by_cap_api(cap, es) {
+            Some(a) => a.enabled = on,
+            None => c.set_error(GL_INVALID_ENUM),
+        }
     })
 }
 
@@ -194,6 +216,9 @@ unsafe fn read(a: &ClientArray, i: usize, k: usize, norm: bool) -> f32 {
                 }
             }
             GL_DOUBLE => std::ptr::read_unaligned(p as *const f64) as f32,
+            // OpenGL ES's s15.16 fixed point (only ES contexts accept it): x / 65536, exact
+            // in f64 and rounded once to f32; never normalized (ES 1.1 2.8).
+            GL_FIXED => (std::ptr::read_unaligned(p as *const i32) as f64 / 65536.0) as f32,
             _ => std::ptr::read_unaligned(p as *const f32),
         }
     }
@@ -450,6 +475,9 @@ fn with_ctx_draw(f: impl FnOnce(&mut Context)) {
 /// ([`Block::command`]), also inside a glBegin block of that list, where executing it is then
 /// the error.
 fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<Item = usize> + Clone) {
+    if mode == GL_POINTS && sized_points(c) {
+        return draw_sized_points(c, indices);
+    }
     let ar = match resolve(c, max_index, c.lists.compiling.is_none()) {
         Ok(ar) => ar,
         Err(e) => return c.compiled_error(e),
@@ -477,6 +505,38 @@ fn draw(c: &mut Context, mode: GLenum, max_index: usize, indices: impl Iterator<
     }
     current.restore(c);
     c.end();
+}
+
+/// OES_point_size_array is enabled (OpenGL ES contexts only) with a pointer to read.
+fn sized_points(c: &Context) -> bool {
+    let a = &c.state().arrays.point_size;
+    c.api == crate::context::Api::Es1 && a.enabled && (a.ptr != 0 || a.buffer != 0)
+}
+
+/// GL_POINTS with a point size array: each point drawn by itself with its size as
+/// GL_POINT_SIZE (the size the point parameters then attenuate, as in Mesa), which is
+/// restored afterwards. A size that is not positive (undefined in ES 1.1) draws at the
+/// smallest size, 1. One draw per point: this path is only taken with the array enabled.
+fn draw_sized_points(c: &mut Context, indices: impl Iterator<Item = usize>) {
+    let saved = c.state().point.size;
+    for i in indices {
+        let ar = match resolve(c, i, true) {
+            Ok(ar) => ar,
+            Err(e) => {
+                c.set_error(e);
+                break;
+            }
+        };
+        // SAFETY: element i of the enabled array: the buffer object's store was checked by
+        // resolve; client memory is the application's (2.8).
+        let s = unsafe { read(&ar.point_size, i, 0, false) };
+        c.point_mut().size = if s > 0.0 { s } else { 1.0 };
+        let a = c.state().arrays.point_size;
+        c.arrays_mut().point_size.enabled = false;
+        draw(c, GL_POINTS, i, std::iter::once(i));
+        c.arrays_mut().point_size = a;
+    }
+    c.point_mut().size = saved;
 }
 
 #[no_mangle]
@@ -609,6 +669,9 @@ const PIECE: usize = 8 * crate::base::limits::EMIT_CHUNK;
 
 /// Draw the elements `idx` (already read and validated).
 fn draw_index_set(c: &mut Context, mode: GLenum, idx: &[usize]) {
+    if mode == GL_POINTS && sized_points(c) {
+        return draw_sized_points(c, idx.iter().copied());
+    }
     // One pass for both ends (two max_by/min_by folds were 4% of bench_elements).
     let (mut min, mut max) = (usize::MAX, 0);
     for &i in idx {
@@ -927,6 +990,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) 
             GL_TEXTURE_COORD_ARRAY_POINTER => a.texcoord().ptr,
             GL_EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,
             GL_FOG_COORDINATE_ARRAY_POINTER => a.fog_coord.ptr,
+            GL_POINT_SIZE_ARRAY_POINTER_OES if c.api == crate::context::Api::Es1 => a.point_size.ptr,
             GL_SELECTION_BUFFER_POINTER => c.render.select_ptr,
             GL_FEEDBACK_BUFFER_POINTER => c.render.feedback_ptr,
             _ => {

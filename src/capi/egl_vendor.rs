@@ -99,7 +99,7 @@ unsafe extern "C" fn get_platform_display(platform: u32, native: *mut c_void, at
 }
 
 unsafe extern "C" fn get_supports_api(api: u32) -> EGLBoolean {
-    (api as c_int == EGL_OPENGL_API) as EGLBoolean
+    (api as c_int == EGL_OPENGL_API || api as c_int == EGL_OPENGL_ES_API) as EGLBoolean
 }
 
 unsafe extern "C" fn get_vendor_string(name: c_int) -> *const c_char {

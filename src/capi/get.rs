@@ -4,7 +4,7 @@ use super::with_ctx_outside;
 use crate::context::get::Value;
 use crate::gl::*;
 
-fn query(pname: GLenum) -> Option<Value> {
+pub(super) fn query(pname: GLenum) -> Option<Value> {
     with_ctx_outside(|c| {
         if matches!(
             pname,

@@ -12,7 +12,8 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
     // Mesa lets glEnable/glDisable switch the client arrays as glEnableClientState does, and
     // programs (piglit's among them) rely on it; 2.8 lists them only for EnableClientState
     // (docs/COVERAGE.md, differences from the spec).
-    if let Some(a) = c.arrays_mut().by_cap(cap) {
+    let es = c.api == crate::context::Api::Es1;
+    if let Some(a) = c.arrays_mut().by_cap_api(cap, es) {
         a.enabled = on;
         return;
     }
@@ -65,7 +66,8 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_ctx_outside(|c| {
-        if let Some(a) = c.arrays_mut().by_cap(cap) {
+        let es = c.api == crate::context::Api::Es1;
+        if let Some(a) = c.arrays_mut().by_cap_api(cap, es) {
             return a.enabled as GLboolean;
         }
         if crate::context::texture::UNIT_CAPS.contains(&cap) {
@@ -242,6 +244,9 @@ pub(crate) const VENDOR: &[u8] = b"softgl\0";
 pub(crate) const RENDERER: &[u8] = b"softgl software rasterizer\0";
 const VERSION: &[u8] = concat!("1.5 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 use super::ext_gen::EXTENSIONS;
+/// An OpenGL ES 1.1 context's GL_VERSION: "OpenGL ES-CM 1.1" and vendor text, the form of
+/// the ES 1.1 spec's 6.1.5 (Mesa: "OpenGL ES-CM 1.1 Mesa <version>").
+const ES1_VERSION: &[u8] = concat!("OpenGL ES-CM 1.1 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
@@ -249,6 +254,8 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         let s: &[u8] = match name {
             GL_VENDOR => VENDOR,
             GL_RENDERER => RENDERER,
+            GL_VERSION if c.api == crate::context::Api::Es1 => ES1_VERSION,
+            GL_EXTENSIONS if c.api == crate::context::Api::Es1 => super::gles1_gen::ES1_EXTENSIONS,
             GL_VERSION => VERSION,
             GL_EXTENSIONS => EXTENSIONS,
             _ => {

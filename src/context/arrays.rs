@@ -69,6 +69,9 @@ pub struct ArrayState {
     pub client_active: usize,
     pub edge_flag: ClientArray,
     pub fog_coord: ClientArray,
+    /// OES_point_size_array's GL_POINT_SIZE_ARRAY_OES (OpenGL ES 1.1 contexts only): one
+    /// GL_FLOAT or GL_FIXED size per point, replacing GL_POINT_SIZE for that point.
+    pub point_size: ClientArray,
     /// GL_ARRAY_BUFFER_BINDING and GL_ELEMENT_ARRAY_BUFFER_BINDING (vertex-array state,
     /// table 6.8, so glPushClientAttrib saves them).
     pub array_buffer: u32,
@@ -93,6 +96,7 @@ impl Default for ArrayState {
             client_active: 0,
             edge_flag: ClientArray::new(1, GL_UNSIGNED_BYTE),
             fog_coord: ClientArray::new(1, GL_FLOAT),
+            point_size: ClientArray::new(1, GL_FLOAT),
             array_buffer: 0,
             element_buffer: 0,
             lock_first: 0,
@@ -133,11 +137,20 @@ impl ArrayState {
     pub fn each_mut(&mut self) -> impl Iterator<Item = &mut ClientArray> {
         [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.secondary_color, &mut self.edge_flag]
             .into_iter()
-            .chain([&mut self.fog_coord, &mut self.index])
+            .chain([&mut self.fog_coord, &mut self.index, &mut self.point_size])
             .chain(self.texcoords.iter_mut())
     }
 
     /// The array a glEnableClientState capability names.
+    /// [`by_cap`](Self::by_cap) in a context of OpenGL ES 1.1 (`es`) or OpenGL: ES adds
+    /// GL_POINT_SIZE_ARRAY_OES, which is no capability of OpenGL 1.5.
+    pub fn by_cap_api(&mut self, cap: GLenum, es: bool) -> Option<&mut ClientArray> {
+        if es && cap == GL_POINT_SIZE_ARRAY_OES {
+            return Some(&mut self.point_size);
+        }
+        self.by_cap(cap)
+    }
+
     pub fn by_cap(&mut self, cap: GLenum) -> Option<&mut ClientArray> {
         Some(match cap {
             GL_VERTEX_ARRAY => &mut self.vertex,

@@ -49,9 +49,38 @@ fn mat(m: &glam::Mat4, transpose: bool) -> Value {
 }
 
 impl Context {
+    /// The state only an OpenGL ES 1.1 context has (OES_point_size_array, OES_read_format,
+    /// OES_matrix_get).
+    fn get_es(&self, pname: GLenum) -> Option<Value> {
+        let st = self.state.get();
+        let one = |v: i64| Some(Value::Int(vec![v]));
+        // OES_matrix_get: the float matrix's bit patterns as integers.
+        let bits =
+            |m: &glam::Mat4| Some(Value::Int(m.to_cols_array().iter().map(|v| v.to_bits() as i32 as i64).collect()));
+        match pname {
+            GL_POINT_SIZE_ARRAY_OES => Some(Value::Bool(vec![st.arrays.point_size.enabled])),
+            GL_POINT_SIZE_ARRAY_TYPE_OES => one(st.arrays.point_size.ty as i64),
+            GL_POINT_SIZE_ARRAY_STRIDE_OES => one(st.arrays.point_size.stride as i64),
+            GL_POINT_SIZE_ARRAY_BUFFER_BINDING_OES => one(st.arrays.point_size.buffer as i64),
+            // The format and type glReadPixels reads fastest besides GL_RGBA/GL_UNSIGNED_BYTE,
+            // which is that pair again for every softgl buffer (as Mesa's RGBA8 visuals).
+            GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES => one(GL_RGBA as i64),
+            GL_IMPLEMENTATION_COLOR_READ_TYPE_OES => one(GL_UNSIGNED_BYTE as i64),
+            GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.modelview.top()),
+            GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.projection.top()),
+            GL_TEXTURE_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.texture[st.texture.active].top()),
+            _ => None,
+        }
+    }
+
     /// The value of `pname`, or None for an enum that is not a state query.
     pub fn get(&self, pname: GLenum) -> Option<Value> {
         use Value::*;
+        if self.api == super::Api::Es1 {
+            if let Some(v) = self.get_es(pname) {
+                return Some(v);
+            }
+        }
         let st = self.state.get();
         let fb = self.renderer.as_ref().map(|r| r.fb());
         // A framebuffer object's: its first color image's bits, its depth and stencil bits

@@ -143,8 +143,21 @@ pub struct UsedAttributes {
     pub secondary: bool,
 }
 
+/// The client API a context implements, decided when it is created (EGL's eglBindAPI and
+/// EGL_CONTEXT_CLIENT_VERSION) and never changed: OpenGL 1.5 compatibility, or OpenGL ES
+/// 1.1 common profile (the same fixed-function pipeline with ES's strings, its
+/// fixed-point arrays and point size arrays, and its paletted textures).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Api {
+    #[default]
+    Gl,
+    Es1,
+}
+
 pub struct Context {
     pub config: Config,
+    /// The context's API (see [`Api`]).
+    pub api: Api,
     state: groups::Tracked,
     error: GLenum,
     /// The primitive mode while between glBegin and glEnd.
@@ -214,6 +227,7 @@ impl Context {
     pub fn new(config: Config) -> Context {
         Context {
             config,
+            api: Api::Gl,
             state: Default::default(),
             error: GL_NO_ERROR,
             begin_mode: None,
@@ -259,6 +273,12 @@ impl Context {
         if self.error == GL_NO_ERROR {
             self.error = e;
         }
+    }
+
+    /// Swap the recorded error for `e` (the OpenGL ES fixed-point queries run a float query
+    /// with no error pending, to see its own, then put the first error back).
+    pub fn replace_error(&mut self, e: GLenum) -> GLenum {
+        std::mem::replace(&mut self.error, e)
     }
 
     /// glGetError.

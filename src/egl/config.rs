@@ -12,9 +12,9 @@ use crate::glx::config::{FbConfig, ACCUM_BITS, DEPTH_BITS, STENCIL_BITS};
 use crate::glx::xlib;
 use std::ffi::c_int;
 
-/// The client APIs a config renders: desktop OpenGL only (softgl has no OpenGL ES yet, so
-/// no ES bit, unlike Mesa's 0x4d).
-pub const RENDERABLE: c_int = EGL_OPENGL_BIT;
+/// The client APIs a config renders (and is conformant for): desktop OpenGL and OpenGL ES
+/// 1.x (Mesa's llvmpipe reports 0x4d, adding ES 2 and 3, which softgl does not have).
+pub const RENDERABLE: c_int = EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT;
 
 /// The value of `attr` for config `c` (on an X11 display when `x11`), None if `attr` is no
 /// config attribute (EGL 1.5 table 3.1).
@@ -268,8 +268,9 @@ mod tests {
     #[test]
     fn defaults_ask_for_es_and_windows() {
         let c = cfg(1, xlib::TRUE_COLOR);
-        // The default EGL_RENDERABLE_TYPE is EGL_OPENGL_ES_BIT, which no config has.
-        assert!(!Request::new(&[]).unwrap().matches(&c, true));
+        // The default EGL_RENDERABLE_TYPE is EGL_OPENGL_ES_BIT, which every config has.
+        assert!(Request::new(&[]).unwrap().matches(&c, true));
+        assert!(!Request::new(&[(EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT)]).unwrap().matches(&c, true));
         let gl = Request::new(&[(EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT)]).unwrap();
         assert!(gl.matches(&c, true));
         // No window bit off X11.

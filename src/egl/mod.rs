@@ -8,8 +8,8 @@
 //! server and key their pbuffers in the GLX table by the EGLDisplay's own address.
 //!
 //! Errors: each call's outcome goes to the thread's eglGetError slot (EGL_SUCCESS when it
-//! succeeds), with the codes EGL 1.5 gives for it. Limits: desktop OpenGL 1.5 only (no
-//! OpenGL ES or OpenVG: eglBindAPI refuses them, configs carry only EGL_OPENGL_BIT); no
+//! succeeds), with the codes EGL 1.5 gives for it. Client APIs: desktop OpenGL 1.5 and
+//! OpenGL ES 1.1 (`context::Api`; no ES 2/3, no OpenVG). Limits: no
 //! pixmap surfaces, no EGLImage targets, no multisample configs; reads come from the draw
 //! surface, so eglMakeCurrent with draw != read is EGL_BAD_MATCH.
 
@@ -82,6 +82,8 @@ pub struct EglContext {
     glx: usize,
     /// EGL_CONTEXT_MAJOR_VERSION as asked (eglQueryContext's EGL_CONTEXT_CLIENT_VERSION).
     major: c_int,
+    /// EGL_OPENGL_API or EGL_OPENGL_ES_API: the API bound when it was created.
+    api: c_int,
     /// Current in some thread.
     bound: bool,
     /// The surface it was last made current with (0 for none).
@@ -143,9 +145,9 @@ fn with_reg<R>(f: impl FnOnce(&mut Registry) -> R) -> R {
 
 thread_local! {
     static ERROR: Cell<c_int> = const { Cell::new(EGL_SUCCESS) };
-    /// eglBindAPI: EGL_NONE until bound, as EGL 1.5 (3.7) says for an implementation
-    /// without OpenGL ES.
-    static API: Cell<c_int> = const { Cell::new(EGL_NONE) };
+    /// eglBindAPI: EGL_OPENGL_ES_API until bound, as EGL 1.5 (3.7) says for an
+    /// implementation with OpenGL ES.
+    static API: Cell<c_int> = const { Cell::new(EGL_OPENGL_ES_API) };
     /// This thread's current context and draw/read surfaces (handles; 0 for none).
     static CURRENT: Cell<(usize, usize, usize)> = const { Cell::new((0, 0, 0)) };
 }
@@ -657,9 +659,9 @@ fn context(d: usize, c: usize) -> Res<()> {
     })
 }
 
-/// eglBindAPI: only EGL_OPENGL_API is supported (EGL_BAD_PARAMETER for ES and VG).
+/// eglBindAPI: EGL_OPENGL_API and EGL_OPENGL_ES_API (EGL_BAD_PARAMETER for OpenVG).
 pub fn bind_api(api: c_int) -> Res<()> {
-    if api == EGL_OPENGL_API {
+    if api == EGL_OPENGL_API || api == EGL_OPENGL_ES_API {
         API.with(|a| a.set(api));
         Ok(())
     } else {
@@ -689,8 +691,16 @@ pub fn create_context(d: usize, c: *const FbConfig, share: usize, attribs: &[(c_
         std::ptr::null_mut()
     } else {
         context(d, share).map_err(|_| EGL_BAD_CONTEXT)?;
-        with_reg(|r| find_context(r, share).map(|x| x.glx as GLXContext)).ok_or(EGL_BAD_CONTEXT)?
+        let (g, api) =
+            with_reg(|r| find_context(r, share).map(|x| (x.glx as GLXContext, x.api))).ok_or(EGL_BAD_CONTEXT)?;
+        // Objects are shared only within one client API (EGL 1.5 3.7.1: "share_context
+        // ... of the same client API type").
+        if api != query_api() {
+            return Err(EGL_BAD_CONTEXT);
+        }
+        g
     };
+    let es = query_api() == EGL_OPENGL_ES_API;
     let (mut major, mut minor, mut flags, mut profile) = (1, 0, 0, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT);
     let mut reset = EGL_NO_RESET_NOTIFICATION;
     for &(a, v) in attribs {
@@ -706,6 +716,11 @@ pub fn create_context(d: usize, c: *const FbConfig, share: usize, attribs: &[(c_
                 }
                 flags = v;
             }
+            // The profile and forward compatibility are desktop OpenGL's (KHR_create_context:
+            // EGL_BAD_ATTRIBUTE for another API, as Mesa).
+            EGL_CONTEXT_OPENGL_PROFILE_MASK | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE if es => {
+                return Err(EGL_BAD_ATTRIBUTE)
+            }
             EGL_CONTEXT_OPENGL_PROFILE_MASK => profile = v,
             EGL_CONTEXT_OPENGL_DEBUG => set_flag(&mut flags, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR, v)?,
             EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE => {
@@ -718,6 +733,9 @@ pub fn create_context(d: usize, c: *const FbConfig, share: usize, attribs: &[(c_
             },
             _ => return Err(EGL_BAD_ATTRIBUTE),
         }
+    }
+    if es {
+        return create_es_context(d, config, share_glx, major, minor, flags);
     }
     let defined = match major {
         1 => (0..=5).contains(&minor),
@@ -738,11 +756,48 @@ pub fn create_context(d: usize, c: *const FbConfig, share: usize, attribs: &[(c_
         return Err(EGL_BAD_MATCH);
     }
     let g = glx::create_context(config, share_glx, gconfig::GLX_RGBA_TYPE).map_err(map_failure)?;
-    let b =
-        Box::new(EglContext { display: d, config, glx: g as usize, major, bound: false, surface: 0, destroyed: false });
+    register_context(d, config, g, major, EGL_OPENGL_API)
+}
+
+fn register_context(d: usize, config: &'static FbConfig, g: GLXContext, major: c_int, api: c_int) -> Res<usize> {
+    let b = Box::new(EglContext {
+        display: d,
+        config,
+        glx: g as usize,
+        major,
+        api,
+        bound: false,
+        surface: 0,
+        destroyed: false,
+    });
     let p = &*b as *const EglContext as usize;
     with_reg(|r| r.contexts.push(b));
     Ok(p)
+}
+
+/// An OpenGL ES context: EGL_CONTEXT_CLIENT_VERSION (EGL_CONTEXT_MAJOR_VERSION) 1, or 0,
+/// which Mesa takes as 1, with minor version 0 or 1, makes an OpenGL ES 1.1 common profile
+/// context (1.0 programs run on 1.1, as on Mesa); ES 2 and 3 are EGL_BAD_MATCH, a version
+/// softgl cannot create (3.7.1); the debug flag is accepted, robust access is EGL_BAD_MATCH
+/// as for OpenGL.
+fn create_es_context(
+    d: usize,
+    config: &'static FbConfig,
+    share: GLXContext,
+    major: c_int,
+    minor: c_int,
+    flags: c_int,
+) -> Res<usize> {
+    let major = if major == 0 { 1 } else { major };
+    if major != 1 || !(0..=1).contains(&minor) {
+        return Err(EGL_BAD_MATCH);
+    }
+    if flags & !EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR != 0 {
+        return Err(EGL_BAD_MATCH);
+    }
+    let g = glx::create_context(config, share, gconfig::GLX_RGBA_TYPE).map_err(map_failure)?;
+    glx::set_api(g, crate::context::Api::Es1);
+    register_context(d, config, g, major, EGL_OPENGL_ES_API)
 }
 
 fn set_flag(flags: &mut c_int, bit: c_int, v: c_int) -> Res<()> {
@@ -784,7 +839,7 @@ pub fn query_context(d: usize, c: usize, attr: c_int) -> Res<c_int> {
         let x = find_context(r, c).expect("checked");
         Ok(match attr {
             EGL_CONFIG_ID => x.config.id,
-            EGL_CONTEXT_CLIENT_TYPE => EGL_OPENGL_API,
+            EGL_CONTEXT_CLIENT_TYPE => x.api,
             EGL_CONTEXT_CLIENT_VERSION => x.major,
             // The buffer drawn into: the back one of any surface; none without one.
             EGL_RENDER_BUFFER => {
@@ -919,7 +974,7 @@ pub fn current_display() -> usize {
 /// to their initial values.
 pub fn release_thread() -> Res<()> {
     release_current()?;
-    API.with(|a| a.set(EGL_NONE));
+    API.with(|a| a.set(EGL_OPENGL_ES_API));
     Ok(())
 }
 

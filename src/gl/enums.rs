@@ -1157,3 +1157,19 @@ pub const GL_TEXTURE_SWIZZLE_RGBA_EXT: GLenum = 0x8e46;
 // GL_ARB_texture_filter_anisotropic
 pub const GL_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84fe;
 pub const GL_MAX_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84ff;
+
+// OpenGL ES 1.1 and its extensions
+pub const GL_FIXED: GLenum = 0x140c;
+pub const GL_FIXED_OES: GLenum = 0x140c;
+pub const GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898d;
+pub const GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898e;
+pub const GL_TEXTURE_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898f;
+pub const GL_POINT_SIZE_ARRAY_OES: GLenum = 0x8b9c;
+pub const GL_POINT_SIZE_ARRAY_TYPE_OES: GLenum = 0x898a;
+pub const GL_POINT_SIZE_ARRAY_STRIDE_OES: GLenum = 0x898b;
+pub const GL_POINT_SIZE_ARRAY_POINTER_OES: GLenum = 0x898c;
+pub const GL_POINT_SIZE_ARRAY_BUFFER_BINDING_OES: GLenum = 0x8b9f;
+pub const GL_POINT_SPRITE_OES: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_OES: GLenum = 0x8862;
+pub const GL_IMPLEMENTATION_COLOR_READ_TYPE_OES: GLenum = 0x8b9a;
+pub const GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES: GLenum = 0x8b9b;

@@ -19,3 +19,7 @@ pub type GLclampd = f64;
 pub type GLchar = core::ffi::c_char;
 pub type GLintptr = isize;
 pub type GLsizeiptr = isize;
+/// OpenGL ES 1.1's fixed-point number: s15.16 two's complement (x / 65536).
+pub type GLfixed = i32;
+/// OpenGL ES 1.1's GLfixed clamped to [0, 1] where it is used.
+pub type GLclampx = i32;

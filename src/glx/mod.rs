@@ -351,6 +351,15 @@ pub(crate) fn create_context(
     Ok(c)
 }
 
+/// Make a context just created (current nowhere) one of another client API (EGL's OpenGL
+/// ES contexts are GLX contexts of `Api::Es1`).
+pub(crate) fn set_api(c: GLXContext, api: crate::context::Api) {
+    if is_live(c) {
+        // SAFETY: live (checked) and just created by the caller, so no thread uses it.
+        unsafe { (*(*c).handle).ctx.api = api };
+    }
+}
+
 /// Free a context that is current nowhere.
 fn free_context(c: GLXContext) {
     lock(&CONTEXTS).retain(|&p| p != c as usize);

@@ -99,10 +99,28 @@ int main(void) {
     ERR("eglDestroySurface(bad) BAD_SURFACE", eglDestroySurface(d, (EGLSurface)(void *)0x99), EGL_BAD_SURFACE);
 
     /* Contexts (3.7). */
-    OK("eglQueryAPI starts as EGL_NONE (no OpenGL ES)", eglQueryAPI() == EGL_NONE);
-    ERR("eglCreateContext with API EGL_NONE BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, NULL) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+    OK("eglQueryAPI starts as EGL_OPENGL_ES_API", eglQueryAPI() == EGL_OPENGL_ES_API);
     ERR("eglBindAPI(0x1234) BAD_PARAMETER", eglBindAPI(0x1234), EGL_BAD_PARAMETER);
-    ERR("eglBindAPI(OPENGL_ES) BAD_PARAMETER (no ES)", eglBindAPI(EGL_OPENGL_ES_API), EGL_BAD_PARAMETER);
+    {
+        const EGLint es2[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+        const EGLint es1[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_NONE};
+        const EGLint es_profile[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+        OK("eglBindAPI(OPENGL_ES)", eglBindAPI(EGL_OPENGL_ES_API));
+        EGLContext e1 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, es1);
+        OK("eglCreateContext(ES 1)", e1 != EGL_NO_CONTEXT);
+        EGLint t = 0, v = 0;
+        OK("ES context: EGL_CONTEXT_CLIENT_TYPE", eglQueryContext(d, e1, EGL_CONTEXT_CLIENT_TYPE, &t) && t == EGL_OPENGL_ES_API);
+        OK("ES context: EGL_CONTEXT_CLIENT_VERSION 1", eglQueryContext(d, e1, EGL_CONTEXT_CLIENT_VERSION, &v) && v == 1);
+        EGLContext e0 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, NULL);
+        OK("eglCreateContext(ES, no version) = ES 1", e0 != EGL_NO_CONTEXT);
+        OK("eglDestroyContext(ES)", eglDestroyContext(d, e0));
+        ERR("eglCreateContext(ES 2) BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es2) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+        ERR("eglCreateContext(ES, profile mask) BAD_ATTRIBUTE", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es_profile) != EGL_NO_CONTEXT, EGL_BAD_ATTRIBUTE);
+        OK("eglBindAPI(OPENGL) for the sharing check", eglBindAPI(EGL_OPENGL_API));
+        ERR("eglCreateContext(GL sharing with ES) BAD_CONTEXT", eglCreateContext(d, cfg, e1, NULL) != EGL_NO_CONTEXT, EGL_BAD_CONTEXT);
+        OK("eglDestroyContext(ES 1)", eglDestroyContext(d, e1));
+    }
     OK("eglBindAPI(OPENGL)", eglBindAPI(EGL_OPENGL_API));
     OK("eglQueryAPI", eglQueryAPI() == EGL_OPENGL_API);
     ERR("eglCreateContext(bad config) BAD_CONFIG", eglCreateContext(d, (EGLConfig)(void *)0x99, EGL_NO_CONTEXT, NULL) != EGL_NO_CONTEXT, EGL_BAD_CONFIG);
@@ -164,7 +182,7 @@ int main(void) {
     OK("eglDestroySurface while current", eglDestroySurface(d, s));
     OK("eglReleaseThread", eglReleaseThread());
     OK("released", eglGetCurrentContext() == EGL_NO_CONTEXT);
-    OK("eglQueryAPI back to EGL_NONE", eglQueryAPI() == EGL_NONE);
+    OK("eglQueryAPI back to EGL_OPENGL_ES_API", eglQueryAPI() == EGL_OPENGL_ES_API);
     ERR("eglQuerySurface(destroyed) BAD_SURFACE", eglQuerySurface(d, s, EGL_WIDTH, &a), EGL_BAD_SURFACE);
     OK("eglGetProcAddress(eglGetError)", eglGetProcAddress("eglGetError") != NULL);
     OK("eglGetProcAddress(glBegin)", eglGetProcAddress("glBegin") != NULL);
