@@ -202,6 +202,30 @@ fn gles1_fixed_point_draw() {
     assert!(ok && failed.is_empty() && out.contains("failures 0"), "{failed:?}\n{err}");
     assert!(out.contains("version OpenGL ES-CM 1.1 softgl"), "softgl's ES context:\n{out}");
     assert!(n >= 20, "all checks ran ({n})");
+    // The system's libglvnd libEGL.so.1 / libGLESv1_CM.so.1 with softgl as the EGL vendor
+    // (no LD_LIBRARY_PATH): the ES entry points reach softgl through libGLdispatch, and the
+    // image is the drop-in run's byte for byte.
+    let vendor = dir.join("50_softgl.json");
+    std::fs::write(
+        &vendor,
+        format!(
+            "{{\"file_format_version\" : \"1.0.0\", \"ICD\" : {{\"library_path\" : \"{}\"}}}}\n",
+            softgl_lib().display()
+        ),
+    )
+    .unwrap();
+    let via_glvnd = dir.join("glvnd.rgba");
+    let (ok, gout, err) = run(Command::new(&exe)
+        .arg(&via_glvnd)
+        .env("__EGL_VENDOR_LIBRARY_FILENAMES", &vendor)
+        .env("EGL_PLATFORM", "surfaceless")
+        .env_remove("LD_LIBRARY_PATH"));
+    let (_, gfailed) = checks(&gout);
+    assert!(
+        ok && gfailed.is_empty() && gout.contains("version OpenGL ES-CM 1.1 softgl"),
+        "glvnd: {gfailed:?}\n{gout}{err}"
+    );
+    assert_eq!(read_rgba(&via_glvnd).2, read_rgba(&soft).2, "glvnd image");
     // Mesa (llvmpipe through the system libEGL / libGLESv1_CM): the same image. Measured:
     // equal bytes (100% exact); the tolerance is +-1 as for the other EGL comparisons.
     let mesa = dir.join("mesa.rgba");
