@@ -433,3 +433,66 @@ pub unsafe extern "C" fn glPointSizePointerOES(ty: GLenum, stride: GLsizei, ptr:
         _ = super::arrays::set_pointer(c, GL_POINT_SIZE_ARRAY_OES, 1, ty, stride, ptr)
     })
 }
+
+// ---- OES_compressed_paletted_texture.
+
+/// glCompressedTexImage2D with a PALETTE format in an OpenGL ES context: `level` 0 or
+/// -(levels - 1) (GL_INVALID_VALUE above 0 or for more levels than log2(max(w, h)) + 1),
+/// border 0, image_size exactly the palette and indices (else GL_INVALID_VALUE), target
+/// GL_TEXTURE_2D (else GL_INVALID_ENUM). Each level is decoded (texture::paletted) and
+/// uploaded as glTexImage2D(GL_RGB or GL_RGBA, GL_RGBA, GL_UNSIGNED_BYTE) with the default
+/// unpack state (the application's is put back after).
+///
+/// # Safety
+/// `data` is null or points at `image_size` bytes.
+#[allow(clippy::too_many_arguments)]
+pub(super) unsafe fn paletted_tex_image(
+    target: GLenum,
+    level: GLint,
+    internal: GLenum,
+    w: GLsizei,
+    h: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const c_void,
+) {
+    use crate::texture::paletted;
+    let (_, _, alpha) = paletted::info(internal).expect("the caller checked the format");
+    let levels = (1 - level.min(1)) as usize;
+    let too_many_levels = levels > 1 && (levels - 1) as u32 > (w.max(h).max(1) as u32).ilog2();
+    let size_ok = image_size >= 0
+        && paletted::data_size(internal, w.max(0) as usize, h.max(0) as usize, levels) == Some(image_size as usize);
+    let err = if target != GL_TEXTURE_2D {
+        GL_INVALID_ENUM
+    } else if level > 0 || w < 0 || h < 0 || border != 0 || too_many_levels || !size_ok {
+        GL_INVALID_VALUE
+    } else {
+        GL_NO_ERROR
+    };
+    if err != GL_NO_ERROR {
+        return with_ctx_outside(|c| c.set_error(err));
+    }
+    let base = if alpha { GL_RGBA } else { GL_RGB } as GLint;
+    let images = if data.is_null() {
+        None
+    } else {
+        // SAFETY: image_size bytes at `data` (the contract), non-null, size checked >= 0.
+        let bytes = unsafe { std::slice::from_raw_parts(data as *const u8, image_size as usize) };
+        Some(paletted::decode(internal, w as usize, h as usize, levels, bytes))
+    };
+    let saved = with_ctx_outside(|c| {
+        let s = c.state().unpack;
+        *c.unpack_mut() = crate::pixel::PixelStore::default();
+        Some(s)
+    });
+    for l in 0..levels {
+        let (lw, lh) = ((w >> l).max(1), (h >> l).max(1));
+        let p = images.as_ref().map_or(std::ptr::null(), |i| i[l].as_ptr() as *const c_void);
+        // SAFETY: a decoded lw x lh RGBA8 image (or null: no contents), tightly packed as the
+        // default unpack state (alignment 4 divides its 4-byte pixels) reads it.
+        unsafe { super::glTexImage2D(target, l as GLint, base, lw, lh, 0, GL_RGBA, GL_UNSIGNED_BYTE, p) };
+    }
+    if let Some(s) = saved {
+        with_ctx_outside(|c| *c.unpack_mut() = s);
+    }
+}

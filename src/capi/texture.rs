@@ -1687,6 +1687,12 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
     image_size: GLsizei,
     data: *const c_void,
 ) {
+    if crate::texture::paletted::info(internal).is_some() && with_ctx_outside(|c| c.api == crate::context::Api::Es1) {
+        // SAFETY: forwarded caller contract.
+        return unsafe {
+            super::gles::paletted_tex_image(target, level, internal, width, height, border, image_size, data)
+        };
+    }
     let pre = compressed_tex_image_check(target, internal);
     if proxy_index(target).is_some() {
         // Proxy queries execute immediately, also while a list is compiled (5.4).
@@ -1865,6 +1871,18 @@ pub unsafe extern "C" fn glCompressedTexSubImage2D(
     image_size: GLsizei,
     data: *const c_void,
 ) {
+    // OES_compressed_paletted_texture: no sub-image updates of a paletted image.
+    if crate::texture::paletted::info(format).is_some()
+        && with_ctx_outside(|c| {
+            let es = c.api == crate::context::Api::Es1;
+            if es {
+                c.set_error(GL_INVALID_OPERATION);
+            }
+            es
+        })
+    {
+        return;
+    }
     let (off, size) = ([x, y], [width, height]);
     let run = move |c: &mut Context, bytes: &Result<Option<Vec<u8>>, GLenum>| match bytes {
         Err(e) => {

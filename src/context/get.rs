@@ -66,6 +66,11 @@ impl Context {
             // which is that pair again for every softgl buffer (as Mesa's RGBA8 visuals).
             GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES => one(GL_RGBA as i64),
             GL_IMPLEMENTATION_COLOR_READ_TYPE_OES => one(GL_UNSIGNED_BYTE as i64),
+            // The formats glCompressedTexImage2D takes in ES: OES_compressed_paletted_texture's.
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => one(10),
+            GL_COMPRESSED_TEXTURE_FORMATS => {
+                Some(Value::Int((GL_PALETTE4_RGB8_OES..=GL_PALETTE8_RGB5_A1_OES).map(|f| f as i64).collect()))
+            }
             GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.modelview.top()),
             GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.projection.top()),
             GL_TEXTURE_MATRIX_FLOAT_AS_INT_BITS_OES => bits(self.texture[st.texture.active].top()),

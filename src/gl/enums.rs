@@ -1160,6 +1160,16 @@ pub const GL_MAX_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84ff;
 
 // OpenGL ES 1.1 and its extensions
 pub const GL_FIXED: GLenum = 0x140c;
+pub const GL_PALETTE4_RGB8_OES: GLenum = 0x8b90;
+pub const GL_PALETTE4_RGBA8_OES: GLenum = 0x8b91;
+pub const GL_PALETTE4_R5_G6_B5_OES: GLenum = 0x8b92;
+pub const GL_PALETTE4_RGBA4_OES: GLenum = 0x8b93;
+pub const GL_PALETTE4_RGB5_A1_OES: GLenum = 0x8b94;
+pub const GL_PALETTE8_RGB8_OES: GLenum = 0x8b95;
+pub const GL_PALETTE8_RGBA8_OES: GLenum = 0x8b96;
+pub const GL_PALETTE8_R5_G6_B5_OES: GLenum = 0x8b97;
+pub const GL_PALETTE8_RGBA4_OES: GLenum = 0x8b98;
+pub const GL_PALETTE8_RGB5_A1_OES: GLenum = 0x8b99;
 pub const GL_FIXED_OES: GLenum = 0x140c;
 pub const GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898d;
 pub const GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898e;

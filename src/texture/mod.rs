@@ -22,6 +22,7 @@ pub mod env;
 pub mod fast;
 pub mod format;
 pub mod object;
+pub mod paletted;
 pub mod s3tc;
 pub mod sample;
 pub mod upload;

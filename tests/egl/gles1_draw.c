@@ -109,6 +109,28 @@ int main(int argc, char **argv) {
     glPointSizePointerOES(GL_FIXED, 0, sizes);
     glDrawArrays(GL_POINTS, 0, 2);
     glDisableClientState(GL_POINT_SIZE_ARRAY_OES);
+    /* 4: a 4x4 OES_compressed_paletted_texture (PALETTE4_RGB8, 3 levels: 4x4, 2x2, 1x1)
+     * on a 16x16 quad at (24,28), GL_NEAREST, GL_REPLACE: each texel 4x4 pixels. */
+    static unsigned char pal[16 * 3 + 8 + 2 + 1];
+    for (int i = 0; i < 16; i++) { pal[3 * i] = 16 * i; pal[3 * i + 1] = 255 - 16 * i; pal[3 * i + 2] = (i * 73) & 255; }
+    for (int k = 0; k < 8; k++) pal[48 + k] = (unsigned char)(((2 * k) % 16) << 4 | ((2 * k + 5) % 16));
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glCompressedTexImage2D(GL_TEXTURE_2D, -2, GL_PALETTE4_RGB8_OES, 4, 4, 0, sizeof pal, pal);
+    CHECK("paletted upload (3 levels): no error", glGetError() == GL_NO_ERROR);
+    glTexEnvx(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    static const GLfixed tq[] = {FX(24), FX(28), FX(40), FX(28), FX(24), FX(44), FX(40), FX(44)};
+    static const GLfixed tc[] = {0, 0, FX(1), 0, 0, FX(1), FX(1), FX(1)};
+    glVertexPointer(2, GL_FIXED, 0, tq);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FIXED, 0, tc);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisable(GL_TEXTURE_2D);
     CHECK("draws: no error", glGetError() == GL_NO_ERROR);
 
     static unsigned char img[W * H * 4], ref[W * H * 4];
@@ -139,6 +161,12 @@ int main(int argc, char **argv) {
             p[1] = col ? to8(col[1]) : 0;
             p[2] = col ? to8(col[2]) : 0;
             p[3] = 255;
+            if (cx > 24 && cx < 40 && cy > 28 && cy < 44) {
+                /* Texel (i, j) = palette[index j * 4 + i], indices high nibble first. */
+                int i = (int)floor((cx - 24) / 16 * 4), j = (int)floor((cy - 28) / 16 * 4), t = j * 4 + i;
+                int idx = t % 2 ? pal[48 + t / 2] & 15 : pal[48 + t / 2] >> 4;
+                memcpy(p, pal + 3 * idx, 3);
+            }
         }
     int exact = 0, within1 = 0, maxdiff = 0;
     for (int i = 0; i < W * H; i++) {
@@ -202,6 +230,18 @@ int main(int argc, char **argv) {
     GLint fmode = 0;
     glGetIntegerv(GL_FOG_MODE, &fmode);
     CHECK("glFogx: mode unscaled, end scaled", fmode == GL_LINEAR && fend == 3.0f);
+
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_PALETTE4_RGB8_OES, 4, 4, 0, sizeof pal - 1, pal);
+    CHECK("paletted: wrong imageSize INVALID_VALUE", glGetError() == GL_INVALID_VALUE);
+    glCompressedTexImage2D(GL_TEXTURE_2D, 1, GL_PALETTE4_RGB8_OES, 2, 2, 0, 16 * 3 + 2, pal);
+    CHECK("paletted: level 1 INVALID_VALUE", glGetError() == GL_INVALID_VALUE);
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_PALETTE4_RGB8_OES, 16 * 3 + 8, pal);
+    /* The extension says INVALID_OPERATION; Mesa 22.3 sets another error. */
+    CHECK("paletted: glCompressedTexSubImage2D INVALID_OPERATION", glGetError() == GL_INVALID_OPERATION);
+    GLint nf = 0;
+    glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &nf);
+    CHECK("GL_NUM_COMPRESSED_TEXTURE_FORMATS >= 10", nf >= 10);
+    CHECK("GL_OES_compressed_paletted_texture listed", strstr(ext, "GL_OES_compressed_paletted_texture") != NULL);
 
     if (argc > 1) {
         FILE *f = fopen(argv[1], "wb");
