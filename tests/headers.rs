@@ -50,6 +50,7 @@ fn generated_files_are_up_to_date() {
         "src/gl/enums.rs",
         "src/capi/attrib_gen.rs",
         "src/capi/ext_gen.rs",
+        "src/capi/gles1_gen.rs",
     ] {
         let a = std::fs::read(root.join(f)).unwrap();
         let b = std::fs::read(tmp.join(f)).unwrap();

@@ -1005,6 +1005,7 @@ def gen_ext_rs(reg, glx_path):
         L.append("}")
     gles_text, gles_names = gen_gles1_rs(reg, core | hand)
     procs = sorted(hand | seen | gles_names)
+    gles_text += gen_es_guards(reg, [p for p in procs if not es_alias(reg, p, gles_names)], dict(aliases))
     L.append("")
     L.append("/// A function's address in [`PROCS`].")
     L.append("#[derive(Clone, Copy)]")
@@ -1102,6 +1103,7 @@ def gen_gles1_rs(reg, core):
          "#![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]",
          "",
          "use crate::gl::types::*;",
+         "use core::ffi::c_void;",
          "",
          "/// GLfixed (s15.16) as a float, for the float command's parameter.",
          "#[inline]",
@@ -1148,6 +1150,50 @@ def gen_gles1_rs(reg, core):
         text = (text[:at] + "/// GLfixed as a double (exact).\n#[inline]\nfn fxd(x: GLfixed) -> f64 {\n"
                 "    x as f64 / 65536.0\n}\n\n" + text[at:])
     return text, names
+
+
+def es_alias(reg, name, es):
+    """`name` is an ES 1.1 command or gl.xml's alias of one (glActiveTextureARB of
+    glActiveTexture): Mesa's dispatch gives aliases one slot, which an ES context fills."""
+    seen = set()
+    while name and name not in seen:
+        if name in es:
+            return True
+        seen.add(name)
+        name = reg.commands[name].alias if name in reg.commands else None
+    return False
+
+
+def gen_es_guards(reg, desktop, aliases):
+    """The desktop-only entry points as eglGetProcAddress hands them out: each sets
+    GL_INVALID_OPERATION in an OpenGL ES context (Mesa's ES dispatch gives such a name a
+    no-op with that error) and is the OpenGL command in an OpenGL context. A generated
+    alias has its target's signature (`aliases`: name -> target)."""
+    names = [n for n in desktop if n.startswith("gl") and not n.startswith("glX") and n in reg.commands]
+    L = ["", "// ---- Desktop-only commands as eglGetProcAddress hands them out (see `ES_GUARDS`)."]
+    for n in names:
+        cmd = reg.commands[aliases.get(n, n)]
+        params = rust_params(cmd)
+        ptr = any("*" in t for _, t in params)
+        sig = ", ".join("%s: %s" % p for p in params)
+        ret = rust_type(cmd.ret) if cmd.ret != "void" else None
+        L += ["", "#[allow(clippy::missing_safety_doc)]",
+              "pub %sextern \"C\" fn es_guard_%s(%s)%s {" % ("unsafe " if ptr else "", n, sig, " -> %s" % ret if ret else ""),
+              "    if super::es_current() {",
+              "        super::es_desktop_only();",
+              "        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL." if ret else "        return;",
+              ]
+        if ret:
+            L.append("        return unsafe { core::mem::zeroed() };")
+        L += ["    }",
+              "    // SAFETY: the same arguments as %s, the same contract." % n,
+              "    unsafe { super::%s(%s) }" % (n, ", ".join(a for a, _ in params)), "}"]
+    L += ["", "/// eglGetProcAddress's desktop-only names (sorted): see gen_es_guards in tools/gen_gl.py.",
+          "pub(crate) static ES_GUARDS: [(&str, super::ext_gen::Proc); %d] = [" % len(names)]
+    for n in names:
+        L.append("    (\"%s\", super::ext_gen::Proc(es_guard_%s as *const ())),"  % (n, n))
+    L.append("];")
+    return "\n".join(L) + "\n"
 
 
 # ------------------------------------------------------------------------------ main

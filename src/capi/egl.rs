@@ -732,7 +732,13 @@ pub unsafe extern "C" fn eglGetProcAddress(name: *const c_char) -> EglProc {
         let p = if n.starts_with(b"egl") {
             EGL_PROCS.0.iter().find(|(k, _)| k.as_bytes() == n).map(|e| e.1)?
         } else if n.starts_with(b"gl") && !n.starts_with(b"glX") {
-            super::ext::proc_address(n)?
+            // A desktop-only command comes guarded: GL_INVALID_OPERATION when called in an
+            // OpenGL ES context, as Mesa (every other name is the function itself).
+            let guards = &super::gles1_gen::ES_GUARDS;
+            match guards.binary_search_by(|(k, _)| k.as_bytes().cmp(n)) {
+                Ok(i) => guards[i].1 .0,
+                Err(_) => super::ext::proc_address(n)?,
+            }
         } else {
             return None;
         };

@@ -12,7 +12,7 @@
 //! return enum-valued parameters unscaled, as Mesa's es1_conversion.
 
 use super::get::query;
-use super::with_ctx_outside;
+use super::{with_ctx, with_ctx_outside};
 use crate::context::get::Value;
 use crate::gl::*;
 use std::ffi::c_void;
@@ -62,6 +62,18 @@ unsafe fn write_fixed(p: *mut GLfixed, vals: &[f32], raw: bool) {
         // SAFETY: per this function's contract.
         unsafe { std::ptr::write_unaligned(p.add(i), x) };
     }
+}
+
+/// The current context is an OpenGL ES one (the desktop-only entry points' guards,
+/// `gles1_gen.rs` ES_GUARDS).
+pub(crate) fn es_current() -> bool {
+    with_ctx(|c| c.api == crate::context::Api::Es1)
+}
+
+/// A desktop-only command called in an OpenGL ES context: GL_INVALID_OPERATION and nothing
+/// else, as Mesa's ES dispatch (`_mesa_generic_nop`).
+pub(crate) fn es_desktop_only() {
+    with_ctx(|c| c.set_error(GL_INVALID_OPERATION))
 }
 
 // ---- OES_single_precision's commands (core in ES 1.1): GL 1.x's double forms.

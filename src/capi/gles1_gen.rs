@@ -9,6 +9,7 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use crate::gl::types::*;
+use core::ffi::c_void;
 
 /// GLfixed (s15.16) as a float, for the float command's parameter.
 #[inline]
@@ -383,3 +384,6089 @@ pub extern "C" fn glTranslatexOES(x: GLfixed, y: GLfixed, z: GLfixed) {
     // SAFETY: glTranslatexOES is OES_fixed_point's / OES_single_precision's name of glTranslatex.
     unsafe { super::glTranslatex(x, y, z) }
 }
+
+// ---- Desktop-only commands as eglGetProcAddress hands them out (see `ES_GUARDS`).
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glAccum(op: GLenum, value: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glAccum, the same contract.
+    unsafe { super::glAccum(op, value) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glActiveStencilFaceEXT(face: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glActiveStencilFaceEXT, the same contract.
+    unsafe { super::glActiveStencilFaceEXT(face) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glAreTexturesResident(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glAreTexturesResident, the same contract.
+    unsafe { super::glAreTexturesResident(n, textures, residences) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glAreTexturesResidentEXT(n: GLsizei, textures: *const GLuint, residences: *mut GLboolean) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glAreTexturesResidentEXT, the same contract.
+    unsafe { super::glAreTexturesResidentEXT(n, textures, residences) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glArrayElement(i: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glArrayElement, the same contract.
+    unsafe { super::glArrayElement(i) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glArrayElementEXT(i: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glArrayElementEXT, the same contract.
+    unsafe { super::glArrayElementEXT(i) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBegin(mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBegin, the same contract.
+    unsafe { super::glBegin(mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBeginQuery(target: GLenum, id: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBeginQuery, the same contract.
+    unsafe { super::glBeginQuery(target, id) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBeginQueryARB(target: GLenum, id: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBeginQueryARB, the same contract.
+    unsafe { super::glBeginQueryARB(target, id) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBindFramebuffer(target: GLenum, framebuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBindFramebuffer, the same contract.
+    unsafe { super::glBindFramebuffer(target, framebuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBindFramebufferEXT(target: GLenum, framebuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBindFramebufferEXT, the same contract.
+    unsafe { super::glBindFramebufferEXT(target, framebuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBindRenderbuffer(target: GLenum, renderbuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBindRenderbuffer, the same contract.
+    unsafe { super::glBindRenderbuffer(target, renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBindRenderbufferEXT(target: GLenum, renderbuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBindRenderbufferEXT, the same contract.
+    unsafe { super::glBindRenderbufferEXT(target, renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glBitmap(width: GLsizei, height: GLsizei, xorig: GLfloat, yorig: GLfloat, xmove: GLfloat, ymove: GLfloat, bitmap: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBitmap, the same contract.
+    unsafe { super::glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendColor(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendColor, the same contract.
+    unsafe { super::glBlendColor(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendColorEXT(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendColorEXT, the same contract.
+    unsafe { super::glBlendColorEXT(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendEquation(mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendEquation, the same contract.
+    unsafe { super::glBlendEquation(mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendEquationEXT(mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendEquationEXT, the same contract.
+    unsafe { super::glBlendEquationEXT(mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendEquationSeparateEXT(modeRGB: GLenum, modeAlpha: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendEquationSeparateEXT, the same contract.
+    unsafe { super::glBlendEquationSeparateEXT(modeRGB, modeAlpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendFuncSeparate(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendFuncSeparate, the same contract.
+    unsafe { super::glBlendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendFuncSeparateEXT(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendFuncSeparateEXT, the same contract.
+    unsafe { super::glBlendFuncSeparateEXT(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlendFuncSeparateINGR(sfactorRGB: GLenum, dfactorRGB: GLenum, sfactorAlpha: GLenum, dfactorAlpha: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlendFuncSeparateINGR, the same contract.
+    unsafe { super::glBlendFuncSeparateINGR(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlitFramebuffer(srcX0: GLint, srcY0: GLint, srcX1: GLint, srcY1: GLint, dstX0: GLint, dstY0: GLint, dstX1: GLint, dstY1: GLint, mask: GLbitfield, filter: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlitFramebuffer, the same contract.
+    unsafe { super::glBlitFramebuffer(srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glBlitFramebufferEXT(srcX0: GLint, srcY0: GLint, srcX1: GLint, srcY1: GLint, dstX0: GLint, dstY0: GLint, dstX1: GLint, dstY1: GLint, mask: GLbitfield, filter: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glBlitFramebufferEXT, the same contract.
+    unsafe { super::glBlitFramebufferEXT(srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCallList(list: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCallList, the same contract.
+    unsafe { super::glCallList(list) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCallLists, the same contract.
+    unsafe { super::glCallLists(n, type_, lists) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCheckFramebufferStatus(target: GLenum) -> GLenum {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glCheckFramebufferStatus, the same contract.
+    unsafe { super::glCheckFramebufferStatus(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCheckFramebufferStatusEXT(target: GLenum) -> GLenum {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glCheckFramebufferStatusEXT, the same contract.
+    unsafe { super::glCheckFramebufferStatusEXT(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glClearAccum(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glClearAccum, the same contract.
+    unsafe { super::glClearAccum(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glClearDepth(depth: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glClearDepth, the same contract.
+    unsafe { super::glClearDepth(depth) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glClearIndex(c: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glClearIndex, the same contract.
+    unsafe { super::glClearIndex(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glClipPlane, the same contract.
+    unsafe { super::glClipPlane(plane, equation) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3b, the same contract.
+    unsafe { super::glColor3b(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3bv(v: *const GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3bv, the same contract.
+    unsafe { super::glColor3bv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3d, the same contract.
+    unsafe { super::glColor3d(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3dv, the same contract.
+    unsafe { super::glColor3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3f, the same contract.
+    unsafe { super::glColor3f(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3fv, the same contract.
+    unsafe { super::glColor3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3i(red: GLint, green: GLint, blue: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3i, the same contract.
+    unsafe { super::glColor3i(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3iv, the same contract.
+    unsafe { super::glColor3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3s, the same contract.
+    unsafe { super::glColor3s(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3sv, the same contract.
+    unsafe { super::glColor3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3ub, the same contract.
+    unsafe { super::glColor3ub(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3ubv(v: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3ubv, the same contract.
+    unsafe { super::glColor3ubv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3ui, the same contract.
+    unsafe { super::glColor3ui(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3uiv(v: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3uiv, the same contract.
+    unsafe { super::glColor3uiv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3us, the same contract.
+    unsafe { super::glColor3us(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor3usv(v: *const GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor3usv, the same contract.
+    unsafe { super::glColor3usv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4b, the same contract.
+    unsafe { super::glColor4b(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4bv(v: *const GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4bv, the same contract.
+    unsafe { super::glColor4bv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4d, the same contract.
+    unsafe { super::glColor4d(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4dv, the same contract.
+    unsafe { super::glColor4dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4fv, the same contract.
+    unsafe { super::glColor4fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4i, the same contract.
+    unsafe { super::glColor4i(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4iv, the same contract.
+    unsafe { super::glColor4iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4s, the same contract.
+    unsafe { super::glColor4s(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4sv, the same contract.
+    unsafe { super::glColor4sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4ubv(v: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4ubv, the same contract.
+    unsafe { super::glColor4ubv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4ui, the same contract.
+    unsafe { super::glColor4ui(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4uiv(v: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4uiv, the same contract.
+    unsafe { super::glColor4uiv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4us, the same contract.
+    unsafe { super::glColor4us(red, green, blue, alpha) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColor4usv(v: *const GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColor4usv, the same contract.
+    unsafe { super::glColor4usv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glColorMaterial(face: GLenum, mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorMaterial, the same contract.
+    unsafe { super::glColorMaterial(face, mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorPointerEXT, the same contract.
+    unsafe { super::glColorPointerEXT(size, type_, stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColorSubTable(target: GLenum, start: GLsizei, count: GLsizei, format: GLenum, type_: GLenum, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorSubTable, the same contract.
+    unsafe { super::glColorSubTable(target, start, count, format, type_, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColorTable(target: GLenum, internalformat: GLenum, width: GLsizei, format: GLenum, type_: GLenum, table: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorTable, the same contract.
+    unsafe { super::glColorTable(target, internalformat, width, format, type_, table) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColorTableParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorTableParameterfv, the same contract.
+    unsafe { super::glColorTableParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glColorTableParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glColorTableParameteriv, the same contract.
+    unsafe { super::glColorTableParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexImage1D, the same contract.
+    unsafe { super::glCompressedTexImage1D(target, level, internalformat, width, border, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexImage1DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexImage1DARB, the same contract.
+    unsafe { super::glCompressedTexImage1DARB(target, level, internalformat, width, border, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexImage3D(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexImage3D, the same contract.
+    unsafe { super::glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexImage3DARB(target: GLenum, level: GLint, internalformat: GLenum, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexImage3DARB, the same contract.
+    unsafe { super::glCompressedTexImage3DARB(target, level, internalformat, width, height, depth, border, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexSubImage1D, the same contract.
+    unsafe { super::glCompressedTexSubImage1D(target, level, xoffset, width, format, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexSubImage1DARB(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexSubImage1DARB, the same contract.
+    unsafe { super::glCompressedTexSubImage1DARB(target, level, xoffset, width, format, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexSubImage3D, the same contract.
+    unsafe { super::glCompressedTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glCompressedTexSubImage3DARB(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, imageSize: GLsizei, data: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCompressedTexSubImage3DARB, the same contract.
+    unsafe { super::glCompressedTexSubImage3DARB(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glConvolutionFilter1D(target: GLenum, internalformat: GLenum, width: GLsizei, format: GLenum, type_: GLenum, image: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionFilter1D, the same contract.
+    unsafe { super::glConvolutionFilter1D(target, internalformat, width, format, type_, image) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glConvolutionFilter2D(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, image: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionFilter2D, the same contract.
+    unsafe { super::glConvolutionFilter2D(target, internalformat, width, height, format, type_, image) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glConvolutionParameterf(target: GLenum, pname: GLenum, params: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionParameterf, the same contract.
+    unsafe { super::glConvolutionParameterf(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glConvolutionParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionParameterfv, the same contract.
+    unsafe { super::glConvolutionParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glConvolutionParameteri(target: GLenum, pname: GLenum, params: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionParameteri, the same contract.
+    unsafe { super::glConvolutionParameteri(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glConvolutionParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glConvolutionParameteriv, the same contract.
+    unsafe { super::glConvolutionParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyBufferSubData(readTarget: GLenum, writeTarget: GLenum, readOffset: GLintptr, writeOffset: GLintptr, size: GLsizeiptr) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyBufferSubData, the same contract.
+    unsafe { super::glCopyBufferSubData(readTarget, writeTarget, readOffset, writeOffset, size) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyColorSubTable(target: GLenum, start: GLsizei, x: GLint, y: GLint, width: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyColorSubTable, the same contract.
+    unsafe { super::glCopyColorSubTable(target, start, x, y, width) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyColorTable(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyColorTable, the same contract.
+    unsafe { super::glCopyColorTable(target, internalformat, x, y, width) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyConvolutionFilter1D(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyConvolutionFilter1D, the same contract.
+    unsafe { super::glCopyConvolutionFilter1D(target, internalformat, x, y, width) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyConvolutionFilter2D(target: GLenum, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyConvolutionFilter2D, the same contract.
+    unsafe { super::glCopyConvolutionFilter2D(target, internalformat, x, y, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyPixels(x: GLint, y: GLint, width: GLsizei, height: GLsizei, type_: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyPixels, the same contract.
+    unsafe { super::glCopyPixels(x, y, width, height, type_) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexImage1D(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexImage1D, the same contract.
+    unsafe { super::glCopyTexImage1D(target, level, internalformat, x, y, width, border) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexImage1DEXT(target: GLenum, level: GLint, internalformat: GLenum, x: GLint, y: GLint, width: GLsizei, border: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexImage1DEXT, the same contract.
+    unsafe { super::glCopyTexImage1DEXT(target, level, internalformat, x, y, width, border) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexSubImage1D, the same contract.
+    unsafe { super::glCopyTexSubImage1D(target, level, xoffset, x, y, width) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexSubImage1DEXT(target: GLenum, level: GLint, xoffset: GLint, x: GLint, y: GLint, width: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexSubImage1DEXT, the same contract.
+    unsafe { super::glCopyTexSubImage1DEXT(target, level, xoffset, x, y, width) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexSubImage3D, the same contract.
+    unsafe { super::glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glCopyTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glCopyTexSubImage3DEXT, the same contract.
+    unsafe { super::glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteFramebuffers(n: GLsizei, framebuffers: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteFramebuffers, the same contract.
+    unsafe { super::glDeleteFramebuffers(n, framebuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteFramebuffersEXT(n: GLsizei, framebuffers: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteFramebuffersEXT, the same contract.
+    unsafe { super::glDeleteFramebuffersEXT(n, framebuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glDeleteLists(list: GLuint, range: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteLists, the same contract.
+    unsafe { super::glDeleteLists(list, range) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteQueries(n: GLsizei, ids: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteQueries, the same contract.
+    unsafe { super::glDeleteQueries(n, ids) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteQueriesARB(n: GLsizei, ids: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteQueriesARB, the same contract.
+    unsafe { super::glDeleteQueriesARB(n, ids) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteRenderbuffers(n: GLsizei, renderbuffers: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteRenderbuffers, the same contract.
+    unsafe { super::glDeleteRenderbuffers(n, renderbuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteRenderbuffersEXT(n: GLsizei, renderbuffers: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteRenderbuffersEXT, the same contract.
+    unsafe { super::glDeleteRenderbuffersEXT(n, renderbuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDeleteTexturesEXT(n: GLsizei, textures: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDeleteTexturesEXT, the same contract.
+    unsafe { super::glDeleteTexturesEXT(n, textures) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glDepthRange(n: GLdouble, f: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDepthRange, the same contract.
+    unsafe { super::glDepthRange(n, f) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glDrawBuffer(buf: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDrawBuffer, the same contract.
+    unsafe { super::glDrawBuffer(buf) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDrawPixels(width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDrawPixels, the same contract.
+    unsafe { super::glDrawPixels(width, height, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDrawRangeElements(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDrawRangeElements, the same contract.
+    unsafe { super::glDrawRangeElements(mode, start, end, count, type_, indices) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glDrawRangeElementsEXT(mode: GLenum, start: GLuint, end: GLuint, count: GLsizei, type_: GLenum, indices: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glDrawRangeElementsEXT, the same contract.
+    unsafe { super::glDrawRangeElementsEXT(mode, start, end, count, type_, indices) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEdgeFlag(flag: GLboolean) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEdgeFlag, the same contract.
+    unsafe { super::glEdgeFlag(flag) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEdgeFlagPointer(stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEdgeFlagPointer, the same contract.
+    unsafe { super::glEdgeFlagPointer(stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEdgeFlagPointerEXT(stride: GLsizei, count: GLsizei, pointer: *const GLboolean) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEdgeFlagPointerEXT, the same contract.
+    unsafe { super::glEdgeFlagPointerEXT(stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEdgeFlagv(flag: *const GLboolean) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEdgeFlagv, the same contract.
+    unsafe { super::glEdgeFlagv(flag) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEnd() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEnd, the same contract.
+    unsafe { super::glEnd() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEndList() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEndList, the same contract.
+    unsafe { super::glEndList() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEndQuery(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEndQuery, the same contract.
+    unsafe { super::glEndQuery(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEndQueryARB(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEndQueryARB, the same contract.
+    unsafe { super::glEndQueryARB(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalCoord1d(u: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord1d, the same contract.
+    unsafe { super::glEvalCoord1d(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEvalCoord1dv(u: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord1dv, the same contract.
+    unsafe { super::glEvalCoord1dv(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalCoord1f(u: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord1f, the same contract.
+    unsafe { super::glEvalCoord1f(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEvalCoord1fv(u: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord1fv, the same contract.
+    unsafe { super::glEvalCoord1fv(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalCoord2d(u: GLdouble, v: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord2d, the same contract.
+    unsafe { super::glEvalCoord2d(u, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEvalCoord2dv(u: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord2dv, the same contract.
+    unsafe { super::glEvalCoord2dv(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalCoord2f(u: GLfloat, v: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord2f, the same contract.
+    unsafe { super::glEvalCoord2f(u, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glEvalCoord2fv(u: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalCoord2fv, the same contract.
+    unsafe { super::glEvalCoord2fv(u) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalMesh1(mode: GLenum, i1: GLint, i2: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalMesh1, the same contract.
+    unsafe { super::glEvalMesh1(mode, i1, i2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalMesh2(mode: GLenum, i1: GLint, i2: GLint, j1: GLint, j2: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalMesh2, the same contract.
+    unsafe { super::glEvalMesh2(mode, i1, i2, j1, j2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalPoint1(i: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalPoint1, the same contract.
+    unsafe { super::glEvalPoint1(i) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glEvalPoint2(i: GLint, j: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glEvalPoint2, the same contract.
+    unsafe { super::glEvalPoint2(i, j) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFeedbackBuffer(size: GLsizei, type_: GLenum, buffer: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFeedbackBuffer, the same contract.
+    unsafe { super::glFeedbackBuffer(size, type_, buffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFlushMappedBufferRange, the same contract.
+    unsafe { super::glFlushMappedBufferRange(target, offset, length) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordPointer, the same contract.
+    unsafe { super::glFogCoordPointer(type_, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoordPointerEXT(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordPointerEXT, the same contract.
+    unsafe { super::glFogCoordPointerEXT(type_, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFogCoordd(coord: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordd, the same contract.
+    unsafe { super::glFogCoordd(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFogCoorddEXT(coord: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoorddEXT, the same contract.
+    unsafe { super::glFogCoorddEXT(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoorddv(coord: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoorddv, the same contract.
+    unsafe { super::glFogCoorddv(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoorddvEXT(coord: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoorddvEXT, the same contract.
+    unsafe { super::glFogCoorddvEXT(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFogCoordf(coord: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordf, the same contract.
+    unsafe { super::glFogCoordf(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFogCoordfEXT(coord: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordfEXT, the same contract.
+    unsafe { super::glFogCoordfEXT(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoordfv(coord: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordfv, the same contract.
+    unsafe { super::glFogCoordfv(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogCoordfvEXT(coord: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogCoordfvEXT, the same contract.
+    unsafe { super::glFogCoordfvEXT(coord) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFogi(pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogi, the same contract.
+    unsafe { super::glFogi(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glFogiv(pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFogiv, the same contract.
+    unsafe { super::glFogiv(pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferRenderbuffer(target: GLenum, attachment: GLenum, renderbuffertarget: GLenum, renderbuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferRenderbuffer, the same contract.
+    unsafe { super::glFramebufferRenderbuffer(target, attachment, renderbuffertarget, renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferRenderbufferEXT(target: GLenum, attachment: GLenum, renderbuffertarget: GLenum, renderbuffer: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferRenderbufferEXT, the same contract.
+    unsafe { super::glFramebufferRenderbufferEXT(target, attachment, renderbuffertarget, renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture1D(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture1D, the same contract.
+    unsafe { super::glFramebufferTexture1D(target, attachment, textarget, texture, level) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture1DEXT(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture1DEXT, the same contract.
+    unsafe { super::glFramebufferTexture1DEXT(target, attachment, textarget, texture, level) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture2D(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture2D, the same contract.
+    unsafe { super::glFramebufferTexture2D(target, attachment, textarget, texture, level) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture2DEXT(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture2DEXT, the same contract.
+    unsafe { super::glFramebufferTexture2DEXT(target, attachment, textarget, texture, level) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture3D(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint, zoffset: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture3D, the same contract.
+    unsafe { super::glFramebufferTexture3D(target, attachment, textarget, texture, level, zoffset) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTexture3DEXT(target: GLenum, attachment: GLenum, textarget: GLenum, texture: GLuint, level: GLint, zoffset: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTexture3DEXT, the same contract.
+    unsafe { super::glFramebufferTexture3DEXT(target, attachment, textarget, texture, level, zoffset) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFramebufferTextureLayer(target: GLenum, attachment: GLenum, texture: GLuint, level: GLint, layer: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFramebufferTextureLayer, the same contract.
+    unsafe { super::glFramebufferTextureLayer(target, attachment, texture, level, layer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glFrustum(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glFrustum, the same contract.
+    unsafe { super::glFrustum(left, right, bottom, top, zNear, zFar) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenFramebuffers(n: GLsizei, framebuffers: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenFramebuffers, the same contract.
+    unsafe { super::glGenFramebuffers(n, framebuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenFramebuffersEXT(n: GLsizei, framebuffers: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenFramebuffersEXT, the same contract.
+    unsafe { super::glGenFramebuffersEXT(n, framebuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glGenLists(range: GLsizei) -> GLuint {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glGenLists, the same contract.
+    unsafe { super::glGenLists(range) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenQueries(n: GLsizei, ids: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenQueries, the same contract.
+    unsafe { super::glGenQueries(n, ids) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenQueriesARB(n: GLsizei, ids: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenQueriesARB, the same contract.
+    unsafe { super::glGenQueriesARB(n, ids) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenRenderbuffers(n: GLsizei, renderbuffers: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenRenderbuffers, the same contract.
+    unsafe { super::glGenRenderbuffers(n, renderbuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenRenderbuffersEXT(n: GLsizei, renderbuffers: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenRenderbuffersEXT, the same contract.
+    unsafe { super::glGenRenderbuffersEXT(n, renderbuffers) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGenTexturesEXT(n: GLsizei, textures: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenTexturesEXT, the same contract.
+    unsafe { super::glGenTexturesEXT(n, textures) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glGenerateMipmap(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenerateMipmap, the same contract.
+    unsafe { super::glGenerateMipmap(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glGenerateMipmapEXT(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGenerateMipmapEXT, the same contract.
+    unsafe { super::glGenerateMipmapEXT(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetBufferPointerv(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetBufferPointerv, the same contract.
+    unsafe { super::glGetBufferPointerv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetBufferPointervARB(target: GLenum, pname: GLenum, params: *mut *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetBufferPointervARB, the same contract.
+    unsafe { super::glGetBufferPointervARB(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetBufferSubData(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetBufferSubData, the same contract.
+    unsafe { super::glGetBufferSubData(target, offset, size, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetBufferSubDataARB(target: GLenum, offset: GLintptr, size: GLsizeiptr, data: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetBufferSubDataARB, the same contract.
+    unsafe { super::glGetBufferSubDataARB(target, offset, size, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetClipPlane, the same contract.
+    unsafe { super::glGetClipPlane(plane, equation) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetColorTable(target: GLenum, format: GLenum, type_: GLenum, table: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetColorTable, the same contract.
+    unsafe { super::glGetColorTable(target, format, type_, table) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetColorTableParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetColorTableParameterfv, the same contract.
+    unsafe { super::glGetColorTableParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetColorTableParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetColorTableParameteriv, the same contract.
+    unsafe { super::glGetColorTableParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetCompressedTexImage, the same contract.
+    unsafe { super::glGetCompressedTexImage(target, level, img) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetCompressedTexImageARB(target: GLenum, level: GLint, img: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetCompressedTexImageARB, the same contract.
+    unsafe { super::glGetCompressedTexImageARB(target, level, img) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetConvolutionFilter(target: GLenum, format: GLenum, type_: GLenum, image: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetConvolutionFilter, the same contract.
+    unsafe { super::glGetConvolutionFilter(target, format, type_, image) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetConvolutionParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetConvolutionParameterfv, the same contract.
+    unsafe { super::glGetConvolutionParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetConvolutionParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetConvolutionParameteriv, the same contract.
+    unsafe { super::glGetConvolutionParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetDoublev(pname: GLenum, data: *mut GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetDoublev, the same contract.
+    unsafe { super::glGetDoublev(pname, data) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetFramebufferAttachmentParameteriv(target: GLenum, attachment: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetFramebufferAttachmentParameteriv, the same contract.
+    unsafe { super::glGetFramebufferAttachmentParameteriv(target, attachment, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetFramebufferAttachmentParameterivEXT(target: GLenum, attachment: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetFramebufferAttachmentParameterivEXT, the same contract.
+    unsafe { super::glGetFramebufferAttachmentParameterivEXT(target, attachment, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetHistogram(target: GLenum, reset: GLboolean, format: GLenum, type_: GLenum, values: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetHistogram, the same contract.
+    unsafe { super::glGetHistogram(target, reset, format, type_, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetHistogramParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetHistogramParameterfv, the same contract.
+    unsafe { super::glGetHistogramParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetHistogramParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetHistogramParameteriv, the same contract.
+    unsafe { super::glGetHistogramParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetLightiv, the same contract.
+    unsafe { super::glGetLightiv(light, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMapdv(target: GLenum, query: GLenum, v: *mut GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMapdv, the same contract.
+    unsafe { super::glGetMapdv(target, query, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMapfv(target: GLenum, query: GLenum, v: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMapfv, the same contract.
+    unsafe { super::glGetMapfv(target, query, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMapiv(target: GLenum, query: GLenum, v: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMapiv, the same contract.
+    unsafe { super::glGetMapiv(target, query, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMaterialiv, the same contract.
+    unsafe { super::glGetMaterialiv(face, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMinmax(target: GLenum, reset: GLboolean, format: GLenum, type_: GLenum, values: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMinmax, the same contract.
+    unsafe { super::glGetMinmax(target, reset, format, type_, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMinmaxParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMinmaxParameterfv, the same contract.
+    unsafe { super::glGetMinmaxParameterfv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetMinmaxParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetMinmaxParameteriv, the same contract.
+    unsafe { super::glGetMinmaxParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetPixelMapfv, the same contract.
+    unsafe { super::glGetPixelMapfv(map, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetPixelMapuiv, the same contract.
+    unsafe { super::glGetPixelMapuiv(map, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetPixelMapusv, the same contract.
+    unsafe { super::glGetPixelMapusv(map, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetPolygonStipple(mask: *mut GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetPolygonStipple, the same contract.
+    unsafe { super::glGetPolygonStipple(mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryObjectiv(id: GLuint, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryObjectiv, the same contract.
+    unsafe { super::glGetQueryObjectiv(id, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryObjectivARB(id: GLuint, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryObjectivARB, the same contract.
+    unsafe { super::glGetQueryObjectivARB(id, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryObjectuiv(id: GLuint, pname: GLenum, params: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryObjectuiv, the same contract.
+    unsafe { super::glGetQueryObjectuiv(id, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryObjectuivARB(id: GLuint, pname: GLenum, params: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryObjectuivARB, the same contract.
+    unsafe { super::glGetQueryObjectuivARB(id, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryiv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryiv, the same contract.
+    unsafe { super::glGetQueryiv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetQueryivARB(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetQueryivARB, the same contract.
+    unsafe { super::glGetQueryivARB(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetRenderbufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetRenderbufferParameteriv, the same contract.
+    unsafe { super::glGetRenderbufferParameteriv(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetRenderbufferParameterivEXT(target: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetRenderbufferParameterivEXT, the same contract.
+    unsafe { super::glGetRenderbufferParameterivEXT(target, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetSeparableFilter(target: GLenum, format: GLenum, type_: GLenum, row: *mut c_void, column: *mut c_void, span: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetSeparableFilter, the same contract.
+    unsafe { super::glGetSeparableFilter(target, format, type_, row, column, span) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexGendv, the same contract.
+    unsafe { super::glGetTexGendv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexGenfv, the same contract.
+    unsafe { super::glGetTexGenfv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexGeniv, the same contract.
+    unsafe { super::glGetTexGeniv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexImage(target: GLenum, level: GLint, format: GLenum, type_: GLenum, pixels: *mut c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexImage, the same contract.
+    unsafe { super::glGetTexImage(target, level, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexLevelParameterfv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexLevelParameterfv, the same contract.
+    unsafe { super::glGetTexLevelParameterfv(target, level, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glGetTexLevelParameteriv(target: GLenum, level: GLint, pname: GLenum, params: *mut GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glGetTexLevelParameteriv, the same contract.
+    unsafe { super::glGetTexLevelParameteriv(target, level, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glHistogram(target: GLenum, width: GLsizei, internalformat: GLenum, sink: GLboolean) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glHistogram, the same contract.
+    unsafe { super::glHistogram(target, width, internalformat, sink) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexMask(mask: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexMask, the same contract.
+    unsafe { super::glIndexMask(mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexPointer, the same contract.
+    unsafe { super::glIndexPointer(type_, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexPointerEXT(type_: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexPointerEXT, the same contract.
+    unsafe { super::glIndexPointerEXT(type_, stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexd(c: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexd, the same contract.
+    unsafe { super::glIndexd(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexdv(c: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexdv, the same contract.
+    unsafe { super::glIndexdv(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexf(c: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexf, the same contract.
+    unsafe { super::glIndexf(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexfv(c: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexfv, the same contract.
+    unsafe { super::glIndexfv(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexi(c: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexi, the same contract.
+    unsafe { super::glIndexi(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexiv(c: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexiv, the same contract.
+    unsafe { super::glIndexiv(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexs(c: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexs, the same contract.
+    unsafe { super::glIndexs(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexsv(c: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexsv, the same contract.
+    unsafe { super::glIndexsv(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIndexub(c: GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexub, the same contract.
+    unsafe { super::glIndexub(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glIndexubv(c: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glIndexubv, the same contract.
+    unsafe { super::glIndexubv(c) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glInitNames() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glInitNames, the same contract.
+    unsafe { super::glInitNames() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glInterleavedArrays, the same contract.
+    unsafe { super::glInterleavedArrays(format, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsFramebuffer(framebuffer: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsFramebuffer, the same contract.
+    unsafe { super::glIsFramebuffer(framebuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsFramebufferEXT(framebuffer: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsFramebufferEXT, the same contract.
+    unsafe { super::glIsFramebufferEXT(framebuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsList(list: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsList, the same contract.
+    unsafe { super::glIsList(list) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsQuery(id: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsQuery, the same contract.
+    unsafe { super::glIsQuery(id) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsQueryARB(id: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsQueryARB, the same contract.
+    unsafe { super::glIsQueryARB(id) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsRenderbuffer(renderbuffer: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsRenderbuffer, the same contract.
+    unsafe { super::glIsRenderbuffer(renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsRenderbufferEXT(renderbuffer: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsRenderbufferEXT, the same contract.
+    unsafe { super::glIsRenderbufferEXT(renderbuffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glIsTextureEXT(texture: GLuint) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glIsTextureEXT, the same contract.
+    unsafe { super::glIsTextureEXT(texture) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glLightModeli(pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLightModeli, the same contract.
+    unsafe { super::glLightModeli(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLightModeliv(pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLightModeliv, the same contract.
+    unsafe { super::glLightModeliv(pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glLighti(light: GLenum, pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLighti, the same contract.
+    unsafe { super::glLighti(light, pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLightiv, the same contract.
+    unsafe { super::glLightiv(light, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glLineStipple(factor: GLint, pattern: GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLineStipple, the same contract.
+    unsafe { super::glLineStipple(factor, pattern) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glListBase(base: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glListBase, the same contract.
+    unsafe { super::glListBase(base) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLoadMatrixd(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadMatrixd, the same contract.
+    unsafe { super::glLoadMatrixd(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glLoadName(name: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadName, the same contract.
+    unsafe { super::glLoadName(name) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLoadTransposeMatrixd(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadTransposeMatrixd, the same contract.
+    unsafe { super::glLoadTransposeMatrixd(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLoadTransposeMatrixdARB(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadTransposeMatrixdARB, the same contract.
+    unsafe { super::glLoadTransposeMatrixdARB(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLoadTransposeMatrixf(m: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadTransposeMatrixf, the same contract.
+    unsafe { super::glLoadTransposeMatrixf(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glLoadTransposeMatrixfARB(m: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLoadTransposeMatrixfARB, the same contract.
+    unsafe { super::glLoadTransposeMatrixfARB(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glLockArraysEXT(first: GLint, count: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glLockArraysEXT, the same contract.
+    unsafe { super::glLockArraysEXT(first, count) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMap1d(target: GLenum, u1: GLdouble, u2: GLdouble, stride: GLint, order: GLint, points: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMap1d, the same contract.
+    unsafe { super::glMap1d(target, u1, u2, stride, order, points) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMap1f(target: GLenum, u1: GLfloat, u2: GLfloat, stride: GLint, order: GLint, points: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMap1f, the same contract.
+    unsafe { super::glMap1f(target, u1, u2, stride, order, points) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMap2d(target: GLenum, u1: GLdouble, u2: GLdouble, ustride: GLint, uorder: GLint, v1: GLdouble, v2: GLdouble, vstride: GLint, vorder: GLint, points: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMap2d, the same contract.
+    unsafe { super::glMap2d(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMap2f(target: GLenum, u1: GLfloat, u2: GLfloat, ustride: GLint, uorder: GLint, v1: GLfloat, v2: GLfloat, vstride: GLint, vorder: GLint, points: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMap2f, the same contract.
+    unsafe { super::glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapBuffer(target: GLenum, access: GLenum) -> *mut c_void {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glMapBuffer, the same contract.
+    unsafe { super::glMapBuffer(target, access) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapBufferARB(target: GLenum, access: GLenum) -> *mut c_void {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glMapBufferARB, the same contract.
+    unsafe { super::glMapBufferARB(target, access) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr, access: GLbitfield) -> *mut c_void {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glMapBufferRange, the same contract.
+    unsafe { super::glMapBufferRange(target, offset, length, access) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapGrid1d(un: GLint, u1: GLdouble, u2: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMapGrid1d, the same contract.
+    unsafe { super::glMapGrid1d(un, u1, u2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapGrid1f(un: GLint, u1: GLfloat, u2: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMapGrid1f, the same contract.
+    unsafe { super::glMapGrid1f(un, u1, u2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapGrid2d(un: GLint, u1: GLdouble, u2: GLdouble, vn: GLint, v1: GLdouble, v2: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMapGrid2d, the same contract.
+    unsafe { super::glMapGrid2d(un, u1, u2, vn, v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMapGrid2f(un: GLint, u1: GLfloat, u2: GLfloat, vn: GLint, v1: GLfloat, v2: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMapGrid2f, the same contract.
+    unsafe { super::glMapGrid2f(un, u1, u2, vn, v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMateriali(face: GLenum, pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMateriali, the same contract.
+    unsafe { super::glMateriali(face, pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMaterialiv, the same contract.
+    unsafe { super::glMaterialiv(face, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMinmax(target: GLenum, internalformat: GLenum, sink: GLboolean) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMinmax, the same contract.
+    unsafe { super::glMinmax(target, internalformat, sink) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultMatrixd(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultMatrixd, the same contract.
+    unsafe { super::glMultMatrixd(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultTransposeMatrixd(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultTransposeMatrixd, the same contract.
+    unsafe { super::glMultTransposeMatrixd(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultTransposeMatrixdARB(m: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultTransposeMatrixdARB, the same contract.
+    unsafe { super::glMultTransposeMatrixdARB(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultTransposeMatrixf(m: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultTransposeMatrixf, the same contract.
+    unsafe { super::glMultTransposeMatrixf(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultTransposeMatrixfARB(m: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultTransposeMatrixfARB, the same contract.
+    unsafe { super::glMultTransposeMatrixfARB(m) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiDrawArrays(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiDrawArrays, the same contract.
+    unsafe { super::glMultiDrawArrays(mode, first, count, drawcount) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, drawcount: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiDrawArraysEXT, the same contract.
+    unsafe { super::glMultiDrawArraysEXT(mode, first, count, drawcount) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiDrawElements(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const c_void, drawcount: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiDrawElements, the same contract.
+    unsafe { super::glMultiDrawElements(mode, count, type_, indices, drawcount) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiDrawElementsEXT(mode: GLenum, count: *const GLsizei, type_: GLenum, indices: *const *const c_void, drawcount: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiDrawElementsEXT, the same contract.
+    unsafe { super::glMultiDrawElementsEXT(mode, count, type_, indices, drawcount) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1d(target: GLenum, s: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1d, the same contract.
+    unsafe { super::glMultiTexCoord1d(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1dARB(target: GLenum, s: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1dARB, the same contract.
+    unsafe { super::glMultiTexCoord1dARB(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1dv, the same contract.
+    unsafe { super::glMultiTexCoord1dv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1dvARB(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1dvARB, the same contract.
+    unsafe { super::glMultiTexCoord1dvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1f(target: GLenum, s: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1f, the same contract.
+    unsafe { super::glMultiTexCoord1f(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1fARB(target: GLenum, s: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1fARB, the same contract.
+    unsafe { super::glMultiTexCoord1fARB(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1fv, the same contract.
+    unsafe { super::glMultiTexCoord1fv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1fvARB(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1fvARB, the same contract.
+    unsafe { super::glMultiTexCoord1fvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1i(target: GLenum, s: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1i, the same contract.
+    unsafe { super::glMultiTexCoord1i(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1iARB(target: GLenum, s: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1iARB, the same contract.
+    unsafe { super::glMultiTexCoord1iARB(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1iv(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1iv, the same contract.
+    unsafe { super::glMultiTexCoord1iv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1ivARB(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1ivARB, the same contract.
+    unsafe { super::glMultiTexCoord1ivARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1s(target: GLenum, s: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1s, the same contract.
+    unsafe { super::glMultiTexCoord1s(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord1sARB(target: GLenum, s: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1sARB, the same contract.
+    unsafe { super::glMultiTexCoord1sARB(target, s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1sv, the same contract.
+    unsafe { super::glMultiTexCoord1sv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord1svARB(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord1svARB, the same contract.
+    unsafe { super::glMultiTexCoord1svARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2d, the same contract.
+    unsafe { super::glMultiTexCoord2d(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2dARB(target: GLenum, s: GLdouble, t: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2dARB, the same contract.
+    unsafe { super::glMultiTexCoord2dARB(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2dv(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2dv, the same contract.
+    unsafe { super::glMultiTexCoord2dv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2dvARB(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2dvARB, the same contract.
+    unsafe { super::glMultiTexCoord2dvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2f, the same contract.
+    unsafe { super::glMultiTexCoord2f(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2fARB(target: GLenum, s: GLfloat, t: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2fARB, the same contract.
+    unsafe { super::glMultiTexCoord2fARB(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2fv, the same contract.
+    unsafe { super::glMultiTexCoord2fv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2fvARB(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2fvARB, the same contract.
+    unsafe { super::glMultiTexCoord2fvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2i, the same contract.
+    unsafe { super::glMultiTexCoord2i(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2iARB(target: GLenum, s: GLint, t: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2iARB, the same contract.
+    unsafe { super::glMultiTexCoord2iARB(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2iv(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2iv, the same contract.
+    unsafe { super::glMultiTexCoord2iv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2ivARB(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2ivARB, the same contract.
+    unsafe { super::glMultiTexCoord2ivARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2s, the same contract.
+    unsafe { super::glMultiTexCoord2s(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord2sARB(target: GLenum, s: GLshort, t: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2sARB, the same contract.
+    unsafe { super::glMultiTexCoord2sARB(target, s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2sv(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2sv, the same contract.
+    unsafe { super::glMultiTexCoord2sv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord2svARB(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord2svARB, the same contract.
+    unsafe { super::glMultiTexCoord2svARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3d, the same contract.
+    unsafe { super::glMultiTexCoord3d(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3dARB, the same contract.
+    unsafe { super::glMultiTexCoord3dARB(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3dv(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3dv, the same contract.
+    unsafe { super::glMultiTexCoord3dv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3dvARB(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3dvARB, the same contract.
+    unsafe { super::glMultiTexCoord3dvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3f, the same contract.
+    unsafe { super::glMultiTexCoord3f(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3fARB(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3fARB, the same contract.
+    unsafe { super::glMultiTexCoord3fARB(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3fv, the same contract.
+    unsafe { super::glMultiTexCoord3fv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3fvARB(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3fvARB, the same contract.
+    unsafe { super::glMultiTexCoord3fvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3i, the same contract.
+    unsafe { super::glMultiTexCoord3i(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3iARB(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3iARB, the same contract.
+    unsafe { super::glMultiTexCoord3iARB(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3iv(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3iv, the same contract.
+    unsafe { super::glMultiTexCoord3iv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3ivARB(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3ivARB, the same contract.
+    unsafe { super::glMultiTexCoord3ivARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3s, the same contract.
+    unsafe { super::glMultiTexCoord3s(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord3sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3sARB, the same contract.
+    unsafe { super::glMultiTexCoord3sARB(target, s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3sv(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3sv, the same contract.
+    unsafe { super::glMultiTexCoord3sv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord3svARB(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord3svARB, the same contract.
+    unsafe { super::glMultiTexCoord3svARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4d, the same contract.
+    unsafe { super::glMultiTexCoord4d(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4dARB(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4dARB, the same contract.
+    unsafe { super::glMultiTexCoord4dARB(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4dv(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4dv, the same contract.
+    unsafe { super::glMultiTexCoord4dv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4dvARB(target: GLenum, v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4dvARB, the same contract.
+    unsafe { super::glMultiTexCoord4dvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4fv, the same contract.
+    unsafe { super::glMultiTexCoord4fv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4fvARB(target: GLenum, v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4fvARB, the same contract.
+    unsafe { super::glMultiTexCoord4fvARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4i, the same contract.
+    unsafe { super::glMultiTexCoord4i(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4iARB(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4iARB, the same contract.
+    unsafe { super::glMultiTexCoord4iARB(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4iv(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4iv, the same contract.
+    unsafe { super::glMultiTexCoord4iv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4ivARB(target: GLenum, v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4ivARB, the same contract.
+    unsafe { super::glMultiTexCoord4ivARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4s(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4s, the same contract.
+    unsafe { super::glMultiTexCoord4s(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glMultiTexCoord4sARB(target: GLenum, s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4sARB, the same contract.
+    unsafe { super::glMultiTexCoord4sARB(target, s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4sv(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4sv, the same contract.
+    unsafe { super::glMultiTexCoord4sv(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glMultiTexCoord4svARB(target: GLenum, v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glMultiTexCoord4svARB, the same contract.
+    unsafe { super::glMultiTexCoord4svARB(target, v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glNewList(list: GLuint, mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNewList, the same contract.
+    unsafe { super::glNewList(list, mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3b, the same contract.
+    unsafe { super::glNormal3b(nx, ny, nz) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormal3bv(v: *const GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3bv, the same contract.
+    unsafe { super::glNormal3bv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3d, the same contract.
+    unsafe { super::glNormal3d(nx, ny, nz) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormal3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3dv, the same contract.
+    unsafe { super::glNormal3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormal3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3fv, the same contract.
+    unsafe { super::glNormal3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3i, the same contract.
+    unsafe { super::glNormal3i(nx, ny, nz) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormal3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3iv, the same contract.
+    unsafe { super::glNormal3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3s, the same contract.
+    unsafe { super::glNormal3s(nx, ny, nz) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormal3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormal3sv, the same contract.
+    unsafe { super::glNormal3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glNormalPointerEXT(type_: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glNormalPointerEXT, the same contract.
+    unsafe { super::glNormalPointerEXT(type_, stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glOrtho(left: GLdouble, right: GLdouble, bottom: GLdouble, top: GLdouble, zNear: GLdouble, zFar: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glOrtho, the same contract.
+    unsafe { super::glOrtho(left, right, bottom, top, zNear, zFar) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPassThrough(token: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPassThrough, the same contract.
+    unsafe { super::glPassThrough(token) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelMapfv, the same contract.
+    unsafe { super::glPixelMapfv(map, mapsize, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelMapuiv, the same contract.
+    unsafe { super::glPixelMapuiv(map, mapsize, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelMapusv, the same contract.
+    unsafe { super::glPixelMapusv(map, mapsize, values) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPixelStoref(pname: GLenum, param: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelStoref, the same contract.
+    unsafe { super::glPixelStoref(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPixelTransferf(pname: GLenum, param: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelTransferf, the same contract.
+    unsafe { super::glPixelTransferf(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPixelTransferi(pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelTransferi, the same contract.
+    unsafe { super::glPixelTransferi(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPixelZoom, the same contract.
+    unsafe { super::glPixelZoom(xfactor, yfactor) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPointParameteri(pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPointParameteri, the same contract.
+    unsafe { super::glPointParameteri(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPointParameteriNV(pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPointParameteriNV, the same contract.
+    unsafe { super::glPointParameteriNV(pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPointParameteriv(pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPointParameteriv, the same contract.
+    unsafe { super::glPointParameteriv(pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPointParameterivNV(pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPointParameterivNV, the same contract.
+    unsafe { super::glPointParameterivNV(pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPolygonMode(face: GLenum, mode: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPolygonMode, the same contract.
+    unsafe { super::glPolygonMode(face, mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPolygonOffsetEXT(factor: GLfloat, bias: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPolygonOffsetEXT, the same contract.
+    unsafe { super::glPolygonOffsetEXT(factor, bias) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPolygonStipple(mask: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPolygonStipple, the same contract.
+    unsafe { super::glPolygonStipple(mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPopAttrib() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPopAttrib, the same contract.
+    unsafe { super::glPopAttrib() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPopClientAttrib() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPopClientAttrib, the same contract.
+    unsafe { super::glPopClientAttrib() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPopName() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPopName, the same contract.
+    unsafe { super::glPopName() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPrioritizeTextures(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPrioritizeTextures, the same contract.
+    unsafe { super::glPrioritizeTextures(n, textures, priorities) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glPrioritizeTexturesEXT(n: GLsizei, textures: *const GLuint, priorities: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPrioritizeTexturesEXT, the same contract.
+    unsafe { super::glPrioritizeTexturesEXT(n, textures, priorities) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPushAttrib(mask: GLbitfield) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPushAttrib, the same contract.
+    unsafe { super::glPushAttrib(mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPushClientAttrib(mask: GLbitfield) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPushClientAttrib, the same contract.
+    unsafe { super::glPushClientAttrib(mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glPushName(name: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glPushName, the same contract.
+    unsafe { super::glPushName(name) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos2d(x: GLdouble, y: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2d, the same contract.
+    unsafe { super::glRasterPos2d(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos2dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2dv, the same contract.
+    unsafe { super::glRasterPos2dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos2f(x: GLfloat, y: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2f, the same contract.
+    unsafe { super::glRasterPos2f(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos2fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2fv, the same contract.
+    unsafe { super::glRasterPos2fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos2i(x: GLint, y: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2i, the same contract.
+    unsafe { super::glRasterPos2i(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos2iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2iv, the same contract.
+    unsafe { super::glRasterPos2iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos2s(x: GLshort, y: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2s, the same contract.
+    unsafe { super::glRasterPos2s(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos2sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos2sv, the same contract.
+    unsafe { super::glRasterPos2sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3d, the same contract.
+    unsafe { super::glRasterPos3d(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3dv, the same contract.
+    unsafe { super::glRasterPos3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3f, the same contract.
+    unsafe { super::glRasterPos3f(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3fv, the same contract.
+    unsafe { super::glRasterPos3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3i, the same contract.
+    unsafe { super::glRasterPos3i(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3iv, the same contract.
+    unsafe { super::glRasterPos3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3s, the same contract.
+    unsafe { super::glRasterPos3s(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos3sv, the same contract.
+    unsafe { super::glRasterPos3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4d, the same contract.
+    unsafe { super::glRasterPos4d(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos4dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4dv, the same contract.
+    unsafe { super::glRasterPos4dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4f, the same contract.
+    unsafe { super::glRasterPos4f(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos4fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4fv, the same contract.
+    unsafe { super::glRasterPos4fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4i, the same contract.
+    unsafe { super::glRasterPos4i(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos4iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4iv, the same contract.
+    unsafe { super::glRasterPos4iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4s, the same contract.
+    unsafe { super::glRasterPos4s(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRasterPos4sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRasterPos4sv, the same contract.
+    unsafe { super::glRasterPos4sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glReadBuffer(src: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glReadBuffer, the same contract.
+    unsafe { super::glReadBuffer(src) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectd, the same contract.
+    unsafe { super::glRectd(x1, y1, x2, y2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectdv, the same contract.
+    unsafe { super::glRectdv(v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectf, the same contract.
+    unsafe { super::glRectf(x1, y1, x2, y2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectfv, the same contract.
+    unsafe { super::glRectfv(v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRecti, the same contract.
+    unsafe { super::glRecti(x1, y1, x2, y2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRectiv(v1: *const GLint, v2: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectiv, the same contract.
+    unsafe { super::glRectiv(v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRects, the same contract.
+    unsafe { super::glRects(x1, y1, x2, y2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glRectsv(v1: *const GLshort, v2: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRectsv, the same contract.
+    unsafe { super::glRectsv(v1, v2) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRenderMode(mode: GLenum) -> GLint {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glRenderMode, the same contract.
+    unsafe { super::glRenderMode(mode) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRenderbufferStorage(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRenderbufferStorage, the same contract.
+    unsafe { super::glRenderbufferStorage(target, internalformat, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRenderbufferStorageEXT(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRenderbufferStorageEXT, the same contract.
+    unsafe { super::glRenderbufferStorageEXT(target, internalformat, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRenderbufferStorageMultisample(target: GLenum, samples: GLsizei, internalformat: GLenum, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRenderbufferStorageMultisample, the same contract.
+    unsafe { super::glRenderbufferStorageMultisample(target, samples, internalformat, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRenderbufferStorageMultisampleEXT(target: GLenum, samples: GLsizei, internalformat: GLenum, width: GLsizei, height: GLsizei) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRenderbufferStorageMultisampleEXT, the same contract.
+    unsafe { super::glRenderbufferStorageMultisampleEXT(target, samples, internalformat, width, height) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glResetHistogram(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glResetHistogram, the same contract.
+    unsafe { super::glResetHistogram(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glResetMinmax(target: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glResetMinmax, the same contract.
+    unsafe { super::glResetMinmax(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glRotated, the same contract.
+    unsafe { super::glRotated(angle, x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glScaled, the same contract.
+    unsafe { super::glScaled(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3b, the same contract.
+    unsafe { super::glSecondaryColor3b(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3bEXT(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3bEXT, the same contract.
+    unsafe { super::glSecondaryColor3bEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3bv(v: *const GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3bv, the same contract.
+    unsafe { super::glSecondaryColor3bv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3bvEXT(v: *const GLbyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3bvEXT, the same contract.
+    unsafe { super::glSecondaryColor3bvEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3d, the same contract.
+    unsafe { super::glSecondaryColor3d(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3dEXT(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3dEXT, the same contract.
+    unsafe { super::glSecondaryColor3dEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3dv, the same contract.
+    unsafe { super::glSecondaryColor3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3dvEXT(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3dvEXT, the same contract.
+    unsafe { super::glSecondaryColor3dvEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3f, the same contract.
+    unsafe { super::glSecondaryColor3f(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3fEXT(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3fEXT, the same contract.
+    unsafe { super::glSecondaryColor3fEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3fv, the same contract.
+    unsafe { super::glSecondaryColor3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3fvEXT(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3fvEXT, the same contract.
+    unsafe { super::glSecondaryColor3fvEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3i, the same contract.
+    unsafe { super::glSecondaryColor3i(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3iEXT(red: GLint, green: GLint, blue: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3iEXT, the same contract.
+    unsafe { super::glSecondaryColor3iEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3iv, the same contract.
+    unsafe { super::glSecondaryColor3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3ivEXT(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ivEXT, the same contract.
+    unsafe { super::glSecondaryColor3ivEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3s, the same contract.
+    unsafe { super::glSecondaryColor3s(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3sEXT(red: GLshort, green: GLshort, blue: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3sEXT, the same contract.
+    unsafe { super::glSecondaryColor3sEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3sv, the same contract.
+    unsafe { super::glSecondaryColor3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3svEXT(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3svEXT, the same contract.
+    unsafe { super::glSecondaryColor3svEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ub, the same contract.
+    unsafe { super::glSecondaryColor3ub(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3ubEXT(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ubEXT, the same contract.
+    unsafe { super::glSecondaryColor3ubEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3ubv(v: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ubv, the same contract.
+    unsafe { super::glSecondaryColor3ubv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3ubvEXT(v: *const GLubyte) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ubvEXT, the same contract.
+    unsafe { super::glSecondaryColor3ubvEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3ui, the same contract.
+    unsafe { super::glSecondaryColor3ui(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3uiEXT(red: GLuint, green: GLuint, blue: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3uiEXT, the same contract.
+    unsafe { super::glSecondaryColor3uiEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3uiv(v: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3uiv, the same contract.
+    unsafe { super::glSecondaryColor3uiv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3uivEXT(v: *const GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3uivEXT, the same contract.
+    unsafe { super::glSecondaryColor3uivEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3us, the same contract.
+    unsafe { super::glSecondaryColor3us(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glSecondaryColor3usEXT(red: GLushort, green: GLushort, blue: GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3usEXT, the same contract.
+    unsafe { super::glSecondaryColor3usEXT(red, green, blue) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3usv(v: *const GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3usv, the same contract.
+    unsafe { super::glSecondaryColor3usv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColor3usvEXT(v: *const GLushort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColor3usvEXT, the same contract.
+    unsafe { super::glSecondaryColor3usvEXT(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColorPointer, the same contract.
+    unsafe { super::glSecondaryColorPointer(size, type_, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSecondaryColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSecondaryColorPointerEXT, the same contract.
+    unsafe { super::glSecondaryColorPointerEXT(size, type_, stride, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSelectBuffer(size: GLsizei, buffer: *mut GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSelectBuffer, the same contract.
+    unsafe { super::glSelectBuffer(size, buffer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glSeparableFilter2D(target: GLenum, internalformat: GLenum, width: GLsizei, height: GLsizei, format: GLenum, type_: GLenum, row: *const c_void, column: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glSeparableFilter2D, the same contract.
+    unsafe { super::glSeparableFilter2D(target, internalformat, width, height, format, type_, row, column) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glStencilFuncSeparateATI(frontfunc: GLenum, backfunc: GLenum, ref_: GLint, mask: GLuint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glStencilFuncSeparateATI, the same contract.
+    unsafe { super::glStencilFuncSeparateATI(frontfunc, backfunc, ref_, mask) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glStencilOpSeparateATI(face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glStencilOpSeparateATI, the same contract.
+    unsafe { super::glStencilOpSeparateATI(face, sfail, dpfail, dppass) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord1d(s: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1d, the same contract.
+    unsafe { super::glTexCoord1d(s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord1dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1dv, the same contract.
+    unsafe { super::glTexCoord1dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord1f(s: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1f, the same contract.
+    unsafe { super::glTexCoord1f(s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord1fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1fv, the same contract.
+    unsafe { super::glTexCoord1fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord1i(s: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1i, the same contract.
+    unsafe { super::glTexCoord1i(s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord1iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1iv, the same contract.
+    unsafe { super::glTexCoord1iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord1s(s: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1s, the same contract.
+    unsafe { super::glTexCoord1s(s) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord1sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord1sv, the same contract.
+    unsafe { super::glTexCoord1sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord2d(s: GLdouble, t: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2d, the same contract.
+    unsafe { super::glTexCoord2d(s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord2dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2dv, the same contract.
+    unsafe { super::glTexCoord2dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord2f(s: GLfloat, t: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2f, the same contract.
+    unsafe { super::glTexCoord2f(s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord2fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2fv, the same contract.
+    unsafe { super::glTexCoord2fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord2i(s: GLint, t: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2i, the same contract.
+    unsafe { super::glTexCoord2i(s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord2iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2iv, the same contract.
+    unsafe { super::glTexCoord2iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord2s(s: GLshort, t: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2s, the same contract.
+    unsafe { super::glTexCoord2s(s, t) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord2sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord2sv, the same contract.
+    unsafe { super::glTexCoord2sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3d, the same contract.
+    unsafe { super::glTexCoord3d(s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3dv, the same contract.
+    unsafe { super::glTexCoord3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3f, the same contract.
+    unsafe { super::glTexCoord3f(s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3fv, the same contract.
+    unsafe { super::glTexCoord3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord3i(s: GLint, t: GLint, r: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3i, the same contract.
+    unsafe { super::glTexCoord3i(s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3iv, the same contract.
+    unsafe { super::glTexCoord3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3s, the same contract.
+    unsafe { super::glTexCoord3s(s, t, r) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord3sv, the same contract.
+    unsafe { super::glTexCoord3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4d, the same contract.
+    unsafe { super::glTexCoord4d(s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord4dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4dv, the same contract.
+    unsafe { super::glTexCoord4dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4f, the same contract.
+    unsafe { super::glTexCoord4f(s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord4fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4fv, the same contract.
+    unsafe { super::glTexCoord4fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4i, the same contract.
+    unsafe { super::glTexCoord4i(s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord4iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4iv, the same contract.
+    unsafe { super::glTexCoord4iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4s, the same contract.
+    unsafe { super::glTexCoord4s(s, t, r, q) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoord4sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoord4sv, the same contract.
+    unsafe { super::glTexCoord4sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexCoordPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexCoordPointerEXT, the same contract.
+    unsafe { super::glTexCoordPointerEXT(size, type_, stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGend, the same contract.
+    unsafe { super::glTexGend(coord, pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGendv, the same contract.
+    unsafe { super::glTexGendv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGenf, the same contract.
+    unsafe { super::glTexGenf(coord, pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGenfv, the same contract.
+    unsafe { super::glTexGenfv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGeni, the same contract.
+    unsafe { super::glTexGeni(coord, pname, param) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexGeniv, the same contract.
+    unsafe { super::glTexGeniv(coord, pname, params) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexImage1D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexImage1D, the same contract.
+    unsafe { super::glTexImage1D(target, level, internalformat, width, border, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexImage3D(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexImage3D, the same contract.
+    unsafe { super::glTexImage3D(target, level, internalformat, width, height, depth, border, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexImage3DEXT(target: GLenum, level: GLint, internalformat: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, border: GLint, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexImage3DEXT, the same contract.
+    unsafe { super::glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexSubImage1D(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexSubImage1D, the same contract.
+    unsafe { super::glTexSubImage1D(target, level, xoffset, width, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexSubImage1DEXT(target: GLenum, level: GLint, xoffset: GLint, width: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexSubImage1DEXT, the same contract.
+    unsafe { super::glTexSubImage1DEXT(target, level, xoffset, width, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexSubImage3D(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexSubImage3D, the same contract.
+    unsafe { super::glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glTexSubImage3DEXT(target: GLenum, level: GLint, xoffset: GLint, yoffset: GLint, zoffset: GLint, width: GLsizei, height: GLsizei, depth: GLsizei, format: GLenum, type_: GLenum, pixels: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTexSubImage3DEXT, the same contract.
+    unsafe { super::glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type_, pixels) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glTranslated, the same contract.
+    unsafe { super::glTranslated(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glUnlockArraysEXT() {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glUnlockArraysEXT, the same contract.
+    unsafe { super::glUnlockArraysEXT() }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glUnmapBuffer(target: GLenum) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glUnmapBuffer, the same contract.
+    unsafe { super::glUnmapBuffer(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glUnmapBufferARB(target: GLenum) -> GLboolean {
+    if super::es_current() {
+        super::es_desktop_only();
+        // SAFETY: an integer or pointer type, for which all-zero is 0 / NULL.
+        return unsafe { core::mem::zeroed() };
+    }
+    // SAFETY: the same arguments as glUnmapBufferARB, the same contract.
+    unsafe { super::glUnmapBufferARB(target) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex2d(x: GLdouble, y: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2d, the same contract.
+    unsafe { super::glVertex2d(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex2dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2dv, the same contract.
+    unsafe { super::glVertex2dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex2f(x: GLfloat, y: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2f, the same contract.
+    unsafe { super::glVertex2f(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex2fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2fv, the same contract.
+    unsafe { super::glVertex2fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex2i(x: GLint, y: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2i, the same contract.
+    unsafe { super::glVertex2i(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex2iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2iv, the same contract.
+    unsafe { super::glVertex2iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex2s(x: GLshort, y: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2s, the same contract.
+    unsafe { super::glVertex2s(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex2sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex2sv, the same contract.
+    unsafe { super::glVertex2sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3d, the same contract.
+    unsafe { super::glVertex3d(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3dv, the same contract.
+    unsafe { super::glVertex3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3f, the same contract.
+    unsafe { super::glVertex3f(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3fv, the same contract.
+    unsafe { super::glVertex3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex3i(x: GLint, y: GLint, z: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3i, the same contract.
+    unsafe { super::glVertex3i(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3iv, the same contract.
+    unsafe { super::glVertex3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3s, the same contract.
+    unsafe { super::glVertex3s(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex3sv, the same contract.
+    unsafe { super::glVertex3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4d, the same contract.
+    unsafe { super::glVertex4d(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex4dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4dv, the same contract.
+    unsafe { super::glVertex4dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4f, the same contract.
+    unsafe { super::glVertex4f(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex4fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4fv, the same contract.
+    unsafe { super::glVertex4fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4i, the same contract.
+    unsafe { super::glVertex4i(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex4iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4iv, the same contract.
+    unsafe { super::glVertex4iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4s, the same contract.
+    unsafe { super::glVertex4s(x, y, z, w) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertex4sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertex4sv, the same contract.
+    unsafe { super::glVertex4sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glVertexPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, count: GLsizei, pointer: *const c_void) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glVertexPointerEXT, the same contract.
+    unsafe { super::glVertexPointerEXT(size, type_, stride, count, pointer) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2d(x: GLdouble, y: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2d, the same contract.
+    unsafe { super::glWindowPos2d(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2dARB(x: GLdouble, y: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2dARB, the same contract.
+    unsafe { super::glWindowPos2dARB(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2dv, the same contract.
+    unsafe { super::glWindowPos2dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2dvARB(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2dvARB, the same contract.
+    unsafe { super::glWindowPos2dvARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2f(x: GLfloat, y: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2f, the same contract.
+    unsafe { super::glWindowPos2f(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2fARB(x: GLfloat, y: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2fARB, the same contract.
+    unsafe { super::glWindowPos2fARB(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2fv, the same contract.
+    unsafe { super::glWindowPos2fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2fvARB(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2fvARB, the same contract.
+    unsafe { super::glWindowPos2fvARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2i(x: GLint, y: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2i, the same contract.
+    unsafe { super::glWindowPos2i(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2iARB(x: GLint, y: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2iARB, the same contract.
+    unsafe { super::glWindowPos2iARB(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2iv, the same contract.
+    unsafe { super::glWindowPos2iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2ivARB(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2ivARB, the same contract.
+    unsafe { super::glWindowPos2ivARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2s(x: GLshort, y: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2s, the same contract.
+    unsafe { super::glWindowPos2s(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos2sARB(x: GLshort, y: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2sARB, the same contract.
+    unsafe { super::glWindowPos2sARB(x, y) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2sv, the same contract.
+    unsafe { super::glWindowPos2sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos2svARB(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos2svARB, the same contract.
+    unsafe { super::glWindowPos2svARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3d, the same contract.
+    unsafe { super::glWindowPos3d(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3dARB(x: GLdouble, y: GLdouble, z: GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3dARB, the same contract.
+    unsafe { super::glWindowPos3dARB(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3dv(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3dv, the same contract.
+    unsafe { super::glWindowPos3dv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3dvARB(v: *const GLdouble) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3dvARB, the same contract.
+    unsafe { super::glWindowPos3dvARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3f, the same contract.
+    unsafe { super::glWindowPos3f(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3fARB(x: GLfloat, y: GLfloat, z: GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3fARB, the same contract.
+    unsafe { super::glWindowPos3fARB(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3fv(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3fv, the same contract.
+    unsafe { super::glWindowPos3fv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3fvARB(v: *const GLfloat) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3fvARB, the same contract.
+    unsafe { super::glWindowPos3fvARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3i(x: GLint, y: GLint, z: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3i, the same contract.
+    unsafe { super::glWindowPos3i(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3iARB(x: GLint, y: GLint, z: GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3iARB, the same contract.
+    unsafe { super::glWindowPos3iARB(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3iv(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3iv, the same contract.
+    unsafe { super::glWindowPos3iv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3ivARB(v: *const GLint) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3ivARB, the same contract.
+    unsafe { super::glWindowPos3ivARB(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3s, the same contract.
+    unsafe { super::glWindowPos3s(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub extern "C" fn es_guard_glWindowPos3sARB(x: GLshort, y: GLshort, z: GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3sARB, the same contract.
+    unsafe { super::glWindowPos3sARB(x, y, z) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3sv(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3sv, the same contract.
+    unsafe { super::glWindowPos3sv(v) }
+}
+
+#[allow(clippy::missing_safety_doc)]
+pub unsafe extern "C" fn es_guard_glWindowPos3svARB(v: *const GLshort) {
+    if super::es_current() {
+        super::es_desktop_only();
+        return;
+    }
+    // SAFETY: the same arguments as glWindowPos3svARB, the same contract.
+    unsafe { super::glWindowPos3svARB(v) }
+}
+
+/// eglGetProcAddress's desktop-only names (sorted): see gen_es_guards in tools/gen_gl.py.
+pub(crate) static ES_GUARDS: [(&str, super::ext_gen::Proc); 551] = [
+    ("glAccum", super::ext_gen::Proc(es_guard_glAccum as *const ())),
+    ("glActiveStencilFaceEXT", super::ext_gen::Proc(es_guard_glActiveStencilFaceEXT as *const ())),
+    ("glAreTexturesResident", super::ext_gen::Proc(es_guard_glAreTexturesResident as *const ())),
+    ("glAreTexturesResidentEXT", super::ext_gen::Proc(es_guard_glAreTexturesResidentEXT as *const ())),
+    ("glArrayElement", super::ext_gen::Proc(es_guard_glArrayElement as *const ())),
+    ("glArrayElementEXT", super::ext_gen::Proc(es_guard_glArrayElementEXT as *const ())),
+    ("glBegin", super::ext_gen::Proc(es_guard_glBegin as *const ())),
+    ("glBeginQuery", super::ext_gen::Proc(es_guard_glBeginQuery as *const ())),
+    ("glBeginQueryARB", super::ext_gen::Proc(es_guard_glBeginQueryARB as *const ())),
+    ("glBindFramebuffer", super::ext_gen::Proc(es_guard_glBindFramebuffer as *const ())),
+    ("glBindFramebufferEXT", super::ext_gen::Proc(es_guard_glBindFramebufferEXT as *const ())),
+    ("glBindRenderbuffer", super::ext_gen::Proc(es_guard_glBindRenderbuffer as *const ())),
+    ("glBindRenderbufferEXT", super::ext_gen::Proc(es_guard_glBindRenderbufferEXT as *const ())),
+    ("glBitmap", super::ext_gen::Proc(es_guard_glBitmap as *const ())),
+    ("glBlendColor", super::ext_gen::Proc(es_guard_glBlendColor as *const ())),
+    ("glBlendColorEXT", super::ext_gen::Proc(es_guard_glBlendColorEXT as *const ())),
+    ("glBlendEquation", super::ext_gen::Proc(es_guard_glBlendEquation as *const ())),
+    ("glBlendEquationEXT", super::ext_gen::Proc(es_guard_glBlendEquationEXT as *const ())),
+    ("glBlendEquationSeparateEXT", super::ext_gen::Proc(es_guard_glBlendEquationSeparateEXT as *const ())),
+    ("glBlendFuncSeparate", super::ext_gen::Proc(es_guard_glBlendFuncSeparate as *const ())),
+    ("glBlendFuncSeparateEXT", super::ext_gen::Proc(es_guard_glBlendFuncSeparateEXT as *const ())),
+    ("glBlendFuncSeparateINGR", super::ext_gen::Proc(es_guard_glBlendFuncSeparateINGR as *const ())),
+    ("glBlitFramebuffer", super::ext_gen::Proc(es_guard_glBlitFramebuffer as *const ())),
+    ("glBlitFramebufferEXT", super::ext_gen::Proc(es_guard_glBlitFramebufferEXT as *const ())),
+    ("glCallList", super::ext_gen::Proc(es_guard_glCallList as *const ())),
+    ("glCallLists", super::ext_gen::Proc(es_guard_glCallLists as *const ())),
+    ("glCheckFramebufferStatus", super::ext_gen::Proc(es_guard_glCheckFramebufferStatus as *const ())),
+    ("glCheckFramebufferStatusEXT", super::ext_gen::Proc(es_guard_glCheckFramebufferStatusEXT as *const ())),
+    ("glClearAccum", super::ext_gen::Proc(es_guard_glClearAccum as *const ())),
+    ("glClearDepth", super::ext_gen::Proc(es_guard_glClearDepth as *const ())),
+    ("glClearIndex", super::ext_gen::Proc(es_guard_glClearIndex as *const ())),
+    ("glClipPlane", super::ext_gen::Proc(es_guard_glClipPlane as *const ())),
+    ("glColor3b", super::ext_gen::Proc(es_guard_glColor3b as *const ())),
+    ("glColor3bv", super::ext_gen::Proc(es_guard_glColor3bv as *const ())),
+    ("glColor3d", super::ext_gen::Proc(es_guard_glColor3d as *const ())),
+    ("glColor3dv", super::ext_gen::Proc(es_guard_glColor3dv as *const ())),
+    ("glColor3f", super::ext_gen::Proc(es_guard_glColor3f as *const ())),
+    ("glColor3fv", super::ext_gen::Proc(es_guard_glColor3fv as *const ())),
+    ("glColor3i", super::ext_gen::Proc(es_guard_glColor3i as *const ())),
+    ("glColor3iv", super::ext_gen::Proc(es_guard_glColor3iv as *const ())),
+    ("glColor3s", super::ext_gen::Proc(es_guard_glColor3s as *const ())),
+    ("glColor3sv", super::ext_gen::Proc(es_guard_glColor3sv as *const ())),
+    ("glColor3ub", super::ext_gen::Proc(es_guard_glColor3ub as *const ())),
+    ("glColor3ubv", super::ext_gen::Proc(es_guard_glColor3ubv as *const ())),
+    ("glColor3ui", super::ext_gen::Proc(es_guard_glColor3ui as *const ())),
+    ("glColor3uiv", super::ext_gen::Proc(es_guard_glColor3uiv as *const ())),
+    ("glColor3us", super::ext_gen::Proc(es_guard_glColor3us as *const ())),
+    ("glColor3usv", super::ext_gen::Proc(es_guard_glColor3usv as *const ())),
+    ("glColor4b", super::ext_gen::Proc(es_guard_glColor4b as *const ())),
+    ("glColor4bv", super::ext_gen::Proc(es_guard_glColor4bv as *const ())),
+    ("glColor4d", super::ext_gen::Proc(es_guard_glColor4d as *const ())),
+    ("glColor4dv", super::ext_gen::Proc(es_guard_glColor4dv as *const ())),
+    ("glColor4fv", super::ext_gen::Proc(es_guard_glColor4fv as *const ())),
+    ("glColor4i", super::ext_gen::Proc(es_guard_glColor4i as *const ())),
+    ("glColor4iv", super::ext_gen::Proc(es_guard_glColor4iv as *const ())),
+    ("glColor4s", super::ext_gen::Proc(es_guard_glColor4s as *const ())),
+    ("glColor4sv", super::ext_gen::Proc(es_guard_glColor4sv as *const ())),
+    ("glColor4ubv", super::ext_gen::Proc(es_guard_glColor4ubv as *const ())),
+    ("glColor4ui", super::ext_gen::Proc(es_guard_glColor4ui as *const ())),
+    ("glColor4uiv", super::ext_gen::Proc(es_guard_glColor4uiv as *const ())),
+    ("glColor4us", super::ext_gen::Proc(es_guard_glColor4us as *const ())),
+    ("glColor4usv", super::ext_gen::Proc(es_guard_glColor4usv as *const ())),
+    ("glColorMaterial", super::ext_gen::Proc(es_guard_glColorMaterial as *const ())),
+    ("glColorPointerEXT", super::ext_gen::Proc(es_guard_glColorPointerEXT as *const ())),
+    ("glColorSubTable", super::ext_gen::Proc(es_guard_glColorSubTable as *const ())),
+    ("glColorTable", super::ext_gen::Proc(es_guard_glColorTable as *const ())),
+    ("glColorTableParameterfv", super::ext_gen::Proc(es_guard_glColorTableParameterfv as *const ())),
+    ("glColorTableParameteriv", super::ext_gen::Proc(es_guard_glColorTableParameteriv as *const ())),
+    ("glCompressedTexImage1D", super::ext_gen::Proc(es_guard_glCompressedTexImage1D as *const ())),
+    ("glCompressedTexImage1DARB", super::ext_gen::Proc(es_guard_glCompressedTexImage1DARB as *const ())),
+    ("glCompressedTexImage3D", super::ext_gen::Proc(es_guard_glCompressedTexImage3D as *const ())),
+    ("glCompressedTexImage3DARB", super::ext_gen::Proc(es_guard_glCompressedTexImage3DARB as *const ())),
+    ("glCompressedTexSubImage1D", super::ext_gen::Proc(es_guard_glCompressedTexSubImage1D as *const ())),
+    ("glCompressedTexSubImage1DARB", super::ext_gen::Proc(es_guard_glCompressedTexSubImage1DARB as *const ())),
+    ("glCompressedTexSubImage3D", super::ext_gen::Proc(es_guard_glCompressedTexSubImage3D as *const ())),
+    ("glCompressedTexSubImage3DARB", super::ext_gen::Proc(es_guard_glCompressedTexSubImage3DARB as *const ())),
+    ("glConvolutionFilter1D", super::ext_gen::Proc(es_guard_glConvolutionFilter1D as *const ())),
+    ("glConvolutionFilter2D", super::ext_gen::Proc(es_guard_glConvolutionFilter2D as *const ())),
+    ("glConvolutionParameterf", super::ext_gen::Proc(es_guard_glConvolutionParameterf as *const ())),
+    ("glConvolutionParameterfv", super::ext_gen::Proc(es_guard_glConvolutionParameterfv as *const ())),
+    ("glConvolutionParameteri", super::ext_gen::Proc(es_guard_glConvolutionParameteri as *const ())),
+    ("glConvolutionParameteriv", super::ext_gen::Proc(es_guard_glConvolutionParameteriv as *const ())),
+    ("glCopyBufferSubData", super::ext_gen::Proc(es_guard_glCopyBufferSubData as *const ())),
+    ("glCopyColorSubTable", super::ext_gen::Proc(es_guard_glCopyColorSubTable as *const ())),
+    ("glCopyColorTable", super::ext_gen::Proc(es_guard_glCopyColorTable as *const ())),
+    ("glCopyConvolutionFilter1D", super::ext_gen::Proc(es_guard_glCopyConvolutionFilter1D as *const ())),
+    ("glCopyConvolutionFilter2D", super::ext_gen::Proc(es_guard_glCopyConvolutionFilter2D as *const ())),
+    ("glCopyPixels", super::ext_gen::Proc(es_guard_glCopyPixels as *const ())),
+    ("glCopyTexImage1D", super::ext_gen::Proc(es_guard_glCopyTexImage1D as *const ())),
+    ("glCopyTexImage1DEXT", super::ext_gen::Proc(es_guard_glCopyTexImage1DEXT as *const ())),
+    ("glCopyTexSubImage1D", super::ext_gen::Proc(es_guard_glCopyTexSubImage1D as *const ())),
+    ("glCopyTexSubImage1DEXT", super::ext_gen::Proc(es_guard_glCopyTexSubImage1DEXT as *const ())),
+    ("glCopyTexSubImage3D", super::ext_gen::Proc(es_guard_glCopyTexSubImage3D as *const ())),
+    ("glCopyTexSubImage3DEXT", super::ext_gen::Proc(es_guard_glCopyTexSubImage3DEXT as *const ())),
+    ("glDeleteFramebuffers", super::ext_gen::Proc(es_guard_glDeleteFramebuffers as *const ())),
+    ("glDeleteFramebuffersEXT", super::ext_gen::Proc(es_guard_glDeleteFramebuffersEXT as *const ())),
+    ("glDeleteLists", super::ext_gen::Proc(es_guard_glDeleteLists as *const ())),
+    ("glDeleteQueries", super::ext_gen::Proc(es_guard_glDeleteQueries as *const ())),
+    ("glDeleteQueriesARB", super::ext_gen::Proc(es_guard_glDeleteQueriesARB as *const ())),
+    ("glDeleteRenderbuffers", super::ext_gen::Proc(es_guard_glDeleteRenderbuffers as *const ())),
+    ("glDeleteRenderbuffersEXT", super::ext_gen::Proc(es_guard_glDeleteRenderbuffersEXT as *const ())),
+    ("glDeleteTexturesEXT", super::ext_gen::Proc(es_guard_glDeleteTexturesEXT as *const ())),
+    ("glDepthRange", super::ext_gen::Proc(es_guard_glDepthRange as *const ())),
+    ("glDrawBuffer", super::ext_gen::Proc(es_guard_glDrawBuffer as *const ())),
+    ("glDrawPixels", super::ext_gen::Proc(es_guard_glDrawPixels as *const ())),
+    ("glDrawRangeElements", super::ext_gen::Proc(es_guard_glDrawRangeElements as *const ())),
+    ("glDrawRangeElementsEXT", super::ext_gen::Proc(es_guard_glDrawRangeElementsEXT as *const ())),
+    ("glEdgeFlag", super::ext_gen::Proc(es_guard_glEdgeFlag as *const ())),
+    ("glEdgeFlagPointer", super::ext_gen::Proc(es_guard_glEdgeFlagPointer as *const ())),
+    ("glEdgeFlagPointerEXT", super::ext_gen::Proc(es_guard_glEdgeFlagPointerEXT as *const ())),
+    ("glEdgeFlagv", super::ext_gen::Proc(es_guard_glEdgeFlagv as *const ())),
+    ("glEnd", super::ext_gen::Proc(es_guard_glEnd as *const ())),
+    ("glEndList", super::ext_gen::Proc(es_guard_glEndList as *const ())),
+    ("glEndQuery", super::ext_gen::Proc(es_guard_glEndQuery as *const ())),
+    ("glEndQueryARB", super::ext_gen::Proc(es_guard_glEndQueryARB as *const ())),
+    ("glEvalCoord1d", super::ext_gen::Proc(es_guard_glEvalCoord1d as *const ())),
+    ("glEvalCoord1dv", super::ext_gen::Proc(es_guard_glEvalCoord1dv as *const ())),
+    ("glEvalCoord1f", super::ext_gen::Proc(es_guard_glEvalCoord1f as *const ())),
+    ("glEvalCoord1fv", super::ext_gen::Proc(es_guard_glEvalCoord1fv as *const ())),
+    ("glEvalCoord2d", super::ext_gen::Proc(es_guard_glEvalCoord2d as *const ())),
+    ("glEvalCoord2dv", super::ext_gen::Proc(es_guard_glEvalCoord2dv as *const ())),
+    ("glEvalCoord2f", super::ext_gen::Proc(es_guard_glEvalCoord2f as *const ())),
+    ("glEvalCoord2fv", super::ext_gen::Proc(es_guard_glEvalCoord2fv as *const ())),
+    ("glEvalMesh1", super::ext_gen::Proc(es_guard_glEvalMesh1 as *const ())),
+    ("glEvalMesh2", super::ext_gen::Proc(es_guard_glEvalMesh2 as *const ())),
+    ("glEvalPoint1", super::ext_gen::Proc(es_guard_glEvalPoint1 as *const ())),
+    ("glEvalPoint2", super::ext_gen::Proc(es_guard_glEvalPoint2 as *const ())),
+    ("glFeedbackBuffer", super::ext_gen::Proc(es_guard_glFeedbackBuffer as *const ())),
+    ("glFlushMappedBufferRange", super::ext_gen::Proc(es_guard_glFlushMappedBufferRange as *const ())),
+    ("glFogCoordPointer", super::ext_gen::Proc(es_guard_glFogCoordPointer as *const ())),
+    ("glFogCoordPointerEXT", super::ext_gen::Proc(es_guard_glFogCoordPointerEXT as *const ())),
+    ("glFogCoordd", super::ext_gen::Proc(es_guard_glFogCoordd as *const ())),
+    ("glFogCoorddEXT", super::ext_gen::Proc(es_guard_glFogCoorddEXT as *const ())),
+    ("glFogCoorddv", super::ext_gen::Proc(es_guard_glFogCoorddv as *const ())),
+    ("glFogCoorddvEXT", super::ext_gen::Proc(es_guard_glFogCoorddvEXT as *const ())),
+    ("glFogCoordf", super::ext_gen::Proc(es_guard_glFogCoordf as *const ())),
+    ("glFogCoordfEXT", super::ext_gen::Proc(es_guard_glFogCoordfEXT as *const ())),
+    ("glFogCoordfv", super::ext_gen::Proc(es_guard_glFogCoordfv as *const ())),
+    ("glFogCoordfvEXT", super::ext_gen::Proc(es_guard_glFogCoordfvEXT as *const ())),
+    ("glFogi", super::ext_gen::Proc(es_guard_glFogi as *const ())),
+    ("glFogiv", super::ext_gen::Proc(es_guard_glFogiv as *const ())),
+    ("glFramebufferRenderbuffer", super::ext_gen::Proc(es_guard_glFramebufferRenderbuffer as *const ())),
+    ("glFramebufferRenderbufferEXT", super::ext_gen::Proc(es_guard_glFramebufferRenderbufferEXT as *const ())),
+    ("glFramebufferTexture1D", super::ext_gen::Proc(es_guard_glFramebufferTexture1D as *const ())),
+    ("glFramebufferTexture1DEXT", super::ext_gen::Proc(es_guard_glFramebufferTexture1DEXT as *const ())),
+    ("glFramebufferTexture2D", super::ext_gen::Proc(es_guard_glFramebufferTexture2D as *const ())),
+    ("glFramebufferTexture2DEXT", super::ext_gen::Proc(es_guard_glFramebufferTexture2DEXT as *const ())),
+    ("glFramebufferTexture3D", super::ext_gen::Proc(es_guard_glFramebufferTexture3D as *const ())),
+    ("glFramebufferTexture3DEXT", super::ext_gen::Proc(es_guard_glFramebufferTexture3DEXT as *const ())),
+    ("glFramebufferTextureLayer", super::ext_gen::Proc(es_guard_glFramebufferTextureLayer as *const ())),
+    ("glFrustum", super::ext_gen::Proc(es_guard_glFrustum as *const ())),
+    ("glGenFramebuffers", super::ext_gen::Proc(es_guard_glGenFramebuffers as *const ())),
+    ("glGenFramebuffersEXT", super::ext_gen::Proc(es_guard_glGenFramebuffersEXT as *const ())),
+    ("glGenLists", super::ext_gen::Proc(es_guard_glGenLists as *const ())),
+    ("glGenQueries", super::ext_gen::Proc(es_guard_glGenQueries as *const ())),
+    ("glGenQueriesARB", super::ext_gen::Proc(es_guard_glGenQueriesARB as *const ())),
+    ("glGenRenderbuffers", super::ext_gen::Proc(es_guard_glGenRenderbuffers as *const ())),
+    ("glGenRenderbuffersEXT", super::ext_gen::Proc(es_guard_glGenRenderbuffersEXT as *const ())),
+    ("glGenTexturesEXT", super::ext_gen::Proc(es_guard_glGenTexturesEXT as *const ())),
+    ("glGenerateMipmap", super::ext_gen::Proc(es_guard_glGenerateMipmap as *const ())),
+    ("glGenerateMipmapEXT", super::ext_gen::Proc(es_guard_glGenerateMipmapEXT as *const ())),
+    ("glGetBufferPointerv", super::ext_gen::Proc(es_guard_glGetBufferPointerv as *const ())),
+    ("glGetBufferPointervARB", super::ext_gen::Proc(es_guard_glGetBufferPointervARB as *const ())),
+    ("glGetBufferSubData", super::ext_gen::Proc(es_guard_glGetBufferSubData as *const ())),
+    ("glGetBufferSubDataARB", super::ext_gen::Proc(es_guard_glGetBufferSubDataARB as *const ())),
+    ("glGetClipPlane", super::ext_gen::Proc(es_guard_glGetClipPlane as *const ())),
+    ("glGetColorTable", super::ext_gen::Proc(es_guard_glGetColorTable as *const ())),
+    ("glGetColorTableParameterfv", super::ext_gen::Proc(es_guard_glGetColorTableParameterfv as *const ())),
+    ("glGetColorTableParameteriv", super::ext_gen::Proc(es_guard_glGetColorTableParameteriv as *const ())),
+    ("glGetCompressedTexImage", super::ext_gen::Proc(es_guard_glGetCompressedTexImage as *const ())),
+    ("glGetCompressedTexImageARB", super::ext_gen::Proc(es_guard_glGetCompressedTexImageARB as *const ())),
+    ("glGetConvolutionFilter", super::ext_gen::Proc(es_guard_glGetConvolutionFilter as *const ())),
+    ("glGetConvolutionParameterfv", super::ext_gen::Proc(es_guard_glGetConvolutionParameterfv as *const ())),
+    ("glGetConvolutionParameteriv", super::ext_gen::Proc(es_guard_glGetConvolutionParameteriv as *const ())),
+    ("glGetDoublev", super::ext_gen::Proc(es_guard_glGetDoublev as *const ())),
+    ("glGetFramebufferAttachmentParameteriv", super::ext_gen::Proc(es_guard_glGetFramebufferAttachmentParameteriv as *const ())),
+    ("glGetFramebufferAttachmentParameterivEXT", super::ext_gen::Proc(es_guard_glGetFramebufferAttachmentParameterivEXT as *const ())),
+    ("glGetHistogram", super::ext_gen::Proc(es_guard_glGetHistogram as *const ())),
+    ("glGetHistogramParameterfv", super::ext_gen::Proc(es_guard_glGetHistogramParameterfv as *const ())),
+    ("glGetHistogramParameteriv", super::ext_gen::Proc(es_guard_glGetHistogramParameteriv as *const ())),
+    ("glGetLightiv", super::ext_gen::Proc(es_guard_glGetLightiv as *const ())),
+    ("glGetMapdv", super::ext_gen::Proc(es_guard_glGetMapdv as *const ())),
+    ("glGetMapfv", super::ext_gen::Proc(es_guard_glGetMapfv as *const ())),
+    ("glGetMapiv", super::ext_gen::Proc(es_guard_glGetMapiv as *const ())),
+    ("glGetMaterialiv", super::ext_gen::Proc(es_guard_glGetMaterialiv as *const ())),
+    ("glGetMinmax", super::ext_gen::Proc(es_guard_glGetMinmax as *const ())),
+    ("glGetMinmaxParameterfv", super::ext_gen::Proc(es_guard_glGetMinmaxParameterfv as *const ())),
+    ("glGetMinmaxParameteriv", super::ext_gen::Proc(es_guard_glGetMinmaxParameteriv as *const ())),
+    ("glGetPixelMapfv", super::ext_gen::Proc(es_guard_glGetPixelMapfv as *const ())),
+    ("glGetPixelMapuiv", super::ext_gen::Proc(es_guard_glGetPixelMapuiv as *const ())),
+    ("glGetPixelMapusv", super::ext_gen::Proc(es_guard_glGetPixelMapusv as *const ())),
+    ("glGetPolygonStipple", super::ext_gen::Proc(es_guard_glGetPolygonStipple as *const ())),
+    ("glGetQueryObjectiv", super::ext_gen::Proc(es_guard_glGetQueryObjectiv as *const ())),
+    ("glGetQueryObjectivARB", super::ext_gen::Proc(es_guard_glGetQueryObjectivARB as *const ())),
+    ("glGetQueryObjectuiv", super::ext_gen::Proc(es_guard_glGetQueryObjectuiv as *const ())),
+    ("glGetQueryObjectuivARB", super::ext_gen::Proc(es_guard_glGetQueryObjectuivARB as *const ())),
+    ("glGetQueryiv", super::ext_gen::Proc(es_guard_glGetQueryiv as *const ())),
+    ("glGetQueryivARB", super::ext_gen::Proc(es_guard_glGetQueryivARB as *const ())),
+    ("glGetRenderbufferParameteriv", super::ext_gen::Proc(es_guard_glGetRenderbufferParameteriv as *const ())),
+    ("glGetRenderbufferParameterivEXT", super::ext_gen::Proc(es_guard_glGetRenderbufferParameterivEXT as *const ())),
+    ("glGetSeparableFilter", super::ext_gen::Proc(es_guard_glGetSeparableFilter as *const ())),
+    ("glGetTexGendv", super::ext_gen::Proc(es_guard_glGetTexGendv as *const ())),
+    ("glGetTexGenfv", super::ext_gen::Proc(es_guard_glGetTexGenfv as *const ())),
+    ("glGetTexGeniv", super::ext_gen::Proc(es_guard_glGetTexGeniv as *const ())),
+    ("glGetTexImage", super::ext_gen::Proc(es_guard_glGetTexImage as *const ())),
+    ("glGetTexLevelParameterfv", super::ext_gen::Proc(es_guard_glGetTexLevelParameterfv as *const ())),
+    ("glGetTexLevelParameteriv", super::ext_gen::Proc(es_guard_glGetTexLevelParameteriv as *const ())),
+    ("glHistogram", super::ext_gen::Proc(es_guard_glHistogram as *const ())),
+    ("glIndexMask", super::ext_gen::Proc(es_guard_glIndexMask as *const ())),
+    ("glIndexPointer", super::ext_gen::Proc(es_guard_glIndexPointer as *const ())),
+    ("glIndexPointerEXT", super::ext_gen::Proc(es_guard_glIndexPointerEXT as *const ())),
+    ("glIndexd", super::ext_gen::Proc(es_guard_glIndexd as *const ())),
+    ("glIndexdv", super::ext_gen::Proc(es_guard_glIndexdv as *const ())),
+    ("glIndexf", super::ext_gen::Proc(es_guard_glIndexf as *const ())),
+    ("glIndexfv", super::ext_gen::Proc(es_guard_glIndexfv as *const ())),
+    ("glIndexi", super::ext_gen::Proc(es_guard_glIndexi as *const ())),
+    ("glIndexiv", super::ext_gen::Proc(es_guard_glIndexiv as *const ())),
+    ("glIndexs", super::ext_gen::Proc(es_guard_glIndexs as *const ())),
+    ("glIndexsv", super::ext_gen::Proc(es_guard_glIndexsv as *const ())),
+    ("glIndexub", super::ext_gen::Proc(es_guard_glIndexub as *const ())),
+    ("glIndexubv", super::ext_gen::Proc(es_guard_glIndexubv as *const ())),
+    ("glInitNames", super::ext_gen::Proc(es_guard_glInitNames as *const ())),
+    ("glInterleavedArrays", super::ext_gen::Proc(es_guard_glInterleavedArrays as *const ())),
+    ("glIsFramebuffer", super::ext_gen::Proc(es_guard_glIsFramebuffer as *const ())),
+    ("glIsFramebufferEXT", super::ext_gen::Proc(es_guard_glIsFramebufferEXT as *const ())),
+    ("glIsList", super::ext_gen::Proc(es_guard_glIsList as *const ())),
+    ("glIsQuery", super::ext_gen::Proc(es_guard_glIsQuery as *const ())),
+    ("glIsQueryARB", super::ext_gen::Proc(es_guard_glIsQueryARB as *const ())),
+    ("glIsRenderbuffer", super::ext_gen::Proc(es_guard_glIsRenderbuffer as *const ())),
+    ("glIsRenderbufferEXT", super::ext_gen::Proc(es_guard_glIsRenderbufferEXT as *const ())),
+    ("glIsTextureEXT", super::ext_gen::Proc(es_guard_glIsTextureEXT as *const ())),
+    ("glLightModeli", super::ext_gen::Proc(es_guard_glLightModeli as *const ())),
+    ("glLightModeliv", super::ext_gen::Proc(es_guard_glLightModeliv as *const ())),
+    ("glLighti", super::ext_gen::Proc(es_guard_glLighti as *const ())),
+    ("glLightiv", super::ext_gen::Proc(es_guard_glLightiv as *const ())),
+    ("glLineStipple", super::ext_gen::Proc(es_guard_glLineStipple as *const ())),
+    ("glListBase", super::ext_gen::Proc(es_guard_glListBase as *const ())),
+    ("glLoadMatrixd", super::ext_gen::Proc(es_guard_glLoadMatrixd as *const ())),
+    ("glLoadName", super::ext_gen::Proc(es_guard_glLoadName as *const ())),
+    ("glLoadTransposeMatrixd", super::ext_gen::Proc(es_guard_glLoadTransposeMatrixd as *const ())),
+    ("glLoadTransposeMatrixdARB", super::ext_gen::Proc(es_guard_glLoadTransposeMatrixdARB as *const ())),
+    ("glLoadTransposeMatrixf", super::ext_gen::Proc(es_guard_glLoadTransposeMatrixf as *const ())),
+    ("glLoadTransposeMatrixfARB", super::ext_gen::Proc(es_guard_glLoadTransposeMatrixfARB as *const ())),
+    ("glLockArraysEXT", super::ext_gen::Proc(es_guard_glLockArraysEXT as *const ())),
+    ("glMap1d", super::ext_gen::Proc(es_guard_glMap1d as *const ())),
+    ("glMap1f", super::ext_gen::Proc(es_guard_glMap1f as *const ())),
+    ("glMap2d", super::ext_gen::Proc(es_guard_glMap2d as *const ())),
+    ("glMap2f", super::ext_gen::Proc(es_guard_glMap2f as *const ())),
+    ("glMapBuffer", super::ext_gen::Proc(es_guard_glMapBuffer as *const ())),
+    ("glMapBufferARB", super::ext_gen::Proc(es_guard_glMapBufferARB as *const ())),
+    ("glMapBufferRange", super::ext_gen::Proc(es_guard_glMapBufferRange as *const ())),
+    ("glMapGrid1d", super::ext_gen::Proc(es_guard_glMapGrid1d as *const ())),
+    ("glMapGrid1f", super::ext_gen::Proc(es_guard_glMapGrid1f as *const ())),
+    ("glMapGrid2d", super::ext_gen::Proc(es_guard_glMapGrid2d as *const ())),
+    ("glMapGrid2f", super::ext_gen::Proc(es_guard_glMapGrid2f as *const ())),
+    ("glMateriali", super::ext_gen::Proc(es_guard_glMateriali as *const ())),
+    ("glMaterialiv", super::ext_gen::Proc(es_guard_glMaterialiv as *const ())),
+    ("glMinmax", super::ext_gen::Proc(es_guard_glMinmax as *const ())),
+    ("glMultMatrixd", super::ext_gen::Proc(es_guard_glMultMatrixd as *const ())),
+    ("glMultTransposeMatrixd", super::ext_gen::Proc(es_guard_glMultTransposeMatrixd as *const ())),
+    ("glMultTransposeMatrixdARB", super::ext_gen::Proc(es_guard_glMultTransposeMatrixdARB as *const ())),
+    ("glMultTransposeMatrixf", super::ext_gen::Proc(es_guard_glMultTransposeMatrixf as *const ())),
+    ("glMultTransposeMatrixfARB", super::ext_gen::Proc(es_guard_glMultTransposeMatrixfARB as *const ())),
+    ("glMultiDrawArrays", super::ext_gen::Proc(es_guard_glMultiDrawArrays as *const ())),
+    ("glMultiDrawArraysEXT", super::ext_gen::Proc(es_guard_glMultiDrawArraysEXT as *const ())),
+    ("glMultiDrawElements", super::ext_gen::Proc(es_guard_glMultiDrawElements as *const ())),
+    ("glMultiDrawElementsEXT", super::ext_gen::Proc(es_guard_glMultiDrawElementsEXT as *const ())),
+    ("glMultiTexCoord1d", super::ext_gen::Proc(es_guard_glMultiTexCoord1d as *const ())),
+    ("glMultiTexCoord1dARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1dARB as *const ())),
+    ("glMultiTexCoord1dv", super::ext_gen::Proc(es_guard_glMultiTexCoord1dv as *const ())),
+    ("glMultiTexCoord1dvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1dvARB as *const ())),
+    ("glMultiTexCoord1f", super::ext_gen::Proc(es_guard_glMultiTexCoord1f as *const ())),
+    ("glMultiTexCoord1fARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1fARB as *const ())),
+    ("glMultiTexCoord1fv", super::ext_gen::Proc(es_guard_glMultiTexCoord1fv as *const ())),
+    ("glMultiTexCoord1fvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1fvARB as *const ())),
+    ("glMultiTexCoord1i", super::ext_gen::Proc(es_guard_glMultiTexCoord1i as *const ())),
+    ("glMultiTexCoord1iARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1iARB as *const ())),
+    ("glMultiTexCoord1iv", super::ext_gen::Proc(es_guard_glMultiTexCoord1iv as *const ())),
+    ("glMultiTexCoord1ivARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1ivARB as *const ())),
+    ("glMultiTexCoord1s", super::ext_gen::Proc(es_guard_glMultiTexCoord1s as *const ())),
+    ("glMultiTexCoord1sARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1sARB as *const ())),
+    ("glMultiTexCoord1sv", super::ext_gen::Proc(es_guard_glMultiTexCoord1sv as *const ())),
+    ("glMultiTexCoord1svARB", super::ext_gen::Proc(es_guard_glMultiTexCoord1svARB as *const ())),
+    ("glMultiTexCoord2d", super::ext_gen::Proc(es_guard_glMultiTexCoord2d as *const ())),
+    ("glMultiTexCoord2dARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2dARB as *const ())),
+    ("glMultiTexCoord2dv", super::ext_gen::Proc(es_guard_glMultiTexCoord2dv as *const ())),
+    ("glMultiTexCoord2dvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2dvARB as *const ())),
+    ("glMultiTexCoord2f", super::ext_gen::Proc(es_guard_glMultiTexCoord2f as *const ())),
+    ("glMultiTexCoord2fARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2fARB as *const ())),
+    ("glMultiTexCoord2fv", super::ext_gen::Proc(es_guard_glMultiTexCoord2fv as *const ())),
+    ("glMultiTexCoord2fvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2fvARB as *const ())),
+    ("glMultiTexCoord2i", super::ext_gen::Proc(es_guard_glMultiTexCoord2i as *const ())),
+    ("glMultiTexCoord2iARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2iARB as *const ())),
+    ("glMultiTexCoord2iv", super::ext_gen::Proc(es_guard_glMultiTexCoord2iv as *const ())),
+    ("glMultiTexCoord2ivARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2ivARB as *const ())),
+    ("glMultiTexCoord2s", super::ext_gen::Proc(es_guard_glMultiTexCoord2s as *const ())),
+    ("glMultiTexCoord2sARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2sARB as *const ())),
+    ("glMultiTexCoord2sv", super::ext_gen::Proc(es_guard_glMultiTexCoord2sv as *const ())),
+    ("glMultiTexCoord2svARB", super::ext_gen::Proc(es_guard_glMultiTexCoord2svARB as *const ())),
+    ("glMultiTexCoord3d", super::ext_gen::Proc(es_guard_glMultiTexCoord3d as *const ())),
+    ("glMultiTexCoord3dARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3dARB as *const ())),
+    ("glMultiTexCoord3dv", super::ext_gen::Proc(es_guard_glMultiTexCoord3dv as *const ())),
+    ("glMultiTexCoord3dvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3dvARB as *const ())),
+    ("glMultiTexCoord3f", super::ext_gen::Proc(es_guard_glMultiTexCoord3f as *const ())),
+    ("glMultiTexCoord3fARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3fARB as *const ())),
+    ("glMultiTexCoord3fv", super::ext_gen::Proc(es_guard_glMultiTexCoord3fv as *const ())),
+    ("glMultiTexCoord3fvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3fvARB as *const ())),
+    ("glMultiTexCoord3i", super::ext_gen::Proc(es_guard_glMultiTexCoord3i as *const ())),
+    ("glMultiTexCoord3iARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3iARB as *const ())),
+    ("glMultiTexCoord3iv", super::ext_gen::Proc(es_guard_glMultiTexCoord3iv as *const ())),
+    ("glMultiTexCoord3ivARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3ivARB as *const ())),
+    ("glMultiTexCoord3s", super::ext_gen::Proc(es_guard_glMultiTexCoord3s as *const ())),
+    ("glMultiTexCoord3sARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3sARB as *const ())),
+    ("glMultiTexCoord3sv", super::ext_gen::Proc(es_guard_glMultiTexCoord3sv as *const ())),
+    ("glMultiTexCoord3svARB", super::ext_gen::Proc(es_guard_glMultiTexCoord3svARB as *const ())),
+    ("glMultiTexCoord4d", super::ext_gen::Proc(es_guard_glMultiTexCoord4d as *const ())),
+    ("glMultiTexCoord4dARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4dARB as *const ())),
+    ("glMultiTexCoord4dv", super::ext_gen::Proc(es_guard_glMultiTexCoord4dv as *const ())),
+    ("glMultiTexCoord4dvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4dvARB as *const ())),
+    ("glMultiTexCoord4fv", super::ext_gen::Proc(es_guard_glMultiTexCoord4fv as *const ())),
+    ("glMultiTexCoord4fvARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4fvARB as *const ())),
+    ("glMultiTexCoord4i", super::ext_gen::Proc(es_guard_glMultiTexCoord4i as *const ())),
+    ("glMultiTexCoord4iARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4iARB as *const ())),
+    ("glMultiTexCoord4iv", super::ext_gen::Proc(es_guard_glMultiTexCoord4iv as *const ())),
+    ("glMultiTexCoord4ivARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4ivARB as *const ())),
+    ("glMultiTexCoord4s", super::ext_gen::Proc(es_guard_glMultiTexCoord4s as *const ())),
+    ("glMultiTexCoord4sARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4sARB as *const ())),
+    ("glMultiTexCoord4sv", super::ext_gen::Proc(es_guard_glMultiTexCoord4sv as *const ())),
+    ("glMultiTexCoord4svARB", super::ext_gen::Proc(es_guard_glMultiTexCoord4svARB as *const ())),
+    ("glNewList", super::ext_gen::Proc(es_guard_glNewList as *const ())),
+    ("glNormal3b", super::ext_gen::Proc(es_guard_glNormal3b as *const ())),
+    ("glNormal3bv", super::ext_gen::Proc(es_guard_glNormal3bv as *const ())),
+    ("glNormal3d", super::ext_gen::Proc(es_guard_glNormal3d as *const ())),
+    ("glNormal3dv", super::ext_gen::Proc(es_guard_glNormal3dv as *const ())),
+    ("glNormal3fv", super::ext_gen::Proc(es_guard_glNormal3fv as *const ())),
+    ("glNormal3i", super::ext_gen::Proc(es_guard_glNormal3i as *const ())),
+    ("glNormal3iv", super::ext_gen::Proc(es_guard_glNormal3iv as *const ())),
+    ("glNormal3s", super::ext_gen::Proc(es_guard_glNormal3s as *const ())),
+    ("glNormal3sv", super::ext_gen::Proc(es_guard_glNormal3sv as *const ())),
+    ("glNormalPointerEXT", super::ext_gen::Proc(es_guard_glNormalPointerEXT as *const ())),
+    ("glOrtho", super::ext_gen::Proc(es_guard_glOrtho as *const ())),
+    ("glPassThrough", super::ext_gen::Proc(es_guard_glPassThrough as *const ())),
+    ("glPixelMapfv", super::ext_gen::Proc(es_guard_glPixelMapfv as *const ())),
+    ("glPixelMapuiv", super::ext_gen::Proc(es_guard_glPixelMapuiv as *const ())),
+    ("glPixelMapusv", super::ext_gen::Proc(es_guard_glPixelMapusv as *const ())),
+    ("glPixelStoref", super::ext_gen::Proc(es_guard_glPixelStoref as *const ())),
+    ("glPixelTransferf", super::ext_gen::Proc(es_guard_glPixelTransferf as *const ())),
+    ("glPixelTransferi", super::ext_gen::Proc(es_guard_glPixelTransferi as *const ())),
+    ("glPixelZoom", super::ext_gen::Proc(es_guard_glPixelZoom as *const ())),
+    ("glPointParameteri", super::ext_gen::Proc(es_guard_glPointParameteri as *const ())),
+    ("glPointParameteriNV", super::ext_gen::Proc(es_guard_glPointParameteriNV as *const ())),
+    ("glPointParameteriv", super::ext_gen::Proc(es_guard_glPointParameteriv as *const ())),
+    ("glPointParameterivNV", super::ext_gen::Proc(es_guard_glPointParameterivNV as *const ())),
+    ("glPolygonMode", super::ext_gen::Proc(es_guard_glPolygonMode as *const ())),
+    ("glPolygonOffsetEXT", super::ext_gen::Proc(es_guard_glPolygonOffsetEXT as *const ())),
+    ("glPolygonStipple", super::ext_gen::Proc(es_guard_glPolygonStipple as *const ())),
+    ("glPopAttrib", super::ext_gen::Proc(es_guard_glPopAttrib as *const ())),
+    ("glPopClientAttrib", super::ext_gen::Proc(es_guard_glPopClientAttrib as *const ())),
+    ("glPopName", super::ext_gen::Proc(es_guard_glPopName as *const ())),
+    ("glPrioritizeTextures", super::ext_gen::Proc(es_guard_glPrioritizeTextures as *const ())),
+    ("glPrioritizeTexturesEXT", super::ext_gen::Proc(es_guard_glPrioritizeTexturesEXT as *const ())),
+    ("glPushAttrib", super::ext_gen::Proc(es_guard_glPushAttrib as *const ())),
+    ("glPushClientAttrib", super::ext_gen::Proc(es_guard_glPushClientAttrib as *const ())),
+    ("glPushName", super::ext_gen::Proc(es_guard_glPushName as *const ())),
+    ("glRasterPos2d", super::ext_gen::Proc(es_guard_glRasterPos2d as *const ())),
+    ("glRasterPos2dv", super::ext_gen::Proc(es_guard_glRasterPos2dv as *const ())),
+    ("glRasterPos2f", super::ext_gen::Proc(es_guard_glRasterPos2f as *const ())),
+    ("glRasterPos2fv", super::ext_gen::Proc(es_guard_glRasterPos2fv as *const ())),
+    ("glRasterPos2i", super::ext_gen::Proc(es_guard_glRasterPos2i as *const ())),
+    ("glRasterPos2iv", super::ext_gen::Proc(es_guard_glRasterPos2iv as *const ())),
+    ("glRasterPos2s", super::ext_gen::Proc(es_guard_glRasterPos2s as *const ())),
+    ("glRasterPos2sv", super::ext_gen::Proc(es_guard_glRasterPos2sv as *const ())),
+    ("glRasterPos3d", super::ext_gen::Proc(es_guard_glRasterPos3d as *const ())),
+    ("glRasterPos3dv", super::ext_gen::Proc(es_guard_glRasterPos3dv as *const ())),
+    ("glRasterPos3f", super::ext_gen::Proc(es_guard_glRasterPos3f as *const ())),
+    ("glRasterPos3fv", super::ext_gen::Proc(es_guard_glRasterPos3fv as *const ())),
+    ("glRasterPos3i", super::ext_gen::Proc(es_guard_glRasterPos3i as *const ())),
+    ("glRasterPos3iv", super::ext_gen::Proc(es_guard_glRasterPos3iv as *const ())),
+    ("glRasterPos3s", super::ext_gen::Proc(es_guard_glRasterPos3s as *const ())),
+    ("glRasterPos3sv", super::ext_gen::Proc(es_guard_glRasterPos3sv as *const ())),
+    ("glRasterPos4d", super::ext_gen::Proc(es_guard_glRasterPos4d as *const ())),
+    ("glRasterPos4dv", super::ext_gen::Proc(es_guard_glRasterPos4dv as *const ())),
+    ("glRasterPos4f", super::ext_gen::Proc(es_guard_glRasterPos4f as *const ())),
+    ("glRasterPos4fv", super::ext_gen::Proc(es_guard_glRasterPos4fv as *const ())),
+    ("glRasterPos4i", super::ext_gen::Proc(es_guard_glRasterPos4i as *const ())),
+    ("glRasterPos4iv", super::ext_gen::Proc(es_guard_glRasterPos4iv as *const ())),
+    ("glRasterPos4s", super::ext_gen::Proc(es_guard_glRasterPos4s as *const ())),
+    ("glRasterPos4sv", super::ext_gen::Proc(es_guard_glRasterPos4sv as *const ())),
+    ("glReadBuffer", super::ext_gen::Proc(es_guard_glReadBuffer as *const ())),
+    ("glRectd", super::ext_gen::Proc(es_guard_glRectd as *const ())),
+    ("glRectdv", super::ext_gen::Proc(es_guard_glRectdv as *const ())),
+    ("glRectf", super::ext_gen::Proc(es_guard_glRectf as *const ())),
+    ("glRectfv", super::ext_gen::Proc(es_guard_glRectfv as *const ())),
+    ("glRecti", super::ext_gen::Proc(es_guard_glRecti as *const ())),
+    ("glRectiv", super::ext_gen::Proc(es_guard_glRectiv as *const ())),
+    ("glRects", super::ext_gen::Proc(es_guard_glRects as *const ())),
+    ("glRectsv", super::ext_gen::Proc(es_guard_glRectsv as *const ())),
+    ("glRenderMode", super::ext_gen::Proc(es_guard_glRenderMode as *const ())),
+    ("glRenderbufferStorage", super::ext_gen::Proc(es_guard_glRenderbufferStorage as *const ())),
+    ("glRenderbufferStorageEXT", super::ext_gen::Proc(es_guard_glRenderbufferStorageEXT as *const ())),
+    ("glRenderbufferStorageMultisample", super::ext_gen::Proc(es_guard_glRenderbufferStorageMultisample as *const ())),
+    ("glRenderbufferStorageMultisampleEXT", super::ext_gen::Proc(es_guard_glRenderbufferStorageMultisampleEXT as *const ())),
+    ("glResetHistogram", super::ext_gen::Proc(es_guard_glResetHistogram as *const ())),
+    ("glResetMinmax", super::ext_gen::Proc(es_guard_glResetMinmax as *const ())),
+    ("glRotated", super::ext_gen::Proc(es_guard_glRotated as *const ())),
+    ("glScaled", super::ext_gen::Proc(es_guard_glScaled as *const ())),
+    ("glSecondaryColor3b", super::ext_gen::Proc(es_guard_glSecondaryColor3b as *const ())),
+    ("glSecondaryColor3bEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3bEXT as *const ())),
+    ("glSecondaryColor3bv", super::ext_gen::Proc(es_guard_glSecondaryColor3bv as *const ())),
+    ("glSecondaryColor3bvEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3bvEXT as *const ())),
+    ("glSecondaryColor3d", super::ext_gen::Proc(es_guard_glSecondaryColor3d as *const ())),
+    ("glSecondaryColor3dEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3dEXT as *const ())),
+    ("glSecondaryColor3dv", super::ext_gen::Proc(es_guard_glSecondaryColor3dv as *const ())),
+    ("glSecondaryColor3dvEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3dvEXT as *const ())),
+    ("glSecondaryColor3f", super::ext_gen::Proc(es_guard_glSecondaryColor3f as *const ())),
+    ("glSecondaryColor3fEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3fEXT as *const ())),
+    ("glSecondaryColor3fv", super::ext_gen::Proc(es_guard_glSecondaryColor3fv as *const ())),
+    ("glSecondaryColor3fvEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3fvEXT as *const ())),
+    ("glSecondaryColor3i", super::ext_gen::Proc(es_guard_glSecondaryColor3i as *const ())),
+    ("glSecondaryColor3iEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3iEXT as *const ())),
+    ("glSecondaryColor3iv", super::ext_gen::Proc(es_guard_glSecondaryColor3iv as *const ())),
+    ("glSecondaryColor3ivEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3ivEXT as *const ())),
+    ("glSecondaryColor3s", super::ext_gen::Proc(es_guard_glSecondaryColor3s as *const ())),
+    ("glSecondaryColor3sEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3sEXT as *const ())),
+    ("glSecondaryColor3sv", super::ext_gen::Proc(es_guard_glSecondaryColor3sv as *const ())),
+    ("glSecondaryColor3svEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3svEXT as *const ())),
+    ("glSecondaryColor3ub", super::ext_gen::Proc(es_guard_glSecondaryColor3ub as *const ())),
+    ("glSecondaryColor3ubEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3ubEXT as *const ())),
+    ("glSecondaryColor3ubv", super::ext_gen::Proc(es_guard_glSecondaryColor3ubv as *const ())),
+    ("glSecondaryColor3ubvEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3ubvEXT as *const ())),
+    ("glSecondaryColor3ui", super::ext_gen::Proc(es_guard_glSecondaryColor3ui as *const ())),
+    ("glSecondaryColor3uiEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3uiEXT as *const ())),
+    ("glSecondaryColor3uiv", super::ext_gen::Proc(es_guard_glSecondaryColor3uiv as *const ())),
+    ("glSecondaryColor3uivEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3uivEXT as *const ())),
+    ("glSecondaryColor3us", super::ext_gen::Proc(es_guard_glSecondaryColor3us as *const ())),
+    ("glSecondaryColor3usEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3usEXT as *const ())),
+    ("glSecondaryColor3usv", super::ext_gen::Proc(es_guard_glSecondaryColor3usv as *const ())),
+    ("glSecondaryColor3usvEXT", super::ext_gen::Proc(es_guard_glSecondaryColor3usvEXT as *const ())),
+    ("glSecondaryColorPointer", super::ext_gen::Proc(es_guard_glSecondaryColorPointer as *const ())),
+    ("glSecondaryColorPointerEXT", super::ext_gen::Proc(es_guard_glSecondaryColorPointerEXT as *const ())),
+    ("glSelectBuffer", super::ext_gen::Proc(es_guard_glSelectBuffer as *const ())),
+    ("glSeparableFilter2D", super::ext_gen::Proc(es_guard_glSeparableFilter2D as *const ())),
+    ("glStencilFuncSeparateATI", super::ext_gen::Proc(es_guard_glStencilFuncSeparateATI as *const ())),
+    ("glStencilOpSeparateATI", super::ext_gen::Proc(es_guard_glStencilOpSeparateATI as *const ())),
+    ("glTexCoord1d", super::ext_gen::Proc(es_guard_glTexCoord1d as *const ())),
+    ("glTexCoord1dv", super::ext_gen::Proc(es_guard_glTexCoord1dv as *const ())),
+    ("glTexCoord1f", super::ext_gen::Proc(es_guard_glTexCoord1f as *const ())),
+    ("glTexCoord1fv", super::ext_gen::Proc(es_guard_glTexCoord1fv as *const ())),
+    ("glTexCoord1i", super::ext_gen::Proc(es_guard_glTexCoord1i as *const ())),
+    ("glTexCoord1iv", super::ext_gen::Proc(es_guard_glTexCoord1iv as *const ())),
+    ("glTexCoord1s", super::ext_gen::Proc(es_guard_glTexCoord1s as *const ())),
+    ("glTexCoord1sv", super::ext_gen::Proc(es_guard_glTexCoord1sv as *const ())),
+    ("glTexCoord2d", super::ext_gen::Proc(es_guard_glTexCoord2d as *const ())),
+    ("glTexCoord2dv", super::ext_gen::Proc(es_guard_glTexCoord2dv as *const ())),
+    ("glTexCoord2f", super::ext_gen::Proc(es_guard_glTexCoord2f as *const ())),
+    ("glTexCoord2fv", super::ext_gen::Proc(es_guard_glTexCoord2fv as *const ())),
+    ("glTexCoord2i", super::ext_gen::Proc(es_guard_glTexCoord2i as *const ())),
+    ("glTexCoord2iv", super::ext_gen::Proc(es_guard_glTexCoord2iv as *const ())),
+    ("glTexCoord2s", super::ext_gen::Proc(es_guard_glTexCoord2s as *const ())),
+    ("glTexCoord2sv", super::ext_gen::Proc(es_guard_glTexCoord2sv as *const ())),
+    ("glTexCoord3d", super::ext_gen::Proc(es_guard_glTexCoord3d as *const ())),
+    ("glTexCoord3dv", super::ext_gen::Proc(es_guard_glTexCoord3dv as *const ())),
+    ("glTexCoord3f", super::ext_gen::Proc(es_guard_glTexCoord3f as *const ())),
+    ("glTexCoord3fv", super::ext_gen::Proc(es_guard_glTexCoord3fv as *const ())),
+    ("glTexCoord3i", super::ext_gen::Proc(es_guard_glTexCoord3i as *const ())),
+    ("glTexCoord3iv", super::ext_gen::Proc(es_guard_glTexCoord3iv as *const ())),
+    ("glTexCoord3s", super::ext_gen::Proc(es_guard_glTexCoord3s as *const ())),
+    ("glTexCoord3sv", super::ext_gen::Proc(es_guard_glTexCoord3sv as *const ())),
+    ("glTexCoord4d", super::ext_gen::Proc(es_guard_glTexCoord4d as *const ())),
+    ("glTexCoord4dv", super::ext_gen::Proc(es_guard_glTexCoord4dv as *const ())),
+    ("glTexCoord4f", super::ext_gen::Proc(es_guard_glTexCoord4f as *const ())),
+    ("glTexCoord4fv", super::ext_gen::Proc(es_guard_glTexCoord4fv as *const ())),
+    ("glTexCoord4i", super::ext_gen::Proc(es_guard_glTexCoord4i as *const ())),
+    ("glTexCoord4iv", super::ext_gen::Proc(es_guard_glTexCoord4iv as *const ())),
+    ("glTexCoord4s", super::ext_gen::Proc(es_guard_glTexCoord4s as *const ())),
+    ("glTexCoord4sv", super::ext_gen::Proc(es_guard_glTexCoord4sv as *const ())),
+    ("glTexCoordPointerEXT", super::ext_gen::Proc(es_guard_glTexCoordPointerEXT as *const ())),
+    ("glTexGend", super::ext_gen::Proc(es_guard_glTexGend as *const ())),
+    ("glTexGendv", super::ext_gen::Proc(es_guard_glTexGendv as *const ())),
+    ("glTexGenf", super::ext_gen::Proc(es_guard_glTexGenf as *const ())),
+    ("glTexGenfv", super::ext_gen::Proc(es_guard_glTexGenfv as *const ())),
+    ("glTexGeni", super::ext_gen::Proc(es_guard_glTexGeni as *const ())),
+    ("glTexGeniv", super::ext_gen::Proc(es_guard_glTexGeniv as *const ())),
+    ("glTexImage1D", super::ext_gen::Proc(es_guard_glTexImage1D as *const ())),
+    ("glTexImage3D", super::ext_gen::Proc(es_guard_glTexImage3D as *const ())),
+    ("glTexImage3DEXT", super::ext_gen::Proc(es_guard_glTexImage3DEXT as *const ())),
+    ("glTexSubImage1D", super::ext_gen::Proc(es_guard_glTexSubImage1D as *const ())),
+    ("glTexSubImage1DEXT", super::ext_gen::Proc(es_guard_glTexSubImage1DEXT as *const ())),
+    ("glTexSubImage3D", super::ext_gen::Proc(es_guard_glTexSubImage3D as *const ())),
+    ("glTexSubImage3DEXT", super::ext_gen::Proc(es_guard_glTexSubImage3DEXT as *const ())),
+    ("glTranslated", super::ext_gen::Proc(es_guard_glTranslated as *const ())),
+    ("glUnlockArraysEXT", super::ext_gen::Proc(es_guard_glUnlockArraysEXT as *const ())),
+    ("glUnmapBuffer", super::ext_gen::Proc(es_guard_glUnmapBuffer as *const ())),
+    ("glUnmapBufferARB", super::ext_gen::Proc(es_guard_glUnmapBufferARB as *const ())),
+    ("glVertex2d", super::ext_gen::Proc(es_guard_glVertex2d as *const ())),
+    ("glVertex2dv", super::ext_gen::Proc(es_guard_glVertex2dv as *const ())),
+    ("glVertex2f", super::ext_gen::Proc(es_guard_glVertex2f as *const ())),
+    ("glVertex2fv", super::ext_gen::Proc(es_guard_glVertex2fv as *const ())),
+    ("glVertex2i", super::ext_gen::Proc(es_guard_glVertex2i as *const ())),
+    ("glVertex2iv", super::ext_gen::Proc(es_guard_glVertex2iv as *const ())),
+    ("glVertex2s", super::ext_gen::Proc(es_guard_glVertex2s as *const ())),
+    ("glVertex2sv", super::ext_gen::Proc(es_guard_glVertex2sv as *const ())),
+    ("glVertex3d", super::ext_gen::Proc(es_guard_glVertex3d as *const ())),
+    ("glVertex3dv", super::ext_gen::Proc(es_guard_glVertex3dv as *const ())),
+    ("glVertex3f", super::ext_gen::Proc(es_guard_glVertex3f as *const ())),
+    ("glVertex3fv", super::ext_gen::Proc(es_guard_glVertex3fv as *const ())),
+    ("glVertex3i", super::ext_gen::Proc(es_guard_glVertex3i as *const ())),
+    ("glVertex3iv", super::ext_gen::Proc(es_guard_glVertex3iv as *const ())),
+    ("glVertex3s", super::ext_gen::Proc(es_guard_glVertex3s as *const ())),
+    ("glVertex3sv", super::ext_gen::Proc(es_guard_glVertex3sv as *const ())),
+    ("glVertex4d", super::ext_gen::Proc(es_guard_glVertex4d as *const ())),
+    ("glVertex4dv", super::ext_gen::Proc(es_guard_glVertex4dv as *const ())),
+    ("glVertex4f", super::ext_gen::Proc(es_guard_glVertex4f as *const ())),
+    ("glVertex4fv", super::ext_gen::Proc(es_guard_glVertex4fv as *const ())),
+    ("glVertex4i", super::ext_gen::Proc(es_guard_glVertex4i as *const ())),
+    ("glVertex4iv", super::ext_gen::Proc(es_guard_glVertex4iv as *const ())),
+    ("glVertex4s", super::ext_gen::Proc(es_guard_glVertex4s as *const ())),
+    ("glVertex4sv", super::ext_gen::Proc(es_guard_glVertex4sv as *const ())),
+    ("glVertexPointerEXT", super::ext_gen::Proc(es_guard_glVertexPointerEXT as *const ())),
+    ("glWindowPos2d", super::ext_gen::Proc(es_guard_glWindowPos2d as *const ())),
+    ("glWindowPos2dARB", super::ext_gen::Proc(es_guard_glWindowPos2dARB as *const ())),
+    ("glWindowPos2dv", super::ext_gen::Proc(es_guard_glWindowPos2dv as *const ())),
+    ("glWindowPos2dvARB", super::ext_gen::Proc(es_guard_glWindowPos2dvARB as *const ())),
+    ("glWindowPos2f", super::ext_gen::Proc(es_guard_glWindowPos2f as *const ())),
+    ("glWindowPos2fARB", super::ext_gen::Proc(es_guard_glWindowPos2fARB as *const ())),
+    ("glWindowPos2fv", super::ext_gen::Proc(es_guard_glWindowPos2fv as *const ())),
+    ("glWindowPos2fvARB", super::ext_gen::Proc(es_guard_glWindowPos2fvARB as *const ())),
+    ("glWindowPos2i", super::ext_gen::Proc(es_guard_glWindowPos2i as *const ())),
+    ("glWindowPos2iARB", super::ext_gen::Proc(es_guard_glWindowPos2iARB as *const ())),
+    ("glWindowPos2iv", super::ext_gen::Proc(es_guard_glWindowPos2iv as *const ())),
+    ("glWindowPos2ivARB", super::ext_gen::Proc(es_guard_glWindowPos2ivARB as *const ())),
+    ("glWindowPos2s", super::ext_gen::Proc(es_guard_glWindowPos2s as *const ())),
+    ("glWindowPos2sARB", super::ext_gen::Proc(es_guard_glWindowPos2sARB as *const ())),
+    ("glWindowPos2sv", super::ext_gen::Proc(es_guard_glWindowPos2sv as *const ())),
+    ("glWindowPos2svARB", super::ext_gen::Proc(es_guard_glWindowPos2svARB as *const ())),
+    ("glWindowPos3d", super::ext_gen::Proc(es_guard_glWindowPos3d as *const ())),
+    ("glWindowPos3dARB", super::ext_gen::Proc(es_guard_glWindowPos3dARB as *const ())),
+    ("glWindowPos3dv", super::ext_gen::Proc(es_guard_glWindowPos3dv as *const ())),
+    ("glWindowPos3dvARB", super::ext_gen::Proc(es_guard_glWindowPos3dvARB as *const ())),
+    ("glWindowPos3f", super::ext_gen::Proc(es_guard_glWindowPos3f as *const ())),
+    ("glWindowPos3fARB", super::ext_gen::Proc(es_guard_glWindowPos3fARB as *const ())),
+    ("glWindowPos3fv", super::ext_gen::Proc(es_guard_glWindowPos3fv as *const ())),
+    ("glWindowPos3fvARB", super::ext_gen::Proc(es_guard_glWindowPos3fvARB as *const ())),
+    ("glWindowPos3i", super::ext_gen::Proc(es_guard_glWindowPos3i as *const ())),
+    ("glWindowPos3iARB", super::ext_gen::Proc(es_guard_glWindowPos3iARB as *const ())),
+    ("glWindowPos3iv", super::ext_gen::Proc(es_guard_glWindowPos3iv as *const ())),
+    ("glWindowPos3ivARB", super::ext_gen::Proc(es_guard_glWindowPos3ivARB as *const ())),
+    ("glWindowPos3s", super::ext_gen::Proc(es_guard_glWindowPos3s as *const ())),
+    ("glWindowPos3sARB", super::ext_gen::Proc(es_guard_glWindowPos3sARB as *const ())),
+    ("glWindowPos3sv", super::ext_gen::Proc(es_guard_glWindowPos3sv as *const ())),
+    ("glWindowPos3svARB", super::ext_gen::Proc(es_guard_glWindowPos3svARB as *const ())),
+];

@@ -1687,7 +1687,7 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
     image_size: GLsizei,
     data: *const c_void,
 ) {
-    if crate::texture::paletted::info(internal).is_some() && with_ctx_outside(|c| c.api == crate::context::Api::Es1) {
+    if crate::texture::paletted::info(internal).is_some() && with_ctx(|c| c.api == crate::context::Api::Es1) {
         // SAFETY: forwarded caller contract.
         return unsafe {
             super::gles::paletted_tex_image(target, level, internal, width, height, border, image_size, data)
@@ -1873,7 +1873,7 @@ pub unsafe extern "C" fn glCompressedTexSubImage2D(
 ) {
     // OES_compressed_paletted_texture: no sub-image updates of a paletted image.
     if crate::texture::paletted::info(format).is_some()
-        && with_ctx_outside(|c| {
+        && with_ctx(|c| {
             let es = c.api == crate::context::Api::Es1;
             if es {
                 c.set_error(GL_INVALID_OPERATION);

@@ -243,6 +243,21 @@ int main(int argc, char **argv) {
     CHECK("GL_NUM_COMPRESSED_TEXTURE_FORMATS >= 10", nf >= 10);
     CHECK("GL_OES_compressed_paletted_texture listed", strstr(ext, "GL_OES_compressed_paletted_texture") != NULL);
 
+    /* A desktop-only command reached through eglGetProcAddress: Mesa's ES dispatch makes
+     * it a no-op with GL_INVALID_OPERATION. */
+    void (*begin)(GLenum) = (void (*)(GLenum))eglGetProcAddress("glBegin");
+    GLboolean (*is_list)(GLuint) = (GLboolean (*)(GLuint))eglGetProcAddress("glIsList");
+    glGetError();
+    if (begin) begin(GL_POINTS);
+    CHECK("glBegin (desktop-only) INVALID_OPERATION", begin && glGetError() == GL_INVALID_OPERATION);
+    CHECK("glIsList (desktop-only) INVALID_OPERATION", is_list && !is_list(1) && glGetError() == GL_INVALID_OPERATION);
+    /* An OpenGL alias of an ES command shares its dispatch slot in Mesa: it works. */
+    void (*active_arb)(GLenum) = (void (*)(GLenum))eglGetProcAddress("glActiveTextureARB");
+    if (active_arb) active_arb(GL_TEXTURE0);
+    CHECK("glActiveTextureARB (alias of an ES command) works", active_arb && glGetError() == GL_NO_ERROR);
+    glClear(GL_COLOR_BUFFER_BIT);
+    CHECK("glClear still works after them", glGetError() == GL_NO_ERROR);
+
     if (argc > 1) {
         FILE *f = fopen(argv[1], "wb");
         uint32_t wh[2] = {W, H};

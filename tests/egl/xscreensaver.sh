@@ -2,12 +2,12 @@
 # Debian's xscreensaver GL hacks (xscreensaver-gl, xscreensaver-gl-extra: EGL programs) on
 # softgl and on Mesa, each drawing on the root window of a private Xvfb for a few seconds:
 #   softgl        LD_LIBRARY_PATH = target/release/dropin (libEGL.so.1 and libGL.so.1 are softgl's)
-#   softgl+glbit  the same, with tests/egl/hack_shim.c turning the hacks' eglChooseConfig
-#                 request for EGL_OPENGL_ES_BIT into EGL_OPENGL_BIT (softgl has no OpenGL ES,
-#                 so its configs do not carry that bit; measurement only)
-#   glvnd+glbit   the system libglvnd libEGL.so.1 / libGL.so.1 with softgl as the EGL vendor
-#                 (__EGL_VENDOR_LIBRARY_FILENAMES, no LD_LIBRARY_PATH), with the shim's rewrite
+#   glvnd         the system libglvnd libEGL.so.1 / libGL.so.1 with softgl as the EGL vendor
+#                 (__EGL_VENDOR_LIBRARY_FILENAMES, no LD_LIBRARY_PATH)
 #   mesa          the system libEGL (Mesa, llvmpipe)
+# and with MODES="softgl+glbit glvnd+glbit ..." also the runs with tests/egl/hack_shim.c
+# turning the hacks' eglChooseConfig request for EGL_OPENGL_ES_BIT into EGL_OPENGL_BIT
+# (needed before softgl's configs carried the ES bit; measurement only).
 # A run "draws" when the root window has non-black pixels after the time; "crash" when the
 # hack died of a signal, "exit N" when it exited by itself. Frames are eglSwapBuffers calls
 # (counted by the shim in every mode). Writes target/xscreensaver/results.tsv and prints a
@@ -54,6 +54,7 @@ run_one() { # mode hack -> "status<TAB>frames<TAB>lit"
     case $mode in
         softgl) env=(LD_LIBRARY_PATH="$dropin") ;;
         softgl+glbit) env=(LD_LIBRARY_PATH="$dropin" HACK_GL_BIT=1) ;;
+        glvnd) env=(__EGL_VENDOR_LIBRARY_FILENAMES="$dropin/glvnd/egl_vendor.d/50_softgl.json") ;;
         glvnd+glbit) env=(__EGL_VENDOR_LIBRARY_FILENAMES="$dropin/glvnd/egl_vendor.d/50_softgl.json" HACK_GL_BIT=1) ;;
         mesa) env=(LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe) ;;
     esac
@@ -74,18 +75,19 @@ run_one() { # mode hack -> "status<TAB>frames<TAB>lit"
     printf '%s\t%s\t%s' "$status" "$(cat "$frames" 2>/dev/null || echo 0)" "${lit:-0}"
 }
 
+modes=(${MODES:-softgl glvnd mesa})
 printf 'hack\tmode\tstatus\tframes\tlit_pixels\n' >"$out/results.tsv"
 for h in "${hacks[@]}"; do
-    for mode in softgl softgl+glbit glvnd+glbit mesa; do
+    for mode in "${modes[@]}"; do
         r=$(run_one "$mode" "$h")
         printf '%s\t%s\t%s\n' "$h" "$mode" "$r" | tee -a "$out/results.tsv"
     done
 done
 echo "== summary (of ${#hacks[@]}; frames in ${secs}s)"
-for mode in softgl softgl+glbit glvnd+glbit mesa; do
+for mode in "${modes[@]}"; do
     awk -F'\t' -v m="$mode" '$2 == m { n++; if ($3 ~ /^draws/) d++; if ($3 ~ /crash/) c++; f += $4 }
         END { printf "%-13s draws %d of %d, crashes %d, frames %d\n", m, d, n, c, f }' "$out/results.tsv"
 done
-# Frame-rate ratio per hack where both draw (softgl+glbit frames / Mesa frames).
-awk -F'\t' '$2 == "softgl+glbit" && $3 ~ /^draws/ { s[$1] = $4 } $2 == "mesa" && $3 ~ /^draws/ { m[$1] = $4 }
+# Frame-rate ratio per hack where both draw (softgl frames / Mesa frames).
+awk -F'\t' '$2 == "softgl" && $3 ~ /^draws/ { s[$1] = $4 } $2 == "mesa" && $3 ~ /^draws/ { m[$1] = $4 }
     END { for (h in s) if (h in m && m[h] > 0) printf "ratio %s %.2f (%d / %d frames)\n", h, s[h] / m[h], s[h], m[h] }' "$out/results.tsv" | sort
