@@ -26,7 +26,3 @@ pub mod paletted;
 pub mod s3tc;
 pub mod sample;
 pub mod upload;
-
-pub use env::TexEnv;
-pub use format::Base;
-pub use object::{TexImage, TextureObject};
