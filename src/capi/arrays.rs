@@ -452,8 +452,17 @@ impl Current {
     }
 }
 
-fn valid_mode(mode: GLenum) -> bool {
-    mode <= GL_POLYGON
+/// A primitive of the context's API (ES 1.1 has no quads or polygons).
+fn valid_mode(c: &Context, mode: GLenum) -> bool {
+    mode <= if c.api == crate::context::Api::Es1 { crate::context::es1::MAX_PRIMITIVE } else { GL_POLYGON }
+}
+
+/// glDrawElements' index types (ES 1.1: no GL_UNSIGNED_INT).
+fn valid_index_type(c: &Context, ty: GLenum) -> bool {
+    match c.api {
+        crate::context::Api::Es1 => crate::context::es1::INDEX_TYPES.contains(&ty),
+        crate::context::Api::Gl => matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT),
+    }
 }
 
 /// The array draws (glDrawArrays, glDrawElements, glDrawRangeElements, glMultiDraw*): not
@@ -542,7 +551,7 @@ fn draw_sized_points(c: &mut Context, indices: impl Iterator<Item = usize>) {
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     with_ctx_draw(|c| {
-        if !valid_mode(mode) {
+        if !valid_mode(c, mode) {
             return c.compiled_error(GL_INVALID_ENUM);
         }
         if count < 0 || first < 0 {
@@ -602,7 +611,7 @@ fn draw_elements_as_indexed(
     indices: *const c_void,
     range: Option<(u32, u32)>,
 ) {
-    if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+    if !valid_mode(c, mode) || !valid_index_type(c, ty) {
         return c.compiled_error(GL_INVALID_ENUM);
     }
     if count < 0 || range.is_some_and(|(s, e)| e < s) {
@@ -840,7 +849,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
         if n < 0 {
             return c.compiled_error(GL_INVALID_VALUE);
         }
-        if !valid_mode(mode) {
+        if !valid_mode(c, mode) {
             return c.compiled_error(GL_INVALID_ENUM);
         }
         if first.is_null() || count.is_null() {
@@ -881,7 +890,7 @@ pub unsafe extern "C" fn glMultiDrawElements(
         if n < 0 {
             return c.compiled_error(GL_INVALID_VALUE);
         }
-        if !valid_mode(mode) || !matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT) {
+        if !valid_mode(c, mode) || !valid_index_type(c, ty) {
             return c.compiled_error(GL_INVALID_ENUM);
         }
         if count.is_null() || indices.is_null() {

@@ -265,6 +265,9 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 && !crate::context::es1::HINTS.contains(&target) {
+            return c.set_error(GL_INVALID_ENUM);
+        }
         let Some(i) = hint_index(target) else { return c.set_error(GL_INVALID_ENUM) };
         if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
             return c.set_error(GL_INVALID_ENUM);

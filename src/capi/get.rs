@@ -19,7 +19,8 @@ pub(super) fn query(pname: GLenum) -> Option<Value> {
             // Queries of current values synchronize glMaterial as in Mesa.
             c.sync_material();
         }
-        let v = c.get(pname);
+        let es_rejects = c.api == crate::context::Api::Es1 && !crate::context::es1::get(pname);
+        let v = if es_rejects { None } else { c.get(pname) };
         if v.is_none() {
             c.set_error(GL_INVALID_ENUM);
         }

@@ -70,6 +70,23 @@ pub(crate) fn es_current() -> bool {
     with_ctx(|c| c.api == crate::context::Api::Es1)
 }
 
+/// In an OpenGL ES context, `check`'s error if it has one (set; true: the command is
+/// rejected); false in an OpenGL context, where `check` is not called (src/context/es1.rs).
+pub(crate) fn es_rejects(check: impl FnOnce() -> Result<(), GLenum>) -> bool {
+    with_ctx(|c| {
+        if c.api != crate::context::Api::Es1 {
+            return false;
+        }
+        match check() {
+            Ok(()) => false,
+            Err(e) => {
+                c.set_error(e);
+                true
+            }
+        }
+    })
+}
+
 /// A desktop-only command called in an OpenGL ES context: GL_INVALID_OPERATION and nothing
 /// else, as Mesa's ES dispatch (`_mesa_generic_nop`).
 pub(crate) fn es_desktop_only() {
@@ -501,8 +518,9 @@ pub(super) unsafe fn paletted_tex_image(
         let (lw, lh) = ((w >> l).max(1), (h >> l).max(1));
         let p = images.as_ref().map_or(std::ptr::null(), |i| i[l].as_ptr() as *const c_void);
         // SAFETY: a decoded lw x lh RGBA8 image (or null: no contents), tightly packed as the
-        // default unpack state (alignment 4 divides its 4-byte pixels) reads it.
-        unsafe { super::glTexImage2D(target, l as GLint, base, lw, lh, 0, GL_RGBA, GL_UNSIGNED_BYTE, p) };
+        // default unpack state (alignment 4 divides its 4-byte pixels) reads it. Not through
+        // glTexImage2D, whose ES checks reject this internal format / format pair.
+        unsafe { super::texture::tex_image(2, target, l as GLint, base, lw, lh, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, p) };
     }
     if let Some(s) = saved {
         with_ctx_outside(|c| *c.unpack_mut() = s);

@@ -29,6 +29,9 @@ unsafe fn read16<T: Copy + Into<f64>>(p: *const T) -> Option<[f32; 16]> {
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
     with_ctx_list_outside(move |c| match mode {
+        _ if c.api == crate::context::Api::Es1 && !crate::context::es1::MATRIX_MODES.contains(&mode) => {
+            c.set_error(GL_INVALID_ENUM)
+        }
         // GL_COLOR: the color matrix of ARB_imaging (3.6.3).
         GL_MODELVIEW | GL_PROJECTION | GL_TEXTURE | GL_COLOR => c.transform_mut().matrix_mode = mode,
         _ => c.set_error(GL_INVALID_ENUM),

@@ -17,6 +17,9 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
         a.enabled = on;
         return;
     }
+    if es && !crate::context::es1::CAPS.contains(&cap) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
     // Texture enables belong to the active texture unit.
     if let Some(b) = crate::context::texture::UNIT_CAPS.iter().position(|&x| x == cap) {
         if (c.texture_mut().unit_mut().enables & (1 << b) != 0) != on {
@@ -69,6 +72,10 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
         let es = c.api == crate::context::Api::Es1;
         if let Some(a) = c.arrays_mut().by_cap_api(cap, es) {
             return a.enabled as GLboolean;
+        }
+        if es && !crate::context::es1::CAPS.contains(&cap) {
+            c.set_error(GL_INVALID_ENUM);
+            return GL_FALSE as GLboolean;
         }
         if crate::context::texture::UNIT_CAPS.contains(&cap) {
             return c.state().texture.unit().enabled(cap) as GLboolean;
@@ -298,6 +305,11 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut c_void,
 ) {
     with_ctx_outside(|c| {
+        if c.api == crate::context::Api::Es1 {
+            if let Err(e) = crate::context::es1::read_pixels(format, ty) {
+                return c.set_error(e);
+            }
+        }
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }

@@ -2,6 +2,7 @@
 //! One texture unit is wired so far (multitexture comes later).
 
 use super::{read_params_f, read_params_i, with_ctx, with_ctx_list_outside, with_ctx_outside};
+use crate::context::es1;
 use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
@@ -45,6 +46,9 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
     with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 && target != es1::TEXTURE_TARGET {
+            return c.set_error(GL_INVALID_ENUM);
+        }
         let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
         if let Err(e) = c.texture_mut().bind(ti, texture) {
             c.set_error(e)
@@ -239,7 +243,7 @@ fn tex_image_exec(
 }
 
 #[allow(clippy::too_many_arguments)]
-unsafe fn tex_image(
+pub(super) unsafe fn tex_image(
     dims: u32,
     target: GLenum,
     level: GLint,
@@ -313,6 +317,9 @@ pub unsafe extern "C" fn glTexImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
+    if super::gles::es_rejects(|| es1::tex_image(target, internal, format, ty)) {
+        return;
+    }
     // SAFETY: forwarded caller contract.
     unsafe { tex_image(2, target, level, internal, width, height, 1, border, format, ty, pixels) }
 }
@@ -522,6 +529,10 @@ pub unsafe extern "C" fn glTexSubImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
+    let es = || if target != es1::TEXTURE_TARGET { Err(GL_INVALID_ENUM) } else { es1::format_type(format, ty) };
+    if super::gles::es_rejects(es) {
+        return;
+    }
     // SAFETY: forwarded caller contract.
     unsafe { tex_sub_image(2, target, level, [xoffset, yoffset, 0], [width, height, 1], format, ty, pixels) }
 }
@@ -546,6 +557,11 @@ pub unsafe extern "C" fn glTexSubImage3D(
 
 /// glTexParameter with the value(s) as floats (`v[0]`, or 4 for the border color).
 fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    if c.api == crate::context::Api::Es1 {
+        if let Err(e) = es1::tex_param(target, pname, Some(v[0])) {
+            return c.set_error(e);
+        }
+    }
     let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
     let e = v[0] as GLenum;
     let valid_swizzle = |s: GLenum| matches!(s, GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_ZERO | GL_ONE);
@@ -682,6 +698,12 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
 }
 
 fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(Vec<f32>, bool)> {
+    if c.api == crate::context::Api::Es1 {
+        if let Err(e) = es1::tex_param(target, pname, None) {
+            c.set_error(e);
+            return None;
+        }
+    }
     let Some(ti) = target_index(target) else {
         c.set_error(GL_INVALID_ENUM);
         return None;
@@ -834,6 +856,9 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, 
 
 /// glTexEnv for GL_TEXTURE_ENV (and GL_TEXTURE_FILTER_CONTROL's LOD bias).
 fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    if c.api == crate::context::Api::Es1 && !es1::TEX_ENV_TARGETS.contains(&target) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
     if target == GL_POINT_SPRITE_ARB {
         // ARB_point_sprite: COORD_REPLACE of the active unit, TRUE or FALSE (anything else
         // GL_INVALID_VALUE, as Mesa), the only pname of this target.
@@ -946,6 +971,10 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
+    if c.api == crate::context::Api::Es1 && !es1::TEX_ENV_TARGETS.contains(&target) {
+        c.set_error(GL_INVALID_ENUM);
+        return None;
+    }
     let env = &c.state().texture.unit().env;
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
@@ -1206,7 +1235,17 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    with_ctx_list_outside(move |c| copy_tex_image(c, 2, target, level, internal, x, y, width, height, border))
+    with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 {
+            if target != es1::TEXTURE_TARGET {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            if !es1::copy_internal(internal) {
+                return c.set_error(GL_INVALID_VALUE);
+            }
+        }
+        copy_tex_image(c, 2, target, level, internal, x, y, width, height, border)
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -1312,7 +1351,12 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    with_ctx_list_outside(move |c| copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height))
+    with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 && target != es1::TEXTURE_TARGET {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height)
+    })
 }
 
 #[no_mangle]

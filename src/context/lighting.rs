@@ -33,6 +33,9 @@ pub struct MaterialTrack {
 impl super::Context {
     /// glLightModel with its values converted to floats.
     pub fn light_model(&mut self, pname: GLenum, v: [f32; 4]) {
+        if self.api == super::Api::Es1 && !super::es1::LIGHT_MODEL.contains(&pname) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
         let lm = &mut self.lighting_mut();
         match pname {
             GL_LIGHT_MODEL_AMBIENT => lm.model_ambient = v,

@@ -9,6 +9,7 @@ pub mod attrib;
 pub mod blit;
 pub mod buffer;
 pub mod caps;
+pub mod es1;
 pub mod eval;
 pub mod fbo;
 pub mod fbo_cmd;

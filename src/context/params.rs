@@ -7,6 +7,9 @@ use crate::gl::*;
 impl Context {
     /// glFog for one parameter given as floats (`v` holds 4 values for GL_FOG_COLOR).
     pub fn fog(&mut self, pname: GLenum, v: &[f32]) {
+        if self.api == super::Api::Es1 && !super::es1::FOG.contains(&pname) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
         match pname {
             GL_FOG_MODE => {
                 let m = v[0] as GLenum;
@@ -61,6 +64,9 @@ impl Context {
     }
 
     pub fn pixel_store(&mut self, pname: GLenum, v: i32) {
+        if self.api == super::Api::Es1 && !super::es1::PIXEL_STORE.contains(&pname) {
+            return self.set_error(GL_INVALID_ENUM);
+        }
         let neg = v < 0;
         let (store, field) = match pname {
             GL_PACK_SWAP_BYTES..=GL_PACK_ALIGNMENT | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_IMAGES => {

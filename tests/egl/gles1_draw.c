@@ -243,6 +243,111 @@ int main(int argc, char **argv) {
     CHECK("GL_NUM_COMPRESSED_TEXTURE_FORMATS >= 10", nf >= 10);
     CHECK("GL_OES_compressed_paletted_texture listed", strstr(ext, "GL_OES_compressed_paletted_texture") != NULL);
 
+    /* ES 1.1's enum tables (src/context/es1.rs): desktop-only values INVALID_ENUM (or the
+     * spec's INVALID_VALUE / INVALID_OPERATION), the ES forms accepted. */
+    glGetError();
+#define ERR(name, call, want)                                                   \
+    do {                                                                        \
+        call;                                                                   \
+        GLenum e_ = glGetError();                                               \
+        if (e_ != (want)) printf("  (%s: got 0x%x)\n", name, e_);               \
+        CHECK(name, e_ == (want));                                              \
+    } while (0)
+    /* glEnable / glIsEnabled capabilities. */
+    ERR("glEnable(GL_TEXTURE_1D) INVALID_ENUM", glEnable(0x0DE0), GL_INVALID_ENUM);
+    ERR("glEnable(GL_TEXTURE_3D) INVALID_ENUM", glEnable(0x806F), GL_INVALID_ENUM);
+    ERR("glEnable(GL_TEXTURE_GEN_S) INVALID_ENUM", glEnable(0x0C60), GL_INVALID_ENUM);
+    ERR("glEnable(GL_LINE_STIPPLE) INVALID_ENUM", glEnable(0x0B24), GL_INVALID_ENUM);
+    ERR("glEnable(GL_POLYGON_OFFSET_LINE) INVALID_ENUM", glEnable(0x2A02), GL_INVALID_ENUM);
+    ERR("glDisable(GL_AUTO_NORMAL) INVALID_ENUM", glDisable(0x0D80), GL_INVALID_ENUM);
+    ERR("glIsEnabled(GL_POLYGON_STIPPLE) INVALID_ENUM", glIsEnabled(0x0B42), GL_INVALID_ENUM);
+    ERR("glEnable(GL_RESCALE_NORMAL) accepted", glEnable(GL_RESCALE_NORMAL), GL_NO_ERROR);
+    ERR("glEnable(GL_POINT_SPRITE_OES) accepted", glEnable(GL_POINT_SPRITE_OES), GL_NO_ERROR);
+    ERR("glEnable(GL_COLOR_LOGIC_OP) accepted", glEnable(GL_COLOR_LOGIC_OP), GL_NO_ERROR);
+    CHECK("glIsEnabled(GL_RESCALE_NORMAL) true", glIsEnabled(GL_RESCALE_NORMAL) == GL_TRUE);
+    glDisable(GL_RESCALE_NORMAL);
+    glDisable(GL_POINT_SPRITE_OES);
+    glDisable(GL_COLOR_LOGIC_OP);
+    /* glGet of desktop-only names. */
+    GLint gv[16];
+    ERR("glGetIntegerv(GL_LIST_BASE) INVALID_ENUM", glGetIntegerv(0x0B32, gv), GL_INVALID_ENUM);
+    ERR("glGetIntegerv(GL_POLYGON_MODE) INVALID_ENUM", glGetIntegerv(0x0B40, gv), GL_INVALID_ENUM);
+    ERR("glGetIntegerv(GL_TEXTURE_BINDING_1D) INVALID_ENUM", glGetIntegerv(0x8068, gv), GL_INVALID_ENUM);
+    ERR("glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE) INVALID_ENUM", glGetIntegerv(0x8073, gv), GL_INVALID_ENUM);
+    ERR("glGetFloatv(GL_CURRENT_RASTER_POSITION) INVALID_ENUM", glGetFloatv(0x0B07, (GLfloat *)gv), GL_INVALID_ENUM);
+    ERR("glGetFixedv(GL_ACCUM_RED_BITS) INVALID_ENUM", glGetFixedv(0x0D58, gv), GL_INVALID_ENUM);
+    ERR("glGetIntegerv(GL_MAX_TEXTURE_UNITS) accepted", glGetIntegerv(GL_MAX_TEXTURE_UNITS, gv), GL_NO_ERROR);
+    ERR("glGetIntegerv(GL_ALIASED_POINT_SIZE_RANGE) accepted", glGetIntegerv(GL_ALIASED_POINT_SIZE_RANGE, gv), GL_NO_ERROR);
+    ERR("glGetIntegerv(GL_GENERATE_MIPMAP_HINT) accepted", glGetIntegerv(GL_GENERATE_MIPMAP_HINT, gv), GL_NO_ERROR);
+    ERR("glGetBooleanv(GL_LIGHTING) accepted", glGetBooleanv(GL_LIGHTING, (GLboolean *)gv), GL_NO_ERROR);
+    /* Primitives and index types. */
+    static const GLubyte idx[4] = {0, 1, 2, 3};
+    glVertexPointer(2, GL_FIXED, 0, quad);
+    ERR("glDrawArrays(GL_QUADS) INVALID_ENUM", glDrawArrays(0x0007, 0, 4), GL_INVALID_ENUM);
+    ERR("glDrawArrays(GL_QUAD_STRIP) INVALID_ENUM", glDrawArrays(0x0008, 0, 4), GL_INVALID_ENUM);
+    ERR("glDrawArrays(GL_POLYGON) INVALID_ENUM", glDrawArrays(0x0009, 0, 4), GL_INVALID_ENUM);
+    ERR("glDrawElements(GL_QUADS) INVALID_ENUM", glDrawElements(0x0007, 4, GL_UNSIGNED_BYTE, idx), GL_INVALID_ENUM);
+    ERR("glDrawArrays(GL_TRIANGLE_FAN) accepted", glDrawArrays(GL_TRIANGLE_FAN, 0, 4), GL_NO_ERROR);
+    ERR("glDrawElements(GL_LINE_LOOP, GL_UNSIGNED_BYTE) accepted", glDrawElements(GL_LINE_LOOP, 4, GL_UNSIGNED_BYTE, idx), GL_NO_ERROR);
+    /* Texture targets, images and parameters. */
+    static const GLubyte texel[16] = {0};
+    ERR("glBindTexture(GL_TEXTURE_1D) INVALID_ENUM", glBindTexture(0x0DE0, tex), GL_INVALID_ENUM);
+    ERR("glTexImage2D(internal GL_RGBA8) INVALID_VALUE", glTexImage2D(GL_TEXTURE_2D, 0, 0x8058, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel), GL_INVALID_VALUE);
+    ERR("glTexImage2D(internal RGB, format RGBA) INVALID_OPERATION", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel), GL_INVALID_OPERATION);
+    ERR("glTexImage2D(RGBA, UNSIGNED_SHORT_5_6_5) INVALID_OPERATION", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, texel), GL_INVALID_OPERATION);
+    /* Format GL_BGR is no ES format (INVALID_ENUM) and differs from the internal format
+     * (INVALID_OPERATION): either error may be the one recorded (2.5). */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, 0x80E0, GL_UNSIGNED_BYTE, texel);
+    GLenum bgr_err = glGetError();
+    CHECK("glTexImage2D(internal RGB, format GL_BGR) INVALID_ENUM or INVALID_OPERATION",
+          bgr_err == GL_INVALID_ENUM || bgr_err == GL_INVALID_OPERATION);
+    ERR("glTexImage2D(type GL_UNSIGNED_INT) INVALID_ENUM", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_INT, texel), GL_INVALID_ENUM);
+    ERR("glTexImage2D(GL_PROXY_TEXTURE_2D) INVALID_ENUM", glTexImage2D(0x8064, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel), GL_INVALID_ENUM);
+    ERR("glTexImage2D(LUMINANCE_ALPHA) accepted", glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 1, 1, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, texel), GL_NO_ERROR);
+    ERR("glTexImage2D(RGB, 5_6_5) accepted", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, texel), GL_NO_ERROR);
+    ERR("glTexImage2D(RGBA, 4_4_4_4) accepted", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, texel), GL_NO_ERROR);
+    ERR("glTexSubImage2D(format GL_BGR) INVALID_ENUM", glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, 0x80E0, GL_UNSIGNED_BYTE, texel), GL_INVALID_ENUM);
+    ERR("glCopyTexImage2D(internal GL_RGB8) INVALID_VALUE", glCopyTexImage2D(GL_TEXTURE_2D, 0, 0x8051, 0, 0, 1, 1, 0), GL_INVALID_VALUE);
+    ERR("glCopyTexImage2D(GL_RGB) accepted", glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 1, 1, 0), GL_NO_ERROR);
+    ERR("glTexParameteri(WRAP_S, GL_CLAMP) INVALID_ENUM", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, 0x2900), GL_INVALID_ENUM);
+    ERR("glTexParameteri(WRAP_S, GL_CLAMP_TO_BORDER) INVALID_ENUM", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, 0x812D), GL_INVALID_ENUM);
+    ERR("glTexParameterf(GL_TEXTURE_PRIORITY) INVALID_ENUM", glTexParameterf(GL_TEXTURE_2D, 0x8066, 1.0f), GL_INVALID_ENUM);
+    ERR("glTexParameteri(GL_TEXTURE_MAX_LEVEL) INVALID_ENUM", glTexParameteri(GL_TEXTURE_2D, 0x813D, 2), GL_INVALID_ENUM);
+    ERR("glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_R) INVALID_ENUM", glTexParameteri(GL_TEXTURE_2D, 0x8072, GL_REPEAT), GL_INVALID_ENUM);
+    ERR("glGetTexParameteriv(GL_TEXTURE_BORDER_COLOR) INVALID_ENUM", glGetTexParameteriv(GL_TEXTURE_2D, 0x1004, gv), GL_INVALID_ENUM);
+    ERR("glTexParameteri(WRAP_T, CLAMP_TO_EDGE) accepted", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE), GL_NO_ERROR);
+    ERR("glTexParameteri(GL_GENERATE_MIPMAP) accepted", glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE), GL_NO_ERROR);
+    ERR("glTexEnvf(GL_TEXTURE_FILTER_CONTROL, LOD_BIAS) INVALID_ENUM", glTexEnvf(0x8500, 0x8501, 0.5f), GL_INVALID_ENUM);
+    ERR("glTexEnvi(GL_POINT_SPRITE_OES, COORD_REPLACE) accepted", glTexEnvi(GL_POINT_SPRITE_OES, GL_COORD_REPLACE_OES, GL_FALSE), GL_NO_ERROR);
+    /* Hints, light model, fog, matrix mode, pixel store, read pixels. */
+    ERR("glHint(GL_TEXTURE_COMPRESSION_HINT) INVALID_ENUM", glHint(0x84EF, GL_NICEST), GL_INVALID_ENUM);
+    ERR("glHint(GL_GENERATE_MIPMAP_HINT) accepted", glHint(GL_GENERATE_MIPMAP_HINT, GL_NICEST), GL_NO_ERROR);
+    ERR("glLightModelf(GL_LIGHT_MODEL_LOCAL_VIEWER) INVALID_ENUM", glLightModelf(0x0B51, 1.0f), GL_INVALID_ENUM);
+    ERR("glLightModelf(GL_LIGHT_MODEL_COLOR_CONTROL) INVALID_ENUM", glLightModelf(0x81F8, (GLfloat)0x81FA), GL_INVALID_ENUM);
+    ERR("glLightModelx(GL_LIGHT_MODEL_TWO_SIDE) accepted", glLightModelx(GL_LIGHT_MODEL_TWO_SIDE, 0), GL_NO_ERROR);
+    ERR("glFogf(GL_FOG_COORD_SRC) INVALID_ENUM", glFogf(0x8450, (GLfloat)0x8451), GL_INVALID_ENUM);
+    ERR("glFogf(GL_FOG_INDEX) INVALID_ENUM", glFogf(0x0B61, 1.0f), GL_INVALID_ENUM);
+    ERR("glMatrixMode(GL_COLOR) INVALID_ENUM", glMatrixMode(0x1800), GL_INVALID_ENUM);
+    glMatrixMode(GL_MODELVIEW);
+    ERR("glPixelStorei(GL_UNPACK_ROW_LENGTH) INVALID_ENUM", glPixelStorei(0x0CF2, 4), GL_INVALID_ENUM);
+    ERR("glPixelStorei(GL_PACK_ALIGNMENT) accepted", glPixelStorei(GL_PACK_ALIGNMENT, 4), GL_NO_ERROR);
+    GLubyte rp[16];
+    ERR("glReadPixels(GL_DEPTH_COMPONENT) INVALID_ENUM", glReadPixels(0, 0, 1, 1, 0x1902, GL_FLOAT, rp), GL_INVALID_ENUM);
+    /* Only GL_RGBA / GL_UNSIGNED_BYTE and the OES_read_format pair (4.3.1). */
+    GLint rf = 0, rt = 0;
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES, &rf);
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE_OES, &rt);
+    printf("read format pair 0x%x 0x%x\n", rf, rt);
+    ERR("glReadPixels(GL_RGB, UNSIGNED_BYTE) INVALID_OPERATION unless the read pair",
+        glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, rp),
+        rf == GL_RGB && rt == GL_UNSIGNED_BYTE ? GL_NO_ERROR : GL_INVALID_OPERATION);
+    ERR("glReadPixels(GL_LUMINANCE) INVALID_ENUM", glReadPixels(0, 0, 1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, rp), GL_INVALID_ENUM);
+    ERR("glReadPixels(GL_RGBA, UNSIGNED_BYTE) accepted", glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rp), GL_NO_ERROR);
+    /* glPolygonMode does not exist in ES (a desktop-only entry point). */
+    void (*polygon_mode)(GLenum, GLenum) = (void (*)(GLenum, GLenum))eglGetProcAddress("glPolygonMode");
+    if (polygon_mode) polygon_mode(GL_FRONT_AND_BACK, 0x1B01 /* GL_LINE */);
+    CHECK("glPolygonMode (desktop-only) INVALID_OPERATION", polygon_mode && glGetError() == GL_INVALID_OPERATION);
+
     /* A desktop-only command reached through eglGetProcAddress: Mesa's ES dispatch makes
      * it a no-op with GL_INVALID_OPERATION. */
     void (*begin)(GLenum) = (void (*)(GLenum))eglGetProcAddress("glBegin");
