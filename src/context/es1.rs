@@ -221,16 +221,18 @@ pub fn format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     Ok(())
 }
 
-/// glTexImage2D (3.7.1): the target, the format and type, an internal format of table 3.8
-/// (GL_INVALID_VALUE otherwise) that equals the format (GL_INVALID_OPERATION otherwise).
+/// glTexImage2D (3.7.1): the target, an internal format of table 3.8 (GL_INVALID_VALUE
+/// otherwise; checked before the format, as Mesa and piglit's
+/// oes_compressed_paletted_texture-api expect for a PALETTE format in both), the format
+/// and type, and the internal format equal to the format (GL_INVALID_OPERATION otherwise).
 pub fn tex_image(target: GLenum, internal: GLint, format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     if target != TEXTURE_TARGET {
         return Err(GL_INVALID_ENUM);
     }
-    format_type(format, ty)?;
     if !FORMAT_TYPES.iter().any(|(f, _)| *f as GLint == internal) {
         return Err(GL_INVALID_VALUE);
     }
+    format_type(format, ty)?;
     if internal as GLenum != format {
         return Err(GL_INVALID_OPERATION);
     }
@@ -314,6 +316,8 @@ mod tests {
         );
         assert_eq!(tex_image(GL_TEXTURE_2D, GL_RGBA as GLint, GL_BGRA, GL_UNSIGNED_BYTE), Err(GL_INVALID_ENUM));
         assert_eq!(tex_image(GL_TEXTURE_2D, GL_RGBA as GLint, GL_RGBA, GL_FLOAT), Err(GL_INVALID_ENUM));
+        let pal = GL_PALETTE4_RGB8_OES;
+        assert_eq!(tex_image(GL_TEXTURE_2D, pal as GLint, pal, GL_UNSIGNED_BYTE), Err(GL_INVALID_VALUE));
     }
 
     #[test]

@@ -365,7 +365,7 @@ pub fn query_string(d: usize, name: c_int) -> Res<&'static std::ffi::CStr> {
     match name {
         EGL_VENDOR => Ok(c"softgl"),
         EGL_VERSION => Ok(c"1.5 softgl"),
-        EGL_CLIENT_APIS => Ok(c"OpenGL"),
+        EGL_CLIENT_APIS => Ok(c"OpenGL OpenGL_ES"),
         EGL_EXTENSIONS => Ok(if disp.x11() { EXTENSIONS_X11 } else { EXTENSIONS }),
         _ => Err(EGL_BAD_PARAMETER),
     }

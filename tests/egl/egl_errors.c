@@ -60,6 +60,8 @@ int main(void) {
     OK("version 1.5", a == 1 && b == 5);
     ERR("eglQueryString(bad name) BAD_PARAMETER", eglQueryString(d, 0x1234) != NULL, EGL_BAD_PARAMETER);
     OK("eglQueryString(CLIENT_APIS) has OpenGL", strstr(eglQueryString(d, EGL_CLIENT_APIS), "OpenGL") != NULL);
+    /* OpenGL ES 1.1 contexts exist (waffle, piglit's platform layer, asks this first). */
+    OK("eglQueryString(CLIENT_APIS) has OpenGL_ES", strstr(eglQueryString(d, EGL_CLIENT_APIS), "OpenGL_ES") != NULL);
 
     /* Configs (3.4). */
     ERR("eglGetConfigs(num NULL) BAD_PARAMETER", eglGetConfigs(d, NULL, 0, NULL), EGL_BAD_PARAMETER);
