@@ -1029,6 +1029,7 @@ def gen_ext_rs(reg, glx_path):
 GLES1_FEATURE = "GL_VERSION_ES_CM_1_0"
 GLES1_EXTENSIONS = [
     ("GL_OES_compressed_paletted_texture", "the 10 PALETTE formats decoded at upload: texture/paletted.rs"),
+    ("GL_OES_draw_texture", "glDrawTex*OES: a window-space rectangle through the pipeline: capi/gles.rs"),
     ("GL_OES_fixed_point", "the x commands under their OES names (aliases of ES 1.1's)"),
     ("GL_OES_matrix_get", "the FLOAT_AS_INT_BITS matrix queries: capi/gles.rs"),
     ("GL_OES_point_size_array", "glPointSizePointerOES; points drawn one size at a time: capi/gles.rs"),
@@ -1045,7 +1046,6 @@ GLES1_HAND = {"glClearDepthf", "glClipPlanef", "glDepthRangef", "glFrustumf", "g
               "glLightModelx", "glLightModelxv", "glLightxv", "glLoadMatrixx", "glMaterialxv",
               "glMultMatrixx", "glPointParameterxv", "glTexEnvx", "glTexEnvxv", "glTexParameterx",
               "glTexParameterxv", "glPointSizePointerOES"}
-# Not yet: OES_draw_texture.
 # ES enums that no GL 1.x block or listed desktop extension has given crate::gl.
 GLES1_ENUMS = ["GL_FIXED"]
 

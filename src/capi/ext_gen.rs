@@ -905,7 +905,7 @@ pub(crate) struct Proc(pub *const ());
 unsafe impl Sync for Proc {}
 
 /// Every exported entry point, sorted by name (binary search).
-pub(crate) static PROCS: [(&str, Proc); 822] = [
+pub(crate) static PROCS: [(&str, Proc); 830] = [
     ("OSMesaColorClamp", Proc(super::OSMesaColorClamp as *const ())),
     ("OSMesaCreateContext", Proc(super::OSMesaCreateContext as *const ())),
     ("OSMesaCreateContextAttribs", Proc(super::OSMesaCreateContextAttribs as *const ())),
@@ -1084,6 +1084,14 @@ pub(crate) static PROCS: [(&str, Proc); 822] = [
     ("glDrawPixels", Proc(super::glDrawPixels as *const ())),
     ("glDrawRangeElements", Proc(super::glDrawRangeElements as *const ())),
     ("glDrawRangeElementsEXT", Proc(super::glDrawRangeElementsEXT as *const ())),
+    ("glDrawTexfOES", Proc(super::glDrawTexfOES as *const ())),
+    ("glDrawTexfvOES", Proc(super::glDrawTexfvOES as *const ())),
+    ("glDrawTexiOES", Proc(super::glDrawTexiOES as *const ())),
+    ("glDrawTexivOES", Proc(super::glDrawTexivOES as *const ())),
+    ("glDrawTexsOES", Proc(super::glDrawTexsOES as *const ())),
+    ("glDrawTexsvOES", Proc(super::glDrawTexsvOES as *const ())),
+    ("glDrawTexxOES", Proc(super::glDrawTexxOES as *const ())),
+    ("glDrawTexxvOES", Proc(super::glDrawTexxvOES as *const ())),
     ("glEdgeFlag", Proc(super::glEdgeFlag as *const ())),
     ("glEdgeFlagPointer", Proc(super::glEdgeFlagPointer as *const ())),
     ("glEdgeFlagPointerEXT", Proc(super::glEdgeFlagPointerEXT as *const ())),

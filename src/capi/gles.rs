@@ -342,8 +342,9 @@ pub extern "C" fn glTexParameterx(target: GLenum, pname: GLenum, param: GLfixed)
 /// `params` is null or points at the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterxv(target: GLenum, pname: GLenum, params: *const GLfixed) {
-    // SAFETY: as glFogxv (every ES 1.1 texture parameter is one value).
-    if let Some(f) = unsafe { read_fixed(params, 1, tex_param_raw(pname)) } {
+    // SAFETY: as glFogxv (one value, four for the crop rectangle).
+    let n = super::texture::tex_parameter_count(pname);
+    if let Some(f) = unsafe { read_fixed(params, n, tex_param_raw(pname)) } {
         unsafe { super::glTexParameterfv(target, pname, f.as_ptr()) }
     }
 }
@@ -439,7 +440,7 @@ pub unsafe extern "C" fn glGetTexEnvxv(target: GLenum, pname: GLenum, params: *m
 /// `params` is null or has room for the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetTexParameterxv(target: GLenum, pname: GLenum, params: *mut GLfixed) {
-    let n = if pname == GL_TEXTURE_BORDER_COLOR { 4 } else { 1 };
+    let n = super::texture::tex_parameter_count(pname);
     // SAFETY: as glGetLightxv.
     unsafe { get_fixed_from(params, n, tex_param_raw(pname), |p| super::glGetTexParameterfv(target, pname, p)) }
 }
@@ -525,4 +526,149 @@ pub(super) unsafe fn paletted_tex_image(
     if let Some(s) = saved {
         with_ctx_outside(|c| *c.unpack_mut() = s);
     }
+}
+
+// ---- OES_draw_texture.
+
+/// One glDrawTex*OES (OES_draw_texture): the window rectangle (xs, ys) - (xs + ws, ys + hs)
+/// at depth zs (clamped to [0, 1], then mapped by the depth range), drawn as a triangle fan
+/// through the rasterizer and the fragment pipeline with the current color and fog distance
+/// 0 (eye z 0), and on each unit with GL_TEXTURE_2D enabled the texture coordinates
+/// s = (Ucr + (X - xs) Wcr / ws) / Wt, t = (Vcr + (Y - ys) Hcr / hs) / Ht, r = 0, q = 1 of its
+/// texture's crop rectangle and base level: given at the corners, which is exact at every
+/// fragment since s and t are affine in X and Y. No vertex processing applies: for the draw
+/// the modelview and texture matrices are the identity, lighting, the user clip planes,
+/// culling and polygon offset are off (GL_ENABLE_BIT, GL_TRANSFORM_BIT, GL_VIEWPORT_BIT and
+/// GL_CURRENT_BIT pushed and popped, the matrices saved and restored), and the viewport is
+/// the whole drawable, as Mesa's st_DrawTex. GL_INVALID_VALUE for ws or hs <= 0; in an
+/// OpenGL context GL_INVALID_OPERATION (the command belongs to ES).
+fn draw_tex(xs: f32, ys: f32, zs: f32, ws: f32, hs: f32) {
+    use crate::context::Api;
+    use glam::{Mat4, Vec4};
+    let plan = with_ctx_outside(|c| {
+        if c.api != Api::Es1 {
+            c.set_error(GL_INVALID_OPERATION);
+            return None;
+        }
+        if ws <= 0.0 || hs <= 0.0 {
+            c.set_error(GL_INVALID_VALUE);
+            return None;
+        }
+        let fb = c.renderer.as_ref().map(|r| (r.fb().width, r.fb().height))?;
+        let st = c.state();
+        let mut units = Vec::new();
+        for u in 0..st.texture.units.len() {
+            if !st.texture.units[u].enabled(GL_TEXTURE_2D) {
+                continue;
+            }
+            let o = st.texture.bound_on(u, 1);
+            let Some(img) = o.image(0, o.base_level) else { continue };
+            let (wt, ht) = (img.width as f32, img.height as f32);
+            let [uc, vc, wc, hc] = o.crop_rect.map(|v| v as f32);
+            units.push((u, [uc / wt, vc / ht, (uc + wc) / wt, (vc + hc) / ht]));
+        }
+        Some((fb, units))
+    });
+    let Some(((fw, fh), units)) = plan else { return };
+    let z = if zs > 0.0 { zs.min(1.0) } else { 0.0 };
+    let saved = with_ctx(|c| {
+        c.state_command();
+        c.push_attrib(GL_ENABLE_BIT | GL_TRANSFORM_BIT | GL_VIEWPORT_BIT | GL_CURRENT_BIT);
+        let mut caps = c.state().caps;
+        for cap in
+            [GL_LIGHTING, GL_CULL_FACE, GL_POLYGON_OFFSET_FILL].into_iter().chain(GL_CLIP_PLANE0..=GL_CLIP_PLANE5)
+        {
+            caps.set(cap, false);
+        }
+        *c.caps_mut() = caps;
+        c.view_mut().rect = [0, 0, fw, fh];
+        // Window x, y to clip coordinates over the drawable; clip z the constant 2z - 1, so
+        // that the depth range maps it to n + z (f - n) whatever the eye z (0: no fog).
+        let (sx, sy) = (2.0 / fw as f32, 2.0 / fh as f32);
+        let proj = Mat4::from_cols(
+            Vec4::new(sx, 0.0, 0.0, 0.0),
+            Vec4::new(0.0, sy, 0.0, 0.0),
+            Vec4::ZERO,
+            Vec4::new(-1.0, -1.0, 2.0 * z - 1.0, 1.0),
+        );
+        let saved = (*c.modelview.top(), *c.projection.top(), c.texture.iter().map(|s| *s.top()).collect::<Vec<_>>());
+        *c.modelview.top_mut() = Mat4::IDENTITY;
+        *c.projection.top_mut() = proj;
+        for s in c.texture.iter_mut() {
+            *s.top_mut() = Mat4::IDENTITY;
+        }
+        c.begin(GL_TRIANGLE_FAN);
+        Some(saved)
+    });
+    let Some((mv, pr, tx)) = saved else { return };
+    for (i, j) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+        for (u, r) in &units {
+            super::immediate::multi_tex_coord(GL_TEXTURE0 + *u as GLenum, r[2 * i], r[1 + 2 * j], 0.0, 1.0);
+        }
+        super::immediate::vertex(xs + i as f32 * ws, ys + j as f32 * hs, 0.0, 1.0);
+    }
+    with_ctx(|c| {
+        c.end();
+        *c.modelview.top_mut() = mv;
+        *c.projection.top_mut() = pr;
+        for (s, m) in c.texture.iter_mut().zip(tx) {
+            *s.top_mut() = m;
+        }
+        c.pop_attrib();
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawTexfOES(x: GLfloat, y: GLfloat, z: GLfloat, width: GLfloat, height: GLfloat) {
+    draw_tex(x, y, z, width, height)
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawTexiOES(x: GLint, y: GLint, z: GLint, width: GLint, height: GLint) {
+    draw_tex(x as f32, y as f32, z as f32, width as f32, height as f32)
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawTexsOES(x: GLshort, y: GLshort, z: GLshort, width: GLshort, height: GLshort) {
+    draw_tex(x as f32, y as f32, z as f32, width as f32, height as f32)
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawTexxOES(x: GLfixed, y: GLfixed, z: GLfixed, width: GLfixed, height: GLfixed) {
+    let f = |v: GLfixed| v as f32 / 65536.0;
+    draw_tex(f(x), f(y), f(z), f(width), f(height))
+}
+
+/// The five values of a glDrawTex*vOES (null: nothing).
+unsafe fn draw_tex_v<T: Copy>(p: *const T, f: impl Fn(T) -> f32) {
+    if p.is_null() {
+        return;
+    }
+    // SAFETY: the v forms read five values (OES_draw_texture).
+    let v: [f32; 5] = std::array::from_fn(|i| f(unsafe { std::ptr::read_unaligned(p.add(i)) }));
+    draw_tex(v[0], v[1], v[2], v[3], v[4])
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glDrawTexfvOES(coords: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_tex_v(coords, |v| v) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glDrawTexivOES(coords: *const GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_tex_v(coords, |v| v as f32) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glDrawTexsvOES(coords: *const GLshort) {
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_tex_v(coords, |v| v as f32) }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn glDrawTexxvOES(coords: *const GLfixed) {
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_tex_v(coords, |v| v as f32 / 65536.0) }
 }

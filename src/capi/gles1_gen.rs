@@ -18,7 +18,7 @@ fn fx(x: GLfixed) -> f32 {
 }
 
 /// GL_EXTENSIONS of an OpenGL ES 1.1 context, each name followed by one space.
-pub const ES1_EXTENSIONS: &[u8] = b"GL_OES_compressed_paletted_texture GL_OES_fixed_point GL_OES_matrix_get GL_OES_point_size_array GL_OES_point_sprite GL_OES_read_format GL_OES_single_precision \0";
+pub const ES1_EXTENSIONS: &[u8] = b"GL_OES_compressed_paletted_texture GL_OES_draw_texture GL_OES_fixed_point GL_OES_matrix_get GL_OES_point_size_array GL_OES_point_sprite GL_OES_read_format GL_OES_single_precision \0";
 
 #[no_mangle]
 pub extern "C" fn glAlphaFuncx(func: GLenum, ref_: GLfixed) {

@@ -555,6 +555,14 @@ pub unsafe extern "C" fn glTexSubImage3D(
     unsafe { tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], [width, height, depth], format, ty, pixels) }
 }
 
+/// The number of values of a texture parameter (glTexParameter*v, glGetTexParameter*v).
+pub(super) fn tex_parameter_count(pname: GLenum) -> usize {
+    match pname {
+        GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES => 4,
+        _ => 1,
+    }
+}
+
 /// glTexParameter with the value(s) as floats (`v[0]`, or 4 for the border color).
 fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
     if c.api == crate::context::Api::Es1 {
@@ -597,6 +605,8 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         | GL_TEXTURE_LOD_BIAS
         | GL_TEXTURE_PRIORITY
         | GL_GENERATE_MIPMAP => false,
+        // OES_draw_texture: ES contexts only (checked above).
+        GL_TEXTURE_CROP_RECT_OES if c.api == crate::context::Api::Es1 => false,
         _ => return c.set_error(GL_INVALID_ENUM),
     };
     // ARB_texture_rectangle: no repeating wraps, no mipmap filters (GL_INVALID_ENUM), base
@@ -640,6 +650,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize] = e
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => o.swizzle = v.map(|x| x as GLenum),
+        GL_TEXTURE_CROP_RECT_OES => o.crop_rect = v.map(|x| x as i32),
         GL_TEXTURE_MAX_ANISOTROPY_EXT => {
             let max = crate::texture::object::MAX_ANISOTROPY;
             o.max_anisotropy = if v[0] < max { v[0] } else { max }
@@ -655,8 +666,9 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
     with_ctx_list_outside(move |c| {
-        // GL_TEXTURE_SWIZZLE_RGBA is a vector only (Mesa: GL_INVALID_ENUM).
-        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+        // GL_TEXTURE_SWIZZLE_RGBA and the crop rectangle are vectors only (Mesa:
+        // GL_INVALID_ENUM).
+        if matches!(pname, GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES) {
             return c.set_error(GL_INVALID_ENUM);
         }
         tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0])
@@ -671,7 +683,7 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
         param as f32
     };
     with_ctx_list_outside(move |c| {
-        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+        if matches!(pname, GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES) {
             return c.set_error(GL_INVALID_ENUM);
         }
         tex_parameter(c, target, pname, [x, 0.0, 0.0, 0.0])
@@ -681,7 +693,7 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: 4 values for the border color, 1 otherwise (the entry point's contract).
-    let n = if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA_EXT) { 4 } else { 1 };
+    let n = tex_parameter_count(pname);
     if let Some(v) = unsafe { read_params_f(params, n) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
@@ -690,7 +702,7 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let color = pname == GL_TEXTURE_BORDER_COLOR;
-    let n = if color || pname == GL_TEXTURE_SWIZZLE_RGBA_EXT { 4 } else { 1 };
+    let n = tex_parameter_count(pname);
     // SAFETY: as for glTexParameterfv.
     if let Some(v) = unsafe { read_params_i(params, n, color) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
@@ -733,6 +745,9 @@ fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => (o.swizzle.iter().map(|&s| s as f32).collect(), false),
         GL_TEXTURE_MAX_ANISOTROPY_EXT => (vec![o.max_anisotropy], false),
+        GL_TEXTURE_CROP_RECT_OES if c.api == crate::context::Api::Es1 => {
+            (o.crop_rect.iter().map(|&v| v as f32).collect(), false)
+        }
         _ => {
             c.set_error(GL_INVALID_ENUM);
             return None;

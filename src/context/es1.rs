@@ -245,13 +245,15 @@ pub fn copy_internal(internal: GLenum) -> bool {
 }
 
 /// glTexParameter / glGetTexParameter names and, for the enum-valued ones, their values
-/// (3.7.4, 3.7.7, table 6.16; no GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT).
+/// (3.7.4, 3.7.7, table 6.16, OES_draw_texture's crop rectangle; no GL_CLAMP,
+/// GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT).
 pub const TEX_PARAMS: &[(GLenum, &[GLenum])] = &[
     (GL_TEXTURE_MIN_FILTER, &[]),
     (GL_TEXTURE_MAG_FILTER, &[]),
     (GL_TEXTURE_WRAP_S, &[GL_REPEAT, GL_CLAMP_TO_EDGE]),
     (GL_TEXTURE_WRAP_T, &[GL_REPEAT, GL_CLAMP_TO_EDGE]),
     (GL_GENERATE_MIPMAP, &[]),
+    (GL_TEXTURE_CROP_RECT_OES, &[]),
 ];
 
 /// A glTexParameter name and value (`value` only for the set forms): the error if rejected.

@@ -1170,6 +1170,7 @@ pub const GL_PALETTE8_RGBA8_OES: GLenum = 0x8b96;
 pub const GL_PALETTE8_R5_G6_B5_OES: GLenum = 0x8b97;
 pub const GL_PALETTE8_RGBA4_OES: GLenum = 0x8b98;
 pub const GL_PALETTE8_RGB5_A1_OES: GLenum = 0x8b99;
+pub const GL_TEXTURE_CROP_RECT_OES: GLenum = 0x8b9d;
 pub const GL_FIXED_OES: GLenum = 0x140c;
 pub const GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898d;
 pub const GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898e;

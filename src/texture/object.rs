@@ -342,6 +342,8 @@ pub struct TextureObject {
     /// EXT_texture_filter_anisotropic: GL_TEXTURE_MAX_ANISOTROPY_EXT, in [1, MAX_ANISOTROPY]
     /// (glTexParameter clamps above, as Mesa). 1 samples isotropically.
     pub max_anisotropy: f32,
+    /// OES_draw_texture (ES contexts): GL_TEXTURE_CROP_RECT_OES, (Ucr, Vcr, Wcr, Hcr).
+    pub crop_rect: [i32; 4],
 }
 
 /// The swizzle that changes nothing (the initial one).
@@ -372,6 +374,7 @@ impl TextureObject {
             depth_texture_mode,
             swizzle,
             max_anisotropy,
+            crop_rect,
         } = o;
         self.min_filter = *min_filter;
         self.mag_filter = *mag_filter;
@@ -391,6 +394,7 @@ impl TextureObject {
         self.depth_texture_mode = *depth_texture_mode;
         self.swizzle = *swizzle;
         self.max_anisotropy = *max_anisotropy;
+        self.crop_rect = *crop_rect;
     }
 
     /// Bytes of texel storage in all its images.
@@ -426,6 +430,7 @@ impl TextureObject {
             depth_texture_mode: GL_LUMINANCE,
             swizzle: SWIZZLE_IDENTITY,
             max_anisotropy: 1.0,
+            crop_rect: [0; 4],
         }
     }
 

@@ -19,6 +19,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* OES_draw_texture's commands are not exported by libGLESv1_CM: eglGetProcAddress. */
+static PFNGLDRAWTEXIOESPROC p_glDrawTexiOES;
+static PFNGLDRAWTEXFOESPROC p_glDrawTexfOES;
+static PFNGLDRAWTEXXVOESPROC p_glDrawTexxvOES;
+#define glDrawTexiOES p_glDrawTexiOES
+#define glDrawTexfOES p_glDrawTexfOES
+#define glDrawTexxvOES p_glDrawTexxvOES
+
 #define W 64
 #define H 64
 static int failures;
@@ -43,6 +51,13 @@ static int inside(const double (*p)[2], int n, double x, double y) {
 
 static unsigned char to8(GLfixed c) { return (unsigned char)floor(c / 65536.0 * 255.0 + 0.5); }
 
+/* The OES_draw_texture texture's texel (i, j), RGB (the test's 4x4 image). */
+static const unsigned char *dt_texel(int i, int j) {
+    static unsigned char t[3];
+    t[0] = (unsigned char)(40 + 60 * i); t[1] = (unsigned char)(30 + 70 * j); t[2] = (unsigned char)(200 - 30 * i - 20 * j);
+    return t;
+}
+
 int main(int argc, char **argv) {
     EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
     EGLint maj, min;
@@ -58,6 +73,10 @@ int main(int argc, char **argv) {
     EGLContext c = eglCreateContext(d, cfg, EGL_NO_CONTEXT, ca);
     if (c == EGL_NO_CONTEXT || !eglMakeCurrent(d, s, s, c)) { printf("no ES 1 context (0x%x)\n", eglGetError()); return 2; }
     printf("renderer %s\nversion %s\n", glGetString(GL_RENDERER), glGetString(GL_VERSION));
+    p_glDrawTexiOES = (PFNGLDRAWTEXIOESPROC)eglGetProcAddress("glDrawTexiOES");
+    p_glDrawTexfOES = (PFNGLDRAWTEXFOESPROC)eglGetProcAddress("glDrawTexfOES");
+    p_glDrawTexxvOES = (PFNGLDRAWTEXXVOESPROC)eglGetProcAddress("glDrawTexxvOES");
+    if (!p_glDrawTexiOES || !p_glDrawTexfOES || !p_glDrawTexxvOES) { printf("no glDrawTex*OES\n"); return 2; }
     CHECK("GL_VERSION is OpenGL ES-CM 1.1", strncmp((const char *)glGetString(GL_VERSION), "OpenGL ES-CM 1.1", 16) == 0);
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK("GL_OES_fixed_point listed", strstr(ext, "GL_OES_fixed_point ") != NULL);
@@ -133,6 +152,55 @@ int main(int argc, char **argv) {
     glDisable(GL_TEXTURE_2D);
     CHECK("draws: no error", glGetError() == GL_NO_ERROR);
 
+    /* 5: OES_draw_texture. A 4x4 RGBA texture (texel (i, j) = dt_texel(i, j)), GL_NEAREST,
+     * GL_REPLACE, drawn (a) by glDrawTexiOES at (44, 4) 16x16 with the crop rectangle
+     * (1, 1, 2, 2): each of the inner 2x2 texels 8x8 pixels; (b) by glDrawTexxvOES at (48, 24)
+     * 8x8 with (4, 0, -4, 4): the whole texture mirrored left-right, 2x2 pixels a texel;
+     * (c) with texturing off and lighting on, by glDrawTexfOES at (0, 56) 8x8: the current
+     * color, unlit. A modelview translation is in effect: DrawTex ignores it. */
+    GLubyte dtex[4 * 4 * 4];
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) {
+            GLubyte *t = dtex + 4 * (4 * j + i);
+            t[0] = (GLubyte)(40 + 60 * i); t[1] = (GLubyte)(30 + 70 * j); t[2] = (GLubyte)(200 - 30 * i - 20 * j); t[3] = 255;
+        }
+    GLuint tex2;
+    glGenTextures(1, &tex2);
+    glBindTexture(GL_TEXTURE_2D, tex2);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, dtex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    glPushMatrix();
+    glTranslatex(FX(5), FX(7), 0);
+    const GLint crop1[4] = {1, 1, 2, 2};
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, crop1);
+    glDrawTexiOES(44, 4, 0, 16, 16);
+    const GLint crop2[4] = {4, 0, -4, 4};
+    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, crop2);
+    const GLfixed dt2[5] = {FX(48), FX(24), 0, FX(8), FX(8)};
+    glDrawTexxvOES(dt2);
+    glDisable(GL_TEXTURE_2D);
+    const GLfixed col3[4] = {26214 /* 102/255 */, FX(1), 13107 /* 51/255 */, FX(1)};
+    glColor4x(col3[0], col3[1], col3[2], col3[3]);
+    glEnable(GL_LIGHTING);
+    /* Mesa 22.3 draws with the current color last flushed from its vertex module (here the
+     * points' white) unless something flushes it first, as this query does. */
+    GLfixed cur[4];
+    glGetFixedv(GL_CURRENT_COLOR, cur);
+    glDrawTexfOES(0, 56, 0.5f, 8, 8);
+    CHECK("glDrawTex*OES: no error", glGetError() == GL_NO_ERROR);
+    CHECK("glDrawTex*OES: lighting still enabled", glIsEnabled(GL_LIGHTING));
+    glDisable(GL_LIGHTING);
+    glPopMatrix();
+    GLint crop_back[4] = {0};
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, crop_back);
+    CHECK("GL_TEXTURE_CROP_RECT_OES reads back", crop_back[0] == 4 && crop_back[1] == 0 && crop_back[2] == -4 && crop_back[3] == 4);
+    GLint vp_back[4] = {0};
+    glGetIntegerv(GL_VIEWPORT, vp_back);
+    CHECK("glDrawTex*OES: viewport restored", vp_back[0] == 0 && vp_back[2] == W && vp_back[3] == H);
+
     static unsigned char img[W * H * 4], ref[W * H * 4];
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, img);
 
@@ -161,6 +229,18 @@ int main(int argc, char **argv) {
             p[1] = col ? to8(col[1]) : 0;
             p[2] = col ? to8(col[2]) : 0;
             p[3] = 255;
+            /* OES_draw_texture: s = (Ucr + (X - Xs) Wcr / Ws) / Wt, the texel floor(s Wt). */
+            if (cx > 44 && cx < 60 && cy > 4 && cy < 20) {
+                int ti = (int)floor(1 + (cx - 44) * 2 / 16), tj = (int)floor(1 + (cy - 4) * 2 / 16);
+                memcpy(p, dt_texel(ti, tj), 3);
+            }
+            if (cx > 48 && cx < 56 && cy > 24 && cy < 32) {
+                int ti = (int)floor(4 + (cx - 48) * -4 / 8), tj = (int)floor((cy - 24) * 4 / 8);
+                memcpy(p, dt_texel(ti, tj), 3);
+            }
+            if (cx < 8 && cy > 56) {
+                p[0] = to8(col3[0]); p[1] = to8(col3[1]); p[2] = to8(col3[2]);
+            }
             if (cx > 24 && cx < 40 && cy > 28 && cy < 44) {
                 /* Texel (i, j) = palette[index j * 4 + i], indices high nibble first. */
                 int i = (int)floor((cx - 24) / 16 * 4), j = (int)floor((cy - 28) / 16 * 4), t = j * 4 + i;
@@ -344,6 +424,11 @@ int main(int argc, char **argv) {
         rf == GL_RGB && rt == GL_UNSIGNED_BYTE ? GL_NO_ERROR : GL_INVALID_OPERATION);
     ERR("glReadPixels(GL_LUMINANCE) INVALID_ENUM", glReadPixels(0, 0, 1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, rp), GL_INVALID_ENUM);
     ERR("glReadPixels(GL_RGBA, UNSIGNED_BYTE) accepted", glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rp), GL_NO_ERROR);
+    /* OES_draw_texture errors. */
+    ERR("glDrawTexiOES(width 0) INVALID_VALUE", glDrawTexiOES(0, 0, 0, 0, 8), GL_INVALID_VALUE);
+    ERR("glDrawTexfOES(height -1) INVALID_VALUE", glDrawTexfOES(0, 0, 0, 8, -1), GL_INVALID_VALUE);
+    ERR("glTexParameteri(GL_TEXTURE_CROP_RECT_OES) (a vector) INVALID_ENUM", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, 1), GL_INVALID_ENUM);
+    CHECK("GL_OES_draw_texture listed", strstr(ext, "GL_OES_draw_texture") != NULL);
     /* glPolygonMode does not exist in ES (a desktop-only entry point). */
     void (*polygon_mode)(GLenum, GLenum) = (void (*)(GLenum, GLenum))eglGetProcAddress("glPolygonMode");
     if (polygon_mode) polygon_mode(GL_FRONT_AND_BACK, 0x1B01 /* GL_LINE */);
