@@ -5,7 +5,10 @@
  * reference of the same fixed-point arithmetic: each shape's pixels are those whose
  * centres lie inside it (edges fall on integers or, after the rotation, within 1e-6 of
  * them, never near a centre), colours are the fixed values times 255 rounded.
- * Then the ES errors: desktop-only enums, GL_FIXED accepted, ES strings, fixed-point
+ * It also draws three OES_draw_texture rectangles (crop rectangles scaled and mirrored,
+ * an untextured one showing the unlit current color), in the same reference.
+ * Then the ES errors: desktop-only commands and enums (src/context/es1.rs's tables, each
+ * family rejected and its ES forms accepted), GL_FIXED accepted, ES strings, fixed-point
  * queries. Prints "check NAME ok|FAIL", "exact P% within1 P% maxdiff D" and writes the
  * image (u32 w, u32 h, RGBA rows) to argv[1] if given.
  *
