@@ -39,20 +39,29 @@ fn boolean(f: impl FnOnce() -> Res<()>) -> EGLBoolean {
 }
 
 /// Read an EGL_NONE-terminated list of (attribute, value) pairs of EGLint or EGLAttrib.
+/// Reading stops at the first attribute name `known` does not accept, before its value:
+/// a list such as `{0xffff0000, EGL_NONE}` (a bad name without a value, as piglit's
+/// egl-create-context-invalid-attribute-gl passes) is not read past its end. That name is
+/// returned last, with value 0, for the caller to reject (EGL_BAD_ATTRIBUTE).
 ///
 /// # Safety
-/// `list` is null or an EGL_NONE-terminated attribute list.
-unsafe fn pairs<T: Copy>(list: *const T, widen: impl Fn(T) -> isize) -> Vec<(isize, isize)> {
+/// `list` is null or an EGL_NONE-terminated attribute list whose known names have values.
+unsafe fn pairs<T: Copy>(list: *const T, widen: impl Fn(T) -> isize, known: Known) -> Vec<(isize, isize)> {
     let mut v = Vec::new();
     if list.is_null() {
         return v;
     }
     let mut i = 0;
     loop {
-        // SAFETY: terminated by EGL_NONE, each attribute followed by its value (EGL's
-        // contract); read up to the terminator (bounded, against a list with none).
+        // SAFETY: terminated by EGL_NONE, each known attribute followed by its value (EGL's
+        // contract); read up to the terminator or the first unknown name (bounded, against a
+        // list with no terminator).
         let a = widen(unsafe { *list.add(i) });
         if a == EGL_NONE as isize || v.len() > 4096 {
+            return v;
+        }
+        if !known(a as c_int) {
+            v.push((a, 0));
             return v;
         }
         // SAFETY: as above.
@@ -61,31 +70,85 @@ unsafe fn pairs<T: Copy>(list: *const T, widen: impl Fn(T) -> isize) -> Vec<(isi
     }
 }
 
+/// Which attribute names a function's list may hold (see [`pairs`]).
+type Known = fn(c_int) -> bool;
+
+/// eglGetPlatformDisplay's attributes.
+fn display_attribute(a: c_int) -> bool {
+    a == EGL_PLATFORM_X11_SCREEN_KHR
+}
+
+/// eglChooseConfig's: table 3.4's.
+fn config_attribute(a: c_int) -> bool {
+    crate::egl::config::is_attribute(a)
+}
+
+/// The attributes every surface takes (EGL 1.5 3.5).
+fn common_surface_attribute(a: c_int) -> bool {
+    matches!(a, EGL_GL_COLORSPACE | EGL_VG_COLORSPACE | EGL_VG_ALPHA_FORMAT)
+}
+
+fn window_attribute(a: c_int) -> bool {
+    a == EGL_RENDER_BUFFER || common_surface_attribute(a)
+}
+
+fn pbuffer_attribute(a: c_int) -> bool {
+    matches!(
+        a,
+        EGL_WIDTH | EGL_HEIGHT | EGL_LARGEST_PBUFFER | EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET | EGL_MIPMAP_TEXTURE
+    ) || common_surface_attribute(a)
+}
+
+fn pixmap_attribute(a: c_int) -> bool {
+    common_surface_attribute(a)
+}
+
+/// eglCreateContext's (EGL 1.5 3.7.1 and EGL_KHR_create_context; EGL_CONTEXT_CLIENT_VERSION
+/// is EGL_CONTEXT_MAJOR_VERSION's value).
+fn context_attribute(a: c_int) -> bool {
+    matches!(
+        a,
+        EGL_CONTEXT_MAJOR_VERSION
+            | EGL_CONTEXT_MINOR_VERSION
+            | EGL_CONTEXT_FLAGS_KHR
+            | EGL_CONTEXT_OPENGL_PROFILE_MASK
+            | EGL_CONTEXT_OPENGL_DEBUG
+            | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE
+            | EGL_CONTEXT_OPENGL_ROBUST_ACCESS
+            | EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY
+    )
+}
+
+/// eglCreateSync's: a fence sync takes none.
+fn sync_attribute(_: c_int) -> bool {
+    false
+}
+
 /// An EGLint list.
 ///
 /// # Safety
 /// As [`pairs`].
-unsafe fn int_pairs(list: *const EGLint) -> Vec<(c_int, c_int)> {
+unsafe fn int_pairs(list: *const EGLint, known: Known) -> Vec<(c_int, c_int)> {
     // SAFETY: the caller's contract.
-    unsafe { pairs(list, |x| x as isize) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
+    unsafe { pairs(list, |x| x as isize, known) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
 }
 
 /// An EGLAttrib list.
 ///
 /// # Safety
 /// As [`pairs`].
-unsafe fn attrib_pairs(list: *const EGLAttrib) -> Vec<(isize, isize)> {
+unsafe fn attrib_pairs(list: *const EGLAttrib, known: Known) -> Vec<(isize, isize)> {
     // SAFETY: the caller's contract.
-    unsafe { pairs(list, |x| x) }
+    unsafe { pairs(list, |x| x, known) }
 }
 
 /// An EGLAttrib list whose values are EGLint-sized (surface attributes).
 ///
 /// # Safety
 /// As [`pairs`].
-unsafe fn attrib_pairs_int(list: *const EGLAttrib) -> Vec<(c_int, c_int)> {
+unsafe fn attrib_pairs_int(list: *const EGLAttrib, known: Known) -> Vec<(c_int, c_int)> {
     // SAFETY: the caller's contract.
-    unsafe { attrib_pairs(list) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
+    unsafe { attrib_pairs(list, known) }.into_iter().map(|(a, v)| (a as c_int, v as c_int)).collect()
 }
 
 /// # Safety
@@ -121,7 +184,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplay(
     attribs: *const EGLAttrib,
 ) -> EGLDisplay {
     // SAFETY: the caller's list.
-    let list = unsafe { attrib_pairs(attribs) };
+    let list = unsafe { attrib_pairs(attribs, display_attribute) };
     call(NULL, || Ok(e::get_platform_display(platform as c_int, native as usize, &list)? as EGLDisplay))
 }
 
@@ -134,7 +197,7 @@ pub unsafe extern "C" fn eglGetPlatformDisplayEXT(
     attribs: *const EGLint,
 ) -> EGLDisplay {
     // SAFETY: the caller's list.
-    let list: Vec<(isize, isize)> = unsafe { pairs(attribs, |x| x as isize) };
+    let list: Vec<(isize, isize)> = unsafe { pairs(attribs, |x| x as isize, display_attribute) };
     call(NULL, || Ok(e::get_platform_display(platform as c_int, native as usize, &list)? as EGLDisplay))
 }
 
@@ -277,7 +340,7 @@ pub unsafe extern "C" fn eglChooseConfig(
     num: *mut EGLint,
 ) -> EGLBoolean {
     // SAFETY: the caller's list.
-    let list = unsafe { int_pairs(attribs) };
+    let list = unsafe { int_pairs(attribs, config_attribute) };
     // SAFETY: the caller's buffers.
     boolean(|| unsafe { give_configs(&e::choose_config(dpy as usize, &list)?, configs, size, num) })
 }
@@ -314,7 +377,7 @@ pub unsafe extern "C" fn eglCreateWindowSurface(
     attribs: *const EGLint,
 ) -> EGLSurface {
     // SAFETY: the caller's list.
-    let list = unsafe { int_pairs(attribs) };
+    let list = unsafe { int_pairs(attribs, window_attribute) };
     call(NULL, || Ok(e::create_window_surface(dpy as usize, config, win, &list)? as EGLSurface))
 }
 
@@ -349,7 +412,7 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurface(
     attribs: *const EGLAttrib,
 ) -> EGLSurface {
     // SAFETY: the caller's list and window pointer.
-    unsafe { platform_window(dpy, config, native, &attrib_pairs_int(attribs)) }
+    unsafe { platform_window(dpy, config, native, &attrib_pairs_int(attribs, window_attribute)) }
 }
 
 /// # Safety
@@ -362,7 +425,7 @@ pub unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
     attribs: *const EGLint,
 ) -> EGLSurface {
     // SAFETY: the caller's list and window pointer.
-    unsafe { platform_window(dpy, config, native, &int_pairs(attribs)) }
+    unsafe { platform_window(dpy, config, native, &int_pairs(attribs, window_attribute)) }
 }
 
 /// # Safety
@@ -374,7 +437,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(
     attribs: *const EGLint,
 ) -> EGLSurface {
     // SAFETY: the caller's list.
-    let list = unsafe { int_pairs(attribs) };
+    let list = unsafe { int_pairs(attribs, pbuffer_attribute) };
     call(NULL, || Ok(e::create_pbuffer_surface(dpy as usize, config, &list)? as EGLSurface))
 }
 
@@ -388,7 +451,7 @@ pub unsafe extern "C" fn eglCreatePixmapSurface(
     attribs: *const EGLint,
 ) -> EGLSurface {
     // SAFETY: the caller's list.
-    let list = unsafe { int_pairs(attribs) };
+    let list = unsafe { int_pairs(attribs, pixmap_attribute) };
     call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config, pixmap, &list)? as EGLSurface))
 }
 
@@ -420,7 +483,7 @@ pub unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     attribs: *const EGLAttrib,
 ) -> EGLSurface {
     // SAFETY: the caller's list and pixmap pointer.
-    unsafe { platform_pixmap(dpy, config, native, &attrib_pairs_int(attribs)) }
+    unsafe { platform_pixmap(dpy, config, native, &attrib_pairs_int(attribs, pixmap_attribute)) }
 }
 
 /// # Safety
@@ -433,7 +496,7 @@ pub unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
     attribs: *const EGLint,
 ) -> EGLSurface {
     // SAFETY: the caller's list and pixmap pointer.
-    unsafe { platform_pixmap(dpy, config, native, &int_pairs(attribs)) }
+    unsafe { platform_pixmap(dpy, config, native, &int_pairs(attribs, pixmap_attribute)) }
 }
 
 /// # Safety
@@ -519,7 +582,7 @@ pub unsafe extern "C" fn eglCreateContext(
     attribs: *const EGLint,
 ) -> EGLContext {
     // SAFETY: the caller's list.
-    let list = unsafe { int_pairs(attribs) };
+    let list = unsafe { int_pairs(attribs, context_attribute) };
     call(NULL, || Ok(e::create_context(dpy as usize, config, share as usize, &list)? as EGLContext))
 }
 
@@ -609,7 +672,7 @@ pub extern "C" fn eglReleaseThread() -> EGLBoolean {
 #[no_mangle]
 pub unsafe extern "C" fn eglCreateSync(dpy: EGLDisplay, ty: EGLenum, attribs: *const EGLAttrib) -> EGLSync {
     // SAFETY: the caller's list.
-    let list = unsafe { attrib_pairs(attribs) };
+    let list = unsafe { attrib_pairs(attribs, sync_attribute) };
     call(NULL, || Ok(e::create_sync(dpy as usize, ty as c_int, &list)? as EGLSync))
 }
 
@@ -751,7 +814,13 @@ pub unsafe extern "C" fn eglGetProcAddress(name: *const c_char) -> EglProc {
         let p = if n.starts_with(b"egl") {
             EGL_PROCS.0.iter().find(|(k, _)| k.as_bytes() == n).map(|e| e.1)?
         } else if n.starts_with(b"gl") && !n.starts_with(b"glX") {
-            super::ext::proc_address(n)?
+            // A desktop-only command comes guarded: GL_INVALID_OPERATION when called in an
+            // OpenGL ES context, as Mesa (every other name is the function itself).
+            let guards = &super::gles1_gen::ES_GUARDS;
+            match guards.binary_search_by(|(k, _)| k.as_bytes().cmp(n)) {
+                Ok(i) => guards[i].1 .0,
+                Err(_) => super::ext::proc_address(n)?,
+            }
         } else {
             return None;
         };

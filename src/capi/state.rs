@@ -12,9 +12,13 @@ fn enable(c: &mut Context, cap: GLenum, on: bool) {
     // Mesa lets glEnable/glDisable switch the client arrays as glEnableClientState does, and
     // programs (piglit's among them) rely on it; 2.8 lists them only for EnableClientState
     // (docs/COVERAGE.md, differences from the spec).
-    if let Some(a) = c.arrays_mut().by_cap(cap) {
+    let es = c.api == crate::context::Api::Es1;
+    if let Some(a) = c.arrays_mut().by_cap_api(cap, es) {
         a.enabled = on;
         return;
+    }
+    if es && !crate::context::es1::CAPS.contains(&cap) {
+        return c.set_error(GL_INVALID_ENUM);
     }
     // Texture enables belong to the active texture unit.
     if let Some(b) = crate::context::texture::UNIT_CAPS.iter().position(|&x| x == cap) {
@@ -65,8 +69,13 @@ pub extern "C" fn glDisable(cap: GLenum) {
 #[no_mangle]
 pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
     with_ctx_outside(|c| {
-        if let Some(a) = c.arrays_mut().by_cap(cap) {
+        let es = c.api == crate::context::Api::Es1;
+        if let Some(a) = c.arrays_mut().by_cap_api(cap, es) {
             return a.enabled as GLboolean;
+        }
+        if es && !crate::context::es1::CAPS.contains(&cap) {
+            c.set_error(GL_INVALID_ENUM);
+            return GL_FALSE as GLboolean;
         }
         if crate::context::texture::UNIT_CAPS.contains(&cap) {
             return c.state().texture.unit().enabled(cap) as GLboolean;
@@ -242,6 +251,9 @@ pub(crate) const VENDOR: &[u8] = b"softgl\0";
 pub(crate) const RENDERER: &[u8] = b"softgl software rasterizer\0";
 const VERSION: &[u8] = concat!("1.5 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 use super::ext_gen::EXTENSIONS;
+/// An OpenGL ES 1.1 context's GL_VERSION: "OpenGL ES-CM 1.1" and vendor text, the form of
+/// the ES 1.1 spec's 6.1.5 (Mesa: "OpenGL ES-CM 1.1 Mesa <version>").
+const ES1_VERSION: &[u8] = concat!("OpenGL ES-CM 1.1 softgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 
 #[no_mangle]
 pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
@@ -249,6 +261,8 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
         let s: &[u8] = match name {
             GL_VENDOR => VENDOR,
             GL_RENDERER => RENDERER,
+            GL_VERSION if c.api == crate::context::Api::Es1 => ES1_VERSION,
+            GL_EXTENSIONS if c.api == crate::context::Api::Es1 => super::gles1_gen::ES1_EXTENSIONS,
             GL_VERSION => VERSION,
             GL_EXTENSIONS => EXTENSIONS,
             _ => {
@@ -291,6 +305,11 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut c_void,
 ) {
     with_ctx_outside(|c| {
+        if c.api == crate::context::Api::Es1 {
+            if let Err(e) = crate::context::es1::read_pixels(format, ty) {
+                return c.set_error(e);
+            }
+        }
         if width < 0 || height < 0 {
             return c.set_error(GL_INVALID_VALUE);
         }

@@ -2,6 +2,7 @@
 //! One texture unit is wired so far (multitexture comes later).
 
 use super::{read_params_f, read_params_i, with_ctx, with_ctx_list_outside, with_ctx_outside};
+use crate::context::es1;
 use crate::context::texture::target_index;
 use crate::context::Context;
 use crate::gl::*;
@@ -45,6 +46,9 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
     with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 && target != es1::TEXTURE_TARGET {
+            return c.set_error(GL_INVALID_ENUM);
+        }
         let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
         if let Err(e) = c.texture_mut().bind(ti, texture) {
             c.set_error(e)
@@ -239,7 +243,7 @@ fn tex_image_exec(
 }
 
 #[allow(clippy::too_many_arguments)]
-unsafe fn tex_image(
+pub(super) unsafe fn tex_image(
     dims: u32,
     target: GLenum,
     level: GLint,
@@ -313,6 +317,9 @@ pub unsafe extern "C" fn glTexImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
+    if super::gles::es_rejects(|| es1::tex_image(target, internal, format, ty)) {
+        return;
+    }
     // SAFETY: forwarded caller contract.
     unsafe { tex_image(2, target, level, internal, width, height, 1, border, format, ty, pixels) }
 }
@@ -522,6 +529,10 @@ pub unsafe extern "C" fn glTexSubImage2D(
     ty: GLenum,
     pixels: *const c_void,
 ) {
+    let es = || if target != es1::TEXTURE_TARGET { Err(GL_INVALID_ENUM) } else { es1::format_type(format, ty) };
+    if super::gles::es_rejects(es) {
+        return;
+    }
     // SAFETY: forwarded caller contract.
     unsafe { tex_sub_image(2, target, level, [xoffset, yoffset, 0], [width, height, 1], format, ty, pixels) }
 }
@@ -544,8 +555,21 @@ pub unsafe extern "C" fn glTexSubImage3D(
     unsafe { tex_sub_image(3, target, level, [xoffset, yoffset, zoffset], [width, height, depth], format, ty, pixels) }
 }
 
+/// The number of values of a texture parameter (glTexParameter*v, glGetTexParameter*v).
+pub(super) fn tex_parameter_count(pname: GLenum) -> usize {
+    match pname {
+        GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES => 4,
+        _ => 1,
+    }
+}
+
 /// glTexParameter with the value(s) as floats (`v[0]`, or 4 for the border color).
 fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    if c.api == crate::context::Api::Es1 {
+        if let Err(e) = es1::tex_param(target, pname, Some(v[0])) {
+            return c.set_error(e);
+        }
+    }
     let Some(ti) = target_index(target) else { return c.set_error(GL_INVALID_ENUM) };
     let e = v[0] as GLenum;
     let valid_swizzle = |s: GLenum| matches!(s, GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_ZERO | GL_ONE);
@@ -581,6 +605,8 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
         | GL_TEXTURE_LOD_BIAS
         | GL_TEXTURE_PRIORITY
         | GL_GENERATE_MIPMAP => false,
+        // OES_draw_texture: ES contexts only (checked above).
+        GL_TEXTURE_CROP_RECT_OES if c.api == crate::context::Api::Es1 => false,
         _ => return c.set_error(GL_INVALID_ENUM),
     };
     // ARB_texture_rectangle: no repeating wraps, no mipmap filters (GL_INVALID_ENUM), base
@@ -624,6 +650,7 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
             o.swizzle[(pname - GL_TEXTURE_SWIZZLE_R_EXT) as usize] = e
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => o.swizzle = v.map(|x| x as GLenum),
+        GL_TEXTURE_CROP_RECT_OES => o.crop_rect = v.map(|x| x as i32),
         GL_TEXTURE_MAX_ANISOTROPY_EXT => {
             let max = crate::texture::object::MAX_ANISOTROPY;
             o.max_anisotropy = if v[0] < max { v[0] } else { max }
@@ -639,8 +666,9 @@ fn tex_parameter(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
     with_ctx_list_outside(move |c| {
-        // GL_TEXTURE_SWIZZLE_RGBA is a vector only (Mesa: GL_INVALID_ENUM).
-        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+        // GL_TEXTURE_SWIZZLE_RGBA and the crop rectangle are vectors only (Mesa:
+        // GL_INVALID_ENUM).
+        if matches!(pname, GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES) {
             return c.set_error(GL_INVALID_ENUM);
         }
         tex_parameter(c, target, pname, [param, 0.0, 0.0, 0.0])
@@ -655,7 +683,7 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
         param as f32
     };
     with_ctx_list_outside(move |c| {
-        if pname == GL_TEXTURE_SWIZZLE_RGBA_EXT {
+        if matches!(pname, GL_TEXTURE_SWIZZLE_RGBA_EXT | GL_TEXTURE_CROP_RECT_OES) {
             return c.set_error(GL_INVALID_ENUM);
         }
         tex_parameter(c, target, pname, [x, 0.0, 0.0, 0.0])
@@ -665,7 +693,7 @@ pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: 4 values for the border color, 1 otherwise (the entry point's contract).
-    let n = if matches!(pname, GL_TEXTURE_BORDER_COLOR | GL_TEXTURE_SWIZZLE_RGBA_EXT) { 4 } else { 1 };
+    let n = tex_parameter_count(pname);
     if let Some(v) = unsafe { read_params_f(params, n) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
     }
@@ -674,7 +702,7 @@ pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params:
 #[no_mangle]
 pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
     let color = pname == GL_TEXTURE_BORDER_COLOR;
-    let n = if color || pname == GL_TEXTURE_SWIZZLE_RGBA_EXT { 4 } else { 1 };
+    let n = tex_parameter_count(pname);
     // SAFETY: as for glTexParameterfv.
     if let Some(v) = unsafe { read_params_i(params, n, color) } {
         with_ctx_list_outside(move |c| tex_parameter(c, target, pname, v))
@@ -682,6 +710,12 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
 }
 
 fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(Vec<f32>, bool)> {
+    if c.api == crate::context::Api::Es1 {
+        if let Err(e) = es1::tex_param(target, pname, None) {
+            c.set_error(e);
+            return None;
+        }
+    }
     let Some(ti) = target_index(target) else {
         c.set_error(GL_INVALID_ENUM);
         return None;
@@ -711,6 +745,9 @@ fn get_tex_parameter(c: &mut Context, target: GLenum, pname: GLenum) -> Option<(
         }
         GL_TEXTURE_SWIZZLE_RGBA_EXT => (o.swizzle.iter().map(|&s| s as f32).collect(), false),
         GL_TEXTURE_MAX_ANISOTROPY_EXT => (vec![o.max_anisotropy], false),
+        GL_TEXTURE_CROP_RECT_OES if c.api == crate::context::Api::Es1 => {
+            (o.crop_rect.iter().map(|&v| v as f32).collect(), false)
+        }
         _ => {
             c.set_error(GL_INVALID_ENUM);
             return None;
@@ -834,6 +871,9 @@ pub unsafe extern "C" fn glGetTexLevelParameteriv(target: GLenum, level: GLint, 
 
 /// glTexEnv for GL_TEXTURE_ENV (and GL_TEXTURE_FILTER_CONTROL's LOD bias).
 fn tex_env(c: &mut Context, target: GLenum, pname: GLenum, v: [f32; 4]) {
+    if c.api == crate::context::Api::Es1 && !es1::TEX_ENV_TARGETS.contains(&target) {
+        return c.set_error(GL_INVALID_ENUM);
+    }
     if target == GL_POINT_SPRITE_ARB {
         // ARB_point_sprite: COORD_REPLACE of the active unit, TRUE or FALSE (anything else
         // GL_INVALID_VALUE, as Mesa), the only pname of this target.
@@ -946,6 +986,10 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
 }
 
 fn get_tex_env(c: &mut Context, target: GLenum, pname: GLenum) -> Option<Vec<f32>> {
+    if c.api == crate::context::Api::Es1 && !es1::TEX_ENV_TARGETS.contains(&target) {
+        c.set_error(GL_INVALID_ENUM);
+        return None;
+    }
     let env = &c.state().texture.unit().env;
     let e = |v: GLenum| vec![v as f32];
     Some(match (target, pname) {
@@ -1206,7 +1250,17 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    with_ctx_list_outside(move |c| copy_tex_image(c, 2, target, level, internal, x, y, width, height, border))
+    with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 {
+            if target != es1::TEXTURE_TARGET {
+                return c.set_error(GL_INVALID_ENUM);
+            }
+            if !es1::copy_internal(internal) {
+                return c.set_error(GL_INVALID_VALUE);
+            }
+        }
+        copy_tex_image(c, 2, target, level, internal, x, y, width, height, border)
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -1312,7 +1366,12 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    with_ctx_list_outside(move |c| copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height))
+    with_ctx_list_outside(move |c| {
+        if c.api == crate::context::Api::Es1 && target != es1::TEXTURE_TARGET {
+            return c.set_error(GL_INVALID_ENUM);
+        }
+        copy_tex_sub_image(c, 2, target, level, [xoffset, yoffset, 0], x, y, width, height)
+    })
 }
 
 #[no_mangle]
@@ -1687,6 +1746,12 @@ pub unsafe extern "C" fn glCompressedTexImage2D(
     image_size: GLsizei,
     data: *const c_void,
 ) {
+    if crate::texture::paletted::info(internal).is_some() && with_ctx(|c| c.api == crate::context::Api::Es1) {
+        // SAFETY: forwarded caller contract.
+        return unsafe {
+            super::gles::paletted_tex_image(target, level, internal, width, height, border, image_size, data)
+        };
+    }
     let pre = compressed_tex_image_check(target, internal);
     if proxy_index(target).is_some() {
         // Proxy queries execute immediately, also while a list is compiled (5.4).
@@ -1865,6 +1930,18 @@ pub unsafe extern "C" fn glCompressedTexSubImage2D(
     image_size: GLsizei,
     data: *const c_void,
 ) {
+    // OES_compressed_paletted_texture: no sub-image updates of a paletted image.
+    if crate::texture::paletted::info(format).is_some()
+        && with_ctx(|c| {
+            let es = c.api == crate::context::Api::Es1;
+            if es {
+                c.set_error(GL_INVALID_OPERATION);
+            }
+            es
+        })
+    {
+        return;
+    }
     let (off, size) = ([x, y], [width, height]);
     let run = move |c: &mut Context, bytes: &Result<Option<Vec<u8>>, GLenum>| match bytes {
         Err(e) => {

@@ -1161,3 +1161,30 @@ pub const GL_CONTEXT_RELEASE_BEHAVIOR_FLUSH: GLenum = 0x82fc;
 // GL_ARB_texture_filter_anisotropic
 pub const GL_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84fe;
 pub const GL_MAX_TEXTURE_MAX_ANISOTROPY: GLenum = 0x84ff;
+
+// OpenGL ES 1.1 and its extensions
+pub const GL_FIXED: GLenum = 0x140c;
+pub const GL_PALETTE4_RGB8_OES: GLenum = 0x8b90;
+pub const GL_PALETTE4_RGBA8_OES: GLenum = 0x8b91;
+pub const GL_PALETTE4_R5_G6_B5_OES: GLenum = 0x8b92;
+pub const GL_PALETTE4_RGBA4_OES: GLenum = 0x8b93;
+pub const GL_PALETTE4_RGB5_A1_OES: GLenum = 0x8b94;
+pub const GL_PALETTE8_RGB8_OES: GLenum = 0x8b95;
+pub const GL_PALETTE8_RGBA8_OES: GLenum = 0x8b96;
+pub const GL_PALETTE8_R5_G6_B5_OES: GLenum = 0x8b97;
+pub const GL_PALETTE8_RGBA4_OES: GLenum = 0x8b98;
+pub const GL_PALETTE8_RGB5_A1_OES: GLenum = 0x8b99;
+pub const GL_TEXTURE_CROP_RECT_OES: GLenum = 0x8b9d;
+pub const GL_FIXED_OES: GLenum = 0x140c;
+pub const GL_MODELVIEW_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898d;
+pub const GL_PROJECTION_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898e;
+pub const GL_TEXTURE_MATRIX_FLOAT_AS_INT_BITS_OES: GLenum = 0x898f;
+pub const GL_POINT_SIZE_ARRAY_OES: GLenum = 0x8b9c;
+pub const GL_POINT_SIZE_ARRAY_TYPE_OES: GLenum = 0x898a;
+pub const GL_POINT_SIZE_ARRAY_STRIDE_OES: GLenum = 0x898b;
+pub const GL_POINT_SIZE_ARRAY_POINTER_OES: GLenum = 0x898c;
+pub const GL_POINT_SIZE_ARRAY_BUFFER_BINDING_OES: GLenum = 0x8b9f;
+pub const GL_POINT_SPRITE_OES: GLenum = 0x8861;
+pub const GL_COORD_REPLACE_OES: GLenum = 0x8862;
+pub const GL_IMPLEMENTATION_COLOR_READ_TYPE_OES: GLenum = 0x8b9a;
+pub const GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES: GLenum = 0x8b9b;

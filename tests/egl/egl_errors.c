@@ -60,6 +60,8 @@ int main(void) {
     OK("version 1.5", a == 1 && b == 5);
     ERR("eglQueryString(bad name) BAD_PARAMETER", eglQueryString(d, 0x1234) != NULL, EGL_BAD_PARAMETER);
     OK("eglQueryString(CLIENT_APIS) has OpenGL", strstr(eglQueryString(d, EGL_CLIENT_APIS), "OpenGL") != NULL);
+    /* OpenGL ES 1.1 contexts exist (waffle, piglit's platform layer, asks this first). */
+    OK("eglQueryString(CLIENT_APIS) has OpenGL_ES", strstr(eglQueryString(d, EGL_CLIENT_APIS), "OpenGL_ES") != NULL);
 
     /* Configs (3.4). */
     ERR("eglGetConfigs(num NULL) BAD_PARAMETER", eglGetConfigs(d, NULL, 0, NULL), EGL_BAD_PARAMETER);
@@ -116,10 +118,33 @@ int main(void) {
     ERR("eglDestroySurface(bad) BAD_SURFACE", eglDestroySurface(d, (EGLSurface)(void *)0x99), EGL_BAD_SURFACE);
 
     /* Contexts (3.7). */
-    OK("eglQueryAPI starts as EGL_NONE (no OpenGL ES)", eglQueryAPI() == EGL_NONE);
-    ERR("eglCreateContext with API EGL_NONE BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, NULL) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+    OK("eglQueryAPI starts as EGL_OPENGL_ES_API", eglQueryAPI() == EGL_OPENGL_ES_API);
     ERR("eglBindAPI(0x1234) BAD_PARAMETER", eglBindAPI(0x1234), EGL_BAD_PARAMETER);
-    ERR("eglBindAPI(OPENGL_ES) BAD_PARAMETER (no ES)", eglBindAPI(EGL_OPENGL_ES_API), EGL_BAD_PARAMETER);
+    {
+        const EGLint es2[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+        const EGLint es1[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_NONE};
+        const EGLint es_profile[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+        OK("eglBindAPI(OPENGL_ES)", eglBindAPI(EGL_OPENGL_ES_API));
+        EGLContext e1 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, es1);
+        OK("eglCreateContext(ES 1)", e1 != EGL_NO_CONTEXT);
+        EGLint t = 0, v = 0;
+        OK("ES context: EGL_CONTEXT_CLIENT_TYPE", eglQueryContext(d, e1, EGL_CONTEXT_CLIENT_TYPE, &t) && t == EGL_OPENGL_ES_API);
+        OK("ES context: EGL_CONTEXT_CLIENT_VERSION 1", eglQueryContext(d, e1, EGL_CONTEXT_CLIENT_VERSION, &v) && v == 1);
+        EGLContext e0 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, NULL);
+        OK("eglCreateContext(ES, no version) = ES 1", e0 != EGL_NO_CONTEXT);
+        OK("eglDestroyContext(ES)", eglDestroyContext(d, e0));
+        ERR("eglCreateContext(ES 2) BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es2) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+        /* KHR_create_context: client version 0 names no ES; flags are OpenGL's only. */
+        const EGLint es0[] = {EGL_CONTEXT_CLIENT_VERSION, 0, EGL_NONE};
+        ERR("eglCreateContext(ES 0) BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es0) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+        const EGLint es_flags[] = {EGL_CONTEXT_CLIENT_VERSION, 1, EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR, EGL_NONE};
+        ERR("eglCreateContext(ES, robust-access flag) BAD_ATTRIBUTE", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es_flags) != EGL_NO_CONTEXT, EGL_BAD_ATTRIBUTE);
+        ERR("eglCreateContext(ES, profile mask) BAD_ATTRIBUTE", eglCreateContext(d, cfg, EGL_NO_CONTEXT, es_profile) != EGL_NO_CONTEXT, EGL_BAD_ATTRIBUTE);
+        OK("eglBindAPI(OPENGL) for the sharing check", eglBindAPI(EGL_OPENGL_API));
+        ERR("eglCreateContext(GL sharing with ES) BAD_CONTEXT", eglCreateContext(d, cfg, e1, NULL) != EGL_NO_CONTEXT, EGL_BAD_CONTEXT);
+        OK("eglDestroyContext(ES 1)", eglDestroyContext(d, e1));
+    }
     OK("eglBindAPI(OPENGL)", eglBindAPI(EGL_OPENGL_API));
     OK("eglQueryAPI", eglQueryAPI() == EGL_OPENGL_API);
     ERR("eglCreateContext(bad config) BAD_CONFIG", eglCreateContext(d, (EGLConfig)(void *)0x99, EGL_NO_CONTEXT, NULL) != EGL_NO_CONTEXT, EGL_BAD_CONFIG);
@@ -134,9 +159,16 @@ int main(void) {
     ERR("eglCreateContext(3.3) BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_33) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
     const EGLint c_fwd[] = {EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE, EGL_TRUE, EGL_NONE};
     ERR("eglCreateContext(2.0 forward-compatible) BAD_MATCH", eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_fwd) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
-    const EGLint c_21dbg[] = {EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1, EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
-    EGLContext c21 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_21dbg);
-    OK("eglCreateContext(2.1 debug, compatibility)", c21 != EGL_NO_CONTEXT);
+    /* 3.7.1: a context backward compatible with the version asked for, or EGL_BAD_MATCH:
+     * softgl has no 2.x (Mesa does). */
+    const EGLint c_21[] = {EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1, EGL_NONE};
+    ERR("eglCreateContext(2.1) BAD_MATCH (no OpenGL 2.1 here)", eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_21) != EGL_NO_CONTEXT, EGL_BAD_MATCH);
+    /* An attribute name without a value, unknown: rejected before the value is read. */
+    const EGLint c_noval[] = {(EGLint)0xffff0000, EGL_NONE};
+    ERR("eglCreateContext({unknown, EGL_NONE}) BAD_ATTRIBUTE", eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_noval) != EGL_NO_CONTEXT, EGL_BAD_ATTRIBUTE);
+    const EGLint c_15dbg[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+    EGLContext c21 = eglCreateContext(d, cfg, EGL_NO_CONTEXT, c_15dbg);
+    OK("eglCreateContext(1.5 debug, compatibility)", c21 != EGL_NO_CONTEXT);
     const EGLint c_13[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 3, EGL_NONE};
     EGLContext ctx = eglCreateContext(d, cfg, c21, c_13);
     OK("eglCreateContext(1.3, shared)", ctx != EGL_NO_CONTEXT);
@@ -181,7 +213,7 @@ int main(void) {
     OK("eglDestroySurface while current", eglDestroySurface(d, s));
     OK("eglReleaseThread", eglReleaseThread());
     OK("released", eglGetCurrentContext() == EGL_NO_CONTEXT);
-    OK("eglQueryAPI back to EGL_NONE", eglQueryAPI() == EGL_NONE);
+    OK("eglQueryAPI back to EGL_OPENGL_ES_API", eglQueryAPI() == EGL_OPENGL_ES_API);
     ERR("eglQuerySurface(destroyed) BAD_SURFACE", eglQuerySurface(d, s, EGL_WIDTH, &a), EGL_BAD_SURFACE);
     OK("eglGetProcAddress(eglGetError)", eglGetProcAddress("eglGetError") != NULL);
     OK("eglGetProcAddress(glBegin)", eglGetProcAddress("glBegin") != NULL);
