@@ -8,10 +8,9 @@
 #   softgl  LD_LIBRARY_PATH = target/release/dropin (libGL.so.1 and libEGL.so.1 are softgl's)
 #   mesa    the system libraries with LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2
 # The programs: mesa-utils' glxgears (its own 300x300 window, and -fullscreen), and
-# xscreensaver's GL hacks (EGL; -root, -delay 0 so that the hack's own frame pacing does not
-# cap both sides). The hacks ask for an OpenGL ES EGL config and then bind desktop GL; until
-# softgl's EGL configs carry the ES bit the shim's HACK_GL_BIT=1 rewrite is applied in both
-# modes (Mesa draws the same with or without it). Frame counts only: the animations depend on
+# xscreensaver's GL hacks (EGL, unmodified: they ask for an OpenGL ES config and bind desktop
+# GL, which softgl's configs serve; -root, -delay 0 so that the hack's own frame pacing does
+# not cap both sides). Frame counts only: the animations depend on
 # time, so images are not compared here (the compare tests and the sweep hold the error).
 # Usage: bash tests/realprog/framerate.sh [-t SECONDS] [-r ROUNDS] [program ...]
 #   program: glxgears | glxgears-fullscreen | an xscreensaver hack name (e.g. gears, atlantis)
@@ -61,7 +60,7 @@ run_one() { # mode program -> frames per second (0 if it drew none)
         mesa) env=(LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=2) ;;
     esac
     # shellcheck disable=SC2046
-    env "${env[@]}" LD_PRELOAD="$out/hack_shim.so" HACK_FRAMES="$frames" HACK_GL_BIT=1 \
+    env "${env[@]}" LD_PRELOAD="$out/hack_shim.so" HACK_FRAMES="$frames" \
         $(command_of "$prog") >"$out/$prog.$mode.log" 2>&1 &
     local pid=$!
     sleep "$secs"
