@@ -50,6 +50,15 @@ fn read_rgba(path: &Path) -> (u32, u32, Vec<u8>) {
     (w, h, d[8..].chunks_exact(4).flat_map(|p| [p[0], p[1], p[2], 255]).collect())
 }
 
+/// libglvnd's EGL vendor file at `path`, naming the library this test run built.
+fn write_vendor_file(path: &Path) {
+    let json = format!(
+        "{{\"file_format_version\" : \"1.0.0\", \"ICD\" : {{\"library_path\" : \"{}\"}}}}\n",
+        softgl_lib().display()
+    );
+    std::fs::write(path, json).unwrap();
+}
+
 fn checks(out: &str) -> (usize, Vec<String>) {
     let all: Vec<&str> = out.lines().filter(|l| l.starts_with("check ")).collect();
     let failed = all.iter().filter(|l| l.contains(" FAIL")).map(|s| s.to_string()).collect();
@@ -96,14 +105,7 @@ fn egl_images_match_osmesa_and_mesa() {
     // Through libglvnd with softgl as the EGL vendor (the vendor file names the library this
     // test run built).
     let vendor = dir.join("50_softgl.json");
-    std::fs::write(
-        &vendor,
-        format!(
-            "{{\"file_format_version\" : \"1.0.0\", \"ICD\" : {{\"library_path\" : \"{}\"}}}}\n",
-            softgl_lib().display()
-        ),
-    )
-    .unwrap();
+    write_vendor_file(&vendor);
     let glvnd = dir.join("glvnd");
     std::fs::create_dir_all(&glvnd).unwrap();
     for mode in MODES {
@@ -210,14 +212,7 @@ fn gles1_fixed_point_draw() {
     // (no LD_LIBRARY_PATH): the ES entry points reach softgl through libGLdispatch, and the
     // image is the drop-in run's byte for byte.
     let vendor = dir.join("50_softgl.json");
-    std::fs::write(
-        &vendor,
-        format!(
-            "{{\"file_format_version\" : \"1.0.0\", \"ICD\" : {{\"library_path\" : \"{}\"}}}}\n",
-            softgl_lib().display()
-        ),
-    )
-    .unwrap();
+    write_vendor_file(&vendor);
     let via_glvnd = dir.join("glvnd.rgba");
     let (ok, gout, err) = run(Command::new(&exe)
         .arg(&via_glvnd)

@@ -391,15 +391,23 @@ unsafe fn platform_window(
     native: *mut c_void,
     list: &[(c_int, c_int)],
 ) -> EGLSurface {
-    call(NULL, || {
-        let win = if native.is_null() {
-            0
-        } else {
-            // SAFETY: the caller's pointer to a Window.
-            unsafe { *(native as *const std::ffi::c_ulong) }
-        };
-        Ok(e::create_window_surface(dpy as usize, config, win, list)? as EGLSurface)
-    })
+    // SAFETY: the caller's pointer to a Window.
+    let win = unsafe { native_xid(native) };
+    call(NULL, || Ok(e::create_window_surface(dpy as usize, config, win, list)? as EGLSurface))
+}
+
+/// The XID a platform form's `native` points to (EGL_KHR_platform_x11: a pointer to the
+/// Window or Pixmap), 0 for null.
+///
+/// # Safety
+/// `native` is null or points to an XID.
+unsafe fn native_xid(native: *mut c_void) -> std::ffi::c_ulong {
+    if native.is_null() {
+        0
+    } else {
+        // SAFETY: the caller's pointer to an XID.
+        unsafe { *(native as *const std::ffi::c_ulong) }
+    }
 }
 
 /// # Safety
@@ -462,15 +470,9 @@ unsafe fn platform_pixmap(
     native: *mut c_void,
     list: &[(c_int, c_int)],
 ) -> EGLSurface {
-    call(NULL, || {
-        let pixmap = if native.is_null() {
-            0
-        } else {
-            // SAFETY: the caller's pointer to a Pixmap.
-            unsafe { *(native as *const std::ffi::c_ulong) }
-        };
-        Ok(e::create_pixmap_surface(dpy as usize, config, pixmap, list)? as EGLSurface)
-    })
+    // SAFETY: the caller's pointer to a Pixmap.
+    let pixmap = unsafe { native_xid(native) };
+    call(NULL, || Ok(e::create_pixmap_surface(dpy as usize, config, pixmap, list)? as EGLSurface))
 }
 
 /// # Safety

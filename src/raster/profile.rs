@@ -114,17 +114,18 @@ pub(crate) fn job(ns: u64) {
     });
 }
 
-/// A handed-over segment finished; `tiles` are its tiles' CPU times in claim order and
-/// `by_thread` (thread index, ns) who ran them.
-pub(crate) fn segment(tiles: &[u64], by_thread: &[(usize, u64)]) {
-    let total: u64 = tiles.iter().sum();
-    let spans = CORES.map(|p| makespan(tiles, p));
+/// A handed-over segment finished; `tiles` are its tiles in claim order as (the index of the
+/// thread that ran it, its CPU time in ns).
+pub(crate) fn segment(tiles: &[(usize, u64)]) {
+    let times: Vec<u64> = tiles.iter().map(|t| t.1).collect();
+    let total: u64 = times.iter().sum();
+    let spans = CORES.map(|p| makespan(&times, p));
     with_acc(|a| {
         a.tiles += total;
         for (i, s) in spans.iter().enumerate() {
             a.tiles_on[i] += s;
         }
-        for &(w, ns) in by_thread {
+        for &(w, ns) in tiles {
             a.busy[w.min(MAX_THREADS - 1)] += ns;
         }
     });

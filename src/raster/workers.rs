@@ -442,10 +442,9 @@ fn raster(p: &Pool, seg: &Arc<Segment>, frags: &mut Frags) {
         if seg.done.fetch_add(1, Ordering::AcqRel) + 1 == n {
             if let Some(times) = &seg.times {
                 // Every tile's time is in (the AcqRel count above orders their stores).
-                let by: Vec<(usize, u64)> =
+                let tiles: Vec<(usize, u64)> =
                     times.iter().map(|(t, w)| (w.load(Ordering::Relaxed), t.load(Ordering::Relaxed))).collect();
-                let tiles: Vec<u64> = by.iter().map(|b| b.1).collect();
-                profile::segment(&tiles, &by);
+                profile::segment(&tiles);
             }
             let mut q = lock(p);
             let front = q.pop_front();
